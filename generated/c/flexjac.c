@@ -1,0 +1,2322 @@
+/* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
+ * Source hash (sha256 of derive/*.py): 7fb3e806d1b03bcd7834d7d52e7e53dc80277b993392ddddad4e472025d1f5e9
+ * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
+ * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
+ *   arg[i] -> input vector i, res[0] -> the single output vector (row-major
+ *   for matrices); iw/w are caller-owned work (sizes NAME_SZ_IW/NAME_SZ_W,
+ *   0 for every function here); no allocation, no mutable static state.
+ * Functions (operations = CasADi instructions):
+ *   flexjac_estimate(wrist_pose[3], tip_pose[3], length[1]) -> [port_arc_length, port_force_over_ei, port_deflection, port_x, port_y, chord_angle, slope_difference]
+ *     Model parameters from the endpoint poses, eqs. (8)-(14).  (70 operations)
+ *   flexjac_flexion_jacobian(wrist_pose[3], tip_pose[3], length[1]) -> [J11, J12, J21, J22, port_arc_length, port_force_over_ei, port_deflection, port_x, port_y, chord_angle, slope_difference]
+ *     The paper's pipeline: eqs. (8)-(14) then J_i, eq. (5), F_p/EI fixed. Outputs J row-major, then the estimate.  (201 operations)
+ *   flexjac_flexion_jacobian_fixed_port_force(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]
+ *     J_i at a known a, port and F_p/EI fixed (a must satisfy eq. 18).  (123 operations)
+ *   flexjac_flexion_jacobian_fixed_tip_force(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]
+ *     J_i at a known a, port and F_t/EI fixed (a must satisfy eq. 18).  (107 operations)
+ *   flexjac_lever_jacobian(wrist_position[2], port_position[2], length[1]) -> [J11, J12, J21, J22]
+ *     Rigid lever about the port, eq. (17) in eq. (5).  (30 operations)
+ *   flexjac_forward_port_force(wrist_position[2], port_position[2], force_over_ei[1], length[1]) -> [tip_x, tip_y, tip_angle, wrist_angle, port_arc_length, residual_eq18]
+ *     Fixed port, F_p/EI given: eq. (18) by Newton, then (6), (7).  (338 operations)
+ *   flexjac_forward_tip_force(wrist_position[2], port_position[2], force_over_ei[1], length[1]) -> [tip_x, tip_y, tip_angle, wrist_angle, port_arc_length, residual_eq18]
+ *     Fixed port, F_t/EI given (F_t L = F_p a): eq. (18), then (6), (7).  (273 operations)
+ *   flexjac_motion_error(j_true[4], j_est[4]) -> [motion_error, det_j_est]
+ *     ||I - J Jhat^-1||_2 and det(Jhat), eqs. (15)-(16).  (77 operations)
+ *   flexjac_beam_shape(x_m[1], port_arc_length[1], port_force_over_ei[1], length[1]) -> [deflection, slope]
+ *     y_m(x_m) and y_m'(x_m), eqs. (1)-(3).  (45 operations)
+ *   flexjac_appendix_corrected(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]
+ *     The appendix Jacobian in its corrected reading (for checks).  (101 operations)
+ */
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) flexjac__ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_f7 CASADI_PREFIX(f7)
+#define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_sq CASADI_PREFIX(sq)
+
+/* Symbol visibility in DLLs */
+#ifndef CASADI_SYMBOL_EXPORT
+  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
+    #if defined(STATIC_LINKED)
+      #define CASADI_SYMBOL_EXPORT
+    #else
+      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
+    #endif
+  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
+    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
+  #else
+    #define CASADI_SYMBOL_EXPORT
+  #endif
+#endif
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+/* Configuration this file was compiled with */
+CASADI_SYMBOL_EXPORT void flexjac__casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+CASADI_SYMBOL_EXPORT int flexjac__casadi_int_size(void) { return (int) sizeof(casadi_int); }
+CASADI_SYMBOL_EXPORT int flexjac__casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {3, 1, 1};
+static const casadi_int casadi_s1[3] = {1, 1, 1};
+static const casadi_int casadi_s2[3] = {7, 1, 1};
+static const casadi_int casadi_s3[3] = {11, 1, 1};
+static const casadi_int casadi_s4[3] = {2, 1, 1};
+static const casadi_int casadi_s5[3] = {4, 1, 1};
+static const casadi_int casadi_s6[3] = {6, 1, 1};
+
+/* flexjac_estimate:(wrist_pose[3],tip_pose[3],length)->(out[7]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12;
+  a00=arg[2]? arg[2][0] : 0;
+  a01=arg[1]? arg[1][2] : 0;
+  a02=arg[1]? arg[1][1] : 0;
+  a03=arg[0]? arg[0][1] : 0;
+  a02=(a02-a03);
+  a04=arg[1]? arg[1][0] : 0;
+  a05=arg[0]? arg[0][0] : 0;
+  a04=(a04-a05);
+  a06=atan2(a02,a04);
+  a01=(a01-a06);
+  a01=tan(a01);
+  a07=arg[0]? arg[0][2] : 0;
+  a07=(a07-a06);
+  a07=tan(a07);
+  a08=(a01-a07);
+  a09=(a00/a08);
+  a10=(2.*a01);
+  a10=(a10+a07);
+  a09=(a09*a10);
+  if (res[0]!=0) res[0][0]=a09;
+  a11=(1./a00);
+  a09=(a09-a00);
+  a11=(a11/a09);
+  a11=(a11/a10);
+  a11=(a11*a08);
+  a12=-2.;
+  a12=(a12*a01);
+  a07=(2.*a07);
+  a12=(a12+a07);
+  a11=(a11*a12);
+  if (res[0]!=0) res[0][1]=a11;
+  a11=-3.3333333333333331e-01;
+  a07=(a11/a08);
+  a07=(a07*a09);
+  a07=(a07*a12);
+  a07=(a07*a10);
+  if (res[0]!=0) res[0][2]=a07;
+  a07=casadi_sq(a04);
+  a01=casadi_sq(a02);
+  a07=(a07+a01);
+  a07=sqrt(a07);
+  a01=(a00/a07);
+  a01=(a01/a08);
+  a01=(a01*a04);
+  a01=(a01*a10);
+  a05=(a05+a01);
+  a01=3.3333333333333331e-01;
+  a01=(a01/a07);
+  a01=(a01/a08);
+  a01=(a01*a02);
+  a01=(a01*a09);
+  a01=(a01*a12);
+  a01=(a01*a10);
+  a05=(a05+a01);
+  if (res[0]!=0) res[0][3]=a05;
+  a00=(a00/a07);
+  a00=(a00/a08);
+  a00=(a00*a02);
+  a00=(a00*a10);
+  a03=(a03+a00);
+  a11=(a11/a07);
+  a11=(a11/a08);
+  a11=(a11*a04);
+  a11=(a11*a09);
+  a11=(a11*a12);
+  a11=(a11*a10);
+  a03=(a03+a11);
+  if (res[0]!=0) res[0][4]=a03;
+  if (res[0]!=0) res[0][5]=a06;
+  if (res[0]!=0) res[0][6]=a08;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_estimate_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_estimate_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_estimate_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_estimate_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_estimate_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_estimate_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_estimate_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_estimate_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_pose";
+    case 1: return "tip_pose";
+    case 2: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_estimate_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_estimate_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_estimate_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_estimate_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_estimate_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_flexion_jacobian:(wrist_pose[3],tip_pose[3],length)->(out[11]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33;
+  a00=1.;
+  a01=arg[2]? arg[2][0] : 0;
+  a02=3.3333333333333331e-01;
+  a03=arg[1]? arg[1][0] : 0;
+  a04=arg[0]? arg[0][0] : 0;
+  a03=(a03-a04);
+  a05=casadi_sq(a03);
+  a06=arg[1]? arg[1][1] : 0;
+  a07=arg[0]? arg[0][1] : 0;
+  a06=(a06-a07);
+  a08=casadi_sq(a06);
+  a05=(a05+a08);
+  a05=sqrt(a05);
+  a08=(a02/a05);
+  a09=arg[1]? arg[1][2] : 0;
+  a10=atan2(a06,a03);
+  a09=(a09-a10);
+  a09=tan(a09);
+  a11=arg[0]? arg[0][2] : 0;
+  a11=(a11-a10);
+  a11=tan(a11);
+  a12=(a09-a11);
+  a08=(a08/a12);
+  a08=(a08*a03);
+  a13=(a01/a12);
+  a14=(2.*a09);
+  a14=(a14+a11);
+  a13=(a13*a14);
+  a15=(a13-a01);
+  a08=(a08*a15);
+  a16=-2.;
+  a16=(a16*a09);
+  a11=(2.*a11);
+  a16=(a16+a11);
+  a08=(a08*a16);
+  a08=(a08*a14);
+  a11=(a01/a05);
+  a11=(a11/a12);
+  a11=(a11*a06);
+  a11=(a11*a14);
+  a08=(a08-a11);
+  a11=(a01/a05);
+  a11=(a11/a12);
+  a11=(a11*a03);
+  a11=(a11*a14);
+  a09=(a02/a05);
+  a09=(a09/a12);
+  a09=(a09*a06);
+  a09=(a09*a15);
+  a09=(a09*a16);
+  a09=(a09*a14);
+  a17=(a11+a09);
+  a18=casadi_sq(a17);
+  a19=(a01/a05);
+  a19=(a19/a12);
+  a19=(a19*a06);
+  a19=(a19*a14);
+  a20=-3.3333333333333331e-01;
+  a21=(a20/a05);
+  a21=(a21/a12);
+  a21=(a21*a03);
+  a21=(a21*a15);
+  a21=(a21*a16);
+  a21=(a21*a14);
+  a22=(a19+a21);
+  a23=casadi_sq(a22);
+  a18=(a18+a23);
+  a23=(a08/a18);
+  a24=(a01/a12);
+  a25=casadi_sq(a01);
+  a26=casadi_sq(a12);
+  a25=(a25/a26);
+  a27=casadi_sq(a14);
+  a25=(a25*a27);
+  a28=1.1111111111111110e-01;
+  a29=casadi_sq(a15);
+  a28=(a28*a29);
+  a28=(a28/a26);
+  a30=casadi_sq(a16);
+  a28=(a28*a30);
+  a28=(a28*a27);
+  a25=(a25+a28);
+  a24=(a24/a25);
+  a24=(a24*a14);
+  a28=-1.3333333333333333e+00;
+  a31=(a28/a01);
+  a32=(2.*a01);
+  a32=(a32/a12);
+  a32=(a32*a14);
+  a33=4.4444444444444442e-01;
+  a26=(a33/a26);
+  a26=(a26*a30);
+  a26=(a26*a27);
+  a26=(a26*a15);
+  a32=(a32+a26);
+  a33=(a33/a01);
+  a33=(a33*a29);
+  a33=(a33/a12);
+  a33=(a33*a30);
+  a33=(a33*a14);
+  a32=(a32+a33);
+  a31=(a31/a32);
+  a31=(a31*a15);
+  a31=(a31*a16);
+  a33=(a20/a05);
+  a33=(a33/a12);
+  a33=(a33*a06);
+  a33=(a33*a15);
+  a33=(a33*a16);
+  a33=(a33*a14);
+  a05=(a01/a05);
+  a05=(a05/a12);
+  a05=(a05*a03);
+  a05=(a05*a14);
+  a33=(a33-a05);
+  a31=(a31*a33);
+  a05=(a28/a12);
+  a05=(a05/a32);
+  a05=(a05*a16);
+  a05=(a05*a14);
+  a05=(a05*a33);
+  a31=(a31+a05);
+  a24=(a24*a31);
+  a23=(a23+a24);
+  a24=6.6666666666666663e-01;
+  a31=(a24/a12);
+  a31=(a31/a25);
+  a31=(a31/a32);
+  a31=(a31*a15);
+  a31=(a31*a16);
+  a31=(a31*a14);
+  a31=(a31*a33);
+  a23=(a23+a31);
+  a31=(a01*a23);
+  a02=(a02/a01);
+  a02=(a02*a15);
+  a02=(a02*a16);
+  a02=atan(a02);
+  a22=atan2(a22,a17);
+  a02=(a02+a22);
+  a22=sin(a02);
+  a31=(a31*a22);
+  a31=(a00+a31);
+  if (res[0]!=0) res[0][0]=a31;
+  a17=(a17/a18);
+  a18=(a01/a12);
+  a18=(a18/a25);
+  a18=(a18*a14);
+  a31=(a28/a01);
+  a31=(a31/a32);
+  a31=(a31*a15);
+  a31=(a31*a16);
+  a31=(a31*a08);
+  a28=(a28/a12);
+  a28=(a28/a32);
+  a28=(a28*a16);
+  a28=(a28*a14);
+  a28=(a28*a08);
+  a31=(a31+a28);
+  a18=(a18*a31);
+  a17=(a17+a18);
+  a24=(a24/a12);
+  a24=(a24/a25);
+  a24=(a24/a32);
+  a24=(a24*a15);
+  a24=(a24*a16);
+  a24=(a24*a14);
+  a24=(a24*a08);
+  a17=(a17+a24);
+  a24=(a01*a17);
+  a24=(a24*a22);
+  if (res[0]!=0) res[0][1]=a24;
+  a23=(a01*a23);
+  a02=cos(a02);
+  a23=(a23*a02);
+  a23=(-a23);
+  if (res[0]!=0) res[0][2]=a23;
+  a17=(a01*a17);
+  a17=(a17*a02);
+  a00=(a00-a17);
+  if (res[0]!=0) res[0][3]=a00;
+  if (res[0]!=0) res[0][4]=a13;
+  a01=(1./a01);
+  a01=(a01/a15);
+  a01=(a01/a14);
+  a01=(a01*a12);
+  a01=(a01*a16);
+  if (res[0]!=0) res[0][5]=a01;
+  a20=(a20/a12);
+  a20=(a20*a15);
+  a20=(a20*a16);
+  a20=(a20*a14);
+  if (res[0]!=0) res[0][6]=a20;
+  a04=(a04+a11);
+  a04=(a04+a09);
+  if (res[0]!=0) res[0][7]=a04;
+  a07=(a07+a19);
+  a07=(a07+a21);
+  if (res[0]!=0) res[0][8]=a07;
+  if (res[0]!=0) res[0][9]=a10;
+  if (res[0]!=0) res[0][10]=a12;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_flexion_jacobian_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_flexion_jacobian_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_flexion_jacobian_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_flexion_jacobian_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_pose";
+    case 1: return "tip_pose";
+    case 2: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_flexion_jacobian_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_flexion_jacobian_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_flexion_jacobian_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_flexion_jacobian_fixed_port_force:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25;
+  a00=1.;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[0]? arg[0][1] : 0;
+  a03=arg[1]? arg[1][1] : 0;
+  a04=(a02-a03);
+  a05=arg[1]? arg[1][0] : 0;
+  a06=arg[0]? arg[0][0] : 0;
+  a07=(a05-a06);
+  a08=casadi_sq(a07);
+  a03=(a03-a02);
+  a02=casadi_sq(a03);
+  a08=(a08+a02);
+  a02=(a04/a08);
+  a09=arg[2]? arg[2][0] : 0;
+  a10=casadi_sq(a09);
+  a11=1.1111111111111110e-01;
+  a12=arg[3]? arg[3][0] : 0;
+  a13=casadi_sq(a12);
+  a11=(a11*a13);
+  a14=casadi_sq(a01);
+  a11=(a11/a14);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a11=(a11*a15);
+  a16=(a09-a01);
+  a17=casadi_sq(a16);
+  a17=casadi_sq(a17);
+  a11=(a11*a17);
+  a11=(a10+a11);
+  a18=(a09/a11);
+  a19=-1.3333333333333333e+00;
+  a20=(a19*a12);
+  a20=(a20*a09);
+  a20=(a20/a01);
+  a21=casadi_sq(a16);
+  a20=(a20*a21);
+  a22=(2.*a09);
+  a23=4.4444444444444442e-01;
+  a24=(a23*a13);
+  a24=(a24/a14);
+  a25=casadi_sq(a09);
+  a25=(a09*a25);
+  a24=(a24*a25);
+  a24=(a24*a17);
+  a22=(a22+a24);
+  a23=(a23*a13);
+  a23=(a23/a14);
+  a23=(a23*a15);
+  a15=casadi_sq(a16);
+  a15=(a16*a15);
+  a23=(a23*a15);
+  a22=(a22+a23);
+  a20=(a20/a22);
+  a06=(a06-a05);
+  a20=(a20*a06);
+  a05=(a19*a12);
+  a05=(a05/a01);
+  a05=(a05*a10);
+  a05=(a05/a22);
+  a05=(a05*a06);
+  a05=(a05*a16);
+  a20=(a20+a05);
+  a18=(a18*a20);
+  a02=(a02+a18);
+  a18=6.6666666666666663e-01;
+  a20=(a18*a12);
+  a20=(a20/a01);
+  a20=(a20*a10);
+  a20=(a20*a21);
+  a20=(a20/a11);
+  a20=(a20/a22);
+  a20=(a20*a06);
+  a02=(a02+a20);
+  a20=(a01*a02);
+  a06=3.3333333333333331e-01;
+  a06=(a06*a12);
+  a06=(a06*a09);
+  a06=(a06/a01);
+  a06=(a06*a21);
+  a06=atan(a06);
+  a03=atan2(a03,a07);
+  a06=(a06+a03);
+  a03=sin(a06);
+  a20=(a20*a03);
+  a20=(a00+a20);
+  if (res[0]!=0) res[0][0]=a20;
+  a07=(a07/a08);
+  a08=(a09/a11);
+  a20=(a19*a12);
+  a20=(a20*a09);
+  a20=(a20/a01);
+  a20=(a20*a21);
+  a20=(a20/a22);
+  a20=(a20*a04);
+  a19=(a19*a12);
+  a19=(a19/a01);
+  a19=(a19*a10);
+  a19=(a19/a22);
+  a19=(a19*a04);
+  a19=(a19*a16);
+  a20=(a20+a19);
+  a08=(a08*a20);
+  a07=(a07+a08);
+  a18=(a18*a12);
+  a18=(a18/a01);
+  a18=(a18*a10);
+  a18=(a18*a21);
+  a18=(a18/a11);
+  a18=(a18/a22);
+  a18=(a18*a04);
+  a07=(a07+a18);
+  a18=(a01*a07);
+  a18=(a18*a03);
+  if (res[0]!=0) res[0][1]=a18;
+  a02=(a01*a02);
+  a06=cos(a06);
+  a02=(a02*a06);
+  a02=(-a02);
+  if (res[0]!=0) res[0][2]=a02;
+  a01=(a01*a07);
+  a01=(a01*a06);
+  a00=(a00-a01);
+  if (res[0]!=0) res[0][3]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_port_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_port_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_port_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_flexion_jacobian_fixed_port_force_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_flexion_jacobian_fixed_port_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_flexion_jacobian_fixed_port_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_flexion_jacobian_fixed_port_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_position";
+    case 1: return "port_position";
+    case 2: return "port_arc_length";
+    case 3: return "force_over_ei";
+    case 4: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_flexion_jacobian_fixed_port_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_flexion_jacobian_fixed_port_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_flexion_jacobian_fixed_port_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_flexion_jacobian_fixed_tip_force:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
+  a00=1.;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[0]? arg[0][1] : 0;
+  a03=arg[1]? arg[1][1] : 0;
+  a04=(a02-a03);
+  a05=arg[1]? arg[1][0] : 0;
+  a06=arg[0]? arg[0][0] : 0;
+  a07=(a05-a06);
+  a08=casadi_sq(a07);
+  a03=(a03-a02);
+  a02=casadi_sq(a03);
+  a08=(a08+a02);
+  a02=(a04/a08);
+  a09=arg[2]? arg[2][0] : 0;
+  a10=casadi_sq(a09);
+  a11=1.1111111111111110e-01;
+  a12=arg[3]? arg[3][0] : 0;
+  a13=casadi_sq(a12);
+  a11=(a11*a13);
+  a11=(a11*a10);
+  a14=(a09-a01);
+  a15=casadi_sq(a14);
+  a15=casadi_sq(a15);
+  a11=(a11*a15);
+  a11=(a10+a11);
+  a16=(a09/a11);
+  a17=-6.6666666666666663e-01;
+  a18=(a17*a12);
+  a19=casadi_sq(a14);
+  a18=(a18*a19);
+  a20=(2.*a09);
+  a21=2.2222222222222221e-01;
+  a21=(a21*a09);
+  a21=(a21*a13);
+  a21=(a21*a15);
+  a20=(a20+a21);
+  a21=4.4444444444444442e-01;
+  a21=(a21*a13);
+  a21=(a21*a10);
+  a10=casadi_sq(a14);
+  a10=(a14*a10);
+  a21=(a21*a10);
+  a20=(a20+a21);
+  a18=(a18/a20);
+  a06=(a06-a05);
+  a18=(a18*a06);
+  a05=-1.3333333333333333e+00;
+  a21=(a05*a12);
+  a21=(a21*a09);
+  a21=(a21/a20);
+  a21=(a21*a06);
+  a21=(a21*a14);
+  a18=(a18+a21);
+  a16=(a16*a18);
+  a02=(a02+a16);
+  a16=6.6666666666666663e-01;
+  a18=(a16*a12);
+  a18=(a18*a09);
+  a18=(a18*a19);
+  a18=(a18/a11);
+  a18=(a18/a20);
+  a18=(a18*a06);
+  a02=(a02+a18);
+  a18=(a01*a02);
+  a06=3.3333333333333331e-01;
+  a06=(a06*a12);
+  a06=(a06*a19);
+  a06=atan(a06);
+  a03=atan2(a03,a07);
+  a06=(a06+a03);
+  a03=sin(a06);
+  a18=(a18*a03);
+  a18=(a00+a18);
+  if (res[0]!=0) res[0][0]=a18;
+  a07=(a07/a08);
+  a08=(a09/a11);
+  a17=(a17*a12);
+  a17=(a17*a19);
+  a17=(a17/a20);
+  a17=(a17*a04);
+  a05=(a05*a12);
+  a05=(a05*a09);
+  a05=(a05/a20);
+  a05=(a05*a04);
+  a05=(a05*a14);
+  a17=(a17+a05);
+  a08=(a08*a17);
+  a07=(a07+a08);
+  a16=(a16*a12);
+  a16=(a16*a09);
+  a16=(a16*a19);
+  a16=(a16/a11);
+  a16=(a16/a20);
+  a16=(a16*a04);
+  a07=(a07+a16);
+  a16=(a01*a07);
+  a16=(a16*a03);
+  if (res[0]!=0) res[0][1]=a16;
+  a02=(a01*a02);
+  a06=cos(a06);
+  a02=(a02*a06);
+  a02=(-a02);
+  if (res[0]!=0) res[0][2]=a02;
+  a01=(a01*a07);
+  a01=(a01*a06);
+  a00=(a00-a01);
+  if (res[0]!=0) res[0][3]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_tip_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_tip_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_tip_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_flexion_jacobian_fixed_tip_force_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_flexion_jacobian_fixed_tip_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_flexion_jacobian_fixed_tip_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_flexion_jacobian_fixed_tip_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_position";
+    case 1: return "port_position";
+    case 2: return "port_arc_length";
+    case 3: return "force_over_ei";
+    case 4: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_flexion_jacobian_fixed_tip_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_flexion_jacobian_fixed_tip_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_flexion_jacobian_fixed_tip_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_lever_jacobian:(wrist_position[2],port_position[2],length)->(out[4]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
+  a0=1.;
+  a1=arg[2]? arg[2][0] : 0;
+  a2=arg[1]? arg[1][0] : 0;
+  a3=arg[0]? arg[0][0] : 0;
+  a2=(a2-a3);
+  a3=casadi_sq(a2);
+  a4=arg[1]? arg[1][1] : 0;
+  a5=arg[0]? arg[0][1] : 0;
+  a4=(a4-a5);
+  a5=casadi_sq(a4);
+  a6=(a3+a5);
+  a7=sqrt(a6);
+  a7=(a1/a7);
+  a8=(a0-a7);
+  a3=(a1*a3);
+  a9=-1.5000000000000000e+00;
+  a6=pow(a6,a9);
+  a3=(a3*a6);
+  a8=(a8+a3);
+  if (res[0]!=0) res[0][0]=a8;
+  a8=(a1*a6);
+  a8=(a8*a2);
+  a8=(a8*a4);
+  if (res[0]!=0) res[0][1]=a8;
+  if (res[0]!=0) res[0][2]=a8;
+  a0=(a0-a7);
+  a1=(a1*a5);
+  a1=(a1*a6);
+  a0=(a0+a1);
+  if (res[0]!=0) res[0][3]=a0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_lever_jacobian_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_lever_jacobian_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_lever_jacobian_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_lever_jacobian_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_lever_jacobian_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_lever_jacobian_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_lever_jacobian_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_position";
+    case 1: return "port_position";
+    case 2: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_lever_jacobian_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_lever_jacobian_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_lever_jacobian_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_forward_port_force:(wrist_position[2],port_position[2],force_over_ei,length)->(out[6]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[3]? arg[3][0] : 0;
+  a02=3.3333333333333331e-01;
+  a03=arg[2]? arg[2][0] : 0;
+  a02=(a02*a03);
+  a04=2.5000000000000000e-01;
+  a05=arg[1]? arg[1][0] : 0;
+  a06=(a05-a00);
+  a06=casadi_sq(a06);
+  a07=arg[1]? arg[1][1] : 0;
+  a08=arg[0]? arg[0][1] : 0;
+  a09=(a07-a08);
+  a09=casadi_sq(a09);
+  a06=(a06+a09);
+  a04=(a04*a06);
+  a09=-1.1111111111111110e-01;
+  a10=casadi_sq(a06);
+  a09=(a09*a10);
+  a10=casadi_sq(a03);
+  a09=(a09*a10);
+  a10=casadi_sq(a01);
+  a09=(a09/a10);
+  a10=sqrt(a06);
+  a10=(a10-a01);
+  a10=casadi_sq(a10);
+  a10=casadi_sq(a10);
+  a09=(a09*a10);
+  a09=(a06+a09);
+  a04=casadi_fmax(a04,a09);
+  a09=sqrt(a04);
+  a10=(a04-a06);
+  a11=1.1111111111111110e-01;
+  a12=casadi_sq(a03);
+  a13=(a11*a12);
+  a14=casadi_sq(a01);
+  a13=(a13/a14);
+  a15=casadi_sq(a04);
+  a13=(a13*a15);
+  a16=(a09-a01);
+  a17=casadi_sq(a16);
+  a17=casadi_sq(a17);
+  a13=(a13*a17);
+  a10=(a10+a13);
+  a13=(2.*a09);
+  a18=4.4444444444444442e-01;
+  a19=(a18*a12);
+  a19=(a19/a14);
+  a04=(a09*a04);
+  a19=(a19*a04);
+  a19=(a19*a17);
+  a13=(a13+a19);
+  a12=(a18*a12);
+  a12=(a12/a14);
+  a12=(a12*a15);
+  a15=casadi_sq(a16);
+  a16=(a16*a15);
+  a12=(a12*a16);
+  a13=(a13+a12);
+  a10=(a10/a13);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a10=(a10-a06);
+  a13=casadi_sq(a03);
+  a12=(a11*a13);
+  a16=casadi_sq(a01);
+  a12=(a12/a16);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a12=(a12*a15);
+  a14=(a09-a01);
+  a19=casadi_sq(a14);
+  a19=casadi_sq(a19);
+  a12=(a12*a19);
+  a10=(a10+a12);
+  a12=(2.*a09);
+  a17=(a18*a13);
+  a17=(a17/a16);
+  a04=casadi_sq(a09);
+  a04=(a09*a04);
+  a17=(a17*a04);
+  a17=(a17*a19);
+  a12=(a12+a17);
+  a13=(a18*a13);
+  a13=(a13/a16);
+  a13=(a13*a15);
+  a15=casadi_sq(a14);
+  a14=(a14*a15);
+  a13=(a13*a14);
+  a12=(a12+a13);
+  a10=(a10/a12);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a10=(a10-a06);
+  a12=casadi_sq(a03);
+  a13=(a11*a12);
+  a14=casadi_sq(a01);
+  a13=(a13/a14);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a13=(a13*a15);
+  a16=(a09-a01);
+  a17=casadi_sq(a16);
+  a17=casadi_sq(a17);
+  a13=(a13*a17);
+  a10=(a10+a13);
+  a13=(2.*a09);
+  a19=(a18*a12);
+  a19=(a19/a14);
+  a04=casadi_sq(a09);
+  a04=(a09*a04);
+  a19=(a19*a04);
+  a19=(a19*a17);
+  a13=(a13+a19);
+  a12=(a18*a12);
+  a12=(a12/a14);
+  a12=(a12*a15);
+  a15=casadi_sq(a16);
+  a16=(a16*a15);
+  a12=(a12*a16);
+  a13=(a13+a12);
+  a10=(a10/a13);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a10=(a10-a06);
+  a13=casadi_sq(a03);
+  a12=(a11*a13);
+  a16=casadi_sq(a01);
+  a12=(a12/a16);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a12=(a12*a15);
+  a14=(a09-a01);
+  a19=casadi_sq(a14);
+  a19=casadi_sq(a19);
+  a12=(a12*a19);
+  a10=(a10+a12);
+  a12=(2.*a09);
+  a17=(a18*a13);
+  a17=(a17/a16);
+  a04=casadi_sq(a09);
+  a04=(a09*a04);
+  a17=(a17*a04);
+  a17=(a17*a19);
+  a12=(a12+a17);
+  a13=(a18*a13);
+  a13=(a13/a16);
+  a13=(a13*a15);
+  a15=casadi_sq(a14);
+  a14=(a14*a15);
+  a13=(a13*a14);
+  a12=(a12+a13);
+  a10=(a10/a12);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a10=(a10-a06);
+  a12=casadi_sq(a03);
+  a13=(a11*a12);
+  a14=casadi_sq(a01);
+  a13=(a13/a14);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a13=(a13*a15);
+  a16=(a09-a01);
+  a17=casadi_sq(a16);
+  a17=casadi_sq(a17);
+  a13=(a13*a17);
+  a10=(a10+a13);
+  a13=(2.*a09);
+  a19=(a18*a12);
+  a19=(a19/a14);
+  a04=casadi_sq(a09);
+  a04=(a09*a04);
+  a19=(a19*a04);
+  a19=(a19*a17);
+  a13=(a13+a19);
+  a12=(a18*a12);
+  a12=(a12/a14);
+  a12=(a12*a15);
+  a15=casadi_sq(a16);
+  a16=(a16*a15);
+  a12=(a12*a16);
+  a13=(a13+a12);
+  a10=(a10/a13);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a10=(a10-a06);
+  a13=casadi_sq(a03);
+  a12=(a11*a13);
+  a16=casadi_sq(a01);
+  a12=(a12/a16);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a12=(a12*a15);
+  a14=(a09-a01);
+  a19=casadi_sq(a14);
+  a19=casadi_sq(a19);
+  a12=(a12*a19);
+  a10=(a10+a12);
+  a12=(2.*a09);
+  a17=(a18*a13);
+  a17=(a17/a16);
+  a04=casadi_sq(a09);
+  a04=(a09*a04);
+  a17=(a17*a04);
+  a17=(a17*a19);
+  a12=(a12+a17);
+  a13=(a18*a13);
+  a13=(a13/a16);
+  a13=(a13*a15);
+  a15=casadi_sq(a14);
+  a14=(a14*a15);
+  a13=(a13*a14);
+  a12=(a12+a13);
+  a10=(a10/a12);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a10=(a10-a06);
+  a12=casadi_sq(a03);
+  a13=(a11*a12);
+  a14=casadi_sq(a01);
+  a13=(a13/a14);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a13=(a13*a15);
+  a16=(a09-a01);
+  a17=casadi_sq(a16);
+  a17=casadi_sq(a17);
+  a13=(a13*a17);
+  a10=(a10+a13);
+  a13=(2.*a09);
+  a19=(a18*a12);
+  a19=(a19/a14);
+  a04=casadi_sq(a09);
+  a04=(a09*a04);
+  a19=(a19*a04);
+  a19=(a19*a17);
+  a13=(a13+a19);
+  a12=(a18*a12);
+  a12=(a12/a14);
+  a12=(a12*a15);
+  a15=casadi_sq(a16);
+  a16=(a16*a15);
+  a12=(a12*a16);
+  a13=(a13+a12);
+  a10=(a10/a13);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a10=(a10-a06);
+  a13=casadi_sq(a03);
+  a12=(a11*a13);
+  a16=casadi_sq(a01);
+  a12=(a12/a16);
+  a15=casadi_sq(a09);
+  a15=casadi_sq(a15);
+  a12=(a12*a15);
+  a14=(a09-a01);
+  a19=casadi_sq(a14);
+  a19=casadi_sq(a19);
+  a12=(a12*a19);
+  a10=(a10+a12);
+  a12=(2.*a09);
+  a17=(a18*a13);
+  a17=(a17/a16);
+  a04=casadi_sq(a09);
+  a04=(a09*a04);
+  a17=(a17*a04);
+  a17=(a17*a19);
+  a12=(a12+a17);
+  a18=(a18*a13);
+  a18=(a18/a16);
+  a18=(a18*a15);
+  a15=casadi_sq(a14);
+  a14=(a14*a15);
+  a18=(a18*a14);
+  a12=(a12+a18);
+  a10=(a10/a12);
+  a09=(a09-a10);
+  a02=(a02*a09);
+  a02=(a02/a01);
+  a10=(a09-a01);
+  a12=casadi_sq(a10);
+  a02=(a02*a12);
+  a02=atan(a02);
+  a07=(a07-a08);
+  a05=(a05-a00);
+  a07=atan2(a07,a05);
+  a05=(a02+a07);
+  a12=cos(a05);
+  a12=(a01*a12);
+  a00=(a00+a12);
+  if (res[0]!=0) res[0][0]=a00;
+  a05=sin(a05);
+  a05=(a01*a05);
+  a08=(a08+a05);
+  if (res[0]!=0) res[0][1]=a08;
+  a08=1.6666666666666666e-01;
+  a05=(a08*a03);
+  a00=3.;
+  a12=(a01-a09);
+  a18=casadi_sq(a12);
+  a00=(a00*a18);
+  a14=-2.;
+  a15=casadi_sq(a01);
+  a18=(a18/a15);
+  a14=(a14-a18);
+  a14=(a01*a14);
+  a14=(a14*a12);
+  a00=(a00+a14);
+  a05=(a05*a00);
+  a05=atan(a05);
+  a05=(a02-a05);
+  a05=(a05+a07);
+  if (res[0]!=0) res[0][2]=a05;
+  a08=(a08*a03);
+  a08=(a08*a01);
+  a01=1.;
+  a01=(a01-a18);
+  a08=(a08*a01);
+  a08=(a08*a12);
+  a08=atan(a08);
+  a02=(a02-a08);
+  a02=(a02+a07);
+  if (res[0]!=0) res[0][3]=a02;
+  if (res[0]!=0) res[0][4]=a09;
+  a02=casadi_sq(a09);
+  a02=(a02-a06);
+  a03=casadi_sq(a03);
+  a11=(a11*a03);
+  a11=(a11/a15);
+  a09=casadi_sq(a09);
+  a09=casadi_sq(a09);
+  a11=(a11*a09);
+  a10=casadi_sq(a10);
+  a10=casadi_sq(a10);
+  a11=(a11*a10);
+  a02=(a02+a11);
+  a02=(a02/a06);
+  if (res[0]!=0) res[0][5]=a02;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_port_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_forward_port_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_forward_port_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_forward_port_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_forward_port_force_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_forward_port_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_forward_port_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_forward_port_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_position";
+    case 1: return "port_position";
+    case 2: return "force_over_ei";
+    case 3: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_forward_port_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_forward_port_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_forward_port_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_port_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_port_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_forward_tip_force:(wrist_position[2],port_position[2],force_over_ei,length)->(out[6]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[3]? arg[3][0] : 0;
+  a02=3.3333333333333331e-01;
+  a03=arg[2]? arg[2][0] : 0;
+  a02=(a02*a03);
+  a04=2.5000000000000000e-01;
+  a05=arg[1]? arg[1][0] : 0;
+  a06=(a05-a00);
+  a06=casadi_sq(a06);
+  a07=arg[1]? arg[1][1] : 0;
+  a08=arg[0]? arg[0][1] : 0;
+  a09=(a07-a08);
+  a09=casadi_sq(a09);
+  a06=(a06+a09);
+  a04=(a04*a06);
+  a09=-1.1111111111111110e-01;
+  a09=(a09*a06);
+  a10=casadi_sq(a03);
+  a09=(a09*a10);
+  a10=sqrt(a06);
+  a10=(a10-a01);
+  a10=casadi_sq(a10);
+  a10=casadi_sq(a10);
+  a09=(a09*a10);
+  a09=(a06+a09);
+  a04=casadi_fmax(a04,a09);
+  a09=sqrt(a04);
+  a10=(a04-a06);
+  a11=1.1111111111111110e-01;
+  a12=casadi_sq(a03);
+  a13=(a11*a12);
+  a13=(a13*a04);
+  a14=(a09-a01);
+  a15=casadi_sq(a14);
+  a15=casadi_sq(a15);
+  a13=(a13*a15);
+  a10=(a10+a13);
+  a13=(2.*a09);
+  a16=2.2222222222222221e-01;
+  a17=(a16*a09);
+  a17=(a17*a12);
+  a17=(a17*a15);
+  a13=(a13+a17);
+  a17=4.4444444444444442e-01;
+  a12=(a17*a12);
+  a12=(a12*a04);
+  a04=casadi_sq(a14);
+  a14=(a14*a04);
+  a12=(a12*a14);
+  a13=(a13+a12);
+  a10=(a10/a13);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a13=(a10-a06);
+  a12=casadi_sq(a03);
+  a14=(a11*a12);
+  a14=(a14*a10);
+  a04=(a09-a01);
+  a15=casadi_sq(a04);
+  a15=casadi_sq(a15);
+  a14=(a14*a15);
+  a13=(a13+a14);
+  a14=(2.*a09);
+  a18=(a16*a09);
+  a18=(a18*a12);
+  a18=(a18*a15);
+  a14=(a14+a18);
+  a12=(a17*a12);
+  a12=(a12*a10);
+  a10=casadi_sq(a04);
+  a04=(a04*a10);
+  a12=(a12*a04);
+  a14=(a14+a12);
+  a13=(a13/a14);
+  a09=(a09-a13);
+  a13=casadi_sq(a09);
+  a14=(a13-a06);
+  a12=casadi_sq(a03);
+  a04=(a11*a12);
+  a04=(a04*a13);
+  a10=(a09-a01);
+  a18=casadi_sq(a10);
+  a18=casadi_sq(a18);
+  a04=(a04*a18);
+  a14=(a14+a04);
+  a04=(2.*a09);
+  a15=(a16*a09);
+  a15=(a15*a12);
+  a15=(a15*a18);
+  a04=(a04+a15);
+  a12=(a17*a12);
+  a12=(a12*a13);
+  a13=casadi_sq(a10);
+  a10=(a10*a13);
+  a12=(a12*a10);
+  a04=(a04+a12);
+  a14=(a14/a04);
+  a09=(a09-a14);
+  a14=casadi_sq(a09);
+  a04=(a14-a06);
+  a12=casadi_sq(a03);
+  a10=(a11*a12);
+  a10=(a10*a14);
+  a13=(a09-a01);
+  a15=casadi_sq(a13);
+  a15=casadi_sq(a15);
+  a10=(a10*a15);
+  a04=(a04+a10);
+  a10=(2.*a09);
+  a18=(a16*a09);
+  a18=(a18*a12);
+  a18=(a18*a15);
+  a10=(a10+a18);
+  a12=(a17*a12);
+  a12=(a12*a14);
+  a14=casadi_sq(a13);
+  a13=(a13*a14);
+  a12=(a12*a13);
+  a10=(a10+a12);
+  a04=(a04/a10);
+  a09=(a09-a04);
+  a04=casadi_sq(a09);
+  a10=(a04-a06);
+  a12=casadi_sq(a03);
+  a13=(a11*a12);
+  a13=(a13*a04);
+  a14=(a09-a01);
+  a18=casadi_sq(a14);
+  a18=casadi_sq(a18);
+  a13=(a13*a18);
+  a10=(a10+a13);
+  a13=(2.*a09);
+  a15=(a16*a09);
+  a15=(a15*a12);
+  a15=(a15*a18);
+  a13=(a13+a15);
+  a12=(a17*a12);
+  a12=(a12*a04);
+  a04=casadi_sq(a14);
+  a14=(a14*a04);
+  a12=(a12*a14);
+  a13=(a13+a12);
+  a10=(a10/a13);
+  a09=(a09-a10);
+  a10=casadi_sq(a09);
+  a13=(a10-a06);
+  a12=casadi_sq(a03);
+  a14=(a11*a12);
+  a14=(a14*a10);
+  a04=(a09-a01);
+  a15=casadi_sq(a04);
+  a15=casadi_sq(a15);
+  a14=(a14*a15);
+  a13=(a13+a14);
+  a14=(2.*a09);
+  a18=(a16*a09);
+  a18=(a18*a12);
+  a18=(a18*a15);
+  a14=(a14+a18);
+  a12=(a17*a12);
+  a12=(a12*a10);
+  a10=casadi_sq(a04);
+  a04=(a04*a10);
+  a12=(a12*a04);
+  a14=(a14+a12);
+  a13=(a13/a14);
+  a09=(a09-a13);
+  a13=casadi_sq(a09);
+  a14=(a13-a06);
+  a12=casadi_sq(a03);
+  a04=(a11*a12);
+  a04=(a04*a13);
+  a10=(a09-a01);
+  a18=casadi_sq(a10);
+  a18=casadi_sq(a18);
+  a04=(a04*a18);
+  a14=(a14+a04);
+  a04=(2.*a09);
+  a15=(a16*a09);
+  a15=(a15*a12);
+  a15=(a15*a18);
+  a04=(a04+a15);
+  a12=(a17*a12);
+  a12=(a12*a13);
+  a13=casadi_sq(a10);
+  a10=(a10*a13);
+  a12=(a12*a10);
+  a04=(a04+a12);
+  a14=(a14/a04);
+  a09=(a09-a14);
+  a14=casadi_sq(a09);
+  a04=(a14-a06);
+  a12=casadi_sq(a03);
+  a10=(a11*a12);
+  a10=(a10*a14);
+  a13=(a09-a01);
+  a15=casadi_sq(a13);
+  a15=casadi_sq(a15);
+  a10=(a10*a15);
+  a04=(a04+a10);
+  a10=(2.*a09);
+  a16=(a16*a09);
+  a16=(a16*a12);
+  a16=(a16*a15);
+  a10=(a10+a16);
+  a17=(a17*a12);
+  a17=(a17*a14);
+  a14=casadi_sq(a13);
+  a13=(a13*a14);
+  a17=(a17*a13);
+  a10=(a10+a17);
+  a04=(a04/a10);
+  a09=(a09-a04);
+  a04=(a09-a01);
+  a10=casadi_sq(a04);
+  a02=(a02*a10);
+  a02=atan(a02);
+  a07=(a07-a08);
+  a05=(a05-a00);
+  a07=atan2(a07,a05);
+  a05=(a02+a07);
+  a10=cos(a05);
+  a10=(a01*a10);
+  a00=(a00+a10);
+  if (res[0]!=0) res[0][0]=a00;
+  a05=sin(a05);
+  a05=(a01*a05);
+  a08=(a08+a05);
+  if (res[0]!=0) res[0][1]=a08;
+  a08=1.6666666666666666e-01;
+  a05=(a08*a03);
+  a05=(a05*a01);
+  a05=(a05/a09);
+  a00=3.;
+  a10=(a01-a09);
+  a17=casadi_sq(a10);
+  a00=(a00*a17);
+  a13=-2.;
+  a14=casadi_sq(a01);
+  a17=(a17/a14);
+  a13=(a13-a17);
+  a13=(a01*a13);
+  a13=(a13*a10);
+  a00=(a00+a13);
+  a05=(a05*a00);
+  a05=atan(a05);
+  a05=(a02-a05);
+  a05=(a05+a07);
+  if (res[0]!=0) res[0][2]=a05;
+  a08=(a08*a03);
+  a01=casadi_sq(a01);
+  a08=(a08*a01);
+  a08=(a08/a09);
+  a01=1.;
+  a01=(a01-a17);
+  a08=(a08*a01);
+  a08=(a08*a10);
+  a08=atan(a08);
+  a02=(a02-a08);
+  a02=(a02+a07);
+  if (res[0]!=0) res[0][3]=a02;
+  if (res[0]!=0) res[0][4]=a09;
+  a09=casadi_sq(a09);
+  a02=(a09-a06);
+  a03=casadi_sq(a03);
+  a11=(a11*a03);
+  a11=(a11*a09);
+  a04=casadi_sq(a04);
+  a04=casadi_sq(a04);
+  a11=(a11*a04);
+  a02=(a02+a11);
+  a02=(a02/a06);
+  if (res[0]!=0) res[0][5]=a02;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_forward_tip_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_forward_tip_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_forward_tip_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_forward_tip_force_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_forward_tip_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_forward_tip_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_forward_tip_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_position";
+    case 1: return "port_position";
+    case 2: return "force_over_ei";
+    case 3: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_forward_tip_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_forward_tip_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_forward_tip_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_motion_error:(j_true[4],j_est[4])->(out[2]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17;
+  a00=5.0000000000000000e-01;
+  a01=arg[1]? arg[1][1] : 0;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=(a01*a02);
+  a04=arg[1]? arg[1][0] : 0;
+  a05=arg[1]? arg[1][3] : 0;
+  a06=(a04*a05);
+  a07=arg[1]? arg[1][2] : 0;
+  a08=(a01*a07);
+  a09=(a06-a08);
+  a03=(a03/a09);
+  a10=arg[0]? arg[0][1] : 0;
+  a11=(a04*a10);
+  a11=(a11/a09);
+  a03=(a03-a11);
+  a03=casadi_sq(a03);
+  a11=(a00*a03);
+  a12=arg[0]? arg[0][3] : 0;
+  a13=(a07*a12);
+  a13=(a13/a09);
+  a14=arg[0]? arg[0][2] : 0;
+  a15=(a05*a14);
+  a15=(a15/a09);
+  a13=(a13-a15);
+  a13=casadi_sq(a13);
+  a15=(a00*a13);
+  a11=(a11+a15);
+  a15=1.;
+  a16=(a01*a14);
+  a16=(a16/a09);
+  a16=(a15+a16);
+  a17=(a04*a12);
+  a17=(a17/a09);
+  a16=(a16-a17);
+  a16=casadi_sq(a16);
+  a17=(a00*a16);
+  a11=(a11+a17);
+  a17=(a07*a10);
+  a17=(a17/a09);
+  a15=(a15+a17);
+  a17=(a05*a02);
+  a17=(a17/a09);
+  a15=(a15-a17);
+  a15=casadi_sq(a15);
+  a17=(a00*a15);
+  a11=(a11+a17);
+  a17=0.;
+  a03=(a03+a13);
+  a03=(a03+a16);
+  a03=(a03+a15);
+  a03=casadi_sq(a03);
+  a15=-4.;
+  a16=casadi_sq(a09);
+  a15=(a15/a16);
+  a01=(a01*a14);
+  a06=(a06+a01);
+  a07=(a07*a10);
+  a06=(a06+a07);
+  a07=(a02*a12);
+  a06=(a06+a07);
+  a04=(a04*a12);
+  a06=(a06-a04);
+  a06=(a06-a08);
+  a05=(a05*a02);
+  a06=(a06-a05);
+  a10=(a10*a14);
+  a06=(a06-a10);
+  a06=casadi_sq(a06);
+  a15=(a15*a06);
+  a03=(a03+a15);
+  a17=casadi_fmax(a17,a03);
+  a17=sqrt(a17);
+  a00=(a00*a17);
+  a11=(a11+a00);
+  a11=sqrt(a11);
+  if (res[0]!=0) res[0][0]=a11;
+  if (res[0]!=0) res[0][1]=a09;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_motion_error(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_motion_error_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_motion_error_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_motion_error_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_motion_error_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_motion_error_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_motion_error_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_motion_error_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_motion_error_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "j_true";
+    case 1: return "j_est";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_motion_error_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_motion_error_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_motion_error_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_motion_error_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_motion_error_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_beam_shape:(x_m,port_arc_length,port_force_over_ei,length)->(out[2]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13;
+  a00=-1.6666666666666666e-01;
+  a01=arg[2]? arg[2][0] : 0;
+  a02=(a00*a01);
+  a03=arg[0]? arg[0][0] : 0;
+  a04=arg[3]? arg[3][0] : 0;
+  a05=(a03*a04);
+  a06=arg[1]? arg[1][0] : 0;
+  a07=(a04-a06);
+  a05=(a05*a07);
+  a08=1.;
+  a09=casadi_sq(a03);
+  a10=casadi_sq(a04);
+  a11=(a09/a10);
+  a11=(a08-a11);
+  a12=casadi_sq(a07);
+  a12=(a12/a10);
+  a11=(a11-a12);
+  a05=(a05*a11);
+  a11=0.;
+  a13=(a06-a03);
+  a11=(a11<=a13);
+  a13=(!a11);
+  a03=(a03-a06);
+  a06=casadi_sq(a03);
+  a06=(a03*a06);
+  a13=(a13?a06:0);
+  a05=(a05+a13);
+  a02=(a02*a05);
+  if (res[0]!=0) res[0][0]=a02;
+  a00=(a00*a01);
+  a11=(!a11);
+  a01=3.;
+  a03=casadi_sq(a03);
+  a01=(a01*a03);
+  a11=(a11?a01:0);
+  a04=(a04*a07);
+  a08=(a08-a12);
+  a12=-3.;
+  a12=(a12*a09);
+  a12=(a12/a10);
+  a08=(a08+a12);
+  a04=(a04*a08);
+  a11=(a11+a04);
+  a00=(a00*a11);
+  if (res[0]!=0) res[0][1]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_beam_shape(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f8(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_beam_shape_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_beam_shape_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_beam_shape_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_beam_shape_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_beam_shape_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_beam_shape_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_beam_shape_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_beam_shape_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x_m";
+    case 1: return "port_arc_length";
+    case 2: return "port_force_over_ei";
+    case 3: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_beam_shape_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_beam_shape_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_beam_shape_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_beam_shape_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_beam_shape_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* flexjac_appendix_corrected:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
+  a00=1.;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[1]? arg[1][1] : 0;
+  a03=arg[0]? arg[0][1] : 0;
+  a04=(a02-a03);
+  a05=arg[1]? arg[1][0] : 0;
+  a06=arg[0]? arg[0][0] : 0;
+  a07=(a05-a06);
+  a08=casadi_sq(a07);
+  a09=casadi_sq(a04);
+  a08=(a08+a09);
+  a09=(a04/a08);
+  a10=arg[2]? arg[2][0] : 0;
+  a11=casadi_sq(a10);
+  a12=1.1111111111111110e-01;
+  a13=arg[3]? arg[3][0] : 0;
+  a14=casadi_sq(a13);
+  a12=(a12*a14);
+  a15=casadi_sq(a01);
+  a12=(a12/a15);
+  a15=casadi_sq(a10);
+  a15=casadi_sq(a15);
+  a12=(a12*a15);
+  a16=(a10-a01);
+  a17=casadi_sq(a16);
+  a17=casadi_sq(a17);
+  a12=(a12*a17);
+  a12=(a11+a12);
+  a18=(a10/a12);
+  a19=3.;
+  a19=(a19*a01);
+  a19=(a19*a11);
+  a19=(a19*a16);
+  a20=6.6666666666666663e-01;
+  a20=(a20*a14);
+  a20=(a20/a01);
+  a20=(a20*a15);
+  a20=(a20*a17);
+  a17=(2.*a10);
+  a17=(a17-a01);
+  a20=(a20*a17);
+  a19=(a19+a20);
+  a18=(a18/a19);
+  a18=(a18*a07);
+  a20=casadi_sq(a10);
+  a20=(a10*a20);
+  a20=(a13*a20);
+  a16=casadi_sq(a16);
+  a20=(a20*a16);
+  a11=(a13*a11);
+  a11=(a11*a16);
+  a11=(a11*a17);
+  a20=(a20+a11);
+  a18=(a18*a20);
+  a09=(a09-a18);
+  a09=(a01*a09);
+  a18=3.3333333333333331e-01;
+  a18=(a18*a13);
+  a18=(a18*a10);
+  a18=(a18/a01);
+  a18=(a18*a16);
+  a18=atan(a18);
+  a16=atan2(a04,a07);
+  a18=(a18+a16);
+  a16=sin(a18);
+  a09=(a09*a16);
+  a09=(a00-a09);
+  if (res[0]!=0) res[0][0]=a09;
+  a06=(a06-a05);
+  a06=(a06/a08);
+  a05=(a10/a12);
+  a05=(a05/a19);
+  a05=(a05*a04);
+  a05=(a05*a20);
+  a06=(a06-a05);
+  a06=(a01*a06);
+  a06=(a06*a16);
+  a06=(-a06);
+  if (res[0]!=0) res[0][1]=a06;
+  a03=(a03-a02);
+  a03=(a03/a08);
+  a02=(a10/a12);
+  a02=(a02/a19);
+  a02=(a02*a07);
+  a02=(a02*a20);
+  a03=(a03+a02);
+  a03=(a01*a03);
+  a18=cos(a18);
+  a03=(a03*a18);
+  a03=(-a03);
+  if (res[0]!=0) res[0][2]=a03;
+  a07=(a07/a08);
+  a10=(a10/a12);
+  a10=(a10/a19);
+  a10=(a10*a04);
+  a10=(a10*a20);
+  a07=(a07+a10);
+  a01=(a01*a07);
+  a01=(a01*a18);
+  a00=(a00-a01);
+  if (res[0]!=0) res[0][3]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f9(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_appendix_corrected_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_appendix_corrected_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void flexjac_appendix_corrected_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_appendix_corrected_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int flexjac_appendix_corrected_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real flexjac_appendix_corrected_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_appendix_corrected_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "wrist_position";
+    case 1: return "port_position";
+    case 2: return "port_arc_length";
+    case 3: return "force_over_ei";
+    case 4: return "length";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* flexjac_appendix_corrected_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "out";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_appendix_corrected_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* flexjac_appendix_corrected_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
