@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of derive/*.py): 7fb3e806d1b03bcd7834d7d52e7e53dc80277b993392ddddad4e472025d1f5e9
+ * Source hash (sha256 of derive/*.py): 824042b101096cb04dc10d3902f8883e3118d377d32a0eaed561b1b7307bfd40
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major
@@ -222,6 +222,8 @@ int flexjac_appendix_corrected_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 void flexjac__casadi_version(int* major, int* minor, int* patch);
 int flexjac__casadi_int_size(void);
 int flexjac__casadi_real_size(void);
+/* Every function of this file, for X-macro tables. */
+#define flexjac_FUNCTION_LIST(X) X(flexjac_estimate) X(flexjac_flexion_jacobian) X(flexjac_flexion_jacobian_fixed_port_force) X(flexjac_flexion_jacobian_fixed_tip_force) X(flexjac_lever_jacobian) X(flexjac_forward_port_force) X(flexjac_forward_tip_force) X(flexjac_motion_error) X(flexjac_beam_shape) X(flexjac_appendix_corrected)
 #ifdef __cplusplus
 } /* extern "C" */
 #endif
