@@ -36,7 +36,7 @@ def file_hash(path: Path) -> str:
 
 
 def _c_header_comment(prefix: str, specs, funcs, src_hash: str) -> str:
-    lines = [f"/* {STAMP}", f" * Source hash (sha256 of derive/*.py): {src_hash}",
+    lines = [f"/* {STAMP}", f" * Source hash (sha256 of the derive/ sources): {src_hash}",
              f" * Symbol prefix: {prefix}   CasADi {ca.__version__}   SymPy {sp.__version__}",
              " * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);",
              " *   arg[i] -> input vector i, res[0] -> the single output vector (row-major",

@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of derive/*.py): 824042b101096cb04dc10d3902f8883e3118d377d32a0eaed561b1b7307bfd40
+ * Source hash (sha256 of the derive/ sources): 210650db395a96746d094c96c98ba41c4d51db7b61bbeef2653966e06bd979e9
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major

@@ -1,0 +1,87 @@
+"""flexjac: model-based Jacobian correction for flexible instruments through a port.
+
+The paper's model (a simply supported Euler-Bernoulli shaft: wrist, port,
+tip) derived in SymPy, generated as C, and evaluated here through a thin
+compiled binding.  All functions take one configuration or a batch with a
+leading axis N; SI units; one planar world frame.  See :mod:`flexjac.model`.
+"""
+
+from __future__ import annotations
+
+from flexjac._errors import FlexionError, StaleBuildError
+from flexjac._results import Estimate, FlexionInfo, ForwardResult
+from flexjac.model import BENDING_TOL, Model
+
+__all__ = [
+    "BENDING_TOL", "Estimate", "FlexionError", "FlexionInfo", "ForwardResult", "Model",
+    "StaleBuildError", "estimate", "fixed_port_jacobian", "flexion_jacobian", "forward",
+    "lever_jacobian", "load_model", "motion_error", "paper_model",
+]
+__version__ = "0.1.0"
+
+_PAPER = None
+
+
+def paper_model() -> Model:
+    """The paper's model from generated/, loaded (and compiled) on first use."""
+    global _PAPER
+    if _PAPER is None:
+        _PAPER = Model()
+    return _PAPER
+
+
+def load_model(path) -> Model:
+    """A model written by `make regenerate MODEL=...`: a folder, or its model.toml's output."""
+    from pathlib import Path
+
+    path = Path(path)
+    if path.suffix == ".toml":
+        from flexjac.effects_model import generated_folder_for
+
+        path = generated_folder_for(path)
+    return Model(path)
+
+
+def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_info=False,
+                     bending_tol=BENDING_TOL):
+    """J_i from the endpoint poses (the paper's pipeline); see Model.flexion_jacobian."""
+    model = _PAPER or paper_model()
+    fast = model._fast
+    if fast is not None and not return_info:
+        try:
+            return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
+        except TypeError:
+            pass
+    return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
+                                  return_info=return_info, bending_tol=bending_tol)
+
+
+def estimate(wrist_pose, tip_pose, length, *, bending_tol=BENDING_TOL) -> Estimate:
+    """Model parameters from the endpoint poses; see Model.estimate."""
+    return paper_model().estimate(wrist_pose, tip_pose, length, bending_tol=bending_tol)
+
+
+def forward(wrist_position, port_position, length, *, port_force_over_ei=None,
+            tip_force_over_ei=None, allow_invalid=False) -> ForwardResult:
+    """Tip pose for a fixed port and force, eq. (18); see Model.forward."""
+    return paper_model().forward(wrist_position, port_position, length,
+                                 port_force_over_ei=port_force_over_ei,
+                                 tip_force_over_ei=tip_force_over_ei, allow_invalid=allow_invalid)
+
+
+def fixed_port_jacobian(wrist_position, port_position, port_arc_length, length, *,
+                        port_force_over_ei=None, tip_force_over_ei=None):
+    """J_i with the port and a force held fixed; see Model.fixed_port_jacobian."""
+    return paper_model().fixed_port_jacobian(wrist_position, port_position, port_arc_length,
+                                             length, port_force_over_ei=port_force_over_ei,
+                                             tip_force_over_ei=tip_force_over_ei)
+
+
+def lever_jacobian(wrist_position, port_position, length):
+    """Rigid-lever Jacobian about the port, eq. (17); see Model.lever_jacobian."""
+    return paper_model().lever_jacobian(wrist_position, port_position, length)
+
+
+def motion_error(j_true, j_est):
+    """||I - J Jhat^-1||_2, eqs. (15)-(16); see Model.motion_error."""
+    return paper_model().motion_error(j_true, j_est)

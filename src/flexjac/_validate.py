@@ -1,0 +1,55 @@
+"""Input checking shared by the public API: shapes, dtypes, finiteness."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
+    """``x`` as a C-contiguous float64 (N, width) array, and whether it was batched.
+
+    Raises ValueError naming the argument, the row and the column of the
+    first bad value.
+    """
+    try:
+        arr = np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name}: expected numbers of shape ({width},) or (N, {width}): {exc}") from None
+    if arr.ndim == 1 and arr.shape[0] == width:
+        batched, arr = False, arr[None, :]
+    elif arr.ndim == 2 and arr.shape[1] == width:
+        batched = True
+    else:
+        raise ValueError(f"{name}: expected shape ({width},) or (N, {width}), got {arr.shape}")
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        r, c = np.argwhere(bad)[0]
+        raise ValueError(f"{name}: non-finite value {arr[r, c]} at row {r}, column {c}")
+    return np.ascontiguousarray(arr), batched
+
+
+def positive_scalar(x, name: str) -> float:
+    try:
+        value = float(x)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {x!r}") from None
+    if not (np.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a finite number > 0 (m), got {x!r}")
+    return value
+
+
+def per_row(x, name: str, n: int) -> np.ndarray:
+    """A scalar or (N,) array as a float64 (N, 1) column, finite."""
+    arr = np.asarray(x, dtype=float)
+    if arr.ndim == 0:
+        arr = np.full(n, float(arr))
+    if arr.shape != (n,):
+        raise ValueError(f"{name}: expected a number or shape ({n},), got {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise ValueError(f"{name}: non-finite value at row {int(np.argmax(~np.isfinite(arr)))}")
+    return np.ascontiguousarray(arr[:, None])
+
+
+def same_rows(n_a: int, n_b: int, a: str, b: str) -> None:
+    if n_a != n_b:
+        raise ValueError(f"{a} has {n_a} rows but {b} has {n_b}")

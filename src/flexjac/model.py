@@ -1,0 +1,268 @@
+"""The public API over one generated model (the paper's, or one augmented by
+``flexjac diagnose``): estimate, flexion_jacobian, forward, lever_jacobian,
+motion_error.
+
+Frames and units: one fixed planar world frame, SI (m, rad, 1/m^2).  Poses
+are (x, y, theta) with theta the shaft tangent angle pointing from wrist to
+tip.  Jacobians are d p_t / d p_w with p = (x, y): J[i, j] = d tip_i / d wrist_j.
+Every function takes one configuration or a batch with a leading axis N.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from flexjac import _backend, _results as R
+from flexjac import _validate as V
+from flexjac._errors import FlexionError
+
+#: Default straight-shaft tolerance on |y_m'(L) - y_m'(0)| (dimensionless).
+#: Below it the poses are treated as carrying no information about the port.
+BENDING_TOL = 1e-9
+#: Largest accepted |residual of eq. (18)| / d^2 after the Newton steps.
+EQ18_TOL = 1e-10
+
+
+class Model:
+    """A generated model loaded through the fastest available backend."""
+
+    def __init__(self, folder: Path | None = None, *, backend: str | None = None):
+        self.backend = _backend.load(folder, prefer=backend)
+        self._fast = self.backend.fast_flexion
+        self.name = self.backend.manifest.get("model", "paper")
+
+    def __repr__(self) -> str:
+        return f"<flexjac.Model {self.name!r} backend={self.backend.kind}>"
+
+    # -- the paper's pipeline ------------------------------------------------
+    def flexion_jacobian(self, wrist_pose, tip_pose, length, *, port_hint=None,
+                         return_info=False, bending_tol=BENDING_TOL):
+        """J_i = d p_t / d p_w (2, 2) or (N, 2, 2) from the measured endpoint poses.
+
+        wrist_pose, tip_pose: (x, y, theta), m and rad, world frame; (3,) or (N, 3).
+        length: shaft length L, m.  port_hint: (2,) or (N, 2) port position, m,
+        world (calibration or :func:`flexjac.port_from_rays`), used only where
+        the poses cannot locate the port: a straight shaft (|slope difference|
+        <= bending_tol) or a port estimate outside (0, L).  There the result is
+        the lever Jacobian about port_hint, which is the limit of the flexion
+        Jacobian as the bending vanishes.  With return_info=True returns
+        (J, FlexionInfo); unresolvable rows are NaN and flagged there.  Without
+        it such a row raises FlexionError.
+        """
+        fast = self._fast
+        if fast is not None and not return_info:
+            try:
+                return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
+            except TypeError:
+                pass  # not float64 arrays: validate and convert below
+        wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
+        tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
+        V.same_rows(len(wrist) if batched else 0, len(tip) if batched_t else 0,
+                    "wrist_pose", "tip_pose")
+        length = V.positive_scalar(length, "length")
+        n = len(wrist)
+        hint = None
+        if port_hint is not None:
+            hint, hb = V.rows(port_hint, "port_hint", 2)
+            if hb and len(hint) != n:
+                raise ValueError(f"port_hint has {len(hint)} rows but the poses have {n}")
+            if not hb:
+                hint = hint[0] if not batched else hint
+        codes = np.empty(n, dtype=np.int32)
+        est = np.empty((n, 7))
+        if fast is not None:
+            arg = (lambda x: x) if batched else (lambda x: x[0])
+            J = fast(arg(wrist), arg(tip), length, hint if hint is None or hint.ndim == 2 or not batched
+                     else hint, bending_tol, codes, est)
+            J = J.reshape(n, 2, 2)
+        else:
+            J = self._flexion_numpy(wrist, tip, length, hint, bending_tol, codes, est)
+        if not return_info:
+            bad = np.flatnonzero(codes >= R.NO_PORT_STRAIGHT)
+            if bad.size:
+                raise FlexionError(f"configuration {bad[0]}: {R.PATH_REASONS[codes[bad[0]]]}")
+            return J if batched else J[0]
+        info = self._info(codes, est, hint, length, bending_tol, batched)
+        return (J if batched else J[0]), info
+
+    def _flexion_numpy(self, wrist, tip, length, hint, tol, codes, est):
+        """The same branch logic as csrc/flexjac_ext.c, for the CasADi backend."""
+        n = len(wrist)
+        chord = np.hypot(tip[:, 0] - wrist[:, 0], tip[:, 1] - wrist[:, 1])
+        if (chord <= 1e-12 * length).any():
+            i = int(np.argmax(chord <= 1e-12 * length))
+            raise ValueError(f"wrist_pose and tip_pose coincide at row {i}: the chord angle "
+                             "(eq. 9) is undefined")
+        out = self.backend.evaluate("flexion_jacobian", [wrist, tip, np.array([[length]])], n)
+        est[:] = out[:, 4:11]
+        J = out[:, :4].copy()
+        a, sd = out[:, 4], out[:, 10]
+        finite = np.isfinite(J).all(axis=1)
+        codes[:] = np.where(~(np.abs(sd) > tol), R.HINT_STRAIGHT,
+                            np.where(~((a > 0) & (a < length)), R.HINT_OUTSIDE,
+                                     np.where(~finite, R.HINT_NONFINITE, R.FLEXION)))
+        need = codes != R.FLEXION
+        if need.any():
+            if hint is None:
+                codes[need] += 3
+                J[need] = np.nan
+            else:
+                h = np.broadcast_to(np.atleast_2d(hint), (n, 2))
+                at_wrist = np.hypot(*(h - wrist[:, :2]).T) <= 1e-12 * length
+                lever = self.backend.evaluate("lever_jacobian", [wrist[:, :2].copy(),
+                                              np.ascontiguousarray(h), np.array([[length]])], n)
+                J[need] = lever[need]
+                codes[need & at_wrist] = R.HINT_AT_WRIST
+                J[need & at_wrist] = np.nan
+        return J.reshape(n, 2, 2)
+
+    def _info(self, codes, est, hint, length, tol, batched) -> R.FlexionInfo:
+        n = len(codes)
+        estimate = self._estimate_from(est, length, tol, batched)
+        port = est[:, 3:5].copy()
+        uses_hint = (codes >= R.HINT_STRAIGHT) & (codes <= R.HINT_NONFINITE)
+        if hint is not None and uses_hint.any():
+            port[uses_hint] = np.broadcast_to(np.atleast_2d(hint), (n, 2))[uses_hint]
+        port[codes >= R.NO_PORT_STRAIGHT] = np.nan
+        names = np.array([R.PATH_NAMES[c] for c in codes])
+        reasons = np.array([R.PATH_REASONS[c] for c in codes])
+        s = (lambda x: x) if batched else (lambda x: x[0])
+        return R.FlexionInfo(s(names), s(codes), s(codes < R.NO_PORT_STRAIGHT), s(reasons),
+                             s(port), estimate)
+
+    # -- parameter inversion ---------------------------------------------------
+    def estimate(self, wrist_pose, tip_pose, length, *, bending_tol=BENDING_TOL) -> R.Estimate:
+        """Model parameters from the endpoint poses, eqs. (8)-(14); see :class:`Estimate`."""
+        wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
+        tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
+        V.same_rows(len(wrist) if batched else 0, len(tip) if batched_t else 0,
+                    "wrist_pose", "tip_pose")
+        length = V.positive_scalar(length, "length")
+        out = self.backend.evaluate("estimate", [wrist, tip, np.array([[length]])], len(wrist))
+        return self._estimate_from(out, length, bending_tol, batched)
+
+    @staticmethod
+    def _estimate_from(out, length, tol, batched) -> R.Estimate:
+        a, sd = out[:, 0], out[:, 6]
+        straight = ~(np.abs(sd) > tol)
+        outside = ~straight & ~((a > 0) & (a < length))
+        reason = np.where(straight, R.PATH_REASONS[R.NO_PORT_STRAIGHT].split(":")[0],
+                          np.where(outside, "port estimate outside the shaft (a not in (0, L))", ""))
+        valid = ~straight & ~outside
+        s = (lambda x: x) if batched else (lambda x: x[0])
+        return R.Estimate(s(a.copy()), s(out[:, 1].copy()), s(out[:, 2].copy()),
+                          s(out[:, 3:5].copy()), s(out[:, 5].copy()), s(sd.copy()), s(valid), s(reason))
+
+    # -- forward model ---------------------------------------------------------
+    def forward(self, wrist_position, port_position, length, *, port_force_over_ei=None,
+                tip_force_over_ei=None, allow_invalid=False) -> R.ForwardResult:
+        """Tip pose, wrist angle and a for a fixed port and a given force, eq. (18).
+
+        wrist_position, port_position: (2,) or (N, 2), m, world frame.  Give
+        exactly one force, a number or (N,): port_force_over_ei = F_p/EI or
+        tip_force_over_ei = F_t/EI (1/m^2, F_t L = F_p a).  A configuration
+        whose eq. (18) has no root in (0, L) (the wrist farther from the port
+        than L, or the port at the wrist) raises ValueError, or with
+        allow_invalid=True is NaN and flagged in ``valid``/``reason``.
+        """
+        if (port_force_over_ei is None) == (tip_force_over_ei is None):
+            raise ValueError("give exactly one of port_force_over_ei and tip_force_over_ei")
+        wrist, batched = V.rows(wrist_position, "wrist_position", 2)
+        port, batched_p = V.rows(port_position, "port_position", 2)
+        n = max(len(wrist), len(port))
+        for arr, name in ((wrist, "wrist_position"), (port, "port_position")):
+            if len(arr) not in (1, n):
+                raise ValueError(f"{name} has {len(arr)} rows, expected {n} or 1")
+        batched = batched or batched_p
+        length = V.positive_scalar(length, "length")
+        held = "port" if port_force_over_ei is not None else "tip"
+        force_name = f"{held}_force_over_ei"
+        force = V.per_row(port_force_over_ei if held == "port" else tip_force_over_ei,
+                          force_name, n if batched or np.ndim(port_force_over_ei
+                                                             if held == "port" else tip_force_over_ei)
+                          else 1)
+        n = max(n, len(force))
+        out = self.backend.evaluate(f"forward_{held}_force", [wrist, port, force,
+                                                              np.array([[length]])], n)
+        a, resid = out[:, 4], out[:, 5]
+        d = np.hypot(*(np.broadcast_to(port, (n, 2)) - np.broadcast_to(wrist, (n, 2))).T)
+        reason = np.full(n, "", dtype=object)
+        reason[~(d > 1e-12 * length)] = "port coincides with the wrist (d = 0)"
+        reason[(reason == "") & ~(d < length)] = "wrist farther from the port than the shaft is long"
+        reason[(reason == "") & ~((a > 0) & (a < length))] = "eq. (18) has no root in (0, L)"
+        reason[(reason == "") & ~(np.abs(resid) <= EQ18_TOL)] = (
+            "eq. (18) did not converge (deflection too large for the small-deflection model)")
+        valid = reason == ""
+        out[~valid] = np.nan
+        if not valid.all() and not allow_invalid:
+            i = int(np.argmax(~valid))
+            raise ValueError(f"forward: configuration {i}: {reason[i]}")
+        c_port = force[:, 0] * (1.0 if held == "port" else length / np.where(valid, a, np.nan))
+        c_port = np.broadcast_to(c_port, (n,)).copy()
+        c_port[~valid] = np.nan
+        s = (lambda x: x) if batched else (lambda x: x[0])
+        return R.ForwardResult(s(out[:, :3].copy()), s(out[:, 3].copy()), s(a.copy()), s(c_port),
+                               s(valid), s(reason.astype(str)))
+
+    def fixed_port_jacobian(self, wrist_position, port_position, port_arc_length, length, *,
+                            port_force_over_ei=None, tip_force_over_ei=None) -> np.ndarray:
+        """J_i with the port and the given force held fixed, at a known a (eq. 18 root)."""
+        if (port_force_over_ei is None) == (tip_force_over_ei is None):
+            raise ValueError("give exactly one of port_force_over_ei and tip_force_over_ei")
+        held = "port" if port_force_over_ei is not None else "tip"
+        wrist, batched = V.rows(wrist_position, "wrist_position", 2)
+        port, bp = V.rows(port_position, "port_position", 2)
+        n = max(len(wrist), len(port))
+        batched = batched or bp or np.ndim(port_arc_length) > 0
+        if batched:
+            n = max(n, np.size(port_arc_length))
+        length = V.positive_scalar(length, "length")
+        a = V.per_row(port_arc_length, "port_arc_length", n)
+        force = V.per_row(port_force_over_ei if held == "port" else tip_force_over_ei,
+                          f"{held}_force_over_ei", n)
+        J = self.backend.evaluate(f"flexion_jacobian_fixed_{held}_force",
+                                  [wrist, port, a, force, np.array([[length]])], n).reshape(n, 2, 2)
+        return J if batched else J[0]
+
+    # -- lever and metric -----------------------------------------------------
+    def lever_jacobian(self, wrist_position, port_position, length) -> np.ndarray:
+        """Rigid lever J = I - (L/d)(I - u u^T) about the port, eq. (17) in (5); (2,2) or (N,2,2)."""
+        wrist, batched = V.rows(wrist_position, "wrist_position", 2)
+        port, bp = V.rows(port_position, "port_position", 2)
+        n = max(len(wrist), len(port))
+        length = V.positive_scalar(length, "length")
+        d = np.hypot(*(np.broadcast_to(port, (n, 2)) - np.broadcast_to(wrist, (n, 2))).T)
+        if not (d > 1e-12 * length).all():
+            raise ValueError(f"lever_jacobian: port coincides with the wrist at row "
+                             f"{int(np.argmax(~(d > 1e-12 * length)))}: the lever is undefined")
+        J = self.backend.evaluate("lever_jacobian", [wrist, port, np.array([[length]])], n)
+        J = J.reshape(n, 2, 2)
+        return J if (batched or bp) else J[0]
+
+    def motion_error(self, j_true, j_est) -> np.ndarray | float:
+        """||I - J Jhat^-1||_2, eqs. (15)-(16): < 1 means every commanded step shrinks the error.
+
+        j_true, j_est: (2, 2) or (N, 2, 2).  A singular j_est (|det| <= 1e-14
+        |j_est|_F^2) commands unbounded motion: the result is +inf there.
+        """
+        jt = np.asarray(j_true, dtype=float)
+        je = np.asarray(j_est, dtype=float)
+        batched = jt.ndim == 3 or je.ndim == 3
+        if jt.shape[-2:] != (2, 2) or je.shape[-2:] != (2, 2) or jt.ndim > 3 or je.ndim > 3:
+            raise ValueError(f"motion_error: expected (2, 2) or (N, 2, 2), got {jt.shape} and {je.shape}")
+        jt2, je2 = jt.reshape(-1, 4), je.reshape(-1, 4)
+        for arr, name in ((jt2, "j_true"), (je2, "j_est")):
+            if not np.isfinite(arr).all():
+                raise ValueError(f"motion_error: {name} has non-finite entries at row "
+                                 f"{int(np.argmax(~np.isfinite(arr).all(axis=1)))}")
+        n = max(len(jt2), len(je2))
+        if len(jt2) not in (1, n) or len(je2) not in (1, n):
+            raise ValueError(f"motion_error: {len(jt2)} and {len(je2)} matrices do not broadcast")
+        out = self.backend.evaluate("motion_error", [np.ascontiguousarray(jt2),
+                                                     np.ascontiguousarray(je2)], n)
+        err, det = out[:, 0], out[:, 1]
+        scale = np.broadcast_to((je2**2).sum(axis=1), (n,))
+        err = np.where(np.abs(det) <= 1e-14 * scale, np.inf, err)
+        return err if batched else float(err[0])

@@ -1,0 +1,1 @@
+"""Truth simulator: a geometrically exact elastica, independent of the model it judges."""
