@@ -55,13 +55,13 @@ def lever_jacobian() -> sp.Matrix:
 def motion_error(j_true: sp.Matrix, j_est: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
     """(||I - J Jhat^-1||_2, det Jhat), eqs. (15)-(16).
 
-    For a 2x2 G the largest singular value is
-    sqrt((|G|_F^2 + sqrt(|G|_F^4 - 4 det(G)^2)) / 2).
+    For a 2x2 G = [[g0, g1], [g2, g3]] the singular values are (p +- q)/2 with
+    p = |(g0 + g3, g2 - g1)| and q = |(g0 - g3, g1 + g2)|; the largest,
+    (p + q)/2, has no cancellation (unlike the eigenvalues of G^T G).
     """
     det_est = j_est.det()
     inv_est = sp.Matrix([[j_est[1, 1], -j_est[0, 1]], [-j_est[1, 0], j_est[0, 0]]]) / det_est
     G = sp.eye(2) - j_true * inv_est  # eq. (15)
-    fro2 = sum(g**2 for g in G)
-    detg = G.det()
-    disc = sp.Max(fro2**2 - 4 * detg**2, 0)  # >= 0 in exact arithmetic; guards rounding
-    return sp.sqrt((fro2 + sp.sqrt(disc)) / 2), det_est  # eq. (16)
+    p = sp.sqrt((G[0, 0] + G[1, 1]) ** 2 + (G[1, 0] - G[0, 1]) ** 2)
+    q = sp.sqrt((G[0, 0] - G[1, 1]) ** 2 + (G[0, 1] + G[1, 0]) ** 2)
+    return (p + q) / 2, det_est  # eq. (16)

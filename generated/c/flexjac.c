@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 210650db395a96746d094c96c98ba41c4d51db7b61bbeef2653966e06bd979e9
+ * Source hash (sha256 of the derive/ sources): d4afd1d72840585767a322f34dcbd4e21830df8e356d0c11cfe79172d894968d
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major
@@ -21,7 +21,7 @@
  *   flexjac_forward_tip_force(wrist_position[2], port_position[2], force_over_ei[1], length[1]) -> [tip_x, tip_y, tip_angle, wrist_angle, port_arc_length, residual_eq18]
  *     Fixed port, F_t/EI given (F_t L = F_p a): eq. (18), then (6), (7).  (273 operations)
  *   flexjac_motion_error(j_true[4], j_est[4]) -> [motion_error, det_j_est]
- *     ||I - J Jhat^-1||_2 and det(Jhat), eqs. (15)-(16).  (77 operations)
+ *     ||I - J Jhat^-1||_2 and det(Jhat), eqs. (15)-(16).  (63 operations)
  *   flexjac_beam_shape(x_m[1], port_arc_length[1], port_force_over_ei[1], length[1]) -> [deflection, slope]
  *     y_m(x_m) and y_m'(x_m), eqs. (1)-(3).  (45 operations)
  *   flexjac_appendix_corrected(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]
@@ -1846,84 +1846,70 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_work_bytes(casadi_int *sz_arg
 /* flexjac_motion_error:(j_true[4],j_est[4])->(out[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17;
+  casadi_real a12, a13, a14;
   a00=5.0000000000000000e-01;
-  a01=arg[1]? arg[1][1] : 0;
-  a02=arg[0]? arg[0][0] : 0;
+  a01=arg[1]? arg[1][0] : 0;
+  a02=arg[0]? arg[0][1] : 0;
   a03=(a01*a02);
-  a04=arg[1]? arg[1][0] : 0;
-  a05=arg[1]? arg[1][3] : 0;
-  a06=(a04*a05);
+  a04=arg[1]? arg[1][3] : 0;
+  a05=(a01*a04);
+  a06=arg[1]? arg[1][1] : 0;
   a07=arg[1]? arg[1][2] : 0;
-  a08=(a01*a07);
-  a09=(a06-a08);
-  a03=(a03/a09);
-  a10=arg[0]? arg[0][1] : 0;
-  a11=(a04*a10);
-  a11=(a11/a09);
+  a08=(a06*a07);
+  a05=(a05-a08);
+  a03=(a03/a05);
+  a08=arg[0]? arg[0][3] : 0;
+  a09=(a07*a08);
+  a09=(a09/a05);
+  a03=(a03+a09);
+  a10=arg[0]? arg[0][0] : 0;
+  a11=(a06*a10);
+  a11=(a11/a05);
   a03=(a03-a11);
+  a11=arg[0]? arg[0][2] : 0;
+  a12=(a04*a11);
+  a12=(a12/a05);
+  a03=(a03-a12);
   a03=casadi_sq(a03);
-  a11=(a00*a03);
-  a12=arg[0]? arg[0][3] : 0;
-  a13=(a07*a12);
-  a13=(a13/a09);
-  a14=arg[0]? arg[0][2] : 0;
-  a15=(a05*a14);
-  a15=(a15/a09);
-  a13=(a13-a15);
+  a13=2.;
+  a14=(a06*a11);
+  a14=(a14/a05);
+  a13=(a13+a14);
+  a07=(a07*a02);
+  a07=(a07/a05);
+  a13=(a13+a07);
+  a14=(a01*a08);
+  a14=(a14/a05);
+  a13=(a13-a14);
+  a04=(a04*a10);
+  a04=(a04/a05);
+  a13=(a13-a04);
   a13=casadi_sq(a13);
-  a15=(a00*a13);
-  a11=(a11+a15);
-  a15=1.;
-  a16=(a01*a14);
-  a16=(a16/a09);
-  a16=(a15+a16);
-  a17=(a04*a12);
-  a17=(a17/a09);
-  a16=(a16-a17);
-  a16=casadi_sq(a16);
-  a17=(a00*a16);
-  a11=(a11+a17);
-  a17=(a07*a10);
-  a17=(a17/a09);
-  a15=(a15+a17);
-  a17=(a05*a02);
-  a17=(a17/a09);
-  a15=(a15-a17);
-  a15=casadi_sq(a15);
-  a17=(a00*a15);
-  a11=(a11+a17);
-  a17=0.;
   a03=(a03+a13);
-  a03=(a03+a16);
-  a03=(a03+a15);
-  a03=casadi_sq(a03);
-  a15=-4.;
-  a16=casadi_sq(a09);
-  a15=(a15/a16);
-  a01=(a01*a14);
-  a06=(a06+a01);
-  a07=(a07*a10);
-  a06=(a06+a07);
-  a07=(a02*a12);
-  a06=(a06+a07);
-  a04=(a04*a12);
-  a06=(a06-a04);
-  a06=(a06-a08);
-  a05=(a05*a02);
-  a06=(a06-a05);
-  a10=(a10*a14);
-  a06=(a06-a10);
+  a03=sqrt(a03);
+  a03=(a00*a03);
+  a08=(a01*a08);
+  a08=(a08/a05);
+  a08=(a08+a07);
+  a11=(a06*a11);
+  a11=(a11/a05);
+  a08=(a08-a11);
+  a08=(a08-a04);
+  a08=casadi_sq(a08);
+  a06=(a06*a10);
+  a06=(a06/a05);
+  a06=(a06+a09);
+  a01=(a01*a02);
+  a01=(a01/a05);
+  a06=(a06-a01);
+  a06=(a06-a12);
   a06=casadi_sq(a06);
-  a15=(a15*a06);
-  a03=(a03+a15);
-  a17=casadi_fmax(a17,a03);
-  a17=sqrt(a17);
-  a00=(a00*a17);
-  a11=(a11+a00);
-  a11=sqrt(a11);
-  if (res[0]!=0) res[0][0]=a11;
-  if (res[0]!=0) res[0][1]=a09;
+  a08=(a08+a06);
+  a08=sqrt(a08);
+  a00=(a00*a08);
+  a03=(a03+a00);
+  if (res[0]!=0) res[0][0]=a03;
+  if (res[0]!=0) res[0][1]=a05;
   return 0;
 }
 

@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 210650db395a96746d094c96c98ba41c4d51db7b61bbeef2653966e06bd979e9
+ * Source hash (sha256 of the derive/ sources): d4afd1d72840585767a322f34dcbd4e21830df8e356d0c11cfe79172d894968d
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major
@@ -21,7 +21,7 @@
  *   flexjac_forward_tip_force(wrist_position[2], port_position[2], force_over_ei[1], length[1]) -> [tip_x, tip_y, tip_angle, wrist_angle, port_arc_length, residual_eq18]
  *     Fixed port, F_t/EI given (F_t L = F_p a): eq. (18), then (6), (7).  (273 operations)
  *   flexjac_motion_error(j_true[4], j_est[4]) -> [motion_error, det_j_est]
- *     ||I - J Jhat^-1||_2 and det(Jhat), eqs. (15)-(16).  (77 operations)
+ *     ||I - J Jhat^-1||_2 and det(Jhat), eqs. (15)-(16).  (63 operations)
  *   flexjac_beam_shape(x_m[1], port_arc_length[1], port_force_over_ei[1], length[1]) -> [deflection, slope]
  *     y_m(x_m) and y_m'(x_m), eqs. (1)-(3).  (45 operations)
  *   flexjac_appendix_corrected(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]

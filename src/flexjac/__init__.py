@@ -14,7 +14,7 @@ from flexjac.model import BENDING_TOL, Model
 
 __all__ = [
     "BENDING_TOL", "Estimate", "FlexionError", "FlexionInfo", "ForwardResult", "Model",
-    "StaleBuildError", "estimate", "fixed_port_jacobian", "flexion_jacobian", "forward",
+    "StaleBuildError", "controller_step", "estimate", "fixed_port_jacobian", "flexion_jacobian", "forward",
     "lever_jacobian", "load_model", "motion_error", "paper_model",
 ]
 __version__ = "0.1.0"
@@ -54,6 +54,22 @@ def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_inf
             pass
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
                                   return_info=return_info, bending_tol=bending_tol)
+
+
+def controller_step(wrist_pose, tip_pose, target_position, length, *, robot_jacobian=None,
+                    port_hint=None, bending_tol=BENDING_TOL):
+    """Eq. (4): the joint step (J_i J_r)^-1 (p_desired - p_t); see Model.controller_step."""
+    model = _PAPER or paper_model()
+    fast = model._fast_step
+    if fast is not None:
+        try:
+            return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
+                        robot_jacobian)
+        except TypeError:
+            pass
+    return model.controller_step(wrist_pose, tip_pose, target_position, length,
+                                 robot_jacobian=robot_jacobian, port_hint=port_hint,
+                                 bending_tol=bending_tol)
 
 
 def estimate(wrist_pose, tip_pose, length, *, bending_tol=BENDING_TOL) -> Estimate:

@@ -49,6 +49,10 @@ class Backend:
     def fast_flexion(self):
         return self._ext.flexion_jacobian if self._ext is not None else None
 
+    @property
+    def fast_controller_step(self):
+        return self._ext.controller_step if self._ext is not None else None
+
     def output_names(self, name: str) -> list[str]:
         return self._index[name]["outputs"]
 

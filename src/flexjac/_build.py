@@ -42,10 +42,12 @@ def cache_dir() -> Path:
 
 
 def find_compiler() -> str:
-    for cand in (os.environ.get("CC"), "cc", "gcc"):
-        if cand and shutil.which(cand.split()[0]):
+    """``$CC`` if set (and only it), else the first of cc, gcc on PATH."""
+    wanted = os.environ.get("CC")
+    for cand in ([wanted] if wanted else ["cc", "gcc"]):
+        if shutil.which(cand.split()[0]):
             return cand
-    raise CompilerUnavailable("no C compiler found (set CC, or install gcc)")
+    raise CompilerUnavailable(f"no C compiler found ({'CC=' + wanted if wanted else 'cc, gcc'})")
 
 
 def build_key(c_source: Path, source_hash: str, prefix: str, compiler: str) -> str:

@@ -31,6 +31,7 @@ class Model:
     def __init__(self, folder: Path | None = None, *, backend: str | None = None):
         self.backend = _backend.load(folder, prefer=backend)
         self._fast = self.backend.fast_flexion
+        self._fast_step = self.backend.fast_controller_step
         self.name = self.backend.manifest.get("model", "paper")
 
     def __repr__(self) -> str:
@@ -131,6 +132,42 @@ class Model:
         s = (lambda x: x) if batched else (lambda x: x[0])
         return R.FlexionInfo(s(names), s(codes), s(codes < R.NO_PORT_STRAIGHT), s(reasons),
                              s(port), estimate)
+
+    def controller_step(self, wrist_pose, tip_pose, target_position, length, *,
+                        robot_jacobian=None, port_hint=None, bending_tol=BENDING_TOL):
+        """The joint increment of the inverse-Jacobian controller, eq. (4).
+
+        Returns dtheta = (J_i J_r)^-1 (p_desired - p_t), (2,) or (N, 2): with
+        robot_jacobian None (J_r = I, a Cartesian wrist) it is the wrist
+        position increment, m.  target_position: p_desired, (2,) or (N, 2), m,
+        world.  robot_jacobian: J_r = d p_w / d theta, (2, 2) or (N, 2, 2).
+        Raises FlexionError where J_i cannot be formed or J_i J_r is singular.
+        """
+        fast = self._fast_step
+        if fast is not None:
+            try:
+                return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
+                            robot_jacobian)
+            except TypeError:
+                pass
+        wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
+        tip, _ = V.rows(tip_pose, "tip_pose", 3)
+        target, _ = V.rows(target_position, "target_position", 2)
+        V.same_rows(len(wrist), len(tip), "wrist_pose", "tip_pose")
+        V.same_rows(len(wrist), len(target), "wrist_pose", "target_position")
+        J = self.flexion_jacobian(wrist, tip, length, port_hint=port_hint, bending_tol=bending_tol)
+        if robot_jacobian is not None:
+            jr = np.asarray(robot_jacobian, dtype=float)
+            if jr.shape not in ((2, 2), (len(wrist), 2, 2)) or not np.isfinite(jr).all():
+                raise ValueError("robot_jacobian: expected finite values of shape (2, 2) or (N, 2, 2)")
+            J = J @ jr
+        det = np.linalg.det(J)
+        singular = ~(np.abs(det) > 1e-14 * (J**2).sum(axis=(1, 2)))
+        if singular.any():
+            raise FlexionError(f"configuration {int(np.argmax(singular))}: J_i J_r is singular: "
+                               "eq. (4) has no step")
+        step = np.linalg.solve(J, (target - tip[:, :2])[..., None])[..., 0]  # eq. (4)
+        return step if batched else step[0]
 
     # -- parameter inversion ---------------------------------------------------
     def estimate(self, wrist_pose, tip_pose, length, *, bending_tol=BENDING_TOL) -> R.Estimate:

@@ -209,6 +209,108 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     return J;
 }
 
+/* controller_step(wrist, tip, length, target, hint, tol, robot_jacobian) -> joint step
+ * Eq. (4): dtheta = (J_i J_r)^-1 (p_desired - p_t), J_r = I when robot_jacobian is None.
+ * wrist, tip (3,) or (N, 3); target (2,) or (N, 2); robot_jacobian None, (2, 2) or (N, 2, 2). */
+static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError, "controller_step takes 7 arguments");
+        return NULL;
+    }
+    Py_ssize_t nw = rows_of(args[0], 3, "wrist_pose"), nt, ng, nh = 0, nj = 0;
+    if (nw < 0 || (nt = rows_of(args[1], 3, "tip_pose")) < 0) return NULL;
+    if ((ng = rows_of(args[3], 2, "target_position")) < 0) return NULL;
+    if (nw != nt || nw != ng) {
+        PyErr_Format(PyExc_ValueError, "wrist_pose, tip_pose and target_position have %zd, %zd and %zd rows",
+                     nw, nt, ng);
+        return NULL;
+    }
+    double length = PyFloat_AsDouble(args[2]);
+    if (length == -1.0 && PyErr_Occurred()) return NULL;
+    if (!(length > 0.0) || !isfinite(length)) {
+        PyErr_Format(PyExc_ValueError, "length must be a finite number > 0 (m), got %R", args[2]);
+        return NULL;
+    }
+    double tol = PyFloat_AsDouble(args[5]);
+    if (tol == -1.0 && PyErr_Occurred()) return NULL;
+    const double *hint = NULL, *jr = NULL;
+    if (args[4] != Py_None) {
+        if ((nh = rows_of(args[4], 2, "port_hint")) < 0) return NULL;
+        if (nh != 0 && nh != nw) {
+            PyErr_Format(PyExc_ValueError, "port_hint has %zd rows but the poses have %zd", nh, nw);
+            return NULL;
+        }
+        if (check_finite(args[4], "port_hint", 2)) return NULL;
+        hint = (const double *)PyArray_DATA((PyArrayObject *)args[4]);
+    }
+    if (args[6] != Py_None) {
+        if (!is_f64_c(args[6])) {
+            PyErr_SetString(PyExc_TypeError, "robot_jacobian: expected a C-contiguous float64 array");
+            return NULL;
+        }
+        PyArrayObject *a = (PyArrayObject *)args[6];
+        int nd = PyArray_NDIM(a);
+        npy_intp *d = PyArray_DIMS(a);
+        if (!((nd == 2 && d[0] == 2 && d[1] == 2) || (nd == 3 && d[0] == (nw ? nw : 1) && d[1] == 2 && d[2] == 2))) {
+            PyErr_SetString(PyExc_ValueError, "robot_jacobian: expected shape (2, 2) or (N, 2, 2)");
+            return NULL;
+        }
+        if (check_finite(args[6], "robot_jacobian", 4)) return NULL;
+        nj = nd == 3 ? d[0] : 0;
+        jr = (const double *)PyArray_DATA(a);
+    }
+    if (check_finite(args[0], "wrist_pose", 3) || check_finite(args[1], "tip_pose", 3) ||
+        check_finite(args[3], "target_position", 2))
+        return NULL;
+    Py_ssize_t n = nw ? nw : 1;
+    const double *w = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
+    const double *t = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
+    const double *g = (const double *)PyArray_DATA((PyArrayObject *)args[3]);
+    for (Py_ssize_t i = 0; i < n; ++i) {
+        if (hypot(t[3 * i] - w[3 * i], t[3 * i + 1] - w[3 * i + 1]) <= 1e-12 * length) {
+            PyErr_Format(PyExc_ValueError,
+                         "wrist_pose and tip_pose coincide at row %zd: the chord angle (eq. 9) is undefined", i);
+            return NULL;
+        }
+    }
+    npy_intp dims[2] = {n, 2};
+    PyObject *step = nw ? PyArray_SimpleNew(2, dims, NPY_DOUBLE) : PyArray_SimpleNew(1, dims + 1, NPY_DOUBLE);
+    if (!step) return NULL;
+    double *sd = (double *)PyArray_DATA((PyArrayObject *)step);
+    Py_ssize_t bad = -1;
+    int bad_code = 0;
+    Py_BEGIN_ALLOW_THREADS
+    double J[4], M[4], est[7];
+    for (Py_ssize_t i = 0; i < n; ++i) {
+        const double *h = hint ? hint + (nh ? 2 * i : 0) : NULL;
+        int code = pipeline_one(w + 3 * i, t + 3 * i, length, h, tol, J, est);
+        if (code >= PATH_NO_PORT_STRAIGHT) { bad = i; bad_code = code; break; }
+        if (jr) {
+            const double *r = jr + (nj ? 4 * i : 0);
+            M[0] = J[0] * r[0] + J[1] * r[2]; M[1] = J[0] * r[1] + J[1] * r[3];
+            M[2] = J[2] * r[0] + J[3] * r[2]; M[3] = J[2] * r[1] + J[3] * r[3];
+        } else {
+            memcpy(M, J, sizeof M);
+        }
+        double det = M[0] * M[3] - M[1] * M[2];
+        double scale = M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3];
+        if (!(fabs(det) > 1e-14 * scale)) { bad = i; bad_code = -1; break; }
+        double ex = g[2 * i] - t[3 * i], ey = g[2 * i + 1] - t[3 * i + 1]; /* p_desired - p_t */
+        sd[2 * i] = (M[3] * ex - M[1] * ey) / det;                          /* eq. (4) */
+        sd[2 * i + 1] = (-M[2] * ex + M[0] * ey) / det;
+    }
+    Py_END_ALLOW_THREADS
+    if (bad >= 0) {
+        Py_DECREF(step);
+        if (bad_code < 0)
+            PyErr_Format(FlexionError, "configuration %zd: J_i J_r is singular: eq. (4) has no step", bad);
+        else
+            PyErr_Format(FlexionError, "configuration %zd: %s", bad, PATH_REASON[bad_code]);
+        return NULL;
+    }
+    return step;
+}
+
 /* evaluate(index, inputs, out): out[i, :] = f(inputs[0][i or 0], ...). Inputs are
  * float64 C-contiguous 2-D arrays with N or 1 rows; out is (N, n_out). */
 static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
@@ -277,6 +379,7 @@ static PyObject *py_functions(PyObject *self, PyObject *unused) {
 
 static PyMethodDef METHODS[] = {
     {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL, "the pipeline"},
+    {"controller_step", (PyCFunction)(void (*)(void))py_controller_step, METH_FASTCALL, "eq. (4)"},
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "batched generated function"},
     {"functions", py_functions, METH_NOARGS, "(name, input sizes, output size) per function"},
     {NULL, NULL, 0, NULL}};
