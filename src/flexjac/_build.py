@@ -95,8 +95,13 @@ def build(c_source: Path, source_hash: str, prefix: str, *, progress=None):
             os.replace(tmp_target, target)  # atomic: concurrent builders never see half a file
     loader = importlib.machinery.ExtensionFileLoader(module, str(target))
     spec = importlib.util.spec_from_file_location(module, str(target), loader=loader)
-    ext = importlib.util.module_from_spec(spec)
-    loader.exec_module(ext)
+    try:
+        ext = importlib.util.module_from_spec(spec)
+        loader.exec_module(ext)
+    except ImportError as exc:
+        raise StaleBuildError(f"{target} was built from other sources than the manifest names "
+                              f"({exc}); delete it and flexjac rebuilds it") from None
     if ext.source_hash != source_hash:
-        raise StaleBuildError(f"{target} was built from other sources than the manifest names")
+        raise StaleBuildError(f"{target} was built from other sources than the manifest names; "
+                              "delete it and flexjac rebuilds it")
     return ext

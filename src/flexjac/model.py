@@ -70,13 +70,12 @@ class Model:
             if hb and len(hint) != n:
                 raise ValueError(f"port_hint has {len(hint)} rows but the poses have {n}")
             if not hb:
-                hint = hint[0] if not batched else hint
+                hint = hint[0]  # one port for every configuration
         codes = np.empty(n, dtype=np.int32)
         est = np.empty((n, 7))
         if fast is not None:
             arg = (lambda x: x) if batched else (lambda x: x[0])
-            J = fast(arg(wrist), arg(tip), length, hint if hint is None or hint.ndim == 2 or not batched
-                     else hint, bending_tol, codes, est)
+            J = fast(arg(wrist), arg(tip), length, hint, bending_tol, codes, est)
             J = J.reshape(n, 2, 2)
         else:
             J = self._flexion_numpy(wrist, tip, length, hint, bending_tol, codes, est)

@@ -1,0 +1,74 @@
+"""`make demo`: the main job, end to end.
+
+1. One bent configuration of the paper's ZEUS instrument: its estimate, the
+   flexion and lever Jacobians, and the lever's motion error ||G||.
+2. The paper's evaluation (`flexjac reproduce`): figures, CSVs and JSON.
+3. A diagnosis of the dataset shipped in data/ (`flexjac diagnose`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import flexjac
+from flexjac.instruments import ZEUS
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def bent_configuration(out=print) -> None:
+    L, tip_force_over_ei = ZEUS.length_m, 3.0  # the paper's Figs. 7-9 setting
+    port = np.array([0.0, 0.0])
+    wrist = np.array([-0.25, 0.0])  # 0.25 m of shaft outside the port
+    fw = flexjac.forward(wrist, port, L, tip_force_over_ei=tip_force_over_ei)
+    wrist_pose = np.r_[wrist, fw.wrist_angle]
+    est = flexjac.estimate(wrist_pose, fw.tip_pose, L)
+    J = flexjac.flexion_jacobian(wrist_pose, fw.tip_pose, L)
+    lever = flexjac.lever_jacobian(wrist, port, L)
+    out(f"ZEUS shaft L = {L} m, EI = {ZEUS.ei_n_m2:.3f} N m^2, F_t/EI = {tip_force_over_ei} 1/m^2")
+    out(f"  wrist pose  {np.array2string(wrist_pose, precision=5)}")
+    out(f"  tip pose    {np.array2string(fw.tip_pose, precision=5)}  (F_t = "
+        f"{tip_force_over_ei * ZEUS.ei_n_m2:.2f} N)")
+    out(f"  estimate: a = {est.port_arc_length:.5f} m, F_p/EI = {est.port_force_over_ei:.4f} 1/m^2,"
+        f" y_m(a) = {est.port_deflection * 1e3:.3f} mm, port = "
+        f"{np.array2string(est.port_position * 1e3, precision=4)} mm (true: 0, 0)")
+    out("  flexion Jacobian J_i = d p_t / d p_w:\n" + np.array2string(J, precision=5))
+    out("  lever Jacobian (rigid shaft about the port):\n" + np.array2string(lever, precision=5))
+    out(f"  motion error of the lever model ||I - J_i J_lever^-1||_2 = "
+        f"{flexjac.motion_error(J, lever):.4f}  (< 1: converges, but each step leaves this "
+        "fraction of the error)")
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m flexjac.demo")
+    p.add_argument("--out", type=Path, default=Path("out"))
+    args = p.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    print(f"== flexjac demo (backend: {flexjac.paper_model().backend.kind}) ==")
+    bent_configuration()
+    try:
+        from flexjac.reproduce import run_reproduction
+    except ImportError:
+        print("(reproduction not available in this build)")
+    else:
+        print("\n== reproducing the paper's evaluation ==")
+        run_reproduction(args.out / "reproduce", args.out / "reproduce" / "summary.json")
+    try:
+        from flexjac.diagnose import run_demo_diagnosis
+    except ImportError:
+        print("(diagnosis not available in this build)")
+    else:
+        print("\n== diagnosing the shipped dataset ==")
+        run_demo_diagnosis(ROOT / "data", args.out / "diagnose")
+    print(f"\ndemo finished in {time.perf_counter() - t0:.1f} s; outputs in {args.out}/")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
