@@ -10,6 +10,7 @@ from __future__ import annotations
 import casadi as ca
 import sympy as sp
 
+
 def square(x):
     return x * x
 

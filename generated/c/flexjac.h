@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): d4afd1d72840585767a322f34dcbd4e21830df8e356d0c11cfe79172d894968d
+ * Source hash (sha256 of the derive/ sources): 50fdfc39b484d4483fde6628f0c60c3551dac5e2c512c9c4dcfcd6a4fb590825
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major

@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from flexjac import _backend, _results as R
+from flexjac import _backend
+from flexjac import _results as R
 from flexjac import _validate as V
 from flexjac._errors import FlexionError
 
