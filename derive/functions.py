@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import sympy as sp
 
-from derive import appendix, beam, forward, inversion, jacobian
+from derive import appendix, beam, effects, forward, inversion, jacobian
 from derive.to_casadi import Translator, square
 
 L, a, c = beam.L, beam.a, beam.c
@@ -110,6 +110,11 @@ def _motion_error():
 
 
 J_OUT = ["J11", "J12", "J21", "J22"]
+
+
+def _sized(inputs):
+    """(name, width) pairs as Spec inputs (placeholder symbols: numeric builders use the width)."""
+    return [(name, [sp.Dummy() for _ in range(width)]) for name, width in inputs]
 FORWARD_OUT = ["tip_x", "tip_y", "tip_angle", "wrist_angle", "port_arc_length", "residual_eq18"]
 
 
@@ -144,6 +149,13 @@ def catalogue() -> list[Spec]:
         Spec("beam_shape", "y_m(x_m) and y_m'(x_m), eqs. (1)-(3).",
              [("x_m", [xm]), ("port_arc_length", [a]), ("port_force_over_ei", [c]), LENGTH],
              ["deflection", "slope"], [beam.deflection(xm, a, c, L), beam.slope(xm, a, c, L)]),
+        Spec("predict_pinned", "Tip pose of a dataset row, pinned wrist, every linear effect of the "
+             "dataset contract as an input (params = q, beta, kappa, 1/k).",
+             _sized(effects.PREDICT_INPUTS), effects.PREDICT_OUTPUTS,
+             builder=effects.predict_builder(clamp=False)),
+        Spec("predict_clamped", "As predict_pinned, with the wrist clamped at the recorded theta_w.",
+             _sized(effects.PREDICT_INPUTS), effects.PREDICT_OUTPUTS,
+             builder=effects.predict_builder(clamp=True)),
         Spec("appendix_corrected", "The appendix Jacobian in its corrected reading (for checks).",
              [WRIST_POS, PORT_POS, ("port_arc_length", [a]), ("force_over_ei", [c]), LENGTH],
              J_OUT, list(appendix.corrected())),

@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 50fdfc39b484d4483fde6628f0c60c3551dac5e2c512c9c4dcfcd6a4fb590825
+ * Source hash (sha256 of the derive/ sources): 81f4f40be04243e9c6883fd4373bbf5b9646f8ca49ccab75f3a3afd58261c08f
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major
@@ -24,6 +24,10 @@
  *     ||I - J Jhat^-1||_2 and det(Jhat), eqs. (15)-(16).  (63 operations)
  *   flexjac_beam_shape(x_m[1], port_arc_length[1], port_force_over_ei[1], length[1]) -> [deflection, slope]
  *     y_m(x_m) and y_m'(x_m), eqs. (1)-(3).  (45 operations)
+ *   flexjac_predict_pinned(wrist_pose[3], port_position[2], tip_force[2], ei[1], length[1], params[4]) -> [tip_x, tip_y, tip_angle, wrist_angle, port_arc_length, port_force_over_ei, residual]
+ *     Tip pose of a dataset row, pinned wrist, every linear effect of the dataset contract as an input (params = q, beta, kappa, 1/k).  (1352 operations)
+ *   flexjac_predict_clamped(wrist_pose[3], port_position[2], tip_force[2], ei[1], length[1], params[4]) -> [tip_x, tip_y, tip_angle, wrist_angle, port_arc_length, port_force_over_ei, residual]
+ *     As predict_pinned, with the wrist clamped at the recorded theta_w.  (723 operations)
  *   flexjac_appendix_corrected(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]
  *     The appendix Jacobian in its corrected reading (for checks).  (101 operations)
  */
@@ -201,6 +205,42 @@ int flexjac_beam_shape_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi
 #define flexjac_beam_shape_SZ_RES 1
 #define flexjac_beam_shape_SZ_IW 0
 #define flexjac_beam_shape_SZ_W 0
+int flexjac_predict_pinned(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int flexjac_predict_pinned_checkout(void);
+void flexjac_predict_pinned_release(int mem);
+void flexjac_predict_pinned_incref(void);
+void flexjac_predict_pinned_decref(void);
+casadi_int flexjac_predict_pinned_n_in(void);
+casadi_int flexjac_predict_pinned_n_out(void);
+casadi_real flexjac_predict_pinned_default_in(casadi_int i);
+const char* flexjac_predict_pinned_name_in(casadi_int i);
+const char* flexjac_predict_pinned_name_out(casadi_int i);
+const casadi_int* flexjac_predict_pinned_sparsity_in(casadi_int i);
+const casadi_int* flexjac_predict_pinned_sparsity_out(casadi_int i);
+int flexjac_predict_pinned_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int flexjac_predict_pinned_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define flexjac_predict_pinned_SZ_ARG 6
+#define flexjac_predict_pinned_SZ_RES 1
+#define flexjac_predict_pinned_SZ_IW 0
+#define flexjac_predict_pinned_SZ_W 0
+int flexjac_predict_clamped(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int flexjac_predict_clamped_checkout(void);
+void flexjac_predict_clamped_release(int mem);
+void flexjac_predict_clamped_incref(void);
+void flexjac_predict_clamped_decref(void);
+casadi_int flexjac_predict_clamped_n_in(void);
+casadi_int flexjac_predict_clamped_n_out(void);
+casadi_real flexjac_predict_clamped_default_in(casadi_int i);
+const char* flexjac_predict_clamped_name_in(casadi_int i);
+const char* flexjac_predict_clamped_name_out(casadi_int i);
+const casadi_int* flexjac_predict_clamped_sparsity_in(casadi_int i);
+const casadi_int* flexjac_predict_clamped_sparsity_out(casadi_int i);
+int flexjac_predict_clamped_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int flexjac_predict_clamped_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define flexjac_predict_clamped_SZ_ARG 6
+#define flexjac_predict_clamped_SZ_RES 1
+#define flexjac_predict_clamped_SZ_IW 0
+#define flexjac_predict_clamped_SZ_W 0
 int flexjac_appendix_corrected(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int flexjac_appendix_corrected_checkout(void);
 void flexjac_appendix_corrected_release(int mem);
@@ -223,7 +263,7 @@ void flexjac__casadi_version(int* major, int* minor, int* patch);
 int flexjac__casadi_int_size(void);
 int flexjac__casadi_real_size(void);
 /* Every function of this file, for X-macro tables. */
-#define flexjac_FUNCTION_LIST(X) X(flexjac_estimate) X(flexjac_flexion_jacobian) X(flexjac_flexion_jacobian_fixed_port_force) X(flexjac_flexion_jacobian_fixed_tip_force) X(flexjac_lever_jacobian) X(flexjac_forward_port_force) X(flexjac_forward_tip_force) X(flexjac_motion_error) X(flexjac_beam_shape) X(flexjac_appendix_corrected)
+#define flexjac_FUNCTION_LIST(X) X(flexjac_estimate) X(flexjac_flexion_jacobian) X(flexjac_flexion_jacobian_fixed_port_force) X(flexjac_flexion_jacobian_fixed_tip_force) X(flexjac_lever_jacobian) X(flexjac_forward_port_force) X(flexjac_forward_tip_force) X(flexjac_motion_error) X(flexjac_beam_shape) X(flexjac_predict_pinned) X(flexjac_predict_clamped) X(flexjac_appendix_corrected)
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

@@ -1,0 +1,237 @@
+"""The paper's model with the missing effects of shared/spec/dataset.md as options.
+
+Each effect changes the small-deflection beam in closed form (derived and
+checked here in SymPy); only the equilibrium of the shaft through the port is
+solved numerically (unrolled Newton, in the generated code):
+
+- ``distributed_load`` q (N/m, world -y): adds the uniform-load shape to the
+  beam, w = -q cos(phi) per unit length normal to the model x axis; the
+  moment balance about the wrist becomes F_p a = F_t L + w L^2 / 2.
+- ``wrist_clamp``: the wrist holds the recorded theta_w; the beam is a
+  cantilever from the wrist (port force at a, tip force at L, load w) in the
+  frame of theta_w, instead of simply supported on the chord.
+- ``tip_angle_bias`` beta (rad): recorded theta_t = true theta_t + beta.
+- ``stiffness_scale`` kappa: the beam bends as kappa EI.
+- ``port_compliance`` k (N/m): the port sits at p_p + F_p n / k, n the
+  model +y_m axis (the shaft pushes the port with F_p along +y_m).
+- ``large_deflection``: no closed form (the elastica is a nonlinear
+  boundary-value problem); it is evaluated numerically at run time by
+  ``flexjac.elastica_model`` and is not part of the generated code.
+
+Model frames.  Pinned wrist: the chord frame (wrist at 0, tip on the x_m
+axis at L, angle phi, eqs. 6-9).  Clamped wrist: the frame of theta_w.  In
+both the port sits at model coordinates (a, y_m(a)) (so a^2 + y_m(a)^2 =
+d^2, eq. 18) and the tip force enters by its component normal to the
+model x axis, F_t = f . n (axial force does not bend a linear beam).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+import sympy as sp
+
+from derive import beam
+from derive.to_casadi import Translator
+
+EFFECTS = ("none", "distributed_load", "wrist_clamp", "tip_angle_bias", "stiffness_scale",
+           "port_compliance", "large_deflection")
+#: effect -> (parameter name, unit, neutral value); None: the effect has no parameter
+PARAMETERS = {
+    "distributed_load": ("q_n_per_m", "N/m", 0.0),
+    "tip_angle_bias": ("beta_rad", "rad", 0.0),
+    "stiffness_scale": ("kappa", "-", 1.0),
+    "port_compliance": ("k_n_per_m", "N/m", math.inf),
+    "wrist_clamp": None,
+    "large_deflection": None,
+    "none": None,
+}
+NEWTON_STEPS = 8
+
+x, a, L = beam.x_m, beam.a, beam.L
+c = beam.c  # F_p / (kappa EI), 1/m^2
+w = sp.Symbol("w", real=True)  # normal load / (kappa EI), 1/m^3, +y_m positive
+ct = sp.Symbol("c_t", real=True)  # F_t / (kappa EI), 1/m^2
+
+
+def udl_pinned(x, w, L):
+    """Simply supported beam under a uniform load w (per EI, +y_m): w x (L^3 - 2 L x^2 + x^3)/24."""
+    return w * x * (L**3 - 2 * L * x**2 + x**3) / 24
+
+
+def pinned_shape(x, a, c, w, L):
+    """Chord-frame shape: eq. (1) (port force F_p at a) plus the uniform load."""
+    return beam.deflection(x, a, c, L) + udl_pinned(x, w, L)
+
+
+def clamped_branches(x, a, c, ct, w, L):
+    """Cantilever from the clamped wrist, (x <= a, x >= a): port force -F_p at a,
+    tip force F_t at L, uniform load w (all per kappa EI)."""
+    tip = ct * x**2 * (3 * L - x) / 6
+    load = w * x**2 * (6 * L**2 - 4 * L * x + x**2) / 24
+    return (-c * x**2 * (3 * a - x) / 6 + tip + load, -c * a**2 * (3 * x - a) / 6 + tip + load)
+
+
+def clamped_shape(x, a, c, ct, w, L):
+    left, right = clamped_branches(x, a, c, ct, w, L)
+    return sp.Piecewise((left, x <= a), (right, True))
+
+
+def pinned_port_force(a, ct, w, L):
+    """Moment balance about the wrist pin: F_p a = F_t L + w L^2 / 2 (all per kappa EI)."""
+    return (ct * L + w * L**2 / 2) / a
+
+
+def check() -> list[str]:
+    """The closed-form shapes solve the beam equation with their boundary conditions."""
+    aa, bb = sp.symbols("a b", positive=True)
+    LL = aa + bb
+    facts = []
+    y = udl_pinned(x, w, LL)
+    assert sp.simplify(sp.diff(y, x, 4) - w) == 0
+    assert sp.simplify(y.subs(x, 0)) == 0 and sp.simplify(y.subs(x, LL)) == 0
+    assert sp.simplify(sp.diff(y, x, 2).subs(x, 0)) == 0 and sp.simplify(sp.diff(y, x, 2).subs(x, LL)) == 0
+    facts.append("uniform load, pinned: EI y'''' = w, y = y'' = 0 at both ends")
+    yl, yr = clamped_branches(x, aa, c, ct, w, LL)
+    assert sp.simplify(yl.subs(x, 0)) == 0 and sp.simplify(sp.diff(yl, x).subs(x, 0)) == 0
+    assert sp.simplify((yl - yr).subs(x, aa)) == 0
+    assert sp.simplify(sp.diff(yl - yr, x).subs(x, aa)) == 0
+    assert sp.simplify(sp.diff(yl - yr, x, 2).subs(x, aa)) == 0  # no moment jump at the port
+    assert sp.simplify(sp.diff(yr, x, 3).subs(x, aa) - sp.diff(yl, x, 3).subs(x, aa) + c) == 0  # -F_p jump
+    assert sp.simplify(sp.diff(yr, x, 2).subs(x, LL)) == 0  # free tip: no moment
+    assert sp.simplify(sp.diff(yr, x, 3).subs(x, LL) + ct) == 0  # shear at the tip = F_t
+    assert sp.simplify(sp.diff(yr, x, 4) - w) == 0
+    facts.append("clamped wrist: y(0) = y'(0) = 0, continuity at the port, shear jump -F_p, "
+                 "free tip (y''(L) = 0, EI y'''(L) = -F_t), EI y'''' = w")
+    # the pinned moment balance: zero moment at the wrist pin from the loads
+    yp = pinned_shape(x, aa, pinned_port_force(aa, ct, w, LL), w, LL)
+    assert sp.simplify(sp.diff(yp, x, 2).subs(x, 0)) == 0
+    facts.append("pinned: F_p a = F_t L + w L^2/2 leaves no moment at the wrist")
+    return facts
+
+
+# --- the numeric equilibrium, in CasADi ----------------------------------------
+
+@dataclass
+class Effects:
+    """Which effects are on, with the values of those baked in (None: an input)."""
+
+    clamp: bool = False
+    distributed_load: bool = False
+    tip_angle_bias: bool = False
+    stiffness_scale: bool = False
+    port_compliance: bool = False
+
+
+def _shape_functions(clamp: bool):
+    """SymPy -> CasADi callables y(x), y'(x) of the model frame shape."""
+    if clamp:
+        y = clamped_shape(x, a, c, ct, w, L)
+    else:
+        y = pinned_shape(x, a, c, w, L)
+    dy = sp.diff(y, x)
+    symbols = (x, a, c, ct, w, L)
+
+    def make(expr):
+        def f(*vals):
+            return Translator(dict(zip(symbols, vals)))(expr)
+        return f
+
+    return make(y), make(dy)
+
+
+def equilibrium(clamp: bool, p_w, theta_w, p_p, length, force_mode: str, force, q_over_ei,
+                compliance_ei, steps: int = NEWTON_STEPS):
+    """Solve the shaft through the port; returns a dict of CasADi expressions.
+
+    force_mode "tip": ``force`` is the world tip force over kappa EI (2-vector,
+    1/m^2), F_t = force . n.  force_mode "port": ``force`` is F_p/(kappa EI)
+    (held fixed, as the paper does for the Jacobian).  q_over_ei: q/(kappa EI);
+    compliance_ei: kappa EI / k (m^3... per unit of F_p/(kappa EI): displacement =
+    c * compliance_ei).  Unknowns (a, phi) when pinned, (a, F_p) when clamped.
+    """
+    y_fn, dy_fn = _shape_functions(clamp)
+    delta = p_p - p_w
+    d = ca.sqrt(ca.dot(delta, delta))
+
+    def frame(angle):
+        return ca.vertcat(ca.cos(angle), ca.sin(angle)), ca.vertcat(-ca.sin(angle), ca.cos(angle))
+
+    def loads(angle, a_, v):
+        t, n = frame(angle)
+        ct_ = ca.dot(force, n) if force_mode == "tip" else 0
+        w_ = -q_over_ei * ca.cos(angle)
+        if clamp:
+            c_ = v if force_mode == "tip" else force
+        else:
+            c_ = (ct_ * length + w_ * length**2 / 2) / a_ if force_mode == "tip" else force
+            if force_mode == "port":  # F_t follows from the moment balance
+                ct_ = (c_ * a_ - w_ * length**2 / 2) / length
+        return t, n, c_, ct_, w_
+
+    def residual(u):
+        a_, v = u[0], u[1]
+        angle = theta_w if clamp else v
+        t, n, c_, ct_, w_ = loads(angle, a_, v)
+        port = p_p + c_ * compliance_ei * n  # the compliant port yields along +y_m
+        rel = port - p_w
+        return ca.vertcat(ca.dot(rel, t) - a_, ca.dot(rel, n) - y_fn(a_, a_, c_, ct_, w_, length))
+
+    u_sym = ca.SX.sym("u", 2)
+    r_sym = residual(u_sym)
+    J_sym = ca.jacobian(r_sym, u_sym)
+
+    def jac(u):
+        return ca.substitute([r_sym, J_sym], [u_sym], [u])
+    if clamp:
+        t0, _ = frame(theta_w)
+        u = ca.vertcat(ca.dot(delta, t0), force if force_mode == "port" else 0)
+    else:
+        u = ca.vertcat(d, ca.atan2(delta[1], delta[0]))
+    for _ in range(steps):  # unrolled Newton on the 2x2 equilibrium
+        r, J = jac(u)
+        u = u - ca.solve(J, r)
+    r_final = jac(u)[0]
+    a_, v = u[0], u[1]
+    angle = theta_w if clamp else v
+    t, n, c_, ct_, w_ = loads(angle, a_, v)
+    y_tip = y_fn(length, a_, c_, ct_, w_, length)
+    slope_tip = dy_fn(length, a_, c_, ct_, w_, length)
+    slope_wrist = dy_fn(0, a_, c_, ct_, w_, length)
+    chord = angle + ca.atan2(y_tip, length)  # pinned: y_tip = 0, chord = phi (eq. 6)
+    return {
+        "a": a_, "chord": chord, "axis": angle, "port_force_over_kei": c_,
+        "tip_x": p_w[0] + length * ca.cos(chord), "tip_y": p_w[1] + length * ca.sin(chord),
+        "tip_angle_true": angle + ca.atan(slope_tip), "wrist_angle": angle + ca.atan(slope_wrist),
+        "residual": ca.norm_inf(r_final) / d,
+        "port_actual": p_p + c_ * compliance_ei * n,
+    }
+
+
+def predict_builder(clamp: bool):
+    """Generated-function builder: the tip pose a dataset row predicts, all effects as inputs.
+
+    Inputs: wrist_pose (x_w, y_w, theta_w; theta_w is used only when clamped),
+    port_position (calibrated), tip_force (world, N), ei (nominal, N m^2),
+    length (m), params = (q N/m, beta rad, kappa, compliance 1/k m/N); the
+    neutral params (0, 0, 1, 0) give the paper's model.
+    """
+
+    def build(xin):
+        wp, pp, f = xin["wrist_pose"], xin["port_position"], xin["tip_force"]
+        ei, length, prm = xin["ei"][0], xin["length"][0], xin["params"]
+        q, beta, kappa, compliance = prm[0], prm[1], prm[2], prm[3]
+        kei = kappa * ei
+        eq = equilibrium(clamp, wp[:2], wp[2], pp, length, "tip", f / kei, q / kei, compliance * kei)
+        return [eq["tip_x"], eq["tip_y"], eq["tip_angle_true"] + beta, eq["wrist_angle"], eq["a"],
+                eq["port_force_over_kei"] * kappa, eq["residual"]]
+
+    return build
+
+
+PREDICT_INPUTS = [("wrist_pose", 3), ("port_position", 2), ("tip_force", 2), ("ei", 1), ("length", 1),
+                  ("params", 4)]
+PREDICT_OUTPUTS = ["tip_x", "tip_y", "tip_angle", "wrist_angle", "port_arc_length",
+                   "port_force_over_ei", "residual"]
