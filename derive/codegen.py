@@ -52,11 +52,13 @@ def _c_header_comment(prefix: str, specs, funcs, src_hash: str) -> str:
 
 
 def generate(out: Path = GENERATED, prefix: str = "flexjac_", specs=None, model_extra: bytes = b"",
-             model_name: str = "paper") -> dict:
+             model_name: str = "paper", model_meta: dict | None = None) -> dict:
     from derive import appendix, beam, forward, functions, inversion
 
     specs = specs if specs is not None else functions.catalogue()
-    facts = beam.check() + inversion.check() + forward.check()
+    from derive import effects
+
+    facts = beam.check() + inversion.check() + forward.check() + effects.check()
     src_hash = source_hash(model_extra)
     out.mkdir(parents=True, exist_ok=True)
     (out / "casadi").mkdir(exist_ok=True)
@@ -98,6 +100,7 @@ def generate(out: Path = GENERATED, prefix: str = "flexjac_", specs=None, model_
         "functions": [],
         "newton_steps_eq18": forward.NEWTON_STEPS,
         "facts": facts,
+        "model_meta": model_meta or {},
     }
     for spec, f in zip(specs, funcs):
         manifest["functions"].append({
@@ -111,6 +114,10 @@ def generate(out: Path = GENERATED, prefix: str = "flexjac_", specs=None, model_
     for path in sorted(p for p in out.rglob("*") if p.is_file() and p.name != "manifest.json"):
         manifest["files"][str(path.relative_to(out))] = file_hash(path)
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    if model_name == "paper":
+        from derive import simd  # the SIMD batch loop: c/flexjac_batch.{c,h}, manifest "batch"
+
+        simd.write(out, manifest)
     return manifest
 
 

@@ -149,8 +149,9 @@ def equilibrium(clamp: bool, p_w, theta_w, p_p, length, force_mode: str, force, 
     force_mode "tip": ``force`` is the world tip force over kappa EI (2-vector,
     1/m^2), F_t = force . n.  force_mode "port": ``force`` is F_p/(kappa EI)
     (held fixed, as the paper does for the Jacobian).  q_over_ei: q/(kappa EI);
-    compliance_ei: kappa EI / k (m^3... per unit of F_p/(kappa EI): displacement =
-    c * compliance_ei).  Unknowns (a, phi) when pinned, (a, F_p) when clamped.
+    compliance_ei: kappa EI / k, so that the port moves by c * compliance_ei (m).
+    Unknowns: (a, phi) when pinned; when clamped (a, F_p/(kappa EI)) for a given tip
+    force and (a, F_t/(kappa EI)) for a given port force.
     """
     y_fn, dy_fn = _shape_functions(clamp)
     delta = p_p - p_w
@@ -163,8 +164,10 @@ def equilibrium(clamp: bool, p_w, theta_w, p_p, length, force_mode: str, force, 
         t, n = frame(angle)
         ct_ = ca.dot(force, n) if force_mode == "tip" else 0
         w_ = -q_over_ei * ca.cos(angle)
-        if clamp:
+        if clamp:  # unknown v: F_p/(kappa EI) for a given tip force, else F_t/(kappa EI)
             c_ = v if force_mode == "tip" else force
+            if force_mode == "port":
+                ct_ = v
         else:
             c_ = (ct_ * length + w_ * length**2 / 2) / a_ if force_mode == "tip" else force
             if force_mode == "port":  # F_t follows from the moment balance
@@ -187,7 +190,7 @@ def equilibrium(clamp: bool, p_w, theta_w, p_p, length, force_mode: str, force, 
         return ca.substitute([r_sym, J_sym], [u_sym], [u])
     if clamp:
         t0, _ = frame(theta_w)
-        u = ca.vertcat(ca.dot(delta, t0), force if force_mode == "port" else 0)
+        u = ca.vertcat(ca.dot(delta, t0), 0)
     else:
         u = ca.vertcat(d, ca.atan2(delta[1], delta[0]))
     for _ in range(steps):  # unrolled Newton on the 2x2 equilibrium

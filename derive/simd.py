@@ -295,7 +295,7 @@ def render(src_hash: str, stamp: str, identities: bool = True) -> tuple[str, str
     """(C source, header, Kernel) as :func:`write` would write them."""
     k = build(identities)
     banner = _banner(stamp, src_hash, k)
-    guard = "FLEXJAC_BATCH_H"
+    guard = "FLEXJAC_BATCH_H_INCLUDED"
     h = (banner + f"#ifndef {guard}\n#define {guard}\n\n#ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n"
          f"#define FLEXJAC_BATCH_FLEXION {FLEXION}\n"
          f"#define FLEXJAC_BATCH_NO_PORT_STRAIGHT {NO_PORT_STRAIGHT}\n"

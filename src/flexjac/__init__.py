@@ -8,6 +8,7 @@ leading axis N; SI units; one planar world frame.  See :mod:`flexjac.model`.
 
 from __future__ import annotations
 
+from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
 from flexjac._errors import FlexionError, StaleBuildError
 from flexjac._results import Estimate, FlexionInfo, ForwardResult
 from flexjac.model import BENDING_TOL, Model
@@ -30,16 +31,17 @@ def paper_model() -> Model:
     return _PAPER
 
 
-def load_model(path) -> Model:
-    """A model written by `make regenerate MODEL=...`: a folder, or its model.toml's output."""
+def load_model(path, *, backend: str | None = None):
+    """The model a `make regenerate MODEL=DIR/model.toml` wrote: give the model.toml or its
+    generated/ folder.  Returns an EffectModel (the Model API plus ``predict``)."""
     from pathlib import Path
+
+    from flexjac.effects_model import EffectModel, generated_folder_for
 
     path = Path(path)
     if path.suffix == ".toml":
-        from flexjac.effects_model import generated_folder_for
-
         path = generated_folder_for(path)
-    return Model(path)
+    return EffectModel(path, backend=backend)
 
 
 def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_info=False,
@@ -49,7 +51,8 @@ def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_inf
     fast = model._fast
     if fast is not None and not return_info:
         try:
-            return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
+            if len(wrist_pose) < _BATCH_MIN_ROWS:  # larger batches: Model's SIMD dispatch
+                return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
         except TypeError:
             pass
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,

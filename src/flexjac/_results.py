@@ -9,9 +9,9 @@ import numpy as np
 
 # Path codes of flexion_jacobian, shared with csrc/flexjac_ext.c (a test holds them equal).
 FLEXION, HINT_STRAIGHT, HINT_OUTSIDE, HINT_NONFINITE = 0, 1, 2, 3
-NO_PORT_STRAIGHT, NO_PORT_OUTSIDE, NO_PORT_NONFINITE, HINT_AT_WRIST = 4, 5, 6, 7
+NO_PORT_STRAIGHT, NO_PORT_OUTSIDE, NO_PORT_NONFINITE, HINT_AT_WRIST, NEEDS_PORT = 4, 5, 6, 7, 8
 PATH_NAMES = ("flexion", "port_hint", "port_hint", "port_hint", "invalid", "invalid", "invalid",
-              "invalid")
+              "invalid", "invalid")
 PATH_REASONS = (
     "flexion model: port located from the endpoint poses",
     "straight shaft (|slope difference| <= bending_tol): lever about port_hint",
@@ -21,6 +21,7 @@ PATH_REASONS = (
     "port estimate outside the shaft (a not in (0, L)); pass port_hint",
     "flexion Jacobian not finite (deflection beyond the model); pass port_hint",
     "port_hint coincides with the wrist: no lever Jacobian",
+    "this model (clamped wrist) cannot locate the port from the poses; pass port_hint",
 )
 
 

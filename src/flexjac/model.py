@@ -15,8 +15,10 @@ from pathlib import Path
 import numpy as np
 
 from flexjac import _backend
+from flexjac import _batch_build as _batch
 from flexjac import _results as R
 from flexjac import _validate as V
+from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
 from flexjac._errors import FlexionError
 
 #: Default straight-shaft tolerance on |y_m'(L) - y_m'(0)| (dimensionless).
@@ -56,6 +58,10 @@ class Model:
         fast = self._fast
         if fast is not None and not return_info:
             try:
+                if len(wrist_pose) >= _BATCH_MIN_ROWS:  # a large batch: the SIMD loop
+                    J = _batch.flexion(self, wrist_pose, tip_pose, length, port_hint, bending_tol)
+                    if J is not None:
+                        return J
                 return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
             except TypeError:
                 pass  # not float64 arrays: validate and convert below
@@ -74,11 +80,14 @@ class Model:
                 hint = hint[0]  # one port for every configuration
         codes = np.empty(n, dtype=np.int32)
         est = np.empty((n, 7))
-        if fast is not None:
+        J = None
+        if fast is not None and batched and n >= _BATCH_MIN_ROWS:  # a large batch: the SIMD loop
+            J = _batch.flexion_into(self, wrist, tip, length, hint, bending_tol, codes, est)
+        if J is None and fast is not None:
             arg = (lambda x: x) if batched else (lambda x: x[0])
             J = fast(arg(wrist), arg(tip), length, hint, bending_tol, codes, est)
             J = J.reshape(n, 2, 2)
-        else:
+        elif J is None:
             J = self._flexion_numpy(wrist, tip, length, hint, bending_tol, codes, est)
         if not return_info:
             bad = np.flatnonzero(codes >= R.NO_PORT_STRAIGHT)
@@ -96,7 +105,14 @@ class Model:
             i = int(np.argmax(chord <= 1e-12 * length))
             raise ValueError(f"wrist_pose and tip_pose coincide at row {i}: the chord angle "
                              "(eq. 9) is undefined")
-        out = self.backend.evaluate("flexion_jacobian", [wrist, tip, np.array([[length]])], n)
+        ins = [wrist, tip, np.array([[length]])]
+        if len(self.backend._index["flexion_jacobian"]["inputs"]) == 4:  # clamped: port given
+            if hint is None:
+                codes[:] = R.NEEDS_PORT
+                est[:] = np.nan
+                return np.full((n, 2, 2), np.nan)
+            ins.append(np.ascontiguousarray(np.broadcast_to(np.atleast_2d(hint), (n, 2))))
+        out = self.backend.evaluate("flexion_jacobian", ins, n)
         est[:] = out[:, 4:11]
         J = out[:, :4].copy()
         a, sd = out[:, 4], out[:, 10]

@@ -44,7 +44,11 @@ static const entry_t TABLE[] = {LIST(ENTRY)};
 /* Path codes, mirrored in flexjac/_paths.py. */
 enum { PATH_FLEXION = 0, PATH_HINT_STRAIGHT = 1, PATH_HINT_OUTSIDE = 2, PATH_HINT_NONFINITE = 3,
        PATH_NO_PORT_STRAIGHT = 4, PATH_NO_PORT_OUTSIDE = 5, PATH_NO_PORT_NONFINITE = 6,
-       PATH_HINT_AT_WRIST = 7 };
+       PATH_HINT_AT_WRIST = 7, PATH_NEEDS_PORT = 8 };
+#define N_PATHS 9
+/* A model whose pipeline takes the port as a 4th input (clamped wrist: the poses
+ * cannot locate the port) gets it from port_hint. */
+#define PIPE_SZ_ARG CAT(FN(flexion_jacobian), _SZ_ARG)
 static const char *PATH_REASON[] = {
     "flexion model: port located from the endpoint poses",
     "straight shaft (|slope difference| <= bending_tol): lever about port_hint",
@@ -53,7 +57,8 @@ static const char *PATH_REASON[] = {
     "straight shaft (|slope difference| <= bending_tol): the poses cannot locate the port; pass port_hint",
     "port estimate outside the shaft (a not in (0, L)); pass port_hint",
     "flexion Jacobian not finite (deflection beyond the model); pass port_hint",
-    "port_hint coincides with the wrist: no lever Jacobian"};
+    "port_hint coincides with the wrist: no lever Jacobian",
+    "this model (clamped wrist) cannot locate the port from the poses; pass port_hint"};
 
 static PyObject *FlexionError;
 
@@ -95,10 +100,28 @@ static int check_finite(PyObject *o, const char *arg, int width) {
 static int pipeline_one(const double *wrist, const double *tip, double length, const double *hint,
                         double tol, double *J, double *est) {
     double out[11];
-    const casadi_real *arg[3] = {wrist, tip, &length};
     casadi_real *res[1] = {out};
+#if PIPE_SZ_ARG == 4
+    if (!hint) {
+        J[0] = J[1] = J[2] = J[3] = NAN;
+        for (int k = 0; k < 7; ++k) est[k] = NAN;
+        return PATH_NEEDS_PORT;
+    }
+    const casadi_real *arg[4] = {wrist, tip, &length, hint};
     FN(flexion_jacobian)(arg, res, 0, 0, 0);
     memcpy(est, out + 4, 7 * sizeof(double));
+    int ok = isfinite(out[0]) && isfinite(out[1]) && isfinite(out[2]) && isfinite(out[3]);
+    if (ok && out[4] > 0.0 && out[4] < length) {
+        memcpy(J, out, 4 * sizeof(double));
+        return PATH_FLEXION;
+    }
+    J[0] = J[1] = J[2] = J[3] = NAN;
+    return ok ? PATH_NO_PORT_OUTSIDE : PATH_NO_PORT_NONFINITE;
+#else
+    const casadi_real *arg[3] = {wrist, tip, &length};
+    FN(flexion_jacobian)(arg, res, 0, 0, 0);
+    memcpy(est, out + 4, 7 * sizeof(double));
+#endif
     double a = out[4], slope_difference = out[10];
     int finite = isfinite(out[0]) && isfinite(out[1]) && isfinite(out[2]) && isfinite(out[3]);
     int code;
@@ -398,8 +421,8 @@ PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_MODULE)(void) {
     if (!FlexionError) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_SOURCE_HASH);
     PyModule_AddStringConstant(m, "prefix", STR(FLEXJAC_PREFIX));
-    PyObject *reasons = PyTuple_New(8);
-    for (int i = 0; i < 8; ++i) PyTuple_SET_ITEM(reasons, i, PyUnicode_FromString(PATH_REASON[i]));
+    PyObject *reasons = PyTuple_New(N_PATHS);
+    for (int i = 0; i < N_PATHS; ++i) PyTuple_SET_ITEM(reasons, i, PyUnicode_FromString(PATH_REASON[i]));
     PyModule_AddObject(m, "path_reasons", reasons);
     return m;
 }

@@ -1,0 +1,245 @@
+"""The SIMD batch loop: compile generated/c/flexjac_batch.c into its own extension, and
+send large batches of :meth:`flexjac.Model.flexion_jacobian` through it.
+
+The loop (written by ``derive/simd.py``) is compiled with ``-O3 -ffast-math -fopenmp
+-march=native`` and linked with glibc's vector math (``-lmvec``); the binding
+(``csrc/flexjac_batch_ext.c``) is compiled without -ffast-math and checks the
+inputs before the loop sees them.  The two are linked with a plain ``-shared``: a
+link with -ffast-math would add gcc's crtfastmath.o, which switches the whole
+process to flush-denormals-to-zero when the library loads.
+
+The build is cached like the scalar extension's (``flexjac._build.cache_dir``),
+keyed on the generated loop's hash, the binding source, every flag, the compiler
+and its version, the CPU that ``-march=native`` resolves to, Python and NumPy.
+
+Dispatch: batches of at least :data:`MIN_ROWS` configurations go through the loop;
+every row it flags (status not 0: straight shaft, port outside (0, L), J not
+finite, or within rounding of one of those thresholds) is evaluated again by the
+checked scalar path, which also applies the port_hint lever.  The result is the
+scalar path's (same codes, same errors), with the J of the other rows from the
+fast loop (agreeing with the scalar path to about 1e-13 relative on bent
+configurations).  Set ``FLEXJAC_BATCH=0`` to turn the loop off.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.machinery
+import importlib.util
+import os
+import platform
+import subprocess
+import sys
+import sysconfig
+import tempfile
+import threading
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from flexjac import _results as R
+from flexjac._build import CompilerUnavailable, cache_dir, find_compiler
+from flexjac._errors import FlexionError, StaleBuildError
+
+BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_batch_ext.c"
+#: Flags of the generated loop (the only code built with -ffast-math).
+KERNEL_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-march=native", "-mprefer-vector-width=512",
+                "-fPIC")
+#: Flags of the binding: no -ffast-math, so that its isfinite() checks hold.
+BINDING_FLAGS = ("-O3", "-march=native", "-fPIC", "-fno-strict-aliasing", "-Wall",
+                 "-Wno-unused-function")
+LINK_FLAGS = ("-shared",)
+LIBS = ("-lmvec", "-lm")
+#: Batches of at least this many rows use the loop (below it the scalar path is as fast).
+MIN_ROWS = 64
+
+_UNSET = object()
+_LOCK = threading.Lock()
+_WARNED: set[str] = set()
+
+
+def _native_target(compiler: str) -> str:
+    """What -march=native means here: the CPU model and flags, and gcc's resolution of it."""
+    cpu = ""
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith(("model name", "flags")):
+                    cpu += line
+                if line.strip() == "":
+                    break
+    except OSError:
+        cpu = platform.processor()
+    try:
+        proc = subprocess.run([*compiler.split(), "-march=native", "-Q", "--help=target"],
+                              capture_output=True, text=True, timeout=30)
+        resolved = "".join(ln for ln in proc.stdout.splitlines(True) if "-march=" in ln)
+    except (OSError, subprocess.SubprocessError):
+        resolved = ""
+    return cpu + resolved
+
+
+def _compiler_version(compiler: str) -> str:
+    try:
+        return subprocess.run([*compiler.split(), "--version"], capture_output=True, text=True,
+                              timeout=30).stdout.splitlines()[0]
+    except (OSError, subprocess.SubprocessError, IndexError):
+        return ""
+
+
+def build_key(c_source: Path, source_hash: str, compiler: str) -> str:
+    """Hash of everything that determines the binary (see the module docstring)."""
+    h = hashlib.sha256()
+    for part in (source_hash, compiler, _compiler_version(compiler), " ".join(KERNEL_FLAGS),
+                 " ".join(BINDING_FLAGS), " ".join(LINK_FLAGS), " ".join(LIBS),
+                 _native_target(compiler), sys.version, np.__version__,
+                 sysconfig.get_config_var("EXT_SUFFIX") or ""):
+        h.update(part.encode() + b"\0")
+    h.update(BINDING.read_bytes())
+    h.update(c_source.with_suffix(".h").read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _run(cmd: list[str], compiler: str) -> None:
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+    except OSError as exc:
+        raise CompilerUnavailable(f"{compiler} could not run: {exc}") from exc
+    if proc.returncode != 0:
+        raise CompilerUnavailable(f"{compiler} failed:\n{' '.join(cmd)}\n{proc.stderr[-2000:]}")
+
+
+def build(c_source: Path, source_hash: str, *, progress=None):
+    """The loaded batch extension for ``c_source`` (compiled on first use, then cached).
+
+    ``source_hash`` is the manifest's sha256 of ``c_source``; a file that does not
+    match it is refused (StaleBuildError), as for the scalar extension.
+    """
+    c_source = Path(c_source)
+    if hashlib.sha256(c_source.read_bytes()).hexdigest() != source_hash:
+        raise StaleBuildError(f"{c_source} does not match its manifest hash: regenerate "
+                              "(`make regenerate`) instead of editing generated files")
+    compiler = find_compiler()
+    key = build_key(c_source, source_hash, compiler)
+    module = f"_flexjac_batch_{key}"
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    target = cache_dir() / f"{module}{suffix}"
+    if not target.exists():
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if progress:
+            progress(f"flexjac: compiling {c_source.name} ({compiler}, SIMD) -> {target}")
+        with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
+            tmp = Path(tmp)
+            flags = " ".join(KERNEL_FLAGS)
+            _run([*compiler.split(), *KERNEL_FLAGS, "-c", str(c_source), f"-I{c_source.parent}",
+                  "-o", str(tmp / "kernel.o")], compiler)
+            _run([*compiler.split(), *BINDING_FLAGS, "-c", str(BINDING),
+                  f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}",
+                  f"-DFLEXJAC_BATCH_H=\"{c_source.with_suffix('.h')}\"",
+                  f"-DFLEXJAC_BATCH_MODULE={module}",
+                  f"-DFLEXJAC_BATCH_SOURCE_HASH=\"{source_hash}\"",
+                  f"-DFLEXJAC_BATCH_FLAGS=\"{flags}\"", "-o", str(tmp / "binding.o")], compiler)
+            _run([*compiler.split(), *LINK_FLAGS, str(tmp / "kernel.o"), str(tmp / "binding.o"),
+                  "-o", str(tmp / target.name), *LIBS], compiler)
+            os.replace(tmp / target.name, target)  # atomic for concurrent builders
+    loader = importlib.machinery.ExtensionFileLoader(module, str(target))
+    spec = importlib.util.spec_from_file_location(module, str(target), loader=loader)
+    ext = importlib.util.module_from_spec(spec)
+    loader.exec_module(ext)
+    if ext.source_hash != source_hash:
+        raise StaleBuildError(f"{target} was built from other sources than the manifest names")
+    return ext
+
+
+def load(backend):
+    """The batch extension of a compiled backend, or None (CasADi backend, no "batch"
+    entry in the manifest, FLEXJAC_BATCH=0, or no compiler that builds it)."""
+    if backend.kind != "compiled" or os.environ.get("FLEXJAC_BATCH", "1") == "0":
+        return None
+    entry = backend.manifest.get("batch")
+    if not entry:
+        return None
+    c_source = (Path(backend.folder) / entry["c_source"]).resolve()
+    try:
+        return build(c_source, backend.manifest["files"][entry["c_source"]],
+                     progress=lambda msg: print(msg, file=sys.stderr))
+    except CompilerUnavailable as exc:
+        msg = str(exc).splitlines()[0]
+        if msg not in _WARNED:
+            _WARNED.add(msg)
+            warnings.warn(f"flexjac: SIMD batch loop unavailable ({msg}); batches use the scalar "
+                          "path", RuntimeWarning, stacklevel=3)
+        return None
+
+
+def kernel_for(model):
+    """The model's batch extension (loaded once, thread-safely), or None."""
+    ext = getattr(model, "_batch_kernel", _UNSET)
+    if ext is _UNSET:
+        with _LOCK:
+            ext = getattr(model, "_batch_kernel", _UNSET)
+            if ext is _UNSET:
+                ext = load(model.backend)
+                model._batch_kernel = ext
+    return ext
+
+
+def _hint_usable(hint, n: int) -> bool:
+    """port_hint as the scalar path takes it without conversion: float64 (2,) or (N, 2), finite."""
+    if hint is None:
+        return True
+    if not (isinstance(hint, np.ndarray) and hint.dtype == np.float64 and hint.flags.c_contiguous
+            and hint.shape in ((2,), (n, 2))):
+        return False
+    return bool(np.isfinite(hint).all())
+
+
+def _recheck(fast, wrist, tip, length, hint, tol, J, rows, codes, est) -> np.ndarray:
+    """Re-evaluate ``rows`` with the checked scalar path; returns their codes."""
+    sub_hint = hint if hint is None or hint.ndim == 1 else np.ascontiguousarray(hint[rows])
+    sub_codes = np.empty(len(rows), dtype=np.int32)
+    sub_est = np.empty((len(rows), 7))
+    sub_J = fast(np.ascontiguousarray(wrist[rows]), np.ascontiguousarray(tip[rows]), length,
+                 sub_hint, tol, sub_codes, sub_est)
+    J[rows] = sub_J.reshape(len(rows), 2, 2)
+    if codes is not None:
+        codes[rows] = sub_codes
+    if est is not None:
+        est[rows] = sub_est
+    return sub_codes
+
+
+def flexion(model, wrist, tip, length, hint, tol):
+    """J (N, 2, 2) of a batch through the loop, raising FlexionError as the scalar path
+    does; or None when the call is one for the checked path (any input the loop does
+    not take as given: other types or shapes, non-finite values, coinciding poses)."""
+    ext = kernel_for(model)
+    if ext is None or not _hint_usable(hint, len(wrist)):
+        return None
+    res = ext.flexion_jacobian(wrist, tip, length, tol, None, None)
+    if res is None:
+        return None
+    J, rows = res
+    if rows.size:
+        codes = _recheck(model._fast, wrist, tip, length, hint, tol, J, rows, None, None)
+        bad = codes >= R.NO_PORT_STRAIGHT
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise FlexionError(f"configuration {rows[i]}: {R.PATH_REASONS[codes[i]]}")
+    return J
+
+
+def flexion_into(model, wrist, tip, length, hint, tol, codes, est):
+    """The same for validated arrays, filling ``codes`` (N,) and ``est`` (N, 7) as the
+    scalar path does; returns J (N, 2, 2), or None when the loop is unavailable."""
+    ext = kernel_for(model)
+    if ext is None:
+        return None
+    res = ext.flexion_jacobian(wrist, tip, length, tol, codes, est)
+    if res is None:
+        return None
+    J, rows = res
+    if rows.size:
+        _recheck(model._fast, wrist, tip, length, hint, tol, J, rows, codes, est)
+    return J

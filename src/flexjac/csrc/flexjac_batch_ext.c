@@ -1,0 +1,230 @@
+/* flexjac's batch runtime: a CPython binding over generated/c/flexjac_batch.c, the
+ * structure-of-arrays loop of the paper's pipeline that gcc vectorizes.
+ *
+ * Built by flexjac/_batch_build.py as two objects linked into one extension:
+ *   - the generated loop, compiled with -O3 -ffast-math -fopenmp -march=native (libmvec);
+ *   - this file, compiled WITHOUT -ffast-math, so that its checks of the inputs
+ *     (finite values, wrist and tip apart) mean what they say.  -ffast-math assumes
+ *     that no value is NaN or Inf; the loop is therefore only given inputs checked here.
+ *   -DFLEXJAC_BATCH_H="path/to/generated/c/flexjac_batch.h"
+ *   -DFLEXJAC_BATCH_MODULE=_flexjac_batch_<hash>        (module name, unique per build)
+ *   -DFLEXJAC_BATCH_SOURCE_HASH="sha256 of the generated loop" (checked against the manifest)
+ *   -DFLEXJAC_BATCH_FLAGS="the loop's compiler flags"   (reported by the module)
+ *
+ * The (N, 3) pose arrays are deinterleaved chunk by chunk (CHUNK rows, which stay in
+ * L1/L2) into stack scratch, the loop runs on the chunk, and the results are
+ * interleaved into the (N, 2, 2) output.  No mutable global state: re-entrant, and the
+ * GIL is released for the whole batch.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include FLEXJAC_BATCH_H
+
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+#define STR_(a) #a
+#define STR(a) STR_(a)
+
+#ifndef CHUNK
+#define CHUNK 512
+#endif
+#define N_EST FLEXJAC_BATCH_N_ESTIMATE
+#define EXP_MASK 0x7ff0000000000000ULL
+
+static int is_f64_c(PyObject *o) {
+    return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
+           PyArray_IS_C_CONTIGUOUS((PyArrayObject *)o);
+}
+
+/* rows of a C-contiguous float64 (N, width) array with N >= 1, else 0 */
+static Py_ssize_t rows_2d(PyObject *o, int width) {
+    if (!is_f64_c(o)) return 0;
+    PyArrayObject *a = (PyArrayObject *)o;
+    if (PyArray_NDIM(a) != 2 || PyArray_DIMS(a)[1] != width) return 0;
+    return PyArray_DIMS(a)[0];
+}
+
+/* a number, or NAN (and no exception) when it is not one */
+static double number(PyObject *o) {
+    double v = PyFloat_AsDouble(o);
+    if (v == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        return NAN;
+    }
+    return v;
+}
+
+typedef struct {
+    Py_ssize_t n, cap;
+    npy_intp *rows;
+} rowlist;
+
+static int rowlist_push(rowlist *r, npy_intp i) {
+    if (r->n == r->cap) {
+        Py_ssize_t cap = r->cap ? 2 * r->cap : 64;
+        npy_intp *p = (npy_intp *)realloc(r->rows, (size_t)cap * sizeof(npy_intp));
+        if (!p) return -1;
+        r->rows = p;
+        r->cap = cap;
+    }
+    r->rows[r->n++] = i;
+    return 0;
+}
+
+/* Deinterleave rows [off, off + m) of the (N, 3) poses into the six scratch arrays.
+ * Returns nonzero when a value is not finite or wrist and tip (nearly) coincide:
+ * those calls are left to the checked scalar path, which raises the canonical error. */
+static int load_chunk(const double *w, const double *t, Py_ssize_t off, Py_ssize_t m, double thr2,
+                      double (*s)[CHUNK]) {
+    uint64_t bad = 0;
+    int near = 0;
+    for (Py_ssize_t k = 0; k < m; ++k) {
+        const double *wk = w + 3 * (off + k), *tk = t + 3 * (off + k);
+        double v[6] = {wk[0], wk[1], wk[2], tk[0], tk[1], tk[2]};
+        for (int c = 0; c < 6; ++c) {
+            uint64_t u;
+            memcpy(&u, &v[c], sizeof u);
+            bad |= (uint64_t)((u & EXP_MASK) == EXP_MASK);
+            s[c][k] = v[c];
+        }
+        const double dx = v[3] - v[0], dy = v[4] - v[1];
+        near |= dx * dx + dy * dy <= thr2;
+    }
+    return bad || near;
+}
+
+/* flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate) -> (J, flagged) or None
+ *
+ * wrist, tip: C-contiguous float64 (N, 3), N >= 1.  codes: None or int32 (N,) to receive
+ * the loop's status per row; estimate: None or float64 (N, 7) to receive the estimate.
+ * Returns J (N, 2, 2) and the int64 indices of the rows whose status is not 0 (their J
+ * is NaN: the caller re-evaluates them with the checked scalar path).  Returns None,
+ * having computed nothing usable, for anything it does not take (other types or
+ * shapes, a non-finite value, wrist and tip within rounding of coinciding): the
+ * caller then runs the checked path, which accepts or rejects with its own messages. */
+static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 6) {
+        PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 6 arguments");
+        return NULL;
+    }
+    Py_ssize_t n = rows_2d(args[0], 3);
+    if (n < 1 || rows_2d(args[1], 3) != n) Py_RETURN_NONE;
+    const double length = number(args[2]), tol = number(args[3]);
+    if (!(length > 0.0) || !isfinite(length) || !(tol >= 0.0) || !isfinite(tol)) Py_RETURN_NONE;
+    int *codes = NULL;
+    double *est = NULL;
+    if (args[4] != Py_None) {
+        PyArrayObject *c = (PyArrayObject *)args[4];
+        if (!PyArray_Check(args[4]) || PyArray_TYPE(c) != NPY_INT32 || PyArray_SIZE(c) != n ||
+            !PyArray_IS_C_CONTIGUOUS(c)) {
+            PyErr_SetString(PyExc_TypeError, "codes: expected a contiguous int32 array of N entries");
+            return NULL;
+        }
+        codes = (int *)PyArray_DATA(c);
+    }
+    if (args[5] != Py_None) {
+        if (!is_f64_c(args[5]) || PyArray_SIZE((PyArrayObject *)args[5]) != N_EST * n) {
+            PyErr_SetString(PyExc_TypeError, "estimate: expected a contiguous float64 (N, 7) array");
+            return NULL;
+        }
+        est = (double *)PyArray_DATA((PyArrayObject *)args[5]);
+    }
+    npy_intp dims[3] = {n, 2, 2};
+    PyObject *J = PyArray_SimpleNew(3, dims, NPY_DOUBLE);
+    if (!J) return NULL;
+    const double *w = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
+    const double *t = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
+    double *jd = (double *)PyArray_DATA((PyArrayObject *)J);
+    /* the scalar path refuses hypot(dx, dy) <= 1e-12 L; anything near that goes back to it */
+    const double thr = 1e-12 * length * (1.0 + 1e-6), thr2 = thr * thr;
+    rowlist flagged = {0, 0, NULL};
+    int refused = 0, nomem = 0;
+    Py_BEGIN_ALLOW_THREADS
+    double s[6 + 4 + N_EST][CHUNK];
+    int st_local[CHUNK];
+    for (Py_ssize_t off = 0; off < n && !refused && !nomem; off += CHUNK) {
+        const Py_ssize_t m = n - off < CHUNK ? n - off : CHUNK;
+        if (load_chunk(w, t, off, m, thr2, s)) {
+            refused = 1;
+            break;
+        }
+        int *st = codes ? codes + off : st_local;
+        if (est)
+            flexjac_batch_flexion_jacobian_info(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol,
+                                                s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
+                                                s[14], s[15], s[16], st);
+        else
+            flexjac_batch_flexion_jacobian(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol, s[6],
+                                           s[7], s[8], s[9], st);
+        double *jo = jd + 4 * off;
+        for (Py_ssize_t k = 0; k < m; ++k) {
+            jo[4 * k] = s[6][k];
+            jo[4 * k + 1] = s[7][k];
+            jo[4 * k + 2] = s[8][k];
+            jo[4 * k + 3] = s[9][k];
+        }
+        if (est) {
+            double *eo = est + N_EST * off;
+            for (Py_ssize_t k = 0; k < m; ++k)
+                for (int c = 0; c < N_EST; ++c) eo[N_EST * k + c] = s[10 + c][k];
+        }
+        int any = 0;
+        for (Py_ssize_t k = 0; k < m; ++k) any |= st[k];
+        if (any) {
+            for (Py_ssize_t k = 0; k < m; ++k) {
+                if (st[k] == FLEXJAC_BATCH_FLEXION) continue;
+                jo[4 * k] = jo[4 * k + 1] = jo[4 * k + 2] = jo[4 * k + 3] = NAN;
+                if (rowlist_push(&flagged, off + k)) {
+                    nomem = 1;
+                    break;
+                }
+            }
+        }
+    }
+    Py_END_ALLOW_THREADS
+    if (refused || nomem) {
+        free(flagged.rows);
+        Py_DECREF(J);
+        if (nomem) return PyErr_NoMemory();
+        Py_RETURN_NONE;
+    }
+    npy_intp nf = flagged.n;
+    PyObject *rows = PyArray_SimpleNew(1, &nf, NPY_INTP);
+    if (!rows) {
+        free(flagged.rows);
+        Py_DECREF(J);
+        return NULL;
+    }
+    if (nf) memcpy(PyArray_DATA((PyArrayObject *)rows), flagged.rows, (size_t)nf * sizeof(npy_intp));
+    free(flagged.rows);
+    return Py_BuildValue("(NN)", J, rows);
+}
+
+static PyMethodDef METHODS[] = {
+    {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL,
+     "flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate) -> (J, flagged) or None"},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, STR(FLEXJAC_BATCH_MODULE), NULL, -1, METHODS};
+
+PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_BATCH_MODULE)(void) {
+    import_array();
+    PyObject *m = PyModule_Create(&MODULE);
+    if (!m) return NULL;
+    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_BATCH_SOURCE_HASH);
+    PyModule_AddStringConstant(m, "flags", FLEXJAC_BATCH_FLAGS);
+    PyModule_AddIntConstant(m, "chunk", CHUNK);
+    PyModule_AddIntConstant(m, "n_estimate", N_EST);
+    PyModule_AddIntConstant(m, "FLEXION", FLEXJAC_BATCH_FLEXION);
+    PyModule_AddIntConstant(m, "NO_PORT_STRAIGHT", FLEXJAC_BATCH_NO_PORT_STRAIGHT);
+    PyModule_AddIntConstant(m, "NO_PORT_OUTSIDE", FLEXJAC_BATCH_NO_PORT_OUTSIDE);
+    PyModule_AddIntConstant(m, "NO_PORT_NONFINITE", FLEXJAC_BATCH_NO_PORT_NONFINITE);
+    return m;
+}
