@@ -187,10 +187,16 @@ With phi = psi (the wrist-to-port angle) and
     (temp1 - temp2)/temp3  ->  minus the same
 
 (temp1 = 3 L y_m(a) and temp2 = (2a - L) temp1 as printed) the appendix
-agrees with the derivation to {m['corrected_vs_derived']:.3g}; the corrected
-ratio equals the derived d(gamma)/da * (da/dd) / d symbolically
-({m['corrected_ratio_is_derived_symbolically']}). Every term of it is m^4
-over m^4 * m^2 per metre, i.e. 1/m^2 as the direction terms.
+agrees with the derivation to {m['corrected_vs_derived']:.3g}, and SymPy proves the
+corrected ratio identical to the derived d(gamma)/da * (da/dd) / d (eq. 18 differentiated
+implicitly, F_p/EI fixed). Its units are consistent: the numerator is m^4, the
+denominator m^4 * m^2, so the ratio is 1/m^2 like the direction terms dX/L_meas^2.
+
+## Also noted
+- Eq. (17) as printed omits the wrist offset; the lever tip is
+  p_t = p_w + L (p_p - p_w)/|p_p - p_w| (derive/jacobian.py).
+- Tan^-1 in eqs. (7) and (9) is implemented quadrant-safe (atan2).
+- `tests/test_appendix.py` holds the same facts.
 """
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)

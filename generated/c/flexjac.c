@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 74a0fa13d40d573ce5268053dddc5ddcc46c2821cdbb6fee9d2fd82858600b65
+ * Source hash (sha256 of the derive/ sources): 681807a5d5796e72fa96d3a06830bf699ac10848cb2c3c35b5a00d7263ec79d8
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major

@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 74a0fa13d40d573ce5268053dddc5ddcc46c2821cdbb6fee9d2fd82858600b65
+ * Source hash (sha256 of the derive/ sources): 681807a5d5796e72fa96d3a06830bf699ac10848cb2c3c35b5a00d7263ec79d8
  * Written by derive/simd.py (SymPy 1.14.0): the paper's pipeline, eqs. (8)-(14)
  * then J_i of eq. (5), as structure-of-arrays loops for -O3 -ffast-math -fopenmp
  * -march=native, linked with -lmvec (glibc's vector math).
