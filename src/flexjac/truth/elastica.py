@@ -48,7 +48,7 @@ import numpy as np
 
 STEPS_PER_SEGMENT = 48
 _TOL = 1e-11  # max scaled residual (positions / L, forces / F_scale, moment / (F_scale L))
-_MAX_NEWTON = 40
+_MAX_NEWTON = 25
 
 
 class ElasticaError(ValueError):
@@ -81,6 +81,7 @@ class ElasticaBatch:
     shape_x: np.ndarray
     shape_y: np.ndarray
     shape_theta: np.ndarray
+    port_index: int  # shape node at s = a
 
 
 @dataclass(frozen=True)
@@ -102,6 +103,7 @@ class ElasticaSolution:
     shape_x: np.ndarray  # (K,)
     shape_y: np.ndarray  # (K,)
     shape_theta: np.ndarray  # (K,)
+    port_index: int  # shape node at s = a: shape_s[port_index] == a
 
     def shape(self, s: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
         """Positions (x(s), y(s)) [m] at arc lengths ``s`` in [0, L] (cubic Hermite)."""
@@ -229,7 +231,7 @@ def _newton(u, p, steps, max_iter=_MAX_NEWTON):
         old = np.sum(ra**2, axis=1)
         todo = np.ones(k, dtype=bool)
         new_u, new_r = ua.copy(), ra.copy()
-        for _ in range(12):
+        for _ in range(8):
             idx = np.flatnonzero(todo)
             trial = ua[idx] + alpha[idx, None] * step[idx]
             la = pa["L"][idx]
@@ -320,27 +322,31 @@ def solve_elastica_batch(
          "theta_clamp": np.where(clamp, theta_clamp, 0.0),
          "f_scale": np.hypot(*force.T) + np.abs(q) * length + 1e-6 * ei_eff / length**2}
     u, res, ok = _newton(_initial_guess(p), p, steps)
-    for i in np.flatnonzero(~ok):  # rare hard cases: adaptive load continuation
-        u[i], res[i], ok[i] = _continuation(_take(p, np.array([i])), steps)
+    hard = np.flatnonzero(~ok)
+    if hard.size:  # rare hard cases: load continuation
+        u[hard], res[hard], ok[hard] = _continuation(_take(p, hard), steps)
     return _collect(u, res, ok, p, steps)
 
 
 def _continuation(p, steps):
-    """Ramp tip force and distributed load from 0 to 1 with adaptive increments."""
+    """Ramp tip force and distributed load from 0 to 1, adaptive increments per sample."""
+    n = len(p["L"])
     u = _initial_guess(p, 0.0)
-    lam, dlam = 0.0, 0.125
-    res, ok = _shoot(u, p, steps), np.array([False])
-    while dlam > 1e-4:
-        target = min(1.0, lam + dlam)
-        ps = dict(p, fx=p["fx"] * target, fy=p["fy"] * target, q=p["q"] * target)
-        u_new, res_new, ok_new = _newton(u, ps, steps, max_iter=15)
-        if ok_new[0]:
-            u, res, lam, dlam = u_new, res_new, target, dlam * 1.5
-            if lam >= 1.0:
-                return u[0], res[0], True
-        else:
-            dlam *= 0.5
-    return u[0], res[0], False
+    lam, dlam = np.zeros(n), np.full(n, 0.125)
+    done = np.zeros(n, dtype=bool)
+    for _ in range(60):
+        act = np.flatnonzero(~done & (dlam > 1.0 / 128))
+        if act.size == 0:
+            break
+        target = np.minimum(1.0, lam[act] + dlam[act])
+        pa = _take(p, act)
+        pa.update(fx=pa["fx"] * target, fy=pa["fy"] * target, q=pa["q"] * target)
+        u_new, _, ok = _newton(u[act], pa, steps, max_iter=12)
+        good, bad = act[ok], act[~ok]
+        u[good], lam[good], dlam[good] = u_new[ok], target[ok], dlam[good] * 1.5
+        dlam[bad] *= 0.25  # near a fold (no solution beyond): give up quickly
+        done[good[lam[good] >= 1.0]] = True
+    return u, _shoot(u, p, steps), done
 
 
 def _collect(u, res, ok, p, steps) -> ElasticaBatch:
@@ -348,14 +354,15 @@ def _collect(u, res, ok, p, steps) -> ElasticaBatch:
     _shoot(u, p, steps, record)
     s, x, y, th, m = (np.stack([r[i] * np.ones_like(u[:, 0]) for r in record], axis=1)
                       for i in range(5))
+    s[:, steps], s[:, -1] = u[:, 1], p["L"]  # exact node positions despite round-off
     fp = u[:, 2:4]
     n0 = np.stack([p["fx"] + fp[:, 0], p["fy"] + fp[:, 1] - p["q"] * p["L"]], axis=1)
     port_position = np.stack([p["xp"], p["yp"]], axis=1) - fp * p["inv_k"][:, None]
     return ElasticaBatch(
         x_t=x[:, -1], y_t=y[:, -1], theta_t=th[:, -1], theta_w=th[:, 0], a=u[:, 1],
         port_force=fp.copy(), port_position=port_position, wrist_force=-n0,
-        wrist_moment=-m[:, 0], converged=ok, max_residual=np.max(np.abs(res), axis=1),
-        shape_s=s, shape_x=x, shape_y=y, shape_theta=th)
+        wrist_moment=0.0 - m[:, 0], converged=ok, max_residual=np.max(np.abs(res), axis=1),
+        shape_s=s, shape_x=x, shape_y=y, shape_theta=th, port_index=steps)
 
 
 def solve_elastica(
@@ -397,4 +404,4 @@ def solve_elastica(
         wrist_force=batch.wrist_force[0], wrist_moment=float(batch.wrist_moment[0]),
         converged=bool(batch.converged[0]), max_residual=float(batch.max_residual[0]),
         shape_s=batch.shape_s[0], shape_x=batch.shape_x[0], shape_y=batch.shape_y[0],
-        shape_theta=batch.shape_theta[0])
+        shape_theta=batch.shape_theta[0], port_index=batch.port_index)

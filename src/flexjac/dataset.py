@@ -1,0 +1,354 @@
+"""Measurement datasets (shared/spec/dataset.md): load, validate, write.
+
+A dataset is ``NAME.csv`` (one header row, one row per static sample, SI
+units, one planar world frame) plus the sidecar ``NAME.json`` next to it.
+
+Error convention: every violation of the contract raises
+:class:`DatasetError` (a ``ValueError``) whose message starts with the
+offending file and, where it applies, ``row R, column 'NAME'``.  **Row R is
+the line number of the CSV file: the header is row 1, the first sample
+row 2** (blank lines are skipped but still counted; for a cell quoted over
+several lines it is the record's last line).  Errors in the overrides name
+the option (``--length``, ``--ei``); errors in the sidecar name its key.
+
+Angles: the contract accepts ``theta_w`` and ``theta_t`` in any 2*pi
+branch.  The loaded arrays are unwrapped: ``theta_w`` is shifted by a
+multiple of 2*pi to lie within pi of the wrist-to-tip chord angle
+``atan2(y_t - y_w, x_t - x_w)``, and ``theta_t`` to lie within pi of that
+``theta_w``.  The input files are only read, never modified.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+REQUIRED_COLUMNS = ("x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t",
+                    "x_p", "y_p", "fx_t", "fy_t")
+SPLIT_VALUES = ("train", "test")
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+_COINCIDE_REL = 1e-9  # wrist and tip coincide if closer than this times L
+
+
+class DatasetError(ValueError):
+    """A dataset that breaks the contract; the message names file, row, column."""
+
+
+@dataclass(frozen=True)
+class Dataset:
+    """A loaded dataset.  Every array has shape (N,); SI units, world frame.
+
+    Positions in m, angles in rad (unwrapped, see the module docstring),
+    tip force (fx_t, fy_t) in N acting on the tip.  ``sample`` holds the
+    ids (strings; "0".."N-1" if the file has no ``sample`` column),
+    ``split`` the 'train'/'test' labels or None.
+    """
+
+    x_w: np.ndarray
+    y_w: np.ndarray
+    theta_w: np.ndarray
+    x_t: np.ndarray
+    y_t: np.ndarray
+    theta_t: np.ndarray
+    x_p: np.ndarray
+    y_p: np.ndarray
+    fx_t: np.ndarray
+    fy_t: np.ndarray
+    sample: np.ndarray
+    split: np.ndarray | None
+    length_m: float
+    ei_n_m2: float
+    noise: dict[str, float] | None = None
+    description: str = ""
+    path: Path | None = None
+
+    def __len__(self) -> int:
+        return len(self.x_w)
+
+    @property
+    def n_samples(self) -> int:
+        """Number of samples N."""
+        return len(self.x_w)
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """The required columns by name (the arrays themselves, not copies)."""
+        return {name: getattr(self, name) for name in REQUIRED_COLUMNS}
+
+    def subset(self, indices: np.ndarray) -> Dataset:
+        """The samples at ``indices`` (same metadata)."""
+        idx = np.asarray(indices, dtype=np.intp)
+        arrays = {name: getattr(self, name)[idx] for name in (*REQUIRED_COLUMNS, "sample")}
+        split = None if self.split is None else self.split[idx]
+        return replace(self, split=split, **arrays)
+
+    def split_indices(self, seed: int = 0,
+                      test_fraction: float = 0.3) -> tuple[np.ndarray, np.ndarray]:
+        """(train_idx, test_idx), sorted integer arrays.
+
+        The file's ``split`` column if present (either part may then be
+        empty), else a reproducible random split: round(test_fraction * N)
+        test samples (at least 1 and at most N - 1 when N >= 2) drawn with
+        ``numpy.random.default_rng(seed)``.
+        """
+        n = self.n_samples
+        if self.split is not None:
+            return (np.flatnonzero(self.split == "train"), np.flatnonzero(self.split == "test"))
+        if not 0.0 <= test_fraction < 1.0:
+            raise ValueError(f"test_fraction must be in [0, 1), got {test_fraction}")
+        n_test = int(round(test_fraction * n))
+        if n >= 2:
+            n_test = min(max(n_test, 1), n - 1)
+        else:
+            n_test = 0
+        order = np.random.default_rng(seed).permutation(n)
+        return np.sort(order[n_test:]), np.sort(order[:n_test])
+
+
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    """Angle in [-pi, pi)."""
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
+def unwrap_angles(x_w, y_w, theta_w, x_t, y_t, theta_t) -> tuple[np.ndarray, np.ndarray]:
+    """(theta_w, theta_t) moved by multiples of 2 pi as described in the module docstring."""
+    chord = np.arctan2(np.asarray(y_t) - y_w, np.asarray(x_t) - x_w)
+    tw = chord + _wrap(np.asarray(theta_w, dtype=float) - chord)
+    tt = tw + _wrap(np.asarray(theta_t, dtype=float) - tw)
+    return tw, tt
+
+
+# ------------------------------------------------------------------ sidecar
+def _positive(value, where: str, unit: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise DatasetError(f"{where} must be a number ({unit}), got {value!r}")
+    if not math.isfinite(value) or value <= 0:
+        raise DatasetError(f"{where} must be a finite number > 0 ({unit}), got {value!r}")
+    return float(value)
+
+
+def _read_sidecar(csv_path: Path, length, ei):
+    """(length_m, ei_n_m2, noise, description) from NAME.json and the overrides."""
+    json_path = csv_path.with_suffix(".json")
+    if length is not None:
+        length = _positive(length, f"{csv_path}: --length", "m")
+    if ei is not None:
+        ei = _positive(ei, f"{csv_path}: --ei", "N m^2")
+    if not json_path.is_file():
+        if length is not None and ei is not None:
+            return length, ei, None, ""
+        raise DatasetError(f"{json_path}: sidecar not found (it must sit next to {csv_path.name}"
+                           "; or give both --length and --ei)")
+    try:
+        meta = json.loads(json_path.read_bytes().decode("utf-8-sig"))
+    except UnicodeDecodeError as exc:
+        raise DatasetError(f"{json_path}: not UTF-8 text ({exc.reason})") from None
+    except json.JSONDecodeError as exc:
+        raise DatasetError(f"{json_path}: malformed JSON at line {exc.lineno}, "
+                           f"column {exc.colno}: {exc.msg}") from None
+    if not isinstance(meta, dict):
+        raise DatasetError(f"{json_path}: must hold a JSON object, got {type(meta).__name__}")
+    for key, override in (("length_m", length), ("ei_n_m2", ei)):
+        if override is None and key not in meta:
+            raise DatasetError(f"{json_path}: missing required key '{key}'")
+    length = length if length is not None else _positive(
+        meta["length_m"], f"{json_path}: key 'length_m'", "m")
+    ei = ei if ei is not None else _positive(
+        meta["ei_n_m2"], f"{json_path}: key 'ei_n_m2'", "N m^2")
+    noise = meta.get("noise")
+    if noise is not None:
+        if not isinstance(noise, dict):
+            raise DatasetError(f"{json_path}: key 'noise' must be an object, got {noise!r}")
+        parsed = {}
+        for key, unit in (("position_m", "m"), ("angle_rad", "rad")):
+            if key in noise:
+                value = noise[key]
+                if (isinstance(value, bool) or not isinstance(value, (int, float))
+                        or not math.isfinite(value) or value < 0):
+                    raise DatasetError(f"{json_path}: key 'noise.{key}' must be a number "
+                                       f">= 0 ({unit}), got {value!r}")
+                parsed[key] = float(value)
+        noise = parsed
+    description = meta.get("description")
+    return length, ei, noise, "" if description is None else str(description)
+
+
+# ------------------------------------------------------------------ CSV
+def _cell_value(cell: str, where: str) -> float:
+    text = cell.strip()
+    if not text:
+        raise DatasetError(f"{where}: empty cell")
+    if not _NUMBER.fullmatch(text):
+        lowered = text.lower().lstrip("+-")
+        if lowered == "nan":
+            raise DatasetError(f"{where}: nan is not a finite number")
+        if lowered in ("inf", "infinity"):
+            raise DatasetError(f"{where}: {text} is not a finite number")
+        raise DatasetError(f"{where}: not a number: {text!r}")
+    value = float(text)
+    if not math.isfinite(value):
+        raise DatasetError(f"{where}: {text} overflows (not a finite number)")
+    return value
+
+
+def load_dataset(csv_path: str | Path, *, length: float | None = None,
+                 ei: float | None = None) -> Dataset:
+    """Load and validate ``NAME.csv`` with its sidecar ``NAME.json``.
+
+    ``length`` [m] and ``ei`` [N m^2] (the CLI's ``--length``, ``--ei``)
+    override the sidecar; a missing sidecar is an error unless both are
+    given.  Unknown columns and sidecar keys are ignored.  Raises
+    :class:`DatasetError` on any breach of the contract.
+    """
+    path = Path(csv_path)
+    if not path.is_file():
+        raise DatasetError(f"{path}: no such dataset file")
+    try:
+        text = path.read_bytes().decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise DatasetError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
+    reader = csv.reader(io.StringIO(text, newline=""))
+    header = None
+    rows: list[tuple[int, list[str]]] = []
+    try:
+        for record in reader:
+            if not record or (len(record) == 1 and not record[0].strip()):
+                continue  # blank line
+            if header is None:
+                header = [name.strip() for name in record]
+                header_row = reader.line_num
+            else:
+                rows.append((reader.line_num, record))
+    except csv.Error as exc:
+        raise DatasetError(f"{path}: row {reader.line_num}: malformed CSV ({exc})") from None
+    if header is None:
+        raise DatasetError(f"{path}: empty file (no header row, no data rows)")
+    where_header = f"{path}: row {header_row}"
+    seen: dict[str, int] = {}
+    for i, name in enumerate(header):
+        if name in seen:
+            raise DatasetError(f"{where_header}, column '{name}': duplicated column name "
+                               f"(columns {seen[name] + 1} and {i + 1})")
+        seen[name] = i
+    missing = [name for name in REQUIRED_COLUMNS if name not in seen]
+    if missing:
+        names = ", ".join(f"'{m}'" for m in missing)
+        raise DatasetError(f"{where_header} (header), column {names}: missing required "
+                           f"column{'s' if len(missing) > 1 else ''}")
+    if not rows:
+        raise DatasetError(f"{path}: no data rows (only the header, row {header_row})")
+    values = {name: np.empty(len(rows)) for name in REQUIRED_COLUMNS}
+    sample = np.empty(len(rows), dtype=object)
+    split = np.empty(len(rows), dtype=object) if "split" in seen else None
+    for k, (row_no, record) in enumerate(rows):
+        if len(record) > len(header):
+            raise DatasetError(f"{path}: row {row_no}, column {len(header) + 1}: the row has "
+                               f"{len(record)} cells but the header only {len(header)} "
+                               "(a comma inside a value?)")
+        if len(record) < len(header):
+            raise DatasetError(f"{path}: row {row_no}, column '{header[len(record)]}': missing "
+                               f"cell (the row has {len(record)} cells, the header "
+                               f"{len(header)})")
+        for name in REQUIRED_COLUMNS:
+            where = f"{path}: row {row_no}, column '{name}'"
+            values[name][k] = _cell_value(record[seen[name]], where)
+        sample[k] = record[seen["sample"]].strip() if "sample" in seen else str(k)
+        if split is not None:
+            label = record[seen["split"]].strip()
+            if label not in SPLIT_VALUES:
+                raise DatasetError(f"{path}: row {row_no}, column 'split': must be 'train' "
+                                   f"or 'test', got {label!r}")
+            split[k] = label
+    length_m, ei_n_m2, noise, description = _read_sidecar(path, length, ei)
+    chord = np.hypot(values["x_t"] - values["x_w"], values["y_t"] - values["y_w"])
+    bad = np.flatnonzero(chord <= _COINCIDE_REL * length_m)
+    if bad.size:
+        raise DatasetError(f"{path}: row {rows[bad[0]][0]}, columns 'x_w', 'y_w', 'x_t', "
+                           f"'y_t': wrist and tip coincide ({bad.size} such row(s))")
+    values["theta_w"], values["theta_t"] = unwrap_angles(
+        values["x_w"], values["y_w"], values["theta_w"],
+        values["x_t"], values["y_t"], values["theta_t"])
+    return Dataset(**values, sample=sample, split=split, length_m=length_m,
+                   ei_n_m2=ei_n_m2, noise=noise, description=description, path=path)
+
+
+# ------------------------------------------------------------------ writing
+def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path, *,
+                  length_m: float | None = None, ei_n_m2: float | None = None,
+                  noise: Mapping[str, float] | None = None, description: str | None = None,
+                  split: np.ndarray | None = None, sample: np.ndarray | None = None,
+                  overwrite: bool = False) -> tuple[Path, Path]:
+    """Write ``NAME.csv`` and its sidecar ``NAME.json`` by the contract.
+
+    ``data`` is a :class:`Dataset` or a mapping with the required columns
+    (arrays of shape (N,), SI units); keyword arguments override the
+    Dataset's metadata (``length_m`` and ``ei_n_m2`` are required for a
+    mapping).  Only the contract's columns are written (``sample`` first,
+    ``split`` last if given); floats round-trip exactly.  Refuses to
+    replace an existing CSV or sidecar unless ``overwrite=True``.  Returns
+    (csv_path, json_path).
+    """
+    csv_path = Path(csv_path)
+    json_path = csv_path.with_suffix(".json")
+    if isinstance(data, Dataset):
+        columns = data.columns()
+        length_m = data.length_m if length_m is None else length_m
+        ei_n_m2 = data.ei_n_m2 if ei_n_m2 is None else ei_n_m2
+        noise = data.noise if noise is None else noise
+        description = data.description if description is None else description
+        split = data.split if split is None else split
+        sample = data.sample if sample is None else sample
+    else:
+        missing = [name for name in REQUIRED_COLUMNS if name not in data]
+        if missing:
+            raise DatasetError(f"{csv_path}: missing required column(s) {', '.join(missing)}")
+        columns = {name: data[name] for name in REQUIRED_COLUMNS}
+    if length_m is None or ei_n_m2 is None:
+        raise DatasetError(f"{json_path}: length_m and ei_n_m2 are required")
+    length_m = _positive(length_m, f"{json_path}: key 'length_m'", "m")
+    ei_n_m2 = _positive(ei_n_m2, f"{json_path}: key 'ei_n_m2'", "N m^2")
+    arrays = {name: np.asarray(col, dtype=float).reshape(-1) for name, col in columns.items()}
+    n = len(arrays["x_w"])
+    for name, arr in arrays.items():
+        if len(arr) != n or n == 0:
+            raise DatasetError(f"{csv_path}: column '{name}' must have N >= 1 values "
+                               f"like x_w ({n}), got {len(arr)}")
+        if not np.all(np.isfinite(arr)):
+            row = int(np.flatnonzero(~np.isfinite(arr))[0]) + 2
+            raise DatasetError(f"{csv_path}: row {row}, column '{name}': not a finite number")
+    if split is not None:
+        split = np.asarray(split, dtype=object)
+        if len(split) != n or not all(label in SPLIT_VALUES for label in split):
+            raise DatasetError(f"{csv_path}: column 'split' must hold N 'train'/'test' labels")
+    sample = [str(i) for i in range(n)] if sample is None else [str(s) for s in sample]
+    if not overwrite:
+        for target in (csv_path, json_path):
+            if target.exists():
+                raise DatasetError(f"{target}: exists; refusing to overwrite it")
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    header = ["sample", *REQUIRED_COLUMNS] + (["split"] if split is not None else [])
+    with open(csv_path, "w" if overwrite else "x", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(header)
+        for i in range(n):
+            row = [sample[i], *(repr(float(arrays[c][i])) for c in REQUIRED_COLUMNS)]
+            writer.writerow(row + ([split[i]] if split is not None else []))
+    meta: dict = {"length_m": length_m, "ei_n_m2": ei_n_m2}
+    if noise is not None:
+        meta["noise"] = {k: float(v) for k, v in noise.items()}
+    meta["description"] = description or ""
+    with open(json_path, "w" if overwrite else "x", encoding="utf-8") as handle:
+        json.dump(meta, handle, indent=2)
+        handle.write("\n")
+    return csv_path, json_path
+
+
+__all__ = ["REQUIRED_COLUMNS", "Dataset", "DatasetError", "load_dataset", "unwrap_angles",
+           "write_dataset"]

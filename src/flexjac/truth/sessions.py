@@ -1,0 +1,313 @@
+"""Random simulated instrument sessions, written as datasets by the contract.
+
+A *session* is one port (a random fixed world point), one shaft, and N
+static samples in time order.  For each sample the shaft direction (wrist
+toward port) is drawn within +-0.5 rad of a random session direction, the
+nominal insertion depth r (tip to port, r = L - |p_p - p_w| for a straight
+shaft) uniformly in [depth_min, depth_max] * L, and the tip force with a
+uniform random direction (so both its normal and axial components vary)
+and a magnitude uniform in [force_min, force_max].  The elastica
+(:mod:`flexjac.truth.elastica`) gives the true poses; Gaussian sensor noise
+is added to the wrist pose and the tip pose (never to the port position
+or the tip force), and the recorded angles are wrapped to [-pi, pi).
+
+How each missing effect (names from the dataset contract) is realised:
+
+- ``none``: the plain elastica with a pinned wrist and rigid port.
+- ``distributed_load`` (q, N/m): the elastica carries q in world -y.
+- ``wrist_clamp``: the wrist is clamped at the angle pointing from the
+  wrist to the calibrated port (the robot aims the shaft at the port).
+- ``tip_angle_bias`` (beta, rad): recorded theta_t = true angle + beta.
+- ``stiffness_scale`` (kappa): the elastica has kappa*EI; the sidecar keeps
+  the nominal EI.
+- ``port_compliance`` (k, N/m): the port yields to p_p + F_on_port / k; the
+  recorded x_p, y_p stay the calibrated position.
+- ``large_deflection``: the same simulator in the large-load regime: the
+  default tip force range becomes F L^2 / EI in [1, 2.5] (9.1-22.8 N for
+  the ZEUS shaft) instead of [0.05, 0.3] (0.46-2.7 N).  Explicit force
+  options take precedence.
+
+This module imports only the standard library, numpy and flexjac.truth.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .elastica import solve_elastica_batch
+
+# name -> (parameter key in the answers file, default value); None: no parameter
+EFFECTS: dict[str, tuple[str, float] | None] = {
+    "none": None,
+    "distributed_load": ("q_n_per_m", 8.0),
+    "wrist_clamp": None,
+    "tip_angle_bias": ("beta_rad", 0.006),
+    "stiffness_scale": ("kappa", 0.7),
+    "port_compliance": ("k_n_per_m", 4000.0),
+    "large_deflection": None,
+}
+NORMAL_LOAD_RANGE = (0.05, 0.3)  # default F L^2 / EI
+LARGE_LOAD_RANGE = (1.0, 2.5)  # F L^2 / EI for large_deflection
+DIRECTION_HALF_WIDTH_RAD = 0.5
+PORT_BOX_HALF_WIDTH_M = 0.1
+CHUNK = 250  # samples solved per batch (progress granularity)
+CSV_COLUMNS = ("sample", "x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t",
+               "x_p", "y_p", "fx_t", "fy_t")
+
+
+class SimulationError(ValueError):
+    """A bad simulation request or an unsolvable session (a user mistake)."""
+
+
+def resolve_effects(pairs: list[tuple[str, float | None]]) -> dict[str, float | None]:
+    """Validate (name, value) pairs; fill defaults.  Returns name -> value (None if none)."""
+    resolved: dict[str, float | None] = {}
+    for name, value in pairs:
+        if name not in EFFECTS:
+            raise SimulationError(
+                f"unknown effect {name!r} (expected one of: {', '.join(EFFECTS)})")
+        if name in resolved:
+            raise SimulationError(f"effect {name!r} given twice")
+        spec = EFFECTS[name]
+        if spec is None:
+            if value is not None:
+                raise SimulationError(f"effect {name!r} takes no --value")
+            resolved[name] = None
+            continue
+        value = spec[1] if value is None else float(value)
+        if not math.isfinite(value):
+            raise SimulationError(f"--value for {name!r} must be a finite number")
+        if name in ("stiffness_scale", "port_compliance") and value <= 0:
+            raise SimulationError(f"--value for {name!r} must be > 0, got {value:g}")
+        resolved[name] = value
+    if not resolved:
+        resolved["none"] = None
+    if "none" in resolved and len(resolved) > 1:
+        raise SimulationError("effect 'none' cannot be combined with other effects")
+    return resolved
+
+
+@dataclass(frozen=True)
+class SessionConfig:
+    """What to simulate.  Lengths m, angles rad, forces N, EI N m^2."""
+
+    n_samples: int
+    seed: int
+    effects: dict[str, float | None] = field(default_factory=lambda: {"none": None})
+    length_m: float = 0.355
+    ei_n_m2: float = 1.15
+    depth_min: float = 0.2  # insertion depth r / L
+    depth_max: float = 0.8
+    force_min: float | None = None  # None: from NORMAL_/LARGE_LOAD_RANGE
+    force_max: float | None = None
+    position_noise_m: float = 3e-4
+    angle_noise_rad: float = 2e-3
+    split: bool = True
+    test_fraction: float = 0.3
+
+    def force_range(self) -> tuple[float, float]:
+        """Tip force magnitude range [N] actually used."""
+        table = LARGE_LOAD_RANGE if "large_deflection" in self.effects else NORMAL_LOAD_RANGE
+        scale = self.ei_n_m2 / self.length_m**2
+        low = table[0] * scale if self.force_min is None else self.force_min
+        high = table[1] * scale if self.force_max is None else self.force_max
+        return low, high
+
+    def validate(self) -> None:
+        """Raise SimulationError for inconsistent options."""
+        low, high = self.force_range()
+        checks = [
+            (self.n_samples >= 1, f"--samples must be >= 1, got {self.n_samples}"),
+            (self.length_m > 0, f"--length must be > 0, got {self.length_m:g}"),
+            (self.ei_n_m2 > 0, f"--ei must be > 0, got {self.ei_n_m2:g}"),
+            (0 < self.depth_min <= self.depth_max < 1,
+             "need 0 < --depth-min <= --depth-max < 1 (fractions of the length)"),
+            (0 <= low <= high, "need 0 <= --force-min <= --force-max"),
+            (self.position_noise_m >= 0 and self.angle_noise_rad >= 0,
+             "noise standard deviations must be >= 0"),
+        ]
+        for ok, message in checks:
+            if not ok:
+                raise SimulationError(message)
+
+
+@dataclass(frozen=True)
+class Session:
+    """A simulated session: recorded columns, hidden truth, metadata (all (N,) arrays)."""
+
+    config: SessionConfig
+    recorded: dict[str, np.ndarray]  # the contract's required columns
+    split: np.ndarray | None  # 'train'/'test'
+    truth: dict[str, np.ndarray]  # noise-free, bias-free physical state
+    port_calibrated: tuple[float, float]
+    direction_center_rad: float
+
+
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    return (np.asarray(angle) + math.pi) % (2 * math.pi) - math.pi
+
+
+def simulate_session(config: SessionConfig,
+                     progress: Callable[[int, int], None] | None = None) -> Session:
+    """Draw and solve one session; ``progress(done, total)`` is called per chunk."""
+    config.validate()
+    rng = np.random.default_rng(config.seed)
+    n, length, effects = config.n_samples, config.length_m, config.effects
+    port = rng.uniform(-PORT_BOX_HALF_WIDTH_M, PORT_BOX_HALF_WIDTH_M, 2)
+    center = float(rng.uniform(-math.pi, math.pi))
+    direction = center + rng.uniform(-DIRECTION_HALF_WIDTH_RAD, DIRECTION_HALF_WIDTH_RAD, n)
+    depth = rng.uniform(config.depth_min, config.depth_max, n) * length
+    e = np.stack([np.cos(direction), np.sin(direction)], axis=1)
+    wrist = port - (length - depth)[:, None] * e
+    f_low, f_high = config.force_range()
+    f_angle = rng.uniform(0, 2 * math.pi, n)
+    f_mag = rng.uniform(f_low, f_high, n)
+    force = f_mag[:, None] * np.stack([np.cos(f_angle), np.sin(f_angle)], axis=1)
+    clamp = direction if "wrist_clamp" in effects else None
+    parts = []
+    for start in range(0, n, CHUNK):
+        sl = slice(start, min(n, start + CHUNK))
+        parts.append(solve_elastica_batch(
+            wrist[sl], port, force[sl], length=length, ei=config.ei_n_m2,
+            stiffness_scale=effects.get("stiffness_scale") or 1.0,
+            clamp_angle=None if clamp is None else clamp[sl],
+            distributed_load=effects.get("distributed_load") or 0.0,
+            port_stiffness=effects.get("port_compliance")))
+        if progress is not None:
+            progress(sl.stop, n)
+
+    def cat(attr: str) -> np.ndarray:
+        return np.concatenate([getattr(part, attr) for part in parts])
+
+    converged = cat("converged")
+    if not converged.all():
+        bad = np.flatnonzero(~converged)
+        raise SimulationError(
+            f"{bad.size} of {n} samples have no static equilibrium (first: sample {bad[0]}, "
+            f"tip force {f_mag[bad[0]]:.3g} N); lower --force-max or change the effect value")
+    theta_w, theta_t = cat("theta_w"), cat("theta_t")
+    x_t, y_t = cat("x_t"), cat("y_t")
+    port_force, port_actual = cat("port_force"), cat("port_position")
+    wrist_force = cat("wrist_force")
+    truth = {
+        "x_w": wrist[:, 0], "y_w": wrist[:, 1], "theta_w": _wrap(theta_w),
+        "x_t": x_t, "y_t": y_t, "theta_t": _wrap(theta_t),
+        "fx_t": force[:, 0], "fy_t": force[:, 1],
+        "a_m": cat("a"), "fx_p": port_force[:, 0], "fy_p": port_force[:, 1],
+        "x_p_actual": port_actual[:, 0], "y_p_actual": port_actual[:, 1],
+        "fx_w": wrist_force[:, 0], "fy_w": wrist_force[:, 1], "m_w": cat("wrist_moment"),
+        "depth_r_m": np.hypot(x_t - port_actual[:, 0], y_t - port_actual[:, 1]),
+    }
+    sp, sa = config.position_noise_m, config.angle_noise_rad
+    noise = {key: rng.normal(0.0, sigma, n) for key, sigma in
+             (("x_w", sp), ("y_w", sp), ("theta_w", sa), ("x_t", sp), ("y_t", sp),
+              ("theta_t", sa))}
+    bias = effects.get("tip_angle_bias") or 0.0
+    recorded = {
+        "x_w": wrist[:, 0] + noise["x_w"], "y_w": wrist[:, 1] + noise["y_w"],
+        "theta_w": _wrap(theta_w + noise["theta_w"]),
+        "x_t": x_t + noise["x_t"], "y_t": y_t + noise["y_t"],
+        "theta_t": _wrap(theta_t + bias + noise["theta_t"]),
+        "x_p": np.full(n, port[0]), "y_p": np.full(n, port[1]),
+        "fx_t": force[:, 0], "fy_t": force[:, 1],
+    }
+    split = None
+    if config.split:
+        n_test = int(round(config.test_fraction * n))
+        n_test = min(max(n_test, 1), n - 1) if n >= 2 else 0
+        split = np.full(n, "train", dtype=object)
+        split[rng.permutation(n)[:n_test]] = "test"
+    return Session(config=config, recorded=recorded, split=split, truth=truth,
+                   port_calibrated=(float(port[0]), float(port[1])),
+                   direction_center_rad=center)
+
+
+def output_paths(out_dir: Path, name: str) -> tuple[Path, Path, Path]:
+    """(NAME.csv, NAME.json, NAME.answers.json) inside ``out_dir``."""
+    out_dir = Path(out_dir)
+    return (out_dir / f"{name}.csv", out_dir / f"{name}.json",
+            out_dir / f"{name}.answers.json")
+
+
+def check_writable(out_dir: Path, name: str, overwrite: bool = False) -> None:
+    """Raise SimulationError if the outputs cannot or must not be written."""
+    out_dir = Path(out_dir)
+    if not name or any(ch in name for ch in "/\\") or name in (".", ".."):
+        raise SimulationError(f"--name must be a plain file name, got {name!r}")
+    if out_dir.exists() and not out_dir.is_dir():
+        raise SimulationError(f"--out {out_dir} exists and is not a directory")
+    existing = [str(p) for p in output_paths(out_dir, name) if p.exists()]
+    if existing and not overwrite:
+        raise SimulationError(f"refusing to overwrite existing {', '.join(existing)}")
+
+
+def write_session(session: Session, out_dir: Path, name: str,
+                  overwrite: bool = False) -> tuple[Path, Path, Path]:
+    """Write NAME.csv + NAME.json (the contract) and NAME.answers.json (the truth)."""
+    check_writable(out_dir, name, overwrite)
+    csv_path, json_path, answers_path = output_paths(out_dir, name)
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    mode = "w" if overwrite else "x"
+    cfg, n = session.config, session.config.n_samples
+    columns = list(CSV_COLUMNS) + (["split"] if session.split is not None else [])
+    with open(csv_path, mode, newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(columns)
+        for i in range(n):
+            row = [str(i)] + [repr(float(session.recorded[c][i])) for c in CSV_COLUMNS[1:]]
+            if session.split is not None:
+                row.append(session.split[i])
+            writer.writerow(row)
+    sidecar = {
+        "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2,
+        "noise": {"position_m": cfg.position_noise_m, "angle_rad": cfg.angle_noise_rad},
+        "description": (f"Simulated planar instrument session: {n} static samples in time "
+                        "order; wrist and tip poses carry Gaussian sensor noise."),
+    }
+    _write_json(json_path, sidecar, mode)
+    effects = []
+    for effect, value in cfg.effects.items():
+        spec = EFFECTS[effect]
+        effects.append({"name": effect, "parameter": None if spec is None else spec[0],
+                        "value": value})
+    answers = {
+        "format": "flexjac-simulation-answers/1",
+        "dataset": csv_path.name,
+        "effects": effects,
+        "session": {
+            "seed": cfg.seed, "n_samples": n, "length_m": cfg.length_m,
+            "ei_nominal_n_m2": cfg.ei_n_m2,
+            "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
+            "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
+            "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
+            "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
+            "wrist": "clamp" if "wrist_clamp" in cfg.effects else "pin",
+            "port_calibrated_m": list(session.port_calibrated),
+            "direction_center_rad": session.direction_center_rad,
+            "direction_half_width_rad": DIRECTION_HALF_WIDTH_RAD,
+            "depth_range_fraction": [cfg.depth_min, cfg.depth_max],
+            "force_range_n": list(cfg.force_range()),
+            "noise": sidecar["noise"],
+        },
+        "truth": "@TRUTH@",
+    }
+    # one compact line per truth column keeps the file small and still readable
+    truth = ",\n".join(f"  {json.dumps(key)}: {json.dumps([float(v) for v in arr])}"
+                        for key, arr in session.truth.items())
+    text = json.dumps(answers, indent=1).replace('"@TRUTH@"', "{\n" + truth + "\n }")
+    with open(answers_path, mode, encoding="utf-8") as handle:
+        handle.write(text + "\n")
+    return csv_path, json_path, answers_path
+
+
+def _write_json(path: Path, payload: dict, mode: str) -> None:
+    with open(path, mode, encoding="utf-8") as handle:
+        json.dump(payload, handle, indent=1)
+        handle.write("\n")
