@@ -12,11 +12,12 @@ from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
 from flexjac._errors import FlexionError, StaleBuildError
 from flexjac._results import Estimate, FlexionInfo, ForwardResult
 from flexjac.model import BENDING_TOL, Model
+from flexjac.rays import RayIntersection, port_from_rays
 
 __all__ = [
     "BENDING_TOL", "Estimate", "FlexionError", "FlexionInfo", "ForwardResult", "Model",
     "StaleBuildError", "controller_step", "estimate", "fixed_port_jacobian", "flexion_jacobian", "forward",
-    "lever_jacobian", "load_model", "motion_error", "paper_model",
+    "lever_jacobian", "load_model", "motion_error", "paper_model", "port_from_rays", "RayIntersection",
 ]
 __version__ = "0.1.0"
 

@@ -26,6 +26,8 @@ from flexjac._errors import FlexionError
 BENDING_TOL = 1e-9
 #: Largest accepted |residual of eq. (18)| / d^2 after the Newton steps.
 EQ18_TOL = 1e-10
+_PATH_NAMES = np.array(R.PATH_NAMES)
+_PATH_REASONS = np.array(R.PATH_REASONS)
 
 
 class Model:
@@ -143,8 +145,8 @@ class Model:
         if hint is not None and uses_hint.any():
             port[uses_hint] = np.broadcast_to(np.atleast_2d(hint), (n, 2))[uses_hint]
         port[codes >= R.NO_PORT_STRAIGHT] = np.nan
-        names = np.array([R.PATH_NAMES[c] for c in codes])
-        reasons = np.array([R.PATH_REASONS[c] for c in codes])
+        names = _PATH_NAMES[codes]  # vectorized lookup: no per-row Python work
+        reasons = _PATH_REASONS[codes]
         s = (lambda x: x) if batched else (lambda x: x[0])
         return R.FlexionInfo(s(names), s(codes), s(codes < R.NO_PORT_STRAIGHT), s(reasons),
                              s(port), estimate)

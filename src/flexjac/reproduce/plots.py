@@ -1,0 +1,254 @@
+"""PNGs of the reproduction (matplotlib, Agg backend), one function per figure.
+
+Each takes the :class:`~flexjac.reproduce.figures.FigureData` of its figure
+and a path; infinite values (unresolvable noisy poses) are left as gaps.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from flexjac.reproduce.figures import FigureData  # noqa: E402
+
+_PAPER_BAND = (0.55, 0.85)
+_DPI = 110
+
+
+def _finite(v):
+    v = np.asarray(v, float)
+    return np.where(np.isfinite(v), v, np.nan)
+
+
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)
+    return Path(path)
+
+
+def _mark_convergence(ax, band=True):
+    ax.axhline(1.0, color="k", lw=0.8, ls="--", label="||G|| = 1 (divergence threshold)")
+    if band:
+        ax.axvspan(*_PAPER_BAND, color="tab:green", alpha=0.12,
+                   label="paper: Liberty band 0.55 < r/L < 0.85")
+
+
+def plot_fig6(data: FigureData, path: Path) -> Path:
+    c = data.columns
+    x = c["r_over_length"]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    a1.plot(x, 1e3 * c["tip_error_lever_ray_port_m"], "o-", ms=3, label="lever about ray-estimated port")
+    a1.plot(x, 1e3 * c["tip_error_lever_true_port_m"], "s--", ms=3, label="lever about true port")
+    a1.set_xlabel("insertion depth r/L")
+    a1.set_ylabel("tip position error of eq. (17), mm")
+    a1.set_title("(a) tip error without tip tracking")
+    a1.set_xlim(0, 1)
+    a1.legend()
+    a1.grid(alpha=0.3)
+    styles = {"fp": "-", "ft": "--"}
+    for key in c:
+        if key.startswith("motion_error_lever_"):
+            held = key.rsplit("_", 2)[-2]
+            port = "ray port" if "ray_port" in key else "true port"
+            force = "F_p/EI fixed" if held == "fp" else "F_t/EI fixed"
+            a2.plot(x, _finite(c[key]), styles[held], marker="o" if "ray" in key else "s", ms=3,
+                    label=f"lever ({port}) vs flexion J, {force}")
+    fit = data.summary["fits"]["motion_error_lever_true_port_ft_fixed"]
+    a2.plot(x, fit["slope_through_origin"] * x, ":", color="k",
+            label=f"k r/L, k = {fit['slope_through_origin']:.3f}, R^2 = "
+                  f"{fit['r2_through_origin']:.4f} (fit: true port, F_t/EI fixed)")
+    ft_max = max(np.nanmax(c[k]) for k in c if k.endswith("_ft_fixed"))
+    a2.set_ylim(0, 1.8 * ft_max)  # linear axes show proportionality; F_p/EI-fixed curves leave the top
+    a2.set_xlim(0, 1)
+    a2.set_xlabel("insertion depth r/L")
+    a2.set_ylabel("motion error ||G||, eq. (16)")
+    a2.set_title("(b) lever Jacobian against the flexion Jacobian")
+    a2.legend(fontsize=7, loc="upper left")
+    a2.grid(alpha=0.3)
+    fig.suptitle(f"Fig. 6 reproduced: L = {data.summary['length_m']:g} m, "
+                 f"|F_t/EI| = {abs(data.summary['tip_force_over_ei']):g} 1/m^2", fontsize=10)
+    return _save(fig, path)
+
+
+def _level_curves(ax, data: FigureData, prefix: str, scale=1.0):
+    for lv in data.summary["levels"]:
+        key = f"{prefix}p{lv['position_noise_over_length']:g}_a{lv['angle_noise_rad']:g}"
+        ax.plot(data.columns["r_over_length"], scale * _finite(data.columns[key]), lw=1.6,
+                label=f"{lv['position_noise_over_length']:g} L, {lv['angle_noise_rad']:g} rad")
+
+
+def plot_fig7(data: FigureData, path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    _level_curves(ax, data, "worst_")
+    lib = [lv for lv in data.summary["levels"]
+           if (lv["position_noise_over_length"], lv["angle_noise_rad"]) == (0.0021, 0.0026)]
+    if lib:
+        ax.plot(data.columns["r_over_length"], _finite(data.columns["random_p0.0021_a0.0026"]),
+                ":", color="k", lw=1.2, label="Liberty, random sampling only")
+        for lo, hi in lib[0]["convergent_bands"]:
+            ax.plot([lo, hi], [0.9, 0.9], "|-", color="tab:red", lw=2, ms=10)
+        ax.plot([], [], "|-", color="tab:red", label="our Liberty band (vertices)")
+    _mark_convergence(ax)
+    ax.axvline(0.7, color="gray", ls=":", lw=1, label="paper: smallest near r/L = 0.7")
+    ax.set_yscale("log")
+    ax.set_ylim(0.1, 100)
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("insertion depth r/L")
+    ax.set_ylabel("worst-case motion error ||G|| over the noise box")
+    ax.set_title("Fig. 7 reproduced (gaps: some noisy pose unresolvable, ||G|| = inf)",
+                 fontsize=10)
+    ax.legend(fontsize=7, loc="upper center", ncol=2)
+    ax.grid(alpha=0.3, which="both")
+    return _save(fig, path)
+
+
+def plot_fig7_sampling(data: FigureData, path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    x = data.columns["r_over_length"]
+    for key in data.columns:
+        if key.startswith("worst_random_"):
+            ax.plot(x, _finite(data.columns[key]), lw=1.2,
+                    label=f"max of {key.rsplit('_', 1)[-1]} random samples")
+    ax.plot(x, _finite(data.columns["worst_vertices"]), "k-", lw=2, label="max over the 64 vertices")
+    _mark_convergence(ax)
+    ax.set_yscale("log")
+    ax.set_ylim(0.1, 100)
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("insertion depth r/L")
+    ax.set_ylabel("worst-case motion error ||G||")
+    ax.set_title("Liberty noise (0.0021 L, 0.0026 rad): the worst case against the sampling",
+                 fontsize=10)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    return _save(fig, path)
+
+
+def plot_fig7_rotation(data: FigureData, path: Path) -> Path:
+    c = data.columns
+    deg = np.degrees(c["rotation_rad"])
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    a1.plot(deg, c["band_lower_r_over_length"], "o-", label="lower edge")
+    a1.plot(deg, c["band_upper_r_over_length"], "s-", label="upper edge")
+    a1.plot(deg, c["random_band_lower_r_over_length"], "o:", color="tab:blue", mfc="none",
+            label="lower edge, random sampling (2000 draws)")
+    a1.plot(deg, c["random_band_upper_r_over_length"], "s:", color="tab:orange", mfc="none",
+            label="upper edge, random sampling (2000 draws)")
+    for v in _PAPER_BAND:
+        a1.axhline(v, color="tab:green", ls="--", lw=1)
+    a1.plot([], [], "--", color="tab:green", label="paper: 0.55 and 0.85")
+    a1.set_xlabel("rotation of the configuration about the port, deg")
+    a1.set_ylabel("Liberty band edge r/L (worst case = 1)")
+    a1.set_title("(a) band edges (solid: 64 vertices; no marker: no band)", fontsize=10)
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3)
+    x = np.asarray(data.summary["curves_r_over_length"])
+    for key, vals in data.summary["curves"].items():
+        a2.plot(x, _finite(vals), lw=1, label=f"{np.degrees(float(key[9:])):.1f} deg")
+    _mark_convergence(a2)
+    a2.set_yscale("log")
+    a2.set_ylim(0.3, 30)
+    a2.set_xlim(0.3, 1)
+    a2.set_xlabel("insertion depth r/L")
+    a2.set_ylabel("max ||G|| over the 64 vertices")
+    a2.set_title("(b) worst case per rotation")
+    a2.legend(fontsize=6, ncol=2)
+    a2.grid(alpha=0.3, which="both")
+    return _save(fig, path)
+
+
+def plot_fig8(data: FigureData, path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    _level_curves(ax, data, "force_rel_error_")
+    ax.axvline(0.5, color="gray", ls=":", lw=1, label="paper: best near r/L = 0.5")
+    ax.set_yscale("log")
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("insertion depth r/L")
+    ax.set_ylabel("worst |F_p/EI estimate / true - 1|")
+    ax.set_title("Fig. 8 reproduced: error of the F_p/EI estimate (eq. 11)", fontsize=10)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    return _save(fig, path)
+
+
+def plot_fig9(data: FigureData, path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    _level_curves(ax, data, "port_error_m_", scale=1e3)
+    ax.set_yscale("log")
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("insertion depth r/L")
+    ax.set_ylabel("worst port position error, mm")
+    ax.set_title("Fig. 9 reproduced: error of the port estimate (eq. 8); paper: falls with depth",
+                 fontsize=10)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    return _save(fig, path)
+
+
+def plot_fig10(data: FigureData, path: Path) -> Path:
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), sharey=True)
+    x = data.columns["r_over_length"]
+    for ax, varied in zip(axes, ("length", "force")):
+        for cv in data.summary["curves"]:
+            if cv["varied"] == varied:
+                lab = (f"L = {cv['length_m']:g} m" if varied == "length"
+                       else f"|F_t/EI| = {cv['tip_force_over_ei']:g} 1/m^2")
+                ax.plot(x, _finite(data.columns[cv["column"]]), lw=1.6, label=lab)
+        _mark_convergence(ax, band=False)
+        ax.set_yscale("log")
+        ax.set_ylim(0.1, 100)
+        ax.set_xlim(0, 1)
+        ax.set_xlabel("insertion depth r/L")
+        ax.set_title("(a) L varied, |F_t/EI| = 3 1/m^2" if varied == "length"
+                     else "(b) F_t/EI varied, L = 0.355 m", fontsize=10)
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_ylabel("worst-case ||G|| (noise 0.002 L, 0.002 rad)")
+    fig.suptitle("Fig. 10 reproduced: paper: longer L or larger F_t/EI converges better",
+                 fontsize=10)
+    return _save(fig, path)
+
+
+def plot_closed_loop(data: FigureData, path: Path) -> Path:
+    c = data.columns
+    k = c["step"]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.4))
+    colors = {"converging": "tab:blue", "diverging": "tab:red"}
+    for s in data.summary["scenarios"]:
+        depth = s["name"].split("_", 1)[0]
+        name = s["name"].split("_", 1)[1]
+        lab = f"r/L = {s['r_over_length']:g} (worst ||G|| = {s['worst_vertex_motion_error']:.2f})"
+        if "_bias_" in s["name"]:
+            ls = "-" if "cartesian" in name else "--"
+            a1.plot(k, 1e3 * c[f"measured_error_m_{s['name']}"], ls, marker="o", ms=3,
+                    color=colors[depth], label=f"{lab}, {s['robot']}")
+        else:
+            ls = "-" if s["controller"] == "flexion" else ":"
+            what = "flexion, uniform noise" if s["controller"] == "flexion" else "lever, ray port"
+            a2.plot(k, 1e3 * c[f"true_error_m_{s['name']}"], ls, marker=".", color=colors[depth],
+                    label=f"{lab}: {what}")
+    a1.set_yscale("log")
+    a1.set_xlabel("controller cycle k")
+    a1.set_ylabel("measured tip error |p_desired - p_t|, mm")
+    a1.set_title("(a) flexion J, constant worst-vertex sensor bias", fontsize=10)
+    a1.legend(fontsize=7)
+    a1.grid(alpha=0.3, which="both")
+    a2.set_yscale("log")
+    a2.set_xlabel("controller cycle k")
+    a2.set_ylabel("true tip error, mm")
+    a2.set_title("(b) per-cycle Liberty noise; noise-free lever", fontsize=10)
+    a2.legend(fontsize=7)
+    a2.grid(alpha=0.3, which="both")
+    fig.suptitle("Closed loop, eq. (4): L = 0.355 m, |F_t/EI| = 3 1/m^2, plant holds F_p/EI",
+                 fontsize=10)
+    return _save(fig, path)
+
+
+PLOTTERS = {"fig6": plot_fig6, "fig7": plot_fig7, "fig7_sampling": plot_fig7_sampling,
+            "fig7_rotation": plot_fig7_rotation, "fig8": plot_fig8, "fig9": plot_fig9,
+            "fig10": plot_fig10, "closed_loop": plot_closed_loop}
