@@ -53,12 +53,13 @@ def _c_header_comment(prefix: str, specs, funcs, src_hash: str) -> str:
 
 def generate(out: Path = GENERATED, prefix: str = "flexjac_", specs=None, model_extra: bytes = b"",
              model_name: str = "paper", model_meta: dict | None = None) -> dict:
-    from derive import appendix, beam, forward, functions, inversion
+    from derive import appendix, beam, forward, functions, inversion, jacobian
 
     specs = specs if specs is not None else functions.catalogue()
     from derive import effects
 
-    facts = beam.check() + inversion.check() + forward.check() + effects.check()
+    facts = (beam.check() + inversion.check() + forward.check() + effects.check()
+             + jacobian.check())
     src_hash = source_hash(model_extra)
     out.mkdir(parents=True, exist_ok=True)
     (out / "casadi").mkdir(exist_ok=True)

@@ -61,14 +61,24 @@ def _estimate_exprs():
 
 
 def _pipeline_exprs():
-    """Eqs. (8)-(14) feeding the fixed-port Jacobian: the paper's full pipeline."""
+    """Eqs. (8)-(14) feeding the fixed-port Jacobian: the paper's full pipeline.
+
+    J uses :func:`derive.jacobian.compact_flexion_jacobian` (proven equal to eq. 5
+    differentiated), with the chord direction taken from the positions directly.
+    """
     inv = inversion.invert()
-    J = jacobian.flexion_jacobian("port")
-    sub = {forward.x_p: inv.port_x, forward.y_p: inv.port_y, a: inv.port_arc_length,
-           c: inv.port_force_over_ei}
-    # forward.x_w/y_w are the same symbols as inversion.x_w/y_w (names and realness agree)
-    J = J.xreplace(sub)
-    return [J[0, 0], J[0, 1], J[1, 0], J[1, 1]] + _estimate_exprs()
+    chord_x, chord_y = inversion.x_t - inversion.x_w, inversion.y_t - inversion.y_w
+    chord_len = sp.sqrt(chord_x**2 + chord_y**2)
+    a_, c_ = inv.port_arc_length, inv.port_force_over_ei
+    dy = sp.diff(beam.port_deflection(a, c, L), a).xreplace({a: a_, c: c_})
+    J = jacobian.compact_flexion_jacobian(chord_x / chord_len, chord_y / chord_len, a_,
+                                          inv.port_deflection, dy, L)
+    out = [J[0, 0], J[0, 1], J[1, 0], J[1, 1]] + _estimate_exprs()
+    # Exact trig identities (derive/simd.py, checked there in 40 digits): tan(theta - atan2)
+    # and sin/cos of angle sums without the inverse-trig calls, which dominate libm time.
+    from derive import simd
+
+    return [simd.apply_identities(e) for e in out]
 
 
 def _forward_builder(held: str):

@@ -44,6 +44,59 @@ def flexion_jacobian(held: str = "port") -> sp.Matrix:
     return jac
 
 
+def compact_flexion_jacobian(t_x, t_y, a, y_a, dy_a, L) -> sp.Matrix:
+    """The same J_i in the few quantities the pipeline has at hand (and far fewer operations).
+
+    With the chord direction t = (cos phi, sin phi), n = (-sin phi, cos phi), the port at
+    Delta = p_p - p_w = a t + y_m(a) n (eq. 8) and d^2 = a^2 + y_m(a)^2 (eq. 18), eq. (5)
+    differentiated through eqs. (6), (7) and (18) is
+
+        J = I + L n grad(phi)^T,  grad(phi) = (dY/d^2 + dX K, -dX/d^2 + dY K),
+        K = dgamma/da * da/dd / d = (a y' - y) / ((a + y y') (a^2 + y^2)),
+
+    y' = dy_m(a)/da with the force held fixed.  :func:`check` proves it equal to
+    :func:`flexion_jacobian` (which differentiates the expressions themselves).
+    """
+    dX = a * t_x - y_a * t_y
+    dY = a * t_y + y_a * t_x
+    d2 = a**2 + y_a**2
+    K = (a * dy_a - y_a) / ((a + y_a * dy_a) * d2)
+    grad = sp.Matrix([[dY / d2 + dX * K, -dX / d2 + dY * K]])
+    return sp.eye(2) + L * sp.Matrix([-t_y, t_x]) * grad
+
+
+def check() -> list[str]:
+    """The compact form equals the implicit derivation, for both forces held (numerically,
+    at random configurations satisfying eq. 18, evaluated in 40 digits)."""
+    import random
+
+    rng = random.Random(55)
+    facts = []
+    for held in ("port", "tip"):
+        force = beam.c if held == "port" else forward.tip_force_over_ei
+        full = flexion_jacobian(held)
+        y = forward.deflection_at_port(a, force, L, held)
+        dy = sp.diff(y, a)
+        phi = sp.Symbol("phi", real=True)
+        compact = compact_flexion_jacobian(sp.cos(phi), sp.sin(phi), a, y, dy, L)
+        worst = 0.0
+        for _ in range(12):
+            vals = {L: rng.uniform(0.2, 0.6), force: rng.uniform(-8, 8), phi: rng.uniform(-3, 3),
+                    x_w: rng.uniform(-0.1, 0.1), y_w: rng.uniform(-0.1, 0.1)}
+            vals[a] = rng.uniform(0.2, 0.8) * vals[L]
+            y_val = y.subs(vals)
+            px = vals[x_w] + vals[a] * sp.cos(vals[phi]) - y_val * sp.sin(vals[phi])  # eq. (8)
+            py = vals[y_w] + vals[a] * sp.sin(vals[phi]) + y_val * sp.cos(vals[phi])
+            at = {**vals, x_p: px, y_p: py}
+            A = full.subs(at).evalf(40)
+            B = compact.subs(vals).evalf(40)
+            worst = max(worst, max(abs(float(A[i] - B[i])) for i in range(4)))
+        assert worst < 1e-12, (held, worst)
+        facts.append(f"compact J_i (F_{held[0]}/EI fixed) equals the implicit derivation "
+                     f"(max difference {worst:.1e} at 12 random configurations)")
+    return facts
+
+
 def lever_jacobian() -> sp.Matrix:
     """Eq. (17) substituted into eq. (5): p_t = p_w + L (p_p - p_w)/|p_p - p_w|."""
     dx, dy = x_p - x_w, y_p - y_w

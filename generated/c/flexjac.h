@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 681807a5d5796e72fa96d3a06830bf699ac10848cb2c3c35b5a00d7263ec79d8
+ * Source hash (sha256 of the derive/ sources): 2af2dea5726af00b138833f6c7cc2cf7a44bd0fcbcd3b02ca13cc5e8398ce2bd
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major
@@ -9,7 +9,7 @@
  *   flexjac_estimate(wrist_pose[3], tip_pose[3], length[1]) -> [port_arc_length, port_force_over_ei, port_deflection, port_x, port_y, chord_angle, slope_difference]
  *     Model parameters from the endpoint poses, eqs. (8)-(14).  (70 operations)
  *   flexjac_flexion_jacobian(wrist_pose[3], tip_pose[3], length[1]) -> [J11, J12, J21, J22, port_arc_length, port_force_over_ei, port_deflection, port_x, port_y, chord_angle, slope_difference]
- *     The paper's pipeline: eqs. (8)-(14) then J_i, eq. (5), F_p/EI fixed. Outputs J row-major, then the estimate.  (201 operations)
+ *     The paper's pipeline: eqs. (8)-(14) then J_i, eq. (5), F_p/EI fixed. Outputs J row-major, then the estimate.  (173 operations)
  *   flexjac_flexion_jacobian_fixed_port_force(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]
  *     J_i at a known a, port and F_p/EI fixed (a must satisfy eq. 18).  (123 operations)
  *   flexjac_flexion_jacobian_fixed_tip_force(wrist_position[2], port_position[2], port_arc_length[1], force_over_ei[1], length[1]) -> [J11, J12, J21, J22]

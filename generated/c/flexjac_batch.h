@@ -1,11 +1,13 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 681807a5d5796e72fa96d3a06830bf699ac10848cb2c3c35b5a00d7263ec79d8
+ * Source hash (sha256 of the derive/ sources): 2af2dea5726af00b138833f6c7cc2cf7a44bd0fcbcd3b02ca13cc5e8398ce2bd
  * Written by derive/simd.py (SymPy 1.14.0): the paper's pipeline, eqs. (8)-(14)
  * then J_i of eq. (5), as structure-of-arrays loops for -O3 -ffast-math -fopenmp
  * -march=native, linked with -lmvec (glibc's vector math).
- * flexjac_batch_flexion_jacobian: 129 operations per configuration (18 add, 20 div, 60 mul, 6 neg, 12 pow, 11 sub, 2 tan),
- *   plus the status; 137 with the estimate (flexjac_batch_flexion_jacobian_info).
- * Identities applied (checked in 40-digit arithmetic, max relative difference 3.0e-38):
+ * flexjac_batch_flexion_jacobian: 97 floating-point operations per configuration
+ *   (23 add, 4 div, 67 mul, 1 sqrt, 2 tan), plus the status; 106 with the estimate (flexjac_batch_flexion_jacobian_info).
+ *   Divisions shared (derive/simd.py, share_divisions): the rewritten program agrees with
+ *   the expressions to 7.7e-16 (float64, relative).
+ * Identities applied (checked in 40-digit arithmetic, max relative difference 3.1e-41):
  *   tan(theta - atan2(Y, X)) = (X tan(theta) - Y) / (X + Y tan(theta))
  *   sin/cos(sum of atan, atan2 terms) expanded by the addition theorems (sin(atan2(Y, X)) = Y/sqrt(X^2 + Y^2), cos(atan(u)) = 1/sqrt(1 + u^2), ...)
  * status: 0 flexion (J valid); 4 straight shaft, 5 port outside (0, L), 6 J not
@@ -36,6 +38,8 @@ void flexjac_batch_flexion_jacobian(long n, const double *FLEXJAC_RESTRICT xw, c
     double length, double bending_tol, double *FLEXJAC_RESTRICT j11, double *FLEXJAC_RESTRICT j12, double *FLEXJAC_RESTRICT j21, double *FLEXJAC_RESTRICT j22, int *FLEXJAC_RESTRICT status);
 void flexjac_batch_flexion_jacobian_info(long n, const double *FLEXJAC_RESTRICT xw, const double *FLEXJAC_RESTRICT yw, const double *FLEXJAC_RESTRICT thw, const double *FLEXJAC_RESTRICT xt, const double *FLEXJAC_RESTRICT yt, const double *FLEXJAC_RESTRICT tht,
     double length, double bending_tol, double *FLEXJAC_RESTRICT j11, double *FLEXJAC_RESTRICT j12, double *FLEXJAC_RESTRICT j21, double *FLEXJAC_RESTRICT j22, double *FLEXJAC_RESTRICT port_arc_length, double *FLEXJAC_RESTRICT port_force_over_ei, double *FLEXJAC_RESTRICT port_deflection, double *FLEXJAC_RESTRICT port_x, double *FLEXJAC_RESTRICT port_y, double *FLEXJAC_RESTRICT chord_angle, double *FLEXJAC_RESTRICT slope_difference, int *FLEXJAC_RESTRICT status);
+int flexjac_batch_flexion_jacobian_one(const double *FLEXJAC_RESTRICT wrist, const double *FLEXJAC_RESTRICT tip, double length,
+    double bending_tol, double *FLEXJAC_RESTRICT J);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -17,7 +17,7 @@ every row it flags (status not 0: straight shaft, port outside (0, L), J not
 finite, or within rounding of one of those thresholds) is evaluated again by the
 checked scalar path, which also applies the port_hint lever.  The result is the
 scalar path's (same codes, same errors), with the J of the other rows from the
-fast loop (agreeing with the scalar path to about 1e-13 relative on bent
+fast loop (agreeing with the scalar path to about 1e-12 relative on bent
 configurations).  Set ``FLEXJAC_BATCH=0`` to turn the loop off.
 """
 

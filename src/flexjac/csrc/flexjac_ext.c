@@ -41,7 +41,7 @@ static const entry_t TABLE[] = {LIST(ENTRY)};
 #define MAX_IN 8
 #define MAX_OUT 32
 
-/* Path codes, mirrored in flexjac/_paths.py. */
+/* Path codes, mirrored in flexjac/_results.py. */
 enum { PATH_FLEXION = 0, PATH_HINT_STRAIGHT = 1, PATH_HINT_OUTSIDE = 2, PATH_HINT_NONFINITE = 3,
        PATH_NO_PORT_STRAIGHT = 4, PATH_NO_PORT_OUTSIDE = 5, PATH_NO_PORT_NONFINITE = 6,
        PATH_HINT_AT_WRIST = 7, PATH_NEEDS_PORT = 8 };

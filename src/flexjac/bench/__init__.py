@@ -1,0 +1,353 @@
+"""``python -m flexjac.bench`` (``make bench``): flexjac against what a user would otherwise
+write, measured side by side in one run, on one pinned core.
+
+The work is the paper's full pipeline from the endpoint poses to J_i (inversion,
+eqs. 8-14, and the Jacobian, eq. 5) on the same random bent configurations
+(:mod:`flexjac.bench.workload`), by
+
+1. flexjac, single call from Python (:func:`flexjac.flexion_jacobian`);
+2. the CasADi Function of the same expressions, called from Python;
+3. the same formulas in plain Python ``math``;
+4. SymPy ``lambdify`` of the derived expressions (numpy backend), single call;
+5. flexjac over a batch of ``n_batch`` configurations (the SIMD loop);
+6. vectorized numpy of the same formulas over the same batch;
+7. CasADi ``map`` over the same batch;
+8. the generated C called from a C harness in a loop (and the SIMD loop from C);
+9. one controller step, eq. (4) with J_r = I (estimate, J_i, the 2x2 solve for the
+   wrist command), from Python (:func:`flexjac.controller_step`) and from C:
+   median and p99 latency over ``steps`` steps.
+
+Every result is checked before it is timed: against the derivation in 30-digit
+arithmetic on ``n_check`` rows and against its float64 ``lambdify`` on every row,
+relative error at most :data:`TOL` (row-wise, relative to the row's largest entry).
+A wrong answer is reported and fails the bench (exit code 1); a missed target is
+reported with its margin.
+
+Timing: single calls are timed one by one with ``time.perf_counter_ns`` (net of
+the timer's own cost, which is reported), cycling through ``n_pool`` distinct
+configurations; batch calls are timed whole and divided by the batch size.
+"""
+
+from __future__ import annotations
+
+import functools
+import gc
+import os
+import subprocess
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+#: Largest accepted relative error of any method against the reference.
+TOL = 1e-9
+
+
+@dataclass
+class Config:
+    """Sizes of one bench run (the defaults are the issue's; :meth:`tiny` is for tests)."""
+
+    n_batch: int = 1_000_000
+    n_pool: int = 1000
+    n_check: int = 64
+    calls: dict = field(default_factory=lambda: {
+        "flexjac_single": 100_000, "casadi_single": 20_000, "math_single": 50_000,
+        "lambdify_single": 5_000, "math_controller_step": 50_000})
+    steps: int = 100_000
+    batch_reps: dict = field(default_factory=lambda: {
+        "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3})
+    c_rows: int = 100_000
+    c_reps: int = 31
+    seed: int = 2026
+    pinned_cpu: int | None = None
+
+    @classmethod
+    def tiny(cls) -> Config:
+        """A few seconds: every method runs and is checked, timings mean nothing."""
+        return cls(n_batch=2000, n_pool=50, n_check=8,
+                   calls={k: 200 for k in cls().calls}, steps=500,
+                   batch_reps={k: 2 for k in cls().batch_reps}, c_rows=500, c_reps=2)
+
+
+def time_calls(fn, args: list[tuple], n: int, warmup: int = 200) -> np.ndarray:
+    """Raw ns of n calls fn(*args[i % len(args)]), each timed alone."""
+    pc = time.perf_counter_ns
+    k = len(args)
+    for i in range(min(warmup, n)):
+        fn(*args[i % k])
+    out = [0] * n
+    for i in range(n):
+        a = args[i % k]
+        t0 = pc()
+        fn(*a)
+        out[i] = pc() - t0
+    return np.asarray(out, dtype=float)
+
+
+def timer_overhead(n: int = 100_000) -> float:
+    """Median ns of an empty ``t0 = perf_counter_ns(); perf_counter_ns() - t0``."""
+    pc = time.perf_counter_ns
+    out = [0] * n
+    for i in range(n):
+        t0 = pc()
+        out[i] = pc() - t0
+    return float(np.median(out))
+
+
+#: Single-call methods are timed in this many interleaved rounds (a slow spell of a shared
+#: machine then falls on every method alike, and the ratios stay fair).
+ROUNDS = 10
+
+
+def interleaved(timers: dict, rounds: int, reps: dict | None = None) -> dict:
+    """Run each timer ``rounds`` times in turn (or ``reps[name]`` times, spread over the
+    rounds), concatenating the samples: {name: ns array}."""
+    out: dict = {name: [] for name in timers}
+    for r in range(rounds):
+        for name, timer in timers.items():
+            want = reps[name] if reps else rounds
+            if r * want // rounds != (r + 1) * want // rounds:  # this method's turn
+                out[name].append(timer())
+        gc.collect()
+    return {name: np.concatenate(v) if v else np.array([]) for name, v in out.items()}
+
+
+def time_batch(fn, args: tuple, reps: int, warm: bool = True) -> np.ndarray:
+    """Raw ns of reps whole calls fn(*args) (after one untimed call, if warm)."""
+    if warm:
+        fn(*args)
+    pc = time.perf_counter_ns
+    out = []
+    for _ in range(reps):
+        t0 = pc()
+        fn(*args)
+        out.append(pc() - t0)
+    return np.asarray(out, dtype=float)
+
+
+def _kernel_code(ext) -> dict:
+    """What the compiled SIMD loop is: instructions, vector width, divisions, libmvec calls."""
+    path = getattr(ext, "__file__", None)
+    if not path:
+        return {}
+    try:
+        dis = subprocess.run(["objdump", "-d", "--no-show-raw-insn", path], capture_output=True,
+                             text=True, timeout=60).stdout
+    except (OSError, subprocess.SubprocessError):
+        return {"objdump": "unavailable"}
+    body, inside = [], False
+    for line in dis.splitlines():
+        if line.endswith("<flexjac_batch_flexion_jacobian>:"):
+            inside = True
+            continue
+        if inside and line.endswith(">:"):
+            break
+        if inside and "\t" in line:
+            body.append(line.split("\t", 1)[1])
+    calls = sorted({ln.split("<")[1].split(">")[0] for ln in body if ln.startswith("call") and "<" in ln})
+    return {"instructions": len(body),
+            "zmm_instructions": sum("zmm" in ln for ln in body),
+            "ymm_instructions": sum("ymm" in ln for ln in body),
+            "vdivpd": sum(ln.startswith("vdivpd") for ln in body),
+            "vsqrtpd": sum(ln.startswith("vsqrtpd") for ln in body),
+            "calls": calls,
+            "note": "the whole function: gcc emits a 512-bit main loop, a 256-bit and a scalar "
+                    "epilogue; the libmvec calls (_ZGV*) are the vector tan"}
+
+
+class Bench:
+    """One run: the workload, the reference, every method's check and timing."""
+
+    def __init__(self, cfg: Config, progress=None):
+        self.cfg = cfg
+        self.progress = progress or (lambda msg: None)
+        self.methods: dict = {}
+        self.failures: list[str] = []
+
+    def _record(self, name, label, unit, how, err, timings=None, n_work=1, **extra):
+        from flexjac.bench import report
+
+        m = {"label": label, "unit": unit, "how": how, "max_rel_error": err,
+             "correct": bool(err is not None and err <= TOL)}
+        if timings is not None:
+            m.update(report.summarize(timings, n_work))
+        m.update(extra)
+        self.methods[name] = m
+        if not m["correct"]:
+            self.failures.append(f"{name}: max relative error {err:.3g} > {TOL:g}")
+        self.progress(f"  {label:>3} {name:<28} median {m.get('median_ns', float('nan')):10.1f} ns"
+                      f"  p99 {m.get('p99_ns', float('nan')):10.1f} ns  err {err:.1e}")
+
+    def run(self) -> dict:
+        import flexjac
+        from flexjac import _batch_build
+        from flexjac.bench import baselines, cbench, report
+        from flexjac.bench.workload import Reference, bent_configurations, max_rel_error
+
+        cfg, say = self.cfg, self.progress
+        t_start = time.perf_counter()
+        work = bent_configurations(cfg.n_batch, cfg.seed)
+        W, T, L = work.wrist, work.tip, work.length
+        P, K = min(cfg.n_pool, len(work)), min(cfg.n_check, len(work))
+        say(f"flexjac bench: {len(work)} bent configurations, L = {L} m; reference ...")
+        ref = Reference(work)
+        ref64 = ref.float64()
+        rows = np.arange(K)
+        exact = ref.exact(rows)
+        ref_err = max_rel_error(ref64[rows], exact)
+        if not ref_err <= 1e-11:
+            self.failures.append(f"the float64 reference differs from the 30-digit one: {ref_err:.3g}")
+
+        def err_of(out, sel=slice(None)):
+            out = np.asarray(out)
+            return max(max_rel_error(out, ref64[sel]), max_rel_error(out[:K], exact))
+
+        model = flexjac.paper_model()
+        ext = _batch_build.kernel_for(model)
+        overhead = timer_overhead()
+        pool = [(W[i].copy(), T[i].copy(), L) for i in range(P)]
+        gc.collect()
+
+        # -- single calls ---------------------------------------------------------------
+        casadi_file = Path(model.backend.folder) / next(
+            f["casadi"] for f in model.backend.manifest["functions"] if f["name"] == "flexion_jacobian")
+        cas = baselines.CasadiBaseline(casadi_file)
+        lam = baselines.LambdifyBaseline(ref)
+        singles = [
+            ("flexjac_single", "1", flexjac.flexion_jacobian, "flexjac.flexion_jacobian(w, t, L)"),
+            ("casadi_single", "2", cas.single, "casadi.Function.load(...)(w, t, L), DM -> ndarray"),
+            ("math_single", "3", baselines.math_single, "the paper's formulas in plain Python math"),
+            ("lambdify_single", "4", lam.single, "sympy.lambdify(..., 'numpy', cse=True)(*w, *t, L)"),
+        ]
+        say("single calls (each timed alone, net of the timer; methods interleaved in rounds):")
+        errs = {name: err_of(np.array([fn(*a) for a in pool]), slice(0, P))
+                for name, _, fn, _ in singles}
+        per_round = {name: max(n // ROUNDS, 1) for name, n in cfg.calls.items()}
+        timed = interleaved({name: functools.partial(time_calls, fn, pool, per_round[name])
+                             for name, _, fn, _ in singles if errs[name] <= TOL}, ROUNDS)
+        for name, label, _, how in singles:
+            samples = timed[name] - overhead if name in timed else None
+            self._record(name, label, "per call", how, errs[name], samples)
+
+        # -- batches ---------------------------------------------------------------------
+        say(f"batches of {len(work)} (each call timed whole, per configuration):")
+        def scalar_path(w, t, length):
+            return model._fast(w, t, length, None, flexjac.BENDING_TOL, None, None)
+
+        cas.prepare_map(len(work))
+        batches = [
+            ("flexjac_batch", "5", flexjac.flexion_jacobian,
+             "flexjac.flexion_jacobian(W, T, L), W, T (N, 3): the SIMD loop"),
+            ("numpy_batch", "6", baselines.numpy_batch, "the paper's formulas, numpy over the batch"),
+            ("casadi_map", "7", cas.map, "Function.map(N) of the CasADi Function, from Python"),
+            ("flexjac_batch_scalar_path", "5b", scalar_path,
+             "flexjac's checked scalar C path looped over the batch (FLEXJAC_BATCH=0)"),
+        ]
+        errs = {}
+        for name, _, fn, _ in batches:
+            errs[name] = err_of(fn(W, T, L))
+            gc.collect()
+        reps = {name: cfg.batch_reps[name] for name, *_ in batches}
+        rounds = max(reps.values())
+        timed = interleaved({name: functools.partial(time_batch, fn, (W, T, L), 1, warm=False)
+                             for name, _, fn, _ in batches if errs[name] <= TOL}, rounds, reps)
+        for name, label, _, how in batches:
+            err, samples = errs[name], timed.get(name)
+            extra = {}
+            if name == "flexjac_batch" and ext is not None:
+                _, flagged = ext.flexion_jacobian(W, T, L, flexjac.BENDING_TOL, None, None)
+                extra = {"rows_flagged_for_the_scalar_path": int(flagged.size),
+                         "kernel": ext.__name__, "kernel_flags": ext.flags}
+            elif name == "flexjac_batch":
+                extra = {"kernel": None, "note": "SIMD loop unavailable: scalar path measured"}
+            self._record(name, label, "per configuration", how, err, samples, len(work), **extra)
+
+        # -- controller step from Python ------------------------------------------------------
+        say(f"controller steps, eq. (4) (each timed alone, {cfg.steps} steps):")
+        step_pool = [(W[i].copy(), T[i].copy(), work.target[i].copy(), L) for i in range(P)]
+        step_ref = np.linalg.solve(ref64[:P], (work.target[:P] - T[:P, :2])[..., None])[..., 0]
+        for name, label, fn, how, n in (
+                ("controller_step_python", "9", flexjac.controller_step,
+                 "flexjac.controller_step(w, t, p_desired, L)", cfg.steps),
+                ("math_controller_step", "9b", baselines.math_controller_step,
+                 "the same step in plain Python math (formulas as 3)", cfg.calls["math_controller_step"])):
+            out = np.array([fn(*a) for a in step_pool])
+            err = max_rel_error(out, step_ref)
+            samples = time_calls(fn, step_pool, n) - overhead if err <= TOL else None
+            self._record(name, label, "per step", how, err, samples)
+
+        # -- C -----------------------------------------------------------------------------
+        rows_c = min(cfg.c_rows, len(work))
+        say(f"C harness ({rows_c} rows x {cfg.c_reps} passes, {cfg.steps} steps):")
+        c = cbench.run(model.backend.folder, work, rows_c, cfg.c_reps, cfg.steps)
+        tm = c["timing"]
+        self._record("c_scalar", "8", "per evaluation",
+                     f"generated/c/flexjac.c ({tm['flags']['scalar']}) in a C loop over the rows; "
+                     "median/p99 over passes", err_of(c["J_scalar"], slice(0, rows_c)),
+                     **_c_stats(tm["scalar"], cfg.c_reps))
+        self._record("c_batch_loop", "8b", "per evaluation",
+                     f"generated/c/flexjac_batch.c ({tm['flags']['batch']}) from C, SoA arrays; "
+                     "median/p99 over passes", err_of(c["J_batch"], slice(0, rows_c)),
+                     **_c_stats(tm["batch"], cfg.c_reps))
+        idx = np.arange(cfg.steps) % rows_c
+        c_step_ref = np.linalg.solve(ref64[idx], (work.target[idx] - T[idx, :2])[..., None])[..., 0]
+        self._record("controller_step_c", "9c", "per step",
+                     "eq. (4) in C on the generated C, each step timed alone (clock_gettime), "
+                     "net of the timer", max_rel_error(c["step"], c_step_ref),
+                     **_c_stats(tm["step"], cfg.steps),
+                     mean_back_to_back_ns=tm["step"]["mean_back_to_back_ns"],
+                     timer_ns=tm["timer_ns"]["median_ns"])
+        self._record("c_one", "8c", "per evaluation",
+                     "flexjac_batch_flexion_jacobian_one (generated/c/flexjac_batch.c): one "
+                     "configuration per call from a C loop; median/p99 over passes",
+                     err_of(c["J_one"], slice(0, rows_c)), **_c_stats(tm["one"], cfg.c_reps))
+        self._record("controller_step_c_one", "9d", "per step",
+                     "eq. (4) in C on flexjac_batch_flexion_jacobian_one, each step timed alone, net "
+                     "of the timer", max_rel_error(c["step_one"], c_step_ref),
+                     **_c_stats(tm["step_one"], cfg.steps))
+
+        manifest = model.backend.manifest
+        results = {
+            "config": {**asdict(cfg), "tol": TOL, "timer_overhead_ns": overhead,
+                       "reference_float64_vs_30_digits": ref_err},
+            "machine": report.machine(), "versions": report.versions(),
+            "backend": {"kind": model.backend.kind, "scalar_extension": model.backend.detail,
+                        "batch_extension": getattr(ext, "__file__", None),
+                        "batch_min_rows": _batch_build.MIN_ROWS},
+            "operations": {
+                "scalar_pipeline_casadi_instructions": next(
+                    f["operations"] for f in manifest["functions"] if f["name"] == "flexion_jacobian"),
+                "batch_loop_sympy_ops": manifest.get("batch", {}).get("operations"),
+                "batch_loop_code": _kernel_code(ext) if ext is not None else None},
+            "methods": self.methods,
+        }
+        report.evaluate(results)
+        results["failures"] = self.failures
+        results["ok"] = not self.failures
+        results["seconds"] = time.perf_counter() - t_start
+        return results
+
+
+def _c_stats(t: dict, samples: int) -> dict:
+    return {"median_ns": t["median_ns"], "p99_ns": t["p99_ns"], "samples": samples}
+
+
+def run(cfg: Config | None = None, progress=None) -> dict:
+    """Run the bench (see the module docstring); returns the results dict."""
+    return Bench(cfg or Config(), progress).run()
+
+
+def pin_to_one_core(cpu: int | None = None) -> int | None:
+    """Pin every thread of this process to one CPU (the last allowed one by default)."""
+    if not hasattr(os, "sched_setaffinity"):
+        return None
+    allowed = sorted(os.sched_getaffinity(0))
+    cpu = allowed[-1] if cpu is None else cpu
+    tids = [int(t) for t in os.listdir("/proc/self/task")] if os.path.isdir("/proc/self/task") else [0]
+    for tid in tids:
+        try:
+            os.sched_setaffinity(tid, {cpu})
+        except OSError:
+            pass
+    return cpu

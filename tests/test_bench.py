@@ -1,0 +1,100 @@
+"""The bench runs (on a tiny size) and its correctness checks pass.  Nothing here asserts
+a speed: timings of a tiny run on a shared machine mean nothing."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import flexjac
+from flexjac.bench import baselines, report
+from flexjac.bench.workload import Reference, bent_configurations, max_rel_error
+
+EXPECTED = {"flexjac_single", "casadi_single", "math_single", "lambdify_single", "flexjac_batch",
+            "numpy_batch", "casadi_map", "flexjac_batch_scalar_path", "c_scalar", "c_batch_loop",
+            "controller_step_python", "math_controller_step", "controller_step_c", "c_one",
+            "controller_step_c_one"}
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("bench") / "results.json"
+    env = dict(os.environ)
+    env.pop("FLEXJAC_BENCH_CHILD", None)
+    proc = subprocess.run([sys.executable, "-m", "flexjac.bench", "--tiny", "--out", str(out)],
+                          capture_output=True, text=True, env=env, timeout=600)
+    return proc, out
+
+
+def test_tiny_bench_runs_and_every_answer_is_checked(tiny_run):
+    proc, out = tiny_run
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    res = json.loads(out.read_text())
+    assert res["ok"] and not res["failures"]
+    assert set(res["methods"]) == EXPECTED
+    for name, m in res["methods"].items():
+        assert m["correct"] and m["max_rel_error"] <= 1e-9, name
+        assert m["median_ns"] > 0 and m["p99_ns"] >= m["median_ns"] * 0.999, name
+    assert res["config"]["reference_float64_vs_30_digits"] < 1e-11
+    assert len(res["targets"]) == len(report.TARGETS)
+    assert all(t["pass"] in (True, False) for t in res["targets"])
+    for key in ("cpu", "cores", "affinity"):
+        assert key in res["machine"]
+    assert len(res["machine"]["affinity"]) == 1  # pinned to one core
+    for key in ("python", "numpy", "casadi", "gcc"):
+        assert res["versions"][key]
+    assert "| flexjac_single |" in proc.stdout and "| target |" in proc.stdout
+
+
+def test_a_wrong_answer_fails_the_bench(monkeypatch):
+    """A fast wrong answer is reported as wrong and never timed."""
+    from flexjac import bench
+
+    monkeypatch.setattr(baselines, "numpy_batch", lambda w, t, L: np.zeros((len(w), 2, 2)))
+    cfg = bench.Config.tiny()
+    b = bench.Bench(cfg)
+    res = b.run()
+    assert not res["ok"]
+    assert any("numpy_batch" in f for f in res["failures"])
+    assert not res["methods"]["numpy_batch"]["correct"]
+    assert "median_ns" not in res["methods"]["numpy_batch"]
+
+
+def test_baselines_compute_the_same_jacobian():
+    w = bent_configurations(40, seed=3)
+    ref = Reference(w)
+    J = ref.exact(np.arange(len(w)))
+    assert max_rel_error(ref.float64(), J) < 1e-12
+    single = np.array([baselines.math_single(w.wrist[i], w.tip[i], w.length) for i in range(len(w))])
+    assert max_rel_error(single, J) < 1e-11
+    assert max_rel_error(baselines.numpy_batch(w.wrist, w.tip, w.length), J) < 1e-11
+    assert max_rel_error(flexjac.flexion_jacobian(w.wrist, w.tip, w.length), J) < 1e-11
+    step = baselines.math_controller_step(w.wrist[0], w.tip[0], w.target[0], w.length)
+    assert np.allclose(step, flexjac.controller_step(w.wrist[0], w.tip[0], w.target[0], w.length),
+                       rtol=1e-10, atol=0)
+
+
+def test_workload_is_the_model_exactly():
+    """The bench's configurations are eq. (1)-(2) shapes: the estimate recovers a and F_p/EI."""
+    w = bent_configurations(500, seed=8)
+    est = flexjac.estimate(w.wrist, w.tip, w.length)
+    assert np.allclose(est.port_arc_length, w.port_arc_length, rtol=1e-9)
+    assert np.allclose(est.port_force_over_ei, w.port_force_over_ei, rtol=1e-7)
+
+
+def test_targets_and_ratios_are_evaluated():
+    res = {"methods": {"flexjac_single": {"median_ns": 500.0, "p99_ns": 600.0},
+                       "casadi_single": {"median_ns": 20000.0}, "math_single": {"median_ns": 1000.0}}}
+    checks = report.evaluate(res)
+    by = {(c["method"], c["quantity"]): c for c in checks}
+    assert by[("flexjac_single", "median_ns")]["pass"] is True
+    assert by[("flexjac_single", "ratio:casadi_single")]["value"] == pytest.approx(40.0)
+    assert by[("flexjac_single", "ratio:math_single")]["pass"] is False  # 2x < 4x
+    assert by[("flexjac_single", "ratio:math_single")]["margin"] == pytest.approx(0.5)
+    assert by[("flexjac_batch", "median_ns")]["pass"] is None  # not measured
+    assert "MISS" in report.table({**res, "machine": {}, "versions": {}})
