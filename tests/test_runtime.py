@@ -158,3 +158,12 @@ def test_cantilever_of_the_introduction():
     from flexjac.instruments import cantilever_tip_deflection
 
     assert cantilever_tip_deflection(1.0, 0.355, c["implied_ei_n_m2"]) == pytest.approx(0.015)
+
+
+def test_cli_reports_path_problems_without_a_traceback(tmp_path, capsys):
+    """User promise: a bad --out (an existing file) is one line and exit code 2."""
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    assert cli.main(["reproduce", "--out", str(blocker), "--quick"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("flexjac: error:") and "a_file" in err and "Traceback" not in err
