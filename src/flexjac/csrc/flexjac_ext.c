@@ -146,6 +146,61 @@ static int pipeline_one(const double *wrist, const double *tip, double length, c
     return code;
 }
 
+/* The arguments both entry points share, checked once. */
+typedef struct {
+    const double *wrist, *tip, *hint;
+    double length, tol;
+    Py_ssize_t nw; /* 0 for one configuration, else N */
+    Py_ssize_t n;  /* configurations to evaluate */
+    Py_ssize_t nh; /* 0: one port_hint for all */
+} pipeline_args;
+
+/* wrist (3,)/(N,3), tip likewise, length > 0, hint None/(2,)/(N,2), tol; finite, and wrist
+ * and tip apart.  Returns -1 with an exception set (TypeError for non-float64 arrays, so
+ * that the Python layer converts and retries). */
+static int parse_pipeline(PyObject *wrist, PyObject *tip, PyObject *length, PyObject *hint,
+                          PyObject *tol, pipeline_args *p) {
+    Py_ssize_t nt;
+    if ((p->nw = rows_of(wrist, 3, "wrist_pose")) < 0 || (nt = rows_of(tip, 3, "tip_pose")) < 0)
+        return -1;
+    if (p->nw != nt) {
+        PyErr_Format(PyExc_ValueError, "wrist_pose has %zd rows but tip_pose has %zd", p->nw, nt);
+        return -1;
+    }
+    p->length = PyFloat_AsDouble(length);
+    if (p->length == -1.0 && PyErr_Occurred()) return -1;
+    if (!(p->length > 0.0) || !isfinite(p->length)) {
+        PyErr_Format(PyExc_ValueError, "length must be a finite number > 0 (m), got %R", length);
+        return -1;
+    }
+    p->tol = PyFloat_AsDouble(tol);
+    if (p->tol == -1.0 && PyErr_Occurred()) return -1;
+    p->hint = NULL;
+    p->nh = 0;
+    if (hint != Py_None) {
+        if ((p->nh = rows_of(hint, 2, "port_hint")) < 0) return -1;
+        if (p->nh != 0 && p->nh != p->nw) {
+            PyErr_Format(PyExc_ValueError, "port_hint has %zd rows but the poses have %zd", p->nh, p->nw);
+            return -1;
+        }
+        if (check_finite(hint, "port_hint", 2)) return -1;
+        p->hint = (const double *)PyArray_DATA((PyArrayObject *)hint);
+    }
+    if (check_finite(wrist, "wrist_pose", 3) || check_finite(tip, "tip_pose", 3)) return -1;
+    p->n = p->nw ? p->nw : 1;
+    p->wrist = (const double *)PyArray_DATA((PyArrayObject *)wrist);
+    p->tip = (const double *)PyArray_DATA((PyArrayObject *)tip);
+    for (Py_ssize_t i = 0; i < p->n; ++i) {
+        const double *w = p->wrist + 3 * i, *t = p->tip + 3 * i;
+        if (hypot(t[0] - w[0], t[1] - w[1]) <= 1e-12 * p->length) {
+            PyErr_Format(PyExc_ValueError,
+                         "wrist_pose and tip_pose coincide at row %zd: the chord angle (eq. 9) is undefined", i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 /* flexion_jacobian(wrist, tip, length, hint, tol, codes, estimate) -> J
  * codes: None or int32 (N,) to fill; estimate: None or float64 (N, 7). With
  * codes None an unresolvable configuration raises FlexionError. */
@@ -154,34 +209,9 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 7 arguments");
         return NULL;
     }
-    Py_ssize_t nw = rows_of(args[0], 3, "wrist_pose"), nt;
-    if (nw < 0) return NULL;
-    if ((nt = rows_of(args[1], 3, "tip_pose")) < 0) return NULL;
-    if (nw != nt) {
-        PyErr_Format(PyExc_ValueError, "wrist_pose has %zd rows but tip_pose has %zd", nw, nt);
-        return NULL;
-    }
-    double length = PyFloat_AsDouble(args[2]);
-    if (length == -1.0 && PyErr_Occurred()) return NULL;
-    if (!(length > 0.0) || !isfinite(length)) {
-        PyErr_Format(PyExc_ValueError, "length must be a finite number > 0 (m), got %R", args[2]);
-        return NULL;
-    }
-    double tol = PyFloat_AsDouble(args[4]);
-    if (tol == -1.0 && PyErr_Occurred()) return NULL;
-    const double *hint = NULL;
-    Py_ssize_t nh = 0;
-    if (args[3] != Py_None) {
-        if ((nh = rows_of(args[3], 2, "port_hint")) < 0) return NULL;
-        if (nh != 0 && nh != nw) {
-            PyErr_Format(PyExc_ValueError, "port_hint has %zd rows but the poses have %zd", nh, nw);
-            return NULL;
-        }
-        if (check_finite(args[3], "port_hint", 2)) return NULL;
-        hint = (const double *)PyArray_DATA((PyArrayObject *)args[3]);
-    }
-    if (check_finite(args[0], "wrist_pose", 3) || check_finite(args[1], "tip_pose", 3)) return NULL;
-    Py_ssize_t n = nw ? nw : 1;
+    pipeline_args p;
+    if (parse_pipeline(args[0], args[1], args[2], args[3], args[4], &p)) return NULL;
+    Py_ssize_t n = p.n;
     int *codes = NULL;
     double *est_out = NULL;
     if (args[5] != Py_None) {
@@ -199,17 +229,8 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         }
         est_out = (double *)PyArray_DATA((PyArrayObject *)args[6]);
     }
-    const double *w = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
-    const double *t = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
-    for (Py_ssize_t i = 0; i < n; ++i) {
-        if (hypot(t[3 * i] - w[3 * i], t[3 * i + 1] - w[3 * i + 1]) <= 1e-12 * length) {
-            PyErr_Format(PyExc_ValueError,
-                         "wrist_pose and tip_pose coincide at row %zd: the chord angle (eq. 9) is undefined", i);
-            return NULL;
-        }
-    }
     npy_intp dims[3] = {n, 2, 2};
-    PyObject *J = nw ? PyArray_SimpleNew(3, dims, NPY_DOUBLE) : PyArray_SimpleNew(2, dims + 1, NPY_DOUBLE);
+    PyObject *J = p.nw ? PyArray_SimpleNew(3, dims, NPY_DOUBLE) : PyArray_SimpleNew(2, dims + 1, NPY_DOUBLE);
     if (!J) return NULL;
     double *jd = (double *)PyArray_DATA((PyArrayObject *)J);
     Py_ssize_t bad = -1;
@@ -217,8 +238,8 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     Py_BEGIN_ALLOW_THREADS
     double est_local[7];
     for (Py_ssize_t i = 0; i < n; ++i) {
-        const double *h = hint ? hint + (nh ? 2 * i : 0) : NULL;
-        int code = pipeline_one(w + 3 * i, t + 3 * i, length, h, tol, jd + 4 * i,
+        const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
+        int code = pipeline_one(p.wrist + 3 * i, p.tip + 3 * i, p.length, h, p.tol, jd + 4 * i,
                                 est_out ? est_out + 7 * i : est_local);
         if (codes) codes[i] = code;
         else if (code >= PATH_NO_PORT_STRAIGHT && bad < 0) { bad = i; bad_code = code; }
@@ -240,32 +261,16 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
         PyErr_SetString(PyExc_TypeError, "controller_step takes 7 arguments");
         return NULL;
     }
-    Py_ssize_t nw = rows_of(args[0], 3, "wrist_pose"), nt, ng, nh = 0, nj = 0;
-    if (nw < 0 || (nt = rows_of(args[1], 3, "tip_pose")) < 0) return NULL;
+    pipeline_args p;
+    if (parse_pipeline(args[0], args[1], args[2], args[4], args[5], &p)) return NULL;
+    Py_ssize_t ng, nj = 0, nw = p.nw, n = p.n;
     if ((ng = rows_of(args[3], 2, "target_position")) < 0) return NULL;
-    if (nw != nt || nw != ng) {
-        PyErr_Format(PyExc_ValueError, "wrist_pose, tip_pose and target_position have %zd, %zd and %zd rows",
-                     nw, nt, ng);
+    if (ng != nw) {
+        PyErr_Format(PyExc_ValueError, "target_position has %zd rows but the poses have %zd", ng, nw);
         return NULL;
     }
-    double length = PyFloat_AsDouble(args[2]);
-    if (length == -1.0 && PyErr_Occurred()) return NULL;
-    if (!(length > 0.0) || !isfinite(length)) {
-        PyErr_Format(PyExc_ValueError, "length must be a finite number > 0 (m), got %R", args[2]);
-        return NULL;
-    }
-    double tol = PyFloat_AsDouble(args[5]);
-    if (tol == -1.0 && PyErr_Occurred()) return NULL;
-    const double *hint = NULL, *jr = NULL;
-    if (args[4] != Py_None) {
-        if ((nh = rows_of(args[4], 2, "port_hint")) < 0) return NULL;
-        if (nh != 0 && nh != nw) {
-            PyErr_Format(PyExc_ValueError, "port_hint has %zd rows but the poses have %zd", nh, nw);
-            return NULL;
-        }
-        if (check_finite(args[4], "port_hint", 2)) return NULL;
-        hint = (const double *)PyArray_DATA((PyArrayObject *)args[4]);
-    }
+    if (check_finite(args[3], "target_position", 2)) return NULL;
+    const double *jr = NULL;
     if (args[6] != Py_None) {
         if (!is_f64_c(args[6])) {
             PyErr_SetString(PyExc_TypeError, "robot_jacobian: expected a C-contiguous float64 array");
@@ -282,20 +287,8 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
         nj = nd == 3 ? d[0] : 0;
         jr = (const double *)PyArray_DATA(a);
     }
-    if (check_finite(args[0], "wrist_pose", 3) || check_finite(args[1], "tip_pose", 3) ||
-        check_finite(args[3], "target_position", 2))
-        return NULL;
-    Py_ssize_t n = nw ? nw : 1;
-    const double *w = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
-    const double *t = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
+    const double *t = p.tip;
     const double *g = (const double *)PyArray_DATA((PyArrayObject *)args[3]);
-    for (Py_ssize_t i = 0; i < n; ++i) {
-        if (hypot(t[3 * i] - w[3 * i], t[3 * i + 1] - w[3 * i + 1]) <= 1e-12 * length) {
-            PyErr_Format(PyExc_ValueError,
-                         "wrist_pose and tip_pose coincide at row %zd: the chord angle (eq. 9) is undefined", i);
-            return NULL;
-        }
-    }
     npy_intp dims[2] = {n, 2};
     PyObject *step = nw ? PyArray_SimpleNew(2, dims, NPY_DOUBLE) : PyArray_SimpleNew(1, dims + 1, NPY_DOUBLE);
     if (!step) return NULL;
@@ -305,8 +298,8 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
     Py_BEGIN_ALLOW_THREADS
     double J[4], M[4], est[7];
     for (Py_ssize_t i = 0; i < n; ++i) {
-        const double *h = hint ? hint + (nh ? 2 * i : 0) : NULL;
-        int code = pipeline_one(w + 3 * i, t + 3 * i, length, h, tol, J, est);
+        const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
+        int code = pipeline_one(p.wrist + 3 * i, t + 3 * i, p.length, h, p.tol, J, est);
         if (code >= PATH_NO_PORT_STRAIGHT) { bad = i; bad_code = code; break; }
         if (jr) {
             const double *r = jr + (nj ? 4 * i : 0);
