@@ -1,0 +1,231 @@
+"""`flexjac diagnose`: where the paper's model and a tracker log disagree, and why.
+
+Workflow (issue 5; method and calibration in docs/diagnose.md):
+
+1. load and validate the dataset (shared/spec/dataset.md; flexjac.dataset);
+2. fit the paper's model (it predicts the recorded tip pose from the wrist,
+   the port, the tip force, L and EI) and split train / held out (the file's
+   ``split`` column, else a reproducible random 30 % held out);
+3. residuals against insertion depth, force, shaft angle and time
+   (:mod:`.residuals`);
+4. for every effect of the contract not yet in the model: fit its parameter
+   (jointly with those already in, on the training rows, :mod:`.fit`), score
+   its held-out evidence (:mod:`.select`), and name the best one only if it
+   clears a threshold calibrated by a parametric bootstrap under the current
+   model; after each further effect, check that no earlier one is better
+   replaced (:mod:`.search`); repeat up to ``max_effects`` times;
+5. write DIR/model.toml (for ``make regenerate MODEL=DIR/model.toml`` and
+   :func:`flexjac.load_model`);
+6. the held-out RMS of tip position and angle of every model beside the noise
+   floor (:mod:`.noise`), printed and plotted (:mod:`.report`).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from flexjac.dataset import Dataset, load_dataset
+
+from . import report as R
+from .candidates import CANDIDATES, Candidate, Evaluator, Rows
+from .fit import Fitted, evaluate
+from .noise import Noise, estimate_noise, noise_floor
+from .residuals import correlations
+from .search import fit_path, forward_step, model_tip_covariance, rms, swap_pass
+from .select import DEFAULT_ALPHA, DEFAULT_DRAWS, calibrated_threshold
+
+DEFAULT_MAX_EFFECTS = 2
+TEST_FRACTION = 0.3
+MIN_TRAIN, MIN_TEST = 10, 5
+
+__all__ = ["CANDIDATES", "DiagnosisReport", "diagnose", "run_demo_diagnosis"]
+
+
+def _stderr(message: str) -> None:
+    print(f"diagnose: {message}", file=sys.stderr, flush=True)
+
+
+@dataclass
+class DiagnosisReport:
+    """The outcome of :func:`diagnose`.
+
+    named_effects: the contract's names, in the order named ([] means none).
+    final: the model with them, fitted; fitted: its prediction and residual (all rows).
+    data: the :class:`~flexjac.dataset.Dataset`; train / test: row indices.
+    summary: the JSON report as a dict (keys in docs/diagnose.md).
+    """
+
+    named_effects: list[str]
+    final: Candidate
+    fitted: Fitted
+    data: Dataset
+    train: np.ndarray
+    test: np.ndarray
+    summary: dict
+
+    def table(self) -> str:
+        """The printed gap-shrink table (flexjac.diagnose.report.format_table)."""
+        return R.format_table(self.summary)
+
+
+def _split(ds: Dataset, seed: int) -> tuple[np.ndarray, np.ndarray, dict]:
+    train, test = ds.split_indices(seed=seed, test_fraction=TEST_FRACTION)
+    source = "file's split column"
+    if ds.split is not None and (len(train) < MIN_TRAIN or len(test) < MIN_TEST):
+        source = (f"own random split (the file's split column has only {len(train)} train and "
+                  f"{len(test)} test rows)")
+        train, test = replace(ds, split=None).split_indices(seed=seed, test_fraction=TEST_FRACTION)
+    elif ds.split is None:
+        source = f"own random split (seed {seed}, {TEST_FRACTION:.0%} held out)"
+    if len(train) < MIN_TRAIN or len(test) < MIN_TEST:
+        raise ValueError(f"{ds.path}: {ds.n_samples} samples are too few to diagnose (need at least "
+                         f"{MIN_TRAIN} for training and {MIN_TEST} held out)")
+    return train, test, {"source": source, "n_train": int(len(train)), "n_test": int(len(test)),
+                         "seed": seed}
+
+
+def _sidecar_noise(ds: Dataset) -> Noise | None:
+    n = ds.noise or {}
+    sp, sa = n.get("position_m"), n.get("angle_rad")
+    if sp and sa:  # both given and > 0
+        return Noise(float(sp), float(sa), False)
+    return None
+
+
+def _floor(ev: Evaluator, fitted: Fitted, noise: Noise, idx: np.ndarray) -> dict:
+    pos, ang = noise_floor(model_tip_covariance(ev, fitted.model, noise, fitted.prediction)[idx])
+    return {"tip_position_rms_m": pos, "tip_angle_rms_rad": ang}
+
+
+def _noise(given: Noise | None, ev: Evaluator, fitted: Fitted, train: np.ndarray) -> Noise:
+    """The sidecar's noise, else its ML estimate from ``fitted``'s training residuals."""
+    if given is not None:
+        return given
+    S, s = ev.sensitivity(fitted.model, base=fitted.prediction)
+    return estimate_noise(fitted.residual[train], S[train], None if s is None else s[train])
+
+
+def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | None = None,
+             out_dir: str | Path | None = None, json_path: str | Path | None = None,
+             max_effects: int = DEFAULT_MAX_EFFECTS, alpha: float = DEFAULT_ALPHA,
+             draws: int = DEFAULT_DRAWS, seed: int = 0, plots: bool = True,
+             progress: Callable[[str], None] | None = _stderr) -> DiagnosisReport:
+    """Diagnose the dataset ``csv_path`` (NAME.csv with its sidecar NAME.json).
+
+    length [m], ei [N m^2] override the sidecar.  out_dir: where model.toml and the
+    plots go (None: nothing written); json_path: the JSON report.  max_effects K: how
+    many effects to name at most; alpha: false-naming rate the threshold is calibrated
+    to per step; draws: bootstrap draws; seed: of the split (if the file has none) and
+    of the bootstrap.  Raises flexjac.dataset.DatasetError (a ValueError) for a bad
+    dataset; the input files are only read.
+    """
+    t0 = time.perf_counter()
+    progress = progress or (lambda message: None)
+    if max_effects < 0 or not 0 < alpha < 1 or draws < 100:
+        raise ValueError(f"need --max-effects >= 0, 0 < --alpha < 1 and --draws >= 100; got "
+                         f"{max_effects}, {alpha}, {draws}")
+    progress(f"loading {csv_path}")
+    ds = load_dataset(csv_path, length=length, ei=ei)
+    rows = Rows.from_dataset(ds)
+    train, test, split = _split(ds, seed)
+    progress(f"{ds.n_samples} samples ({split['n_train']} train, {split['n_test']} held out; "
+             f"{split['source']}); L = {rows.length} m, EI = {rows.ei} N m^2")
+    ev = Evaluator(rows)
+    given = _sidecar_noise(ds)
+    rng = np.random.default_rng(seed)
+    paper = current = evaluate(ev, Candidate())
+    steps, origin = [], {}
+    while len(current.model.effects) < min(max_effects, len(CANDIDATES)):
+        label = f"step {len(steps) + 1}"
+        noise = _noise(given, ev, current, train)
+        scores, null = forward_step(ev, current, noise, train, test, draws, rng, progress, label)
+        threshold = calibrated_threshold(null, alpha)
+        best = max(scores, key=lambda c: c["evidence"])
+        named = best["evidence"] > threshold
+        step = {"step": len(steps) + 1, "name": best["name"] if named else "none",
+                "value": best["value"] if named else None, "unit": best["unit"] if named else None,
+                "evidence": best["evidence"], "threshold": threshold, "best_candidate": best["name"],
+                "noise": noise.as_dict(),
+                "null_false_naming_rate": float(np.mean(null.max(axis=1) > threshold)),
+                "candidates": [{k: v for k, v in c.items() if k != "_fitted"} for c in scores],
+                "swap": None}
+        steps.append(step)
+        progress(f"{label}: best {best['name']} evidence {best['evidence']:.1f} vs threshold "
+                 f"{threshold:.1f} nats: " + (f"named {best['name']}" if named else "none"))
+        if not named:
+            break
+        origin[best["name"]] = {"evidence": best["evidence"], "threshold": threshold,
+                                "how": f"named at step {step['step']}"}
+        current, swap = swap_pass(ev, best["_fitted"], noise, train, test, progress, label)
+        if swap is not None:
+            step["swap"] = swap
+            origin[swap["by"]] = {"evidence": swap["gain_nats"], "threshold": None,
+                                  "how": f"replaced {swap['replaced']} at step {step['step']}"}
+    noise = _noise(given, ev, current, train)
+    path = fit_path(ev, current, noise, train) if current.model.effects else [paper]
+    named_effects = list(current.model.effects)
+    tip_cov = {id(f): model_tip_covariance(ev, f.model, noise, f.prediction) for f in (paper, current)}
+    models = []
+    for k, fitted in enumerate(path):
+        added = fitted.model.effects[-1] if k else None
+        models.append({"effects": list(fitted.model.effects), "added": added,
+                       **rms(fitted.residual, test), "noise_floor": _floor(ev, fitted, noise, test),
+                       "values": fitted.model.describe(rows.load_scale),
+                       **(origin.get(added, {}) if added else {})})
+    summary = {
+        "dataset": str(ds.path), "n_samples": ds.n_samples, "length_m": rows.length, "ei_n_m2": rows.ei,
+        "named_effects": named_effects,
+        "fitted_values": current.model.describe(rows.load_scale),
+        "steps": steps, "threshold": [s["threshold"] for s in steps], "alpha": alpha, "draws": draws,
+        "gap": {"before": rms(paper.residual, test), "after": rms(current.residual, test)},
+        "noise_floor": models[-1]["noise_floor"], "models": models,
+        "tip_sensor_only": {"tip_position_rms_m": math.sqrt(2.0) * noise.position_m,
+                            "tip_angle_rms_rad": noise.angle_rad},
+        "noise": {**noise.as_dict(), "source": "sidecar" if given else "estimated (maximum likelihood, "
+                  "training residuals of the final model)"},
+        "split": split,
+        "residual_correlations": {"before": correlations(paper.residual, rows, tip_cov[id(paper)]),
+                                  "after": correlations(current.residual, rows, tip_cov[id(current)])},
+        "invalid_rows": {"before": int((~paper.valid).sum()), "after": int((~current.valid).sum())},
+        "outputs": {},
+    }
+    if out_dir is not None:
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        R.write_model_toml(out / "model.toml", Path(csv_path).stem, rows.length, rows.ei,
+                           summary["fitted_values"], str(csv_path))
+        summary["outputs"]["model_toml"] = str(out / "model.toml")
+        if plots:
+            progress(f"plotting to {out}")
+            for tag, fitted in (("before", paper), ("after", current)):
+                path_png = out / f"residuals_{tag}.png"
+                title = ("paper model" if tag == "before" else
+                         "with " + (", ".join(named_effects) or "no effect named"))
+                R.plot_residuals(rows, fitted.residual, test, path_png, f"Residuals {tag}: {title}",
+                                 tip_cov[id(fitted)])
+                summary["outputs"][f"residuals_{tag}"] = str(path_png)
+            R.plot_gap(summary, out / "gap.png")
+            summary["outputs"]["gap_plot"] = str(out / "gap.png")
+    summary["runtime_s"] = time.perf_counter() - t0
+    summary["model_evaluations"] = ev.evaluations
+    if json_path is not None:
+        summary["outputs"]["json"] = str(json_path)
+        R.write_json(summary, Path(json_path))
+    return DiagnosisReport(named_effects, current.model, current, ds, train, test, summary)
+
+
+def run_demo_diagnosis(data_dir: Path, out_dir: Path) -> dict:
+    """`make demo`, part 3: diagnose data_dir/session.csv into out_dir; print the table."""
+    out_dir = Path(out_dir)
+    rep = diagnose(Path(data_dir) / "session.csv", out_dir=out_dir, json_path=out_dir / "report.json")
+    print(rep.table())
+    print(f"outputs in {out_dir}/ (model.toml, report.json, residuals_before.png, residuals_after.png,"
+          " gap.png)")
+    return rep.summary

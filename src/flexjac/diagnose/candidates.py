@@ -1,0 +1,241 @@
+"""The models `flexjac diagnose` compares: the paper's model plus a set of effects.
+
+A :class:`Candidate` model is the paper's model (a pinned, simply supported
+small-deflection beam through a rigid port, eqs. 1, 6, 7, 18) plus effects
+from the dataset contract, each with at most one parameter.  Parameters are
+fitted in dimensionless *fit coordinates* so that one finite-difference step
+and one trust region suit every geometry:
+
+========================  ==================  =========================  ======
+effect                    fit coordinate u    contract value              unit
+========================  ==================  =========================  ======
+``distributed_load``      q L^3 / EI          q = u EI / L^3              N/m
+``tip_angle_bias``        beta                beta = u                    rad
+``stiffness_scale``       log kappa           kappa = exp(u)              -
+``port_compliance``       (1/k) EI / L^3      k = EI / (u L^3)            N/m
+========================  ==================  =========================  ======
+
+(u = 0 is the neutral value of each: the paper's model.)  ``wrist_clamp`` and
+``large_deflection`` have no parameter.  Predictions come from the generated,
+compiled ``predict_pinned`` / ``predict_clamped`` of the paper's model
+(derive/effects.py: every linear effect's parameter is an input), or from
+:mod:`flexjac.elastica_model` when ``large_deflection`` is in the set.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from flexjac import elastica_model
+from flexjac.model import EQ18_TOL
+
+#: The contract's effects that diagnose may name (shared/spec/dataset.md), in report order.
+CANDIDATES = ("distributed_load", "wrist_clamp", "tip_angle_bias", "stiffness_scale",
+              "port_compliance", "large_deflection")
+PARAMETRIC = ("distributed_load", "tip_angle_bias", "stiffness_scale", "port_compliance")
+UNITS = {"distributed_load": "N/m", "tip_angle_bias": "rad", "stiffness_scale": "-",
+         "port_compliance": "N/m"}
+#: (lower, upper) bound of each fit coordinate: kappa in [e^-3, e^3], 1/k >= 0
+BOUNDS = {"distributed_load": (-np.inf, np.inf), "tip_angle_bias": (-math.pi, math.pi),
+          "stiffness_scale": (-3.0, 3.0), "port_compliance": (0.0, np.inf)}
+_VALID_RESIDUAL = 1e3 * EQ18_TOL  # the generated Newton's |residual| / d accepted (as EffectModel)
+
+
+@dataclass(frozen=True)
+class Rows:
+    """Dataset rows as model inputs (SI, world frame).
+
+    wrist (N, 3) recorded (x_w, y_w, theta_w); port (N, 2) calibrated;
+    force (N, 2) environment force on the tip, N; tip (N, 3) recorded tip pose;
+    length m; ei nominal EI, N m^2.
+    """
+
+    wrist: np.ndarray
+    port: np.ndarray
+    force: np.ndarray
+    tip: np.ndarray
+    length: float
+    ei: float
+
+    @classmethod
+    def from_dataset(cls, ds) -> Rows:
+        def stack(*cols):
+            return np.ascontiguousarray(np.stack(cols, axis=1), dtype=float)
+
+        return cls(stack(ds.x_w, ds.y_w, ds.theta_w), stack(ds.x_p, ds.y_p), stack(ds.fx_t, ds.fy_t),
+                   stack(ds.x_t, ds.y_t, ds.theta_t), float(ds.length_m), float(ds.ei_n_m2))
+
+    def __len__(self) -> int:
+        return len(self.wrist)
+
+    @property
+    def load_scale(self) -> float:
+        """EI / L^3, N/m: converts the fit coordinates of q and 1/k."""
+        return self.ei / self.length**3
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """The paper's model plus ``effects`` (in the order they were named).
+
+    coords: fit coordinate of each parametric effect present (see the module table).
+    """
+
+    effects: tuple[str, ...] = ()
+    coords: dict[str, float] = field(default_factory=dict)
+
+    def with_effect(self, name: str) -> Candidate:
+        """This model plus ``name`` at its neutral value."""
+        if name in self.effects or name not in CANDIDATES:
+            raise ValueError(f"cannot add {name!r} to {self.effects}")
+        coords = dict(self.coords)
+        if name in PARAMETRIC:
+            coords[name] = 0.0
+        return Candidate(self.effects + (name,), coords)
+
+    def with_coords(self, values) -> Candidate:
+        return replace(self, coords=dict(zip(self.parametric, map(float, values), strict=True)))
+
+    @property
+    def parametric(self) -> tuple[str, ...]:
+        return tuple(e for e in self.effects if e in PARAMETRIC)
+
+    @property
+    def clamped(self) -> bool:
+        return "wrist_clamp" in self.effects
+
+    @property
+    def large(self) -> bool:
+        return "large_deflection" in self.effects
+
+    def value(self, name: str, load_scale: float) -> float:
+        """The contract's parameter of effect ``name`` (q N/m, beta rad, kappa, k N/m)."""
+        u = self.coords[name]
+        if name == "distributed_load":
+            return u * load_scale
+        if name == "stiffness_scale":
+            return math.exp(u)
+        if name == "port_compliance":
+            return math.inf if u <= 0 else load_scale / u
+        return u
+
+    def backend_params(self, load_scale: float) -> np.ndarray:
+        """(q N/m, beta rad, kappa, 1/k m/N) of derive/effects.py's predict functions."""
+        c = self.coords
+        return np.array([[c.get("distributed_load", 0.0) * load_scale, c.get("tip_angle_bias", 0.0),
+                          math.exp(c.get("stiffness_scale", 0.0)),
+                          c.get("port_compliance", 0.0) / load_scale]])
+
+    def describe(self, load_scale: float) -> dict[str, float | None]:
+        """{effect: contract value or None} (model.toml's [[effects]])."""
+        return {e: (self.value(e, load_scale) if e in PARAMETRIC else None) for e in self.effects}
+
+
+class Evaluator:
+    """Predicts dataset rows for any :class:`Candidate` (all rows at once): the recorded tip
+    pose and the wrist angle, (N, 4), with residuals, parameter Jacobians and wrist
+    sensitivities by forward differences.
+
+    The compiled generated functions cost ~1 us per row; the elastica (large_deflection)
+    ~50 ms per 400 rows, warm-started from its last solution.
+    """
+
+    def __init__(self, rows: Rows):
+        import flexjac
+
+        self.rows = rows
+        self.backend = flexjac.paper_model().backend
+        self._warm: dict[bool, np.ndarray] = {}
+        self.evaluations = 0
+
+    def predict(self, model: Candidate, wrist: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(prediction (N, 4), valid (N,)): the recorded tip pose (x_t, y_t, theta_t) and the
+        wrist angle theta_w (a pinned wrist predicts it; a clamped one holds the recorded value).
+
+        Rows where the model has no equilibrium (valid False) get the rigid-lever
+        pose instead (tip at L along the wrist-to-port line), so residuals stay finite.
+        ``wrist`` replaces the recorded wrist pose (for sensitivities).
+        """
+        r = self.rows
+        wrist = r.wrist if wrist is None else np.ascontiguousarray(wrist)
+        self.evaluations += 1
+        if model.large:
+            p = model.backend_params(r.load_scale)[0]
+            warm = self._warm.get(model.clamped)
+            sol = elastica_model.solve(wrist, r.port, r.force, length=r.length, ei=r.ei, q=p[0],
+                                       beta=p[1], kappa=p[2], compliance=p[3], clamp=model.clamped,
+                                       initial=warm)
+            if sol.converged.all():
+                self._warm[model.clamped] = sol.unknowns
+            pred, valid = np.c_[sol.tip_pose, sol.wrist_angle], sol.converged.copy()
+        else:
+            name = "predict_clamped" if model.clamped else "predict_pinned"
+            out = self.backend.evaluate(name, [wrist, r.port, r.force, np.array([[r.ei]]),
+                                               np.array([[r.length]]), model.backend_params(r.load_scale)],
+                                        len(r))
+            a, resid = out[:, 4], out[:, 6]
+            valid = (np.isfinite(out[:, :4]).all(axis=1) & (a > 0) & (a < r.length)
+                     & (np.abs(resid) < _VALID_RESIDUAL))
+            pred = out[:, :4].copy()
+        if model.clamped:
+            pred[:, 3] = wrist[:, 2]
+        bad = ~valid
+        if bad.any():
+            direction = np.arctan2(r.port[bad, 1] - wrist[bad, 1], r.port[bad, 0] - wrist[bad, 0])
+            pred[bad] = np.stack([wrist[bad, 0] + r.length * np.cos(direction),
+                                  wrist[bad, 1] + r.length * np.sin(direction), direction,
+                                  wrist[bad, 2] if model.clamped else direction], axis=1)
+        return pred, valid
+
+    def residual(self, model: Candidate) -> tuple[np.ndarray, np.ndarray]:
+        """(recorded - predicted (N, 4): tip pose and wrist angle, angles wrapped; valid (N,))."""
+        pred, valid = self.predict(model)
+        return self.residual_of(pred), valid
+
+    def residual_of(self, prediction: np.ndarray) -> np.ndarray:
+        r = self.rows
+        return wrap_residual(np.c_[r.tip, r.wrist[:, 2]] - prediction)
+
+    def jacobian(self, model: Candidate, base: np.ndarray | None = None, step: float = 1e-6) -> np.ndarray:
+        """d prediction / d fit coordinates, (N, 4, p) in the order of ``model.parametric``
+        (forward differences; ``base`` the prediction at ``model`` if known)."""
+        names = model.parametric
+        if base is None:
+            base = self.predict(model)[0]
+        G = np.empty((len(self.rows), 4, len(names)))
+        for j, name in enumerate(names):
+            coords = dict(model.coords)
+            lo, hi = BOUNDS[name]
+            h = step if coords[name] + step <= hi else -step
+            coords[name] += h
+            G[:, :, j] = wrap_residual(self.predict(replace(model, coords=coords))[0] - base) / h
+        return G
+
+    def sensitivity(self, model: Candidate, base: np.ndarray | None = None,
+                    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """(S = d prediction / d (x_w, y_w) (N, 4, 2), s = d prediction / d theta_w (N, 4) or
+        None when the model ignores theta_w), by forward differences of the recorded pose."""
+        if base is None:
+            base = self.predict(model)[0]
+        h = 1e-6 * self.rows.length
+        S = np.empty((len(self.rows), 4, 2))
+        for j in range(2):
+            w = self.rows.wrist.copy()
+            w[:, j] += h
+            S[:, :, j] = wrap_residual(self.predict(model, w)[0] - base) / h
+        s_theta = None
+        if model.clamped:
+            w = self.rows.wrist.copy()
+            w[:, 2] += 1e-6
+            s_theta = wrap_residual(self.predict(model, w)[0] - base) / 1e-6
+        return S, s_theta
+
+
+def wrap_residual(r: np.ndarray) -> np.ndarray:
+    """Pose differences (N, 3 or 4) with the angle columns (2 and 3) wrapped to [-pi, pi)."""
+    r = np.array(r, dtype=float)
+    r[:, 2:] = (r[:, 2:] + math.pi) % (2 * math.pi) - math.pi
+    return r

@@ -1,0 +1,146 @@
+"""The stepwise search: add the best effect if its evidence clears the threshold, then
+check that each earlier choice still holds.
+
+Forward step (:func:`forward_step`): every effect not yet in the model is fitted
+(its parameter jointly with those already in) and scored by its held-out evidence
+against the current model (flexjac.diagnose.select); the bootstrap gives the
+threshold.
+
+Swap pass (:func:`swap_pass`): an effect named early was chosen while a later one
+was still missing, and may have stood in for it (a clamped wrist loaded into the
+large-deflection range first looks like a stiffer shaft: the linear clamped beam
+cannot follow the elastica, kappa can, partly).  Once a further effect is named,
+each earlier one is replaced in turn by every effect not in the model; a
+replacement is kept if it lowers the penalized held-out negative log-likelihood
+NLL_test + (p/2) ln n_train.  It keeps its predecessor's place in the order.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .candidates import CANDIDATES, PARAMETRIC, UNITS, Candidate, Evaluator
+from .fit import Fitted, evaluate, fit_candidate
+from .noise import Noise, Scoring, joint_covariance, scoring, tip_covariance
+from .select import Structure, held_out_nll, null_evidence, penalty
+
+
+def rms(residual: np.ndarray, idx: np.ndarray) -> dict:
+    """Held-out RMS of tip position (m, Euclidean) and tip angle (rad) over rows ``idx``."""
+    r = residual[idx]
+    return {"tip_position_rms_m": float(np.sqrt(np.mean(r[:, 0] ** 2 + r[:, 1] ** 2))),
+            "tip_angle_rms_rad": float(np.sqrt(np.mean(r[:, 2] ** 2)))}
+
+
+def model_scoring(ev: Evaluator, model: Candidate, noise: Noise,
+                  prediction: np.ndarray | None = None) -> Scoring:
+    """The scoring likelihood of ``model`` (its own sensitivities)."""
+    return scoring(*ev.sensitivity(model, base=prediction), noise)
+
+
+def model_tip_covariance(ev: Evaluator, model: Candidate, noise: Noise,
+                         prediction: np.ndarray | None = None) -> np.ndarray:
+    """(N, 3, 3) covariance of ``model``'s plain tip residual (the noise floor's)."""
+    return tip_covariance(*ev.sensitivity(model, base=prediction), noise)
+
+
+def forward_step(ev: Evaluator, current: Fitted, noise: Noise, train, test, draws: int,
+                 rng: np.random.Generator, progress, label: str) -> tuple[list[dict], np.ndarray]:
+    """Fit and score every candidate against ``current``: (scores, null evidence (draws, n))."""
+    S, s = ev.sensitivity(current.model, base=current.prediction)
+    Sigma = joint_covariance(S, s, noise)
+    score_m = scoring(S, s, noise)
+    A_m = score_m.map_from()
+    nll_m = held_out_nll(score_m.effective(current.residual), score_m, test)
+    base = Structure("current", A_m, np.zeros((len(S), 3)),
+                     score_m.effective(ev.jacobian(current.model, base=current.prediction)), score_m, 0)
+    remaining = [c for c in CANDIDATES if c not in current.model.effects]
+    scores, structures = [], []
+    for i, name in enumerate(remaining):
+        progress(f"{label}: fitting candidate {i + 1}/{len(remaining)}: {name}")
+        cand = current.model.with_effect(name)
+        if name in PARAMETRIC:  # at its neutral value the candidate is the current model
+            score_j, A_j, delta = score_m, A_m, np.zeros((len(S), 3))
+            G = ev.jacobian(cand, base=current.prediction)
+        else:
+            pred = ev.predict(cand)[0]
+            S_j, s_j = ev.sensitivity(cand, base=pred)
+            score_j = scoring(S_j, s_j, noise)
+            G = ev.jacobian(cand, base=pred)
+            if name == "wrist_clamp":  # pinned -> clamped: r_clamp = r_tip - s r_w - delta0
+                held = ev.rows.wrist.copy()
+                held[:, 2] = current.prediction[:, 3]  # clamped at the pinned model's wrist angle
+                delta = (ev.predict(cand, held)[0] - current.prediction)[:, :3]
+                A_j = score_j.map_from()
+                A_j[:, :, 3] = -s_j[:, :3]
+            else:  # same wrist: r_eff = (r_tip - d_tip) - k (r_w - d_w)
+                d4 = current.prediction - pred
+                delta = -score_j.effective(d4)
+                A_j = score_j.map_from() if not current.model.clamped else A_m
+        bounded = cand.parametric.index(name) if name == "port_compliance" else None
+        structures.append(Structure(name, A_j, delta, score_j.effective(G), score_j,
+                                    int(name in PARAMETRIC), bounded))
+        fitted = fit_candidate(ev, cand, train, score_j)
+        gain = nll_m - held_out_nll(score_j.effective(fitted.residual), score_j, test)
+        pen = penalty(int(name in PARAMETRIC), len(train))
+        value = fitted.model.value(name, ev.rows.load_scale) if name in PARAMETRIC else None
+        scores.append({"name": name, "value": value, "unit": UNITS.get(name), "gain": gain,
+                       "penalty": pen, "evidence": gain - pen, **rms(fitted.residual, test),
+                       "invalid_rows": int((~fitted.valid).sum()), "_fitted": fitted})
+    progress(f"{label}: bootstrap threshold ({draws} null draws, {len(structures)} candidates)")
+    return scores, null_evidence(base, Sigma, structures, train, test, draws, rng)
+
+
+def penalized_nll(ev: Evaluator, fitted: Fitted, noise: Noise, train, test) -> float:
+    """NLL_test + (p / 2) ln n_train of a fitted model (its scoring likelihood), nats."""
+    score = model_scoring(ev, fitted.model, noise, fitted.prediction)
+    return (held_out_nll(score.effective(fitted.residual), score, test)
+            + penalty(len(fitted.model.parametric), len(train)))
+
+
+def fit_effects(ev: Evaluator, effects, noise: Noise, train, start: dict | None = None) -> Fitted:
+    """The model with ``effects`` (in order) fitted on ``train`` from ``start`` coordinates
+    (neutral where absent); its scoring likelihood held at the start point."""
+    model = Candidate()
+    for e in effects:
+        model = model.with_effect(e)
+    coords = {k: v for k, v in (start or {}).items() if k in model.coords}
+    model = Candidate(model.effects, {**model.coords, **coords})
+    return fit_candidate(ev, model, train, model_scoring(ev, model, noise))
+
+
+def swap_pass(ev: Evaluator, current: Fitted, noise: Noise, train, test, progress,
+              label: str) -> tuple[Fitted, dict | None]:
+    """Try replacing each effect but the last named by each effect not in the model; returns
+    (the best model, {"replaced", "by", "gain_nats"} or None if no replacement helps)."""
+    effects = current.model.effects
+    if len(effects) < 2:
+        return current, None
+    best, best_score = current, penalized_nll(ev, current, noise, train, test)
+    start_score, info = best_score, None
+    outside = [c for c in CANDIDATES if c not in effects]
+    trials = [(i, c) for i in range(len(effects) - 1) for c in outside]
+    for k, (i, c) in enumerate(trials):
+        progress(f"{label}: swap check {k + 1}/{len(trials)}: {effects[i]} -> {c}")
+        swapped = effects[:i] + (c,) + effects[i + 1:]
+        fitted = fit_effects(ev, swapped, noise, train, current.model.coords)
+        score = penalized_nll(ev, fitted, noise, train, test)
+        if score < best_score:
+            best, best_score = fitted, score
+            info = {"replaced": effects[i], "by": c}
+    if info is not None:
+        info["gain_nats"] = start_score - best_score
+        progress(f"{label}: {info['replaced']} replaced by {info['by']} "
+                 f"(penalized held-out NLL lower by {info['gain_nats']:.1f} nats)")
+    return best, info
+
+
+def fit_path(ev: Evaluator, final: Fitted, noise: Noise, train) -> list[Fitted]:
+    """[paper model, + first effect, ..., final]: each prefix of the final order refitted."""
+    path = [evaluate(ev, Candidate())]
+    effects = final.model.effects
+    for k in range(1, len(effects)):
+        path.append(fit_effects(ev, effects[:k], noise, train, final.model.coords))
+    if effects:
+        path.append(final)
+    return path

@@ -1,0 +1,141 @@
+"""Evidence for a candidate effect, and the threshold that evidence must clear.
+
+Evidence of candidate j against the current model m (both fitted on the
+training rows) is its held-out log-likelihood gain less a penalty per added
+parameter:
+
+    E_j = NLL_test(m) - NLL_test(j) - (p_j / 2) ln n_train,
+    NLL_test(x) = sum_{i in test} (r_i^T C_i^-1 r_i + ln det C_i) / 2,
+
+with each model's own scoring likelihood (flexjac.diagnose.noise: r the tip
+residual, conditioned on the wrist-angle residual for a pinned wrist; C_i from
+the sensor noise carried through that model's sensitivities).  Held-out scoring
+already charges a parameter for overfitting the training rows; the BIC-like
+penalty (p_j = 1 for q, beta, kappa, k; 0 for wrist_clamp and large_deflection)
+is a margin that prefers an effect without a free parameter when both explain
+the data equally.
+
+The threshold is calibrated, not picked: a parametric bootstrap under the
+current model.  Draw null residuals (tip pose, wrist angle) ~ N(0, Sigma_i) on
+the same rows, linearize every candidate about the current fit (its effective
+residual = A_i r_i - delta_i - G_i du: G_i the Jacobian in all its fit
+coordinates, delta_i the shift of a parameterless effect, A_i how its residual
+reads the current one), refit by weighted least squares on the training rows
+(keeping 1/k >= 0), score as above, and take the largest E_j over the
+candidates per draw.  The threshold is the (1 - alpha) quantile of that
+maximum, and at least 0 (an effect that does not improve the penalized
+held-out likelihood is never named): on data with no missing effect some
+effect is named with probability at most alpha.  Everything is matrix algebra
+on whitened residuals; the draws are processed in blocks.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .noise import Scoring
+
+DEFAULT_ALPHA = 0.01
+DEFAULT_DRAWS = 2000
+_BLOCK = 250
+
+
+@dataclass(frozen=True)
+class Structure:
+    """A model linearized about the current fit, for the bootstrap (N rows).
+
+    A (N, 3, 4): its effective residual (flexjac.diagnose.noise.Scoring) as a linear map of
+    the current model's residual (tip pose, wrist angle); delta (N, 3): minus its offset
+    (effective residual = A r - delta - G du); G (N, 3, p): d effective prediction / d fit
+    coordinates (all of its parametric effects); score: its scoring likelihood;
+    new_parameters: parameters it adds; bounded: column of G whose coordinate must stay
+    >= its present value 0 (1/k), or None.
+    """
+
+    name: str
+    A: np.ndarray
+    delta: np.ndarray
+    G: np.ndarray
+    score: Scoring
+    new_parameters: int
+    bounded: int | None = None
+
+
+def penalty(new_parameters: int, n_train: int) -> float:
+    """(p / 2) ln n_train, nats."""
+    return 0.5 * new_parameters * math.log(max(n_train, 2))
+
+
+def held_out_nll(effective: np.ndarray, score: Scoring, test: np.ndarray) -> float:
+    """sum over ``test`` of (r^T C^-1 r + ln det C) / 2 of effective residuals (N, 3), nats."""
+    z = np.einsum("nij,nj->ni", score.W[test], effective[test])
+    return 0.5 * float(np.sum(z * z) + np.sum(score.logdet[test]))
+
+
+def _flat(H: np.ndarray) -> np.ndarray:
+    """(n, 3, p) -> (3 n, p), row-major like the residuals' ravel."""
+    return H.reshape(H.shape[0] * 3, H.shape[2])
+
+
+def _wls(H_train: np.ndarray, u_train: np.ndarray) -> np.ndarray:
+    """Least-squares coefficients (B, p) for whitened designs H (m, p), targets (B, m)."""
+    if H_train.shape[1] == 0:
+        return np.zeros((u_train.shape[0], 0))
+    return u_train @ np.linalg.pinv(H_train, rcond=1e-10).T
+
+
+def null_evidence(base: Structure, Sigma: np.ndarray, candidates: list[Structure], train: np.ndarray,
+                  test: np.ndarray, draws: int, rng: np.random.Generator) -> np.ndarray:
+    """Evidence E_j (draws, n_candidates) of each candidate on null data drawn from the
+    current model ``base``: residuals (tip pose, wrist angle) ~ N(0, Sigma) (N, 4, 4)."""
+    n_train = len(train)
+    chol = np.linalg.cholesky(Sigma)
+
+    def prepare(c: Structure):
+        same = c.A is base.A and c.score is base.score  # the current model's likelihood
+        M = None if same else np.einsum("nij,njk,nkl->nil", c.score.W, c.A, chol)
+        d = np.einsum("nij,nj->ni", c.score.W, c.delta)
+        H = np.einsum("nij,njp->nip", c.score.W, c.G)
+        return M, d, _flat(H[train]), _flat(H[test])
+
+    _, _, Hm_tr, Hm_te = prepare(base)
+    Mm = np.einsum("nij,njk,nkl->nil", base.score.W, base.A, chol)
+    prepared = []
+    for c in candidates:
+        M, d, H_tr, H_te = prepare(c)
+        reduced = None
+        if c.bounded is not None:
+            keep = [k for k in range(H_tr.shape[1]) if k != c.bounded]
+            reduced = (H_tr[:, keep], H_te[:, keep])
+        const = 0.5 * float(np.sum(c.score.logdet[test]) - np.sum(base.score.logdet[test]))
+        prepared.append((M, d, H_tr, H_te, reduced, const + penalty(c.new_parameters, n_train), c))
+    out = np.empty((draws, len(candidates)))
+    for start in range(0, draws, _BLOCK):
+        b = min(_BLOCK, draws - start)
+        xi = rng.standard_normal((b, Sigma.shape[0], 4))
+        u_m = np.einsum("nij,bnj->bni", Mm, xi)
+        um_tr, um_te = u_m[:, train].reshape(b, -1), u_m[:, test].reshape(b, -1)
+        r_m = um_te - _wls(Hm_tr, um_tr) @ Hm_te.T
+        nll_m = 0.5 * np.sum(r_m * r_m, axis=1)
+        for j, (M, d, H_tr, H_te, reduced, offset, c) in enumerate(prepared):
+            u = (u_m if M is None else np.einsum("nij,bnj->bni", M, xi)) - d[None]
+            u_tr, u_te = u[:, train].reshape(b, -1), u[:, test].reshape(b, -1)
+            coef = _wls(H_tr, u_tr)
+            r_j = u_te - coef @ H_te.T
+            if reduced is not None:
+                hit = coef[:, c.bounded] < 0
+                if hit.any():
+                    R_tr, R_te = reduced
+                    r_j[hit] = u_te[hit] - _wls(R_tr, u_tr[hit]) @ R_te.T
+            nll_j = 0.5 * np.sum(r_j * r_j, axis=1)
+            out[start:start + b, j] = nll_m - nll_j - offset
+    return out
+
+
+def calibrated_threshold(null: np.ndarray, alpha: float) -> float:
+    """(1 - alpha) quantile of the largest null evidence per draw, nats, and never below 0:
+    a named effect must also improve the penalized held-out likelihood."""
+    return max(0.0, float(np.quantile(null.max(axis=1), 1.0 - alpha)))
