@@ -1,5 +1,5 @@
 """Helpers of the diagnose tests (not a test module): random sessions from the truth
-simulator (flexjac.truth), the size of a hidden effect in noise sigmas, and what the true
+simulator (flexjac_truth), the size of a hidden effect in noise sigmas, and what the true
 generating model leaves on the same noisy inputs.
 
 Geometry is drawn at random (seeded): shaft length L in [0.2, 0.5] m, stiffness
@@ -18,8 +18,8 @@ import numpy as np
 
 from flexjac.diagnose.candidates import Candidate, Evaluator, Rows
 from flexjac.diagnose.noise import Noise, noise_floor, tip_covariance
-from flexjac.truth.elastica import solve_elastica_batch
-from flexjac.truth.sessions import SessionConfig, simulate_session, write_session
+from flexjac_truth.elastica import solve_elastica_batch
+from flexjac_truth.sessions import SessionConfig, simulate_session, write_session
 
 #: F L^2 / EI of the "none" sessions and of the parametric effects: the elastica departs
 #: from the linear beam by < 0.1 noise floor there (measured in test_diagnose_none.py)

@@ -149,3 +149,19 @@ def test_bad_model_files_are_refused_with_the_reason(tmp_path, text, match):
     proc = subprocess.run([sys.executable, "-m", "derive", "--model", str(path)], cwd=ROOT,
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "error" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_large_deflection_model_warns_that_only_predict_is_exact(model_dir):
+    """No closed form exists for the elastica: loading such a model says which methods
+    are exact (predict, numerically) and which stay small-deflection."""
+    path = write_model(model_dir / "large", {"large_deflection": None})
+    regenerate(path)
+    with pytest.warns(RuntimeWarning, match="large_deflection.*predict.*small-deflection"):
+        model = flexjac.load_model(path)
+    wrist, port, force = rows(5)
+    big = force * 10  # loads where the elastica departs from the beam
+    exact = model.predict(wrist, port, big)
+    linear = flexjac.paper_model().backend.evaluate(
+        "predict_pinned", [wrist, port, np.ascontiguousarray(big), np.array([[EI]]), np.array([[L]]),
+                           np.array([[0.0, 0.0, 1.0, 0.0]])], len(wrist))
+    assert np.abs(exact.tip_pose[:, :2] - linear[:, :2]).max() > 1e-4

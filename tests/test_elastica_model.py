@@ -19,7 +19,7 @@ import pytest
 
 import flexjac
 from flexjac import elastica_model
-from flexjac.truth.elastica import solve_elastica_batch
+from flexjac_truth.elastica import solve_elastica_batch
 
 ROOT = Path(__file__).resolve().parents[1]
 EFFECT_CASES = {
@@ -117,7 +117,7 @@ def test_unreachable_rows_are_flagged_not_raised():
 
 
 def test_independent_of_the_truth_simulator():
-    """The judge must not be the model: elastica_model imports nothing from flexjac.truth."""
+    """The judge must not be the model: elastica_model imports nothing from flexjac_truth."""
     tree = ast.parse((ROOT / "src/flexjac/elastica_model.py").read_text())
     names = [a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names]
     names += [node.module or "" for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)]

@@ -1,4 +1,4 @@
-"""Specification of ``flexjac simulate-dataset`` (src/flexjac/truth/cli.py, sessions.py)."""
+"""Specification of ``flexjac simulate-dataset`` (src/flexjac_truth/cli.py, sessions.py)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ import pytest
 
 from flexjac.cli import main
 from flexjac.dataset import load_dataset
-from flexjac.truth.sessions import EFFECTS
+from flexjac_truth import sessions
+from flexjac_truth.sessions import EFFECTS
 
 L, EI = 0.355, 1.15
 
@@ -65,7 +66,8 @@ def test_recorded_columns_are_truth_plus_sensor_noise_only_on_the_poses(tmp_path
     depth = truth["depth_r_m"] / L
     assert 0.15 < depth.min() < 0.3 and 0.7 < depth.max() < 0.85  # spans ~0.2 L .. 0.8 L
     magnitude = np.hypot(truth["fx_t"], truth["fy_t"])
-    assert 0.05 * EI / L**2 <= magnitude.min() and magnitude.max() <= 0.3 * EI / L**2
+    low, high = sessions.NORMAL_LOAD_RANGE
+    assert low * EI / L**2 <= magnitude.min() and magnitude.max() <= high * EI / L**2
 
 
 def test_effects_are_realised_in_the_recorded_data(tmp_path):

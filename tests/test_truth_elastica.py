@@ -1,4 +1,4 @@
-"""Specification of the truth simulator (src/flexjac/truth/elastica.py).
+"""Specification of the truth simulator (src/flexjac_truth/elastica.py).
 
 The paper's simply supported small-deflection beam is implemented here, in
 the test, from its equations (1), (10)-(12) and (18), so that the truth
@@ -17,11 +17,11 @@ import pytest
 from scipy.integrate import simpson, solve_ivp
 from scipy.optimize import brentq
 
-from flexjac.truth.elastica import ElasticaError, solve_elastica, solve_elastica_batch
+from flexjac_truth.elastica import ElasticaError, solve_elastica, solve_elastica_batch
 
 L = 0.355  # m, the paper's ZEUS shaft
 EI = 1.15  # N m^2
-TRUTH_DIR = Path(__file__).resolve().parents[1] / "src" / "flexjac" / "truth"
+TRUTH_DIR = Path(__file__).resolve().parents[1] / "src" / "flexjac_truth"
 
 
 # ---------------------------------------------------------------- linear reference
@@ -94,8 +94,8 @@ def force_for_port_deflection(deflection: float, port_distance: float) -> float:
 # ---------------------------------------------------------------- independence
 def test_truth_package_imports_only_stdlib_numpy_scipy():
     """The truth simulator must not import the model it judges: every module in
-    src/flexjac/truth/ imports only the standard library, numpy, scipy and
-    flexjac.truth itself (never flexjac's model, derive or generated)."""
+    src/flexjac_truth/ imports only the standard library, numpy, scipy and
+    flexjac_truth itself (never flexjac's model, derive or generated)."""
     allowed = set(sys.stdlib_module_names) | {"numpy", "scipy"}
     modules = sorted(TRUTH_DIR.glob("*.py"))
     assert {m.name for m in modules} >= {"__init__.py", "elastica.py", "sessions.py", "cli.py"}
@@ -111,7 +111,7 @@ def test_truth_package_imports_only_stdlib_numpy_scipy():
             else:
                 continue
             for name in names:
-                ok = name.split(".")[0] in allowed or name.startswith("flexjac.truth")
+                ok = name.split(".")[0] in allowed or name.startswith("flexjac_truth")
                 assert ok, f"{module.name} imports {name}"
 
 
@@ -303,3 +303,16 @@ def test_batch_agrees_with_single_solves():
         one = solve_elastica(wrist[i], port[i], force[i], length=L, ei=EI, distributed_load=1.0)
         assert one.x_t == pytest.approx(batch.x_t[i], abs=1e-12)
         assert one.theta_w == pytest.approx(batch.theta_w[i], abs=1e-12)
+
+
+def test_importing_the_truth_simulator_loads_no_model_code():
+    """Stronger than the AST check: a fresh interpreter that imports and runs the
+    truth simulator has no flexjac (model), derive or generated module loaded."""
+    import subprocess
+
+    code = ("import sys, flexjac_truth.sessions, flexjac_truth.elastica as e; "
+            "e.solve_elastica([0, 0], [0.2, 0], [0, 1.0], length=0.355, ei=1.15); "
+            "bad = [m for m in sys.modules if m.split('.')[0] in ('flexjac', 'derive', 'casadi', 'sympy')]; "
+            "print(bad); sys.exit(1 if bad else 0)")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr

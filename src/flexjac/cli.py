@@ -15,7 +15,7 @@ import sys
 # module path -> registers one or more subcommands
 _SUBCOMMAND_MODULES = (
     "flexjac.info",
-    "flexjac.truth.cli",
+    "flexjac_truth.cli",
     "flexjac.reproduce.cli",
     "flexjac.diagnose.cli",
 )

@@ -7,10 +7,13 @@ paper's model.  The API is the paper model's (estimate, flexion_jacobian,
 forward, lever_jacobian, motion_error) plus :meth:`EffectModel.predict`, the
 tip pose of a dataset row from the world tip force.  With a clamped wrist the
 poses cannot locate the port: pass ``port_hint`` (the port position).
+``large_deflection`` has no closed form: ``predict`` solves the elastica
+(flexjac.elastica_model); the other methods stay small-deflection, with a warning.
 """
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -38,6 +41,12 @@ class EffectModel(Model):
         self.length_m: float = meta.get("length_m")
         self.ei_n_m2: float = meta.get("ei_n_m2")
         self.clamped: bool = bool(meta.get("clamp"))
+        if "large_deflection" in self.effects:
+            # The elastica has no closed form: only predict() solves it (numerically).
+            warnings.warn(f"model {self.name!r} includes large_deflection: predict() solves the "
+                          "elastica numerically, but forward, estimate and flexion_jacobian use the "
+                          "small-deflection closed forms (with the model's other effects); expect "
+                          "their error to grow with the load squared", RuntimeWarning, stacklevel=3)
 
     def __repr__(self) -> str:
         return (f"<flexjac.EffectModel {self.name!r} effects={self.effects} "

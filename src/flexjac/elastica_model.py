@@ -25,7 +25,7 @@ which sits at p_p - F_p / k when it is compliant (it yields along the force
 the shaft exerts on it, -F_p).  The same optional effects as the linear
 model: q (N/m), beta (rad, added to the recorded tip angle), kappa, 1/k.
 
-Numerics (written independently of the truth simulator flexjac.truth, which
+Numerics (written independently of the truth simulator flexjac_truth, which
 must stay the judge): shooting *from the port outward*.  Unknowns at the
 port u = (theta(a), m(a), a, f_n); the distal segment [a, L] and the proximal
 segment [a, 0] (integrated backwards) are each integrated with a fixed

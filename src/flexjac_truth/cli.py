@@ -3,7 +3,7 @@
 Writes ``DIR/NAME.csv`` and ``DIR/NAME.json`` (the dataset contract) and
 ``DIR/NAME.answers.json`` (the hidden truth: effects, their true values
 and the per-sample noise-free state), which diagnosis tools never read.
-User mistakes raise :class:`~flexjac.truth.sessions.SimulationError`
+User mistakes raise :class:`~flexjac_truth.sessions.SimulationError`
 (a ValueError), which ``flexjac.cli.main`` prints as one line, exit 2.
 """
 

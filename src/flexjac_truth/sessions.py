@@ -7,7 +7,7 @@ nominal insertion depth r (tip to port, r = L - |p_p - p_w| for a straight
 shaft) uniformly in [depth_min, depth_max] * L, and the tip force with a
 uniform random direction (so both its normal and axial components vary)
 and a magnitude uniform in [force_min, force_max].  The elastica
-(:mod:`flexjac.truth.elastica`) gives the true poses; Gaussian sensor noise
+(:mod:`flexjac_truth.elastica`) gives the true poses; Gaussian sensor noise
 is added to the wrist pose and the tip pose (never to the port position
 or the tip force), and the recorded angles are wrapped to [-pi, pi).
 
@@ -24,10 +24,10 @@ How each missing effect (names from the dataset contract) is realised:
   recorded x_p, y_p stay the calibrated position.
 - ``large_deflection``: the same simulator in the large-load regime: the
   default tip force range becomes F L^2 / EI in [1, 2.5] (9.1-22.8 N for
-  the ZEUS shaft) instead of [0.05, 0.3] (0.46-2.7 N).  Explicit force
+  the ZEUS shaft) instead of [0.03, 0.1] (0.27-0.91 N).  Explicit force
   options take precedence.
 
-This module imports only the standard library, numpy and flexjac.truth.
+This module imports only the standard library, numpy and flexjac_truth.
 """
 
 from __future__ import annotations
@@ -46,14 +46,18 @@ from .elastica import solve_elastica_batch
 # name -> (parameter key in the answers file, default value); None: no parameter
 EFFECTS: dict[str, tuple[str, float] | None] = {
     "none": None,
-    "distributed_load": ("q_n_per_m", 8.0),
+    "distributed_load": ("q_n_per_m", 20.0),
     "wrist_clamp": None,
     "tip_angle_bias": ("beta_rad", 0.006),
-    "stiffness_scale": ("kappa", 0.7),
-    "port_compliance": ("k_n_per_m", 4000.0),
+    "stiffness_scale": ("kappa", 0.4),
+    "port_compliance": ("k_n_per_m", 1200.0),
     "large_deflection": None,
 }
-NORMAL_LOAD_RANGE = (0.05, 0.3)  # default F L^2 / EI
+# default F L^2 / EI: small enough that the elastica's departure from the small-deflection
+# beam stays ~1/100 of the noise floor, so that a `none` session is "nothing significant
+# beyond sensor noise" as the contract says (at 0.3 it reached ~0.1 and diagnose named
+# large_deflection in 1-5 of 20 sessions; docs/diagnose.md)
+NORMAL_LOAD_RANGE = (0.03, 0.1)
 LARGE_LOAD_RANGE = (1.0, 2.5)  # F L^2 / EI for large_deflection
 DIRECTION_HALF_WIDTH_RAD = 0.5
 PORT_BOX_HALF_WIDTH_M = 0.1

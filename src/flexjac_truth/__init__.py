@@ -1,13 +1,13 @@
 """Truth simulator: a geometrically exact planar elastica through a port.
 
 It stands apart from the model it judges: the modules here import only the
-standard library, numpy, scipy and ``flexjac.truth`` itself (a test checks
+standard library, numpy, scipy and ``flexjac_truth`` itself (a test checks
 this), never flexjac's model, ``derive`` or ``generated``.
 
-- :mod:`flexjac.truth.elastica`: the static rod solver.
-- :mod:`flexjac.truth.sessions`: random sessions, written as contract datasets
+- :mod:`flexjac_truth.elastica`: the static rod solver.
+- :mod:`flexjac_truth.sessions`: random sessions, written as contract datasets
   plus a hidden answers file.
-- :mod:`flexjac.truth.cli`: ``flexjac simulate-dataset``.
+- :mod:`flexjac_truth.cli`: ``flexjac simulate-dataset``.
 """
 
 from .elastica import (
