@@ -27,7 +27,7 @@ check-generated: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m derive --check
-	$(PY) -m pytest
+	$(PY) -m pytest -q
 
 bench: $(STAMP)
 	$(PY) -m flexjac.bench --out bench/results.json

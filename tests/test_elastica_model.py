@@ -133,7 +133,8 @@ def test_load_model_predicts_with_the_elastica(tmp_path):
                     '[[effects]]\nname = "distributed_load"\nvalue = 1.5\n')
     subprocess.run([sys.executable, "-m", "derive", "--model", str(path)], check=True, cwd=ROOT,
                    capture_output=True)
-    model = flexjac.load_model(path)
+    with pytest.warns(RuntimeWarning, match="large_deflection"):
+        model = flexjac.load_model(path)
     wrist, port, force, _, _ = random_rows(4, 7, 1.5, length=0.3, ei=0.9)
     res = model.predict(wrist, port, force)
     ref = elastica_model.solve(wrist, port, force, length=0.3, ei=0.9, kappa=0.8, q=1.5)
