@@ -80,6 +80,7 @@ def test_library_built_from_other_sources_is_refused(tmp_path, fresh_cache):
 
 
 def test_without_a_compiler_falls_back_to_casadi_with_one_warning(fresh_cache, monkeypatch, bent):
+    ref = flexjac.flexion_jacobian(bent["wrist_pose"][:200], bent["tip_pose"][:200], bent["length"])
     monkeypatch.setenv("CC", "/nonexistent/cc")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -87,7 +88,6 @@ def test_without_a_compiler_falls_back_to_casadi_with_one_warning(fresh_cache, m
     assert model.backend.kind == "casadi"
     assert len([w for w in caught if "CasADi backend" in str(w.message)]) == 1
     J = model.flexion_jacobian(bent["wrist_pose"][:200], bent["tip_pose"][:200], bent["length"])
-    ref = flexjac.flexion_jacobian(bent["wrist_pose"][:200], bent["tip_pose"][:200], bent["length"])
     np.testing.assert_allclose(J, ref, rtol=1e-12, atol=1e-14)
 
 

@@ -24,8 +24,6 @@ configurations).  Set ``FLEXJAC_BATCH=0`` to turn the loop off.
 from __future__ import annotations
 
 import hashlib
-import importlib.machinery
-import importlib.util
 import os
 import platform
 import subprocess
@@ -39,8 +37,8 @@ from pathlib import Path
 import numpy as np
 
 from flexjac import _results as R
-from flexjac._build import CompilerUnavailable, cache_dir, find_compiler
-from flexjac._errors import FlexionError, StaleBuildError
+from flexjac._build import CompilerUnavailable, cache_dir, check_source, find_compiler, load_extension
+from flexjac._errors import FlexionError
 
 BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_batch_ext.c"
 #: Flags of the generated loop (the only code built with -ffast-math).
@@ -117,9 +115,7 @@ def build(c_source: Path, source_hash: str, *, progress=None):
     match it is refused (StaleBuildError), as for the scalar extension.
     """
     c_source = Path(c_source)
-    if hashlib.sha256(c_source.read_bytes()).hexdigest() != source_hash:
-        raise StaleBuildError(f"{c_source} does not match its manifest hash: regenerate "
-                              "(`make regenerate`) instead of editing generated files")
+    check_source(c_source, source_hash)
     compiler = find_compiler()
     key = build_key(c_source, source_hash, compiler)
     module = f"_flexjac_batch_{key}"
@@ -143,13 +139,7 @@ def build(c_source: Path, source_hash: str, *, progress=None):
             _run([*compiler.split(), *LINK_FLAGS, str(tmp / "kernel.o"), str(tmp / "binding.o"),
                   "-o", str(tmp / target.name), *LIBS], compiler)
             os.replace(tmp / target.name, target)  # atomic for concurrent builders
-    loader = importlib.machinery.ExtensionFileLoader(module, str(target))
-    spec = importlib.util.spec_from_file_location(module, str(target), loader=loader)
-    ext = importlib.util.module_from_spec(spec)
-    loader.exec_module(ext)
-    if ext.source_hash != source_hash:
-        raise StaleBuildError(f"{target} was built from other sources than the manifest names")
-    return ext
+    return load_extension(module, target, source_hash)
 
 
 def load(backend):

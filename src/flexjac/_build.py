@@ -65,10 +65,7 @@ def build(c_source: Path, source_hash: str, prefix: str, *, progress=None):
     ``source_hash`` is the manifest's sha256 of ``c_source``; a file on disk
     that does not match it is refused (StaleBuildError) rather than compiled.
     """
-    digest = hashlib.sha256(c_source.read_bytes()).hexdigest()
-    if digest != source_hash:
-        raise StaleBuildError(f"{c_source} does not match its manifest hash: regenerate "
-                              "(`make regenerate`) instead of editing generated files")
+    check_source(c_source, source_hash)
     compiler = find_compiler()
     key = build_key(c_source, source_hash, prefix, compiler)
     module = f"_flexjac_ext_{key}"
@@ -93,6 +90,18 @@ def build(c_source: Path, source_hash: str, prefix: str, *, progress=None):
             if proc.returncode != 0:
                 raise CompilerUnavailable(f"{compiler} failed:\n{proc.stderr[-2000:]}")
             os.replace(tmp_target, target)  # atomic: concurrent builders never see half a file
+    return load_extension(module, target, source_hash)
+
+
+def check_source(c_source: Path, source_hash: str) -> None:
+    """Refuse a generated file that does not match the hash its manifest records."""
+    if hashlib.sha256(Path(c_source).read_bytes()).hexdigest() != source_hash:
+        raise StaleBuildError(f"{c_source} does not match its manifest hash: regenerate "
+                              "(`make regenerate`) instead of editing generated files")
+
+
+def load_extension(module: str, target: Path, source_hash: str):
+    """Import the built library ``target`` as ``module``; refuse one built from other sources."""
     loader = importlib.machinery.ExtensionFileLoader(module, str(target))
     spec = importlib.util.spec_from_file_location(module, str(target), loader=loader)
     try:
