@@ -3,7 +3,8 @@
 1. One bent configuration of the paper's ZEUS instrument: its estimate, the
    flexion and lever Jacobians, and the lever's motion error ||G||.
 2. The paper's evaluation (`flexjac reproduce`): figures, CSVs and JSON.
-3. A diagnosis of the dataset shipped in data/ (`flexjac diagnose`).
+3. A diagnosis of the dataset shipped in data/ (`flexjac diagnose`), then the corrected
+   model regenerated from its model.toml and used for a Jacobian.
 """
 
 from __future__ import annotations
@@ -44,6 +45,28 @@ def bent_configuration(out=print) -> None:
         "fraction of the error)")
 
 
+def corrected_model(model_toml: Path, out=print) -> None:
+    """Step 5 of the workflow: `make regenerate MODEL=...`, then the corrected model in the loop."""
+    import subprocess
+
+    out(f"\n== the corrected model: make regenerate MODEL={model_toml} ==")
+    subprocess.run([sys.executable, "-m", "derive", "--model", str(model_toml)], check=True, cwd=ROOT)
+    model = flexjac.load_model(model_toml)
+    L, port, wrist = 0.355, np.array([0.0, 0.0]), np.array([-0.2, 0.0, 0.0])
+    pred = model.predict(wrist, port, [0.0, -1.0])  # 1 N on the tip, world -y
+    wrist_pose = np.r_[wrist[:2], pred.wrist_angle]
+    J = model.flexion_jacobian(wrist_pose, pred.tip_pose, L)
+    J_paper = flexjac.flexion_jacobian(wrist_pose, pred.tip_pose, L)
+    out(f"  {model!r}")
+    tip = np.array2string(pred.tip_pose, precision=5)
+    out(f"  1 N on the tip, wrist 0.2 m from the port: tip pose {tip}")
+    out("  its flexion Jacobian:\n" + np.array2string(J, precision=5))
+    out("  the paper model's, from the same poses:\n" + np.array2string(J_paper, precision=5))
+    out(f"  motion error if the paper model were used: ||I - J J_paper^-1|| = "
+        f"{flexjac.motion_error(J, J_paper):.2e} (the poses already locate the displaced port;"
+        " the compliance shows in the predicted pose, above)")
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m flexjac.demo")
     p.add_argument("--out", type=Path, default=Path("out"))
@@ -66,6 +89,7 @@ def main(argv=None) -> int:
     else:
         print("\n== diagnosing the shipped dataset ==")
         run_demo_diagnosis(ROOT / "data", args.out / "diagnose")
+        corrected_model(args.out / "diagnose" / "model.toml")
     print(f"\ndemo finished in {time.perf_counter() - t0:.1f} s; outputs in {args.out}/")
     return 0
 
