@@ -45,8 +45,8 @@ def load_model(path, *, backend: str | None = None):
     return EffectModel(path, backend=backend)
 
 
-def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_info=False,
-                     bending_tol=BENDING_TOL):
+def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_info: bool = False,
+                     bending_tol: float = BENDING_TOL):
     """J_i from the endpoint poses (the paper's pipeline); see Model.flexion_jacobian."""
     model = _PAPER or paper_model()
     fast = model._fast

@@ -44,7 +44,8 @@ class Model:
 
     # -- the paper's pipeline ------------------------------------------------
     def flexion_jacobian(self, wrist_pose, tip_pose, length, *, port_hint=None,
-                         return_info=False, bending_tol=BENDING_TOL):
+                         return_info: bool = False, bending_tol: float = BENDING_TOL
+                         ) -> np.ndarray | tuple[np.ndarray, R.FlexionInfo]:
         """J_i = d p_t / d p_w (2, 2) or (N, 2, 2) from the measured endpoint poses.
 
         wrist_pose, tip_pose: (x, y, theta), m and rad, world frame; (3,) or (N, 3).
@@ -152,7 +153,8 @@ class Model:
                              s(port), estimate)
 
     def controller_step(self, wrist_pose, tip_pose, target_position, length, *,
-                        robot_jacobian=None, port_hint=None, bending_tol=BENDING_TOL):
+                        robot_jacobian=None, port_hint=None, bending_tol: float = BENDING_TOL
+                        ) -> np.ndarray:
         """The joint increment of the inverse-Jacobian controller, eq. (4).
 
         Returns dtheta = (J_i J_r)^-1 (p_desired - p_t), (2,) or (N, 2): with
