@@ -28,7 +28,6 @@ model x axis, F_t = f . n (axial force does not bend a linear beam).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import casadi as ca
 import sympy as sp
@@ -113,17 +112,6 @@ def check() -> list[str]:
 
 
 # --- the numeric equilibrium, in CasADi ----------------------------------------
-
-@dataclass
-class Effects:
-    """Which effects are on, with the values of those baked in (None: an input)."""
-
-    clamp: bool = False
-    distributed_load: bool = False
-    tip_angle_bias: bool = False
-    stiffness_scale: bool = False
-    port_compliance: bool = False
-
 
 def _shape_functions(clamp: bool):
     """SymPy -> CasADi callables y(x), y'(x) of the model frame shape."""

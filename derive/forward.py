@@ -22,8 +22,6 @@ the caller can check convergence.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import sympy as sp
 
 from derive import beam
@@ -33,16 +31,6 @@ L, a, c = beam.L, beam.a, beam.c
 tip_force_over_ei = sp.Symbol("c_t", real=True)  # F_t/EI, 1/m^2
 
 NEWTON_STEPS = 8
-
-
-@dataclass(frozen=True)
-class Forward:
-    tip_x: sp.Expr
-    tip_y: sp.Expr
-    tip_angle: sp.Expr
-    wrist_angle: sp.Expr
-    port_arc_length: sp.Expr
-    residual: sp.Expr  # eq. (18) residual g(a)/d^2, dimensionless
 
 
 def deflection_at_port(a, force, L, held: str):
@@ -75,27 +63,17 @@ def pose_from_port(xw, yw, xp, yp, a, c_port, L):
     return tip_x, tip_y, tip_angle, wrist_angle
 
 
-def newton_root(force, d2, L, held: str, steps: int = NEWTON_STEPS):
-    """Unrolled Newton iteration on eq. (18) (a SymPy expression of the inputs)."""
-    g = residual_eq18(a, force, d2, L, held)
-    dg = sp.diff(g, a)
-    d = sp.sqrt(d2)
-    y_d = deflection_at_port(d, force, L, held)
+def newton_iteration(force, d2, L, held: str):
+    """(initial guess, Newton update in ``a``, residual) for eq. (18), as SymPy expressions.
+
+    The code generator unrolls NEWTON_STEPS updates in CasADi (derive/functions.py);
+    unrolling them here would grow the SymPy tree exponentially.
+    """
+    g = residual_eq18(a, force, d2, L, held)  # eq. (18)
+    y_d = deflection_at_port(sp.sqrt(d2), force, L, held)
     # Fixed-point guess, clamped so the square root stays real for large loads.
-    a_k = sp.sqrt(sp.Max(d2 - y_d**2, d2 / 4))
-    step = sp.Lambda(a, a - g / dg)
-    for _ in range(steps):
-        a_k = step(a_k)
-    return a_k, g
-
-
-def forward(held: str, steps: int = NEWTON_STEPS) -> Forward:
-    force = c if held == "port" else tip_force_over_ei
-    d2 = (x_p - x_w) ** 2 + (y_p - y_w) ** 2
-    a_root, g = newton_root(force, d2, L, held, steps)
-    c_port = port_force_over_ei_of(a_root, force, L, held)
-    tx, ty, tth, wth = pose_from_port(x_w, y_w, x_p, y_p, a_root, c_port, L)
-    return Forward(tx, ty, tth, wth, a_root, g.subs(a, a_root) / d2)
+    guess = sp.sqrt(sp.Max(d2 - y_d**2, d2 / 4))
+    return guess, a - g / sp.diff(g, a), g
 
 
 def check() -> list[str]:

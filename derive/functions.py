@@ -90,12 +90,8 @@ def _forward_builder(held: str):
                 force_sym: force[0], L: length[0]}
         d2s = sp.Symbol("d2")
         d2 = square(pp[0] - pw[0]) + square(pp[1] - pw[1])
-        g = forward.residual_eq18(a, force_sym, d2s, L, held)  # eq. (18)
-        step = a - g / sp.diff(g, a)
-        d = sp.sqrt(d2s)
-        y_d = forward.deflection_at_port(d, force_sym, L, held)
-        a0 = sp.sqrt(sp.Max(d2s - y_d**2, d2s / 4))
-        a_k = Translator({**base, d2s: d2})(a0)
+        guess, step, g = forward.newton_iteration(force_sym, d2s, L, held)
+        a_k = Translator({**base, d2s: d2})(guess)
         for _ in range(forward.NEWTON_STEPS):  # unrolled Newton on eq. (18)
             a_k = Translator({**base, d2s: d2, a: a_k})(step)
         c_port = forward.port_force_over_ei_of(a, force_sym, L, held)
@@ -122,7 +118,7 @@ def _motion_error():
 J_OUT = ["J11", "J12", "J21", "J22"]
 
 
-def _sized(inputs):
+def sized_inputs(inputs):
     """(name, width) pairs as Spec inputs (placeholder symbols: numeric builders use the width)."""
     return [(name, [sp.Dummy() for _ in range(width)]) for name, width in inputs]
 FORWARD_OUT = ["tip_x", "tip_y", "tip_angle", "wrist_angle", "port_arc_length", "residual_eq18"]
@@ -161,10 +157,10 @@ def catalogue() -> list[Spec]:
              ["deflection", "slope"], [beam.deflection(xm, a, c, L), beam.slope(xm, a, c, L)]),
         Spec("predict_pinned", "Tip pose of a dataset row, pinned wrist, every linear effect of the "
              "dataset contract as an input (params = q, beta, kappa, 1/k).",
-             _sized(effects.PREDICT_INPUTS), effects.PREDICT_OUTPUTS,
+             sized_inputs(effects.PREDICT_INPUTS), effects.PREDICT_OUTPUTS,
              builder=effects.predict_builder(clamp=False)),
         Spec("predict_clamped", "As predict_pinned, with the wrist clamped at the recorded theta_w.",
-             _sized(effects.PREDICT_INPUTS), effects.PREDICT_OUTPUTS,
+             sized_inputs(effects.PREDICT_INPUTS), effects.PREDICT_OUTPUTS,
              builder=effects.predict_builder(clamp=True)),
         Spec("appendix_corrected", "The appendix Jacobian in its corrected reading (for checks).",
              [WRIST_POS, PORT_POS, ("port_arc_length", [a]), ("force_over_ei", [c]), LENGTH],

@@ -35,7 +35,7 @@ import casadi as ca
 import sympy as sp
 
 from derive import beam, effects, functions, inversion
-from derive.functions import ESTIMATE_OUT, J_OUT, Spec, _sized
+from derive.functions import ESTIMATE_OUT, J_OUT, Spec, sized_inputs
 from derive.to_casadi import Translator
 
 
@@ -192,7 +192,7 @@ def catalogue(spec: ModelSpec) -> list[Spec]:
         return pipeline(x)[4:]
 
     pipe_inputs = [wp, tp, functions.LENGTH] + ([functions.PORT_POS] if spec.clamp else [])
-    sized = _sized(effects.PREDICT_INPUTS[:3] + [("length", 1)])
+    sized = sized_inputs(effects.PREDICT_INPUTS[:3] + [("length", 1)])
     note = f" Model '{spec.name}': {', '.join(spec.effects) or 'no effects'}."
     return [
         Spec("estimate", "Model parameters from the endpoint poses" +

@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 2af2dea5726af00b138833f6c7cc2cf7a44bd0fcbcd3b02ca13cc5e8398ce2bd
+ * Source hash (sha256 of the derive/ sources): ac5b6776b490749fd7601f63155268d95c543311040b896f97f46239cf3a7edc
  * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major

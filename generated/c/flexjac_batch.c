@@ -1,5 +1,5 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): 2af2dea5726af00b138833f6c7cc2cf7a44bd0fcbcd3b02ca13cc5e8398ce2bd
+ * Source hash (sha256 of the derive/ sources): ac5b6776b490749fd7601f63155268d95c543311040b896f97f46239cf3a7edc
  * Written by derive/simd.py (SymPy 1.14.0): the paper's pipeline, eqs. (8)-(14)
  * then J_i of eq. (5), as structure-of-arrays loops for -O3 -ffast-math -fopenmp
  * -march=native, linked with -lmvec (glibc's vector math).

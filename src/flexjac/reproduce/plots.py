@@ -76,6 +76,20 @@ def plot_fig6(data: FigureData, path: Path) -> Path:
     return _save(fig, path)
 
 
+def _depth_axes(ax, ylabel: str, title: str, *, ylim=None, xlim=(0, 1), title_size=10,
+                **legend) -> None:
+    """The log-scale axes against insertion depth that Figs. 7-9 share."""
+    ax.set_yscale("log")
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    ax.set_xlim(*xlim)
+    ax.set_xlabel("insertion depth r/L")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=title_size)
+    ax.legend(**{"fontsize": 7, **legend})
+    ax.grid(alpha=0.3, which="both")
+
+
 def _level_curves(ax, data: FigureData, prefix: str, scale=1.0):
     for lv in data.summary["levels"]:
         key = f"{prefix}p{lv['position_noise_over_length']:g}_a{lv['angle_noise_rad']:g}"
@@ -96,15 +110,9 @@ def plot_fig7(data: FigureData, path: Path) -> Path:
         ax.plot([], [], "|-", color="tab:red", label="our Liberty band (vertices)")
     _mark_convergence(ax)
     ax.axvline(0.7, color="gray", ls=":", lw=1, label="paper: smallest near r/L = 0.7")
-    ax.set_yscale("log")
-    ax.set_ylim(0.1, 100)
-    ax.set_xlim(0, 1)
-    ax.set_xlabel("insertion depth r/L")
-    ax.set_ylabel("worst-case motion error ||G|| over the noise box")
-    ax.set_title("Fig. 7 reproduced (gaps: some noisy pose unresolvable, ||G|| = inf)",
-                 fontsize=10)
-    ax.legend(fontsize=7, loc="upper center", ncol=2)
-    ax.grid(alpha=0.3, which="both")
+    _depth_axes(ax, "worst-case motion error ||G|| over the noise box",
+                "Fig. 7 reproduced (gaps: some noisy pose unresolvable, ||G|| = inf)",
+                ylim=(0.1, 100), loc="upper center", ncol=2)
     return _save(fig, path)
 
 
@@ -117,15 +125,9 @@ def plot_fig7_sampling(data: FigureData, path: Path) -> Path:
                     label=f"max of {key.rsplit('_', 1)[-1]} random samples")
     ax.plot(x, _finite(data.columns["worst_vertices"]), "k-", lw=2, label="max over the 64 vertices")
     _mark_convergence(ax)
-    ax.set_yscale("log")
-    ax.set_ylim(0.1, 100)
-    ax.set_xlim(0, 1)
-    ax.set_xlabel("insertion depth r/L")
-    ax.set_ylabel("worst-case motion error ||G||")
-    ax.set_title("Liberty noise (0.0021 L, 0.0026 rad): the worst case against the sampling",
-                 fontsize=10)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3, which="both")
+    _depth_axes(ax, "worst-case motion error ||G||",
+                "Liberty noise (0.0021 L, 0.0026 rad): the worst case against the sampling",
+                ylim=(0.1, 100))
     return _save(fig, path)
 
 
@@ -151,14 +153,8 @@ def plot_fig7_rotation(data: FigureData, path: Path) -> Path:
     for key, vals in data.summary["curves"].items():
         a2.plot(x, _finite(vals), lw=1, label=f"{np.degrees(float(key[9:])):.1f} deg")
     _mark_convergence(a2)
-    a2.set_yscale("log")
-    a2.set_ylim(0.3, 30)
-    a2.set_xlim(0.3, 1)
-    a2.set_xlabel("insertion depth r/L")
-    a2.set_ylabel("max ||G|| over the 64 vertices")
-    a2.set_title("(b) worst case per rotation")
-    a2.legend(fontsize=6, ncol=2)
-    a2.grid(alpha=0.3, which="both")
+    _depth_axes(a2, "max ||G|| over the 64 vertices", "(b) worst case per rotation",
+                ylim=(0.3, 30), xlim=(0.3, 1), title_size=None, fontsize=6, ncol=2)
     return _save(fig, path)
 
 
@@ -166,27 +162,16 @@ def plot_fig8(data: FigureData, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(7.5, 5))
     _level_curves(ax, data, "force_rel_error_")
     ax.axvline(0.5, color="gray", ls=":", lw=1, label="paper: best near r/L = 0.5")
-    ax.set_yscale("log")
-    ax.set_xlim(0, 1)
-    ax.set_xlabel("insertion depth r/L")
-    ax.set_ylabel("worst |F_p/EI estimate / true - 1|")
-    ax.set_title("Fig. 8 reproduced: error of the F_p/EI estimate (eq. 11)", fontsize=10)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3, which="both")
+    _depth_axes(ax, "worst |F_p/EI estimate / true - 1|",
+                "Fig. 8 reproduced: error of the F_p/EI estimate (eq. 11)")
     return _save(fig, path)
 
 
 def plot_fig9(data: FigureData, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(7.5, 5))
     _level_curves(ax, data, "port_error_m_", scale=1e3)
-    ax.set_yscale("log")
-    ax.set_xlim(0, 1)
-    ax.set_xlabel("insertion depth r/L")
-    ax.set_ylabel("worst port position error, mm")
-    ax.set_title("Fig. 9 reproduced: error of the port estimate (eq. 8); paper: falls with depth",
-                 fontsize=10)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3, which="both")
+    _depth_axes(ax, "worst port position error, mm",
+                "Fig. 9 reproduced: error of the port estimate (eq. 8); paper: falls with depth")
     return _save(fig, path)
 
 
