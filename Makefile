@@ -5,21 +5,29 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 MODEL  ?=
 OUT    ?= out
+# What the compiled core is built from: a change rebuilds it (make install).
+CORE   := setup.py pyproject.toml $(wildcard generated/paper/c/*) $(wildcard src/flexjac/csrc/*.c)
+FAST_TESTS := tests/test_artifact.py tests/test_inversion.py tests/test_jacobian.py \
+              tests/test_limits.py tests/test_appendix.py tests/test_rays.py tests/test_control.py
 
-.PHONY: install regenerate check-generated test bench demo lint clean
+.PHONY: install regenerate check-generated test test-fast test-wheel bench demo lint mutation clean
 
 install: $(STAMP)
 
-$(STAMP): pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev]'
+# The editable install builds the compiled core (setup.py) in place; build dependencies come
+# from the venv (--no-build-isolation), so nothing is fetched twice.
+$(STAMP): $(CORE)
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip 'setuptools>=77' 'numpy>=2.0'
+	$(PY) -m pip install --quiet --no-build-isolation -e '.[dev]'
 	@touch $(STAMP)
 
-# Re-derive everything in SymPy and rewrite generated/ (CasADi, C, manifest).
-# MODEL=path/to/model.toml derives the model augmented with the effects it names.
+# Re-derive everything in SymPy and rewrite generated/ (C, decisions, CasADi, golden vectors,
+# manifests), then rebuild the compiled core from it.
+# MODEL=path/to/model.toml derives that model with its fitted effects folded in.
 regenerate: $(STAMP)
 	$(PY) -m derive $(if $(MODEL),--model $(MODEL))
+	$(if $(MODEL),,$(MAKE) install)
 
 # Fails when generated/ is stale against derive/ (hash of the derivation sources).
 check-generated: $(STAMP)
@@ -28,15 +36,25 @@ check-generated: $(STAMP)
 test: $(STAMP)
 	$(PY) -m derive --check
 	$(PY) -m pytest -q
+	$(MAKE) test-wheel
+
+# Under a minute: the derivation's facts, the artifact, the runtime's core promises.
+test-fast: $(STAMP)
+	$(PY) -m pytest -q $(FAST_TESTS)
+
+# The wheel a user gets: built, installed into a fresh venv outside the tree, smoke-tested
+# from another folder with no environment variable set (tests/wheel_smoke.py).
+test-wheel: $(STAMP)
+	$(PY) tests/wheel_smoke.py
 
 bench: $(STAMP)
 	$(PY) -m flexjac.bench --out bench/results.json
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src derive tests bench
+	$(VENV)/bin/ruff check src derive tests $(wildcard tools)
 
 demo: $(STAMP)
 	$(PY) -m flexjac.demo --out $(OUT)
 
 clean:
-	rm -rf $(OUT) build *.egg-info
+	rm -rf $(OUT) build dist *.egg-info src/flexjac/*.so

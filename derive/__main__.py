@@ -21,19 +21,31 @@ def main(argv=None) -> int:
         from derive import models
 
         return models.main(args.model, args.out, check=args.check)
-    out = args.out or codegen.GENERATED
+    root = args.out or codegen.GENERATED
+    artifacts = {"paper": root / "paper", "catalogue": root / "catalogue"}
     if args.check:
-        problems = codegen.check(out)
+        problems = [p for folder in artifacts.values() for p in codegen.check(folder)]
         for line in problems:
             print(f"check-generated: {line}", file=sys.stderr)
         if not problems:
-            print(f"check-generated: {out} is up to date with derive/")
+            print(f"check-generated: {root} is up to date with derive/")
         return 1 if problems else 0
+    from derive import models
+
     t0 = time.perf_counter()
-    manifest = codegen.generate(out)
-    ops = sum(f["operations"] for f in manifest["functions"])
-    print(f"regenerate: {len(manifest['functions'])} functions, {ops} operations, "
-          f"{len(manifest['facts'])} facts checked, {time.perf_counter() - t0:.1f} s -> {out}")
+    root.mkdir(parents=True, exist_ok=True)
+    (root / "__init__.py").write_text(f'"""{codegen.STAMP}\nThe shipped model artifacts '
+                                      '(package data of flexjac.artifacts)."""\n')
+    docs = None if args.out else codegen.ROOT / "docs"
+    for name, folder in artifacts.items():
+        kw = ({"docs": docs} if name == "paper" else
+              {"prefix": "flexjac_catalogue_", "specs": models.parametric_catalogue(),
+               "model_name": "catalogue", "batch": False, "docs": None})
+        manifest = codegen.generate(folder, **kw)
+        ops = sum(f["operations"] for f in manifest["functions"])
+        print(f"regenerate: {name}: {len(manifest['functions'])} functions, {ops} operations, "
+              f"{len(manifest['facts'])} facts checked -> {folder}")
+    print(f"regenerate: {time.perf_counter() - t0:.1f} s")
     return 0
 
 

@@ -30,6 +30,7 @@ from pathlib import Path
 import sympy as sp
 
 from derive import beam, forward, jacobian
+from derive.proof import require
 
 x_w, y_w, x_p, y_p = forward.x_w, forward.y_w, forward.x_p, forward.y_p
 L, a, c = beam.L, beam.a, beam.c
@@ -129,7 +130,8 @@ def measure(n: int = 200) -> dict:
     ratio_true = sp.lambdify(list(cases[0]), K_derived)
     rel = [abs(ratio_printed(*cs.values()) / ratio_true(*cs.values())) for cs in cases]
     out["printed_ratio_over_derived_ratio"] = (min(rel), sorted(rel)[len(rel) // 2], max(rel))
-    assert sp.simplify(K_derived - corrected_ratio()) == 0
+    require(sp.simplify(K_derived - corrected_ratio()) == 0,
+            "sp.simplify(K_derived - corrected_ratio()) == 0")
     out["corrected_ratio_is_derived_symbolically"] = True
     return out
 

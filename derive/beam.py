@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+from derive.proof import require
+
 x_m = sp.Symbol("x_m", real=True)
 a = sp.Symbol("a", positive=True)  # port arc length from the wrist, m
 L = sp.Symbol("L", positive=True)  # shaft length, m
@@ -60,16 +62,22 @@ def check() -> list[str]:
     aa, bb = sp.symbols("a b", positive=True)
     LL = aa + bb
     facts = []
-    assert sp.simplify(deflection(aa, aa, c, LL) - port_deflection(aa, c, LL)) == 0
+    require(sp.simplify(deflection(aa, aa, c, LL) - port_deflection(aa, c, LL)) == 0,
+            "sp.simplify(deflection(aa, aa, c, LL) - port_deflection(aa, c, LL)) == 0")
     facts.append("eq. (10) is eq. (1) at x_m = a")
     for x_side in (aa / 2, aa + bb / 2):  # one point each side of the port
         d1 = sp.diff(deflection(x_m, aa, c, LL), x_m).subs(x_m, x_side)
-        assert sp.simplify(d1 - slope(x_side, aa, c, LL)) == 0
+        require(sp.simplify(d1 - slope(x_side, aa, c, LL)) == 0,
+                "sp.simplify(d1 - slope(x_side, aa, c, LL)) == 0")
     facts.append("eq. (2) is d/dx_m of eq. (1) on both sides of the port")
-    assert sp.simplify(deflection(0, aa, c, LL)) == 0
-    assert sp.simplify(deflection(LL, aa, c, LL)) == 0
+    require(sp.simplify(deflection(0, aa, c, LL)) == 0,
+            "sp.simplify(deflection(0, aa, c, LL)) == 0")
+    require(sp.simplify(deflection(LL, aa, c, LL)) == 0,
+            "sp.simplify(deflection(LL, aa, c, LL)) == 0")
     facts.append("y_m(0) = y_m(L) = 0 (simply supported)")
-    assert sp.simplify(slope(0, aa, c, LL) - wrist_slope(aa, c, LL)) == 0
-    assert sp.simplify(slope(LL, aa, c, LL) - tip_slope(aa, c, LL)) == 0
+    require(sp.simplify(slope(0, aa, c, LL) - wrist_slope(aa, c, LL)) == 0,
+            "sp.simplify(slope(0, aa, c, LL) - wrist_slope(aa, c, LL)) == 0")
+    require(sp.simplify(slope(LL, aa, c, LL) - tip_slope(aa, c, LL)) == 0,
+            "sp.simplify(slope(LL, aa, c, LL) - tip_slope(aa, c, LL)) == 0")
     facts.append("closed-form end slopes match eq. (2)")
     return facts

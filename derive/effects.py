@@ -33,6 +33,7 @@ import casadi as ca
 import sympy as sp
 
 from derive import beam
+from derive.proof import require
 from derive.to_casadi import Translator
 
 EFFECTS = ("none", "distributed_load", "wrist_clamp", "tip_angle_bias", "stiffness_scale",
@@ -89,24 +90,36 @@ def check() -> list[str]:
     LL = aa + bb
     facts = []
     y = udl_pinned(x, w, LL)
-    assert sp.simplify(sp.diff(y, x, 4) - w) == 0
-    assert sp.simplify(y.subs(x, 0)) == 0 and sp.simplify(y.subs(x, LL)) == 0
-    assert sp.simplify(sp.diff(y, x, 2).subs(x, 0)) == 0 and sp.simplify(sp.diff(y, x, 2).subs(x, LL)) == 0
+    require(sp.simplify(sp.diff(y, x, 4) - w) == 0,
+            "sp.simplify(sp.diff(y, x, 4) - w) == 0")
+    require(sp.simplify(y.subs(x, 0)) == 0 and sp.simplify(y.subs(x, LL)) == 0,
+            "sp.simplify(y.subs(x, 0)) == 0 and sp.simplify(y.subs(x, LL)) == 0")
+    require(sp.simplify(sp.diff(y, x, 2).subs(x, 0)) == 0 and sp.simplify(sp.diff(y, x, 2).subs(x, LL)) == 0,
+            "uniform load, pinned: y'' = 0 at both ends")
     facts.append("uniform load, pinned: EI y'''' = w, y = y'' = 0 at both ends")
     yl, yr = clamped_branches(x, aa, c, ct, w, LL)
-    assert sp.simplify(yl.subs(x, 0)) == 0 and sp.simplify(sp.diff(yl, x).subs(x, 0)) == 0
-    assert sp.simplify((yl - yr).subs(x, aa)) == 0
-    assert sp.simplify(sp.diff(yl - yr, x).subs(x, aa)) == 0
-    assert sp.simplify(sp.diff(yl - yr, x, 2).subs(x, aa)) == 0  # no moment jump at the port
-    assert sp.simplify(sp.diff(yr, x, 3).subs(x, aa) - sp.diff(yl, x, 3).subs(x, aa) + c) == 0  # -F_p jump
-    assert sp.simplify(sp.diff(yr, x, 2).subs(x, LL)) == 0  # free tip: no moment
-    assert sp.simplify(sp.diff(yr, x, 3).subs(x, LL) + ct) == 0  # shear at the tip = F_t
-    assert sp.simplify(sp.diff(yr, x, 4) - w) == 0
+    require(sp.simplify(yl.subs(x, 0)) == 0 and sp.simplify(sp.diff(yl, x).subs(x, 0)) == 0,
+            "sp.simplify(yl.subs(x, 0)) == 0 and sp.simplify(sp.diff(yl, x).subs(x, 0)) == 0")
+    require(sp.simplify((yl - yr).subs(x, aa)) == 0,
+            "sp.simplify((yl - yr).subs(x, aa)) == 0")
+    require(sp.simplify(sp.diff(yl - yr, x).subs(x, aa)) == 0,
+            "sp.simplify(sp.diff(yl - yr, x).subs(x, aa)) == 0")
+    require(sp.simplify(sp.diff(yl - yr, x, 2).subs(x, aa)) == 0,
+            "no moment jump at the port")
+    require(sp.simplify(sp.diff(yr, x, 3).subs(x, aa) - sp.diff(yl, x, 3).subs(x, aa) + c) == 0,
+            "-F_p jump")
+    require(sp.simplify(sp.diff(yr, x, 2).subs(x, LL)) == 0,
+            "free tip: no moment")
+    require(sp.simplify(sp.diff(yr, x, 3).subs(x, LL) + ct) == 0,
+            "shear at the tip = F_t")
+    require(sp.simplify(sp.diff(yr, x, 4) - w) == 0,
+            "sp.simplify(sp.diff(yr, x, 4) - w) == 0")
     facts.append("clamped wrist: y(0) = y'(0) = 0, continuity at the port, shear jump -F_p, "
                  "free tip (y''(L) = 0, EI y'''(L) = -F_t), EI y'''' = w")
     # the pinned moment balance: zero moment at the wrist pin from the loads
     yp = pinned_shape(x, aa, pinned_port_force(aa, ct, w, LL), w, LL)
-    assert sp.simplify(sp.diff(yp, x, 2).subs(x, 0)) == 0
+    require(sp.simplify(sp.diff(yp, x, 2).subs(x, 0)) == 0,
+            "sp.simplify(sp.diff(yp, x, 2).subs(x, 0)) == 0")
     facts.append("pinned: F_p a = F_t L + w L^2/2 leaves no moment at the wrist")
     return facts
 

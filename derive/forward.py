@@ -25,6 +25,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive import beam
+from derive.proof import require
 
 x_w, y_w, x_p, y_p = sp.symbols("x_w y_w x_p y_p", real=True)
 L, a, c = beam.L, beam.a, beam.c
@@ -92,7 +93,8 @@ def check() -> list[str]:
             inside = [r.real for r in roots if abs(r.imag) < 1e-12 and 0 < r.real < Lv]
             if held == "tip":
                 inside = [r for r in inside if r > 1e-12]
-            assert len(inside) == 1 and inside[0] <= dv + 1e-15, (held, Lv, dv, fv, inside)
+            require(len(inside) == 1 and inside[0] <= dv + 1e-15,
+                    f"eq. (18) has one root in (0, d]: {(held, Lv, dv, fv, inside)}")
         facts.append(f"eq. (18) with F_{held[0]}/EI fixed has exactly one root in (0, L), and it is <= d "
                      "(20 random small-deflection cases)")
     return facts

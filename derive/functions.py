@@ -8,15 +8,18 @@ state).  Matrices are stored row-major: J = [J11, J12, J21, J22].
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import casadi as ca
 import sympy as sp
 
 from derive import appendix, beam, effects, forward, inversion, jacobian
+from derive import identities as identities_mod
 from derive.to_casadi import Translator, square
 
 L, a, c = beam.L, beam.a, beam.c
+STAMP = "GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`."
 ct = forward.tip_force_over_ei
 
 
@@ -60,11 +63,12 @@ def _estimate_exprs():
             inv.port_x, inv.port_y, inv.chord_angle, inv.slope_difference]
 
 
-def _pipeline_exprs():
+def _pipeline_exprs(identities: bool = True):
     """Eqs. (8)-(14) feeding the fixed-port Jacobian: the paper's full pipeline.
 
     J uses :func:`derive.jacobian.compact_flexion_jacobian` (proven equal to eq. 5
     differentiated), with the chord direction taken from the positions directly.
+    ``identities=False``: as derived, without the trig identities of derive/identities.py.
     """
     inv = inversion.invert()
     chord_x, chord_y = inversion.x_t - inversion.x_w, inversion.y_t - inversion.y_w
@@ -74,11 +78,17 @@ def _pipeline_exprs():
     J = jacobian.compact_flexion_jacobian(chord_x / chord_len, chord_y / chord_len, a_,
                                           inv.port_deflection, dy, L)
     out = [J[0, 0], J[0, 1], J[1, 0], J[1, 1]] + _estimate_exprs()
-    # Exact trig identities (derive/simd.py, checked there in 40 digits): tan(theta - atan2)
-    # and sin/cos of angle sums without the inverse-trig calls, which dominate libm time.
-    from derive import simd
+    if not identities:
+        return out
+    # Exact trig identities (checked against the expressions as derived, in 40 digits):
+    # tan(theta - atan2) and sin/cos of angle sums without the inverse-trig calls, which
+    # dominate libm time.
+    return _rewritten(tuple(out))
 
-    return [simd.apply_identities(e) for e in out]
+
+@functools.cache
+def _rewritten(exprs: tuple) -> list:
+    return identities_mod.rewrite_checked(list(exprs))[0]
 
 
 def _forward_builder(held: str):

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from derive import beam
+from derive.proof import require
 
 x_w, y_w, theta_w = sp.symbols("x_w y_w theta_w", real=True)
 x_t, y_t, theta_t = sp.symbols("x_t y_t theta_t", real=True)
@@ -59,9 +60,11 @@ def check() -> list[str]:
     s0 = beam.wrist_slope(a, c, L)
     sL = beam.tip_slope(a, c, L)
     a_rec = port_arc_length(s0, sL, L)
-    assert sp.simplify(a_rec - a) == 0
+    require(sp.simplify(a_rec - a) == 0,
+            "sp.simplify(a_rec - a) == 0")
     c_rec = port_force_over_ei(s0, sL, a, L)
-    assert sp.simplify(c_rec - c) == 0
+    require(sp.simplify(c_rec - c) == 0,
+            "sp.simplify(c_rec - c) == 0")
     return [
         "eq. (12) recovers a from the end slopes of eq. (2), identically in a, F_p/EI, L",
         "eq. (11) recovers F_p/EI from the end slopes of eq. (2), identically",

@@ -19,6 +19,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derive import beam, forward
+from derive.proof import require
 
 x_w, y_w, x_p, y_p = forward.x_w, forward.y_w, forward.x_p, forward.y_p
 L, a = beam.L, beam.a
@@ -40,7 +41,7 @@ def flexion_jacobian(held: str = "port") -> sp.Matrix:
     da_dd = (-sp.diff(G, dd) / sp.diff(G, a)).subs(dd, dist)
     chain = {sp.Derivative(a_of_w, w): da_dd * sp.diff(dist, w) for w in (x_w, y_w)}
     jac = jac.subs(chain).subs(a_of_w, a)
-    assert not jac.has(sp.Derivative), "implicit derivative left over"
+    require(not jac.has(sp.Derivative), "implicit derivative left over")
     return jac
 
 
@@ -91,7 +92,8 @@ def check() -> list[str]:
             A = full.subs(at).evalf(40)
             B = compact.subs(vals).evalf(40)
             worst = max(worst, max(abs(float(A[i] - B[i])) for i in range(4)))
-        assert worst < 1e-12, (held, worst)
+        require(worst < 1e-12,
+                f"compact J_i equals eq. (5) differentiated: {(held, worst)}")
         facts.append(f"compact J_i (F_{held[0]}/EI fixed) equals the implicit derivation "
                      f"(max difference {worst:.1e} at 12 random configurations)")
     return facts

@@ -24,6 +24,7 @@ time (flexjac.elastica_model).
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 import sys
@@ -96,11 +97,17 @@ def load_toml(path: Path) -> ModelSpec:
     return ModelSpec(name, float(data["length_m"]), float(data["ei_n_m2"]), found, path)
 
 
-def _pinned_estimate(spec: ModelSpec):
+#: The effect parameters as SymPy symbols (values or CasADi inputs are put in by Translator).
+Q, BETA, KAPPA, COMPLIANCE, EI = sp.symbols("q_n_per_m beta_rad kappa compliance_m_per_n ei_n_m2",
+                                            real=True)
+
+
+def _pinned_estimate():
     """Closed-form inversion with the effects: eqs. (9), (13), (14) with the bias removed, the
-    uniform load's end slopes subtracted, then eqs. (11), (12), (10) and (8)."""
-    q, beta, kappa, _ = spec.params()
-    kei = kappa * spec.ei_n_m2
+    uniform load's end slopes subtracted, then eqs. (11), (12), (10) and (8).  In the symbols
+    Q, BETA, KAPPA, EI."""
+    q, beta, kappa = Q, BETA, KAPPA
+    kei = kappa * EI
     inv = inversion
     phi = sp.atan2(inv.y_t - inv.y_w, inv.x_t - inv.x_w)  # eq. (9)
     wn = -q * sp.cos(phi) / kei
@@ -115,11 +122,12 @@ def _pinned_estimate(spec: ModelSpec):
     return [a, c * kappa, y_a, px, py, phi, sL - s0]
 
 
-def _clamped_estimate(spec: ModelSpec, x):
+def _clamped_estimate(p, x):
     """Clamped wrist with a known (calibrated) port: y(a) and y(L) in the frame of theta_w are
-    linear in F_p/EI and F_t/EI (a compliant port adds F_p/k to y(a)); solve them."""
-    q, beta, kappa, compliance = spec.params()
-    kei = kappa * spec.ei_n_m2
+    linear in F_p/EI and F_t/EI (a compliant port adds F_p/k to y(a)); solve them.
+    ``p`` = (q, beta, kappa, compliance, ei), numbers or CasADi expressions."""
+    q, beta, kappa, compliance, ei = p
+    kei = kappa * ei
     wp, tp, pp, length = x["wrist_pose"], x["tip_pose"], x["port_position"], x["length"][0]
     t = ca.vertcat(ca.cos(wp[2]), ca.sin(wp[2]))
     n = ca.vertcat(-ca.sin(wp[2]), ca.cos(wp[2]))
@@ -141,12 +149,12 @@ def _clamped_estimate(spec: ModelSpec, x):
     return [a_, c * kappa, y_rest + c * compliance * kei, port[0], port[1], phi, slope], c
 
 
-def _jacobian(spec: ModelSpec, wrist_pose, port_rest, c_kei, length):
+def _jacobian(clamp: bool, p, wrist_pose, port_rest, c_kei, length):
     """d tip / d wrist position, port (at rest) and F_p/EI fixed: AD of the Newton equilibrium."""
-    q, beta, kappa, compliance = spec.params()
-    kei = kappa * spec.ei_n_m2
+    q, beta, kappa, compliance, ei = p
+    kei = kappa * ei
     pw = ca.SX.sym("pw", 2)
-    eq = effects.equilibrium(spec.clamp, pw, wrist_pose[2], port_rest, length, "port", c_kei,
+    eq = effects.equilibrium(clamp, pw, wrist_pose[2], port_rest, length, "port", c_kei,
                              q / kei, compliance * kei)
     tip = ca.vertcat(eq["tip_x"], eq["tip_y"])
     J = ca.jacobian(tip, pw)  # eq. (5), by AD through the converged Newton iterate
@@ -154,60 +162,98 @@ def _jacobian(spec: ModelSpec, wrist_pose, port_rest, c_kei, length):
     return [J[0, 0], J[0, 1], J[1, 0], J[1, 1]]
 
 
-def catalogue(spec: ModelSpec) -> list[Spec]:
-    q, beta, kappa, compliance = spec.params()
-    kei = kappa * spec.ei_n_m2
+def _specs(clamp: bool, p, bound: list, note: str) -> list[Spec]:
+    """The functions of an effect model: ``p`` = (q, beta, kappa, compliance, ei) as numbers
+    (a specialized model) or taken from the inputs ``bound`` (the parametric catalogue:
+    ("ei", 1), ("params", 4) appended to every function's inputs)."""
     wp, tp = functions.WRIST_POSE, functions.TIP_POSE
     base = {f.name: f for f in functions.catalogue()}
-    params = ca.DM([q, beta, kappa, compliance])
+
+    def values(x):
+        if not bound:
+            return p
+        prm, ei = x["params"], x["ei"][0]
+        return (prm[0], prm[1], prm[2], prm[3], ei)
 
     def predict(x):
-        build = effects.predict_builder(spec.clamp)
-        return build({**x, "ei": ca.DM([spec.ei_n_m2]), "params": params})
+        q, beta, kappa, compliance, ei = values(x)
+        build = effects.predict_builder(clamp)
+        return build({**x, "ei": ca.vertcat(ei), "params": ca.vertcat(q, beta, kappa, compliance)})
 
     def forward_port(x):
-        eq = effects.equilibrium(spec.clamp, x["wrist_pose"][:2], x["wrist_pose"][2],
+        q, beta, kappa, compliance, ei = values(x)
+        kei = kappa * ei
+        eq = effects.equilibrium(clamp, x["wrist_pose"][:2], x["wrist_pose"][2],
                                  x["port_position"], x["length"][0], "port",
                                  x["force_over_ei"][0] / kappa, q / kei, compliance * kei)
         return [eq["tip_x"], eq["tip_y"], eq["tip_angle_true"] + beta, eq["wrist_angle"], eq["a"],
                 eq["residual"]]
 
     def pipeline(x):
-        if spec.clamp:
-            est, c_kei = _clamped_estimate(spec, x)
-            return _jacobian(spec, x["wrist_pose"], x["port_position"], c_kei, x["length"][0]) + est
-        else:
-            syms = [s for _, ss in (wp, tp) for s in ss] + [beam.L]
-            vals = [x["wrist_pose"][i] for i in range(3)] + [x["tip_pose"][i] for i in range(3)]
-            tr = Translator(dict(zip(syms, vals + [x["length"][0]])))
-            est = [tr(e) for e in _pinned_estimate(spec)]
-            c_kei = est[1] / kappa
-            port_actual = ca.vertcat(est[3], est[4])
-        t_angle = x["wrist_pose"][2] if spec.clamp else est[5]
-        n = ca.vertcat(-ca.sin(t_angle), ca.cos(t_angle))
+        pv = values(x)
+        q, beta, kappa, compliance, ei = pv
+        kei = kappa * ei
+        if clamp:
+            est, c_kei = _clamped_estimate(pv, x)
+            return _jacobian(clamp, pv, x["wrist_pose"], x["port_position"], c_kei,
+                             x["length"][0]) + est
+        syms = [s for _, ss in (wp, tp) for s in ss] + [beam.L, Q, BETA, KAPPA, EI]
+        vals = ([x["wrist_pose"][i] for i in range(3)] + [x["tip_pose"][i] for i in range(3)]
+                + [x["length"][0], q, beta, kappa, ei])
+        tr = Translator({s: (v if isinstance(v, ca.SX) else ca.SX(v)) for s, v in zip(syms, vals)})
+        est = [tr(e) for e in _pinned_estimate()]
+        c_kei = est[1] / kappa
+        port_actual = ca.vertcat(est[3], est[4])
+        n = ca.vertcat(-ca.sin(est[5]), ca.cos(est[5]))
         port_rest = port_actual - c_kei * compliance * kei * n  # where the port sits unloaded
-        return _jacobian(spec, x["wrist_pose"], port_rest, c_kei, x["length"][0]) + est
+        return _jacobian(clamp, pv, x["wrist_pose"], port_rest, c_kei, x["length"][0]) + est
 
     def estimate(x):
         return pipeline(x)[4:]
 
-    pipe_inputs = [wp, tp, functions.LENGTH] + ([functions.PORT_POS] if spec.clamp else [])
-    sized = sized_inputs(effects.PREDICT_INPUTS[:3] + [("length", 1)])
-    note = f" Model '{spec.name}': {', '.join(spec.effects) or 'no effects'}."
-    return [
+    pipe_inputs = [wp, tp, functions.LENGTH] + ([functions.PORT_POS] if clamp else []) + bound
+    sized = sized_inputs(effects.PREDICT_INPUTS[:3] + [("length", 1)]) + bound
+    out = [
         Spec("estimate", "Model parameters from the endpoint poses" +
-             (" and the port (clamped wrist)." if spec.clamp else ".") + note,
+             (" and the port (clamped wrist)." if clamp else ".") + note,
              pipe_inputs, ESTIMATE_OUT, builder=estimate),
         Spec("flexion_jacobian", "Estimate, then J_i with the port and F_p/EI fixed (AD through "
              "the equilibrium). Outputs J row-major, then the estimate." + note,
              pipe_inputs, J_OUT + ESTIMATE_OUT, builder=pipeline),
         Spec("forward_port_force", "Fixed port, F_p/EI (nominal EI) given." + note,
-             [wp, functions.PORT_POS, ("force_over_ei", [beam.c]), functions.LENGTH],
+             [wp, functions.PORT_POS, ("force_over_ei", [beam.c]), functions.LENGTH] + bound,
              functions.FORWARD_OUT, builder=forward_port),
         Spec("predict", "Tip pose of a dataset row (world tip force, N) with the effects." + note,
              sized, effects.PREDICT_OUTPUTS, builder=predict),
-        base["lever_jacobian"], base["motion_error"],
     ]
+    return out + ([base["lever_jacobian"], base["motion_error"]] if not bound else [])
+
+
+def catalogue(spec: ModelSpec) -> list[Spec]:
+    """A specialized model: the fitted values of model.toml folded in."""
+    q, beta, kappa, compliance = spec.params()
+    note = f" Model '{spec.name}': {', '.join(spec.effects) or 'no effects'}."
+    return _specs(spec.clamp, (q, beta, kappa, compliance, spec.ei_n_m2), [], note)
+
+
+#: The inputs that carry the effects in the parametric catalogue (derive/effects.py's order).
+BOUND = sized_inputs([("ei", 1), ("params", 4)])
+
+
+def parametric_catalogue() -> list[Spec]:
+    """Every effect of the contract with its parameters as inputs, for a pinned and a clamped
+    wrist (prefixed pinned_ / clamped_), plus the lever and the metric: the artifact that
+    `flexjac.load_model` evaluates for any model.toml without regenerating.  Neutral
+    parameters (ei, q=0, beta=0, kappa=1, 1/k=0) give the paper's model."""
+    out = []
+    for clamp in (False, True):
+        tag = "clamped" if clamp else "pinned"
+        for s in _specs(clamp, None, BOUND, f" {tag.capitalize()} wrist; params = (q N/m, beta "
+                        "rad, kappa, 1/k m/N), ei N m^2."):
+            s.name = f"{tag}_{s.name}"
+            out.append(s)
+    base = {f.name: f for f in functions.catalogue()}
+    return out + [base["lever_jacobian"], base["motion_error"]]
 
 
 def output_folder(model_path: Path) -> Path:
@@ -230,8 +276,9 @@ def main(model_path: Path, out: Path | None, check: bool = False) -> int:
             print(f"check-generated: {p}", file=sys.stderr)
         return 1 if problems else 0
     manifest = codegen.generate(out, prefix=f"flexjac_{spec.name}_", specs=catalogue(spec),
-                                model_extra=extra, model_name=spec.name,
+                                model_extra=extra, model_name=spec.name, batch=False, docs=None,
                                 model_meta={"length_m": spec.length_m, "ei_n_m2": spec.ei_n_m2,
+                                            "model_toml_sha256": hashlib.sha256(extra).hexdigest(),
                                             "effects": spec.effects, "clamp": spec.clamp,
                                             "numeric_effects": [e for e in spec.effects
                                                                 if effects.PARAMETERS[e] is None

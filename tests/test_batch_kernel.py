@@ -177,12 +177,9 @@ def test_large_batches_use_the_loop_and_small_ones_the_scalar_path(model, ext, m
     Js = scalar(model, w.wrist, w.tip, w.length)[0]
     assert np.array_equal(J_small, Js[:B.MIN_ROWS - 1]) and np.array_equal(J1, Js[0])
     assert max_rel_error(J, Js) < 1e-9
-    # lists and other dtypes are converted, then take the loop (the validated path)
-    into = []
-    real_into = B.flexion_into
-    monkeypatch.setattr(B, "flexion_into", lambda *a: into.append(1) or real_into(*a))
+    # lists and other dtypes are converted once, then take the loop too
     J_list = flexjac.flexion_jacobian(w.wrist.tolist(), w.tip.astype(np.float32), w.length)
-    assert into == [1] and J_list.shape == (len(w), 2, 2)
+    assert calls == [B.MIN_ROWS * 4] * 2 and J_list.shape == (len(w), 2, 2)
 
 
 def test_loading_the_loop_leaves_denormals_alone(ext):

@@ -40,7 +40,7 @@ def test_tiny_bench_runs_and_every_answer_is_checked(tiny_run):
     for name, m in res["methods"].items():
         assert m["correct"] and m["max_rel_error"] <= 1e-9, name
         assert m["median_ns"] > 0 and m["p99_ns"] >= m["median_ns"] * 0.999, name
-    assert res["config"]["reference_float64_vs_30_digits"] < 1e-11
+    assert res["config"]["reference_vs_golden_30_digits"] < 1e-12
     assert len(res["targets"]) == len(report.TARGETS)
     assert all(t["pass"] in (True, False) for t in res["targets"])
     for key in ("cpu", "cores", "affinity"):
@@ -66,10 +66,13 @@ def test_a_wrong_answer_fails_the_bench(monkeypatch):
 
 
 def test_baselines_compute_the_same_jacobian():
+    """The bench's reference reproduces the 30-digit golden vectors, and every baseline
+    (the paper's formulas in math and numpy, the public API) agrees with it."""
     w = bent_configurations(40, seed=3)
-    ref = Reference(w)
-    J = ref.exact(np.arange(len(w)))
-    assert max_rel_error(ref.float64(), J) < 1e-12
+    ref = Reference(w, flexjac.paper_model())
+    assert ref.golden_error(ref.scalar) < 1e-12
+    assert ref.golden_error(baselines.math_single) < 1e-11
+    J = ref.float64()
     single = np.array([baselines.math_single(w.wrist[i], w.tip[i], w.length) for i in range(len(w))])
     assert max_rel_error(single, J) < 1e-11
     assert max_rel_error(baselines.numpy_batch(w.wrist, w.tip, w.length), J) < 1e-11

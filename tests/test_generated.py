@@ -5,7 +5,7 @@ without Python."""
 
 from __future__ import annotations
 
-import filecmp
+import json
 import subprocess
 from pathlib import Path
 
@@ -20,26 +20,77 @@ from tests.conftest import assert_close_rel, bent_configurations
 ROOT = Path(__file__).resolve().parents[1]
 
 
+ARTIFACTS = {"paper": ROOT / "generated" / "paper", "catalogue": ROOT / "generated" / "catalogue"}
+
+
 def test_generated_is_up_to_date_with_derive():
-    """`make check-generated`: the manifest's hash of derive/ matches derive/ on disk."""
-    assert codegen.check() == []
+    """`make check-generated`: the manifests' hash of derive/ matches derive/ on disk and
+    every file matches its manifest hash."""
+    for folder in ARTIFACTS.values():
+        assert codegen.check(folder) == []
+
+
+def _unified_diff(new: Path, old: Path, rel: str) -> str:
+    import difflib
+
+    try:
+        a, b = old.read_text().splitlines(True), new.read_text().splitlines(True)
+    except UnicodeDecodeError:
+        return f"{rel}: binary files differ\n"
+    return "".join(difflib.unified_diff(a, b, f"committed/{rel}", f"regenerated/{rel}", n=2))[:4000]
 
 
 def test_regenerating_reproduces_the_committed_files(tmp_path):
-    """Golden test (SymForce style): regenerating into a fresh folder gives
-    byte-identical files; `python -m derive --update` rewrites them."""
-    codegen.generate(tmp_path)
+    """Golden test (SymForce style): regenerating into a fresh folder gives byte-identical
+    files (a failure shows the unified diff); `make regenerate` rewrites them.  Only the
+    temporary folder is written (the appendix report included)."""
+    from derive import __main__ as derive_main
+
+    before = {p: p.stat().st_mtime_ns for p in (ROOT / "docs").rglob("*") if p.is_file()}
+    assert derive_main.main(["--out", str(tmp_path)]) == 0
+    assert before == {p: p.stat().st_mtime_ns for p in (ROOT / "docs").rglob("*") if p.is_file()}
     committed = ROOT / "generated"
     names = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file())
-    assert names == sorted(str(p.relative_to(committed)) for p in committed.rglob("*") if p.is_file())
-    _, mismatch, errors = filecmp.cmpfiles(tmp_path, committed, names, shallow=False)
-    assert mismatch == [] and errors == []
+    assert names == sorted(str(p.relative_to(committed)) for p in committed.rglob("*")
+                           if p.is_file() and "__pycache__" not in p.parts)
+    diffs = [_unified_diff(tmp_path / n, committed / n, n) for n in names
+             if (tmp_path / n).read_bytes() != (committed / n).read_bytes()
+]
+    assert not diffs, "regenerated files differ:\n" + "\n".join(diffs)
+
+
+def test_generated_bytes_depend_on_the_expressions_alone():
+    """Issue 8: the hash of derive/ lives in the manifest only: no generated file but the
+    manifest names it, so a comment edit in derive/ rewrites no C and rebuilds nothing."""
+    for folder in ARTIFACTS.values():
+        digest = json.loads((folder / "manifest.json").read_text())["source_hash"]
+        for path in folder.rglob("*"):
+            if path.is_file() and path.name != "manifest.json" and path.suffix != ".casadi":
+                assert digest not in path.read_text(), path
 
 
 def test_generated_files_say_do_not_edit_and_count_operations():
-    text = (ROOT / "generated/c/flexjac.c").read_text()
-    assert "do not edit" in text.splitlines()[0]
-    assert "operations)" in text
+    for rel in ("c/flexjac.c", "c/flexjac.h", "c/flexjac_batch.c", "c/flexjac_decide.h", "decide.py"):
+        text = (ARTIFACTS["paper"] / rel).read_text()
+        assert "do not edit" in text.splitlines()[0], rel
+    assert "operations)" in (ARTIFACTS["paper"] / "c/flexjac.c").read_text()
+
+
+@pytest.mark.parametrize("backend", ["compiled", "casadi"])
+@pytest.mark.parametrize("artifact", ["paper", "catalogue"])
+def test_every_backend_reproduces_the_golden_vectors(artifact, backend):
+    """The golden vectors shipped with each artifact (30-digit SymPy references, or the
+    CasADi graph in float64 where a function is built numerically) are reproduced by each
+    backend to 1e-12 relative: checked with numpy alone, as a user's install can."""
+    from flexjac import _backend
+
+    b = _backend.load(ARTIFACTS[artifact], prefer=backend)
+    golden = b.artifact.golden()
+    assert set(golden) == set(b.artifact.functions)
+    for name, g in golden.items():
+        ins = [np.ascontiguousarray(x) for x in g["input_arrays"]]
+        out = b.evaluate(name, ins, len(ins[0]))
+        assert_close_rel(out, g["output_array"], 1e-12, f"{artifact}.{name} ({backend})")
 
 
 def _inputs_for(spec, n, rng, bent):
@@ -118,8 +169,8 @@ def test_c_target_without_python(tmp_path, bent):
     """The C users drop into a controller: examples/c/flexion_demo.c compiled
     with generated/c/flexjac.c alone (no Python) prints the SymPy values."""
     exe = tmp_path / "flexion_demo"
-    subprocess.run(["cc", "-O2", "-Wall", "-Werror", "-I", str(ROOT / "generated/c"),
-                    str(ROOT / "examples/c/flexion_demo.c"), str(ROOT / "generated/c/flexjac.c"),
+    subprocess.run(["cc", "-O2", "-Wall", "-Werror", "-I", str(ROOT / "generated/paper/c"),
+                    str(ROOT / "examples/c/flexion_demo.c"), str(ROOT / "generated/paper/c/flexjac.c"),
                     "-lm", "-o", str(exe)], check=True)
     spec = next(s for s in functions.catalogue() if s.name == "flexion_jacobian")
     symbols = [s for _, syms in spec.inputs for s in syms]

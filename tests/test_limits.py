@@ -147,7 +147,7 @@ def test_bad_input_through_the_fast_path_names_row_and_column():
     """The compiled fast path checks too (float64 arrays go straight to C)."""
     wrist = np.zeros((3, 3))
     wrist[2, 1] = np.inf
-    with pytest.raises(ValueError, match="wrist_pose: non-finite value at row 2, column 1"):
+    with pytest.raises(ValueError, match="wrist_pose: non-finite value inf at row 2, column 1"):
         flexjac.flexion_jacobian(wrist, np.ones((3, 3)), L)
     with pytest.raises(ValueError, match="port_hint: non-finite"):
         flexjac.flexion_jacobian(np.zeros(3), np.ones(3), L, port_hint=np.array([np.nan, 0]))

@@ -27,64 +27,158 @@ def fresh_cache(tmp_path, monkeypatch):
     return tmp_path / "cache"
 
 
-def manifest_hash():
-    return json.loads((ROOT / "generated/manifest.json").read_text())["files"]["c/flexjac.c"]
+PAPER = ROOT / "generated" / "paper"
 
 
-def test_build_is_skipped_when_nothing_changed(fresh_cache):
-    """Keyed on the generated sources, the binding and the flags: the second
-    load compiles nothing."""
-    messages = []
-    src = ROOT / "generated/c/flexjac.c"
-    _build.build(src, manifest_hash(), "flexjac_", progress=messages.append)
-    _build.build(src, manifest_hash(), "flexjac_", progress=messages.append)
-    assert len(messages) == 1 and "compiling" in messages[0]
-    assert len(list(fresh_cache.glob("_flexjac_ext_*"))) == 1
+def regenerated_copy(tmp_path: Path, note: str = "changed") -> Path:
+    """A copy of the paper's artifact whose C differs by a comment (its manifest updated):
+    what a user's `make regenerate` leaves, which the package's built extension does not
+    match, so the runtime compiles it on first use."""
+    gen = tmp_path / "generated"
+    shutil.copytree(PAPER, gen)
+    c = gen / "c/flexjac.c"
+    c.write_text(c.read_text() + f"\n/* {note} */\n")
+    manifest = json.loads((gen / "manifest.json").read_text())
+    manifest["files"]["c/flexjac.c"] = hashlib.sha256(c.read_bytes()).hexdigest()
+    (gen / "manifest.json").write_text(json.dumps(manifest))
+    return gen
+
+
+def test_the_shipped_model_needs_no_compiler(fresh_cache, monkeypatch):
+    """Issue 8: the paper's model is compiled with the package: with no compiler on the
+    machine it still loads compiled, and compiles nothing."""
+    monkeypatch.setenv("CC", "/nonexistent/cc")
+    model = flexjac.Model()
+    assert model.backend.kind == "compiled" and "flexjac/_core" in model.backend.detail
+    assert not fresh_cache.exists() or not list(fresh_cache.glob("*.so"))
+
+
+def test_build_is_skipped_when_nothing_changed(fresh_cache, tmp_path, caplog):
+    """Keyed on the generated sources, the binding and the flags: the second load of a
+    regenerated model compiles nothing (and says so through logging, not print)."""
+    gen = regenerated_copy(tmp_path)
+    with caplog.at_level("INFO", logger="flexjac"):
+        flexjac.Model(gen)
+        flexjac.Model(gen)
+    assert len([r for r in caplog.records if "compiling" in r.getMessage()]) == 1
+    assert len(list(fresh_cache.glob("_flexjac_ext_*.so"))) == 1
 
 
 def test_build_key_depends_on_sources_and_flags(monkeypatch):
-    src = ROOT / "generated/c/flexjac.c"
-    key = _build.build_key(src, "a" * 64, "flexjac_", "cc")
-    assert key != _build.build_key(src, "b" * 64, "flexjac_", "cc")
+    key = _build.build_key("a" * 64, "flexjac_", "cc")
+    assert key != _build.build_key("b" * 64, "flexjac_", "cc")
+    assert key != _build.build_key("a" * 64, "flexjac_", "gcc")
     monkeypatch.setattr(_build, "CFLAGS", _build.CFLAGS + ("-O1",))
-    assert key != _build.build_key(src, "a" * 64, "flexjac_", "cc")
+    assert key != _build.build_key("a" * 64, "flexjac_", "cc")
 
 
 def test_edited_generated_source_is_refused(tmp_path, fresh_cache):
-    """A generated file edited by hand does not match its manifest hash."""
+    """A generated file edited by hand does not match its manifest hash: the error names it."""
     gen = tmp_path / "generated"
-    shutil.copytree(ROOT / "generated", gen)
+    shutil.copytree(PAPER, gen)
     c = gen / "c/flexjac.c"
     c.write_text(c.read_text().replace("a0=", "a0 =", 1))
-    with pytest.raises(flexjac.StaleBuildError, match="does not match its manifest hash"):
+    with pytest.raises(flexjac.ArtifactError, match=r"c/flexjac\.c does not match its manifest hash"):
         flexjac.Model(gen)
 
 
-def test_library_built_from_other_sources_is_refused(tmp_path, fresh_cache):
-    """A cached library whose embedded source hash differs from the manifest's
-    (a stale or swapped build) is refused at load."""
+def test_missing_artifact_file_is_named(tmp_path, fresh_cache):
     gen = tmp_path / "generated"
-    shutil.copytree(ROOT / "generated", gen)
-    real = flexjac.Model(gen).backend.detail  # builds from the real sources
-    c = gen / "c/flexjac.c"
-    c.write_text(c.read_text() + "\n/* changed */\n")
-    manifest = json.loads((gen / "manifest.json").read_text())
-    new_hash = hashlib.sha256(c.read_bytes()).hexdigest()
-    manifest["files"]["c/flexjac.c"] = new_hash
-    (gen / "manifest.json").write_text(json.dumps(manifest))
-    key = _build.build_key(c.resolve(), new_hash, "flexjac_", _build.find_compiler())
-    suffix = Path(real).name.split(".", 1)[1]
-    shutil.copy(real, fresh_cache / f"_flexjac_ext_{key}.{suffix}")
-    with pytest.raises(flexjac.StaleBuildError, match="built from other sources"):
+    shutil.copytree(PAPER, gen)
+    (gen / "decide.py").unlink()
+    with pytest.raises(flexjac.ArtifactError, match=r"decide\.py is missing"):
+        flexjac.Model(gen)
+    (gen / "manifest.json").write_text("{not json")
+    with pytest.raises(flexjac.ArtifactError, match="unreadable manifest"):
         flexjac.Model(gen)
 
 
-def test_without_a_compiler_falls_back_to_casadi_with_one_warning(fresh_cache, monkeypatch, bent):
+@pytest.mark.parametrize("damage", ["truncate_half", "empty", "junk"])
+def test_a_damaged_cached_library_is_rebuilt_not_loaded(tmp_path, fresh_cache, damage, bent):
+    """Issue 9: a truncated or junk library in the cache is detected before it is mapped
+    (its bytes against the build's record) and rebuilt; the model then gives the numbers."""
+    import os
+    import subprocess
+
+    gen = regenerated_copy(tmp_path)
+    w, t = list(bent["wrist_pose"][0]), list(bent["tip_pose"][0])
+    code = ("import flexjac, numpy as np, sys; m = flexjac.Model(sys.argv[1]); "
+            f"print(m.backend.kind, m.flexion_jacobian(np.array({w!r}), np.array({t!r}), 0.355)[0, 0], "
+            "m.backend.detail)")
+    env = {**os.environ, "FLEXJAC_CACHE_DIR": str(fresh_cache)}
+
+    def run():  # in a child: a library mapped by this process must not be overwritten
+        proc = subprocess.run([sys.executable, "-c", code, str(gen)], capture_output=True,
+                              text=True, env=env)
+        assert proc.returncode == 0, proc.stderr
+        return proc
+
+    first = Path(run().stdout.split()[2])
+    data = first.read_bytes()
+    first.write_bytes({"truncate_half": data[:len(data) // 2], "empty": b"",
+                       "junk": b"\x7fELF" + bytes(range(256)) * 10}[damage])
+    proc = run()
+    assert proc.stdout.split()[0] == "compiled"
+    ref = flexjac.flexion_jacobian(bent["wrist_pose"][0], bent["tip_pose"][0], 0.355)[0, 0]
+    assert float(proc.stdout.split()[1]) == pytest.approx(ref, rel=1e-14)
+
+
+def test_a_compiler_that_fails_raises_build_error_with_its_message(tmp_path, fresh_cache, monkeypatch):
+    """Issue 8: a compiler that runs and fails is a BuildError carrying its output, not a
+    silent fallback to CasADi."""
+    fake = tmp_path / "badcc"
+    fake.write_text("#!/bin/sh\necho 'badcc: internal error 42' >&2\nexit 3\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("CC", str(fake))
+    with pytest.raises(flexjac.BuildError, match="internal error 42"):
+        flexjac.Model(regenerated_copy(tmp_path))
+
+
+def test_a_compiler_that_hangs_times_out(tmp_path, fresh_cache, monkeypatch):
+    fake = tmp_path / "slowcc"
+    fake.write_text("#!/bin/sh\nsleep 30\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("CC", str(fake))
+    monkeypatch.setenv("FLEXJAC_BUILD_TIMEOUT", "0.5")
+    with pytest.raises(flexjac.BuildError, match="did not finish within 0.5 s"):
+        flexjac.Model(regenerated_copy(tmp_path))
+
+
+def test_an_unwritable_cache_is_named(tmp_path, monkeypatch):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    monkeypatch.setenv("FLEXJAC_CACHE_DIR", str(blocker / "cache"))
+    with pytest.raises(flexjac.BuildError, match="build cache .* is not writable"):
+        flexjac.Model(regenerated_copy(tmp_path))
+
+
+def test_concurrent_first_users_build_once(tmp_path, fresh_cache):
+    """Two processes loading a regenerated model at once with an empty cache: both work,
+    one compiles."""
+    import os
+    import subprocess
+
+    gen = regenerated_copy(tmp_path)
+    code = ("import logging, sys, flexjac; logging.basicConfig(level=logging.INFO); "
+            "m = flexjac.Model(sys.argv[1]); print(m.backend.kind)")
+    env = {**os.environ, "FLEXJAC_CACHE_DIR": str(fresh_cache)}
+    procs = [subprocess.Popen([sys.executable, "-c", code, str(gen)], stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, env=env) for _ in range(2)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], outs
+    assert [o[0].strip() for o in outs] == ["compiled", "compiled"]
+    assert sum(o[1].count("compiling") for o in outs) == 1
+
+
+def test_without_a_compiler_falls_back_to_casadi_with_one_warning(fresh_cache, monkeypatch, bent,
+                                                                   tmp_path):
+    """A regenerated model on a machine with no compiler at all: CasADi, one warning, the
+    same numbers."""
     ref = flexjac.flexion_jacobian(bent["wrist_pose"][:200], bent["tip_pose"][:200], bent["length"])
     monkeypatch.setenv("CC", "/nonexistent/cc")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        model = flexjac.Model()
+        model = flexjac.Model(regenerated_copy(tmp_path))
     assert model.backend.kind == "casadi"
     assert len([w for w in caught if "CasADi backend" in str(w.message)]) == 1
     J = model.flexion_jacobian(bent["wrist_pose"][:200], bent["tip_pose"][:200], bent["length"])
@@ -108,6 +202,7 @@ def test_all_paths_agree_on_a_mixed_batch(bent):
 
 
 def test_path_reasons_match_between_c_and_python():
+    """The C header and decide.py are generated from one table (derive/decisions.py)."""
     ext = flexjac.paper_model().backend._ext
     from flexjac import _results
 

@@ -1,6 +1,6 @@
 /* Using the generated C from a C/C++ controller: no Python, no allocation.
  *
- *   cc -O2 -I generated/c examples/c/flexion_demo.c generated/c/flexjac.c -lm -o flexion_demo
+ *   cc -O2 -I generated/paper/c examples/c/flexion_demo.c generated/paper/c/flexjac.c -lm -o flexion_demo
  *   ./flexion_demo x_w y_w theta_w x_t y_t theta_t L
  *
  * prints J11 J12 J21 J22 a F_p/EI y_m(a) x_p y_p phi slope_difference (the

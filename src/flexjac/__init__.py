@@ -8,41 +8,44 @@ leading axis N; SI units; one planar world frame.  See :mod:`flexjac.model`.
 
 from __future__ import annotations
 
-from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
-from flexjac._errors import FlexionError, StaleBuildError
+import threading as _threading
+
+from flexjac._batch_build import is_large_batch as _is_large_batch
+from flexjac._errors import ArtifactError, BuildError, FlexionError, MissingExtraError, StaleBuildError
 from flexjac._results import Estimate, FlexionInfo, ForwardResult
 from flexjac.model import BENDING_TOL, Model
 from flexjac.rays import RayIntersection, port_from_rays
 
 __all__ = [
-    "BENDING_TOL", "Estimate", "FlexionError", "FlexionInfo", "ForwardResult", "Model",
-    "StaleBuildError", "controller_step", "estimate", "fixed_port_jacobian", "flexion_jacobian", "forward",
-    "lever_jacobian", "load_model", "motion_error", "paper_model", "port_from_rays", "RayIntersection",
+    "BENDING_TOL", "ArtifactError", "BuildError", "Estimate", "FlexionError", "FlexionInfo",
+    "ForwardResult", "MissingExtraError", "Model", "StaleBuildError", "controller_step", "estimate",
+    "fixed_port_jacobian", "flexion_jacobian", "forward", "lever_jacobian", "load_model",
+    "motion_error", "paper_model", "port_from_rays", "RayIntersection",
 ]
 __version__ = "0.1.0"
 
 _PAPER = None
+_PAPER_LOCK = _threading.Lock()
 
 
 def paper_model() -> Model:
-    """The paper's model from generated/, loaded (and compiled) on first use."""
+    """The paper's model (the artifact shipped with the package), loaded on first use."""
     global _PAPER
     if _PAPER is None:
-        _PAPER = Model()
+        with _PAPER_LOCK:
+            if _PAPER is None:
+                _PAPER = Model()
     return _PAPER
 
 
 def load_model(path, *, backend: str | None = None):
-    """The model a `make regenerate MODEL=DIR/model.toml` wrote: give the model.toml or its
-    generated/ folder.  Returns an EffectModel (the Model API plus ``predict``)."""
-    from pathlib import Path
+    """The model of a model.toml that `flexjac diagnose` wrote (or of the generated/ folder
+    `make regenerate MODEL=...` wrote beside it).  Evaluates at once through the shipped
+    catalogue of effects; uses the specialized artifact when it was generated from this very
+    model.toml.  Returns an EffectModel (the Model API plus ``predict``)."""
+    from flexjac import effects_model
 
-    from flexjac.effects_model import EffectModel, generated_folder_for
-
-    path = Path(path)
-    if path.suffix == ".toml":
-        path = generated_folder_for(path)
-    return EffectModel(path, backend=backend)
+    return effects_model.load(path, backend=backend)
 
 
 def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_info: bool = False,
@@ -50,12 +53,8 @@ def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_inf
     """J_i from the endpoint poses (the paper's pipeline); see Model.flexion_jacobian."""
     model = _PAPER or paper_model()
     fast = model._fast
-    if fast is not None and not return_info:
-        try:
-            if len(wrist_pose) < _BATCH_MIN_ROWS:  # larger batches: Model's SIMD dispatch
-                return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
-        except TypeError:
-            pass
+    if fast is not None and not return_info and not _is_large_batch(wrist_pose):
+        return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
                                   return_info=return_info, bending_tol=bending_tol)
 
@@ -66,11 +65,8 @@ def controller_step(wrist_pose, tip_pose, target_position, length, *, robot_jaco
     model = _PAPER or paper_model()
     fast = model._fast_step
     if fast is not None:
-        try:
-            return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
-                        robot_jacobian)
-        except TypeError:
-            pass
+        return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
+                    robot_jacobian)
     return model.controller_step(wrist_pose, tip_pose, target_position, length,
                                  robot_jacobian=robot_jacobian, port_hint=port_hint,
                                  bending_tol=bending_tol)

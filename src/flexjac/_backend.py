@@ -1,118 +1,179 @@
-"""Load a generated model: the compiled C (fast) or the serialized CasADi functions.
+"""Evaluate a model artifact: through compiled C (fast) or through CasADi.
 
-A :class:`Backend` evaluates any function of a model's manifest on a batch:
-``evaluate(name, inputs, n) -> (n, n_out)`` with ``inputs`` float64 arrays
-of shape (n or 1, n_in).  The compiled backend also exposes the pipeline
-``fast_flexion`` that :func:`flexjac.flexion_jacobian` calls directly.
+A :class:`Backend` evaluates any function of an artifact's manifest on a batch:
+``evaluate(name, inputs, n) -> (n, n_out)`` with ``inputs`` float64 arrays of shape
+(n or 1, n_in).  The compiled backend also exposes the pipeline entry points
+(``fast_flexion``, ``fast_controller_step``) of its C binding.
+
+Which library: the paper's model uses the extension built with the package
+(``flexjac._core``); any other artifact (a model a user regenerated), or a source checkout
+whose built extension does not match its generated C, is compiled on first use
+(:mod:`flexjac._build`).  Without any C compiler the CasADi backend is used, with one
+warning; a compiler that fails raises :class:`~flexjac.BuildError` with its message.
 """
 
 from __future__ import annotations
 
-import json
+import importlib
+import logging
 import os
-import sys
 import warnings
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from flexjac._errors import StaleBuildError
+from flexjac import _artifact
+from flexjac._errors import MissingExtraError, StaleBuildError
 
-DEFAULT_GENERATED = Path(__file__).resolve().parents[2] / "generated"
-
-
-def default_generated_dir() -> Path:
-    return Path(os.environ.get("FLEXJAC_GENERATED", DEFAULT_GENERATED))
-
-
-def read_manifest(folder: Path) -> dict:
-    path = Path(folder) / "manifest.json"
-    if not path.exists():
-        raise FileNotFoundError(f"{path} not found: run `make regenerate` (or pass the folder "
-                                "a `make regenerate MODEL=...` wrote)")
-    return json.loads(path.read_text())
+log = logging.getLogger("flexjac")
 
 
 @dataclass
 class Backend:
     kind: str  # "compiled" or "casadi"
-    folder: Path
-    manifest: dict
-    detail: str  # the .so path, or why the fallback was taken
-    _index: dict = field(default_factory=dict)
+    artifact: _artifact.Artifact
+    detail: str  # the library's path, or why CasADi is used
     _ext: object = None
+    _slots: dict = field(default_factory=dict)
     _casadi: dict = field(default_factory=dict)
     _maps: dict = field(default_factory=dict)
 
     @property
+    def manifest(self) -> dict:
+        return self.artifact.manifest
+
+    @property
+    def folder(self):
+        return self.artifact.folder
+
+    @property
     def fast_flexion(self):
-        return self._ext.flexion_jacobian if self._ext is not None else None
+        return getattr(self._ext, "flexion_jacobian", None)
 
     @property
     def fast_controller_step(self):
-        return self._ext.controller_step if self._ext is not None else None
+        return getattr(self._ext, "controller_step", None)
 
-    def output_names(self, name: str) -> list[str]:
-        return self._index[name]["outputs"]
+    def has(self, name: str) -> bool:
+        return name in self.artifact.functions
+
+    def spec(self, name: str) -> dict:
+        return self.artifact.functions[name]
 
     def evaluate(self, name: str, inputs: list[np.ndarray], n: int) -> np.ndarray:
-        spec = self._index[name]
+        spec = self.artifact.functions[name]
         out = np.empty((n, len(spec["outputs"])))
-        if self._ext is not None:
-            self._ext.evaluate(spec["_slot"], tuple(inputs), out)
+        if n == 0:
             return out
-        f = self._casadi.get(name)
-        if f is None:
-            import casadi
-
-            f = self._casadi[name] = casadi.Function.load(str(self.folder / spec["casadi"]))
-        key = (name, n)
-        fmap = self._maps.get(key)
+        if self._ext is not None:
+            self._ext.evaluate(self._slots[name], tuple(inputs), out)
+            return out
+        fmap = self._maps.get((name, n))
         if fmap is None:
-            fmap = self._maps[key] = f.map(n)
+            fmap = self._maps[(name, n)] = self.casadi_function(name).map(n)
         cols = [np.broadcast_to(x, (n, x.shape[1])).T for x in inputs]
         out[:] = np.asarray(fmap(*cols)).reshape(len(spec["outputs"]), n).T
         return out
 
+    def casadi_function(self, name: str):
+        """The casadi.Function of ``name`` (its serialized cache when it was written by the
+        installed CasADi, else rebuilt from the generated graph source)."""
+        f = self._casadi.get(name)
+        if f is None:
+            f = self._casadi[name] = casadi_function(self.artifact, name)
+        return f
 
-def load(folder: Path | None = None, *, prefer: str | None = None) -> Backend:
-    """Load the model in ``folder`` (default: the paper's model in generated/).
+
+def _casadi():
+    try:
+        return importlib.import_module("casadi")
+    except ImportError:
+        raise MissingExtraError("this needs CasADi: pip install 'flexjac[casadi]'") from None
+
+
+def casadi_function(artifact: _artifact.Artifact, name: str):
+    ca = _casadi()
+    spec = artifact.functions[name]
+    if artifact.manifest["versions"].get("casadi") == ca.__version__:
+        return ca.Function.load(str(artifact.path(spec["casadi"])))
+    source = artifact.manifest.get("casadi_source")
+    if source is None:
+        raise StaleBuildError(f"{artifact.folder} was generated with CasADi "
+                              f"{artifact.manifest['versions'].get('casadi')} and carries no graph "
+                              f"source to rebuild its functions on CasADi {ca.__version__}: "
+                              "regenerate it")
+    return _graph_module(artifact).build(spec["symbol"])
+
+
+def _graph_module(artifact: _artifact.Artifact):
+    import importlib.util
+
+    path = artifact.path(artifact.manifest["casadi_source"])
+    key = f"_flexjac_graphs_{abs(hash(str(path)))}"
+    module = _GRAPHS.get(key)
+    if module is None:
+        spec = importlib.util.spec_from_file_location(key, path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        _GRAPHS[key] = module
+    return module
+
+
+_GRAPHS: dict = {}
+
+
+def _prebuilt(artifact: _artifact.Artifact):
+    """The extension built with the package for a shipped artifact, if it matches."""
+    if artifact.name != _artifact.PAPER:
+        return None
+    try:
+        ext = importlib.import_module("flexjac._core")
+    except ImportError:
+        return None
+    if ext.source_hash != artifact.manifest["files"][artifact.manifest["c_source"]]:
+        if artifact.folder != _artifact.shipped(_artifact.PAPER).resolve():
+            return None  # another artifact (a copy a user regenerated): compiled on first use
+        log.warning("flexjac: the installed extension %s was built from other generated C than "
+                    "%s holds (regenerated without reinstalling?): compiling that C instead; "
+                    "`make install` rebuilds the extension", ext.__file__, artifact.folder)
+        return None
+    return ext
+
+
+def load(folder=None, *, prefer: str | None = None) -> Backend:
+    """A backend for the artifact in ``folder`` (default: the paper's model).
 
     ``prefer`` (or ``$FLEXJAC_BACKEND``) is "compiled" (default) or "casadi".
-    Without a working C compiler the CasADi backend is used, with one warning.
     """
     from flexjac import _build
 
-    folder = Path(folder) if folder is not None else default_generated_dir()
-    manifest = read_manifest(folder)
+    art = _artifact.load(folder if folder is not None else _artifact.shipped(_artifact.PAPER))
     prefer = prefer or os.environ.get("FLEXJAC_BACKEND", "compiled")
     if prefer not in ("compiled", "casadi"):
         raise ValueError(f"FLEXJAC_BACKEND / prefer must be 'compiled' or 'casadi', not {prefer!r}")
-    index = {f["name"]: dict(f) for f in manifest["functions"]}
-    if prefer == "compiled":
-        c_source = (folder / manifest["c_source"]).resolve()
+    if prefer == "casadi":
+        _casadi()
+        return Backend("casadi", art, "requested")
+    ext = _prebuilt(art)
+    if ext is None:
+        c_source = art.path(art.manifest["c_source"])
         try:
-            ext = _build.build(c_source, manifest["files"][manifest["c_source"]], manifest["prefix"],
-                               progress=lambda msg: print(msg, file=sys.stderr))
+            ext = _build.build(c_source, art.manifest["files"][art.manifest["c_source"]],
+                               art.manifest["prefix"],
+                               pipeline={"flexion_jacobian", "lever_jacobian"} <= set(art.functions))
         except _build.CompilerUnavailable as exc:
-            warnings.warn(f"flexjac: no usable C compiler ({str(exc).splitlines()[0]}); using the "
-                          "CasADi backend, about 50x slower per call", RuntimeWarning, stacklevel=3)
-            return _casadi_backend(folder, manifest, index, f"fallback: {exc}".splitlines()[0])
-        slots = {name: i for i, (name, _, _) in enumerate(ext.functions())}
-        for f in index.values():
-            if f["symbol"] not in slots:
-                raise StaleBuildError(f"compiled library lacks {f['symbol']}: regenerate")
-            f["_slot"] = slots[f["symbol"]]
-        return Backend("compiled", folder, manifest, ext.__file__, index, ext)
-    return _casadi_backend(folder, manifest, index, "requested")
-
-
-def _casadi_backend(folder, manifest, index, detail) -> Backend:
-    import casadi
-
-    if manifest["versions"]["casadi"] != casadi.__version__:
-        raise StaleBuildError(f"{folder} was generated with CasADi {manifest['versions']['casadi']}"
-                              f" but CasADi {casadi.__version__} is installed: its .casadi files "
-                              "may not load; regenerate or install the pinned version")
-    return Backend("casadi", folder, manifest, detail, index)
+            try:
+                _casadi()
+            except MissingExtraError:
+                raise MissingExtraError(f"{exc}, and CasADi (the fallback) is not installed: "
+                                        "install a C compiler, or pip install 'flexjac[casadi]'") from None
+            warnings.warn(f"flexjac: {exc}; using the CasADi backend for {art.folder.name}, about "
+                          "50x slower per call", RuntimeWarning, stacklevel=3)
+            return Backend("casadi", art, f"fallback: {exc}")
+    slots = {name: i for i, (name, _, _) in enumerate(ext.functions())}
+    index = {}
+    for f in art.manifest["functions"]:
+        if f["symbol"] not in slots:
+            raise StaleBuildError(f"compiled library {ext.__file__} lacks {f['symbol']}: rebuild it")
+        index[f["name"]] = slots[f["symbol"]]
+    return Backend("compiled", art, ext.__file__, ext, index)

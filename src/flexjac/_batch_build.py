@@ -1,7 +1,10 @@
-"""The SIMD batch loop: compile generated/c/flexjac_batch.c into its own extension, and
-send large batches of :meth:`flexjac.Model.flexion_jacobian` through it.
+"""The SIMD batch loop: send large batches of :meth:`flexjac.Model.flexion_jacobian`
+through it.
 
-The loop (written by ``derive/simd.py``) is compiled with ``-O3 -ffast-math -fopenmp
+The loop (written by ``derive/simd.py``) is built with the package (``flexjac._batch``,
+setup.py: one copy per CPU level, chosen when it loads).  Where that extension is missing
+or was built from other generated C (a source checkout after `make regenerate`), it is
+compiled here on first use with ``-O3 -ffast-math -fopenmp
 -march=native`` and linked with glibc's vector math (``-lmvec``); the binding
 (``csrc/flexjac_batch_ext.c``) is compiled without -ffast-math and checks the
 inputs before the loop sees them.  The two are linked with a plain ``-shared``: a
@@ -24,21 +27,30 @@ configurations).  Set ``FLEXJAC_BATCH=0`` to turn the loop off.
 from __future__ import annotations
 
 import hashlib
+import importlib
+import logging
 import os
 import platform
 import subprocess
 import sys
 import sysconfig
-import tempfile
 import threading
 import warnings
 from pathlib import Path
 
 import numpy as np
 
-from flexjac import _results as R
-from flexjac._build import CompilerUnavailable, cache_dir, check_source, find_compiler, load_extension
-from flexjac._errors import FlexionError
+from flexjac._build import (
+    CompilerUnavailable,
+    cached_build,
+    check_source,
+    find_compiler,
+    load_extension,
+    run_compiler,
+)
+from flexjac._errors import BuildError, FlexionError
+
+log = logging.getLogger("flexjac")
 
 BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_batch_ext.c"
 #: Flags of the generated loop (the only code built with -ffast-math).
@@ -96,19 +108,11 @@ def build_key(c_source: Path, source_hash: str, compiler: str) -> str:
         h.update(part.encode() + b"\0")
     h.update(BINDING.read_bytes())
     h.update(c_source.with_suffix(".h").read_bytes())
+    h.update((c_source.parent / "flexjac_decide.h").read_bytes())
     return h.hexdigest()[:16]
 
 
-def _run(cmd: list[str], compiler: str) -> None:
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-    except OSError as exc:
-        raise CompilerUnavailable(f"{compiler} could not run: {exc}") from exc
-    if proc.returncode != 0:
-        raise CompilerUnavailable(f"{compiler} failed:\n{' '.join(cmd)}\n{proc.stderr[-2000:]}")
-
-
-def build(c_source: Path, source_hash: str, *, progress=None):
+def build(c_source: Path, source_hash: str):
     """The loaded batch extension for ``c_source`` (compiled on first use, then cached).
 
     ``source_hash`` is the manifest's sha256 of ``c_source``; a file that does not
@@ -117,28 +121,22 @@ def build(c_source: Path, source_hash: str, *, progress=None):
     c_source = Path(c_source)
     check_source(c_source, source_hash)
     compiler = find_compiler()
-    key = build_key(c_source, source_hash, compiler)
-    module = f"_flexjac_batch_{key}"
-    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
-    target = cache_dir() / f"{module}{suffix}"
-    if not target.exists():
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if progress:
-            progress(f"flexjac: compiling {c_source.name} ({compiler}, SIMD) -> {target}")
-        with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
-            tmp = Path(tmp)
-            flags = " ".join(KERNEL_FLAGS)
-            _run([*compiler.split(), *KERNEL_FLAGS, "-c", str(c_source), f"-I{c_source.parent}",
-                  "-o", str(tmp / "kernel.o")], compiler)
-            _run([*compiler.split(), *BINDING_FLAGS, "-c", str(BINDING),
-                  f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}",
-                  f"-DFLEXJAC_BATCH_H=\"{c_source.with_suffix('.h')}\"",
-                  f"-DFLEXJAC_BATCH_MODULE={module}",
-                  f"-DFLEXJAC_BATCH_SOURCE_HASH=\"{source_hash}\"",
-                  f"-DFLEXJAC_BATCH_FLAGS=\"{flags}\"", "-o", str(tmp / "binding.o")], compiler)
-            _run([*compiler.split(), *LINK_FLAGS, str(tmp / "kernel.o"), str(tmp / "binding.o"),
-                  "-o", str(tmp / target.name), *LIBS], compiler)
-            os.replace(tmp / target.name, target)  # atomic for concurrent builders
+    module = f"_flexjac_batch_{build_key(c_source, source_hash, compiler)}"
+
+    def compile_into(out: Path) -> None:
+        tmp = out.parent
+        flags = " ".join(KERNEL_FLAGS)
+        run_compiler([*compiler.split(), *KERNEL_FLAGS, "-c", str(c_source), f"-I{c_source.parent}",
+                      "-o", str(tmp / "kernel.o")], compiler)
+        run_compiler([*compiler.split(), *BINDING_FLAGS, "-c", str(BINDING),
+                      f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}",
+                      f"-I{c_source.parent}", f"-DFLEXJAC_BATCH_MODULE={module}",
+                      f"-DFLEXJAC_BATCH_SOURCE_HASH=\"{source_hash}\"",
+                      f"-DFLEXJAC_BATCH_FLAGS=\"{flags}\"", "-o", str(tmp / "binding.o")], compiler)
+        run_compiler([*compiler.split(), *LINK_FLAGS, str(tmp / "kernel.o"), str(tmp / "binding.o"),
+                      "-o", str(out), *LIBS], compiler)
+
+    target = cached_build(module, compile_into, f"{c_source.name} ({compiler}, SIMD)")
     return load_extension(module, target, source_hash)
 
 
@@ -151,10 +149,16 @@ def load(backend):
     if not entry:
         return None
     c_source = (Path(backend.folder) / entry["c_source"]).resolve()
+    source_hash = backend.manifest["files"][entry["c_source"]]
     try:
-        return build(c_source, backend.manifest["files"][entry["c_source"]],
-                     progress=lambda msg: print(msg, file=sys.stderr))
-    except CompilerUnavailable as exc:
+        ext = importlib.import_module("flexjac._batch")
+    except ImportError:
+        ext = None
+    if ext is not None and ext.source_hash == source_hash:
+        return ext
+    try:
+        return build(c_source, source_hash)
+    except (CompilerUnavailable, BuildError) as exc:
         msg = str(exc).splitlines()[0]
         if msg not in _WARNED:
             _WARNED.add(msg)
@@ -173,6 +177,15 @@ def kernel_for(model):
                 ext = load(model.backend)
                 model._batch_kernel = ext
     return ext
+
+
+def is_large_batch(poses) -> bool:
+    """A batch of at least MIN_ROWS poses (an array, or a list/tuple of poses), decided from
+    the input's type and length alone: the SIMD loop is worth its setup there."""
+    kind = type(poses)
+    if kind is np.ndarray:
+        return poses.ndim == 2 and len(poses) >= MIN_ROWS
+    return (kind is list or kind is tuple) and len(poses) >= MIN_ROWS
 
 
 def _hint_usable(hint, n: int) -> bool:
@@ -213,10 +226,10 @@ def flexion(model, wrist, tip, length, hint, tol):
     J, rows = res
     if rows.size:
         codes = _recheck(model._fast, wrist, tip, length, hint, tol, J, rows, None, None)
-        bad = codes >= R.NO_PORT_STRAIGHT
+        bad = codes >= model.decide.NO_PORT_STRAIGHT
         if bad.any():
             i = int(np.argmax(bad))
-            raise FlexionError(f"configuration {rows[i]}: {R.PATH_REASONS[codes[i]]}")
+            raise FlexionError(f"configuration {rows[i]}: {model.decide.PATHS[codes[i]][4]}")
     return J
 
 

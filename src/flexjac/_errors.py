@@ -12,3 +12,16 @@ class FlexionError(ValueError):
 
 class StaleBuildError(RuntimeError):
     """The compiled library or the generated sources do not match the manifest."""
+
+
+class BuildError(RuntimeError):
+    """Compiling a generated model failed; the message carries the compiler's output."""
+
+
+class ArtifactError(RuntimeError):
+    """A model artifact is missing, incomplete or does not match its manifest (names the file)."""
+
+
+class MissingExtraError(ImportError):
+    """A feature needs an optional dependency: the message says which extra to install."""
+

@@ -3,30 +3,16 @@ exactly when the inputs did."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-# Path codes of flexion_jacobian, shared with csrc/flexjac_ext.c (a test holds them equal).
-FLEXION, HINT_STRAIGHT, HINT_OUTSIDE, HINT_NONFINITE = 0, 1, 2, 3
-NO_PORT_STRAIGHT, NO_PORT_OUTSIDE, NO_PORT_NONFINITE, HINT_AT_WRIST, NEEDS_PORT = 4, 5, 6, 7, 8
-PATH_NAMES = ("flexion", "port_hint", "port_hint", "port_hint", "invalid", "invalid", "invalid",
-              "invalid", "invalid")
-PATH_REASONS = (
-    "flexion model: port located from the endpoint poses",
-    "straight shaft (|slope difference| <= bending_tol): lever about port_hint",
-    "port estimate outside the shaft (a not in (0, L)): lever about port_hint",
-    "flexion Jacobian not finite (deflection beyond the model): lever about port_hint",
-    "straight shaft (|slope difference| <= bending_tol): the poses cannot locate the port; pass port_hint",
-    "port estimate outside the shaft (a not in (0, L)); pass port_hint",
-    "flexion Jacobian not finite (deflection beyond the model); pass port_hint",
-    "port_hint coincides with the wrist: no lever Jacobian",
-    "this model (clamped wrist) cannot locate the port from the poses; pass port_hint",
-)
 
-
-def _maybe_scalar(x: np.ndarray, batched: bool):
-    return x if batched else x[0]
+def _lookup(table: tuple, codes) -> object:
+    """Text per code, looked up on demand (the results carry small integer codes only)."""
+    names = np.asarray(table)
+    codes = np.asarray(codes)
+    return str(names[codes]) if codes.ndim == 0 else names[codes]
 
 
 @dataclass(frozen=True)
@@ -40,7 +26,8 @@ class Estimate:
     chord_angle: phi, rad, world frame, the wrist-to-tip direction, eq. (9).
     slope_difference: y_m'(L) - y_m'(0), the bending the poses show.
     valid: the poses locate the port (bending above tolerance, 0 < a < L).
-    reason: why not, per configuration ("" where valid).
+    path_code: the path code a flexion Jacobian without port_hint takes (0 where valid).
+    reason: why not, per configuration ("" where valid); looked up from path_code.
     """
 
     port_arc_length: np.ndarray
@@ -50,26 +37,39 @@ class Estimate:
     chord_angle: np.ndarray
     slope_difference: np.ndarray
     valid: np.ndarray
-    reason: object
+    path_code: np.ndarray
+    paths: tuple = field(repr=False, compare=False, default=())
+
+    @property
+    def reason(self):
+        return _lookup(("",) + tuple(p[4] for p in self.paths[1:]), self.path_code)
 
 
 @dataclass(frozen=True)
 class FlexionInfo:
     """Which path flexion_jacobian took per configuration, and why.
 
-    path: "flexion" (port from the poses), "port_hint" (lever about the
-    caller's port_hint) or "invalid" (Jacobian is NaN); path_code the int code.
-    valid: path != "invalid".  reason: human-readable text.
+    path_code: the int code (the model artifact's path table, derive/decisions.py).
+    path: "flexion" (port from the poses), "port_hint" (lever about the caller's
+    port_hint) or "invalid" (Jacobian is NaN); looked up from path_code on access.
+    valid: path != "invalid".  reason: human-readable text, looked up likewise.
     port_position: the port the Jacobian pivots about (NaN if invalid), m, world.
     estimate: the full :class:`Estimate` from the poses.
     """
 
-    path: object
     path_code: np.ndarray
     valid: np.ndarray
-    reason: object
     port_position: np.ndarray
     estimate: Estimate
+    paths: tuple = field(repr=False, compare=False, default=())
+
+    @property
+    def path(self):
+        return _lookup(tuple(p[2] for p in self.paths), self.path_code)
+
+    @property
+    def reason(self):
+        return _lookup(tuple(p[4] for p in self.paths), self.path_code)
 
 
 @dataclass(frozen=True)
@@ -89,3 +89,18 @@ class ForwardResult:
     port_force_over_ei: np.ndarray
     valid: np.ndarray
     reason: object
+
+
+def __getattr__(name: str):
+    """Path codes by name (FLEXION, NO_PORT_STRAIGHT, ...), PATH_NAMES and PATH_REASONS: read
+    from the paper artifact's generated decisions (derive/decisions.py), never kept here."""
+    from flexjac import _artifact
+
+    decide = _artifact.load(_artifact.shipped(_artifact.PAPER)).decide
+    if name == "PATH_NAMES":
+        return tuple(p[2] for p in decide.PATHS)
+    if name == "PATH_REASONS":
+        return tuple(p[4] for p in decide.PATHS)
+    if name.isupper() and hasattr(decide, name):
+        return getattr(decide, name)
+    raise AttributeError(f"module 'flexjac._results' has no attribute {name!r}")

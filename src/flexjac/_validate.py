@@ -13,7 +13,7 @@ def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
     """
     try:
         arr = np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:
         raise ValueError(f"{name}: expected numbers of shape ({width},) or (N, {width}): {exc}") from None
     if arr.ndim == 1 and arr.shape[0] == width:
         batched, arr = False, arr[None, :]
@@ -28,13 +28,26 @@ def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
     return np.ascontiguousarray(arr), batched
 
 
-def positive_scalar(x, name: str) -> float:
+def _number(x, name: str) -> float:
+    if isinstance(x, (bool, str, bytes)) or x is None or np.ndim(x) != 0:
+        raise ValueError(f"{name} must be a number, got {x!r}")
     try:
-        value = float(x)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {x!r}") from None
+        return float(x)
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"{name} must be a real number, got {x!r}") from None
+
+
+def positive_scalar(x, name: str) -> float:
+    value = _number(x, name)
     if not (np.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be a finite number > 0 (m), got {x!r}")
+    return value
+
+
+def nonnegative_scalar(x, name: str) -> float:
+    value = _number(x, name)
+    if not (np.isfinite(value) and value >= 0):
+        raise ValueError(f"{name} must be a finite number >= 0, got {x!r}")
     return value
 
 
@@ -50,6 +63,11 @@ def per_row(x, name: str, n: int) -> np.ndarray:
     return np.ascontiguousarray(arr[:, None])
 
 
-def same_rows(n_a: int, n_b: int, a: str, b: str) -> None:
-    if n_a != n_b:
-        raise ValueError(f"{a} has {n_a} rows but {b} has {n_b}")
+def same_rows(x_a: np.ndarray, x_b: np.ndarray, batched_a: bool, batched_b: bool, a: str,
+              b: str) -> None:
+    """Both one configuration, or both batches of the same length."""
+    if batched_a != batched_b:
+        raise ValueError(f"{a} is {'a batch' if batched_a else 'one configuration'} but {b} is "
+                         f"{'a batch' if batched_b else 'one configuration'}")
+    if len(x_a) != len(x_b):
+        raise ValueError(f"{a} has {len(x_a)} rows but {b} has {len(x_b)}")

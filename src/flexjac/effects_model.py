@@ -1,46 +1,64 @@
-"""Models with the missing effects added: what `flexjac.load_model` returns.
+"""Models with the missing effects added: what :func:`flexjac.load_model` returns.
 
-`flexjac diagnose` writes DIR/model.toml; `make regenerate MODEL=DIR/model.toml`
-writes DIR/generated/ (the catalogue of derive/models.py, fitted values baked
-in); :func:`flexjac.load_model` loads it through the same compiled runtime as the
-paper's model.  The API is the paper model's (estimate, flexion_jacobian,
-forward, lever_jacobian, motion_error) plus :meth:`EffectModel.predict`, the
-tip pose of a dataset row from the world tip force.  With a clamped wrist the
-poses cannot locate the port: pass ``port_hint`` (the port position).
-``large_deflection`` has no closed form: ``predict`` solves the elastica
-(flexjac.elastica_model); the other methods stay small-deflection, with a warning.
+`flexjac diagnose` writes DIR/model.toml.  :func:`load` evaluates it at once through the
+shipped parametric catalogue (every effect of the dataset contract generated once with
+its parameters as inputs, for a pinned and a clamped wrist; neutral values give the
+paper's model): no compiler, no sympy, nothing regenerated.  `make regenerate
+MODEL=DIR/model.toml` writes DIR/generated/, the same model with the fitted values folded
+into the generated code (specialized: fewer operations, see docs/diagnose.md for what it
+gains); :func:`load` prefers that artifact when its manifest records this very model.toml.
+
+:class:`EffectModel` is a :class:`~flexjac.model.Model` over either artifact, with the same
+method signatures, plus :meth:`EffectModel.predict` (the tip pose of a dataset row from the
+world tip force).  With a clamped wrist the poses cannot locate the port: pass
+``port_hint`` (the port position).  ``large_deflection`` has no closed form: ``predict``
+solves the elastica (flexjac.elastica_model); the other methods stay small-deflection, with a
+warning.
 """
 
 from __future__ import annotations
 
+import hashlib
 import warnings
 from pathlib import Path
 
 import numpy as np
 
+from flexjac import _artifact
 from flexjac import _results as R
 from flexjac import _validate as V
 from flexjac.model import BENDING_TOL, EQ18_TOL, Model
+from flexjac.model_file import ModelToml, read_model_toml
+
+#: Functions of the parametric catalogue that exist per wrist condition (pinned_/clamped_).
+_PER_WRIST = ("estimate", "flexion_jacobian", "forward_port_force", "predict")
 
 
-def generated_folder_for(model_toml: Path) -> Path:
-    folder = Path(model_toml).parent / "generated"
-    if not (folder / "manifest.json").exists():
-        raise FileNotFoundError(f"{folder}/manifest.json not found: run `make regenerate "
-                                f"MODEL={model_toml}` first")
-    return folder
+def params_of(effects: dict) -> list[float]:
+    """(q N/m, beta rad, kappa, compliance 1/k m/N), neutral where an effect is absent."""
+    k = effects.get("port_compliance")
+    return [effects.get("distributed_load") or 0.0, effects.get("tip_angle_bias") or 0.0,
+            effects.get("stiffness_scale") or 1.0, 0.0 if not k else 1.0 / k]
 
 
 class EffectModel(Model):
-    """The paper's model augmented by the effects named in its model.toml."""
+    """The paper's model augmented by the effects named in a model.toml."""
 
-    def __init__(self, folder: Path, *, backend: str | None = None):
-        super().__init__(folder, backend=backend)
-        meta = self.backend.manifest.get("model_meta") or {}
-        self.effects: dict = dict(meta.get("effects", {}))
-        self.length_m: float = meta.get("length_m")
-        self.ei_n_m2: float = meta.get("ei_n_m2")
-        self.clamped: bool = bool(meta.get("clamp"))
+    def __init__(self, spec: ModelToml, folder: Path | None = None, *, backend: str | None = None):
+        self.spec = spec
+        self.effects: dict = dict(spec.effects)
+        self.length_m: float = spec.length_m
+        self.ei_n_m2: float = spec.ei_n_m2
+        self.clamped: bool = "wrist_clamp" in spec.effects
+        self.specialized = folder is not None
+        if not self.specialized:
+            self._bound = {"ei": np.array([[spec.ei_n_m2]]),
+                           "params": np.array([params_of(spec.effects)])}
+        super().__init__(folder if folder is not None else _artifact.shipped(_artifact.CATALOGUE),
+                         backend=backend)
+        if not self.specialized:  # the C pipeline entry points evaluate the unbound layout
+            self._fast = self._fast_step = None
+        self.name = spec.name
         if "large_deflection" in self.effects:
             # The elastica has no closed form: only predict() solves it (numerically).
             warnings.warn(f"model {self.name!r} includes large_deflection: predict() solves the "
@@ -49,8 +67,14 @@ class EffectModel(Model):
                           "their error to grow with the load squared", RuntimeWarning, stacklevel=3)
 
     def __repr__(self) -> str:
-        return (f"<flexjac.EffectModel {self.name!r} effects={self.effects} "
+        kind = "specialized" if self.specialized else "catalogue"
+        return (f"<flexjac.EffectModel {self.name!r} effects={self.effects} {kind} "
                 f"backend={self.backend.kind}>")
+
+    def _fn(self, name: str) -> str:
+        if self.specialized or name not in _PER_WRIST:
+            return name
+        return f"{'clamped' if self.clamped else 'pinned'}_{name}"
 
     def predict(self, wrist_pose, port_position, tip_force, length=None) -> R.ForwardResult:
         """Recorded tip pose of a dataset row: wrist pose (3,)/(N,3), calibrated port
@@ -64,23 +88,32 @@ class EffectModel(Model):
             from flexjac import elastica_model
 
             return elastica_model.predict(self, wrist, port, force, length, batched)
-        out = self.backend.evaluate("predict", [wrist, port, force, np.array([[length]])], n)
+        out = self._eval("predict", [wrist, port, force, np.array([[length]])], n)
         return _forward_result(out[:, [0, 1, 2]], out[:, 3], out[:, 4], out[:, 5], out[:, 6],
                                length, batched)
 
-    def forward(self, wrist_pose, port_position, length, *, port_force_over_ei=None,
+    def forward(self, wrist_position, port_position, length, *, port_force_over_ei=None,
                 tip_force_over_ei=None, allow_invalid=False) -> R.ForwardResult:
-        """Fixed port and F_p/EI (nominal EI): the tip pose.  wrist_pose is (x, y, theta)
-        (theta used only with a clamped wrist).  For a tip force use :meth:`predict`."""
+        """Fixed port and F_p/EI (nominal EI): the tip pose.  wrist_position (2,)/(N, 2), or
+        (3,)/(N, 3) with the wrist angle, which a clamped wrist needs.  For a tip force use
+        :meth:`predict` (with effects the tip force does not fix F_p/EI in closed form)."""
         if tip_force_over_ei is not None or port_force_over_ei is None:
-            raise ValueError("an effect model's forward takes port_force_over_ei; for a tip force "
-                             "use predict(wrist_pose, port_position, tip_force)")
+            raise ValueError("tip_force_over_ei: an effect model's forward takes "
+                             "port_force_over_ei; for a tip force use predict(wrist_pose, "
+                             "port_position, tip_force)")
         length = V.positive_scalar(length, "length")
-        wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
-        port, _ = V.rows(port_position, "port_position", 2)
+        arr = np.asarray(wrist_position, dtype=float)
+        width = 3 if arr.ndim >= 1 and arr.shape[-1] == 3 else 2
+        if width == 2 and self.clamped:
+            raise ValueError("wrist_position: this model has a clamped wrist: give (x, y, theta)")
+        wrist, batched = V.rows(wrist_position, "wrist_position", width)
+        if width == 2:
+            wrist = np.c_[wrist, np.zeros(len(wrist))]  # theta is not used by a pinned wrist
+        port, bp = V.rows(port_position, "port_position", 2)
+        batched = batched or bp
         n = max(len(wrist), len(port))
         force = V.per_row(port_force_over_ei, "port_force_over_ei", n)
-        out = self.backend.evaluate("forward_port_force", [wrist, port, force, np.array([[length]])], n)
+        out = self._eval("forward_port_force", [wrist, port, force, np.array([[length]])], n)
         res = _forward_result(out[:, :3], out[:, 3], out[:, 4], force[:, 0], out[:, 5], length, batched)
         if not allow_invalid and not np.all(res.valid):
             i = int(np.argmax(~np.atleast_1d(res.valid)))
@@ -92,14 +125,15 @@ class EffectModel(Model):
         if not self.clamped:
             return super().estimate(wrist_pose, tip_pose, length, bending_tol=bending_tol)
         if port_hint is None:
-            raise ValueError("this model has a clamped wrist: the poses cannot locate the port; "
-                             "pass port_hint")
+            raise ValueError("port_hint: this model has a clamped wrist: the poses cannot locate "
+                             "the port; pass port_hint")
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
-        tip, _ = V.rows(tip_pose, "tip_pose", 3)
+        tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
+        V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
         port, _ = V.rows(port_hint, "port_hint", 2)
         length = V.positive_scalar(length, "length")
-        out = self.backend.evaluate("estimate", [wrist, tip, np.array([[length]]), port], len(wrist))
-        return self._estimate_from(out, length, -1.0, batched)
+        out = self._eval("estimate", [wrist, tip, np.array([[length]]), port], len(wrist))
+        return self._estimate_from(out, length, 0.0, batched)
 
 
 def _forward_result(tip, wrist_angle, a, c, resid, length, batched) -> R.ForwardResult:
@@ -112,3 +146,21 @@ def _forward_result(tip, wrist_angle, a, c, resid, length, batched) -> R.Forward
     s = (lambda x: x) if batched else (lambda x: x[0])
     return R.ForwardResult(s(tip), s(np.where(valid, wrist_angle, np.nan)), s(np.where(valid, a, np.nan)),
                            s(np.where(valid, c, np.nan)), s(valid), s(reason.astype(str)))
+
+
+def load(path, *, backend: str | None = None) -> EffectModel:
+    """The model of a model.toml (or of the generated/ folder `make regenerate MODEL=...`
+    wrote beside it): see the module docstring."""
+    path = Path(path)
+    if path.is_dir():
+        art = _artifact.load(path)
+        meta = art.manifest.get("model_meta") or {}
+        toml = Path(meta.get("model_toml", "")) if meta.get("model_toml") else path.parent / "model.toml"
+        return EffectModel(read_model_toml(toml), path, backend=backend)
+    spec = read_model_toml(path)
+    folder = path.parent / "generated"
+    if (folder / "manifest.json").is_file():
+        meta = _artifact.read_manifest(folder).get("model_meta") or {}
+        if meta.get("model_toml_sha256") == hashlib.sha256(path.read_bytes()).hexdigest():
+            return EffectModel(spec, folder, backend=backend)
+    return EffectModel(spec, backend=backend)

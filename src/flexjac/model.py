@@ -26,21 +26,48 @@ from flexjac._errors import FlexionError
 BENDING_TOL = 1e-9
 #: Largest accepted |residual of eq. (18)| / d^2 after the Newton steps.
 EQ18_TOL = 1e-10
-_PATH_NAMES = np.array(R.PATH_NAMES)
-_PATH_REASONS = np.array(R.PATH_REASONS)
 
 
 class Model:
-    """A generated model loaded through the fastest available backend."""
+    """A generated model artifact loaded through the fastest available backend.
+
+    folder: the artifact (default: the paper's model shipped with the package).
+    backend: "compiled" (default) or "casadi" (also ``$FLEXJAC_BACKEND``).
+    """
+
+    #: Inputs appended to every call of a function that declares them (EffectModel binds
+    #: its parameters here); empty for the paper's model.
+    _bound: dict = {}
 
     def __init__(self, folder: Path | None = None, *, backend: str | None = None):
         self.backend = _backend.load(folder, prefer=backend)
-        self._fast = self.backend.fast_flexion
-        self._fast_step = self.backend.fast_controller_step
-        self.name = self.backend.manifest.get("model", "paper")
+        self.artifact = self.backend.artifact
+        self.decide = self.artifact.decide
+        self._paths = self.decide.PATHS
+        self._fast = self.backend.fast_flexion if self._has_paper_pipeline() else None
+        self._fast_step = self.backend.fast_controller_step if self._fast is not None else None
+        self.name = self.artifact.name
+
+    def _has_paper_pipeline(self) -> bool:
+        """The C binding's pipeline entry points evaluate "flexion_jacobian" as the paper
+        lays it out (poses and length in, J then the estimate out)."""
+        return self.backend.has("flexion_jacobian") and not self._bound
 
     def __repr__(self) -> str:
         return f"<flexjac.Model {self.name!r} backend={self.backend.kind}>"
+
+    def _fn(self, name: str) -> str:
+        return name
+
+    def _eval(self, name: str, inputs: list[np.ndarray], n: int) -> np.ndarray:
+        fn = self._fn(name)
+        spec = self.backend.spec(fn)
+        extra = [self._bound[k] for k, _ in spec["inputs"][len(inputs):]]
+        return self.backend.evaluate(fn, inputs + extra, n)
+
+    def _n_pipeline_inputs(self) -> int:
+        return len(self.backend.spec(self._fn("flexion_jacobian"))["inputs"]) - sum(
+            k in self._bound for k, _ in self.backend.spec(self._fn("flexion_jacobian"))["inputs"])
 
     # -- the paper's pipeline ------------------------------------------------
     def flexion_jacobian(self, wrist_pose, tip_pose, length, *, port_hint=None,
@@ -56,101 +83,101 @@ class Model:
         the lever Jacobian about port_hint, which is the limit of the flexion
         Jacobian as the bending vanishes.  With return_info=True returns
         (J, FlexionInfo); unresolvable rows are NaN and flagged there.  Without
-        it such a row raises FlexionError.
+        it such a row raises FlexionError.  J[i, j] = d tip_i / d wrist_j.
         """
         fast = self._fast
         if fast is not None and not return_info:
-            try:
-                if len(wrist_pose) >= _BATCH_MIN_ROWS:  # a large batch: the SIMD loop
-                    J = _batch.flexion(self, wrist_pose, tip_pose, length, port_hint, bending_tol)
-                    if J is not None:
-                        return J
-                return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
-            except TypeError:
-                pass  # not float64 arrays: validate and convert below
+            if _batch.is_large_batch(wrist_pose):
+                J = _batch.flexion(self, np.asarray(wrist_pose, dtype=float),
+                                   np.asarray(tip_pose, dtype=float), length, port_hint, bending_tol)
+                if J is not None:
+                    return J
+            return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
         tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
-        V.same_rows(len(wrist) if batched else 0, len(tip) if batched_t else 0,
-                    "wrist_pose", "tip_pose")
+        V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
         length = V.positive_scalar(length, "length")
+        tol = V.nonnegative_scalar(bending_tol, "bending_tol")
         n = len(wrist)
         hint = None
         if port_hint is not None:
             hint, hb = V.rows(port_hint, "port_hint", 2)
-            if hb and len(hint) != n:
-                raise ValueError(f"port_hint has {len(hint)} rows but the poses have {n}")
+            if hb and (len(hint) != n or not batched):
+                raise ValueError(f"port_hint has {len(hint)} rows but the poses have {n if batched else 0}")
             if not hb:
                 hint = hint[0]  # one port for every configuration
         codes = np.empty(n, dtype=np.int32)
         est = np.empty((n, 7))
         J = None
         if fast is not None and batched and n >= _BATCH_MIN_ROWS:  # a large batch: the SIMD loop
-            J = _batch.flexion_into(self, wrist, tip, length, hint, bending_tol, codes, est)
+            J = _batch.flexion_into(self, wrist, tip, length, hint, tol, codes, est)
         if J is None and fast is not None:
             arg = (lambda x: x) if batched else (lambda x: x[0])
-            J = fast(arg(wrist), arg(tip), length, hint, bending_tol, codes, est)
-            J = J.reshape(n, 2, 2)
+            J = fast(arg(wrist), arg(tip), length, hint, tol, codes, est).reshape(n, 2, 2)
         elif J is None:
-            J = self._flexion_numpy(wrist, tip, length, hint, bending_tol, codes, est)
+            J = self._flexion_generic(wrist, tip, length, hint, tol, codes, est)
         if not return_info:
-            bad = np.flatnonzero(codes >= R.NO_PORT_STRAIGHT)
+            bad = np.flatnonzero(codes >= self.decide.NO_PORT_STRAIGHT)
             if bad.size:
-                raise FlexionError(f"configuration {bad[0]}: {R.PATH_REASONS[codes[bad[0]]]}")
+                raise FlexionError(f"configuration {bad[0]}: {self._paths[codes[bad[0]]][4]}")
             return J if batched else J[0]
-        info = self._info(codes, est, hint, length, bending_tol, batched)
+        info = self._info(codes, est, hint, length, tol, batched)
         return (J if batched else J[0]), info
 
-    def _flexion_numpy(self, wrist, tip, length, hint, tol, codes, est):
-        """The same branch logic as csrc/flexjac_ext.c, for the CasADi backend."""
+    def _flexion_generic(self, wrist, tip, length, hint, tol, codes, est):
+        """The pipeline through ``evaluate`` (the CasADi backend, effect models), with the
+        artifact's own decisions (decide.py, generated from derive/decisions.py)."""
+        d = self.decide
         n = len(wrist)
         chord = np.hypot(tip[:, 0] - wrist[:, 0], tip[:, 1] - wrist[:, 1])
         if (chord <= 1e-12 * length).any():
             i = int(np.argmax(chord <= 1e-12 * length))
-            raise ValueError(f"wrist_pose and tip_pose coincide at row {i}: the chord angle "
-                             "(eq. 9) is undefined")
+            raise ValueError(f"wrist_pose and tip_pose coincide at row {i} ({chord[i]!r} m apart "
+                             f"against length {length!r} m): the chord angle (eq. 9) is undefined")
         ins = [wrist, tip, np.array([[length]])]
-        if len(self.backend._index["flexion_jacobian"]["inputs"]) == 4:  # clamped: port given
+        needs_port = self._n_pipeline_inputs() == 4  # clamped wrist: the port is an input
+        if needs_port:
             if hint is None:
-                codes[:] = R.NEEDS_PORT
+                codes[:] = d.NEEDS_PORT
                 est[:] = np.nan
                 return np.full((n, 2, 2), np.nan)
             ins.append(np.ascontiguousarray(np.broadcast_to(np.atleast_2d(hint), (n, 2))))
-        out = self.backend.evaluate("flexion_jacobian", ins, n)
+        out = self._eval("flexion_jacobian", ins, n)
         est[:] = out[:, 4:11]
         J = out[:, :4].copy()
-        a, sd = out[:, 4], out[:, 10]
-        finite = np.isfinite(J).all(axis=1)
-        codes[:] = np.where(~(np.abs(sd) > tol), R.HINT_STRAIGHT,
-                            np.where(~((a > 0) & (a < length)), R.HINT_OUTSIDE,
-                                     np.where(~finite, R.HINT_NONFINITE, R.FLEXION)))
-        need = codes != R.FLEXION
-        if need.any():
-            if hint is None:
-                codes[need] += 3
-                J[need] = np.nan
-            else:
-                h = np.broadcast_to(np.atleast_2d(hint), (n, 2))
-                at_wrist = np.hypot(*(h - wrist[:, :2]).T) <= 1e-12 * length
-                lever = self.backend.evaluate("lever_jacobian", [wrist[:, :2].copy(),
-                                              np.ascontiguousarray(h), np.array([[length]])], n)
-                J[need] = lever[need]
-                codes[need & at_wrist] = R.HINT_AT_WRIST
-                J[need & at_wrist] = np.nan
+        j_ok = np.isfinite(J).all(axis=1)
+        if needs_port:  # the port is given: only "outside" and "not finite" stop the model
+            status = d.bend_status(1.0, out[:, 4], length, j_ok, 0.0)
+        else:
+            status = d.bend_status(out[:, 10], out[:, 4], length, j_ok, tol)
+        at_wrist = np.zeros(n, dtype=bool)
+        lever_ok = np.zeros(n, dtype=bool)
+        need = status != 0
+        if hint is not None and need.any():
+            h = np.ascontiguousarray(np.broadcast_to(np.atleast_2d(hint), (n, 2)))
+            at_wrist = np.hypot(*(h - wrist[:, :2]).T) <= d.HINT_AT_WRIST_REL * length
+            use = need & ~at_wrist
+            if use.any():
+                lever = self._eval("lever_jacobian", [np.ascontiguousarray(wrist[use, :2]),
+                                                      np.ascontiguousarray(h[use]),
+                                                      np.array([[length]])], int(use.sum()))
+                J[use] = lever
+                lever_ok[use] = np.isfinite(lever).all(axis=1)
+        codes[:] = d.path_code(status, hint is not None, at_wrist, lever_ok)
+        J[codes >= d.NO_PORT_STRAIGHT] = np.nan
         return J.reshape(n, 2, 2)
 
     def _info(self, codes, est, hint, length, tol, batched) -> R.FlexionInfo:
+        d = self.decide
         n = len(codes)
         estimate = self._estimate_from(est, length, tol, batched)
         port = est[:, 3:5].copy()
-        uses_hint = (codes >= R.HINT_STRAIGHT) & (codes <= R.HINT_NONFINITE)
+        uses_hint = (codes >= d.HINT_STRAIGHT) & (codes <= d.HINT_NONFINITE)
         if hint is not None and uses_hint.any():
             port[uses_hint] = np.broadcast_to(np.atleast_2d(hint), (n, 2))[uses_hint]
-        port[codes >= R.NO_PORT_STRAIGHT] = np.nan
-        names = _PATH_NAMES[codes]  # vectorized lookup: no per-row Python work
-        reasons = _PATH_REASONS[codes]
+        port[codes >= d.NO_PORT_STRAIGHT] = np.nan
         s = (lambda x: x) if batched else (lambda x: x[0])
-        return R.FlexionInfo(s(names), s(codes), s(codes < R.NO_PORT_STRAIGHT), s(reasons),
-                             s(port), estimate)
+        return R.FlexionInfo(s(codes), s(codes < d.NO_PORT_STRAIGHT), s(port), estimate, self._paths)
 
     def controller_step(self, wrist_pose, tip_pose, target_position, length, *,
                         robot_jacobian=None, port_hint=None, bending_tol: float = BENDING_TOL
@@ -165,21 +192,19 @@ class Model:
         """
         fast = self._fast_step
         if fast is not None:
-            try:
-                return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
-                            robot_jacobian)
-            except TypeError:
-                pass
+            return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
+                        robot_jacobian)
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
-        tip, _ = V.rows(tip_pose, "tip_pose", 3)
-        target, _ = V.rows(target_position, "target_position", 2)
-        V.same_rows(len(wrist), len(tip), "wrist_pose", "tip_pose")
-        V.same_rows(len(wrist), len(target), "wrist_pose", "target_position")
+        tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
+        target, batched_g = V.rows(target_position, "target_position", 2)
+        V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
+        V.same_rows(wrist, target, batched, batched_g, "wrist_pose", "target_position")
         J = self.flexion_jacobian(wrist, tip, length, port_hint=port_hint, bending_tol=bending_tol)
         if robot_jacobian is not None:
             jr = np.asarray(robot_jacobian, dtype=float)
             if jr.shape not in ((2, 2), (len(wrist), 2, 2)) or not np.isfinite(jr).all():
-                raise ValueError("robot_jacobian: expected finite values of shape (2, 2) or (N, 2, 2)")
+                raise ValueError(f"robot_jacobian: expected finite values of shape (2, 2) or "
+                                 f"(N, 2, 2) with N = {len(wrist)}, got shape {jr.shape}")
             J = J @ jr
         det = np.linalg.det(J)
         singular = ~(np.abs(det) > 1e-14 * (J**2).sum(axis=(1, 2)))
@@ -194,23 +219,23 @@ class Model:
         """Model parameters from the endpoint poses, eqs. (8)-(14); see :class:`Estimate`."""
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
         tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
-        V.same_rows(len(wrist) if batched else 0, len(tip) if batched_t else 0,
-                    "wrist_pose", "tip_pose")
+        V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
         length = V.positive_scalar(length, "length")
-        out = self.backend.evaluate("estimate", [wrist, tip, np.array([[length]])], len(wrist))
-        return self._estimate_from(out, length, bending_tol, batched)
+        tol = V.nonnegative_scalar(bending_tol, "bending_tol")
+        out = self._eval("estimate", [wrist, tip, np.array([[length]])], len(wrist))
+        return self._estimate_from(out, length, tol, batched)
 
-    @staticmethod
-    def _estimate_from(out, length, tol, batched) -> R.Estimate:
+    def _estimate_from(self, out, length, tol, batched) -> R.Estimate:
+        """The Estimate of the outputs ``out`` (N, 7) of "estimate", with its path code from
+        the artifact's bend status (the Jacobian's finiteness is not part of it: j_ok = 1)."""
+        d = self.decide
         a, sd = out[:, 0], out[:, 6]
-        straight = ~(np.abs(sd) > tol)
-        outside = ~straight & ~((a > 0) & (a < length))
-        reason = np.where(straight, R.PATH_REASONS[R.NO_PORT_STRAIGHT].split(":")[0],
-                          np.where(outside, "port estimate outside the shaft (a not in (0, L))", ""))
-        valid = ~straight & ~outside
+        status = d.bend_status(sd, a, length, 1, tol)
+        code = d.path_code(status, False, False, False)
         s = (lambda x: x) if batched else (lambda x: x[0])
         return R.Estimate(s(a.copy()), s(out[:, 1].copy()), s(out[:, 2].copy()),
-                          s(out[:, 3:5].copy()), s(out[:, 5].copy()), s(sd.copy()), s(valid), s(reason))
+                          s(out[:, 3:5].copy()), s(out[:, 5].copy()), s(sd.copy()), s(code == 0),
+                          s(code), self._paths)
 
     # -- forward model ---------------------------------------------------------
     def forward(self, wrist_position, port_position, length, *, port_force_over_ei=None,
@@ -241,7 +266,7 @@ class Model:
                                                              if held == "port" else tip_force_over_ei)
                           else 1)
         n = max(n, len(force))
-        out = self.backend.evaluate(f"forward_{held}_force", [wrist, port, force,
+        out = self._eval(f"forward_{held}_force", [wrist, port, force,
                                                               np.array([[length]])], n)
         a, resid = out[:, 4], out[:, 5]
         d = np.hypot(*(np.broadcast_to(port, (n, 2)) - np.broadcast_to(wrist, (n, 2))).T)
@@ -279,7 +304,7 @@ class Model:
         a = V.per_row(port_arc_length, "port_arc_length", n)
         force = V.per_row(port_force_over_ei if held == "port" else tip_force_over_ei,
                           f"{held}_force_over_ei", n)
-        J = self.backend.evaluate(f"flexion_jacobian_fixed_{held}_force",
+        J = self._eval(f"flexion_jacobian_fixed_{held}_force",
                                   [wrist, port, a, force, np.array([[length]])], n).reshape(n, 2, 2)
         return J if batched else J[0]
 
@@ -294,7 +319,7 @@ class Model:
         if not (d > 1e-12 * length).all():
             raise ValueError(f"lever_jacobian: port coincides with the wrist at row "
                              f"{int(np.argmax(~(d > 1e-12 * length)))}: the lever is undefined")
-        J = self.backend.evaluate("lever_jacobian", [wrist, port, np.array([[length]])], n)
+        J = self._eval("lever_jacobian", [wrist, port, np.array([[length]])], n)
         J = J.reshape(n, 2, 2)
         return J if (batched or bp) else J[0]
 
@@ -317,7 +342,7 @@ class Model:
         n = max(len(jt2), len(je2))
         if len(jt2) not in (1, n) or len(je2) not in (1, n):
             raise ValueError(f"motion_error: {len(jt2)} and {len(je2)} matrices do not broadcast")
-        out = self.backend.evaluate("motion_error", [np.ascontiguousarray(jt2),
+        out = self._eval("motion_error", [np.ascontiguousarray(jt2),
                                                      np.ascontiguousarray(je2)], n)
         err, det = out[:, 0], out[:, 1]
         scale = np.broadcast_to((je2**2).sum(axis=1), (n,))

@@ -17,9 +17,12 @@ eqs. 8-14, and the Jacobian, eq. 5) on the same random bent configurations
    wrist command), from Python (:func:`flexjac.controller_step`) and from C:
    median and p99 latency over ``steps`` steps.
 
-Every result is checked before it is timed: against the derivation in 30-digit
-arithmetic on ``n_check`` rows and against its float64 ``lambdify`` on every row,
+Every result is checked before it is timed: the compiled pipeline against the
+artifact's golden vectors (30-digit values of the derivation, shipped with the
+package: the bench needs neither derive/ nor SymPy), then every method against the
+paper's formulas in numpy on every row (which must agree with the compiled path),
 relative error at most :data:`TOL` (row-wise, relative to the row's largest entry).
+The SymPy ``lambdify`` baseline runs only where derive/ and SymPy are importable.
 A wrong answer is reported and fails the bench (exit code 1); a missed target is
 reported with its margin.
 
@@ -36,7 +39,6 @@ import os
 import subprocess
 import time
 from dataclasses import asdict, dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -189,37 +191,34 @@ class Bench:
         t_start = time.perf_counter()
         work = bent_configurations(cfg.n_batch, cfg.seed)
         W, T, L = work.wrist, work.tip, work.length
-        P, K = min(cfg.n_pool, len(work)), min(cfg.n_check, len(work))
+        P = min(cfg.n_pool, len(work))
         say(f"flexjac bench: {len(work)} bent configurations, L = {L} m; reference ...")
-        ref = Reference(work)
+        model = flexjac.paper_model()
+        ref = Reference(work, model)
+        # the reference (the checked scalar path) reproduces the derivation's 30-digit golden
+        # vectors before anything is checked against it
+        ref_err = ref.golden_error(ref.scalar)
+        if not ref_err <= 1e-12:
+            self.failures.append(f"the compiled pipeline differs from the golden vectors: {ref_err:.3g}")
         ref64 = ref.float64()
-        rows = np.arange(K)
-        exact = ref.exact(rows)
-        ref_err = max_rel_error(ref64[rows], exact)
-        if not ref_err <= 1e-11:
-            self.failures.append(f"the float64 reference differs from the 30-digit one: {ref_err:.3g}")
 
         def err_of(out, sel=slice(None)):
-            out = np.asarray(out)
-            return max(max_rel_error(out, ref64[sel]), max_rel_error(out[:K], exact))
+            return max_rel_error(np.asarray(out), ref64[sel])
 
-        model = flexjac.paper_model()
         ext = _batch_build.kernel_for(model)
         overhead = timer_overhead()
         pool = [(W[i].copy(), T[i].copy(), L) for i in range(P)]
         gc.collect()
 
         # -- single calls ---------------------------------------------------------------
-        casadi_file = Path(model.backend.folder) / next(
-            f["casadi"] for f in model.backend.manifest["functions"] if f["name"] == "flexion_jacobian")
-        cas = baselines.CasadiBaseline(casadi_file)
-        lam = baselines.LambdifyBaseline(ref)
+        cas = baselines.CasadiBaseline(model.backend.casadi_function("flexion_jacobian"))
+        lam = baselines.LambdifyBaseline()
         singles = [
             ("flexjac_single", "1", flexjac.flexion_jacobian, "flexjac.flexion_jacobian(w, t, L)"),
             ("casadi_single", "2", cas.single, "casadi.Function.load(...)(w, t, L), DM -> ndarray"),
             ("math_single", "3", baselines.math_single, "the paper's formulas in plain Python math"),
-            ("lambdify_single", "4", lam.single, "sympy.lambdify(..., 'numpy', cse=True)(*w, *t, L)"),
-        ]
+        ] + ([("lambdify_single", "4", lam.single,
+               "sympy.lambdify(..., 'numpy', cse=True)(*w, *t, L)")] if lam.available else [])
         say("single calls (each timed alone, net of the timer; methods interleaved in rounds):")
         errs = {name: err_of(np.array([fn(*a) for a in pool]), slice(0, P))
                 for name, _, fn, _ in singles}
@@ -283,11 +282,11 @@ class Bench:
         c = cbench.run(model.backend.folder, work, rows_c, cfg.c_reps, cfg.steps)
         tm = c["timing"]
         self._record("c_scalar", "8", "per evaluation",
-                     f"generated/c/flexjac.c ({tm['flags']['scalar']}) in a C loop over the rows; "
+                     f"generated/paper/c/flexjac.c ({tm['flags']['scalar']}) in a C loop over the rows; "
                      "median/p99 over passes", err_of(c["J_scalar"], slice(0, rows_c)),
                      **_c_stats(tm["scalar"], cfg.c_reps))
         self._record("c_batch_loop", "8b", "per evaluation",
-                     f"generated/c/flexjac_batch.c ({tm['flags']['batch']}) from C, SoA arrays; "
+                     f"generated/paper/c/flexjac_batch.c ({tm['flags']['batch']}) from C, SoA arrays; "
                      "median/p99 over passes", err_of(c["J_batch"], slice(0, rows_c)),
                      **_c_stats(tm["batch"], cfg.c_reps))
         idx = np.arange(cfg.steps) % rows_c
@@ -299,7 +298,7 @@ class Bench:
                      mean_back_to_back_ns=tm["step"]["mean_back_to_back_ns"],
                      timer_ns=tm["timer_ns"]["median_ns"])
         self._record("c_one", "8c", "per evaluation",
-                     "flexjac_batch_flexion_jacobian_one (generated/c/flexjac_batch.c): one "
+                     "flexjac_batch_flexion_jacobian_one (generated/paper/c/flexjac_batch.c): one "
                      "configuration per call from a C loop; median/p99 over passes",
                      err_of(c["J_one"], slice(0, rows_c)), **_c_stats(tm["one"], cfg.c_reps))
         self._record("controller_step_c_one", "9d", "per step",
@@ -310,7 +309,7 @@ class Bench:
         manifest = model.backend.manifest
         results = {
             "config": {**asdict(cfg), "tol": TOL, "timer_overhead_ns": overhead,
-                       "reference_float64_vs_30_digits": ref_err},
+                       "reference_vs_golden_30_digits": ref_err},
             "machine": report.machine(), "versions": report.versions(),
             "backend": {"kind": model.backend.kind, "scalar_extension": model.backend.detail,
                         "batch_extension": getattr(ext, "__file__", None),

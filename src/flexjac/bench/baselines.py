@@ -92,11 +92,8 @@ def numpy_batch(wrist, tip, length):
 class CasadiBaseline:
     """The CasADi Function of the derived pipeline (generated/casadi/...), from Python."""
 
-    def __init__(self, casadi_file):
-        import casadi
-
-        self.casadi = casadi
-        self.f = casadi.Function.load(str(casadi_file))
+    def __init__(self, function):
+        self.f = function
         self._maps: dict = {}
 
     def single(self, wrist, tip, length):
@@ -118,12 +115,22 @@ class CasadiBaseline:
 
 
 class LambdifyBaseline:
-    """``sympy.lambdify`` of the derived J_i (numpy backend), one configuration per call."""
+    """``sympy.lambdify`` of the derived J_i (numpy backend), one configuration per call.
+    Needs derive/ and SymPy (a source checkout): ``available`` says whether they are here."""
 
-    def __init__(self, reference):
+    def __init__(self):
+        from flexjac.bench.workload import import_derive
+
+        found = import_derive()
+        self.available = found is not None
+        if not self.available:
+            return
         import sympy as sp
 
-        self.f = sp.lambdify(reference.symbols, reference.exprs, "numpy", cse=True)
+        beam, functions, inversion = found
+        symbols = [inversion.x_w, inversion.y_w, inversion.theta_w, inversion.x_t,
+                   inversion.y_t, inversion.theta_t, beam.L]
+        self.f = sp.lambdify(symbols, functions._pipeline_exprs()[:4], "numpy", cse=True)
 
     def single(self, wrist, tip, length):
         """(3,) arrays in, (2, 2) array out."""

@@ -1,12 +1,13 @@
-"""The bench's work: random bent configurations, and the SymPy reference they are checked on.
+"""The bench's work: random bent configurations, and the references they are checked on.
 
 Configurations are made in model space by the paper's beam (eqs. 1-2: a port at
 arc length a pushing with F_p/EI = c), then rotated by a random chord angle and
 shifted: so the poses satisfy the model exactly, and the pipeline's inputs are
-what a tracker would report.  The reference is the derivation itself
-(``derive.functions._pipeline_exprs``), evaluated with mpmath at 30 digits on a
-check subset and with SymPy's ``lambdify`` (float64, numpy) on every row; SymPy
-and ``derive`` are imported only here, lazily.
+what a tracker would report.  The reference needs neither derive/ nor SymPy (which
+an installed package does not have): the checked scalar C path on every row, once it
+has reproduced the golden vectors shipped with the artifact (30-digit values of the
+derived expressions); every method, the paper's formulas written out in numpy and in
+plain math included, is then checked against it.
 """
 
 from __future__ import annotations
@@ -19,6 +20,8 @@ import numpy as np
 
 #: The ZEUS endoscissors' shaft length (the paper's introduction), m.
 LENGTH = 0.355
+#: The runtime's default straight-shaft tolerance (flexjac.BENDING_TOL).
+BENDING_TOL = 1e-9
 
 
 @dataclass
@@ -54,53 +57,47 @@ def bent_configurations(n: int, seed: int = 2026, length: float = LENGTH) -> Wor
     return Workload(wrist, tip, target, L, a, c)
 
 
-def _import_derive():
-    """derive/ lives at the repository root (build time only): put it on the path."""
+def import_derive():
+    """derive/ and SymPy where a source checkout has them (for the optional lambdify
+    baseline), else None."""
     try:
-        import derive  # noqa: F401
-    except ImportError:
-        root = Path(__file__).resolve().parents[3]
-        if (root / "derive" / "functions.py").exists():
-            sys.path.insert(0, str(root))
-    from derive import beam, functions, inversion
+        import sympy  # noqa: F401
 
+        try:
+            import derive  # noqa: F401
+        except ImportError:
+            root = Path(__file__).resolve().parents[3]
+            if not (root / "derive" / "functions.py").exists():
+                return None
+            sys.path.insert(0, str(root))
+        from derive import beam, functions, inversion
+    except ImportError:
+        return None
     return beam, functions, inversion
 
 
 class Reference:
-    """J_i of the derivation: ``exact(rows)`` in 30 digits, ``float64()`` on every row."""
+    """J_i references of a workload: ``float64()`` on every row (the model's checked scalar
+    path), and ``golden_error(fn)``: the largest relative error of ``fn(wrist, tip, L)`` on
+    the artifact's 30-digit golden vectors of the pipeline."""
 
-    def __init__(self, work: Workload):
-        import sympy as sp
-
-        beam, functions, inversion = _import_derive()
+    def __init__(self, work: Workload, model):
         self.work = work
-        self.symbols = [inversion.x_w, inversion.y_w, inversion.theta_w, inversion.x_t,
-                        inversion.y_t, inversion.theta_t, beam.L]
-        self.exprs = functions._pipeline_exprs()[:4]  # J row-major
-        self._sp = sp
+        self.model = model
+        self.golden = model.artifact.golden()["flexion_jacobian"]
 
-    def _args(self, rows=slice(None)):
-        w, t = self.work.wrist[rows], self.work.tip[rows]
-        return [w[:, 0], w[:, 1], w[:, 2], t[:, 0], t[:, 1], t[:, 2], self.work.length]
+    def scalar(self, wrist, tip, length) -> np.ndarray:
+        return self.model._fast(wrist, tip, length, None, BENDING_TOL, None, None)
 
     def float64(self) -> np.ndarray:
-        """(N, 2, 2) by ``lambdify(..., "numpy", cse=True)`` of the derived expressions."""
-        f = self._sp.lambdify(self.symbols, self.exprs, "numpy", cse=True)
-        return np.stack(f(*self._args()), axis=-1).reshape(-1, 2, 2)
+        return self.scalar(self.work.wrist, self.work.tip, self.work.length)
 
-    def exact(self, rows: np.ndarray) -> np.ndarray:
-        """(len(rows), 2, 2) in 30-digit mpmath arithmetic, rounded to float64."""
-        import mpmath
-
-        f = self._sp.lambdify(self.symbols, self.exprs, "mpmath", cse=True)
-        out = np.empty((len(rows), 4))
-        with mpmath.workdps(30):
-            for k, i in enumerate(rows):
-                w, t = self.work.wrist[i], self.work.tip[i]
-                args = [mpmath.mpf(float(v)) for v in (*w, *t, self.work.length)]
-                out[k] = [float(v) for v in f(*args)]
-        return out.reshape(-1, 2, 2)
+    def golden_error(self, fn) -> float:
+        w, t, L = self.golden["input_arrays"]
+        want = self.golden["output_array"][:, :4].reshape(-1, 2, 2)
+        got = np.array([fn(np.ascontiguousarray(w[k]), np.ascontiguousarray(t[k]), float(L[k, 0]))
+                        for k in range(len(w))])
+        return max_rel_error(got, want)
 
 
 def max_rel_error(actual: np.ndarray, expected: np.ndarray) -> float:

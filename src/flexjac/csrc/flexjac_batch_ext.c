@@ -25,7 +25,67 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifdef FLEXJAC_BATCH_H
 #include FLEXJAC_BATCH_H
+#else
+#include "flexjac_batch.h"
+#endif
+
+/* Which copy of the loop runs.  Built by setup.py, FLEXJAC_BATCH_VARIANTS lists the copies
+ * compiled (X(baseline) X(avx2) X(avx512): the same generated source with other -m flags
+ * and suffixed symbols); the best one the CPU supports is chosen once, when the module
+ * loads ($FLEXJAC_SIMD names one to force it).  Built on first use (flexjac/_batch_build.py,
+ * -march=native), there is one copy under the plain names. */
+#ifdef FLEXJAC_BATCH_VARIANTS
+#define X(v)                                                                  \
+    extern flexjac_batch_flexion_jacobian_fn flexjac_batch_flexion_jacobian__##v; \
+    extern flexjac_batch_flexion_jacobian_info_fn flexjac_batch_flexion_jacobian_info__##v;
+FLEXJAC_BATCH_VARIANTS
+#undef X
+#endif
+/* Set once at module initialization, read-only afterwards. */
+static flexjac_batch_flexion_jacobian_fn *KERNEL_FN;
+static flexjac_batch_flexion_jacobian_info_fn *INFO_FN;
+static const char *VARIANT = "native";
+
+static int cpu_supports(const char *v) {
+    if (!strcmp(v, "baseline") || !strcmp(v, "native")) return 1;
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+    __builtin_cpu_init();
+    if (!strcmp(v, "avx2")) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (!strcmp(v, "avx512"))
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#endif
+    return 0;
+}
+
+/* 0, or -1 with an exception set (a forced variant that is unknown or unsupported). */
+static int choose_variant(void) {
+    const char *want = getenv("FLEXJAC_SIMD");
+    if (want && !*want) want = NULL;
+#ifdef FLEXJAC_BATCH_VARIANTS
+#define X(v)                                                                        \
+    if (cpu_supports(#v) && (!want || !strcmp(want, #v))) {                         \
+        KERNEL_FN = flexjac_batch_flexion_jacobian__##v;                            \
+        INFO_FN = flexjac_batch_flexion_jacobian_info__##v;                         \
+        VARIANT = #v;                                                               \
+    }
+    FLEXJAC_BATCH_VARIANTS
+#undef X
+#else
+    if (!want || !strcmp(want, "native")) {
+        KERNEL_FN = flexjac_batch_flexion_jacobian;
+        INFO_FN = flexjac_batch_flexion_jacobian_info;
+    }
+#endif
+    if (!KERNEL_FN || (want && strcmp(want, VARIANT))) {
+        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
+        return -1;
+    }
+    return 0;
+}
 
 #define CAT_(a, b) a##b
 #define CAT(a, b) CAT_(a, b)
@@ -40,7 +100,7 @@
 
 static int is_f64_c(PyObject *o) {
     return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
-           PyArray_IS_C_CONTIGUOUS((PyArrayObject *)o);
+           PyArray_ISCARRAY_RO((PyArrayObject *)o) && PyArray_ISNOTSWAPPED((PyArrayObject *)o);
 }
 
 /* rows of a C-contiguous float64 (N, width) array with N >= 1, else 0 */
@@ -146,9 +206,16 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     const double thr = 1e-12 * length * (1.0 + 1e-6), thr2 = thr * thr;
     rowlist flagged = {0, 0, NULL};
     int refused = 0, nomem = 0;
+    /* scratch on the heap, not the stack: a thread with a small stack must not overflow */
+    double (*s)[CHUNK] = (double (*)[CHUNK])malloc(sizeof(double[6 + 4 + N_EST][CHUNK]));
+    int *st_local = (int *)malloc(sizeof(int[CHUNK]));
+    if (!s || !st_local) {
+        free(s);
+        free(st_local);
+        Py_DECREF(J);
+        return PyErr_NoMemory();
+    }
     Py_BEGIN_ALLOW_THREADS
-    double s[6 + 4 + N_EST][CHUNK];
-    int st_local[CHUNK];
     for (Py_ssize_t off = 0; off < n && !refused && !nomem; off += CHUNK) {
         const Py_ssize_t m = n - off < CHUNK ? n - off : CHUNK;
         if (load_chunk(w, t, off, m, thr2, s)) {
@@ -157,11 +224,11 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         }
         int *st = codes ? codes + off : st_local;
         if (est)
-            flexjac_batch_flexion_jacobian_info(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol,
+            INFO_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol,
                                                 s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
                                                 s[14], s[15], s[16], st);
         else
-            flexjac_batch_flexion_jacobian(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol, s[6],
+            KERNEL_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol, s[6],
                                            s[7], s[8], s[9], st);
         double *jo = jd + 4 * off;
         for (Py_ssize_t k = 0; k < m; ++k) {
@@ -189,6 +256,8 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         }
     }
     Py_END_ALLOW_THREADS
+    free(s);
+    free(st_local);
     if (refused || nomem) {
         free(flagged.rows);
         Py_DECREF(J);
@@ -216,11 +285,13 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, STR(FLEXJAC_BATCH_MOD
 
 PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_BATCH_MODULE)(void) {
     import_array();
+    if (choose_variant()) return NULL;
     PyObject *m = PyModule_Create(&MODULE);
     if (!m) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_BATCH_SOURCE_HASH);
     PyModule_AddStringConstant(m, "flags", FLEXJAC_BATCH_FLAGS);
     PyModule_AddIntConstant(m, "chunk", CHUNK);
+    PyModule_AddStringConstant(m, "variant", VARIANT);
     PyModule_AddIntConstant(m, "n_estimate", N_EST);
     PyModule_AddIntConstant(m, "FLEXION", FLEXJAC_BATCH_FLEXION);
     PyModule_AddIntConstant(m, "NO_PORT_STRAIGHT", FLEXJAC_BATCH_NO_PORT_STRAIGHT);

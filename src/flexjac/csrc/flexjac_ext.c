@@ -1,23 +1,31 @@
 /* flexjac's compiled runtime: a thin CPython binding over the generated C.
  *
- * Built by flexjac/_build.py with
- *   -DFLEXJAC_MODEL_C="path/to/generated/c/NAME.c"   (one translation unit)
- *   -DFLEXJAC_MODEL_H="path/to/generated/c/NAME.h"
+ * Built at install (setup.py: the paper's model, module flexjac._core) or on first use by
+ * flexjac/_build.py (a model a user regenerated) with
+ *   -I path/to/artifact/c                             (NAME.c, NAME.h, flexjac_decide.h)
+ *   -DFLEXJAC_MODEL_C="NAME.c" -DFLEXJAC_MODEL_H="NAME.h"  (one translation unit)
  *   -DFLEXJAC_PREFIX=flexjac_                         (the file's symbol prefix)
  *   -DFLEXJAC_MODULE=_flexjac_ext_<hash>              (module name, unique per build)
  *   -DFLEXJAC_SOURCE_HASH="sha256 of the generated C" (checked against the manifest)
  * It keeps no mutable global state: every call uses stack buffers, so it is
- * re-entrant, and batch calls release the GIL.
+ * re-entrant, and batch calls release the GIL.  The path decisions are the generated
+ * flexjac_decide.h's (derive/decisions.py): none is written here.
+ *
+ * Inputs: anything numpy converts to float64 (lists, tuples, other dtypes, strided or
+ * byte-swapped arrays) is converted once; an aligned, native, C-contiguous float64
+ * array is used in place.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
 #include <numpy/arrayobject.h>
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
 #include FLEXJAC_MODEL_H
 #include FLEXJAC_MODEL_C
+#include "flexjac_decide.h"
 
 #define CAT_(a, b) a##b
 #define CAT(a, b) CAT_(a, b)
@@ -41,163 +49,256 @@ static const entry_t TABLE[] = {LIST(ENTRY)};
 #define MAX_IN 8
 #define MAX_OUT 32
 
-/* Path codes, mirrored in flexjac/_results.py. */
-enum { PATH_FLEXION = 0, PATH_HINT_STRAIGHT = 1, PATH_HINT_OUTSIDE = 2, PATH_HINT_NONFINITE = 3,
-       PATH_NO_PORT_STRAIGHT = 4, PATH_NO_PORT_OUTSIDE = 5, PATH_NO_PORT_NONFINITE = 6,
-       PATH_HINT_AT_WRIST = 7, PATH_NEEDS_PORT = 8 };
-#define N_PATHS 9
-/* A model whose pipeline takes the port as a 4th input (clamped wrist: the poses
- * cannot locate the port) gets it from port_hint. */
+/* FLEXJAC_HAS_PIPELINE (set by the builder when the model has "flexion_jacobian" and
+ * "lever_jacobian"): the pipeline entry points exist.  A model whose pipeline takes the
+ * port as a 4th input (clamped wrist: the poses cannot locate the port) gets it from
+ * port_hint. */
+#ifndef FLEXJAC_HAS_PIPELINE
+#define FLEXJAC_HAS_PIPELINE 1
+#endif
+#if FLEXJAC_HAS_PIPELINE
 #define PIPE_SZ_ARG CAT(FN(flexion_jacobian), _SZ_ARG)
-static const char *PATH_REASON[] = {
-    "flexion model: port located from the endpoint poses",
-    "straight shaft (|slope difference| <= bending_tol): lever about port_hint",
-    "port estimate outside the shaft (a not in (0, L)): lever about port_hint",
-    "flexion Jacobian not finite (deflection beyond the model): lever about port_hint",
-    "straight shaft (|slope difference| <= bending_tol): the poses cannot locate the port; pass port_hint",
-    "port estimate outside the shaft (a not in (0, L)); pass port_hint",
-    "flexion Jacobian not finite (deflection beyond the model); pass port_hint",
-    "port_hint coincides with the wrist: no lever Jacobian",
-    "this model (clamped wrist) cannot locate the port from the poses; pass port_hint"};
+#endif
 
 static PyObject *FlexionError;
 
 static int is_f64_c(PyObject *o) {
     return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
-           PyArray_IS_C_CONTIGUOUS((PyArrayObject *)o);
+           PyArray_ISCARRAY_RO((PyArrayObject *)o) && PyArray_ISNOTSWAPPED((PyArrayObject *)o);
 }
 
-/* rows of an (n,) or (N, n) float64 array, or -1 with an exception set */
-static Py_ssize_t rows_of(PyObject *o, int width, const char *arg) {
-    if (!is_f64_c(o)) {
-        PyErr_Format(PyExc_TypeError, "%s: expected a C-contiguous float64 array", arg);
-        return -1;
+/* An input as an aligned, native, C-contiguous float64 array: a new reference (the object
+ * itself when it already is one, else a converted copy), or NULL with a ValueError that
+ * names the argument. */
+static PyArrayObject *as_f64(PyObject *o, const char *arg) {
+    if (is_f64_c(o)) {
+        Py_INCREF(o);
+        return (PyArrayObject *)o;
     }
-    PyArrayObject *a = (PyArrayObject *)o;
+    PyArray_Descr *d = PyArray_DescrFromType(NPY_DOUBLE);
+    PyObject *a = PyArray_FromAny(o, d, 0, 0, NPY_ARRAY_CARRAY_RO | NPY_ARRAY_FORCECAST, NULL);
+    if (!a) {
+        PyObject *type, *value, *tb;
+        PyErr_Fetch(&type, &value, &tb);
+        PyErr_Format(PyExc_ValueError, "%s: expected numbers (float64 or convertible), got %R: %S",
+                     arg, (PyObject *)Py_TYPE(o), value ? value : Py_None);
+        Py_XDECREF(type);
+        Py_XDECREF(value);
+        Py_XDECREF(tb);
+        return NULL;
+    }
+    if (PyArray_TYPE((PyArrayObject *)a) != NPY_DOUBLE) { /* e.g. complex: refused, not truncated */
+        Py_DECREF(a);
+        PyErr_Format(PyExc_ValueError, "%s: expected real numbers", arg);
+        return NULL;
+    }
+    return (PyArrayObject *)a;
+}
+
+/* The shape of an array as text, "(2, 3, 4)", into buf. */
+static const char *shape_text(PyArrayObject *a, char *buf, size_t size) {
+    int nd = PyArray_NDIM(a), k;
+    size_t used = (size_t)snprintf(buf, size, "(");
+    for (k = 0; k < nd && used < size; ++k)
+        used += (size_t)snprintf(buf + used, size - used, k ? ", %lld" : "%lld%s",
+                                 (long long)PyArray_DIMS(a)[k], nd == 1 ? "," : "");
+    if (used < size) snprintf(buf + used, size - used, ")");
+    return buf;
+}
+
+/* rows of an (n,) or (N, n) array: sets *batched; -1 with an exception set */
+static Py_ssize_t rows_of(PyArrayObject *a, int width, const char *arg, int *batched) {
     int nd = PyArray_NDIM(a);
     npy_intp *dims = PyArray_DIMS(a);
-    if (nd == 1 && dims[0] == width) return 0; /* a single configuration */
-    if (nd == 2 && dims[1] == width) return dims[0];
-    PyErr_Format(PyExc_ValueError, "%s: expected shape (%d,) or (N, %d), got %s%zd%s", arg, width,
-                 width, nd == 2 ? "(N, " : "(", (Py_ssize_t)dims[nd - 1], ")");
+    if (nd == 1 && dims[0] == width) {
+        *batched = 0;
+        return 1;
+    }
+    if (nd == 2 && dims[1] == width) {
+        *batched = 1;
+        return dims[0];
+    }
+    char buf[160];
+    PyErr_Format(PyExc_ValueError, "%s: expected shape (%d,) or (N, %d), got shape %s", arg, width,
+                 width, shape_text(a, buf, sizeof buf));
     return -1;
 }
 
-static int check_finite(PyObject *o, const char *arg, int width) {
-    const double *p = (const double *)PyArray_DATA((PyArrayObject *)o);
-    npy_intp n = PyArray_SIZE((PyArrayObject *)o);
+static int check_finite(PyArrayObject *a, const char *arg, int width) {
+    const double *p = (const double *)PyArray_DATA(a);
+    npy_intp n = PyArray_SIZE(a);
     for (npy_intp k = 0; k < n; ++k) {
         if (!isfinite(p[k])) {
-            PyErr_Format(PyExc_ValueError, "%s: non-finite value at row %zd, column %d", arg,
+            PyObject *v = PyFloat_FromDouble(p[k]);
+            PyErr_Format(PyExc_ValueError, "%s: non-finite value %R at row %zd, column %d", arg, v,
                          (Py_ssize_t)(k / width), (int)(k % width));
+            Py_XDECREF(v);
             return -1;
         }
     }
     return 0;
 }
 
-/* The paper's pipeline for one configuration; returns the path code. */
+#if FLEXJAC_HAS_PIPELINE
+static int finite4(const double *J) {
+    return flexjac_is_finite(J[0]) & flexjac_is_finite(J[1]) & flexjac_is_finite(J[2]) &
+           flexjac_is_finite(J[3]);
+}
+
+static void nan4(double *J) { J[0] = J[1] = J[2] = J[3] = NAN; }
+
+/* The paper's pipeline for one configuration; returns the path code (flexjac_decide.h). */
 static int pipeline_one(const double *wrist, const double *tip, double length, const double *hint,
                         double tol, double *J, double *est) {
     double out[11];
     casadi_real *res[1] = {out};
 #if PIPE_SZ_ARG == 4
     if (!hint) {
-        J[0] = J[1] = J[2] = J[3] = NAN;
+        nan4(J);
         for (int k = 0; k < 7; ++k) est[k] = NAN;
-        return PATH_NEEDS_PORT;
+        return FLEXJAC_PATH_NEEDS_PORT;
     }
     const casadi_real *arg[4] = {wrist, tip, &length, hint};
     FN(flexion_jacobian)(arg, res, 0, 0, 0);
     memcpy(est, out + 4, 7 * sizeof(double));
-    int ok = isfinite(out[0]) && isfinite(out[1]) && isfinite(out[2]) && isfinite(out[3]);
-    if (ok && out[4] > 0.0 && out[4] < length) {
+    /* the port is given: only "outside" and "not finite" can stop the flexion model */
+    int status = flexjac_bend_status(1.0 /* bent by assumption */, out[4], length, finite4(out),
+                                     0.0, 0.0, 0.0);
+    if (status == 0) {
         memcpy(J, out, 4 * sizeof(double));
-        return PATH_FLEXION;
+        return FLEXJAC_PATH_FLEXION;
     }
-    J[0] = J[1] = J[2] = J[3] = NAN;
-    return ok ? PATH_NO_PORT_OUTSIDE : PATH_NO_PORT_NONFINITE;
+    nan4(J);
+    return flexjac_path_code(status, 0, 0, 0);
 #else
     const casadi_real *arg[3] = {wrist, tip, &length};
     FN(flexion_jacobian)(arg, res, 0, 0, 0);
     memcpy(est, out + 4, 7 * sizeof(double));
-#endif
-    double a = out[4], slope_difference = out[10];
-    int finite = isfinite(out[0]) && isfinite(out[1]) && isfinite(out[2]) && isfinite(out[3]);
-    int code;
-    if (!(fabs(slope_difference) > tol)) code = PATH_HINT_STRAIGHT;
-    else if (!(a > 0.0 && a < length)) code = PATH_HINT_OUTSIDE;
-    else if (!finite) code = PATH_HINT_NONFINITE;
-    else {
+    int status = flexjac_bend_status(out[10], out[4], length, finite4(out), tol, 0.0, 0.0);
+    if (status == 0) {
         memcpy(J, out, 4 * sizeof(double));
-        return PATH_FLEXION;
+        return FLEXJAC_PATH_FLEXION;
     }
-    if (!hint) {
-        J[0] = J[1] = J[2] = J[3] = NAN;
-        return code + 3;
+    int at_wrist = 0, lever_ok = 0;
+    if (hint) {
+        at_wrist = hypot(hint[0] - wrist[0], hint[1] - wrist[1]) <= FLEXJAC_HINT_AT_WRIST_REL * length;
+        if (!at_wrist) {
+            const casadi_real *larg[3] = {wrist, hint, &length};
+            casadi_real *lres[1] = {J};
+            FN(lever_jacobian)(larg, lres, 0, 0, 0);
+            lever_ok = finite4(J);
+        }
     }
-    if (hypot(hint[0] - wrist[0], hint[1] - wrist[1]) <= 1e-12 * length) {
-        J[0] = J[1] = J[2] = J[3] = NAN;
-        return PATH_HINT_AT_WRIST;
-    }
-    const casadi_real *larg[3] = {wrist, hint, &length};
-    casadi_real *lres[1] = {J};
-    FN(lever_jacobian)(larg, lres, 0, 0, 0);
+    int code = flexjac_path_code(status, hint != NULL, at_wrist, lever_ok);
+    if (code >= FLEXJAC_PATH_NO_PORT_STRAIGHT) nan4(J);
     return code;
+#endif
 }
 
-/* The arguments both entry points share, checked once. */
+/* The arguments both entry points share, checked once.  Owns its converted arrays. */
 typedef struct {
+    PyArrayObject *aw, *at, *ah;
     const double *wrist, *tip, *hint;
     double length, tol;
-    Py_ssize_t nw; /* 0 for one configuration, else N */
-    Py_ssize_t n;  /* configurations to evaluate */
-    Py_ssize_t nh; /* 0: one port_hint for all */
+    int batched;   /* the poses had a leading axis */
+    Py_ssize_t n;  /* configurations to evaluate (0 for an empty batch) */
+    Py_ssize_t nh; /* 0: one port_hint for all, else one per row */
 } pipeline_args;
 
-/* wrist (3,)/(N,3), tip likewise, length > 0, hint None/(2,)/(N,2), tol; finite, and wrist
- * and tip apart.  Returns -1 with an exception set (TypeError for non-float64 arrays, so
- * that the Python layer converts and retries). */
-static int parse_pipeline(PyObject *wrist, PyObject *tip, PyObject *length, PyObject *hint,
-                          PyObject *tol, pipeline_args *p) {
-    Py_ssize_t nt;
-    if ((p->nw = rows_of(wrist, 3, "wrist_pose")) < 0 || (nt = rows_of(tip, 3, "tip_pose")) < 0)
-        return -1;
-    if (p->nw != nt) {
-        PyErr_Format(PyExc_ValueError, "wrist_pose has %zd rows but tip_pose has %zd", p->nw, nt);
+static void release(pipeline_args *p) {
+    Py_XDECREF(p->aw);
+    Py_XDECREF(p->at);
+    Py_XDECREF(p->ah);
+}
+
+static int number_arg(PyObject *o, const char *arg, double *value) {
+    if (PyBool_Check(o) || !(PyFloat_Check(o) || PyLong_Check(o) || PyArray_IsScalar(o, Number) ||
+                             (PyArray_Check(o) && PyArray_NDIM((PyArrayObject *)o) == 0))) {
+        PyErr_Format(PyExc_ValueError, "%s must be a number, got %R", arg, o);
         return -1;
     }
-    p->length = PyFloat_AsDouble(length);
-    if (p->length == -1.0 && PyErr_Occurred()) return -1;
+    *value = PyFloat_AsDouble(o);
+    if (*value == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        PyErr_Format(PyExc_ValueError, "%s must be a real number, got %R", arg, o);
+        return -1;
+    }
+    return 0;
+}
+
+/* wrist (3,)/(N,3), tip likewise, length > 0, hint None/(2,)/(N,2), tol >= 0; all finite,
+ * wrist and tip apart.  Returns -1 with a ValueError naming the argument. */
+static int parse_pipeline(PyObject *wrist, PyObject *tip, PyObject *length, PyObject *hint,
+                          PyObject *tol, pipeline_args *p) {
+    memset(p, 0, sizeof *p);
+    Py_ssize_t nt;
+    int bt;
+    if (number_arg(length, "length", &p->length)) return -1;
     if (!(p->length > 0.0) || !isfinite(p->length)) {
         PyErr_Format(PyExc_ValueError, "length must be a finite number > 0 (m), got %R", length);
         return -1;
     }
-    p->tol = PyFloat_AsDouble(tol);
-    if (p->tol == -1.0 && PyErr_Occurred()) return -1;
-    p->hint = NULL;
-    p->nh = 0;
+    if (number_arg(tol, "bending_tol", &p->tol)) return -1;
+    if (!(p->tol >= 0.0) || !isfinite(p->tol)) {
+        PyErr_Format(PyExc_ValueError, "bending_tol must be a finite number >= 0, got %R", tol);
+        return -1;
+    }
+    if (!(p->aw = as_f64(wrist, "wrist_pose")) || !(p->at = as_f64(tip, "tip_pose"))) return -1;
+    if ((p->n = rows_of(p->aw, 3, "wrist_pose", &p->batched)) < 0 ||
+        (nt = rows_of(p->at, 3, "tip_pose", &bt)) < 0)
+        return -1;
+    if (p->batched != bt || p->n != nt) {
+        PyErr_Format(PyExc_ValueError, "wrist_pose has %s but tip_pose has %s",
+                     p->batched ? "a leading batch axis" : "one pose",
+                     bt ? "a leading batch axis" : "one pose");
+        if (p->batched && bt)
+            PyErr_Format(PyExc_ValueError, "wrist_pose has %zd rows but tip_pose has %zd", p->n, nt);
+        return -1;
+    }
     if (hint != Py_None) {
-        if ((p->nh = rows_of(hint, 2, "port_hint")) < 0) return -1;
-        if (p->nh != 0 && p->nh != p->nw) {
-            PyErr_Format(PyExc_ValueError, "port_hint has %zd rows but the poses have %zd", p->nh, p->nw);
+        int bh;
+        if (!(p->ah = as_f64(hint, "port_hint"))) return -1;
+        if ((p->nh = rows_of(p->ah, 2, "port_hint", &bh)) < 0) return -1;
+        if (!bh) p->nh = 0;
+        else if (!p->batched || p->nh != p->n) {
+            PyErr_Format(PyExc_ValueError, "port_hint has %zd rows but the poses have %zd", p->nh,
+                         p->batched ? p->n : (Py_ssize_t)0);
             return -1;
         }
-        if (check_finite(hint, "port_hint", 2)) return -1;
-        p->hint = (const double *)PyArray_DATA((PyArrayObject *)hint);
+        if (check_finite(p->ah, "port_hint", 2)) return -1;
+        p->hint = (const double *)PyArray_DATA(p->ah);
     }
-    if (check_finite(wrist, "wrist_pose", 3) || check_finite(tip, "tip_pose", 3)) return -1;
-    p->n = p->nw ? p->nw : 1;
-    p->wrist = (const double *)PyArray_DATA((PyArrayObject *)wrist);
-    p->tip = (const double *)PyArray_DATA((PyArrayObject *)tip);
+    if (check_finite(p->aw, "wrist_pose", 3) || check_finite(p->at, "tip_pose", 3)) return -1;
+    p->wrist = (const double *)PyArray_DATA(p->aw);
+    p->tip = (const double *)PyArray_DATA(p->at);
     for (Py_ssize_t i = 0; i < p->n; ++i) {
         const double *w = p->wrist + 3 * i, *t = p->tip + 3 * i;
-        if (hypot(t[0] - w[0], t[1] - w[1]) <= 1e-12 * p->length) {
-            PyErr_Format(PyExc_ValueError,
-                         "wrist_pose and tip_pose coincide at row %zd: the chord angle (eq. 9) is undefined", i);
+        double chord = hypot(t[0] - w[0], t[1] - w[1]);
+        if (chord <= 1e-12 * p->length) {
+            PyObject *c = PyFloat_FromDouble(chord), *l = PyFloat_FromDouble(p->length);
+            PyErr_Format(PyExc_ValueError, "wrist_pose and tip_pose coincide at row %zd (%R m apart "
+                         "against length %R m): the chord angle (eq. 9) is undefined", i, c, l);
+            Py_XDECREF(c);
+            Py_XDECREF(l);
             return -1;
         }
     }
+    return 0;
+}
+
+/* An optional output buffer: None, or a writeable aligned native C-contiguous array of
+ * `type` with `size` entries. */
+static int out_buffer(PyObject *o, int type, npy_intp size, const char *what, void **data) {
+    *data = NULL;
+    if (o == Py_None) return 0;
+    PyArrayObject *a = (PyArrayObject *)o;
+    if (!PyArray_Check(o) || PyArray_TYPE(a) != type || PyArray_SIZE(a) != size ||
+        !PyArray_ISCARRAY(a) || !PyArray_ISNOTSWAPPED(a)) {
+        PyErr_Format(PyExc_TypeError, "%s: expected a writeable contiguous array of %zd entries",
+                     what, (Py_ssize_t)size);
+        return -1;
+    }
+    *data = PyArray_DATA(a);
     return 0;
 }
 
@@ -210,28 +311,24 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         return NULL;
     }
     pipeline_args p;
-    if (parse_pipeline(args[0], args[1], args[2], args[3], args[4], &p)) return NULL;
-    Py_ssize_t n = p.n;
-    int *codes = NULL;
-    double *est_out = NULL;
-    if (args[5] != Py_None) {
-        if (!PyArray_Check(args[5]) || PyArray_TYPE((PyArrayObject *)args[5]) != NPY_INT32 ||
-            PyArray_SIZE((PyArrayObject *)args[5]) != n || !PyArray_IS_C_CONTIGUOUS((PyArrayObject *)args[5])) {
-            PyErr_SetString(PyExc_TypeError, "codes: expected a contiguous int32 array of N entries");
-            return NULL;
-        }
-        codes = (int *)PyArray_DATA((PyArrayObject *)args[5]);
+    if (parse_pipeline(args[0], args[1], args[2], args[3], args[4], &p)) {
+        release(&p);
+        return NULL;
     }
-    if (args[6] != Py_None) {
-        if (!is_f64_c(args[6]) || PyArray_SIZE((PyArrayObject *)args[6]) != 7 * n) {
-            PyErr_SetString(PyExc_TypeError, "estimate: expected a contiguous float64 (N, 7) array");
-            return NULL;
-        }
-        est_out = (double *)PyArray_DATA((PyArrayObject *)args[6]);
+    Py_ssize_t n = p.n;
+    int *codes;
+    double *est_out;
+    if (out_buffer(args[5], NPY_INT32, n, "codes", (void **)&codes) ||
+        out_buffer(args[6], NPY_DOUBLE, 7 * n, "estimate", (void **)&est_out)) {
+        release(&p);
+        return NULL;
     }
     npy_intp dims[3] = {n, 2, 2};
-    PyObject *J = p.nw ? PyArray_SimpleNew(3, dims, NPY_DOUBLE) : PyArray_SimpleNew(2, dims + 1, NPY_DOUBLE);
-    if (!J) return NULL;
+    PyObject *J = p.batched ? PyArray_SimpleNew(3, dims, NPY_DOUBLE) : PyArray_SimpleNew(2, dims + 1, NPY_DOUBLE);
+    if (!J) {
+        release(&p);
+        return NULL;
+    }
     double *jd = (double *)PyArray_DATA((PyArrayObject *)J);
     Py_ssize_t bad = -1;
     int bad_code = 0;
@@ -242,12 +339,13 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         int code = pipeline_one(p.wrist + 3 * i, p.tip + 3 * i, p.length, h, p.tol, jd + 4 * i,
                                 est_out ? est_out + 7 * i : est_local);
         if (codes) codes[i] = code;
-        else if (code >= PATH_NO_PORT_STRAIGHT && bad < 0) { bad = i; bad_code = code; }
+        else if (code >= FLEXJAC_PATH_NO_PORT_STRAIGHT && bad < 0) { bad = i; bad_code = code; }
     }
     Py_END_ALLOW_THREADS
+    release(&p);
     if (bad >= 0) {
         Py_DECREF(J);
-        PyErr_Format(FlexionError, "configuration %zd: %s", bad, PATH_REASON[bad_code]);
+        PyErr_Format(FlexionError, "configuration %zd: %s", bad, flexjac_path_reason(bad_code));
         return NULL;
     }
     return J;
@@ -262,36 +360,40 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
         return NULL;
     }
     pipeline_args p;
-    if (parse_pipeline(args[0], args[1], args[2], args[4], args[5], &p)) return NULL;
-    Py_ssize_t ng, nj = 0, nw = p.nw, n = p.n;
-    if ((ng = rows_of(args[3], 2, "target_position")) < 0) return NULL;
-    if (ng != nw) {
-        PyErr_Format(PyExc_ValueError, "target_position has %zd rows but the poses have %zd", ng, nw);
-        return NULL;
+    PyArrayObject *ag = NULL, *ar = NULL;
+    PyObject *step = NULL;
+    if (parse_pipeline(args[0], args[1], args[2], args[4], args[5], &p)) goto done;
+    Py_ssize_t ng, nj = 0, n = p.n;
+    int bg;
+    if (!(ag = as_f64(args[3], "target_position"))) goto done;
+    if ((ng = rows_of(ag, 2, "target_position", &bg)) < 0) goto done;
+    if (bg != p.batched || ng != n) {
+        PyErr_Format(PyExc_ValueError, "target_position has %zd rows but the poses have %zd",
+                     bg ? ng : (Py_ssize_t)0, p.batched ? n : (Py_ssize_t)0);
+        goto done;
     }
-    if (check_finite(args[3], "target_position", 2)) return NULL;
+    if (check_finite(ag, "target_position", 2)) goto done;
     const double *jr = NULL;
     if (args[6] != Py_None) {
-        if (!is_f64_c(args[6])) {
-            PyErr_SetString(PyExc_TypeError, "robot_jacobian: expected a C-contiguous float64 array");
-            return NULL;
+        if (!(ar = as_f64(args[6], "robot_jacobian"))) goto done;
+        int nd = PyArray_NDIM(ar);
+        npy_intp *d = PyArray_DIMS(ar);
+        if (!((nd == 2 && d[0] == 2 && d[1] == 2) ||
+              (nd == 3 && p.batched && d[0] == n && d[1] == 2 && d[2] == 2))) {
+            char buf[160];
+            PyErr_Format(PyExc_ValueError, "robot_jacobian: expected shape (2, 2) or (N, 2, 2) with "
+                         "N = %zd, got shape %s", n, shape_text(ar, buf, sizeof buf));
+            goto done;
         }
-        PyArrayObject *a = (PyArrayObject *)args[6];
-        int nd = PyArray_NDIM(a);
-        npy_intp *d = PyArray_DIMS(a);
-        if (!((nd == 2 && d[0] == 2 && d[1] == 2) || (nd == 3 && d[0] == (nw ? nw : 1) && d[1] == 2 && d[2] == 2))) {
-            PyErr_SetString(PyExc_ValueError, "robot_jacobian: expected shape (2, 2) or (N, 2, 2)");
-            return NULL;
-        }
-        if (check_finite(args[6], "robot_jacobian", 4)) return NULL;
+        if (check_finite(ar, "robot_jacobian", 4)) goto done;
         nj = nd == 3 ? d[0] : 0;
-        jr = (const double *)PyArray_DATA(a);
+        jr = (const double *)PyArray_DATA(ar);
     }
     const double *t = p.tip;
-    const double *g = (const double *)PyArray_DATA((PyArrayObject *)args[3]);
+    const double *g = (const double *)PyArray_DATA(ag);
     npy_intp dims[2] = {n, 2};
-    PyObject *step = nw ? PyArray_SimpleNew(2, dims, NPY_DOUBLE) : PyArray_SimpleNew(1, dims + 1, NPY_DOUBLE);
-    if (!step) return NULL;
+    step = p.batched ? PyArray_SimpleNew(2, dims, NPY_DOUBLE) : PyArray_SimpleNew(1, dims + 1, NPY_DOUBLE);
+    if (!step) goto done;
     double *sd = (double *)PyArray_DATA((PyArrayObject *)step);
     Py_ssize_t bad = -1;
     int bad_code = 0;
@@ -300,7 +402,7 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
     for (Py_ssize_t i = 0; i < n; ++i) {
         const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
         int code = pipeline_one(p.wrist + 3 * i, t + 3 * i, p.length, h, p.tol, J, est);
-        if (code >= PATH_NO_PORT_STRAIGHT) { bad = i; bad_code = code; break; }
+        if (code >= FLEXJAC_PATH_NO_PORT_STRAIGHT) { bad = i; bad_code = code; break; }
         if (jr) {
             const double *r = jr + (nj ? 4 * i : 0);
             M[0] = J[0] * r[0] + J[1] * r[2]; M[1] = J[0] * r[1] + J[1] * r[3];
@@ -310,22 +412,27 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
         }
         double det = M[0] * M[3] - M[1] * M[2];
         double scale = M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3];
-        if (!(fabs(det) > 1e-14 * scale)) { bad = i; bad_code = -1; break; }
+        if (!(fabs(det) > 1e-14 * scale) || !isfinite(det)) { bad = i; bad_code = -1; break; }
         double ex = g[2 * i] - t[3 * i], ey = g[2 * i + 1] - t[3 * i + 1]; /* p_desired - p_t */
         sd[2 * i] = (M[3] * ex - M[1] * ey) / det;                          /* eq. (4) */
         sd[2 * i + 1] = (-M[2] * ex + M[0] * ey) / det;
     }
     Py_END_ALLOW_THREADS
     if (bad >= 0) {
-        Py_DECREF(step);
+        Py_CLEAR(step);
         if (bad_code < 0)
             PyErr_Format(FlexionError, "configuration %zd: J_i J_r is singular: eq. (4) has no step", bad);
         else
-            PyErr_Format(FlexionError, "configuration %zd: %s", bad, PATH_REASON[bad_code]);
-        return NULL;
+            PyErr_Format(FlexionError, "configuration %zd: %s", bad, flexjac_path_reason(bad_code));
     }
+done:
+    release(&p);
+    Py_XDECREF(ag);
+    Py_XDECREF(ar);
     return step;
 }
+
+#endif /* FLEXJAC_HAS_PIPELINE */
 
 /* evaluate(index, inputs, out): out[i, :] = f(inputs[0][i or 0], ...). Inputs are
  * float64 C-contiguous 2-D arrays with N or 1 rows; out is (N, n_out). */
@@ -394,8 +501,10 @@ static PyObject *py_functions(PyObject *self, PyObject *unused) {
 }
 
 static PyMethodDef METHODS[] = {
+#if FLEXJAC_HAS_PIPELINE
     {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL, "the pipeline"},
     {"controller_step", (PyCFunction)(void (*)(void))py_controller_step, METH_FASTCALL, "eq. (4)"},
+#endif
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "batched generated function"},
     {"functions", py_functions, METH_NOARGS, "(name, input sizes, output size) per function"},
     {NULL, NULL, 0, NULL}};
@@ -414,8 +523,9 @@ PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_MODULE)(void) {
     if (!FlexionError) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_SOURCE_HASH);
     PyModule_AddStringConstant(m, "prefix", STR(FLEXJAC_PREFIX));
-    PyObject *reasons = PyTuple_New(N_PATHS);
-    for (int i = 0; i < N_PATHS; ++i) PyTuple_SET_ITEM(reasons, i, PyUnicode_FromString(PATH_REASON[i]));
+    PyObject *reasons = PyTuple_New(FLEXJAC_N_PATHS);
+    for (int i = 0; i < FLEXJAC_N_PATHS; ++i)
+        PyTuple_SET_ITEM(reasons, i, PyUnicode_FromString(flexjac_path_reason(i)));
     PyModule_AddObject(m, "path_reasons", reasons);
     return m;
 }

@@ -1,10 +1,10 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): ac5b6776b490749fd7601f63155268d95c543311040b896f97f46239cf3a7edc
- * Symbol prefix: flexjac_   CasADi 3.8.2   SymPy 1.14.0
+ * Symbol prefix: flexjac_   (written with CasADi 3.8.2)
  * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);
  *   arg[i] -> input vector i, res[0] -> the single output vector (row-major
  *   for matrices); iw/w are caller-owned work (sizes NAME_SZ_IW/NAME_SZ_W,
  *   0 for every function here); no allocation, no mutable static state.
+ *   Path codes and the status logic of the pipeline: flexjac_decide.h.
  * Functions (operations = CasADi instructions):
  *   flexjac_estimate(wrist_pose[3], tip_pose[3], length[1]) -> [port_arc_length, port_force_over_ei, port_deflection, port_x, port_y, chord_angle, slope_difference]
  *     Model parameters from the endpoint poses, eqs. (8)-(14).  (70 operations)

@@ -1,13 +1,13 @@
 /* GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`.
- * Source hash (sha256 of the derive/ sources): ac5b6776b490749fd7601f63155268d95c543311040b896f97f46239cf3a7edc
  * Written by derive/simd.py (SymPy 1.14.0): the paper's pipeline, eqs. (8)-(14)
  * then J_i of eq. (5), as structure-of-arrays loops for -O3 -ffast-math -fopenmp
- * -march=native, linked with -lmvec (glibc's vector math).
+ * (with -mavx2 -mfma or -mavx512f ... per CPU variant), linked with -lmvec (glibc's
+ * vector math).
  * flexjac_batch_flexion_jacobian: 97 floating-point operations per configuration
  *   (23 add, 4 div, 67 mul, 1 sqrt, 2 tan), plus the status; 106 with the estimate (flexjac_batch_flexion_jacobian_info).
  *   Divisions shared (derive/simd.py, share_divisions): the rewritten program agrees with
  *   the expressions to 7.7e-16 (float64, relative).
- * Identities applied (checked in 40-digit arithmetic, max relative difference 3.1e-41):
+ * Identities applied (checked in 40-digit arithmetic, max relative difference 3.0e-38):
  *   tan(theta - atan2(Y, X)) = (X tan(theta) - Y) / (X + Y tan(theta))
  *   sin/cos(sum of atan, atan2 terms) expanded by the addition theorems (sin(atan2(Y, X)) = Y/sqrt(X^2 + Y^2), cos(atan(u)) = 1/sqrt(1 + u^2), ...)
  * status: 0 flexion (J valid); 4 straight shaft, 5 port outside (0, L), 6 J not
@@ -16,22 +16,14 @@
  *   checked scalar path returns exactly that path's codes.
  */
 #include <math.h>
-#include <stdint.h>
-#include <string.h>
 
 #include "flexjac_batch.h"
 
-#if !defined(__FAST_MATH__) || !defined(_OPENMP)
-/* Still correct, but glibc declares its vector math only with both defined. */
+#if defined(__GNUC__) && !defined(_OPENMP)
+/* Without -fopenmp the loops are still correct, but glibc declares its vector math
+ * only with __FAST_MATH__ and _OPENMP both defined, so they stay scalar. */
+#pragma GCC diagnostic ignored "-Wunknown-pragmas"
 #endif
-
-/* x is neither Inf nor NaN: an integer test of the exponent, which -ffast-math
- * (that assumes finite values) cannot fold away as it may fold isfinite(). */
-static inline int fj_finite(double x) {
-    uint64_t u;
-    memcpy(&u, &x, sizeof u);
-    return (u & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL;
-}
 
 /* J_i row-major and a status code per configuration */
 void flexjac_batch_flexion_jacobian(long n, const double *restrict xw, const double *restrict yw, const double *restrict thw, const double *restrict xt, const double *restrict yt, const double *restrict tht,
@@ -115,10 +107,8 @@ void flexjac_batch_flexion_jacobian(long n, const double *restrict xw, const dou
         const double sd = g_sd, a = g_a, s0 = g_s0, sL = g_sL;
         const double grow = (1.0 + s0*s0 + sL*sL)*(1.0 + fabs(theta_w) + fabs(theta_t));
         const double m_sd = 1e-12*grow, m_a = 1e-12*(L + fabs(a))*grow;
-        int st = FLEXJAC_BATCH_FLEXION;
-        st = (rg & fj_finite(v_j11) & (fabs(v_j11) < 100000000.0) & fj_finite(v_j12) & (fabs(v_j12) < 100000000.0) & fj_finite(v_j21) & (fabs(v_j21) < 100000000.0) & fj_finite(v_j22) & (fabs(v_j22) < 100000000.0)) ? st : FLEXJAC_BATCH_NO_PORT_NONFINITE;
-        st = (fj_finite(a) & fj_finite(m_a) & (a*fabs(sd) > m_a) & ((L - a)*fabs(sd) > m_a)) ? st : FLEXJAC_BATCH_NO_PORT_OUTSIDE;
-        st = (fj_finite(sd) & fj_finite(m_sd) & (fabs(sd) > bending_tol + m_sd)) ? st : FLEXJAC_BATCH_NO_PORT_STRAIGHT;
+        const int j_ok = rg & flexjac_is_finite(v_j11) & (fabs(v_j11) < 100000000.0) & flexjac_is_finite(v_j12) & (fabs(v_j12) < 100000000.0) & flexjac_is_finite(v_j21) & (fabs(v_j21) < 100000000.0) & flexjac_is_finite(v_j22) & (fabs(v_j22) < 100000000.0);
+        const int st = flexjac_path_code(flexjac_bend_status(sd, a, L, j_ok, bending_tol, m_sd, m_a), 0, 0, 0);
         status[i] = st;
     }
 }
@@ -227,10 +217,8 @@ void flexjac_batch_flexion_jacobian_info(long n, const double *restrict xw, cons
         const double sd = g_sd, a = g_a, s0 = g_s0, sL = g_sL;
         const double grow = (1.0 + s0*s0 + sL*sL)*(1.0 + fabs(theta_w) + fabs(theta_t));
         const double m_sd = 1e-12*grow, m_a = 1e-12*(L + fabs(a))*grow;
-        int st = FLEXJAC_BATCH_FLEXION;
-        st = (rg & fj_finite(v_j11) & (fabs(v_j11) < 100000000.0) & fj_finite(v_j12) & (fabs(v_j12) < 100000000.0) & fj_finite(v_j21) & (fabs(v_j21) < 100000000.0) & fj_finite(v_j22) & (fabs(v_j22) < 100000000.0)) ? st : FLEXJAC_BATCH_NO_PORT_NONFINITE;
-        st = (fj_finite(a) & fj_finite(m_a) & (a*fabs(sd) > m_a) & ((L - a)*fabs(sd) > m_a)) ? st : FLEXJAC_BATCH_NO_PORT_OUTSIDE;
-        st = (fj_finite(sd) & fj_finite(m_sd) & (fabs(sd) > bending_tol + m_sd)) ? st : FLEXJAC_BATCH_NO_PORT_STRAIGHT;
+        const int j_ok = rg & flexjac_is_finite(v_j11) & (fabs(v_j11) < 100000000.0) & flexjac_is_finite(v_j12) & (fabs(v_j12) < 100000000.0) & flexjac_is_finite(v_j21) & (fabs(v_j21) < 100000000.0) & flexjac_is_finite(v_j22) & (fabs(v_j22) < 100000000.0);
+        const int st = flexjac_path_code(flexjac_bend_status(sd, a, L, j_ok, bending_tol, m_sd, m_a), 0, 0, 0);
         status[i] = st;
     }
 }
@@ -295,9 +283,7 @@ int flexjac_batch_flexion_jacobian_one(const double *restrict wrist, const doubl
     const double sd = g_sd, a = g_a, s0 = g_s0, sL = g_sL;
     const double grow = (1.0 + s0*s0 + sL*sL)*(1.0 + fabs(theta_w) + fabs(theta_t));
     const double m_sd = 1e-12*grow, m_a = 1e-12*(L + fabs(a))*grow;
-    int st = FLEXJAC_BATCH_FLEXION;
-    st = (rg & fj_finite(v_j11) & (fabs(v_j11) < 100000000.0) & fj_finite(v_j12) & (fabs(v_j12) < 100000000.0) & fj_finite(v_j21) & (fabs(v_j21) < 100000000.0) & fj_finite(v_j22) & (fabs(v_j22) < 100000000.0)) ? st : FLEXJAC_BATCH_NO_PORT_NONFINITE;
-    st = (fj_finite(a) & fj_finite(m_a) & (a*fabs(sd) > m_a) & ((L - a)*fabs(sd) > m_a)) ? st : FLEXJAC_BATCH_NO_PORT_OUTSIDE;
-    st = (fj_finite(sd) & fj_finite(m_sd) & (fabs(sd) > bending_tol + m_sd)) ? st : FLEXJAC_BATCH_NO_PORT_STRAIGHT;
+    const int j_ok = rg & flexjac_is_finite(v_j11) & (fabs(v_j11) < 100000000.0) & flexjac_is_finite(v_j12) & (fabs(v_j12) < 100000000.0) & flexjac_is_finite(v_j21) & (fabs(v_j21) < 100000000.0) & flexjac_is_finite(v_j22) & (fabs(v_j22) < 100000000.0);
+    const int st = flexjac_path_code(flexjac_bend_status(sd, a, L, j_ok, bending_tol, m_sd, m_a), 0, 0, 0);
     return st;
 }

@@ -1,0 +1,107 @@
+"""Build the compiled core with the package, so that an installed wheel needs no compiler.
+
+Two extensions over the paper's generated artifact (generated/paper/c, shipped as package data
+of ``flexjac.artifacts``):
+
+- ``flexjac._core``: the scalar binding (src/flexjac/csrc/flexjac_ext.c) over CasADi's C of
+  every function of the model; plain -O3, no fast-math.
+- ``flexjac._batch``: the SIMD loop (generated/paper/c/flexjac_batch.c) and its binding.  The
+  loop is compiled once per CPU level, the way numpy dispatches its kernels: x86-64 baseline,
+  AVX2 + FMA, and AVX-512 (each with -O3 -ffast-math -fopenmp and glibc's vector math,
+  libmvec), its symbols suffixed per variant; the binding, compiled without -ffast-math,
+  picks the best variant the CPU supports when it loads.  The binding is linked without
+  -ffast-math so that gcc's crtfastmath.o (flush-denormals-to-zero for the whole process)
+  is not linked in.  It is optional: where it does not build (no libmvec, another
+  architecture) batches use the scalar path.
+
+Why setuptools and not meson-python / scikit-build-core: two C extensions with one source
+compiled three times is a few lines of ``build_ext``; the project already builds with
+setuptools, and neither alternative would remove a dependency.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import platform
+import sys
+from pathlib import Path
+
+from setuptools import Extension, find_packages, setup
+from setuptools.command.build_ext import build_ext
+
+ROOT = Path(__file__).resolve().parent
+PAPER_C = Path("generated") / "paper" / "c"
+CORE_FLAGS = ["-O3", "-fno-strict-aliasing", "-Wno-unused-parameter", "-Wno-unused-function",
+              "-Wno-unused-variable"]
+KERNEL_FLAGS = ["-O3", "-ffast-math", "-fopenmp", "-fPIC"]
+#: (variant, extra flags): each one a copy of the loop for one CPU level.
+X86_VARIANTS = (
+    ("baseline", []),
+    ("avx2", ["-mavx2", "-mfma"]),
+    ("avx512", ["-mavx512f", "-mavx512dq", "-mavx512vl", "-mavx512bw", "-mavx2", "-mfma",
+                "-mprefer-vector-width=512"]),
+)
+KERNEL_SYMBOLS = ("flexjac_batch_flexion_jacobian", "flexjac_batch_flexion_jacobian_info",
+                  "flexjac_batch_flexion_jacobian_one")
+
+
+def _variants() -> tuple:
+    if platform.machine().lower() in ("x86_64", "amd64") and sys.platform.startswith("linux"):
+        return X86_VARIANTS
+    return (("baseline", []),)
+
+
+def _sha256(rel: Path) -> str:
+    return hashlib.sha256((ROOT / rel).read_bytes()).hexdigest()
+
+
+class BuildExt(build_ext):
+    """numpy's include folder at build time, and the per-CPU copies of the SIMD loop."""
+
+    def finalize_options(self):
+        super().finalize_options()
+        import numpy
+
+        for ext in self.extensions:
+            ext.include_dirs.append(numpy.get_include())
+
+    def build_extension(self, ext):
+        if ext.name == "flexjac._batch":
+            objects = []
+            for variant, flags in _variants():
+                macros = [(s, f"{s}__{variant}") for s in KERNEL_SYMBOLS]
+                objects += self.compiler.compile(
+                    [str(PAPER_C / "flexjac_batch.c")],
+                    output_dir=str(Path(self.build_temp) / f"kernel_{variant}"),
+                    macros=macros, include_dirs=[str(PAPER_C)],
+                    extra_postargs=KERNEL_FLAGS + flags)
+            ext.extra_objects = objects
+            ext.define_macros.append(("FLEXJAC_BATCH_VARIANTS",
+                                      " ".join(f"X({v})" for v, _ in _variants())))
+        super().build_extension(ext)
+
+
+extensions = [
+    Extension(
+        "flexjac._core", ["src/flexjac/csrc/flexjac_ext.c"], include_dirs=[str(PAPER_C)],
+        define_macros=[("FLEXJAC_MODEL_C", '"flexjac.c"'), ("FLEXJAC_MODEL_H", '"flexjac.h"'),
+                       ("FLEXJAC_PREFIX", "flexjac_"), ("FLEXJAC_MODULE", "_core"),
+                       ("FLEXJAC_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac.c")}"')],
+        extra_compile_args=CORE_FLAGS, libraries=["m"]),
+    Extension(
+        "flexjac._batch", ["src/flexjac/csrc/flexjac_batch_ext.c"], include_dirs=[str(PAPER_C)],
+        define_macros=[("FLEXJAC_BATCH_MODULE", "_batch"),
+                       ("FLEXJAC_BATCH_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac_batch.c")}"'),
+                       ("FLEXJAC_BATCH_FLAGS", '"' + " ".join(KERNEL_FLAGS) + ' + per-CPU -m flags"')],
+        extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
+]
+
+setup(
+    packages=[*find_packages("src"), "flexjac.artifacts"],
+    package_dir={"": "src", "flexjac.artifacts": "generated"},
+    package_data={"flexjac": ["csrc/*.c", "py.typed"],
+                  "flexjac.artifacts": ["*/manifest.json", "*/*.py", "*/*.json", "*/c/*",
+                                        "*/casadi/*"]},
+    ext_modules=extensions,
+    cmdclass={"build_ext": BuildExt},
+)

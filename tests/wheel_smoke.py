@@ -1,0 +1,131 @@
+"""The package as a user gets it: build the wheel, install it into a fresh venv outside the
+tree, and run it from another folder with no environment variable of ours set.
+
+Checks (issue 8): the README example's numbers, `flexjac info`, `flexjac diagnose` on the
+shipped dataset and `flexjac.load_model` of the model.toml it wrote, all equal to what the
+checkout computes; sympy and derive/ never imported; the CasADi extra absent gives an error
+that names it.  Prints the wheel's size.  Run by `make test` (`make test-wheel`).
+
+    python tests/wheel_smoke.py [--keep DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: Runs inside the fresh venv, in an empty folder; prints one JSON line of results.
+CHILD = r'''
+import json, subprocess, sys
+from pathlib import Path
+import numpy as np
+import flexjac
+
+wrist, tip = np.array([-0.25, 0.0, -0.0131]), np.array([0.105, 0.0039, 0.0428])
+out = {"file": flexjac.__file__}
+out["J"] = flexjac.flexion_jacobian(wrist, tip, 0.355, port_hint=[0.0, 0.0]).tolist()
+est = flexjac.estimate(wrist, tip, 0.355)
+out["estimate"] = [float(est.port_arc_length), float(est.port_force_over_ei), *est.port_position.tolist()]
+fw = flexjac.forward(wrist[:2], est.port_position, 0.355, port_force_over_ei=est.port_force_over_ei)
+out["forward"] = fw.tip_pose.tolist()
+out["step"] = flexjac.controller_step(wrist, tip, [0.11, 0.0], 0.355).tolist()
+out["backend"] = flexjac.paper_model().backend.kind
+data = Path(sys.argv[1])
+info = subprocess.run([sys.executable, "-m", "flexjac.cli", "info"], capture_output=True, text=True)
+out["info_rc"], out["info"] = info.returncode, info.stdout.splitlines()[:1]
+diag = subprocess.run([sys.executable, "-m", "flexjac.cli", "diagnose", str(data / "session.csv"),
+                       "--out", "diag", "--json", "diag/report.json"], capture_output=True, text=True)
+out["diagnose_rc"], out["diagnose_err"] = diag.returncode, diag.stderr[-2000:]
+model = flexjac.load_model("diag/model.toml")
+pred = model.predict(wrist, est.port_position, [0.05, -0.2])
+out["effects"] = model.effects
+out["predict"] = pred.tip_pose.tolist()
+out["sympy_or_derive"] = sorted(m for m in sys.modules if m.split(".")[0] in ("sympy", "derive"))
+try:
+    flexjac.Model(backend="casadi")
+    out["casadi_missing"] = "no error"
+except flexjac.MissingExtraError as exc:
+    out["casadi_missing"] = str(exc)
+print("RESULT " + json.dumps(out))
+'''
+
+
+def run(cmd, **kw):
+    proc = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if proc.returncode != 0:
+        sys.exit(f"wheel-smoke: {' '.join(map(str, cmd))} failed:\n"
+                 f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def reference() -> dict:
+    """The same computations in this (the checkout's) environment."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FLEXJAC_")}
+    with tempfile.TemporaryDirectory() as work:
+        proc = run([sys.executable, "-c", CHILD, str(ROOT / "data")], cwd=work, env=env)
+    return json.loads(proc.stdout.split("RESULT ", 1)[1])
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--keep", type=Path, help="build in this folder and keep it")
+    args = p.parse_args()
+    base = Path(tempfile.mkdtemp(prefix="flexjac-wheel-")) if args.keep is None else args.keep
+    base.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    try:
+        dist = base / "dist"
+        run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
+             "-w", str(dist), str(ROOT)])
+        wheel = next(dist.glob("flexjac-*.whl"))
+        venv = base / "venv"
+        run([sys.executable, "-m", "venv", str(venv)])
+        py = venv / "bin" / "python"
+        run([str(py), "-m", "pip", "install", "--quiet", f"flexjac[diagnose] @ {wheel.as_uri()}"])
+        work = base / "work"
+        work.mkdir(exist_ok=True)
+        data = base / "data"
+        shutil.copytree(ROOT / "data", data, dirs_exist_ok=True)
+        env = {k: v for k, v in os.environ.items()
+               if not k.startswith(("FLEXJAC_", "PYTHON", "VIRTUAL_ENV"))}
+        env["PATH"] = f"{venv / 'bin'}:{env.get('PATH', '')}"
+        got = json.loads(run([str(py), "-c", CHILD, str(data)], cwd=work, env=env).stdout
+                         .split("RESULT ", 1)[1])
+        want = reference()
+        problems = []
+        if not got["file"].startswith(str(venv)):
+            problems.append(f"flexjac imported from {got['file']}, not the fresh venv")
+        for key in ("J", "estimate", "forward", "step", "effects", "predict", "backend"):
+            if got[key] != want[key]:
+                problems.append(f"{key}: wheel {got[key]} != checkout {want[key]}")
+        if got["info_rc"] != 0:
+            problems.append(f"flexjac info exited {got['info_rc']}")
+        if got["diagnose_rc"] != want["diagnose_rc"] or got["diagnose_rc"] not in (0, 1):
+            problems.append(f"flexjac diagnose exited {got['diagnose_rc']}: {got['diagnose_err']}")
+        if got["sympy_or_derive"]:
+            problems.append(f"imported at run time: {got['sympy_or_derive']}")
+        if "flexjac[casadi]" not in got["casadi_missing"]:
+            problems.append(f"without CasADi: {got['casadi_missing']!r}")
+        size = wheel.stat().st_size
+        print(f"wheel-smoke: {wheel.name} ({size / 1e6:.2f} MB) installed in a fresh venv: "
+              f"{got['backend']} backend, diagnose named {sorted(got['effects'])}, "
+              f"{len(problems)} problems, {time.perf_counter() - t0:.0f} s")
+        for line in problems:
+            print(f"wheel-smoke: FAIL {line}")
+        return 1 if problems else 0
+    finally:
+        if args.keep is None:
+            shutil.rmtree(base, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
