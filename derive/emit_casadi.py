@@ -68,6 +68,7 @@ BINARY: dict[str, str] = {
     "FMOD": "ca.fmod({0}, {1})",
     "COPYSIGN": "ca.copysign({0}, {1})",
     "HYPOT": "ca.hypot({0}, {1})",
+    "REMAINDER": "ca.remainder({0}, {1})",
     "LT": "{0} < {1}",
     "LE": "{0} <= {1}",
     "EQ": "{0} == {1}",
@@ -179,6 +180,29 @@ def _body(f: ca.Function, table: dict[int, tuple[str, int, str]], names: dict[in
     lines.append(f"return ca.Function({f.name()!r}, [{', '.join(f'i{i}' for i in range(f.n_in()))}], "
                  f"[{', '.join(results)}], {f.name_in()!r}, {f.name_out()!r})")
     return lines
+
+
+def op_coverage_function(name: str = "emit_all_ops") -> ca.Function:
+    """An SX function using every op of UNARY and BINARY once, in a safe domain.
+
+    Built from the op codes of the running CasADi (not from the public
+    spellings) so that rebuilding it checks each spelling against the op it
+    stands for.  Inputs: x in (0, 1) (every unary op is defined there; ACOSH
+    gets 1 + x) and y in (1, 2).
+    """
+    x, y = ca.SX.sym("x"), ca.SX.sym("y")
+    out = []
+    for op in UNARY:
+        if hasattr(ca, "OP_" + op):
+            out.append(ca.SX.unary(getattr(ca, "OP_" + op), 1 + x if op == "ACOSH" else x))
+    for op in BINARY:
+        if hasattr(ca, "OP_" + op):
+            # a constant exponent, or CasADi makes CONSTPOW a POW (and an integer one a product)
+            second = ca.SX(-1.5) if op == "CONSTPOW" else y
+            out.append(ca.SX.binary(getattr(ca, "OP_" + op), x, second))
+            # y - 1 and x are both in (0, 1): comparisons and min/max go either way
+            out.append(ca.SX.binary(getattr(ca, "OP_" + op), y - 1, x))
+    return ca.Function(name, [x, y], [ca.vertcat(*out)], ["x", "y"], ["out"])
 
 
 def emit(functions: list[ca.Function], stamp: str) -> str:
