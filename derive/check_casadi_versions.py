@@ -133,6 +133,11 @@ def write_bundle(out: Path, n: int = 200, seed: int = 2026) -> list[ca.Function]
     return funcs
 
 
+def _last_line(text: str) -> str:
+    lines = [line for line in text.splitlines() if line.strip()]
+    return lines[-1] if lines else "(no output)"
+
+
 def run_version(version: str, bundle: Path, keep: bool = False) -> dict:
     """Install casadi==version in a throwaway venv and run the child check there."""
     t0 = time.perf_counter()
@@ -143,7 +148,7 @@ def run_version(version: str, bundle: Path, keep: bool = False) -> dict:
                               "--disable-pip-version-check", f"casadi=={version}", "numpy"],
                              capture_output=True, text=True)
         if pip.returncode:
-            return {"version": version, "ok": False, "error": "pip install failed: " + pip.stderr[-500:],
+            return {"version": version, "ok": False, "error": "pip install failed: " + _last_line(pip.stderr),
                     "seconds": time.perf_counter() - t0}
         t1 = time.perf_counter()
         result_path = venv / "result.json"
@@ -151,11 +156,11 @@ def run_version(version: str, bundle: Path, keep: bool = False) -> dict:
                                 str(SERIALIZED), str(result_path)], capture_output=True, text=True,
                                cwd=venv)
         if not result_path.exists():
-            return {"version": version, "ok": False, "error": "child crashed: " + child.stderr[-800:],
+            return {"version": version, "ok": False, "error": "child crashed: " + _last_line(child.stderr),
                     "seconds": time.perf_counter() - t0}
         result = json.loads(result_path.read_text())
         gold = json.loads((bundle / "golden.json").read_text())["functions"]
-        result["emitted_ops"] = sum(g["operations"] for g in gold.values())
+        result["emitted_operations"] = {name: g["operations"] for name, g in gold.items()}
         result["install_seconds"] = t1 - t0
         result["check_seconds"] = time.perf_counter() - t1
         result["seconds"] = time.perf_counter() - t0
@@ -168,7 +173,7 @@ def run_version(version: str, bundle: Path, keep: bool = False) -> dict:
 def table(results: list[dict]) -> str:
     """Markdown table of the per-version results."""
     rows = ["| CasADi | emitted source | functions rebuilt | max rel. difference | 3.8.2 `.casadi` "
-            "files load | operations rebuilt (emitted) | venv + install (s) | rebuild + evaluate (s) |",
+            "files load | op count same; total (emitted) | venv + install (s) | rebuild + evaluate (s) |",
             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in results:
         if "functions" not in r:
@@ -177,10 +182,12 @@ def table(results: list[dict]) -> str:
         fs = r["functions"].values()
         built = sum(1 for x in fs if x.get("ok"))
         loads = sum(1 for x in r["serialized"].values() if x == "ok")
+        emitted = r["emitted_operations"]
+        same = sum(1 for name, x in r["functions"].items() if x.get("operations") == emitted[name])
         ops = sum(x.get("operations", 0) for x in fs)
         rows.append(f"| {r['casadi']} | {'pass' if r['ok'] else 'FAIL'} | {built}/{len(r['functions'])} | "
                     f"{r['max_rel_diff']:.3g} | {loads}/{len(r['serialized'])} | "
-                    f"{ops} ({r['emitted_ops']}) | "
+                    f"{same}/{len(emitted)}, {ops} ({sum(emitted.values())}) | "
                     f"{r['install_seconds']:.1f} | {r['check_seconds']:.2f} |")
     return "\n".join(rows)
 
