@@ -41,9 +41,11 @@ def _ops(f: ca.Function) -> list[tuple]:
 
 def test_module_imports_only_casadi_and_defines_build_and_names(functions):
     """Promise: the generated module is self-contained - it imports nothing but casadi (the
-    standard library is allowed), defines NAMES and build(name), and is stamped with the
-    stamp and the operation count of every function."""
+    standard library is allowed), names no op code (those differ between CasADi versions),
+    defines NAMES and build(name), and is stamped with the stamp and the operation count of
+    every function."""
     text = emit(functions, STAMP)
+    assert "OP_" not in text and ".unary(" not in text and ".binary(" not in text
     tree = ast.parse(text)
     imported = {a.name.split(".")[0] for node in ast.walk(tree) if isinstance(node, ast.Import)
                 for a in node.names}
