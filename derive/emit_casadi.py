@@ -19,12 +19,13 @@ import re
 
 import casadi as ca
 
-# Public spelling of each supported op.  Every spelling is one that CasADi
-# 3.6+ simplifies back to the very same op (tests/test_casadi_source.py checks
-# this op by op on the installed CasADi), so the rebuilt graph is the original
-# graph, not merely an equivalent one.  CasADi has no public sq/twice/inv/
-# if_else_zero, hence the operator forms; TWICE is 2 * a, not a + a, because
-# CasADi turns (-u) + (-u) into -(2 * u), a different graph.
+# Public spelling of each supported op.  On CasADi 3.8 every spelling is
+# simplified back to the very same op (tests/test_casadi_source.py checks this
+# op by op), so the rebuilt graph is the original graph, not merely an
+# equivalent one; 3.6 and 3.7 keep 2 * a as a product, the same double
+# (docs/casadi-versions.md).  CasADi has no public sq/twice/inv/if_else_zero,
+# hence the operator forms; TWICE is 2 * a, not a + a, because 3.8 turns
+# (-u) + (-u) into -(2 * u), a different graph.
 UNARY: dict[str, str] = {
     "NEG": "-{0}",
     "SQ": "{0} * {0}",
@@ -183,7 +184,7 @@ def _body(f: ca.Function, table: dict[int, tuple[str, int, str]], names: dict[in
 
 
 def op_coverage_function(name: str = "emit_all_ops") -> ca.Function:
-    """An SX function using every op of UNARY and BINARY once, in a safe domain.
+    """An SX function using every op of UNARY and BINARY at least once, in a safe domain.
 
     Built from the op codes of the running CasADi (not from the public
     spellings) so that rebuilding it checks each spelling against the op it
@@ -221,7 +222,8 @@ def emit(functions: list[ca.Function], stamp: str) -> str:
         seen.add(f.name())
     bodies = [_body(f, table, names) for f in functions]
     width = max((len(f.name()) for f in functions), default=0)
-    out = ['"""' + stamp.replace('"""', "'''"), "",
+    # the stamp goes into a docstring: keep it literal (backslashes) and closed (triple quotes)
+    out = ['"""' + stamp.replace("\\", "\\\\").replace('"""', "'''"), "",
            "Rebuilds CasADi SX functions from source on the installed CasADi (3.6 or newer),",
            "replaying each function's algorithm through public CasADi calls.  Serialized",
            ".casadi files load only on the CasADi that wrote them; this module does not",

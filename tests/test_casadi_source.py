@@ -157,3 +157,12 @@ def test_unsupported_functions_raise_at_emit_time():
         emit([ca.Function("sparse_out", [x], [ca.diag(ca.vertcat(x, x))], ["x"], ["out"])], STAMP)
     with pytest.raises(UnsupportedFunction, match="two functions share"):
         emit([ca.Function("twin", [x], [x]), ca.Function("twin", [x], [2 * x])], STAMP)
+
+
+def test_stamp_is_kept_literally():
+    """Promise: whatever the stamp says (paths with backslashes, quotes) stands at the top of
+    the module as written and cannot break the module."""
+    x = ca.SX.sym("x")
+    stamp = 'GENERATED from C:\\new\\derive - "do not edit" \'\'\' """'
+    tree = ast.parse(emit([ca.Function("f", [x], [x])], stamp))
+    assert ast.get_docstring(tree).splitlines()[0] == stamp.replace('"""', "'''")
