@@ -76,15 +76,21 @@ def test_generated_files_say_do_not_edit_and_count_operations():
     assert "operations)" in (ARTIFACTS["paper"] / "c/flexjac.c").read_text()
 
 
-@pytest.mark.parametrize("backend", ["compiled", "casadi"])
+@pytest.mark.parametrize("backend", ["compiled", "casadi", "casadi-from-source"])
 @pytest.mark.parametrize("artifact", ["paper", "catalogue"])
 def test_every_backend_reproduces_the_golden_vectors(artifact, backend):
     """The golden vectors shipped with each artifact (30-digit SymPy references, or the
     CasADi graph in float64 where a function is built numerically) are reproduced by each
-    backend to 1e-12 relative: checked with numpy alone, as a user's install can."""
+    backend to 1e-12 relative: checked with numpy alone, as a user's install can.
+    "casadi-from-source" is what a user with another CasADi version gets: every function
+    rebuilt from the generated graph source, not loaded from the serialized cache."""
     from flexjac import _backend
 
-    b = _backend.load(ARTIFACTS[artifact], prefer=backend)
+    b = _backend.load(ARTIFACTS[artifact], prefer=backend.split("-")[0])
+    if backend == "casadi-from-source":
+        graphs = _backend._graph_module(b.artifact)
+        for name, f in b.artifact.functions.items():
+            b._casadi[name] = graphs.build(f["symbol"])
     golden = b.artifact.golden()
     assert set(golden) == set(b.artifact.functions)
     for name, g in golden.items():
