@@ -143,9 +143,9 @@ def test_rows_within_rounding_of_a_threshold_are_decided_by_the_scalar_path(mode
 
 def test_errors_are_the_scalar_paths(model, ext):
     W, T, L, kind = _degenerate()
-    with pytest.raises(FlexionError) as fast_err:
+    with pytest.raises(FlexionError, match=r"configuration 1: straight shaft") as fast_err:
         flexjac.flexion_jacobian(W, T, L)
-    with pytest.raises(FlexionError) as scalar_err:
+    with pytest.raises(FlexionError, match=r"configuration 1: straight shaft") as scalar_err:
         model._fast(W, T, L, None, TOL, None, None)
     assert str(fast_err.value) == str(scalar_err.value)
     w = bench_configurations(200, seed=1)
@@ -224,7 +224,7 @@ def test_a_hand_edited_loop_is_refused(tmp_path):
     manifest = json.loads((folder / "manifest.json").read_text())
     src = folder / manifest["batch"]["c_source"]
     src.write_text(src.read_text().replace("status[i] = st;", "status[i] = 0;"))
-    with pytest.raises(StaleBuildError):
+    with pytest.raises(StaleBuildError, match="does not match its manifest hash"):
         B.build(src, manifest["files"][manifest["batch"]["c_source"]])
 
 

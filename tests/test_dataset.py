@@ -177,7 +177,7 @@ def test_bad_cells_are_refused_naming_file_row_and_column(tmp_path, column, cell
     """Empty cells, nan, inf, text and bad split labels are refused with the
     file, the row (header = 1, so the 2nd sample is row 3) and the column."""
     csv_path = write_files(tmp_path, rows=replace_cell(1, column, cell))
-    with pytest.raises(DatasetError) as info:
+    with pytest.raises(DatasetError, match="row 3") as info:
         load_dataset(csv_path)
     message = str(info.value)
     assert str(csv_path) in message and "row 3" in message

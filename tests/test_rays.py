@@ -95,14 +95,17 @@ def test_parallel_rays_are_invalid():
     assert enough.valid and np.isfinite(enough.port_position).all()
 
 
-@pytest.mark.parametrize("points, angles, kw", [
-    (np.zeros((3, 3)), np.zeros(3), {}),
-    (np.zeros((3, 2)), np.zeros(2), {}),
-    (np.array([[0.0, np.nan], [1.0, 0.0]]), np.zeros(2), {}),
-    (np.zeros((3, 2)), np.zeros(3), {"min_rays": 1}),
-    (np.zeros((3, 2)), np.zeros(3), {"parallel_tol": -1.0}),
+@pytest.mark.parametrize("points, angles, kw, names", [
+    (np.zeros((3, 3)), np.zeros(3), {}, r"points: expected shape \(N, 2\)"),
+    (np.zeros((3, 2)), np.zeros(2), {}, r"angles: expected shape \(3,\)"),
+    (np.array([[0.0, np.nan], [1.0, 0.0]]), np.zeros(2), {}, "must be finite"),
+    (np.zeros((3, 2)), np.zeros(3), {"min_rays": 1}, "min_rays must be an integer >= 2"),
+    (np.zeros((3, 2)), np.zeros(3), {"parallel_tol": -1.0}, "parallel_tol must be a finite angle >= 0"),
+    (np.zeros((3, 2)), np.zeros(3), {"parallel_tol": np.nan}, "parallel_tol must be a finite angle >= 0"),
 ])
-def test_malformed_input_raises(points, angles, kw):
-    """Malformed input (shapes, non-finite values, bad options) is a ValueError."""
-    with pytest.raises(ValueError):
+def test_malformed_input_raises_naming_the_argument(points, angles, kw, names):
+    """Malformed input (shapes, non-finite values, bad options: min_rays < 2, a negative or NaN
+    parallel_tol) is a ValueError whose message names the argument at fault (the module's
+    promise), not whatever numpy raises further down."""
+    with pytest.raises(ValueError, match=names):
         port_from_rays(points, angles, **kw)
