@@ -78,6 +78,42 @@ def test_noise_free_lever_controller_has_motion_error():
     assert 1e-4 < bias < 0.02  # wrist rays of a bent shaft miss the port by millimetres
 
 
+@pytest.mark.parametrize("controller", ["flexion", "lever"])
+def test_two_link_arm_steps_solve_eq4_with_J_i_J_r(controller):
+    """Eq. (4) with a non-identity robot: dtheta = (J_i J_r)^-1 (p_desired - p_t), the product
+    in that order (J_i = d p_tip / d p_wrist, J_r = d p_wrist / d theta, world frame; J_r J_i
+    is a different matrix).  Every commanded joint step of a noise-free two-link run is checked
+    against numpy's solve with the arm's exact J_r at that step; the run converges, and each
+    step's error ratio is bounded by the metric written with J_r,
+    ||I - (J_true J_r)(Jhat J_r)^-1|| (J_true: the plant's Jacobian, port and F_p held), which
+    equals the reported ||G_k|| because J_r is known exactly (first order, eqs. 15-16)."""
+    cfg, wrist0, port, c = _start(0.6)
+    arm = TwoLinkArm(base=tuple(wrist0 - [0.1, 0.45]))
+    target = cfg.tip_pose[0, :2] + [4e-3, 4e-3]
+    tr = simulate(wrist0, port, L, target, port_force_over_ei=c, arm=arm, controller=controller,
+                  n_steps=40, converge_tol=1e-10)
+    assert tr.status == "converged", tr.reason
+    assert tr.steps <= (5 if controller == "flexion" else 25)
+    for k in range(tr.steps):
+        j_r = arm.jacobian(tr.joints[k])
+        assert np.abs(j_r - np.eye(2)).max() > 0.1  # J_r is far from the identity
+        fw = flexjac.forward(tr.wrist[k], port, L, port_force_over_ei=c)
+        w_pose, t_pose = np.r_[tr.wrist[k], fw.wrist_angle], fw.tip_pose
+        if controller == "flexion":
+            j_hat = flexjac.flexion_jacobian(w_pose, t_pose, L)
+        else:
+            j_hat = flexjac.lever_jacobian(tr.wrist[k], tr.port_estimate[k], L)
+        step = tr.joints[k + 1] - tr.joints[k]
+        np.testing.assert_allclose(step, np.linalg.solve(j_hat @ j_r, target - t_pose[:2]),
+                                   rtol=1e-7, atol=1e-13)
+        j_true = flexjac.fixed_port_jacobian(tr.wrist[k], port, fw.port_arc_length, L,
+                                             port_force_over_ei=c)
+        g = np.linalg.norm(np.eye(2) - (j_true @ j_r) @ np.linalg.inv(j_hat @ j_r), 2)
+        assert g == pytest.approx(tr.motion_error[k], rel=1e-6, abs=1e-12)
+        if controller == "lever":
+            assert tr.error_ratio[k] <= 1.01 * g + 1e-3
+
+
 def test_metric_below_one_gives_monotone_convergence():
     """Sec. III: ||G|| < 1 means "commanded motions always shrink the length of the
     position error": at r/L = 0.7 with the worst Liberty vertex as a constant sensor bias
