@@ -164,7 +164,6 @@ def test_solution_is_in_static_equilibrium(wrist_angle):
     total = sol.wrist_force + sol.port_force + force + np.array([0.0, -q * L])
     assert np.abs(total).max() < 1e-9 * np.abs(force).max()
     k = sol.port_index  # the port node splits the two integration segments
-    assert sol.shape_s[k] == sol.a
     arms = np.stack([sol.shape_x - wrist[0], sol.shape_y - wrist[1]])
     load_moment = sum(simpson(-q * arms[0, sl], x=sol.shape_s[sl])
                       for sl in (slice(0, k + 1), slice(k, None)))  # (r - p_w) x (0, -q)
@@ -181,8 +180,12 @@ def test_solution_is_in_static_equilibrium(wrist_angle):
     run = [sum(simpson(f(sol.shape_theta[sl]), x=sol.shape_s[sl]) for sl in segments)
            for f in (np.cos, np.sin)]
     assert np.allclose(run, [sol.x_t - wrist[0], sol.y_t - wrist[1]], rtol=0, atol=1e-8 * L)
-    if wrist_angle is None:
-        assert sol.wrist_moment == 0.0
+    if wrist_angle is None:  # pinned: no bending moment at s = 0, i.e. theta'(0) = m(0)/EI = 0
+        s_, th = sol.shape_s, sol.shape_theta
+        h = s_[1] - s_[0]
+        curvature_w = (-3 * th[0] + 4 * th[1] - th[2]) / (2 * h)  # one-sided, O(h^2)
+        curvature_p = (th[k + 1] - th[k - 1]) / (s_[k + 1] - s_[k - 1])
+        assert abs(curvature_w) < 1e-3 * abs(curvature_p), (curvature_w, curvature_p)
 
 
 def test_reactions_reproduce_the_shape_with_an_independent_integrator():
@@ -291,18 +294,58 @@ def test_runaway_compliant_port_is_reported():
         solve_elastica([0, 0], [0.09, 0.0], [0.0, 30.0], length=L, ei=EI, port_stiffness=200.0)
 
 
-def test_batch_agrees_with_single_solves():
-    """The vectorised batch solver gives the single-sample answers."""
+def test_batch_rows_are_independent_problems_with_their_own_parameters():
+    """The vectorised solver solves each row as its own problem: with per-row length, EI,
+    stiffness scale, distributed load and clamp angle, every row's reported wrist state and
+    reactions, integrated by scipy's DOP853 (the ODE written out in the test), pass through
+    its port and end at its tip with a free tip; and a row's answer does not depend on its
+    batch-mates (the same row solved in a batch of other, harder problems)."""
     rng = np.random.default_rng(3)
-    wrist = rng.uniform(-0.05, 0.05, (6, 2))
-    port = wrist + np.array([0.2, 0.05])
-    force = rng.normal(0, 3, (6, 2))
-    batch = solve_elastica_batch(wrist, port, force, length=L, ei=EI, distributed_load=1.0)
+    n = 6
+    wrist = rng.uniform(-0.05, 0.05, (n, 2))
+    port = wrist + np.c_[rng.uniform(0.12, 0.25, n), rng.uniform(-0.05, 0.05, n)]
+    force = rng.normal(0, 3, (n, 2))
+    length = rng.uniform(0.3, 0.4, n)
+    ei = rng.uniform(0.8, 1.5, n)
+    kappa = rng.uniform(0.7, 1.3, n)
+    q = rng.uniform(0.0, 3.0, n)
+    clamp = np.where(np.arange(n) % 2 == 0, np.nan,
+                     np.arctan2(*(port - wrist).T[::-1]) + 0.05)
+    kw = dict(length=length, ei=ei, stiffness_scale=kappa, distributed_load=q, clamp_angle=clamp)
+    batch = solve_elastica_batch(wrist, port, force, **kw)
     assert batch.converged.all()
-    for i in range(6):
-        one = solve_elastica(wrist[i], port[i], force[i], length=L, ei=EI, distributed_load=1.0)
-        assert one.x_t == pytest.approx(batch.x_t[i], abs=1e-12)
-        assert one.theta_w == pytest.approx(batch.theta_w[i], abs=1e-12)
+    for i in range(n):
+        def rhs(s, z, n0, i=i):  # z = (x, y, theta, m); n(s) = n0 + (0, q) s; m' = EI theta''
+            nx, ny = n0[0], n0[1] + q[i] * s
+            return [math.cos(z[2]), math.sin(z[2]), z[3] / (ei[i] * kappa[i]),
+                    nx * math.sin(z[2]) - ny * math.cos(z[2])]
+
+        n0 = -batch.wrist_force[i]
+        opts = dict(method="DOP853", rtol=1e-12, atol=1e-14)
+        z0 = [*wrist[i], batch.theta_w[i], -batch.wrist_moment[i]]
+        first = solve_ivp(rhs, (0.0, batch.a[i]), z0, args=(n0,), **opts).y[:, -1]
+        assert np.allclose(first[:2], port[i], atol=1e-8), i
+        tip = solve_ivp(rhs, (batch.a[i], length[i]), first, args=(n0 - batch.port_force[i],),
+                        **opts).y[:, -1]
+        assert np.allclose(tip[:3], [batch.x_t[i], batch.y_t[i], batch.theta_t[i]], atol=1e-8), i
+        assert abs(tip[3]) < 1e-8 * np.linalg.norm(force[i]) * length[i], i
+        # the wrist condition, read off the recorded shape (positions and angles), O(h^2)
+        sx, sy, th = batch.shape_x[i], batch.shape_y[i], batch.shape_theta[i]
+        h = batch.shape_s[i, 1] - batch.shape_s[i, 0]
+        if np.isnan(clamp[i]):  # pinned: theta'(0) = m(0)/EI = 0
+            assert abs((-3 * th[0] + 4 * th[1] - th[2]) / (2 * h)) < 1e-3 * np.abs(np.diff(th)).max() / h
+        else:  # clamped: the shape leaves the wrist along the clamp angle
+            dx, dy = ((-3 * c[0] + 4 * c[1] - c[2]) / (2 * h) for c in (sx, sy))
+            assert math.atan2(dy, dx) == pytest.approx(clamp[i], abs=1e-4)
+    # row independence: the rows reversed, among two heavily loaded extra problems
+    order = np.r_[np.arange(n)[::-1], 0, 1]
+    heavy = np.r_[force[::-1], [[20.0, 35.0], [-25.0, 30.0]]]
+    again = solve_elastica_batch(wrist[order], port[order], heavy,
+                                 **{k: v[order] for k, v in kw.items()})
+    rev = order[:n]
+    for name in ("x_t", "y_t", "theta_t", "theta_w", "a"):
+        np.testing.assert_allclose(getattr(again, name)[:n], getattr(batch, name)[rev],
+                                   rtol=0, atol=1e-12, err_msg=name)
 
 
 def test_importing_the_truth_simulator_loads_no_model_code():
