@@ -109,8 +109,20 @@ def test_degenerate_rows_get_the_scalar_paths_codes(model, ext):
     assert max_rel_error(J[ok], Js[ok]) < 1e-9
 
 
+def lever_eq17(wrist_xy, port, length):
+    """Eq. (17) in (5) written out, per row: I - (L/d)(I - u u^T), u = (p_p - p_w)/d;
+    J = d p_tip / d p_wrist, world frame, rows (x_t, y_t), columns (x_w, y_w)."""
+    d = np.broadcast_to(port, wrist_xy.shape) - wrist_xy
+    r = np.hypot(*d.T)
+    u = d / r[:, None]
+    P = np.eye(2)[None] - u[:, :, None] * u[:, None, :]
+    return np.eye(2)[None] - (length / r)[:, None, None] * P
+
+
 def test_public_api_returns_the_scalar_paths_answer(model, ext):
-    """Through flexion_jacobian the flagged rows are the scalar path's (exactly), the others agree."""
+    """Through flexion_jacobian the path codes are the scalar path's, the bent rows agree with it
+    (1e-9), and the flagged rows are what the documented fallback says, computed here: eq. (17)
+    about the row's port_hint, or NaN without one."""
     W, T, L, kind = _degenerate()
     hint = np.ascontiguousarray(W[:, :2] + 0.5 * (T[:, :2] - W[:, :2]))
     for h in (None, hint, hint[0].copy()):
@@ -118,12 +130,19 @@ def test_public_api_returns_the_scalar_paths_answer(model, ext):
         J, info = flexjac.flexion_jacobian(W, T, L, port_hint=h, return_info=True)
         assert np.array_equal(info.path_code, cs)
         bad = cs != R.FLEXION
-        assert np.array_equal(J[bad], Js[bad], equal_nan=True)
+        assert bad.sum() == 3 * len(W) // 4
+        if h is None:
+            assert np.isnan(J[bad]).all()
+        else:
+            expected = lever_eq17(W[:, :2], h, L)
+            np.testing.assert_allclose(J[bad], expected[bad], rtol=1e-12, atol=1e-14)
         assert max_rel_error(J[~bad], Js[~bad]) < 1e-9
         assert np.allclose(info.estimate.port_arc_length[~bad], es[~bad, 0], rtol=1e-9)
     J = flexjac.flexion_jacobian(W, T, L, port_hint=hint)  # no return_info: the fast dispatch
     Js, cs, _ = scalar(model, W, T, L, hint)
-    assert np.array_equal(J[cs != 0], Js[cs != 0]) and max_rel_error(J, Js) < 1e-9
+    bad = cs != R.FLEXION
+    np.testing.assert_allclose(J[bad], lever_eq17(W[:, :2], hint, L)[bad], rtol=1e-12, atol=1e-14)
+    assert max_rel_error(J, Js) < 1e-9
 
 
 def test_rows_within_rounding_of_a_threshold_are_decided_by_the_scalar_path(model, ext):

@@ -42,7 +42,17 @@ def test_tiny_bench_runs_and_every_answer_is_checked(tiny_run):
         assert m["median_ns"] > 0 and m["p99_ns"] >= m["median_ns"] * 0.999, name
     assert res["config"]["reference_float64_vs_30_digits"] < 1e-11
     assert len(res["targets"]) == len(report.TARGETS)
-    assert all(t["pass"] in (True, False) for t in res["targets"])
+    for t in res["targets"]:  # each verdict is its value against its bound (docs/performance.md)
+        m = res["methods"][t["method"]]
+        if t["quantity"].startswith("ratio:"):  # a ratio is the baseline's median over the method's
+            base = t["quantity"].split(":", 1)[1]
+            value = res["methods"][base]["median_ns"] / m["median_ns"]
+        else:
+            value = m[t["quantity"]]
+        assert t["value"] == pytest.approx(value, rel=1e-12), t
+        op, bound = t["target"].split()
+        assert t["pass"] is (value <= float(bound) if op == "<=" else value >= float(bound)), t
+        assert t["margin"] == pytest.approx(float(bound) / value if op == "<=" else value / float(bound))
     for key in ("cpu", "cores", "affinity"):
         assert key in res["machine"]
     assert len(res["machine"]["affinity"]) == 1  # pinned to one core

@@ -117,7 +117,9 @@ def test_loading_never_modifies_the_input_files(tmp_path):
 def test_blank_lines_are_skipped_and_rows_are_line_numbers(tmp_path):
     """Blank lines are skipped; an error below them names the file line."""
     rows = [ROWS[0], "", ROWS[1], "oops," + ROWS[2][3:]]
-    load_dataset(write_files(tmp_path, rows=rows[:3]))
+    ds = load_dataset(write_files(tmp_path, rows=rows[:3]))
+    assert ds.n_samples == 2  # the blank line is no sample, and the rows after it are read
+    assert list(ds.x_w) == [0.0, 0.01] and list(ds.fy_t) == [1.0, 0.5]
     rows[3] = replace_cell(2, "y_t", "abc")[2]
     with pytest.raises(DatasetError, match=r"row 5, column 'y_t'"):
         load_dataset(write_files(tmp_path, rows=rows))

@@ -66,9 +66,15 @@ def test_cli_writes_report_model_and_plots(cli_run):
     assert RMS_KEYS <= set(rep["noise_floor"])
     assert len(rep["threshold"]) == len(rep["steps"])
     assert rep["noise"]["estimated"] is False and rep["split"]["n_test"] == 45
-    corr = rep["residual_correlations"]["before"]
-    assert set(corr["spearman"]) == {"insertion_depth_m", "tip_force_n", "shaft_angle_rad", "sample_order"}
-    assert corr["follows"]["variable"] in corr["spearman"]
+    before, after = (rep["residual_correlations"][k] for k in ("before", "after"))
+    for corr in (before, after):  # "follows" is the table's largest |rho|
+        table = corr["spearman"]
+        top = max(((v, q) for v in table for q in table[v]), key=lambda vq: abs(table[vq[0]][vq[1]]))
+        assert (corr["follows"]["variable"], corr["follows"]["quantity"]) == top
+        assert corr["follows"]["rho"] == table[top[0]][top[1]]
+    # the missing load leaves structure the named effect removes
+    assert abs(before["follows"]["rho"]) > 0.3 and before["follows"]["p_value"] < 1e-3
+    assert abs(after["follows"]["rho"]) < 0.5 * abs(before["follows"]["rho"])
     spec = load_toml(out / "model.toml")
     assert spec.effects == pytest.approx(rep["fitted_values"])
     for name in ("residuals_before.png", "residuals_after.png", "gap.png"):

@@ -68,22 +68,48 @@ def test_straight_shaft_without_hint_raises_or_flags():
     assert np.isnan(J).all() and not info.valid and info.path == "invalid"
 
 
+def lever_eq17(wrist_xy, port):
+    """Eq. (17) in (5) written out: I - (L/d)(I - u u^T), u = (p_p - p_w)/d."""
+    d = np.asarray(port, float) - np.asarray(wrist_xy, float)
+    u = d / np.hypot(*d)
+    return np.eye(2) - (L / np.hypot(*d)) * (np.eye(2) - np.outer(u, u))
+
+
+def fd_fixed_port(wrist_xy, port, port_force_over_ei, h=1e-7):
+    """d p_tip / d p_wrist by central differences of the model (eq. 18) with the port and
+    F_p/EI held (Sec. II.B); world frame, rows (x_t, y_t), columns (x_w, y_w)."""
+    def tip(w):
+        return flexjac.forward(w, port, L, port_force_over_ei=port_force_over_ei).tip_pose[:2]
+    return np.column_stack([(tip(wrist_xy + h * e) - tip(wrist_xy - h * e)) / (2 * h)
+                            for e in np.eye(2)])
+
+
 def test_batch_mixes_paths_per_configuration():
-    """A batch holding bent and straight shafts takes each row's own path."""
-    rows = [configuration(c) for c in (2.0, 0.0, 1e-3)]
+    """A batch holding bent shafts (both bending signs) and a straight one takes each row's own
+    path: the bent rows are the finite-difference Jacobian of the model with the port and F_p
+    held (noise-free poses locate the true port), the straight row is eq. (17) about the hint."""
+    bendings = (2.0, 0.0, -1.5, 1e-3)
+    rows = [configuration(c) for c in bendings]
     wrist = np.array([r[0] for r in rows])
     tip = np.array([r[1] for r in rows])
     port = rows[0][2]
-    J, info = flexjac.flexion_jacobian(wrist, tip, L, port_hint=port, return_info=True)
-    assert list(info.path) == ["flexion", "port_hint", "flexion"]
-    assert J.shape == (3, 2, 2) and np.isfinite(J).all()
+    hint = port + [0.004, -0.003]  # not the true port: the straight row must pivot about it
+    J, info = flexjac.flexion_jacobian(wrist, tip, L, port_hint=hint, return_info=True)
+    assert list(info.path) == ["flexion", "port_hint", "flexion", "flexion"]
+    for i, c in enumerate(bendings):
+        if c == 0.0:
+            np.testing.assert_allclose(J[i], lever_eq17(wrist[i, :2], hint), rtol=1e-12, atol=1e-14)
+        else:
+            np.testing.assert_allclose(J[i], fd_fixed_port(wrist[i, :2], port, c), rtol=0, atol=1e-6)
+    assert np.abs(J[0] - J[2]).max() > 1e-3  # the bending's sign matters
 
 
 def test_port_estimate_outside_shaft_falls_back_to_hint():
-    """Noise can put the eq. (12) port outside (0, L): then the hint is used."""
+    """Noise can put the eq. (12) port outside (0, L): then J is eq. (17) about the hint."""
     wrist, tip = np.array([0, 0, 0.0]), np.array([L, 0, 0.01])  # eq. (12): a = 2L
-    J, info = flexjac.flexion_jacobian(wrist, tip, L, port_hint=[0.2, 0.0], return_info=True)
+    J, info = flexjac.flexion_jacobian(wrist, tip, L, port_hint=[0.2, 0.01], return_info=True)
     assert info.path == "port_hint" and "outside" in info.reason
+    np.testing.assert_allclose(J, lever_eq17(wrist[:2], [0.2, 0.01]), rtol=1e-12, atol=1e-14)
     with pytest.raises(flexjac.FlexionError, match="outside"):
         flexjac.flexion_jacobian(wrist, tip, L)
 

@@ -16,12 +16,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import bent_configurations
 
 import flexjac
 from flexjac.control import TwoLinkArm
 from flexjac.model import Model
-
-from conftest import bent_configurations
 
 L = 0.355
 

@@ -25,6 +25,7 @@ from flexjac.reproduce import studies as S
 from flexjac.reproduce.geometry import (
     configurations_at_depths,
     rotate_about_port,
+    true_flexion_jacobian,
 )
 from flexjac.reproduce.noise import (
     LIBERTY,
@@ -254,8 +255,21 @@ def test_run_reproduction_writes_every_figure(tmp_path):
     assert (lib["position_noise_over_length"], lib["angle_noise_rad"]) == (0.0021, 0.0026)
     assert lib["worst_case"] == "vertices"
     assert all(len(b) == 2 and b[0] < b[1] for b in lib["convergent_bands"])
-    for key in ("min_r_over_length", "min_motion_error"):
-        assert isinstance(lib[key], float)
+    # the reported minimum is the worst case over the 64 noise-box vertices, recomputed here
+    # from perturbed poses (J_hat) and the model's fixed-port Jacobian (J_true), ||I - J Jhat^-1||
+    def vertex_worst(r_over_length):
+        cfg = configurations_at_depths([r_over_length])
+        hw = LIBERTY.half_widths(cfg.length)
+        j_true = true_flexion_jacobian(cfg)[0]
+        U = box_vertices()
+        W, T = cfg.wrist_pose[0] + U[:, :3] * hw[:3], cfg.tip_pose[0] + U[:, 3:] * hw[3:]
+        J_hat = flexjac.flexion_jacobian(W, T, cfg.length)
+        return max(np.linalg.norm(np.eye(2) - j_true @ np.linalg.inv(J), 2) for J in J_hat)
+
+    xm, vm = lib["min_r_over_length"], lib["min_motion_error"]
+    assert vertex_worst(xm) == pytest.approx(vm, rel=1e-3)  # the grid minimum is interpolated
+    assert vm < 1 and any(lo < xm < hi for lo, hi in lib["convergent_bands"])
+    assert min(vertex_worst(xm - 0.03), vertex_worst(xm + 0.03)) > vm  # a minimum over depth
     for key in ("ei_n_m2", "deflection_m", "youngs_modulus_pa"):
         assert j["cantilever"][key] > 0
     assert j["closed_loop"]["bias_runs_agree_with_metric"] is True
