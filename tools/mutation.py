@@ -1,0 +1,329 @@
+"""flexjac's own mutation check (`make mutation`): does the suite catch plausible bugs?
+
+Each mutation below is one plausible bug (sign flip, index shift, dropped term, swapped
+product, off-by-one, wrong comparison) at an exact piece of source text.  For each one:
+the worktree is copied to a scratch folder (the worktree's files are never modified), the
+old text is replaced there by the new one, the listed tests run in the scratch copy with it
+first on the import path (PYTHONPATH=scratch/src:scratch, which wins over the venv's editable
+install), and the copy is discarded.  A mutation is *killed* when its tests fail, *survives*
+when they pass, and is an ERROR when its old text is not found exactly once (the tree moved
+under it: reported and counted apart, never skipped silently).
+
+Mutations of derive/ change the generated code, so there the check is derive's own: the
+scratch copy is re-derived (`python -m derive --out scratch/generated`, which runs every
+symbolic check and raises on a failed one), and then the listed numeric tests run against
+the re-derived, re-compiled model (finite differences, inversion round trips).  Mutations of
+the C binding compile into a scratch cache ($FLEXJAC_CACHE_DIR) so that the user's cache is
+untouched.
+
+    .venv/bin/python tools/mutation.py [--only ID ...] [--list] [--json PATH] [--keep]
+
+Prints the score (killed / applied) and the survivors; writes a JSON report (default
+out/mutation.json).  Exit status 0 when nothing survived and nothing errored, else 1.
+Too slow for CI (about 10-15 minutes on 2 cores).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+IGNORE = shutil.ignore_patterns(".venv", ".git", "out", "__pycache__", "*.egg-info", "build",
+                                ".pytest_cache", ".ruff_cache", "bench")
+TIMEOUT_S = 600
+
+
+@dataclass(frozen=True)
+class Mutation:
+    id: str
+    file: str
+    old: str
+    new: str
+    tests: tuple[str, ...]
+    description: str
+
+
+M = Mutation
+DERIVE_NUMERIC = ("tests/test_jacobian.py", "tests/test_inversion.py", "tests/test_limits.py",
+                  "tests/test_appendix.py")
+RUNTIME = ("tests/test_runtime.py", "tests/test_jacobian.py", "tests/test_limits.py",
+           "tests/test_per_row_inputs.py")
+CONTROL = ("tests/test_control.py",)
+DIAG = ("tests/test_diagnose_residuals.py", "tests/test_diagnose_effects.py")
+TRUTH = ("tests/test_truth_elastica.py",)
+DATASET = ("tests/test_dataset.py",)
+
+MUTATIONS: tuple[Mutation, ...] = (
+    # ---- derive/: the symbolic model (checked by derive itself, then numerically)
+    M("beam-eq1-sign", "derive/beam.py",
+      "return -c / 6 * (L * b * x * (1 - b**2 / L**2 - x**2 / L**2) + macaulay(x - a, 3))",
+      "return -c / 6 * (L * b * x * (1 - b**2 / L**2 + x**2 / L**2) + macaulay(x - a, 3))",
+      DERIVE_NUMERIC, "eq. (1): sign of the x^2/L^2 term flipped"),
+    M("beam-eq10-power", "derive/beam.py",
+      "return -c * a**2 * (a - L) ** 2 / (3 * L)  # eq. (10)",
+      "return -c * a**2 * (a - L) ** 2 / (6 * L)  # eq. (10)",
+      DERIVE_NUMERIC, "eq. (10): port deflection halved (3L -> 6L)"),
+    M("beam-tip-slope-term", "derive/beam.py",
+      "return -c / 6 * (L * b * (1 - b**2 / L**2 - 3) + 3 * b**2)  # eq. (2), x_m = L",
+      "return -c / 6 * (L * b * (1 - b**2 / L**2 - 3) + 2 * b**2)  # eq. (2), x_m = L",
+      DERIVE_NUMERIC, "tip slope: bracket term 3 b^2 -> 2 b^2"),
+    M("beam-moment-balance", "derive/beam.py",
+      "return tip_force_over_ei * L / a", "return tip_force_over_ei * a / L",
+      DERIVE_NUMERIC, "F_t L = F_p a inverted (F_p = F_t a / L)"),
+    M("inversion-eq12", "derive/inversion.py",
+      "return L * (2 * sL + s0) / (sL - s0)  # eq. (12)",
+      "return L * (2 * sL + s0) / (sL + s0)  # eq. (12)",
+      DERIVE_NUMERIC, "eq. (12): denominator sign flipped"),
+    M("inversion-eq11", "derive/inversion.py",
+      "return 2 * (s0 - sL) / (a * (a - L))  # eq. (11), divided by EI",
+      "return 2 * (sL - s0) / (a * (a - L))  # eq. (11), divided by EI",
+      DERIVE_NUMERIC, "eq. (11): slope difference reversed (force sign)"),
+    M("inversion-eq8-y", "derive/inversion.py",
+      "py = sp.sin(phi) * a + sp.cos(phi) * y_a + y_w  # eq. (8)",
+      "py = sp.sin(phi) * a - sp.cos(phi) * y_a + y_w  # eq. (8)",
+      DERIVE_NUMERIC, "eq. (8): port y with the deflection's sign flipped"),
+    M("inversion-eq14-angle", "derive/inversion.py",
+      "sL = sp.tan(theta_t - phi)  # eq. (14)", "sL = sp.tan(theta_t + phi)  # eq. (14)",
+      DERIVE_NUMERIC, "eq. (14): tip slope relative to the chord with the wrong sign"),
+    M("jacobian-eq7", "derive/jacobian.py",
+      "phi = sp.atan2(dy, dx) - sp.atan2(y_a, a_of_w)  # eq. (7)",
+      "phi = sp.atan2(dy, dx) + sp.atan2(y_a, a_of_w)  # eq. (7)",
+      DERIVE_NUMERIC, "eq. (7) in the flexion Jacobian: deflection angle added, not subtracted"),
+    M("jacobian-implicit", "derive/jacobian.py",
+      "da_dd = (-sp.diff(G, dd) / sp.diff(G, a)).subs(dd, dist)",
+      "da_dd = (sp.diff(G, dd) / sp.diff(G, a)).subs(dd, dist)",
+      DERIVE_NUMERIC, "implicit derivative da/dd of eq. (18) with the sign dropped"),
+    M("jacobian-lever-eq17", "derive/jacobian.py",
+      "tip = sp.Matrix([x_w + L * dx / dist, y_w + L * dy / dist])  # eq. (17)",
+      "tip = sp.Matrix([x_w + L * dx / dist, y_w + L * dx / dist])  # eq. (17)",
+      DERIVE_NUMERIC, "lever eq. (17): y component uses dx (index shift)"),
+    M("jacobian-metric-q", "derive/jacobian.py",
+      "q = sp.sqrt((G[0, 0] - G[1, 1]) ** 2 + (G[0, 1] + G[1, 0]) ** 2)",
+      "q = sp.sqrt((G[0, 0] - G[1, 1]) ** 2 + (G[0, 1] - G[1, 0]) ** 2)",
+      DERIVE_NUMERIC + ("tests/test_control.py",), "eq. (16): 2x2 singular value with a swapped sign"),
+    M("forward-eq18", "derive/forward.py",
+      "return a**2 + y_a**2 - d2  # eq. (18)", "return a**2 - y_a**2 - d2  # eq. (18)",
+      DERIVE_NUMERIC, "eq. (18): a^2 - y^2 instead of a^2 + y^2"),
+    M("forward-wrist-angle", "derive/forward.py",
+      "wrist_angle = phi + sp.atan(beam.wrist_slope(a, c_port, L))  # eq. (13)",
+      "wrist_angle = phi - sp.atan(beam.wrist_slope(a, c_port, L))  # eq. (13)",
+      DERIVE_NUMERIC, "eq. (13) solved for theta_w with the slope's sign flipped"),
+    M("effects-udl", "derive/effects.py",
+      "return w * x * (L**3 - 2 * L * x**2 + x**3) / 24",
+      "return w * x * (L**3 - 2 * L * x**2 + x**3) / 12",
+      ("tests/test_effects_model.py",), "uniform-load deflection doubled (/24 -> /12)"),
+    M("effects-pinned-balance", "derive/effects.py",
+      "return (ct * L + w * L**2 / 2) / a", "return (ct * L + w * L**2) / a",
+      ("tests/test_effects_model.py",), "pinned moment balance: w L^2 / 2 -> w L^2"),
+    # ---- the C binding (controller_step and the pipeline's branches)
+    M("c-per-row-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
+      "const double *r = jr + (nj ? 4 * i : 0);", "const double *r = jr;",
+      ("tests/test_per_row_inputs.py",), "controller_step reads J_r of row 0 for every row"),
+    M("c-product-order", "src/flexjac/csrc/flexjac_ext.c",
+      "M[0] = J[0] * r[0] + J[1] * r[2]; M[1] = J[0] * r[1] + J[1] * r[3];",
+      "M[0] = J[0] * r[0] + J[1] * r[1]; M[1] = J[0] * r[2] + J[1] * r[3];",
+      ("tests/test_per_row_inputs.py",), "J_i J_r with J_r transposed in the first row"),
+    M("c-per-row-hint-step", "src/flexjac/csrc/flexjac_ext.c",
+      "int code = pipeline_one(p.wrist + 3 * i, t + 3 * i, p.length, h, p.tol, J, est);",
+      "int code = pipeline_one(p.wrist + 3 * i, t + 3 * i, p.length, p.hint, p.tol, J, est);",
+      ("tests/test_per_row_inputs.py",), "controller_step uses row 0's port_hint for every row"),
+    M("c-step-sign", "src/flexjac/csrc/flexjac_ext.c",
+      "sd[2 * i + 1] = (-M[2] * ex + M[0] * ey) / det;",
+      "sd[2 * i + 1] = (M[2] * ex + M[0] * ey) / det;",
+      ("tests/test_per_row_inputs.py", "tests/test_control.py"), "eq. (4) inverse: sign of M[2]"),
+    M("c-outside-comparison", "src/flexjac/csrc/flexjac_ext.c",
+      "else if (!(a > 0.0 && a < length)) code = PATH_HINT_OUTSIDE;",
+      "else if (!(a > 0.0 && a <= length)) code = PATH_HINT_OUTSIDE;",
+      ("tests/test_limits.py", "tests/test_runtime.py"),
+      # equivalent: a == L exactly has measure zero in floating point; a test at a = L exactly
+      # would need a configuration constructed bit for bit.  Kept as the documented survivor.
+      "port inside test a < L relaxed to a <= L (equivalent: a == L exactly never occurs)"),
+    M("c-straight-test", "src/flexjac/csrc/flexjac_ext.c",
+      "if (!(fabs(slope_difference) > tol)) code = PATH_HINT_STRAIGHT;",
+      "if (!(fabs(slope_difference) >= 10 * tol)) code = PATH_HINT_STRAIGHT;",
+      ("tests/test_limits.py", "tests/test_batch_kernel.py"), "bending_tol applied 10x too large"),
+    # ---- the runtime (Python)
+    M("model-numpy-product", "src/flexjac/model.py",
+      "            J = J @ jr\n", "            J = jr @ J\n",
+      ("tests/test_per_row_inputs.py",), "numpy controller_step: J_r J_i instead of J_i J_r"),
+    M("validate-positive", "src/flexjac/_validate.py",
+      "if not (np.isfinite(value) and value > 0):", "if not (np.isfinite(value) and value >= 0):",
+      ("tests/test_limits.py", "tests/test_runtime.py"), "length 0 accepted"),
+    M("validate-rows", "src/flexjac/_validate.py",
+      "    if n_a != n_b:\n", "    if n_a < n_b:\n",
+      ("tests/test_limits.py", "tests/test_runtime.py"), "row-count mismatch only caught one way"),
+    # ---- control.py
+    M("control-lever-product", "src/flexjac/control.py",
+      "J = j_lever if robot_jacobian is None else j_lever @ robot_jacobian",
+      "J = j_lever if robot_jacobian is None else robot_jacobian @ j_lever",
+      CONTROL, "lever controller: J_r J_i instead of J_i J_r"),
+    M("control-arm-jacobian", "src/flexjac/control.py",
+      "return np.array([[-l1 * s1 - l2 * s12, -l2 * s12], [l1 * c1 + l2 * c12, l2 * c12]])",
+      "return np.array([[-l1 * s1 - l2 * s12, -l2 * s12], [l1 * c1 + l2 * c12, l2 * c1]])",
+      CONTROL, "two-link J_r: c12 -> c1 in the last entry"),
+    M("control-ratio-shift", "src/flexjac/control.py",
+      "ratio[:m] = err_meas[1:m + 1] / err_meas[:m]", "ratio[:m] = err_meas[1:m + 1] / err_meas[1:m + 1]",
+      CONTROL, "error ratio divides by the wrong step (index shift)"),
+    M("control-converge-comparison", "src/flexjac/control.py",
+      "if np.linalg.norm(err) > diverge_factor * e0:", "if np.linalg.norm(err) > diverge_factor:",
+      CONTROL, "divergence test drops the initial error"),
+    # ---- rays.py
+    M("rays-tol-check", "src/flexjac/rays.py",
+      "    if not (np.isfinite(parallel_tol) and parallel_tol >= 0):\n"
+      "        raise ValueError(f\"parallel_tol must be a finite angle >= 0 (rad), got {parallel_tol!r}\")\n",
+      "", ("tests/test_rays.py",), "the parallel_tol check removed"),
+    M("rays-projection", "src/flexjac/rays.py",
+      "proj = np.eye(2)[None] - u[:, :, None] * u[:, None, :]",
+      "proj = np.eye(2)[None] - u[:, None, :] * u[:, None, :]",
+      ("tests/test_rays.py",), "I - u u^T with a broadcast index shifted"),
+    M("rays-parallel-comparison", "src/flexjac/rays.py",
+      "if not spread > parallel_tol:", "if not spread > 10 * parallel_tol:",
+      ("tests/test_rays.py",), "parallel test 10x too strict"),
+    # ---- diagnose/
+    M("residuals-swap", "src/flexjac/diagnose/residuals.py",
+      "out = {\"position_normal_m\": np.sum(n * residual[:, :2], axis=1),\n"
+      "           \"position_axial_m\": np.sum(t * residual[:, :2], axis=1),",
+      "out = {\"position_normal_m\": np.sum(t * residual[:, :2], axis=1),\n"
+      "           \"position_axial_m\": np.sum(n * residual[:, :2], axis=1),",
+      DIAG, "normal and axial residual components swapped"),
+    M("residuals-normal-sign", "src/flexjac/diagnose/residuals.py",
+      "    n = np.c_[-t[:, 1], t[:, 0]]\n    out =", "    n = np.c_[t[:, 1], t[:, 0]]\n    out =",
+      DIAG, "shaft normal not perpendicular (sign dropped)"),
+    M("residuals-depth", "src/flexjac/diagnose/residuals.py",
+      "np.hypot(*(rows.tip[:, :2] - rows.port).T)", "np.hypot(*(rows.tip[:, :2] - rows.wrist[:, :2]).T)",
+      DIAG, "insertion depth measured from the wrist instead of the port"),
+    M("select-alpha", "src/flexjac/diagnose/select.py",
+      "DEFAULT_ALPHA = 0.01", "DEFAULT_ALPHA = 0.05",
+      ("tests/test_diagnose_none.py",), "false-naming rate 0.05 instead of the promised 0.01"),
+    M("search-rms", "src/flexjac/diagnose/search.py",
+      "\"tip_position_rms_m\": float(np.sqrt(np.mean(r[:, 0] ** 2 + r[:, 1] ** 2))),",
+      "\"tip_position_rms_m\": float(np.sqrt(np.mean(r[:, 0] ** 2))),",
+      ("tests/test_diagnose_effects.py", "tests/test_diagnose_cli.py"), "held-out RMS drops y"),
+    # ---- dataset.py
+    M("dataset-unwrap", "src/flexjac/dataset.py",
+      "tt = tw + _wrap(np.asarray(theta_t, dtype=float) - tw)",
+      "tt = chord + _wrap(np.asarray(theta_t, dtype=float) - chord)",
+      DATASET, "theta_t unwrapped about the chord, not about theta_w"),
+    M("dataset-positive", "src/flexjac/dataset.py",
+      "if not math.isfinite(value) or value <= 0:", "if not math.isfinite(value) or value < 0:",
+      DATASET, "a zero length/EI accepted"),
+    # ---- flexjac_truth/
+    M("truth-rk4-weight", "src/flexjac_truth/elastica.py",
+      "x = x + h6 * (c1 + 2 * c2 + 2 * c3 + c4)", "x = x + h6 * (c1 + 2 * c2 + c3 + 2 * c4)",
+      TRUTH, "RK4 weights swapped in x"),
+    M("truth-shear", "src/flexjac_truth/elastica.py",
+      "dth1, dm1 = m * inv_ei, nx * s1 - ny_a * c1", "dth1, dm1 = m * inv_ei, nx * s1 + ny_a * c1",
+      TRUTH, "m' = n_x sin - n_y cos with a sign flipped (first RK stage)"),
+    M("truth-noise", "src/flexjac_truth/sessions.py",
+      "\"theta_t\": _wrap(theta_t + bias + noise[\"theta_t\"]),",
+      "\"theta_t\": _wrap(theta_t + bias + noise[\"theta_w\"]),",
+      ("tests/test_truth_dataset_cli.py",), "tip angle noise reuses the wrist's draw"),
+)
+
+
+def scratch_copy(dest: Path) -> None:
+    shutil.copytree(ROOT, dest, ignore=IGNORE, symlinks=True)
+
+
+def run(cmd, cwd: Path, env: dict, timeout: float) -> tuple[int, str]:
+    try:
+        proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+        return proc.returncode, (proc.stdout + proc.stderr)[-4000:]
+    except subprocess.TimeoutExpired as exc:
+        return -1, f"timeout after {timeout} s: {exc}"
+
+
+def apply_one(m: Mutation, python: str, keep: bool) -> dict:
+    t0 = time.perf_counter()
+    tmp = Path(tempfile.mkdtemp(prefix=f"flexjac-mut-{m.id}-"))
+    scratch = tmp / "tree"
+    try:
+        scratch_copy(scratch)
+        target = scratch / m.file
+        text = target.read_text()
+        count = text.count(m.old)
+        if count != 1:
+            return {"id": m.id, "status": "error", "reason": f"old text found {count} times in {m.file}",
+                    "seconds": time.perf_counter() - t0}
+        target.write_text(text.replace(m.old, m.new))
+        env = {**os.environ, "PYTHONPATH": f"{scratch / 'src'}{os.pathsep}{scratch}",
+               "PYTHONDONTWRITEBYTECODE": "1"}
+        if m.file.startswith("derive/") or m.file.startswith("src/flexjac/csrc/"):
+            env["FLEXJAC_CACHE_DIR"] = str(tmp / "cache")
+        check = [python, "-c", "import flexjac, flexjac_truth, derive, sys; "
+                 "roots = [m.__file__ for m in (flexjac, flexjac_truth, derive)]; "
+                 f"sys.exit(0 if all(r.startswith({str(scratch)!r}) for r in roots) else 3)"]
+        rc, out = run(check, scratch, env, 120)
+        if rc != 0:
+            return {"id": m.id, "status": "error", "reason": f"scratch copy not first on the path: {out}",
+                    "seconds": time.perf_counter() - t0}
+        if m.file.startswith("derive/") and m.file != "derive/effects.py":
+            rc, out = run([python, "-m", "derive", "--out", str(scratch / "generated")], scratch, env,
+                          TIMEOUT_S)
+            if rc != 0:
+                return {"id": m.id, "status": "killed", "by": "python -m derive (its own checks)",
+                        "output": out, "seconds": time.perf_counter() - t0}
+        rc, out = run([python, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider", *m.tests],
+                      scratch, env, TIMEOUT_S)
+        status = "survived" if rc == 0 else "killed"
+        return {"id": m.id, "status": status, "by": " ".join(m.tests) if rc else None,
+                "timeout": rc == -1, "output": out, "seconds": time.perf_counter() - t0}
+    finally:
+        if keep:
+            print(f"  kept {tmp}")
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="tools/mutation.py", description=__doc__.split("\n\n")[0])
+    p.add_argument("--only", nargs="*", help="mutation ids to run (default: all)")
+    p.add_argument("--list", action="store_true", help="list the mutations and exit")
+    p.add_argument("--json", type=Path, default=ROOT / "out" / "mutation.json")
+    p.add_argument("--keep", action="store_true", help="keep the scratch copies")
+    args = p.parse_args(argv)
+    ids = [m.id for m in MUTATIONS]
+    assert len(set(ids)) == len(ids), "duplicate mutation ids"
+    chosen = [m for m in MUTATIONS if not args.only or m.id in args.only]
+    if args.list:
+        for m in chosen:
+            print(f"{m.id:28s} {m.file:38s} {m.description}")
+        return 0
+    python = sys.executable
+    t0 = time.perf_counter()
+    results = []
+    for k, m in enumerate(chosen, 1):
+        r = apply_one(m, python, args.keep)
+        r.update(file=m.file, description=m.description, tests=list(m.tests))
+        results.append(r)
+        print(f"[{k:2d}/{len(chosen)}] {r['status']:8s} {m.id:28s} {r['seconds']:6.1f} s  {m.description}",
+              flush=True)
+    killed = [r for r in results if r["status"] == "killed"]
+    survived = [r for r in results if r["status"] == "survived"]
+    errors = [r for r in results if r["status"] == "error"]
+    applied = len(killed) + len(survived)
+    total = time.perf_counter() - t0
+    print(f"\nmutation score: {len(killed)}/{applied} killed"
+          f" ({100.0 * len(killed) / max(applied, 1):.0f} %), {len(errors)} error(s), {total:.0f} s")
+    for r in survived:
+        print(f"  SURVIVED {r['id']}: {r['description']} ({r['file']})")
+    for r in errors:
+        print(f"  ERROR    {r['id']}: {r['reason']}")
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps({"killed": len(killed), "applied": applied, "errors": len(errors),
+                                     "seconds": total, "results": results}, indent=1))
+    print(f"report: {args.json}")
+    return 0 if not survived and not errors else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
