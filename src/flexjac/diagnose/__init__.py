@@ -154,6 +154,9 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
                 "evidence": best["evidence"], "threshold": threshold, "best_candidate": best["name"],
                 "noise": noise.as_dict(),
                 "null_false_naming_rate": float(np.mean(null.max(axis=1) > threshold)),
+                # the bootstrap p-value of the best evidence: the share of null draws whose
+                # largest evidence reaches it (uniform on data without a missing effect)
+                "p_value": float(np.mean(null.max(axis=1) >= best["evidence"])),
                 "candidates": [{k: v for k, v in c.items() if k != "_fitted"} for c in scores],
                 "swap": None}
         steps.append(step)
