@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 MODEL  ?=
 OUT    ?= out
 
-.PHONY: install regenerate check-generated test bench demo lint clean
+.PHONY: install regenerate check-generated test bench demo lint mutation clean
 
 install: $(STAMP)
 
@@ -33,7 +33,11 @@ bench: $(STAMP)
 	$(PY) -m flexjac.bench --out bench/results.json
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src derive tests bench
+	$(VENV)/bin/ruff check src derive tests bench tools
+
+# The project's own mutation check (tools/mutation.py): too slow for CI.
+mutation: $(STAMP)
+	$(PY) tools/mutation.py --json $(OUT)/mutation.json
 
 demo: $(STAMP)
 	$(PY) -m flexjac.demo --out $(OUT)
