@@ -79,3 +79,18 @@ def test_motion_error_is_zero_for_the_true_jacobian_and_matches_svd(bent):
     G = np.eye(2) - J @ np.linalg.inv(lever)
     np.testing.assert_allclose(flexjac.motion_error(J, lever), np.linalg.norm(G, 2, axis=(1, 2)),
                                rtol=1e-10)
+
+
+def test_tip_force_is_the_port_force_by_the_moment_balance(bent):
+    """Sec. II: the moment balance about the pinned wrist, F_t L = F_p a.  forward with F_t/EI
+    held gives the same poses as forward with F_p/EI = (F_t/EI) L / a held (a the returned
+    port arc length), and the poses' own estimate (eqs. 11-12) recovers that F_p/EI."""
+    wrist, port, L = bent["wrist_pose"][:200, :2], bent["port"][:200], bent["length"]
+    c_t = np.random.default_rng(8).uniform(-6.0, 6.0, 200)
+    by_tip = flexjac.forward(wrist, port, L, tip_force_over_ei=c_t)
+    c_p = c_t * L / by_tip.port_arc_length
+    by_port = flexjac.forward(wrist, port, L, port_force_over_ei=c_p)
+    np.testing.assert_allclose(by_tip.tip_pose, by_port.tip_pose, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(by_tip.wrist_angle, by_port.wrist_angle, rtol=0, atol=1e-12)
+    est = flexjac.estimate(np.c_[wrist, by_tip.wrist_angle], by_tip.tip_pose, L)
+    np.testing.assert_allclose(est.port_force_over_ei, c_p, rtol=1e-6, atol=1e-9)
