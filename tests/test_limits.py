@@ -177,3 +177,15 @@ def test_bad_input_through_the_fast_path_names_row_and_column():
         flexjac.flexion_jacobian(wrist, np.ones((3, 3)), L)
     with pytest.raises(ValueError, match="port_hint: non-finite"):
         flexjac.flexion_jacobian(np.zeros(3), np.ones(3), L, port_hint=np.array([np.nan, 0]))
+
+
+@pytest.mark.parametrize("length", [0.0, -0.1, float("inf")])
+def test_python_entry_points_refuse_a_length_that_is_not_positive(length):
+    """L is a length (> 0, finite): forward, lever_jacobian and estimate refuse L = 0 too,
+    naming the argument (the validation of the Python layer, not the C binding's)."""
+    with pytest.raises(ValueError, match="length must be a finite number > 0"):
+        flexjac.forward([0, 0], [0.2, 0], length, port_force_over_ei=1.0)
+    with pytest.raises(ValueError, match="length must be a finite number > 0"):
+        flexjac.lever_jacobian([0, 0], [0.2, 0], length)
+    with pytest.raises(ValueError, match="length must be a finite number > 0"):
+        flexjac.estimate([0, 0, 0.0], [0.3, 0, 0.01], length)

@@ -123,7 +123,11 @@ MUTATIONS: tuple[Mutation, ...] = (
       ("tests/test_effects_model.py",), "uniform-load deflection doubled (/24 -> /12)"),
     M("effects-pinned-balance", "derive/effects.py",
       "return (ct * L + w * L**2 / 2) / a", "return (ct * L + w * L**2) / a",
-      ("tests/test_effects_model.py",), "pinned moment balance: w L^2 / 2 -> w L^2"),
+      ("tests/test_effects_model.py",),
+      # equivalent: pinned_port_force is used only inside effects.check(), whose assertion
+      # (y''(0) = 0 of the pinned shape) holds for any port force, so no generated code and
+      # no behaviour changes.  It shows that check proves nothing; reported, kept as a marker.
+      "pinned moment balance: w L^2 / 2 -> w L^2 (equivalent: only a vacuous check uses it)"),
     # ---- the C binding (controller_step and the pipeline's branches)
     M("c-per-row-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
       "const double *r = jr + (nj ? 4 * i : 0);", "const double *r = jr;",
