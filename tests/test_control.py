@@ -147,6 +147,21 @@ def test_metric_above_one_gives_divergence():
     assert tr.status in ("diverged", "left_domain", "no_jacobian")
 
 
+def test_divergence_is_declared_at_diverge_factor_times_the_initial_error():
+    """Trajectory.status: "diverged" once the measured error grows past diverge_factor times
+    the initial error (relative, not in metres): at r/L = 0.45 with the worst Liberty vertex
+    and diverge_factor 3 the run stops at the first step beyond 3 e_0."""
+    cfg, wrist0, port, c = _start(0.45)
+    u, G, g, t_meas = _worst_vertex(cfg)
+    top = np.linalg.svd(G)[2][0]
+    tr = simulate(wrist0, port, L, t_meas[:2] + 2e-3 * top, port_force_over_ei=c,
+                  noise_half_widths=LIBERTY.half_widths(L), noise="fixed", noise_unit=u,
+                  n_steps=15, diverge_factor=3.0)
+    e = tr.measured_error
+    assert tr.status == "diverged", tr.reason
+    assert e[-1] > 3 * e[0] and np.all(e[:-1] <= 3 * e[0])
+
+
 def test_plant_holding_tip_force_converges_at_the_metric_rate():
     """Sec. II.B differentiates with F_p fixed; a plant that holds F_t/EI instead makes
     the noise-free flexion controller converge linearly at the rate eq. (16) predicts."""

@@ -189,3 +189,11 @@ def test_python_entry_points_refuse_a_length_that_is_not_positive(length):
         flexjac.lever_jacobian([0, 0], [0.2, 0], length)
     with pytest.raises(ValueError, match="length must be a finite number > 0"):
         flexjac.estimate([0, 0, 0.0], [0.3, 0, 0.01], length)
+
+
+def test_estimate_refuses_row_counts_that_differ_either_way():
+    """wrist_pose and tip_pose with different row counts are refused whichever is longer."""
+    with pytest.raises(ValueError, match="wrist_pose has 3 rows but tip_pose has 2"):
+        flexjac.estimate(np.zeros((3, 3)), np.ones((2, 3)), L)
+    with pytest.raises(ValueError, match="wrist_pose has 2 rows but tip_pose has 3"):
+        flexjac.estimate(np.zeros((2, 3)), np.ones((3, 3)), L)
