@@ -250,3 +250,15 @@ def test_bad_overrides_and_a_missing_sidecar_are_refused(tmp_path):
     with pytest.raises(DatasetError, match="no such dataset file"):
         load_dataset(tmp_path / "absent.csv")
     assert issubclass(DatasetError, ValueError)
+
+
+def test_theta_t_is_unwrapped_about_theta_w_not_the_chord():
+    """Module promise: theta_w lies within pi of the chord angle, and theta_t within pi of
+    that theta_w (not of the chord): with the chord at 0 and both angles near +-3 rad the tip
+    angle is moved next to the wrist's (3.0 -> 3.0, -3.0 -> 2 pi - 3.0), whatever the branch."""
+    from flexjac.dataset import unwrap_angles
+
+    for k in (-2, 0, 3):
+        tw, tt = unwrap_angles(np.array([0.0]), np.array([0.0]), np.array([3.0 + 2 * math.pi * k]),
+                               np.array([0.3]), np.array([0.0]), np.array([-3.0 - 2 * math.pi * k]))
+        assert tw[0] == pytest.approx(3.0) and tt[0] == pytest.approx(2 * math.pi - 3.0)

@@ -153,3 +153,19 @@ def test_bad_sample_count_and_output_place_exit_2(tmp_path, capsys):
     assert (tmp_path / "s.csv").read_bytes() == before
     assert simulate(tmp_path, "--effect", "none", "--overwrite", seed=9)[0] == 0
     assert (tmp_path / "s.csv").read_bytes() != before
+
+
+def test_sensor_noise_is_independent_per_axis_with_the_configured_sigma():
+    """The simulated trackers add independent Gaussian noise per recorded axis: recorded minus
+    truth has the configured sigma on each of x_w, y_w, theta_w, x_t, y_t, theta_t (within 10 %
+    at 2000 samples) and no two axes are correlated (|r| < 0.1)."""
+    cfg = sessions.SessionConfig(n_samples=2000, seed=4, effects={"none": None},
+                                 position_noise_m=3e-4, angle_noise_rad=2e-3)
+    s = sessions.simulate_session(cfg)
+    axes = ("x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t")
+    d = np.array([(s.recorded[k] - s.truth[k] + math.pi) % (2 * math.pi) - math.pi
+                  if k.startswith("theta") else s.recorded[k] - s.truth[k] for k in axes])
+    sigma = [3e-4, 3e-4, 2e-3, 3e-4, 3e-4, 2e-3]
+    np.testing.assert_allclose(d.std(axis=1), sigma, rtol=0.1)
+    r = np.corrcoef(d)
+    assert np.abs(r[~np.eye(6, dtype=bool)]).max() < 0.1, r
