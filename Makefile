@@ -51,7 +51,11 @@ bench: $(STAMP)
 	$(PY) -m flexjac.bench --out bench/results.json
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src derive tests $(wildcard tools)
+	$(VENV)/bin/ruff check src derive tests tools
+
+# The project's own mutation check (tools/mutation.py): too slow for CI.
+mutation: $(STAMP)
+	$(PY) tools/mutation.py --json $(OUT)/mutation.json
 
 demo: $(STAMP)
 	$(PY) -m flexjac.demo --out $(OUT)

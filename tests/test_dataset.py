@@ -117,7 +117,9 @@ def test_loading_never_modifies_the_input_files(tmp_path):
 def test_blank_lines_are_skipped_and_rows_are_line_numbers(tmp_path):
     """Blank lines are skipped; an error below them names the file line."""
     rows = [ROWS[0], "", ROWS[1], "oops," + ROWS[2][3:]]
-    load_dataset(write_files(tmp_path, rows=rows[:3]))
+    ds = load_dataset(write_files(tmp_path, rows=rows[:3]))
+    assert ds.n_samples == 2  # the blank line is no sample, and the rows after it are read
+    assert list(ds.x_w) == [0.0, 0.01] and list(ds.fy_t) == [1.0, 0.5]
     rows[3] = replace_cell(2, "y_t", "abc")[2]
     with pytest.raises(DatasetError, match=r"row 5, column 'y_t'"):
         load_dataset(write_files(tmp_path, rows=rows))
@@ -177,7 +179,7 @@ def test_bad_cells_are_refused_naming_file_row_and_column(tmp_path, column, cell
     """Empty cells, nan, inf, text and bad split labels are refused with the
     file, the row (header = 1, so the 2nd sample is row 3) and the column."""
     csv_path = write_files(tmp_path, rows=replace_cell(1, column, cell))
-    with pytest.raises(DatasetError) as info:
+    with pytest.raises(DatasetError, match="row 3") as info:
         load_dataset(csv_path)
     message = str(info.value)
     assert str(csv_path) in message and "row 3" in message
@@ -248,3 +250,15 @@ def test_bad_overrides_and_a_missing_sidecar_are_refused(tmp_path):
     with pytest.raises(DatasetError, match="no such dataset file"):
         load_dataset(tmp_path / "absent.csv")
     assert issubclass(DatasetError, ValueError)
+
+
+def test_theta_t_is_unwrapped_about_theta_w_not_the_chord():
+    """Module promise: theta_w lies within pi of the chord angle, and theta_t within pi of
+    that theta_w (not of the chord): with the chord at 0 and both angles near +-3 rad the tip
+    angle is moved next to the wrist's (3.0 -> 3.0, -3.0 -> 2 pi - 3.0), whatever the branch."""
+    from flexjac.dataset import unwrap_angles
+
+    for k in (-2, 0, 3):
+        tw, tt = unwrap_angles(np.array([0.0]), np.array([0.0]), np.array([3.0 + 2 * math.pi * k]),
+                               np.array([0.3]), np.array([0.0]), np.array([-3.0 - 2 * math.pi * k]))
+        assert tw[0] == pytest.approx(3.0) and tt[0] == pytest.approx(2 * math.pi - 3.0)
