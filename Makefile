@@ -10,7 +10,7 @@ CORE   := setup.py pyproject.toml $(wildcard generated/paper/c/*) $(wildcard src
 FAST_TESTS := tests/test_artifact.py tests/test_inversion.py tests/test_jacobian.py \
               tests/test_limits.py tests/test_appendix.py tests/test_rays.py tests/test_control.py
 
-.PHONY: install regenerate check-generated test test-fast test-wheel bench demo lint mutation clean
+.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation clean
 
 install: $(STAMP)
 
@@ -46,6 +46,13 @@ test-fast: $(STAMP)
 # from another folder with no environment variable set (tests/wheel_smoke.py).
 test-wheel: $(STAMP)
 	$(PY) tests/wheel_smoke.py
+
+# The fuzz test with every library built under ASan and UBSan (tests/fuzz_api.py).
+SAN_PRELOAD = $(shell gcc -print-file-name=libasan.so) $(shell gcc -print-file-name=libubsan.so)
+test-sanitize: $(STAMP)
+	FLEXJAC_SANITIZE=1 FLEXJAC_CACHE_DIR=$(CURDIR)/build/sanitize-cache \
+	LD_PRELOAD="$(SAN_PRELOAD)" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(PY) -m pytest -q tests/test_fuzz.py
 
 bench: $(STAMP)
 	$(PY) -m flexjac.bench --out bench/results.json

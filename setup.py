@@ -81,15 +81,21 @@ class BuildExt(build_ext):
         super().build_extension(ext)
 
 
+#: Everything a library is built from: a change rebuilds it (distutils compares these dates).
+DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + ["src/flexjac/csrc/flexjac_ext.c",
+                                                       "src/flexjac/csrc/flexjac_batch_ext.c"]
+
 extensions = [
     Extension(
         "flexjac._core", ["src/flexjac/csrc/flexjac_ext.c"], include_dirs=[str(PAPER_C)],
+        depends=DEPENDS,
         define_macros=[("FLEXJAC_MODEL_C", '"flexjac.c"'), ("FLEXJAC_MODEL_H", '"flexjac.h"'),
                        ("FLEXJAC_PREFIX", "flexjac_"), ("FLEXJAC_MODULE", "_core"),
                        ("FLEXJAC_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac.c")}"')],
         extra_compile_args=CORE_FLAGS, libraries=["m"]),
     Extension(
         "flexjac._batch", ["src/flexjac/csrc/flexjac_batch_ext.c"], include_dirs=[str(PAPER_C)],
+        depends=DEPENDS,
         define_macros=[("FLEXJAC_BATCH_MODULE", "_batch"),
                        ("FLEXJAC_BATCH_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac_batch.c")}"'),
                        ("FLEXJAC_BATCH_FLAGS", '"' + " ".join(KERNEL_FLAGS) + ' + per-CPU -m flags"')],

@@ -87,13 +87,9 @@ CASES = {
 }
 
 
-@pytest.mark.parametrize("case", list(CASES))
-def test_augmented_model_inverts_its_poses_and_its_jacobian_matches_fd(case, model_dir):
-    path = write_model(model_dir / case, CASES[case])
-    regenerate(path)
-    model = flexjac.load_model(path)
-    assert set(model.effects) == set(CASES[case])
-    wrist, port, force = rows()
+def _check(model, wrist, port, force):
+    """The model inverts its own predictions and its J matches central differences of its
+    forward (world frame; J[i, j] = d tip_i / d wrist_j, port and F_p/EI held)."""
     pred = model.predict(wrist, port, force)
     assert pred.valid.all()
     wrist_pose = wrist if model.clamped else np.c_[wrist[:, :2], pred.wrist_angle]
@@ -111,6 +107,27 @@ def test_augmented_model_inverts_its_poses_and_its_jacobian_matches_fd(case, mod
         minus = model.forward(wrist_pose - step, port, L, port_force_over_ei=pred.port_force_over_ei)
         fd[:, :, j] = (plus.tip_pose[:, :2] - minus.tip_pose[:, :2]) / (2 * h)
     np.testing.assert_allclose(J, fd, atol=1e-7)
+    return pred, est, J
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_augmented_model_inverts_its_poses_and_its_jacobian_matches_fd(case, model_dir):
+    """Issue 8: a model.toml is usable at once through the shipped catalogue (no compiler,
+    no sympy), and `make regenerate MODEL=...` (specialized) gives the same numbers."""
+    path = write_model(model_dir / case, CASES[case])
+    wrist, port, force = rows()
+    catalogue = flexjac.load_model(path)
+    assert not catalogue.specialized and set(catalogue.effects) == set(CASES[case])
+    got = _check(catalogue, wrist, port, force)
+    regenerate(path)
+    model = flexjac.load_model(path)
+    assert model.specialized and set(model.effects) == set(CASES[case])
+    want = _check(model, wrist, port, force)
+    for a, b, what in ((got[0].tip_pose, want[0].tip_pose, "predict"),
+                       (got[1].port_position, want[1].port_position, "estimate"),
+                       (got[2], want[2], "flexion_jacobian")):
+        np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=what)
+    pred = want[0]
     # the effect is really in: the paper model's prediction differs
     paper = flexjac.paper_model().backend.evaluate(
         "predict_pinned", [wrist, port, force, np.array([[EI]]), np.array([[L]]),

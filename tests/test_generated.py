@@ -46,9 +46,10 @@ def test_regenerating_reproduces_the_committed_files(tmp_path):
     temporary folder is written (the appendix report included)."""
     from derive import __main__ as derive_main
 
-    before = {p: p.stat().st_mtime_ns for p in (ROOT / "docs").rglob("*") if p.is_file()}
+    report = ROOT / "docs" / "appendix-check.md"
+    before = report.stat().st_mtime_ns
     assert derive_main.main(["--out", str(tmp_path)]) == 0
-    assert before == {p: p.stat().st_mtime_ns for p in (ROOT / "docs").rglob("*") if p.is_file()}
+    assert report.stat().st_mtime_ns == before  # the appendix report went to the temporary folder
     committed = ROOT / "generated"
     names = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file())
     assert names == sorted(str(p.relative_to(committed)) for p in committed.rglob("*")

@@ -122,9 +122,15 @@ def _graph_module(artifact: _artifact.Artifact):
 _GRAPHS: dict = {}
 
 
+def _build_sanitizing() -> bool:
+    from flexjac import _build
+
+    return _build.sanitizing()
+
+
 def _prebuilt(artifact: _artifact.Artifact):
     """The extension built with the package for a shipped artifact, if it matches."""
-    if artifact.name != _artifact.PAPER:
+    if artifact.name != _artifact.PAPER or _build_sanitizing():
         return None
     try:
         ext = importlib.import_module("flexjac._core")

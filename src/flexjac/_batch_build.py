@@ -47,6 +47,8 @@ from flexjac._build import (
     find_compiler,
     load_extension,
     run_compiler,
+    sanitize_flags,
+    sanitizing,
 )
 from flexjac._errors import BuildError, FlexionError
 
@@ -101,7 +103,8 @@ def _compiler_version(compiler: str) -> str:
 def build_key(c_source: Path, source_hash: str, compiler: str) -> str:
     """Hash of everything that determines the binary (see the module docstring)."""
     h = hashlib.sha256()
-    for part in (source_hash, compiler, _compiler_version(compiler), " ".join(KERNEL_FLAGS),
+    for part in (source_hash, compiler, _compiler_version(compiler), " ".join(sanitize_flags()),
+                 " ".join(KERNEL_FLAGS),
                  " ".join(BINDING_FLAGS), " ".join(LINK_FLAGS), " ".join(LIBS),
                  _native_target(compiler), sys.version, np.__version__,
                  sysconfig.get_config_var("EXT_SUFFIX") or ""):
@@ -126,15 +129,16 @@ def build(c_source: Path, source_hash: str):
     def compile_into(out: Path) -> None:
         tmp = out.parent
         flags = " ".join(KERNEL_FLAGS)
-        run_compiler([*compiler.split(), *KERNEL_FLAGS, "-c", str(c_source), f"-I{c_source.parent}",
-                      "-o", str(tmp / "kernel.o")], compiler)
-        run_compiler([*compiler.split(), *BINDING_FLAGS, "-c", str(BINDING),
+        san = sanitize_flags()
+        run_compiler([*compiler.split(), *KERNEL_FLAGS, *san, "-c", str(c_source),
+                      f"-I{c_source.parent}", "-o", str(tmp / "kernel.o")], compiler)
+        run_compiler([*compiler.split(), *BINDING_FLAGS, *san, "-c", str(BINDING),
                       f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}",
                       f"-I{c_source.parent}", f"-DFLEXJAC_BATCH_MODULE={module}",
                       f"-DFLEXJAC_BATCH_SOURCE_HASH=\"{source_hash}\"",
                       f"-DFLEXJAC_BATCH_FLAGS=\"{flags}\"", "-o", str(tmp / "binding.o")], compiler)
-        run_compiler([*compiler.split(), *LINK_FLAGS, str(tmp / "kernel.o"), str(tmp / "binding.o"),
-                      "-o", str(out), *LIBS], compiler)
+        run_compiler([*compiler.split(), *LINK_FLAGS, *san, str(tmp / "kernel.o"),
+                      str(tmp / "binding.o"), "-o", str(out), *LIBS], compiler)
 
     target = cached_build(module, compile_into, f"{c_source.name} ({compiler}, SIMD)")
     return load_extension(module, target, source_hash)
@@ -154,7 +158,7 @@ def load(backend):
         ext = importlib.import_module("flexjac._batch")
     except ImportError:
         ext = None
-    if ext is not None and ext.source_hash == source_hash:
+    if ext is not None and ext.source_hash == source_hash and not sanitizing():
         return ext
     try:
         return build(c_source, source_hash)

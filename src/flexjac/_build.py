@@ -38,6 +38,18 @@ BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_ext.c"
 CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-strict-aliasing", "-Wall", "-Wno-unused-function",
           "-Wno-unused-variable", "-Wno-unused-parameter")
 DEFAULT_TIMEOUT_S = 600.0
+#: With FLEXJAC_SANITIZE=1 (`make test-sanitize`) every library is built on first use with
+#: these (the install-time ones are skipped); run Python with libasan/libubsan preloaded.
+SANITIZE_FLAGS = ("-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-g",
+                  "-fno-sanitize-recover=undefined")
+
+
+def sanitizing() -> bool:
+    return os.environ.get("FLEXJAC_SANITIZE", "") == "1"
+
+
+def sanitize_flags() -> tuple[str, ...]:
+    return SANITIZE_FLAGS if sanitizing() else ()
 
 
 class CompilerUnavailable(RuntimeError):
@@ -74,7 +86,8 @@ def timeout_s() -> float:
 def build_key(source_hash: str, prefix: str, compiler: str, binding: Path = BINDING,
               extra: tuple[str, ...] = ()) -> str:
     h = hashlib.sha256()
-    for part in (source_hash, prefix, compiler, " ".join(CFLAGS), sys.version, np.__version__,
+    for part in (source_hash, prefix, compiler, " ".join(CFLAGS + sanitize_flags()), sys.version,
+                 np.__version__,
                  sysconfig.get_config_var("EXT_SUFFIX") or "", *extra):
         h.update(part.encode() + b"\0")
     h.update(binding.read_bytes())
@@ -169,7 +182,8 @@ def build(c_source: Path, source_hash: str, prefix: str, *, pipeline: bool = Tru
     module = f"_flexjac_ext_{build_key(source_hash, prefix, compiler, extra=(str(pipeline),))}"
 
     def compile_into(out: Path) -> None:
-        run_compiler([*compiler.split(), *CFLAGS, f"-I{sysconfig.get_paths()['include']}",
+        run_compiler([*compiler.split(), *CFLAGS, *sanitize_flags(),
+                      f"-I{sysconfig.get_paths()['include']}",
                       f"-I{np.get_include()}", f"-I{c_source.parent}",
                       f"-DFLEXJAC_MODEL_C=\"{c_source.name}\"",
                       f"-DFLEXJAC_MODEL_H=\"{c_source.with_suffix('.h').name}\"",

@@ -5,16 +5,25 @@ from __future__ import annotations
 import numpy as np
 
 
+def as_array(x, name: str) -> np.ndarray:
+    """``x`` as a C-contiguous float64 array, refusing (ValueError naming the argument) what
+    is not real numbers: text, objects, booleans, complex values (never silently cast)."""
+    try:
+        arr = x if isinstance(x, np.ndarray) else np.asarray(x)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise ValueError(f"{name}: expected real numbers: {exc}") from None
+    if arr.dtype.kind not in "iuf":
+        raise ValueError(f"{name}: expected real numbers, got dtype {arr.dtype}")
+    return np.ascontiguousarray(arr, dtype=np.float64)
+
+
 def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
     """``x`` as a C-contiguous float64 (N, width) array, and whether it was batched.
 
     Raises ValueError naming the argument, the row and the column of the
     first bad value.
     """
-    try:
-        arr = np.asarray(x, dtype=float)
-    except (TypeError, ValueError, OverflowError) as exc:
-        raise ValueError(f"{name}: expected numbers of shape ({width},) or (N, {width}): {exc}") from None
+    arr = as_array(x, name)
     if arr.ndim == 1 and arr.shape[0] == width:
         batched, arr = False, arr[None, :]
     elif arr.ndim == 2 and arr.shape[1] == width:
@@ -53,7 +62,7 @@ def nonnegative_scalar(x, name: str) -> float:
 
 def per_row(x, name: str, n: int) -> np.ndarray:
     """A scalar or (N,) array as a float64 (N, 1) column, finite."""
-    arr = np.asarray(x, dtype=float)
+    arr = as_array(x, name)
     if arr.ndim == 0:
         arr = np.full(n, float(arr))
     if arr.shape != (n,):

@@ -102,7 +102,7 @@ class EffectModel(Model):
                              "port_force_over_ei; for a tip force use predict(wrist_pose, "
                              "port_position, tip_force)")
         length = V.positive_scalar(length, "length")
-        arr = np.asarray(wrist_position, dtype=float)
+        arr = V.as_array(wrist_position, "wrist_position")
         width = 3 if arr.ndim >= 1 and arr.shape[-1] == 3 else 2
         if width == 2 and self.clamped:
             raise ValueError("wrist_position: this model has a clamped wrist: give (x, y, theta)")

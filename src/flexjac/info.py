@@ -10,13 +10,19 @@ def describe(model=None) -> dict:
     """Backend, build, versions and generated functions of ``model`` (default: the paper's)."""
     import flexjac
 
+    from flexjac import _batch_build
+
     model = model or flexjac.paper_model()
     b = model.backend
     m = b.manifest
+    batch = _batch_build.kernel_for(model) if model._fast is not None else None
     return {
+        "version": flexjac.__version__,
         "model": m.get("model", "paper"),
         "backend": b.kind,
         "detail": b.detail,
+        "simd_batch": None if batch is None else {"library": batch.__file__,
+                                                  "variant": getattr(batch, "variant", "native")},
         "generated": str(b.folder),
         "source_hash": m["source_hash"],
         "versions": m["versions"],
@@ -30,7 +36,9 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(info, indent=1))
         return 0
     print(f"flexjac backend: {info['backend']} ({info['detail']})")
-    print(f"generated from:  {info['generated']}  (derive/ hash {info['source_hash'][:12]})")
+    simd = info["simd_batch"]
+    print(f"SIMD batch loop: {simd['variant'] + ' (' + simd['library'] + ')' if simd else 'unavailable'}")
+    print(f"model artifact:  {info['generated']}  (derive/ hash {info['source_hash'][:12]})")
     print("versions:        " + ", ".join(f"{k} {v}" for k, v in info["versions"].items()))
     print("functions (operations):")
     for name, ops in info["functions"].items():

@@ -88,8 +88,10 @@ class Model:
         fast = self._fast
         if fast is not None and not return_info:
             if _batch.is_large_batch(wrist_pose):
-                J = _batch.flexion(self, np.asarray(wrist_pose, dtype=float),
-                                   np.asarray(tip_pose, dtype=float), length, port_hint, bending_tol)
+                J = _batch.flexion(self, V.as_array(wrist_pose, "wrist_pose"),
+                                   V.as_array(tip_pose, "tip_pose"), length,
+                                   None if port_hint is None else V.as_array(port_hint, "port_hint"),
+                                   bending_tol)
                 if J is not None:
                     return J
             return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
@@ -132,8 +134,12 @@ class Model:
         chord = np.hypot(tip[:, 0] - wrist[:, 0], tip[:, 1] - wrist[:, 1])
         if (chord <= 1e-12 * length).any():
             i = int(np.argmax(chord <= 1e-12 * length))
-            raise ValueError(f"wrist_pose and tip_pose coincide at row {i} ({chord[i]!r} m apart "
-                             f"against length {length!r} m): the chord angle (eq. 9) is undefined")
+            if chord[i] == 0:
+                raise ValueError(f"wrist_pose and tip_pose coincide at row {i}: the chord angle "
+                                 "(eq. 9) is undefined")
+            raise ValueError(f"wrist_pose and tip_pose are {chord[i]!r} m apart at row {i}, less than "
+                             f"1e-12 of length {length!r} m: the chord angle (eq. 9) is undefined "
+                             "(is length in m?)")
         ins = [wrist, tip, np.array([[length]])]
         needs_port = self._n_pipeline_inputs() == 4  # clamped wrist: the port is an input
         if needs_port:
@@ -201,7 +207,7 @@ class Model:
         V.same_rows(wrist, target, batched, batched_g, "wrist_pose", "target_position")
         J = self.flexion_jacobian(wrist, tip, length, port_hint=port_hint, bending_tol=bending_tol)
         if robot_jacobian is not None:
-            jr = np.asarray(robot_jacobian, dtype=float)
+            jr = V.as_array(robot_jacobian, "robot_jacobian")
             if jr.shape not in ((2, 2), (len(wrist), 2, 2)) or not np.isfinite(jr).all():
                 raise ValueError(f"robot_jacobian: expected finite values of shape (2, 2) or "
                                  f"(N, 2, 2) with N = {len(wrist)}, got shape {jr.shape}")
@@ -320,6 +326,11 @@ class Model:
             raise ValueError(f"lever_jacobian: port coincides with the wrist at row "
                              f"{int(np.argmax(~(d > 1e-12 * length)))}: the lever is undefined")
         J = self._eval("lever_jacobian", [wrist, port, np.array([[length]])], n)
+        bad = ~np.isfinite(J).all(axis=1)
+        if bad.any():  # d**2 overflowed: no number to give
+            raise ValueError(f"lever_jacobian: port_position is too far from wrist_position at row "
+                             f"{int(np.argmax(bad))} (d = {d[int(np.argmax(bad))]:.3g} m): the lever "
+                             "Jacobian is not finite")
         J = J.reshape(n, 2, 2)
         return J if (batched or bp) else J[0]
 
@@ -329,11 +340,12 @@ class Model:
         j_true, j_est: (2, 2) or (N, 2, 2).  A singular j_est (|det| <= 1e-14
         |j_est|_F^2) commands unbounded motion: the result is +inf there.
         """
-        jt = np.asarray(j_true, dtype=float)
-        je = np.asarray(j_est, dtype=float)
+        jt = V.as_array(j_true, "j_true")
+        je = V.as_array(j_est, "j_est")
         batched = jt.ndim == 3 or je.ndim == 3
         if jt.shape[-2:] != (2, 2) or je.shape[-2:] != (2, 2) or jt.ndim > 3 or je.ndim > 3:
-            raise ValueError(f"motion_error: expected (2, 2) or (N, 2, 2), got {jt.shape} and {je.shape}")
+            raise ValueError(f"motion_error: j_true and j_est must be (2, 2) or (N, 2, 2), got "
+                             f"j_true {jt.shape} and j_est {je.shape}")
         jt2, je2 = jt.reshape(-1, 4), je.reshape(-1, 4)
         for arr, name in ((jt2, "j_true"), (je2, "j_est")):
             if not np.isfinite(arr).all():
@@ -341,7 +353,8 @@ class Model:
                                  f"{int(np.argmax(~np.isfinite(arr).all(axis=1)))}")
         n = max(len(jt2), len(je2))
         if len(jt2) not in (1, n) or len(je2) not in (1, n):
-            raise ValueError(f"motion_error: {len(jt2)} and {len(je2)} matrices do not broadcast")
+            raise ValueError(f"motion_error: j_true has {len(jt2)} matrices and j_est {len(je2)}: they do "
+                             "not broadcast")
         out = self._eval("motion_error", [np.ascontiguousarray(jt2),
                                                      np.ascontiguousarray(je2)], n)
         err, det = out[:, 0], out[:, 1]

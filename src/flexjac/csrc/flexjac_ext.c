@@ -75,23 +75,27 @@ static PyArrayObject *as_f64(PyObject *o, const char *arg) {
         Py_INCREF(o);
         return (PyArrayObject *)o;
     }
-    PyArray_Descr *d = PyArray_DescrFromType(NPY_DOUBLE);
-    PyObject *a = PyArray_FromAny(o, d, 0, 0, NPY_ARRAY_CARRAY_RO | NPY_ARRAY_FORCECAST, NULL);
-    if (!a) {
+    /* first as what it is, so that complex, boolean, text or objects are refused, not cast */
+    PyObject *raw = PyArray_FromAny(o, NULL, 0, 0, 0, NULL);
+    if (!raw) {
         PyObject *type, *value, *tb;
         PyErr_Fetch(&type, &value, &tb);
-        PyErr_Format(PyExc_ValueError, "%s: expected numbers (float64 or convertible), got %R: %S",
-                     arg, (PyObject *)Py_TYPE(o), value ? value : Py_None);
+        PyErr_Format(PyExc_ValueError, "%s: expected real numbers, got %R", arg, o);
         Py_XDECREF(type);
         Py_XDECREF(value);
         Py_XDECREF(tb);
         return NULL;
     }
-    if (PyArray_TYPE((PyArrayObject *)a) != NPY_DOUBLE) { /* e.g. complex: refused, not truncated */
-        Py_DECREF(a);
-        PyErr_Format(PyExc_ValueError, "%s: expected real numbers", arg);
+    PyArrayObject *r = (PyArrayObject *)raw;
+    if (!(PyArray_ISINTEGER(r) || PyArray_ISFLOAT(r)) || PyArray_ISBOOL(r)) {
+        PyErr_Format(PyExc_ValueError, "%s: expected real numbers, got dtype %R", arg,
+                     (PyObject *)PyArray_DESCR(r));
+        Py_DECREF(raw);
         return NULL;
     }
+    PyObject *a = PyArray_FromAny(raw, PyArray_DescrFromType(NPY_DOUBLE), 0, 0,
+                                  NPY_ARRAY_CARRAY_RO | NPY_ARRAY_FORCECAST, NULL);
+    Py_DECREF(raw);
     return (PyArrayObject *)a;
 }
 
@@ -276,8 +280,13 @@ static int parse_pipeline(PyObject *wrist, PyObject *tip, PyObject *length, PyOb
         double chord = hypot(t[0] - w[0], t[1] - w[1]);
         if (chord <= 1e-12 * p->length) {
             PyObject *c = PyFloat_FromDouble(chord), *l = PyFloat_FromDouble(p->length);
-            PyErr_Format(PyExc_ValueError, "wrist_pose and tip_pose coincide at row %zd (%R m apart "
-                         "against length %R m): the chord angle (eq. 9) is undefined", i, c, l);
+            if (chord == 0.0)
+                PyErr_Format(PyExc_ValueError, "wrist_pose and tip_pose coincide at row %zd: the "
+                             "chord angle (eq. 9) is undefined", i);
+            else  /* e.g. a length in mm: say both numbers */
+                PyErr_Format(PyExc_ValueError, "wrist_pose and tip_pose are %R m apart at row %zd, "
+                             "less than 1e-12 of length %R m: the chord angle (eq. 9) is undefined "
+                             "(is length in m?)", c, i, l);
             Py_XDECREF(c);
             Py_XDECREF(l);
             return -1;
