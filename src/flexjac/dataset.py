@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._dataset_fast import read_fast
+
 REQUIRED_COLUMNS = ("x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t",
                     "x_p", "y_p", "fx_t", "fy_t")
 SPLIT_VALUES = ("train", "test")
@@ -126,21 +128,44 @@ def unwrap_angles(x_w, y_w, theta_w, x_t, y_t, theta_t) -> tuple[np.ndarray, np.
 
 
 # ------------------------------------------------------------------ sidecar
-def _positive(value, where: str, unit: str) -> float:
+# Physical bounds beyond the contract's "> 0": outside them L^3, EI / L^3 and the squared
+# noise over- or underflow float64 downstream (a length of 1e-300 m divided by zero, 1e300 m
+# overflowed), so such a value is refused here, naming its key, rather than as a traceback.
+LENGTH_BOUNDS_M = (1e-6, 1e3)
+EI_BOUNDS_N_M2 = (1e-15, 1e12)
+NOISE_MIN = 1e-12  # a noise std below this (but > 0) is 0 for float64 covariances
+
+
+def _finite_float(value, where: str, unit: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise DatasetError(f"{where} must be a number ({unit}), got {value!r}")
-    if not math.isfinite(value) or value <= 0:
+        raise DatasetError(f"{where} must be a number ({unit}), got {value!r:.80}")
+    try:
+        number = float(value)
+    except OverflowError:  # a JSON integer of hundreds of digits
+        raise DatasetError(f"{where} must be a finite number ({unit}), got an integer of "
+                           f"{len(str(abs(value)))} digits") from None
+    if not math.isfinite(number):
+        raise DatasetError(f"{where} must be a finite number ({unit}), got {value!r}")
+    return number
+
+
+def _positive(value, where: str, unit: str, bounds: tuple[float, float] | None = None) -> float:
+    number = _finite_float(value, where, unit)
+    if number <= 0:
         raise DatasetError(f"{where} must be a finite number > 0 ({unit}), got {value!r}")
-    return float(value)
+    if bounds is not None and not bounds[0] <= number <= bounds[1]:
+        raise DatasetError(f"{where} must lie in [{bounds[0]:g}, {bounds[1]:g}] {unit}, "
+                           f"got {value!r}")
+    return number
 
 
 def _read_sidecar(csv_path: Path, length, ei):
     """(length_m, ei_n_m2, noise, description) from NAME.json and the overrides."""
     json_path = csv_path.with_suffix(".json")
     if length is not None:
-        length = _positive(length, f"{csv_path}: --length", "m")
+        length = _positive(length, f"{csv_path}: --length", "m", LENGTH_BOUNDS_M)
     if ei is not None:
-        ei = _positive(ei, f"{csv_path}: --ei", "N m^2")
+        ei = _positive(ei, f"{csv_path}: --ei", "N m^2", EI_BOUNDS_N_M2)
     if not json_path.is_file():
         if length is not None and ei is not None:
             return length, ei, None, ""
@@ -153,28 +178,33 @@ def _read_sidecar(csv_path: Path, length, ei):
     except json.JSONDecodeError as exc:
         raise DatasetError(f"{json_path}: malformed JSON at line {exc.lineno}, "
                            f"column {exc.colno}: {exc.msg}") from None
+    except RecursionError:  # deeply nested (even unknown) keys
+        raise DatasetError(f"{json_path}: JSON nested too deeply to read") from None
+    except ValueError as exc:  # an integer beyond Python's 4300-digit conversion limit
+        raise DatasetError(f"{json_path}: unreadable JSON number ({exc})") from None
     if not isinstance(meta, dict):
         raise DatasetError(f"{json_path}: must hold a JSON object, got {type(meta).__name__}")
     for key, override in (("length_m", length), ("ei_n_m2", ei)):
         if override is None and key not in meta:
             raise DatasetError(f"{json_path}: missing required key '{key}'")
     length = length if length is not None else _positive(
-        meta["length_m"], f"{json_path}: key 'length_m'", "m")
+        meta["length_m"], f"{json_path}: key 'length_m'", "m", LENGTH_BOUNDS_M)
     ei = ei if ei is not None else _positive(
-        meta["ei_n_m2"], f"{json_path}: key 'ei_n_m2'", "N m^2")
+        meta["ei_n_m2"], f"{json_path}: key 'ei_n_m2'", "N m^2", EI_BOUNDS_N_M2)
     noise = meta.get("noise")
     if noise is not None:
         if not isinstance(noise, dict):
             raise DatasetError(f"{json_path}: key 'noise' must be an object, got {noise!r}")
         parsed = {}
-        for key, unit in (("position_m", "m"), ("angle_rad", "rad")):
+        for key, unit, top in (("position_m", "m", length), ("angle_rad", "rad", math.pi)):
             if key in noise:
-                value = noise[key]
-                if (isinstance(value, bool) or not isinstance(value, (int, float))
-                        or not math.isfinite(value) or value < 0):
-                    raise DatasetError(f"{json_path}: key 'noise.{key}' must be a number "
-                                       f">= 0 ({unit}), got {value!r}")
-                parsed[key] = float(value)
+                where = f"{json_path}: key 'noise.{key}'"
+                value = _finite_float(noise[key], where, unit)
+                if value != 0 and not NOISE_MIN <= value <= top:
+                    raise DatasetError(f"{where} must be 0 (unknown) or in [{NOISE_MIN:g}, "
+                                       f"{top:.6g}] {unit} (at most the shaft length / pi), "
+                                       f"got {noise[key]!r}")
+                parsed[key] = value
         noise = parsed
     description = meta.get("description")
     return length, ei, noise, "" if description is None else str(description)
@@ -198,22 +228,9 @@ def _cell_value(cell: str, where: str) -> float:
     return value
 
 
-def load_dataset(csv_path: str | Path, *, length: float | None = None,
-                 ei: float | None = None) -> Dataset:
-    """Load and validate ``NAME.csv`` with its sidecar ``NAME.json``.
-
-    ``length`` [m] and ``ei`` [N m^2] (the CLI's ``--length``, ``--ei``)
-    override the sidecar; a missing sidecar is an error unless both are
-    given.  Unknown columns and sidecar keys are ignored.  Raises
-    :class:`DatasetError` on any breach of the contract.
-    """
-    path = Path(csv_path)
-    if not path.is_file():
-        raise DatasetError(f"{path}: no such dataset file")
-    try:
-        text = path.read_bytes().decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise DatasetError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
+def _parse_slow(path: Path, text: str):
+    """(values, sample, split, row numbers) by the csv module, cell by cell: every breach
+    of the contract raises a DatasetError naming its row and column."""
     reader = csv.reader(io.StringIO(text, newline=""))
     header = None
     rows: list[tuple[int, list[str]]] = []
@@ -266,11 +283,51 @@ def load_dataset(csv_path: str | Path, *, length: float | None = None,
                 raise DatasetError(f"{path}: row {row_no}, column 'split': must be 'train' "
                                    f"or 'test', got {label!r}")
             split[k] = label
+    return values, sample, split, np.array([row_no for row_no, _ in rows])
+
+
+def load_dataset(csv_path: str | Path, *, length: float | None = None,
+                 ei: float | None = None) -> Dataset:
+    """Load and validate ``NAME.csv`` with its sidecar ``NAME.json``.
+
+    ``length`` [m] and ``ei`` [N m^2] (the CLI's ``--length``, ``--ei``)
+    override the sidecar; a missing sidecar is an error unless both are
+    given.  Unknown columns and sidecar keys are ignored.  Raises
+    :class:`DatasetError` on any breach of the contract.  A clean file is parsed
+    by numpy in one pass (flexjac._dataset_fast, 10^6 rows in ~3 s); any doubt
+    sends it through the csv module, which finds and names the bad cell.
+    """
+    path = Path(csv_path)
+    if not path.is_file():
+        raise DatasetError(f"{path}: no such dataset file")
+    raw = path.read_bytes()
+
+    def text() -> str:  # read again: the bytes are not kept while the arrays are built
+        try:
+            return path.read_bytes().decode("utf-8-sig")
+        except UnicodeDecodeError as exc:
+            raise DatasetError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
+
+    if not raw.isascii():
+        try:  # the contract's message for a file that is not UTF-8, before anything else
+            raw.decode("utf-8-sig")
+        except UnicodeDecodeError as exc:
+            raise DatasetError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
+    fast = read_fast(path, raw, REQUIRED_COLUMNS, SPLIT_VALUES)
+    del raw
+    if fast is None:
+        values, sample, split, row_numbers = _parse_slow(path, text())
+    else:
+        (values, sample, split), row_numbers = fast, None
+        if sample is None:
+            sample = np.array([str(k) for k in range(len(values["x_w"]))], dtype=object)
     length_m, ei_n_m2, noise, description = _read_sidecar(path, length, ei)
     chord = np.hypot(values["x_t"] - values["x_w"], values["y_t"] - values["y_w"])
     bad = np.flatnonzero(chord <= _COINCIDE_REL * length_m)
     if bad.size:
-        raise DatasetError(f"{path}: row {rows[bad[0]][0]}, columns 'x_w', 'y_w', 'x_t', "
+        if row_numbers is None:  # the fast path does not keep line numbers
+            row_numbers = _parse_slow(path, text())[3]
+        raise DatasetError(f"{path}: row {row_numbers[bad[0]]}, columns 'x_w', 'y_w', 'x_t', "
                            f"'y_t': wrist and tip coincide ({bad.size} such row(s))")
     values["theta_w"], values["theta_t"] = unwrap_angles(
         values["x_w"], values["y_w"], values["theta_w"],
