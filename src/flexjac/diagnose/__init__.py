@@ -31,13 +31,16 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._outputs import check_outputs
 from flexjac.dataset import Dataset, load_dataset
+from flexjac.model_file import write_model_toml
 
 from . import report as R
 from .candidates import CANDIDATES, Candidate, Evaluator, Rows
 from .fit import Fitted, evaluate
 from .noise import Noise, estimate_noise, noise_floor
 from .residuals import correlations
+from .sanity import MAX_DRAWS, MAX_ROWS, NotDiagnosable, check_geometry, check_paper_fit
 from .search import fit_path, forward_step, model_tip_covariance, rms, swap_pass
 from .select import DEFAULT_ALPHA, DEFAULT_DRAWS, calibrated_threshold
 
@@ -45,7 +48,8 @@ DEFAULT_MAX_EFFECTS = 2
 TEST_FRACTION = 0.3
 MIN_TRAIN, MIN_TEST = 10, 5
 
-__all__ = ["CANDIDATES", "DiagnosisReport", "diagnose", "run_demo_diagnosis"]
+__all__ = ["CANDIDATES", "DiagnosisReport", "NotDiagnosable", "diagnose", "output_paths",
+           "run_demo_diagnosis"]
 
 
 def _stderr(message: str) -> None:
@@ -112,11 +116,40 @@ def _noise(given: Noise | None, ev: Evaluator, fitted: Fitted, train: np.ndarray
     return estimate_noise(fitted.residual[train], S[train], None if s is None else s[train])
 
 
+def output_paths(out_dir: str | Path | None, json_path: str | Path | None,
+                 plots: bool = True) -> list[Path]:
+    """Every file :func:`diagnose` writes with these options."""
+    paths = []
+    if out_dir is not None:
+        out = Path(out_dir)
+        paths.append(out / "model.toml")
+        if plots:
+            paths += [out / "residuals_before.png", out / "residuals_after.png", out / "gap.png"]
+    if json_path is not None:
+        paths.append(Path(json_path))
+    return paths
+
+
+def _subsample(ds: Dataset, seed: int, progress) -> tuple[Dataset, dict | None]:
+    """At most MAX_ROWS uniformly random rows, in their order (sanity.py: why it is sound)."""
+    n = ds.n_samples
+    if n <= MAX_ROWS:
+        return ds, None
+    keep = np.sort(np.random.default_rng(seed).choice(n, MAX_ROWS, replace=False))
+    progress(f"{n} samples: diagnosing a random subset of {MAX_ROWS} (seed {seed}; bounded cost, "
+             "same false-naming rate; docs/diagnose.md)")
+    return ds.subset(keep), {"n_rows": n, "n_used": MAX_ROWS, "seed": seed,
+                             "rule": f"uniform random subset of {MAX_ROWS} rows when N > {MAX_ROWS}: "
+                             "the threshold is calibrated on the same rows (false-naming rate "
+                             "alpha kept); effects below ~0.1 sigma per row may go unnamed"}
+
+
 def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | None = None,
              out_dir: str | Path | None = None, json_path: str | Path | None = None,
              max_effects: int = DEFAULT_MAX_EFFECTS, alpha: float = DEFAULT_ALPHA,
              draws: int = DEFAULT_DRAWS, seed: int = 0, plots: bool = True,
-             progress: Callable[[str], None] | None = _stderr) -> DiagnosisReport:
+             progress: Callable[[str], None] | None = _stderr,
+             force: bool = False) -> DiagnosisReport:
     """Diagnose the dataset ``csv_path`` (NAME.csv with its sidecar NAME.json).
 
     length [m], ei [N m^2] override the sidecar.  out_dir: where model.toml and the
@@ -124,15 +157,24 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     many effects to name at most; alpha: false-naming rate the threshold is calibrated
     to per step; draws: bootstrap draws; seed: of the split (if the file has none) and
     of the bootstrap.  Raises flexjac.dataset.DatasetError (a ValueError) for a bad
-    dataset; the input files are only read.
+    dataset, NotDiagnosable (a ValueError) for one that contradicts the model or its
+    sidecar (criteria in flexjac.diagnose.sanity), OutputError (a ValueError) before any
+    work if an output is an input file (always) or exists (unless ``force``); the input
+    files are only read.  More than MAX_ROWS rows: a random subset is diagnosed (the
+    report's "subsample" says so).
     """
     t0 = time.perf_counter()
     progress = progress or (lambda message: None)
-    if max_effects < 0 or not 0 < alpha < 1 or draws < 100:
-        raise ValueError(f"need --max-effects >= 0, 0 < --alpha < 1 and --draws >= 100; got "
-                         f"{max_effects}, {alpha}, {draws}")
+    if max_effects < 0 or not 0 < alpha < 1 or not 100 <= draws <= MAX_DRAWS:
+        raise ValueError(f"need --max-effects >= 0, 0 < --alpha < 1 and 100 <= --draws <= "
+                         f"{MAX_DRAWS}; got {max_effects}, {alpha}, {draws}")
+    csv_path = Path(csv_path)
+    check_outputs(output_paths(out_dir, json_path, plots),
+                  [csv_path, csv_path.with_suffix(".json")], force=force)
     progress(f"loading {csv_path}")
     ds = load_dataset(csv_path, length=length, ei=ei)
+    check_geometry(csv_path, Rows.from_dataset(ds))
+    ds, subsample = _subsample(ds, seed, progress)
     rows = Rows.from_dataset(ds)
     train, test, split = _split(ds, seed)
     progress(f"{ds.n_samples} samples ({split['n_train']} train, {split['n_test']} held out; "
@@ -141,6 +183,8 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     given = _sidecar_noise(ds)
     rng = np.random.default_rng(seed)
     paper = current = evaluate(ev, Candidate())
+    check_paper_fit(csv_path, rows.length, paper.valid, rms(paper.residual, test),
+                    _floor(ev, paper, _noise(given, ev, paper, train), test), given is not None)
     steps, origin = [], {}
     while len(current.model.effects) < min(max_effects, len(CANDIDATES)):
         label = f"step {len(steps) + 1}"
@@ -190,7 +234,7 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
                             "tip_angle_rms_rad": noise.angle_rad},
         "noise": {**noise.as_dict(), "source": "sidecar" if given else "estimated (maximum likelihood, "
                   "training residuals of the final model)"},
-        "split": split,
+        "split": split, "subsample": subsample,
         "residual_correlations": {"before": correlations(paper.residual, rows, tip_cov[id(paper)]),
                                   "after": correlations(current.residual, rows, tip_cov[id(current)])},
         "invalid_rows": {"before": int((~paper.valid).sum()), "after": int((~current.valid).sum())},
@@ -199,8 +243,8 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     if out_dir is not None:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
-        R.write_model_toml(out / "model.toml", Path(csv_path).stem, rows.length, rows.ei,
-                           summary["fitted_values"], str(csv_path))
+        write_model_toml(out / "model.toml", csv_path.stem, rows.length, rows.ei,
+                         summary["fitted_values"], csv_path, overwrite=force)
         summary["outputs"]["model_toml"] = str(out / "model.toml")
         if plots:
             progress(f"plotting to {out}")
@@ -224,7 +268,9 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
 def run_demo_diagnosis(data_dir: Path, out_dir: Path) -> dict:
     """`make demo`, part 3: diagnose data_dir/session.csv into out_dir; print the table."""
     out_dir = Path(out_dir)
-    rep = diagnose(Path(data_dir) / "session.csv", out_dir=out_dir, json_path=out_dir / "report.json")
+    # the demo's own output folder: a second `make demo` replaces what the first wrote
+    rep = diagnose(Path(data_dir) / "session.csv", out_dir=out_dir, json_path=out_dir / "report.json",
+                   force=True)
     print(rep.table())
     print(f"outputs in {out_dir}/ (model.toml, report.json, residuals_before.png, residuals_after.png,"
           " gap.png)")

@@ -3,7 +3,9 @@
 Prints the gap-shrink table on stdout and the progress on stderr; writes
 DIR/model.toml and the plots (``--out``) and the JSON report (``--json``).
 A bad dataset is refused with the contract's message (file, row, column) and
-exit code 2 (flexjac.cli.main).  Method: docs/diagnose.md.
+exit code 2 (flexjac.cli.main), and so is a dataset that contradicts the model
+or its sidecar (flexjac.diagnose.sanity), an output that is an input file or
+exists without ``--force``.  Method: docs/diagnose.md.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import argparse
 from pathlib import Path
 
 from . import DEFAULT_MAX_EFFECTS, diagnose
+from .sanity import MAX_DRAWS
 from .select import DEFAULT_ALPHA, DEFAULT_DRAWS
 
 
@@ -32,10 +35,13 @@ def register(subparsers) -> None:
                    help=f"false-naming rate per step the threshold is calibrated to "
                    f"(default {DEFAULT_ALPHA})")
     p.add_argument("--draws", type=int, default=DEFAULT_DRAWS,
-                   help=f"bootstrap draws for the threshold (default {DEFAULT_DRAWS})")
+                   help=f"bootstrap draws for the threshold, 100 to {MAX_DRAWS} (default "
+                   f"{DEFAULT_DRAWS})")
     p.add_argument("--seed", type=int, default=0, help="seed of the split (if the file has none) and "
                    "of the bootstrap (default 0)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    p.add_argument("--force", action="store_true", help="replace earlier outputs (model.toml, "
+                   "plots, report); an input file is never written over")
     p.set_defaults(func=run)
 
 
@@ -44,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else Path(f"{args.data.stem}-diagnosis")
     rep = diagnose(args.data, length=args.length, ei=args.ei, out_dir=out, json_path=args.json,
                    max_effects=args.max_effects, alpha=args.alpha, draws=args.draws, seed=args.seed,
-                   plots=not args.no_plots)
+                   plots=not args.no_plots, force=args.force)
     print(rep.table())
     print(f"model: {out / 'model.toml'}  (make regenerate MODEL={out / 'model.toml'})")
     return 0

@@ -1,10 +1,10 @@
-"""What `flexjac diagnose` writes: the printed table, the JSON report, the plots, model.toml."""
+"""What `flexjac diagnose` writes: the printed table, the JSON report, the plots
+(model.toml: flexjac.model_file)."""
 
 from __future__ import annotations
 
 import json
 import math
-import re
 from pathlib import Path
 
 import numpy as np
@@ -53,6 +53,10 @@ def format_table(report: dict) -> str:
                      f"{last['evidence']:>10.1f}{last['threshold']:>11.1f}")
     noise = report["noise"]
     lines += notes
+    sub = report.get("subsample")
+    if sub:
+        lines.append(f"diagnosed a random subset of {sub['n_used']} of the {sub['n_rows']} rows "
+                     f"(seed {sub['seed']}; {sub['rule']}).")
     lines.append(f"named effects: {', '.join(report['named_effects']) or 'none'}.  Noise "
                  f"{'estimated' if noise['estimated'] else 'from the sidecar'}: position "
                  f"{noise['position_m'] * 1e3:.4g} mm, angle {noise['angle_rad'] * 1e3:.4g} mrad; "
@@ -79,25 +83,6 @@ def write_json(report: dict, path: Path) -> None:
         return x
 
     path.write_text(json.dumps(clean(report), indent=2) + "\n")
-
-
-def model_name(stem: str) -> str:
-    return re.sub(r"[^a-z0-9]+", "_", stem.lower()).strip("_") or "session"
-
-
-def write_model_toml(path: Path, name: str, length_m: float, ei_n_m2: float,
-                     effects: dict[str, float | None], source: str) -> None:
-    """DIR/model.toml in derive/models.py's format (values at full precision; k in N/m)."""
-    lines = [f"# written by flexjac diagnose from {source}",
-             "# derive it: make regenerate MODEL=<this file>; load it: flexjac.load_model(<this file>)",
-             f'name = "{model_name(name)}"', f"length_m = {length_m!r}", f"ei_n_m2 = {ei_n_m2!r}"]
-    for effect, value in effects.items():
-        lines += ["", "[[effects]]", f'name = "{effect}"']
-        if value is not None:
-            lines.append(f"value = {float(value)!r}  # {SYMBOLS[effect]}, {UNITS[effect]}")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text("\n".join(lines) + "\n")
 
 
 def _pyplot():
