@@ -15,6 +15,7 @@ from pathlib import Path
 
 from .sessions import (
     EFFECTS,
+    MAX_SAMPLES,
     SessionConfig,
     SimulationError,
     check_writable,
@@ -47,7 +48,8 @@ def register(subparsers) -> None:
                    help=f"a missing effect to put in the session (repeatable): {_EFFECT_HELP}")
     p.add_argument("--value", dest="effect_tokens", action=_EffectToken, metavar="X",
                    help="parameter of the preceding --effect (SI units)")
-    p.add_argument("--samples", type=int, required=True, help="number of samples N (>= 1)")
+    p.add_argument("--samples", type=int, required=True,
+                   help=f"number of samples N (1 to {MAX_SAMPLES})")
     p.add_argument("--seed", type=int, required=True, help="random seed")
     p.add_argument("--out", type=Path, required=True, help="output directory")
     p.add_argument("--name", default="session", help="dataset name (default: session)")
@@ -66,7 +68,8 @@ def register(subparsers) -> None:
     p.add_argument("--angle-noise", type=float, default=2e-3,
                    help="angle sensor noise std, rad (default 0.002)")
     p.add_argument("--no-split", action="store_true", help="omit the train/test split column")
-    p.add_argument("--overwrite", action="store_true", help="replace an existing dataset")
+    p.add_argument("--overwrite", "--force", dest="overwrite", action="store_true",
+                   help="replace an existing dataset")
     p.set_defaults(func=run)
 
 

@@ -66,6 +66,14 @@ CSV_COLUMNS = ("sample", "x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t",
                "x_p", "y_p", "fx_t", "fy_t")
 
 
+# The largest session: 10^6 rows is a 212 MB file that took ~5 minutes to simulate; more would
+# run for hours and exceed what `flexjac diagnose` reads (it subsamples) or the loader promises.
+MAX_SAMPLES = 1_000_000
+# as flexjac.dataset's bounds (this module imports no flexjac): a dataset written here loads
+LENGTH_BOUNDS_M = (1e-6, 1e3)
+EI_BOUNDS_N_M2 = (1e-15, 1e12)
+
+
 class SimulationError(ValueError):
     """A bad simulation request or an unsolvable session (a user mistake)."""
 
@@ -125,21 +133,42 @@ class SessionConfig:
         return low, high
 
     def validate(self) -> None:
-        """Raise SimulationError for inconsistent options."""
-        low, high = self.force_range()
+        """Raise SimulationError for inconsistent or unusable options (each names its option).
+
+        Every number must be finite, and L and EI within the bounds the dataset loader
+        accepts (flexjac.dataset.LENGTH_BOUNDS_M, EI_BOUNDS_N_M2), checked before anything
+        is computed from them (EI / L^2 divided by zero for --length 0)."""
+        numbers = [("--length", self.length_m), ("--ei", self.ei_n_m2),
+                   ("--depth-min", self.depth_min), ("--depth-max", self.depth_max),
+                   ("--force-min", self.force_min), ("--force-max", self.force_max),
+                   ("--position-noise", self.position_noise_m),
+                   ("--angle-noise", self.angle_noise_rad)]
+        for option, value in numbers:
+            if value is not None and not math.isfinite(value):
+                raise SimulationError(f"{option} must be a finite number, got {value}")
         checks = [
             (self.n_samples >= 1, f"--samples must be >= 1, got {self.n_samples}"),
-            (self.length_m > 0, f"--length must be > 0, got {self.length_m:g}"),
-            (self.ei_n_m2 > 0, f"--ei must be > 0, got {self.ei_n_m2:g}"),
+            (self.n_samples <= MAX_SAMPLES,
+             f"--samples must be <= {MAX_SAMPLES} (a 212 MB file), got {self.n_samples}"),
+            (self.seed >= 0, f"--seed must be >= 0, got {self.seed}"),
+            (LENGTH_BOUNDS_M[0] <= self.length_m <= LENGTH_BOUNDS_M[1],
+             f"--length must lie in [{LENGTH_BOUNDS_M[0]:g}, {LENGTH_BOUNDS_M[1]:g}] m, "
+             f"got {self.length_m:g}"),
+            (EI_BOUNDS_N_M2[0] <= self.ei_n_m2 <= EI_BOUNDS_N_M2[1],
+             f"--ei must lie in [{EI_BOUNDS_N_M2[0]:g}, {EI_BOUNDS_N_M2[1]:g}] N m^2, "
+             f"got {self.ei_n_m2:g}"),
             (0 < self.depth_min <= self.depth_max < 1,
              "need 0 < --depth-min <= --depth-max < 1 (fractions of the length)"),
-            (0 <= low <= high, "need 0 <= --force-min <= --force-max"),
             (self.position_noise_m >= 0 and self.angle_noise_rad >= 0,
              "noise standard deviations must be >= 0"),
         ]
         for ok, message in checks:
             if not ok:
                 raise SimulationError(message)
+        low, high = self.force_range()
+        if not 0 <= low <= high:
+            raise SimulationError(f"need 0 <= --force-min <= --force-max, got {low:g} and "
+                                  f"{high:g} N")
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._outputs import check_outputs
 from flexjac.cli import UserError
+
+MAX_STEPS = 10_000  # controller cycles of `simulate`: ~1 ms each, printed one line each
 
 
 def register(subparsers) -> None:
@@ -24,6 +27,8 @@ def register(subparsers) -> None:
                    help="coarse depth grid and few samples (seconds; for smoke tests)")
     p.add_argument("--seed", type=int, default=7, help="random seed (default: %(default)s)")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--force", action="store_true",
+                   help="replace the PNGs, CSVs and JSON of an earlier run")
     p.set_defaults(func=_reproduce)
 
     s = subparsers.add_parser(
@@ -53,13 +58,20 @@ def register(subparsers) -> None:
     s.add_argument("--steps", type=int, default=25, help="controller cycles (default: 25)")
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--csv", type=Path, default=None, help="write the trajectory as CSV")
+    # not --force: that is the tip force of this command
+    s.add_argument("--overwrite", action="store_true", help="replace an existing --csv file")
     s.set_defaults(func=_simulate)
 
 
 def _reproduce(args) -> int:
     from flexjac.reproduce import run_reproduction
+    from flexjac.reproduce.plots import PLOTTERS
 
     json_path = args.json if args.json is not None else args.out / "summary.json"
+    if args.out.exists() and not args.out.is_dir():
+        raise UserError(f"{args.out}: --out exists and is not a folder")
+    figures = [args.out / f"{name}.{ext}" for name in PLOTTERS for ext in ("png", "csv")]
+    check_outputs([*figures, json_path], force=args.force)  # before minutes of work
     progress = None if args.quiet else (lambda m: print(m, flush=True))
     summary = run_reproduction(args.out, json_path, progress=progress, quick=args.quick,
                                seed=args.seed)
@@ -79,8 +91,10 @@ def _simulate(args) -> int:
 
     if not 0 < args.depth < 1:
         raise UserError(f"--depth must lie in (0, 1), got {args.depth}")
-    if args.steps < 1:
-        raise UserError("--steps must be >= 1")
+    if not 1 <= args.steps <= MAX_STEPS:
+        raise UserError(f"--steps must lie in [1, {MAX_STEPS}], got {args.steps}")
+    if args.csv is not None:
+        check_outputs([args.csv], force=args.overwrite, force_option="--overwrite")
     if args.position_noise < 0 or args.angle_noise < 0:
         raise UserError("noise half-widths must be >= 0")
     c = PAPER_FORCE_SIGN * args.force
@@ -116,7 +130,7 @@ def _simulate(args) -> int:
         print(f"{k:5d} {1e3 * tr.error[k]:14.6f} {1e3 * tr.measured_error[k]:12.6f} {me}")
     print(f"# status: {tr.status} ({tr.reason})")
     if args.csv:
-        with Path(args.csv).open("w", newline="") as fh:
+        with Path(args.csv).open("w" if args.overwrite else "x", newline="") as fh:
             w = csv.writer(fh)
             w.writerow(["cycle", "tip_x_m", "tip_y_m", "wrist_x_m", "wrist_y_m", "error_m",
                         "measured_error_m", "motion_error"])
