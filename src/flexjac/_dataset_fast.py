@@ -27,8 +27,8 @@ _ASCII_SPACE = (b" ", b"\t", b"\x0b", b"\x0c", b"\x1c", b"\x1d", b"\x1e", b"\x1f
 
 
 def read_fast(path: Path, raw: bytes, required: tuple[str, ...], split_values: tuple[str, ...]):
-    """(values {required column: (N,) float}, sample (N,) object or None, split (N,) object
-    or None) of the CSV ``path`` whose bytes are ``raw``, or None to use the slow path."""
+    """(values {required column: (N,) float}, sample (N,) str or None, split (N,) str or
+    None) of the CSV ``path`` whose bytes are ``raw``, or None to use the slow path."""
     if b'"' in raw or b"\x00" in raw or (b"\r" in raw and raw.count(b"\r") != raw.count(b"\r\n")):
         return None
     # the slow path strips the cells (str.strip); skip that pass when there is nothing to strip
@@ -71,7 +71,7 @@ def read_fast(path: Path, raw: bytes, required: tuple[str, ...], split_values: t
         ids = table[f"c{names.index('sample')}"]
         if np.char.str_len(ids).max() >= _SAMPLE_CHARS:
             return None
-        sample = (ids if strip is None else strip(ids)).astype(object)
+        sample = ids if strip is None else strip(ids)  # np.str_ items: str, no copy to objects
     if "split" in names:
         labels = table[f"c{names.index('split')}"]
         if np.char.str_len(labels).max() >= 8:  # might have been truncated
@@ -79,5 +79,5 @@ def read_fast(path: Path, raw: bytes, required: tuple[str, ...], split_values: t
         labels = labels if strip is None else strip(labels)
         if not np.isin(labels, split_values).all():
             return None
-        split = labels.astype(object)
+        split = labels
     return values, sample, split

@@ -320,7 +320,7 @@ def load_dataset(csv_path: str | Path, *, length: float | None = None,
     else:
         (values, sample, split), row_numbers = fast, None
         if sample is None:
-            sample = np.array([str(k) for k in range(len(values["x_w"]))], dtype=object)
+            sample = np.arange(len(values["x_w"])).astype(str)
     length_m, ei_n_m2, noise, description = _read_sidecar(path, length, ei)
     chord = np.hypot(values["x_t"] - values["x_w"], values["y_t"] - values["y_w"])
     bad = np.flatnonzero(chord <= _COINCIDE_REL * length_m)
