@@ -264,3 +264,21 @@ def test_large_dataset_is_diagnosed_on_a_stated_subset(session, tmp_path, capsys
     assert report["subsample"]["n_rows"] == 200 and report["subsample"]["n_used"] == 150
     assert report["split"]["n_train"] + report["split"]["n_test"] == 150
     assert "random subset of 150 of the 200 rows" in out
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["simulate", "--steps", "2", "--length", "0"], r"--length must lie in \(0, 1000\] m"),
+    (["simulate", "--steps", "2", "--force", "inf"], r"--force must be a finite number"),
+    (["simulate", "--steps", "2", "--target", "nan", "0"], r"--target must be a finite number"),
+])
+def test_simulate_bad_numbers_name_the_option(capsys, argv, match):
+    """`simulate` with a zero length, an infinite force or a NaN target: one line naming the
+    option (was a message about the requested depth or a row and column), exit 2."""
+    code, _, err = run(argv, capsys)
+    assert code == 2 and re.search(match, one_error_line(err))
+
+
+def test_negative_seed_names_the_option(session, tmp_path, capsys):
+    """`diagnose --seed -1`: one line naming --seed (was numpy's bare message), exit 2."""
+    code, _, err = run(["diagnose", copy_session(session, tmp_path), "--seed", "-1", *DRAWS], capsys)
+    assert code == 2 and "--seed must be >= 0" in one_error_line(err)

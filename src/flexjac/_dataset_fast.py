@@ -18,6 +18,7 @@ loadtxt accepts exactly the numbers the slow path's pattern accepts, plus nan/in
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -54,8 +55,10 @@ def read_fast(path: Path, raw: bytes, required: tuple[str, ...], split_values: t
         else:  # ignored column: read (so the cell count is checked) but not kept
             fields.append((f"c{i}", "U1"))
     try:
-        table = np.loadtxt(path, delimiter=",", skiprows=1, dtype=np.dtype(fields), comments=None,
-                           quotechar=None, encoding="utf-8-sig", ndmin=1)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # "input contained no data": the slow path words it
+            table = np.loadtxt(path, delimiter=",", skiprows=1, dtype=np.dtype(fields),
+                               comments=None, quotechar=None, encoding="utf-8-sig", ndmin=1)
     except (ValueError, UnicodeError):
         return None
     if table.shape[0] == 0:

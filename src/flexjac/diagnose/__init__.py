@@ -168,6 +168,8 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     if max_effects < 0 or not 0 < alpha < 1 or not 100 <= draws <= MAX_DRAWS:
         raise ValueError(f"need --max-effects >= 0, 0 < --alpha < 1 and 100 <= --draws <= "
                          f"{MAX_DRAWS}; got {max_effects}, {alpha}, {draws}")
+    if seed < 0:
+        raise ValueError(f"--seed must be >= 0, got {seed}")
     csv_path = Path(csv_path)
     check_outputs(output_paths(out_dir, json_path, plots),
                   [csv_path, csv_path.with_suffix(".json")], force=force)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import math
 from pathlib import Path
 
 import numpy as np
@@ -89,6 +90,14 @@ def _simulate(args) -> int:
     )
     from flexjac.reproduce.noise import NoiseLevel, box_vertices, evaluate_noise
 
+    for option, value in (("--depth", args.depth), ("--length", args.length), ("--force", args.force),
+                          ("--position-noise", args.position_noise),
+                          ("--angle-noise", args.angle_noise), ("--target", args.target[0]),
+                          ("--target", args.target[1])):
+        if not math.isfinite(value):
+            raise UserError(f"{option} must be a finite number, got {value}")
+    if not 0 < args.length <= 1e3:
+        raise UserError(f"--length must lie in (0, 1000] m, got {args.length}")
     if not 0 < args.depth < 1:
         raise UserError(f"--depth must lie in (0, 1), got {args.depth}")
     if not 1 <= args.steps <= MAX_STEPS:
