@@ -282,3 +282,12 @@ def test_negative_seed_names_the_option(session, tmp_path, capsys):
     """`diagnose --seed -1`: one line naming --seed (was numpy's bare message), exit 2."""
     code, _, err = run(["diagnose", copy_session(session, tmp_path), "--seed", "-1", *DRAWS], capsys)
     assert code == 2 and "--seed must be >= 0" in one_error_line(err)
+
+
+def test_out_that_is_a_file_is_refused_before_work(session, tmp_path, capsys):
+    """`diagnose --out FILE`: refused before any fitting (it failed after all the work)."""
+    data = copy_session(session, tmp_path)
+    (tmp_path / "f").write_text("mine")
+    code, _, err = run(["diagnose", data, "--out", tmp_path / "f", *DRAWS], capsys)
+    assert code == 2 and "--out exists and is not a folder" in one_error_line(err)
+    assert "fitting" not in err and (tmp_path / "f").read_text() == "mine"

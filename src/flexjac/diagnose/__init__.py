@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from flexjac._outputs import check_outputs
+from flexjac._outputs import OutputError, check_outputs
 from flexjac.dataset import Dataset, load_dataset
 from flexjac.model_file import write_model_toml
 
@@ -171,6 +171,8 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     if seed < 0:
         raise ValueError(f"--seed must be >= 0, got {seed}")
     csv_path = Path(csv_path)
+    if out_dir is not None and Path(out_dir).exists() and not Path(out_dir).is_dir():
+        raise OutputError(f"{out_dir}: --out exists and is not a folder")
     check_outputs(output_paths(out_dir, json_path, plots),
                   [csv_path, csv_path.with_suffix(".json")], force=force)
     progress(f"loading {csv_path}")
