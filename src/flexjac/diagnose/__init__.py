@@ -141,7 +141,7 @@ def _subsample(ds: Dataset, seed: int, progress) -> tuple[Dataset, dict | None]:
     return ds.subset(keep), {"n_rows": n, "n_used": MAX_ROWS, "seed": seed,
                              "rule": f"uniform random subset of {MAX_ROWS} rows when N > {MAX_ROWS}: "
                              "the threshold is calibrated on the same rows (false-naming rate "
-                             "alpha kept); effects below ~0.1 sigma per row may go unnamed"}
+                             "alpha kept); effects below ~0.15 sigma of the noise per row may go unnamed"}
 
 
 def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | None = None,

@@ -31,17 +31,18 @@ MAX_ROWS rows (seeded by --seed, time order kept), which the report states.  The
 rate stays alpha (the bootstrap threshold is calibrated on the same rows); the price is
 power: an effect is still named when its held-out evidence, which grows like n_test
 (delta/sigma)^2 / 2 for a per-row shift delta against noise sigma, clears a threshold of a
-few nats; with 1200 held-out rows that is any shift above ~0.1 sigma, an effect a tenth of
-the sensor noise, which the contract's `none` ("nothing significant beyond sensor noise")
-covers.  Bootstrap draws are bounded by MAX_DRAWS: the threshold is the 1 - alpha quantile
-of the null maximum, whose sampling error at 10^4 draws is already ~1 % of alpha.
+few nats (~8 with the penalty); with 900 held-out rows (30 % of 3000) that is any shift
+above ~0.15 sigma, an effect a seventh of the sensor noise, which the contract's `none`
+("nothing significant beyond sensor noise") covers.  Bootstrap draws are bounded by
+MAX_DRAWS: the threshold is the 1 - alpha quantile of the null maximum, whose sampling
+error at 10^4 draws is already ~1 % of alpha.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-MAX_ROWS = 4000
+MAX_ROWS = 3000  # worst case measured: 2 effects incl. large_deflection + swap, ~35 s
 MAX_DRAWS = 10_000
 CHORD_OVER_LENGTH = (0.5, 1.05)
 PORT_DISTANCE_OVER_LENGTH = 1.0
