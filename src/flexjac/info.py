@@ -9,7 +9,6 @@ import json
 def describe(model=None) -> dict:
     """Backend, build, versions and generated functions of ``model`` (default: the paper's)."""
     import flexjac
-
     from flexjac import _batch_build
 
     model = model or flexjac.paper_model()
