@@ -57,7 +57,8 @@ def base(n: int, rng) -> dict:
 
 
 def disturb(x: np.ndarray, rng) -> tuple[object, str, bool]:
-    """(input, what was done, still valid as float64 values)."""
+    """(input, what was done, whether its float64 values are still the valid ones: for the
+    reader; the check itself needs no oracle, only the float64 equivalent's result)."""
     kinds = ["float32", "int", "bigendian", "fortran", "strided", "readonly", "list", "tuple",
              "nan", "inf", "huge", "zero_d", "extra_dim", "wrong_width", "string", "complex",
              "none", "object"]
@@ -137,7 +138,7 @@ def main() -> int:
     rng = np.random.default_rng(seed)
     positional, optional = ARGS[name]
     stats = {"function": name, "cases": 0, "computed": 0, "refused": 0, "failures": []}
-    for case in range(n_cases):
+    for _ in range(n_cases):
         n = [None, 0, 1, 2, 63, 64, 65, 300][rng.integers(8)]
         vals = base(n, rng)
         names = list(positional) + [k for k in optional if rng.random() < 0.5]
@@ -146,13 +147,10 @@ def main() -> int:
             args["robot_jacobian"] = vals["robot_jacobian"]
         if "port_hint" in args and rng.random() < 0.5:  # one port for every row
             args["port_hint"] = np.asarray(args["port_hint"]).reshape(-1, 2)[0] if n else args["port_hint"]
-        clean = {k: np.asarray(v, dtype=float).copy() for k, v in args.items()}
-        valid = True
         touched = []
         for k in rng.choice(names, size=min(len(names), 1 + rng.integers(2)), replace=False):
-            args[k], what, ok = disturb(args[k], rng)
+            args[k], what, _ = disturb(args[k], rng)
             touched.append(f"{k}:{what}")
-            valid &= ok
         stats["cases"] += 1
         try:
             got = call(name, args)
@@ -176,7 +174,6 @@ def main() -> int:
             stats["failures"].append(f"{touched}: result differs from the float64 reference")
         elif name not in ("flexion_jacobian_info",) and np.isnan(got_a).any():
             stats["failures"].append(f"{touched}: a silent NaN in the result")
-        del clean, valid
     print("FUZZ " + json.dumps(stats))
     return 0
 

@@ -11,10 +11,10 @@ def as_array(x, name: str) -> np.ndarray:
     try:
         arr = x if isinstance(x, np.ndarray) else np.asarray(x)
     except (TypeError, ValueError, OverflowError) as exc:
-        raise ValueError(f"{name}: expected real numbers: {exc}") from None
+        raise ValueError(f"{name}: expected numbers (real): {exc}") from None
     if arr.dtype.kind not in "iuf":
-        raise ValueError(f"{name}: expected real numbers, got dtype {arr.dtype}")
-    return np.ascontiguousarray(arr, dtype=np.float64)
+        raise ValueError(f"{name}: expected numbers (real), got dtype {arr.dtype}")
+    return np.asarray(arr, dtype=np.float64, order="C")  # keeps a 0-d input 0-d
 
 
 def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:

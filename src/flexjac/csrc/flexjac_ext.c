@@ -80,7 +80,7 @@ static PyArrayObject *as_f64(PyObject *o, const char *arg) {
     if (!raw) {
         PyObject *type, *value, *tb;
         PyErr_Fetch(&type, &value, &tb);
-        PyErr_Format(PyExc_ValueError, "%s: expected real numbers, got %R", arg, o);
+        PyErr_Format(PyExc_ValueError, "%s: expected numbers (real), got %R", arg, o);
         Py_XDECREF(type);
         Py_XDECREF(value);
         Py_XDECREF(tb);
@@ -88,7 +88,7 @@ static PyArrayObject *as_f64(PyObject *o, const char *arg) {
     }
     PyArrayObject *r = (PyArrayObject *)raw;
     if (!(PyArray_ISINTEGER(r) || PyArray_ISFLOAT(r)) || PyArray_ISBOOL(r)) {
-        PyErr_Format(PyExc_ValueError, "%s: expected real numbers, got dtype %R", arg,
+        PyErr_Format(PyExc_ValueError, "%s: expected numbers (real), got dtype %R", arg,
                      (PyObject *)PyArray_DESCR(r));
         Py_DECREF(raw);
         return NULL;
