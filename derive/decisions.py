@@ -70,6 +70,7 @@ HINT_AT_WRIST_REL = 1e-12
 # --- the logic, as SymPy expressions (printed into each language below) ------------------
 sd, a, L, tol, m_sd, m_a = sp.symbols("slope_difference port_arc_length length bending_tol "
                                       "margin_sd margin_a", real=True)
+ABS_SD = sp.Symbol("abs_slope_difference", nonnegative=True)
 j_ok, has_hint, at_wrist, lever_ok, status = sp.symbols("j_ok has_hint hint_at_wrist lever_ok "
                                                         "bend_status")
 
@@ -260,7 +261,9 @@ def bend_status(slope_difference, port_arc_length, length, j_ok, bending_tol, ma
                 margin_a=0.0):
     """0 bent, 1 straight, 2 port outside (0, L), 3 J not finite; elementwise."""
     with numpy.errstate(invalid="ignore", over="ignore"):
-        return numpy.asarray({p.doprint(bend_status_expr())}, dtype=numpy.int32)
+        abs_slope_difference = numpy.abs(slope_difference)  # once, not per test
+        return numpy.asarray({p.doprint(bend_status_expr().xreplace({sp.Abs(sd): ABS_SD}))},
+                             dtype=numpy.int32)
 
 
 def path_code(bend_status, has_hint, hint_at_wrist, lever_ok):

@@ -129,7 +129,7 @@ def call(name: str, args: dict):
 
 
 def canonical(args: dict) -> dict:
-    return {k: (None if v is None else np.ascontiguousarray(np.asarray(v, dtype=np.float64)))
+    return {k: (None if v is None else np.asarray(v, dtype=np.float64, order="C"))
             for k, v in args.items()}
 
 

@@ -144,17 +144,15 @@ MUTATIONS: tuple[Mutation, ...] = (
       "sd[2 * i + 1] = (-M[2] * ex + M[0] * ey) / det;",
       "sd[2 * i + 1] = (M[2] * ex + M[0] * ey) / det;",
       ("tests/test_per_row_inputs.py", "tests/test_control.py"), "eq. (4) inverse: sign of M[2]"),
-    M("c-outside-comparison", "src/flexjac/csrc/flexjac_ext.c",
-      "else if (!(a > 0.0 && a < length)) code = PATH_HINT_OUTSIDE;",
-      "else if (!(a > 0.0 && a <= length)) code = PATH_HINT_OUTSIDE;",
-      ("tests/test_limits.py", "tests/test_runtime.py"),
-      # equivalent: a == L exactly has measure zero in floating point; a test at a = L exactly
-      # would need a configuration constructed bit for bit.  Kept as the documented survivor.
-      "port inside test a < L relaxed to a <= L (equivalent: a == L exactly never occurs)"),
-    M("c-straight-test", "src/flexjac/csrc/flexjac_ext.c",
-      "if (!(fabs(slope_difference) > tol)) code = PATH_HINT_STRAIGHT;",
-      "if (!(fabs(slope_difference) >= 10 * tol)) code = PATH_HINT_STRAIGHT;",
-      ("tests/test_limits.py", "tests/test_batch_kernel.py"), "bending_tol applied 10x too large"),
+    # the decisions are derive/decisions.py's (generated into C and Python): mutated there
+    M("decide-outside-comparison", "derive/decisions.py",
+      "(L - a) * sp.Abs(sd) > m_a)",
+      "(L + a) * sp.Abs(sd) > m_a)",
+      DERIVE_NUMERIC, "a port estimate beyond the tip (a > L) no longer counts as outside"),
+    M("decide-straight-test", "derive/decisions.py",
+      "sp.Abs(sd) > tol + m_sd)",
+      "sd > tol + m_sd)",
+      DERIVE_NUMERIC + ("tests/test_artifact.py",), "negative bending taken for a straight shaft"),
     # ---- the runtime (Python)
     M("model-numpy-product", "src/flexjac/model.py",
       "            J = J @ jr\n", "            J = jr @ J\n",
@@ -163,7 +161,7 @@ MUTATIONS: tuple[Mutation, ...] = (
       "if not (np.isfinite(value) and value > 0):", "if not (np.isfinite(value) and value >= 0):",
       ("tests/test_limits.py", "tests/test_runtime.py"), "length 0 accepted"),
     M("validate-rows", "src/flexjac/_validate.py",
-      "    if n_a != n_b:\n", "    if n_a < n_b:\n",
+      "    if len(x_a) != len(x_b):\n", "    if len(x_a) < len(x_b):\n",
       ("tests/test_limits.py", "tests/test_runtime.py"), "row-count mismatch only caught one way"),
     # ---- control.py
     M("control-lever-product", "src/flexjac/control.py",
@@ -218,7 +216,7 @@ MUTATIONS: tuple[Mutation, ...] = (
       "tt = chord + _wrap(np.asarray(theta_t, dtype=float) - chord)",
       DATASET, "theta_t unwrapped about the chord, not about theta_w"),
     M("dataset-positive", "src/flexjac/dataset.py",
-      "if not math.isfinite(value) or value <= 0:", "if not math.isfinite(value) or value < 0:",
+      "    if number <= 0:\n", "    if number < 0:\n",
       DATASET, "a zero length/EI accepted"),
     # ---- flexjac_truth/
     M("truth-rk4-weight", "src/flexjac_truth/elastica.py",

@@ -33,7 +33,9 @@ def bend_status(slope_difference, port_arc_length, length, j_ok, bending_tol, ma
                 margin_a=0.0):
     """0 bent, 1 straight, 2 port outside (0, L), 3 J not finite; elementwise."""
     with numpy.errstate(invalid="ignore", over="ignore"):
-        return numpy.asarray(numpy.where(numpy.logical_not((numpy.equal(numpy.isfinite(margin_sd), 1)) & (numpy.equal(numpy.isfinite(slope_difference), 1)) & (numpy.greater(abs(slope_difference), bending_tol + margin_sd))), 1, numpy.where(numpy.logical_not((numpy.equal(numpy.isfinite(margin_a), 1)) & (numpy.equal(numpy.isfinite(port_arc_length), 1)) & (numpy.less(margin_a, port_arc_length*abs(slope_difference))) & (numpy.less(margin_a, (length - port_arc_length)*abs(slope_difference)))), 2, numpy.where(numpy.not_equal(j_ok, 1), 3, 0))), dtype=numpy.int32)
+        abs_slope_difference = numpy.abs(slope_difference)  # once, not per test
+        return numpy.asarray(numpy.where(numpy.logical_not((numpy.equal(numpy.isfinite(margin_sd), 1)) & (numpy.equal(numpy.isfinite(slope_difference), 1)) & (numpy.greater(abs_slope_difference, bending_tol + margin_sd))), 1, numpy.where(numpy.logical_not((numpy.equal(numpy.isfinite(margin_a), 1)) & (numpy.equal(numpy.isfinite(port_arc_length), 1)) & (numpy.less(margin_a, abs_slope_difference*port_arc_length)) & (numpy.less(margin_a, abs_slope_difference*(length - port_arc_length)))), 2, numpy.where(numpy.not_equal(j_ok, 1), 3, 0))),
+                             dtype=numpy.int32)
 
 
 def path_code(bend_status, has_hint, hint_at_wrist, lever_ok):

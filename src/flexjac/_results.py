@@ -3,6 +3,7 @@ exactly when the inputs did."""
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,6 +29,7 @@ class Estimate:
     valid: the poses locate the port (bending above tolerance, 0 < a < L).
     path_code: the path code a flexion Jacobian without port_hint takes (0 where valid).
     reason: why not, per configuration ("" where valid); looked up from path_code.
+    (path_code, valid and reason are decided on first access.)
     """
 
     port_arc_length: np.ndarray
@@ -36,9 +38,16 @@ class Estimate:
     port_position: np.ndarray
     chord_angle: np.ndarray
     slope_difference: np.ndarray
-    valid: np.ndarray
-    path_code: np.ndarray
+    make_path_code: object = field(repr=False, compare=False)  # () -> path codes, on demand
     paths: tuple = field(repr=False, compare=False, default=())
+
+    @functools.cached_property
+    def path_code(self):
+        return self.make_path_code()
+
+    @property
+    def valid(self):
+        return self.path_code == 0
 
     @property
     def reason(self):
@@ -54,13 +63,13 @@ class FlexionInfo:
     port_hint) or "invalid" (Jacobian is NaN); looked up from path_code on access.
     valid: path != "invalid".  reason: human-readable text, looked up likewise.
     port_position: the port the Jacobian pivots about (NaN if invalid), m, world.
-    estimate: the full :class:`Estimate` from the poses.
+    estimate: the full :class:`Estimate` from the poses (built on first access).
     """
 
     path_code: np.ndarray
     valid: np.ndarray
     port_position: np.ndarray
-    estimate: Estimate
+    make_estimate: object = field(repr=False, compare=False)  # () -> Estimate
     paths: tuple = field(repr=False, compare=False, default=())
 
     @property
@@ -70,6 +79,10 @@ class FlexionInfo:
     @property
     def reason(self):
         return _lookup(tuple(p[4] for p in self.paths), self.path_code)
+
+    @functools.cached_property
+    def estimate(self) -> Estimate:
+        return self.make_estimate()
 
 
 @dataclass(frozen=True)

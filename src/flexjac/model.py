@@ -176,14 +176,14 @@ class Model:
     def _info(self, codes, est, hint, length, tol, batched) -> R.FlexionInfo:
         d = self.decide
         n = len(codes)
-        estimate = self._estimate_from(est, length, tol, batched)
         port = est[:, 3:5].copy()
         uses_hint = (codes >= d.HINT_STRAIGHT) & (codes <= d.HINT_NONFINITE)
         if hint is not None and uses_hint.any():
             port[uses_hint] = np.broadcast_to(np.atleast_2d(hint), (n, 2))[uses_hint]
         port[codes >= d.NO_PORT_STRAIGHT] = np.nan
         s = (lambda x: x) if batched else (lambda x: x[0])
-        return R.FlexionInfo(s(codes), s(codes < d.NO_PORT_STRAIGHT), s(port), estimate, self._paths)
+        return R.FlexionInfo(s(codes), s(codes < d.NO_PORT_STRAIGHT), s(port),
+                             lambda: self._estimate_from(est, length, tol, batched), self._paths)
 
     def controller_step(self, wrist_pose, tip_pose, target_position, length, *,
                         robot_jacobian=None, port_hint=None, bending_tol: float = BENDING_TOL
@@ -221,14 +221,25 @@ class Model:
         return step if batched else step[0]
 
     # -- parameter inversion ---------------------------------------------------
-    def estimate(self, wrist_pose, tip_pose, length, *, bending_tol=BENDING_TOL) -> R.Estimate:
-        """Model parameters from the endpoint poses, eqs. (8)-(14); see :class:`Estimate`."""
+    def estimate(self, wrist_pose, tip_pose, length, *, port_hint=None,
+                 bending_tol=BENDING_TOL) -> R.Estimate:
+        """Model parameters from the endpoint poses, eqs. (8)-(14); see :class:`Estimate`.
+
+        port_hint is used only by models whose poses cannot locate the port (a clamped
+        wrist, :class:`flexjac.effects_model.EffectModel`); the paper's model ignores it."""
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
         tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
         V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
         length = V.positive_scalar(length, "length")
         tol = V.nonnegative_scalar(bending_tol, "bending_tol")
-        out = self._eval("estimate", [wrist, tip, np.array([[length]])], len(wrist))
+        n = len(wrist)
+        if self._fast is not None and batched and n >= _BATCH_MIN_ROWS:
+            # the SIMD loop computes the estimate with J (its flagged rows by the checked path)
+            est = np.empty((n, 7))
+            if _batch.flexion_into(self, wrist, tip, length, None, tol,
+                                   np.empty(n, dtype=np.int32), est) is not None:
+                return self._estimate_from(est, length, tol, batched)
+        out = self._eval("estimate", [wrist, tip, np.array([[length]])], n)
         return self._estimate_from(out, length, tol, batched)
 
     def _estimate_from(self, out, length, tol, batched) -> R.Estimate:
@@ -236,12 +247,14 @@ class Model:
         the artifact's bend status (the Jacobian's finiteness is not part of it: j_ok = 1)."""
         d = self.decide
         a, sd = out[:, 0], out[:, 6]
-        status = d.bend_status(sd, a, length, 1, tol)
-        code = d.path_code(status, False, False, False)
         s = (lambda x: x) if batched else (lambda x: x[0])
-        return R.Estimate(s(a.copy()), s(out[:, 1].copy()), s(out[:, 2].copy()),
-                          s(out[:, 3:5].copy()), s(out[:, 5].copy()), s(sd.copy()), s(code == 0),
-                          s(code), self._paths)
+
+        def code():
+            return s(d.path_code(d.bend_status(sd, a, length, 1, tol), False, False, False))
+
+        # views of ``out`` (owned by this result alone): no copy of N x 7 values
+        return R.Estimate(s(a), s(out[:, 1]), s(out[:, 2]), s(out[:, 3:5]), s(out[:, 5]), s(sd),
+                          code, self._paths)
 
     # -- forward model ---------------------------------------------------------
     def forward(self, wrist_position, port_position, length, *, port_force_over_ei=None,
