@@ -40,6 +40,8 @@ CATALOGUE = GENERATED / "catalogue"
 DECIDE_H = "flexjac_decide.h"
 #: Python source that rebuilds every CasADi function on the installed CasADi (derive/emit_casadi.py).
 CASADI_SOURCE = "casadi/functions.py"
+#: The same for the named functions of flexjac.casadi_function (derive/casadi_api.py).
+CASADI_API_SOURCE = "casadi/api.py"
 
 
 def source_hash(extra: bytes = b"") -> str:
@@ -55,7 +57,7 @@ def file_hash(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _c_header_comment(prefix: str, specs, funcs) -> str:
+def _c_header_comment(prefix: str, specs, funcs, derivatives: bool = True) -> str:
     lines = [f"/* {STAMP}",
              f" * Symbol prefix: {prefix}   (written with CasADi {ca.__version__})",
              " * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);",
@@ -63,6 +65,10 @@ def _c_header_comment(prefix: str, specs, funcs) -> str:
              " *   for matrices); iw/w are caller-owned work (sizes NAME_SZ_IW/NAME_SZ_W,",
              " *   0 for every function here); no allocation, no mutable static state.",
              f" *   Path codes and the status logic of the pipeline: {DECIDE_H}.",
+             *([" * Derivatives for casadi.external (named fwd1_NAME, adj1_NAME as it expects):",
+                " *   fwd1_NAME(inputs, out, input seeds) -> forward derivative of out;",
+                " *   adj1_NAME(inputs, out, seed of out) -> one adjoint per input; for the",
+                f" *   functions whose name ends in {', '.join(DIFFERENTIATED)}."] if derivatives else []),
              " * Functions (operations = CasADi instructions):"]
     for spec, f in zip(specs, funcs):
         ins = ", ".join(f"{n}[{len(s)}]" for n, s in spec.inputs)
@@ -72,14 +78,25 @@ def _c_header_comment(prefix: str, specs, funcs) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _c_files(prefix: str, specs, funcs, tmp: Path) -> dict[str, str]:
+#: Functions users differentiate: their first forward and reverse derivatives go into the C
+#: too, as fwd1_<symbol> and adj1_<symbol>, the names casadi.external looks up.
+#: Not in the parametric catalogue: load_model compiles it on first use, and its derivatives
+#: would triple that C (CasADi users of a catalogue model differentiate casadi_function).
+DIFFERENTIATED = ("estimate", "flexion_jacobian", "forward_port_force", "lever_jacobian")
+
+
+def _c_files(prefix: str, specs, funcs, tmp: Path, derivatives: bool = True) -> dict[str, str]:
     stem = prefix.rstrip("_") or "flexjac"
     cg = ca.CodeGenerator(f"{stem}.c", {"with_header": True, "prefix": prefix})
     for f in funcs:
         cg.add(f)
+    for spec, f in zip(specs, funcs):
+        if derivatives and spec.name.endswith(DIFFERENTIATED):
+            cg.add(f.forward(1))
+            cg.add(f.reverse(1))
     tmp.mkdir(parents=True, exist_ok=True)
     cg.generate(str(tmp) + "/")
-    comment = _c_header_comment(prefix, specs, funcs)
+    comment = _c_header_comment(prefix, specs, funcs, derivatives)
     out = {}
     for ext in ("c", "h"):
         text = (tmp / f"{stem}.{ext}").read_text()
@@ -119,20 +136,22 @@ def generate(out: Path, prefix: str = "flexjac_", specs=None, model_extra: bytes
     """
     import tempfile
 
-    from derive import appendix, decisions, emit_casadi, forward, functions, golden, simd
+    from derive import appendix, casadi_api, decisions, emit_casadi, forward, functions, golden, simd
 
     specs = specs if specs is not None else functions.catalogue()
     batch = (model_name == "paper") if batch is None else batch
     facts = facts_checked()
     funcs = [spec.casadi(prefix) for spec in specs]
+    api_funcs, api_entries = casadi_api.build(specs, funcs, prefix)
     with tempfile.TemporaryDirectory() as tmp:
-        texts = _c_files(prefix, specs, funcs, Path(tmp))
+        texts = _c_files(prefix, specs, funcs, Path(tmp), derivatives=model_name != "catalogue")
         blobs = {}
-        for f in funcs:
+        for f in funcs + api_funcs:
             path = Path(tmp) / f"{f.name()}.casadi"
             f.save(str(path))
             blobs[f"casadi/{f.name()}.casadi"] = path.read_bytes()
     texts[CASADI_SOURCE] = emit_casadi.emit(funcs, STAMP)
+    texts[CASADI_API_SOURCE] = emit_casadi.emit(api_funcs, STAMP)
     texts[f"c/{DECIDE_H}"] = decisions.c_header(STAMP)
     texts["decide.py"] = decisions.python_source(STAMP)
     texts["golden.json"] = golden.json_text(golden.vectors(specs, funcs))
@@ -164,6 +183,7 @@ def generate(out: Path, prefix: str = "flexjac_", specs=None, model_extra: bytes
         "c_header": f"c/{stem}.h",
         "decide": "decide.py",
         "casadi_source": CASADI_SOURCE,
+        "casadi_api": {"source": CASADI_API_SOURCE, "functions": api_entries},
         "golden": "golden.json",
         "files": {rel: hashlib.sha256((out / rel).read_bytes()).hexdigest()
                   for rel in sorted([*texts, *blobs])},

@@ -18,7 +18,8 @@ from flexjac.rays import RayIntersection, port_from_rays
 
 __all__ = [
     "BENDING_TOL", "ArtifactError", "BuildError", "Estimate", "FlexionError", "FlexionInfo",
-    "ForwardResult", "MissingExtraError", "Model", "StaleBuildError", "controller_step", "estimate",
+    "ForwardResult", "MissingExtraError", "Model", "StaleBuildError", "casadi_function",
+    "controller_step", "estimate",
     "fixed_port_jacobian", "flexion_jacobian", "forward", "lever_jacobian", "load_model",
     "motion_error", "paper_model", "port_from_rays", "RayIntersection",
 ]
@@ -46,6 +47,15 @@ def load_model(path, *, backend: str | None = None):
     from flexjac import effects_model
 
     return effects_model.load(path, backend=backend)
+
+
+def casadi_function(name: str, model=None, *, bending_tol: float = BENDING_TOL):
+    """A casadi.Function of ``model`` (default: the paper's) with named inputs and outputs
+    (J as 2x2, the estimate by field, a status); see flexjac.casadi_api.casadi_function.
+    Needs the casadi extra; imported on first use."""
+    from flexjac import casadi_api
+
+    return casadi_api.casadi_function(name, model, bending_tol=bending_tol)
 
 
 def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_info: bool = False,

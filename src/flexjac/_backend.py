@@ -92,23 +92,28 @@ def _casadi():
 
 
 def casadi_function(artifact: _artifact.Artifact, name: str):
-    ca = _casadi()
     spec = artifact.functions[name]
+    return load_casadi(artifact, spec["symbol"], spec["casadi"], artifact.manifest.get("casadi_source"))
+
+
+def load_casadi(artifact: _artifact.Artifact, symbol: str, cache: str, source: str | None):
+    """The casadi.Function ``symbol``: its serialized ``cache`` when the installed CasADi wrote
+    it, else rebuilt from the generated graph ``source`` (both paths in the artifact)."""
+    ca = _casadi()
     if artifact.manifest["versions"].get("casadi") == ca.__version__:
-        return ca.Function.load(str(artifact.path(spec["casadi"])))
-    source = artifact.manifest.get("casadi_source")
+        return ca.Function.load(str(artifact.path(cache)))
     if source is None:
         raise StaleBuildError(f"{artifact.folder} was generated with CasADi "
                               f"{artifact.manifest['versions'].get('casadi')} and carries no graph "
                               f"source to rebuild its functions on CasADi {ca.__version__}: "
                               "regenerate it")
-    return _graph_module(artifact).build(spec["symbol"])
+    return _graph_module(artifact, source).build(symbol)
 
 
-def _graph_module(artifact: _artifact.Artifact):
+def _graph_module(artifact: _artifact.Artifact, source: str | None = None):
     import importlib.util
 
-    path = artifact.path(artifact.manifest["casadi_source"])
+    path = artifact.path(source or artifact.manifest["casadi_source"])
     key = f"_flexjac_graphs_{abs(hash(str(path)))}"
     module = _GRAPHS.get(key)
     if module is None:

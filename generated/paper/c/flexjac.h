@@ -5,6 +5,10 @@
  *   for matrices); iw/w are caller-owned work (sizes NAME_SZ_IW/NAME_SZ_W,
  *   0 for every function here); no allocation, no mutable static state.
  *   Path codes and the status logic of the pipeline: flexjac_decide.h.
+ * Derivatives for casadi.external (named fwd1_NAME, adj1_NAME as it expects):
+ *   fwd1_NAME(inputs, out, input seeds) -> forward derivative of out;
+ *   adj1_NAME(inputs, out, seed of out) -> one adjoint per input; for the
+ *   functions whose name ends in estimate, flexion_jacobian, forward_port_force, lever_jacobian.
  * Functions (operations = CasADi instructions):
  *   flexjac_estimate(wrist_pose[3], tip_pose[3], length[1]) -> [port_arc_length, port_force_over_ei, port_deflection, port_x, port_y, chord_angle, slope_difference]
  *     Model parameters from the endpoint poses, eqs. (8)-(14).  (70 operations)
@@ -259,6 +263,150 @@ int flexjac_appendix_corrected_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 #define flexjac_appendix_corrected_SZ_RES 1
 #define flexjac_appendix_corrected_SZ_IW 0
 #define flexjac_appendix_corrected_SZ_W 0
+int fwd1_flexjac_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int fwd1_flexjac_estimate_checkout(void);
+void fwd1_flexjac_estimate_release(int mem);
+void fwd1_flexjac_estimate_incref(void);
+void fwd1_flexjac_estimate_decref(void);
+casadi_int fwd1_flexjac_estimate_n_in(void);
+casadi_int fwd1_flexjac_estimate_n_out(void);
+casadi_real fwd1_flexjac_estimate_default_in(casadi_int i);
+const char* fwd1_flexjac_estimate_name_in(casadi_int i);
+const char* fwd1_flexjac_estimate_name_out(casadi_int i);
+const casadi_int* fwd1_flexjac_estimate_sparsity_in(casadi_int i);
+const casadi_int* fwd1_flexjac_estimate_sparsity_out(casadi_int i);
+int fwd1_flexjac_estimate_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int fwd1_flexjac_estimate_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define fwd1_flexjac_estimate_SZ_ARG 7
+#define fwd1_flexjac_estimate_SZ_RES 1
+#define fwd1_flexjac_estimate_SZ_IW 0
+#define fwd1_flexjac_estimate_SZ_W 0
+int adj1_flexjac_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int adj1_flexjac_estimate_checkout(void);
+void adj1_flexjac_estimate_release(int mem);
+void adj1_flexjac_estimate_incref(void);
+void adj1_flexjac_estimate_decref(void);
+casadi_int adj1_flexjac_estimate_n_in(void);
+casadi_int adj1_flexjac_estimate_n_out(void);
+casadi_real adj1_flexjac_estimate_default_in(casadi_int i);
+const char* adj1_flexjac_estimate_name_in(casadi_int i);
+const char* adj1_flexjac_estimate_name_out(casadi_int i);
+const casadi_int* adj1_flexjac_estimate_sparsity_in(casadi_int i);
+const casadi_int* adj1_flexjac_estimate_sparsity_out(casadi_int i);
+int adj1_flexjac_estimate_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int adj1_flexjac_estimate_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define adj1_flexjac_estimate_SZ_ARG 5
+#define adj1_flexjac_estimate_SZ_RES 3
+#define adj1_flexjac_estimate_SZ_IW 0
+#define adj1_flexjac_estimate_SZ_W 0
+int fwd1_flexjac_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int fwd1_flexjac_flexion_jacobian_checkout(void);
+void fwd1_flexjac_flexion_jacobian_release(int mem);
+void fwd1_flexjac_flexion_jacobian_incref(void);
+void fwd1_flexjac_flexion_jacobian_decref(void);
+casadi_int fwd1_flexjac_flexion_jacobian_n_in(void);
+casadi_int fwd1_flexjac_flexion_jacobian_n_out(void);
+casadi_real fwd1_flexjac_flexion_jacobian_default_in(casadi_int i);
+const char* fwd1_flexjac_flexion_jacobian_name_in(casadi_int i);
+const char* fwd1_flexjac_flexion_jacobian_name_out(casadi_int i);
+const casadi_int* fwd1_flexjac_flexion_jacobian_sparsity_in(casadi_int i);
+const casadi_int* fwd1_flexjac_flexion_jacobian_sparsity_out(casadi_int i);
+int fwd1_flexjac_flexion_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int fwd1_flexjac_flexion_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define fwd1_flexjac_flexion_jacobian_SZ_ARG 7
+#define fwd1_flexjac_flexion_jacobian_SZ_RES 1
+#define fwd1_flexjac_flexion_jacobian_SZ_IW 0
+#define fwd1_flexjac_flexion_jacobian_SZ_W 0
+int adj1_flexjac_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int adj1_flexjac_flexion_jacobian_checkout(void);
+void adj1_flexjac_flexion_jacobian_release(int mem);
+void adj1_flexjac_flexion_jacobian_incref(void);
+void adj1_flexjac_flexion_jacobian_decref(void);
+casadi_int adj1_flexjac_flexion_jacobian_n_in(void);
+casadi_int adj1_flexjac_flexion_jacobian_n_out(void);
+casadi_real adj1_flexjac_flexion_jacobian_default_in(casadi_int i);
+const char* adj1_flexjac_flexion_jacobian_name_in(casadi_int i);
+const char* adj1_flexjac_flexion_jacobian_name_out(casadi_int i);
+const casadi_int* adj1_flexjac_flexion_jacobian_sparsity_in(casadi_int i);
+const casadi_int* adj1_flexjac_flexion_jacobian_sparsity_out(casadi_int i);
+int adj1_flexjac_flexion_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int adj1_flexjac_flexion_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define adj1_flexjac_flexion_jacobian_SZ_ARG 5
+#define adj1_flexjac_flexion_jacobian_SZ_RES 3
+#define adj1_flexjac_flexion_jacobian_SZ_IW 0
+#define adj1_flexjac_flexion_jacobian_SZ_W 0
+int fwd1_flexjac_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int fwd1_flexjac_lever_jacobian_checkout(void);
+void fwd1_flexjac_lever_jacobian_release(int mem);
+void fwd1_flexjac_lever_jacobian_incref(void);
+void fwd1_flexjac_lever_jacobian_decref(void);
+casadi_int fwd1_flexjac_lever_jacobian_n_in(void);
+casadi_int fwd1_flexjac_lever_jacobian_n_out(void);
+casadi_real fwd1_flexjac_lever_jacobian_default_in(casadi_int i);
+const char* fwd1_flexjac_lever_jacobian_name_in(casadi_int i);
+const char* fwd1_flexjac_lever_jacobian_name_out(casadi_int i);
+const casadi_int* fwd1_flexjac_lever_jacobian_sparsity_in(casadi_int i);
+const casadi_int* fwd1_flexjac_lever_jacobian_sparsity_out(casadi_int i);
+int fwd1_flexjac_lever_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int fwd1_flexjac_lever_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define fwd1_flexjac_lever_jacobian_SZ_ARG 7
+#define fwd1_flexjac_lever_jacobian_SZ_RES 1
+#define fwd1_flexjac_lever_jacobian_SZ_IW 0
+#define fwd1_flexjac_lever_jacobian_SZ_W 0
+int adj1_flexjac_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int adj1_flexjac_lever_jacobian_checkout(void);
+void adj1_flexjac_lever_jacobian_release(int mem);
+void adj1_flexjac_lever_jacobian_incref(void);
+void adj1_flexjac_lever_jacobian_decref(void);
+casadi_int adj1_flexjac_lever_jacobian_n_in(void);
+casadi_int adj1_flexjac_lever_jacobian_n_out(void);
+casadi_real adj1_flexjac_lever_jacobian_default_in(casadi_int i);
+const char* adj1_flexjac_lever_jacobian_name_in(casadi_int i);
+const char* adj1_flexjac_lever_jacobian_name_out(casadi_int i);
+const casadi_int* adj1_flexjac_lever_jacobian_sparsity_in(casadi_int i);
+const casadi_int* adj1_flexjac_lever_jacobian_sparsity_out(casadi_int i);
+int adj1_flexjac_lever_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int adj1_flexjac_lever_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define adj1_flexjac_lever_jacobian_SZ_ARG 5
+#define adj1_flexjac_lever_jacobian_SZ_RES 3
+#define adj1_flexjac_lever_jacobian_SZ_IW 0
+#define adj1_flexjac_lever_jacobian_SZ_W 0
+int fwd1_flexjac_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int fwd1_flexjac_forward_port_force_checkout(void);
+void fwd1_flexjac_forward_port_force_release(int mem);
+void fwd1_flexjac_forward_port_force_incref(void);
+void fwd1_flexjac_forward_port_force_decref(void);
+casadi_int fwd1_flexjac_forward_port_force_n_in(void);
+casadi_int fwd1_flexjac_forward_port_force_n_out(void);
+casadi_real fwd1_flexjac_forward_port_force_default_in(casadi_int i);
+const char* fwd1_flexjac_forward_port_force_name_in(casadi_int i);
+const char* fwd1_flexjac_forward_port_force_name_out(casadi_int i);
+const casadi_int* fwd1_flexjac_forward_port_force_sparsity_in(casadi_int i);
+const casadi_int* fwd1_flexjac_forward_port_force_sparsity_out(casadi_int i);
+int fwd1_flexjac_forward_port_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int fwd1_flexjac_forward_port_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define fwd1_flexjac_forward_port_force_SZ_ARG 9
+#define fwd1_flexjac_forward_port_force_SZ_RES 1
+#define fwd1_flexjac_forward_port_force_SZ_IW 0
+#define fwd1_flexjac_forward_port_force_SZ_W 0
+int adj1_flexjac_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int adj1_flexjac_forward_port_force_checkout(void);
+void adj1_flexjac_forward_port_force_release(int mem);
+void adj1_flexjac_forward_port_force_incref(void);
+void adj1_flexjac_forward_port_force_decref(void);
+casadi_int adj1_flexjac_forward_port_force_n_in(void);
+casadi_int adj1_flexjac_forward_port_force_n_out(void);
+casadi_real adj1_flexjac_forward_port_force_default_in(casadi_int i);
+const char* adj1_flexjac_forward_port_force_name_in(casadi_int i);
+const char* adj1_flexjac_forward_port_force_name_out(casadi_int i);
+const casadi_int* adj1_flexjac_forward_port_force_sparsity_in(casadi_int i);
+const casadi_int* adj1_flexjac_forward_port_force_sparsity_out(casadi_int i);
+int adj1_flexjac_forward_port_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int adj1_flexjac_forward_port_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define adj1_flexjac_forward_port_force_SZ_ARG 6
+#define adj1_flexjac_forward_port_force_SZ_RES 4
+#define adj1_flexjac_forward_port_force_SZ_IW 0
+#define adj1_flexjac_forward_port_force_SZ_W 0
 void flexjac__casadi_version(int* major, int* minor, int* patch);
 int flexjac__casadi_int_size(void);
 int flexjac__casadi_real_size(void);
