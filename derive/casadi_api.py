@@ -71,6 +71,14 @@ def path_code(status, has_hint, at_wrist, lever_ok):
                     D.lever_ok: lever_ok})(D.path_code_expr())
 
 
+#: A bent configuration (the README's): the inputs of the branch not taken.
+SAFE = {"wrist_pose": [-0.25, 0.0, -0.0131], "tip_pose": [0.105, 0.0039, 0.0428], "length": [0.355]}
+
+
+def _safe(use, name, m):
+    return ca.if_else(use, m, SAFE[name]) if name in SAFE else m
+
+
 def _all_finite(xs):
     out = ca.SX(1)
     for x in xs:
@@ -135,9 +143,19 @@ def named(spec, f: ca.Function, prefix: str, lever: ca.Function | None):
             lever_v = [jl[k] for k in range(4)]
             at_wrist = ca.norm_2(hint - wrist) <= D.HINT_AT_WRIST_REL * length
             code = path_code(status, _all_finite([hint[0], hint[1]]), at_wrist, _all_finite(lever_v))
-            values[:4] = [ca.if_else(code == D.CODES["FLEXION"], jf,
-                                     ca.if_else(code < D.CODES["NO_PORT_STRAIGHT"], jv, ca.SX(float("nan"))))
-                          for jf, jv in zip(values[:4], lever_v)]
+            # J from a second evaluation whose inputs are a fixed, bent configuration unless
+            # its branch is taken, so the branch not taken has finite values and derivatives
+            # (a masked 0/0 would still give 0 * NaN = NaN in the derivatives).
+            use_flex = code == D.CODES["FLEXION"]
+            use_lever = ca.logic_and(code >= D.CODES["HINT_STRAIGHT"], code <= D.CODES["HINT_NONFINITE"])
+            safe = [_safe(use_flex, name, m) for (name, m) in ins[:len(flat)]]
+            safe_flat = [ca.vertcat(m[0, 0], m[0, 1], m[1, 0], m[1, 1]) if m.size2() == 2 else m
+                         for m in safe]
+            jf = f(*safe_flat)
+            wl, pl = ca.if_else(use_lever, wrist, SAFE["wrist_pose"][:2]), ca.if_else(use_lever, hint, [0, 0])
+            jl = lever(wl, pl, ca.if_else(use_lever, length, SAFE["length"][0]))
+            values[:4] = [ca.if_else(use_flex, jf[k],
+                                     ca.if_else(use_lever, jl[k], ca.SX(float("nan")))) for k in range(4)]
         else:
             code = path_code(bend_status(sd, a, length, ca.SX(1), tol), ca.SX(0), ca.SX(0), ca.SX(0))
         if not needs_port:
