@@ -102,12 +102,18 @@ extensions = [
         extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
 ]
 
+#: The artifact folders are data, but hold Python files (decide.py, casadi/*.py): listed as
+#: packages of flexjac.artifacts so that setuptools ships them without a warning.
+ARTIFACT_PACKAGES = ["flexjac.artifacts"] + [
+    "flexjac.artifacts." + ".".join(p.relative_to("generated").parts)
+    for p in sorted(Path("generated").glob("*")) + sorted(Path("generated").glob("*/*"))
+    if p.is_dir() and p.name != "__pycache__"]
+
 setup(
-    packages=[*find_packages("src"), "flexjac.artifacts"],
+    packages=[*find_packages("src"), "flexjac.csrc", *ARTIFACT_PACKAGES],
     package_dir={"": "src", "flexjac.artifacts": "generated"},
-    package_data={"flexjac": ["csrc/*.c", "py.typed"],
-                  "flexjac.artifacts": ["*/manifest.json", "*/*.py", "*/*.json", "*/c/*",
-                                        "*/casadi/*"]},
+    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c"], "flexjac.bench": ["*.c"],
+                  **{pkg: ["*"] for pkg in ARTIFACT_PACKAGES}},
     ext_modules=extensions,
     cmdclass={"build_ext": BuildExt},
 )

@@ -16,6 +16,8 @@ from flexjac.bench import baselines, report
 from flexjac.bench.workload import Reference, bent_configurations, max_rel_error
 
 EXPECTED = {"flexjac_single", "casadi_single", "math_single", "lambdify_single", "flexjac_batch",
+            "flexjac_single_lists", "flexjac_single_hint_list", "flexjac_single_info",
+            "flexjac_batch_sliced", "flexjac_batch_info",
             "numpy_batch", "casadi_map", "flexjac_batch_scalar_path", "c_scalar", "c_batch_loop",
             "controller_step_python", "math_controller_step", "controller_step_c", "c_one",
             "controller_step_c_one"}

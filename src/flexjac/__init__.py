@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import threading as _threading
 
-from flexjac._batch_build import is_large_batch as _is_large_batch
+from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
 from flexjac._errors import ArtifactError, BuildError, FlexionError, MissingExtraError, StaleBuildError
 from flexjac._results import Estimate, FlexionInfo, ForwardResult
 from flexjac.model import BENDING_TOL, Model
@@ -63,8 +63,12 @@ def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_inf
     """J_i from the endpoint poses (the paper's pipeline); see Model.flexion_jacobian."""
     model = _PAPER or paper_model()
     fast = model._fast
-    if fast is not None and not return_info and not _is_large_batch(wrist_pose):
-        return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
+    if fast is not None and not return_info:
+        # the C binding answers a single call or a small batch itself, and hands a large
+        # batch back (NotImplemented) for the SIMD loop
+        J = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None, _BATCH_MIN_ROWS)
+        if J is not NotImplemented:
+            return J
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
                                   return_info=return_info, bending_tol=bending_tol)
 

@@ -55,10 +55,12 @@ class Config:
     n_check: int = 64
     calls: dict = field(default_factory=lambda: {
         "flexjac_single": 100_000, "casadi_single": 20_000, "math_single": 50_000,
-        "lambdify_single": 5_000, "math_controller_step": 50_000})
+        "lambdify_single": 5_000, "math_controller_step": 50_000, "flexjac_single_lists": 100_000,
+        "flexjac_single_hint_list": 100_000, "flexjac_single_info": 20_000})
     steps: int = 100_000
     batch_reps: dict = field(default_factory=lambda: {
-        "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3})
+        "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3,
+        "flexjac_batch_sliced": 21, "flexjac_batch_info": 11})
     c_rows: int = 100_000
     c_reps: int = 31
     seed: int = 2026
@@ -219,11 +221,25 @@ class Bench:
             ("math_single", "3", baselines.math_single, "the paper's formulas in plain Python math"),
         ] + ([("lambdify_single", "4", lam.single,
                "sympy.lambdify(..., 'numpy', cse=True)(*w, *t, L)")] if lam.available else [])
+        # the same call with the inputs as users also write them (issue 10's fast paths)
+        hint_list = [0.0, 0.0]
+        pools = {"flexjac_single_lists": [(w.tolist(), t.tolist(), length) for w, t, length in pool]}
+        singles += [
+            ("flexjac_single_lists", "1b", flexjac.flexion_jacobian,
+             "flexjac.flexion_jacobian(w, t, L) with w, t Python lists"),
+            ("flexjac_single_hint_list", "1c",
+             lambda w, t, length: flexjac.flexion_jacobian(w, t, length, port_hint=hint_list),
+             "flexjac.flexion_jacobian(w, t, L, port_hint=[x, y])"),
+            ("flexjac_single_info", "1d",
+             lambda w, t, length: flexjac.flexion_jacobian(w, t, length, return_info=True)[0],
+             "flexjac.flexion_jacobian(w, t, L, return_info=True)"),
+        ]
         say("single calls (each timed alone, net of the timer; methods interleaved in rounds):")
-        errs = {name: err_of(np.array([fn(*a) for a in pool]), slice(0, P))
+        errs = {name: err_of(np.array([fn(*a) for a in pools.get(name, pool)]), slice(0, P))
                 for name, _, fn, _ in singles}
         per_round = {name: max(n // ROUNDS, 1) for name, n in cfg.calls.items()}
-        timed = interleaved({name: functools.partial(time_calls, fn, pool, per_round[name])
+        timed = interleaved({name: functools.partial(time_calls, fn, pools.get(name, pool),
+                                                     per_round[name])
                              for name, _, fn, _ in singles if errs[name] <= TOL}, ROUNDS)
         for name, label, _, how in singles:
             samples = timed[name] - overhead if name in timed else None
@@ -235,6 +251,7 @@ class Bench:
             return model._fast(w, t, length, None, flexjac.BENDING_TOL, None, None)
 
         cas.prepare_map(len(work))
+        log = np.ascontiguousarray(np.c_[W, T])  # a tracker log: wrist and tip side by side
         batches = [
             ("flexjac_batch", "5", flexjac.flexion_jacobian,
              "flexjac.flexion_jacobian(W, T, L), W, T (N, 3): the SIMD loop"),
@@ -242,6 +259,11 @@ class Bench:
             ("casadi_map", "7", cas.map, "Function.map(N) of the CasADi Function, from Python"),
             ("flexjac_batch_scalar_path", "5b", scalar_path,
              "flexjac's checked scalar C path looped over the batch (FLEXJAC_BATCH=0)"),
+            ("flexjac_batch_sliced", "5c", lambda w, t, length: flexjac.flexion_jacobian(
+                log[:, :3], log[:, 3:], length),
+             "flexjac.flexion_jacobian(M[:, :3], M[:, 3:], L), M the (N, 6) log: column views"),
+            ("flexjac_batch_info", "5d", lambda w, t, length: flexjac.flexion_jacobian(
+                w, t, length, return_info=True)[0], "flexjac.flexion_jacobian(W, T, L, return_info=True)"),
         ]
         errs = {}
         for name, _, fn, _ in batches:

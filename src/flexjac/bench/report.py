@@ -25,12 +25,20 @@ TARGETS = (
     # the same two targets on the other generated C (flexjac_batch.c's one-configuration function)
     ("c_one", "median_ns", "<=", 120.0),
     ("controller_step_c_one", "median_ns", "<=", 200.0),
+    # issue 10: the inputs as users write them cost little more than float64 arrays
+    ("flexjac_single", "ratio:flexjac_single_lists", "<=", 3.0),
+    ("flexjac_single", "ratio:flexjac_single_hint_list", "<=", 1.2),
+    ("flexjac_single", "ratio:flexjac_single_info", "<=", 3.0),
+    ("flexjac_batch", "ratio:flexjac_batch_sliced", "<=", 1.3),
+    ("flexjac_batch", "ratio:flexjac_batch_info", "<=", 3.0),
 )
 
 #: Which baselines each method's ratios are taken against.
 BASELINES = {
-    "flexjac_single": ("casadi_single", "math_single", "lambdify_single"),
-    "flexjac_batch": ("numpy_batch", "casadi_map", "flexjac_batch_scalar_path", "c_scalar"),
+    "flexjac_single": ("casadi_single", "math_single", "lambdify_single", "flexjac_single_lists",
+                       "flexjac_single_hint_list", "flexjac_single_info"),
+    "flexjac_batch": ("numpy_batch", "casadi_map", "flexjac_batch_scalar_path", "c_scalar",
+                      "flexjac_batch_sliced", "flexjac_batch_info"),
     "c_batch_loop": ("c_scalar",),
     "c_one": ("c_scalar",),
     "controller_step_python": ("math_controller_step",),

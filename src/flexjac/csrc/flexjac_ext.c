@@ -128,9 +128,7 @@ static Py_ssize_t rows_of(PyArrayObject *a, int width, const char *arg, int *bat
     return -1;
 }
 
-static int check_finite(PyArrayObject *a, const char *arg, int width) {
-    const double *p = (const double *)PyArray_DATA(a);
-    npy_intp n = PyArray_SIZE(a);
+static int check_finite_data(const double *p, npy_intp n, const char *arg, int width) {
     for (npy_intp k = 0; k < n; ++k) {
         if (!isfinite(p[k])) {
             PyObject *v = PyFloat_FromDouble(p[k]);
@@ -140,6 +138,49 @@ static int check_finite(PyArrayObject *a, const char *arg, int width) {
             return -1;
         }
     }
+    return 0;
+}
+
+static int check_finite(PyArrayObject *a, const char *arg, int width) {
+    return check_finite_data((const double *)PyArray_DATA(a), PyArray_SIZE(a), arg, width);
+}
+
+/* One input of shape (width,) or (N, width).  A list or tuple of `width` Python floats or
+ * ints (one configuration, as users write them) is read straight into `buf`, without
+ * numpy; anything else goes through as_f64. */
+typedef struct {
+    PyArrayObject *arr; /* owned, or NULL when read into buf */
+    double buf[4];
+    const double *data;
+    Py_ssize_t n;
+    int batched;
+} input_t;
+
+static int read_input(PyObject *o, int width, const char *arg, input_t *in) {
+    in->arr = NULL;
+    if ((PyList_CheckExact(o) || PyTuple_CheckExact(o)) && PySequence_Fast_GET_SIZE(o) == width &&
+        width <= 4) {
+        PyObject **items = PySequence_Fast_ITEMS(o);
+        int k;
+        for (k = 0; k < width; ++k) {
+            PyObject *x = items[k];
+            if (PyFloat_CheckExact(x)) in->buf[k] = PyFloat_AS_DOUBLE(x);
+            else if (PyLong_CheckExact(x)) {
+                in->buf[k] = PyLong_AsDouble(x);
+                if (in->buf[k] == -1.0 && PyErr_Occurred()) break; /* too large: numpy says so */
+            } else break;
+        }
+        if (k == width) {
+            in->data = in->buf;
+            in->n = 1;
+            in->batched = 0;
+            return 0;
+        }
+        PyErr_Clear();
+    }
+    if (!(in->arr = as_f64(o, arg))) return -1;
+    if ((in->n = rows_of(in->arr, width, arg, &in->batched)) < 0) return -1;
+    in->data = (const double *)PyArray_DATA(in->arr);
     return 0;
 }
 
@@ -201,7 +242,7 @@ static int pipeline_one(const double *wrist, const double *tip, double length, c
 
 /* The arguments both entry points share, checked once.  Owns its converted arrays. */
 typedef struct {
-    PyArrayObject *aw, *at, *ah;
+    input_t w, t, h;
     const double *wrist, *tip, *hint;
     double length, tol;
     int batched;   /* the poses had a leading axis */
@@ -210,9 +251,9 @@ typedef struct {
 } pipeline_args;
 
 static void release(pipeline_args *p) {
-    Py_XDECREF(p->aw);
-    Py_XDECREF(p->at);
-    Py_XDECREF(p->ah);
+    Py_XDECREF(p->w.arr);
+    Py_XDECREF(p->t.arr);
+    Py_XDECREF(p->h.arr);
 }
 
 static int number_arg(PyObject *o, const char *arg, double *value) {
@@ -234,7 +275,9 @@ static int number_arg(PyObject *o, const char *arg, double *value) {
  * wrist and tip apart.  Returns -1 with a ValueError naming the argument. */
 static int parse_pipeline(PyObject *wrist, PyObject *tip, PyObject *length, PyObject *hint,
                           PyObject *tol, pipeline_args *p) {
-    memset(p, 0, sizeof *p);
+    p->w.arr = p->t.arr = p->h.arr = NULL;
+    p->hint = NULL;
+    p->nh = 0;
     Py_ssize_t nt;
     int bt;
     if (number_arg(length, "length", &p->length)) return -1;
@@ -247,10 +290,8 @@ static int parse_pipeline(PyObject *wrist, PyObject *tip, PyObject *length, PyOb
         PyErr_Format(PyExc_ValueError, "bending_tol must be a finite number >= 0, got %R", tol);
         return -1;
     }
-    if (!(p->aw = as_f64(wrist, "wrist_pose")) || !(p->at = as_f64(tip, "tip_pose"))) return -1;
-    if ((p->n = rows_of(p->aw, 3, "wrist_pose", &p->batched)) < 0 ||
-        (nt = rows_of(p->at, 3, "tip_pose", &bt)) < 0)
-        return -1;
+    if (read_input(wrist, 3, "wrist_pose", &p->w) || read_input(tip, 3, "tip_pose", &p->t)) return -1;
+    p->n = p->w.n, p->batched = p->w.batched, nt = p->t.n, bt = p->t.batched;
     if (p->batched != bt || p->n != nt) {
         PyErr_Format(PyExc_ValueError, "wrist_pose has %s but tip_pose has %s",
                      p->batched ? "a leading batch axis" : "one pose",
@@ -261,20 +302,22 @@ static int parse_pipeline(PyObject *wrist, PyObject *tip, PyObject *length, PyOb
     }
     if (hint != Py_None) {
         int bh;
-        if (!(p->ah = as_f64(hint, "port_hint"))) return -1;
-        if ((p->nh = rows_of(p->ah, 2, "port_hint", &bh)) < 0) return -1;
+        if (read_input(hint, 2, "port_hint", &p->h)) return -1;
+        p->nh = p->h.n, bh = p->h.batched;
         if (!bh) p->nh = 0;
         else if (!p->batched || p->nh != p->n) {
             PyErr_Format(PyExc_ValueError, "port_hint has %zd rows but the poses have %zd", p->nh,
                          p->batched ? p->n : (Py_ssize_t)0);
             return -1;
         }
-        if (check_finite(p->ah, "port_hint", 2)) return -1;
-        p->hint = (const double *)PyArray_DATA(p->ah);
+        if (check_finite_data(p->h.data, 2 * p->h.n, "port_hint", 2)) return -1;
+        p->hint = p->h.data;
     }
-    if (check_finite(p->aw, "wrist_pose", 3) || check_finite(p->at, "tip_pose", 3)) return -1;
-    p->wrist = (const double *)PyArray_DATA(p->aw);
-    p->tip = (const double *)PyArray_DATA(p->at);
+    if (check_finite_data(p->w.data, 3 * p->n, "wrist_pose", 3) ||
+        check_finite_data(p->t.data, 3 * p->n, "tip_pose", 3))
+        return -1;
+    p->wrist = p->w.data;
+    p->tip = p->t.data;
     for (Py_ssize_t i = 0; i < p->n; ++i) {
         const double *w = p->wrist + 3 * i, *t = p->tip + 3 * i;
         double chord = hypot(t[0] - w[0], t[1] - w[1]);
@@ -311,13 +354,26 @@ static int out_buffer(PyObject *o, int type, npy_intp size, const char *what, vo
     return 0;
 }
 
-/* flexion_jacobian(wrist, tip, length, hint, tol, codes, estimate) -> J
+/* flexion_jacobian(wrist, tip, length, hint, tol, codes, estimate[, defer_rows]) -> J
  * codes: None or int32 (N,) to fill; estimate: None or float64 (N, 7). With
- * codes None an unresolvable configuration raises FlexionError. */
+ * codes None an unresolvable configuration raises FlexionError.  defer_rows > 0: a batch
+ * of at least that many rows given as one C-contiguous float64 array returns
+ * NotImplemented at once (the caller sends it through the SIMD loop), so that the
+ * single-call path needs no dispatch test in Python. */
 static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
-    if (nargs != 7) {
-        PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 7 arguments");
+    if (nargs != 7 && nargs != 8) {
+        PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 7 or 8 arguments");
         return NULL;
+    }
+    if (nargs == 8 && args[5] == Py_None) {
+        Py_ssize_t defer = PyLong_AsSsize_t(args[7]), rows = -1;
+        if (defer == -1 && PyErr_Occurred()) return NULL;
+        PyObject *w = args[0];
+        if (PyArray_Check(w) && PyArray_NDIM((PyArrayObject *)w) == 2)
+            rows = PyArray_DIMS((PyArrayObject *)w)[0];
+        else if (PyList_CheckExact(w) || PyTuple_CheckExact(w))
+            rows = PySequence_Fast_GET_SIZE(w);
+        if (defer > 0 && rows >= defer) Py_RETURN_NOTIMPLEMENTED;
     }
     pipeline_args p;
     if (parse_pipeline(args[0], args[1], args[2], args[3], args[4], &p)) {
@@ -369,19 +425,19 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
         return NULL;
     }
     pipeline_args p;
-    PyArrayObject *ag = NULL, *ar = NULL;
+    input_t g;
+    PyArrayObject *ar = NULL;
     PyObject *step = NULL;
+    g.arr = NULL;
     if (parse_pipeline(args[0], args[1], args[2], args[4], args[5], &p)) goto done;
-    Py_ssize_t ng, nj = 0, n = p.n;
-    int bg;
-    if (!(ag = as_f64(args[3], "target_position"))) goto done;
-    if ((ng = rows_of(ag, 2, "target_position", &bg)) < 0) goto done;
-    if (bg != p.batched || ng != n) {
+    Py_ssize_t nj = 0, n = p.n;
+    if (read_input(args[3], 2, "target_position", &g)) goto done;
+    if (g.batched != p.batched || g.n != n) {
         PyErr_Format(PyExc_ValueError, "target_position has %zd rows but the poses have %zd",
-                     bg ? ng : (Py_ssize_t)0, p.batched ? n : (Py_ssize_t)0);
+                     g.batched ? g.n : (Py_ssize_t)0, p.batched ? n : (Py_ssize_t)0);
         goto done;
     }
-    if (check_finite(ag, "target_position", 2)) goto done;
+    if (check_finite_data(g.data, 2 * g.n, "target_position", 2)) goto done;
     const double *jr = NULL;
     if (args[6] != Py_None) {
         if (!(ar = as_f64(args[6], "robot_jacobian"))) goto done;
@@ -399,7 +455,7 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
         jr = (const double *)PyArray_DATA(ar);
     }
     const double *t = p.tip;
-    const double *g = (const double *)PyArray_DATA(ag);
+    const double *gd = g.data;
     npy_intp dims[2] = {n, 2};
     step = p.batched ? PyArray_SimpleNew(2, dims, NPY_DOUBLE) : PyArray_SimpleNew(1, dims + 1, NPY_DOUBLE);
     if (!step) goto done;
@@ -422,7 +478,7 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
         double det = M[0] * M[3] - M[1] * M[2];
         double scale = M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3];
         if (!(fabs(det) > 1e-14 * scale) || !isfinite(det)) { bad = i; bad_code = -1; break; }
-        double ex = g[2 * i] - t[3 * i], ey = g[2 * i + 1] - t[3 * i + 1]; /* p_desired - p_t */
+        double ex = gd[2 * i] - t[3 * i], ey = gd[2 * i + 1] - t[3 * i + 1]; /* p_desired - p_t */
         sd[2 * i] = (M[3] * ex - M[1] * ey) / det;                          /* eq. (4) */
         sd[2 * i + 1] = (-M[2] * ex + M[0] * ey) / det;
     }
@@ -436,7 +492,7 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
     }
 done:
     release(&p);
-    Py_XDECREF(ag);
+    Py_XDECREF(g.arr);
     Py_XDECREF(ar);
     return step;
 }
