@@ -122,7 +122,7 @@ BAD_OPTIONS = [
     (["--effect", "port_compliance", "--value", "-5"], "must be > 0"),
     (["--effect", "none", "--effect", "wrist_clamp"], "cannot be combined"),
     (["--effect", "wrist_clamp", "--effect", "wrist_clamp"], "given twice"),
-    ([], "at least one --effect"),
+    ([], "required: --effect"),
     (["--effect", "none", "--depth-min", "0.9"], "--depth-max"),
 ]
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 
 def describe(model=None) -> dict:
@@ -30,10 +29,13 @@ def describe(model=None) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
+    from flexjac.cli import write_json
+
     info = describe()
-    if args.json:
-        print(json.dumps(info, indent=1))
-        return 0
+    if args.json is not None:
+        write_json(info, args.json)
+        if args.json == "-":
+            return 0
     print(f"flexjac backend: {info['backend']} ({info['detail']})")
     simd = info["simd_batch"]
     print(f"SIMD batch loop: {simd['variant'] + ' (' + simd['library'] + ')' if simd else 'unavailable'}")
@@ -46,6 +48,11 @@ def run(args: argparse.Namespace) -> int:
 
 
 def register(sub) -> None:
-    p = sub.add_parser("info", help="which backend is in use and what it was built from")
-    p.add_argument("--json", action="store_true", help="machine-readable output")
+    from flexjac.cli import add_json, add_quiet
+
+    p = sub.add_parser("info", help="which backend is in use and what it was built from",
+                       description="Which backend and SIMD batch loop are in use, the model "
+                       "artifact, the tool versions it was built with, and its functions.")
+    add_json(p, "the same, machine-readable,")
+    add_quiet(p)  # nothing to suppress today: accepted so that every command takes it
     p.set_defaults(func=run)

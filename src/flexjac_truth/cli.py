@@ -43,9 +43,13 @@ def register(subparsers) -> None:
     p = subparsers.add_parser(
         "simulate-dataset",
         help="simulate an instrument session (elastica truth) and write it as a dataset",
-        description=__doc__.splitlines()[0])
+        description="Write a simulated session as a contract dataset: DIR/NAME.csv and "
+        "DIR/NAME.json (docs/dataset-format.md), and DIR/NAME.answers.json (the hidden truth: "
+        "effects, their true values and the per-sample noise-free state), which diagnosis "
+        "never reads.  Prints the paths written on stdout, progress on stderr.")
+    # required=True: argparse checks that --effect itself was seen, and the usage shows it
     p.add_argument("--effect", dest="effect_tokens", action=_EffectToken, metavar="NAME",
-                   help=f"a missing effect to put in the session (repeatable): {_EFFECT_HELP}")
+                   required=True, help=f"a missing effect to put in the session (repeatable): {_EFFECT_HELP}")
     p.add_argument("--value", dest="effect_tokens", action=_EffectToken, metavar="X",
                    help="parameter of the preceding --effect (SI units)")
     p.add_argument("--samples", type=int, required=True,
@@ -70,6 +74,9 @@ def register(subparsers) -> None:
     p.add_argument("--no-split", action="store_true", help="omit the train/test split column")
     p.add_argument("--overwrite", "--force", dest="overwrite", action="store_true",
                    help="replace an existing dataset")
+    # its own option (not flexjac.cli.add_quiet): this package never imports flexjac
+    p.add_argument("--quiet", "-q", action="store_true",
+                   help="no progress lines or messages on stderr (errors still show)")
     p.set_defaults(func=run)
 
 
@@ -107,7 +114,7 @@ def run(args: argparse.Namespace) -> int:
     check_writable(args.out, args.name, args.overwrite)  # fail before the work
 
     def progress(done: int, total: int) -> None:
-        if total > 250:
+        if total > 250 and not args.quiet:
             print(f"simulate-dataset: {done}/{total} samples solved", file=sys.stderr,
                   flush=True)
 

@@ -65,24 +65,25 @@ def format_table(report: dict) -> str:
     return "\n".join(lines)
 
 
+def jsonable(x):
+    """``x`` with numpy scalars as Python numbers and non-finite floats as None (JSON null)."""
+    if isinstance(x, dict):
+        return {k: jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, (np.floating, float)):
+        return None if not math.isfinite(float(x)) else float(x)
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, np.bool_):
+        return bool(x)
+    return x
+
+
 def write_json(report: dict, path: Path) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-
-    def clean(x):
-        if isinstance(x, dict):
-            return {k: clean(v) for k, v in x.items()}
-        if isinstance(x, (list, tuple)):
-            return [clean(v) for v in x]
-        if isinstance(x, (np.floating, float)):
-            return None if not math.isfinite(float(x)) else float(x)
-        if isinstance(x, (np.integer,)):
-            return int(x)
-        if isinstance(x, np.bool_):
-            return bool(x)
-        return x
-
-    path.write_text(json.dumps(clean(report), indent=2) + "\n")
+    path.write_text(json.dumps(jsonable(report), indent=2) + "\n")
 
 
 def _pyplot():
