@@ -25,9 +25,18 @@ def _finite(v):
     return np.where(np.isfinite(v), v, np.nan)
 
 
+_LEVELS_TITLE = "noise half-widths (position, angle)"
+# one colour per rotation of fig7_rotation: an ordered variable, so a sequential map (tab10
+# repeated its 10 colours over the 13 curves)
+_ROTATION_CMAP = "viridis"
+# where a legend would cover curves it goes outside the axes, to the right
+_OUTSIDE = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0), "borderaxespad": 0.0}
+
+
 def _save(fig, path: Path) -> Path:
     fig.tight_layout()
-    fig.savefig(path, dpi=_DPI)
+    # "tight": a legend outside the axes is kept inside the PNG
+    fig.savefig(path, dpi=_DPI, bbox_inches="tight")
     plt.close(fig)
     return Path(path)
 
@@ -77,8 +86,9 @@ def plot_fig6(data: FigureData, path: Path) -> Path:
 
 
 def _depth_axes(ax, ylabel: str, title: str, *, ylim=None, xlim=(0, 1), title_size=10,
-                **legend) -> None:
-    """The log-scale axes against insertion depth that Figs. 7-9 share."""
+                legend: dict | None = None) -> None:
+    """The log-scale axes against insertion depth that Figs. 7-9 share (legend: the keyword
+    arguments of ax.legend, None for no legend)."""
     ax.set_yscale("log")
     if ylim is not None:
         ax.set_ylim(*ylim)
@@ -86,20 +96,36 @@ def _depth_axes(ax, ylabel: str, title: str, *, ylim=None, xlim=(0, 1), title_si
     ax.set_xlabel("insertion depth r/L")
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=title_size)
-    ax.legend(**{"fontsize": 7, **legend})
+    if legend is not None:
+        ax.legend(**{"fontsize": 7, **legend})
     ax.grid(alpha=0.3, which="both")
 
 
-def _level_curves(ax, data: FigureData, prefix: str, scale=1.0):
+def _level_curves(ax, data: FigureData, prefix: str, scale=1.0) -> list:
+    """One curve per noise level; returns the lines (for a legend of their own)."""
+    lines = []
     for lv in data.summary["levels"]:
         key = f"{prefix}p{lv['position_noise_over_length']:g}_a{lv['angle_noise_rad']:g}"
-        ax.plot(data.columns["r_over_length"], scale * _finite(data.columns[key]), lw=1.6,
-                label=f"{lv['position_noise_over_length']:g} L, {lv['angle_noise_rad']:g} rad")
+        lines += ax.plot(data.columns["r_over_length"], scale * _finite(data.columns[key]),
+                         lw=1.6, label=f"{lv['position_noise_over_length']:g} L, "
+                         f"{lv['angle_noise_rad']:g} rad")
+    return lines
+
+
+def _level_legends(ax, levels: list) -> None:
+    """Two legends outside the axes (the curves fill the plot): the noise levels under their
+    title, then the reference lines (which are no noise level)."""
+    ax.add_artist(ax.legend(handles=levels, title=_LEVELS_TITLE, fontsize=7, title_fontsize=7,
+                            **_OUTSIDE))
+    others = [h for h in ax.get_legend_handles_labels()[0] if h not in levels]
+    if others:
+        ax.legend(handles=others, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 0.55),
+                  borderaxespad=0.0)
 
 
 def plot_fig7(data: FigureData, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(7.5, 5))
-    _level_curves(ax, data, "worst_")
+    levels = _level_curves(ax, data, "worst_")
     lib = [lv for lv in data.summary["levels"]
            if (lv["position_noise_over_length"], lv["angle_noise_rad"]) == (0.0021, 0.0026)]
     if lib:
@@ -112,7 +138,8 @@ def plot_fig7(data: FigureData, path: Path) -> Path:
     ax.axvline(0.7, color="gray", ls=":", lw=1, label="paper: smallest near r/L = 0.7")
     _depth_axes(ax, "worst-case motion error ||G|| over the noise box",
                 "Fig. 7 reproduced (gaps: some noisy pose unresolvable, ||G|| = inf)",
-                ylim=(0.1, 100), loc="upper center", ncol=2)
+                ylim=(0.1, 100), legend=None)
+    _level_legends(ax, levels)
     return _save(fig, path)
 
 
@@ -127,7 +154,7 @@ def plot_fig7_sampling(data: FigureData, path: Path) -> Path:
     _mark_convergence(ax)
     _depth_axes(ax, "worst-case motion error ||G||",
                 "Liberty noise (0.0021 L, 0.0026 rad): the worst case against the sampling",
-                ylim=(0.1, 100))
+                ylim=(0.1, 100), legend={})
     return _save(fig, path)
 
 
@@ -150,20 +177,29 @@ def plot_fig7_rotation(data: FigureData, path: Path) -> Path:
     a1.legend(fontsize=8)
     a1.grid(alpha=0.3)
     x = np.asarray(data.summary["curves_r_over_length"])
+    angles = {key: np.degrees(float(key[9:])) for key in data.summary["curves"]}
+    top = max(max(angles.values()), 1e-9)
+    cmap = plt.get_cmap(_ROTATION_CMAP)
     for key, vals in data.summary["curves"].items():
-        a2.plot(x, _finite(vals), lw=1, label=f"{np.degrees(float(key[9:])):.1f} deg")
+        a2.plot(x, _finite(vals), lw=1.2, color=cmap(angles[key] / top))
+    # the rotation is read off a colour bar, not a 13-entry legend
+    bar = fig.colorbar(plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, top)), ax=a2,
+                       pad=0.02)
+    bar.set_label("rotation about the port, deg", fontsize=8)
     _mark_convergence(a2)
     _depth_axes(a2, "max ||G|| over the 64 vertices", "(b) worst case per rotation",
-                ylim=(0.3, 30), xlim=(0.3, 1), title_size=None, fontsize=6, ncol=2)
+                ylim=(0.3, 30), xlim=(0.3, 1), title_size=None,
+                legend={"fontsize": 7, "loc": "upper right"})
     return _save(fig, path)
 
 
 def plot_fig8(data: FigureData, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(7.5, 5))
-    _level_curves(ax, data, "force_rel_error_")
+    levels = _level_curves(ax, data, "force_rel_error_")
     ax.axvline(0.5, color="gray", ls=":", lw=1, label="paper: best near r/L = 0.5")
     _depth_axes(ax, "worst |F_p/EI estimate / true - 1|",
-                "Fig. 8 reproduced: error of the F_p/EI estimate (eq. 11)")
+                "Fig. 8 reproduced: error of the F_p/EI estimate (eq. 11)", legend=None)
+    _level_legends(ax, levels)
     return _save(fig, path)
 
 
@@ -171,7 +207,8 @@ def plot_fig9(data: FigureData, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(7.5, 5))
     _level_curves(ax, data, "port_error_m_", scale=1e3)
     _depth_axes(ax, "worst port position error, mm",
-                "Fig. 9 reproduced: error of the port estimate (eq. 8); paper: falls with depth")
+                "Fig. 9 reproduced: error of the port estimate (eq. 8); paper: falls with depth",
+                legend={"title": _LEVELS_TITLE, "title_fontsize": 7, **_OUTSIDE})
     return _save(fig, path)
 
 
@@ -209,13 +246,18 @@ def plot_closed_loop(data: FigureData, path: Path) -> Path:
         name = s["name"].split("_", 1)[1]
         lab = f"r/L = {s['r_over_length']:g} (worst ||G|| = {s['worst_vertex_motion_error']:.2f})"
         if "_bias_" in s["name"]:
-            ls = "-" if "cartesian" in name else "--"
-            a1.plot(k, 1e3 * c[f"measured_error_m_{s['name']}"], ls, marker="o", ms=3,
-                    color=colors[depth], label=f"{lab}, {s['robot']}")
+            # the two robots give nearly the same curve: told apart by line, marker and fill
+            cartesian = "cartesian" in name
+            a1.plot(k, 1e3 * c[f"measured_error_m_{s['name']}"], "-" if cartesian else "--",
+                    marker="o" if cartesian else "s", ms=3 if cartesian else 6,
+                    mfc=colors[depth] if cartesian else "none", color=colors[depth],
+                    label=f"{lab}, {s['robot']}")
         else:
-            ls = "-" if s["controller"] == "flexion" else ":"
-            what = "flexion, uniform noise" if s["controller"] == "flexion" else "lever, ray port"
-            a2.plot(k, 1e3 * c[f"true_error_m_{s['name']}"], ls, marker=".", color=colors[depth],
+            flexion = s["controller"] == "flexion"
+            what = "flexion, uniform noise" if flexion else "lever, ray port"
+            # depth by colour, controller by line and marker (the legend shows the marker)
+            a2.plot(k, 1e3 * c[f"true_error_m_{s['name']}"], "-" if flexion else ":",
+                    marker="o" if flexion else "x", ms=4, color=colors[depth],
                     label=f"{lab}: {what}")
     a1.set_yscale("log")
     a1.set_xlabel("controller cycle k")
