@@ -1,4 +1,4 @@
-"""Measurement datasets (shared/spec/dataset.md): load, validate, write.
+"""Measurement datasets (docs/dataset-format.md; the contract: shared/spec/dataset.md): load, validate, write.
 
 A dataset is ``NAME.csv`` (one header row, one row per static sample, SI
 units, one planar world frame) plus the sidecar ``NAME.json`` next to it.
