@@ -4,7 +4,8 @@ tree, and run it from another folder with no environment variable of ours set.
 Checks (issue 8): the README example's numbers, `flexjac info`, `flexjac diagnose` on the
 shipped dataset and `flexjac.load_model` of the model.toml it wrote, all equal to what the
 checkout computes; sympy and derive/ never imported; the CasADi extra absent gives an error
-that names it.  Prints the wheel's size.  Run by `make test` (`make test-wheel`).
+that names it; the wheel holds py.typed, the command's parser modules and the LICENSE, and
+`python -m flexjac --version` runs.  Prints the wheel's size.  Run by `make test` (`make test-wheel`).
 
     python tests/wheel_smoke.py [--keep DIR]
 """
@@ -19,9 +20,15 @@ import subprocess
 import sys
 import tempfile
 import time
+import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: What the wheel must hold beyond the modules an import would miss at once: the typing
+#: marker (PEP 561), the parsers of the command line and the licence text.
+WHEEL_FILES = ("flexjac/py.typed", "flexjac/__main__.py", "flexjac/commands/reproduce.py",
+               "flexjac/commands/diagnose.py", "flexjac-*.dist-info/licenses/LICENSE")
 
 #: Runs inside the fresh venv, in an empty folder; prints one JSON line of results.
 CHILD = r'''
@@ -42,6 +49,9 @@ out["backend"] = flexjac.paper_model().backend.kind
 data = Path(sys.argv[1])
 info = subprocess.run([sys.executable, "-m", "flexjac.cli", "info"], capture_output=True, text=True)
 out["info_rc"], out["info"] = info.returncode, info.stdout.splitlines()[:1]
+version = subprocess.run([sys.executable, "-m", "flexjac", "--version"], capture_output=True,
+                         text=True)
+out["version"] = version.stdout.strip()
 diag = subprocess.run([sys.executable, "-m", "flexjac.cli", "diagnose", str(data / "session.csv"),
                        "--out", "diag", "--json", "diag/report.json"], capture_output=True, text=True)
 out["diagnose_rc"], out["diagnose_err"] = diag.returncode, diag.stderr[-2000:]
@@ -115,6 +125,12 @@ def main() -> int:
             problems.append(f"imported at run time: {got['sympy_or_derive']}")
         if "flexjac[casadi]" not in got["casadi_missing"]:
             problems.append(f"without CasADi: {got['casadi_missing']!r}")
+        names = zipfile.ZipFile(wheel).namelist()
+        for pattern in WHEEL_FILES:
+            if not any(Path(name).match(pattern) for name in names):
+                problems.append(f"the wheel holds no {pattern}")
+        if got["version"] != want["version"]:
+            problems.append(f"python -m flexjac --version: {got['version']!r}")
         size = wheel.stat().st_size
         print(f"wheel-smoke: {wheel.name} ({size / 1e6:.2f} MB) installed in a fresh venv: "
               f"{got['backend']} backend, diagnose named {sorted(got['effects'])}, "
