@@ -9,12 +9,21 @@ leading axis N; SI units; one planar world frame.  See :mod:`flexjac.model`.
 from __future__ import annotations
 
 import threading as _threading
+from typing import TYPE_CHECKING as _TYPE_CHECKING
 
 from flexjac._batch_build import is_large_batch as _is_large_batch
 from flexjac._errors import ArtifactError, BuildError, FlexionError, MissingExtraError, StaleBuildError
 from flexjac._results import Estimate, FlexionInfo, ForwardResult
 from flexjac.model import BENDING_TOL, Model
 from flexjac.rays import RayIntersection, port_from_rays
+
+if _TYPE_CHECKING:  # annotations only (strings at run time: nothing imported for them)
+    from os import PathLike
+
+    from numpy import ndarray
+    from numpy.typing import ArrayLike
+
+    from flexjac.effects_model import EffectModel
 
 __all__ = [
     "BENDING_TOL", "ArtifactError", "BuildError", "Estimate", "FlexionError", "FlexionInfo",
@@ -29,7 +38,18 @@ _PAPER_LOCK = _threading.Lock()
 
 
 def paper_model() -> Model:
-    """The paper's model (the artifact shipped with the package), loaded on first use."""
+    """The paper's model (the artifact shipped with the package), loaded on first use.
+
+    Returns
+    -------
+    Model
+        The same object on every call (thread-safe).
+
+    Raises
+    ------
+    ArtifactError
+        The shipped artifact is missing a file or does not match its manifest.
+    """
     global _PAPER
     if _PAPER is None:
         with _PAPER_LOCK:
@@ -38,19 +58,78 @@ def paper_model() -> Model:
     return _PAPER
 
 
-def load_model(path, *, backend: str | None = None):
-    """The model of a model.toml that `flexjac diagnose` wrote (or of the generated/ folder
-    `make regenerate MODEL=...` wrote beside it).  Evaluates at once through the shipped
-    catalogue of effects; uses the specialized artifact when it was generated from this very
-    model.toml.  Returns an EffectModel (the Model API plus ``predict``)."""
+def load_model(path: str | PathLike, *, backend: str | None = None) -> EffectModel:
+    """The model of a model.toml that `flexjac diagnose` wrote.
+
+    Evaluates at once through the shipped catalogue of effects; uses the specialized
+    artifact when it was generated from this very model.toml.
+
+    Parameters
+    ----------
+    path : path-like
+        The model.toml, or the generated/ folder `make regenerate MODEL=...` wrote beside it.
+    backend : {"compiled", "casadi"}, optional
+        As for :class:`Model`.
+
+    Returns
+    -------
+    EffectModel
+        The :class:`Model` API plus ``predict``, with the named effects included.
+
+    Raises
+    ------
+    ValueError
+        A model.toml that is malformed or names an unknown effect.
+    OSError
+        The file cannot be read.
+    ArtifactError
+        A generated folder that does not match its manifest.
+    """
     from flexjac import effects_model
 
     return effects_model.load(path, backend=backend)
 
 
-def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_info: bool = False,
-                     bending_tol: float = BENDING_TOL):
-    """J_i from the endpoint poses (the paper's pipeline); see Model.flexion_jacobian."""
+def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                     port_hint: ArrayLike | None = None, return_info: bool = False,
+                     bending_tol: float = BENDING_TOL
+                     ) -> ndarray | tuple[ndarray, FlexionInfo]:
+    """J_i = d p_t / d p_w from the endpoint poses (the paper's pipeline).
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+        (x, y, theta), m and rad, world frame.
+    length : float
+        Shaft length L, m (> 0).
+    port_hint : array_like, shape (2,) or (N, 2), optional
+        Port position, m, world, used where the poses cannot locate the port (a straight
+        shaft, a port estimate outside (0, L)): there J is the lever Jacobian about it.
+    return_info : bool, default False
+        Also return a :class:`FlexionInfo`; unresolvable rows are NaN and flagged there.
+    bending_tol : float, default BENDING_TOL
+        |slope difference| at or below which the shaft counts as straight.
+
+    Returns
+    -------
+    J : ndarray, shape (2, 2) or (N, 2, 2)
+        J[i, j] = d tip_i / d wrist_j.
+    info : FlexionInfo
+        Only with ``return_info=True``.
+
+    Raises
+    ------
+    FlexionError
+        A configuration neither the poses nor port_hint resolve (without return_info).
+    ValueError
+        Malformed input (shapes, non-finite numbers, length <= 0, negative bending_tol).
+    TypeError
+        Input that is not numbers.
+
+    See Also
+    --------
+    Model.flexion_jacobian : the same for any model.
+    """
     model = _PAPER or paper_model()
     fast = model._fast
     if fast is not None and not return_info and not _is_large_batch(wrist_pose):
@@ -59,9 +138,41 @@ def flexion_jacobian(wrist_pose, tip_pose, length, *, port_hint=None, return_inf
                                   return_info=return_info, bending_tol=bending_tol)
 
 
-def controller_step(wrist_pose, tip_pose, target_position, length, *, robot_jacobian=None,
-                    port_hint=None, bending_tol=BENDING_TOL):
-    """Eq. (4): the joint step (J_i J_r)^-1 (p_desired - p_t); see Model.controller_step."""
+def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_position: ArrayLike,
+                    length: float, *, robot_jacobian: ArrayLike | None = None,
+                    port_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL
+                    ) -> ndarray:
+    """Eq. (4): the joint step (J_i J_r)^-1 (p_desired - p_t).
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+        Measured (x, y, theta), m and rad, world frame.
+    target_position : array_like, shape (2,) or (N, 2)
+        p_desired, m, world frame.
+    length : float
+        Shaft length L, m (> 0).
+    robot_jacobian : array_like, shape (2, 2) or (N, 2, 2), optional
+        J_r = d p_w / d theta (default: the identity, a Cartesian wrist).
+    port_hint : array_like, shape (2,) or (N, 2), optional
+        As in :func:`flexion_jacobian`.
+    bending_tol : float, default BENDING_TOL
+        As in :func:`flexion_jacobian`.
+
+    Returns
+    -------
+    ndarray, shape (2,) or (N, 2)
+        The joint increment; with J_r = I the wrist position increment, m.
+
+    Raises
+    ------
+    FlexionError
+        J_i cannot be formed, or J_i J_r is singular.
+    ValueError
+        Malformed input.
+    TypeError
+        Input that is not numbers.
+    """
     model = _PAPER or paper_model()
     fast = model._fast_step
     if fast is not None:
@@ -72,32 +183,136 @@ def controller_step(wrist_pose, tip_pose, target_position, length, *, robot_jaco
                                  bending_tol=bending_tol)
 
 
-def estimate(wrist_pose, tip_pose, length, *, bending_tol=BENDING_TOL) -> Estimate:
-    """Model parameters from the endpoint poses; see Model.estimate."""
+def estimate(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+             bending_tol: float = BENDING_TOL) -> Estimate:
+    """Model parameters from the endpoint poses, eqs. (8)-(14).
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+        (x, y, theta), m and rad, world frame.
+    length : float
+        Shaft length L, m (> 0).
+    bending_tol : float, default BENDING_TOL
+        |slope difference| at or below which the poses carry no port information.
+
+    Returns
+    -------
+    Estimate
+        port_arc_length (m), port_force_over_ei (1/m^2), port_deflection (m),
+        port_position (m), chord_angle (rad), slope_difference, valid, path_code, reason.
+
+    Raises
+    ------
+    ValueError
+        Malformed input.
+    """
     return paper_model().estimate(wrist_pose, tip_pose, length, bending_tol=bending_tol)
 
 
-def forward(wrist_position, port_position, length, *, port_force_over_ei=None,
-            tip_force_over_ei=None, allow_invalid=False) -> ForwardResult:
-    """Tip pose for a fixed port and force, eq. (18); see Model.forward."""
+def forward(wrist_position: ArrayLike, port_position: ArrayLike, length: float, *,
+            port_force_over_ei: ArrayLike | None = None,
+            tip_force_over_ei: ArrayLike | None = None,
+            allow_invalid: bool = False) -> ForwardResult:
+    """Tip pose for a fixed port and force, eq. (18).
+
+    Parameters
+    ----------
+    wrist_position, port_position : array_like, shape (2,) or (N, 2)
+        m, world frame.
+    length : float
+        Shaft length L, m (> 0).
+    port_force_over_ei, tip_force_over_ei : float or array_like, shape (N,)
+        Exactly one of them, F_p/EI or F_t/EI, 1/m^2.
+    allow_invalid : bool, default False
+        Return NaN rows flagged in ``valid``/``reason`` instead of raising.
+
+    Returns
+    -------
+    ForwardResult
+        tip_pose, wrist_angle, port_arc_length, port_force_over_ei, valid, reason.
+
+    Raises
+    ------
+    ValueError
+        Not exactly one force, malformed input, or (without allow_invalid) a
+        configuration whose eq. (18) has no root in (0, L).
+    """
     return paper_model().forward(wrist_position, port_position, length,
                                  port_force_over_ei=port_force_over_ei,
                                  tip_force_over_ei=tip_force_over_ei, allow_invalid=allow_invalid)
 
 
-def fixed_port_jacobian(wrist_position, port_position, port_arc_length, length, *,
-                        port_force_over_ei=None, tip_force_over_ei=None):
-    """J_i with the port and a force held fixed; see Model.fixed_port_jacobian."""
+def fixed_port_jacobian(wrist_position: ArrayLike, port_position: ArrayLike,
+                        port_arc_length: ArrayLike, length: float, *,
+                        port_force_over_ei: ArrayLike | None = None,
+                        tip_force_over_ei: ArrayLike | None = None) -> ndarray:
+    """J_i with the port and a force held fixed, at a known a (the root of eq. 18).
+
+    Parameters
+    ----------
+    wrist_position, port_position : array_like, shape (2,) or (N, 2)
+        m, world frame.
+    port_arc_length : float or array_like, shape (N,)
+        a, m (:func:`forward` gives it).
+    length : float
+        Shaft length L, m (> 0).
+    port_force_over_ei, tip_force_over_ei : float or array_like, shape (N,)
+        Exactly one of them, 1/m^2: the force held as the wrist moves.
+
+    Returns
+    -------
+    ndarray, shape (2, 2) or (N, 2, 2)
+
+    Raises
+    ------
+    ValueError
+        Not exactly one force, or malformed input.
+    """
     return paper_model().fixed_port_jacobian(wrist_position, port_position, port_arc_length,
                                              length, port_force_over_ei=port_force_over_ei,
                                              tip_force_over_ei=tip_force_over_ei)
 
 
-def lever_jacobian(wrist_position, port_position, length):
-    """Rigid-lever Jacobian about the port, eq. (17); see Model.lever_jacobian."""
+def lever_jacobian(wrist_position: ArrayLike, port_position: ArrayLike, length: float
+                   ) -> ndarray:
+    """Rigid-lever Jacobian about the port, eq. (17).
+
+    Parameters
+    ----------
+    wrist_position, port_position : array_like, shape (2,) or (N, 2)
+        m, world frame.
+    length : float
+        Shaft length L, m (> 0).
+
+    Returns
+    -------
+    ndarray, shape (2, 2) or (N, 2, 2)
+
+    Raises
+    ------
+    ValueError
+        The port coincides with the wrist, the result is not finite, or malformed input.
+    """
     return paper_model().lever_jacobian(wrist_position, port_position, length)
 
 
-def motion_error(j_true, j_est):
-    """||I - J Jhat^-1||_2, eqs. (15)-(16); see Model.motion_error."""
+def motion_error(j_true: ArrayLike, j_est: ArrayLike) -> float | ndarray:
+    """||I - J Jhat^-1||_2, eqs. (15)-(16): < 1 means every commanded step shrinks the error.
+
+    Parameters
+    ----------
+    j_true, j_est : array_like, shape (2, 2) or (N, 2, 2)
+        The true Jacobian and the one the controller uses (they broadcast).
+
+    Returns
+    -------
+    float or ndarray, shape (N,)
+        +inf where j_est is singular.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, counts that do not broadcast, or non-finite entries.
+    """
     return paper_model().motion_error(j_true, j_est)

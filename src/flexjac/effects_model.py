@@ -42,7 +42,13 @@ def params_of(effects: dict) -> list[float]:
 
 
 class EffectModel(Model):
-    """The paper's model augmented by the effects named in a model.toml."""
+    """The paper's model augmented by the effects named in a model.toml.
+
+    Made by :func:`flexjac.load_model`; the :class:`Model` API plus :meth:`predict`.
+    Attributes: ``effects`` (name -> fitted value or None), ``length_m``, ``ei_n_m2``,
+    ``clamped`` (a wrist_clamp effect), ``specialized`` (evaluated through the artifact
+    generated from this very model.toml, else through the shipped catalogue).
+    """
 
     def __init__(self, spec: ModelToml, folder: Path | None = None, *, backend: str | None = None):
         self.spec = spec
@@ -77,8 +83,30 @@ class EffectModel(Model):
         return f"{'clamped' if self.clamped else 'pinned'}_{name}"
 
     def predict(self, wrist_pose, port_position, tip_force, length=None) -> R.ForwardResult:
-        """Recorded tip pose of a dataset row: wrist pose (3,)/(N,3), calibrated port
-        (2,)/(N,2), environment force on the tip (2,)/(N,2) N, world frame."""
+        """Recorded tip pose of a dataset row, with the model's effects.
+
+        Parameters
+        ----------
+        wrist_pose : array_like, shape (3,) or (N, 3)
+            (x_w, y_w, theta_w), m and rad, world frame.
+        port_position : array_like, shape (2,) or (N, 2)
+            The calibrated port, m, world frame.
+        tip_force : array_like, shape (2,) or (N, 2)
+            (fx_t, fy_t), the force of the environment on the tip, N, world frame.
+        length : float, optional
+            Shaft length L, m (default: the model.toml's).
+
+        Returns
+        -------
+        ForwardResult
+            tip_pose as it would be recorded (m, rad), wrist_angle, port_arc_length,
+            port_force_over_ei, valid and reason, per row.
+
+        Raises
+        ------
+        ValueError
+            Malformed input (shapes, non-finite numbers, length <= 0).
+        """
         length = V.positive_scalar(self.length_m if length is None else length, "length")
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
         port, _ = V.rows(port_position, "port_position", 2)
@@ -94,9 +122,36 @@ class EffectModel(Model):
 
     def forward(self, wrist_position, port_position, length, *, port_force_over_ei=None,
                 tip_force_over_ei=None, allow_invalid=False) -> R.ForwardResult:
-        """Fixed port and F_p/EI (nominal EI): the tip pose.  wrist_position (2,)/(N, 2), or
-        (3,)/(N, 3) with the wrist angle, which a clamped wrist needs.  For a tip force use
-        :meth:`predict` (with effects the tip force does not fix F_p/EI in closed form)."""
+        """The tip pose for a fixed port and F_p/EI (nominal EI), with the model's effects.
+
+        Parameters
+        ----------
+        wrist_position : array_like, shape (2,), (N, 2), (3,) or (N, 3)
+            m, world frame; with the wrist angle (rad) as a third column, which a
+            clamped wrist needs.
+        port_position : array_like, shape (2,) or (N, 2)
+            m, world frame.
+        length : float
+            Shaft length L, m (> 0).
+        port_force_over_ei : float or array_like, shape (N,)
+            F_p/EI, 1/m^2 (required).
+        tip_force_over_ei : None
+            Not taken: with effects a tip force does not fix F_p/EI in closed form; use
+            :meth:`predict`.
+        allow_invalid : bool, default False
+            Return NaN rows flagged in ``valid``/``reason`` instead of raising.
+
+        Returns
+        -------
+        ForwardResult
+
+        Raises
+        ------
+        ValueError
+            tip_force_over_ei given or port_force_over_ei missing, a clamped wrist without
+            its angle, malformed input, or (without allow_invalid) a configuration with no
+            equilibrium with the port inside the shaft.
+        """
         if tip_force_over_ei is not None or port_force_over_ei is None:
             raise ValueError("tip_force_over_ei: an effect model's forward takes "
                              "port_force_over_ei; for a tip force use predict(wrist_pose, "
@@ -122,6 +177,29 @@ class EffectModel(Model):
 
     def estimate(self, wrist_pose, tip_pose, length, *, port_hint=None,
                  bending_tol=BENDING_TOL) -> R.Estimate:
+        """Model parameters from the endpoint poses, with the model's effects.
+
+        Parameters
+        ----------
+        wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+            (x, y, theta), m and rad, world frame.
+        length : float
+            Shaft length L, m (> 0).
+        port_hint : array_like, shape (2,) or (N, 2), optional
+            The port, m, world: required for a clamped wrist, whose poses cannot locate
+            it; ignored for a pinned wrist.
+        bending_tol : float, default BENDING_TOL
+            As in :meth:`Model.estimate` (pinned wrist only).
+
+        Returns
+        -------
+        Estimate
+
+        Raises
+        ------
+        ValueError
+            A clamped wrist without port_hint, or malformed input.
+        """
         if not self.clamped:
             return super().estimate(wrist_pose, tip_pose, length, bending_tol=bending_tol)
         if port_hint is None:

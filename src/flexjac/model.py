@@ -31,8 +31,21 @@ EQ18_TOL = 1e-10
 class Model:
     """A generated model artifact loaded through the fastest available backend.
 
-    folder: the artifact (default: the paper's model shipped with the package).
-    backend: "compiled" (default) or "casadi" (also ``$FLEXJAC_BACKEND``).
+    Parameters
+    ----------
+    folder : path-like, optional
+        The artifact folder (default: the paper's model shipped with the package).
+    backend : {"compiled", "casadi"}, optional
+        Which backend evaluates it (default "compiled", or ``$FLEXJAC_BACKEND``).
+
+    Raises
+    ------
+    ArtifactError
+        A file of the artifact is missing or does not match its manifest.
+    BuildError
+        A regenerated model's C could not be compiled.
+    MissingExtraError
+        ``backend="casadi"`` without CasADi installed (``pip install 'flexjac[casadi]'``).
     """
 
     #: Inputs appended to every call of a function that declares them (EffectModel binds
@@ -73,17 +86,43 @@ class Model:
     def flexion_jacobian(self, wrist_pose, tip_pose, length, *, port_hint=None,
                          return_info: bool = False, bending_tol: float = BENDING_TOL
                          ) -> np.ndarray | tuple[np.ndarray, R.FlexionInfo]:
-        """J_i = d p_t / d p_w (2, 2) or (N, 2, 2) from the measured endpoint poses.
+        """J_i = d p_t / d p_w from the measured endpoint poses (the paper's pipeline).
 
-        wrist_pose, tip_pose: (x, y, theta), m and rad, world frame; (3,) or (N, 3).
-        length: shaft length L, m.  port_hint: (2,) or (N, 2) port position, m,
-        world (calibration or :func:`flexjac.port_from_rays`), used only where
-        the poses cannot locate the port: a straight shaft (|slope difference|
-        <= bending_tol) or a port estimate outside (0, L).  There the result is
-        the lever Jacobian about port_hint, which is the limit of the flexion
-        Jacobian as the bending vanishes.  With return_info=True returns
-        (J, FlexionInfo); unresolvable rows are NaN and flagged there.  Without
-        it such a row raises FlexionError.  J[i, j] = d tip_i / d wrist_j.
+        Parameters
+        ----------
+        wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+            (x, y, theta), m and rad, world frame; theta is the shaft tangent pointing
+            from the wrist toward the tip.
+        length : float
+            Shaft length L, m (> 0).
+        port_hint : array_like, shape (2,) or (N, 2), optional
+            Port position, m, world (calibration or :func:`flexjac.port_from_rays`), used
+            only where the poses cannot locate the port: a straight shaft (|slope
+            difference| <= bending_tol) or a port estimate outside (0, L).  There the
+            result is the lever Jacobian about port_hint, the limit of the flexion
+            Jacobian as the bending vanishes.
+        return_info : bool, default False
+            Also return a :class:`FlexionInfo` (path, reason and port per configuration);
+            unresolvable rows are then NaN and flagged instead of raising.
+        bending_tol : float, default BENDING_TOL
+            |slope difference| at or below which the shaft counts as straight (>= 0).
+
+        Returns
+        -------
+        J : ndarray, shape (2, 2) or (N, 2, 2)
+            J[i, j] = d tip_i / d wrist_j.
+        info : FlexionInfo
+            Only with ``return_info=True``: ``(J, info)``.
+
+        Raises
+        ------
+        FlexionError
+            A configuration neither the poses nor port_hint resolve (without return_info).
+        ValueError
+            Malformed input: shapes, non-finite numbers, length <= 0, negative bending_tol,
+            wrist and tip coinciding.
+        TypeError
+            Input that is not numbers (text, complex, bool).
         """
         fast = self._fast
         if fast is not None and not return_info:
@@ -190,11 +229,35 @@ class Model:
                         ) -> np.ndarray:
         """The joint increment of the inverse-Jacobian controller, eq. (4).
 
-        Returns dtheta = (J_i J_r)^-1 (p_desired - p_t), (2,) or (N, 2): with
-        robot_jacobian None (J_r = I, a Cartesian wrist) it is the wrist
-        position increment, m.  target_position: p_desired, (2,) or (N, 2), m,
-        world.  robot_jacobian: J_r = d p_w / d theta, (2, 2) or (N, 2, 2).
-        Raises FlexionError where J_i cannot be formed or J_i J_r is singular.
+        Parameters
+        ----------
+        wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+            Measured (x, y, theta), m and rad, world frame.
+        target_position : array_like, shape (2,) or (N, 2)
+            p_desired, m, world frame.
+        length : float
+            Shaft length L, m (> 0).
+        robot_jacobian : array_like, shape (2, 2) or (N, 2, 2), optional
+            J_r = d p_w / d theta (default: the identity, a Cartesian wrist).
+        port_hint : array_like, shape (2,) or (N, 2), optional
+            As in :meth:`flexion_jacobian`.
+        bending_tol : float, default BENDING_TOL
+            As in :meth:`flexion_jacobian`.
+
+        Returns
+        -------
+        ndarray, shape (2,) or (N, 2)
+            dtheta = (J_i J_r)^-1 (p_desired - p_t); with J_r = I the wrist position
+            increment, m.
+
+        Raises
+        ------
+        FlexionError
+            J_i cannot be formed, or J_i J_r is singular (eq. (4) has no step).
+        ValueError
+            Malformed input (shapes, non-finite numbers, length <= 0).
+        TypeError
+            Input that is not numbers.
         """
         fast = self._fast_step
         if fast is not None:
@@ -222,7 +285,30 @@ class Model:
 
     # -- parameter inversion ---------------------------------------------------
     def estimate(self, wrist_pose, tip_pose, length, *, bending_tol=BENDING_TOL) -> R.Estimate:
-        """Model parameters from the endpoint poses, eqs. (8)-(14); see :class:`Estimate`."""
+        """Model parameters from the endpoint poses, eqs. (8)-(14).
+
+        Parameters
+        ----------
+        wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+            (x, y, theta), m and rad, world frame.
+        length : float
+            Shaft length L, m (> 0).
+        bending_tol : float, default BENDING_TOL
+            |slope difference| at or below which the poses carry no port information.
+
+        Returns
+        -------
+        Estimate
+            port_arc_length a (m), port_force_over_ei (1/m^2), port_deflection (m),
+            port_position (m, world), chord_angle (rad), slope_difference, valid,
+            path_code and reason, each per configuration.
+
+        Raises
+        ------
+        ValueError
+            Malformed input (shapes, non-finite numbers, length <= 0, negative
+            bending_tol, row counts that differ).
+        """
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
         tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
         V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
@@ -248,12 +334,29 @@ class Model:
                 tip_force_over_ei=None, allow_invalid=False) -> R.ForwardResult:
         """Tip pose, wrist angle and a for a fixed port and a given force, eq. (18).
 
-        wrist_position, port_position: (2,) or (N, 2), m, world frame.  Give
-        exactly one force, a number or (N,): port_force_over_ei = F_p/EI or
-        tip_force_over_ei = F_t/EI (1/m^2, F_t L = F_p a).  A configuration
-        whose eq. (18) has no root in (0, L) (the wrist farther from the port
-        than L, or the port at the wrist) raises ValueError, or with
-        allow_invalid=True is NaN and flagged in ``valid``/``reason``.
+        Parameters
+        ----------
+        wrist_position, port_position : array_like, shape (2,) or (N, 2)
+            m, world frame.
+        length : float
+            Shaft length L, m (> 0).
+        port_force_over_ei, tip_force_over_ei : float or array_like, shape (N,)
+            Exactly one of them: F_p/EI or F_t/EI, 1/m^2 (F_t L = F_p a).
+        allow_invalid : bool, default False
+            Return NaN rows flagged in ``valid``/``reason`` instead of raising.
+
+        Returns
+        -------
+        ForwardResult
+            tip_pose (m, rad), wrist_angle (rad), port_arc_length a (m),
+            port_force_over_ei (1/m^2), valid and reason, per configuration.
+
+        Raises
+        ------
+        ValueError
+            Not exactly one force; malformed input; without allow_invalid, a
+            configuration whose eq. (18) has no root in (0, L) (the wrist farther from the
+            port than L, or the port at the wrist) or does not converge.
         """
         if (port_force_over_ei is None) == (tip_force_over_ei is None):
             raise ValueError("give exactly one of port_force_over_ei and tip_force_over_ei")
@@ -296,7 +399,29 @@ class Model:
 
     def fixed_port_jacobian(self, wrist_position, port_position, port_arc_length, length, *,
                             port_force_over_ei=None, tip_force_over_ei=None) -> np.ndarray:
-        """J_i with the port and the given force held fixed, at a known a (eq. 18 root)."""
+        """J_i with the port and the given force held fixed, at a known a (eq. 18 root).
+
+        Parameters
+        ----------
+        wrist_position, port_position : array_like, shape (2,) or (N, 2)
+            m, world frame.
+        port_arc_length : float or array_like, shape (N,)
+            a, m: the root of eq. (18) for this configuration (:meth:`forward` gives it).
+        length : float
+            Shaft length L, m (> 0).
+        port_force_over_ei, tip_force_over_ei : float or array_like, shape (N,)
+            Exactly one of them, 1/m^2: the force the plant holds as the wrist moves.
+
+        Returns
+        -------
+        ndarray, shape (2, 2) or (N, 2, 2)
+            J[i, j] = d tip_i / d wrist_j.
+
+        Raises
+        ------
+        ValueError
+            Not exactly one force, or malformed input.
+        """
         if (port_force_over_ei is None) == (tip_force_over_ei is None):
             raise ValueError("give exactly one of port_force_over_ei and tip_force_over_ei")
         held = "port" if port_force_over_ei is not None else "tip"
@@ -316,7 +441,25 @@ class Model:
 
     # -- lever and metric -----------------------------------------------------
     def lever_jacobian(self, wrist_position, port_position, length) -> np.ndarray:
-        """Rigid lever J = I - (L/d)(I - u u^T) about the port, eq. (17) in (5); (2,2) or (N,2,2)."""
+        """Rigid lever J = I - (L/d)(I - u u^T) about the port, eq. (17) in (5).
+
+        Parameters
+        ----------
+        wrist_position, port_position : array_like, shape (2,) or (N, 2)
+            m, world frame; d is their distance, u the unit vector between them.
+        length : float
+            Shaft length L, m (> 0).
+
+        Returns
+        -------
+        ndarray, shape (2, 2) or (N, 2, 2)
+
+        Raises
+        ------
+        ValueError
+            The port coincides with the wrist (d = 0), the result is not finite (d**2
+            overflows), or malformed input.
+        """
         wrist, batched = V.rows(wrist_position, "wrist_position", 2)
         port, bp = V.rows(port_position, "port_position", 2)
         n = max(len(wrist), len(port))
@@ -337,8 +480,22 @@ class Model:
     def motion_error(self, j_true, j_est) -> np.ndarray | float:
         """||I - J Jhat^-1||_2, eqs. (15)-(16): < 1 means every commanded step shrinks the error.
 
-        j_true, j_est: (2, 2) or (N, 2, 2).  A singular j_est (|det| <= 1e-14
-        |j_est|_F^2) commands unbounded motion: the result is +inf there.
+        Parameters
+        ----------
+        j_true, j_est : array_like, shape (2, 2) or (N, 2, 2)
+            The true Jacobian J and the one the controller uses, Jhat (they broadcast).
+
+        Returns
+        -------
+        float or ndarray, shape (N,)
+            The motion error; +inf where j_est is singular (|det| <= 1e-14 |j_est|_F^2),
+            which commands unbounded motion.
+
+        Raises
+        ------
+        ValueError
+            Shapes other than (2, 2) or (N, 2, 2), counts that do not broadcast, or
+            non-finite entries.
         """
         jt = V.as_array(j_true, "j_true")
         je = V.as_array(j_est, "j_est")

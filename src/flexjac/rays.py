@@ -28,6 +28,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike  # numpy is imported here anyway
 
 #: Default smallest angular spread of the rays (rad) below which they count as parallel.
 PARALLEL_TOL = 1e-6
@@ -59,20 +60,33 @@ class RayIntersection:
     reason: str
 
 
-def port_from_rays(points, angles, *, min_rays: int = 2,
+def port_from_rays(points: ArrayLike, angles: ArrayLike, *, min_rays: int = 2,
                    parallel_tol: float = PARALLEL_TOL) -> RayIntersection:
     """Least-squares intersection of the lines through ``points`` along ``angles``.
 
-    points: (N, 2) points on the rays (the measured wrist positions), m, world.
-    angles: (N,) ray directions (the measured shaft angles at the wrist), rad,
-        world frame; a line, so theta and theta + pi are the same ray.
-    min_rays: fewest rays accepted (>= 2).
-    parallel_tol: smallest angular spread (rad, see :class:`RayIntersection`)
-        accepted; below it the rays are parallel and the point is undetermined.
+    Parameters
+    ----------
+    points : array_like, shape (N, 2)
+        Points on the rays (the measured wrist positions), m, world frame.
+    angles : array_like, shape (N,)
+        Ray directions (the measured shaft angles at the wrist), rad, world frame; a line,
+        so theta and theta + pi are the same ray.
+    min_rays : int, default 2
+        Fewest rays accepted (>= 2).
+    parallel_tol : float, default PARALLEL_TOL
+        Smallest angular spread (rad, see :class:`RayIntersection`) accepted; below it the
+        rays are parallel and the point is undetermined.
 
-    Returns a :class:`RayIntersection`; degenerate geometry gives
-    ``valid=False`` (never an exception).  Raises ValueError for malformed
-    input (shapes, non-finite values, min_rays < 2, negative tolerance).
+    Returns
+    -------
+    RayIntersection
+        Degenerate geometry (too few rays, parallel rays) gives ``valid=False`` and a
+        ``reason``, never an exception.
+
+    Raises
+    ------
+    ValueError
+        Malformed input: shapes, non-finite values, min_rays < 2, a negative tolerance.
     """
     pts = np.asarray(points, dtype=float)
     ang = np.asarray(angles, dtype=float)

@@ -1,0 +1,77 @@
+"""Every public function of flexjac documents itself (issue 10, item 5): numpydoc-style
+Parameters (naming every parameter), Returns and Raises sections; the module-level functions
+also carry a type hint on every parameter and on the result."""
+
+from __future__ import annotations
+
+import inspect
+import re
+
+import pytest
+
+import flexjac
+from flexjac.effects_model import EffectModel
+
+
+def section(doc: str, title: str) -> str | None:
+    """The text of a numpydoc section (title, dashes underneath, up to the next section)."""
+    m = re.search(rf"^\s*{title}\n\s*-{{{len(title)}}}\n(.*?)(?=^\s*\w[\w ]*\n\s*-{{3,}}\n|\Z)",
+                  doc, flags=re.S | re.M)
+    return None if m is None else m.group(1)
+
+
+def documented_names(params: str) -> set[str]:
+    """Names in the 'name : type' / 'a, b : type' lines of a Parameters section."""
+    names = set()
+    for line in params.splitlines():
+        m = re.match(r"^\s*([\w, ]+?)\s*(:|$)", line)
+        if m and line.strip() and not line.startswith(" " * 12):
+            names |= {n.strip() for n in m.group(1).split(",")}
+    return names
+
+
+FUNCTIONS = [getattr(flexjac, name) for name in flexjac.__all__
+             if inspect.isfunction(getattr(flexjac, name))]
+METHODS = [(cls, name, member) for cls in (flexjac.Model, EffectModel)
+           for name, member in vars(cls).items()
+           if inspect.isfunction(member) and not name.startswith("_")]
+
+
+def check(func, skip=("self",)) -> None:
+    doc = inspect.getdoc(func) or ""
+    params = [p for p in inspect.signature(func).parameters if p not in skip]
+    if params:
+        text = section(doc, "Parameters")
+        assert text is not None, f"{func.__qualname__}: no Parameters section"
+        missing = set(params) - documented_names(text)
+        assert not missing, f"{func.__qualname__}: Parameters does not name {sorted(missing)}"
+    for title in ("Returns", "Raises"):
+        assert section(doc, title) is not None, f"{func.__qualname__}: no {title} section"
+
+
+def test_the_lists_are_not_empty():
+    """The public functions and methods are found (a test over nothing would pass)."""
+    assert len(FUNCTIONS) >= 10 and len(METHODS) >= 10
+
+
+@pytest.mark.parametrize("func", FUNCTIONS, ids=lambda f: f.__name__)
+def test_public_function_is_documented(func):
+    check(func)
+
+
+@pytest.mark.parametrize("cls, name, method", METHODS, ids=lambda x: getattr(x, "__name__", x))
+def test_public_method_is_documented(cls, name, method):
+    check(method)
+
+
+@pytest.mark.parametrize("func", FUNCTIONS, ids=lambda f: f.__name__)
+def test_public_function_has_type_hints(func):
+    sig = inspect.signature(func)
+    bare = [p for p, v in sig.parameters.items() if v.annotation is inspect.Parameter.empty]
+    assert not bare, f"{func.__name__}: no type hint on {bare}"
+    assert sig.return_annotation is not inspect.Signature.empty, f"{func.__name__}: no result type"
+
+
+def test_model_class_documents_its_constructor():
+    text = section(inspect.getdoc(flexjac.Model), "Parameters")
+    assert text is not None and {"folder", "backend"} <= documented_names(text)
