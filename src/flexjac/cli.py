@@ -9,7 +9,7 @@ command (tests/test_cli_conventions.py checks each):
 - results on stdout; progress and messages on stderr; ``--quiet`` drops the progress;
 - ``--json FILE`` writes the machine-readable result to FILE, ``--json -`` to stdout
   (and then nothing else goes to stdout);
-- exit codes: 0 ok, 1 a finding (``simulate``: the closed loop did not converge),
+- exit codes: 0 ok, 1 a finding (``simulate``: the closed loop diverged or left the model),
   2 a user error (one line ``flexjac: error: ...``, never a traceback), 141 when the
   reader of stdout went away (``flexjac info | head -1``), 130 on Ctrl-C.
 """
@@ -158,7 +158,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="flexjac", description="Model-based Jacobian correction for flexible instruments "
         "steered through a port: the paper's evaluation, closed-loop runs, dataset diagnosis.",
-        epilog="Exit codes: 0 ok, 1 a finding (e.g. simulate: the loop did not converge), "
+        epilog="Exit codes: 0 ok, 1 a finding (e.g. simulate: the loop diverged), "
         "2 a user error.  'flexjac COMMAND --help' for each command.")
     parser.add_argument("--version", action="version", version=f"flexjac {flexjac.__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
