@@ -6,7 +6,7 @@ every supported op) and golden inputs/outputs computed with the installed
 CasADi to a temp dir, then for each version (default: the latest patch of
 3.6, 3.7 and 3.8 on the package index) makes a throwaway venv under /tmp,
 installs ``casadi==X numpy``, rebuilds every function there and compares.
-It also tries to load the shipped generated/casadi/*.casadi files there, the
+It also tries to load the shipped generated/paper/casadi/*.casadi files there, the
 cross-version failure that motivates the emitted source.  Exit status is
 non-zero when any version fails to rebuild or to reproduce the outputs.
 """
@@ -29,7 +29,7 @@ import numpy as np
 from derive.emit_casadi import emit, op_coverage_function
 
 ROOT = Path(__file__).resolve().parents[1]
-SERIALIZED = ROOT / "generated" / "casadi"
+SERIALIZED = ROOT / "generated" / "paper" / "casadi"
 SERIES = ("3.6", "3.7", "3.8")
 REL_TOL = 1e-14
 MODULE = "flexjac_casadi_source.py"

@@ -11,19 +11,37 @@ from __future__ import annotations
 import threading as _threading
 from typing import TYPE_CHECKING as _TYPE_CHECKING
 
-from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
+from flexjac._constants import BATCH_MIN_ROWS as _BATCH_MIN_ROWS
+from flexjac._constants import BENDING_TOL
 from flexjac._errors import ArtifactError, BuildError, FlexionError, MissingExtraError, StaleBuildError
-from flexjac._results import Estimate, FlexionInfo, ForwardResult
-from flexjac.model import BENDING_TOL, Model
-from flexjac.rays import RayIntersection, port_from_rays
 
 if _TYPE_CHECKING:  # annotations only (strings at run time: nothing imported for them)
     from os import PathLike
 
+    import casadi
     from numpy import ndarray
     from numpy.typing import ArrayLike
 
+    from flexjac._results import Estimate, FlexionInfo, ForwardResult
     from flexjac.effects_model import EffectModel
+    from flexjac.model import Model
+
+#: Imported on first use (module __getattr__, PEP 562): numpy and the compiled core load
+#: when a function is called, not when the CLI builds its parser.
+_LAZY = {"Estimate": "flexjac._results", "FlexionInfo": "flexjac._results",
+         "ForwardResult": "flexjac._results", "Model": "flexjac.model",
+         "RayIntersection": "flexjac.rays", "port_from_rays": "flexjac.rays"}
+
+
+def __getattr__(name: str):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'flexjac' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
 
 __all__ = [
     "BENDING_TOL", "ArtifactError", "BuildError", "Estimate", "FlexionError", "FlexionInfo",
@@ -55,6 +73,8 @@ def paper_model() -> Model:
     if _PAPER is None:
         with _PAPER_LOCK:
             if _PAPER is None:
+                from flexjac.model import Model
+
                 _PAPER = Model()
     return _PAPER
 
@@ -91,7 +111,8 @@ def load_model(path: str | PathLike, *, backend: str | None = None) -> EffectMod
     return effects_model.load(path, backend=backend)
 
 
-def casadi_function(name: str, model=None, *, bending_tol: float = BENDING_TOL):
+def casadi_function(name: str, model: Model | None = None, *,
+                    bending_tol: float = BENDING_TOL) -> casadi.Function:
     """A casadi.Function of a model with named inputs and outputs (needs the casadi extra).
 
     Parameters

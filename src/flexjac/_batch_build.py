@@ -50,6 +50,7 @@ from flexjac._build import (
     sanitize_flags,
     sanitizing,
 )
+from flexjac._constants import BATCH_MIN_ROWS
 from flexjac._errors import BuildError, FlexionError
 
 log = logging.getLogger("flexjac")
@@ -64,7 +65,7 @@ BINDING_FLAGS = ("-O3", "-march=native", "-fPIC", "-fno-strict-aliasing", "-Wall
 LINK_FLAGS = ("-shared",)
 LIBS = ("-lmvec", "-lm")
 #: Batches of at least this many rows use the loop (below it the scalar path is as fast).
-MIN_ROWS = 64
+MIN_ROWS = BATCH_MIN_ROWS
 
 _UNSET = object()
 _LOCK = threading.Lock()

@@ -19,11 +19,9 @@ from flexjac import _batch_build as _batch
 from flexjac import _results as R
 from flexjac import _validate as V
 from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
+from flexjac._constants import BENDING_TOL  # noqa: E402  (re-exported)
 from flexjac._errors import FlexionError
 
-#: Default straight-shaft tolerance on |y_m'(L) - y_m'(0)| (dimensionless).
-#: Below it the poses are treated as carrying no information about the port.
-BENDING_TOL = 1e-9
 #: Largest accepted |residual of eq. (18)| / d^2 after the Newton steps.
 EQ18_TOL = 1e-10
 

@@ -10,17 +10,25 @@ this), never flexjac's model, ``derive`` or ``generated``.
 - :mod:`flexjac_truth.cli`: ``flexjac simulate-dataset``.
 """
 
-from .elastica import (
-    ElasticaBatch,
-    ElasticaError,
-    ElasticaSolution,
-    solve_elastica,
-    solve_elastica_batch,
-)
-from .sessions import EFFECTS, Session, SessionConfig, SimulationError, simulate_session
+# Loaded on first use (PEP 562): the command line imports flexjac_truth.cli without numpy.
+_LAZY = {"ElasticaBatch": "elastica", "ElasticaError": "elastica", "ElasticaSolution": "elastica",
+         "solve_elastica": "elastica", "solve_elastica_batch": "elastica", "EFFECTS": "catalogue",
+         "Session": "sessions", "SessionConfig": "sessions", "SimulationError": "sessions",
+         "simulate_session": "sessions"}
 
 __all__ = [
     "EFFECTS", "ElasticaBatch", "ElasticaError", "ElasticaSolution", "Session",
     "SessionConfig", "SimulationError", "simulate_session", "solve_elastica",
     "solve_elastica_batch",
 ]
+
+
+def __getattr__(name: str):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'flexjac_truth' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f"flexjac_truth.{module}"), name)
+    globals()[name] = value
+    return value

@@ -13,16 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .sessions import (
-    EFFECTS,
-    MAX_SAMPLES,
-    SessionConfig,
-    SimulationError,
-    check_writable,
-    resolve_effects,
-    simulate_session,
-    write_session,
-)
+from .catalogue import EFFECTS, MAX_SAMPLES
 
 _EFFECT_HELP = ", ".join(
     name if spec is None else f"{name} ({spec[0]}, default {spec[1]:g})"
@@ -82,6 +73,8 @@ def register(subparsers) -> None:
 
 def parse_effect_tokens(tokens: list[tuple[str, str]] | None) -> list[tuple[str, float | None]]:
     """Pair each ``--value`` with the preceding ``--effect``."""
+    from .sessions import SimulationError
+
     pairs: list[list] = []
     for option, raw in tokens or []:
         if option == "--effect":
@@ -103,6 +96,16 @@ def parse_effect_tokens(tokens: list[tuple[str, str]] | None) -> list[tuple[str,
 
 def run(args: argparse.Namespace) -> int:
     """Simulate and write the dataset; returns the exit code (0)."""
+    # the simulator (numpy) loads here, not when the parser is built
+    from .sessions import (
+        SessionConfig,
+        SimulationError,
+        check_writable,
+        resolve_effects,
+        simulate_session,
+        write_session,
+    )
+
     effects = resolve_effects(parse_effect_tokens(args.effect_tokens))
     config = SessionConfig(
         n_samples=args.samples, seed=args.seed, effects=effects, length_m=args.length,

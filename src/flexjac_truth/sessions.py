@@ -41,18 +41,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .catalogue import EFFECTS, MAX_SAMPLES  # noqa: F401  (re-exported)
 from .elastica import solve_elastica_batch
 
-# name -> (parameter key in the answers file, default value); None: no parameter
-EFFECTS: dict[str, tuple[str, float] | None] = {
-    "none": None,
-    "distributed_load": ("q_n_per_m", 20.0),
-    "wrist_clamp": None,
-    "tip_angle_bias": ("beta_rad", 0.006),
-    "stiffness_scale": ("kappa", 0.4),
-    "port_compliance": ("k_n_per_m", 1200.0),
-    "large_deflection": None,
-}
 # default F L^2 / EI: small enough that the elastica's departure from the small-deflection
 # beam stays ~1/100 of the noise floor, so that a `none` session is "nothing significant
 # beyond sensor noise" as the contract says (at 0.3 it reached ~0.1 and diagnose named
@@ -66,9 +57,6 @@ CSV_COLUMNS = ("sample", "x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t",
                "x_p", "y_p", "fx_t", "fy_t")
 
 
-# The largest session: 10^6 rows is a 212 MB file that took ~5 minutes to simulate; more would
-# run for hours and exceed what `flexjac diagnose` reads (it subsamples) or the loader promises.
-MAX_SAMPLES = 1_000_000
 # as flexjac.dataset's bounds (this module imports no flexjac): a dataset written here loads
 LENGTH_BOUNDS_M = (1e-6, 1e3)
 EI_BOUNDS_N_M2 = (1e-15, 1e12)

@@ -1,0 +1,8 @@
+"""Numbers the public API's signatures need, in a module that imports nothing (so that
+``import flexjac`` and ``flexjac --help`` stay cheap until a function is called)."""
+
+#: Default straight-shaft tolerance on |y_m'(L) - y_m'(0)| (dimensionless).
+#: Below it the poses are treated as carrying no information about the port.
+BENDING_TOL = 1e-9
+#: Batches of at least this many rows use the SIMD loop (below it the scalar path is as fast).
+BATCH_MIN_ROWS = 64
