@@ -30,6 +30,7 @@ from pathlib import Path
 import casadi as ca
 import sympy as sp
 
+from derive import emit_c_api
 from derive.functions import STAMP
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -91,6 +92,8 @@ def _c_files(prefix: str, specs, funcs, tmp: Path) -> dict[str, str]:
                                 f"/* Every function of this file, for X-macro tables. */\n"
                                 f"#define {prefix}FUNCTION_LIST(X) {listing}\n"
                                 "#ifdef __cplusplus\n} /* extern \"C\" */")
+        # -std=c99 -Wall -Wextra -pedantic and C++ warning-free, an include guard
+        text = emit_c_api.warning_free(text) if ext == "c" else emit_c_api.guard_header(text, prefix)
         out[f"c/{stem}.{ext}"] = comment + text
     return out
 
@@ -134,6 +137,7 @@ def generate(out: Path, prefix: str = "flexjac_", specs=None, model_extra: bytes
             blobs[f"casadi/{f.name()}.casadi"] = path.read_bytes()
     texts[CASADI_SOURCE] = emit_casadi.emit(funcs, STAMP)
     texts[f"c/{DECIDE_H}"] = decisions.c_header(STAMP)
+    texts.update(emit_c_api.files(STAMP, prefix, specs))  # the C/C++ API (models with a pipeline)
     texts["decide.py"] = decisions.python_source(STAMP)
     texts["golden.json"] = golden.json_text(golden.vectors(specs, funcs))
     batch_entry = None
@@ -175,6 +179,8 @@ def generate(out: Path, prefix: str = "flexjac_", specs=None, model_extra: bytes
     }
     if batch_entry is not None:
         manifest["batch"] = batch_entry
+    if emit_c_api.has_pipeline(specs):
+        manifest["c_api"] = emit_c_api.manifest_entry(prefix)
     for spec, f in zip(specs, funcs):
         manifest["functions"].append({
             "name": spec.name, "symbol": f.name(), "doc": spec.doc,

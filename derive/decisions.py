@@ -271,3 +271,32 @@ def path_code(bend_status, has_hint, hint_at_wrist, lever_ok):
 
 def json_text() -> str:
     return json.dumps(table(), indent=1) + "\n"
+
+
+# --- refusals of the C API (derive/emit_c_api.py): bad input as a negative status ---------
+@dataclass(frozen=True)
+class Refusal:
+    code: int
+    const: str  # FLEXJAC_ERR_<const> in C
+    reason: str
+
+
+#: What the C entry points refuse (the Python API raises ValueError naming the argument for
+#: the same inputs, and FlexionError for STEP_SINGULAR).  Negative, so that no code of
+#: PATHS is ever taken for one; checked in this order.
+REFUSALS = (
+    Refusal(-1, "NULL_ARGUMENT", "a required pointer argument is NULL"),
+    Refusal(-2, "BAD_LENGTH", "length must be a finite number > 0 (m)"),
+    Refusal(-3, "BAD_BENDING_TOL", "bending_tol must be a finite number >= 0"),
+    Refusal(-4, "NONFINITE_INPUT", "an input (pose, port_hint, target or robot Jacobian) is Inf or NaN"),
+    Refusal(-5, "POSES_COINCIDE",
+            "wrist and tip closer than 1e-12 of length: the chord angle (eq. 9) is undefined "
+            "(is length in m?)"),
+    Refusal(-6, "STEP_SINGULAR", "J_i J_r is singular: eq. (4) has no step"),
+)
+#: Wrist and tip closer than this times L: refused (POSES_COINCIDE).
+POSES_COINCIDE_REL = 1e-12
+#: |det(J_i J_r)| <= this times ||J_i J_r||_F^2: no step (STEP_SINGULAR).
+STEP_SINGULAR_REL = 1e-14
+#: The default bending_tol of every interface (flexjac.BENDING_TOL in Python).
+DEFAULT_BENDING_TOL = 1e-9

@@ -317,14 +317,17 @@ def render(stamp: str, identities: bool = True,
          f"#define FLEXJAC_BATCH_N_ESTIMATE {len(EST_OUTPUTS)}\n\n"
          + (k.h_text + "\n\n" + _typedefs(k)).replace("restrict", "FLEXJAC_RESTRICT") + "\n\n"
          "#ifdef __cplusplus\n} /* extern \"C\" */\n#endif\n#endif\n")
+    # C99/C++17 warning-free with and without OpenMP: the pragma only where it is understood
+    # (-fopenmp, or -fopenmp-simd with -DFLEXJAC_OPENMP_SIMD), FLEXJAC_RESTRICT for C++.
     c = (banner + "#include <math.h>\n\n"
          f"#include \"{STEM}.h\"\n\n"
-         "#if defined(__GNUC__) && !defined(_OPENMP)\n"
          "/* Without -fopenmp the loops are still correct, but glibc declares its vector math\n"
          " * only with __FAST_MATH__ and _OPENMP both defined, so they stay scalar. */\n"
-         "#pragma GCC diagnostic ignored \"-Wunknown-pragmas\"\n"
-         "#endif\n\n"
-         + k.c_text)
+         "#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)\n"
+         "#define FLEXJAC_SIMD_LOOP _Pragma(\"omp simd\")\n"
+         "#else\n#define FLEXJAC_SIMD_LOOP\n#endif\n\n"
+         + k.c_text.replace("restrict", "FLEXJAC_RESTRICT").replace("#pragma omp simd",
+                                                                    "FLEXJAC_SIMD_LOOP"))
     return c, h, k
 
 

@@ -179,7 +179,9 @@ def build(c_source: Path, source_hash: str, prefix: str, *, pipeline: bool = Tru
     c_source = Path(c_source)
     check_source(c_source, source_hash)
     compiler = find_compiler()
-    module = f"_flexjac_ext_{build_key(source_hash, prefix, compiler, extra=(str(pipeline),))}"
+    api = c_source.parent / "flexjac_api.c"  # included by the binding (checked with the artifact)
+    api_hash = _digest(api) if pipeline and api.exists() else ""
+    module = f"_flexjac_ext_{build_key(source_hash, prefix, compiler, extra=(str(pipeline), api_hash))}"
 
     def compile_into(out: Path) -> None:
         run_compiler([*compiler.split(), *CFLAGS, *sanitize_flags(),

@@ -126,6 +126,7 @@ static const casadi_int casadi_s6[3] = {6, 1, 1};
 
 /* flexjac_catalogue_pinned_estimate:(wrist_pose[3],tip_pose[3],length,ei,params[4])->(out[7]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[2]? arg[2][0] : 0;
@@ -247,6 +248,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f0(arg, res, iw, w, mem);
 }
 
@@ -255,6 +257,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_estimate_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_estimate_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_estimate_incref(void) {
@@ -327,6 +330,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_estimate_work_bytes(casadi_int
 
 /* flexjac_catalogue_pinned_flexion_jacobian:(wrist_pose[3],tip_pose[3],length,ei,params[4])->(out[11]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -4101,6 +4105,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f1(arg, res, iw, w, mem);
 }
 
@@ -4109,6 +4114,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_flexion_jacobian_checkout(void
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_flexion_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_flexion_jacobian_incref(void) {
@@ -4181,6 +4187,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_flexion_jacobian_work_bytes(ca
 
 /* flexjac_catalogue_pinned_forward_port_force:(wrist_pose[3],port_position[2],force_over_ei,length,ei,params[4])->(out[6]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -5178,6 +5185,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f2(arg, res, iw, w, mem);
 }
 
@@ -5186,6 +5194,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_forward_port_force_checkout(vo
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_forward_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_forward_port_force_incref(void) {
@@ -5260,6 +5269,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_forward_port_force_work_bytes(
 
 /* flexjac_catalogue_pinned_predict:(wrist_pose[3],port_position[2],tip_force[2],length,ei,params[4])->(out[7]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6620,6 +6630,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_predict(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f3(arg, res, iw, w, mem);
 }
 
@@ -6628,6 +6639,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_predict_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_predict_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_pinned_predict_incref(void) {
@@ -6702,6 +6714,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_pinned_predict_work_bytes(casadi_int 
 
 /* flexjac_catalogue_clamped_estimate:(wrist_pose[3],tip_pose[3],length,port_position[2],ei,params[4])->(out[7]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27;
@@ -6825,6 +6838,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f4(arg, res, iw, w, mem);
 }
 
@@ -6833,6 +6847,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_estimate_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_estimate_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_estimate_incref(void) {
@@ -6907,6 +6922,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_estimate_work_bytes(casadi_in
 
 /* flexjac_catalogue_clamped_flexion_jacobian:(wrist_pose[3],tip_pose[3],length,port_position[2],ei,params[4])->(out[11]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -7906,6 +7922,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f5(arg, res, iw, w, mem);
 }
 
@@ -7914,6 +7931,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_flexion_jacobian_checkout(voi
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_flexion_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_flexion_jacobian_incref(void) {
@@ -7988,6 +8006,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_flexion_jacobian_work_bytes(c
 
 /* flexjac_catalogue_clamped_forward_port_force:(wrist_pose[3],port_position[2],force_over_ei,length,ei,params[4])->(out[6]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30;
@@ -8373,6 +8392,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f6(arg, res, iw, w, mem);
 }
 
@@ -8381,6 +8401,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_forward_port_force_checkout(v
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_forward_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_forward_port_force_incref(void) {
@@ -8455,6 +8476,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_forward_port_force_work_bytes
 
 /* flexjac_catalogue_clamped_predict:(wrist_pose[3],port_position[2],tip_force[2],length,ei,params[4])->(out[7]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -9186,6 +9208,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_predict(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f7(arg, res, iw, w, mem);
 }
 
@@ -9194,6 +9217,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_predict_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_predict_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_clamped_predict_incref(void) {
@@ -9268,6 +9292,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_clamped_predict_work_bytes(casadi_int
 
 /* flexjac_catalogue_lever_jacobian:(wrist_position[2],port_position[2],length)->(out[4]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=1.;
   a1=arg[2]? arg[2][0] : 0;
@@ -9303,6 +9328,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f8(arg, res, iw, w, mem);
 }
 
@@ -9311,6 +9337,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_lever_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_lever_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_lever_jacobian_incref(void) {
@@ -9379,6 +9406,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_lever_jacobian_work_bytes(casadi_int 
 
 /* flexjac_catalogue_motion_error:(j_true[4],j_est[4])->(out[2]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=5.0000000000000000e-01;
@@ -9448,6 +9476,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_catalogue_motion_error(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f9(arg, res, iw, w, mem);
 }
 
@@ -9456,6 +9485,7 @@ CASADI_SYMBOL_EXPORT int flexjac_catalogue_motion_error_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_motion_error_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_catalogue_motion_error_incref(void) {

@@ -223,7 +223,10 @@ void flexjac_catalogue__casadi_version(int* major, int* minor, int* patch);
 int flexjac_catalogue__casadi_int_size(void);
 int flexjac_catalogue__casadi_real_size(void);
 /* Every function of this file, for X-macro tables. */
+#ifndef FLEXJAC_CATALOGUE_H_INCLUDED
+#define FLEXJAC_CATALOGUE_H_INCLUDED
 #define flexjac_catalogue_FUNCTION_LIST(X) X(flexjac_catalogue_pinned_estimate) X(flexjac_catalogue_pinned_flexion_jacobian) X(flexjac_catalogue_pinned_forward_port_force) X(flexjac_catalogue_pinned_predict) X(flexjac_catalogue_clamped_estimate) X(flexjac_catalogue_clamped_flexion_jacobian) X(flexjac_catalogue_clamped_forward_port_force) X(flexjac_catalogue_clamped_predict) X(flexjac_catalogue_lever_jacobian) X(flexjac_catalogue_motion_error)
 #ifdef __cplusplus
 } /* extern "C" */
 #endif
+#endif /* FLEXJAC_CATALOGUE_H_INCLUDED */

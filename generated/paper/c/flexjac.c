@@ -132,6 +132,7 @@ static const casadi_int casadi_s6[3] = {6, 1, 1};
 
 /* flexjac_estimate:(wrist_pose[3],tip_pose[3],length)->(out[7]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12;
   a00=arg[2]? arg[2][0] : 0;
@@ -208,6 +209,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f0(arg, res, iw, w, mem);
 }
 
@@ -216,6 +218,7 @@ CASADI_SYMBOL_EXPORT int flexjac_estimate_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_estimate_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_estimate_incref(void) {
@@ -284,6 +287,7 @@ CASADI_SYMBOL_EXPORT int flexjac_estimate_work_bytes(casadi_int *sz_arg, casadi_
 
 /* flexjac_flexion_jacobian:(wrist_pose[3],tip_pose[3],length)->(out[11]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24;
@@ -464,6 +468,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f1(arg, res, iw, w, mem);
 }
 
@@ -472,6 +477,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_incref(void) {
@@ -540,6 +546,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_work_bytes(casadi_int *sz_arg,
 
 /* flexjac_flexion_jacobian_fixed_port_force:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25;
@@ -670,6 +677,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f2(arg, res, iw, w, mem);
 }
 
@@ -678,6 +686,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force_checkout(void
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_port_force_incref(void) {
@@ -750,6 +759,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force_work_bytes(ca
 
 /* flexjac_flexion_jacobian_fixed_tip_force:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=1.;
@@ -863,6 +873,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f3(arg, res, iw, w, mem);
 }
 
@@ -871,6 +882,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force_checkout(void)
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_tip_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_tip_force_incref(void) {
@@ -943,6 +955,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force_work_bytes(cas
 
 /* flexjac_lever_jacobian:(wrist_position[2],port_position[2],length)->(out[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=1.;
   a1=arg[2]? arg[2][0] : 0;
@@ -978,6 +991,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f4(arg, res, iw, w, mem);
 }
 
@@ -986,6 +1000,7 @@ CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_lever_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_lever_jacobian_incref(void) {
@@ -1054,6 +1069,7 @@ CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian_work_bytes(casadi_int *sz_arg, c
 
 /* flexjac_forward_port_force:(wrist_position[2],port_position[2],force_over_ei,length)->(out[6]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][0] : 0;
@@ -1398,6 +1414,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f5(arg, res, iw, w, mem);
 }
 
@@ -1406,6 +1423,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_port_force_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_port_force_incref(void) {
@@ -1476,6 +1494,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_port_force_work_bytes(casadi_int *sz_ar
 
 /* flexjac_forward_tip_force:(wrist_position[2],port_position[2],force_over_ei,length)->(out[6]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[0]? arg[0][0] : 0;
@@ -1755,6 +1774,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f6(arg, res, iw, w, mem);
 }
 
@@ -1763,6 +1783,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_tip_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_tip_force_incref(void) {
@@ -1833,6 +1854,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_work_bytes(casadi_int *sz_arg
 
 /* flexjac_motion_error:(j_true[4],j_est[4])->(out[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=5.0000000000000000e-01;
@@ -1902,6 +1924,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_motion_error(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f7(arg, res, iw, w, mem);
 }
 
@@ -1910,6 +1933,7 @@ CASADI_SYMBOL_EXPORT int flexjac_motion_error_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_motion_error_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_motion_error_incref(void) {
@@ -1976,6 +2000,7 @@ CASADI_SYMBOL_EXPORT int flexjac_motion_error_work_bytes(casadi_int *sz_arg, cas
 
 /* flexjac_beam_shape:(x_m,port_arc_length,port_force_over_ei,length)->(out[2]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13;
   a00=-1.6666666666666666e-01;
@@ -2027,6 +2052,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_beam_shape(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f8(arg, res, iw, w, mem);
 }
 
@@ -2035,6 +2061,7 @@ CASADI_SYMBOL_EXPORT int flexjac_beam_shape_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_beam_shape_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_beam_shape_incref(void) {
@@ -2105,6 +2132,7 @@ CASADI_SYMBOL_EXPORT int flexjac_beam_shape_work_bytes(casadi_int *sz_arg, casad
 
 /* flexjac_predict_pinned:(wrist_pose[3],port_position[2],tip_force[2],ei,length,params[4])->(out[7]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3465,6 +3493,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_predict_pinned(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f9(arg, res, iw, w, mem);
 }
 
@@ -3473,6 +3502,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_pinned_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_pinned_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_pinned_incref(void) {
@@ -3547,6 +3577,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_pinned_work_bytes(casadi_int *sz_arg, c
 
 /* flexjac_predict_clamped:(wrist_pose[3],port_position[2],tip_force[2],ei,length,params[4])->(out[7]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4278,6 +4309,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_predict_clamped(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f10(arg, res, iw, w, mem);
 }
 
@@ -4286,6 +4318,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_clamped_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_clamped_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_clamped_incref(void) {
@@ -4360,6 +4393,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_clamped_work_bytes(casadi_int *sz_arg, 
 
 /* flexjac_appendix_corrected:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
   a00=1.;
@@ -4467,6 +4501,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f11(arg, res, iw, w, mem);
 }
 
@@ -4475,6 +4510,7 @@ CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_appendix_corrected_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_appendix_corrected_incref(void) {

@@ -263,7 +263,10 @@ void flexjac__casadi_version(int* major, int* minor, int* patch);
 int flexjac__casadi_int_size(void);
 int flexjac__casadi_real_size(void);
 /* Every function of this file, for X-macro tables. */
+#ifndef FLEXJAC_H_INCLUDED
+#define FLEXJAC_H_INCLUDED
 #define flexjac_FUNCTION_LIST(X) X(flexjac_estimate) X(flexjac_flexion_jacobian) X(flexjac_flexion_jacobian_fixed_port_force) X(flexjac_flexion_jacobian_fixed_tip_force) X(flexjac_lever_jacobian) X(flexjac_forward_port_force) X(flexjac_forward_tip_force) X(flexjac_motion_error) X(flexjac_beam_shape) X(flexjac_predict_pinned) X(flexjac_predict_clamped) X(flexjac_appendix_corrected)
 #ifdef __cplusplus
 } /* extern "C" */
 #endif
+#endif /* FLEXJAC_H_INCLUDED */

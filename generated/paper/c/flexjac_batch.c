@@ -19,17 +19,19 @@
 
 #include "flexjac_batch.h"
 
-#if defined(__GNUC__) && !defined(_OPENMP)
 /* Without -fopenmp the loops are still correct, but glibc declares its vector math
  * only with __FAST_MATH__ and _OPENMP both defined, so they stay scalar. */
-#pragma GCC diagnostic ignored "-Wunknown-pragmas"
+#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)
+#define FLEXJAC_SIMD_LOOP _Pragma("omp simd")
+#else
+#define FLEXJAC_SIMD_LOOP
 #endif
 
 /* J_i row-major and a status code per configuration */
-void flexjac_batch_flexion_jacobian(long n, const double *restrict xw, const double *restrict yw, const double *restrict thw, const double *restrict xt, const double *restrict yt, const double *restrict tht,
-    double length, double bending_tol, double *restrict j11, double *restrict j12, double *restrict j21, double *restrict j22, int *restrict status) {
+void flexjac_batch_flexion_jacobian(long n, const double *FLEXJAC_RESTRICT xw, const double *FLEXJAC_RESTRICT yw, const double *FLEXJAC_RESTRICT thw, const double *FLEXJAC_RESTRICT xt, const double *FLEXJAC_RESTRICT yt, const double *FLEXJAC_RESTRICT tht,
+    double length, double bending_tol, double *FLEXJAC_RESTRICT j11, double *FLEXJAC_RESTRICT j12, double *FLEXJAC_RESTRICT j21, double *FLEXJAC_RESTRICT j22, int *FLEXJAC_RESTRICT status) {
     const double L = length;
-#pragma omp simd
+FLEXJAC_SIMD_LOOP
     for (long i = 0; i < n; ++i) {
         const double x_w = xw[i];
         const double y_w = yw[i];
@@ -114,10 +116,10 @@ void flexjac_batch_flexion_jacobian(long n, const double *restrict xw, const dou
 }
 
 /* the same, and the estimate (eqs. 8-14) per configuration */
-void flexjac_batch_flexion_jacobian_info(long n, const double *restrict xw, const double *restrict yw, const double *restrict thw, const double *restrict xt, const double *restrict yt, const double *restrict tht,
-    double length, double bending_tol, double *restrict j11, double *restrict j12, double *restrict j21, double *restrict j22, double *restrict port_arc_length, double *restrict port_force_over_ei, double *restrict port_deflection, double *restrict port_x, double *restrict port_y, double *restrict chord_angle, double *restrict slope_difference, int *restrict status) {
+void flexjac_batch_flexion_jacobian_info(long n, const double *FLEXJAC_RESTRICT xw, const double *FLEXJAC_RESTRICT yw, const double *FLEXJAC_RESTRICT thw, const double *FLEXJAC_RESTRICT xt, const double *FLEXJAC_RESTRICT yt, const double *FLEXJAC_RESTRICT tht,
+    double length, double bending_tol, double *FLEXJAC_RESTRICT j11, double *FLEXJAC_RESTRICT j12, double *FLEXJAC_RESTRICT j21, double *FLEXJAC_RESTRICT j22, double *FLEXJAC_RESTRICT port_arc_length, double *FLEXJAC_RESTRICT port_force_over_ei, double *FLEXJAC_RESTRICT port_deflection, double *FLEXJAC_RESTRICT port_x, double *FLEXJAC_RESTRICT port_y, double *FLEXJAC_RESTRICT chord_angle, double *FLEXJAC_RESTRICT slope_difference, int *FLEXJAC_RESTRICT status) {
     const double L = length;
-#pragma omp simd
+FLEXJAC_SIMD_LOOP
     for (long i = 0; i < n; ++i) {
         const double x_w = xw[i];
         const double y_w = yw[i];
@@ -224,8 +226,8 @@ void flexjac_batch_flexion_jacobian_info(long n, const double *restrict xw, cons
 }
 
 /* J_i row-major of one configuration (wrist[3], tip[3]); returns the status */
-int flexjac_batch_flexion_jacobian_one(const double *restrict wrist, const double *restrict tip, double length,
-    double bending_tol, double *restrict J) {
+int flexjac_batch_flexion_jacobian_one(const double *FLEXJAC_RESTRICT wrist, const double *FLEXJAC_RESTRICT tip, double length,
+    double bending_tol, double *FLEXJAC_RESTRICT J) {
     const double L = length;
     const int rg = 1;
     const double x_w = wrist[0];

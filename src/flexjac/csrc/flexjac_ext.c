@@ -52,12 +52,9 @@ static const entry_t TABLE[] = {LIST(ENTRY)};
 /* FLEXJAC_HAS_PIPELINE (set by the builder when the model has "flexion_jacobian" and
  * "lever_jacobian"): the pipeline entry points exist.  A model whose pipeline takes the
  * port as a 4th input (clamped wrist: the poses cannot locate the port) gets it from
- * port_hint. */
+ * port_hint (the generated flexjac_api.c of its artifact). */
 #ifndef FLEXJAC_HAS_PIPELINE
 #define FLEXJAC_HAS_PIPELINE 1
-#endif
-#if FLEXJAC_HAS_PIPELINE
-#define PIPE_SZ_ARG CAT(FN(flexion_jacobian), _SZ_ARG)
 #endif
 
 static PyObject *FlexionError;
@@ -144,60 +141,9 @@ static int check_finite(PyArrayObject *a, const char *arg, int width) {
 }
 
 #if FLEXJAC_HAS_PIPELINE
-static int finite4(const double *J) {
-    return flexjac_is_finite(J[0]) & flexjac_is_finite(J[1]) & flexjac_is_finite(J[2]) &
-           flexjac_is_finite(J[3]);
-}
-
-static void nan4(double *J) { J[0] = J[1] = J[2] = J[3] = NAN; }
-
-/* The paper's pipeline for one configuration; returns the path code (flexjac_decide.h). */
-static int pipeline_one(const double *wrist, const double *tip, double length, const double *hint,
-                        double tol, double *J, double *est) {
-    double out[11];
-    casadi_real *res[1] = {out};
-#if PIPE_SZ_ARG == 4
-    if (!hint) {
-        nan4(J);
-        for (int k = 0; k < 7; ++k) est[k] = NAN;
-        return FLEXJAC_PATH_NEEDS_PORT;
-    }
-    const casadi_real *arg[4] = {wrist, tip, &length, hint};
-    FN(flexion_jacobian)(arg, res, 0, 0, 0);
-    memcpy(est, out + 4, 7 * sizeof(double));
-    /* the port is given: only "outside" and "not finite" can stop the flexion model */
-    int status = flexjac_bend_status(1.0 /* bent by assumption */, out[4], length, finite4(out),
-                                     0.0, 0.0, 0.0);
-    if (status == 0) {
-        memcpy(J, out, 4 * sizeof(double));
-        return FLEXJAC_PATH_FLEXION;
-    }
-    nan4(J);
-    return flexjac_path_code(status, 0, 0, 0);
-#else
-    const casadi_real *arg[3] = {wrist, tip, &length};
-    FN(flexion_jacobian)(arg, res, 0, 0, 0);
-    memcpy(est, out + 4, 7 * sizeof(double));
-    int status = flexjac_bend_status(out[10], out[4], length, finite4(out), tol, 0.0, 0.0);
-    if (status == 0) {
-        memcpy(J, out, 4 * sizeof(double));
-        return FLEXJAC_PATH_FLEXION;
-    }
-    int at_wrist = 0, lever_ok = 0;
-    if (hint) {
-        at_wrist = hypot(hint[0] - wrist[0], hint[1] - wrist[1]) <= FLEXJAC_HINT_AT_WRIST_REL * length;
-        if (!at_wrist) {
-            const casadi_real *larg[3] = {wrist, hint, &length};
-            casadi_real *lres[1] = {J};
-            FN(lever_jacobian)(larg, lres, 0, 0, 0);
-            lever_ok = finite4(J);
-        }
-    }
-    int code = flexjac_path_code(status, hint != NULL, at_wrist, lever_ok);
-    if (code >= FLEXJAC_PATH_NO_PORT_STRAIGHT) nan4(J);
-    return code;
-#endif
-}
+/* The pipeline and eq. (4) are the generated C API's (derive/emit_c_api.py): the binding
+ * checks and converts its arguments, then calls FN(pipeline) and FN(step) per row. */
+#include "flexjac_api.c"
 
 /* The arguments both entry points share, checked once.  Owns its converted arrays. */
 typedef struct {
@@ -342,19 +288,18 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     Py_ssize_t bad = -1;
     int bad_code = 0;
     Py_BEGIN_ALLOW_THREADS
-    double est_local[7];
     for (Py_ssize_t i = 0; i < n; ++i) {
         const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
-        int code = pipeline_one(p.wrist + 3 * i, p.tip + 3 * i, p.length, h, p.tol, jd + 4 * i,
-                                est_out ? est_out + 7 * i : est_local);
+        int code = FN(pipeline)(p.wrist + 3 * i, p.tip + 3 * i, p.length, h, p.tol, jd + 4 * i,
+                                est_out ? est_out + 7 * i : NULL);
         if (codes) codes[i] = code;
-        else if (code >= FLEXJAC_PATH_NO_PORT_STRAIGHT && bad < 0) { bad = i; bad_code = code; }
+        else if ((code < 0 || code >= FLEXJAC_PATH_NO_PORT_STRAIGHT) && bad < 0) { bad = i; bad_code = code; }
     }
     Py_END_ALLOW_THREADS
     release(&p);
     if (bad >= 0) {
         Py_DECREF(J);
-        PyErr_Format(FlexionError, "configuration %zd: %s", bad, flexjac_path_reason(bad_code));
+        PyErr_Format(FlexionError, "configuration %zd: %s", bad, FN(status_reason)(bad_code));
         return NULL;
     }
     return J;
@@ -407,32 +352,17 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
     Py_ssize_t bad = -1;
     int bad_code = 0;
     Py_BEGIN_ALLOW_THREADS
-    double J[4], M[4], est[7];
     for (Py_ssize_t i = 0; i < n; ++i) {
         const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
-        int code = pipeline_one(p.wrist + 3 * i, t + 3 * i, p.length, h, p.tol, J, est);
-        if (code >= FLEXJAC_PATH_NO_PORT_STRAIGHT) { bad = i; bad_code = code; break; }
-        if (jr) {
-            const double *r = jr + (nj ? 4 * i : 0);
-            M[0] = J[0] * r[0] + J[1] * r[2]; M[1] = J[0] * r[1] + J[1] * r[3];
-            M[2] = J[2] * r[0] + J[3] * r[2]; M[3] = J[2] * r[1] + J[3] * r[3];
-        } else {
-            memcpy(M, J, sizeof M);
-        }
-        double det = M[0] * M[3] - M[1] * M[2];
-        double scale = M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3];
-        if (!(fabs(det) > 1e-14 * scale) || !isfinite(det)) { bad = i; bad_code = -1; break; }
-        double ex = g[2 * i] - t[3 * i], ey = g[2 * i + 1] - t[3 * i + 1]; /* p_desired - p_t */
-        sd[2 * i] = (M[3] * ex - M[1] * ey) / det;                          /* eq. (4) */
-        sd[2 * i + 1] = (-M[2] * ex + M[0] * ey) / det;
+        const double *r = jr ? jr + (nj ? 4 * i : 0) : NULL;
+        int code = FN(step)(p.wrist + 3 * i, t + 3 * i, g + 2 * i, p.length, h, p.tol, r,
+                            sd + 2 * i, NULL);
+        if (code < 0 || code >= FLEXJAC_PATH_NO_PORT_STRAIGHT) { bad = i; bad_code = code; break; }
     }
     Py_END_ALLOW_THREADS
     if (bad >= 0) {
         Py_CLEAR(step);
-        if (bad_code < 0)
-            PyErr_Format(FlexionError, "configuration %zd: J_i J_r is singular: eq. (4) has no step", bad);
-        else
-            PyErr_Format(FlexionError, "configuration %zd: %s", bad, flexjac_path_reason(bad_code));
+        PyErr_Format(FlexionError, "configuration %zd: %s", bad, FN(status_reason)(bad_code));
     }
 done:
     release(&p);
