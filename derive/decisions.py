@@ -141,8 +141,8 @@ class _C(C99CodePrinter):
     def _print_Abs(self, expr):
         return f"fabs({self._print(expr.args[0])})"
 
-    def _print_And(self, expr):  # & not &&: no branches in the vector loop
-        return " & ".join(f"({self._print(x)})" for x in expr.args)
+    def _print_And(self, expr):  # & not &&: no branches in the vector loop; (int): clang's
+        return " & ".join(f"((int)({self._print(x)}))" for x in expr.args)  # -Wbitwise-instead-of-logical
 
 
 class _Py(NumPyPrinter):

@@ -43,7 +43,7 @@ static inline int flexjac_is_finite(double x) {
 static inline int flexjac_bend_status(double slope_difference, double port_arc_length,
                                       double length, int j_ok, double bending_tol,
                                       double margin_sd, double margin_a) {
-    return ((!((flexjac_is_finite(margin_sd) == 1) & (flexjac_is_finite(slope_difference) == 1) & (fabs(slope_difference) > bending_tol + margin_sd))) ? 1 : ((!((flexjac_is_finite(margin_a) == 1) & (flexjac_is_finite(port_arc_length) == 1) & (margin_a < port_arc_length*fabs(slope_difference)) & (margin_a < (length - port_arc_length)*fabs(slope_difference)))) ? 2 : ((j_ok != 1) ? 3 : 0)));
+    return ((!(((int)(flexjac_is_finite(margin_sd) == 1)) & ((int)(flexjac_is_finite(slope_difference) == 1)) & ((int)(fabs(slope_difference) > bending_tol + margin_sd)))) ? 1 : ((!(((int)(flexjac_is_finite(margin_a) == 1)) & ((int)(flexjac_is_finite(port_arc_length) == 1)) & ((int)(margin_a < port_arc_length*fabs(slope_difference))) & ((int)(margin_a < (length - port_arc_length)*fabs(slope_difference))))) ? 2 : ((j_ok != 1) ? 3 : 0)));
 }
 
 /* Step 2: the path code from the bend status and the caller's port_hint. */
