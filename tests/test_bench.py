@@ -18,7 +18,7 @@ from flexjac.bench.workload import Reference, bent_configurations, max_rel_error
 EXPECTED = {"flexjac_single", "casadi_single", "math_single", "lambdify_single", "flexjac_batch",
             "numpy_batch", "casadi_map", "flexjac_batch_scalar_path", "c_scalar", "c_batch_loop",
             "controller_step_python", "math_controller_step", "controller_step_c", "c_one",
-            "controller_step_c_one"}
+            "controller_step_c_one", "servo_loop_c"}
 
 
 @pytest.fixture(scope="module")

@@ -61,6 +61,7 @@ class Config:
         "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3})
     c_rows: int = 100_000
     c_reps: int = 31
+    servo_steps: int = 1_000_000
     seed: int = 2026
     pinned_cpu: int | None = None
 
@@ -69,7 +70,8 @@ class Config:
         """A few seconds: every method runs and is checked, timings mean nothing."""
         return cls(n_batch=2000, n_pool=50, n_check=8,
                    calls={k: 200 for k in cls().calls}, steps=500,
-                   batch_reps={k: 2 for k in cls().batch_reps}, c_rows=500, c_reps=2)
+                   batch_reps={k: 2 for k in cls().batch_reps}, c_rows=500, c_reps=2,
+                   servo_steps=2000)
 
 
 def time_calls(fn, args: list[tuple], n: int, warmup: int = 200) -> np.ndarray:
@@ -306,6 +308,8 @@ class Bench:
                      "of the timer", max_rel_error(c["step_one"], c_step_ref),
                      **_c_stats(tm["step_one"], cfg.steps))
 
+        self._servo(model, say)
+
         manifest = model.backend.manifest
         results = {
             "config": {**asdict(cfg), "tol": TOL, "timer_overhead_ns": overhead,
@@ -326,6 +330,37 @@ class Bench:
         results["ok"] = not self.failures
         results["seconds"] = time.perf_counter() - t_start
         return results
+
+
+    def _servo(self, model, say) -> None:
+        """examples/c/servo_loop.c: each step's time, and its last step against
+        flexjac.controller_step (and the loop converged), when the checkout has it."""
+        import flexjac
+        from flexjac.bench import servo
+        from flexjac.bench.workload import max_rel_error
+
+        if servo.source() is None:
+            say("servo loop: examples/c/servo_loop.c not in this installation: row skipped")
+            return
+        steps = self.cfg.servo_steps
+        say(f"servo loop ({steps} steps, examples/c/servo_loop.c):")
+        sv = servo.run(model.backend.folder, steps)
+        last = sv["last"]
+        want = flexjac.controller_step(last["wrist"], last["tip"], last["target"], sv["length_m"],
+                                       port_hint=sv["port_m"])
+        err = max_rel_error(np.array([last["step"]]), np.array([want]))
+        if not (sv["converged"] and sv["exit_code"] == 0):
+            err = float("inf")
+            self.failures.append(f"servo_loop_c: did not converge: {sv['report']}")
+        self._record("servo_loop_c", "9e", "per step",
+                     f"examples/c/servo_loop.c ({sv['command']}): 1 kHz loop skeleton, free-running, "
+                     "flexjac_step + command per step timed alone (clock_gettime), plant = "
+                     "flexjac_forward_port_force; median = p50; its last step against "
+                     "flexjac.controller_step", err, median_ns=float(sv["p50_ns"]),
+                     p99_ns=float(sv["p99_ns"]), max_ns=float(sv["max_ns"]),
+                     mean_ns=sv["mean_ns"], samples=steps,
+                     converged_at_step=sv["converged_at_step"],
+                     max_error_second_half_m=sv["max_error_second_half_m"])
 
 
 def _c_stats(t: dict, samples: int) -> dict:
