@@ -102,6 +102,8 @@ def _header(stamp: str, prefix: str, stem: str, clamped: bool) -> str:
 extern "C" {{
 #endif
 
+#ifndef FLEXJAC_API_COMMON_DEFINED /* shared by every model's API header */
+#define FLEXJAC_API_COMMON_DEFINED
 enum flexjac_refusal {{
 {refusals}
 }};
@@ -113,6 +115,7 @@ enum flexjac_estimate_index {{
 #define FLEXJAC_DEFAULT_BENDING_TOL {decisions.DEFAULT_BENDING_TOL!r}
 #define FLEXJAC_POSES_COINCIDE_REL {decisions.POSES_COINCIDE_REL!r}
 #define FLEXJAC_STEP_SINGULAR_REL {decisions.STEP_SINGULAR_REL!r}
+#endif
 
 /* The flexion Jacobian J of the tip position with respect to the wrist position (the
  * paper's pipeline, eqs. 8-14 then eq. 5) and the estimate; returns the path code. */

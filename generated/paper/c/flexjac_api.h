@@ -48,6 +48,8 @@
 extern "C" {
 #endif
 
+#ifndef FLEXJAC_API_COMMON_DEFINED /* shared by every model's API header */
+#define FLEXJAC_API_COMMON_DEFINED
 enum flexjac_refusal {
     FLEXJAC_ERR_NULL_ARGUMENT = -1,
     FLEXJAC_ERR_BAD_LENGTH = -2,
@@ -70,6 +72,7 @@ enum flexjac_estimate_index {
 #define FLEXJAC_DEFAULT_BENDING_TOL 1e-09
 #define FLEXJAC_POSES_COINCIDE_REL 1e-12
 #define FLEXJAC_STEP_SINGULAR_REL 1e-14
+#endif
 
 /* The flexion Jacobian J of the tip position with respect to the wrist position (the
  * paper's pipeline, eqs. 8-14 then eq. 5) and the estimate; returns the path code. */
