@@ -5,6 +5,7 @@ from a consumer project; the servo-loop example converges and reports its step t
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -124,7 +125,20 @@ def _stdin() -> str:
     return "\n".join(rows) + "\n"
 
 
+@functools.lru_cache(maxsize=1)
+def _models():
+    """The Python API as users get it (the compiled core, which runs this same C API), and the
+    CasADi backend: decide.py and numpy's eq. (4), an implementation independent of it."""
+    pytest.importorskip("casadi")
+    return flexjac.paper_model(), flexjac.Model(backend="casadi")
+
+
 def _check_against_python(stdout: str) -> None:
+    for model in _models():
+        _check_against(model, stdout)
+
+
+def _check_against(model, stdout: str) -> None:
     """Each line's code, J, estimate and eq. (4) step equal the Python API's; refused input
     is a negative code where Python raises ValueError."""
     lines = stdout.strip().splitlines()
@@ -135,8 +149,8 @@ def _check_against_python(stdout: str) -> None:
         v = [float(x) for x in line.split()]
         code, J, est, step_code, step = int(v[0]), np.array(v[1:5]), v[5:12], int(v[12]), v[13:15]
         try:
-            want, info = flexjac.flexion_jacobian(np.array(w), np.array(t), L, port_hint=h,
-                                                  bending_tol=tol, return_info=True)
+            want, info = model.flexion_jacobian(np.array(w), np.array(t), L, port_hint=h,
+                                                bending_tol=tol, return_info=True)
         except ValueError:
             assert code < 0 and step_code == code and np.isnan(J).all(), line
             continue
@@ -148,9 +162,9 @@ def _check_against_python(stdout: str) -> None:
                                              e.port_deflection, *e.port_position, e.chord_angle,
                                              e.slope_difference], rtol=1e-13, atol=1e-15)
         if code <= 3:
-            target = [t[0] + 1e-3, t[1]]
-            want_step = flexjac.controller_step(np.array(w), np.array(t), target, L, port_hint=h,
-                                                bending_tol=tol)
+            target = [t[0] + 1e-3, t[1] - 5e-4]  # both components: a sign in eq. (4) shows
+            want_step = model.controller_step(np.array(w), np.array(t), target, L, port_hint=h,
+                                              bending_tol=tol)
             assert step_code == code
             np.testing.assert_allclose(step, want_step, rtol=1e-12, atol=1e-18)
         else:

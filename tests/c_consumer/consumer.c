@@ -2,7 +2,7 @@
  * find_package, add_subdirectory, pkg-config and plain cc).  Reads lines
  *   x_w y_w theta_w x_t y_t theta_t L tol has_hint h_x h_y
  * and prints per line: the pipeline's code, J[4], estimate[7], then flexjac_step's code and
- * step[2] toward the tip + (1 mm, 0), all %.17g. */
+ * step[2] toward the tip + (1 mm, -0.5 mm), all %.17g. */
 #include <stdio.h>
 
 #include "flexjac_api.h"
@@ -17,7 +17,7 @@ int main(void) {
         for (k = 0; k < 4; ++k) printf(" %.17g", J[k]);
         for (k = 0; k < FLEXJAC_N_ESTIMATE; ++k) printf(" %.17g", est[k]);
         target[0] = t[0] + 1e-3;
-        target[1] = t[1];
+        target[1] = t[1] - 5e-4;
         code = flexjac_step(w, t, target, L, has_hint ? h : NULL, tol, NULL, step, NULL);
         printf(" %d %.17g %.17g\n", code, step[0], step[1]);
     }

@@ -17,7 +17,7 @@ int main() {
         std::printf("%d", r.status);
         for (double v : r.J) std::printf(" %.17g", v);
         for (double v : r.estimate) std::printf(" %.17g", v);
-        const flexjac::Step s = flexjac::controller_step(w, t, {t[0] + 1e-3, t[1]}, L, hint,
+        const flexjac::Step s = flexjac::controller_step(w, t, {t[0] + 1e-3, t[1] - 5e-4}, L, hint,
                                                          std::nullopt, tol);
         std::printf(" %d %.17g %.17g\n", s.status, s.step[0], s.step[1]);
     }
