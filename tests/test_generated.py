@@ -174,11 +174,12 @@ def test_forward_agrees_with_an_exact_root_of_eq18():
 
 def test_c_target_without_python(tmp_path, bent):
     """The C users drop into a controller: examples/c/flexion_demo.c compiled
-    with generated/c/flexjac.c alone (no Python) prints the SymPy values."""
+    with generated/c/flexjac.c and its API alone (no Python) prints the SymPy values with
+    path code 0, and the straight shaft's path (no port given) with its reason."""
     exe = tmp_path / "flexion_demo"
     subprocess.run(["cc", "-O2", "-Wall", "-Werror", "-I", str(ROOT / "generated/paper/c"),
                     str(ROOT / "examples/c/flexion_demo.c"), str(ROOT / "generated/paper/c/flexjac.c"),
-                    "-lm", "-o", str(exe)], check=True)
+                    str(ROOT / "generated/paper/c/flexjac_api.c"), "-lm", "-o", str(exe)], check=True)
     spec = next(s for s in functions.catalogue() if s.name == "flexion_jacobian")
     symbols = [s for _, syms in spec.inputs for s in syms]
     ref_fn = sp.lambdify(symbols, spec.exprs, modules="math")
@@ -186,7 +187,8 @@ def test_c_target_without_python(tmp_path, bent):
         args = [*bent["wrist_pose"][i], *bent["tip_pose"][i], bent["length"]]
         out = subprocess.run([str(exe), *[repr(float(v)) for v in args]], capture_output=True,
                              text=True, check=True).stdout.split("\n")
-        values = np.array(out[0].split(), dtype=float)
+        assert out[0] == "0"  # FLEXJAC_PATH_FLEXION
+        values = np.array(out[1].split(), dtype=float)
         assert_close_rel(values, np.array(ref_fn(*args), dtype=float), 1e-12, "C target")
     straight = subprocess.run([str(exe), "0", "0", "0", "0.355", "0", "0", "0.355"],
                               capture_output=True, text=True)
