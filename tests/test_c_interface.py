@@ -187,31 +187,43 @@ def test_c_api_codes_and_numbers_equal_the_python_api(tmp_path):
     assert out.strip().splitlines()[-1].split()[:2] == ["null", "-1"]
 
 
-@pytest.fixture(scope="module")
-def installed(tmp_path_factory):
-    """The top-level CMakeLists.txt configured, built and installed into a fresh prefix."""
+@pytest.fixture(scope="module", params=["static", "shared"])
+def installed(request, tmp_path_factory):
+    """The top-level CMakeLists.txt configured, built and installed into a fresh prefix, as a
+    static and as a shared library."""
     _need("cmake")
-    tmp = tmp_path_factory.mktemp("cmake")
+    tmp = tmp_path_factory.mktemp(f"cmake-{request.param}")
     prefix = tmp / "prefix"
-    _run(["cmake", "-S", ROOT, "-B", tmp / "build", f"-DCMAKE_INSTALL_PREFIX={prefix}"])
+    _run(["cmake", "-S", ROOT, "-B", tmp / "build", f"-DCMAKE_INSTALL_PREFIX={prefix}",
+          f"-DBUILD_SHARED_LIBS={'ON' if request.param == 'shared' else 'OFF'}"])
     _run(["cmake", "--build", tmp / "build", "-j", "2"])
     _run(["cmake", "--install", tmp / "build"])
+    lib = next(prefix.glob("lib*"))
+    assert list(lib.glob("libflexjac.so" if request.param == "shared" else "libflexjac.a"))
     return prefix
 
 
-def _consumer_project(build, *defs):
+def _env(prefix=None) -> dict:
+    """The consumers' environment: the installed shared library found at run time."""
+    env = dict(os.environ)
+    if prefix is not None:
+        env["LD_LIBRARY_PATH"] = str(next(prefix.glob("lib*")))
+    return env
+
+
+def _consumer_project(build, *defs, prefix=None):
     _run(["cmake", "-S", CONSUMER, "-B", build, *defs])
     _run(["cmake", "--build", build, "-j", "2"])
     for exe in ("consumer_c", "consumer_cpp"):
-        _check_against_python(_run([build / exe], input=_stdin()).stdout)
+        _check_against_python(_run([build / exe], input=_stdin(), env=_env(prefix)).stdout)
 
 
 def test_cmake_find_package_consumer(installed, tmp_path):
-    """find_package(flexjac) against the installed prefix gives flexjac::flexjac; a C and a C++
-    consumer built with it compute the Python API's numbers."""
+    """find_package(flexjac) against the installed prefix (static or shared library) gives
+    flexjac::flexjac; a C and a C++ consumer built with it compute the Python API's numbers."""
     headers = {p.name for p in (installed / "include" / "flexjac").iterdir()}
     assert {"flexjac.h", "flexjac_api.h", "flexjac_decide.h", "flexjac.hpp"} <= headers
-    _consumer_project(tmp_path / "b", f"-DCMAKE_PREFIX_PATH={installed}")
+    _consumer_project(tmp_path / "b", f"-DCMAKE_PREFIX_PATH={installed}", prefix=installed)
 
 
 def test_cmake_add_subdirectory_consumer(tmp_path):
@@ -230,7 +242,7 @@ def test_pkg_config_consumer(installed, tmp_path):
         exe = tmp_path / src.replace(".", "_")
         std = ["-std=c99"] if cc == "gcc" else ["-std=c++17"]
         _run([_need(cc), *std, CONSUMER / src, *flags, "-o", exe])
-        _check_against_python(_run([exe], input=_stdin()).stdout)
+        _check_against_python(_run([exe], input=_stdin(), env=_env(installed)).stdout)
 
 
 def test_servo_loop_converges_and_reports_step_times():
