@@ -87,7 +87,7 @@ def _header(stamp: str, prefix: str, stem: str, clamped: bool) -> str:
  * {hint}
  *
  * Return value: the path code (flexjac_decide.h, the same codes as Python's
- * FlexionInfo.code). 0-3: J is usable; 4-9: J is NaN:
+ * FlexionInfo.path_code). 0-3: J is usable; 4-9: J is NaN:
 {codes}
  * Negative: the input is refused (outputs are NaN):
 {errs}

@@ -19,7 +19,7 @@
  *   locate the port (straight shaft, ...), the lever Jacobian about it (codes 1-3).
  *
  * Return value: the path code (flexjac_decide.h, the same codes as Python's
- * FlexionInfo.code). 0-3: J is usable; 4-9: J is NaN:
+ * FlexionInfo.path_code). 0-3: J is usable; 4-9: J is NaN:
  *   0 FLEXJAC_PATH_FLEXION: flexion model: port located from the endpoint poses
  *   1 FLEXJAC_PATH_HINT_STRAIGHT: straight shaft (|slope difference| <= bending_tol): lever about port_hint
  *   2 FLEXJAC_PATH_HINT_OUTSIDE: port estimate outside the shaft (a not in (0, L)): lever about port_hint
