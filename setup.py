@@ -91,7 +91,8 @@ extensions = [
         depends=DEPENDS,
         define_macros=[("FLEXJAC_MODEL_C", '"flexjac.c"'), ("FLEXJAC_MODEL_H", '"flexjac.h"'),
                        ("FLEXJAC_PREFIX", "flexjac_"), ("FLEXJAC_MODULE", "_core"),
-                       ("FLEXJAC_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac.c")}"')],
+                       ("FLEXJAC_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac.c")}"'),
+                       ("FLEXJAC_API_HASH", f'"{_sha256(PAPER_C / "flexjac_api.c")}"')],
         extra_compile_args=CORE_FLAGS, libraries=["m"]),
     Extension(
         "flexjac._batch", ["src/flexjac/csrc/flexjac_batch_ext.c"], include_dirs=[str(PAPER_C)],

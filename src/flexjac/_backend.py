@@ -136,7 +136,9 @@ def _prebuilt(artifact: _artifact.Artifact):
         ext = importlib.import_module("flexjac._core")
     except ImportError:
         return None
-    if ext.source_hash != artifact.manifest["files"][artifact.manifest["c_source"]]:
+    files = artifact.manifest["files"]
+    if (ext.source_hash != files[artifact.manifest["c_source"]]
+            or getattr(ext, "api_hash", "") != files.get("c/flexjac_api.c", "")):  # the C API too
         if artifact.folder != _artifact.shipped(_artifact.PAPER).resolve():
             return None  # another artifact (a copy a user regenerated): compiled on first use
         log.warning("flexjac: the installed extension %s was built from other generated C than "

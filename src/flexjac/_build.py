@@ -191,7 +191,8 @@ def build(c_source: Path, source_hash: str, prefix: str, *, pipeline: bool = Tru
                       f"-DFLEXJAC_MODEL_H=\"{c_source.with_suffix('.h').name}\"",
                       f"-DFLEXJAC_PREFIX={prefix}", f"-DFLEXJAC_MODULE={module}",
                       f"-DFLEXJAC_HAS_PIPELINE={int(pipeline)}",
-                      f"-DFLEXJAC_SOURCE_HASH=\"{source_hash}\"", str(BINDING), "-o", str(out),
+                      f"-DFLEXJAC_SOURCE_HASH=\"{source_hash}\"", f"-DFLEXJAC_API_HASH=\"{api_hash}\"",
+                      str(BINDING), "-o", str(out),
                       "-lm"], compiler)
 
     target = cached_build(module, compile_into, f"{c_source.name} ({compiler})")

@@ -7,6 +7,7 @@
  *   -DFLEXJAC_PREFIX=flexjac_                         (the file's symbol prefix)
  *   -DFLEXJAC_MODULE=_flexjac_ext_<hash>              (module name, unique per build)
  *   -DFLEXJAC_SOURCE_HASH="sha256 of the generated C" (checked against the manifest)
+ *   -DFLEXJAC_API_HASH="sha256 of its flexjac_api.c"  (likewise; "" for a model without one)
  * It keeps no mutable global state: every call uses stack buffers, so it is
  * re-entrant, and batch calls release the GIL.  The path decisions are the generated
  * flexjac_decide.h's (derive/decisions.py): none is written here.
@@ -55,6 +56,9 @@ static const entry_t TABLE[] = {LIST(ENTRY)};
  * port_hint (the generated flexjac_api.c of its artifact). */
 #ifndef FLEXJAC_HAS_PIPELINE
 #define FLEXJAC_HAS_PIPELINE 1
+#endif
+#ifndef FLEXJAC_API_HASH
+#define FLEXJAC_API_HASH ""
 #endif
 
 static PyObject *FlexionError;
@@ -461,6 +465,7 @@ PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_MODULE)(void) {
     Py_DECREF(errors);
     if (!FlexionError) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_SOURCE_HASH);
+    PyModule_AddStringConstant(m, "api_hash", FLEXJAC_API_HASH);
     PyModule_AddStringConstant(m, "prefix", STR(FLEXJAC_PREFIX));
     PyObject *reasons = PyTuple_New(FLEXJAC_N_PATHS);
     for (int i = 0; i < FLEXJAC_N_PATHS; ++i)
