@@ -264,6 +264,13 @@ def apply_one(m: Mutation, python: str, keep: bool) -> dict:
                "PYTHONDONTWRITEBYTECODE": "1"}
         if m.file.startswith("derive/") or m.file.startswith("src/flexjac/csrc/"):
             env["FLEXJAC_CACHE_DIR"] = str(tmp / "cache")
+            # The venv's editable install would serve the working tree's prebuilt core and
+            # artifacts (its finder maps flexjac._core and flexjac.artifacts there when the
+            # scratch package lacks them): the scratch gets its own artifacts package, and
+            # unloadable cores, so that the runtime compiles the scratch's mutated sources.
+            (scratch / "src" / "flexjac" / "artifacts").symlink_to(scratch / "generated")
+            for lib in (scratch / "src" / "flexjac").glob("_*.so"):
+                lib.write_bytes(b"not a library: rebuilt from the mutated sources\n")
         check = [python, "-c", "import flexjac, flexjac_truth, derive, sys; "
                  "roots = [m.__file__ for m in (flexjac, flexjac_truth, derive)]; "
                  f"sys.exit(0 if all(r.startswith({str(scratch)!r}) for r in roots) else 3)"]
