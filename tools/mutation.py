@@ -130,19 +130,20 @@ MUTATIONS: tuple[Mutation, ...] = (
       "pinned moment balance: w L^2 / 2 -> w L^2 (equivalent: only a vacuous check uses it)"),
     # ---- the C binding (controller_step and the pipeline's branches)
     M("c-per-row-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
-      "const double *r = jr + (nj ? 4 * i : 0);", "const double *r = jr;",
+      "const double *r = jr ? jr + (nj ? 4 * i : 0) : NULL;", "const double *r = jr;",
       ("tests/test_per_row_inputs.py",), "controller_step reads J_r of row 0 for every row"),
-    M("c-product-order", "src/flexjac/csrc/flexjac_ext.c",
-      "M[0] = J[0] * r[0] + J[1] * r[2]; M[1] = J[0] * r[1] + J[1] * r[3];",
-      "M[0] = J[0] * r[0] + J[1] * r[1]; M[1] = J[0] * r[2] + J[1] * r[3];",
+    # eq. (4) is the generated C API's (derive/emit_c_api.py), which the binding calls
+    M("c-product-order", "derive/emit_c_api.py",
+      "M[0] = j[0] * r[0] + j[1] * r[2]; M[1] = j[0] * r[1] + j[1] * r[3];",
+      "M[0] = j[0] * r[0] + j[1] * r[1]; M[1] = j[0] * r[2] + j[1] * r[3];",
       ("tests/test_per_row_inputs.py",), "J_i J_r with J_r transposed in the first row"),
     M("c-per-row-hint-step", "src/flexjac/csrc/flexjac_ext.c",
-      "int code = pipeline_one(p.wrist + 3 * i, t + 3 * i, p.length, h, p.tol, J, est);",
-      "int code = pipeline_one(p.wrist + 3 * i, t + 3 * i, p.length, p.hint, p.tol, J, est);",
+      "int code = FN(step)(p.wrist + 3 * i, t + 3 * i, g + 2 * i, p.length, h, p.tol, r,",
+      "int code = FN(step)(p.wrist + 3 * i, t + 3 * i, g + 2 * i, p.length, p.hint, p.tol, r,",
       ("tests/test_per_row_inputs.py",), "controller_step uses row 0's port_hint for every row"),
-    M("c-step-sign", "src/flexjac/csrc/flexjac_ext.c",
-      "sd[2 * i + 1] = (-M[2] * ex + M[0] * ey) / det;",
-      "sd[2 * i + 1] = (M[2] * ex + M[0] * ey) / det;",
+    M("c-step-sign", "derive/emit_c_api.py",
+      "step[1] = (-M[2] * ex + M[0] * ey) / det;",
+      "step[1] = (M[2] * ex + M[0] * ey) / det;",
       ("tests/test_per_row_inputs.py", "tests/test_control.py"), "eq. (4) inverse: sign of M[2]"),
     # the decisions are derive/decisions.py's (generated into C and Python): mutated there
     M("decide-outside-comparison", "derive/decisions.py",
@@ -261,6 +262,13 @@ def apply_one(m: Mutation, python: str, keep: bool) -> dict:
                "PYTHONDONTWRITEBYTECODE": "1"}
         if m.file.startswith("derive/") or m.file.startswith("src/flexjac/csrc/"):
             env["FLEXJAC_CACHE_DIR"] = str(tmp / "cache")
+            # The venv's editable install would serve the working tree's prebuilt core and
+            # artifacts (its finder maps flexjac._core and flexjac.artifacts there when the
+            # scratch package lacks them): the scratch gets its own artifacts package, and
+            # unloadable cores, so that the runtime compiles the scratch's mutated sources.
+            (scratch / "src" / "flexjac" / "artifacts").symlink_to(scratch / "generated")
+            for lib in (scratch / "src" / "flexjac").glob("_*.so"):
+                lib.write_bytes(b"not a library: rebuilt from the mutated sources\n")
         check = [python, "-c", "import flexjac, flexjac_truth, derive, sys; "
                  "roots = [m.__file__ for m in (flexjac, flexjac_truth, derive)]; "
                  f"sys.exit(0 if all(r.startswith({str(scratch)!r}) for r in roots) else 3)"]

@@ -179,7 +179,9 @@ def build(c_source: Path, source_hash: str, prefix: str, *, pipeline: bool = Tru
     c_source = Path(c_source)
     check_source(c_source, source_hash)
     compiler = find_compiler()
-    module = f"_flexjac_ext_{build_key(source_hash, prefix, compiler, extra=(str(pipeline),))}"
+    api = c_source.parent / "flexjac_api.c"  # included by the binding (checked with the artifact)
+    api_hash = _digest(api) if pipeline and api.exists() else ""
+    module = f"_flexjac_ext_{build_key(source_hash, prefix, compiler, extra=(str(pipeline), api_hash))}"
 
     def compile_into(out: Path) -> None:
         run_compiler([*compiler.split(), *CFLAGS, *sanitize_flags(),
@@ -189,7 +191,8 @@ def build(c_source: Path, source_hash: str, prefix: str, *, pipeline: bool = Tru
                       f"-DFLEXJAC_MODEL_H=\"{c_source.with_suffix('.h').name}\"",
                       f"-DFLEXJAC_PREFIX={prefix}", f"-DFLEXJAC_MODULE={module}",
                       f"-DFLEXJAC_HAS_PIPELINE={int(pipeline)}",
-                      f"-DFLEXJAC_SOURCE_HASH=\"{source_hash}\"", str(BINDING), "-o", str(out),
+                      f"-DFLEXJAC_SOURCE_HASH=\"{source_hash}\"", f"-DFLEXJAC_API_HASH=\"{api_hash}\"",
+                      str(BINDING), "-o", str(out),
                       "-lm"], compiler)
 
     target = cached_build(module, compile_into, f"{c_source.name} ({compiler})")

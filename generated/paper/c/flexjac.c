@@ -152,6 +152,7 @@ static const casadi_int casadi_s10[4] = {6, 1, 0, 0};
 
 /* flexjac_estimate:(wrist_pose[3],tip_pose[3],length)->(out[7]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12;
   a00=arg[2]? arg[2][0] : 0;
@@ -228,6 +229,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f0(arg, res, iw, w, mem);
 }
 
@@ -236,6 +238,7 @@ CASADI_SYMBOL_EXPORT int flexjac_estimate_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_estimate_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_estimate_incref(void) {
@@ -304,6 +307,7 @@ CASADI_SYMBOL_EXPORT int flexjac_estimate_work_bytes(casadi_int *sz_arg, casadi_
 
 /* flexjac_flexion_jacobian:(wrist_pose[3],tip_pose[3],length)->(out[11]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24;
@@ -484,6 +488,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f1(arg, res, iw, w, mem);
 }
 
@@ -492,6 +497,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_incref(void) {
@@ -560,6 +566,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_work_bytes(casadi_int *sz_arg,
 
 /* flexjac_flexion_jacobian_fixed_port_force:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25;
@@ -690,6 +697,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f2(arg, res, iw, w, mem);
 }
 
@@ -698,6 +706,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force_checkout(void
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_port_force_incref(void) {
@@ -770,6 +779,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_port_force_work_bytes(ca
 
 /* flexjac_flexion_jacobian_fixed_tip_force:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=1.;
@@ -883,6 +893,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f3(arg, res, iw, w, mem);
 }
 
@@ -891,6 +902,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force_checkout(void)
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_tip_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_flexion_jacobian_fixed_tip_force_incref(void) {
@@ -963,6 +975,7 @@ CASADI_SYMBOL_EXPORT int flexjac_flexion_jacobian_fixed_tip_force_work_bytes(cas
 
 /* flexjac_lever_jacobian:(wrist_position[2],port_position[2],length)->(out[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=1.;
   a1=arg[2]? arg[2][0] : 0;
@@ -998,6 +1011,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f4(arg, res, iw, w, mem);
 }
 
@@ -1006,6 +1020,7 @@ CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_lever_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_lever_jacobian_incref(void) {
@@ -1074,6 +1089,7 @@ CASADI_SYMBOL_EXPORT int flexjac_lever_jacobian_work_bytes(casadi_int *sz_arg, c
 
 /* flexjac_forward_port_force:(wrist_position[2],port_position[2],force_over_ei,length)->(out[6]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][0] : 0;
@@ -1418,6 +1434,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f5(arg, res, iw, w, mem);
 }
 
@@ -1426,6 +1443,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_port_force_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_port_force_incref(void) {
@@ -1496,6 +1514,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_port_force_work_bytes(casadi_int *sz_ar
 
 /* flexjac_forward_tip_force:(wrist_position[2],port_position[2],force_over_ei,length)->(out[6]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[0]? arg[0][0] : 0;
@@ -1775,6 +1794,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f6(arg, res, iw, w, mem);
 }
 
@@ -1783,6 +1803,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_tip_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_forward_tip_force_incref(void) {
@@ -1853,6 +1874,7 @@ CASADI_SYMBOL_EXPORT int flexjac_forward_tip_force_work_bytes(casadi_int *sz_arg
 
 /* flexjac_motion_error:(j_true[4],j_est[4])->(out[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=5.0000000000000000e-01;
@@ -1922,6 +1944,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_motion_error(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f7(arg, res, iw, w, mem);
 }
 
@@ -1930,6 +1953,7 @@ CASADI_SYMBOL_EXPORT int flexjac_motion_error_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_motion_error_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_motion_error_incref(void) {
@@ -1996,6 +2020,7 @@ CASADI_SYMBOL_EXPORT int flexjac_motion_error_work_bytes(casadi_int *sz_arg, cas
 
 /* flexjac_beam_shape:(x_m,port_arc_length,port_force_over_ei,length)->(out[2]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13;
   a00=-1.6666666666666666e-01;
@@ -2047,6 +2072,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_beam_shape(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f8(arg, res, iw, w, mem);
 }
 
@@ -2055,6 +2081,7 @@ CASADI_SYMBOL_EXPORT int flexjac_beam_shape_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_beam_shape_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_beam_shape_incref(void) {
@@ -2125,6 +2152,7 @@ CASADI_SYMBOL_EXPORT int flexjac_beam_shape_work_bytes(casadi_int *sz_arg, casad
 
 /* flexjac_predict_pinned:(wrist_pose[3],port_position[2],tip_force[2],ei,length,params[4])->(out[7]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3485,6 +3513,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_predict_pinned(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f9(arg, res, iw, w, mem);
 }
 
@@ -3493,6 +3522,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_pinned_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_pinned_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_pinned_incref(void) {
@@ -3567,6 +3597,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_pinned_work_bytes(casadi_int *sz_arg, c
 
 /* flexjac_predict_clamped:(wrist_pose[3],port_position[2],tip_force[2],ei,length,params[4])->(out[7]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4298,6 +4329,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_predict_clamped(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f10(arg, res, iw, w, mem);
 }
 
@@ -4306,6 +4338,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_clamped_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_clamped_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_predict_clamped_incref(void) {
@@ -4380,6 +4413,7 @@ CASADI_SYMBOL_EXPORT int flexjac_predict_clamped_work_bytes(casadi_int *sz_arg, 
 
 /* flexjac_appendix_corrected:(wrist_position[2],port_position[2],port_arc_length,force_over_ei,length)->(out[4]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
   a00=1.;
@@ -4487,6 +4521,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f11(arg, res, iw, w, mem);
 }
 
@@ -4495,6 +4530,7 @@ CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_appendix_corrected_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void flexjac_appendix_corrected_incref(void) {
@@ -4567,6 +4603,7 @@ CASADI_SYMBOL_EXPORT int flexjac_appendix_corrected_work_bytes(casadi_int *sz_ar
 
 /* fwd1_flexjac_estimate:(wrist_pose[3],tip_pose[3],length,out_out[7x1,0nz],fwd_wrist_pose[3],fwd_tip_pose[3],fwd_length)->(fwd_out[7]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   a00=arg[1]? arg[1][2] : 0;
@@ -4774,6 +4811,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int fwd1_flexjac_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f12(arg, res, iw, w, mem);
 }
 
@@ -4782,6 +4820,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_estimate_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_estimate_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_estimate_incref(void) {
@@ -4858,6 +4897,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_estimate_work_bytes(casadi_int *sz_arg, ca
 
 /* adj1_flexjac_estimate:(wrist_pose[3],tip_pose[3],length,out_out[7x1,0nz],adj_out[7])->(adj_wrist_pose[3],adj_tip_pose[3],adj_length) */
 static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5067,6 +5107,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int adj1_flexjac_estimate(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f13(arg, res, iw, w, mem);
 }
 
@@ -5075,6 +5116,7 @@ CASADI_SYMBOL_EXPORT int adj1_flexjac_estimate_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_estimate_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_estimate_incref(void) {
@@ -5151,6 +5193,7 @@ CASADI_SYMBOL_EXPORT int adj1_flexjac_estimate_work_bytes(casadi_int *sz_arg, ca
 
 /* fwd1_flexjac_flexion_jacobian:(wrist_pose[3],tip_pose[3],length,out_out[11x1,0nz],fwd_wrist_pose[3],fwd_tip_pose[3],fwd_length)->(fwd_out[11]) */
 static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5713,6 +5756,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int fwd1_flexjac_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f14(arg, res, iw, w, mem);
 }
 
@@ -5721,6 +5765,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_flexion_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_flexion_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_flexion_jacobian_incref(void) {
@@ -5797,6 +5842,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_flexion_jacobian_work_bytes(casadi_int *sz
 
 /* adj1_flexjac_flexion_jacobian:(wrist_pose[3],tip_pose[3],length,out_out[11x1,0nz],adj_out[11])->(adj_wrist_pose[3],adj_tip_pose[3],adj_length) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -6364,6 +6410,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int adj1_flexjac_flexion_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f15(arg, res, iw, w, mem);
 }
 
@@ -6372,6 +6419,7 @@ CASADI_SYMBOL_EXPORT int adj1_flexjac_flexion_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_flexion_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_flexion_jacobian_incref(void) {
@@ -6448,6 +6496,7 @@ CASADI_SYMBOL_EXPORT int adj1_flexjac_flexion_jacobian_work_bytes(casadi_int *sz
 
 /* fwd1_flexjac_lever_jacobian:(wrist_position[2],port_position[2],length,out_out[4x1,0nz],fwd_wrist_position[2],fwd_port_position[2],fwd_length)->(fwd_out[4]) */
 static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[1]? arg[1][0] : 0;
@@ -6521,6 +6570,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int fwd1_flexjac_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f16(arg, res, iw, w, mem);
 }
 
@@ -6529,6 +6579,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_lever_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_lever_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_lever_jacobian_incref(void) {
@@ -6605,6 +6656,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_lever_jacobian_work_bytes(casadi_int *sz_a
 
 /* adj1_flexjac_lever_jacobian:(wrist_position[2],port_position[2],length,out_out[4x1,0nz],adj_out[4])->(adj_wrist_position[2],adj_port_position[2],adj_length) */
 static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[2]? arg[2][0] : 0;
@@ -6679,6 +6731,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int adj1_flexjac_lever_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f17(arg, res, iw, w, mem);
 }
 
@@ -6687,6 +6740,7 @@ CASADI_SYMBOL_EXPORT int adj1_flexjac_lever_jacobian_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_lever_jacobian_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_lever_jacobian_incref(void) {
@@ -6763,6 +6817,7 @@ CASADI_SYMBOL_EXPORT int adj1_flexjac_lever_jacobian_work_bytes(casadi_int *sz_a
 
 /* fwd1_flexjac_forward_port_force:(wrist_position[2],port_position[2],force_over_ei,length,out_out[6x1,0nz],fwd_wrist_position[2],fwd_port_position[2],fwd_force_over_ei,fwd_length)->(fwd_out[6]) */
 static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -7808,6 +7863,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int fwd1_flexjac_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f18(arg, res, iw, w, mem);
 }
 
@@ -7816,6 +7872,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_forward_port_force_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_forward_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void fwd1_flexjac_forward_port_force_incref(void) {
@@ -7896,6 +7953,7 @@ CASADI_SYMBOL_EXPORT int fwd1_flexjac_forward_port_force_work_bytes(casadi_int *
 
 /* adj1_flexjac_forward_port_force:(wrist_position[2],port_position[2],force_over_ei,length,out_out[6x1,0nz],adj_out[6])->(adj_wrist_position[2],adj_port_position[2],adj_force_over_ei,adj_length) */
 static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -8943,6 +9001,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int adj1_flexjac_forward_port_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  (void)iw; (void)w; (void)mem;
   return casadi_f19(arg, res, iw, w, mem);
 }
 
@@ -8951,6 +9010,7 @@ CASADI_SYMBOL_EXPORT int adj1_flexjac_forward_port_force_checkout(void) {
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_forward_port_force_release(int mem) {
+  (void)mem;
 }
 
 CASADI_SYMBOL_EXPORT void adj1_flexjac_forward_port_force_incref(void) {
