@@ -185,12 +185,17 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
     """
     model = _PAPER or paper_model()
     fast = model._fast
-    if fast is not None and not return_info:
+    if fast is not None:
         # the C binding answers a single call or a small batch itself, and hands a large
         # batch back (NotImplemented) for the SIMD loop
-        J = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None, _BATCH_MIN_ROWS)
-        if J is not NotImplemented:
-            return J
+        if not return_info:
+            J = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None, _BATCH_MIN_ROWS)
+            if J is not NotImplemented:
+                return J
+        else:
+            r = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, True, None, _BATCH_MIN_ROWS)
+            if r is not NotImplemented:
+                return r[0], model._info_of(r, length, bending_tol)
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
                                   return_info=return_info, bending_tol=bending_tol)
 

@@ -55,6 +55,7 @@ class Model:
         self.artifact = self.backend.artifact
         self.decide = self.artifact.decide
         self._paths = self.decide.PATHS
+        self._no_port = self.decide.NO_PORT_STRAIGHT  # first code without a Jacobian
         self._fast = self.backend.fast_flexion if self._has_paper_pipeline() else None
         self._fast_step = self.backend.fast_controller_step if self._fast is not None else None
         self.name = self.artifact.name
@@ -209,6 +210,12 @@ class Model:
         codes[:] = d.path_code(status, hint is not None, at_wrist, lever_ok)
         J[codes >= d.NO_PORT_STRAIGHT] = np.nan
         return J.reshape(n, 2, 2)
+
+    def _info_of(self, r: tuple, length: float, tol: float) -> R.FlexionInfo:
+        """The FlexionInfo of the binding's info mode: r = (J, codes, port, estimate, batched)."""
+        _, codes, port, est, batched = r
+        return R.FlexionInfo(codes, codes < self._no_port, port,
+                             lambda: self._estimate_from(est, length, tol, batched), self._paths)
 
     def _info(self, codes, est, hint, length, tol, batched) -> R.FlexionInfo:
         d = self.decide

@@ -315,7 +315,10 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 7 or 8 arguments");
         return NULL;
     }
-    if (nargs == 8 && args[5] == Py_None) {
+    /* codes True: "info mode": the codes, the estimate and the pivot port are allocated and
+     * returned here, (J, codes, port, estimate), so that return_info=True costs one call */
+    const int info = args[5] == Py_True;
+    if (nargs == 8 && (args[5] == Py_None || info)) {
         Py_ssize_t defer = PyLong_AsSsize_t(args[7]), rows = -1;
         if (defer == -1 && PyErr_Occurred()) return NULL;
         PyObject *w = args[0];
@@ -333,8 +336,23 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     Py_ssize_t n = p.n;
     int *codes;
     double *est_out;
-    if (out_buffer(args[5], NPY_INT32, n, "codes", (void **)&codes) ||
-        out_buffer(args[6], NPY_DOUBLE, 7 * n, "estimate", (void **)&est_out)) {
+    PyObject *codes_arr = NULL, *est_arr = NULL, *port_arr = NULL;
+    if (info) {
+        npy_intp cd[1] = {n}, ed[2] = {n, 7}, pd[2] = {n, 2};
+        codes_arr = PyArray_SimpleNew(1, cd, NPY_INT32);
+        est_arr = PyArray_SimpleNew(2, ed, NPY_DOUBLE);
+        port_arr = p.batched ? PyArray_SimpleNew(2, pd, NPY_DOUBLE) : PyArray_SimpleNew(1, pd + 1, NPY_DOUBLE);
+        if (!codes_arr || !est_arr || !port_arr) {
+            Py_XDECREF(codes_arr);
+            Py_XDECREF(est_arr);
+            Py_XDECREF(port_arr);
+            release(&p);
+            return NULL;
+        }
+        codes = (int *)PyArray_DATA((PyArrayObject *)codes_arr);
+        est_out = (double *)PyArray_DATA((PyArrayObject *)est_arr);
+    } else if (out_buffer(args[5], NPY_INT32, n, "codes", (void **)&codes) ||
+               out_buffer(args[6], NPY_DOUBLE, 7 * n, "estimate", (void **)&est_out)) {
         release(&p);
         return NULL;
     }
@@ -356,11 +374,29 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         else if ((code < 0 || code >= FLEXJAC_PATH_NO_PORT_STRAIGHT) && bad < 0) { bad = i; bad_code = code; }
     }
     Py_END_ALLOW_THREADS
+    if (info) { /* the port each Jacobian pivots about: the estimate's, the hint's, or NaN */
+        double *port = (double *)PyArray_DATA((PyArrayObject *)port_arr);
+        for (Py_ssize_t i = 0; i < n; ++i) {
+            const int c = codes[i];
+            const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
+            port[2 * i] = c == FLEXJAC_PATH_FLEXION ? est_out[7 * i + 3] : (c > 0 && c < FLEXJAC_PATH_NO_PORT_STRAIGHT && h) ? h[0] : NAN;
+            port[2 * i + 1] = c == FLEXJAC_PATH_FLEXION ? est_out[7 * i + 4] : (c > 0 && c < FLEXJAC_PATH_NO_PORT_STRAIGHT && h) ? h[1] : NAN;
+        }
+    }
+    const int batched = p.batched;
     release(&p);
     if (bad >= 0) {
         Py_DECREF(J);
         PyErr_Format(FlexionError, "configuration %zd: %s", bad, FN(status_reason)(bad_code));
         return NULL;
+    }
+    if (info) {
+        PyObject *code_out = codes_arr;
+        if (!batched) { /* one configuration: the code as a number */
+            code_out = PyLong_FromLong(codes[0]);
+            Py_DECREF(codes_arr);
+        }
+        return Py_BuildValue("(NNNNO)", J, code_out, port_arr, est_arr, batched ? Py_True : Py_False);
     }
     return J;
 }
