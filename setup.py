@@ -34,12 +34,12 @@ PAPER_C = Path("generated") / "paper" / "c"
 CORE_FLAGS = ["-O3", "-fno-strict-aliasing", "-Wno-unused-parameter", "-Wno-unused-function",
               "-Wno-unused-variable"]
 KERNEL_FLAGS = ["-O3", "-ffast-math", "-fopenmp", "-fPIC"]
-#: (variant, extra flags): each one a copy of the loop for one CPU level.
+#: (variant, extra flags): each one a copy of the loop for one CPU level (the x86-64 psABI
+#: levels: v3 = AVX2 + FMA, v4 = AVX-512 F/BW/CD/DQ/VL).
 X86_VARIANTS = (
     ("baseline", []),
-    ("avx2", ["-mavx2", "-mfma"]),
-    ("avx512", ["-mavx512f", "-mavx512dq", "-mavx512vl", "-mavx512bw", "-mavx2", "-mfma",
-                "-mprefer-vector-width=512"]),
+    ("avx2", ["-march=x86-64-v3"]),
+    ("avx512", ["-march=x86-64-v4", "-mprefer-vector-width=512"]),
 )
 KERNEL_SYMBOLS = ("flexjac_batch_flexion_jacobian", "flexjac_batch_flexion_jacobian_info",
                   "flexjac_batch_flexion_jacobian_one")

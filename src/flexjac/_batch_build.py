@@ -193,6 +193,20 @@ def is_large_batch(poses) -> bool:
     return (kind is list or kind is tuple) and len(poses) >= MIN_ROWS
 
 
+def as_rows(x, name: str) -> np.ndarray:
+    """A float64 array as it is (the loop reads any row stride with adjacent columns), anything
+    else as a C-contiguous float64 copy (refused by name if it is not real numbers)."""
+    if type(x) is np.ndarray and x.dtype == np.float64:
+        return x
+    from flexjac import _validate
+
+    return _validate.as_array(x, name)
+
+
+def _recheck_rows(x: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(x[rows])
+
+
 def _hint_usable(hint, n: int) -> bool:
     """port_hint as the scalar path takes it without conversion: float64 (2,) or (N, 2), finite."""
     if hint is None:
@@ -208,7 +222,7 @@ def _recheck(fast, wrist, tip, length, hint, tol, J, rows, codes, est) -> np.nda
     sub_hint = hint if hint is None or hint.ndim == 1 else np.ascontiguousarray(hint[rows])
     sub_codes = np.empty(len(rows), dtype=np.int32)
     sub_est = np.empty((len(rows), 7))
-    sub_J = fast(np.ascontiguousarray(wrist[rows]), np.ascontiguousarray(tip[rows]), length,
+    sub_J = fast(_recheck_rows(wrist, rows), _recheck_rows(tip, rows), length,
                  sub_hint, tol, sub_codes, sub_est)
     J[rows] = sub_J.reshape(len(rows), 2, 2)
     if codes is not None:
@@ -226,6 +240,10 @@ def flexion(model, wrist, tip, length, hint, tol):
     if ext is None or not _hint_usable(hint, len(wrist)):
         return None
     res = ext.flexion_jacobian(wrist, tip, length, tol, None, None)
+    if res is None and wrist.ndim == 2 and not (wrist.flags.c_contiguous and tip.flags.c_contiguous):
+        # a layout the loop does not read in place (Fortran order, strided columns): copied once
+        wrist, tip = np.ascontiguousarray(wrist), np.ascontiguousarray(tip)
+        res = ext.flexion_jacobian(wrist, tip, length, tol, None, None)
     if res is None:
         return None
     J, rows = res

@@ -126,8 +126,10 @@ class Model:
         fast = self._fast
         if fast is not None and not return_info:
             if _batch.is_large_batch(wrist_pose):
-                J = _batch.flexion(self, V.as_array(wrist_pose, "wrist_pose"),
-                                   V.as_array(tip_pose, "tip_pose"), length,
+                # float64 arrays go to the loop as they are (it reads column slices of a log in
+                # place); anything else is converted once
+                J = _batch.flexion(self, _batch.as_rows(wrist_pose, "wrist_pose"),
+                                   _batch.as_rows(tip_pose, "tip_pose"), length,
                                    None if port_hint is None else V.as_array(port_hint, "port_hint"),
                                    bending_tol)
                 if J is not None:

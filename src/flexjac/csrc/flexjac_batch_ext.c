@@ -104,10 +104,20 @@ static int is_f64_c(PyObject *o) {
 }
 
 /* rows of a C-contiguous float64 (N, width) array with N >= 1, else 0 */
-static Py_ssize_t rows_2d(PyObject *o, int width) {
-    if (!is_f64_c(o)) return 0;
+/* rows of a float64 (N, width) array whose rows are `*stride` doubles apart and whose
+ * columns are adjacent (C-contiguous, or a column slice of a wider log such as M[:, :3]),
+ * aligned and native; else 0 (the caller converts and retries) */
+static Py_ssize_t rows_2d(PyObject *o, int width, Py_ssize_t *stride) {
+    if (!PyArray_Check(o)) return 0;
     PyArrayObject *a = (PyArrayObject *)o;
-    if (PyArray_NDIM(a) != 2 || PyArray_DIMS(a)[1] != width) return 0;
+    if (PyArray_TYPE(a) != NPY_DOUBLE || !PyArray_ISALIGNED(a) || !PyArray_ISNOTSWAPPED(a) ||
+        PyArray_NDIM(a) != 2 || PyArray_DIMS(a)[1] != width)
+        return 0;
+    npy_intp *st = PyArray_STRIDES(a);
+    if (st[1] != (npy_intp)sizeof(double) || st[0] < (npy_intp)(width * sizeof(double)) ||
+        st[0] % (npy_intp)sizeof(double))
+        return 0;
+    *stride = st[0] / (npy_intp)sizeof(double);
     return PyArray_DIMS(a)[0];
 }
 
@@ -138,15 +148,24 @@ static int rowlist_push(rowlist *r, npy_intp i) {
     return 0;
 }
 
+/* The (de)interleaving loops run on every row too: built with the package (which compiles
+ * this file for the baseline CPU), they get one clone per CPU level, picked at load by the
+ * dynamic linker (gcc's target_clones), as the loop itself is (FLEXJAC_BATCH_VARIANTS). */
+#if defined(FLEXJAC_BATCH_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define PER_CPU __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define PER_CPU
+#endif
+
 /* Deinterleave rows [off, off + m) of the (N, 3) poses into the six scratch arrays.
  * Returns nonzero when a value is not finite or wrist and tip (nearly) coincide:
  * those calls are left to the checked scalar path, which raises the canonical error. */
-static int load_chunk(const double *w, const double *t, Py_ssize_t off, Py_ssize_t m, double thr2,
-                      double (*s)[CHUNK]) {
+PER_CPU static int load_chunk(const double *w, Py_ssize_t sw, const double *t, Py_ssize_t st,
+                              Py_ssize_t off, Py_ssize_t m, double thr2, double (*s)[CHUNK]) {
     uint64_t bad = 0;
     int near = 0;
     for (Py_ssize_t k = 0; k < m; ++k) {
-        const double *wk = w + 3 * (off + k), *tk = t + 3 * (off + k);
+        const double *wk = w + sw * (off + k), *tk = t + st * (off + k);
         double v[6] = {wk[0], wk[1], wk[2], tk[0], tk[1], tk[2]};
         for (int c = 0; c < 6; ++c) {
             uint64_t u;
@@ -158,6 +177,19 @@ static int load_chunk(const double *w, const double *t, Py_ssize_t off, Py_ssize
         near |= dx * dx + dy * dy <= thr2;
     }
     return bad || near;
+}
+
+/* Interleave the chunk's results into J (m, 2, 2) and, if given, the estimate (m, 7). */
+PER_CPU static void store_chunk(double *jo, double *eo, Py_ssize_t m, double (*s)[CHUNK]) {
+    for (Py_ssize_t k = 0; k < m; ++k) {
+        jo[4 * k] = s[6][k];
+        jo[4 * k + 1] = s[7][k];
+        jo[4 * k + 2] = s[8][k];
+        jo[4 * k + 3] = s[9][k];
+    }
+    if (eo)
+        for (Py_ssize_t k = 0; k < m; ++k)
+            for (int c = 0; c < N_EST; ++c) eo[N_EST * k + c] = s[10 + c][k];
 }
 
 /* flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate) -> (J, flagged) or None
@@ -174,8 +206,9 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 6 arguments");
         return NULL;
     }
-    Py_ssize_t n = rows_2d(args[0], 3);
-    if (n < 1 || rows_2d(args[1], 3) != n) Py_RETURN_NONE;
+    Py_ssize_t sw = 0, stt = 0;
+    Py_ssize_t n = rows_2d(args[0], 3, &sw);
+    if (n < 1 || rows_2d(args[1], 3, &stt) != n) Py_RETURN_NONE;
     const double length = number(args[2]), tol = number(args[3]);
     if (!(length > 0.0) || !isfinite(length) || !(tol >= 0.0) || !isfinite(tol)) Py_RETURN_NONE;
     int *codes = NULL;
@@ -218,7 +251,7 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     Py_BEGIN_ALLOW_THREADS
     for (Py_ssize_t off = 0; off < n && !refused && !nomem; off += CHUNK) {
         const Py_ssize_t m = n - off < CHUNK ? n - off : CHUNK;
-        if (load_chunk(w, t, off, m, thr2, s)) {
+        if (load_chunk(w, sw, t, stt, off, m, thr2, s)) {
             refused = 1;
             break;
         }
@@ -231,17 +264,7 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
             KERNEL_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol, s[6],
                                            s[7], s[8], s[9], st);
         double *jo = jd + 4 * off;
-        for (Py_ssize_t k = 0; k < m; ++k) {
-            jo[4 * k] = s[6][k];
-            jo[4 * k + 1] = s[7][k];
-            jo[4 * k + 2] = s[8][k];
-            jo[4 * k + 3] = s[9][k];
-        }
-        if (est) {
-            double *eo = est + N_EST * off;
-            for (Py_ssize_t k = 0; k < m; ++k)
-                for (int c = 0; c < N_EST; ++c) eo[N_EST * k + c] = s[10 + c][k];
-        }
+        store_chunk(jo, est ? est + N_EST * off : NULL, m, s);
         int any = 0;
         for (Py_ssize_t k = 0; k < m; ++k) any |= st[k];
         if (any) {
