@@ -227,8 +227,8 @@ def _recheck(fast, wrist, tip, length, hint, tol, J, rows, codes, est) -> np.nda
     J[rows] = sub_J.reshape(len(rows), 2, 2)
     if codes is not None:
         codes[rows] = sub_codes
-    if est is not None:
-        est[rows] = sub_est
+    if est is not None:  # the whole estimate, or the port position alone (N, 2)
+        est[rows] = sub_est if est.shape[1] == sub_est.shape[1] else sub_est[:, 3:5]
     return sub_codes
 
 

@@ -149,22 +149,42 @@ class Model:
             if not hb:
                 hint = hint[0]  # one port for every configuration
         codes = np.empty(n, dtype=np.int32)
-        est = np.empty((n, 7))
         J = None
         if fast is not None and batched and n >= _BATCH_MIN_ROWS:  # a large batch: the SIMD loop
-            J = _batch.flexion_into(self, wrist, tip, length, hint, tol, codes, est)
+            # the pivot port only now (N, 2); the estimate again if FlexionInfo.estimate is read
+            port = np.empty((n, 2))
+            J = _batch.flexion_into(self, wrist, tip, length, hint, tol, codes, port)
+            if J is not None:
+                if not return_info:
+                    return self._raise_unresolved(codes, J, batched)
+                return J, self._info_with_port(codes, port, hint, wrist, tip, length, tol)
+        est = np.empty((n, 7))
         if J is None and fast is not None:
             arg = (lambda x: x) if batched else (lambda x: x[0])
             J = fast(arg(wrist), arg(tip), length, hint, tol, codes, est).reshape(n, 2, 2)
         elif J is None:
             J = self._flexion_generic(wrist, tip, length, hint, tol, codes, est)
         if not return_info:
-            bad = np.flatnonzero(codes >= self.decide.NO_PORT_STRAIGHT)
-            if bad.size:
-                raise FlexionError(f"configuration {bad[0]}: {self._paths[codes[bad[0]]][4]}")
-            return J if batched else J[0]
+            return self._raise_unresolved(codes, J, batched)
         info = self._info(codes, est, hint, length, tol, batched)
         return (J if batched else J[0]), info
+
+    def _raise_unresolved(self, codes, J, batched):
+        bad = np.flatnonzero(codes >= self.decide.NO_PORT_STRAIGHT)
+        if bad.size:
+            raise FlexionError(f"configuration {bad[0]}: {self._paths[codes[bad[0]]][4]}")
+        return J if batched else J[0]
+
+    def _info_with_port(self, codes, port, hint, wrist, tip, length, tol) -> R.FlexionInfo:
+        """FlexionInfo of a batch whose estimate is computed only if it is read."""
+        d = self.decide
+        if hint is not None:
+            uses_hint = (codes >= d.HINT_STRAIGHT) & (codes <= d.HINT_NONFINITE)
+            if uses_hint.any():
+                port[uses_hint] = np.broadcast_to(np.atleast_2d(hint), port.shape)[uses_hint]
+        port[codes >= d.NO_PORT_STRAIGHT] = np.nan
+        return R.FlexionInfo(codes, codes < d.NO_PORT_STRAIGHT, port,
+                             lambda: self.estimate(wrist, tip, length, bending_tol=tol), self._paths)
 
     def _flexion_generic(self, wrist, tip, length, hint, tol, codes, est):
         """The pipeline through ``evaluate`` (the CasADi backend, effect models), with the

@@ -179,15 +179,22 @@ PER_CPU static int load_chunk(const double *w, Py_ssize_t sw, const double *t, P
     return bad || near;
 }
 
-/* Interleave the chunk's results into J (m, 2, 2) and, if given, the estimate (m, 7). */
-PER_CPU static void store_chunk(double *jo, double *eo, Py_ssize_t m, double (*s)[CHUNK]) {
+/* Interleave the chunk's results into J (m, 2, 2) and, if given, the estimate: all of it
+ * (m, 7), or with port_only the port position alone (m, 2), columns 3-4 of the estimate. */
+PER_CPU static void store_chunk(double *jo, double *eo, int port_only, Py_ssize_t m,
+                                double (*s)[CHUNK]) {
     for (Py_ssize_t k = 0; k < m; ++k) {
         jo[4 * k] = s[6][k];
         jo[4 * k + 1] = s[7][k];
         jo[4 * k + 2] = s[8][k];
         jo[4 * k + 3] = s[9][k];
     }
-    if (eo)
+    if (eo && port_only)
+        for (Py_ssize_t k = 0; k < m; ++k) {
+            eo[2 * k] = s[13][k];
+            eo[2 * k + 1] = s[14][k];
+        }
+    else if (eo)
         for (Py_ssize_t k = 0; k < m; ++k)
             for (int c = 0; c < N_EST; ++c) eo[N_EST * k + c] = s[10 + c][k];
 }
@@ -222,11 +229,15 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         }
         codes = (int *)PyArray_DATA(c);
     }
+    int port_only = 0;
     if (args[5] != Py_None) {
-        if (!is_f64_c(args[5]) || PyArray_SIZE((PyArrayObject *)args[5]) != N_EST * n) {
-            PyErr_SetString(PyExc_TypeError, "estimate: expected a contiguous float64 (N, 7) array");
+        const npy_intp size = is_f64_c(args[5]) ? PyArray_SIZE((PyArrayObject *)args[5]) : -1;
+        if (size != N_EST * n && size != 2 * n) {
+            PyErr_SetString(PyExc_TypeError, "estimate: expected a contiguous float64 (N, 7) array "
+                                             "(or (N, 2): the port position alone)");
             return NULL;
         }
+        port_only = size == 2 * n && N_EST * n != 2 * n;
         est = (double *)PyArray_DATA((PyArrayObject *)args[5]);
     }
     npy_intp dims[3] = {n, 2, 2};
@@ -264,7 +275,7 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
             KERNEL_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol, s[6],
                                            s[7], s[8], s[9], st);
         double *jo = jd + 4 * off;
-        store_chunk(jo, est ? est + N_EST * off : NULL, m, s);
+        store_chunk(jo, est ? est + (port_only ? 2 : N_EST) * off : NULL, port_only, m, s);
         int any = 0;
         for (Py_ssize_t k = 0; k < m; ++k) any |= st[k];
         if (any) {
