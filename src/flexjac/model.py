@@ -49,6 +49,9 @@ class Model:
     #: Inputs appended to every call of a function that declares them (EffectModel binds
     #: its parameters here); empty for the paper's model.
     _bound: dict = {}
+    #: The result type of return_info=True (flexjac.flexion_jacobian builds it from the
+    #: binding's info mode without a further call here).
+    _info_type = R.FlexionInfo
 
     def __init__(self, folder: Path | None = None, *, backend: str | None = None):
         self.backend = _backend.load(folder, prefer=backend)
@@ -232,12 +235,6 @@ class Model:
         codes[:] = d.path_code(status, hint is not None, at_wrist, lever_ok)
         J[codes >= d.NO_PORT_STRAIGHT] = np.nan
         return J.reshape(n, 2, 2)
-
-    def _info_of(self, r: tuple, length: float, tol: float) -> R.FlexionInfo:
-        """The FlexionInfo of the binding's info mode: r = (J, codes, port, estimate, batched)."""
-        _, codes, port, est, batched = r
-        return R.FlexionInfo(codes, codes < self._no_port, port,
-                             lambda: self._estimate_from(est, length, tol, batched), self._paths)
 
     def _info(self, codes, est, hint, length, tol, batched) -> R.FlexionInfo:
         d = self.decide

@@ -337,9 +337,12 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     int *codes;
     double *est_out;
     PyObject *codes_arr = NULL, *est_arr = NULL, *port_arr = NULL;
+    int code_local[1];
     if (info) {
         npy_intp cd[1] = {n}, ed[2] = {n, 7}, pd[2] = {n, 2};
-        codes_arr = PyArray_SimpleNew(1, cd, NPY_INT32);
+        /* one configuration: its code comes back as a number, no array for it */
+        codes_arr = p.batched ? PyArray_SimpleNew(1, cd, NPY_INT32) : Py_None;
+        if (!p.batched) Py_INCREF(Py_None);
         est_arr = PyArray_SimpleNew(2, ed, NPY_DOUBLE);
         port_arr = p.batched ? PyArray_SimpleNew(2, pd, NPY_DOUBLE) : PyArray_SimpleNew(1, pd + 1, NPY_DOUBLE);
         if (!codes_arr || !est_arr || !port_arr) {
@@ -349,7 +352,7 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
             release(&p);
             return NULL;
         }
-        codes = (int *)PyArray_DATA((PyArrayObject *)codes_arr);
+        codes = p.batched ? (int *)PyArray_DATA((PyArrayObject *)codes_arr) : code_local;
         est_out = (double *)PyArray_DATA((PyArrayObject *)est_arr);
     } else if (out_buffer(args[5], NPY_INT32, n, "codes", (void **)&codes) ||
                out_buffer(args[6], NPY_DOUBLE, 7 * n, "estimate", (void **)&est_out)) {
