@@ -230,11 +230,8 @@ def load(path, *, backend: str | None = None) -> EffectModel:
     """The model of a model.toml (or of the generated/ folder `make regenerate MODEL=...`
     wrote beside it): see the module docstring."""
     path = Path(path)
-    if path.is_dir():
-        art = _artifact.load(path)
-        meta = art.manifest.get("model_meta") or {}
-        toml = Path(meta.get("model_toml", "")) if meta.get("model_toml") else path.parent / "model.toml"
-        return EffectModel(read_model_toml(toml), path, backend=backend)
+    if path.is_dir():  # the specialized artifact; its model.toml lies beside it
+        return EffectModel(read_model_toml(path.parent / "model.toml"), path, backend=backend)
     spec = read_model_toml(path)
     folder = path.parent / "generated"
     if (folder / "manifest.json").is_file():

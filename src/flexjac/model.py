@@ -81,8 +81,9 @@ class Model:
         return self.backend.evaluate(fn, inputs + extra, n)
 
     def _n_pipeline_inputs(self) -> int:
-        return len(self.backend.spec(self._fn("flexion_jacobian"))["inputs"]) - sum(
-            k in self._bound for k, _ in self.backend.spec(self._fn("flexion_jacobian"))["inputs"])
+        """Inputs of "flexion_jacobian" the caller gives (the bound parameters not counted)."""
+        inputs = self.backend.spec(self._fn("flexion_jacobian"))["inputs"]
+        return sum(name not in self._bound for name, _ in inputs)
 
     # -- the paper's pipeline ------------------------------------------------
     def flexion_jacobian(self, wrist_pose, tip_pose, length, *, port_hint=None,
@@ -178,15 +179,20 @@ class Model:
             raise FlexionError(f"configuration {bad[0]}: {self._paths[codes[bad[0]]][4]}")
         return J if batched else J[0]
 
-    def _info_with_port(self, codes, port, hint, wrist, tip, length, tol) -> R.FlexionInfo:
-        """FlexionInfo of a batch whose estimate is computed only if it is read."""
+    def _pivot_port(self, codes, port, hint):
+        """``port`` (N, 2, the estimate's) made the port each Jacobian pivots about, in place:
+        port_hint where the lever was used (codes 1-3), NaN where there is no Jacobian."""
         d = self.decide
         if hint is not None:
             uses_hint = (codes >= d.HINT_STRAIGHT) & (codes <= d.HINT_NONFINITE)
             if uses_hint.any():
                 port[uses_hint] = np.broadcast_to(np.atleast_2d(hint), port.shape)[uses_hint]
         port[codes >= d.NO_PORT_STRAIGHT] = np.nan
-        return R.FlexionInfo(codes, codes < d.NO_PORT_STRAIGHT, port,
+        return port
+
+    def _info_with_port(self, codes, port, hint, wrist, tip, length, tol) -> R.FlexionInfo:
+        """FlexionInfo of a batch whose estimate is computed only if it is read."""
+        return R.FlexionInfo(codes, codes < self._no_port, self._pivot_port(codes, port, hint),
                              lambda: self.estimate(wrist, tip, length, bending_tol=tol), self._paths)
 
     def _flexion_generic(self, wrist, tip, length, hint, tol, codes, est):
@@ -237,15 +243,9 @@ class Model:
         return J.reshape(n, 2, 2)
 
     def _info(self, codes, est, hint, length, tol, batched) -> R.FlexionInfo:
-        d = self.decide
-        n = len(codes)
-        port = est[:, 3:5].copy()
-        uses_hint = (codes >= d.HINT_STRAIGHT) & (codes <= d.HINT_NONFINITE)
-        if hint is not None and uses_hint.any():
-            port[uses_hint] = np.broadcast_to(np.atleast_2d(hint), (n, 2))[uses_hint]
-        port[codes >= d.NO_PORT_STRAIGHT] = np.nan
+        port = self._pivot_port(codes, est[:, 3:5].copy(), hint)
         s = (lambda x: x) if batched else (lambda x: x[0])
-        return R.FlexionInfo(s(codes), s(codes < d.NO_PORT_STRAIGHT), s(port),
+        return R.FlexionInfo(s(codes), s(codes < self._no_port), s(port),
                              lambda: self._estimate_from(est, length, tol, batched), self._paths)
 
     def controller_step(self, wrist_pose, tip_pose, target_position, length, *,
