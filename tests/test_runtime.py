@@ -182,7 +182,11 @@ def test_without_a_compiler_falls_back_to_casadi_with_one_warning(fresh_cache, m
     assert model.backend.kind == "casadi"
     assert len([w for w in caught if "CasADi backend" in str(w.message)]) == 1
     J = model.flexion_jacobian(bent["wrist_pose"][:200], bent["tip_pose"][:200], bent["length"])
-    np.testing.assert_allclose(J, ref, rtol=1e-12, atol=1e-14)
+    # 200 rows take the SIMD loop (-ffast-math, libmvec: AVX2 or AVX-512 by the CPU), which
+    # differs from scalar C and CasADi by rounding at the scale of J, not of each entry
+    scale = np.abs(ref).max(axis=(1, 2), keepdims=True)
+    worst = (np.abs(J - ref) / scale).max()
+    assert worst <= 1e-12, f"CasADi backend differs from the compiled one by {worst:.3g} of |J|"
 
 
 def test_all_paths_agree_on_a_mixed_batch(bent):
