@@ -113,34 +113,52 @@ def _check(model, wrist, port, force):
 @pytest.mark.parametrize("case", list(CASES))
 def test_augmented_model_inverts_its_poses_and_its_jacobian_matches_fd(case, model_dir):
     """Issue 8: a model.toml is usable at once through the shipped catalogue (no compiler,
-    no sympy), and `make regenerate MODEL=...` (specialized) gives the same numbers."""
+    no sympy): each effect alone and in pairs, pinned and clamped."""
     path = write_model(model_dir / case, CASES[case])
     wrist, port, force = rows()
     catalogue = flexjac.load_model(path)
     assert not catalogue.specialized and set(catalogue.effects) == set(CASES[case])
-    got = _check(catalogue, wrist, port, force)
-    regenerate(path)
-    model = flexjac.load_model(path)
-    assert model.specialized and set(model.effects) == set(CASES[case])
-    want = _check(model, wrist, port, force)
-    for a, b, what in ((got[0].tip_pose, want[0].tip_pose, "predict"),
-                       (got[1].port_position, want[1].port_position, "estimate"),
-                       (got[2], want[2], "flexion_jacobian")):
-        np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=what)
-    pred = want[0]
+    pred = _check(catalogue, wrist, port, force)[0]
     # the effect is really in: the paper model's prediction differs
     paper = flexjac.paper_model().backend.evaluate(
         "predict_pinned", [wrist, port, force, np.array([[EI]]), np.array([[L]]),
                            np.array([[0.0, 0.0, 1.0, 0.0]])], len(wrist))
     assert np.abs(paper[:, :3] - pred.tip_pose).max() > 1e-4
+
+
+#: `make regenerate MODEL=...` derives each effect's terms into a specialized artifact; one
+#: pinned model holding every pinned effect and one clamped model exercise all of them with two
+#: derivations (a derivation costs ~15 s, one per effect would be most of this file's time).
+SPECIALIZED = {
+    "all_pinned": {"distributed_load": 2.0, "tip_angle_bias": 0.02, "stiffness_scale": 1.4,
+                   "port_compliance": 400.0},
+    "wrist_clamp": CASES["wrist_clamp"],
+}
+
+
+@pytest.mark.parametrize("case", list(SPECIALIZED))
+def test_regenerated_model_gives_the_catalogue_numbers(case, model_dir):
+    """Issue 8: `make regenerate MODEL=...` (specialized) gives the catalogue's numbers, inverts
+    its own poses, its J matches finite differences, and its manifest is current."""
+    path = write_model(model_dir / f"spec_{case}", SPECIALIZED[case])
+    wrist, port, force = rows()
+    got = _check(flexjac.load_model(path), wrist, port, force)
+    regenerate(path)
+    model = flexjac.load_model(path)
+    assert model.specialized and set(model.effects) == set(SPECIALIZED[case])
+    want = _check(model, wrist, port, force)
+    for a, b, what in ((got[0].tip_pose, want[0].tip_pose, "predict"),
+                       (got[1].port_position, want[1].port_position, "estimate"),
+                       (got[2], want[2], "flexion_jacobian")):
+        np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=what)
     # and the manifest of the model folder says what it is and is up to date
     assert subprocess.run([sys.executable, "-m", "derive", "--model", str(path), "--check"], cwd=ROOT,
                           capture_output=True).returncode == 0
 
 
 def test_clamped_model_needs_the_port(model_dir):
+    """A clamped wrist's angle is not the shaft's, so the poses cannot locate the port."""
     path = write_model(model_dir / "clamp_only", {"wrist_clamp": None})
-    regenerate(path)
     model = flexjac.load_model(path)
     wrist, port, force = rows(3)
     pred = model.predict(wrist, port, force)
@@ -172,7 +190,6 @@ def test_large_deflection_model_warns_that_only_predict_is_exact(model_dir):
     """No closed form exists for the elastica: loading such a model says which methods
     are exact (predict, numerically) and which stay small-deflection."""
     path = write_model(model_dir / "large", {"large_deflection": None})
-    regenerate(path)
     with pytest.warns(RuntimeWarning, match="large_deflection.*predict.*small-deflection"):
         model = flexjac.load_model(path)
     wrist, port, force = rows(5)
