@@ -69,6 +69,9 @@ def register(subparsers) -> None:
     p.add_argument("--no-wrench", action="store_true",
                    help="omit the wrist force/torque columns fx_w, fy_w, mz_w")
     p.add_argument("--no-split", action="store_true", help="omit the train/test split column")
+    p.add_argument("--3d", dest="three_d", action="store_true",
+                   help="a 3-D session (6-DoF poses, the 3-D elastica, gravity along -z; "
+                   "the contract's '3-D sessions' columns)")
     p.add_argument("--overwrite", "--force", dest="overwrite", action="store_true",
                    help="replace an existing dataset")
     # its own option (not flexjac.cli.add_quiet): this package never imports flexjac
@@ -128,6 +131,9 @@ def run(args: argparse.Namespace) -> int:
             print(f"simulate-dataset: {done}/{total} samples solved", file=sys.stderr,
                   flush=True)
 
+    if getattr(args, "three_d", False):
+        from .sessions3d import simulate_session_3d as simulate_session
+        from .sessions3d import write_session_3d as write_session
     session = simulate_session(config, progress=progress)
     try:
         paths = write_session(session, args.out, args.name, overwrite=args.overwrite)
