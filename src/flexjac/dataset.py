@@ -272,6 +272,9 @@ def _parse_slow(path: Path, text: str):
         seen[name] = i
     missing = [name for name in REQUIRED_COLUMNS if name not in seen]
     if missing:
+        from flexjac.dataset3d import refuse_3d_header  # a 3-D session: say so (not planar)
+
+        refuse_3d_header(path, header_row, seen)
         names = ", ".join(f"'{m}'" for m in missing)
         raise DatasetError(f"{where_header} (header), column {names}: missing required "
                            f"column{'s' if len(missing) > 1 else ''}")
