@@ -163,9 +163,9 @@ def _start(u, p):
     t0 = np.where(clamp, base, t_pin)
     m_scale = (p["f_scale"] * p["L"])[:, None]
     m0 = np.where(clamp, m_scale * (u[:, 0:1] * v1 + u[:, 1:2] * v2), 0.0)
-    # the sensor x axis: the reference axis at roll rho, made normal to the actual tangent
-    ref = np.cos(p["roll"])[:, None] * v1 + np.sin(p["roll"])[:, None] * v2
-    d1 = _unit(ref - np.sum(ref * t0, axis=1, keepdims=True) * t0)
+    # the sensor x axis: the reference axis normal to the wrist tangent, turned by the roll
+    r1, r2 = normal_basis(t0, p["hint"])
+    d1 = np.cos(p["roll"])[:, None] * r1 + np.sin(p["roll"])[:, None] * r2
     return t0, m0, d1
 
 
@@ -285,8 +285,9 @@ def solve_elastica3d_batch(
     distributed_load q [N/m, along world -z]: scalars or (N,).  port_stiffness k [N/m]:
     None for a rigid port.  clamp_direction (N, 3) or None: the clamped wrist tangent (rows
     of NaN mean pin).  wrist_roll [rad] (scalar or (N,)): the wrist sensor's x axis is
-    ``cos(roll) v1 + sin(roll) v2`` made normal to the wrist tangent, with (v1, v2) =
-    :func:`normal_basis` of the wrist-to-port direction and ``roll_hint`` (default +z).
+    ``cos(roll) v1 + sin(roll) v2`` with (v1, v2) = :func:`normal_basis` of the solved wrist
+    tangent and ``roll_hint`` (default world +z: v1 along hint x t); the mechanics does not
+    depend on it (a pin and a frictionless port leave the spin about the shaft free).
     Raises :class:`Elastica3DError` when a port is out of reach; samples that fail to
     converge are flagged in ``converged``.
     """
@@ -323,11 +324,14 @@ def solve_elastica3d_batch(
         if np.any(np.linalg.norm(cd[clamp], axis=1) == 0):
             raise Elastica3DError("clamp_direction rows must be nonzero (or NaN for a pin)")
         base[clamp] = _unit(cd[clamp])
-    v1, v2 = normal_basis(base, roll_hint)
+    hint = np.broadcast_to(np.array([0.0, 0.0, 1.0]) if roll_hint is None
+                           else np.asarray(roll_hint, dtype=float), (n, 3)).copy()
+    v1, v2 = normal_basis(base, hint)
     f_scale = np.linalg.norm(force, axis=1) + np.abs(q) * length + 1e-6 * ei_eff / length**2
     p = {"wrist": wrist, "port": port, "ft": force, "q": q, "L": length,
          "inv_ei": 1.0 / ei_eff, "inv_k": inv_k, "clamp": clamp, "base": base, "v1": v1,
-         "v2": v2, "dist": dist, "f_scale": f_scale, "roll": _as_col(wrist_roll, n, "wrist_roll")}
+         "v2": v2, "dist": dist, "f_scale": f_scale, "hint": hint,
+         "roll": _as_col(wrist_roll, n, "wrist_roll")}
     u, res, ok = _newton(_initial_guess(p), p, steps)
     hard = np.flatnonzero(~ok)
     if hard.size:
