@@ -11,7 +11,7 @@ CORE   := setup.py pyproject.toml $(wildcard generated/paper/c/*) $(wildcard gen
 FAST_TESTS := tests/test_artifact.py tests/test_inversion.py tests/test_jacobian.py \
               tests/test_limits.py tests/test_appendix.py tests/test_rays.py tests/test_control.py
 
-.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation clean
+.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation validate clean
 
 install: $(STAMP)
 
@@ -64,6 +64,12 @@ lint: $(STAMP)
 # The project's own mutation check (tools/mutation.py): too slow for CI.
 mutation: $(STAMP)
 	$(PY) tools/mutation.py --json $(OUT)/mutation.json
+
+# The outside check of the 3-D model and truth simulator against PyElastica (docs/validation.md):
+# slow (~15 min on 2 cores), not in the test suite.
+validate: $(STAMP)
+	$(PY) -m pip install --quiet --no-build-isolation -e '.[validate]'
+	$(PY) tools/validate_3d.py --out $(OUT)/validate
 
 demo: $(STAMP)
 	$(PY) -m flexjac.demo --out $(OUT)
