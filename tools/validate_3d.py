@@ -28,7 +28,8 @@ PyElastica set-up (how the port is made a contact: PyElastica has no ring constr
   neighbouring nodes, not on the polyline (the polyline's sagitta would shift the port by
   dx^2 kappa / 8).  Its steady offset F_p / k is ~1e-8 m;
 - the tip force: ``EndpointForces`` ramped over one period of the lowest bending mode;
-  ``AnalyticalLinearDamper`` at twice that mode's frequency; ``PositionVerlet``, dt = 0.3 dx / c;
+  ``AnalyticalLinearDamper`` at twice that mode's frequency; ``PositionVerlet``, dt = 0.4 dx / c
+  (the rotational inertia scaled by 100 so that the shear-rotation mode does not limit dt);
   steady state when no node moves by more than 2e-8 L over 2000 steps.
 - two resolutions (n and n/2 elements) and their Richardson extrapolation (the rod's bending is
   second order in dx); (b) is judged on the extrapolation, the raw finest run is reported too.
@@ -56,6 +57,7 @@ sys.path.insert(0, str(ROOT))  # derive/ (a developer tool may import it)
 L_M, EI_N_M2 = 0.355, 1.15
 RADIUS_M = 2e-3
 WAVE_SPEED = 200.0
+ROTATIONAL_INERTIA_SCALE = 100.0
 TRUTH_TOL = 1e-3  # (b): relative to the maximum deflection
 
 # (name, wrist, wrist-to-port direction, port distance / L, tip force direction, F L^2 / EI, q N/m)
@@ -144,11 +146,16 @@ def run_pyelastica(cfg: dict, n_elements: int, tol: float = 2e-8, chunk: int = 2
     sim = Simulator()
     rod = ea.CosseratRod.straight_rod(n_elements, wrist, direction, normal, L_M, RADIUS_M, density,
                                       youngs_modulus=youngs, shear_modulus=youngs / 1.5)
+    # statics do not depend on inertia: the rotational inertia is scaled up so that the
+    # shear-rotation mode (omega ~ 2 c_shear / r) does not limit the step below the axial
+    # wave's dx / c (dynamic relaxation's usual mass scaling)
+    rod.mass_second_moment_of_inertia *= ROTATIONAL_INERTIA_SCALE
+    rod.inv_mass_second_moment_of_inertia /= ROTATIONAL_INERTIA_SCALE
     sim.append(rod)
     sim.constrain(rod).using(SphericalPin, constrained_position_idx=(0,))
     omega1 = (np.pi / L_M) ** 2 * np.sqrt(EI_N_M2 / (density * area))
     period1 = 2 * np.pi / omega1
-    dt = 0.3 * dx / WAVE_SPEED
+    dt = 0.4 * dx / WAVE_SPEED
     sim.dampen(rod).using(ea.AnalyticalLinearDamper, uniform_damping_constant=2 * omega1,
                           time_step=dt)
     k = 0.25 * youngs * area / dx
@@ -167,6 +174,8 @@ def run_pyelastica(cfg: dict, n_elements: int, tol: float = 2e-8, chunk: int = 2
             t = stepper.step(sim, t, dt)
         steps += chunk
         move = np.abs(rod.position_collection - previous).max() / L_M
+        if not np.isfinite(move):
+            raise RuntimeError(f"{cfg['name']}: PyElastica diverged (n = {n_elements}, dt = {dt:.3g} s)")
         previous = rod.position_collection.copy()
         if t > 2 * period1 and move < tol:
             break
@@ -214,6 +223,35 @@ def truth(configs: list[dict]):
     return sol, shape_point
 
 
+def calibrate_bound(n: int = 300, seed: int = 5) -> dict:
+    """The bound's constant, checked against the truth simulator (fast, no PyElastica): random
+    planes, port distances 0.2-0.8 L, tip forces of random direction with F L^2 / EI
+    log-uniform in [0.01, 2.5]; the largest observed error / bound, tip position and tangent."""
+    from flexjac_truth.elastica3d import solve_elastica3d_batch
+
+    rng = np.random.default_rng(seed)
+    u = rng.normal(size=(n, 3))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    wrist = rng.uniform(-0.1, 0.1, (n, 3))
+    port = wrist + (rng.uniform(0.2, 0.8, n) * L_M)[:, None] * u
+    direction = rng.normal(size=(n, 3))
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    load = np.exp(rng.uniform(np.log(0.01), np.log(2.5), n))
+    force = direction * (load * EI_N_M2 / L_M**2)[:, None]
+    sol = solve_elastica3d_batch(wrist, port, force, length=L_M, ei=EI_N_M2)
+    tip_ratio, tangent_ratio = [], []
+    for i in range(n):
+        model = small_deflection_model({"wrist": wrist[i], "port": port[i], "force": force[i]})
+        tip_ratio.append(np.linalg.norm(model["tip"] - sol.tip[i]) / (L_M * model["bound"]))
+        tangent_ratio.append(np.linalg.norm(model["tip_tangent"] - sol.tip_tangent[i]) / model["bound"])
+    return {"configurations": n, "seed": seed, "load_range_FL2_over_EI": [0.01, 2.5],
+            "converged": bool(sol.converged.all()),
+            "max_tip_err_over_bound": float(np.max(tip_ratio)),
+            "p99_tip_err_over_bound": float(np.quantile(tip_ratio, 0.99)),
+            "max_tangent_err_over_bound": float(np.max(tangent_ratio)),
+            "p99_tangent_err_over_bound": float(np.quantile(tangent_ratio, 0.99))}
+
+
 def deflection_scale(sol, i: int) -> float:
     """The largest distance of the truth centreline from its chord (wrist to tip), m."""
     r = sol.shape_r[i] - sol.shape_r[i, 0]
@@ -222,12 +260,16 @@ def deflection_scale(sol, i: int) -> float:
 
 
 def main(argv=None) -> int:
+    global RADIUS_M
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--elements", type=int, default=100, help="finest PyElastica resolution")
+    parser.add_argument("--elements", type=int, default=40, help="finest PyElastica resolution")
+    parser.add_argument("--radius", type=float, default=RADIUS_M,
+                        help="PyElastica rod radius, m (stretch and shear strains scale with r^2)")
     parser.add_argument("--jobs", type=int, default=2, help="PyElastica runs in parallel")
     parser.add_argument("--only", type=int, nargs="*", help="configuration indices (default all)")
     parser.add_argument("--out", type=Path, default=ROOT / "out" / "validate")
     args = parser.parse_args(argv)
+    RADIUS_M = args.radius  # read by run_pyelastica (the forked workers inherit it)
     chosen = args.only if args.only else list(range(len(CONFIGURATIONS)))
     configs = [configuration(CONFIGURATIONS[i]) for i in chosen]
     fine, coarse = args.elements, args.elements // 2
@@ -239,7 +281,9 @@ def main(argv=None) -> int:
             print(f"validate_3d: {CONFIGURATIONS[index][0]} n={n}: {result['steps']} steps, "
                   f"{result['wall_s']:.0f} s, steady={result['steady']}", file=sys.stderr, flush=True)
     sol, shape_point = truth(configs)
-    rows, ok = [], True
+    calibration = calibrate_bound()
+    rows, ok = [], calibration["max_tip_err_over_bound"] <= 1 and calibration[
+        "max_tangent_err_over_bound"] <= 1
     for k, (index, cfg) in enumerate(zip(chosen, configs, strict=True)):
         rf, rc = runs[(index, fine)], runs[(index, coarse)]
         s_fine = np.linspace(0, L_M, fine + 1)
@@ -284,8 +328,10 @@ def main(argv=None) -> int:
     summary = {"command": "make validate  (.venv/bin/python tools/validate_3d.py)",
                "pyelastica_elements": [fine, coarse], "radius_m": RADIUS_M, "length_m": L_M,
                "ei_n_m2": EI_N_M2, "truth_tolerance_rel": TRUTH_TOL, "all_pass": bool(ok),
+               "bound_calibration_against_truth": calibration,
                "configurations": rows}
-    (args.out / "validate_3d.json").write_text(json.dumps(summary, indent=1) + "\n")
+    text = json.dumps(summary, indent=1, default=lambda o: o.item())  # numpy scalars
+    (args.out / "validate_3d.json").write_text(text + "\n")
     keys = list(dict.fromkeys(key for row in rows for key in row))  # first-seen order
     with open(args.out / "validate_3d.csv", "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=keys)
@@ -298,6 +344,9 @@ def main(argv=None) -> int:
                  f"{row['model_tangent_ratio']:.3f}" if "model_pass" in row else "model n/a (gravity)")
         print(f"{row['name']:18s} truth shape {row['truth_shape_err_rel']:.2e} of max deflection "
               f"(raw n={fine}: {row['truth_shape_err_rel_raw_finest']:.2e}); {model}")
+    print(f"bound B vs truth simulator ({calibration['configurations']} random configurations): "
+          f"max tip error {calibration['max_tip_err_over_bound']:.3f} of L B, max tangent error "
+          f"{calibration['max_tangent_err_over_bound']:.3f} of B")
     print(f"validate_3d: {'PASS' if ok else 'FAIL'}; results in {args.out}")
     return 0 if ok else 1
 
