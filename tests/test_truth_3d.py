@@ -16,7 +16,8 @@ from scipy.spatial.transform import Rotation
 from flexjac.cli import main
 from flexjac.dataset3d import load_dataset_3d
 from flexjac_truth.elastica import solve_elastica_batch
-from flexjac_truth.elastica3d import frame_quaternions, solve_elastica3d_batch
+from flexjac_truth.elastica3d import solve_elastica3d_batch
+from flexjac_truth.frames3d import frame_quaternions
 from flexjac_truth.sessions import SessionConfig, SimulationError
 from flexjac_truth.sessions3d import simulate_session_3d
 

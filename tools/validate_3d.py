@@ -212,7 +212,8 @@ def small_deflection_model(cfg: dict) -> dict:
 
 
 def truth(configs: list[dict]):
-    from flexjac_truth.elastica3d import shape_point, solve_elastica3d_batch
+    from flexjac_truth.elastica3d import solve_elastica3d_batch
+    from flexjac_truth.frames3d import shape_point
 
     q = np.array([c["q"] for c in configs])
     sol = solve_elastica3d_batch(np.array([c["wrist"] for c in configs]),

@@ -9,6 +9,10 @@ this), never flexjac's model, ``derive`` or ``generated``.
   plus a hidden answers file.
 - :mod:`flexjac_truth.paths`: how a session moves (independent draws, or a smooth
   path in time for ``stream_lag``) and the shaft point a tip tracker reads.
+- :mod:`flexjac_truth.elastica3d`: the 3-D rod (Kirchhoff, isotropic, torsion-free loads:
+  spherical pin, frictionless port, tip force, gravity along -z), solved in 3-D;
+  :mod:`flexjac_truth.frames3d`: its sensor frames as quaternions (scalar last);
+  :mod:`flexjac_truth.sessions3d`: 3-D sessions (``simulate-dataset --3d``).
 - :mod:`flexjac_truth.cli`: ``flexjac simulate-dataset``.
 """
 
@@ -16,12 +20,15 @@ this), never flexjac's model, ``derive`` or ``generated``.
 _LAZY = {"ElasticaBatch": "elastica", "ElasticaError": "elastica", "ElasticaSolution": "elastica",
          "solve_elastica": "elastica", "solve_elastica_batch": "elastica", "EFFECTS": "catalogue",
          "Session": "sessions", "SessionConfig": "sessions", "SimulationError": "sessions",
-         "simulate_session": "sessions"}
+         "simulate_session": "sessions", "Elastica3DBatch": "elastica3d",
+         "Elastica3DError": "elastica3d", "solve_elastica3d_batch": "elastica3d",
+         "simulate_session_3d": "sessions3d"}
 
 __all__ = [
-    "EFFECTS", "ElasticaBatch", "ElasticaError", "ElasticaSolution", "Session",
+    "EFFECTS", "Elastica3DBatch", "Elastica3DError", "ElasticaBatch", "ElasticaError",
+    "ElasticaSolution", "Session",
     "SessionConfig", "SimulationError", "simulate_session", "solve_elastica",
-    "solve_elastica_batch",
+    "simulate_session_3d", "solve_elastica3d_batch", "solve_elastica_batch",
 ]
 
 

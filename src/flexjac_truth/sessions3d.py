@@ -46,7 +46,8 @@ from pathlib import Path
 import numpy as np
 
 from .catalogue import EFFECTS
-from .elastica3d import frame_quaternions, shape_point, solve_elastica3d_batch
+from .elastica3d import solve_elastica3d_batch
+from .frames3d import frame_quaternions, rotation_matrices, shape_point
 from .sessions import (
     CHUNK,
     PORT_BOX_HALF_WIDTH_M,
@@ -75,18 +76,6 @@ class Session3D:
     truth: dict[str, np.ndarray]
     port_calibrated: tuple[float, float, float]
     direction_center: tuple[float, float, float]
-
-
-def rotation_matrices(rotvec: np.ndarray) -> np.ndarray:
-    """Rotation vectors (N, 3) [rad] -> matrices (N, 3, 3) (Rodrigues)."""
-    rotvec = np.asarray(rotvec, dtype=float)
-    angle = np.linalg.norm(rotvec, axis=1)
-    axis = rotvec / np.where(angle > 0, angle, 1.0)[:, None]
-    kx = np.zeros((len(rotvec), 3, 3))
-    kx[:, 0, 1], kx[:, 0, 2], kx[:, 1, 2] = -axis[:, 2], axis[:, 1], -axis[:, 0]
-    kx = kx - np.transpose(kx, (0, 2, 1))
-    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
-    return np.eye(3) + s * kx + (1 - c) * kx @ kx
 
 
 def _frames(tangent: np.ndarray, x_axis: np.ndarray) -> np.ndarray:
