@@ -183,7 +183,8 @@ def _shoot(u, p, steps, record=None):
                                 p["ft"], p["q"], length, p["inv_ei"], record)
     port = p["port"] - fp * p["inv_k"][:, None]
     f_scale = p["f_scale"]
-    # m(L) . t(L) = 0 already (conserved), so m(L) = 0 iff its v1, v2 components vanish
+    # m(L) . t(L) = 0 already (conserved), so m(L) = 0 iff its components along v1, v2 (normal
+    # to the wrist-to-port line) vanish, as long as the tip has not turned by 90 degrees
     w1, w2 = p["v1"], p["v2"]
     m_scale = f_scale * length
     return np.concatenate([
