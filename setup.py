@@ -13,6 +13,10 @@ Three extensions over the generated artifacts (shipped as package data of
   -ffast-math so that gcc's crtfastmath.o (flush-denormals-to-zero for the whole process)
   is not linked in.  It is optional: where it does not build (no libmvec, another
   architecture) batches use the scalar path.
+- ``flexjac._wrench_fast``: the pinned wrench inversion's loop
+  (generated/wrench/c/flexjac_wrench_batch.c), per CPU level as ``_batch``, and its
+  METH_FASTCALL binding (csrc/flexjac_wrench_ext.c): the thin path of
+  ``estimate_from_wrench``; optional like ``_batch``.
 - ``flexjac._wrench``: the same scalar binding over generated/wrench/c (the wrist wrench
   inversions and the fusion: ``flexjac.estimate_from_wrench``, ``flexjac.fuse``), without the
   pose pipeline (FLEXJAC_HAS_PIPELINE=0).  Its own module rather than a second table in
@@ -53,6 +57,7 @@ X86_VARIANTS = (
 )
 KERNEL_SYMBOLS = ("flexjac_batch_flexion_jacobian", "flexjac_batch_flexion_jacobian_info",
                   "flexjac_batch_flexion_jacobian_one")
+WRENCH_KERNEL_SYMBOLS = ("flexjac_wrench_pinned_one", "flexjac_wrench_pinned_batch")
 
 
 def _variants() -> tuple:
@@ -87,6 +92,17 @@ class BuildExt(build_ext):
                     extra_postargs=KERNEL_FLAGS + flags)
             ext.extra_objects = objects
             ext.define_macros.append(("FLEXJAC_BATCH_VARIANTS",
+                                      " ".join(f"X({v})" for v, _ in _variants())))
+        elif ext.name == "flexjac._wrench_fast":  # the same per-CPU copies of the wrench loop
+            objects = []
+            for variant, flags in _variants():
+                objects += self.compiler.compile(
+                    [str(WRENCH_C / "flexjac_wrench_batch.c")],
+                    output_dir=str(Path(self.build_temp) / f"wrench_{variant}"),
+                    macros=[(s, f"{s}__{variant}") for s in WRENCH_KERNEL_SYMBOLS],
+                    include_dirs=[str(WRENCH_C)], extra_postargs=KERNEL_FLAGS + flags)
+            ext.extra_objects = objects
+            ext.define_macros.append(("FLEXJAC_WRENCH_VARIANTS",
                                       " ".join(f"X({v})" for v, _ in _variants())))
         super().build_extension(ext)
 
@@ -126,6 +142,14 @@ extensions = [
                        ("FLEXJAC_BATCH_FLAGS", '"' + " ".join(KERNEL_FLAGS) + ' + per-CPU -m flags"')],
         extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
     artifact_extension("_wrench", WRENCH_C, "flexjac_wrench"),
+    # the thin path of estimate_from_wrench: generated/wrench's SIMD loop and its own binding
+    Extension(
+        "flexjac._wrench_fast", ["src/flexjac/csrc/flexjac_wrench_ext.c"],
+        include_dirs=[str(WRENCH_C)], depends=sorted(str(p) for p in WRENCH_C.glob("*"))
+        + ["src/flexjac/csrc/flexjac_wrench_ext.c"],
+        define_macros=[("FLEXJAC_WRENCH_BATCH_SOURCE_HASH",
+                        f'"{_sha256(WRENCH_C / "flexjac_wrench_batch.c")}"')],
+        extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
     # the catalogue (every effect's parameter an input): what `flexjac diagnose` and
     # load_model(model.toml) evaluate, so that neither needs a compiler where users install
     artifact_extension("_catalogue", CATALOGUE_C, "flexjac_catalogue"),

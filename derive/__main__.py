@@ -48,14 +48,16 @@ def main(argv=None) -> int:
     docs = None if args.out else codegen.ROOT / "docs"
     for name, folder in artifacts.items():
         if name == "wrench":  # the wrist wrench and the fusion of sensors (derive/wrench.py)
-            from derive import fusion, wrench
+            from derive import fusion, wrench, wrench_simd
 
             kw = {"prefix": "flexjac_wrench_", "specs": fusion.specs(), "model_name": "wrench",
                   "batch": False, "docs": None, "extra_facts": wrench.check(),
+                  "extra_files": wrench_simd.files(codegen.STAMP),
                   "model_meta": {"reasons": wrench.REASONS, "newton_tol": wrench.NEWTON_TOL,
                                  "fusion_state": list(fusion.STATE), "fusion_axes": list(fusion.AXES),
                                  "fusion_derived": list(fusion.DERIVED),
-                                 "fusion_steps": fusion.FUSE_STEPS}}
+                                 "fusion_steps": fusion.FUSE_STEPS,
+                                 "pinned_kernel": wrench_simd.manifest_entry()}}
         else:
             kw = ({"docs": docs} if name == "paper" else
                   {"prefix": "flexjac_catalogue_", "specs": models.parametric_catalogue(),

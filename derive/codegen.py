@@ -42,7 +42,7 @@ WRENCH = GENERATED / "wrench"
 #: Derivation modules of the wrench artifact alone (derive/wrench.py, derive/fusion.py): left out
 #: of the other artifacts' source hash, which they do not feed, so an edit to them stales only
 #: generated/wrench.
-ADDONS = ("wrench.py", "fusion.py")
+ADDONS = ("wrench.py", "wrench_fast.py", "wrench_simd.py", "fusion.py")
 #: Models whose source hash covers ADDONS.
 ADDON_MODELS = ("wrench",)
 DECIDE_H = "flexjac_decide.h"
@@ -142,7 +142,7 @@ def _facts() -> tuple[str, ...]:
 def generate(out: Path, prefix: str = "flexjac_", specs=None, model_extra: bytes = b"",
              model_name: str = "paper", model_meta: dict | None = None, *,
              batch: bool | None = None, docs: Path | None = ROOT / "docs",
-             extra_facts: list[str] | None = None) -> dict:
+             extra_facts: list[str] | None = None, extra_files: dict[str, str] | None = None) -> dict:
     """Derive, check and write the artifact of ``specs`` (default: the paper's) into ``out``.
 
     ``batch``: also write the SIMD loop (default: for the paper's model).  ``docs``: where
@@ -172,6 +172,7 @@ def generate(out: Path, prefix: str = "flexjac_", specs=None, model_extra: bytes
     texts.update(emit_c_api.files(STAMP, prefix, specs))  # the C/C++ API (models with a pipeline)
     texts["decide.py"] = decisions.python_source(STAMP)
     texts["golden.json"] = golden.json_text(golden.vectors(specs, funcs))
+    texts.update(extra_files or {})
     batch_entry = None
     if batch:
         more, batch_entry = simd.write(out)

@@ -133,7 +133,7 @@ def specs():
 
     return [
         Spec("pinned_inversion", "Wrist pose + wrist wrench + calibrated port -> a, F_p/EI, the loads, "
-             "the tip pose and J_i (pinned wrist; Newton on eq. 18 and the wrist's normal force).",
+             "the tip pose and J_i (pinned wrist; F_p/EI in closed form given a, Newton on eq. 18 in a).",
              sized_inputs(wrench.INPUTS), wrench.PINNED_OUT, builder=wrench.pinned_builder),
         Spec("clamped_inversion", "Clamped wrist (wrist_clamp): a along the clamp, F_p and F_t from "
              "the wrench with its clamp moment, the tip pose, the port's lateral residual.",

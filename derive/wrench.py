@@ -37,9 +37,9 @@ import casadi as ca
 import numpy as np
 import sympy as sp
 
-from derive import beam, forward, inversion, jacobian
+from derive import beam, forward, inversion
 from derive.proof import require
-from derive.to_casadi import Translator, square
+from derive.to_casadi import Translator
 
 L, a, c = beam.L, beam.a, beam.c
 x_w, y_w, theta_w = inversion.x_w, inversion.y_w, inversion.theta_w
@@ -49,10 +49,6 @@ EI = sp.Symbol("ei", positive=True)  # nominal bending stiffness, N m^2
 phi = sp.Symbol("phi", real=True)  # chord angle, eq. (9)
 F_p, F_t, R_w, M_w, f_ax = sp.symbols("F_p F_t R_w M_w f_ax", real=True)
 c_t = sp.Symbol("c_t", real=True)  # F_t/EI (clamped model)
-
-#: Newton steps of the pinned inversion (2 x 2 in a and F_p/EI), unrolled in CasADi.
-NEWTON_STEPS = 8
-
 
 # --- statics ---------------------------------------------------------------------------------
 def balance(m_z=0):
@@ -111,6 +107,9 @@ def check() -> list[str]:
                  "F_p = (L R_w - mz_w)/(L - a) and F_t = (a R_w - mz_w)/(L - a)")
     facts += [f"identifiability: {line}" for line in identifiability()]
     facts += _check_inversion()
+    from derive import wrench_fast
+
+    facts += wrench_fast.check()
     return facts
 
 
@@ -215,26 +214,16 @@ INPUTS = [("wrist_pose", 3), ("wrist_wrench", 3), ("port_position", 2), ("length
 REASONS = {
     "outside": "the port is not between the wrist and the tip: |p_p - p_w| >= L (a not in (0, L))",
     "nonfinite": "the wrench inversion is not finite (deflection beyond the model)",
-    "no_convergence": "the Newton solve of eq. (18) and the wrist's normal force did not converge "
+    "no_convergence": "the solve of eq. (18) and the wrist's normal force did not converge "
                       "(deflection too large for the small-deflection model)",
     "moment": "mz_w contradicts the pinned wrist far beyond its noise: the wrist transmits a "
               "moment (the wrist_clamp effect); use model='clamped'",
     "no_port": "a wrist wrench without a port calibration cannot determine the model (a and F_p/EI "
                "stay free): pass port_position",
 }
-#: Largest accepted Newton residual (eq. 18 per d^2, the normal force per its scale).
-NEWTON_TOL = 1e-9
-
-
-def _pinned_system():
-    """g(a, c) = (eq. 18, the wrist's normal force) and its Jacobian, in the symbols of the inputs."""
-    dx, dy = x_p - x_w, y_p - y_w
-    ya = beam.port_deflection(a, c, L)  # eq. (10)
-    ph = sp.atan2(dy, dx) - sp.atan2(ya, a)  # eq. (7)
-    g1 = a**2 + ya**2 - (dx**2 + dy**2)  # eq. (18)
-    g2 = EI * c * (L - a) / L - (-fx * sp.sin(ph) + fy * sp.cos(ph))  # f.n = R_w
-    g = sp.Matrix([g1, g2])
-    return g, g.jacobian([a, c]), ph, ya
+#: Largest accepted residual of eq. (18) (per d^2) and of the normal force (per its scale): the
+#: solve of derive/wrench_fast.py leaves ~1e-15 over its domain; beyond it a row is flagged.
+NEWTON_TOL = 1e-12
 
 
 def _unpack(x):
@@ -242,38 +231,13 @@ def _unpack(x):
 
 
 def pinned_builder(x):
-    """The pinned inversion in CasADi: Newton on (a, F_p/EI), then the loads, the tip, J."""
+    """The pinned inversion in CasADi: derive/wrench_fast.py's program (c in closed form given
+    a, Newton on eq. 18 in a alone), then the loads, the tip, J."""
+    from derive import wrench_fast
+
     wp, wr, pp, length, ei = _unpack(x)
-    base = {x_w: wp[0], y_w: wp[1], x_p: pp[0], y_p: pp[1], fx: wr[0], fy: wr[1], L: length, EI: ei}
-    g, G, ph, ya = _pinned_system()
-    det = G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
-    step_a = a - (G[1, 1] * g[0] - G[0, 1] * g[1]) / det
-    step_c = c - (G[0, 0] * g[1] - G[1, 0] * g[0]) / det
-    d2 = square(pp[0] - wp[0]) + square(pp[1] - wp[1])
-    a_k = ca.sqrt(d2)  # the straight shaft's a (eq. 18 with F_p = 0)
-    n0 = ca.vertcat(-(pp[1] - wp[1]), pp[0] - wp[0]) / a_k
-    c_k = ca.dot(wr[:2], n0) * length / (ei * (length - a_k))  # R_w = F_p (L - a)/L
-    for _ in range(NEWTON_STEPS):
-        tr = Translator({**base, a: a_k, c: c_k})
-        a_k, c_k = tr(step_a), tr(step_c)
-    tr = Translator({**base, a: a_k, c: c_k})
-    p, y_a = tr(ph), tr(ya)
-    t = ca.vertcat(ca.cos(p), ca.sin(p))
-    n = ca.vertcat(-ca.sin(p), ca.cos(p))
-    dy = tr(sp.diff(beam.port_deflection(a, c, L), a))
-    Jsym = jacobian.compact_flexion_jacobian(*sp.symbols("tx ty"), a, *sp.symbols("ya dya"), L)
-    jtr = Translator({sp.Symbol("tx"): t[0], sp.Symbol("ty"): t[1], a: a_k,
-                      sp.Symbol("ya"): y_a, sp.Symbol("dya"): dy, L: length})
-    Jv = [jtr(Jsym[i, j]) for i in range(2) for j in range(2)]  # eq. (5), port and F_p/EI fixed
-    Fp = ei * c_k
-    tip = wp[:2] + length * t  # eq. (6)
-    tip_angle = p + ca.atan(tr(beam.tip_slope(a, c, L)))  # eq. (14) solved for theta_t
-    wrist_angle = p + ca.atan(tr(beam.wrist_slope(a, c, L)))  # eq. (13)
-    d_th = wrist_angle - wp[2]
-    f_tip = Fp * n - wr[:2]  # force balance: f_w - F_p n + f_t = 0
-    return Jv + [a_k, c_k, Fp, y_a, p, tip[0], tip[1], tip_angle, f_tip[0], f_tip[1],
-                 ca.dot(f_tip, t), ca.atan2(ca.sin(d_th), ca.cos(d_th)), tr(g[0]) / d2,
-                 tr(g[1]) / (ca.norm_2(wr[:2]) + ei / square(length))]
+    row = [wp[0], wp[1], wp[2], wr[0], wr[1], wr[2], pp[0], pp[1]]
+    return wrench_fast.casadi_outputs(row, length, ei)
 
 
 def clamped_builder(x):

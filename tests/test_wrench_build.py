@@ -86,13 +86,15 @@ def _fields(est):
 
 
 def _same(one, row):
-    """Field for field (NaN where the other has NaN), and of the same kind (0-d, shapes)."""
+    """Field for field (NaN where the other has NaN), and of the same kind (0-d, shapes); the
+    numbers to 1e-13 (the batch's SIMD loop uses vector math, the single call scalar libm:
+    they differ in the last bits), flags and reasons exactly."""
     a, b = _fields(one), _fields(row)
     assert a.keys() == b.keys()
     for k in a:
         assert a[k].shape == b[k].shape and a[k].dtype.kind == b[k].dtype.kind, k
         if a[k].dtype.kind == "f":
-            np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+            np.testing.assert_allclose(a[k], b[k], rtol=1e-13, atol=1e-15, err_msg=k)
         else:
             assert (a[k] == b[k]).all(), k
 

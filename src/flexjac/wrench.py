@@ -18,6 +18,7 @@ batch with a leading axis N.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import threading
 from dataclasses import dataclass
@@ -44,6 +45,10 @@ MODELS = ("pinned", "clamped")
 
 _BACKEND = None
 _LOCK = threading.Lock()
+#: (pinned_one, pinned_batch) of flexjac._wrench_fast once checked against the artifact, or
+#: False where it is not built or was built from another generated/wrench (then the checked
+#: path below serves every call).
+_FAST = None
 
 
 def backend():
@@ -56,6 +61,31 @@ def backend():
 
                 _BACKEND = _backend.load(_artifact.shipped(WRENCH))
     return _BACKEND
+
+
+def _fast():
+    """The thin path (flexjac._wrench_fast, csrc/flexjac_wrench_ext.c), if it serves this artifact."""
+    global _FAST
+    if _FAST is None:
+        backend()  # takes the lock itself
+        with _LOCK:
+            if _FAST is None:
+                _FAST = _load_fast()
+    return _FAST
+
+
+def _load_fast():
+    try:
+        from flexjac import _wrench_fast
+    except ImportError:
+        return False
+    b = backend()
+    entry = b.manifest["model_meta"].get("pinned_kernel", {})
+    digest = b.manifest["files"].get(entry.get("c_source", ""), None)
+    names = tuple(f.name for f in dataclasses.fields(WrenchEstimate))
+    if not b.can_call or digest != _wrench_fast.source_hash or names != _wrench_fast.fields:
+        return False
+    return _wrench_fast.pinned_one, _wrench_fast.pinned_batch
 
 
 def casadi_function(name: str):
@@ -185,6 +215,19 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     ValueError
         Malformed input, a missing port_position, length or ei <= 0, an unknown model.
     """
+    if model == "pinned":
+        fast = _FAST or _fast()
+        if fast:  # plain float64 arrays and floats, no flag: no conversion in Python
+            est = fast[0](WrenchEstimate, _NO_REASON, wrist_pose, wrist_wrench, port_position,
+                          length, ei, moment_sd, moment_sigmas)
+            if est is not None:
+                return est
+            if np.ndim(wrist_pose) == 2:
+                sd = _positive(moment_sd, "moment_sd", "N m")
+                out = fast[1](wrist_pose, wrist_wrench, port_position, length, ei,
+                              float(moment_sigmas) * sd)
+                if out is not None:
+                    return _from_kernel(out, sd, moment_sigmas)
     if model not in MODELS:
         raise ValueError(f"model must be one of {MODELS}, not {model!r}")
     b = backend()
@@ -215,6 +258,31 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     n = len(out)
     return _rows(model, out, np.broadcast_to(wrist, (n, 3)), np.broadcast_to(wr, (n, 3)),
                  np.broadcast_to(port, (n, 2)), length, sd, moment_sigmas, True, b)
+
+
+_NO_REASON = np.str_("")
+
+
+def _from_kernel(out, sd: float, sigmas: float) -> WrenchEstimate:
+    """The batch estimate from flexjac._wrench_fast.pinned_batch's arrays (its status per row:
+    derive/wrench_simd.py's STATUS, whose keys name derive/wrench.py's REASONS)."""
+    J, a, c, fp, ya, ph, tip, f_tip, f_ax, ct, d_th, mz, status = out
+    valid = status == 0
+    if valid.all():
+        reason = np.zeros(len(a), "<U1")
+    else:
+        meta = backend().manifest["model_meta"]
+        text = meta["reasons"]
+        table = [""] * (max(meta["pinned_kernel"]["status"].values()) + 1)
+        for key, code in meta["pinned_kernel"]["status"].items():
+            table[code] = text.get(key, "")
+        reason = np.array(table, dtype=object)[status]
+        bad_m = np.flatnonzero(status == meta["pinned_kernel"]["status"]["moment"])
+        reason[bad_m] = [f"{text['moment']} (|mz_w| = {abs(m):.3g} N m > {sigmas:g} x "
+                         f"{sd:.3g} N m)" for m in mz[bad_m]]
+        reason = reason.astype(str)
+    return WrenchEstimate("pinned", a, c, fp, ya, ph, tip, f_tip, f_ax, ct, mz, d_th, J, valid,
+                          reason)
 
 
 def _positive(x, name: str, unit: str) -> float:

@@ -1,0 +1,289 @@
+/* flexjac._wrench_fast: the thin path of flexjac.estimate_from_wrench (pinned wrist) over
+ * generated/wrench/c/flexjac_wrench_batch.c (derive/wrench_simd.py).
+ *
+ * Built by setup.py: the generated file compiled once per CPU level (-O3 -ffast-math -fopenmp
+ * -march=..., libmvec) with its two symbols suffixed per variant, this file WITHOUT
+ * -ffast-math (its checks of the inputs mean what they say; -ffast-math assumes finite values,
+ * so the generated code is only given inputs checked here).  The best variant the CPU supports
+ * is chosen once at import ($FLEXJAC_SIMD forces one, as for flexjac._batch).
+ *
+ * Two METH_FASTCALL functions; each returns None for anything it does not take as is (lists,
+ * other dtypes or layouts, non-finite values, a flagged row for the single call), and the caller
+ * then runs the checked path, which raises the canonical error or writes the reason:
+ *   pinned_one(cls, empty_reason, wrist(3,), wrench(3,), port(2,), length, ei, moment_sd,
+ *              moment_sigmas) -> cls instance (flexjac.wrench.WrenchEstimate) or None
+ *   pinned_batch(wrist(N,3), wrench(N,3), port(2,)|(N,2), length, ei, moment_limit)
+ *              -> (J (N,2,2), a, c, F_p, y_a, phi, tip (N,3), f_tip (N,2), f_ax, F_t/EI,
+ *                  wrist residual, mz, status (N,) int32) or None: the order of
+ *                  derive/wrench_simd.py's GROUPS
+ * Invalid rows of a batch carry NaN in J.  No mutable global state after import: re-entrant,
+ * the GIL released for the batch loop.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+#include <numpy/arrayscalars.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexjac_wrench_batch.h"
+
+#ifdef FLEXJAC_WRENCH_VARIANTS
+#define X(v)                                                           \
+    extern flexjac_wrench_pinned_one_fn flexjac_wrench_pinned_one__##v; \
+    extern flexjac_wrench_pinned_batch_fn flexjac_wrench_pinned_batch__##v;
+FLEXJAC_WRENCH_VARIANTS
+#undef X
+#endif
+#ifndef FLEXJAC_WRENCH_BATCH_SOURCE_HASH
+#define FLEXJAC_WRENCH_BATCH_SOURCE_HASH ""
+#endif
+
+/* Set once at module initialization, read-only afterwards. */
+static flexjac_wrench_pinned_one_fn *ONE_FN;
+static flexjac_wrench_pinned_batch_fn *BATCH_FN;
+static const char *VARIANT = "native";
+static PyObject *MODEL_NAME; /* "pinned" */
+#define N_FIELDS 15
+static PyObject *FIELD[N_FIELDS]; /* WrenchEstimate's field names, interned */
+static const char *FIELD_NAMES[N_FIELDS] = {
+    "model", "port_arc_length", "port_force_over_ei", "port_force", "port_deflection",
+    "chord_angle", "tip_pose", "tip_force", "tip_force_axial", "tip_force_over_ei",
+    "clamp_moment", "wrist_angle_residual", "jacobian", "valid", "reason"};
+
+static int cpu_supports(const char *v) {
+    if (!strcmp(v, "baseline") || !strcmp(v, "native")) return 1;
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+    __builtin_cpu_init();
+    if (!strcmp(v, "avx2")) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (!strcmp(v, "avx512"))
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#endif
+    return 0;
+}
+
+static int choose_variant(void) {
+    const char *want = getenv("FLEXJAC_SIMD");
+    if (want && !*want) want = NULL;
+#ifdef FLEXJAC_WRENCH_VARIANTS
+#define X(v)                                                \
+    if (cpu_supports(#v) && (!want || !strcmp(want, #v))) { \
+        ONE_FN = flexjac_wrench_pinned_one__##v;            \
+        BATCH_FN = flexjac_wrench_pinned_batch__##v;        \
+        VARIANT = #v;                                       \
+    }
+    FLEXJAC_WRENCH_VARIANTS
+#undef X
+#else
+    ONE_FN = flexjac_wrench_pinned_one;
+    BATCH_FN = flexjac_wrench_pinned_batch;
+#endif
+    if (!ONE_FN || (want && strcmp(want, VARIANT))) {
+        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
+        return -1;
+    }
+    return 0;
+}
+
+static int is_finite(double x) {
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return (u & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL;
+}
+
+/* n doubles of a float64 1-D array of exactly n elements (any stride), else 0 */
+static int vec(PyObject *o, int n, double *out) {
+    if (!PyArray_Check(o)) return 0;
+    PyArrayObject *a = (PyArrayObject *)o;
+    if (PyArray_TYPE(a) != NPY_DOUBLE || PyArray_NDIM(a) != 1 || PyArray_DIM(a, 0) != n ||
+        !PyArray_ISALIGNED(a) || !PyArray_ISNOTSWAPPED(a))
+        return 0;
+    const char *p = PyArray_BYTES(a);
+    npy_intp s = PyArray_STRIDE(a, 0);
+    for (int k = 0; k < n; ++k) {
+        memcpy(out + k, p + k * s, sizeof(double));
+        if (!is_finite(out[k])) return 0;
+    }
+    return 1;
+}
+
+/* a Python float (np.float64 included), finite, else 0 */
+static int num(PyObject *o, double *out) {
+    if (!PyFloat_Check(o)) return 0;
+    *out = PyFloat_AS_DOUBLE(o);
+    return is_finite(*out);
+}
+
+static PyObject *scalar(double v) {
+    PyObject *o = PyArrayScalar_New(Double);
+    if (o) PyArrayScalar_ASSIGN(o, Double, v);
+    return o;
+}
+
+static PyObject *array(int nd, npy_intp *dims, const double *v) {
+    PyObject *o = PyArray_SimpleNew(nd, dims, NPY_DOUBLE);
+    if (o) {
+        npy_intp n = PyArray_SIZE((PyArrayObject *)o);
+        memcpy(PyArray_DATA((PyArrayObject *)o), v, (size_t)n * sizeof(double));
+    }
+    return o;
+}
+
+static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 9) {
+        PyErr_SetString(PyExc_TypeError, "pinned_one takes 9 arguments");
+        return NULL;
+    }
+    double w[3], f[3], p[2], length, ei, sd, sigmas;
+    if (!PyType_Check(args[0]) || !vec(args[2], 3, w) || !vec(args[3], 3, f) ||
+        !vec(args[4], 2, p) || !num(args[5], &length) || !num(args[6], &ei) ||
+        !num(args[7], &sd) || !num(args[8], &sigmas) || !(length > 0) || !(ei > 0) || !(sd > 0))
+        Py_RETURN_NONE;
+    double o[FLEXJAC_WRENCH_N_OUT];
+    if (ONE_FN(w, f, p, length, ei, sigmas * sd, o) != FLEXJAC_WRENCH_STATUS_VALID) Py_RETURN_NONE;
+    PyTypeObject *cls = (PyTypeObject *)args[0];
+    npy_intp d3 = 3, d2 = 2, d22[2] = {2, 2};
+    PyObject *v[N_FIELDS];
+    v[0] = Py_NewRef(MODEL_NAME);
+    for (int k = 0; k < 5; ++k) v[1 + k] = scalar(o[4 + k]); /* a, c, F_p, y_a, phi */
+    v[6] = array(1, &d3, o + 9);
+    v[7] = array(1, &d2, o + 12);
+    v[8] = scalar(o[14]);
+    v[9] = scalar(o[16]);
+    v[10] = scalar(f[2]);
+    v[11] = scalar(o[15]);
+    v[12] = array(2, d22, o);
+    v[13] = Py_NewRef(PyArrayScalar_True);
+    v[14] = Py_NewRef(args[1]);
+    PyObject *dict = NULL, *obj = NULL;
+    for (int k = 0; k < N_FIELDS; ++k)
+        if (!v[k]) goto done;
+    dict = PyDict_New();
+    if (!dict) goto done;
+    for (int k = 0; k < N_FIELDS; ++k)
+        if (PyDict_SetItem(dict, FIELD[k], v[k])) goto done;
+    /* object.__new__ and the instance dict, as the frozen dataclass's __init__ fills it */
+    obj = cls->tp_alloc(cls, 0);
+    if (obj && PyObject_GenericSetDict(obj, dict, NULL)) Py_CLEAR(obj);
+done:
+    for (int k = 0; k < N_FIELDS; ++k) Py_XDECREF(v[k]);
+    Py_XDECREF(dict);
+    return obj;
+}
+
+/* rows of a C-contiguous, aligned, native float64 (N, width) array with N >= 1, else 0 */
+static npy_intp rows(PyObject *o, int width) {
+    if (!PyArray_Check(o)) return 0;
+    PyArrayObject *a = (PyArrayObject *)o;
+    if (PyArray_TYPE(a) != NPY_DOUBLE || PyArray_NDIM(a) != 2 || PyArray_DIM(a, 1) != width ||
+        !PyArray_ISCARRAY_RO(a) || !PyArray_ISNOTSWAPPED(a))
+        return 0;
+    return PyArray_DIM(a, 0);
+}
+
+static int all_finite(const double *x, npy_intp n) {
+    uint64_t bad = 0;
+    for (npy_intp k = 0; k < n; ++k) {
+        uint64_t u;
+        memcpy(&u, x + k, sizeof u);
+        bad |= (uint64_t)((u & 0x7ff0000000000000ULL) == 0x7ff0000000000000ULL);
+    }
+    return !bad;
+}
+
+#define N_ARRAYS 13
+static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 6) {
+        PyErr_SetString(PyExc_TypeError, "pinned_batch takes 6 arguments");
+        return NULL;
+    }
+    double length, ei, limit;
+    npy_intp n = rows(args[0], 3);
+    if (!n || rows(args[1], 3) != n || !num(args[3], &length) || !num(args[4], &ei) ||
+        !num(args[5], &limit) || !(length > 0) || !(ei > 0))
+        Py_RETURN_NONE;
+    long port_rows;
+    npy_intp np_ = rows(args[2], 2);
+    double port1[2];
+    const double *port;
+    if (np_ == n) {
+        port_rows = 1;
+        port = (const double *)PyArray_DATA((PyArrayObject *)args[2]);
+        if (!all_finite(port, 2 * n)) Py_RETURN_NONE;
+    } else if (vec(args[2], 2, port1)) {
+        port_rows = 0;
+        port = port1;
+    } else {
+        Py_RETURN_NONE;
+    }
+    const double *w = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
+    const double *f = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
+    if (!all_finite(w, 3 * n) || !all_finite(f, 3 * n)) Py_RETURN_NONE;
+    /* the outputs: J (N, 2, 2), 5 (N,), tip (N, 3), f_tip (N, 2), 5 (N,), status */
+    npy_intp dJ[3] = {n, 2, 2}, d1[1] = {n}, d3[2] = {n, 3}, d2[2] = {n, 2};
+    PyObject *out[N_ARRAYS] = {0};
+    out[0] = PyArray_SimpleNew(3, dJ, NPY_DOUBLE);
+    for (int k = 1; k <= 5; ++k) out[k] = PyArray_SimpleNew(1, d1, NPY_DOUBLE);
+    out[6] = PyArray_SimpleNew(2, d3, NPY_DOUBLE);
+    out[7] = PyArray_SimpleNew(2, d2, NPY_DOUBLE);
+    for (int k = 8; k <= 11; ++k) out[k] = PyArray_SimpleNew(1, d1, NPY_DOUBLE);
+    out[12] = PyArray_SimpleNew(1, d1, NPY_INT32);
+    for (int k = 0; k < N_ARRAYS; ++k)
+        if (!out[k]) {
+            for (int j = 0; j < N_ARRAYS; ++j) Py_XDECREF(out[j]);
+            return NULL;
+        }
+    double *D[12];
+    for (int k = 0; k < 12; ++k) D[k] = (double *)PyArray_DATA((PyArrayObject *)out[k]);
+    int *st = (int *)PyArray_DATA((PyArrayObject *)out[12]);
+    Py_BEGIN_ALLOW_THREADS
+    BATCH_FN((long)n, w, f, port, port_rows, length, ei, limit, D[0], D[1], D[2], D[3], D[4],
+             D[5], D[6], D[7], D[8], D[9], D[10], D[11], st);
+    for (npy_intp k = 0; k < n; ++k)
+        if (st[k] != FLEXJAC_WRENCH_STATUS_VALID)
+            D[0][4 * k] = D[0][4 * k + 1] = D[0][4 * k + 2] = D[0][4 * k + 3] = NAN;
+    Py_END_ALLOW_THREADS
+    PyObject *t = PyTuple_New(N_ARRAYS);
+    if (!t) {
+        for (int j = 0; j < N_ARRAYS; ++j) Py_DECREF(out[j]);
+        return NULL;
+    }
+    for (int k = 0; k < N_ARRAYS; ++k) PyTuple_SET_ITEM(t, k, out[k]);
+    return t;
+}
+
+static PyMethodDef METHODS[] = {
+    {"pinned_one", (PyCFunction)(void (*)(void))py_pinned_one, METH_FASTCALL,
+     "pinned_one(cls, empty_reason, wrist, wrench, port, length, ei, moment_sd, moment_sigmas)"
+     " -> cls instance or None"},
+    {"pinned_batch", (PyCFunction)(void (*)(void))py_pinned_batch, METH_FASTCALL,
+     "pinned_batch(wrist, wrench, port, length, ei, moment_limit) -> tuple of 13 arrays or None"},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_wrench_fast", NULL, -1, METHODS};
+
+PyMODINIT_FUNC PyInit__wrench_fast(void) {
+    import_array();
+    if (choose_variant()) return NULL;
+    MODEL_NAME = PyUnicode_InternFromString("pinned");
+    if (!MODEL_NAME) return NULL;
+    for (int k = 0; k < N_FIELDS; ++k)
+        if (!(FIELD[k] = PyUnicode_InternFromString(FIELD_NAMES[k]))) return NULL;
+    PyObject *m = PyModule_Create(&MODULE);
+    if (!m) return NULL;
+    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_WRENCH_BATCH_SOURCE_HASH);
+    PyModule_AddStringConstant(m, "variant", VARIANT);
+    PyModule_AddIntConstant(m, "n_out", FLEXJAC_WRENCH_N_OUT);
+    PyObject *names = PyTuple_New(N_FIELDS);
+    if (!names) return NULL;
+    for (int k = 0; k < N_FIELDS; ++k) PyTuple_SET_ITEM(names, k, Py_NewRef(FIELD[k]));
+    PyModule_AddObject(m, "fields", names); /* the caller checks them against the dataclass */
+    return m;
+}
