@@ -150,7 +150,7 @@ def forward_rows(rel_a, load, axial, length, ei, phi, x_w=0.0, y_w=0.0, dtype=np
     (the 8 row inputs as arrays, a, c) for a = rel_a L, c = F_p/EI = load / L^2 and the tip's
     axial force axial EI / L^2 (load and axial are DOMAIN's dimensionless figures)."""
     cv = [np.asarray(v, dtype) for v in (rel_a, load, axial, length, ei, phi)]
-    rel_a, load, axial, length, ei, phi = cv
+    rel_a, load, axial, length, ei, phi = np.broadcast_arrays(*cv)
     a = rel_a * length
     c = load / length**2
     ya = -c * a**2 * (length - a) ** 2 / (3 * length)  # eq. (10)

@@ -4,13 +4,18 @@ the wrist wrench, the calibrated port and EI to J_i and the tip pose
 
 Rows, in the same run as the others:
 
-10. ``wrench_single``: ``flexjac.estimate_from_wrench(w, f, p, L, EI)``, one configuration;
+10. ``wrench_single``: ``flexjac.estimate_from_wrench(w, f, p, L, EI)``, one configuration
+    (the thin path: flexjac._wrench_fast over generated/wrench/c/flexjac_wrench_batch.c);
 10b. ``casadi_wrench_single``: the CasADi Function of the same inversion, DM -> ndarray;
-10c. ``wrench_single_evaluate``: the compiled generated function alone through the backend's
-     ``evaluate`` (the floor under 10: no validation, no flags, no dataclass);
-11. ``wrench_batch``: ``estimate_from_wrench`` over ``n_wrench`` rows (N, 3) at once;
+10c. ``wrench_single_evaluate``: CasADi's generated C of the same program through the
+     backend's ``evaluate`` (the checked path's floor: no validation, no flags, no dataclass);
+11. ``wrench_batch``: ``estimate_from_wrench`` over ``n_wrench`` rows (N, 3) at once (its SIMD
+    loop);
 11b. ``casadi_wrench_map``: ``Function.map(N)`` of the CasADi Function over the same rows;
-11c. ``wrench_batch_evaluate``: the compiled function alone over the rows.
+11c. ``wrench_batch_evaluate``: CasADi's generated C alone over the rows.
+
+Rows 10 and 11 are compared with rows 1 and 5 (the planar pose pipeline, same run): the
+targets of report.py ask for at most 3x those (issue 13's ~1 us and ~60 ns).
 
 The configurations are the bench's bent shafts (:mod:`flexjac.bench.workload`), their port
 from eqs. (8) and (10) and their wrist wrench from the pinned statics
@@ -116,18 +121,21 @@ def run(bench, work, overhead: float, say) -> None:
         return b.evaluate("pinned_inversion", [w, f, p, np.array([[length]]), np.array([[ei]])],
                           len(w))[:, COLUMNS]
 
-    batches = [
+    batches = [  # (name, label, checked as, timed as, how): the estimate itself is timed
         ("wrench_batch", "11", lambda *a: _of_estimate(flexjac.estimate_from_wrench(*a)),
+         flexjac.estimate_from_wrench,
          f"flexjac.estimate_from_wrench(W, F, P, L, EI), (N, 3) arrays, N = {n}"),
-        ("casadi_wrench_map", "11b", casadi_map, "Function.map(N) of the CasADi pinned_inversion"),
-        ("wrench_batch_evaluate", "11c", evaluate_batch,
+        ("casadi_wrench_map", "11b", casadi_map, casadi_map,
+         "Function.map(N) of the CasADi pinned_inversion"),
+        ("wrench_batch_evaluate", "11c", evaluate_batch, evaluate_batch,
          "the compiled pinned_inversion alone over the rows (Backend.evaluate)"),
     ]
     say(f"wrench inversion, batches of {n} (each call timed whole, per configuration):")
     args = (wrist, force, port, L, EI)
-    errs = {name: max_rel_error(fn(*args), ref) for name, _, fn, _ in batches}
+    errs = {name: max_rel_error(fn(*args), ref) for name, _, fn, _, _ in batches}
     reps = {name: cfg.batch_reps[name] for name, *_ in batches}
     timed = interleaved({name: functools.partial(time_batch, fn, args, 1, warm=False)
-                         for name, _, fn, _ in batches if errs[name] <= 1e-9}, max(reps.values()), reps)
-    for name, label, _, how in batches:
+                         for name, _, _, fn, _ in batches if errs[name] <= 1e-9},
+                        max(reps.values()), reps)
+    for name, label, _, _, how in batches:
         bench._record(name, label, "per configuration", how, errs[name], timed.get(name), n)

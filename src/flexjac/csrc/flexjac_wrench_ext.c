@@ -49,6 +49,7 @@ static const char *VARIANT = "native";
 static PyObject *MODEL_NAME; /* "pinned" */
 #define N_FIELDS 15
 static PyObject *FIELD[N_FIELDS]; /* WrenchEstimate's field names, interned */
+static PyObject *TEMPLATE;        /* {field: None}: copied (no rehashing), then filled */
 static const char *FIELD_NAMES[N_FIELDS] = {
     "model", "port_arc_length", "port_force_over_ei", "port_force", "port_deflection",
     "chord_angle", "tip_pose", "tip_force", "tip_force_axial", "tip_force_over_ei",
@@ -164,7 +165,7 @@ static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t
     PyObject *dict = NULL, *obj = NULL;
     for (int k = 0; k < N_FIELDS; ++k)
         if (!v[k]) goto done;
-    dict = PyDict_New();
+    dict = PyDict_Copy(TEMPLATE);
     if (!dict) goto done;
     for (int k = 0; k < N_FIELDS; ++k)
         if (PyDict_SetItem(dict, FIELD[k], v[k])) goto done;
@@ -274,8 +275,11 @@ PyMODINIT_FUNC PyInit__wrench_fast(void) {
     if (choose_variant()) return NULL;
     MODEL_NAME = PyUnicode_InternFromString("pinned");
     if (!MODEL_NAME) return NULL;
+    if (!(TEMPLATE = PyDict_New())) return NULL;
     for (int k = 0; k < N_FIELDS; ++k)
-        if (!(FIELD[k] = PyUnicode_InternFromString(FIELD_NAMES[k]))) return NULL;
+        if (!(FIELD[k] = PyUnicode_InternFromString(FIELD_NAMES[k])) ||
+            PyDict_SetItem(TEMPLATE, FIELD[k], Py_None))
+            return NULL;
     PyObject *m = PyModule_Create(&MODULE);
     if (!m) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_WRENCH_BATCH_SOURCE_HASH);
