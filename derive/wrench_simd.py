@@ -7,7 +7,7 @@ Build time only.  :func:`files` returns ``c/flexjac_wrench_batch.{c,h}`` for gen
         double length, double ei, double moment_limit, double *out);   (out: KERNEL_OUT; status)
     void flexjac_wrench_pinned_batch(long n, const double *wrist, const double *wrench,
         const double *port, long port_rows, double length, double ei, double moment_limit,
-        double *J, double *a, ..., int *status);     (rows interleaved as numpy's (N, k) arrays)
+        double *J, double *a, ..., int *status);     (an output of k columns as (k, N) planes)
 
 ``port_rows`` 0: one port for every row (the calibrated port), else (N, 2).  The statements are
 derive/wrench_fast.py's, each cse'd and printed with derive/simd.py's C printer (small powers
@@ -145,10 +145,11 @@ def render(stamp: str) -> tuple[str, str]:
             elif width == 1:
                 out.append(f"        {g}[i] = o_{cols[0]};")
             else:
-                out += [f"        {g}[{width}*i + {k}] = o_{col};" for k, col in enumerate(cols)]
+                out += [f"        {g}[{k}*n + i] = o_{col};" for k, col in enumerate(cols)]
         return out + ["        status[i] = st;", "    }"]
     batch = ["/* The same over n rows: (n, 3) wrist poses and wrenches, the port (2,) "
-             "(port_rows 0) or (n, 2); outputs as numpy's (n, k) arrays. */",
+             "(port_rows 0) or (n, 2); outputs of k columns as (k, n) planes (column j of row i "
+             "at j*n + i: unit-stride stores, which the vector loop needs). */",
              batch_proto + " {", "    const double L = length;", "    if (port_rows == 0) {"]
     batch += ["    " + ln for ln in loop("0")] + ["    } else {"]
     batch += ["    " + ln for ln in loop("2*i")] + ["    }", "}", ""]

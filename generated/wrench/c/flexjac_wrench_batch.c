@@ -150,7 +150,7 @@ int flexjac_wrench_pinned_one(const double *FLEXJAC_RESTRICT wrist, const double
     return st;
 }
 
-/* The same over n rows: (n, 3) wrist poses and wrenches, the port (2,) (port_rows 0) or (n, 2); outputs as numpy's (n, k) arrays. */
+/* The same over n rows: (n, 3) wrist poses and wrenches, the port (2,) (port_rows 0) or (n, 2); outputs of k columns as (k, n) planes (column j of row i at j*n + i: unit-stride stores, which the vector loop needs). */
 void flexjac_wrench_pinned_batch(long n, const double *FLEXJAC_RESTRICT wrist, const double *FLEXJAC_RESTRICT wrench,
     const double *FLEXJAC_RESTRICT port, long port_rows, double length, double ei, double moment_limit,
     double *FLEXJAC_RESTRICT J, double *FLEXJAC_RESTRICT port_arc_length, double *FLEXJAC_RESTRICT port_force_over_ei, double *FLEXJAC_RESTRICT port_force, double *FLEXJAC_RESTRICT port_deflection, double *FLEXJAC_RESTRICT chord_angle, double *FLEXJAC_RESTRICT tip_pose, double *FLEXJAC_RESTRICT tip_force, double *FLEXJAC_RESTRICT tip_force_axial, double *FLEXJAC_RESTRICT tip_force_over_ei, double *FLEXJAC_RESTRICT wrist_angle_residual, double *FLEXJAC_RESTRICT clamp_moment, int *FLEXJAC_RESTRICT status) {
@@ -270,20 +270,20 @@ void flexjac_wrench_pinned_batch(long n, const double *FLEXJAC_RESTRICT wrist, c
             const double at_wrist = 1e-12*L;
             const int finite = flexjac_is_finite(o_J11) & flexjac_is_finite(o_J12) & flexjac_is_finite(o_J21) & flexjac_is_finite(o_J22) & flexjac_is_finite(o_port_arc_length) & flexjac_is_finite(o_port_force_over_ei) & flexjac_is_finite(o_port_force) & flexjac_is_finite(o_port_deflection) & flexjac_is_finite(o_chord_angle) & flexjac_is_finite(o_tip_x) & flexjac_is_finite(o_tip_y) & flexjac_is_finite(o_tip_angle) & flexjac_is_finite(o_tip_force_x) & flexjac_is_finite(o_tip_force_y) & flexjac_is_finite(o_tip_force_axial) & flexjac_is_finite(o_wrist_angle_residual) & flexjac_is_finite(o_tip_force_over_ei) & flexjac_is_finite(o_residual_eq18) & flexjac_is_finite(o_residual_force);
             const int st = !((d > at_wrist) & (d < L)) ? 1 : !finite ? 2 : !((fabs(o_residual_eq18) <= 1e-12*o_residual_eq18_scale) & (fabs(o_residual_force) <= 1e-12*o_residual_force_scale)) ? 3 : !((o_port_arc_length > 0.0) & (o_port_arc_length < L)) ? 1 : !(fabs(mz_w) <= moment_limit) ? 4 : 0;
-            J[4*i + 0] = o_J11;
-            J[4*i + 1] = o_J12;
-            J[4*i + 2] = o_J21;
-            J[4*i + 3] = o_J22;
+            J[0*n + i] = o_J11;
+            J[1*n + i] = o_J12;
+            J[2*n + i] = o_J21;
+            J[3*n + i] = o_J22;
             port_arc_length[i] = o_port_arc_length;
             port_force_over_ei[i] = o_port_force_over_ei;
             port_force[i] = o_port_force;
             port_deflection[i] = o_port_deflection;
             chord_angle[i] = o_chord_angle;
-            tip_pose[3*i + 0] = o_tip_x;
-            tip_pose[3*i + 1] = o_tip_y;
-            tip_pose[3*i + 2] = o_tip_angle;
-            tip_force[2*i + 0] = o_tip_force_x;
-            tip_force[2*i + 1] = o_tip_force_y;
+            tip_pose[0*n + i] = o_tip_x;
+            tip_pose[1*n + i] = o_tip_y;
+            tip_pose[2*n + i] = o_tip_angle;
+            tip_force[0*n + i] = o_tip_force_x;
+            tip_force[1*n + i] = o_tip_force_y;
             tip_force_axial[i] = o_tip_force_axial;
             tip_force_over_ei[i] = o_tip_force_over_ei;
             wrist_angle_residual[i] = o_wrist_angle_residual;
@@ -405,20 +405,20 @@ void flexjac_wrench_pinned_batch(long n, const double *FLEXJAC_RESTRICT wrist, c
             const double at_wrist = 1e-12*L;
             const int finite = flexjac_is_finite(o_J11) & flexjac_is_finite(o_J12) & flexjac_is_finite(o_J21) & flexjac_is_finite(o_J22) & flexjac_is_finite(o_port_arc_length) & flexjac_is_finite(o_port_force_over_ei) & flexjac_is_finite(o_port_force) & flexjac_is_finite(o_port_deflection) & flexjac_is_finite(o_chord_angle) & flexjac_is_finite(o_tip_x) & flexjac_is_finite(o_tip_y) & flexjac_is_finite(o_tip_angle) & flexjac_is_finite(o_tip_force_x) & flexjac_is_finite(o_tip_force_y) & flexjac_is_finite(o_tip_force_axial) & flexjac_is_finite(o_wrist_angle_residual) & flexjac_is_finite(o_tip_force_over_ei) & flexjac_is_finite(o_residual_eq18) & flexjac_is_finite(o_residual_force);
             const int st = !((d > at_wrist) & (d < L)) ? 1 : !finite ? 2 : !((fabs(o_residual_eq18) <= 1e-12*o_residual_eq18_scale) & (fabs(o_residual_force) <= 1e-12*o_residual_force_scale)) ? 3 : !((o_port_arc_length > 0.0) & (o_port_arc_length < L)) ? 1 : !(fabs(mz_w) <= moment_limit) ? 4 : 0;
-            J[4*i + 0] = o_J11;
-            J[4*i + 1] = o_J12;
-            J[4*i + 2] = o_J21;
-            J[4*i + 3] = o_J22;
+            J[0*n + i] = o_J11;
+            J[1*n + i] = o_J12;
+            J[2*n + i] = o_J21;
+            J[3*n + i] = o_J22;
             port_arc_length[i] = o_port_arc_length;
             port_force_over_ei[i] = o_port_force_over_ei;
             port_force[i] = o_port_force;
             port_deflection[i] = o_port_deflection;
             chord_angle[i] = o_chord_angle;
-            tip_pose[3*i + 0] = o_tip_x;
-            tip_pose[3*i + 1] = o_tip_y;
-            tip_pose[3*i + 2] = o_tip_angle;
-            tip_force[2*i + 0] = o_tip_force_x;
-            tip_force[2*i + 1] = o_tip_force_y;
+            tip_pose[0*n + i] = o_tip_x;
+            tip_pose[1*n + i] = o_tip_y;
+            tip_pose[2*n + i] = o_tip_angle;
+            tip_force[0*n + i] = o_tip_force_x;
+            tip_force[1*n + i] = o_tip_force_y;
             tip_force_axial[i] = o_tip_force_axial;
             tip_force_over_ei[i] = o_tip_force_over_ei;
             wrist_angle_residual[i] = o_wrist_angle_residual;

@@ -228,7 +228,9 @@ static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize
     const double *f = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
     if (!all_finite(w, 3 * n) || !all_finite(f, 3 * n)) Py_RETURN_NONE;
     /* the outputs: J (N, 2, 2), 5 (N,), tip (N, 3), f_tip (N, 2), 5 (N,), status */
-    npy_intp dJ[3] = {n, 2, 2}, d1[1] = {n}, d3[2] = {n, 3}, d2[2] = {n, 2};
+    /* the loop stores a k-column output as (k, N) planes: J (2, 2, N), tip (3, N), f_tip (2, N),
+     * returned as their transposes (N, 2, 2), (N, 3), (N, 2) (views, no copy) */
+    npy_intp dJ[3] = {2, 2, n}, d1[1] = {n}, d3[2] = {3, n}, d2[2] = {2, n};
     PyObject *out[N_ARRAYS] = {0};
     out[0] = PyArray_SimpleNew(3, dJ, NPY_DOUBLE);
     for (int k = 1; k <= 5; ++k) out[k] = PyArray_SimpleNew(1, d1, NPY_DOUBLE);
@@ -249,8 +251,20 @@ static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize
              D[5], D[6], D[7], D[8], D[9], D[10], D[11], st);
     for (npy_intp k = 0; k < n; ++k)
         if (st[k] != FLEXJAC_WRENCH_STATUS_VALID)
-            D[0][4 * k] = D[0][4 * k + 1] = D[0][4 * k + 2] = D[0][4 * k + 3] = NAN;
+            D[0][k] = D[0][n + k] = D[0][2 * n + k] = D[0][3 * n + k] = NAN;
     Py_END_ALLOW_THREADS
+    npy_intp permJ[3] = {2, 0, 1}, perm2[2] = {1, 0};
+    PyArray_Dims pJ = {permJ, 3}, p2 = {perm2, 2};
+    PyObject *views[3] = {PyArray_Transpose((PyArrayObject *)out[0], &pJ),
+                          PyArray_Transpose((PyArrayObject *)out[6], &p2),
+                          PyArray_Transpose((PyArrayObject *)out[7], &p2)};
+    const int at[3] = {0, 6, 7};
+    if (!views[0] || !views[1] || !views[2]) {
+        for (int k = 0; k < 3; ++k) Py_XDECREF(views[k]);
+        for (int j = 0; j < N_ARRAYS; ++j) Py_DECREF(out[j]);
+        return NULL;
+    }
+    for (int k = 0; k < 3; ++k) Py_SETREF(out[at[k]], views[k]); /* the view holds its base */
     PyObject *t = PyTuple_New(N_ARRAYS);
     if (!t) {
         for (int j = 0; j < N_ARRAYS; ++j) Py_DECREF(out[j]);
