@@ -14,6 +14,13 @@ columns), the calibrated port and the nominal EI (derive/wrench.py, generated/wr
 
 Frames and units: one planar world frame, SI.  Every function takes one configuration or a
 batch with a leading axis N.
+
+Two paths give the same numbers (to the last bits: vector math in the batch loop).  The thin
+one, for the pinned wrist on float64 arrays and floats: flexjac._wrench_fast
+(csrc/flexjac_wrench_ext.c over generated/wrench/c/flexjac_wrench_batch.c, derive/wrench_simd.py),
+which flags in the generated C and builds the WrenchEstimate itself.  Everything else (lists,
+the clamped wrist, a flagged row, which needs its reason written, bad input, which needs its
+error) takes the checked path below (generated/wrench's CasADi C through flexjac._wrench).
 """
 
 from __future__ import annotations
