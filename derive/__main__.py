@@ -57,6 +57,8 @@ def main(argv=None) -> int:
                                  "fusion_state": list(fusion.STATE), "fusion_axes": list(fusion.AXES),
                                  "fusion_derived": list(fusion.DERIVED),
                                  "fusion_steps": fusion.FUSE_STEPS,
+                                 "fusion_clamped_state": list(fusion.CLAMPED_STATE),
+                                 "fusion_clamped_derived": list(fusion.CLAMPED_DERIVED),
                                  "pinned_kernel": wrench_simd.manifest_entry()}}
         else:
             kw = ({"docs": docs} if name == "paper" else

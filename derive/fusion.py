@@ -17,6 +17,12 @@ H^T W H (the inverse is the first-order covariance of the state), dJ/dtheta and 
 quantities with their derivatives, so the runtime propagates the covariance through
 generated sensitivities only.  A singular information matrix is the flag that the subset
 cannot determine the model (flexjac.fusion names the direction).
+
+The clamped wrist (the ``wrist_clamp`` effect, ``fuse_clamped``): the state is (x_w, y_w,
+theta_w, a, F_p/EI, F_t/EI), every axis from derive/wrench.py's clamped statics (the
+cantilever superposition), the wrench's normal part R_w = EI (c - c_t) and its moment
+mz_w = EI (a c - L c_t), the clamp moment, as residuals.  No flexion Jacobian: none is derived
+for the clamped wrist.
 """
 
 from __future__ import annotations
@@ -145,4 +151,99 @@ def specs():
              "(row-major 5 x 5): singular when the subset cannot determine the model.",
              sized_inputs(INPUTS), [f"info_{i}{j}" for i in range(5) for j in range(5)],
              builder=information_builder),
+        Spec("fuse_clamped", f"The clamped wrist (wrist_clamp, mz_w the clamp moment): weighted "
+             f"least squares over (x_w, y_w, theta_w, a, F_p/EI, F_t/EI), {FUSE_STEPS} Gauss-Newton "
+             "steps from 'start'; information matrix, derived quantities and their sensitivities.",
+             sized_inputs(CLAMPED_INPUTS), CLAMPED_OUT, builder=fuse_clamped_builder),
+        Spec("information_clamped", "The clamped model's information matrix at 'start' "
+             "(row-major 6 x 6).", sized_inputs(CLAMPED_INPUTS),
+             [f"info_{i}{j}" for i in range(6) for j in range(6)], builder=information_clamped_builder),
     ]
+
+
+# --- the clamped wrist (the wrist_clamp effect): mz_w is the clamp moment ---------------------
+#: State of the clamped shaft: the wrist position, the clamp angle theta_w, a, F_p/EI, F_t/EI.
+CLAMPED_STATE = ("x_w", "y_w", "wrist_angle", "port_arc_length", "port_force_over_ei",
+                 "tip_force_over_ei")
+CLAMPED_DERIVED = ("port_x", "port_y", "tip_x", "tip_y", "tip_angle", "port_force", "tip_force",
+                   "clamp_moment")
+CLAMPED_OUT = (list(CLAMPED_STATE) + [f"info_{i}{j}" for i in range(6) for j in range(6)]
+               + list(CLAMPED_DERIVED) + [f"d{q}_d{j}" for q in CLAMPED_DERIVED for j in range(6)]
+               + ["chi2", "last_step"])
+
+
+def clamped_model(th, length, ei):
+    """(wrist pose, tip pose, n, wrist normal force, clamp moment, port; derived) at state th
+    (SX): derive/wrench.py's clamped statics (the cantilever superposition, a free tip)."""
+    xw, yw, thw, av, cv, ctv = (th[i] for i in range(6))
+    left, right = wrench.clamped_deflection(beam.x_m)
+    vals = {beam.a: av, beam.L: length, beam.c: cv, wrench.c_t: ctv}
+    y_a = Translator({**vals, beam.x_m: av})(left)
+    y_L = Translator({**vals, beam.x_m: length})(right)
+    s_L = Translator({**vals, beam.x_m: length})(sp.diff(right, beam.x_m))
+    t = ca.vertcat(ca.cos(thw), ca.sin(thw))
+    n = ca.vertcat(-ca.sin(thw), ca.cos(thw))
+    chi = ca.atan(y_L / length)  # the tip at L (cos, sin)(theta_w + chi), as clamped_builder
+    tip = ca.vertcat(xw, yw) + length * ca.vertcat(ca.cos(thw + chi), ca.sin(thw + chi))
+    tip_angle = thw + ca.atan(s_L)
+    port = ca.vertcat(xw, yw) + av * t + y_a * n
+    normal_force = ei * (cv - ctv)  # R_w = F_p - F_t (force balance)
+    moment = ei * (av * cv - length * ctv)  # m_z = a F_p - L F_t (moment balance)
+    derived = ca.vertcat(port[0], port[1], tip[0], tip[1], tip_angle, ei * cv, ei * ctv, moment)
+    return (xw, yw, thw, tip, tip_angle, n, normal_force, moment, port), derived
+
+
+def clamped_residuals(th, x):
+    """(e, w): the residuals of every axis (the wrench's normal part and its moment) and weights."""
+    wp, tp, wr, pp, w = x["wrist_pose"], x["tip_pose"], x["wrist_wrench"], x["port_position"], x["weights"]
+    (xw, yw, thw, tip, ta, n, fn, mz, port), _ = clamped_model(th, x["length"][0], x["ei"][0])
+    e = ca.vertcat(wp[0] - xw, wp[1] - yw, _wrap(wp[2] - thw), tp[0] - tip[0], tp[1] - tip[1],
+                   _wrap(tp[2] - ta), ca.dot(wr[:2], n) - fn, wr[2] - mz, pp[0] - port[0],
+                   pp[1] - port[1])
+    w_n = w[6] * w[7] / (n[0] ** 2 * w[7] + n[1] ** 2 * w[6] + 1e-300)
+    weights = ca.vertcat(w[0], w[1], w[2], w[3], w[4], w[5], w_n, w[8], w[9], w[10])
+    return e, weights
+
+
+def _gauss_newton(x, residual_fn, n_state, scale):
+    """FUSE_STEPS damped Gauss-Newton steps from x["start"] (as fuse_builder): (state, e, w, E,
+    the last step scaled by ``scale``)."""
+    th = x["start"]
+    sym = ca.SX.sym("th", n_state)
+    e_s, w_s = residual_fn(sym, x)
+    E_s = ca.jacobian(e_s, sym)
+    last = ca.SX(0)
+    for _ in range(FUSE_STEPS):
+        e, w, E = ca.substitute([e_s, w_s, E_s], [sym], [th])
+        A = E.T @ ca.diag(w) @ E
+        dA = ca.diag(A)
+        eps = ca.if_else(dA == 0, 1e-12 * ca.sum1(dA) + 1e-300, 0)
+        delta = -ca.solve(A + ca.diag(DAMPING * dA + eps), E.T @ (w * e))
+        th = th + delta
+        last = ca.norm_inf(delta / scale)
+    e, w, E = ca.substitute([e_s, w_s, E_s], [sym], [th])
+    return th, e, w, E, last
+
+
+def fuse_clamped_builder(x):
+    L_ = x["length"][0]
+    scale = ca.vertcat(L_, L_, 1, L_, 1 / L_**2, 1 / L_**2)
+    th, e, w, E, last = _gauss_newton(x, clamped_residuals, 6, scale)
+    info = E.T @ ca.diag(w) @ E
+    sym2 = ca.SX.sym("th2", 6)
+    _, derived_s = clamped_model(sym2, L_, x["ei"][0])
+    derived, dderived = ca.substitute([derived_s, ca.jacobian(derived_s, sym2)], [sym2], [th])
+    out = [th[i] for i in range(6)] + [info[i, j] for i in range(6) for j in range(6)]
+    out += [derived[i] for i in range(len(CLAMPED_DERIVED))]
+    out += [dderived[q, j] for q in range(len(CLAMPED_DERIVED)) for j in range(6)]
+    return [ca.densify(v) for v in out + [ca.sum1(w * e**2), last]]
+
+
+def information_clamped_builder(x):
+    e, w = clamped_residuals(x["start"], x)
+    E = ca.jacobian(e, x["start"])
+    info = E.T @ ca.diag(w) @ E
+    return [ca.densify(info[i, j]) for i in range(6) for j in range(6)]
+
+
+CLAMPED_INPUTS = INPUTS[:-1] + [("start", 6)]

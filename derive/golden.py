@@ -62,9 +62,9 @@ def _inputs(spec, rng: random.Random, pose: dict) -> list[list[float]]:
             v = [rng.uniform(-2, 2), rng.uniform(-2, 2), 0.0]
         elif name == "weights":  # 1/sd^2 of the fused sensor axes (derive/fusion.py)
             v = [1e6, 1e6, 1e5, 1e6, 1e6, 1e5, 1e4, 1e4, 1e4, 1e6, 1e6]
-        elif name == "start":  # the fused state (x_w, y_w, phi, a, F_p/EI)
+        elif name == "start":  # the fused state (x_w, y_w, phi, a, F_p/EI[, F_t/EI clamped])
             v = [wrist[0], wrist[1], math.atan2(tip[1] - wrist[1], tip[0] - wrist[0]),
-                 0.5 * length, 1.0]
+                 0.5 * length, 1.0] + [0.5] * (width - 5)
         else:
             raise KeyError(f"golden: no input generator for {spec.name}.{name}")
         if len(v) != width:

@@ -1,7 +1,7 @@
 """Fusion of any sensor subset (derive/fusion.py, flexjac.fusion): exact on noise-free data
 for every determining subset, a flag naming what stays free for one that cannot determine
 the model, and a first-order covariance (through the generated sensitivities) that matches a
-Monte Carlo of the noise to 10 %."""
+Monte Carlo of the noise to 10 %; the same for the clamped wrist (mz_w the clamp moment)."""
 
 from __future__ import annotations
 
@@ -87,3 +87,60 @@ def test_covariance_matches_a_monte_carlo_of_the_noise(subset):
     sd_mc = samples.std(axis=0, ddof=1)
     keep = sd_pred > 1e-6 * np.abs(samples.mean(axis=0)).max()  # J11 is 1 to within rounding
     np.testing.assert_allclose(sd_mc[keep], sd_pred[keep], rtol=0.10)
+
+
+def _clamped_rows():
+    """Noise-free sensors of clamped shafts (derive/wrench.py's clamped measurement model: the
+    cantilever superposition, mz_w the clamp moment) and their states."""
+    sp = pytest.importorskip("sympy")
+    from derive import wrench as WR
+
+    meas, unknowns = WR._measurements(True)
+    f = sp.lambdify(unknowns + [WR.L], [meas[k] for k in ("wrist_pose", "tip_pose", "wrist_wrench",
+                                                         "port_position")])
+    truth = np.array([[0.01, -0.02, 0.4, 0.2, 5.0, 2.0], [0.03, 0.01, -1.0, 0.1, -3.0, 0.5],
+                      [-0.02, 0.0, 2.0, 0.3, 2.0, -1.0]])  # x_w, y_w, theta_w, a, F_p/EI, F_t/EI
+    rows = [f(*t, 0.3, EI, 0.355) for t in truth]  # axial tip force 0.3 N
+    names = ("wrist_pose", "tip_pose", "wrist_wrench", "port_position")
+    return truth, {k: np.array([r[i] for r in rows], float) for i, k in enumerate(names)}
+
+
+@pytest.mark.parametrize("subset", [("wrist_pose", "wrist_wrench", "port_position"),
+                                    ("wrist_pose", "tip_pose", "wrist_wrench"),
+                                    ("wrist_pose", "tip_pose", "wrist_wrench", "port_position")],
+                         ids=["wrench+port", "poses+wrench", "all"])
+def test_clamped_fusion_is_exact_on_noise_free_data(subset):
+    """The clamped wrist (wrist_clamp, mz_w the clamp moment): every subset the derivation calls
+    determined recovers (x_w, y_w, theta_w, a, F_p/EI, F_t/EI), the tip pose, F_p and F_t; J is
+    NaN (not derived for the clamped wrist)."""
+    truth, meas = _clamped_rows()
+    est = flexjac.fuse(0.355, EI, model="clamped", **{k: meas[k] for k in subset})
+    assert est.determined.all() and est.model == "clamped", est.reason
+    np.testing.assert_allclose(est.state, truth, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(est.tip_pose, meas["tip_pose"], atol=1e-12)
+    np.testing.assert_allclose(est.port_force, EI * truth[:, 4], rtol=1e-10)
+    assert np.isnan(est.jacobian).all()
+
+
+def test_clamped_fusion_flags_the_poses_alone_and_matches_a_monte_carlo():
+    """The endpoint poses cannot determine a clamped wrist (the manifest's rank 5 of 6): flagged
+    with the free component named; with wrench and port, the first-order covariance of the
+    state and the tip matches a Monte Carlo of 2000 Gaussian draws to 10 %."""
+    truth, meas = _clamped_rows()
+    est = flexjac.fuse(0.355, EI, model="clamped", wrist_pose=meas["wrist_pose"],
+                       tip_pose=meas["tip_pose"])
+    assert not est.determined.any() and np.isnan(est.state).all()
+    assert all("cannot determine the clamped model" in r and "free" in r for r in est.reason)
+    with pytest.raises(ValueError, match="model must be"):
+        flexjac.fuse(0.355, EI, model="glued", wrist_pose=meas["wrist_pose"])
+    subset = ("wrist_pose", "wrist_wrench", "port_position")
+    noise = SensorNoise()
+    rng = np.random.default_rng(4)
+    one = {k: meas[k][0] for k in subset}
+    draws = {k: one[k] + rng.normal(size=(2000, len(one[k]))) * np.asarray(getattr(noise, k))
+             for k in subset}
+    lin = flexjac.fuse(0.355, EI, model="clamped", **one)
+    mc = flexjac.fuse(0.355, EI, model="clamped", **draws)
+    assert mc.determined.all()
+    np.testing.assert_allclose(mc.state.std(axis=0), np.sqrt(np.diag(lin.covariance)), rtol=0.1)
+    np.testing.assert_allclose(mc.tip_pose.std(axis=0), lin.tip_pose_sd, rtol=0.1)

@@ -46,10 +46,14 @@ class SensorNoise:
 class FusedEstimate:
     """The fused estimate, per row (leading axis N when the inputs had one).
 
-    state: (x_w, y_w, chord angle phi, a, F_p/EI), (5,) or (N, 5); covariance: (5, 5).
-    jacobian: J_i (2, 2); jacobian_covariance: (4, 4) over J row-major.
+    state: (x_w, y_w, chord angle phi, a, F_p/EI), (5,) or (N, 5); covariance: (5, 5).  For
+    model "clamped": (x_w, y_w, theta_w, a, F_p/EI, F_t/EI), (6,); covariance (6, 6).
+    jacobian: J_i (2, 2); jacobian_covariance: (4, 4) over J row-major (NaN for "clamped":
+    no flexion Jacobian of the clamped wrist is derived).
     port_position (2,), tip_pose (3,), wrist_angle, port_force (N), each with its standard
-    deviation (``*_sd``), from the state.  chi2: the weighted residual sum (its expectation
+    deviation (``*_sd``), from the state.  derived_covariance: over the manifest's
+    fusion_derived (pinned) or fusion_clamped_derived (port, tip pose, F_p, F_t, the clamp
+    moment).  chi2: the weighted residual sum (its expectation
     is the number of measured axes minus 5).  determined: the subset determines the model;
     reason: why not ("" where it does), naming the undetermined components.  sensors: the
     sensors used.
@@ -70,6 +74,7 @@ class FusedEstimate:
     determined: np.ndarray
     reason: np.ndarray
     sensors: tuple
+    model: str = "pinned"
 
     @property
     def port_arc_length(self):
@@ -128,13 +133,14 @@ def _start(x, have, length, ei):
 
 
 def _classify(info, length):
-    """(determined (N,), the least-informed direction (N, 5)) of information matrices (N, 5, 5),
-    scaled to the state's units (L, L, 1, L, 1/L^2)."""
-    s = np.array([length, length, 1.0, length, 1.0 / length**2])
+    """(determined (N,), the least-informed direction (N, k)) of information matrices (N, k, k),
+    scaled to the state's units (L, L, 1, L, 1/L^2[, 1/L^2])."""
+    k = info.shape[-1]
+    s = np.array([length, length, 1.0, length, 1.0 / length**2, 1.0 / length**2])[:k]
     scaled = info * s[None, :, None] * s[None, None, :]
     ok = np.isfinite(scaled).all(axis=(1, 2))
-    lam = np.zeros((len(info), 5))
-    vec = np.zeros((len(info), 5, 5))
+    lam = np.zeros((len(info), k))
+    vec = np.zeros((len(info), k, k))
     if ok.any():
         lam[ok], vec[ok] = np.linalg.eigh(scaled[ok])
     top = np.maximum(lam[:, -1], 1e-300)
@@ -144,8 +150,8 @@ def _classify(info, length):
 
 def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
          tip_pose: ArrayLike | None = None, wrist_wrench: ArrayLike | None = None,
-         port_position: ArrayLike | None = None, noise: SensorNoise = SensorNoise()
-         ) -> FusedEstimate:
+         port_position: ArrayLike | None = None, noise: SensorNoise = SensorNoise(),
+         model: str = "pinned") -> FusedEstimate:
     """The estimate from whichever sensors are given, with its covariance and J_i.
 
     Parameters
@@ -162,6 +168,10 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
         The calibrated port, m, world.
     noise : SensorNoise
         The standard deviation of every axis of the sensors given.
+    model : {"pinned", "clamped"}, default "pinned"
+        The paper's pinned wrist (mz_w enters the chi-square only), or the ``wrist_clamp``
+        effect: the state is then (x_w, y_w, theta_w, a, F_p/EI, F_t/EI) and mz_w measures the
+        clamp moment EI (a F_p/EI - L F_t/EI); no flexion Jacobian (NaN).
 
     Returns
     -------
@@ -174,6 +184,8 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
     ValueError
         No sensor at all, malformed input, non-positive noise, length or ei.
     """
+    if model not in W.MODELS:
+        raise ValueError(f"model must be one of {W.MODELS}, not {model!r}")
     length = V.positive_scalar(length, "length")
     ei_v = V._number(ei, "ei")
     if not (np.isfinite(ei_v) and ei_v > 0):
@@ -200,6 +212,8 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
         weights[offsets[k]:offsets[k] + WIDTHS[k]] = 1.0 / _sd(noise, k) ** 2
     ins = [x.get(k, np.zeros((1, WIDTHS[k]))) for k in SENSORS]
     ins += [weights[None, :], np.array([[length]]), np.array([[ei_v]])]
+    if model == "clamped":
+        return _fuse_clamped(x, have, ins, length, ei_v, batched, n)
     start = _start(x, have, length, ei_v)
     reason = np.full(n, "", dtype=object)
     bad_start = ~np.isfinite(start).all(axis=1)
@@ -258,3 +272,68 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
     return FusedEstimate(s(state), s(P), s(J), s(cov_J), s(q[:, 0:2]), s(sdq[:, 0:2]), s(q[:, 2:5]),
                          s(sdq[:, 2:5]), s(q[:, 6]), s(sdq[:, 6]), s(cov_q), s(out[:, 96]),
                          s(determined), s(reason.astype(str)), tuple(k for k in SENSORS if k in have))
+
+
+def _start_clamped(x, have, length, ei):
+    """A start (N, 6) for the clamped model: its closed form with wrench and port, else the
+    pinned shaft's (F_t/EI = F_p/EI a/L, the pinned moment balance)."""
+    wp, wr, pp = (x.get(k) for k in ("wrist_pose", "wrist_wrench", "port_position"))
+    if {"wrist_pose", "port_position", "wrist_wrench"} <= have:
+        e = W.estimate_from_wrench(wp, wr, pp, length, ei, model="clamped")
+        return np.column_stack([wp, e.port_arc_length, e.port_force_over_ei, e.tip_force_over_ei])
+    st = _start(x, have, length, ei)
+    if "wrist_pose" in have:
+        st[:, 2] = wp[:, 2]
+    st = np.column_stack([st, st[:, 4] * st[:, 3] / length])
+    if "wrist_wrench" in have:  # both loads from the wrench's balance at the start's a
+        a = np.where(np.isfinite(st[:, 3]) & (st[:, 3] > 0) & (st[:, 3] < length), st[:, 3],
+                     0.5 * length)
+        n = np.column_stack([-np.sin(st[:, 2]), np.cos(st[:, 2])])
+        R, M = (wr[:, :2] * n).sum(axis=1), wr[:, 2]
+        st[:, 3] = a
+        st[:, 4] = (length * R - M) / (ei * (length - a))  # F_p = (L R_w - m_z)/(L - a)
+        st[:, 5] = (a * R - M) / (ei * (length - a))  # F_t = (a R_w - m_z)/(L - a)
+    return st
+
+
+def _fuse_clamped(x, have, ins, length, ei, batched, n) -> FusedEstimate:
+    """fuse() for model "clamped" (derive/fusion.py fuse_clamped): one Gauss-Newton pass from
+    the start, flagged where the subset cannot determine the six states."""
+    b = W.backend()
+    start = _start_clamped(x, have, length, ei)
+    start[~np.isfinite(start).all(axis=1)] = [0.0, 0.0, 0.0, 0.5 * length, 0.0, 0.0]
+    start = np.ascontiguousarray(start)
+    info0 = b.evaluate("information_clamped", ins + [start], n).reshape(n, 6, 6)
+    out = b.evaluate("fuse_clamped", ins + [start], n)
+    info = out[:, 6:42].reshape(n, 6, 6)
+    det0, null0 = _classify(info0, length)
+    det1, null1 = _classify(info, length)
+    converged = np.abs(out[:, -1]) <= STEP_TOL
+    determined = det0 & det1 & converged
+    names = b.manifest["model_meta"]["fusion_clamped_state"]
+    used = "+".join(k for k in SENSORS if k in have)
+    reason = np.full(n, "", dtype=object)
+    for i in np.flatnonzero(~determined):
+        if det0[i] and det1[i]:
+            reason[i] = "the Gauss-Newton solve did not converge (deflection beyond the model?)"
+            continue
+        v = null0[i] if not det0[i] else null1[i]
+        free = [names[j] for j in np.flatnonzero(np.abs(v) > 0.3)] or [names[int(np.argmax(np.abs(v)))]]
+        reason[i] = (f"the sensors {used} cannot determine the clamped model: {', '.join(free)} "
+                     f"{'stays' if len(free) == 1 else 'stay'} free (a clamped wrist needs the wrench)")
+    P = np.full((n, 6, 6), np.nan)
+    if determined.any():
+        P[determined] = np.linalg.inv(info[determined])
+    nq = len(b.manifest["model_meta"]["fusion_clamped_derived"])
+    Dq = out[:, 42 + nq:42 + nq + 6 * nq].reshape(n, nq, 6)
+    cov_q = Dq @ P @ Dq.transpose(0, 2, 1)
+    state, q = out[:, :6].copy(), out[:, 42:42 + nq].copy()
+    state[~determined] = np.nan
+    q[~determined] = np.nan
+    sdq = np.sqrt(np.clip(np.diagonal(cov_q, axis1=1, axis2=2), 0, None))
+    nan_J, nan_cJ = np.full((n, 2, 2), np.nan), np.full((n, 4, 4), np.nan)
+    s = (lambda v: v) if batched else (lambda v: v[0])
+    return FusedEstimate(s(state), s(P), s(nan_J), s(nan_cJ), s(q[:, 0:2]), s(sdq[:, 0:2]),
+                         s(q[:, 2:5]), s(sdq[:, 2:5]), s(q[:, 5]), s(sdq[:, 5]), s(cov_q),
+                         s(out[:, -2]), s(determined), s(reason.astype(str)),
+                         tuple(k for k in SENSORS if k in have), "clamped")
