@@ -100,7 +100,8 @@ def casadi_function(name: str):
 
     Parameters
     ----------
-    name : {"pinned_inversion", "clamped_inversion", "fuse", "information"}
+    name : {"pinned_inversion", "clamped_inversion", "fuse", "information", "fuse_clamped",
+            "information_clamped"}
         ``pinned_inversion(wrist_pose 3x1, wrist_wrench 3x1, port_position 2x1, length, ei)`` ->
         ``J`` 2x2 (J[i, j] = d tip_i / d wrist_j), ``port_arc_length``, ``port_force_over_ei``,
         ``port_force``, ..., ``tip_position`` 2x1, ``tip_angle``, ...; the others likewise.
