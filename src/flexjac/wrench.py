@@ -81,6 +81,23 @@ def _fast():
     return _FAST
 
 
+def _none(*args):
+    return None
+
+
+def _thin_first(*args):
+    """The first single call: find the thin path, bind it as ``_thin_one``, call it
+    (``_none`` where there is none: the checked path then serves every call)."""
+    global _thin_one
+    fast = _fast()
+    _thin_one = fast[0] if fast else _none
+    return _thin_one(*args)
+
+
+#: flexjac._wrench_fast.pinned_one once found (a module global: one lookup per call)
+_thin_one = _thin_first
+
+
 def _load_fast():
     try:
         from flexjac import _wrench_fast
@@ -223,13 +240,13 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     ValueError
         Malformed input, a missing port_position, length or ei <= 0, an unknown model.
     """
-    if model == "pinned":
+    if model == "pinned":  # plain float64 arrays and floats, no flag: no conversion in Python
+        est = _thin_one(WrenchEstimate, _NO_REASON, wrist_pose, wrist_wrench, port_position,
+                        length, ei, moment_sd, moment_sigmas)
+        if est is not None:
+            return est
         fast = _FAST or _fast()
-        if fast:  # plain float64 arrays and floats, no flag: no conversion in Python
-            est = fast[0](WrenchEstimate, _NO_REASON, wrist_pose, wrist_wrench, port_position,
-                          length, ei, moment_sd, moment_sigmas)
-            if est is not None:
-                return est
+        if fast:
             if np.ndim(wrist_pose) == 2:
                 sd = _positive(moment_sd, "moment_sd", "N m")
                 out = fast[1](wrist_pose, wrist_wrench, port_position, length, ei,
