@@ -14,10 +14,18 @@ columns), the calibrated port and the nominal EI (derive/wrench.py, generated/wr
 
 Frames and units: one planar world frame, SI.  Every function takes one configuration or a
 batch with a leading axis N.
+
+Two paths give the same numbers (to the last bits: vector math in the batch loop).  The thin
+one, for the pinned wrist on float64 arrays and floats: flexjac._wrench_fast
+(csrc/flexjac_wrench_ext.c over generated/wrench/c/flexjac_wrench_batch.c, derive/wrench_simd.py),
+which flags in the generated C and builds the WrenchEstimate itself.  Everything else (lists,
+the clamped wrist, a flagged row, which needs its reason written, bad input, which needs its
+error) takes the checked path below (generated/wrench's CasADi C through flexjac._wrench).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import threading
 from dataclasses import dataclass
@@ -44,6 +52,10 @@ MODELS = ("pinned", "clamped")
 
 _BACKEND = None
 _LOCK = threading.Lock()
+#: (pinned_one, pinned_batch) of flexjac._wrench_fast once checked against the artifact, or
+#: False where it is not built or was built from another generated/wrench (then the checked
+#: path below serves every call).
+_FAST = None
 
 
 def backend():
@@ -58,12 +70,55 @@ def backend():
     return _BACKEND
 
 
+def _fast():
+    """The thin path (flexjac._wrench_fast, csrc/flexjac_wrench_ext.c), if it serves this artifact."""
+    global _FAST
+    if _FAST is None:
+        backend()  # takes the lock itself
+        with _LOCK:
+            if _FAST is None:
+                _FAST = _load_fast()
+    return _FAST
+
+
+def _none(*args):
+    return None
+
+
+def _thin_first(*args):
+    """The first single call: find the thin path, bind it as ``_thin_one``, call it
+    (``_none`` where there is none: the checked path then serves every call)."""
+    global _thin_one
+    fast = _fast()
+    _thin_one = fast[0] if fast else _none
+    return _thin_one(*args)
+
+
+#: flexjac._wrench_fast.pinned_one once found (a module global: one lookup per call)
+_thin_one = _thin_first
+
+
+def _load_fast():
+    try:
+        from flexjac import _wrench_fast
+    except ImportError:
+        return False
+    b = backend()
+    entry = b.manifest["model_meta"].get("pinned_kernel", {})
+    digest = b.manifest["files"].get(entry.get("c_source", ""), None)
+    names = tuple(f.name for f in dataclasses.fields(WrenchEstimate))
+    if not b.can_call or digest != _wrench_fast.source_hash or names != _wrench_fast.fields:
+        return False
+    return _wrench_fast.pinned_one, _wrench_fast.pinned_batch
+
+
 def casadi_function(name: str):
     """A ``casadi.Function`` of generated/wrench with named inputs and outputs (the casadi extra).
 
     Parameters
     ----------
-    name : {"pinned_inversion", "clamped_inversion", "fuse", "information"}
+    name : {"pinned_inversion", "clamped_inversion", "fuse", "information", "fuse_clamped",
+            "information_clamped"}
         ``pinned_inversion(wrist_pose 3x1, wrist_wrench 3x1, port_position 2x1, length, ei)`` ->
         ``J`` 2x2 (J[i, j] = d tip_i / d wrist_j), ``port_arc_length``, ``port_force_over_ei``,
         ``port_force``, ..., ``tip_position`` 2x1, ``tip_angle``, ...; the others likewise.
@@ -185,6 +240,19 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     ValueError
         Malformed input, a missing port_position, length or ei <= 0, an unknown model.
     """
+    if model == "pinned":  # plain float64 arrays and floats, no flag: no conversion in Python
+        est = _thin_one(WrenchEstimate, _NO_REASON, wrist_pose, wrist_wrench, port_position,
+                        length, ei, moment_sd, moment_sigmas)
+        if est is not None:
+            return est
+        fast = _FAST or _fast()
+        if fast:
+            if np.ndim(wrist_pose) == 2:
+                sd = _positive(moment_sd, "moment_sd", "N m")
+                out = fast[1](wrist_pose, wrist_wrench, port_position, length, ei,
+                              float(moment_sigmas) * sd)
+                if out is not None:
+                    return _from_kernel(out, sd, moment_sigmas)
     if model not in MODELS:
         raise ValueError(f"model must be one of {MODELS}, not {model!r}")
     b = backend()
@@ -215,6 +283,31 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     n = len(out)
     return _rows(model, out, np.broadcast_to(wrist, (n, 3)), np.broadcast_to(wr, (n, 3)),
                  np.broadcast_to(port, (n, 2)), length, sd, moment_sigmas, True, b)
+
+
+_NO_REASON = np.str_("")
+
+
+def _from_kernel(out, sd: float, sigmas: float) -> WrenchEstimate:
+    """The batch estimate from flexjac._wrench_fast.pinned_batch's arrays (its status per row:
+    derive/wrench_simd.py's STATUS, whose keys name derive/wrench.py's REASONS)."""
+    J, a, c, fp, ya, ph, tip, f_tip, f_ax, ct, d_th, mz, status = out
+    valid = status == 0
+    if valid.all():
+        reason = np.zeros(len(a), "<U1")
+    else:
+        meta = backend().manifest["model_meta"]
+        text = meta["reasons"]
+        table = [""] * (max(meta["pinned_kernel"]["status"].values()) + 1)
+        for key, code in meta["pinned_kernel"]["status"].items():
+            table[code] = text.get(key, "")
+        reason = np.array(table, dtype=object)[status]
+        bad_m = np.flatnonzero(status == meta["pinned_kernel"]["status"]["moment"])
+        reason[bad_m] = [f"{text['moment']} (|mz_w| = {abs(m):.3g} N m > {sigmas:g} x "
+                         f"{sd:.3g} N m)" for m in mz[bad_m]]
+        reason = reason.astype(str)
+    return WrenchEstimate("pinned", a, c, fp, ya, ph, tip, f_tip, f_ax, ct, mz, d_th, J, valid,
+                          reason)
 
 
 def _positive(x, name: str, unit: str) -> float:
