@@ -13,6 +13,9 @@ Three extensions over the generated artifacts (shipped as package data of
   -ffast-math so that gcc's crtfastmath.o (flush-denormals-to-zero for the whole process)
   is not linked in.  It is optional: where it does not build (no libmvec, another
   architecture) batches use the scalar path.
+- ``flexjac._threed``: the 3-D model (generated/threed/c): its own binding
+  (src/flexjac/csrc/flexjac_threed_ext.c: the checked C API, a METH_FASTCALL single call) and
+  its SIMD loop compiled per CPU level as ``_batch``'s (scalar path only where that fails).
 - ``flexjac._wrench``: the same scalar binding over generated/wrench/c (the wrist wrench
   inversions and the fusion: ``flexjac.estimate_from_wrench``, ``flexjac.fuse``), without the
   pose pipeline (FLEXJAC_HAS_PIPELINE=0).  Its own module rather than a second table in
@@ -53,6 +56,8 @@ X86_VARIANTS = (
 )
 KERNEL_SYMBOLS = ("flexjac_batch_flexion_jacobian", "flexjac_batch_flexion_jacobian_info",
                   "flexjac_batch_flexion_jacobian_one")
+THREED_C = Path("generated") / "threed" / "c"
+THREED_KERNEL_SYMBOLS = ("flexjac_threed_batch", "flexjac_threed_batch_j")
 
 
 def _variants() -> tuple:
@@ -88,7 +93,28 @@ class BuildExt(build_ext):
             ext.extra_objects = objects
             ext.define_macros.append(("FLEXJAC_BATCH_VARIANTS",
                                       " ".join(f"X({v})" for v, _ in _variants())))
+        if ext.name == "flexjac._threed":
+            self._threed_kernels(ext)
         super().build_extension(ext)
+
+    def _threed_kernels(self, ext):
+        """The 3-D SIMD loop, once per CPU level (as flexjac._batch's); without libmvec (or
+        where it does not compile) the binding runs every row on the checked scalar path."""
+        objects = []
+        try:
+            for variant, flags in _variants():
+                macros = [(s, f"{s}__{variant}") for s in THREED_KERNEL_SYMBOLS]
+                objects += self.compiler.compile(
+                    [str(THREED_C / "flexjac_threed_batch.c")],
+                    output_dir=str(Path(self.build_temp) / f"threed_kernel_{variant}"),
+                    macros=macros, include_dirs=[str(THREED_C)],
+                    extra_postargs=KERNEL_FLAGS + ["-Wno-unused-variable"] + flags)
+        except Exception as exc:  # noqa: BLE001  (a compiler error: the scalar path serves)
+            print(f"flexjac._threed: SIMD loop not built ({exc}); scalar path only")
+            return
+        ext.extra_objects = objects
+        ext.libraries = ["mvec", "m"]
+        ext.define_macros.append(("FLEXJAC_THREED_VARIANTS", " ".join(f"X({v})" for v, _ in _variants())))
 
 
 #: Everything a library is built from: a change rebuilds it (distutils compares these dates).
@@ -126,6 +152,15 @@ extensions = [
                        ("FLEXJAC_BATCH_FLAGS", '"' + " ".join(KERNEL_FLAGS) + ' + per-CPU -m flags"')],
         extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
     artifact_extension("_wrench", WRENCH_C, "flexjac_wrench"),
+    # the 3-D model (generated/threed): its own binding (the fast single call, the SIMD loop)
+    Extension(
+        "flexjac._threed", ["src/flexjac/csrc/flexjac_threed_ext.c"], include_dirs=[str(THREED_C)],
+        depends=sorted(str(p) for p in THREED_C.glob("*")) + ["src/flexjac/csrc/flexjac_threed_ext.c"],
+        define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
+                       ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
+                       ("FLEXJAC_THREED_BATCH_HASH",
+                        f'"{_sha256(THREED_C / "flexjac_threed_batch.c")}"')],
+        extra_compile_args=CORE_FLAGS, libraries=["m"]),
     # the catalogue (every effect's parameter an input): what `flexjac diagnose` and
     # load_model(model.toml) evaluate, so that neither needs a compiler where users install
     artifact_extension("_catalogue", CATALOGUE_C, "flexjac_catalogue"),

@@ -31,7 +31,8 @@ def main(argv=None) -> int:
 
         return models.main(args.model, args.out, check=args.check)
     root = args.out or codegen.GENERATED
-    artifacts = {"paper": root / "paper", "catalogue": root / "catalogue", "wrench": root / "wrench"}
+    artifacts = {"paper": root / "paper", "catalogue": root / "catalogue", "wrench": root / "wrench",
+                 "threed": root / "threed"}
     if args.check:
         problems = [p for folder in artifacts.values() for p in codegen.check(folder)]
         for line in problems:
@@ -47,6 +48,14 @@ def main(argv=None) -> int:
                                       '(package data of flexjac.artifacts)."""\n')
     docs = None if args.out else codegen.ROOT / "docs"
     for name, folder in artifacts.items():
+        if name == "threed":  # the 3-D model (derive/threed/artifact3d.py: its own layout writer)
+            from derive.threed import artifact3d
+
+            manifest = artifact3d.generate(folder)
+            ops = sum(f["operations"] for f in manifest["functions"])
+            print(f"regenerate: {name}: {len(manifest['functions'])} functions, {ops} operations, "
+                  f"{len(manifest['facts'])} facts checked -> {folder}")
+            continue
         if name == "wrench":  # the wrist wrench and the fusion of sensors (derive/wrench.py)
             from derive import fusion, wrench
 

@@ -45,6 +45,9 @@ WRENCH = GENERATED / "wrench"
 ADDONS = ("wrench.py", "fusion.py")
 #: Models whose source hash covers ADDONS.
 ADDON_MODELS = ("wrench",)
+#: The 3-D artifact (derive/threed/artifact3d.py): its source hash also covers derive/threed/.
+THREED_MODEL = "threed"
+THREED = GENERATED / "threed"
 DECIDE_H = "flexjac_decide.h"
 #: Python source that rebuilds every CasADi function on the installed CasADi (derive/emit_casadi.py).
 CASADI_SOURCE = "casadi/functions.py"
@@ -52,14 +55,18 @@ CASADI_SOURCE = "casadi/functions.py"
 CASADI_API_SOURCE = "casadi/api.py"
 
 
-def source_hash(extra: bytes = b"", *, addons: bool = False) -> str:
+def source_hash(extra: bytes = b"", *, addons: bool = False, threed: bool = False) -> str:
     """sha256 over the derivation sources (and a model file, if any), path-ordered; the
-    ADDONS modules only with ``addons`` (the wrench artifact)."""
+    ADDONS modules only with ``addons`` (the wrench artifact), derive/threed/ only with
+    ``threed`` (the 3-D artifact, generated/threed: it alone is derived from it)."""
     h = hashlib.sha256()
     for path in sorted(DERIVE.glob("*.py")):
         if path.name in ADDONS and not addons:
             continue
         h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    if threed:
+        for path in sorted((DERIVE / "threed").glob("*.py")):
+            h.update(b"threed/" + path.name.encode() + b"\0" + path.read_bytes() + b"\0")
     h.update(extra)
     return h.hexdigest()
 
@@ -234,7 +241,8 @@ def check(out: Path = PAPER, model_extra: bytes = b"") -> list[str]:
         return [f"{mpath} is missing: run `make regenerate`"]
     manifest = json.loads(mpath.read_text())
     addons = manifest.get("model") in ADDON_MODELS
-    if manifest.get("source_hash") != source_hash(model_extra, addons=addons):
+    threed = manifest.get("model") == THREED_MODEL
+    if manifest.get("source_hash") != source_hash(model_extra, addons=addons, threed=threed):
         problems.append(f"derive/ changed since {out} was written: run `make regenerate`")
     for rel, digest in manifest.get("files", {}).items():
         path = out / rel

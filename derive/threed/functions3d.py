@@ -1,0 +1,201 @@
+"""The generated functions of the 3-D artifact (generated/threed): names, inputs, output layouts.
+
+Every function takes flat double vectors and returns one flat vector (CasADi's ABI, as the
+planar catalogue of derive/functions.py); 3x3 matrices are row-major, M[3 i + j].
+
+- ``pipeline``: 6-DoF wrist and tip poses (x, y, z, qx, qy, qz, qw: position m, unit
+  quaternion scalar last, sensor -> world, sensor +z along the shaft tangent from the wrist
+  toward the tip), L and the sign hint h -> J (F_p/EI held, the paper's reading), W (exact),
+  W_reg (registration only), J and W with F_t/EI held, then the estimate
+  (:data:`ESTIMATE_OUT`).  The stages are derive/threed/inversion3d.py's (the plane by least
+  squares, eqs. 8-14 in it) and the closed forms of derive/threed/jacobian3d.py (mu = 0: the
+  poses cannot see an axial load).
+- ``forward_port_force`` / ``forward_tip_force``: the 3-D forward model (derive/threed/forward3d.py),
+  eq. (18) by unrolled Newton as the planar forward model, then the poses.
+- ``lever_jacobian``: the 3-D lever about the port (eq. 17 in 3-D): J and W.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import casadi as ca
+import sympy as sp
+
+from derive import beam, forward
+from derive.functions import Spec, sized_inputs
+from derive.threed import forward3d, inversion3d, jacobian3d
+from derive.to_casadi import Translator, square
+
+L, a, c = beam.L, beam.a, beam.c
+ct = forward.tip_force_over_ei
+
+MATRIX = [f"{i}{j}" for i in "xyz" for j in "xyz"]
+#: The estimate block of the pipeline's output (units: docs/model-3d.md; world frame).
+ESTIMATE_OUT = ["port_arc_length", "port_force_over_ei", "port_x", "port_y", "port_z",
+                "plane_normal_x", "plane_normal_y", "plane_normal_z",
+                "chord_direction_x", "chord_direction_y", "chord_direction_z",
+                "in_plane_normal_x", "in_plane_normal_y", "in_plane_normal_z",
+                "plane_residual", "plane_definition", "twist", "slope_difference",
+                "port_deflection", "wrist_tangent_along_chord", "tip_tangent_along_chord",
+                "hint_off_shaft"]
+#: The pipeline's output blocks, in order: (name, width).
+PIPELINE_BLOCKS = [("J", 9), ("W", 9), ("W_reg", 9), ("J_tip_held", 9), ("W_tip_held", 9),
+                   ("estimate", len(ESTIMATE_OUT))]
+PIPELINE_OUT = ([f"{blk}_{m}" for blk, w in PIPELINE_BLOCKS[:-1] for m in MATRIX] + ESTIMATE_OUT)
+FORWARD_OUT = ["tip_x", "tip_y", "tip_z", "tip_qx", "tip_qy", "tip_qz", "tip_qw",
+               "wrist_qx", "wrist_qy", "wrist_qz", "wrist_qw", "port_arc_length", "residual_eq18"]
+LEVER_OUT = [f"J_{m}" for m in MATRIX] + [f"W_{m}" for m in MATRIX]
+
+PIPELINE_INPUTS = [("wrist_pose", 7), ("tip_pose", 7), ("length", 1), ("sign_hint", 3)]
+FORWARD_INPUTS = [("wrist_position", 3), ("port_position", 3), ("load_direction", 3),
+                  ("force_over_ei", 1), ("length", 1), ("wrist_roll", 1)]
+LEVER_INPUTS = [("wrist_position", 3), ("port_position", 3), ("length", 1)]
+
+
+def _flat(M) -> list:
+    return [M[i, j] for i in range(3) for j in range(3)]
+
+
+@functools.cache
+def _stages():
+    """The SymPy expressions of the pipeline's stages (intermediate symbols between them)."""
+    inv = inversion3d.invert()
+    vec = [sp.Matrix(sp.symbols(f"{k}_x {k}_y {k}_z", real=True)) for k in ("E", "N", "B", "D")]
+    aa, yy, dyy, dbt = sp.symbols("a_s y_s dy_s dbeta_s", real=True)
+    mats = jacobian3d.compact(*vec, aa, yy, dyy, dbt, L)  # mu = 0: a transverse load
+    held = {h: jacobian3d.held_derivatives(h) for h in ("port", "tip")}
+    return inv, vec, (aa, yy, dyy, dbt), mats, held
+
+
+def pipeline_outputs(x: dict) -> list:
+    """The pipeline on CasADi SX inputs (``x``: name -> SX vector), as a list of SX."""
+    inv, vec, (aa, yy, dyy, dbt), mats, held = _stages()
+    wp, tp, length, hint = x["wrist_pose"], x["tip_pose"], x["length"][0], x["sign_hint"]
+    poses = dict(zip(list(inversion3d.P_W) + list(inversion3d.Q_W) + list(inversion3d.P_T)
+                     + list(inversion3d.Q_T), [wp[k] for k in range(7)] + [tp[k] for k in range(7)]))
+    t1 = Translator(poses)
+    tw = [t1(v) for v in inv.wrist_tangent]
+    tt = [t1(v) for v in inv.tip_tangent]
+    ch = [t1(v) for v in inv.chord_direction]
+    S = inv.scatter
+    s6 = [t1(S[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+    twist = t1(inv.twist)
+    t2 = Translator(dict(zip(inversion3d.S_UNIQUE, s6)))
+    lam3 = t2(inv.eigenvalues[2])
+    t2b = Translator({**dict(zip(inversion3d.S_UNIQUE, s6)), inversion3d.LAM3: lam3,
+                      **dict(zip(inversion3d.C_HAT, ch))})
+    v3 = [t2b(v) for v in inv.largest_eigenvector]
+    sym = lambda M, vals: dict(zip(list(M), vals))  # noqa: E731
+    t2c = Translator({**sym(inversion3d.C_HAT, ch), **sym(inversion3d.T_W, tw),
+                      **sym(inversion3d.T_T, tt), **sym(inversion3d.V3, v3),
+                      **sym(inversion3d.HINT, [hint[k] for k in range(3)])})
+    lam1, lam2 = t2c(inv.eigenvalues[0]), t2c(inv.eigenvalues[1])
+    b = [t2c(v) for v in inv.normal]
+    t3 = Translator({**sym(inversion3d.P_W, [wp[k] for k in range(3)]), **sym(inversion3d.C_HAT, ch),
+                     **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt),
+                     **sym(inversion3d.B_SYM, b), L: length})
+    e = [t3(v) for v in inv.chord]
+    n = [t3(v) for v in inv.deflection_direction]
+    s0, sL = t3(inv.wrist_slope), t3(inv.tip_slope)
+    arc, force, y = t3(inv.port_arc_length), t3(inv.port_force_over_ei), t3(inv.port_deflection)
+    port = [t3(v) for v in inv.port]
+    delta = [port[k] - wp[k] for k in range(3)]
+    out = []
+    for h in ("port", "tip"):
+        y_h, dy_h, dbt_h = held[h]
+        force_h = force if h == "port" else force * arc / length  # F_t L = F_p a
+        th = Translator({a: arc, forward3d.force_symbol(h): force_h, L: length})
+        tj = Translator({**sym(vec[0], e), **sym(vec[1], n), **sym(vec[2], b), **sym(vec[3], delta),
+                         aa: arc, yy: y, dyy: th(dy_h), dbt: th(dbt_h), L: length})
+        J, W_reg, W = mats
+        out += ([tj(v) for v in _flat(J)] + [tj(v) for v in _flat(W)] + [tj(v) for v in _flat(W_reg)]
+                if h == "port" else [tj(v) for v in _flat(J)] + [tj(v) for v in _flat(W)])
+    hv = ca.vertcat(hint[0], hint[1], hint[2])
+    off = ca.norm_2(ca.cross(hv, ca.vertcat(*v3))) / ca.norm_2(hv)
+    dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731
+    est = [arc, force, *port, *b, *e, *n, lam1, lam2, twist, sL - s0, y, dot(tw, ch), dot(tt, ch), off]
+    return out + est
+
+
+def _quaternion_of(R) -> list:
+    """Scalar-last unit quaternion of a rotation matrix (SX, 3x3): Shepperd's method, the
+    branch of the largest of (trace, R_xx, R_yy, R_zz) picked by if_else (all four evaluated,
+    the others' divisions discarded)."""
+    tr = R[0, 0] + R[1, 1] + R[2, 2]
+    cands = []
+    w = ca.sqrt(ca.fmax(1 + tr, 0)) / 2
+    cands.append([(R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w),
+                  (R[1, 0] - R[0, 1]) / (4 * w), w])
+    for i in range(3):
+        j, k = (i + 1) % 3, (i + 2) % 3
+        qi = ca.sqrt(ca.fmax(1 + R[i, i] - R[j, j] - R[k, k], 0)) / 2
+        q = [None] * 4
+        q[i], q[j], q[k] = qi, (R[j, i] + R[i, j]) / (4 * qi), (R[k, i] + R[i, k]) / (4 * qi)
+        q[3] = (R[k, j] - R[j, k]) / (4 * qi)
+        cands.append(q)
+    keys = [tr, R[0, 0], R[1, 1], R[2, 2]]
+    best = cands[3]
+    # pick the candidate of the largest key: compare in order, later ties lose
+    chosen = [best[m] for m in range(4)]
+    best_key = keys[3]
+    for idx in (2, 1, 0):
+        take = keys[idx] >= best_key
+        chosen = [ca.if_else(take, cands[idx][m], chosen[m]) for m in range(4)]
+        best_key = ca.if_else(take, keys[idx], best_key)
+    # sign convention: w >= 0 (q and -q are the same rotation)
+    sign = ca.if_else(chosen[3] < 0, -1, 1)
+    return [sign * v for v in chosen]
+
+
+def _forward_builder(held: str):
+    force_sym = forward3d.force_symbol(held)
+
+    def build(x):
+        pw, pp, m = x["wrist_position"], x["port_position"], x["load_direction"]
+        force, length, rho = x["force_over_ei"][0], x["length"][0], x["wrist_roll"][0]
+        d2s = sp.Symbol("d2")
+        d2 = square(pp[0] - pw[0]) + square(pp[1] - pw[1]) + square(pp[2] - pw[2])
+        guess, step, g = forward.newton_iteration(force_sym, d2s, L, held)
+        base = {force_sym: force, L: length, d2s: d2}
+        a_k = Translator(base)(guess)
+        for _ in range(forward.NEWTON_STEPS):  # unrolled Newton on eq. (18)
+            a_k = Translator({**base, a: a_k})(step)
+        fw = forward3d.pose(held)
+        sub = {**base, a: a_k, forward3d.rho: rho,
+               **dict(zip(list(forward3d.P_W) + list(forward3d.P_P) + list(forward3d.M),
+                          [pw[k] for k in range(3)] + [pp[k] for k in range(3)] + [m[k] for k in range(3)]))}
+        tr = Translator(sub)
+        tip = [tr(v) for v in fw.tip]  # eq. (6)
+        Rw = ca.SX(3, 3)
+        Rt = ca.SX(3, 3)
+        for i in range(3):
+            for j in range(3):
+                Rw[i, j] = tr(fw.wrist_frame[i, j])
+                Rt[i, j] = tr(fw.tip_frame[i, j])
+        return tip + _quaternion_of(Rt) + _quaternion_of(Rw) + [a_k, tr(g) / d2]
+
+    return build
+
+
+def _lever_exprs():
+    J, W = jacobian3d.lever()
+    return _flat(J) + _flat(W)
+
+
+def catalogue() -> list[Spec]:
+    """The 3-D artifact's functions (see the module docstring)."""
+    lever_syms = [("wrist_position", list(forward3d.P_W)), ("port_position", list(forward3d.P_P)),
+                  ("length", [L])]
+    return [
+        Spec("pipeline", "6-DoF poses -> J (F_p/EI held), W, W_reg, J and W (F_t/EI held), "
+             "the estimate; the plane by least squares (derive/threed).",
+             sized_inputs(PIPELINE_INPUTS), PIPELINE_OUT, builder=pipeline_outputs),
+        Spec("forward_port_force", "3-D forward model, port fixed, F_p/EI given: eq. (18) by Newton, "
+             "then the tip pose and the wrist quaternion (derive/threed/forward3d.py).",
+             sized_inputs(FORWARD_INPUTS), FORWARD_OUT, builder=_forward_builder("port")),
+        Spec("forward_tip_force", "As forward_port_force with F_t/EI given (F_t L = F_p a).",
+             sized_inputs(FORWARD_INPUTS), FORWARD_OUT, builder=_forward_builder("tip")),
+        Spec("lever_jacobian", "The 3-D lever about the port (eq. 17 in 3-D): J and W, row-major.",
+             lever_syms, LEVER_OUT, _lever_exprs()),
+    ]

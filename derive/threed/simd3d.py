@@ -1,0 +1,234 @@
+"""The 3-D pipeline as a C loop that gcc vectorizes (libmvec), like derive/simd.py's planar one.
+
+Build time only.  :func:`write` returns ``c/flexjac_threed_batch.{c,h}``::
+
+    void flexjac_threed_batch(long n, const double *restrict wrist, const double *restrict tip,
+                              double length, const double *restrict sign_hint, double bending_tol,
+                              double *restrict out, int *restrict codes);
+    void flexjac_threed_batch_j(...the same...);     (the J block only)
+
+Structure of arrays (gcc vectorizes none of it with rows of 7 inputs and 67 outputs):
+wrist[k n + i] is coordinate k of row i, out[k n + i] output k (the pipeline's layout,
+derive/threed/functions3d.py); codes: 0 where the row is certainly the flexion path, else
+FLEXJAC_THREED_BATCH_RECHECK: the caller re-evaluates those rows with the checked scalar entry
+point (flexjac_threed_flexion_jacobian), which decides their path code, refusal or lever.
+
+How the program is made: the SymPy stages of the pipeline (derive/threed/inversion3d.py's
+stages, then jacobian3d.compact), each with common-subexpression elimination, printed as
+straight-line C99 (small integer powers as products); a ``cos(u)`` whose ``sin(u)`` is also
+computed is printed as ``sin(u + pi/2)`` (gcc would fuse the pair into sincos, which has no
+vector variant and keeps the loop scalar).  The rows flagged for the recheck: any threshold
+within a relative margin (:data:`MARGIN`) of deciding otherwise, a quaternion norm beyond
+half the tolerance, a non-finite value, |J_ij| >= :data:`J_LIMIT`.  Meant for
+``-O3 -ffast-math -fopenmp -lmvec``; finiteness is tested on the exponent bits.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+from derive import beam
+from derive.threed import decisions3d as D
+from derive.threed import inversion3d, jacobian3d
+from derive.threed.functions3d import ESTIMATE_OUT, PIPELINE_OUT
+
+STEM = "flexjac_threed_batch"
+KERNEL = "flexjac_threed_batch"
+KERNEL_J = "flexjac_threed_batch_j"
+RECHECK = 100
+MARGIN = 1e-9
+J_LIMIT = 1e8
+L = beam.L
+
+
+class sin_shifted(sp.Function):  # noqa: N801
+    """sin(u + pi/2), kept unevaluated so that SymPy does not turn it back into cos(u)."""
+
+
+class _Printer(C99CodePrinter):
+    def _print_Pow(self, expr):
+        base, ex = expr.as_base_exp()
+        b = self.parenthesize(base, 100)
+        if ex.is_Integer and 1 < ex <= 4:
+            return "(" + "*".join([b] * int(ex)) + ")"
+        if ex == -1:
+            return f"(1.0/{b})"
+        if ex.is_Integer and -4 <= ex < -1:
+            return "(1.0/(" + "*".join([b] * int(-ex)) + "))"
+        return super()._print_Pow(expr)
+
+    def _print_sin_shifted(self, expr):
+        return f"sin({self._print(expr.args[0])} + 1.5707963267948966)"
+
+
+def _unfuse(exprs: list) -> list:
+    """cos(u) -> sin_shifted(u) where sin(u) also occurs."""
+    sins = {s.args[0] for e in exprs for s in e.atoms(sp.sin)}
+    rep = {c_: sin_shifted(c_.args[0]) for e in exprs for c_ in e.atoms(sp.cos) if c_.args[0] in sins}
+    return [e.xreplace(rep) for e in exprs] if rep else exprs
+
+
+def _stage(pr: _Printer, targets: list[str], exprs: list, tag: str) -> list[str]:
+    exprs = _unfuse(list(exprs))
+    subs, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(f"{tag}_"), optimizations="basic")
+    lines = [f"        const double {s} = {pr.doprint(e)};" for s, e in subs]
+    lines += [f"        const double {t} = {pr.doprint(e)};" for t, e in zip(targets, reduced)]
+    return lines
+
+
+def _names(M) -> list[str]:
+    return [str(s) for s in M]
+
+
+def program() -> list[str]:
+    """The loop body: C statements from the inputs to the outputs (named as in the stages)."""
+    inv = inversion3d.invert()
+    pr = _Printer()
+    body = []
+    body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + _names(inversion3d.C_HAT)
+                   + [str(s) for s in inversion3d.S_UNIQUE] + ["twist_v"],
+                   list(inv.wrist_tangent) + list(inv.tip_tangent) + list(inv.chord_direction)
+                   + [inv.scatter[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+                   + [inv.twist], "s1")
+    body += _stage(pr, [str(inversion3d.LAM3)], [inv.eigenvalues[2]], "s2")
+    body += _stage(pr, _names(inversion3d.V3), list(inv.largest_eigenvector), "s3")
+    body += _stage(pr, ["lam1_v", "lam2_v"] + _names(inversion3d.B_SYM),
+                   [inv.eigenvalues[0], inv.eigenvalues[1], *inv.normal], "s4")
+    est = ["e_x", "e_y", "e_z", "n_x", "n_y", "n_z", "s0_v", "sL_v", "a_v", "c_v", "y_v",
+           "port_x", "port_y", "port_z"]
+    body += _stage(pr, est, list(inv.chord) + list(inv.deflection_direction)
+                   + [inv.wrist_slope, inv.tip_slope, inv.port_arc_length, inv.port_force_over_ei,
+                      inv.port_deflection, *inv.port], "s5")
+    e, n, b = (sp.Matrix(sp.symbols(f"{k}_x {k}_y {k}_z", real=True)) for k in ("e", "n", "B"))
+    b = sp.Matrix(inversion3d.B_SYM)
+    av, cv, yv = sp.symbols("a_v c_v y_v", real=True)
+    pw = inversion3d.P_W
+    delta = sp.Matrix(sp.symbols("port_x port_y port_z", real=True)) - pw
+    mats = []
+    for held in ("port", "tip"):
+        y_h, dy_h, dbt_h = jacobian3d.held_derivatives(held)
+        force = cv if held == "port" else cv * av / L
+        sub = {beam.a: av, jacobian3d.forward3d.force_symbol(held): force}
+        J, W_reg, W = jacobian3d.compact(e, n, b, delta, av, yv, dy_h.xreplace(sub),
+                                         dbt_h.xreplace(sub), L)
+        mats += [J, W, W_reg] if held == "port" else [J, W]
+    flat = [M[i, j] for M in mats for i in range(3) for j in range(3)]
+    body += _stage(pr, [f"o_{k}" for k in range(len(flat))], flat, "s6")
+    h = sp.Matrix(inversion3d.HINT)
+    off = h.cross(sp.Matrix(inversion3d.V3)).norm() / h.norm()
+    chat = sp.Matrix(inversion3d.C_HAT)
+    tail = [av, cv, *sp.symbols("port_x port_y port_z"), *b, *e, *n, sp.Symbol("lam1_v"),
+            sp.Symbol("lam2_v"), sp.Symbol("twist_v"), sp.Symbol("sL_v") - sp.Symbol("s0_v"), yv,
+            sp.Matrix(inversion3d.T_W).dot(chat), sp.Matrix(inversion3d.T_T).dot(chat), off]
+    body += _stage(pr, [f"o_{len(flat) + k}" for k in range(len(tail))], tail, "s7")
+    return body
+
+
+def _kernel(name: str, stored: list[int]) -> str:
+    """One loop storing the outputs ``stored`` (indices of the pipeline's layout); gcc drops
+    whatever they do not need."""
+    n_out = len(PIPELINE_OUT)
+    n_mat = n_out - len(ESTIMATE_OUT)
+    idx = {k: n_mat + i for i, k in enumerate(ESTIMATE_OUT)}
+    loads = ([f"        const double {s} = wrist[{k} * n + i];" for k, s in
+              enumerate(list(inversion3d.P_W) + list(inversion3d.Q_W))]
+             + [f"        const double {s} = tip[{k} * n + i];" for k, s in
+                enumerate(list(inversion3d.P_T) + list(inversion3d.Q_T))])
+    stores = [f"        out[{j} * n + i] = o_{k};" for j, k in enumerate(stored)]
+    stores += [f"        (void)o_{k};" for k in range(n_out) if k not in stored]
+    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
+    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in sorted(set(stored) | set(range(9))))
+    m = MARGIN
+
+    def o(key):
+        return f"o_{idx[key]}"
+
+    return f"""void {name}(long n, const double *restrict wrist, const double *restrict tip, double length,
+              const double *restrict sign_hint, double bending_tol, double *restrict out,
+              int *restrict codes) {{
+    const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
+    long i;
+#pragma omp simd
+    for (i = 0; i < n; ++i) {{
+{chr(10).join(loads)}
+        const double nw = qx_w * qx_w + qy_w * qy_w + qz_w * qz_w + qw_w * qw_w;
+        const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
+        const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
+                              + (z_t - z_w) * (z_t - z_w);
+{chr(10).join(program())}
+{chr(10).join(stores)}
+        {{
+            /* certainly the flexion path: every test passes with a margin, else recheck */
+            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
+                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
+                & (chord2 > 1e-12 * L * L)
+                & ({o("hint_off_shaft")} > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
+                & ({o("wrist_tangent_along_chord")} > {m!r}) & ({o("tip_tangent_along_chord")} > {m!r})
+                & ({o("plane_residual")} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}))
+                & (fabs({o("twist")}) < FLEXJAC_THREED_TWIST_MAX * (1.0 - {m!r}))
+                & (fabs({o("slope_difference")}) > bending_tol * (1.0 + {m!r}) + 1e-12)
+                & ({o("port_arc_length")} > {m!r} * L) & ({o("port_arc_length")} < L * (1.0 - {m!r}))
+                & {jmax}
+                & {fin};
+            codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
+        }}
+    }}
+}}
+"""
+
+
+def _source(stamp: str) -> str:
+    return f"""/* {stamp}
+ * The 3-D pipeline as a vectorizable loop (derive/threed/simd3d.py); see {STEM}.h.
+ */
+#include <math.h>
+#include "{STEM}.h"
+#include "flexjac_threed_decide.h"
+
+{_kernel(KERNEL, list(range(len(PIPELINE_OUT))))}
+{_kernel(KERNEL_J, list(range(9)))}"""
+
+
+def _header(stamp: str) -> str:
+    return f"""/* {stamp}
+ * The 3-D pipeline as a structure-of-rows loop that gcc vectorizes with libmvec
+ * (derive/threed/simd3d.py).  Build: -O3 -ffast-math -fopenmp, link -lmvec.
+ *
+ * Structure of arrays: wrist[k * n + i], tip[k * n + i] is coordinate k (x, y, z, qx, qy, qz,
+ * qw; unit quaternion scalar last) of row i; sign_hint: [3], not along any shaft (the caller
+ * rechecks rows where it is); {KERNEL}: out[k * n + i] is output k of row i, k < {len(PIPELINE_OUT)}
+ * (flexjac_threed_api.h's layout); {KERNEL_J}: the same for the J block only (k < 9).
+ * codes[i]: 0 for a row whose
+ * out is the flexion path's answer, FLEXJAC_THREED_BATCH_RECHECK for a row the caller must
+ * re-evaluate with flexjac_threed_flexion_jacobian (the checked path decides its code).
+ * No allocation, no state.
+ */
+#ifndef FLEXJAC_THREED_BATCH_H
+#define FLEXJAC_THREED_BATCH_H
+#define FLEXJAC_THREED_BATCH_RECHECK {RECHECK}
+#ifdef __cplusplus
+extern "C" {{
+#endif
+void {KERNEL}(long n, const double *wrist, const double *tip, double length,
+              const double *sign_hint, double bending_tol, double *out, int *codes);
+void {KERNEL_J}(long n, const double *wrist, const double *tip, double length,
+                const double *sign_hint, double bending_tol, double *out, int *codes);
+#ifdef __cplusplus
+}}
+#endif
+#endif
+"""
+
+
+def write(stamp: str | None = None) -> tuple[dict, dict]:
+    from derive.functions import STAMP
+
+    stamp = stamp or STAMP
+    c_text = _source(stamp)
+    entry = {"source": f"c/{STEM}.c", "header": f"c/{STEM}.h", "kernels": [KERNEL, KERNEL_J],
+             "recheck_code": RECHECK, "margin": MARGIN, "j_limit": J_LIMIT,
+             "flags": "-O3 -ffast-math -fopenmp (+ per-CPU -march), -lmvec",
+             "thresholds_from": "flexjac_threed_decide.h (derive/threed/decisions3d.py)",
+             "decisions": sorted(D.CODES)}
+    return {f"c/{STEM}.c": c_text, f"c/{STEM}.h": _header(stamp)}, entry

@@ -1,0 +1,363 @@
+/* flexjac._threed: the CPython binding of the 3-D artifact (generated/threed/c).
+ *
+ * One translation unit with CasADi's C of the 3-D functions and the generated C API
+ * (flexjac_threed_api.c: the checked pipeline with the decisions of
+ * flexjac_threed_decide.h); the SIMD loop (flexjac_threed_batch.c) is compiled apart, once per
+ * CPU level (setup.py), with suffixed symbols, and picked when the module loads.
+ * No mutable global state besides the kernel pointers set once at import; batch calls release
+ * the GIL.  No decision is made here: codes come from the generated C.
+ *
+ *   jacobian(wrist, tip, length, bending_tol, block) -> (3, 3) ndarray, or the int path code /
+ *       refusal when the block is not usable, or None for input this fast path does not take
+ *       (anything but two 7-vectors: float64 1-D arrays, lists or tuples of floats).
+ *   pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width) -> (out, codes):
+ *       wrist, tip float64 C-contiguous (N, 7); port_hint None or (N or 1, 3); sign_hint None
+ *       or (3,); out (N, width) = the first `width` outputs of the pipeline's layout (9: J
+ *       only), codes int32 (N,).
+ *   evaluate(index, inputs, out): out[i] = function index of the table on row i of inputs
+ *       (float64 C-contiguous (N or 1, width) each), for the forward model and the lever.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "flexjac_threed.h"
+#include "flexjac_threed.c"
+#include "flexjac_threed_api.c"
+#include "flexjac_threed_batch.h"
+
+#define STR_(a) #a
+#define STR(a) STR_(a)
+#ifndef FLEXJAC_THREED_SOURCE_HASH
+#define FLEXJAC_THREED_SOURCE_HASH ""
+#endif
+#ifndef FLEXJAC_THREED_API_HASH
+#define FLEXJAC_THREED_API_HASH ""
+#endif
+#ifndef FLEXJAC_THREED_BATCH_HASH
+#define FLEXJAC_THREED_BATCH_HASH ""
+#endif
+
+typedef void kernel_fn(long, const double *, const double *, double, const double *, double,
+                       double *, int *);
+#ifdef FLEXJAC_THREED_VARIANTS
+#define X(v) extern kernel_fn flexjac_threed_batch__##v, flexjac_threed_batch_j__##v;
+FLEXJAC_THREED_VARIANTS
+#undef X
+#endif
+/* Set once at module initialization, read-only afterwards (NULL: no SIMD loop built). */
+static kernel_fn *KERNEL_FULL, *KERNEL_J;
+static const char *VARIANT = "none";
+
+static int cpu_supports(const char *v) {
+    if (!strcmp(v, "baseline")) return 1;
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+    __builtin_cpu_init();
+    if (!strcmp(v, "avx2")) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (!strcmp(v, "avx512"))
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#endif
+    return 0;
+}
+
+static void choose_variant(void) {
+    const char *want = getenv("FLEXJAC_SIMD");
+    if (want && !*want) want = NULL;
+#ifdef FLEXJAC_THREED_VARIANTS
+#define X(v)                                                  \
+    if (cpu_supports(#v) && (!want || !strcmp(want, #v))) {   \
+        KERNEL_FULL = flexjac_threed_batch__##v;              \
+        KERNEL_J = flexjac_threed_batch_j__##v;               \
+        VARIANT = #v;                                         \
+    }
+    FLEXJAC_THREED_VARIANTS
+#undef X
+#endif
+    (void)want;
+}
+
+/* A 7-vector argument of the fast path: 1 with v filled, 0 when the fast path does not take it
+ * (no exception set). */
+static int pose7(PyObject *o, double v[7]) {
+    if (PyArray_Check(o)) {
+        PyArrayObject *a = (PyArrayObject *)o;
+        if (PyArray_NDIM(a) != 1 || PyArray_DIMS(a)[0] != 7 || PyArray_TYPE(a) != NPY_DOUBLE ||
+            !PyArray_ISCARRAY_RO(a) || !PyArray_ISNOTSWAPPED(a))
+            return 0;
+        memcpy(v, PyArray_DATA(a), 7 * sizeof(double));
+        return 1;
+    }
+    if ((PyList_Check(o) || PyTuple_Check(o)) && PySequence_Fast_GET_SIZE(o) == 7) {
+        PyObject **items = PySequence_Fast_ITEMS(o);
+        for (int k = 0; k < 7; ++k) {
+            if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return 0;
+            v[k] = PyFloat_AsDouble(items[k]);
+            if (v[k] == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                return 0;
+            }
+        }
+        return 1;
+    }
+    return 0;
+}
+
+static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], length, tol;
+    long block;
+    (void)self;
+    if (nargs != 5) {
+        PyErr_SetString(PyExc_TypeError, "jacobian(wrist, tip, length, bending_tol, block)");
+        return NULL;
+    }
+    if (!pose7(args[0], w) || !pose7(args[1], t) || !PyFloat_Check(args[2]) && !PyLong_Check(args[2]))
+        Py_RETURN_NONE;
+    length = PyFloat_AsDouble(args[2]);
+    tol = PyFloat_AsDouble(args[3]);
+    block = PyLong_AsLong(args[4]);
+    if (PyErr_Occurred()) {
+        PyErr_Clear();
+        Py_RETURN_NONE;
+    }
+    if (block < 0 || block > FLEXJAC_THREED_OUT_ESTIMATE - 9) {
+        PyErr_SetString(PyExc_ValueError, "jacobian: block offset out of range");
+        return NULL;
+    }
+    int code = flexjac_threed_flexion_jacobian(w, t, length, NULL, NULL, tol, out);
+    if (code < 0 || !flexjac_threed_path_valid(code)) return PyLong_FromLong(code);
+    npy_intp dims[2] = {3, 3};
+    PyObject *J = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+    if (!J) return NULL;
+    memcpy(PyArray_DATA((PyArrayObject *)J), out + block, 9 * sizeof(double));
+    return J;
+}
+
+static int is_f64_2d(PyObject *o, npy_intp width) {
+    return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
+           PyArray_ISCARRAY_RO((PyArrayObject *)o) && PyArray_ISNOTSWAPPED((PyArrayObject *)o) &&
+           PyArray_NDIM((PyArrayObject *)o) == 2 && PyArray_DIMS((PyArrayObject *)o)[1] == width;
+}
+
+#define CHUNK 256
+
+/* Rows [0, n) through the SIMD loop in chunks (transposed to structure of arrays and back);
+ * rows it flags (and every row when there is no loop, or length / bending_tol are refused) go
+ * through the checked scalar entry point, with the port_hint. */
+static int run_batch(long n, const double *w, const double *t, double length, const double *ph,
+                     long ph_stride, const double *sh, double tol, long width, double *out,
+                     int *codes) {
+    static const double up[3] = {0.0, 0.0, 1.0};
+    kernel_fn *kernel = width <= 9 ? KERNEL_J : KERNEL_FULL;
+    long kw = width <= 9 ? 9 : FLEXJAC_THREED_N_OUT;
+    double row[FLEXJAC_THREED_N_OUT];
+    if (!kernel || !(length > 0.0) || !(tol >= 0.0) || !isfinite(length) || !isfinite(tol)) {
+        for (long i = 0; i < n; ++i) {
+            codes[i] = flexjac_threed_flexion_jacobian(w + 7 * i, t + 7 * i, length,
+                                                       ph ? ph + ph_stride * i : NULL, sh, tol, row);
+            memcpy(out + width * i, row, width * sizeof(double));
+        }
+        return 0;
+    }
+    double *buf = malloc(sizeof(double) * (size_t)CHUNK * (14 + kw));
+    int *kc = malloc(sizeof(int) * CHUNK);
+    if (!buf || !kc) {
+        free(buf);
+        free(kc);
+        return -1;
+    }
+    double *sw = buf, *st = buf + 7 * CHUNK, *so = buf + 14 * CHUNK;
+    for (long i0 = 0; i0 < n; i0 += CHUNK) {
+        long m = n - i0 < CHUNK ? n - i0 : CHUNK;
+        for (long r = 0; r < m; ++r)
+            for (int k = 0; k < 7; ++k) {
+                sw[k * m + r] = w[7 * (i0 + r) + k];
+                st[k * m + r] = t[7 * (i0 + r) + k];
+            }
+        kernel(m, sw, st, length, sh ? sh : up, tol, so, kc);
+        for (long r = 0; r < m; ++r) {
+            long i = i0 + r;
+            if (kc[r] == 0) {
+                double *o = out + width * i;
+                for (long k = 0; k < width; ++k) o[k] = so[k * m + r];
+                codes[i] = 0;
+            } else {
+                codes[i] = flexjac_threed_flexion_jacobian(w + 7 * i, t + 7 * i, length,
+                                                           ph ? ph + ph_stride * i : NULL, sh, tol, row);
+                memcpy(out + width * i, row, width * sizeof(double));
+            }
+        }
+    }
+    free(buf);
+    free(kc);
+    return 0;
+}
+
+static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError,
+                        "pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width)");
+        return NULL;
+    }
+    if (!is_f64_2d(args[0], 7) || !is_f64_2d(args[1], 7) ||
+        PyArray_DIMS((PyArrayObject *)args[0])[0] != PyArray_DIMS((PyArrayObject *)args[1])[0]) {
+        PyErr_SetString(PyExc_TypeError, "pipeline: wrist and tip must be float64 C-contiguous (N, 7)");
+        return NULL;
+    }
+    npy_intp n = PyArray_DIMS((PyArrayObject *)args[0])[0];
+    const double *ph = NULL, *sh = NULL;
+    long ph_stride = 0;
+    if (args[3] != Py_None) {
+        if (!is_f64_2d(args[3], 3) || (PyArray_DIMS((PyArrayObject *)args[3])[0] != n &&
+                                       PyArray_DIMS((PyArrayObject *)args[3])[0] != 1)) {
+            PyErr_SetString(PyExc_TypeError, "pipeline: port_hint must be float64 (N or 1, 3)");
+            return NULL;
+        }
+        ph = PyArray_DATA((PyArrayObject *)args[3]);
+        ph_stride = PyArray_DIMS((PyArrayObject *)args[3])[0] == 1 ? 0 : 3;
+    }
+    if (args[4] != Py_None) {
+        if (!PyArray_Check(args[4]) || PyArray_TYPE((PyArrayObject *)args[4]) != NPY_DOUBLE ||
+            PyArray_SIZE((PyArrayObject *)args[4]) != 3 || !PyArray_ISCARRAY_RO((PyArrayObject *)args[4])) {
+            PyErr_SetString(PyExc_TypeError, "pipeline: sign_hint must be float64 (3,)");
+            return NULL;
+        }
+        sh = PyArray_DATA((PyArrayObject *)args[4]);
+    }
+    double length = PyFloat_AsDouble(args[2]), tol = PyFloat_AsDouble(args[5]);
+    long width = PyLong_AsLong(args[6]);
+    if (PyErr_Occurred()) return NULL;
+    if (width < 1 || width > FLEXJAC_THREED_N_OUT) {
+        PyErr_SetString(PyExc_ValueError, "pipeline: width out of range");
+        return NULL;
+    }
+    npy_intp dims[2] = {n, width};
+    PyObject *out = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+    PyObject *codes = PyArray_SimpleNew(1, dims, NPY_INT32);
+    if (!out || !codes) {
+        Py_XDECREF(out);
+        Py_XDECREF(codes);
+        return NULL;
+    }
+    const double *w = PyArray_DATA((PyArrayObject *)args[0]), *t = PyArray_DATA((PyArrayObject *)args[1]);
+    double *o = PyArray_DATA((PyArrayObject *)out);
+    int *c = PyArray_DATA((PyArrayObject *)codes), rc;
+    Py_BEGIN_ALLOW_THREADS
+    rc = run_batch((long)n, w, t, length, ph, ph_stride, sh, tol, width, o, c);
+    Py_END_ALLOW_THREADS
+    if (rc) {
+        Py_DECREF(out);
+        Py_DECREF(codes);
+        return PyErr_NoMemory();
+    }
+    return Py_BuildValue("(NN)", out, codes);
+}
+
+typedef int (*casadi_fn)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
+typedef struct {
+    const char *name;
+    casadi_fn fn;
+    casadi_int (*n_in)(void);
+    const casadi_int *(*sparsity_in)(casadi_int);
+    const casadi_int *(*sparsity_out)(casadi_int);
+} entry_t;
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+#define ENTRY(f) {#f, f, CAT(f, _n_in), CAT(f, _sparsity_in), CAT(f, _sparsity_out)},
+static const entry_t TABLE[] = {flexjac_threed_FUNCTION_LIST(ENTRY)};
+#define N_TABLE ((long)(sizeof(TABLE) / sizeof(TABLE[0])))
+#define MAX_IN 8
+
+static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "evaluate(index, inputs, out)");
+        return NULL;
+    }
+    long idx = PyLong_AsLong(args[0]);
+    if (PyErr_Occurred()) return NULL;
+    if (idx < 0 || idx >= N_TABLE) {
+        PyErr_SetString(PyExc_IndexError, "evaluate: no such function");
+        return NULL;
+    }
+    const entry_t *e = &TABLE[idx];
+    Py_ssize_t n_in = (Py_ssize_t)e->n_in();
+    casadi_int n_out = e->sparsity_out(0)[0];
+    if (!PyTuple_Check(args[1]) || PyTuple_GET_SIZE(args[1]) != n_in || n_in > MAX_IN ||
+        !is_f64_2d(args[2], n_out)) {
+        PyErr_Format(PyExc_TypeError, "%s: expected a tuple of %zd arrays and a float64 (N, %lld) output",
+                     e->name, n_in, (long long)n_out);
+        return NULL;
+    }
+    npy_intp n = PyArray_DIMS((PyArrayObject *)args[2])[0];
+    const double *base[MAX_IN];
+    npy_intp stride[MAX_IN];
+    for (Py_ssize_t k = 0; k < n_in; ++k) {
+        PyObject *o = PyTuple_GET_ITEM(args[1], k);
+        casadi_int width = e->sparsity_in(k)[0];
+        if (!is_f64_2d(o, width) ||
+            (PyArray_DIMS((PyArrayObject *)o)[0] != n && PyArray_DIMS((PyArrayObject *)o)[0] != 1)) {
+            PyErr_Format(PyExc_ValueError, "%s: input %zd must be float64 (N or 1, %lld)", e->name, k,
+                         (long long)width);
+            return NULL;
+        }
+        base[k] = PyArray_DATA((PyArrayObject *)o);
+        stride[k] = PyArray_DIMS((PyArrayObject *)o)[0] == 1 ? 0 : width;
+    }
+    double *out = PyArray_DATA((PyArrayObject *)args[2]);
+    Py_BEGIN_ALLOW_THREADS
+    const casadi_real *arg[MAX_IN];
+    casadi_real *res[1];
+    for (npy_intp i = 0; i < n; ++i) {
+        for (Py_ssize_t k = 0; k < n_in; ++k) arg[k] = base[k] + i * stride[k];
+        res[0] = out + i * n_out;
+        e->fn(arg, res, 0, 0, 0);
+    }
+    Py_END_ALLOW_THREADS
+    Py_RETURN_NONE;
+}
+
+static PyObject *py_functions(PyObject *self, PyObject *unused) {
+    (void)self, (void)unused;
+    PyObject *list = PyList_New(N_TABLE);
+    for (long i = 0; i < N_TABLE; ++i)
+        PyList_SET_ITEM(list, i, PyUnicode_FromString(TABLE[i].name));
+    return list;
+}
+
+static PyObject *py_reason(PyObject *self, PyObject *arg) {
+    (void)self;
+    long code = PyLong_AsLong(arg);
+    if (PyErr_Occurred()) return NULL;
+    return PyUnicode_FromString(flexjac_threed_status_reason((int)code));
+}
+
+static PyMethodDef METHODS[] = {
+    {"jacobian", (PyCFunction)(void (*)(void))py_jacobian, METH_FASTCALL, "one configuration, fast"},
+    {"pipeline", (PyCFunction)(void (*)(void))py_pipeline, METH_FASTCALL, "N configurations"},
+    {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "a generated function on rows"},
+    {"functions", py_functions, METH_NOARGS, "the function table's names (symbols)"},
+    {"reason", py_reason, METH_O, "the sentence of a path code or refusal (generated C)"},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_threed", NULL, -1, METHODS};
+
+PyMODINIT_FUNC PyInit__threed(void) {
+    import_array();
+    choose_variant();
+    PyObject *m = PyModule_Create(&MODULE);
+    if (!m) return NULL;
+    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_THREED_SOURCE_HASH);
+    PyModule_AddStringConstant(m, "api_hash", FLEXJAC_THREED_API_HASH);
+    PyModule_AddStringConstant(m, "batch_hash", FLEXJAC_THREED_BATCH_HASH);
+    PyModule_AddStringConstant(m, "variant", VARIANT);
+    PyModule_AddIntConstant(m, "n_out", FLEXJAC_THREED_N_OUT);
+    PyModule_AddIntConstant(m, "n_estimate", FLEXJAC_THREED_N_ESTIMATE);
+    return m;
+}

@@ -1,0 +1,436 @@
+"""The 3-D model at run time: bending in any plane, 6-DoF poses, J and the orientation Jacobian.
+
+A thin runtime over the generated artifact ``generated/threed`` (derived in derive/threed,
+docs/model-3d.md), through its compiled binding ``flexjac._threed``: one checked C entry point
+per configuration, a SIMD loop for batches.  The path codes, refusals and thresholds are the
+generated ``decide.py``'s (derive/threed/decisions3d.py): :data:`PATHS`.
+
+Conventions (every function).  World frame, SI units.  A pose is (x, y, z, qx, qy, qz, qw):
+position m and a unit quaternion **scalar last** (scipy ``as_quat``, ROS) rotating the sensor
+frame into the world, the sensor's +z along the shaft tangent from the wrist toward the tip
+(shared/spec/dataset.md, "3-D sessions"); shape (7,) or (N, 7).  Jacobians: J[i, j] =
+d p_tip[i] / d p_wrist[j] (3, 3) or (N, 3, 3), the port fixed; W[i, j] = the tip frame's angular
+velocity (world, rad/m) per unit wrist velocity along world axis j.
+"""
+
+from __future__ import annotations
+
+import functools
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from flexjac import _artifact
+from flexjac import _threed as _c
+from flexjac import _validate as V
+from flexjac._constants import BENDING_TOL
+from flexjac._errors import FlexionError, StaleBuildError
+from flexjac._threed_results import Estimate3D, FlexionInfo3D, ForwardResult3D
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+__all__ = ["Estimate3D", "FlexionInfo3D", "ForwardResult3D", "PATHS", "estimate_3d",
+           "flexion_jacobian_3d", "forward_3d", "lever_jacobian_3d", "orientation_jacobian",
+           "path_reason"]
+
+_J, _W, _W_REG, _J_TIP, _W_TIP, _EST = 0, 9, 18, 27, 36, 45
+_N_OUT = 67
+_EST_NAMES = ("port_arc_length", "port_force_over_ei", "port_x", "port_y", "port_z",
+              "plane_normal_x", "plane_normal_y", "plane_normal_z", "chord_direction_x",
+              "chord_direction_y", "chord_direction_z", "in_plane_normal_x", "in_plane_normal_y",
+              "in_plane_normal_z", "plane_residual", "plane_definition", "twist", "slope_difference",
+              "port_deflection", "wrist_tangent_along_chord", "tip_tangent_along_chord",
+              "hint_off_shaft")
+_FAST = _c.jacobian
+
+
+@functools.lru_cache(maxsize=1)
+def _artifact3d():
+    """The shipped artifact, every file checked; the binding must be built from it."""
+    art = _artifact.load(_artifact.shipped("threed"))
+    files = art.manifest["files"]
+    for rel, built in (("c/flexjac_threed.c", _c.source_hash), ("c/flexjac_threed_api.c", _c.api_hash),
+                       ("c/flexjac_threed_batch.c", _c.batch_hash)):
+        if files.get(rel) != built:
+            raise StaleBuildError(f"flexjac._threed was built from another {rel} than "
+                                  f"{art.folder / rel}: run `make install`")
+    blocks = [name for name, _ in art.manifest["c_api"]["blocks"]]
+    if blocks != ["J", "W", "W_reg", "J_tip_held", "W_tip_held", "estimate"] or \
+            list(art.manifest["c_api"]["estimate"]) != list(_EST_NAMES):
+        raise StaleBuildError(f"{art.folder}: the pipeline's output layout changed: update flexjac.threed")
+    return art
+
+
+_artifact3d()  # at import: a stale build is an error here, not a wrong number later
+
+
+def _decide():
+    return _artifact3d().decide
+
+
+#: (code, constant, name, valid, reason): the generated path table (derive/threed/decisions3d.py).
+PATHS = _decide().PATHS
+
+
+def path_reason(code: int) -> str:
+    """The sentence of a path code or refusal (the generated C's)."""
+    return _c.reason(int(code))
+
+
+# --- input checks and errors -------------------------------------------------------------------
+def _poses(wrist_pose, tip_pose, where: str):
+    wrist, bw = V.rows(wrist_pose, "wrist_pose", 7)
+    tip, bt = V.rows(tip_pose, "tip_pose", 7)
+    if bw and bt and len(wrist) != len(tip):
+        raise ValueError(f"{where}: wrist_pose has {len(wrist)} rows but tip_pose has {len(tip)}")
+    n = max(len(wrist), len(tip))
+    if len(wrist) != n:
+        wrist = np.ascontiguousarray(np.broadcast_to(wrist, (n, 7)))
+    if len(tip) != n:
+        tip = np.ascontiguousarray(np.broadcast_to(tip, (n, 7)))
+    return wrist, tip, bw or bt
+
+
+def _hint(hint, name: str, n: int, width: int = 3):
+    if hint is None:
+        return None
+    arr, batched = V.rows(hint, name, width)
+    if batched and len(arr) not in (1, n):
+        raise ValueError(f"{name} has {len(arr)} rows but the poses have {n}")
+    return arr
+
+
+def _sign_hint(sign_hint):
+    if sign_hint is None:
+        return None
+    arr = V.as_array(sign_hint, "sign_hint")
+    if arr.shape != (3,) or not np.isfinite(arr).all():
+        raise ValueError(f"sign_hint: expected 3 finite numbers (a world direction), got {arr!r}")
+    return np.ascontiguousarray(arr)
+
+
+def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched: bool) -> ValueError:
+    """A ValueError for a refused configuration, naming the argument, the row and the columns."""
+    d = _decide()
+    argument = next((r[2] for r in d.REFUSALS if r[0] == code), "")
+    row = int(rows[0])
+    at = f" row {row}," if batched else ""
+    if argument in ("wrist_pose", "tip_pose") and code != -5:
+        q = (wrist if argument == "wrist_pose" else tip)[row, 3:]
+        return ValueError(f"{where}: {argument}{at} columns 3-6 (qx, qy, qz, qw): the quaternion's "
+                          f"norm {float(np.linalg.norm(q))!r} is not 1 within {d.QUATERNION_NORM_TOL!r} "
+                          "(unit quaternions, scalar last, are the dataset contract)")
+    if argument:
+        return ValueError(f"{where}: {argument}{at}: {path_reason(code)}")
+    return ValueError(f"{where}:{at} {path_reason(code)}")
+
+
+def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width, where):
+    wrist, tip, batched = _poses(wrist_pose, tip_pose, where)
+    length = V.positive_scalar(length, "length")
+    tol = V.nonnegative_scalar(bending_tol, "bending_tol")
+    ph = _hint(port_hint, "port_hint", len(wrist))
+    sh = _sign_hint(sign_hint)
+    out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width)
+    refused = codes < 0
+    if refused.any():
+        rows = np.flatnonzero(refused)
+        raise _refusal_error(int(codes[rows[0]]), where, wrist, tip, rows, batched)
+    return out, codes, batched
+
+
+def _estimate(out: np.ndarray, codes: np.ndarray, batched: bool) -> Estimate3D:
+    e = out[:, _EST:]
+    pick = (lambda x: x) if batched else (lambda x: x[0])
+    vec = lambda k: pick(e[:, k:k + 3].copy())  # noqa: E731
+    col = lambda k: pick(e[:, k].copy())  # noqa: E731
+    return Estimate3D(port_arc_length=col(0), port_force_over_ei=col(1), port_position=vec(2),
+                      plane_normal=vec(5), chord_direction=vec(8), in_plane_normal=vec(11),
+                      plane_residual=col(14), plane_definition=col(15), twist=col(16),
+                      slope_difference=col(17), port_deflection=col(18),
+                      path_code=pick(codes.astype(int)), valid=pick(codes == 0))
+
+
+def _matrices(out, offset, batched):
+    M = out[:, offset:offset + 9].reshape(-1, 3, 3)
+    return M if batched else M[0]
+
+
+def _raise_invalid(codes, batched, where):
+    d = _decide()
+    bad = np.flatnonzero(~d.path_valid(codes).astype(bool))
+    if bad.size:
+        k = int(bad[0])
+        at = f"configuration {k}" if batched else "the configuration"
+        more = f" (and {bad.size - 1} more)" if bad.size > 1 else ""
+        raise FlexionError(f"{where}: {at}{more}: {path_reason(int(codes[k]))}")
+
+
+# --- the public API ----------------------------------------------------------------------------
+def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                        port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
+                        return_info: bool = False, bending_tol: float = BENDING_TOL,
+                        held: str = "port") -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
+    """J = d p_tip / d p_wrist (3x3, world frame) from 6-DoF wrist and tip poses, port fixed.
+
+    The pipeline of docs/model-3d.md: the bending plane by least squares over the chord and both
+    tangents, eqs. (8)-(14) in it, then the closed-form J (section 4), as generated C.
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose : array_like, shape (7,) or (N, 7)
+        (x, y, z, qx, qy, qz, qw): position m, unit quaternion scalar last, sensor -> world,
+        sensor +z along the shaft tangent toward the tip.  One of them may be a single pose.
+    length : float
+        Shaft length L, m (> 0).
+    port_hint : array_like, shape (3,) or (N, 3), optional
+        The port, m, world: where the poses cannot locate it (straight shaft, port estimate
+        outside (0, L), J not finite) J is the 3-D lever about it (eq. 17 in 3-D; path codes 1-3).
+    sign_hint : array_like, shape (3,), optional
+        World direction choosing the sign of the plane normal (default +z, +x where +z is along
+        the shaft).  J does not depend on it; refused (ValueError) along the shaft.
+    return_info : bool, default False
+        Also return a :class:`FlexionInfo3D`; rows without a Jacobian are NaN and flagged there.
+    bending_tol : float, default BENDING_TOL
+        |slope difference| at or below which the shaft counts as straight.
+    held : {"port", "tip"}, default "port"
+        What is held during the wrist motion: F_p/EI (the paper's reading) or F_t/EI.
+
+    Returns
+    -------
+    J : ndarray, shape (3, 3) or (N, 3, 3)
+        J[i, j] = d p_tip[i] / d p_wrist[j], world axes (x, y, z), port and load direction fixed.
+    info : FlexionInfo3D
+        Only with ``return_info=True``.
+
+    Raises
+    ------
+    FlexionError
+        A configuration with no Jacobian (path codes 4-11), without return_info.
+    ValueError
+        Malformed input: shapes, non-finite numbers, a quaternion whose norm is not 1 within
+        1e-6 (the message names the argument, row and columns), wrist and tip coinciding,
+        length <= 0, bending_tol < 0, a sign_hint along the shaft.
+    """
+    if port_hint is None and sign_hint is None and not return_info and held == "port":
+        J = _FAST(wrist_pose, tip_pose, length, bending_tol, 0)
+        if J.__class__ is np.ndarray:
+            return J
+    offset = {"port": _J, "tip": _J_TIP}.get(held)
+    if offset is None:
+        raise ValueError(f"held must be 'port' or 'tip', not {held!r}")
+    where = "flexion_jacobian_3d"
+    width = _N_OUT if return_info else offset + 9
+    out, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
+                               width, where)
+    J = _matrices(out, offset, batched)
+    if not return_info:
+        _raise_invalid(codes, batched, where)
+        return J
+    d = _decide()
+    info = FlexionInfo3D(codes.astype(int) if batched else int(codes[0]),
+                         d.path_valid(codes).astype(bool) if batched else bool(d.path_valid(codes[0])),
+                         _estimate(out, codes, batched))
+    return J, info
+
+
+def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                         reading: str = "exact", port_hint: ArrayLike | None = None,
+                         sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
+                         held: str = "port") -> np.ndarray:
+    """W: the tip frame's angular velocity per unit wrist velocity (3x3, world), port fixed.
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol
+        As in :func:`flexion_jacobian_3d`.
+    reading : {"exact", "registration"}, default "exact"
+        "exact": the forward model differentiated (a follows eq. 18, the tip slope changes);
+        "registration": the paper's Discussion, only the registration of the fixed shape turns
+        (W_reg, exact for out-of-plane motion and in-plane motion normal to the wrist-port line).
+    held : {"port", "tip"}, default "port"
+        F_p/EI or F_t/EI held ("registration" exists for "port" only).
+
+    Returns
+    -------
+    W : ndarray, shape (3, 3) or (N, 3, 3)
+        W[i, j] = omega_tip[i] (rad/s, world) per unit wrist velocity (m/s) along world axis j;
+        dR_tip/dt = [omega_tip]x R_tip.  On the lever paths, -[u]x / d (u the unit wrist-to-port
+        direction, d the distance).
+
+    Raises
+    ------
+    FlexionError, ValueError
+        As :func:`flexion_jacobian_3d`.
+    """
+    offsets = {("exact", "port"): _W, ("registration", "port"): _W_REG, ("exact", "tip"): _W_TIP}
+    offset = offsets.get((reading, held))
+    if offset is None:
+        raise ValueError(f"reading must be 'exact' or 'registration' (held='port' only), held 'port' or "
+                         f"'tip'; got reading={reading!r}, held={held!r}")
+    if port_hint is None and sign_hint is None:
+        W = _FAST(wrist_pose, tip_pose, length, bending_tol, offset)
+        if W.__class__ is np.ndarray:
+            return W
+    where = "orientation_jacobian"
+    out, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
+                               offset + 9, where)
+    _raise_invalid(codes, batched, where)
+    return _matrices(out, offset, batched)
+
+
+def estimate_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL) -> Estimate3D:
+    """The bending plane, a, F_p/EI and the port from 6-DoF poses (docs/model-3d.md, section 3).
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose, length, sign_hint, bending_tol
+        As in :func:`flexion_jacobian_3d`.
+
+    Returns
+    -------
+    Estimate3D
+        Arrays with the poses' leading axis; ``path_code`` and ``valid`` say where the flexion
+        model applies (the estimate of a straight shaft has no port: NaN or meaningless a).
+
+    Raises
+    ------
+    ValueError
+        As :func:`flexion_jacobian_3d`.
+    """
+    out, codes, batched = _run(wrist_pose, tip_pose, length, None, sign_hint, bending_tol, _N_OUT,
+                               "estimate_3d")
+    return _estimate(out, codes, batched)
+
+
+_FUNCS = {name: k for k, name in enumerate(_c.functions())}
+
+
+def _evaluate(symbol: str, inputs: list[np.ndarray], n: int, n_out: int) -> np.ndarray:
+    out = np.empty((n, n_out))
+    _c.evaluate(_FUNCS[symbol], tuple(inputs), out)
+    return out
+
+
+def forward_3d(wrist_position: ArrayLike, port_position: ArrayLike, load_direction: ArrayLike,
+               port_force_over_ei: ArrayLike, length: float, *, wrist_roll: ArrayLike = 0.0,
+               held: str = "port") -> ForwardResult3D:
+    """The 3-D forward model, port fixed: the wrist and tip poses of the bent shaft.
+
+    Parameters
+    ----------
+    wrist_position, port_position : array_like, shape (3,) or (N, 3)
+        m, world; 0 < |port - wrist| < length.
+    load_direction : array_like, shape (3,) or (N, 3)
+        Any vector not along the wrist-port line: the tip load's direction (its part normal to
+        the chord acts); the bending plane contains it and the wrist-port line.
+    port_force_over_ei : float or array_like, shape (N,)
+        1/m^2: F_p/EI with held="port" (> 0 deflects the tip along +load_direction); with
+        held="tip" the value is read as F_t/EI (F_t L = F_p a).
+    length : float
+        Shaft length L, m.
+    wrist_roll : float or array_like, shape (N,), default 0
+        rad, the wrist sensor's roll about the shaft (the mechanics leave it free); the tip frame
+        is the wrist frame parallel-transported (torsion-free shaft).
+    held : {"port", "tip"}
+        Which force the fourth argument is.
+
+    Returns
+    -------
+    ForwardResult3D
+        wrist_pose, tip_pose (7,) or (N, 7); port_arc_length; port_position; both forces.
+
+    Raises
+    ------
+    ValueError
+        Malformed input, the port not strictly between wrist and L, a load along the
+        wrist-port line (the plane is undefined).
+    FlexionError
+        Eq. (18) has no root (the force is too large for the small-deflection model).
+    """
+    if held not in ("port", "tip"):
+        raise ValueError(f"held must be 'port' or 'tip', not {held!r}")
+    pw, bw = V.rows(wrist_position, "wrist_position", 3)
+    pp, bp = V.rows(port_position, "port_position", 3)
+    m, bm = V.rows(load_direction, "load_direction", 3)
+    n = max(len(pw), len(pp), len(m))
+    for arr, name in ((pw, "wrist_position"), (pp, "port_position"), (m, "load_direction")):
+        if len(arr) not in (1, n):
+            raise ValueError(f"{name} has {len(arr)} rows, others {n}")
+    length = V.positive_scalar(length, "length")
+    force = V.per_row(port_force_over_ei, "port_force_over_ei", n)
+    roll = V.per_row(wrist_roll, "wrist_roll", n)
+    delta = pp - pw
+    d = np.linalg.norm(delta, axis=1)
+    cross = np.linalg.norm(np.cross(delta, m), axis=1)
+    bad = np.flatnonzero(~((d > 0) & (d < length)))
+    if bad.size:
+        raise ValueError(f"forward_3d: row {bad[0]}: |port_position - wrist_position| = "
+                         f"{d[bad[0]]!r} m is not in (0, length = {length!r})")
+    bad = np.flatnonzero(~(cross > 1e-9 * d * np.linalg.norm(m, axis=1)))
+    if bad.size:
+        raise ValueError(f"forward_3d: row {bad[0]}: load_direction is zero or along the wrist-port "
+                         "line: the bending plane is undefined")
+    symbol = "flexjac_threed_forward_port_force" if held == "port" else "flexjac_threed_forward_tip_force"
+    out = _evaluate(symbol, [pw, pp, m, force, np.array([[length]]), roll], n, 13)
+    bad = np.flatnonzero(~(np.isfinite(out).all(axis=1) & (np.abs(out[:, 12]) < 1e-9)))
+    if bad.size:
+        raise FlexionError(f"forward_3d: row {bad[0]}: eq. (18) did not converge (force too large "
+                           "for the small-deflection model)")
+    batched = bw or bp or bm or np.ndim(port_force_over_ei) > 0 or np.ndim(wrist_roll) > 0
+    arc = out[:, 11]
+    f = force[:, 0]
+    fp, ft = (f, f * arc / length) if held == "port" else (f * length / arc, f)
+    pwb = np.broadcast_to(pw, (n, 3))
+    wrist_pose = np.concatenate([pwb, out[:, 7:11]], axis=1)
+    tip_pose = out[:, 0:7].copy()
+    pick = (lambda x: x) if batched else (lambda x: x[0])
+    return ForwardResult3D(pick(wrist_pose), pick(tip_pose), pick(arc.copy()),
+                           pick(np.broadcast_to(pp, (n, 3)).copy()), pick(np.asarray(fp)),
+                           pick(np.asarray(ft)))
+
+
+def lever_jacobian_3d(wrist_position: ArrayLike, port_position: ArrayLike, length: float, *,
+                      orientation: bool = False) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """The 3-D lever about the port (eq. 17 in 3-D): a rigid straight shaft through the port.
+
+    Parameters
+    ----------
+    wrist_position, port_position : array_like, shape (3,) or (N, 3)
+        m, world; distinct.
+    length : float
+        Shaft length L, m.
+    orientation : bool, default False
+        Also return W.
+
+    Returns
+    -------
+    J : ndarray, shape (3, 3) or (N, 3, 3)
+        I - (L/d)(I - u u^T), u the unit wrist-to-port direction, d the distance.
+    W : ndarray, shape (3, 3) or (N, 3, 3)
+        -[u]x / d (rad/m): the shaft's angular velocity per unit wrist velocity; with
+        ``orientation=True`` only.
+
+    Raises
+    ------
+    ValueError
+        Malformed input, the port at the wrist.
+    """
+    pw, bw = V.rows(wrist_position, "wrist_position", 3)
+    pp, bp = V.rows(port_position, "port_position", 3)
+    n = max(len(pw), len(pp))
+    if len(pw) not in (1, n) or len(pp) not in (1, n):
+        raise ValueError(f"wrist_position has {len(pw)} rows but port_position has {len(pp)}")
+    length = V.positive_scalar(length, "length")
+    d = np.linalg.norm(np.broadcast_to(pp, (n, 3)) - pw, axis=1)
+    bad = np.flatnonzero(~(d > 1e-12 * length))
+    if bad.size:
+        raise ValueError(f"lever_jacobian_3d: row {bad[0]}: port_position coincides with "
+                         "wrist_position: no lever")
+    out = _evaluate("flexjac_threed_lever_jacobian", [pw, pp, np.array([[length]])], n, 18)
+    J, W = out[:, :9].reshape(-1, 3, 3), out[:, 9:].reshape(-1, 3, 3)
+    if not (bw or bp):
+        J, W = J[0], W[0]
+    return (J, W) if orientation else J

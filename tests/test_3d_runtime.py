@@ -1,0 +1,222 @@
+"""Issue 12, item 3: the 3-D runtime API (flexjac.threed) keeps the model's promises.
+
+Frame and ordering of every Jacobian checked here: world frame; J[i, j] = d p_tip[i] / d p_wrist[j];
+W[i, j] = the tip frame's angular velocity omega[i] (dR_tip/dt = [omega]x R_tip, rad/m) per unit
+wrist velocity along world axis j; both with the port, the (transverse) load direction and the
+held force fixed, by central differences (h = 1e-6 m) of :func:`flexjac.forward_3d`.
+"""
+
+import numpy as np
+import pytest
+
+import flexjac
+
+H = 1e-6
+
+
+def _R(q):
+    x, y, z, w = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def _q_of(R):
+    """Scalar-last quaternion of a rotation matrix (Shepperd)."""
+    tr = np.trace(R)
+    k = int(np.argmax([tr, R[0, 0], R[1, 1], R[2, 2]]))
+    if k == 0:
+        w = np.sqrt(1 + tr) / 2
+        return np.array([(R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w),
+                         (R[1, 0] - R[0, 1]) / (4 * w), w])
+    i = k - 1
+    j, m = (i + 1) % 3, (i + 2) % 3
+    qi = np.sqrt(1 + R[i, i] - R[j, j] - R[m, m]) / 2
+    q = np.zeros(4)
+    q[i], q[j], q[m], q[3] = qi, (R[j, i] + R[i, j]) / (4 * qi), (R[m, i] + R[i, m]) / (4 * qi), \
+        (R[m, j] - R[j, m]) / (4 * qi)
+    return q
+
+
+def _rot(axis, angle):
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+
+
+def _config(seed, force=3.0, L=0.355):
+    """A bent shaft in a random (non-world) plane, with the transverse load direction n."""
+    rng = np.random.default_rng(seed)
+    wrist = rng.uniform(-0.05, 0.05, 3)
+    u = rng.normal(size=3)
+    port = wrist + rng.uniform(0.3, 0.7) * L * u / np.linalg.norm(u)
+    fr = flexjac.forward_3d(wrist, port, rng.normal(size=3), force, L, wrist_roll=rng.uniform(-3, 3))
+    n = flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L).in_plane_normal
+    est = flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L)
+    load = n if est.port_force_over_ei > 0 else -n  # the transverse part of the load
+    return wrist, port, load, L, fr
+
+
+def _fd(wrist, port, load, force, L, held="port", roll=0.0):
+    J, W = np.zeros((3, 3)), np.zeros((3, 3))
+    for j in range(3):
+        dp = np.zeros(3)
+        dp[j] = H
+        a = flexjac.forward_3d(wrist + dp, port, load, force, L, held=held, wrist_roll=roll)
+        b = flexjac.forward_3d(wrist - dp, port, load, force, L, held=held, wrist_roll=roll)
+        J[:, j] = (a.tip_pose[:3] - b.tip_pose[:3]) / (2 * H)
+        Rt = _R(flexjac.forward_3d(wrist, port, load, force, L, held=held, wrist_roll=roll).tip_pose[3:])
+        S = (_R(a.tip_pose[3:]) - _R(b.tip_pose[3:])) / (2 * H) @ Rt.T
+        W[:, j] = [S[2, 1], S[0, 2], S[1, 0]]
+    return J, W
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_jacobians_match_finite_differences_of_forward_3d(seed):
+    """J (F_p/EI and F_t/EI held), W (exact) equal central differences of the forward model,
+    world frame, J[i, j] = d tip_i / d wrist_j; W_reg equals W's out-of-plane column (the paper's
+    'only the registration changes' is exact there)."""
+    wrist, port, load, L, fr = _config(seed)
+    f = abs(float(flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L).port_force_over_ei))
+    J_fd, W_fd = _fd(wrist, port, load, f, L)
+    J = flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L)
+    W = flexjac.orientation_jacobian(fr.wrist_pose, fr.tip_pose, L)
+    np.testing.assert_allclose(J, J_fd, atol=2e-6)
+    np.testing.assert_allclose(W, W_fd, atol=2e-5)
+    b = flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L).plane_normal
+    W_reg = flexjac.orientation_jacobian(fr.wrist_pose, fr.tip_pose, L, reading="registration")
+    np.testing.assert_allclose(W_reg @ b, W_fd @ b, atol=2e-5)
+    ft = f * fr.port_arc_length / L  # F_t L = F_p a
+    J_fd_t, W_fd_t = _fd(wrist, port, load, ft, L, held="tip")
+    np.testing.assert_allclose(flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L, held="tip"),
+                               J_fd_t, atol=2e-6)
+    np.testing.assert_allclose(flexjac.orientation_jacobian(fr.wrist_pose, fr.tip_pose, L, held="tip"),
+                               W_fd_t, atol=2e-5)
+
+
+def _planar_pose(x, y, theta):
+    """A 6-DoF pose in the world x-y plane with the sensor +z along (cos theta, sin theta, 0)."""
+    R = np.array([[0.0, -np.sin(theta), np.cos(theta)], [0.0, np.cos(theta), np.sin(theta)],
+                  [-1.0, 0.0, 0.0]])
+    return np.r_[x, y, 0.0, _q_of(R)]
+
+
+def test_planar_reduction_equals_flexion_jacobian():
+    """Everything in the world x-y plane: the x-y block of J is flexjac.flexion_jacobian's, the
+    out-of-plane couplings vanish and J_zz = 1 - L/a."""
+    from flexjac.bench.workload import bent_configurations
+
+    wl = bent_configurations(6, seed=7)
+    for w, t in zip(wl.wrist, wl.tip):
+        J2 = flexjac.flexion_jacobian(w, t, wl.length)
+        J3, info = flexjac.flexion_jacobian_3d(_planar_pose(*w), _planar_pose(*t), wl.length,
+                                               return_info=True)
+        np.testing.assert_allclose(J3[:2, :2], J2, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose([J3[0, 2], J3[1, 2], J3[2, 0], J3[2, 1]], 0, atol=1e-9)
+        assert J3[2, 2] == pytest.approx(1 - wl.length / info.estimate.port_arc_length, rel=1e-9)
+
+
+def test_straight_limit_is_continuous_and_the_lever_about_the_hint():
+    """||J - J_lever|| / (F_p/EI) stays the same as the force goes to 0 (the limit is the 3-D
+    lever whatever the plane); a straight shaft needs port_hint (code 4), then J is the lever."""
+    rng = np.random.default_rng(5)
+    wrist, L = np.zeros(3), 0.355
+    port = np.array([0.1, 0.12, -0.05])
+    load = rng.normal(size=3)
+    ratios = []
+    for f in (1e-2, 1e-3, 1e-4):
+        fr = flexjac.forward_3d(wrist, port, load, f, L)
+        J = flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L)
+        ratios.append(np.linalg.norm(J - flexjac.lever_jacobian_3d(wrist, port, L)) / f)
+    assert max(ratios) / min(ratios) < 1.01
+    fr = flexjac.forward_3d(wrist, port, load, 0.0, L)
+    J, info = flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L, return_info=True)
+    assert info.path_code == 4 and not info.valid and np.isnan(J).all()
+    with pytest.raises(flexjac.FlexionError, match="straight"):
+        flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L)
+    J, info = flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L, port_hint=port, return_info=True)
+    J_l, W_l = flexjac.lever_jacobian_3d(wrist, port, L, orientation=True)
+    assert info.path_code == 1
+    np.testing.assert_allclose(J, J_l, atol=1e-12)
+    np.testing.assert_allclose(flexjac.orientation_jacobian(fr.wrist_pose, fr.tip_pose, L, port_hint=port),
+                               W_l, atol=1e-12)
+
+
+def test_bad_quaternions_are_errors_naming_argument_row_and_columns():
+    """A quaternion whose norm is not 1 within 1e-6, or NaN: ValueError with the argument, the
+    row and the columns (the dataset contract), never a number."""
+    _, _, _, L, fr = _config(3)
+    wrist = np.tile(fr.wrist_pose, (3, 1))
+    tip = np.tile(fr.tip_pose, (3, 1))
+    bad = tip.copy()
+    bad[2, 3:] *= 1 + 1e-5
+    with pytest.raises(ValueError, match=r"tip_pose row 2, columns 3-6 .*norm"):
+        flexjac.flexion_jacobian_3d(wrist, bad, L)
+    with pytest.raises(ValueError, match=r"wrist_pose columns 3-6"):
+        flexjac.flexion_jacobian_3d(fr.wrist_pose * [1, 1, 1, 1.1, 1.1, 1.1, 1.1], fr.tip_pose, L)
+    nan = tip.copy()
+    nan[1, 5] = np.nan
+    with pytest.raises(ValueError, match=r"tip_pose: non-finite value nan at row 1, column 5"):
+        flexjac.flexion_jacobian_3d(wrist, nan, L)
+    ok = tip.copy()
+    ok[0, 3:] *= 1 + 5e-7  # within the contract's 1e-6
+    assert np.isfinite(flexjac.flexion_jacobian_3d(wrist, ok, L)).all()
+    with pytest.raises(ValueError, match="sign_hint"):
+        flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L,
+                                    sign_hint=fr.tip_pose[:3] - fr.wrist_pose[:3])
+
+
+def test_inconsistent_poses_are_flagged_rows_with_their_path_codes():
+    """Tip behind the wrist (8), port outside (0, L) (5, or the lever with a hint: 2), tangents off
+    the plane (9), twist (10): flagged rows with NaN J in a batch, the others untouched.  (lam_1 <=
+    lam_2 ~ bending^2, so only a shaft bent well beyond 0.05 rad can show code 9; a less bent one
+    absorbs the disagreement into its plane.)"""
+    _, _, _, L, fr = _config(4, force=8.0)
+    wrist = np.tile(fr.wrist_pose, (5, 1))
+    tip = np.tile(fr.tip_pose, (5, 1))
+    R_w = _R(fr.wrist_pose[3:])
+    wrist[1, 3:] = _q_of(_rot(R_w[:, 0], np.pi) @ R_w)  # the wrist tangent reversed
+    chord = (fr.tip_pose[:3] - fr.wrist_pose[:3]) / np.linalg.norm(fr.tip_pose[:3] - fr.wrist_pose[:3])
+    R_t = _R(fr.tip_pose[3:])
+    b = flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L).plane_normal
+    tip[3, :3] += 0.1 * L * b  # the chord 0.1 rad off the tangents' plane
+    tip[4, 3:] = _q_of(_rot(R_t[:, 2], 0.1) @ R_t)  # 0.1 rad twist about the tip tangent
+    # row 2: a planar-like port outside: wrist tangent along the chord, tip slightly turned
+    R_c = np.column_stack([np.cross(b, chord), b, chord])
+    wrist[2, 3:] = _q_of(R_c)
+    tip[2, 3:] = _q_of(_rot(b, 0.01) @ R_c)
+    J, info = flexjac.flexion_jacobian_3d(wrist, tip, L, return_info=True)
+    assert list(info.path_code) == [0, 8, 5, 9, 10]
+    assert list(info.valid) == [True, False, False, False, False]
+    assert np.isfinite(J[0]).all() and np.isnan(J[1:]).all()
+    assert "behind" in info.reasons[1] and "outside" in info.reasons[2]
+    _, info = flexjac.flexion_jacobian_3d(wrist, tip, L, port_hint=fr.wrist_pose[:3] + 0.1 * chord,
+                                          return_info=True)
+    assert list(info.path_code) == [0, 8, 2, 9, 10]
+    with pytest.raises(flexjac.FlexionError, match="configuration 1 .and 3 more.: a tangent points"):
+        flexjac.flexion_jacobian_3d(wrist, tip, L)
+
+
+def test_batch_equals_single_and_the_estimate_is_the_forward_model():
+    """A batch row is the single call's answer (SIMD loop against the checked scalar path), and
+    noise-free poses give back the forward model's port and arc length."""
+    cfgs = [_config(s) for s in range(10, 16)]
+    L = cfgs[0][3]
+    wrist = np.array([c[4].wrist_pose for c in cfgs])
+    tip = np.array([c[4].tip_pose for c in cfgs])
+    wrist = np.repeat(wrist, 50, axis=0)  # several SIMD chunks' worth of rows
+    tip = np.repeat(tip, 50, axis=0)
+    J = flexjac.flexion_jacobian_3d(wrist, tip, L)
+    Jb, info = flexjac.flexion_jacobian_3d(wrist, tip, L, return_info=True)
+    W = flexjac.orientation_jacobian(wrist, tip, L)
+    for k in range(0, len(wrist), 50):
+        one_J = flexjac.flexion_jacobian_3d(wrist[k], tip[k], L)
+        one_W = flexjac.orientation_jacobian(wrist[k], tip[k], L)
+        np.testing.assert_allclose(J[k], one_J, rtol=1e-10, atol=1e-11)
+        np.testing.assert_allclose(W[k], one_W, rtol=1e-10, atol=1e-11)
+    np.testing.assert_allclose(J, Jb, rtol=1e-10, atol=1e-11)
+    est = info.estimate
+    for k, c in enumerate(cfgs):
+        np.testing.assert_allclose(est.port_position[50 * k], c[1], atol=1e-9)
+        assert est.port_arc_length[50 * k] == pytest.approx(float(c[4].port_arc_length), abs=1e-9)
+        assert est.plane_residual[50 * k] < 1e-12 and abs(est.twist[50 * k]) < 1e-9
