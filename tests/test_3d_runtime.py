@@ -157,6 +157,8 @@ def test_bad_quaternions_are_errors_naming_argument_row_and_columns():
     nan = tip.copy()
     nan[1, 5] = np.nan
     with pytest.raises(ValueError, match=r"tip_pose: non-finite value nan at row 1, column 5"):
+        flexjac.flexion_jacobian_3d(wrist, nan, L, return_info=True)
+    with pytest.raises(ValueError, match=r"tip_pose: non-finite value nan at row 1, column 5"):
         flexjac.flexion_jacobian_3d(wrist, nan, L)
     ok = tip.copy()
     ok[0, 3:] *= 1 + 5e-7  # within the contract's 1e-6
@@ -220,3 +222,17 @@ def test_batch_equals_single_and_the_estimate_is_the_forward_model():
         np.testing.assert_allclose(est.port_position[50 * k], c[1], atol=1e-9)
         assert est.port_arc_length[50 * k] == pytest.approx(float(c[4].port_arc_length), abs=1e-9)
         assert est.plane_residual[50 * k] < 1e-12 and abs(est.twist[50 * k]) < 1e-9
+
+
+def test_quaternion_signs_do_not_matter():
+    """q and -q are one rotation, and each sensor picks its own sign: J, W and the path code do
+    not change when either end's quaternion is negated (the twist is taken modulo the cover)."""
+    _, _, _, L, fr = _config(8)
+    J, info = flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L, return_info=True)
+    for w_sign, t_sign in ((1, -1), (-1, 1), (-1, -1)):
+        w = np.r_[fr.wrist_pose[:3], w_sign * fr.wrist_pose[3:]]
+        t = np.r_[fr.tip_pose[:3], t_sign * fr.tip_pose[3:]]
+        Jf, inf = flexjac.flexion_jacobian_3d(w, t, L, return_info=True)
+        assert inf.path_code == 0 and abs(inf.estimate.twist) < 1e-9
+        np.testing.assert_allclose(Jf, J, atol=1e-12)
+        np.testing.assert_allclose(flexjac.flexion_jacobian_3d(np.tile(w, (2, 1)), t, L)[1], J, atol=1e-12)

@@ -84,10 +84,14 @@ def vectors(specs, funcs) -> dict:
     for spec, func in zip(specs, funcs):
         rows_in, rows_out = [], []
         for cfg in cfgs:
-            if spec.name == "pipeline":
+            if spec.name in ("pipeline", "pipeline_jacobian"):
                 ins = [cfg["wrist"], cfg["tip"], [cfg["L"]], cfg["hint"]]
                 vals, ref = _pipeline_reference(cfg), ("sympy stages (inversion3d.numeric, "
                                                        "jacobian3d.numeric_from_frame), float64")
+                if spec.name == "pipeline_jacobian":
+                    n_mat = len(functions3d.PIPELINE_OUT) - len(functions3d.ESTIMATE_OUT)
+                    vals = vals[:9] + [vals[n_mat + functions3d.ESTIMATE_OUT.index(k)]
+                                       for k in functions3d.JACOBIAN_DECISION]
             else:
                 if spec.name == "lever_jacobian":
                     ins = [cfg["pw"], cfg["pp"], [cfg["L"]]]
@@ -103,10 +107,10 @@ def vectors(specs, funcs) -> dict:
 
 
 def facts() -> list[str]:
-    from derive.threed import beam3d, inversion3d, jacobian3d
+    from derive.threed import beam3d, inversion3d, jacobian3d, rewrite3d
 
     return (beam3d.check() + forward3d.check() + inversion3d.check()
-            + jacobian3d.check(readings=()) + decisions3d.check())
+            + jacobian3d.check(readings=()) + rewrite3d.check() + decisions3d.check())
 
 
 def generate(out: Path) -> dict:

@@ -24,7 +24,7 @@ import sympy as sp
 
 from derive import beam, forward
 from derive.functions import Spec, sized_inputs
-from derive.threed import forward3d, inversion3d, jacobian3d
+from derive.threed import forward3d, inversion3d, jacobian3d, rewrite3d
 from derive.to_casadi import Translator, square
 
 L, a, c = beam.L, beam.a, beam.c
@@ -43,6 +43,10 @@ ESTIMATE_OUT = ["port_arc_length", "port_force_over_ei", "port_x", "port_y", "po
 PIPELINE_BLOCKS = [("J", 9), ("W", 9), ("W_reg", 9), ("J_tip_held", 9), ("W_tip_held", 9),
                    ("estimate", len(ESTIMATE_OUT))]
 PIPELINE_OUT = ([f"{blk}_{m}" for blk, w in PIPELINE_BLOCKS[:-1] for m in MATRIX] + ESTIMATE_OUT)
+#: The single-configuration J path (flexjac_threed_jacobian): J and what the decisions read.
+JACOBIAN_DECISION = ["port_arc_length", "slope_difference", "plane_residual", "twist",
+                     "wrist_tangent_along_chord", "tip_tangent_along_chord", "hint_off_shaft"]
+JACOBIAN_OUT = [f"J_{m}" for m in MATRIX] + JACOBIAN_DECISION
 FORWARD_OUT = ["tip_x", "tip_y", "tip_z", "tip_qx", "tip_qy", "tip_qz", "tip_qw",
                "wrist_qx", "wrist_qy", "wrist_qz", "wrist_qw", "port_arc_length", "residual_eq18"]
 LEVER_OUT = [f"J_{m}" for m in MATRIX] + [f"W_{m}" for m in MATRIX]
@@ -68,6 +72,12 @@ def _stages():
     return inv, vec, (aa, yy, dyy, dbt), mats, held
 
 
+@functools.cache
+def _plane():
+    u = [inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T]
+    return rewrite3d.plane_normal(u, inversion3d.V3, inversion3d.HINT)
+
+
 def pipeline_outputs(x: dict) -> list:
     """The pipeline on CasADi SX inputs (``x``: name -> SX vector), as a list of SX."""
     inv, vec, (aa, yy, dyy, dbt), mats, held = _stages()
@@ -81,8 +91,14 @@ def pipeline_outputs(x: dict) -> list:
     S = inv.scatter
     s6 = [t1(S[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
     twist = t1(inv.twist)
-    t2 = Translator(dict(zip(inversion3d.S_UNIQUE, s6)))
-    lam3 = t2(inv.eigenvalues[2])
+    # lam_3 and the plane normal by derive/threed/rewrite3d.py (checked equal to Viete's root and
+    # the atan2 form of inversion3d, without their five transcendental calls)
+    coeffs, t_step = rewrite3d.newton_step()
+    tc = Translator(dict(zip(inversion3d.S_UNIQUE, s6)))
+    cf = dict(zip(rewrite3d.COEFFS, [tc(v) for v in coeffs]))
+    lam3 = cf[rewrite3d.COEFFS[0]]  # tr S >= lam_3
+    for _ in range(rewrite3d.NEWTON_STEPS):
+        lam3 = Translator({**cf, rewrite3d.LAM: lam3})(t_step)
     t2b = Translator({**dict(zip(inversion3d.S_UNIQUE, s6)), inversion3d.LAM3: lam3,
                       **dict(zip(inversion3d.C_HAT, ch))})
     v3 = [t2b(v) for v in inv.largest_eigenvector]
@@ -90,8 +106,9 @@ def pipeline_outputs(x: dict) -> list:
     t2c = Translator({**sym(inversion3d.C_HAT, ch), **sym(inversion3d.T_W, tw),
                       **sym(inversion3d.T_T, tt), **sym(inversion3d.V3, v3),
                       **sym(inversion3d.HINT, [hint[k] for k in range(3)])})
-    lam1, lam2 = t2c(inv.eigenvalues[0]), t2c(inv.eigenvalues[1])
-    b = [t2c(v) for v in inv.normal]
+    (lam1_e, lam2_e), b_e = _plane()
+    lam1, lam2 = t2c(lam1_e), t2c(lam2_e)
+    b = [t2c(v) for v in b_e]
     t3 = Translator({**sym(inversion3d.P_W, [wp[k] for k in range(3)]), **sym(inversion3d.C_HAT, ch),
                      **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt),
                      **sym(inversion3d.B_SYM, b), L: length})
@@ -116,6 +133,13 @@ def pipeline_outputs(x: dict) -> list:
     dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731
     est = [arc, force, *port, *b, *e, *n, lam1, lam2, twist, sL - s0, y, dot(tw, ch), dot(tt, ch), off]
     return out + est
+
+
+def jacobian_outputs(x: dict) -> list:
+    """J and the decision inputs only (CasADi keeps only the operations they need)."""
+    out = pipeline_outputs(x)
+    n_mat = len(PIPELINE_OUT) - len(ESTIMATE_OUT)
+    return out[:9] + [out[n_mat + ESTIMATE_OUT.index(k)] for k in JACOBIAN_DECISION]
 
 
 def _quaternion_of(R) -> list:
@@ -191,6 +215,9 @@ def catalogue() -> list[Spec]:
         Spec("pipeline", "6-DoF poses -> J (F_p/EI held), W, W_reg, J and W (F_t/EI held), "
              "the estimate; the plane by least squares (derive/threed).",
              sized_inputs(PIPELINE_INPUTS), PIPELINE_OUT, builder=pipeline_outputs),
+        Spec("pipeline_jacobian", "The pipeline's J (F_p/EI held) and the decisions' inputs only: "
+             "the single-call path of the C API.",
+             sized_inputs(PIPELINE_INPUTS), JACOBIAN_OUT, builder=jacobian_outputs),
         Spec("forward_port_force", "3-D forward model, port fixed, F_p/EI given: eq. (18) by Newton, "
              "then the tip pose and the wrist quaternion (derive/threed/forward3d.py).",
              sized_inputs(FORWARD_INPUTS), FORWARD_OUT, builder=_forward_builder("port")),

@@ -165,14 +165,24 @@ def invert() -> Inversion3D:
                        a, c, y, port)
 
 
-def twist(tw: sp.Matrix, tt: sp.Matrix) -> sp.Expr:
-    """Angle of q_t (x) q_w^-1 (x) q_arc^-1 about t_t (0 for a torsion-free shaft)."""
+def twist_parts(tw: sp.Matrix, tt: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
+    """(s, c) of r = q_t (x) q_w^-1 (x) q_arc^-1: s = r_vec . t_t, c = r_w (r is about t_t)."""
     qw_inv = sp.Matrix([-Q_W[0], -Q_W[1], -Q_W[2], Q_W[3]])
     v = tw.cross(tt)
     arc = sp.Matrix([v[0], v[1], v[2], 1 + tw.dot(tt)])
     arc_inv = sp.Matrix([-arc[0], -arc[1], -arc[2], arc[3]]) / sp.sqrt(arc.dot(arc))
     r = forward3d.quaternion_product(forward3d.quaternion_product(Q_T, qw_inv), arc_inv)
-    return 2 * sp.atan2(sp.Matrix(r[:3]).dot(tt), r[3])
+    return sp.Matrix(r[:3]).dot(tt), r[3]
+
+
+def twist(tw: sp.Matrix, tt: sp.Matrix) -> sp.Expr:
+    """Angle of q_t (x) q_w^-1 (x) q_arc^-1 about t_t, in (-pi, pi) (0 for a torsion-free shaft).
+
+    2 atan(s/c), not 2 atan2(s, c): q and -q are one rotation, and the quaternions' signs are
+    the sensors' (independent at the two ends), so the angle must not see them (atan2 would
+    give 2 pi for r = -1)."""
+    s, c = twist_parts(tw, tt)
+    return 2 * sp.atan(s / c)
 
 
 STAGE3 = ("chord", "deflection_direction", "wrist_slope", "tip_slope", "port_arc_length",

@@ -25,12 +25,14 @@ half the tolerance, a non-finite value, |J_ij| >= :data:`J_LIMIT`.  Meant for
 
 from __future__ import annotations
 
+import math
+
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from derive import beam
 from derive.threed import decisions3d as D
-from derive.threed import inversion3d, jacobian3d
+from derive.threed import inversion3d, jacobian3d, rewrite3d
 from derive.threed.functions3d import ESTIMATE_OUT, PIPELINE_OUT
 
 STEM = "flexjac_threed_batch"
@@ -86,15 +88,28 @@ def program() -> list[str]:
     inv = inversion3d.invert()
     pr = _Printer()
     body = []
+    twist_s, twist_c = inversion3d.twist_parts(inv.wrist_tangent, inv.tip_tangent)
+    if inv.twist != 2 * sp.atan(twist_s / twist_c):  # the kernel's test needs s and c only
+        raise ArithmeticError("the twist is not 2 atan(s/c)")
     body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + _names(inversion3d.C_HAT)
-                   + [str(s) for s in inversion3d.S_UNIQUE] + ["twist_v"],
+                   + [str(s) for s in inversion3d.S_UNIQUE] + ["twist_s", "twist_c"],
                    list(inv.wrist_tangent) + list(inv.tip_tangent) + list(inv.chord_direction)
                    + [inv.scatter[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
-                   + [inv.twist], "s1")
-    body += _stage(pr, [str(inversion3d.LAM3)], [inv.eigenvalues[2]], "s2")
+                   + [twist_s, twist_c], "s1")
+    body.append("        const double twist_v = 2 * atan(twist_s / twist_c);")
+    # lam_3 and the plane normal without transcendental calls (derive/threed/rewrite3d.py)
+    coeffs, t_step = rewrite3d.newton_step()
+    lam = str(rewrite3d.LAM)
+    body += _stage(pr, [str(s) for s in rewrite3d.COEFFS], coeffs, "s2i")
+    body.append(f"        const double {lam}_0 = {rewrite3d.COEFFS[0]};")
+    for k in range(rewrite3d.NEWTON_STEPS):
+        body += _stage(pr, [f"{lam}_{k + 1}"],
+                       [t_step.xreplace({rewrite3d.LAM: sp.Symbol(f"{lam}_{k}")})], f"s2n{k}")
+    body.append(f"        const double {inversion3d.LAM3} = {lam}_{rewrite3d.NEWTON_STEPS};")
     body += _stage(pr, _names(inversion3d.V3), list(inv.largest_eigenvector), "s3")
-    body += _stage(pr, ["lam1_v", "lam2_v"] + _names(inversion3d.B_SYM),
-                   [inv.eigenvalues[0], inv.eigenvalues[1], *inv.normal], "s4")
+    u = [inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T]
+    (lam1_e, lam2_e), b_e = rewrite3d.plane_normal(u, inversion3d.V3, inversion3d.HINT)
+    body += _stage(pr, ["lam1_v", "lam2_v"] + _names(inversion3d.B_SYM), [lam1_e, lam2_e, *b_e], "s4")
     est = ["e_x", "e_y", "e_z", "n_x", "n_y", "n_z", "s0_v", "sL_v", "a_v", "c_v", "y_v",
            "port_x", "port_y", "port_z"]
     body += _stage(pr, est, list(inv.chord) + list(inv.deflection_direction)
@@ -166,7 +181,8 @@ def _kernel(name: str, stored: list[int]) -> str:
                 & ({o("hint_off_shaft")} > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & ({o("wrist_tangent_along_chord")} > {m!r}) & ({o("tip_tangent_along_chord")} > {m!r})
                 & ({o("plane_residual")} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}))
-                & (fabs({o("twist")}) < FLEXJAC_THREED_TWIST_MAX * (1.0 - {m!r}))
+                /* |twist| = |2 atan(s / c)| < T  <=>  |s| < tan(T / 2) |c| */
+                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
                 & (fabs({o("slope_difference")}) > bending_tol * (1.0 + {m!r}) + 1e-12)
                 & ({o("port_arc_length")} > {m!r} * L) & ({o("port_arc_length")} < L * (1.0 - {m!r}))
                 & {jmax}

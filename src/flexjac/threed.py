@@ -79,9 +79,20 @@ def path_reason(code: int) -> str:
 
 
 # --- input checks and errors -------------------------------------------------------------------
+def _rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
+    """``x`` as C-contiguous float64 (N, width) and whether it was batched; finiteness is the C
+    entry point's check (NONFINITE_INPUT), whose error :func:`_refusal_error` words as V.rows."""
+    arr = V.as_array(x, name)
+    if arr.ndim == 1 and arr.shape[0] == width:
+        return arr[None, :], False
+    if arr.ndim == 2 and arr.shape[1] == width:
+        return np.ascontiguousarray(arr), True
+    raise ValueError(f"{name}: expected shape ({width},) or (N, {width}), got {arr.shape}")
+
+
 def _poses(wrist_pose, tip_pose, where: str):
-    wrist, bw = V.rows(wrist_pose, "wrist_pose", 7)
-    tip, bt = V.rows(tip_pose, "tip_pose", 7)
+    wrist, bw = _rows(wrist_pose, "wrist_pose", 7)
+    tip, bt = _rows(tip_pose, "tip_pose", 7)
     if bw and bt and len(wrist) != len(tip):
         raise ValueError(f"{where}: wrist_pose has {len(wrist)} rows but tip_pose has {len(tip)}")
     n = max(len(wrist), len(tip))
@@ -95,7 +106,7 @@ def _poses(wrist_pose, tip_pose, where: str):
 def _hint(hint, name: str, n: int, width: int = 3):
     if hint is None:
         return None
-    arr, batched = V.rows(hint, name, width)
+    arr, batched = _rows(hint, name, width)
     if batched and len(arr) not in (1, n):
         raise ValueError(f"{name} has {len(arr)} rows but the poses have {n}")
     return arr
@@ -110,9 +121,17 @@ def _sign_hint(sign_hint):
     return np.ascontiguousarray(arr)
 
 
-def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched: bool) -> ValueError:
+def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched: bool,
+                   port_hint=None) -> ValueError:
     """A ValueError for a refused configuration, naming the argument, the row and the columns."""
     d = _decide()
+    if code == -4:  # not finite: V.rows words it (argument, row, column)
+        for arr, name in ((wrist, "wrist_pose"), (tip, "tip_pose"), (port_hint, "port_hint")):
+            if arr is not None:
+                try:
+                    V.rows(arr if batched else arr[0], name, arr.shape[1])
+                except ValueError as exc:
+                    return ValueError(f"{where}: {exc}")
     argument = next((r[2] for r in d.REFUSALS if r[0] == code), "")
     row = int(rows[0])
     at = f" row {row}," if batched else ""
@@ -136,7 +155,7 @@ def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width,
     refused = codes < 0
     if refused.any():
         rows = np.flatnonzero(refused)
-        raise _refusal_error(int(codes[rows[0]]), where, wrist, tip, rows, batched)
+        raise _refusal_error(int(codes[rows[0]]), where, wrist, tip, rows, batched, ph)
     return out, codes, batched
 
 

@@ -29,6 +29,27 @@ static int flexjac_threed_unit(const double *q) {
     return fabs(norm - 1.0) <= FLEXJAC_THREED_QUATERNION_NORM_TOL;
 }
 
+/* 0, or the refusal of these inputs (checked in the order of the table). */
+static int flexjac_threed_check(const double *wrist, const double *tip, double length,
+                                const double *port_hint, const double *sign_hint,
+                                double bending_tol) {
+    double dx, dy, dz;
+    if (!wrist || !tip) return FLEXJAC_THREED_ERR_NULL_ARGUMENT;
+    if (!(flexjac_threed_is_finite(length) && length > 0.0)) return FLEXJAC_THREED_ERR_BAD_LENGTH;
+    if (!(flexjac_threed_is_finite(bending_tol) && bending_tol >= 0.0))
+        return FLEXJAC_THREED_ERR_BAD_BENDING_TOL;
+    if (!flexjac_threed_finite_n(wrist, 7) || !flexjac_threed_finite_n(tip, 7) ||
+        (port_hint && !flexjac_threed_finite_n(port_hint, 3)) ||
+        (sign_hint && !flexjac_threed_finite_n(sign_hint, 3)))
+        return FLEXJAC_THREED_ERR_NONFINITE_INPUT;
+    dx = tip[0] - wrist[0], dy = tip[1] - wrist[1], dz = tip[2] - wrist[2];
+    if (!(sqrt(dx * dx + dy * dy + dz * dz) > FLEXJAC_THREED_POSES_COINCIDE_REL * length))
+        return FLEXJAC_THREED_ERR_POSES_COINCIDE;
+    if (!flexjac_threed_unit(wrist + 3)) return FLEXJAC_THREED_ERR_WRIST_QUATERNION;
+    if (!flexjac_threed_unit(tip + 3)) return FLEXJAC_THREED_ERR_TIP_QUATERNION;
+    return 0;
+}
+
 int flexjac_threed_flexion_jacobian(const double wrist[7], const double tip[7], double length,
                                     const double *port_hint, const double *sign_hint,
                                     double bending_tol, double *out) {
@@ -37,22 +58,9 @@ int flexjac_threed_flexion_jacobian(const double wrist[7], const double tip[7], 
     casadi_real *res[1];
     double lever[18], dx, dy, dz;
     int status, code, at_wrist = 0, lever_ok = 0, k;
-    if (!wrist || !tip || !out) return flexjac_threed_refuse(FLEXJAC_THREED_ERR_NULL_ARGUMENT, out);
-    if (!(flexjac_threed_is_finite(length) && length > 0.0))
-        return flexjac_threed_refuse(FLEXJAC_THREED_ERR_BAD_LENGTH, out);
-    if (!(flexjac_threed_is_finite(bending_tol) && bending_tol >= 0.0))
-        return flexjac_threed_refuse(FLEXJAC_THREED_ERR_BAD_BENDING_TOL, out);
-    if (!flexjac_threed_finite_n(wrist, 7) || !flexjac_threed_finite_n(tip, 7) ||
-        (port_hint && !flexjac_threed_finite_n(port_hint, 3)) ||
-        (sign_hint && !flexjac_threed_finite_n(sign_hint, 3)))
-        return flexjac_threed_refuse(FLEXJAC_THREED_ERR_NONFINITE_INPUT, out);
-    dx = tip[0] - wrist[0], dy = tip[1] - wrist[1], dz = tip[2] - wrist[2];
-    if (!(sqrt(dx * dx + dy * dy + dz * dz) > FLEXJAC_THREED_POSES_COINCIDE_REL * length))
-        return flexjac_threed_refuse(FLEXJAC_THREED_ERR_POSES_COINCIDE, out);
-    if (!flexjac_threed_unit(wrist + 3))
-        return flexjac_threed_refuse(FLEXJAC_THREED_ERR_WRIST_QUATERNION, out);
-    if (!flexjac_threed_unit(tip + 3))
-        return flexjac_threed_refuse(FLEXJAC_THREED_ERR_TIP_QUATERNION, out);
+    if (!out) return FLEXJAC_THREED_ERR_NULL_ARGUMENT;
+    code = flexjac_threed_check(wrist, tip, length, port_hint, sign_hint, bending_tol);
+    if (code) return flexjac_threed_refuse(code, out);
     arg[0] = wrist, arg[1] = tip, arg[2] = &length, arg[3] = sign_hint ? sign_hint : up;
     res[0] = out;
     flexjac_threed_pipeline(arg, res, 0, 0, 0);
@@ -87,6 +95,38 @@ int flexjac_threed_flexion_jacobian(const double wrist[7], const double tip[7], 
         out[FLEXJAC_THREED_OUT_W + k] = out[FLEXJAC_THREED_OUT_W_REG + k] =
             out[FLEXJAC_THREED_OUT_W_TIP_HELD + k] = lever[9 + k];
     }
+    return code;
+}
+
+int flexjac_threed_jacobian(const double wrist[7], const double tip[7], double length,
+                            double bending_tol, double J[9]) {
+    static const double up[3] = {0.0, 0.0, 1.0};
+    const casadi_real *arg[4];
+    casadi_real *res[1];
+    double o[16], full[FLEXJAC_THREED_N_OUT];
+    int code, k;
+    if (!J) return FLEXJAC_THREED_ERR_NULL_ARGUMENT;
+    code = flexjac_threed_check(wrist, tip, length, NULL, NULL, bending_tol);
+    if (code) {
+        flexjac_threed_nan(J, 9);
+        return code;
+    }
+    arg[0] = wrist, arg[1] = tip, arg[2] = &length, arg[3] = up;
+    res[0] = o;
+    flexjac_threed_pipeline_jacobian(arg, res, 0, 0, 0);
+    if (o[15] >= FLEXJAC_THREED_HINT_OFF_SHAFT_MIN &&
+        flexjac_threed_bend_status(o[13],
+                                   o[14],
+                                   o[11],
+                                   o[12],
+                                   o[10],
+                                   o[9], length,
+                                   bending_tol, flexjac_threed_finite_n(o, 9)) == 0) {
+        memcpy(J, o, 9 * sizeof(double));
+        return FLEXJAC_THREED_PATH_FLEXION;
+    }
+    code = flexjac_threed_flexion_jacobian(wrist, tip, length, NULL, NULL, bending_tol, full);
+    for (k = 0; k < 9; ++k) J[k] = full[FLEXJAC_THREED_OUT_J + k];
     return code;
 }
 

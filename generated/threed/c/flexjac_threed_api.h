@@ -110,6 +110,13 @@ int flexjac_threed_flexion_jacobian(const double wrist[7], const double tip[7], 
                                     const double *port_hint, const double *sign_hint,
                                     double bending_tol, double *out);
 
+/* J only (F_p/EI held, no port_hint, sign_hint NULL): the same path code as
+ * flexjac_threed_flexion_jacobian, J[9] row-major (NaN where the code is not 0-3).  Evaluates
+ * only what J and the decisions need; any row that is not the flexion path is answered by
+ * flexjac_threed_flexion_jacobian itself. */
+int flexjac_threed_jacobian(const double wrist[7], const double tip[7], double length,
+                            double bending_tol, double J[9]);
+
 /* The same over n configurations (wrist, tip: n x 7 row-major; out: n x N_OUT; codes: n).
  * port_hint: NULL or 3 doubles per row at hint_stride doubles apart (0: one hint for all). */
 void flexjac_threed_flexion_jacobian_batch(long n, const double *wrist, const double *tip,

@@ -79,15 +79,21 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
         const double S_11 = 4*(s1_1*s1_1) + s1_13*s1_18 + 4*(s1_6*s1_6);
         const double S_12 = s1_1*s1_22 + s1_12*s1_14*s1_18 + s1_21*s1_6;
         const double S_22 = s1_15*s1_18 + (s1_3*s1_3) + (s1_8*s1_8);
-        const double twist_v = 2*atan2(s1_24*(2*s1_5*(-s1_23*s1_25 + s1_26*s1_33 + s1_27*s1_32 - s1_29*s1_30) + 2*s1_6*(s1_23*s1_33 + s1_25*s1_26 + s1_27*s1_29 + s1_30*s1_32) - s1_8*(-s1_23*s1_30 + 2*s1_25*s1_28 - s1_26*s1_27 + 2*s1_31*s1_33)), s1_24*(s1_23*s1_27 + 2*s1_25*s1_31 - s1_26*s1_30 - s1_29*s1_33));
-        const double s2_0 = sqrt(6);
-        const double s2_1 = (S_12*S_12);
-        const double s2_2 = -2*S_00 + S_11 + S_22;
-        const double s2_3 = S_00 - 2*S_11 + S_22;
-        const double s2_4 = S_00 + S_11 - 2*S_22;
-        const double s2_5 = 18*(S_01*S_01) + 18*(S_02*S_02) + 18*s2_1 + (s2_2*s2_2) + (s2_3*s2_3) + (s2_4*s2_4);
-        const double s2_6 = 3*S_12;
-        const double lambda_3 = (1.0/3.0)*S_00 + (1.0/3.0)*S_11 + (1.0/3.0)*S_22 + (1.0/9.0)*s2_0*sqrt(s2_5)*cos((1.0/3.0)*acos(fmax(-1, fmin(1, 3*s2_0*(9*S_01*(S_01*s2_4 + S_02*s2_6) + 9*S_02*(S_01*s2_6 + S_02*s2_3) + s2_2*(9*s2_1 - s2_3*s2_4))/pow(s2_5, 3.0/2.0)))));
+        const double twist_s = s1_24*(2*s1_5*(-s1_23*s1_25 + s1_26*s1_33 + s1_27*s1_32 - s1_29*s1_30) + 2*s1_6*(s1_23*s1_33 + s1_25*s1_26 + s1_27*s1_29 + s1_30*s1_32) - s1_8*(-s1_23*s1_30 + 2*s1_25*s1_28 - s1_26*s1_27 + 2*s1_31*s1_33));
+        const double twist_c = s1_24*(s1_23*s1_27 + 2*s1_25*s1_31 - s1_26*s1_30 - s1_29*s1_33);
+        const double twist_v = 2 * atan(twist_s / twist_c);
+        const double s2i_0 = S_11*S_22 - (S_12*S_12);
+        const double char_trace = S_00 + S_11 + S_22;
+        const double char_minors = S_00*S_11 + S_00*S_22 - (S_01*S_01) - (S_02*S_02) + s2i_0;
+        const double char_det = S_00*s2i_0 - S_01*(S_01*S_22 - S_02*S_12) + S_02*(S_01*S_12 - S_02*S_11);
+        const double lambda_k_0 = char_trace;
+        const double lambda_k_1 = lambda_k_0 + (char_det - lambda_k_0*(char_minors - lambda_k_0*(char_trace - lambda_k_0)))/(char_minors - lambda_k_0*(2*char_trace - 3*lambda_k_0));
+        const double lambda_k_2 = lambda_k_1 + (char_det - lambda_k_1*(char_minors - lambda_k_1*(char_trace - lambda_k_1)))/(char_minors - lambda_k_1*(2*char_trace - 3*lambda_k_1));
+        const double lambda_k_3 = lambda_k_2 + (char_det - lambda_k_2*(char_minors - lambda_k_2*(char_trace - lambda_k_2)))/(char_minors - lambda_k_2*(2*char_trace - 3*lambda_k_2));
+        const double lambda_k_4 = lambda_k_3 + (char_det - lambda_k_3*(char_minors - lambda_k_3*(char_trace - lambda_k_3)))/(char_minors - lambda_k_3*(2*char_trace - 3*lambda_k_3));
+        const double lambda_k_5 = lambda_k_4 + (char_det - lambda_k_4*(char_minors - lambda_k_4*(char_trace - lambda_k_4)))/(char_minors - lambda_k_4*(2*char_trace - 3*lambda_k_4));
+        const double lambda_k_6 = lambda_k_5 + (char_det - lambda_k_5*(char_minors - lambda_k_5*(char_trace - lambda_k_5)))/(char_minors - lambda_k_5*(2*char_trace - 3*lambda_k_5));
+        const double lambda_3 = lambda_k_6;
         const double s3_0 = -lambda_3;
         const double s3_1 = S_22 + s3_0;
         const double s3_2 = S_01*s3_1 - S_02*S_12;
@@ -133,28 +139,76 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
         const double s4_28 = s4_17*tw_y;
         const double s4_29 = s4_13*s4_8*tw_x - s4_16*s4_28 - s4_27*s4_8;
         const double s4_30 = s4_19*s4_7 + s4_21*s4_24 + s4_26*s4_29;
-        const double s4_31 = (s4_7*s4_7);
-        const double s4_32 = (s4_21*s4_21);
-        const double s4_33 = (s4_26*s4_26);
-        const double s4_34 = (s4_19*s4_19);
-        const double s4_35 = (s4_24*s4_24);
-        const double s4_36 = (s4_29*s4_29);
-        const double s4_37 = chat_x*s4_13 - s4_11 - s4_18;
-        const double s4_38 = s4_13*tt_x - s4_22 - s4_23;
-        const double s4_39 = s4_13*tw_x - s4_27 - s4_28;
-        const double s4_40 = s4_31*s4_5 + s4_32*s4_5 + s4_33*s4_5;
-        const double s4_41 = (s4_37*s4_37)*s4_5 + (s4_38*s4_38)*s4_5 + (s4_39*s4_39)*s4_5 + s4_40 + sqrt(((s4_34 + s4_35 + s4_36 - s4_40)*(s4_34 + s4_35 + s4_36 - s4_40)) + 4*((s4_21*s4_38 + s4_26*s4_39 + s4_37*s4_7)*(s4_21*s4_38 + s4_26*s4_39 + s4_37*s4_7))/(s4_4*s4_4));
-        const double s4_42 = s4_12 - s4_14*v3_z;
-        const double s4_43 = -s4_17;
-        const double s4_44 = s4_14*v3_x - s4_9;
-        const double s4_45 = (1.0/2.0)*atan2(2*s4_30*s4_8, (((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) + ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) + ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) - ((chat_x*s4_42 + chat_y*s4_43 + chat_z*s4_44)*(chat_x*s4_42 + chat_y*s4_43 + chat_z*s4_44)) - ((s4_42*tt_x + s4_43*tt_y + s4_44*tt_z)*(s4_42*tt_x + s4_43*tt_y + s4_44*tt_z)) - ((s4_42*tw_x + s4_43*tw_y + s4_44*tw_z)*(s4_42*tw_x + s4_43*tw_y + s4_44*tw_z)))/s4_15);
-        const double s4_46 = sin(s4_45);
-        const double s4_47 = sin(s4_45 + 1.5707963267948966);
-        const double lam1_v = -2*s4_5*((s4_30*s4_30) - (s4_31 + s4_32 + s4_33)*(s4_34 + s4_35 + s4_36))/s4_41;
-        const double lam2_v = (1.0/2.0)*s4_41;
-        const double b_x = s4_8*(s4_13*s4_47 - s4_2*s4_46);
-        const double b_y = s4_0*s4_46*s4_8 - s4_16*s4_17*s4_47;
-        const double b_z = -s4_8*(s4_1*s4_46 + s4_10*s4_47);
+        const double s4_31 = (s4_30*s4_30);
+        const double s4_32 = (s4_7*s4_7);
+        const double s4_33 = (s4_21*s4_21);
+        const double s4_34 = (s4_26*s4_26);
+        const double s4_35 = (s4_19*s4_19);
+        const double s4_36 = (s4_24*s4_24);
+        const double s4_37 = (s4_29*s4_29);
+        const double s4_38 = s4_35 + s4_36 + s4_37;
+        const double s4_39 = chat_x*s4_13 - s4_11 - s4_18;
+        const double s4_40 = s4_13*tt_x - s4_22 - s4_23;
+        const double s4_41 = s4_13*tw_x - s4_27 - s4_28;
+        const double s4_42 = s4_32*s4_5;
+        const double s4_43 = s4_33*s4_5;
+        const double s4_44 = s4_34*s4_5;
+        const double s4_45 = s4_42 + s4_43 + s4_44;
+        const double s4_46 = -s4_35 - s4_36 - s4_37 + s4_45;
+        const double s4_47 = (s4_39*s4_39)*s4_5 + (s4_40*s4_40)*s4_5 + (s4_41*s4_41)*s4_5 + s4_45 + sqrt((s4_46*s4_46) + 4*((s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7)*(s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7))/(s4_4*s4_4));
+        const double s4_48 = M_SQRT2;
+        const double s4_49 = s4_12 - s4_14*v3_z;
+        const double s4_50 = -s4_17;
+        const double s4_51 = s4_14*v3_x - s4_9;
+        const double s4_52 = sqrt(4*s4_31*s4_5 + ((-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)))*(-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z))))/(s4_15*s4_15));
+        const double s4_53 = (1.0/s4_52);
+        const double s4_54 = sqrt(s4_53*(s4_46 + s4_52));
+        const double s4_55 = s4_30*s4_8;
+        const double s4_56 = s4_53*s4_55;
+        const double s4_57 = s4_46 >= 0;
+        const double s4_58 = sqrt(s4_53*(s4_38 - s4_42 - s4_43 - s4_44 + s4_52));
+        const double s4_59 = (1.0/2.0)*s4_48;
+        const double s4_60 = s4_58*s4_59;
+        const double s4_61 = s4_55 < 0;
+        const double s4_62 = s4_52 > 0;
+        const double s4_63 = ((s4_62) ? (
+   ((s4_57) ? (
+      s4_48*s4_56/s4_54
+   )
+   : (
+      ((s4_61) ? (
+         -s4_60
+      )
+      : (
+         s4_60
+      ))
+   ))
+)
+: (
+   0
+));
+        const double s4_64 = s4_48/s4_58;
+        const double s4_65 = ((s4_62) ? (
+   ((s4_57) ? (
+      s4_54*s4_59
+   )
+   : (
+      s4_56*((s4_61) ? (
+         -s4_64
+      )
+      : (
+         s4_64
+      ))
+   ))
+)
+: (
+   1
+));
+        const double lam1_v = -2*s4_5*(s4_31 - s4_38*(s4_32 + s4_33 + s4_34))/s4_47;
+        const double lam2_v = (1.0/2.0)*s4_47;
+        const double b_x = s4_8*(s4_13*s4_65 - s4_2*s4_63);
+        const double b_y = s4_0*s4_63*s4_8 - s4_16*s4_17*s4_65;
+        const double b_z = -s4_8*(s4_1*s4_63 + s4_10*s4_65);
         const double s5_0 = b_x*chat_x + b_y*chat_y + b_z*chat_z;
         const double s5_1 = b_x*s5_0 - chat_x;
         const double s5_2 = b_y*s5_0 - chat_y;
@@ -434,7 +488,8 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
-                & (fabs(o_61) < FLEXJAC_THREED_TWIST_MAX * (1.0 - 1e-09))
+                /* |twist| = |2 atan(s / c)| < T  <=>  |s| < tan(T / 2) |c| */
+                & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
@@ -518,15 +573,21 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
         const double S_11 = 4*(s1_1*s1_1) + s1_13*s1_18 + 4*(s1_6*s1_6);
         const double S_12 = s1_1*s1_22 + s1_12*s1_14*s1_18 + s1_21*s1_6;
         const double S_22 = s1_15*s1_18 + (s1_3*s1_3) + (s1_8*s1_8);
-        const double twist_v = 2*atan2(s1_24*(2*s1_5*(-s1_23*s1_25 + s1_26*s1_33 + s1_27*s1_32 - s1_29*s1_30) + 2*s1_6*(s1_23*s1_33 + s1_25*s1_26 + s1_27*s1_29 + s1_30*s1_32) - s1_8*(-s1_23*s1_30 + 2*s1_25*s1_28 - s1_26*s1_27 + 2*s1_31*s1_33)), s1_24*(s1_23*s1_27 + 2*s1_25*s1_31 - s1_26*s1_30 - s1_29*s1_33));
-        const double s2_0 = sqrt(6);
-        const double s2_1 = (S_12*S_12);
-        const double s2_2 = -2*S_00 + S_11 + S_22;
-        const double s2_3 = S_00 - 2*S_11 + S_22;
-        const double s2_4 = S_00 + S_11 - 2*S_22;
-        const double s2_5 = 18*(S_01*S_01) + 18*(S_02*S_02) + 18*s2_1 + (s2_2*s2_2) + (s2_3*s2_3) + (s2_4*s2_4);
-        const double s2_6 = 3*S_12;
-        const double lambda_3 = (1.0/3.0)*S_00 + (1.0/3.0)*S_11 + (1.0/3.0)*S_22 + (1.0/9.0)*s2_0*sqrt(s2_5)*cos((1.0/3.0)*acos(fmax(-1, fmin(1, 3*s2_0*(9*S_01*(S_01*s2_4 + S_02*s2_6) + 9*S_02*(S_01*s2_6 + S_02*s2_3) + s2_2*(9*s2_1 - s2_3*s2_4))/pow(s2_5, 3.0/2.0)))));
+        const double twist_s = s1_24*(2*s1_5*(-s1_23*s1_25 + s1_26*s1_33 + s1_27*s1_32 - s1_29*s1_30) + 2*s1_6*(s1_23*s1_33 + s1_25*s1_26 + s1_27*s1_29 + s1_30*s1_32) - s1_8*(-s1_23*s1_30 + 2*s1_25*s1_28 - s1_26*s1_27 + 2*s1_31*s1_33));
+        const double twist_c = s1_24*(s1_23*s1_27 + 2*s1_25*s1_31 - s1_26*s1_30 - s1_29*s1_33);
+        const double twist_v = 2 * atan(twist_s / twist_c);
+        const double s2i_0 = S_11*S_22 - (S_12*S_12);
+        const double char_trace = S_00 + S_11 + S_22;
+        const double char_minors = S_00*S_11 + S_00*S_22 - (S_01*S_01) - (S_02*S_02) + s2i_0;
+        const double char_det = S_00*s2i_0 - S_01*(S_01*S_22 - S_02*S_12) + S_02*(S_01*S_12 - S_02*S_11);
+        const double lambda_k_0 = char_trace;
+        const double lambda_k_1 = lambda_k_0 + (char_det - lambda_k_0*(char_minors - lambda_k_0*(char_trace - lambda_k_0)))/(char_minors - lambda_k_0*(2*char_trace - 3*lambda_k_0));
+        const double lambda_k_2 = lambda_k_1 + (char_det - lambda_k_1*(char_minors - lambda_k_1*(char_trace - lambda_k_1)))/(char_minors - lambda_k_1*(2*char_trace - 3*lambda_k_1));
+        const double lambda_k_3 = lambda_k_2 + (char_det - lambda_k_2*(char_minors - lambda_k_2*(char_trace - lambda_k_2)))/(char_minors - lambda_k_2*(2*char_trace - 3*lambda_k_2));
+        const double lambda_k_4 = lambda_k_3 + (char_det - lambda_k_3*(char_minors - lambda_k_3*(char_trace - lambda_k_3)))/(char_minors - lambda_k_3*(2*char_trace - 3*lambda_k_3));
+        const double lambda_k_5 = lambda_k_4 + (char_det - lambda_k_4*(char_minors - lambda_k_4*(char_trace - lambda_k_4)))/(char_minors - lambda_k_4*(2*char_trace - 3*lambda_k_4));
+        const double lambda_k_6 = lambda_k_5 + (char_det - lambda_k_5*(char_minors - lambda_k_5*(char_trace - lambda_k_5)))/(char_minors - lambda_k_5*(2*char_trace - 3*lambda_k_5));
+        const double lambda_3 = lambda_k_6;
         const double s3_0 = -lambda_3;
         const double s3_1 = S_22 + s3_0;
         const double s3_2 = S_01*s3_1 - S_02*S_12;
@@ -572,28 +633,76 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
         const double s4_28 = s4_17*tw_y;
         const double s4_29 = s4_13*s4_8*tw_x - s4_16*s4_28 - s4_27*s4_8;
         const double s4_30 = s4_19*s4_7 + s4_21*s4_24 + s4_26*s4_29;
-        const double s4_31 = (s4_7*s4_7);
-        const double s4_32 = (s4_21*s4_21);
-        const double s4_33 = (s4_26*s4_26);
-        const double s4_34 = (s4_19*s4_19);
-        const double s4_35 = (s4_24*s4_24);
-        const double s4_36 = (s4_29*s4_29);
-        const double s4_37 = chat_x*s4_13 - s4_11 - s4_18;
-        const double s4_38 = s4_13*tt_x - s4_22 - s4_23;
-        const double s4_39 = s4_13*tw_x - s4_27 - s4_28;
-        const double s4_40 = s4_31*s4_5 + s4_32*s4_5 + s4_33*s4_5;
-        const double s4_41 = (s4_37*s4_37)*s4_5 + (s4_38*s4_38)*s4_5 + (s4_39*s4_39)*s4_5 + s4_40 + sqrt(((s4_34 + s4_35 + s4_36 - s4_40)*(s4_34 + s4_35 + s4_36 - s4_40)) + 4*((s4_21*s4_38 + s4_26*s4_39 + s4_37*s4_7)*(s4_21*s4_38 + s4_26*s4_39 + s4_37*s4_7))/(s4_4*s4_4));
-        const double s4_42 = s4_12 - s4_14*v3_z;
-        const double s4_43 = -s4_17;
-        const double s4_44 = s4_14*v3_x - s4_9;
-        const double s4_45 = (1.0/2.0)*atan2(2*s4_30*s4_8, (((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) + ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) + ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) - ((chat_x*s4_42 + chat_y*s4_43 + chat_z*s4_44)*(chat_x*s4_42 + chat_y*s4_43 + chat_z*s4_44)) - ((s4_42*tt_x + s4_43*tt_y + s4_44*tt_z)*(s4_42*tt_x + s4_43*tt_y + s4_44*tt_z)) - ((s4_42*tw_x + s4_43*tw_y + s4_44*tw_z)*(s4_42*tw_x + s4_43*tw_y + s4_44*tw_z)))/s4_15);
-        const double s4_46 = sin(s4_45);
-        const double s4_47 = sin(s4_45 + 1.5707963267948966);
-        const double lam1_v = -2*s4_5*((s4_30*s4_30) - (s4_31 + s4_32 + s4_33)*(s4_34 + s4_35 + s4_36))/s4_41;
-        const double lam2_v = (1.0/2.0)*s4_41;
-        const double b_x = s4_8*(s4_13*s4_47 - s4_2*s4_46);
-        const double b_y = s4_0*s4_46*s4_8 - s4_16*s4_17*s4_47;
-        const double b_z = -s4_8*(s4_1*s4_46 + s4_10*s4_47);
+        const double s4_31 = (s4_30*s4_30);
+        const double s4_32 = (s4_7*s4_7);
+        const double s4_33 = (s4_21*s4_21);
+        const double s4_34 = (s4_26*s4_26);
+        const double s4_35 = (s4_19*s4_19);
+        const double s4_36 = (s4_24*s4_24);
+        const double s4_37 = (s4_29*s4_29);
+        const double s4_38 = s4_35 + s4_36 + s4_37;
+        const double s4_39 = chat_x*s4_13 - s4_11 - s4_18;
+        const double s4_40 = s4_13*tt_x - s4_22 - s4_23;
+        const double s4_41 = s4_13*tw_x - s4_27 - s4_28;
+        const double s4_42 = s4_32*s4_5;
+        const double s4_43 = s4_33*s4_5;
+        const double s4_44 = s4_34*s4_5;
+        const double s4_45 = s4_42 + s4_43 + s4_44;
+        const double s4_46 = -s4_35 - s4_36 - s4_37 + s4_45;
+        const double s4_47 = (s4_39*s4_39)*s4_5 + (s4_40*s4_40)*s4_5 + (s4_41*s4_41)*s4_5 + s4_45 + sqrt((s4_46*s4_46) + 4*((s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7)*(s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7))/(s4_4*s4_4));
+        const double s4_48 = M_SQRT2;
+        const double s4_49 = s4_12 - s4_14*v3_z;
+        const double s4_50 = -s4_17;
+        const double s4_51 = s4_14*v3_x - s4_9;
+        const double s4_52 = sqrt(4*s4_31*s4_5 + ((-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)))*(-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z))))/(s4_15*s4_15));
+        const double s4_53 = (1.0/s4_52);
+        const double s4_54 = sqrt(s4_53*(s4_46 + s4_52));
+        const double s4_55 = s4_30*s4_8;
+        const double s4_56 = s4_53*s4_55;
+        const double s4_57 = s4_46 >= 0;
+        const double s4_58 = sqrt(s4_53*(s4_38 - s4_42 - s4_43 - s4_44 + s4_52));
+        const double s4_59 = (1.0/2.0)*s4_48;
+        const double s4_60 = s4_58*s4_59;
+        const double s4_61 = s4_55 < 0;
+        const double s4_62 = s4_52 > 0;
+        const double s4_63 = ((s4_62) ? (
+   ((s4_57) ? (
+      s4_48*s4_56/s4_54
+   )
+   : (
+      ((s4_61) ? (
+         -s4_60
+      )
+      : (
+         s4_60
+      ))
+   ))
+)
+: (
+   0
+));
+        const double s4_64 = s4_48/s4_58;
+        const double s4_65 = ((s4_62) ? (
+   ((s4_57) ? (
+      s4_54*s4_59
+   )
+   : (
+      s4_56*((s4_61) ? (
+         -s4_64
+      )
+      : (
+         s4_64
+      ))
+   ))
+)
+: (
+   1
+));
+        const double lam1_v = -2*s4_5*(s4_31 - s4_38*(s4_32 + s4_33 + s4_34))/s4_47;
+        const double lam2_v = (1.0/2.0)*s4_47;
+        const double b_x = s4_8*(s4_13*s4_65 - s4_2*s4_63);
+        const double b_y = s4_0*s4_63*s4_8 - s4_16*s4_17*s4_65;
+        const double b_z = -s4_8*(s4_1*s4_63 + s4_10*s4_65);
         const double s5_0 = b_x*chat_x + b_y*chat_y + b_z*chat_z;
         const double s5_1 = b_x*s5_0 - chat_x;
         const double s5_2 = b_y*s5_0 - chat_y;
@@ -873,7 +982,8 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
-                & (fabs(o_61) < FLEXJAC_THREED_TWIST_MAX * (1.0 - 1e-09))
+                /* |twist| = |2 atan(s / c)| < T  <=>  |s| < tan(T / 2) |c| */
+                & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)

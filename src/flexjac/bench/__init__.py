@@ -59,14 +59,18 @@ class Config:
         "flexjac_single": 100_000, "casadi_single": 20_000, "math_single": 50_000,
         "lambdify_single": 5_000, "math_controller_step": 50_000, "flexjac_single_lists": 100_000,
         "flexjac_single_hint_list": 100_000, "flexjac_single_info": 20_000,
-        "wrench_single": 50_000, "casadi_wrench_single": 20_000, "wrench_single_evaluate": 50_000})
+        "wrench_single": 50_000, "casadi_wrench_single": 20_000, "wrench_single_evaluate": 50_000,
+        "threed_single": 100_000, "casadi_threed_single": 20_000})
     steps: int = 100_000
     batch_reps: dict = field(default_factory=lambda: {
         "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3,
         "flexjac_batch_sliced": 21, "flexjac_batch_info": 11,
-        "wrench_batch": 11, "casadi_wrench_map": 3, "wrench_batch_evaluate": 11})
+        "wrench_batch": 11, "casadi_wrench_map": 3, "wrench_batch_evaluate": 11,
+        "threed_batch": 21, "numpy_threed_batch": 5, "casadi_threed_map": 3})
     #: rows of the wrench batch (issue 13: 10^5)
     n_wrench: int = 100_000
+    #: rows of the 3-D batch (issue 12; flexjac.bench.threed)
+    n_threed: int = 100_000
     c_rows: int = 100_000
     c_reps: int = 31
     servo_steps: int = 1_000_000
@@ -76,7 +80,7 @@ class Config:
     @classmethod
     def tiny(cls) -> Config:
         """A few seconds: every method runs and is checked, timings mean nothing."""
-        return cls(n_batch=2000, n_pool=50, n_check=8,
+        return cls(n_batch=2000, n_pool=50, n_check=8, n_threed=500,
                    calls={k: 200 for k in cls().calls}, steps=500,
                    batch_reps={k: 2 for k in cls().batch_reps}, c_rows=500, c_reps=2,
                    servo_steps=2000)
@@ -330,6 +334,11 @@ class Bench:
         from flexjac.bench import wrench as wrench_rows
 
         wrench_rows.run(self, work, overhead, say)
+
+        # -- the 3-D pipeline (issue 12; flexjac.bench.threed) -------------------------------
+        from flexjac.bench import threed as threed_rows
+
+        threed_rows.run(self, overhead, say)
 
         # -- C -----------------------------------------------------------------------------
         rows_c = min(cfg.c_rows, len(work))

@@ -51,6 +51,12 @@ BASELINES = {
     "wrench_single": ("casadi_wrench_single", "flexjac_single", "wrench_single_evaluate"),
     "wrench_batch": ("casadi_wrench_map", "flexjac_batch", "wrench_batch_evaluate"),
 }
+# issue 12: the 3-D rows' targets and baselines, defined with them (flexjac.bench.threed)
+from flexjac.bench.threed import BASELINES as _THREED_BASELINES  # noqa: E402
+from flexjac.bench.threed import TARGETS as _THREED_TARGETS  # noqa: E402
+
+TARGETS += _THREED_TARGETS
+BASELINES.update(_THREED_BASELINES)
 
 
 def machine() -> dict:

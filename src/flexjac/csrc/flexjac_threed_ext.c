@@ -129,9 +129,18 @@ static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t n
         PyErr_SetString(PyExc_ValueError, "jacobian: block offset out of range");
         return NULL;
     }
-    int code = flexjac_threed_flexion_jacobian(w, t, length, NULL, NULL, tol, out);
-    if (code < 0 || !flexjac_threed_path_valid(code)) return PyLong_FromLong(code);
     npy_intp dims[2] = {3, 3};
+    int code;
+    if (block == FLEXJAC_THREED_OUT_J) { /* J only: the cheaper entry point */
+        double j[9];
+        code = flexjac_threed_jacobian(w, t, length, tol, j);
+        if (code < 0 || !flexjac_threed_path_valid(code)) return PyLong_FromLong(code);
+        PyObject *J = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+        if (J) memcpy(PyArray_DATA((PyArrayObject *)J), j, 9 * sizeof(double));
+        return J;
+    }
+    code = flexjac_threed_flexion_jacobian(w, t, length, NULL, NULL, tol, out);
+    if (code < 0 || !flexjac_threed_path_valid(code)) return PyLong_FromLong(code);
     PyObject *J = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
     if (!J) return NULL;
     memcpy(PyArray_DATA((PyArrayObject *)J), out + block, 9 * sizeof(double));
