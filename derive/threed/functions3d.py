@@ -25,7 +25,8 @@ import sympy as sp
 from derive import beam, forward
 from derive.functions import Spec, sized_inputs
 from derive.threed import forward3d, inversion3d, jacobian3d, rewrite3d
-from derive.to_casadi import Translator, square
+from derive.to_casadi import Translator as _Translator
+from derive.to_casadi import square
 
 L, a, c = beam.L, beam.a, beam.c
 ct = forward.tip_force_over_ei
@@ -55,6 +56,45 @@ PIPELINE_INPUTS = [("wrist_pose", 7), ("tip_pose", 7), ("length", 1), ("sign_hin
 FORWARD_INPUTS = [("wrist_position", 3), ("port_position", 3), ("load_direction", 3),
                   ("force_over_ei", 1), ("length", 1), ("wrist_roll", 1)]
 LEVER_INPUTS = [("wrist_position", 3), ("port_position", 3), ("length", 1)]
+
+
+class Translator(_Translator):
+    """derive/to_casadi.py's translation with shared reciprocals: in a product, 1/y (and
+    y^-k, y^-1/2) becomes one reciprocal r = copysign(1/y, y) reused by every product, where
+    CasADi would fold x * (1/y) into a division per use.  copysign(1/y, y) is 1/y exactly
+    (signed zeros, infinities and NaN included); it only hides the reciprocal from that fold.
+    The pipeline's 95 divisions become about a third of that (division throughput dominates
+    its time)."""
+
+    def __init__(self, symbols):
+        super().__init__(symbols)
+        self.recips = {}
+
+    def _recip(self, base: sp.Expr):
+        hit = self.recips.get(base)
+        if hit is None:
+            b = self(base)
+            hit = self.recips[base] = ca.copysign(1 / b, b)
+        return hit
+
+    def _node(self, e):
+        if not e.is_Mul:
+            return super()._node(e)
+        num, den = [], []
+        for f in e.args:
+            base, ex = f.as_base_exp()
+            if f.is_Pow and ex.is_Rational and ex < 0 and ex.q in (1, 2):
+                if ex.q == 2:  # y^(-k/2) = (1/sqrt(y))^k
+                    r, k = self._recip(sp.sqrt(base)), int(-ex.p)
+                else:
+                    r, k = self._recip(base), int(-ex)
+                den.append(r if k == 1 else ca.constpow(r, k))
+            else:
+                num.append(self(f))
+        out = None
+        for x in num + den:
+            out = x if out is None else out * x
+        return out
 
 
 def _flat(M) -> list:
@@ -90,13 +130,14 @@ def pipeline_outputs(x: dict) -> list:
     ch = [t1(v) for v in inv.chord_direction]
     S = inv.scatter
     s6 = [t1(S[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
-    twist = t1(inv.twist)
+    twist = ca.atan2(*[t1(v) for v in rewrite3d.twist(inversion3d.Q_W, inversion3d.Q_T,
+                                                      inv.wrist_tangent, inv.tip_tangent)])
     # lam_3 and the plane normal by derive/threed/rewrite3d.py (checked equal to Viete's root and
     # the atan2 form of inversion3d, without their five transcendental calls)
     coeffs, t_step = rewrite3d.newton_step()
     tc = Translator(dict(zip(inversion3d.S_UNIQUE, s6)))
     cf = dict(zip(rewrite3d.COEFFS, [tc(v) for v in coeffs]))
-    lam3 = cf[rewrite3d.COEFFS[0]]  # tr S >= lam_3
+    lam3 = Translator(cf)(rewrite3d.newton_start())
     for _ in range(rewrite3d.NEWTON_STEPS):
         lam3 = Translator({**cf, rewrite3d.LAM: lam3})(t_step)
     t2b = Translator({**dict(zip(inversion3d.S_UNIQUE, s6)), inversion3d.LAM3: lam3,

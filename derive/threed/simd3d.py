@@ -88,20 +88,20 @@ def program() -> list[str]:
     inv = inversion3d.invert()
     pr = _Printer()
     body = []
-    twist_s, twist_c = inversion3d.twist_parts(inv.wrist_tangent, inv.tip_tangent)
-    if inv.twist != 2 * sp.atan(twist_s / twist_c):  # the kernel's test needs s and c only
-        raise ArithmeticError("the twist is not 2 atan(s/c)")
+    # the twist as atan2(s, c) of vectors (derive/threed/rewrite3d.py): the kernel's test needs s, c
+    twist_s, twist_c = rewrite3d.twist(inversion3d.Q_W, inversion3d.Q_T, inv.wrist_tangent,
+                                       inv.tip_tangent)
     body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + _names(inversion3d.C_HAT)
                    + [str(s) for s in inversion3d.S_UNIQUE] + ["twist_s", "twist_c"],
                    list(inv.wrist_tangent) + list(inv.tip_tangent) + list(inv.chord_direction)
                    + [inv.scatter[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
                    + [twist_s, twist_c], "s1")
-    body.append("        const double twist_v = 2 * atan(twist_s / twist_c);")
+    body.append("        const double twist_v = atan2(twist_s, twist_c);")
     # lam_3 and the plane normal without transcendental calls (derive/threed/rewrite3d.py)
     coeffs, t_step = rewrite3d.newton_step()
     lam = str(rewrite3d.LAM)
     body += _stage(pr, [str(s) for s in rewrite3d.COEFFS], coeffs, "s2i")
-    body.append(f"        const double {lam}_0 = {rewrite3d.COEFFS[0]};")
+    body += _stage(pr, [f"{lam}_0"], [rewrite3d.newton_start()], "s2s")
     for k in range(rewrite3d.NEWTON_STEPS):
         body += _stage(pr, [f"{lam}_{k + 1}"],
                        [t_step.xreplace({rewrite3d.LAM: sp.Symbol(f"{lam}_{k}")})], f"s2n{k}")
@@ -181,8 +181,8 @@ def _kernel(name: str, stored: list[int]) -> str:
                 & ({o("hint_off_shaft")} > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & ({o("wrist_tangent_along_chord")} > {m!r}) & ({o("tip_tangent_along_chord")} > {m!r})
                 & ({o("plane_residual")} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}))
-                /* |twist| = |2 atan(s / c)| < T  <=>  |s| < tan(T / 2) |c| */
-                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
+                /* |twist| = |atan2(s, c)| < T  <=>  c > 0 and |s| < tan(T) c */
+                & (twist_c > 0.0) & (fabs(twist_s) < {math.tan(D.TWIST_MAX) * (1 - m)!r} * twist_c)
                 & (fabs({o("slope_difference")}) > bending_tol * (1.0 + {m!r}) + 1e-12)
                 & ({o("port_arc_length")} > {m!r} * L) & ({o("port_arc_length")} < L * (1.0 - {m!r}))
                 & {jmax}

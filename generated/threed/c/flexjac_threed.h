@@ -7,13 +7,13 @@
  *   Path codes and the status logic of the pipeline: flexjac_decide.h.
  * Functions (operations = CasADi instructions):
  *   flexjac_threed_pipeline(wrist_pose[7], tip_pose[7], length[1], sign_hint[3]) -> [J_xx, J_xy, J_xz, J_yx, J_yy, J_yz, J_zx, J_zy, J_zz, W_xx, W_xy, W_xz, W_yx, W_yy, W_yz, W_zx, W_zy, W_zz, W_reg_xx, W_reg_xy, W_reg_xz, W_reg_yx, W_reg_yy, W_reg_yz, W_reg_zx, W_reg_zy, W_reg_zz, J_tip_held_xx, J_tip_held_xy, J_tip_held_xz, J_tip_held_yx, J_tip_held_yy, J_tip_held_yz, J_tip_held_zx, J_tip_held_zy, J_tip_held_zz, W_tip_held_xx, W_tip_held_xy, W_tip_held_xz, W_tip_held_yx, W_tip_held_yy, W_tip_held_yz, W_tip_held_zx, W_tip_held_zy, W_tip_held_zz, port_arc_length, port_force_over_ei, port_x, port_y, port_z, plane_normal_x, plane_normal_y, plane_normal_z, chord_direction_x, chord_direction_y, chord_direction_z, in_plane_normal_x, in_plane_normal_y, in_plane_normal_z, plane_residual, plane_definition, twist, slope_difference, port_deflection, wrist_tangent_along_chord, tip_tangent_along_chord, hint_off_shaft]
- *     6-DoF poses -> J (F_p/EI held), W, W_reg, J and W (F_t/EI held), the estimate; the plane by least squares (derive/threed).  (1167 operations)
+ *     6-DoF poses -> J (F_p/EI held), W, W_reg, J and W (F_t/EI held), the estimate; the plane by least squares (derive/threed).  (1189 operations)
  *   flexjac_threed_pipeline_jacobian(wrist_pose[7], tip_pose[7], length[1], sign_hint[3]) -> [J_xx, J_xy, J_xz, J_yx, J_yy, J_yz, J_zx, J_zy, J_zz, port_arc_length, slope_difference, plane_residual, twist, wrist_tangent_along_chord, tip_tangent_along_chord, hint_off_shaft]
- *     The pipeline's J (F_p/EI held) and the decisions' inputs only: the single-call path of the C API.  (807 operations)
+ *     The pipeline's J (F_p/EI held) and the decisions' inputs only: the single-call path of the C API.  (814 operations)
  *   flexjac_threed_forward_port_force(wrist_position[3], port_position[3], load_direction[3], force_over_ei[1], length[1], wrist_roll[1]) -> [tip_x, tip_y, tip_z, tip_qx, tip_qy, tip_qz, tip_qw, wrist_qx, wrist_qy, wrist_qz, wrist_qw, port_arc_length, residual_eq18]
- *     3-D forward model, port fixed, F_p/EI given: eq. (18) by Newton, then the tip pose and the wrist quaternion (derive/threed/forward3d.py).  (854 operations)
+ *     3-D forward model, port fixed, F_p/EI given: eq. (18) by Newton, then the tip pose and the wrist quaternion (derive/threed/forward3d.py).  (912 operations)
  *   flexjac_threed_forward_tip_force(wrist_position[3], port_position[3], load_direction[3], force_over_ei[1], length[1], wrist_roll[1]) -> [tip_x, tip_y, tip_z, tip_qx, tip_qy, tip_qz, tip_qw, wrist_qx, wrist_qy, wrist_qz, wrist_qw, port_arc_length, residual_eq18]
- *     As forward_port_force with F_t/EI given (F_t L = F_p a).  (805 operations)
+ *     As forward_port_force with F_t/EI given (F_t L = F_p a).  (831 operations)
  *   flexjac_threed_lever_jacobian(wrist_position[3], port_position[3], length[1]) -> [J_xx, J_xy, J_xz, J_yx, J_yy, J_yz, J_zx, J_zy, J_zz, W_xx, W_xy, W_xz, W_yx, W_yy, W_yz, W_zx, W_zy, W_zz]
  *     The 3-D lever about the port (eq. 17 in 3-D): J and W, row-major.  (71 operations)
  */
