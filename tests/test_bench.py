@@ -22,7 +22,9 @@ EXPECTED = {"flexjac_single", "casadi_single", "math_single", "lambdify_single",
             "controller_step_python", "math_controller_step", "controller_step_c", "c_one",
             "controller_step_c_one", "servo_loop_c",
             "wrench_single", "casadi_wrench_single", "wrench_single_evaluate", "wrench_batch",
-            "casadi_wrench_map", "wrench_batch_evaluate"}
+            "casadi_wrench_map", "wrench_batch_evaluate",
+            "threed_single", "casadi_threed_single", "threed_batch", "numpy_threed_batch",
+            "casadi_threed_map", "c_threed_scalar"}
 
 
 @pytest.fixture(scope="module")

@@ -10,8 +10,9 @@ evaluates the same quantities algebraically; the golden vectors stay the derivat
    with sigma = lam_1 + lam_2, m = lam_1 lam_2 + lam_3 sigma, so the start errs by about
    sigma^2/3 (from above: p is concave to the right of its largest root and the iterates
    decrease monotonically); Newton then squares the error times ~0.67 per step: from
-   sigma <= 0.3 (bending far beyond the small-deflection model) below 1e-16 after three steps,
-   :data:`NEWTON_STEPS` = 4 for margin.  A serial chain of divisions: each step is latency.
+   sigma <= 0.1 (slope differences up to ~0.3 rad) below 1e-20 after three steps
+   (:data:`NEWTON_STEPS`), and still 1e-14 from sigma = 0.3, far beyond the small-deflection
+   model.  A serial chain of divisions: each step is latency a single evaluation waits for.
 2. (cos th, sin th) of th = atan2(Y, X)/2 by the half-angle formulas, X = s_uu - s_ww,
    Y = 2 s_uw, r = sqrt(X^2 + Y^2): for X >= 0, cos th = sqrt((r + X)/(2 r)), sin th =
    Y/(2 r cos th); for X < 0, sin th = sign(Y) sqrt((r - X)/(2 r)), cos th = Y/(2 r sin th)
@@ -29,9 +30,9 @@ import random
 import sympy as sp
 
 from derive.proof import require
-from derive.threed import forward3d, inversion3d
+from derive.threed import inversion3d
 
-NEWTON_STEPS = 4
+NEWTON_STEPS = 3
 LAM = sp.Symbol("lambda_k", real=True)
 
 
@@ -75,11 +76,16 @@ def twist(q_w: sp.Matrix, q_t: sp.Matrix, tw: sp.Matrix, tt: sp.Matrix) -> tuple
 
 
 def plane_normal(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix) -> tuple[tuple, sp.Matrix]:
-    """inversion3d.plane_normal without atan2, sin and cos (the half-angle formulas)."""
-    u1 = forward3d.unit(hint.cross(v3))
+    """inversion3d.plane_normal without atan2, sin and cos (the half-angle formulas), and with
+    the in-plane axes left unnormalized: u1 = h x v3 and w = v3 x u1 both have the length k =
+    |h x v3|, the projections scale by k, the 2x2 scatter by k^2, and (cos th, sin th) are ratios
+    of its entries, so only b (1/k) and lam_1, lam_2 (1/k^2) need the length: off the chain of
+    dependent operations that a single evaluation waits for."""
+    u1 = hint.cross(v3)
     w = v3.cross(u1)
+    inv_k2 = 1 / u1.dot(u1)
     pu, pw = [v.dot(u1) for v in u], [v.dot(w) for v in u]
-    s_uu = sum(x * x for x in pu)
+    s_uu = sum(x * x for x in pu)  # k^2 times inversion3d's
     s_ww = sum(x * x for x in pw)
     s_uw = sum(x * y for x, y in zip(pu, pw))
     X, Y = s_uu - s_ww, 2 * s_uw
@@ -92,7 +98,7 @@ def plane_normal(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix) -> tuple[tu
     # only <, >, >= conditions: what the CasADi translation and the C printer both take
     cth = sp.Piecewise((sp.Piecewise((c_pos, X >= 0), (Y / (2 * r * s_neg), True)), r > 0), (1, True))
     sth = sp.Piecewise((sp.Piecewise((Y / (2 * r * c_pos), X >= 0), (s_neg, True)), r > 0), (0, True))
-    return (lam1, lam2), -sth * u1 + cth * w
+    return (lam1 * inv_k2, lam2 * inv_k2), (-sth * u1 + cth * w) * sp.sqrt(inv_k2)
 
 
 def check() -> list[str]:
@@ -113,7 +119,7 @@ def check() -> list[str]:
     rng = random.Random(77)
     worst_l, worst_b = 0.0, 0.0
     for k in range(60):
-        spread = [0.15, 0.05, 1e-4, 1e-7][k % 4]
+        spread = [0.15, 0.05, 1e-4, 1e-7][k % 4]  # bending beyond the model's range at 0.15
         base = np.array([rng.gauss(0, 1) for _ in range(3)])
         base /= np.linalg.norm(base)
         vecs = []
@@ -132,13 +138,16 @@ def check() -> list[str]:
         a = np.array(f_old(*vecs[0], *vecs[1], *vecs[2], *v3, *hint), dtype=float)
         b = np.array(f_new(*vecs[0], *vecs[1], *vecs[2], *v3, *hint), dtype=float)
         scale = np.maximum(np.abs(a), [spread**2, spread**2, 1, 1, 1])
-        worst_b = max(worst_b, float(np.max(np.abs(a - b) / scale)))
+        # the plane of three directions within `spread` of each other is only defined to about
+        # rounding / spread (either form): compared within that conditioning
+        allowed = max(1e-12, 1e-15 / spread)
+        worst_b = max(worst_b, float(np.max(np.abs(a - b) / scale)) / allowed)
     require(worst_l < 1e-14, f"Newton's lam_3 equals Viete's: {worst_l}")
     worst_t = _check_twist()
-    require(worst_b < 1e-9, f"half-angle plane normal equals the atan2 form: {worst_b}")
+    require(worst_b < 1, f"half-angle plane normal equals the atan2 form: {worst_b}")
     return [f"generated plane fit: lam_3 by {NEWTON_STEPS} Newton steps equals Viete's root (max rel. "
-            f"difference {worst_l:.1e}), the half-angle normal equals the atan2 form (max {worst_b:.1e}; "
-            "60 random spreads 0.15 to 1e-7 rad)",
+            f"difference {worst_l:.1e}), the half-angle normal equals the atan2 form (to {worst_b:.2f} of "
+            "max(1e-12, 1e-15/spread), the plane's own conditioning; 60 random spreads 0.15 to 1e-7 rad)",
             f"generated twist: the x axes carried by the shortest arc equal inversion3d.twist (max "
             f"difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign)"]
 

@@ -120,8 +120,7 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
         const double lambda_k_1 = lambda_k_0 + (char_det - lambda_k_0*(char_minors - lambda_k_0*(char_trace - lambda_k_0)))/(char_minors - lambda_k_0*(2*char_trace - 3*lambda_k_0));
         const double lambda_k_2 = lambda_k_1 + (char_det - lambda_k_1*(char_minors - lambda_k_1*(char_trace - lambda_k_1)))/(char_minors - lambda_k_1*(2*char_trace - 3*lambda_k_1));
         const double lambda_k_3 = lambda_k_2 + (char_det - lambda_k_2*(char_minors - lambda_k_2*(char_trace - lambda_k_2)))/(char_minors - lambda_k_2*(2*char_trace - 3*lambda_k_2));
-        const double lambda_k_4 = lambda_k_3 + (char_det - lambda_k_3*(char_minors - lambda_k_3*(char_trace - lambda_k_3)))/(char_minors - lambda_k_3*(2*char_trace - 3*lambda_k_3));
-        const double lambda_3 = lambda_k_4;
+        const double lambda_3 = lambda_k_3;
         const double s3_0 = -lambda_3;
         const double s3_1 = S_22 + s3_0;
         const double s3_2 = S_01*s3_1 - S_02*S_12;
@@ -136,107 +135,83 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
         const double v3_x = -s3_10*s3_5;
         const double v3_y = -s3_10*s3_9;
         const double v3_z = s3_10*s3_8;
-        const double s4_0 = h_x*v3_z - h_z*v3_x;
-        const double s4_1 = h_x*v3_y - h_y*v3_x;
+        const double s4_0 = h_x*v3_y - h_y*v3_x;
+        const double s4_1 = h_x*v3_z - h_z*v3_x;
         const double s4_2 = h_y*v3_z - h_z*v3_y;
-        const double s4_3 = (s4_1*s4_1) + (s4_2*s4_2);
-        const double s4_4 = (s4_0*s4_0) + s4_3;
-        const double s4_5 = (1.0/s4_4);
-        const double s4_6 = chat_x*s4_2 + chat_z*s4_1;
-        const double s4_7 = -chat_y*s4_0 + s4_6;
-        const double s4_8 = pow(s4_4, -1.0/2.0);
-        const double s4_9 = s4_2*v3_y;
-        const double s4_10 = s4_0*v3_x + s4_9;
-        const double s4_11 = chat_z*s4_10;
-        const double s4_12 = s4_1*v3_y;
-        const double s4_13 = s4_0*v3_z + s4_12;
-        const double s4_14 = -s4_0;
-        const double s4_15 = (s4_14*s4_14) + s4_3;
-        const double s4_16 = pow(s4_15, -1.0/2.0);
-        const double s4_17 = s4_1*v3_x - s4_2*v3_z;
-        const double s4_18 = chat_y*s4_17;
-        const double s4_19 = chat_x*s4_13*s4_8 - s4_11*s4_8 - s4_16*s4_18;
-        const double s4_20 = s4_1*tt_z + s4_2*tt_x;
-        const double s4_21 = -s4_0*tt_y + s4_20;
-        const double s4_22 = s4_10*tt_z;
-        const double s4_23 = s4_17*tt_y;
-        const double s4_24 = s4_13*s4_8*tt_x - s4_16*s4_23 - s4_22*s4_8;
-        const double s4_25 = s4_1*tw_z + s4_2*tw_x;
-        const double s4_26 = -s4_0*tw_y + s4_25;
-        const double s4_27 = s4_10*tw_z;
-        const double s4_28 = s4_17*tw_y;
-        const double s4_29 = s4_13*s4_8*tw_x - s4_16*s4_28 - s4_27*s4_8;
-        const double s4_30 = s4_19*s4_7 + s4_21*s4_24 + s4_26*s4_29;
-        const double s4_31 = (s4_30*s4_30);
-        const double s4_32 = (s4_7*s4_7);
-        const double s4_33 = (s4_21*s4_21);
-        const double s4_34 = (s4_26*s4_26);
-        const double s4_35 = (s4_19*s4_19);
-        const double s4_36 = (s4_24*s4_24);
-        const double s4_37 = (s4_29*s4_29);
-        const double s4_38 = s4_35 + s4_36 + s4_37;
-        const double s4_39 = chat_x*s4_13 - s4_11 - s4_18;
-        const double s4_40 = s4_13*tt_x - s4_22 - s4_23;
-        const double s4_41 = s4_13*tw_x - s4_27 - s4_28;
-        const double s4_42 = s4_32*s4_5;
-        const double s4_43 = s4_33*s4_5;
-        const double s4_44 = s4_34*s4_5;
-        const double s4_45 = s4_42 + s4_43 + s4_44;
-        const double s4_46 = -s4_35 - s4_36 - s4_37 + s4_45;
-        const double s4_47 = (s4_39*s4_39)*s4_5 + (s4_40*s4_40)*s4_5 + (s4_41*s4_41)*s4_5 + s4_45 + sqrt((s4_46*s4_46) + 4*((s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7)*(s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7))/(s4_4*s4_4));
-        const double s4_48 = M_SQRT2;
-        const double s4_49 = s4_12 - s4_14*v3_z;
-        const double s4_50 = -s4_17;
-        const double s4_51 = s4_14*v3_x - s4_9;
-        const double s4_52 = sqrt(4*s4_31*s4_5 + ((-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)))*(-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z))))/(s4_15*s4_15));
-        const double s4_53 = (1.0/s4_52);
-        const double s4_54 = sqrt(s4_53*(s4_46 + s4_52));
-        const double s4_55 = s4_30*s4_8;
-        const double s4_56 = s4_53*s4_55;
-        const double s4_57 = s4_46 >= 0;
-        const double s4_58 = sqrt(s4_53*(s4_38 - s4_42 - s4_43 - s4_44 + s4_52));
-        const double s4_59 = (1.0/2.0)*s4_48;
-        const double s4_60 = s4_58*s4_59;
-        const double s4_61 = s4_55 < 0;
-        const double s4_62 = s4_52 > 0;
-        const double s4_63 = ((s4_62) ? (
-   ((s4_57) ? (
-      s4_48*s4_56/s4_54
+        const double s4_3 = (s4_0*s4_0) + (s4_1*s4_1) + (s4_2*s4_2);
+        const double s4_4 = (1.0/s4_3);
+        const double s4_5 = chat_x*s4_2 - chat_y*s4_1 + chat_z*s4_0;
+        const double s4_6 = s4_1*v3_x + s4_2*v3_y;
+        const double s4_7 = s4_0*v3_y + s4_1*v3_z;
+        const double s4_8 = s4_0*v3_x - s4_2*v3_z;
+        const double s4_9 = chat_x*s4_7 - chat_y*s4_8 - chat_z*s4_6;
+        const double s4_10 = s4_0*tt_z - s4_1*tt_y + s4_2*tt_x;
+        const double s4_11 = -s4_6*tt_z + s4_7*tt_x - s4_8*tt_y;
+        const double s4_12 = s4_0*tw_z - s4_1*tw_y + s4_2*tw_x;
+        const double s4_13 = -s4_6*tw_z + s4_7*tw_x - s4_8*tw_y;
+        const double s4_14 = s4_10*s4_11 + s4_12*s4_13 + s4_5*s4_9;
+        const double s4_15 = (s4_14*s4_14);
+        const double s4_16 = (s4_5*s4_5);
+        const double s4_17 = (s4_10*s4_10);
+        const double s4_18 = (s4_12*s4_12);
+        const double s4_19 = s4_16 + s4_17 + s4_18;
+        const double s4_20 = (s4_9*s4_9);
+        const double s4_21 = (s4_11*s4_11);
+        const double s4_22 = (s4_13*s4_13);
+        const double s4_23 = s4_20 + s4_21 + s4_22;
+        const double s4_24 = s4_19 - s4_20 - s4_21 - s4_22;
+        const double s4_25 = sqrt(4*s4_15 + (s4_24*s4_24));
+        const double s4_26 = s4_23 + s4_25;
+        const double s4_27 = s4_19 + s4_26;
+        const double s4_28 = pow(s4_3, -1.0/2.0);
+        const double s4_29 = M_SQRT2;
+        const double s4_30 = (1.0/s4_25);
+        const double s4_31 = sqrt(s4_30*(s4_24 + s4_25));
+        const double s4_32 = s4_14*s4_30;
+        const double s4_33 = s4_24 >= 0;
+        const double s4_34 = sqrt(s4_30*(-s4_16 - s4_17 - s4_18 + s4_26));
+        const double s4_35 = (1.0/2.0)*s4_29;
+        const double s4_36 = s4_34*s4_35;
+        const double s4_37 = s4_14 < 0;
+        const double s4_38 = s4_25 > 0;
+        const double s4_39 = ((s4_38) ? (
+   ((s4_33) ? (
+      s4_29*s4_32/s4_31
    )
    : (
-      ((s4_61) ? (
-         -s4_60
+      ((s4_37) ? (
+         -s4_36
       )
       : (
-         s4_60
+         s4_36
       ))
    ))
 )
 : (
    0
 ));
-        const double s4_64 = s4_48/s4_58;
-        const double s4_65 = ((s4_62) ? (
-   ((s4_57) ? (
-      s4_54*s4_59
+        const double s4_40 = s4_29/s4_34;
+        const double s4_41 = ((s4_38) ? (
+   ((s4_33) ? (
+      s4_31*s4_35
    )
    : (
-      s4_56*((s4_61) ? (
-         -s4_64
+      s4_32*((s4_37) ? (
+         -s4_40
       )
       : (
-         s4_64
+         s4_40
       ))
    ))
 )
 : (
    1
 ));
-        const double lam1_v = -2*s4_5*(s4_31 - s4_38*(s4_32 + s4_33 + s4_34))/s4_47;
-        const double lam2_v = (1.0/2.0)*s4_47;
-        const double b_x = s4_8*(s4_13*s4_65 - s4_2*s4_63);
-        const double b_y = s4_0*s4_63*s4_8 - s4_16*s4_17*s4_65;
-        const double b_z = -s4_8*(s4_1*s4_63 + s4_10*s4_65);
+        const double lam1_v = -2*s4_4*(s4_15 - s4_19*s4_23)/s4_27;
+        const double lam2_v = (1.0/2.0)*s4_27*s4_4;
+        const double b_x = -s4_28*(s4_2*s4_39 - s4_41*s4_7);
+        const double b_y = -s4_28*(-s4_1*s4_39 + s4_41*s4_8);
+        const double b_z = -s4_28*(s4_0*s4_39 + s4_41*s4_6);
         const double s5_0 = b_x*chat_x + b_y*chat_y + b_z*chat_z;
         const double s5_1 = b_x*s5_0 - chat_x;
         const double s5_2 = b_y*s5_0 - chat_y;
@@ -642,8 +617,7 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
         const double lambda_k_1 = lambda_k_0 + (char_det - lambda_k_0*(char_minors - lambda_k_0*(char_trace - lambda_k_0)))/(char_minors - lambda_k_0*(2*char_trace - 3*lambda_k_0));
         const double lambda_k_2 = lambda_k_1 + (char_det - lambda_k_1*(char_minors - lambda_k_1*(char_trace - lambda_k_1)))/(char_minors - lambda_k_1*(2*char_trace - 3*lambda_k_1));
         const double lambda_k_3 = lambda_k_2 + (char_det - lambda_k_2*(char_minors - lambda_k_2*(char_trace - lambda_k_2)))/(char_minors - lambda_k_2*(2*char_trace - 3*lambda_k_2));
-        const double lambda_k_4 = lambda_k_3 + (char_det - lambda_k_3*(char_minors - lambda_k_3*(char_trace - lambda_k_3)))/(char_minors - lambda_k_3*(2*char_trace - 3*lambda_k_3));
-        const double lambda_3 = lambda_k_4;
+        const double lambda_3 = lambda_k_3;
         const double s3_0 = -lambda_3;
         const double s3_1 = S_22 + s3_0;
         const double s3_2 = S_01*s3_1 - S_02*S_12;
@@ -658,107 +632,83 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
         const double v3_x = -s3_10*s3_5;
         const double v3_y = -s3_10*s3_9;
         const double v3_z = s3_10*s3_8;
-        const double s4_0 = h_x*v3_z - h_z*v3_x;
-        const double s4_1 = h_x*v3_y - h_y*v3_x;
+        const double s4_0 = h_x*v3_y - h_y*v3_x;
+        const double s4_1 = h_x*v3_z - h_z*v3_x;
         const double s4_2 = h_y*v3_z - h_z*v3_y;
-        const double s4_3 = (s4_1*s4_1) + (s4_2*s4_2);
-        const double s4_4 = (s4_0*s4_0) + s4_3;
-        const double s4_5 = (1.0/s4_4);
-        const double s4_6 = chat_x*s4_2 + chat_z*s4_1;
-        const double s4_7 = -chat_y*s4_0 + s4_6;
-        const double s4_8 = pow(s4_4, -1.0/2.0);
-        const double s4_9 = s4_2*v3_y;
-        const double s4_10 = s4_0*v3_x + s4_9;
-        const double s4_11 = chat_z*s4_10;
-        const double s4_12 = s4_1*v3_y;
-        const double s4_13 = s4_0*v3_z + s4_12;
-        const double s4_14 = -s4_0;
-        const double s4_15 = (s4_14*s4_14) + s4_3;
-        const double s4_16 = pow(s4_15, -1.0/2.0);
-        const double s4_17 = s4_1*v3_x - s4_2*v3_z;
-        const double s4_18 = chat_y*s4_17;
-        const double s4_19 = chat_x*s4_13*s4_8 - s4_11*s4_8 - s4_16*s4_18;
-        const double s4_20 = s4_1*tt_z + s4_2*tt_x;
-        const double s4_21 = -s4_0*tt_y + s4_20;
-        const double s4_22 = s4_10*tt_z;
-        const double s4_23 = s4_17*tt_y;
-        const double s4_24 = s4_13*s4_8*tt_x - s4_16*s4_23 - s4_22*s4_8;
-        const double s4_25 = s4_1*tw_z + s4_2*tw_x;
-        const double s4_26 = -s4_0*tw_y + s4_25;
-        const double s4_27 = s4_10*tw_z;
-        const double s4_28 = s4_17*tw_y;
-        const double s4_29 = s4_13*s4_8*tw_x - s4_16*s4_28 - s4_27*s4_8;
-        const double s4_30 = s4_19*s4_7 + s4_21*s4_24 + s4_26*s4_29;
-        const double s4_31 = (s4_30*s4_30);
-        const double s4_32 = (s4_7*s4_7);
-        const double s4_33 = (s4_21*s4_21);
-        const double s4_34 = (s4_26*s4_26);
-        const double s4_35 = (s4_19*s4_19);
-        const double s4_36 = (s4_24*s4_24);
-        const double s4_37 = (s4_29*s4_29);
-        const double s4_38 = s4_35 + s4_36 + s4_37;
-        const double s4_39 = chat_x*s4_13 - s4_11 - s4_18;
-        const double s4_40 = s4_13*tt_x - s4_22 - s4_23;
-        const double s4_41 = s4_13*tw_x - s4_27 - s4_28;
-        const double s4_42 = s4_32*s4_5;
-        const double s4_43 = s4_33*s4_5;
-        const double s4_44 = s4_34*s4_5;
-        const double s4_45 = s4_42 + s4_43 + s4_44;
-        const double s4_46 = -s4_35 - s4_36 - s4_37 + s4_45;
-        const double s4_47 = (s4_39*s4_39)*s4_5 + (s4_40*s4_40)*s4_5 + (s4_41*s4_41)*s4_5 + s4_45 + sqrt((s4_46*s4_46) + 4*((s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7)*(s4_21*s4_40 + s4_26*s4_41 + s4_39*s4_7))/(s4_4*s4_4));
-        const double s4_48 = M_SQRT2;
-        const double s4_49 = s4_12 - s4_14*v3_z;
-        const double s4_50 = -s4_17;
-        const double s4_51 = s4_14*v3_x - s4_9;
-        const double s4_52 = sqrt(4*s4_31*s4_5 + ((-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)))*(-((chat_y*s4_14 + s4_6)*(chat_y*s4_14 + s4_6)) - ((s4_14*tt_y + s4_20)*(s4_14*tt_y + s4_20)) - ((s4_14*tw_y + s4_25)*(s4_14*tw_y + s4_25)) + ((chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)*(chat_x*s4_49 + chat_y*s4_50 + chat_z*s4_51)) + ((s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)*(s4_49*tt_x + s4_50*tt_y + s4_51*tt_z)) + ((s4_49*tw_x + s4_50*tw_y + s4_51*tw_z)*(s4_49*tw_x + s4_50*tw_y + s4_51*tw_z))))/(s4_15*s4_15));
-        const double s4_53 = (1.0/s4_52);
-        const double s4_54 = sqrt(s4_53*(s4_46 + s4_52));
-        const double s4_55 = s4_30*s4_8;
-        const double s4_56 = s4_53*s4_55;
-        const double s4_57 = s4_46 >= 0;
-        const double s4_58 = sqrt(s4_53*(s4_38 - s4_42 - s4_43 - s4_44 + s4_52));
-        const double s4_59 = (1.0/2.0)*s4_48;
-        const double s4_60 = s4_58*s4_59;
-        const double s4_61 = s4_55 < 0;
-        const double s4_62 = s4_52 > 0;
-        const double s4_63 = ((s4_62) ? (
-   ((s4_57) ? (
-      s4_48*s4_56/s4_54
+        const double s4_3 = (s4_0*s4_0) + (s4_1*s4_1) + (s4_2*s4_2);
+        const double s4_4 = (1.0/s4_3);
+        const double s4_5 = chat_x*s4_2 - chat_y*s4_1 + chat_z*s4_0;
+        const double s4_6 = s4_1*v3_x + s4_2*v3_y;
+        const double s4_7 = s4_0*v3_y + s4_1*v3_z;
+        const double s4_8 = s4_0*v3_x - s4_2*v3_z;
+        const double s4_9 = chat_x*s4_7 - chat_y*s4_8 - chat_z*s4_6;
+        const double s4_10 = s4_0*tt_z - s4_1*tt_y + s4_2*tt_x;
+        const double s4_11 = -s4_6*tt_z + s4_7*tt_x - s4_8*tt_y;
+        const double s4_12 = s4_0*tw_z - s4_1*tw_y + s4_2*tw_x;
+        const double s4_13 = -s4_6*tw_z + s4_7*tw_x - s4_8*tw_y;
+        const double s4_14 = s4_10*s4_11 + s4_12*s4_13 + s4_5*s4_9;
+        const double s4_15 = (s4_14*s4_14);
+        const double s4_16 = (s4_5*s4_5);
+        const double s4_17 = (s4_10*s4_10);
+        const double s4_18 = (s4_12*s4_12);
+        const double s4_19 = s4_16 + s4_17 + s4_18;
+        const double s4_20 = (s4_9*s4_9);
+        const double s4_21 = (s4_11*s4_11);
+        const double s4_22 = (s4_13*s4_13);
+        const double s4_23 = s4_20 + s4_21 + s4_22;
+        const double s4_24 = s4_19 - s4_20 - s4_21 - s4_22;
+        const double s4_25 = sqrt(4*s4_15 + (s4_24*s4_24));
+        const double s4_26 = s4_23 + s4_25;
+        const double s4_27 = s4_19 + s4_26;
+        const double s4_28 = pow(s4_3, -1.0/2.0);
+        const double s4_29 = M_SQRT2;
+        const double s4_30 = (1.0/s4_25);
+        const double s4_31 = sqrt(s4_30*(s4_24 + s4_25));
+        const double s4_32 = s4_14*s4_30;
+        const double s4_33 = s4_24 >= 0;
+        const double s4_34 = sqrt(s4_30*(-s4_16 - s4_17 - s4_18 + s4_26));
+        const double s4_35 = (1.0/2.0)*s4_29;
+        const double s4_36 = s4_34*s4_35;
+        const double s4_37 = s4_14 < 0;
+        const double s4_38 = s4_25 > 0;
+        const double s4_39 = ((s4_38) ? (
+   ((s4_33) ? (
+      s4_29*s4_32/s4_31
    )
    : (
-      ((s4_61) ? (
-         -s4_60
+      ((s4_37) ? (
+         -s4_36
       )
       : (
-         s4_60
+         s4_36
       ))
    ))
 )
 : (
    0
 ));
-        const double s4_64 = s4_48/s4_58;
-        const double s4_65 = ((s4_62) ? (
-   ((s4_57) ? (
-      s4_54*s4_59
+        const double s4_40 = s4_29/s4_34;
+        const double s4_41 = ((s4_38) ? (
+   ((s4_33) ? (
+      s4_31*s4_35
    )
    : (
-      s4_56*((s4_61) ? (
-         -s4_64
+      s4_32*((s4_37) ? (
+         -s4_40
       )
       : (
-         s4_64
+         s4_40
       ))
    ))
 )
 : (
    1
 ));
-        const double lam1_v = -2*s4_5*(s4_31 - s4_38*(s4_32 + s4_33 + s4_34))/s4_47;
-        const double lam2_v = (1.0/2.0)*s4_47;
-        const double b_x = s4_8*(s4_13*s4_65 - s4_2*s4_63);
-        const double b_y = s4_0*s4_63*s4_8 - s4_16*s4_17*s4_65;
-        const double b_z = -s4_8*(s4_1*s4_63 + s4_10*s4_65);
+        const double lam1_v = -2*s4_4*(s4_15 - s4_19*s4_23)/s4_27;
+        const double lam2_v = (1.0/2.0)*s4_27*s4_4;
+        const double b_x = -s4_28*(s4_2*s4_39 - s4_41*s4_7);
+        const double b_y = -s4_28*(-s4_1*s4_39 + s4_41*s4_8);
+        const double b_z = -s4_28*(s4_0*s4_39 + s4_41*s4_6);
         const double s5_0 = b_x*chat_x + b_y*chat_y + b_z*chat_z;
         const double s5_1 = b_x*s5_0 - chat_x;
         const double s5_2 = b_y*s5_0 - chat_y;
