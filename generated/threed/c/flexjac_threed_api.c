@@ -24,9 +24,13 @@ static int flexjac_threed_refuse(int code, double *out) {
     return code;
 }
 
+/* |q| within FLEXJAC_THREED_QUATERNION_NORM_TOL of 1, tested on |q|^2 against the squared
+ * bounds (1 -+ tol)^2 (no square
+ * root: the check sits in front of every evaluation); NaN fails. */
 static int flexjac_threed_unit(const double *q) {
-    double norm = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    return fabs(norm - 1.0) <= FLEXJAC_THREED_QUATERNION_NORM_TOL;
+    const double lo = 0.9999980000009999, hi = 1.000002000001;
+    double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    return n2 >= lo && n2 <= hi;
 }
 
 /* 0, or the refusal of these inputs (checked in the order of the table). */
@@ -43,7 +47,8 @@ static int flexjac_threed_check(const double *wrist, const double *tip, double l
         (sign_hint && !flexjac_threed_finite_n(sign_hint, 3)))
         return FLEXJAC_THREED_ERR_NONFINITE_INPUT;
     dx = tip[0] - wrist[0], dy = tip[1] - wrist[1], dz = tip[2] - wrist[2];
-    if (!(sqrt(dx * dx + dy * dy + dz * dz) > FLEXJAC_THREED_POSES_COINCIDE_REL * length))
+    if (!(dx * dx + dy * dy + dz * dz > (FLEXJAC_THREED_POSES_COINCIDE_REL * length) *
+                                        (FLEXJAC_THREED_POSES_COINCIDE_REL * length)))
         return FLEXJAC_THREED_ERR_POSES_COINCIDE;
     if (!flexjac_threed_unit(wrist + 3)) return FLEXJAC_THREED_ERR_WRIST_QUATERNION;
     if (!flexjac_threed_unit(tip + 3)) return FLEXJAC_THREED_ERR_TIP_QUATERNION;
