@@ -1,0 +1,177 @@
+"""Eq. (4) in 3-D: the wrist step from the tip's position error, optionally its orientation error.
+
+    theta_d = theta + (J_i J_r)^-1 (p_desired - p_t)                                    (4)
+
+with the 3x3 flexion Jacobian J_i = d p_tip / d p_wrist of the 6-DoF poses
+(:func:`flexjac.flexion_jacobian_3d`, docs/model-3d.md section 4).  With orientation rows the
+step is the least-squares solution of the stacked 6-row system
+
+    [w_p J_i; w_o W] J_r dtheta = [w_p (p_desired - p_t); w_o rotvec(R_desired R_t^T)]
+
+with W the orientation Jacobian (:func:`flexjac.orientation_jacobian`: the tip frame's angular
+velocity, world, per unit wrist velocity).  Three wrist translations cannot set six tip
+coordinates, so the weights w_p (1/m) and w_o (1/rad) say how metres trade against radians.
+World frame, SI units; poses (7,) / (N, 7) = x, y, z, qx, qy, qz, qw (unit quaternion scalar
+last, sensor -> world, sensor +z along the shaft tangent from the wrist to the tip).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from flexjac._errors import FlexionError
+
+
+def _singular_rel() -> float:
+    """sigma_min / sigma_max of J_i J_r (or of the weighted stack) at or below which eq. (4) has
+    no step: the planar pipeline's STEP_SINGULAR_REL (derive/decisions.py; its |det| / ||J||_F^2
+    is ~ sigma_min / sigma_max for 2x2), read from the paper model's generated decisions."""
+    import flexjac
+
+    return float(flexjac.paper_model().decide.STEP_SINGULAR_REL)
+
+
+def _model():
+    """The 3-D Jacobians: the runtime's (flexjac.flexion_jacobian_3d, orientation_jacobian)."""
+    import flexjac
+
+    if hasattr(flexjac, "flexion_jacobian_3d"):
+        return flexjac.flexion_jacobian_3d, flexjac.orientation_jacobian
+    # TEMPORARY until the 3-D runtime API (branch gen3d) is merged: the reproduction's adapter
+    from flexjac.reproduce.threed import model3d
+
+    return model3d.flexion_jacobian_3d, model3d.orientation_jacobian
+
+
+def _rows(value, width: int, name: str) -> tuple[np.ndarray, bool]:
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: expected numbers, got {type(value).__name__}") from None
+    if a.ndim not in (1, 2) or a.shape[-1] != width:
+        raise ValueError(f"{name}: expected shape ({width},) or (N, {width}), got {a.shape}")
+    if not np.isfinite(a).all():
+        row = int(np.argwhere(~np.isfinite(np.atleast_2d(a)))[0][0])
+        raise ValueError(f"{name}: row {row} is not finite")
+    return np.atleast_2d(a), a.ndim == 2
+
+
+def _rotvec_of_quat(q: np.ndarray) -> np.ndarray:
+    """Rotation vectors (N, 3), rad, of unit quaternions (N, 4) scalar last (shortest arc)."""
+    q = np.where(q[:, 3:] < 0, -q, q)
+    s = np.linalg.norm(q[:, :3], axis=1)
+    angle = 2 * np.arctan2(s, q[:, 3])
+    k = np.where(s > 1e-12, angle / np.where(s > 0, s, 1.0), 2.0)
+    return q[:, :3] * k[:, None]
+
+
+def _quat_conj_mul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """p (x) q^-1 for unit quaternions (N, 4), scalar last."""
+    qv, qw = -q[:, :3], q[:, 3:]
+    pv, pw = p[:, :3], p[:, 3:]
+    return np.column_stack([pw * qv + qw * pv + np.cross(pv, qv),
+                            pw * qw - (pv * qv).sum(axis=1, keepdims=True)])
+
+
+def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_position: ArrayLike,
+                       length: float, *, target_orientation: ArrayLike | None = None,
+                       position_weight: float = 1.0, orientation_weight: float = 0.1,
+                       orientation_reading: str = "exact",
+                       robot_jacobian: ArrayLike | None = None) -> np.ndarray:
+    """Eq. (4) with the 3x3 flexion Jacobian: the joint step from the measured 6-DoF poses.
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose : array_like, shape (7,) or (N, 7)
+        Measured poses: position (m) and unit quaternion (x, y, z, w), sensor -> world.
+    target_position : array_like, shape (3,) or (N, 3)
+        p_desired, m, world frame.
+    length : float
+        Shaft length L, m (> 0).
+    target_orientation : array_like, shape (4,) or (N, 4), optional
+        The desired tip frame (unit quaternion, scalar last, sensor -> world).  Given, the
+        three orientation rows [w_o W] are stacked under [w_p J_i] and the step is their
+        least-squares (minimum-norm) solution; the error is rotvec(R_desired R_t^T), rad, world.
+    position_weight, orientation_weight : float
+        w_p (1/m) and w_o (1/rad), > 0 (used only with target_orientation).  Default 1 and 0.1:
+        1 mrad of tip orientation error counts as 0.1 mm.
+    orientation_reading : {"exact", "registration"}
+        W of :func:`flexjac.orientation_jacobian`: the exact one, or the paper's
+        registration-only reading.
+    robot_jacobian : array_like, shape (3, k) or (N, 3, k), optional
+        J_r = d p_w / d theta (default: the identity, a Cartesian wrist, k = 3).  Without
+        orientation rows J_i J_r must be square (k = 3).
+
+    Returns
+    -------
+    ndarray, shape (k,) or (N, k)
+        The joint increment dtheta; with J_r = I the wrist position increment, m, world.
+
+    Raises
+    ------
+    FlexionError
+        J_i (or W) cannot be formed from the poses, or the system is singular (eq. (4) has no
+        step): sigma_min <= STEP_SINGULAR_REL sigma_max.
+    ValueError
+        Malformed input: shapes, non-finite numbers, a non-unit target quaternion, length <= 0,
+        weights <= 0, robot_jacobian of the wrong shape.
+    TypeError
+        Input that is not numbers.
+    """
+    wrist, batched = _rows(wrist_pose, 7, "wrist_pose")
+    tip, batched_t = _rows(tip_pose, 7, "tip_pose")
+    target, batched_g = _rows(target_position, 3, "target_position")
+    n = max(len(wrist), len(tip), len(target))
+    for name, arr in (("wrist_pose", wrist), ("tip_pose", tip), ("target_position", target)):
+        if len(arr) not in (1, n):
+            raise ValueError(f"{name}: {len(arr)} rows where the other inputs have {n}")
+    wrist, tip, target = (np.broadcast_to(a, (n, a.shape[1])) for a in (wrist, tip, target))
+    batched = batched or batched_t or batched_g
+    if not (isinstance(length, (int, float, np.floating)) and np.isfinite(length) and length > 0):
+        raise ValueError(f"length: expected a finite number > 0 (m), got {length!r}")
+    jac, orient = _model()
+    J = np.asarray(jac(wrist, tip, length)).reshape(n, 3, 3)
+    A, rhs = J, target - tip[:, :3]
+    if target_orientation is not None:
+        q_d, batched_q = _rows(target_orientation, 4, "target_orientation")
+        bad = np.abs(np.linalg.norm(q_d, axis=1) - 1) > 1e-6
+        if bad.any():
+            raise ValueError(f"target_orientation: row {int(np.argmax(bad))} is not a unit "
+                             "quaternion (norm 1 within 1e-6)")
+        if len(q_d) not in (1, n):
+            raise ValueError(f"target_orientation: {len(q_d)} rows, the poses have {n}")
+        batched = batched or batched_q
+        for name, w in (("position_weight", position_weight),
+                        ("orientation_weight", orientation_weight)):
+            if not (np.isfinite(w) and w > 0):
+                raise ValueError(f"{name}: expected a finite number > 0, got {w!r}")
+        W = np.asarray(orient(wrist, tip, length, reading=orientation_reading)).reshape(n, 3, 3)
+        rot_err = _rotvec_of_quat(_quat_conj_mul(np.broadcast_to(q_d, (n, 4)), tip[:, 3:]))
+        A = np.concatenate([position_weight * J, orientation_weight * W], axis=1)
+        rhs = np.concatenate([position_weight * rhs, orientation_weight * rot_err], axis=1)
+    unresolved = ~np.isfinite(A).all(axis=(1, 2))
+    if unresolved.any():
+        raise FlexionError(f"configuration {int(np.argmax(unresolved))}: the poses do not give a "
+                           "3-D flexion Jacobian (a straight shaft, a port outside (0, L), or a "
+                           "tip behind the wrist)")
+    if robot_jacobian is not None:
+        jr = np.asarray(robot_jacobian, dtype=float)
+        if jr.ndim not in (2, 3) or jr.shape[-2] != 3 or (jr.ndim == 3 and len(jr) != n) \
+                or not np.isfinite(jr).all():
+            raise ValueError(f"robot_jacobian: expected finite values of shape (3, k) or "
+                             f"(N, 3, k) with N = {n}, got shape {jr.shape}")
+        A = A @ jr
+    if target_orientation is None and A.shape[2] != 3:
+        raise ValueError(f"robot_jacobian: without orientation rows J_i J_r must be square "
+                         f"(k = 3), got k = {A.shape[2]}")
+    s = np.linalg.svd(A, compute_uv=False)
+    singular = ~(s[:, -1] > _singular_rel() * s[:, 0])
+    if singular.any():
+        raise FlexionError(f"configuration {int(np.argmax(singular))}: J_i J_r is singular: "
+                           "eq. (4) has no step")
+    if A.shape[1] == A.shape[2]:
+        step = np.linalg.solve(A, rhs[..., None])[..., 0]  # eq. (4)
+    else:
+        step = (np.linalg.pinv(A) @ rhs[..., None])[..., 0]  # eq. (4), least squares
+    return step if batched else step[0]
