@@ -27,8 +27,12 @@ def register(subparsers) -> None:
         description="Reproduce the paper's evaluation: PNG + CSV per figure in --out, "
                     "key numbers in --json (L = 0.355 m, F_t/EI = 3 1/m^2 along -y_m).  "
                     "Progress on stderr.")
-    p.add_argument("--out", default="out/reproduction", type=Path,
-                   help="folder for the PNGs and CSVs (default: %(default)s)")
+    p.add_argument("--out", default=None, type=Path,
+                   help="folder for the PNGs and CSVs (default: out/reproduction, with --3d "
+                        "out/reproduction-3d)")
+    p.add_argument("--3d", dest="three_d", action="store_true",
+                   help="the 3-D evaluation instead: 6-DoF noise, the bending plane's orientation, "
+                        "ball noise, eq. (4) in 3-D (docs/reproduction-3d.md)")
     add_json(p, "the key numbers", default_note="; default: OUT/summary.json")
     p.add_argument("--quick", action="store_true",
                    help="coarse depth grid and few samples (seconds; for smoke tests)")

@@ -25,9 +25,16 @@ FAILED = ("diverged", "no_jacobian", "left_domain")
 
 
 def reproduce(args) -> int:
-    """``flexjac reproduce``: run the evaluation; returns the exit code (0)."""
-    from flexjac.reproduce import run_reproduction
-    from flexjac.reproduce.plots import PLOTTERS
+    """``flexjac reproduce``: run the evaluation (``--3d``: the 3-D one); returns the exit code (0)."""
+    three_d = getattr(args, "three_d", False)
+    if args.out is None:
+        args.out = Path("out/reproduction-3d" if three_d else "out/reproduction")
+    if three_d:
+        from flexjac.reproduce.threed import FIGURES_3D as PLOTTERS
+        from flexjac.reproduce.threed import run_reproduction_3d as run_reproduction
+    else:
+        from flexjac.reproduce import run_reproduction
+        from flexjac.reproduce.plots import PLOTTERS
 
     to_stdout = json_to_stdout(args)
     json_path = args.out / "summary.json" if args.json is None else Path(args.json)
