@@ -41,7 +41,7 @@ def test_quick_run_writes_every_figure_csv_and_the_json_summary(quick):
                             "closed_loop_3d", "files", "runtime_s"}
     lib = on_disk["liberty_3d"]
     for key in ("convergent_bands", "planar", "axis_sets", "ball", "max_optimizer_gain",
-                "convergent_bands_box_worst", "planar_recovered_max_abs_diff"):
+                "convergent_bands_box_worst", "planar_recovered_max_rel_diff"):
         assert key in lib, key
     assert lib["axis_sets"]["all"]["n_vertices"] == 4096
 
@@ -61,7 +61,7 @@ def test_quick_run_reports_the_planar_recovery_and_a_band_inside_the_planar_one(
     """The summary's in-plane-only curve equals the planar study's, and the 6-DoF box
     (4096 vertices) is convergent on one band no wider than the planar band."""
     lib = quick[1]["liberty_3d"]
-    assert lib["planar_recovered_max_abs_diff"] < 1e-9
+    assert lib["planar_recovered_max_rel_diff"] < 1e-9
     assert lib["planar_recovered_same_divergent_depths"]
     (lo, hi), = lib["convergent_bands"]
     (plo, phi), = lib["planar"]["convergent_bands"]

@@ -95,10 +95,16 @@ def estimate_3d(wrist_pose, tip_pose, length, *, sign_hint=None):
     return _fallback_estimate(w, t, length, sign_hint)
 
 
+@dataclass(frozen=True)
+class _Info:
+    valid: np.ndarray
+    estimate: _Estimate3D
+
+
 def flexion_jacobian_3d(wrist_pose, tip_pose, length, *, return_info=False):
     """J (N, 3, 3), J[i, j] = d p_tip[i] / d p_wrist[j], world; NaN where not resolved.
 
-    With return_info also the estimate (its ``valid`` flags the resolved rows).
+    With return_info also an info with ``valid`` (the resolved rows) and ``estimate``.
     """
     if RUNTIME:
         return flexjac.flexion_jacobian_3d(wrist_pose, tip_pose, length, return_info=return_info)
@@ -111,7 +117,7 @@ def flexion_jacobian_3d(wrist_pose, tip_pose, length, *, return_info=False):
     J = J + (1 - length / est.port_arc_length)[:, None, None] * b[:, :, None] * b[:, None]
     J[~est.valid] = np.nan
     J = J if batched else J[0]
-    return (J, est) if return_info else J
+    return (J, _Info(est.valid, est)) if return_info else J
 
 
 def orientation_jacobian(wrist_pose, tip_pose, length, *, reading="exact"):

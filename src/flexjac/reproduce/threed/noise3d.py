@@ -163,10 +163,10 @@ def evaluate_noise(config: Configurations3D, j_true: np.ndarray, hw: np.ndarray,
     resolved = np.zeros(n * m, dtype=bool)
     for s in range(0, n * m, CHUNK_ROWS):
         sl = slice(s, min(s + CHUNK_ROWS, n * m))
-        j_est, est = model3d.flexion_jacobian_3d(wrist[sl], tip[sl], config.length,
-                                                 return_info=True)
-        j_est = np.asarray(j_est).reshape(-1, 3, 3)
-        ok = np.asarray(est.valid) & np.isfinite(j_est).all(axis=(1, 2))
+        j_est, info = model3d.flexion_jacobian_3d(wrist[sl], tip[sl], config.length,
+                                                  return_info=True)
+        j_est, est = np.asarray(j_est).reshape(-1, 3, 3), info.estimate
+        ok = np.asarray(info.valid) & np.isfinite(j_est).all(axis=(1, 2))
         resolved[sl] = ok
         g = motion_error_3d(jt[sl], j_est)
         out["g"][sl] = np.where(ok, g, np.inf)

@@ -99,8 +99,8 @@ def fig7_3d(grid, *, level: NoiseLevel = LIBERTY, n_random: int = 2000, n_starts
         summary["axis_sets"][name]["n_vertices"] = 2 ** len(axes)
     inplane = cols["motion_error_in_plane"]
     finite = np.isfinite(inplane) & np.isfinite(planar["_values"])
-    summary["planar_recovered_max_abs_diff"] = float(
-        np.abs(inplane[finite] - planar["_values"][finite]).max())
+    summary["planar_recovered_max_rel_diff"] = float(
+        np.abs(inplane[finite] / planar["_values"][finite] - 1).max())
     summary["planar_recovered_same_divergent_depths"] = bool(
         np.array_equal(np.isfinite(inplane), np.isfinite(planar["_values"])))
     single = {}
