@@ -74,22 +74,31 @@ class Configurations3D:
 
 def lift(planar: Configurations, orientation: Rotation | None = None,
          roll_rad: float = 0.0) -> Configurations3D:
-    """The planar configurations in 3-D (b = +z), turned by ``orientation`` about each port."""
+    """The planar configurations in 3-D (b = +z), turned by ``orientation`` about each port.
+
+    The wrist and port positions are the planar ones (z = 0) turned by Q; the poses come from
+    the 3-D forward model (port, F_p/EI, the load along +-Q n), and must put the tip where the
+    planar model does (checked: 1e-9 L).
+    """
     Q = Rotation.identity() if orientation is None else orientation
     n = len(planar)
     port = np.column_stack([planar.port_position, np.zeros(n)])
+    wrist = Q.apply(np.column_stack([planar.wrist_pose[:, :2], np.zeros(n)]) - port) + port
+    tip = Q.apply(np.column_stack([planar.tip_pose[:, :2], np.zeros(n)]) - port) + port
     b = np.tile([0.0, 0.0, 1.0], (n, 1))
-
-    def pose(p2):
-        pos = np.column_stack([p2[:, :2], np.zeros(n)])
-        tangent = np.column_stack([np.cos(p2[:, 2]), np.sin(p2[:, 2]), np.zeros(n)])
-        frame = Q * model3d.sensor_rotation(tangent, b, roll_rad)
-        return np.column_stack([Q.apply(pos - port) + port, frame.as_quat()])
-
     chord = planar.tip_pose[:, :2] - planar.wrist_pose[:, :2]
     e = np.column_stack([chord / np.linalg.norm(chord, axis=1, keepdims=True), np.zeros(n)])
-    return Configurations3D(planar, Q, pose(planar.wrist_pose), pose(planar.tip_pose), port,
-                            Q.apply(b), Q.apply(np.cross(b, e)), Q.apply(e))
+    normal = Q.apply(np.cross(b, e))
+    fits = []
+    for sign in (1.0, -1.0):
+        f = model3d.forward_3d(wrist, port, sign * normal, planar.port_force_over_ei,
+                               planar.length, wrist_roll=np.full(n, roll_rad))
+        fits.append((np.abs(np.asarray(f.tip_pose)[:, :3] - tip).max(), f))
+    miss, f = min(fits, key=lambda t: t[0])
+    if not miss < 1e-9 * planar.length:
+        raise RuntimeError(f"the 3-D forward model misses the planar tip by {miss:g} m")
+    return Configurations3D(planar, Q, np.asarray(f.wrist_pose), np.asarray(f.tip_pose), port,
+                            Q.apply(b), normal, Q.apply(e))
 
 
 def configurations_3d(r_over_length, *, orientation: Rotation | None = None,
