@@ -33,15 +33,10 @@ def _singular_rel() -> float:
 
 
 def _model():
-    """The 3-D Jacobians: the runtime's (flexjac.flexion_jacobian_3d, orientation_jacobian)."""
+    """The 3-D Jacobians of the runtime (flexjac.threed, generated from derive/threed)."""
     import flexjac
 
-    if hasattr(flexjac, "flexion_jacobian_3d"):
-        return flexjac.flexion_jacobian_3d, flexjac.orientation_jacobian
-    # TEMPORARY until the 3-D runtime API (branch gen3d) is merged: the reproduction's adapter
-    from flexjac.reproduce.threed import model3d
-
-    return model3d.flexion_jacobian_3d, model3d.orientation_jacobian
+    return flexjac.flexion_jacobian_3d, flexjac.orientation_jacobian
 
 
 def _rows(value, width: int, name: str) -> tuple[np.ndarray, bool]:

@@ -32,7 +32,6 @@ def run_reproduction_3d(out_dir, json_path=None, progress: Callable[[str], None]
     from flexjac.reproduce import _jsonable, depth_grid
     from flexjac.reproduce.geometry import PAPER_FORCE_SIGN, PAPER_LENGTH_M, PAPER_TIP_FORCE_OVER_EI
     from flexjac.reproduce.noise import LIBERTY
-    from flexjac.reproduce.threed import model3d
     from flexjac.reproduce.threed import studies3d as S
     from flexjac.reproduce.threed.plots3d import PLOTTERS_3D
 
@@ -47,7 +46,6 @@ def run_reproduction_3d(out_dir, json_path=None, progress: Callable[[str], None]
     grid = depth_grid(0.1 if quick else 0.01)
     coarse = depth_grid(0.2, 0.3, 0.9) if quick else depth_grid(0.02)
     n_random = 50 if quick else 2000
-    stamp(f"3-D model: {'flexjac runtime' if model3d.RUNTIME else 'TEMPORARY planar-in-the-plane fallback'}")
     fig7, fig9_cols = S.fig7_3d(grid, n_random=n_random, n_starts=1 if quick else 3,
                                 max_iter=5 if quick else 40, seed=seed,
                                 bisection_steps=6 if quick else 30, progress=stamp)
@@ -79,8 +77,7 @@ def run_reproduction_3d(out_dir, json_path=None, progress: Callable[[str], None]
                        "r_over_length_grid": [float(grid[0]), float(grid[-1]), len(grid)],
                        "orientation_grid": [float(coarse[0]), float(coarse[-1]), len(coarse)],
                        "random_interior_samples": n_random, "seed": seed, "quick": quick,
-                       "model": "flexjac runtime" if model3d.RUNTIME else
-                                "temporary planar-in-the-plane fallback (reproduce.threed.model3d)"},
+                       "model": "flexjac.threed (the generated 3-D pipeline)"},
         "liberty_3d": fig7.summary,
         "orientation": orient.summary,
         "fig6_3d": fig6.summary,
