@@ -98,13 +98,21 @@ def test_orientation_rows_reduce_the_orientation_error_in_closed_loop():
 
 
 def test_robot_jacobian_enters_as_J_i_J_r():
-    """With a joint Jacobian the step solves (J_i J_r) dtheta = e (eq. 4)."""
+    """With a joint Jacobian the step solves (J_i J_r) dtheta = e (eq. 4); with fewer joints
+    and orientation rows it is the least-squares step of [J_i; w_o W] J_r."""
     cfg = _tilted()
     w, t = cfg.wrist_pose[0], cfg.tip_pose[0]
     jr = np.array([[0.3, 0.1, 0.0], [-0.2, 0.4, 0.1], [0.05, 0.0, 0.35]])
     e = np.array([1e-3, 2e-3, -1e-3])
     step = controller_step_3d(w, t, t[:3] + e, L, robot_jacobian=jr)
     np.testing.assert_allclose(model3d.flexion_jacobian_3d(w, t, L) @ jr @ step, e, atol=1e-15)
+    # two joints and orientation rows: the least-squares step of the stacked [J; W] J_r
+    jr2 = jr[:, :2]
+    step2 = controller_step_3d(w, t, t[:3] + e, L, robot_jacobian=jr2, target_orientation=t[3:],
+                               orientation_weight=0.5)
+    A = np.vstack([model3d.flexion_jacobian_3d(w, t, L), 0.5 * model3d.orientation_jacobian(w, t, L)])
+    expect = np.linalg.lstsq(A @ jr2, np.concatenate([e, np.zeros(3)]), rcond=None)[0]
+    np.testing.assert_allclose(step2, expect, rtol=1e-9, atol=1e-15)
 
 
 def test_bad_input_is_a_clear_error():
