@@ -33,7 +33,7 @@ _LAZY = {"Estimate": "flexjac._results", "FlexionInfo": "flexjac._results",
          "RayIntersection": "flexjac.rays", "port_from_rays": "flexjac.rays",
          "WrenchEstimate": "flexjac.wrench", "FusedEstimate": "flexjac.fusion",
          "SensorNoise": "flexjac.fusion", "fuse": "flexjac.fusion",
-         "estimate_from_wrench": "flexjac.wrench",
+         "estimate_from_wrench": "flexjac.wrench", "controller_step_3d": "flexjac.control3d",
          **{name: "flexjac.threed" for name in (
              "flexion_jacobian_3d", "orientation_jacobian", "estimate_3d", "forward_3d",
              "lever_jacobian_3d", "Estimate3D", "FlexionInfo3D", "ForwardResult3D")}}
@@ -57,7 +57,7 @@ __all__ = [
     "motion_error", "paper_model", "port_from_rays", "RayIntersection",
     "estimate_from_wrench", "fuse", "FusedEstimate", "SensorNoise", "WrenchEstimate",
     "flexion_jacobian_3d", "orientation_jacobian", "estimate_3d", "forward_3d",
-    "lever_jacobian_3d", "Estimate3D", "FlexionInfo3D", "ForwardResult3D",
+    "lever_jacobian_3d", "Estimate3D", "FlexionInfo3D", "ForwardResult3D", "controller_step_3d",
 ]
 __version__ = "0.1.0"
 
