@@ -9,8 +9,13 @@ wrist -> tip); world frame, SI units.  Nothing of the model is computed here.
 
 from __future__ import annotations
 
-from flexjac.threed import (estimate_3d, flexion_jacobian_3d, forward_3d, lever_jacobian_3d,
-                            orientation_jacobian)
+from flexjac.threed import (
+                            estimate_3d,
+                            flexion_jacobian_3d,
+                            forward_3d,
+                            lever_jacobian_3d,
+                            orientation_jacobian,
+)
 
 __all__ = ["estimate_3d", "flexion_jacobian_3d", "forward_3d", "lever_jacobian_3d",
            "orientation_jacobian"]
