@@ -21,6 +21,13 @@ physics is the catalogue's plain case, what is recorded is not.
   frame turned by -90 degrees and turned back; the recorded columns keep the session's
   own noise draws.
 
+- ``tapered_ei`` (physics, new mechanics): the shaft's bending stiffness varies along it,
+  EI(s) = EI (1 + g (1/2 - s / L)) (a shaft thicker at the wrist than at the tip, its mean
+  the nominal EI): the compliance each row sees depends on where the port and the load
+  sit along the shaft, which no constant stiffness scale follows.  The session is re-solved
+  by flexjac_truth's own shooting with its RK4 step swapped for one with 1/EI(s) (the
+  module's function is restored after; nothing of it is changed on disk).
+
 None is a catalogue effect (nor the tip sensor offset, stream lag or wrist angle scale
 that are becoming ones).  Each is sized by its *gap*: the RMS of what the fault moves the
 recorded tip pose away from the paper's model (noise-free inputs) over the noise floor,
@@ -30,20 +37,28 @@ the larger of position and angle.
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
 
 import diagnose_sessions as D
 import numpy as np
 
+import flexjac_truth.elastica as E
 from flexjac.diagnose.candidates import Candidate, Evaluator, Rows
 from flexjac_truth.elastica import solve_elastica_batch
 from flexjac_truth.sessions import simulate_session, write_session
 
-FAULTS = ("tip_position_bias", "tip_position_scale", "port_offset", "tip_angle_gain", "lateral_load")
-#: a reference amplitude per fault (m, -, m, -, q L^3 / EI), scaled to the wanted gap
+FAULTS = ("tip_position_bias", "tip_position_scale", "port_offset", "tip_angle_gain", "lateral_load",
+          "tapered_ei")
+#: a reference amplitude per fault (m, -, m, -, q L^3 / EI, g), scaled to the wanted gap
 REFERENCE = {"tip_position_bias": 1e-3, "tip_position_scale": 5e-3, "port_offset": 1e-3,
-             "tip_angle_gain": 0.01, "lateral_load": 0.05}
+             "tip_angle_gain": 0.01, "lateral_load": 0.05, "tapered_ei": 0.5}
+#: |g| of the taper stays below it (EI(s) > 0 with a margin: 1/4 to 7/4 of the nominal)
+MAX_TAPER = 1.5
+PHYSICS = ("lateral_load", "tapered_ei")
+#: the taper a tapered_ei session is drawn for (its noise and load scaled to the gap wanted)
+TAPER_DESIGN = 1.0
 
 
 def lateral(cfg, q_scaled: float, wrist_xy, port, force) -> dict:
@@ -62,11 +77,67 @@ def lateral(cfg, q_scaled: float, wrist_xy, port, force) -> dict:
             "theta_w": _wrap(sol.theta_w + math.pi / 2)}
 
 
-def _lateral_session(session, q_scaled: float):
-    """``session`` re-solved with the lateral load; recorded = new truth + the same noise."""
+@contextmanager
+def _taper(g: float):
+    """flexjac_truth's elastica with EI(s) = EI (1 + g (1/2 - s / L)) while inside."""
+    original = E._integrate
+
+    def integrate(x, y, th, m, s0, h, steps, nx, ny0, q, length, inv_ei, record=None):
+        # the RK4 of flexjac_truth.elastica._integrate with 1/EI at each stage's arc length
+        def dm(th_, ny):
+            return nx * np.sin(th_) - ny * np.cos(th_)
+
+        def inv(s):
+            return inv_ei / (1.0 + g * (0.5 - s / length))
+
+        for _ in range(steps):
+            ny_a = ny0 - q * (length - s0)
+            ny_b, ny_c = ny_a + q * (0.5 * h), ny_a + q * h
+            i_a, i_b, i_c = inv(s0), inv(s0 + 0.5 * h), inv(s0 + h)
+            dth1, dm1 = m * i_a, dm(th, ny_a)
+            th2, m2 = th + 0.5 * h * dth1, m + 0.5 * h * dm1
+            dth2, dm2 = m2 * i_b, dm(th2, ny_b)
+            th3, m3 = th + 0.5 * h * dth2, m + 0.5 * h * dm2
+            dth3, dm3 = m3 * i_b, dm(th3, ny_b)
+            th4, m4 = th + h * dth3, m + h * dm3
+            dth4, dm4 = m4 * i_c, dm(th4, ny_c)
+            h6 = h / 6.0
+            x = x + h6 * (np.cos(th) + 2 * np.cos(th2) + 2 * np.cos(th3) + np.cos(th4))
+            y = y + h6 * (np.sin(th) + 2 * np.sin(th2) + 2 * np.sin(th3) + np.sin(th4))
+            th = th + h6 * (dth1 + 2 * dth2 + 2 * dth3 + dth4)
+            m = m + h6 * (dm1 + 2 * dm2 + 2 * dm3 + dm4)
+            s0 = s0 + h
+            if record is not None:
+                record.append((s0, x, y, th, m))
+        return x, y, th, m
+
+    E._integrate = integrate
+    try:
+        yield
+    finally:
+        E._integrate = original
+
+
+def tapered(cfg, g: float, wrist_xy, port, force) -> dict:
+    """Tip pose and wrist angle of the elastica with the tapered stiffness (pinned wrist,
+    rigid port, no distributed load: the plain case the sessions are made in)."""
+    with _taper(g):
+        sol = solve_elastica_batch(wrist_xy, port, force, length=cfg.length_m, ei=cfg.ei_n_m2)
+    assert sol.converged.all()
+    return {"x_t": sol.x_t, "y_t": sol.y_t, "theta_t": sol.theta_t, "theta_w": sol.theta_w}
+
+
+def _physics(session, fault: str, amplitude: float) -> dict:
     t, r = session.truth, session.recorded
-    new = lateral(session.config, q_scaled, np.c_[t["x_w"], t["y_w"]], np.c_[r["x_p"], r["y_p"]],
-                  np.c_[r["fx_t"], r["fy_t"]])
+    solve = lateral if fault == "lateral_load" else tapered
+    return solve(session.config, amplitude, np.c_[t["x_w"], t["y_w"]], np.c_[r["x_p"], r["y_p"]],
+                 np.c_[r["fx_t"], r["fy_t"]])
+
+
+def _physics_session(session, fault: str, amplitude: float):
+    """``session`` re-solved with the physics fault; recorded = new truth + the same noise."""
+    t, r = session.truth, session.recorded
+    new = _physics(session, fault, amplitude)
     truth = {**t, **new}
     recorded = dict(r)
     for key in ("x_t", "y_t"):
@@ -122,8 +193,8 @@ def _rows(cols: dict, cfg) -> Rows:
 def gap(session, fault: str, amplitude: float) -> float:
     """The fault's gap: RMS of the paper model's residual on the noise-free faulted record
     over the noise floor, max of position and angle."""
-    if fault == "lateral_load":
-        cols = _noise_free(_lateral_session(session, amplitude))
+    if fault in PHYSICS:
+        cols = _noise_free(_physics_session(session, fault, amplitude))
     else:
         cols = apply(session, fault, amplitude, _noise_free(session))
     r, _ = Evaluator(_rows(cols, session.config)).residual(Candidate())
@@ -136,6 +207,8 @@ def sized(session, fault: str, target: float) -> float:
     amp = REFERENCE[fault]
     for _ in range(2):
         amp *= target / gap(session, fault, amp)
+        if fault == "tapered_ei":
+            amp = float(np.clip(amp, -MAX_TAPER, MAX_TAPER))
     return amp
 
 
@@ -144,12 +217,29 @@ def faulty_session(seed: int, fault: str, target: float, n_samples: int = 400):
     "none" session (diagnose_sessions.random_config) and the fault sized to ``target``."""
     cfg = D.random_config(seed, n_samples=n_samples)
     session = simulate_session(cfg)
+    if fault == "tapered_ei":  # a taper bends little at the sessions' small loads: see below
+        session = _taper_scaled(cfg, session, target)
     amp = sized(session, fault, target)
-    if fault == "lateral_load":
-        faulted = _lateral_session(session, amp)
+    if fault in PHYSICS:
+        faulted = _physics_session(session, fault, amp)
     else:
         faulted = replace(session, recorded=apply(session, fault, amp, session.recorded))
     return faulted, amp, gap(session, fault, amp)
+
+
+def _taper_scaled(cfg, session, target: float):
+    """The session redrawn so that a taper of g = TAPER_DESIGN reaches the gap ``target``:
+    at the sessions' small loads it moves the tip by less than the floor.  A taper's gap grows
+    like F / sigma, the elastica's departure (large_deflection, a catalogue effect) like
+    F^3 / sigma: the noise is scaled by G^-1.5 and the force by G^-0.5 (G the gap wanted over
+    the gap at the session's own noise and load), which keeps the departure's gap where it
+    was (a more precise tracker, a gentler load)."""
+    G = target / gap(session, "tapered_ei", TAPER_DESIGN)
+    if G <= 1.0:
+        return session
+    cfg = D.scale_load(D.random_config(cfg.seed, n_samples=cfg.n_samples, noise_scale=G ** -1.5),
+                       G ** -0.5)
+    return simulate_session(cfg)
 
 
 def write(session, folder: Path, name: str = "session") -> Path:
@@ -162,8 +252,9 @@ def oracle_rms(session, fault: str, amplitude: float, test: np.ndarray) -> dict:
     fed the recorded noisy wrist, the fault applied to its prediction)."""
     cfg, r = session.config, session.recorded
     port = np.c_[r["x_p"], r["y_p"]]
-    if fault == "lateral_load":
-        pred = lateral(cfg, amplitude, np.c_[r["x_w"], r["y_w"]], port, np.c_[r["fx_t"], r["fy_t"]])
+    if fault in PHYSICS:
+        solve = lateral if fault == "lateral_load" else tapered
+        pred = solve(cfg, amplitude, np.c_[r["x_w"], r["y_w"]], port, np.c_[r["fx_t"], r["fy_t"]])
         dx, dy = r["x_t"] - pred["x_t"], r["y_t"] - pred["y_t"]
         da = _wrap(r["theta_t"] - pred["theta_t"])
         return {"tip_position_rms_m": float(np.sqrt(np.mean(dx[test] ** 2 + dy[test] ** 2))),

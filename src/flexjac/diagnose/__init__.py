@@ -238,14 +238,14 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     paper = current = evaluate(ev, Candidate())
     check_paper_fit(csv_path, rows.length, paper.valid, rms(paper.residual, test),
                     _floor(ev, paper, _noise(given, ev, paper, train), test), given is not None)
-    steps, origin = [], {}
+    steps, origin, known = [], {}, {}
     last_null = None  # (model, null chi-square of it) of the last step's bootstrap
     limit = len(CANDIDATES) if max_effects is None else min(max_effects, len(CANDIDATES))
     while len(current.model.effects) < limit:
         label = f"step {len(steps) + 1}"
         noise = _noise(given, ev, current, train)
         scores, null, chi2_null = forward_step(ev, current, noise, train, test, draws, rng, progress,
-                                               label)
+                                               label, alpha)
         last_null = (current, noise, chi2_null)
         threshold = calibrated_threshold(null, alpha)
         step, best = _decide(scores, null, threshold, noise, len(steps) + 1)
@@ -258,7 +258,9 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
             break
         origin[best["name"]] = {"evidence": step["evidence"], "threshold": threshold,
                                 "how": f"named at step {step['step']}"}
+        known[best["_fitted"].model.effects] = best["_fitted"]
         current, swap = swap_pass(ev, best["_fitted"], noise, train, test, progress, label)
+        known[current.model.effects] = current
         if swap is not None:
             step["swap"] = swap
             origin[swap["by"]] = {"evidence": swap["gain_nats"], "threshold": None,
@@ -276,17 +278,22 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     verdict["partial"] = None
     if verdict["verdict"] == "unexplained" and current.model.effects:
         share = V.share_of_excess(ev, paper, current, noise, test)
-        if share < V.MIN_SHARE:  # stand-ins for what the catalogue lacks: reported, not named
+        left = verdict["excess_left"]
+        verdict["share_of_excess"] = share
+        if share < V.MIN_SHARE or left > V.MAX_LEFT:  # stand-ins: reported, not named
             verdict["partial"] = {"effects": list(current.model.effects),
                                   "values": current.model.describe(rows.load_scale, rows.length,
                                                                    rows.sample_interval),
-                                  "share_of_excess": share, **rms(current.residual, test)}
-            progress(f"verdict: {', '.join(current.model.effects)} remove only {share:.0%} of the "
-                     f"paper model's excess over the noise (< {V.MIN_SHARE:.0%}): not named")
+                                  "share_of_excess": share, "excess_left": left,
+                                  **rms(current.residual, test)}
+            progress(f"verdict: {', '.join(current.model.effects)} remove {share:.0%} of the "
+                     f"paper model's excess over the noise and leave {left:.0%} of the noise "
+                     f"variance as excess (named only with >= {V.MIN_SHARE:.0%} removed and <= "
+                     f"{V.MAX_LEFT:.0%} left): not named")
             current, origin = paper, {}
             noise = _noise(given, ev, current, train)
     progress(V.sentence(verdict))
-    path = fit_path(ev, current, noise, train) if current.model.effects else [paper]
+    path = fit_path(ev, current, noise, train, known) if current.model.effects else [paper]
     named_effects = list(current.model.effects)
     tip_cov = {id(f): model_tip_covariance(ev, f.model, noise, f.prediction) for f in (paper, current)}
     models = []

@@ -74,6 +74,8 @@ class UserCatalogue:
 
 #: The user effects of the diagnosis running, or None (set by user_effects.registered).
 USER: UserCatalogue | None = None
+#: sensitivities kept per Evaluator (of the models last asked for; the oldest dropped first)
+_MEMO = 64
 _VALID_RESIDUAL = 1e3 * EQ18_TOL  # the generated Newton's |residual| / d accepted (as EffectModel)
 
 
@@ -216,6 +218,7 @@ class Evaluator:
         self.backend = _backend.load(_artifact.shipped(_artifact.CATALOGUE) if USER is None
                                      else USER.folder)
         self._warm: dict[bool, np.ndarray] = {}
+        self._sensitivities: dict = {}
         self.evaluations = 0
 
     def predict(self, model: Candidate, wrist: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -298,6 +301,9 @@ class Evaluator:
                     ) -> tuple[np.ndarray, np.ndarray | None]:
         """(S = d prediction / d (x_w, y_w) (N, 4, 2), s = d prediction / d theta_w (N, 4) or
         None when the model ignores theta_w), by forward differences of the recorded pose."""
+        key = (model.effects, tuple(sorted(model.coords.items())))
+        if key in self._sensitivities:  # the search asks again for the models it keeps
+            return self._sensitivities[key]
         if base is None:
             base = self.predict(model)[0]
         h = 1e-6 * self.rows.length
@@ -311,6 +317,9 @@ class Evaluator:
             w = self.rows.wrist.copy()
             w[:, 2] += 1e-6
             s_theta = wrap_residual(self.predict(model, w)[0] - base) / 1e-6
+        if len(self._sensitivities) >= _MEMO:
+            self._sensitivities.pop(next(iter(self._sensitivities)))
+        self._sensitivities[key] = (S, s_theta)
         return S, s_theta
 
 

@@ -24,7 +24,17 @@ import numpy as np
 from .candidates import BOUNDS, CANDIDATES, PARAMETRIC, UNITS, Candidate, Evaluator
 from .fit import Fitted, evaluate, fit_candidate
 from .noise import Noise, Scoring, joint_covariance, scoring, tip_covariance, whitening
-from .select import Structure, adjusted_evidence, held_out_nll, misfit_factor, null_evidence, penalty
+from .select import (
+    DEFAULT_ALPHA,
+    Structure,
+    adjusted_evidence,
+    calibrated_threshold,
+    held_out_nll,
+    misfit_factor,
+    null_evidence,
+    penalty,
+)
+from .surrogate import EXACT_FROM, SCREEN, Corrected
 
 #: effects whose fit coordinate is bounded below by its neutral value 0 (1/k >= 0), for the
 #: bootstrap's constrained refit
@@ -76,10 +86,13 @@ def tip_chi2(W0: np.ndarray, residual: np.ndarray, idx: np.ndarray) -> float:
 
 
 def forward_step(ev: Evaluator, current: Fitted, noise: Noise, train, test, draws: int,
-                 rng: np.random.Generator, progress, label: str,
+                 rng: np.random.Generator, progress, label: str, alpha: float = DEFAULT_ALPHA,
                  ) -> tuple[list[dict], np.ndarray, np.ndarray]:
     """Fit and score every candidate against ``current``: (scores, null evidence (draws, n),
-    null held-out chi-square of ``current`` (draws,))."""
+    null held-out chi-square of ``current`` (draws,)).  Large-deflection candidates are
+    screened with the elastica's departure held fixed (flexjac.diagnose.surrogate); those
+    that may be named (the first SCREEN, with screened evidence above EXACT_FROM times the
+    threshold at level ``alpha``) are scored again exactly; the others keep "screened"."""
     S, s = ev.sensitivity(current.model, base=current.prediction)
     Sigma = joint_covariance(S, s, noise)
     score_m = scoring(S, s, noise)
@@ -92,49 +105,79 @@ def forward_step(ev: Evaluator, current: Fitted, noise: Noise, train, test, draw
     common_m = {k: tip_chi2(W, current.residual, test) for k, W in W0.items()}
     base = Structure("current", A_m, np.zeros((len(S), 3)),
                      score_m.effective(ev.jacobian(current.model, base=current.prediction)), score_m, 0)
+    ctx = (current, noise, train, test, score_m, A_m, nll_m, W0, common_m)
     remaining = [c for c in CANDIDATES if c not in current.model.effects]
-    scores, structures = [], []
+    screen = Corrected(ev, current)
+    results = []
     for i, name in enumerate(remaining):
         progress(f"{label}: fitting candidate {i + 1}/{len(remaining)}: {name}")
-        cand = current.model.with_effect(name)
-        if name in PARAMETRIC:  # at its neutral value the candidate is the current model
-            score_j, A_j, delta = score_m, A_m, np.zeros((len(S), 3))
-            G = ev.jacobian(cand, base=current.prediction)
-        else:
-            pred = ev.predict(cand)[0]
-            S_j, s_j = ev.sensitivity(cand, base=pred)
-            score_j = scoring(S_j, s_j, noise)
-            G = ev.jacobian(cand, base=pred)
-            if name == "wrist_clamp":  # pinned -> clamped: r_clamp = r_tip - s r_w - delta0
-                held = ev.rows.wrist.copy()
-                held[:, 2] = current.prediction[:, 3]  # clamped at the pinned model's wrist angle
-                delta = (ev.predict(cand, held)[0] - current.prediction)[:, :3]
-                A_j = score_j.map_from()
-                A_j[:, :, 3] = -s_j[:, :3]
-            else:  # same wrist: r_eff = (r_tip - d_tip) - k (r_w - d_w)
-                d4 = current.prediction - pred
-                delta = -score_j.effective(d4)
-                A_j = score_j.map_from() if not current.model.clamped else A_m
-        bounded = cand.parametric.index(name) if name in BOUNDED_BELOW else None
-        new = int(name in PARAMETRIC)
-        structures.append(Structure(name, A_j, delta, score_j.effective(G), score_j, new, bounded))
-        fitted = fit_candidate(ev, cand, train, score_j)
-        gain = nll_m - held_out_nll(score_j.effective(fitted.residual), score_j, test)
-        pen = penalty(new, len(train))
-        z = np.einsum("nij,nj->ni", score_j.W[train], score_j.effective(fitted.residual)[train])
-        phi = misfit_factor(float(np.sum(z * z)), 3 * len(train) - len(cand.parametric))
-        both = both_predict_wrist_angle(current.model, cand)
-        tip_gain = 0.5 * (common_m[both] - tip_chi2(W0[both], fitted.residual, test))
-        value = (fitted.model.value(name, ev.rows.load_scale, ev.rows.length, ev.rows.sample_interval)
-                 if name in PARAMETRIC else None)
-        scores.append({"name": name, "value": value, "unit": UNITS.get(name), "gain": gain,
+        results.append(_score_candidate(screen, name, ctx))
+        results[-1][1]["screened"] = results[-1][1]["_fitted"].model.large
+    progress(f"{label}: bootstrap threshold ({draws} null draws, {len(results)} candidates)")
+    null, chi2 = null_evidence(base, Sigma, [r[0] for r in results], train, test, draws, rng)
+    threshold = calibrated_threshold(null, alpha)
+    order = sorted(range(len(results)), key=lambda k: (not results[k][1]["lowers_tip_error"],
+                                                       -results[k][1]["adjusted_evidence"]))
+    exact = [k for k in order[:SCREEN] if results[k][1]["screened"]
+             and results[k][1]["adjusted_evidence"] > EXACT_FROM * threshold]
+    while exact:
+        for k in exact:
+            progress(f"{label}: refitting {remaining[k]} with the elastica")
+            results[k] = (results[k][0],
+                          _score_candidate(ev, remaining[k], ctx, results[k][1]["_fitted"].model)[1])
+        # the decision's candidate must be an exact one (the refit may reorder them)
+        eligible = [k for k in range(len(results)) if results[k][1]["lowers_tip_error"]]
+        best = max(eligible or range(len(results)), key=lambda k: results[k][1]["adjusted_evidence"])
+        exact = [best] if (results[best][1]["screened"]
+                           and results[best][1]["adjusted_evidence"] > EXACT_FROM * threshold) else []
+    return [r[1] for r in results], null, chi2
+
+
+def _score_candidate(ev: Evaluator, name: str, ctx, start: Candidate | None = None,
+                     ) -> tuple[Structure, dict]:
+    """(the candidate ``name`` linearized for the bootstrap, its score) against the current
+    model; ``ctx`` the step's (current, noise, train, test, its scoring, map, held-out NLL,
+    common weights, common held-out errors); ``start``: where its fit starts (the screen's
+    fit of it), else the current coordinates and the new effect neutral."""
+    current, noise, train, test, score_m, A_m, nll_m, W0, common_m = ctx
+    cand = current.model.with_effect(name)
+    n = len(current.prediction)
+    if name in PARAMETRIC:  # at its neutral value the candidate is the current model
+        score_j, A_j, delta = score_m, A_m, np.zeros((n, 3))
+        G = ev.jacobian(cand, base=current.prediction)
+    else:
+        pred = ev.predict(cand)[0]
+        S_j, s_j = ev.sensitivity(cand, base=pred)
+        score_j = scoring(S_j, s_j, noise)
+        G = ev.jacobian(cand, base=pred)
+        if name == "wrist_clamp":  # pinned -> clamped: r_clamp = r_tip - s r_w - delta0
+            held = ev.rows.wrist.copy()
+            held[:, 2] = current.prediction[:, 3]  # clamped at the pinned model's wrist angle
+            delta = (ev.predict(cand, held)[0] - current.prediction)[:, :3]
+            A_j = score_j.map_from()
+            A_j[:, :, 3] = -s_j[:, :3]
+        else:  # same wrist: r_eff = (r_tip - d_tip) - k (r_w - d_w)
+            d4 = current.prediction - pred
+            delta = -score_j.effective(d4)
+            A_j = score_j.map_from() if not current.model.clamped else A_m
+    bounded = cand.parametric.index(name) if name in BOUNDED_BELOW else None
+    new = int(name in PARAMETRIC)
+    structure = Structure(name, A_j, delta, score_j.effective(G), score_j, new, bounded)
+    fitted = fit_candidate(ev, cand if start is None else start, train, score_j)
+    gain = nll_m - held_out_nll(score_j.effective(fitted.residual), score_j, test)
+    pen = penalty(new, len(train))
+    z = np.einsum("nij,nj->ni", score_j.W[train], score_j.effective(fitted.residual)[train])
+    phi = misfit_factor(float(np.sum(z * z)), 3 * len(train) - len(cand.parametric))
+    both = both_predict_wrist_angle(current.model, cand)
+    tip_gain = 0.5 * (common_m[both] - tip_chi2(W0[both], fitted.residual, test))
+    value = (fitted.model.value(name, ev.rows.load_scale, ev.rows.length, ev.rows.sample_interval)
+             if name in PARAMETRIC else None)
+    return structure, {"name": name, "value": value, "unit": UNITS.get(name), "gain": gain,
                        "penalty": pen, "evidence": gain - pen, "misfit_factor": phi,
-                       "adjusted_evidence": adjusted_evidence(gain, phi, pen),
+                       "adjusted_evidence": adjusted_evidence(gain, phi, pen, tip_gain),
                        "tip_error_gain": tip_gain, "lowers_tip_error": bool(tip_gain > 0),
                        **rms(fitted.residual, test), "invalid_rows": int((~fitted.valid).sum()),
-                       "_fitted": fitted})
-    progress(f"{label}: bootstrap threshold ({draws} null draws, {len(structures)} candidates)")
-    return (scores, *null_evidence(base, Sigma, structures, train, test, draws, rng))
+                       "screened": False, "_fitted": fitted}
 
 
 def base_structure(ev: Evaluator, current: Fitted, noise: Noise) -> tuple[Structure, np.ndarray]:
@@ -182,15 +225,31 @@ def swap_pass(ev: Evaluator, current: Fitted, noise: Noise, train, test, progres
     start_score, info = best_score, None
     outside = [c for c in CANDIDATES if c not in effects]
     trials = [(i, c) for i in range(len(effects) - 1) for c in outside]
+    # trials with large_deflection are screened with its departure held fixed
+    # (flexjac.diagnose.surrogate), the SCREEN best that pass checked with the elastica
+    screen = Corrected(ev, current)
+    passed = []
     for k, (i, c) in enumerate(trials):
         progress(f"{label}: swap check {k + 1}/{len(trials)}: {effects[i]} -> {c}")
         swapped = effects[:i] + (c,) + effects[i + 1:]
-        fitted = fit_effects(ev, swapped, noise, train, current.model.coords)
-        score = penalized_nll(ev, fitted, noise, train, test)
+        fitted = fit_effects(screen, swapped, noise, train, current.model.coords)
+        score = penalized_nll(screen, fitted, noise, train, test)
         both = both_predict_wrist_angle(current.model, fitted.model)
         if score < best_score and tip_chi2(W0[both], fitted.residual, test) <= tip_error[both]:
-            best, best_score = fitted, score
-            info = {"replaced": effects[i], "by": c}
+            passed.append((score, i, c, fitted))
+    passed.sort(key=lambda t: t[0])
+    for score, i, c, fitted in passed[:SCREEN]:
+        if fitted.model.large:
+            progress(f"{label}: swap {effects[i]} -> {c}: refitting with the elastica")
+            fitted = fit_effects(ev, fitted.model.effects, noise, train, fitted.model.coords)
+            score = penalized_nll(ev, fitted, noise, train, test)
+            both = both_predict_wrist_angle(current.model, fitted.model)
+            if not (score < best_score and tip_chi2(W0[both], fitted.residual, test)
+                    <= tip_error[both]):
+                continue
+        best, best_score = fitted, score
+        info = {"replaced": effects[i], "by": c}
+        break
     if info is not None:
         info["gain_nats"] = start_score - best_score
         progress(f"{label}: {info['replaced']} replaced by {info['by']} "
@@ -198,12 +257,17 @@ def swap_pass(ev: Evaluator, current: Fitted, noise: Noise, train, test, progres
     return best, info
 
 
-def fit_path(ev: Evaluator, final: Fitted, noise: Noise, train) -> list[Fitted]:
-    """[paper model, + first effect, ..., final]: each prefix of the final order refitted."""
+def fit_path(ev: Evaluator, final: Fitted, noise: Noise, train,
+             known: dict | None = None) -> list[Fitted]:
+    """[paper model, + first effect, ..., final]: each prefix of the final order refitted,
+    or taken from ``known`` ({effects: Fitted}, the models the search named: a prefix of a
+    large-deflection model is an elastica fit)."""
     path = [evaluate(ev, Candidate())]
     effects = final.model.effects
+    known = known or {}
     for k in range(1, len(effects)):
-        path.append(fit_effects(ev, effects[:k], noise, train, final.model.coords))
+        path.append(known.get(effects[:k])
+                    or fit_effects(ev, effects[:k], noise, train, final.model.coords))
     if effects:
         path.append(final)
     return path

@@ -88,11 +88,17 @@ def misfit_factor(chi2_train: float, dof: int) -> float:
     return max(1.0, chi2_train / max(dof, 1))
 
 
-def adjusted_evidence(gain: float, phi: float, pen: float) -> float:
-    """gain / phi - penalty, nats: the held-out gain counted in units of what the candidate
-    still leaves unexplained (quasi-likelihood, as QAIC), less the parameter penalty; a loss
-    (gain < 0) is not shrunk, so that the adjusted evidence never exceeds the evidence."""
-    return min(gain, gain / phi) - pen
+def adjusted_evidence(gain: float, phi: float, pen: float, common_gain: float | None = None) -> float:
+    """g / phi - penalty, nats, g = min(gain, common_gain): the held-out gain counted in units
+    of what the candidate still leaves unexplained (quasi-likelihood, as QAIC), less the
+    parameter penalty.  With ``common_gain`` (the fall of the held-out tip error under the
+    step's common weight, halved: nats on the same scale) the smaller of the two counts: a
+    candidate whose own likelihood gains by its covariance (a stand-in clamp: +1174 nats own,
+    +4 under the common weight, measured on an out-of-catalogue lateral load) is credited with
+    what it actually fits.  A loss (g < 0) is not shrunk, so that the adjusted evidence never
+    exceeds the evidence."""
+    g = gain if common_gain is None else min(gain, common_gain)
+    return min(g, g / phi) - pen
 
 
 def held_out_nll(effective: np.ndarray, score: Scoring, test: np.ndarray) -> float:
@@ -106,11 +112,11 @@ def _flat(H: np.ndarray) -> np.ndarray:
     return H.reshape(H.shape[0] * 3, H.shape[2])
 
 
-def _wls(H_train: np.ndarray, u_train: np.ndarray) -> np.ndarray:
-    """Least-squares coefficients (B, p) for whitened designs H (m, p), targets (B, m)."""
+def _solver(H_train: np.ndarray) -> np.ndarray:
+    """(m, p): u_train @ it are the least-squares coefficients of design H_train (m, p)."""
     if H_train.shape[1] == 0:
-        return np.zeros((u_train.shape[0], 0))
-    return u_train @ np.linalg.pinv(H_train, rcond=1e-10).T
+        return np.zeros((H_train.shape[0], 0))
+    return np.linalg.pinv(H_train, rcond=1e-10).T
 
 
 def null_evidence(base: Structure, Sigma: np.ndarray, candidates: list[Structure], train: np.ndarray,
@@ -123,46 +129,60 @@ def null_evidence(base: Structure, Sigma: np.ndarray, candidates: list[Structure
     null distribution; it carries the parameter-estimation error)."""
     n_train = len(train)
     chol = np.linalg.cholesky(Sigma)
+    # the draws run along the last axis: every product below is one matmul, rows x draws
+    chol_tr, chol_te = chol[train], chol[test]
 
     def prepare(c: Structure):
+        """(M on train, on test (rows, 3, 4) or None: the whitened residual's map of the draw
+        xi; d (3 rows, 1): its offset; P^T (p, 3 n_train): the least-squares solver; H
+        (3 n_test, p): the whitened design on the test rows)."""
         same = c.A is base.A and c.score is base.score  # the current model's likelihood
-        M = None if same else np.einsum("nij,njk,nkl->nil", c.score.W, c.A, chol)
+        WA = np.einsum("nij,njk->nik", c.score.W, c.A)
+        M = None if same else (WA[train] @ chol_tr, WA[test] @ chol_te)
         d = np.einsum("nij,nj->ni", c.score.W, c.delta)
         H = np.einsum("nij,njp->nip", c.score.W, c.G)
-        return M, d, _flat(H[train]), _flat(H[test])
+        H_tr = _flat(H[train])
+        return (M, (d[train].reshape(-1, 1), d[test].reshape(-1, 1)), _solver(H_tr).T, H_tr,
+                _flat(H[test]))
 
-    _, _, Hm_tr, Hm_te = prepare(base)
-    Mm = np.einsum("nij,njk,nkl->nil", base.score.W, base.A, chol)
+    _, _, Pm_tr, _, Hm_te = prepare(base)
+    WAm = np.einsum("nij,njk->nik", base.score.W, base.A)
+    Mm = (WAm[train] @ chol_tr, WAm[test] @ chol_te)
     prepared = []
     for c in candidates:
-        M, d, H_tr, H_te = prepare(c)
+        M, d, P_tr, H_tr, H_te = prepare(c)
         reduced = None
         if c.bounded is not None:
             keep = [k for k in range(H_tr.shape[1]) if k != c.bounded]
-            reduced = (H_tr[:, keep], H_te[:, keep])
+            reduced = (_solver(H_tr[:, keep]).T, H_te[:, keep])
         const = 0.5 * float(np.sum(c.score.logdet[test]) - np.sum(base.score.logdet[test]))
-        prepared.append((M, d, H_tr, H_te, reduced, const + penalty(c.new_parameters, n_train), c))
+        prepared.append((M, d, P_tr, H_te, reduced, const + penalty(c.new_parameters, n_train), c))
     out = np.empty((draws, len(candidates)))
     chi2 = np.empty(draws)
+
+    def mapped(M, xi_tr, xi_te, b):
+        """(3 n_train, b), (3 n_test, b): M applied to the draws (rows, 4, b)."""
+        return (M[0] @ xi_tr).reshape(-1, b), (M[1] @ xi_te).reshape(-1, b)
+
     for start in range(0, draws, _BLOCK):
         b = min(_BLOCK, draws - start)
-        xi = rng.standard_normal((b, Sigma.shape[0], 4))
-        u_m = np.einsum("nij,bnj->bni", Mm, xi)
-        um_tr, um_te = u_m[:, train].reshape(b, -1), u_m[:, test].reshape(b, -1)
-        r_m = um_te - _wls(Hm_tr, um_tr) @ Hm_te.T
-        nll_m = 0.5 * np.sum(r_m * r_m, axis=1)
+        xi = np.moveaxis(rng.standard_normal((b, Sigma.shape[0], 4)), 0, -1)  # (N, 4, b)
+        xi_tr, xi_te = np.ascontiguousarray(xi[train]), np.ascontiguousarray(xi[test])
+        um_tr, um_te = mapped(Mm, xi_tr, xi_te, b)
+        r_m = um_te - Hm_te @ (Pm_tr @ um_tr)
+        nll_m = 0.5 * np.sum(r_m * r_m, axis=0)
         chi2[start:start + b] = 2.0 * nll_m
-        for j, (M, d, H_tr, H_te, reduced, offset, c) in enumerate(prepared):
-            u = (u_m if M is None else np.einsum("nij,bnj->bni", M, xi)) - d[None]
-            u_tr, u_te = u[:, train].reshape(b, -1), u[:, test].reshape(b, -1)
-            coef = _wls(H_tr, u_tr)
-            r_j = u_te - coef @ H_te.T
+        for j, (M, d, P_tr, H_te, reduced, offset, c) in enumerate(prepared):
+            u_tr, u_te = (um_tr, um_te) if M is None else mapped(M, xi_tr, xi_te, b)
+            u_tr, u_te = u_tr - d[0], u_te - d[1]
+            coef = P_tr @ u_tr
+            r_j = u_te - H_te @ coef
             if reduced is not None:
-                hit = coef[:, c.bounded] < 0
+                hit = coef[c.bounded] < 0
                 if hit.any():
                     R_tr, R_te = reduced
-                    r_j[hit] = u_te[hit] - _wls(R_tr, u_tr[hit]) @ R_te.T
-            nll_j = 0.5 * np.sum(r_j * r_j, axis=1)
+                    r_j[:, hit] = u_te[:, hit] - R_te @ (R_tr @ u_tr[:, hit])
+            nll_j = 0.5 * np.sum(r_j * r_j, axis=0)
             out[start:start + b, j] = nll_m - nll_j - offset
     return out, chi2
 

@@ -44,6 +44,11 @@ from .select import null_evidence
 #: the share of the paper model's held-out excess over the noise the named effects must remove
 #: when the verdict is unexplained; below it they may stand in for what the catalogue lacks
 MIN_SHARE = 0.5
+#: the excess the named effects may leave, as a share of the noise variance (T over its null
+#: mean, less 1), when the verdict is unexplained: beyond it their fit is still grossly off,
+#: and what they fitted is what the catalogue lacks (an out-of-catalogue lateral load left
+#: 60-130 % after distributed_load + stream_lag, which removed 70-90 % of the paper's excess)
+MAX_LEFT = 0.25
 #: the relevance margin m: unexplained needs T beyond (1 + m) times its null, an excess of
 #: the residual variance over the propagated noise of more than 10 % (~5 % in RMS); below,
 #: the noise model's own approximations (first-order propagation, the noise estimate, the
@@ -97,9 +102,11 @@ def judge(chi2: float, null: np.ndarray, n_test: int, alpha: float, after: dict,
         excess[quantity] = {"rms": rms, "floor": fl, "ratio": rms / fl if fl > 0 else math.inf,
                             "excess": math.sqrt(max(rms * rms - fl * fl, 0.0)), "unit": unit}
     dof = 3 * n_test
+    null_mean = float(np.mean(null) / (1.0 + margin))
     return {"verdict": verdict, "p_value": p, "alpha": alpha, "chi2": chi2, "dof": dof,
+            "excess_left": chi2 / null_mean - 1.0 if null_mean > 0 else math.inf,
             "chi2_per_dof": chi2 / dof, "margin": margin,
-            "null_mean": float(np.mean(null) / (1.0 + margin)),
+            "null_mean": null_mean,
             "threshold": float(np.quantile(null, 1.0 - alpha)), "draws": int(len(null)),
             "excess": excess, "follows": follows,
             "noise_estimated": noise_estimated,
@@ -123,7 +130,9 @@ def sentence(v: dict) -> str:
             f"angle x{ang['ratio']:.2f} (excess {ang['excess'] * 1e3:.3g} mrad)"
             + (";" + follows if follows else "")
             + (f" [{v['note']}]" if v.get("note") else "") + "."
-            + (f"\npartial, not named: {', '.join(v['partial']['effects'])} remove only "
+            + (f"\npartial, not named: {', '.join(v['partial']['effects'])} remove "
                f"{v['partial']['share_of_excess']:.0%} of the paper model's excess over the noise "
-               f"(< {MIN_SHARE:.0%}): they may stand in for what the catalogue lacks; the model "
-               "written is the paper's." if v.get("partial") else ""))
+               f"and leave {v['partial']['excess_left']:.0%} of the noise variance as excess "
+               f"(named only with >= {MIN_SHARE:.0%} removed and <= {MAX_LEFT:.0%} left): they "
+               "may stand in for what the catalogue lacks; the model written is the paper's."
+               if v.get("partial") else ""))
