@@ -32,11 +32,13 @@ from flexjac.diagnose import _decide, diagnose
 from flexjac.diagnose.candidates import Candidate, Evaluator, Rows
 from flexjac.diagnose.fit import evaluate
 from flexjac.diagnose.noise import Noise
-from flexjac.diagnose.verdict import judge, null_chi2
+from flexjac.diagnose.select import adjusted_evidence
+from flexjac.diagnose.verdict import MAX_LEFT, MIN_SHARE, judge, null_chi2
 
 DRAWS = 500
 VERDICT_KEYS = {"verdict", "p_value", "alpha", "chi2", "dof", "chi2_per_dof", "margin", "null_mean",
-                "threshold", "draws", "excess", "follows", "noise_estimated", "note", "partial"}
+                "threshold", "draws", "excess", "follows", "noise_estimated", "note", "partial",
+                "excess_left", "share_of_excess"}
 
 
 def test_judge_p_value_and_excess():
@@ -98,6 +100,18 @@ def test_a_candidate_that_does_not_lower_the_tip_error_is_reported_not_named():
     assert step["name"] == "none"
 
 
+def test_the_decision_counts_the_gain_under_the_common_weight():
+    """A candidate is credited with the smaller of its own held-out gain and the gain under
+    the step's common weight, counted against its misfit (gain / phi): a stand-in clamp
+    whose own likelihood gains +1174 nats by its covariance and +4 under the common weight
+    (an out-of-catalogue lateral load, misfit x3.1) is credited 4 / 3.1, below a threshold
+    of 1.8; with both gains equal the rule is the plain misfit-adjusted one."""
+    assert adjusted_evidence(1174.0, 3.09, 0.0, 4.1) == pytest.approx(4.1 / 3.09)
+    assert adjusted_evidence(1174.0, 3.09, 0.0, 4.1) < 1.8
+    assert adjusted_evidence(50.0, 2.0, 2.8, 60.0) == pytest.approx(50.0 / 2.0 - 2.8)
+    assert adjusted_evidence(-5.0, 2.0, 2.8, 60.0) == pytest.approx(-5.0 - 2.8)  # a loss unshrunk
+
+
 @pytest.fixture(scope="module")
 def offset_bias(tmp_path_factory):
     """A tip tracker whose positions are all 2 floors off (tip_position_bias, seed 900)."""
@@ -109,14 +123,16 @@ def offset_bias(tmp_path_factory):
 def test_out_of_catalogue_fault_is_unexplained_with_no_name(offset_bias):
     """Gap 2x the floor, a fault no effect describes: verdict unexplained (p < alpha), no
     effect named; what was tried is in verdict.partial with the share of the excess it
-    removed (< MIN_SHARE); the final model is the paper's, the gap reported as it is."""
+    removed (< MIN_SHARE) or the excess it leaves (> MAX_LEFT of the noise variance); the
+    final model is the paper's, the gap reported as it is."""
     csv_path, session, amp, gap, rep = offset_bias
     assert gap == pytest.approx(2.0, rel=0.01)
     v = rep.summary["verdict"]
     assert VERDICT_KEYS <= set(v)
     assert v["verdict"] == "unexplained" and v["p_value"] < v["alpha"], rep.table()
     assert rep.named_effects == [] and rep.summary["gap"]["after"] == rep.summary["gap"]["before"]
-    assert v["partial"] is None or v["partial"]["share_of_excess"] < 0.5
+    assert v["partial"] is None or (v["partial"]["share_of_excess"] < MIN_SHARE
+                                    or v["partial"]["excess_left"] > MAX_LEFT)
     assert v["excess"]["position"]["ratio"] > 1.5
     assert "UNEXPLAINED" in rep.table()
     if v["partial"]:

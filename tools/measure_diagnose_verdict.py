@@ -1,7 +1,7 @@
 """Rates of `flexjac diagnose`'s verdict and names over seeded sweeps (issue 11).
 
     .venv/bin/python tools/measure_diagnose_verdict.py [--seeds 40] [--effect-seeds 10]
-        [--parts null open catalogue threes] [--faults NAME ...]
+        [--parts null open catalogue threes] [--faults NAME ...] [--jobs 1]
 
 Sessions (400 samples, random shaft, stiffness, port, loads and noise: tests/diagnose_sessions.py):
 
@@ -15,13 +15,15 @@ Sessions (400 samples, random shaft, stiffness, port, loads and noise: tests/dia
 - ``open``: a fault outside the catalogue (tests/diagnose_open_world.py) with a gap of
   1.5-4x the floor: the share judged ``unexplained``, and ``unexplained`` with no name.
 
-Prints one line per case; the wall time per diagnosis (median, max).
+Prints one line per case; the wall time per diagnosis (median, max; with --jobs N the
+sessions run in N processes, each time that of one diagnosis in its process).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import sys
 import tempfile
 import time
@@ -57,68 +59,89 @@ def line(label: str, parts: list[str], times: list[float]) -> None:
           f"{max(times):.1f} s", flush=True)
 
 
+#: map(function, items): the built-in one, or a process pool's with --jobs > 1
+MAP = map
+
+
+def null_one(seed: int) -> tuple:
+    cfg = D.random_config(seed)
+    dep = max(D.departure(cfg))
+    if dep > 0.01:
+        cfg = D.scale_load(cfg, (0.01 / dep) ** 0.5)
+    with tempfile.TemporaryDirectory() as tmp:
+        csv_path, _ = D.write(cfg, Path(tmp))
+        if seed % 2:
+            meta = json.loads(csv_path.with_suffix(".json").read_text())
+            del meta["noise"]
+            csv_path.with_suffix(".json").write_text(json.dumps(meta))
+        rep, t = run(csv_path)
+    return seed, rep.named_effects, rep.summary["verdict"]["verdict"], t
+
+
 def null(seeds) -> dict:
     ok, explained, times, named = 0, 0, [], []
-    for seed in seeds:
-        cfg = D.random_config(seed)
-        dep = max(D.departure(cfg))
-        if dep > 0.01:
-            cfg = D.scale_load(cfg, (0.01 / dep) ** 0.5)
-        with tempfile.TemporaryDirectory() as tmp:
-            csv_path, _ = D.write(cfg, Path(tmp))
-            if seed % 2:
-                meta = json.loads(csv_path.with_suffix(".json").read_text())
-                del meta["noise"]
-                csv_path.with_suffix(".json").write_text(json.dumps(meta))
-            rep, t = run(csv_path)
+    for seed, names, v, t in MAP(null_one, seeds):
         times.append(t)
-        v = rep.summary["verdict"]["verdict"]
         explained += v == "explained"
-        ok += v == "explained" and not rep.named_effects
-        if rep.named_effects or v != "explained":
-            named.append((seed, rep.named_effects, v))
+        ok += v == "explained" and not names
+        if names or v != "explained":
+            named.append((seed, names, v))
     n = len(seeds)
     line("null", [f"none+explained {ok}/{n}", f"explained {explained}/{n}",
                   f"unexplained {n - explained}/{n}", f"others {named}"], times)
     return {"n": n, "none_explained": ok, "explained": explained, "max_time_s": max(times)}
 
 
+def catalogue_one(item) -> tuple:
+    case, seed = item
+    with tempfile.TemporaryDirectory() as tmp:
+        csv_path, session = D.write(session_with(case, seed), Path(tmp))
+        rep, t = run(csv_path)
+    return (named_all(rep, case), rep.summary["verdict"]["verdict"] == "explained",
+            ratio(rep.summary["gap"]["after"], D.truth_rms(session, rep.test)), t,
+            (seed, rep.named_effects))
+
+
 def catalogue(cases, seeds, label: str) -> dict:
     out = {}
     for case in cases:
-        hits, explained, worst, times = 0, 0, 0.0, []
-        for seed in seeds:
-            with tempfile.TemporaryDirectory() as tmp:
-                csv_path, session = D.write(session_with(case, seed), Path(tmp))
-                rep, t = run(csv_path)
+        hits, explained, worst, times, misses = 0, 0, 0.0, [], []
+        for hit, ok, r, t, names in MAP(catalogue_one, [(case, seed) for seed in seeds]):
             times.append(t)
-            hits += named_all(rep, case)
-            explained += rep.summary["verdict"]["verdict"] == "explained"
-            worst = max(worst, ratio(rep.summary["gap"]["after"], D.truth_rms(session, rep.test)))
+            hits += hit
+            explained += ok
+            worst = max(worst, r)
+            if not (hit and ok):
+                misses.append(names)
         n = len(seeds)
         line(f"{label} {'+'.join(case)}", [f"named {hits}/{n}", f"explained {explained}/{n}",
-                                           f"max RMS/true {worst:.3f}"], times)
+                                           f"max RMS/true {worst:.3f}", f"misses {misses}"], times)
         out[case] = {"n": n, "named": hits, "explained": explained, "worst_over_truth": worst}
     return out
+
+
+def open_one(item) -> tuple:
+    fault, seed = item
+    target = float(np.random.default_rng(seed).uniform(1.5, 4.0))
+    session, amp, _ = O.faulty_session(seed, fault, target)
+    with tempfile.TemporaryDirectory() as tmp:
+        rep, t = run(O.write(session, Path(tmp)))
+    v = rep.summary["verdict"]["verdict"] == "unexplained"
+    return (v, rep.named_effects, ratio(rep.summary["gap"]["after"],
+                                        O.oracle_rms(session, fault, amp, rep.test)), t, seed)
 
 
 def open_world(seeds, faults=O.FAULTS) -> dict:
     out = {}
     for fault in faults:
         unexplained, clean, worst, times, names = 0, 0, 0.0, [], []
-        for seed in seeds:
-            target = float(np.random.default_rng(seed).uniform(1.5, 4.0))
-            session, amp, _ = O.faulty_session(seed, fault, target)
-            with tempfile.TemporaryDirectory() as tmp:
-                rep, t = run(O.write(session, Path(tmp)))
+        for v, named, r, t, seed in MAP(open_one, [(fault, seed) for seed in seeds]):
             times.append(t)
-            v = rep.summary["verdict"]["verdict"] == "unexplained"
             unexplained += v
-            clean += v and not rep.named_effects
-            if rep.named_effects:
-                names.append((seed, rep.named_effects))
-            worst = max(worst, ratio(rep.summary["gap"]["after"], O.oracle_rms(session, fault, amp,
-                                                                               rep.test)))
+            clean += v and not named
+            if named:
+                names.append((seed, named))
+            worst = max(worst, r)
         n = len(seeds)
         line(f"open {fault}", [f"unexplained {unexplained}/{n}", f"unexplained+no name {clean}/{n}",
                                f"RMS after/oracle max {worst:.2f}", f"named {names}"], times)
@@ -137,7 +160,12 @@ def main() -> None:
                         help="indices of TRIPLES for the threes part")
     parser.add_argument("--faults", nargs="+", default=list(O.FAULTS), choices=O.FAULTS,
                         help="the out-of-catalogue faults of the open part")
+    parser.add_argument("--jobs", type=int, default=1, help="sessions diagnosed in parallel")
     args = parser.parse_args()
+    global MAP
+    if args.jobs > 1:
+        pool = multiprocessing.get_context("spawn").Pool(args.jobs)
+        MAP = pool.imap
     if "null" in args.parts:
         null(range(args.seeds))
     if "open" in args.parts:

@@ -275,7 +275,7 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     verdict = V.judge(held_out_chi2(ev, current, noise, test), chi2_null, len(test), alpha,
                       rms(current.residual, test), _floor(ev, current, noise, test),
                       correlations(current.residual, rows, cov)["follows"], noise.estimated)
-    verdict["partial"] = None
+    verdict["partial"], verdict["share_of_excess"] = None, None
     if verdict["verdict"] == "unexplained" and current.model.effects:
         share = V.share_of_excess(ev, paper, current, noise, test)
         left = verdict["excess_left"]
