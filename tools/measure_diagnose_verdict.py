@@ -45,18 +45,20 @@ TRIPLES = THREES + [("distributed_load", "tip_angle_bias", "port_compliance"),
 
 
 def run(csv_path: Path):
-    t0 = time.perf_counter()
+    """(report, (wall s, CPU s of this process: the machine's other load left out))."""
+    t0, c0 = time.perf_counter(), time.process_time()
     rep = diagnose(csv_path, progress=None)
-    return rep, time.perf_counter() - t0
+    return rep, (time.perf_counter() - t0, time.process_time() - c0)
 
 
 def ratio(after: dict, ref: dict) -> float:
     return max(after[k] / ref[k] for k in after)
 
 
-def line(label: str, parts: list[str], times: list[float]) -> None:
-    print(f"{label:<46} " + "  ".join(parts) + f"  time median {np.median(times):.1f} s max "
-          f"{max(times):.1f} s", flush=True)
+def line(label: str, parts: list[str], times: list[tuple]) -> None:
+    wall, cpu = np.array(times).T
+    print(f"{label:<46} " + "  ".join(parts) + f"  time median {np.median(wall):.1f} s max "
+          f"{max(wall):.1f} s (CPU median {np.median(cpu):.1f} s max {max(cpu):.1f} s)", flush=True)
 
 
 #: map(function, items): the built-in one, or a process pool's with --jobs > 1
@@ -89,7 +91,8 @@ def null(seeds) -> dict:
     n = len(seeds)
     line("null", [f"none+explained {ok}/{n}", f"explained {explained}/{n}",
                   f"unexplained {n - explained}/{n}", f"others {named}"], times)
-    return {"n": n, "none_explained": ok, "explained": explained, "max_time_s": max(times)}
+    return {"n": n, "none_explained": ok, "explained": explained,
+            "max_time_s": max(t[0] for t in times)}
 
 
 def catalogue_one(item) -> tuple:

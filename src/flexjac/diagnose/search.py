@@ -7,6 +7,10 @@ against the current model, its held-out tip error and its misfit factor under th
 step's common weight (flexjac.diagnose.select); the bootstrap gives the threshold and
 the current model's null held-out chi-square (flexjac.diagnose.verdict).
 
+Large-deflection candidates and swap trials are first fitted with the elastica's departure
+held at the current fit (flexjac.diagnose.surrogate); only those that may be named are
+fitted again with the elastica.
+
 Swap pass (:func:`swap_pass`): an effect named early was chosen while a later one
 was still missing, and may have stood in for it (a clamped wrist loaded into the
 large-deflection range first looks like a stiffer shaft: the linear clamped beam

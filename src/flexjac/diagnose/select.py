@@ -34,7 +34,9 @@ larger than a pinned model's conditional one), and under a gross misfit every
 likelihood difference is inflated.  So a candidate is named only if (1) it lowers the
 held-out plain tip-pose error under one weight common to all candidates of the step
 (the current model's plain tip covariance, flexjac.diagnose.search.tip_chi2), and (2)
-its adjusted evidence E'_j = gain_j / phi_j - penalty clears the threshold, phi_j =
+its adjusted evidence E'_j = g_j / phi_j - penalty clears the threshold, g_j the smaller
+of gain_j and its gain under the common weight (a candidate gaining by its covariance is
+credited with what it fits), phi_j =
 max(1, chi2_train / dof) of its own training residual under its own scoring likelihood
 (:func:`misfit_factor`: 1 when it fits to the noise; under the common weight instead, a
 true clamped wrist, whose noise through theta_w that weight does not carry, lost to

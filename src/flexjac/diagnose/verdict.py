@@ -21,6 +21,11 @@ chi2 / dof 1.17-1.27 against a 99 % null quantile of 1.18: the first-order noise
 the noise estimate and the elastica's residual departure each add a few %); with it, on
 data the final model describes, ``unexplained`` appears with probability below alpha.
 
+Stand-ins (flexjac.diagnose.diagnose): when the verdict is unexplained, the named effects
+are kept only if they remove at least MIN_SHARE of the paper model's excess over the noise
+(:func:`share_of_excess`) and leave at most MAX_LEFT of the noise variance as excess
+(``excess_left`` = T / mean(T_null) - 1); else they are reported as ``partial``.
+
 With the noise estimated from the same residuals (no sidecar noise) the statistic cannot
 see an excess spread evenly over the rows (the estimate absorbs it); the report says so.
 
