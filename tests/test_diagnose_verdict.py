@@ -101,13 +101,16 @@ def test_a_candidate_that_does_not_lower_the_tip_error_is_reported_not_named():
 
 
 def test_the_decision_counts_the_gain_under_the_common_weight():
-    """A candidate is credited with the smaller of its own held-out gain and the gain under
-    the step's common weight, counted against its misfit (gain / phi): a stand-in clamp
-    whose own likelihood gains +1174 nats by its covariance and +4 under the common weight
-    (an out-of-catalogue lateral load, misfit x3.1) is credited 4 / 3.1, below a threshold
-    of 1.8; with both gains equal the rule is the plain misfit-adjusted one."""
+    """A candidate most of whose own held-out gain does not show under the step's common
+    weight is credited with what shows, counted against its misfit (gain / phi): a stand-in
+    clamp whose own likelihood gains +1174 nats by its covariance and +4 under the common
+    weight (an out-of-catalogue lateral load, misfit x3.1) is credited 4 / 3.1, below a
+    threshold of 1.8; a true clamp (+1106 own, +695 common, misfit 1.43: its theta_w noise
+    is not in the pinned common weight) keeps its own gain; with both gains equal the rule
+    is the plain misfit-adjusted one."""
     assert adjusted_evidence(1174.0, 3.09, 0.0, 4.1) == pytest.approx(4.1 / 3.09)
     assert adjusted_evidence(1174.0, 3.09, 0.0, 4.1) < 1.8
+    assert adjusted_evidence(1106.0, 1.43, 0.0, 695.0) == pytest.approx(1106.0 / 1.43)
     assert adjusted_evidence(50.0, 2.0, 2.8, 60.0) == pytest.approx(50.0 / 2.0 - 2.8)
     assert adjusted_evidence(-5.0, 2.0, 2.8, 60.0) == pytest.approx(-5.0 - 2.8)  # a loss unshrunk
 

@@ -34,9 +34,9 @@ larger than a pinned model's conditional one), and under a gross misfit every
 likelihood difference is inflated.  So a candidate is named only if (1) it lowers the
 held-out plain tip-pose error under one weight common to all candidates of the step
 (the current model's plain tip covariance, flexjac.diagnose.search.tip_chi2), and (2)
-its adjusted evidence E'_j = g_j / phi_j - penalty clears the threshold, g_j the smaller
-of gain_j and its gain under the common weight (a candidate gaining by its covariance is
-credited with what it fits), phi_j =
+its adjusted evidence E'_j = g_j / phi_j - penalty clears the threshold, g_j = gain_j, or
+its gain under the common weight when that is below COMMON_SHARE of gain_j (a candidate
+gaining by its covariance is credited with what it fits), phi_j =
 max(1, chi2_train / dof) of its own training residual under its own scoring likelihood
 (:func:`misfit_factor`: 1 when it fits to the noise; under the common weight instead, a
 true clamped wrist, whose noise through theta_w that weight does not carry, lost to
@@ -90,16 +90,24 @@ def misfit_factor(chi2_train: float, dof: int) -> float:
     return max(1.0, chi2_train / max(dof, 1))
 
 
+#: a candidate is credited with its own held-out gain when at least this share of it shows
+#: under the step's common weight, else only with what shows (the common-weight gain)
+COMMON_SHARE = 0.5
+
+
 def adjusted_evidence(gain: float, phi: float, pen: float, common_gain: float | None = None) -> float:
-    """g / phi - penalty, nats, g = min(gain, common_gain): the held-out gain counted in units
-    of what the candidate still leaves unexplained (quasi-likelihood, as QAIC), less the
-    parameter penalty.  With ``common_gain`` (the fall of the held-out tip error under the
-    step's common weight, halved: nats on the same scale) the smaller of the two counts: a
-    candidate whose own likelihood gains by its covariance (a stand-in clamp: +1174 nats own,
-    +4 under the common weight, measured on an out-of-catalogue lateral load) is credited with
-    what it actually fits.  A loss (g < 0) is not shrunk, so that the adjusted evidence never
-    exceeds the evidence."""
-    g = gain if common_gain is None else min(gain, common_gain)
+    """g / phi - penalty, nats: the held-out gain g counted in units of what the candidate
+    still leaves unexplained (quasi-likelihood, as QAIC), less the parameter penalty.  With
+    ``common_gain`` D (the fall of the held-out tip error under the step's common weight,
+    halved: nats on the same scale): g = gain when D >= COMMON_SHARE gain (the gain is a
+    better fit), else g = min(gain, D) (it is mostly the candidate's covariance: a stand-in
+    clamp on an out-of-catalogue lateral load gained +1174 nats own, +4 under the common
+    weight; a true clamp +1106 own, +695 common, whose theta_w noise the pinned common
+    weight lacks).  A loss (g < 0) is not shrunk, so that the adjusted evidence never exceeds
+    the evidence."""
+    g = gain
+    if common_gain is not None and common_gain < COMMON_SHARE * gain:
+        g = min(gain, common_gain)
     return min(g, g / phi) - pen
 
 
