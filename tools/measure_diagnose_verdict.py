@@ -44,11 +44,15 @@ TRIPLES = THREES + [("distributed_load", "tip_angle_bias", "port_compliance"),
                     ("wrist_clamp", "tip_angle_bias", "distributed_load")]
 
 
-def run(csv_path: Path):
-    """(report, (wall s, CPU s of this process: the machine's other load left out))."""
+def run(csv_path: Path, label: str = ""):
+    """(report, (wall s, CPU s of this process: the machine's other load left out)); one
+    line per session on stderr (to find the worst case)."""
     t0, c0 = time.perf_counter(), time.process_time()
     rep = diagnose(csv_path, progress=None)
-    return rep, (time.perf_counter() - t0, time.process_time() - c0)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    print(f"{label}: wall {wall:.1f} s CPU {cpu:.1f} s, {len(rep.summary['steps'])} steps",
+          file=sys.stderr, flush=True)
+    return rep, (wall, cpu)
 
 
 def ratio(after: dict, ref: dict) -> float:
@@ -76,7 +80,7 @@ def null_one(seed: int) -> tuple:
             meta = json.loads(csv_path.with_suffix(".json").read_text())
             del meta["noise"]
             csv_path.with_suffix(".json").write_text(json.dumps(meta))
-        rep, t = run(csv_path)
+        rep, t = run(csv_path, f"null seed {seed}")
     return seed, rep.named_effects, rep.summary["verdict"]["verdict"], t
 
 
@@ -99,7 +103,7 @@ def catalogue_one(item) -> tuple:
     case, seed = item
     with tempfile.TemporaryDirectory() as tmp:
         csv_path, session = D.write(session_with(case, seed), Path(tmp))
-        rep, t = run(csv_path)
+        rep, t = run(csv_path, f"{'+'.join(case)} seed {seed}")
     return (named_all(rep, case), rep.summary["verdict"]["verdict"] == "explained",
             ratio(rep.summary["gap"]["after"], D.truth_rms(session, rep.test)), t,
             (seed, rep.named_effects))
@@ -128,7 +132,7 @@ def open_one(item) -> tuple:
     target = float(np.random.default_rng(seed).uniform(1.5, 4.0))
     session, amp, _ = O.faulty_session(seed, fault, target)
     with tempfile.TemporaryDirectory() as tmp:
-        rep, t = run(O.write(session, Path(tmp)))
+        rep, t = run(O.write(session, Path(tmp)), f"{fault} seed {seed}")
     v = rep.summary["verdict"]["verdict"] == "unexplained"
     return (v, rep.named_effects, ratio(rep.summary["gap"]["after"],
                                         O.oracle_rms(session, fault, amp, rep.test)), t, seed)

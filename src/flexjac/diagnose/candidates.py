@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -107,7 +108,7 @@ class Rows:
                    stack(ds.x_t, ds.y_t, ds.theta_t), float(ds.length_m), float(ds.ei_n_m2),
                    None if t is None else np.asarray(t, dtype=float))
 
-    @property
+    @cached_property  # every prediction asks (~4000 times in a long search)
     def sample_interval(self) -> float:
         """dt: the median of the positive steps of ``t`` (s); 1 (a sample) without ``t``."""
         if self.t is None:
