@@ -4,7 +4,8 @@ with the rates printed, are tools/measure_diagnose_verdict.py (figures in docs/d
 
 Promises checked: on null sessions ``unexplained`` appears in at most 5 % of 40 seeds; on
 sessions hiding a fault outside the catalogue whose gap (oracle against the paper's
-model) is 1.5-4x the floor it appears in at least 90 %.
+model) is 1.5-4x the floor it appears in at least 90 %, with no effect named in at least
+90 % (measured on branch diag11: 38-40 of 40 per fault, docs/diagnose.md).
 """
 
 from __future__ import annotations
@@ -36,3 +37,4 @@ def test_null_sessions_are_unexplained_in_at_most_5_percent(tool):
 def test_out_of_catalogue_faults_are_unexplained_in_at_least_90_percent(tool):
     for fault, rates in tool.open_world(range(500, 540)).items():
         assert rates["unexplained"] >= 36, (fault, rates)
+        assert rates["clean"] >= 36, (fault, rates)  # unexplained and no wrong name
