@@ -220,6 +220,7 @@ class Evaluator:
                                      else USER.folder)
         self._warm: dict[bool, np.ndarray] = {}
         self._sensitivities: dict = {}
+        self._recorded = np.c_[rows.tip, rows.wrist[:, 2]]  # what residual_of subtracts from
         self.evaluations = 0
 
     def predict(self, model: Candidate, wrist: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -280,8 +281,7 @@ class Evaluator:
         return self.residual_of(pred), valid
 
     def residual_of(self, prediction: np.ndarray) -> np.ndarray:
-        r = self.rows
-        return wrap_residual(np.c_[r.tip, r.wrist[:, 2]] - prediction)
+        return wrap_residual(self._recorded - prediction)
 
     def jacobian(self, model: Candidate, base: np.ndarray | None = None, step: float = 1e-6) -> np.ndarray:
         """d prediction / d fit coordinates, (N, 4, p) in the order of ``model.parametric``

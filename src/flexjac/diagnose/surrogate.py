@@ -49,6 +49,7 @@ class Corrected(Evaluator):
     def __init__(self, ev: Evaluator, reference: Fitted):
         self.rows, self.backend, self._warm, self.evaluations = ev.rows, ev.backend, ev._warm, 0
         self._sensitivities: dict = {}  # its own: a screened model's differ from the exact ones
+        self._recorded = ev._recorded
         self._exact, self._reference = ev, reference
         self._departure: dict[bool, tuple[np.ndarray, np.ndarray]] = {}
 
