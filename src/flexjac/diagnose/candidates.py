@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -74,6 +75,8 @@ class UserCatalogue:
 
 #: The user effects of the diagnosis running, or None (set by user_effects.registered).
 USER: UserCatalogue | None = None
+#: sensitivities kept per Evaluator (of the models last asked for; the oldest dropped first)
+_MEMO = 64
 _VALID_RESIDUAL = 1e3 * EQ18_TOL  # the generated Newton's |residual| / d accepted (as EffectModel)
 
 
@@ -105,7 +108,7 @@ class Rows:
                    stack(ds.x_t, ds.y_t, ds.theta_t), float(ds.length_m), float(ds.ei_n_m2),
                    None if t is None else np.asarray(t, dtype=float))
 
-    @property
+    @cached_property  # every prediction asks (~4000 times in a long search)
     def sample_interval(self) -> float:
         """dt: the median of the positive steps of ``t`` (s); 1 (a sample) without ``t``."""
         if self.t is None:
@@ -216,6 +219,8 @@ class Evaluator:
         self.backend = _backend.load(_artifact.shipped(_artifact.CATALOGUE) if USER is None
                                      else USER.folder)
         self._warm: dict[bool, np.ndarray] = {}
+        self._sensitivities: dict = {}
+        self._recorded = np.c_[rows.tip, rows.wrist[:, 2]]  # what residual_of subtracts from
         self.evaluations = 0
 
     def predict(self, model: Candidate, wrist: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -276,8 +281,7 @@ class Evaluator:
         return self.residual_of(pred), valid
 
     def residual_of(self, prediction: np.ndarray) -> np.ndarray:
-        r = self.rows
-        return wrap_residual(np.c_[r.tip, r.wrist[:, 2]] - prediction)
+        return wrap_residual(self._recorded - prediction)
 
     def jacobian(self, model: Candidate, base: np.ndarray | None = None, step: float = 1e-6) -> np.ndarray:
         """d prediction / d fit coordinates, (N, 4, p) in the order of ``model.parametric``
@@ -298,6 +302,9 @@ class Evaluator:
                     ) -> tuple[np.ndarray, np.ndarray | None]:
         """(S = d prediction / d (x_w, y_w) (N, 4, 2), s = d prediction / d theta_w (N, 4) or
         None when the model ignores theta_w), by forward differences of the recorded pose."""
+        key = (model.effects, tuple(sorted(model.coords.items())))
+        if key in self._sensitivities:  # the search asks again for the models it keeps
+            return self._sensitivities[key]
         if base is None:
             base = self.predict(model)[0]
         h = 1e-6 * self.rows.length
@@ -311,6 +318,9 @@ class Evaluator:
             w = self.rows.wrist.copy()
             w[:, 2] += 1e-6
             s_theta = wrap_residual(self.predict(model, w)[0] - base) / 1e-6
+        if len(self._sensitivities) >= _MEMO:
+            self._sensitivities.pop(next(iter(self._sensitivities)))
+        self._sensitivities[key] = (S, s_theta)
         return S, s_theta
 
 
