@@ -35,9 +35,12 @@ regenerate: $(STAMP)
 check-generated: $(STAMP)
 	$(PY) -m derive --check
 
+# The suite on both cores (pytest-xdist); a file's tests stay on one worker, so module fixtures
+# are built once.  `make test PYTEST_JOBS=0` runs it in one process.
+PYTEST_JOBS ?= 2
 test: $(STAMP)
 	$(PY) -m derive --check
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q $(if $(filter-out 0,$(PYTEST_JOBS)),-n $(PYTEST_JOBS) --dist loadfile)
 	$(MAKE) test-wheel
 
 # Under a minute: the derivation's facts, the artifact, the runtime's core promises.
