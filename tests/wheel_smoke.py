@@ -35,7 +35,8 @@ ROOT = Path(__file__).resolve().parents[1]
 WHEEL_FILES = ("flexjac/py.typed", "flexjac/__main__.py", "flexjac/commands/reproduce.py",
                "flexjac/commands/diagnose.py", "flexjac-*.dist-info/licenses/LICENSE",
                "flexjac/artifacts/wrench/manifest.json", "flexjac/artifacts/wrench/c/flexjac_wrench.c",
-               "flexjac/_wrench.*.so", "flexjac/_catalogue.*.so")
+               "flexjac/_wrench.*.so", "flexjac/_catalogue.*.so", "flexjac/_threed.*.so",
+               "flexjac/artifacts/threed/manifest.json")
 
 #: Runs inside the fresh venv, in an empty folder; prints one JSON line of results.
 CHILD = r'''
@@ -102,6 +103,16 @@ fz = flexjac.fuse(0.355, 1.15, wrist_pose=rows, wrist_wrench=loads, port_positio
 out["fuse"] = [*fz.state.ravel().tolist(), *fz.jacobian.ravel().tolist(), *fz.determined.tolist()]
 b = wrench.backend()
 out["wrench_backend"] = [b.kind, b.detail]
+# issue 12: the 3-D API from the wheel's prebuilt flexjac._threed (no compiler, no CasADi)
+f3 = flexjac.forward_3d([[-0.2, 0.05, 0.1], [-0.15, 0.0, 0.02]], [0.0, 0.0, 0.0], [0.0, 0.6, 0.8],
+                        [3.0, -1.0], 0.355)
+J3, info3 = flexjac.flexion_jacobian_3d(f3.wrist_pose, f3.tip_pose, 0.355, return_info=True)
+W3 = flexjac.orientation_jacobian(f3.wrist_pose, f3.tip_pose, 0.355)
+e3 = flexjac.estimate_3d(f3.wrist_pose[0], f3.tip_pose[0], 0.355)
+out["threed"] = [*f3.tip_pose.ravel().tolist(), *J3.ravel().tolist(), *W3.ravel().tolist(),
+                 *info3.path_code.tolist(), *e3.port_position.tolist()]
+from flexjac import threed
+out["threed_module"] = threed._c.__file__
 from flexjac import _artifact, _backend
 c = _backend.load(_artifact.shipped(_artifact.CATALOGUE))  # what diagnose and load_model use
 out["catalogue_backend"] = [c.kind, c.detail]
@@ -111,7 +122,7 @@ print("RESULT " + json.dumps(out))
 '''
 
 #: What WRENCH_CHILD returns that must equal the checkout's.
-WRENCH_KEYS = ("wrench", "wrench_batch", "wrench_clamped", "fuse")
+WRENCH_KEYS = ("wrench", "wrench_batch", "wrench_clamped", "fuse", "threed")
 
 
 def run(cmd, **kw):
@@ -151,6 +162,9 @@ def wrench_problems(got: dict, want: dict, venv: Path) -> list[str]:
     if kind != "compiled" or not (detail.startswith(str(venv)) and "flexjac/_catalogue" in detail):
         problems.append(f"no-compiler run: the catalogue backend is {kind} {detail}, not the "
                         "wheel's flexjac._catalogue")
+    if not (got["threed_module"].startswith(str(venv)) and "flexjac/_threed" in got["threed_module"]):
+        problems.append(f"no-compiler run: the 3-D model is {got['threed_module']}, not the wheel's "
+                        "flexjac._threed")
     if got["cache"]:
         problems.append(f"no-compiler run: something was built: {got['cache']}")
     for key in WRENCH_KEYS:
