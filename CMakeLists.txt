@@ -1,4 +1,5 @@
-# flexjac's generated C (the paper's model, generated/paper/c) as a C/C++ library.
+# flexjac's generated C (the paper's model, generated/paper/c, and the 3-D model,
+# generated/threed/c) as a C/C++ library.
 #
 #   cmake -S . -B build/cmake -DCMAKE_INSTALL_PREFIX=/opt/flexjac && cmake --build build/cmake
 #   cmake --install build/cmake
@@ -22,14 +23,22 @@ set(FLEXJAC_HEADERS
     ${FLEXJAC_C_DIR}/flexjac.h ${FLEXJAC_C_DIR}/flexjac_api.h ${FLEXJAC_C_DIR}/flexjac_decide.h
     ${FLEXJAC_C_DIR}/flexjac_batch.h ${FLEXJAC_C_DIR}/flexjac.hpp)
 
+# The 3-D model (generated/threed/c, prefix flexjac_threed_): the same library, its own headers.
+set(FLEXJAC_THREED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/generated/threed/c")
+list(APPEND FLEXJAC_HEADERS
+    ${FLEXJAC_THREED_DIR}/flexjac_threed.h ${FLEXJAC_THREED_DIR}/flexjac_threed_api.h
+    ${FLEXJAC_THREED_DIR}/flexjac_threed_decide.h ${FLEXJAC_THREED_DIR}/flexjac_threed_batch.h)
+
 add_library(flexjac
-    ${FLEXJAC_C_DIR}/flexjac.c ${FLEXJAC_C_DIR}/flexjac_api.c ${FLEXJAC_C_DIR}/flexjac_batch.c)
+    ${FLEXJAC_C_DIR}/flexjac.c ${FLEXJAC_C_DIR}/flexjac_api.c ${FLEXJAC_C_DIR}/flexjac_batch.c
+    ${FLEXJAC_THREED_DIR}/flexjac_threed.c ${FLEXJAC_THREED_DIR}/flexjac_threed_api.c
+    ${FLEXJAC_THREED_DIR}/flexjac_threed_batch.c)
 add_library(flexjac::flexjac ALIAS flexjac)
 set_target_properties(flexjac PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME flexjac)
 target_include_directories(flexjac PUBLIC
-    $<BUILD_INTERFACE:${FLEXJAC_C_DIR}>
+    $<BUILD_INTERFACE:${FLEXJAC_C_DIR}> $<BUILD_INTERFACE:${FLEXJAC_THREED_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/flexjac>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_library(FLEXJAC_LIBM m)

@@ -211,11 +211,58 @@ def _env(prefix=None) -> dict:
     return env
 
 
+def _stdin3d() -> str:
+    """Bent 3-D configurations in planes that are not world planes (forward_3d), one with a
+    quaternion of the opposite sign, one straight, one tip behind the wrist, one non-unit
+    quaternion: the path codes 0, 4, 8 and a refusal."""
+    rng = np.random.default_rng(12)
+    n = 6
+    direction = rng.normal(size=(n, 3))
+    wrist = -rng.uniform(0.1, 0.25, (n, 1)) * direction / np.linalg.norm(direction, axis=1, keepdims=True)
+    load = rng.normal(size=(n, 3))
+    f = flexjac.forward_3d(wrist, np.zeros(3), load, rng.uniform(-4, 4, n), 0.355)
+    w, t = f.wrist_pose.copy(), f.tip_pose.copy()
+    t[1, 3:] *= -1  # the same rotation
+    rows = [(*w[i], *t[i], 0.355, 1e-9) for i in range(n)]
+    straight = np.r_[0.0, 0, 0, 0.5, 0.5, 0.5, 0.5]  # sensor +z along world +x
+    rows.append((*straight, 0.355, 0, 0, 0.5, 0.5, 0.5, 0.5, 0.355, 1e-9))
+    rows.append((*straight, -0.355, 0, 0, 0.5, 0.5, 0.5, 0.5, 0.355, 1e-9))  # tip behind
+    rows.append((*w[0][:6], 2 * w[0][6], *t[0], 0.355, 1e-9))  # not a unit quaternion
+    return "\n".join(" ".join(f"{v:.17g}" for v in r) for r in rows) + "\n"
+
+
+def _check3d_against_python(out: str) -> None:
+    """The C library's 3-D codes, J and W (row-major, world) are flexion_jacobian_3d's and
+    orientation_jacobian's for every line of _stdin3d (NaN where NaN)."""
+    lines = out.strip().splitlines()
+    rows = [np.array(r.split(), dtype=float) for r in _stdin3d().strip().splitlines()]
+    assert len(lines) == len(rows) + 1
+    for line, r in zip(lines, rows):
+        v = [float(x) for x in line.split()]
+        code, J, W = int(v[0]), np.array(v[1:10]), np.array(v[10:19])
+        try:
+            want, info = flexjac.flexion_jacobian_3d(r[:7], r[7:14], r[14], bending_tol=r[15],
+                                                     return_info=True)
+        except ValueError:
+            assert code < 0, line
+            continue
+        assert code == int(info.path_code), line
+        # the library is built with CMake's flags, the binding with -O3 -march=native (FMA
+        # contraction): ~100 operations deep, they agree to rounding at the matrix's scale
+        np.testing.assert_allclose(J, want.ravel(), rtol=0, atol=1e-12 * np.abs(want).max())
+        if code == 0:
+            W_want = flexjac.orientation_jacobian(r[:7], r[7:14], r[14], bending_tol=r[15])
+            np.testing.assert_allclose(W, W_want.ravel(), rtol=0, atol=1e-12 * np.abs(W_want).max())
+    assert {int(line.split()[0]) for line in lines[:-1]} >= {0, 4, 8}
+    assert lines[-1].split()[0] == "bad" and int(lines[-1].split()[1]) < 0
+
+
 def _consumer_project(build, *defs, prefix=None):
     _run(["cmake", "-S", CONSUMER, "-B", build, *defs])
     _run(["cmake", "--build", build, "-j", "2"])
     for exe in ("consumer_c", "consumer_cpp"):
         _check_against_python(_run([build / exe], input=_stdin(), env=_env(prefix)).stdout)
+    _check3d_against_python(_run([build / "consumer3d_c"], input=_stdin3d(), env=_env(prefix)).stdout)
 
 
 def test_cmake_find_package_consumer(installed, tmp_path):
