@@ -29,8 +29,9 @@ import random
 
 import sympy as sp
 
+from derive import beam
 from derive.proof import require
-from derive.threed import inversion3d
+from derive.threed import inversion3d, jacobian3d
 
 NEWTON_STEPS = 3
 LAM = sp.Symbol("lambda_k", real=True)
@@ -101,6 +102,200 @@ def plane_normal(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix) -> tuple[tu
     return (lam1 * inv_k2, lam2 * inv_k2), (-sth * u1 + cth * w) * sp.sqrt(inv_k2)
 
 
+def twist_half(q_w: sp.Matrix, q_t: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
+    """(s, c) with twist = 2 atan(s/c): the z and w components of q = q_w^-1 (x) q_t, the tip
+    sensor's frame in the wrist's.  Why: inversion3d's r = q_t q_w^-1 q_arc^-1 (about t_t) gives
+    q = (q_w^-1 q_arc q_w)(q_w^-1 r q_w) = q_arc' r'' with r'' = q_arc'^-1 (q_w^-1 r q_w) q_arc'
+    about the sensor z axis (the same angle) and q_arc' the shortest arc from z to the tip
+    tangent, whose quaternion has no z component: the swing-twist decomposition, in which
+    q_z / q_w = r''_z / r''_w.  Degree-2 polynomials (no division, root or tangent); the
+    SIMD loop's twist test |twist| < T is |s| < tan(T/2) |c|."""
+    xw, yw, zw, ww = q_w
+    xt, yt, zt, wt = q_t
+    return ww * zt - zw * wt - xw * yt + yw * xt, xw * xt + yw * yt + zw * zt + ww * wt
+
+
+def plane_normal_shared(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix):
+    """:func:`plane_normal` for the SIMD loop: one division and three roots instead of five and
+    five.  With X, Y, r as there and g = sqrt(2 r (r + |X|)): the larger half-angle factor is
+    g/(2 r) and the other Y/g, so (cos th, sin th) = (g/(2r), Y/g) for X >= 0 and
+    (|Y|/g, sign(Y) g/(2r)) for X < 0 (the branches of :func:`plane_normal`, each dividing by
+    the larger factor); 1/k (k = |h x v3|), 1/r, 1/g and 1/lam_2 share one division (q0 =
+    1/(k r g lam_2), Montgomery's trick).  Returns (statements, (lam_1, lam_2), b, the product
+    to guard)."""
+    sym = sp.Symbol
+    stmts: list[tuple[sp.Symbol, sp.Expr]] = []
+
+    def let(name, expr):
+        s_ = sym(name, real=True)
+        stmts.append((s_, expr))
+        return s_
+
+    u1 = hint.cross(v3)
+    u1 = sp.Matrix([let(f"pn_u{k}", u1[k]) for k in range(3)])
+    w = v3.cross(u1)
+    w = sp.Matrix([let(f"pn_w{k}", w[k]) for k in range(3)])
+    k = let("pn_k", sp.sqrt(u1.dot(u1)))
+    pu = [let(f"pn_pu{i}", v.dot(u1)) for i, v in enumerate(u)]
+    pw = [let(f"pn_pw{i}", v.dot(w)) for i, v in enumerate(u)]
+    s_uu = let("pn_suu", sum(x * x for x in pu))
+    s_ww = let("pn_sww", sum(x * x for x in pw))
+    s_uw = let("pn_suw", sum(x * y for x, y in zip(pu, pw)))
+    X, Y = let("pn_X", s_uu - s_ww), let("pn_Y", 2 * s_uw)
+    r = let("pn_r", sp.sqrt(X**2 + Y**2))
+    g = let("pn_g", sp.sqrt(2 * r * (r + sp.Abs(X))))
+    lam2 = let("pn_lam2", (s_uu + s_ww + r) / 2)  # k^2 times lam_2
+    prod = let("pn_prod", k * r * g * lam2)
+    q0 = let("pn_q0", 1 / prod)
+    inv_k = let("pn_inv_k", q0 * r * g * lam2)
+    big = let("pn_big", g * (q0 * k * g * lam2) / 2)  # g/(2 r)
+    small = let("pn_small", Y * (q0 * k * r * lam2))  # Y/g
+    inv_lam2 = q0 * k * r * g
+    sgn = sp.Piecewise((-1, Y < 0), (1, True))
+    cth = let("pn_cth", sp.Piecewise((sp.Piecewise((big, X >= 0), (sp.Abs(small), True)), r > 0), (1, True)))
+    sth = let("pn_sth", sp.Piecewise((sp.Piecewise((small, X >= 0), (sgn * big, True)), r > 0), (0, True)))
+    lam1 = (s_uu * s_ww - s_uw**2) * inv_lam2 * inv_k**2
+    b = (-sth * u1 + cth * w) * inv_k
+    return stmts, (lam1, lam2 * inv_k**2), b, prod
+
+
+#: The reciprocals of the staged estimate and J (:func:`estimate_staged`): each level one division.
+RECIP = sp.symbols("q1_v q2_v q3_v", real=True)
+
+
+def estimate_staged(length=None) -> tuple[list[tuple[sp.Symbol, sp.Expr]], dict[str, sp.Expr]]:
+    """Stage 3 of inversion3d.invert (e, n, eqs. (13), (14), (12), (11), (10), (8)) as a
+    straight-line program over the symbols B_SYM, C_HAT, T_W, T_T, P_W, with three divisions.
+
+    The slopes are ratios, so the in-plane chord p = c - (c.b) b and m = b x p need no
+    normalization for eqs. (13)-(14); 1/(t_w.p), 1/(t_t.p) and 1/|p| share one division and one
+    root (Montgomery's trick: q1 = 1/(D0 DL |p|)).  With d = sL - s0, u1 = 2 sL + s0 and
+    u2 = sL + 2 s0 (so a - L = L u2/d), eqs. (11) and (10) become F_p/EI = -2 d^3/(L^2 u1 u2) and
+    y_m(a) = 2 L u1 u2/(3 d): 1/d, 1/(u1 u2) and 1/a = d/(L u1) share q2 = 1/(d u1 u2).
+    Returns (statements, named results: e_x.., n_x.., s0, sL, a, c, y, port_x.., inv_a, and the
+    guarded products prod1, prod2)."""
+    L = beam.L if length is None else length
+    b, ch, tw, tt, pw = inversion3d.B_SYM, inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T, inversion3d.P_W
+    sym = sp.Symbol
+    stmts: list[tuple[sp.Symbol, sp.Expr]] = []
+
+    def let(name, expr):
+        s_ = sym(name, real=True)
+        stmts.append((s_, expr))
+        return s_
+
+    beta = let("est_beta", b.dot(ch))
+    p = sp.Matrix([let(f"est_p{k}", ch[k] - beta * b[k]) for k in range(3)])
+    mm = b.cross(p)
+    m = sp.Matrix([let(f"est_m{k}", mm[k]) for k in range(3)])
+    D0, N0 = let("est_D0", tw.dot(p)), let("est_N0", tw.dot(m))
+    DL, NL = let("est_DL", tt.dot(p)), let("est_NL", tt.dot(m))
+    root_p = let("est_root_p", sp.sqrt(p.dot(p)))
+    prod1 = let("est_prod1", D0 * DL * root_p)
+    q1 = RECIP[0]
+    stmts.append((q1, 1 / prod1))
+    inv_p = let("est_inv_p", q1 * D0 * DL)
+    s0 = let("s0_v", N0 * (q1 * DL * root_p))  # eq. (13)
+    sL = let("sL_v", NL * (q1 * D0 * root_p))  # eq. (14)
+    d = let("est_d", sL - s0)
+    u1 = let("est_u1", 2 * sL + s0)
+    u2 = let("est_u2", sL + 2 * s0)
+    prod2 = let("est_prod2", d * u1 * u2)
+    q2 = RECIP[1]
+    stmts.append((q2, 1 / prod2))
+    inv_d = let("est_inv_d", q2 * u1 * u2)
+    a = let("a_v", L * u1 * inv_d)  # eq. (12)
+    inv_a = let("inv_a", d * d * u2 * q2 / L)
+    c = let("c_v", -2 * d**3 * (q2 * d) / L**2)  # eq. (11)
+    y = let("y_v", 2 * L * u1 * u2 * inv_d / 3)  # eq. (10)
+    e = [let(f"e_{k}", p[i] * inv_p) for i, k in enumerate("xyz")]
+    n = [let(f"n_{k}", m[i] * inv_p) for i, k in enumerate("xyz")]
+    port = [let(f"port_{k}", pw[i] + a * e[i] + y * n[i]) for i, k in enumerate("xyz")]  # eq. (8)
+    named = {"s0": s0, "sL": sL, "a": a, "c": c, "y": y, "inv_a": inv_a, "prod1": prod1, "prod2": prod2}
+    named.update({f"e{i}": v for i, v in enumerate(e)})
+    named.update({f"n{i}": v for i, v in enumerate(n)})
+    named.update({f"port{i}": v for i, v in enumerate(port)})
+    return stmts, named
+
+
+def j_staged(e, n, b, delta, a, y, dy, inv_a, length):
+    """J (F_p/EI held) of jacobian3d.compact with its three reciprocals shared: 1/a given, and
+    1/(a^2 + y^2), 1/(a + y dy) from q3 = 1/((a^2 + y^2)(a + y dy)).  (statements, J)."""
+    d2 = sp.Symbol("jd2_v", real=True)
+    den = sp.Symbol("jden_v", real=True)
+    q3 = RECIP[2]
+    stmts = [(d2, a**2 + y**2), (den, a + y * dy), (sp.Symbol("j_prod3", real=True), d2 * den),
+             (q3, 1 / sp.Symbol("j_prod3", real=True))]
+    J, _, _ = jacobian3d.compact(e, n, b, delta, a, y, dy, 0, length)
+    rep = {1 / (a**2 + y**2): q3 * den, 1 / (a + y * dy): q3 * d2, 1 / a: inv_a}
+    J = J.xreplace(rep)
+    for x in J:
+        for pw_ in x.atoms(sp.Pow):
+            if pw_.exp.is_negative and pw_.base.free_symbols - {length}:
+                raise ArithmeticError(f"j_staged: a division left in J: {pw_}")
+    return stmts, J
+
+
+def check_staged(n: int = 40) -> list[str]:
+    """The staged estimate, J and twist equal the derivation's stage-3 forms, jacobian3d.compact
+    and inversion3d.twist (float64, random bent planes)."""
+    import numpy as np
+
+    inv = inversion3d.invert()
+    L = beam.L
+    stmts, named = estimate_staged()
+    ins = list(inversion3d.B_SYM) + list(inversion3d.C_HAT) + list(inversion3d.T_W) \
+        + list(inversion3d.T_T) + list(inversion3d.P_W) + [L]
+    steps = [(s_, sp.lambdify(sorted(e.free_symbols, key=str), e), sorted(e.free_symbols, key=str))
+             for s_, e in stmts]
+    want = sp.lambdify(ins, [*inv.chord, *inv.deflection_direction, inv.wrist_slope, inv.tip_slope,
+                             inv.port_arc_length, inv.port_force_over_ei, inv.port_deflection, *inv.port])
+    keys = ["e0", "e1", "e2", "n0", "n1", "n2", "s0", "sL", "a", "c", "y", "port0", "port1", "port2"]
+    rng = np.random.default_rng(79)
+    worst = 0.0
+    for _ in range(n):
+        b = rng.normal(size=3)
+        b /= np.linalg.norm(b)
+        e0 = np.cross(b, rng.normal(size=3))
+        e0 /= np.linalg.norm(e0)
+        n0 = np.cross(b, e0)
+        ch = e0 + 1e-3 * rng.normal() * b
+        ch /= np.linalg.norm(ch)
+        s0_, sL_ = rng.uniform(0.02, 0.2), -rng.uniform(0.02, 0.2)
+        tw = e0 + s0_ * n0 + 1e-3 * rng.normal() * b
+        tt = e0 + sL_ * n0 + 1e-3 * rng.normal() * b
+        tw, tt = tw / np.linalg.norm(tw), tt / np.linalg.norm(tt)
+        vals = [*b, *ch, *tw, *tt, *rng.normal(size=3) * 0.05, 0.355]
+        env = dict(zip(ins, vals))
+        for s_, f, args in steps:
+            env[s_] = float(f(*[env[x] for x in args]))
+        ref = want(*vals)
+        got = [env[named[k]] for k in keys]
+        worst = max(worst, max(abs(g - r) / max(abs(r), 1.0) for g, r in zip(got, ref)))
+    require(worst < 1e-12, f"the staged estimate equals inversion3d's stage 3: {worst}")
+    # the staged J against compact with plain divisions
+    es, ns, bs, ds = (sp.Matrix(sp.symbols(f"{k}0:3", real=True)) for k in "ENBD")
+    A, Y, DY, IA = sp.symbols("A Y DY IA", real=True)
+    jst, Js = j_staged(es, ns, bs, ds, A, Y, DY, IA, L)
+    Jr = jacobian3d.compact(es, ns, bs, ds, A, Y, DY, 0, L)[0]
+    allin = [*es, *ns, *bs, *ds, A, Y, DY, L]
+    fr = sp.lambdify(allin, Jr)
+    worst_j = 0.0
+    for _ in range(n):
+        v = [*rng.normal(size=12), rng.uniform(0.05, 0.3), rng.normal() * 1e-3, rng.normal() * 1e-2, 0.355]
+        env = dict(zip(allin, v))
+        env[IA] = 1.0 / env[A]
+        for s_, e in jst:
+            env[s_] = float(e.xreplace(env))
+        got = np.array(Js.xreplace(env), dtype=float)
+        ref = np.array(fr(*v), dtype=float)
+        worst_j = max(worst_j, float(np.max(np.abs(got - ref) / np.maximum(np.abs(ref), 1.0))))
+    require(worst_j < 1e-12, f"the staged J equals jacobian3d.compact: {worst_j}")
+    return [f"SIMD loop's staged estimate (3 divisions: e, n, eqs. 8-14) equals inversion3d's stage 3 (max "
+            f"rel. difference {worst:.1e}, {n} random bent planes); its staged J equals "
+            f"jacobian3d.compact ({worst_j:.1e})"]
+
+
 def check() -> list[str]:
     import numpy as np
 
@@ -116,6 +311,19 @@ def check() -> list[str]:
                                *inversion3d.plane_normal(u, inversion3d.V3, inversion3d.HINT)[1]])
     new = plane_normal(u, inversion3d.V3, inversion3d.HINT)
     f_new = sp.lambdify(args, [*new[0], *new[1]])
+    sh_stmts, sh_lam, sh_b, _ = plane_normal_shared(u, inversion3d.V3, inversion3d.HINT)
+    sh_steps = [(s_, sp.lambdify(sorted(e.free_symbols, key=str), e), sorted(e.free_symbols, key=str))
+                for s_, e in sh_stmts]
+    sh_out = [*sh_lam, *sh_b]
+    sh_final = sp.lambdify(sorted(set().union(*[e.free_symbols for e in sh_out]), key=str), sh_out)
+    sh_final_args = sorted(set().union(*[e.free_symbols for e in sh_out]), key=str)
+
+    def f_shared(*vals):
+        env = dict(zip(args, vals))
+        for s_, f, a_ in sh_steps:
+            env[s_] = float(f(*[env[x] for x in a_]))
+        return sh_final(*[env[x] for x in sh_final_args])
+
     rng = random.Random(77)
     worst_l, worst_b = 0.0, 0.0
     for k in range(60):
@@ -141,15 +349,18 @@ def check() -> list[str]:
         # the plane of three directions within `spread` of each other is only defined to about
         # rounding / spread (either form): compared within that conditioning
         allowed = max(1e-12, 1e-15 / spread)
-        worst_b = max(worst_b, float(np.max(np.abs(a - b) / scale)) / allowed)
+        c3 = np.array(f_shared(*vecs[0], *vecs[1], *vecs[2], *v3, *hint), dtype=float)
+        worst_b = max(worst_b, float(np.max(np.abs(a - b) / scale)) / allowed,
+                      float(np.max(np.abs(a - c3) / scale)) / allowed)
     require(worst_l < 1e-14, f"Newton's lam_3 equals Viete's: {worst_l}")
     worst_t = _check_twist()
     require(worst_b < 1, f"half-angle plane normal equals the atan2 form: {worst_b}")
     return [f"generated plane fit: lam_3 by {NEWTON_STEPS} Newton steps equals Viete's root (max rel. "
-            f"difference {worst_l:.1e}), the half-angle normal equals the atan2 form (to {worst_b:.2f} of "
+            f"difference {worst_l:.1e}), the half-angle normals (the C's, and the SIMD loop's with one shared division) equal the atan2 form (to {worst_b:.2f} of "
             "max(1e-12, 1e-15/spread), the plane's own conditioning; 60 random spreads 0.15 to 1e-7 rad)",
             f"generated twist: the x axes carried by the shortest arc equal inversion3d.twist (max "
-            f"difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign)"]
+            f"difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign), and so does the "
+            "SIMD loop's swing-twist 2 atan(q_z/q_w) of q_w^-1 q_t"] + check_staged()
 
 
 def _check_twist() -> float:
@@ -159,6 +370,7 @@ def _check_twist() -> float:
     syms = list(inversion3d.Q_W) + list(inversion3d.Q_T)
     s, c = twist(inversion3d.Q_W, inversion3d.Q_T, inv.wrist_tangent, inv.tip_tangent)
     f_new = sp.lambdify(syms, [s, c])
+    f_half = sp.lambdify(syms, list(twist_half(inversion3d.Q_W, inversion3d.Q_T)))
     f_old = sp.lambdify(syms, inv.twist)
     rng = np.random.default_rng(78)
     worst = 0.0
@@ -173,6 +385,8 @@ def _check_twist() -> float:
                        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2])
         qt *= (-1) ** k  # the sensors' signs are their own
         sn, cn = f_new(*qw, *qt)
-        worst = max(worst, abs(np.arctan2(sn, cn) - f_old(*qw, *qt)))
-    require(worst < 1e-12, f"the generated twist equals inversion3d.twist: {worst}")
+        sh, ch = f_half(*qw, *qt)
+        worst = max(worst, abs(np.arctan2(sn, cn) - f_old(*qw, *qt)), abs(2 * np.arctan(sh / ch) - f_old(*qw, *qt)))
+    require(worst < 1e-12, f"the generated twists (C: carried x axes; SIMD loop: the unnormalized "
+                           f"quaternion half angle) equal inversion3d.twist: {worst}")
     return worst

@@ -40,6 +40,7 @@ KERNEL = "flexjac_threed_batch"
 KERNEL_J = "flexjac_threed_batch_j"
 RECHECK = 100
 MARGIN = 1e-9
+TWIST_MARGIN = 1e-3
 J_LIMIT = 1e8
 L = beam.L
 
@@ -88,15 +89,19 @@ def program() -> list[str]:
     inv = inversion3d.invert()
     pr = _Printer()
     body = []
-    # the twist as atan2(s, c) of vectors (derive/threed/rewrite3d.py): the kernel's test needs s, c
-    twist_s, twist_c = rewrite3d.twist(inversion3d.Q_W, inversion3d.Q_T, inv.wrist_tangent,
-                                       inv.tip_tangent)
-    body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + _names(inversion3d.C_HAT)
-                   + [str(s) for s in inversion3d.S_UNIQUE] + ["twist_s", "twist_c"],
-                   list(inv.wrist_tangent) + list(inv.tip_tangent) + list(inv.chord_direction)
-                   + [inv.scatter[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
-                   + [twist_s, twist_c], "s1")
-    body.append("        const double twist_v = atan2(twist_s, twist_c);")
+    # the twist as 2 atan(s/c), s and c polynomials (derive/threed/rewrite3d.py): the test needs s, c
+    twist_s, twist_c = rewrite3d.twist_half(inversion3d.Q_W, inversion3d.Q_T)
+    body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + ["twist_s", "twist_c"],
+                   list(inv.wrist_tangent) + list(inv.tip_tangent) + [twist_s, twist_c], "s1")
+    # the chord direction with one root and one division; S of the unit vectors (stage 1's S)
+    body.append("        const double chord_rs = 1.0 / sqrt(chord2);")
+    body += [f"        const double {c} = {d} * chord_rs;" for c, d in
+             zip(_names(inversion3d.C_HAT), ("(x_t - x_w)", "(y_t - y_w)", "(z_t - z_w)"))]
+    u_vecs = [sp.Matrix(inversion3d.C_HAT), sp.Matrix(inversion3d.T_W), sp.Matrix(inversion3d.T_T)]
+    S = sum((v * v.T for v in u_vecs), sp.zeros(3, 3))
+    body += _stage(pr, [str(x) for x in inversion3d.S_UNIQUE],
+                   [S[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))], "s1s")
+    body.append("        const double twist_v = 2.0 * atan(twist_s / twist_c);")
     # lam_3 and the plane normal without transcendental calls (derive/threed/rewrite3d.py)
     coeffs, t_step = rewrite3d.newton_step()
     lam = str(rewrite3d.LAM)
@@ -108,18 +113,24 @@ def program() -> list[str]:
     body.append(f"        const double {inversion3d.LAM3} = {lam}_{rewrite3d.NEWTON_STEPS};")
     body += _stage(pr, _names(inversion3d.V3), list(inv.largest_eigenvector), "s3")
     u = [inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T]
-    (lam1_e, lam2_e), b_e = rewrite3d.plane_normal(u, inversion3d.V3, inversion3d.HINT)
+    # the plane normal with one division (rewrite3d.plane_normal_shared)
+    pn_stmts, (lam1_e, lam2_e), b_e, _ = rewrite3d.plane_normal_shared(u, inversion3d.V3, inversion3d.HINT)
+    body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pn_stmts]
     body += _stage(pr, ["lam1_v", "lam2_v"] + _names(inversion3d.B_SYM), [lam1_e, lam2_e, *b_e], "s4")
-    est = ["e_x", "e_y", "e_z", "n_x", "n_y", "n_z", "s0_v", "sL_v", "a_v", "c_v", "y_v",
-           "port_x", "port_y", "port_z"]
-    body += _stage(pr, est, list(inv.chord) + list(inv.deflection_direction)
-                   + [inv.wrist_slope, inv.tip_slope, inv.port_arc_length, inv.port_force_over_ei,
-                      inv.port_deflection, *inv.port], "s5")
-    e, n, b = (sp.Matrix(sp.symbols(f"{k}_x {k}_y {k}_z", real=True)) for k in ("e", "n", "B"))
+    # e, n, eqs. (13), (14), (12), (11), (10), (8) with three divisions (rewrite3d.estimate_staged)
+    stmts, _ = rewrite3d.estimate_staged()
+    body += [f"        const double {t} = {pr.doprint(e)};" for t, e in stmts]
+    e, n = (sp.Matrix(sp.symbols(f"{k}_x {k}_y {k}_z", real=True)) for k in ("e", "n"))
     b = sp.Matrix(inversion3d.B_SYM)
-    av, cv, yv = sp.symbols("a_v c_v y_v", real=True)
+    av, cv, yv, inv_a, dyv = sp.symbols("a_v c_v y_v inv_a dy_v", real=True)
     pw = inversion3d.P_W
     delta = sp.Matrix(sp.symbols("port_x port_y port_z", real=True)) - pw
+    # J (F_p/EI held) with its reciprocals shared; W, W_reg and the F_t/EI-held blocks as derived
+    _, dy_port, _ = jacobian3d.held_derivatives("port")
+    sub_port = {beam.a: av, jacobian3d.forward3d.force_symbol("port"): cv}
+    body += _stage(pr, ["dy_v"], [dy_port.xreplace(sub_port)], "s6d")
+    j_stmts, J_port = rewrite3d.j_staged(e, n, b, delta, av, yv, dyv, inv_a, L)
+    body += [f"        const double {t} = {pr.doprint(x)};" for t, x in j_stmts]
     mats = []
     for held in ("port", "tip"):
         y_h, dy_h, dbt_h = jacobian3d.held_derivatives(held)
@@ -127,7 +138,7 @@ def program() -> list[str]:
         sub = {beam.a: av, jacobian3d.forward3d.force_symbol(held): force}
         J, W_reg, W = jacobian3d.compact(e, n, b, delta, av, yv, dy_h.xreplace(sub),
                                          dbt_h.xreplace(sub), L)
-        mats += [J, W, W_reg] if held == "port" else [J, W]
+        mats += [J_port, W, W_reg] if held == "port" else [J, W]
     flat = [M[i, j] for M in mats for i in range(3) for j in range(3)]
     body += _stage(pr, [f"o_{k}" for k in range(len(flat))], flat, "s6")
     h = sp.Matrix(inversion3d.HINT)
@@ -140,7 +151,16 @@ def program() -> list[str]:
     return body
 
 
-def _kernel(name: str, stored: list[int]) -> str:
+#: gcc's pre-register-allocation scheduler with register pressure: the J loop's ~250 live values
+#: per row spill heavily on 16 ymm registers, and scheduling for pressure cut its time by 17 %
+#: (42.7 -> 35.5 ns per row on the AVX2 copy, 4096 cached rows); the full loop does not gain.
+SCHEDULE = """#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("schedule-insns", "sched-pressure")))
+#endif
+"""
+
+
+def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
     """One loop storing the outputs ``stored`` (indices of the pipeline's layout); gcc drops
     whatever they do not need."""
     n_out = len(PIPELINE_OUT)
@@ -159,7 +179,7 @@ def _kernel(name: str, stored: list[int]) -> str:
     def o(key):
         return f"o_{idx[key]}"
 
-    return f"""void {name}(long n, const double *restrict wrist, const double *restrict tip, double length,
+    return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip, double length,
               const double *restrict sign_hint, double bending_tol, double *restrict out,
               int *restrict codes) {{
     const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
@@ -181,8 +201,14 @@ def _kernel(name: str, stored: list[int]) -> str:
                 & ({o("hint_off_shaft")} > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & ({o("wrist_tangent_along_chord")} > {m!r}) & ({o("tip_tangent_along_chord")} > {m!r})
                 & ({o("plane_residual")} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}))
-                /* |twist| = |atan2(s, c)| < T  <=>  c > 0 and |s| < tan(T) c */
-                & (twist_c > 0.0) & (fabs(twist_s) < {math.tan(D.TWIST_MAX) * (1 - m)!r} * twist_c)
+                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c|; a wider margin (1e-3): the
+                   checked path's twist formula (carried x axes) differs by O(quaternion norm error) */
+                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - TWIST_MARGIN)!r} * fabs(twist_c))
+                /* the products of shared denominators far from overflow and the subnormals */
+                & (fabs(est_prod1) > 1e-150) & (fabs(est_prod1) < 1e150)
+                & (fabs(est_prod2) > 1e-150) & (fabs(est_prod2) < 1e150)
+                & (fabs(j_prod3) > 1e-150) & (fabs(j_prod3) < 1e150)
+                & (fabs(pn_prod) > 1e-150) & (fabs(pn_prod) < 1e150)
                 & (fabs({o("slope_difference")}) > bending_tol * (1.0 + {m!r}) + 1e-12)
                 & ({o("port_arc_length")} > {m!r} * L) & ({o("port_arc_length")} < L * (1.0 - {m!r}))
                 & {jmax}
@@ -203,7 +229,7 @@ def _source(stamp: str) -> str:
 #include "flexjac_threed_decide.h"
 
 {_kernel(KERNEL, list(range(len(PIPELINE_OUT))))}
-{_kernel(KERNEL_J, list(range(9)))}"""
+{_kernel(KERNEL_J, list(range(9)), SCHEDULE)}"""
 
 
 def _header(stamp: str) -> str:

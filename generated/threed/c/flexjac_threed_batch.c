@@ -30,88 +30,25 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
         const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
         const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
                               + (z_t - z_w) * (z_t - z_w);
-        const double s1_0 = qw_w*qy_w;
-        const double s1_1 = qx_w*qz_w;
-        const double s1_2 = s1_0 + s1_1;
-        const double s1_3 = qw_w*qx_w - qy_w*qz_w;
-        const double s1_4 = -s1_3;
-        const double s1_5 = 2*(qy_w*qy_w) - 1;
-        const double s1_6 = 2*(qx_w*qx_w) + s1_5;
-        const double s1_7 = -s1_6;
-        const double s1_8 = qw_t*qy_t;
-        const double s1_9 = qx_t*qz_t;
-        const double s1_10 = s1_8 + s1_9;
-        const double s1_11 = qw_t*qx_t - qy_t*qz_t;
-        const double s1_12 = -s1_11;
-        const double s1_13 = 2*(qy_t*qy_t) - 1;
-        const double s1_14 = 2*(qx_t*qx_t) + s1_13;
-        const double s1_15 = -s1_14;
-        const double s1_16 = x_t - x_w;
-        const double s1_17 = (s1_16*s1_16);
-        const double s1_18 = y_t - y_w;
-        const double s1_19 = (s1_18*s1_18);
-        const double s1_20 = z_t - z_w;
-        const double s1_21 = (s1_20*s1_20);
-        const double s1_22 = s1_17 + s1_19 + s1_21;
-        const double s1_23 = pow(s1_22, -1.0/2.0);
-        const double s1_24 = (1.0/s1_22);
-        const double s1_25 = 4*s1_10;
-        const double s1_26 = 4*s1_3;
-        const double s1_27 = 2*s1_14;
-        const double s1_28 = 2*s1_6;
-        const double s1_29 = s1_8 - s1_9;
-        const double s1_30 = -qx_w*qz_w + s1_0;
-        const double s1_31 = s1_12*s1_7 - s1_15*s1_4;
-        const double s1_32 = s1_30*s1_31;
-        const double s1_33 = 2*(qz_w*qz_w) + s1_5;
-        const double s1_34 = -s1_10*s1_3 + s1_11*s1_2;
-        const double s1_35 = -s1_34;
-        const double s1_36 = s1_33*s1_35;
-        const double s1_37 = qw_w*qz_w + qx_w*qy_w;
-        const double s1_38 = 2*s1_37;
-        const double s1_39 = s1_10*s1_6 - s1_14*s1_2;
-        const double s1_40 = -s1_39;
-        const double s1_41 = s1_30*s1_40;
-        const double s1_42 = s1_35*s1_38 + s1_41;
-        const double s1_43 = 4*s1_42;
-        const double s1_44 = s1_31*s1_38;
-        const double s1_45 = -s1_33*s1_40 + s1_44;
-        const double s1_46 = s1_2*s1_25 + 1;
-        const double s1_47 = (1.0/(s1_11*s1_26 + s1_14*s1_6 + s1_46));
-        const double s1_48 = 2*s1_47;
-        const double s1_49 = -2*s1_32 - 2*s1_36 + s1_37 + s1_48*(-s1_31*s1_45 - s1_35*s1_43);
-        const double s1_50 = qw_t*qz_t + qx_t*qy_t;
-        const double s1_51 = -s1_33;
-        const double s1_52 = -s1_10*s1_4 + s1_12*s1_2;
-        const double s1_53 = -s1_30;
-        const double s1_54 = -s1_31;
-        const double s1_55 = -s1_51*s1_52 + s1_53*s1_54;
-        const double s1_56 = 4*s1_47;
-        const double s1_57 = -s1_0 + s1_1 + s1_33*s1_40 - s1_44 + s1_56*(s1_31*s1_55 + s1_40*s1_42);
-        const double s1_58 = s1_10*s1_7 - s1_15*s1_2;
-        const double s1_59 = -4*s1_52*s1_55 - s1_58*(s1_38*s1_54 - s1_51*s1_58);
-        const double s1_60 = 8*s1_37;
-        const double s1_61 = s1_33 + s1_52*s1_60 - 4*s1_53*s1_58 + 4*s1_59/(4*s1_12*s1_4 + s1_15*s1_7 + s1_46);
-        const double s1_62 = 2*(qz_t*qz_t) + s1_13;
-        const double s1_63 = s1_11*s1_6 - s1_14*s1_3;
-        const double tw_x = 2*s1_2;
-        const double tw_y = 2*s1_4;
-        const double tw_z = s1_7;
-        const double tt_x = 2*s1_10;
-        const double tt_y = 2*s1_12;
-        const double tt_z = s1_15;
-        const double chat_x = s1_16*s1_23;
-        const double chat_y = s1_18*s1_23;
-        const double chat_z = s1_20*s1_23;
-        const double S_00 = 4*(s1_10*s1_10) + s1_17*s1_24 + 4*(s1_2*s1_2);
-        const double S_01 = -s1_11*s1_25 + s1_16*s1_18*s1_24 - s1_2*s1_26;
-        const double S_02 = -s1_10*s1_27 + s1_16*s1_20*s1_24 - s1_2*s1_28;
-        const double S_11 = 4*(s1_11*s1_11) + s1_19*s1_24 + 4*(s1_3*s1_3);
-        const double S_12 = s1_11*s1_27 + s1_18*s1_20*s1_24 + s1_28*s1_3;
-        const double S_22 = (s1_14*s1_14) + s1_21*s1_24 + (s1_6*s1_6);
-        const double twist_s = 4*s1_11*(s1_29*s1_61 + s1_57*s1_62) + 2*s1_14*(-s1_49*s1_62 + s1_50*s1_61) - 2*s1_25*(s1_29*s1_49 + s1_50*s1_57);
-        const double twist_c = -4*s1_29*(-s1_30 - s1_33*s1_39 - s1_38*s1_63 + 4*s1_47*(-s1_39*s1_42 + s1_63*(s1_32 + s1_36))) + 4*s1_50*(-2*s1_30*s1_63 + 2*s1_33*s1_34 + s1_37 + s1_48*(s1_34*s1_43 - s1_45*s1_63)) + s1_62*(s1_33 + s1_35*s1_60 + 4*s1_41 + s1_56*s1_59);
-        const double twist_v = atan2(twist_s, twist_c);
+        const double tw_x = 2*(qw_w*qy_w + qx_w*qz_w);
+        const double tw_y = 2*(-qw_w*qx_w + qy_w*qz_w);
+        const double tw_z = -2*(qx_w*qx_w) - 2*(qy_w*qy_w) + 1;
+        const double tt_x = 2*(qw_t*qy_t + qx_t*qz_t);
+        const double tt_y = 2*(-qw_t*qx_t + qy_t*qz_t);
+        const double tt_z = -2*(qx_t*qx_t) - 2*(qy_t*qy_t) + 1;
+        const double twist_s = -qw_t*qz_w + qw_w*qz_t + qx_t*qy_w - qx_w*qy_t;
+        const double twist_c = qw_t*qw_w + qx_t*qx_w + qy_t*qy_w + qz_t*qz_w;
+        const double chord_rs = 1.0 / sqrt(chord2);
+        const double chat_x = (x_t - x_w) * chord_rs;
+        const double chat_y = (y_t - y_w) * chord_rs;
+        const double chat_z = (z_t - z_w) * chord_rs;
+        const double S_00 = (chat_x*chat_x) + (tt_x*tt_x) + (tw_x*tw_x);
+        const double S_01 = chat_x*chat_y + tt_x*tt_y + tw_x*tw_y;
+        const double S_02 = chat_x*chat_z + tt_x*tt_z + tw_x*tw_z;
+        const double S_11 = (chat_y*chat_y) + (tt_y*tt_y) + (tw_y*tw_y);
+        const double S_12 = chat_y*chat_z + tt_y*tt_z + tw_y*tw_z;
+        const double S_22 = (chat_z*chat_z) + (tt_z*tt_z) + (tw_z*tw_z);
+        const double twist_v = 2.0 * atan(twist_s / twist_c);
         const double s2i_0 = S_11*S_22 - (S_12*S_12);
         const double char_trace = S_00 + S_11 + S_22;
         const double char_minors = S_00*S_11 + S_00*S_22 - (S_01*S_01) - (S_02*S_02) + s2i_0;
@@ -135,265 +72,241 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
         const double v3_x = -s3_10*s3_5;
         const double v3_y = -s3_10*s3_9;
         const double v3_z = s3_10*s3_8;
-        const double s4_0 = h_x*v3_y - h_y*v3_x;
-        const double s4_1 = h_x*v3_z - h_z*v3_x;
-        const double s4_2 = h_y*v3_z - h_z*v3_y;
-        const double s4_3 = (s4_0*s4_0) + (s4_1*s4_1) + (s4_2*s4_2);
-        const double s4_4 = (1.0/s4_3);
-        const double s4_5 = chat_x*s4_2 - chat_y*s4_1 + chat_z*s4_0;
-        const double s4_6 = s4_1*v3_x + s4_2*v3_y;
-        const double s4_7 = s4_0*v3_y + s4_1*v3_z;
-        const double s4_8 = s4_0*v3_x - s4_2*v3_z;
-        const double s4_9 = chat_x*s4_7 - chat_y*s4_8 - chat_z*s4_6;
-        const double s4_10 = s4_0*tt_z - s4_1*tt_y + s4_2*tt_x;
-        const double s4_11 = -s4_6*tt_z + s4_7*tt_x - s4_8*tt_y;
-        const double s4_12 = s4_0*tw_z - s4_1*tw_y + s4_2*tw_x;
-        const double s4_13 = -s4_6*tw_z + s4_7*tw_x - s4_8*tw_y;
-        const double s4_14 = s4_10*s4_11 + s4_12*s4_13 + s4_5*s4_9;
-        const double s4_15 = (s4_14*s4_14);
-        const double s4_16 = (s4_5*s4_5);
-        const double s4_17 = (s4_10*s4_10);
-        const double s4_18 = (s4_12*s4_12);
-        const double s4_19 = s4_16 + s4_17 + s4_18;
-        const double s4_20 = (s4_9*s4_9);
-        const double s4_21 = (s4_11*s4_11);
-        const double s4_22 = (s4_13*s4_13);
-        const double s4_23 = s4_20 + s4_21 + s4_22;
-        const double s4_24 = s4_19 - s4_20 - s4_21 - s4_22;
-        const double s4_25 = sqrt(4*s4_15 + (s4_24*s4_24));
-        const double s4_26 = s4_23 + s4_25;
-        const double s4_27 = s4_19 + s4_26;
-        const double s4_28 = pow(s4_3, -1.0/2.0);
-        const double s4_29 = M_SQRT2;
-        const double s4_30 = (1.0/s4_25);
-        const double s4_31 = sqrt(s4_30*(s4_24 + s4_25));
-        const double s4_32 = s4_14*s4_30;
-        const double s4_33 = s4_24 >= 0;
-        const double s4_34 = sqrt(s4_30*(-s4_16 - s4_17 - s4_18 + s4_26));
-        const double s4_35 = (1.0/2.0)*s4_29;
-        const double s4_36 = s4_34*s4_35;
-        const double s4_37 = s4_14 < 0;
-        const double s4_38 = s4_25 > 0;
-        const double s4_39 = ((s4_38) ? (
-   ((s4_33) ? (
-      s4_29*s4_32/s4_31
+        const double pn_u0 = h_y*v3_z - h_z*v3_y;
+        const double pn_u1 = -h_x*v3_z + h_z*v3_x;
+        const double pn_u2 = h_x*v3_y - h_y*v3_x;
+        const double pn_w0 = -pn_u1*v3_z + pn_u2*v3_y;
+        const double pn_w1 = pn_u0*v3_z - pn_u2*v3_x;
+        const double pn_w2 = -pn_u0*v3_y + pn_u1*v3_x;
+        const double pn_k = sqrt((pn_u0*pn_u0) + (pn_u1*pn_u1) + (pn_u2*pn_u2));
+        const double pn_pu0 = chat_x*pn_u0 + chat_y*pn_u1 + chat_z*pn_u2;
+        const double pn_pu1 = pn_u0*tw_x + pn_u1*tw_y + pn_u2*tw_z;
+        const double pn_pu2 = pn_u0*tt_x + pn_u1*tt_y + pn_u2*tt_z;
+        const double pn_pw0 = chat_x*pn_w0 + chat_y*pn_w1 + chat_z*pn_w2;
+        const double pn_pw1 = pn_w0*tw_x + pn_w1*tw_y + pn_w2*tw_z;
+        const double pn_pw2 = pn_w0*tt_x + pn_w1*tt_y + pn_w2*tt_z;
+        const double pn_suu = (pn_pu0*pn_pu0) + (pn_pu1*pn_pu1) + (pn_pu2*pn_pu2);
+        const double pn_sww = (pn_pw0*pn_pw0) + (pn_pw1*pn_pw1) + (pn_pw2*pn_pw2);
+        const double pn_suw = pn_pu0*pn_pw0 + pn_pu1*pn_pw1 + pn_pu2*pn_pw2;
+        const double pn_X = pn_suu - pn_sww;
+        const double pn_Y = 2*pn_suw;
+        const double pn_r = sqrt((pn_X*pn_X) + (pn_Y*pn_Y));
+        const double pn_g = M_SQRT2*sqrt(pn_r*(pn_r + fabs(pn_X)));
+        const double pn_lam2 = (1.0/2.0)*pn_r + (1.0/2.0)*pn_suu + (1.0/2.0)*pn_sww;
+        const double pn_prod = pn_g*pn_k*pn_lam2*pn_r;
+        const double pn_q0 = (1.0/pn_prod);
+        const double pn_inv_k = pn_g*pn_lam2*pn_q0*pn_r;
+        const double pn_big = (1.0/2.0)*(pn_g*pn_g)*pn_k*pn_lam2*pn_q0;
+        const double pn_small = pn_Y*pn_k*pn_lam2*pn_q0*pn_r;
+        const double pn_cth = ((pn_r > 0) ? (
+   ((pn_X >= 0) ? (
+      pn_big
    )
    : (
-      ((s4_37) ? (
-         -s4_36
+      fabs(pn_small)
+   ))
+)
+: (
+   1
+));
+        const double pn_sth = ((pn_r > 0) ? (
+   ((pn_X >= 0) ? (
+      pn_small
+   )
+   : (
+      pn_big*((pn_Y < 0) ? (
+         -1
       )
       : (
-         s4_36
+         1
       ))
    ))
 )
 : (
    0
 ));
-        const double s4_40 = s4_29/s4_34;
-        const double s4_41 = ((s4_38) ? (
-   ((s4_33) ? (
-      s4_31*s4_35
-   )
-   : (
-      s4_32*((s4_37) ? (
-         -s4_40
-      )
-      : (
-         s4_40
-      ))
-   ))
-)
-: (
-   1
-));
-        const double lam1_v = -2*s4_4*(s4_15 - s4_19*s4_23)/s4_27;
-        const double lam2_v = (1.0/2.0)*s4_27*s4_4;
-        const double b_x = -s4_28*(s4_2*s4_39 - s4_41*s4_7);
-        const double b_y = -s4_28*(-s4_1*s4_39 + s4_41*s4_8);
-        const double b_z = -s4_28*(s4_0*s4_39 + s4_41*s4_6);
-        const double s5_0 = b_x*chat_x + b_y*chat_y + b_z*chat_z;
-        const double s5_1 = b_x*s5_0 - chat_x;
-        const double s5_2 = b_y*s5_0 - chat_y;
-        const double s5_3 = b_z*s5_0 - chat_z;
-        const double s5_4 = sqrt((s5_1*s5_1) + (s5_2*s5_2) + (s5_3*s5_3));
-        const double s5_5 = (1.0/s5_4);
-        const double s5_6 = s5_1*s5_5;
-        const double s5_7 = s5_2*s5_5;
-        const double s5_8 = s5_3*s5_5;
-        const double s5_9 = b_y*s5_3 - b_z*s5_2;
-        const double s5_10 = -s5_5*s5_9;
-        const double s5_11 = b_x*s5_3 - b_z*s5_1;
-        const double s5_12 = b_x*s5_2 - b_y*s5_1;
-        const double s5_13 = -s5_12*s5_5;
-        const double s5_14 = (1.0/(s5_1*tw_x + s5_2*tw_y + s5_3*tw_z));
-        const double s5_15 = -s5_11;
-        const double s5_16 = s5_14*(s5_12*tw_z + s5_15*tw_y + s5_9*tw_x);
-        const double s5_17 = (1.0/(s5_1*tt_x + s5_2*tt_y + s5_3*tt_z));
-        const double s5_18 = s5_12*tt_z + s5_15*tt_y + s5_9*tt_x;
-        const double s5_19 = s5_17*s5_18;
-        const double s5_20 = s5_16 + 2*s5_19;
-        const double s5_21 = -s5_16 + s5_17*s5_18;
-        const double s5_22 = L*s5_20/s5_21;
-        const double s5_23 = -s5_1;
-        const double s5_24 = -s5_2;
-        const double s5_25 = -s5_3;
-        const double s5_26 = b_x*s5_25 - b_z*s5_23;
-        const double s5_27 = s5_26/sqrt((s5_23*s5_23) + (s5_24*s5_24) + (s5_25*s5_25));
-        const double s5_28 = s5_14*(s5_10*tw_x + s5_13*tw_z - s5_27*tw_y);
-        const double s5_29 = s5_17*(s5_10*tt_x + s5_13*tt_z - s5_27*tt_y);
-        const double s5_30 = s5_28 - s5_29;
-        const double s5_31 = (s5_28 + 2*s5_29)/s5_30;
-        const double s5_32 = s5_31 + 1;
-        const double s5_33 = s5_30*s5_4;
-        const double s5_34 = (2.0/3.0)*s5_22*s5_32;
-        const double s5_35 = L*s5_31;
-        const double s5_36 = b_y*s5_25 - b_z*s5_24;
-        const double s5_37 = -s5_26;
-        const double s5_38 = b_x*s5_24 - b_y*s5_23;
-        const double s5_39 = (s5_36*tw_x + s5_37*tw_y + s5_38*tw_z)/(s5_23*tw_x + s5_24*tw_y + s5_25*tw_z);
-        const double s5_40 = (1.0/(s5_23*tt_x + s5_24*tt_y + s5_25*tt_z));
-        const double s5_41 = s5_36*tt_x + s5_37*tt_y + s5_38*tt_z;
-        const double s5_42 = -s5_39 + s5_40*s5_41;
-        const double s5_43 = (2.0/3.0)*s5_35*s5_42*(1 - (s5_39 + 2*s5_40*s5_41)/s5_42);
-        const double e_x = -s5_6;
-        const double e_y = -s5_7;
-        const double e_z = -s5_8;
-        const double n_x = s5_10;
-        const double n_y = s5_11*s5_5;
-        const double n_z = s5_13;
-        const double s0_v = s5_16;
-        const double sL_v = s5_19;
-        const double a_v = s5_22;
-        const double c_v = 2*s5_21*s5_33/((L*L)*s5_20*s5_32);
-        const double y_v = -s5_33*s5_34;
-        const double port_x = s5_10*s5_43 + s5_35*s5_6 + x_w;
-        const double port_y = s5_15*s5_30*s5_34 - s5_22*s5_7 + y_w;
-        const double port_z = s5_13*s5_43 + s5_35*s5_8 + z_w;
-        const double s6_0 = (1.0/a_v);
-        const double s6_1 = (b_x*b_x)*s6_0;
-        const double s6_2 = (a_v*a_v);
-        const double s6_3 = (1.0/(s6_2 + (y_v*y_v)));
-        const double s6_4 = port_x - x_w;
-        const double s6_5 = c_v*y_v;
-        const double s6_6 = L - 2*a_v;
-        const double s6_7 = L - a_v;
-        const double s6_8 = -s6_7;
-        const double s6_9 = (1.0/L);
-        const double s6_10 = 2*s6_9;
-        const double s6_11 = s6_10*s6_8;
-        const double s6_12 = -s6_11*s6_6;
-        const double s6_13 = 3*y_v;
-        const double s6_14 = c_v*s6_2;
-        const double s6_15 = s6_0*(s6_12*s6_14 + s6_13);
-        const double s6_16 = s6_15/(-s6_12*s6_5 + 3);
-        const double s6_17 = port_z - z_w;
-        const double s6_18 = b_y*s6_17;
-        const double s6_19 = port_y - y_w;
-        const double s6_20 = b_z*s6_19;
-        const double s6_21 = s6_18 - s6_20;
-        const double s6_22 = s6_3*(s6_16*s6_4 + s6_21);
-        const double s6_23 = b_x*s6_0;
-        const double s6_24 = b_y*s6_23;
-        const double s6_25 = -s6_24;
-        const double s6_26 = (1.0/(-s6_10*s6_5*s6_6*s6_7 + 3));
-        const double s6_27 = s6_19*s6_26;
-        const double s6_28 = b_z*s6_4;
-        const double s6_29 = -b_x*s6_17 + s6_28;
-        const double s6_30 = s6_3*(-s6_15*s6_27 - s6_29);
-        const double s6_31 = b_z*s6_23;
-        const double s6_32 = b_x*s6_19;
-        const double s6_33 = b_y*s6_4;
-        const double s6_34 = s6_32 - s6_33;
-        const double s6_35 = s6_3*(s6_16*s6_17 + s6_34);
-        const double s6_36 = -(b_y*b_y)*s6_0;
-        const double s6_37 = b_y*b_z*s6_0;
-        const double s6_38 = -s6_37;
-        const double s6_39 = (b_z*b_z)*s6_0;
-        const double s6_40 = 6*a_v;
-        const double s6_41 = (s6_7*s6_7);
-        const double s6_42 = L*(2 + s6_41/(L*L));
-        const double s6_43 = 3*a_v;
-        const double s6_44 = -3*L + s6_42 + s6_43;
-        const double s6_45 = 18*c_v*s6_0/((c_v*c_v)*s6_41*(s6_44*s6_44) + 36);
-        const double s6_46 = s6_45*(6*L - s6_10*s6_41 - s6_40 - s6_42);
-        const double s6_47 = s6_26*s6_46;
-        const double s6_48 = -n_x*s6_0;
-        const double s6_49 = s6_22 + s6_48;
-        const double s6_50 = b_y*n_x*s6_0;
-        const double s6_51 = b_x*s6_30 + s6_50;
-        const double s6_52 = b_x*s6_17;
-        const double s6_53 = -b_z*n_x*s6_0;
-        const double s6_54 = b_x*s6_35 + s6_53;
-        const double s6_55 = -b_x*n_y*s6_0;
-        const double s6_56 = b_y*s6_22 + s6_55;
-        const double s6_57 = n_y*s6_0;
-        const double s6_58 = s6_30 + s6_57;
-        const double s6_59 = -b_z*n_y*s6_0;
-        const double s6_60 = b_y*s6_35 + s6_59;
-        const double s6_61 = -b_x*n_z*s6_0;
-        const double s6_62 = b_z*s6_22 + s6_61;
-        const double s6_63 = b_y*n_z*s6_0;
-        const double s6_64 = b_z*s6_30 + s6_63;
-        const double s6_65 = -n_z*s6_0;
-        const double s6_66 = s6_35 + s6_65;
-        const double s6_67 = s6_5*s6_9;
-        const double s6_68 = L - s6_43;
-        const double s6_69 = -s6_68*s6_8;
-        const double s6_70 = s6_0*(s6_13 + s6_14*s6_69*s6_9);
-        const double s6_71 = s6_70/(-s6_67*s6_69 + 3);
-        const double s6_72 = s6_3*(s6_21 + s6_4*s6_71);
-        const double s6_73 = (1.0/(-s6_67*s6_68*s6_7 + 3));
-        const double s6_74 = s6_19*s6_73;
-        const double s6_75 = s6_3*(-s6_29 - s6_70*s6_74);
-        const double s6_76 = s6_3*(s6_17*s6_71 + s6_34);
-        const double s6_77 = s6_45*(6*L - s6_0*s6_44*s6_7 + s6_11*s6_7 - s6_40 - s6_42);
-        const double s6_78 = s6_73*s6_77;
-        const double o_0 = -L*(n_x*s6_22 + s6_1) + 1;
-        const double o_1 = L*(n_x*s6_30 + s6_25);
-        const double o_2 = -L*(n_x*s6_35 + s6_31);
-        const double o_3 = -L*(n_y*s6_22 + s6_24);
-        const double o_4 = L*(n_y*s6_30 + s6_36) + 1;
-        const double o_5 = -L*(n_y*s6_35 + s6_37);
-        const double o_6 = -L*(n_z*s6_22 + s6_31);
-        const double o_7 = L*(n_z*s6_30 + s6_38);
-        const double o_8 = -L*(n_z*s6_35 + s6_39) + 1;
-        const double o_9 = b_x*(-s6_4*s6_47 - s6_49);
-        const double o_10 = -s6_32*s6_47 + s6_51;
-        const double o_11 = -s6_47*s6_52 - s6_54;
-        const double o_12 = -s6_33*s6_47 - s6_56;
-        const double o_13 = b_y*(-s6_27*s6_46 + s6_58);
-        const double o_14 = -s6_18*s6_47 - s6_60;
-        const double o_15 = -s6_28*s6_47 - s6_62;
-        const double o_16 = -s6_20*s6_47 + s6_64;
-        const double o_17 = b_z*(-s6_17*s6_47 - s6_66);
-        const double o_18 = -b_x*s6_49;
-        const double o_19 = s6_51;
-        const double o_20 = -s6_54;
-        const double o_21 = -s6_56;
-        const double o_22 = b_y*s6_58;
-        const double o_23 = -s6_60;
-        const double o_24 = -s6_62;
-        const double o_25 = s6_64;
-        const double o_26 = -b_z*s6_66;
-        const double o_27 = -L*(n_x*s6_72 + s6_1) + 1;
-        const double o_28 = L*(n_x*s6_75 + s6_25);
-        const double o_29 = -L*(n_x*s6_76 + s6_31);
-        const double o_30 = -L*(n_y*s6_72 + s6_24);
-        const double o_31 = L*(n_y*s6_75 + s6_36) + 1;
-        const double o_32 = -L*(n_y*s6_76 + s6_37);
-        const double o_33 = -L*(n_z*s6_72 + s6_31);
-        const double o_34 = L*(n_z*s6_75 + s6_38);
-        const double o_35 = -L*(n_z*s6_76 + s6_39) + 1;
-        const double o_36 = b_x*(-s6_4*s6_78 - s6_48 - s6_72);
-        const double o_37 = b_x*s6_75 - s6_32*s6_78 + s6_50;
-        const double o_38 = -b_x*s6_76 - s6_52*s6_78 - s6_53;
-        const double o_39 = -b_y*s6_72 - s6_33*s6_78 - s6_55;
-        const double o_40 = b_y*(s6_57 - s6_74*s6_77 + s6_75);
-        const double o_41 = -b_y*s6_76 - s6_18*s6_78 - s6_59;
-        const double o_42 = -b_z*s6_72 - s6_28*s6_78 - s6_61;
-        const double o_43 = b_z*s6_75 - s6_20*s6_78 + s6_63;
-        const double o_44 = b_z*(-s6_17*s6_78 - s6_65 - s6_76);
+        const double s4_0 = (pn_inv_k*pn_inv_k);
+        const double lam1_v = pn_g*pn_k*pn_q0*pn_r*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
+        const double lam2_v = pn_lam2*s4_0;
+        const double b_x = pn_inv_k*(pn_cth*pn_w0 - pn_sth*pn_u0);
+        const double b_y = pn_inv_k*(pn_cth*pn_w1 - pn_sth*pn_u1);
+        const double b_z = pn_inv_k*(pn_cth*pn_w2 - pn_sth*pn_u2);
+        const double est_beta = b_x*chat_x + b_y*chat_y + b_z*chat_z;
+        const double est_p0 = -b_x*est_beta + chat_x;
+        const double est_p1 = -b_y*est_beta + chat_y;
+        const double est_p2 = -b_z*est_beta + chat_z;
+        const double est_m0 = b_y*est_p2 - b_z*est_p1;
+        const double est_m1 = -b_x*est_p2 + b_z*est_p0;
+        const double est_m2 = b_x*est_p1 - b_y*est_p0;
+        const double est_D0 = est_p0*tw_x + est_p1*tw_y + est_p2*tw_z;
+        const double est_N0 = est_m0*tw_x + est_m1*tw_y + est_m2*tw_z;
+        const double est_DL = est_p0*tt_x + est_p1*tt_y + est_p2*tt_z;
+        const double est_NL = est_m0*tt_x + est_m1*tt_y + est_m2*tt_z;
+        const double est_root_p = sqrt((est_p0*est_p0) + (est_p1*est_p1) + (est_p2*est_p2));
+        const double est_prod1 = est_D0*est_DL*est_root_p;
+        const double q1_v = (1.0/est_prod1);
+        const double est_inv_p = est_D0*est_DL*q1_v;
+        const double s0_v = est_DL*est_N0*est_root_p*q1_v;
+        const double sL_v = est_D0*est_NL*est_root_p*q1_v;
+        const double est_d = -s0_v + sL_v;
+        const double est_u1 = s0_v + 2*sL_v;
+        const double est_u2 = 2*s0_v + sL_v;
+        const double est_prod2 = est_d*est_u1*est_u2;
+        const double q2_v = (1.0/est_prod2);
+        const double est_inv_d = est_u1*est_u2*q2_v;
+        const double a_v = L*est_inv_d*est_u1;
+        const double inv_a = (est_d*est_d)*est_u2*q2_v/L;
+        const double c_v = -2*(est_d*est_d*est_d*est_d)*q2_v/(L*L);
+        const double y_v = (2.0/3.0)*L*est_inv_d*est_u1*est_u2;
+        const double e_x = est_inv_p*est_p0;
+        const double e_y = est_inv_p*est_p1;
+        const double e_z = est_inv_p*est_p2;
+        const double n_x = est_inv_p*est_m0;
+        const double n_y = est_inv_p*est_m1;
+        const double n_z = est_inv_p*est_m2;
+        const double port_x = a_v*e_x + n_x*y_v + x_w;
+        const double port_y = a_v*e_y + n_y*y_v + y_w;
+        const double port_z = a_v*e_z + n_z*y_v + z_w;
+        const double dy_v = (2.0/3.0)*a_v*c_v*(-L + 2*a_v)*(L - a_v)/L;
+        const double jd2_v = (a_v*a_v) + (y_v*y_v);
+        const double jden_v = a_v + dy_v*y_v;
+        const double j_prod3 = jd2_v*jden_v;
+        const double q3_v = (1.0/j_prod3);
+        const double s6_0 = (b_x*b_x);
+        const double s6_1 = port_y - y_w;
+        const double s6_2 = b_z*s6_1;
+        const double s6_3 = port_z - z_w;
+        const double s6_4 = b_y*s6_3;
+        const double s6_5 = port_x - x_w;
+        const double s6_6 = jd2_v*q3_v*(a_v*dy_v - y_v);
+        const double s6_7 = s6_2 - s6_4 + s6_5*s6_6;
+        const double s6_8 = jden_v*q3_v;
+        const double s6_9 = n_x*s6_8;
+        const double s6_10 = b_x*inv_a;
+        const double s6_11 = b_y*s6_10;
+        const double s6_12 = b_x*s6_3;
+        const double s6_13 = b_z*s6_5;
+        const double s6_14 = s6_1*s6_6 + s6_12 - s6_13;
+        const double s6_15 = b_z*s6_10;
+        const double s6_16 = b_y*s6_5;
+        const double s6_17 = b_x*s6_1;
+        const double s6_18 = s6_16 - s6_17 + s6_3*s6_6;
+        const double s6_19 = n_y*s6_8;
+        const double s6_20 = (b_y*b_y);
+        const double s6_21 = b_y*b_z;
+        const double s6_22 = inv_a*s6_21;
+        const double s6_23 = n_z*s6_8;
+        const double s6_24 = (b_z*b_z);
+        const double s6_25 = L - a_v;
+        const double s6_26 = L - 2*a_v;
+        const double s6_27 = (1.0/L);
+        const double s6_28 = 2*s6_27;
+        const double s6_29 = c_v*y_v;
+        const double s6_30 = (1.0/(-s6_25*s6_26*s6_28*s6_29 + 3));
+        const double s6_31 = 6*a_v;
+        const double s6_32 = (s6_25*s6_25);
+        const double s6_33 = L*(2 + s6_32/(L*L));
+        const double s6_34 = (1.0/a_v);
+        const double s6_35 = 3*a_v;
+        const double s6_36 = -3*L + s6_33 + s6_35;
+        const double s6_37 = 18*c_v*s6_34/((c_v*c_v)*s6_32*(s6_36*s6_36) + 36);
+        const double s6_38 = s6_37*(6*L - s6_28*s6_32 - s6_31 - s6_33);
+        const double s6_39 = s6_30*s6_38;
+        const double s6_40 = -n_x*s6_34;
+        const double s6_41 = (a_v*a_v);
+        const double s6_42 = (1.0/(s6_41 + (y_v*y_v)));
+        const double s6_43 = -s6_25;
+        const double s6_44 = s6_28*s6_43;
+        const double s6_45 = -s6_26*s6_44;
+        const double s6_46 = 3*y_v;
+        const double s6_47 = c_v*s6_41;
+        const double s6_48 = s6_34*(s6_45*s6_47 + s6_46);
+        const double s6_49 = s6_48/(-s6_29*s6_45 + 3);
+        const double s6_50 = -s6_2 + s6_4;
+        const double s6_51 = s6_42*(s6_49*s6_5 + s6_50);
+        const double s6_52 = s6_40 + s6_51;
+        const double s6_53 = b_y*n_x*s6_34;
+        const double s6_54 = s6_1*s6_30;
+        const double s6_55 = -b_x*s6_3 + s6_13;
+        const double s6_56 = s6_42*(-s6_48*s6_54 - s6_55);
+        const double s6_57 = b_x*s6_56 + s6_53;
+        const double s6_58 = -b_z*n_x*s6_34;
+        const double s6_59 = -s6_16 + s6_17;
+        const double s6_60 = s6_42*(s6_3*s6_49 + s6_59);
+        const double s6_61 = b_x*s6_60 + s6_58;
+        const double s6_62 = -b_x*n_y*s6_34;
+        const double s6_63 = b_y*s6_51 + s6_62;
+        const double s6_64 = n_y*s6_34;
+        const double s6_65 = s6_56 + s6_64;
+        const double s6_66 = -b_z*n_y*s6_34;
+        const double s6_67 = b_y*s6_60 + s6_66;
+        const double s6_68 = -b_x*n_z*s6_34;
+        const double s6_69 = b_z*s6_51 + s6_68;
+        const double s6_70 = b_y*n_z*s6_34;
+        const double s6_71 = b_z*s6_56 + s6_70;
+        const double s6_72 = -n_z*s6_34;
+        const double s6_73 = s6_60 + s6_72;
+        const double s6_74 = s6_27*s6_29;
+        const double s6_75 = L - s6_35;
+        const double s6_76 = -s6_43*s6_75;
+        const double s6_77 = s6_34*(s6_27*s6_47*s6_76 + s6_46);
+        const double s6_78 = s6_77/(-s6_74*s6_76 + 3);
+        const double s6_79 = s6_42*(s6_5*s6_78 + s6_50);
+        const double s6_80 = b_x*s6_34;
+        const double s6_81 = b_y*s6_80;
+        const double s6_82 = (1.0/(-s6_25*s6_74*s6_75 + 3));
+        const double s6_83 = s6_1*s6_82;
+        const double s6_84 = s6_42*(-s6_55 - s6_77*s6_83);
+        const double s6_85 = b_z*s6_80;
+        const double s6_86 = s6_42*(s6_3*s6_78 + s6_59);
+        const double s6_87 = s6_21*s6_34;
+        const double s6_88 = s6_37*(6*L - s6_25*s6_34*s6_36 + s6_25*s6_44 - s6_31 - s6_33);
+        const double s6_89 = s6_82*s6_88;
+        const double o_0 = -L*(inv_a*s6_0 - s6_7*s6_9) + 1;
+        const double o_1 = -L*(s6_11 - s6_14*s6_9);
+        const double o_2 = -L*(s6_15 - s6_18*s6_9);
+        const double o_3 = -L*(s6_11 - s6_19*s6_7);
+        const double o_4 = -L*(inv_a*s6_20 - s6_14*s6_19) + 1;
+        const double o_5 = -L*(-s6_18*s6_19 + s6_22);
+        const double o_6 = -L*(s6_15 - s6_23*s6_7);
+        const double o_7 = -L*(-s6_14*s6_23 + s6_22);
+        const double o_8 = -L*(inv_a*s6_24 - s6_18*s6_23) + 1;
+        const double o_9 = b_x*(-s6_39*s6_5 - s6_52);
+        const double o_10 = -s6_17*s6_39 + s6_57;
+        const double o_11 = -s6_12*s6_39 - s6_61;
+        const double o_12 = -s6_16*s6_39 - s6_63;
+        const double o_13 = b_y*(-s6_38*s6_54 + s6_65);
+        const double o_14 = -s6_39*s6_4 - s6_67;
+        const double o_15 = -s6_13*s6_39 - s6_69;
+        const double o_16 = -s6_2*s6_39 + s6_71;
+        const double o_17 = b_z*(-s6_3*s6_39 - s6_73);
+        const double o_18 = -b_x*s6_52;
+        const double o_19 = s6_57;
+        const double o_20 = -s6_61;
+        const double o_21 = -s6_63;
+        const double o_22 = b_y*s6_65;
+        const double o_23 = -s6_67;
+        const double o_24 = -s6_69;
+        const double o_25 = s6_71;
+        const double o_26 = -b_z*s6_73;
+        const double o_27 = -L*(n_x*s6_79 + s6_0*s6_34) + 1;
+        const double o_28 = L*(n_x*s6_84 - s6_81);
+        const double o_29 = -L*(n_x*s6_86 + s6_85);
+        const double o_30 = -L*(n_y*s6_79 + s6_81);
+        const double o_31 = L*(n_y*s6_84 - s6_20*s6_34) + 1;
+        const double o_32 = -L*(n_y*s6_86 + s6_87);
+        const double o_33 = -L*(n_z*s6_79 + s6_85);
+        const double o_34 = L*(n_z*s6_84 - s6_87);
+        const double o_35 = -L*(n_z*s6_86 + s6_24*s6_34) + 1;
+        const double o_36 = b_x*(-s6_40 - s6_5*s6_89 - s6_79);
+        const double o_37 = b_x*s6_84 - s6_17*s6_89 + s6_53;
+        const double o_38 = -b_x*s6_86 - s6_12*s6_89 - s6_58;
+        const double o_39 = -b_y*s6_79 - s6_16*s6_89 - s6_62;
+        const double o_40 = b_y*(s6_64 - s6_83*s6_88 + s6_84);
+        const double o_41 = -b_y*s6_86 - s6_4*s6_89 - s6_66;
+        const double o_42 = -b_z*s6_79 - s6_13*s6_89 - s6_68;
+        const double o_43 = b_z*s6_84 - s6_2*s6_89 + s6_70;
+        const double o_44 = b_z*(-s6_3*s6_89 - s6_72 - s6_86);
         const double o_45 = a_v;
         const double o_46 = c_v;
         const double o_47 = port_x;
@@ -491,8 +404,14 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
-                /* |twist| = |atan2(s, c)| < T  <=>  c > 0 and |s| < tan(T) c */
-                & (twist_c > 0.0) & (fabs(twist_s) < 0.050041708325497085 * twist_c)
+                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c|; a wider margin (1e-3): the
+                   checked path's twist formula (carried x axes) differs by O(quaternion norm error) */
+                & (fabs(twist_s) < 0.0249802044261104 * fabs(twist_c))
+                /* the products of shared denominators far from overflow and the subnormals */
+                & (fabs(est_prod1) > 1e-150) & (fabs(est_prod1) < 1e150)
+                & (fabs(est_prod2) > 1e-150) & (fabs(est_prod2) < 1e150)
+                & (fabs(j_prod3) > 1e-150) & (fabs(j_prod3) < 1e150)
+                & (fabs(pn_prod) > 1e-150) & (fabs(pn_prod) < 1e150)
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
@@ -502,6 +421,9 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
     }
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("schedule-insns", "sched-pressure")))
+#endif
 void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *restrict tip, double length,
               const double *restrict sign_hint, double bending_tol, double *restrict out,
               int *restrict codes) {
@@ -527,88 +449,25 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
         const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
         const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
                               + (z_t - z_w) * (z_t - z_w);
-        const double s1_0 = qw_w*qy_w;
-        const double s1_1 = qx_w*qz_w;
-        const double s1_2 = s1_0 + s1_1;
-        const double s1_3 = qw_w*qx_w - qy_w*qz_w;
-        const double s1_4 = -s1_3;
-        const double s1_5 = 2*(qy_w*qy_w) - 1;
-        const double s1_6 = 2*(qx_w*qx_w) + s1_5;
-        const double s1_7 = -s1_6;
-        const double s1_8 = qw_t*qy_t;
-        const double s1_9 = qx_t*qz_t;
-        const double s1_10 = s1_8 + s1_9;
-        const double s1_11 = qw_t*qx_t - qy_t*qz_t;
-        const double s1_12 = -s1_11;
-        const double s1_13 = 2*(qy_t*qy_t) - 1;
-        const double s1_14 = 2*(qx_t*qx_t) + s1_13;
-        const double s1_15 = -s1_14;
-        const double s1_16 = x_t - x_w;
-        const double s1_17 = (s1_16*s1_16);
-        const double s1_18 = y_t - y_w;
-        const double s1_19 = (s1_18*s1_18);
-        const double s1_20 = z_t - z_w;
-        const double s1_21 = (s1_20*s1_20);
-        const double s1_22 = s1_17 + s1_19 + s1_21;
-        const double s1_23 = pow(s1_22, -1.0/2.0);
-        const double s1_24 = (1.0/s1_22);
-        const double s1_25 = 4*s1_10;
-        const double s1_26 = 4*s1_3;
-        const double s1_27 = 2*s1_14;
-        const double s1_28 = 2*s1_6;
-        const double s1_29 = s1_8 - s1_9;
-        const double s1_30 = -qx_w*qz_w + s1_0;
-        const double s1_31 = s1_12*s1_7 - s1_15*s1_4;
-        const double s1_32 = s1_30*s1_31;
-        const double s1_33 = 2*(qz_w*qz_w) + s1_5;
-        const double s1_34 = -s1_10*s1_3 + s1_11*s1_2;
-        const double s1_35 = -s1_34;
-        const double s1_36 = s1_33*s1_35;
-        const double s1_37 = qw_w*qz_w + qx_w*qy_w;
-        const double s1_38 = 2*s1_37;
-        const double s1_39 = s1_10*s1_6 - s1_14*s1_2;
-        const double s1_40 = -s1_39;
-        const double s1_41 = s1_30*s1_40;
-        const double s1_42 = s1_35*s1_38 + s1_41;
-        const double s1_43 = 4*s1_42;
-        const double s1_44 = s1_31*s1_38;
-        const double s1_45 = -s1_33*s1_40 + s1_44;
-        const double s1_46 = s1_2*s1_25 + 1;
-        const double s1_47 = (1.0/(s1_11*s1_26 + s1_14*s1_6 + s1_46));
-        const double s1_48 = 2*s1_47;
-        const double s1_49 = -2*s1_32 - 2*s1_36 + s1_37 + s1_48*(-s1_31*s1_45 - s1_35*s1_43);
-        const double s1_50 = qw_t*qz_t + qx_t*qy_t;
-        const double s1_51 = -s1_33;
-        const double s1_52 = -s1_10*s1_4 + s1_12*s1_2;
-        const double s1_53 = -s1_30;
-        const double s1_54 = -s1_31;
-        const double s1_55 = -s1_51*s1_52 + s1_53*s1_54;
-        const double s1_56 = 4*s1_47;
-        const double s1_57 = -s1_0 + s1_1 + s1_33*s1_40 - s1_44 + s1_56*(s1_31*s1_55 + s1_40*s1_42);
-        const double s1_58 = s1_10*s1_7 - s1_15*s1_2;
-        const double s1_59 = -4*s1_52*s1_55 - s1_58*(s1_38*s1_54 - s1_51*s1_58);
-        const double s1_60 = 8*s1_37;
-        const double s1_61 = s1_33 + s1_52*s1_60 - 4*s1_53*s1_58 + 4*s1_59/(4*s1_12*s1_4 + s1_15*s1_7 + s1_46);
-        const double s1_62 = 2*(qz_t*qz_t) + s1_13;
-        const double s1_63 = s1_11*s1_6 - s1_14*s1_3;
-        const double tw_x = 2*s1_2;
-        const double tw_y = 2*s1_4;
-        const double tw_z = s1_7;
-        const double tt_x = 2*s1_10;
-        const double tt_y = 2*s1_12;
-        const double tt_z = s1_15;
-        const double chat_x = s1_16*s1_23;
-        const double chat_y = s1_18*s1_23;
-        const double chat_z = s1_20*s1_23;
-        const double S_00 = 4*(s1_10*s1_10) + s1_17*s1_24 + 4*(s1_2*s1_2);
-        const double S_01 = -s1_11*s1_25 + s1_16*s1_18*s1_24 - s1_2*s1_26;
-        const double S_02 = -s1_10*s1_27 + s1_16*s1_20*s1_24 - s1_2*s1_28;
-        const double S_11 = 4*(s1_11*s1_11) + s1_19*s1_24 + 4*(s1_3*s1_3);
-        const double S_12 = s1_11*s1_27 + s1_18*s1_20*s1_24 + s1_28*s1_3;
-        const double S_22 = (s1_14*s1_14) + s1_21*s1_24 + (s1_6*s1_6);
-        const double twist_s = 4*s1_11*(s1_29*s1_61 + s1_57*s1_62) + 2*s1_14*(-s1_49*s1_62 + s1_50*s1_61) - 2*s1_25*(s1_29*s1_49 + s1_50*s1_57);
-        const double twist_c = -4*s1_29*(-s1_30 - s1_33*s1_39 - s1_38*s1_63 + 4*s1_47*(-s1_39*s1_42 + s1_63*(s1_32 + s1_36))) + 4*s1_50*(-2*s1_30*s1_63 + 2*s1_33*s1_34 + s1_37 + s1_48*(s1_34*s1_43 - s1_45*s1_63)) + s1_62*(s1_33 + s1_35*s1_60 + 4*s1_41 + s1_56*s1_59);
-        const double twist_v = atan2(twist_s, twist_c);
+        const double tw_x = 2*(qw_w*qy_w + qx_w*qz_w);
+        const double tw_y = 2*(-qw_w*qx_w + qy_w*qz_w);
+        const double tw_z = -2*(qx_w*qx_w) - 2*(qy_w*qy_w) + 1;
+        const double tt_x = 2*(qw_t*qy_t + qx_t*qz_t);
+        const double tt_y = 2*(-qw_t*qx_t + qy_t*qz_t);
+        const double tt_z = -2*(qx_t*qx_t) - 2*(qy_t*qy_t) + 1;
+        const double twist_s = -qw_t*qz_w + qw_w*qz_t + qx_t*qy_w - qx_w*qy_t;
+        const double twist_c = qw_t*qw_w + qx_t*qx_w + qy_t*qy_w + qz_t*qz_w;
+        const double chord_rs = 1.0 / sqrt(chord2);
+        const double chat_x = (x_t - x_w) * chord_rs;
+        const double chat_y = (y_t - y_w) * chord_rs;
+        const double chat_z = (z_t - z_w) * chord_rs;
+        const double S_00 = (chat_x*chat_x) + (tt_x*tt_x) + (tw_x*tw_x);
+        const double S_01 = chat_x*chat_y + tt_x*tt_y + tw_x*tw_y;
+        const double S_02 = chat_x*chat_z + tt_x*tt_z + tw_x*tw_z;
+        const double S_11 = (chat_y*chat_y) + (tt_y*tt_y) + (tw_y*tw_y);
+        const double S_12 = chat_y*chat_z + tt_y*tt_z + tw_y*tw_z;
+        const double S_22 = (chat_z*chat_z) + (tt_z*tt_z) + (tw_z*tw_z);
+        const double twist_v = 2.0 * atan(twist_s / twist_c);
         const double s2i_0 = S_11*S_22 - (S_12*S_12);
         const double char_trace = S_00 + S_11 + S_22;
         const double char_minors = S_00*S_11 + S_00*S_22 - (S_01*S_01) - (S_02*S_02) + s2i_0;
@@ -632,265 +491,241 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
         const double v3_x = -s3_10*s3_5;
         const double v3_y = -s3_10*s3_9;
         const double v3_z = s3_10*s3_8;
-        const double s4_0 = h_x*v3_y - h_y*v3_x;
-        const double s4_1 = h_x*v3_z - h_z*v3_x;
-        const double s4_2 = h_y*v3_z - h_z*v3_y;
-        const double s4_3 = (s4_0*s4_0) + (s4_1*s4_1) + (s4_2*s4_2);
-        const double s4_4 = (1.0/s4_3);
-        const double s4_5 = chat_x*s4_2 - chat_y*s4_1 + chat_z*s4_0;
-        const double s4_6 = s4_1*v3_x + s4_2*v3_y;
-        const double s4_7 = s4_0*v3_y + s4_1*v3_z;
-        const double s4_8 = s4_0*v3_x - s4_2*v3_z;
-        const double s4_9 = chat_x*s4_7 - chat_y*s4_8 - chat_z*s4_6;
-        const double s4_10 = s4_0*tt_z - s4_1*tt_y + s4_2*tt_x;
-        const double s4_11 = -s4_6*tt_z + s4_7*tt_x - s4_8*tt_y;
-        const double s4_12 = s4_0*tw_z - s4_1*tw_y + s4_2*tw_x;
-        const double s4_13 = -s4_6*tw_z + s4_7*tw_x - s4_8*tw_y;
-        const double s4_14 = s4_10*s4_11 + s4_12*s4_13 + s4_5*s4_9;
-        const double s4_15 = (s4_14*s4_14);
-        const double s4_16 = (s4_5*s4_5);
-        const double s4_17 = (s4_10*s4_10);
-        const double s4_18 = (s4_12*s4_12);
-        const double s4_19 = s4_16 + s4_17 + s4_18;
-        const double s4_20 = (s4_9*s4_9);
-        const double s4_21 = (s4_11*s4_11);
-        const double s4_22 = (s4_13*s4_13);
-        const double s4_23 = s4_20 + s4_21 + s4_22;
-        const double s4_24 = s4_19 - s4_20 - s4_21 - s4_22;
-        const double s4_25 = sqrt(4*s4_15 + (s4_24*s4_24));
-        const double s4_26 = s4_23 + s4_25;
-        const double s4_27 = s4_19 + s4_26;
-        const double s4_28 = pow(s4_3, -1.0/2.0);
-        const double s4_29 = M_SQRT2;
-        const double s4_30 = (1.0/s4_25);
-        const double s4_31 = sqrt(s4_30*(s4_24 + s4_25));
-        const double s4_32 = s4_14*s4_30;
-        const double s4_33 = s4_24 >= 0;
-        const double s4_34 = sqrt(s4_30*(-s4_16 - s4_17 - s4_18 + s4_26));
-        const double s4_35 = (1.0/2.0)*s4_29;
-        const double s4_36 = s4_34*s4_35;
-        const double s4_37 = s4_14 < 0;
-        const double s4_38 = s4_25 > 0;
-        const double s4_39 = ((s4_38) ? (
-   ((s4_33) ? (
-      s4_29*s4_32/s4_31
+        const double pn_u0 = h_y*v3_z - h_z*v3_y;
+        const double pn_u1 = -h_x*v3_z + h_z*v3_x;
+        const double pn_u2 = h_x*v3_y - h_y*v3_x;
+        const double pn_w0 = -pn_u1*v3_z + pn_u2*v3_y;
+        const double pn_w1 = pn_u0*v3_z - pn_u2*v3_x;
+        const double pn_w2 = -pn_u0*v3_y + pn_u1*v3_x;
+        const double pn_k = sqrt((pn_u0*pn_u0) + (pn_u1*pn_u1) + (pn_u2*pn_u2));
+        const double pn_pu0 = chat_x*pn_u0 + chat_y*pn_u1 + chat_z*pn_u2;
+        const double pn_pu1 = pn_u0*tw_x + pn_u1*tw_y + pn_u2*tw_z;
+        const double pn_pu2 = pn_u0*tt_x + pn_u1*tt_y + pn_u2*tt_z;
+        const double pn_pw0 = chat_x*pn_w0 + chat_y*pn_w1 + chat_z*pn_w2;
+        const double pn_pw1 = pn_w0*tw_x + pn_w1*tw_y + pn_w2*tw_z;
+        const double pn_pw2 = pn_w0*tt_x + pn_w1*tt_y + pn_w2*tt_z;
+        const double pn_suu = (pn_pu0*pn_pu0) + (pn_pu1*pn_pu1) + (pn_pu2*pn_pu2);
+        const double pn_sww = (pn_pw0*pn_pw0) + (pn_pw1*pn_pw1) + (pn_pw2*pn_pw2);
+        const double pn_suw = pn_pu0*pn_pw0 + pn_pu1*pn_pw1 + pn_pu2*pn_pw2;
+        const double pn_X = pn_suu - pn_sww;
+        const double pn_Y = 2*pn_suw;
+        const double pn_r = sqrt((pn_X*pn_X) + (pn_Y*pn_Y));
+        const double pn_g = M_SQRT2*sqrt(pn_r*(pn_r + fabs(pn_X)));
+        const double pn_lam2 = (1.0/2.0)*pn_r + (1.0/2.0)*pn_suu + (1.0/2.0)*pn_sww;
+        const double pn_prod = pn_g*pn_k*pn_lam2*pn_r;
+        const double pn_q0 = (1.0/pn_prod);
+        const double pn_inv_k = pn_g*pn_lam2*pn_q0*pn_r;
+        const double pn_big = (1.0/2.0)*(pn_g*pn_g)*pn_k*pn_lam2*pn_q0;
+        const double pn_small = pn_Y*pn_k*pn_lam2*pn_q0*pn_r;
+        const double pn_cth = ((pn_r > 0) ? (
+   ((pn_X >= 0) ? (
+      pn_big
    )
    : (
-      ((s4_37) ? (
-         -s4_36
+      fabs(pn_small)
+   ))
+)
+: (
+   1
+));
+        const double pn_sth = ((pn_r > 0) ? (
+   ((pn_X >= 0) ? (
+      pn_small
+   )
+   : (
+      pn_big*((pn_Y < 0) ? (
+         -1
       )
       : (
-         s4_36
+         1
       ))
    ))
 )
 : (
    0
 ));
-        const double s4_40 = s4_29/s4_34;
-        const double s4_41 = ((s4_38) ? (
-   ((s4_33) ? (
-      s4_31*s4_35
-   )
-   : (
-      s4_32*((s4_37) ? (
-         -s4_40
-      )
-      : (
-         s4_40
-      ))
-   ))
-)
-: (
-   1
-));
-        const double lam1_v = -2*s4_4*(s4_15 - s4_19*s4_23)/s4_27;
-        const double lam2_v = (1.0/2.0)*s4_27*s4_4;
-        const double b_x = -s4_28*(s4_2*s4_39 - s4_41*s4_7);
-        const double b_y = -s4_28*(-s4_1*s4_39 + s4_41*s4_8);
-        const double b_z = -s4_28*(s4_0*s4_39 + s4_41*s4_6);
-        const double s5_0 = b_x*chat_x + b_y*chat_y + b_z*chat_z;
-        const double s5_1 = b_x*s5_0 - chat_x;
-        const double s5_2 = b_y*s5_0 - chat_y;
-        const double s5_3 = b_z*s5_0 - chat_z;
-        const double s5_4 = sqrt((s5_1*s5_1) + (s5_2*s5_2) + (s5_3*s5_3));
-        const double s5_5 = (1.0/s5_4);
-        const double s5_6 = s5_1*s5_5;
-        const double s5_7 = s5_2*s5_5;
-        const double s5_8 = s5_3*s5_5;
-        const double s5_9 = b_y*s5_3 - b_z*s5_2;
-        const double s5_10 = -s5_5*s5_9;
-        const double s5_11 = b_x*s5_3 - b_z*s5_1;
-        const double s5_12 = b_x*s5_2 - b_y*s5_1;
-        const double s5_13 = -s5_12*s5_5;
-        const double s5_14 = (1.0/(s5_1*tw_x + s5_2*tw_y + s5_3*tw_z));
-        const double s5_15 = -s5_11;
-        const double s5_16 = s5_14*(s5_12*tw_z + s5_15*tw_y + s5_9*tw_x);
-        const double s5_17 = (1.0/(s5_1*tt_x + s5_2*tt_y + s5_3*tt_z));
-        const double s5_18 = s5_12*tt_z + s5_15*tt_y + s5_9*tt_x;
-        const double s5_19 = s5_17*s5_18;
-        const double s5_20 = s5_16 + 2*s5_19;
-        const double s5_21 = -s5_16 + s5_17*s5_18;
-        const double s5_22 = L*s5_20/s5_21;
-        const double s5_23 = -s5_1;
-        const double s5_24 = -s5_2;
-        const double s5_25 = -s5_3;
-        const double s5_26 = b_x*s5_25 - b_z*s5_23;
-        const double s5_27 = s5_26/sqrt((s5_23*s5_23) + (s5_24*s5_24) + (s5_25*s5_25));
-        const double s5_28 = s5_14*(s5_10*tw_x + s5_13*tw_z - s5_27*tw_y);
-        const double s5_29 = s5_17*(s5_10*tt_x + s5_13*tt_z - s5_27*tt_y);
-        const double s5_30 = s5_28 - s5_29;
-        const double s5_31 = (s5_28 + 2*s5_29)/s5_30;
-        const double s5_32 = s5_31 + 1;
-        const double s5_33 = s5_30*s5_4;
-        const double s5_34 = (2.0/3.0)*s5_22*s5_32;
-        const double s5_35 = L*s5_31;
-        const double s5_36 = b_y*s5_25 - b_z*s5_24;
-        const double s5_37 = -s5_26;
-        const double s5_38 = b_x*s5_24 - b_y*s5_23;
-        const double s5_39 = (s5_36*tw_x + s5_37*tw_y + s5_38*tw_z)/(s5_23*tw_x + s5_24*tw_y + s5_25*tw_z);
-        const double s5_40 = (1.0/(s5_23*tt_x + s5_24*tt_y + s5_25*tt_z));
-        const double s5_41 = s5_36*tt_x + s5_37*tt_y + s5_38*tt_z;
-        const double s5_42 = -s5_39 + s5_40*s5_41;
-        const double s5_43 = (2.0/3.0)*s5_35*s5_42*(1 - (s5_39 + 2*s5_40*s5_41)/s5_42);
-        const double e_x = -s5_6;
-        const double e_y = -s5_7;
-        const double e_z = -s5_8;
-        const double n_x = s5_10;
-        const double n_y = s5_11*s5_5;
-        const double n_z = s5_13;
-        const double s0_v = s5_16;
-        const double sL_v = s5_19;
-        const double a_v = s5_22;
-        const double c_v = 2*s5_21*s5_33/((L*L)*s5_20*s5_32);
-        const double y_v = -s5_33*s5_34;
-        const double port_x = s5_10*s5_43 + s5_35*s5_6 + x_w;
-        const double port_y = s5_15*s5_30*s5_34 - s5_22*s5_7 + y_w;
-        const double port_z = s5_13*s5_43 + s5_35*s5_8 + z_w;
-        const double s6_0 = (1.0/a_v);
-        const double s6_1 = (b_x*b_x)*s6_0;
-        const double s6_2 = (a_v*a_v);
-        const double s6_3 = (1.0/(s6_2 + (y_v*y_v)));
-        const double s6_4 = port_x - x_w;
-        const double s6_5 = c_v*y_v;
-        const double s6_6 = L - 2*a_v;
-        const double s6_7 = L - a_v;
-        const double s6_8 = -s6_7;
-        const double s6_9 = (1.0/L);
-        const double s6_10 = 2*s6_9;
-        const double s6_11 = s6_10*s6_8;
-        const double s6_12 = -s6_11*s6_6;
-        const double s6_13 = 3*y_v;
-        const double s6_14 = c_v*s6_2;
-        const double s6_15 = s6_0*(s6_12*s6_14 + s6_13);
-        const double s6_16 = s6_15/(-s6_12*s6_5 + 3);
-        const double s6_17 = port_z - z_w;
-        const double s6_18 = b_y*s6_17;
-        const double s6_19 = port_y - y_w;
-        const double s6_20 = b_z*s6_19;
-        const double s6_21 = s6_18 - s6_20;
-        const double s6_22 = s6_3*(s6_16*s6_4 + s6_21);
-        const double s6_23 = b_x*s6_0;
-        const double s6_24 = b_y*s6_23;
-        const double s6_25 = -s6_24;
-        const double s6_26 = (1.0/(-s6_10*s6_5*s6_6*s6_7 + 3));
-        const double s6_27 = s6_19*s6_26;
-        const double s6_28 = b_z*s6_4;
-        const double s6_29 = -b_x*s6_17 + s6_28;
-        const double s6_30 = s6_3*(-s6_15*s6_27 - s6_29);
-        const double s6_31 = b_z*s6_23;
-        const double s6_32 = b_x*s6_19;
-        const double s6_33 = b_y*s6_4;
-        const double s6_34 = s6_32 - s6_33;
-        const double s6_35 = s6_3*(s6_16*s6_17 + s6_34);
-        const double s6_36 = -(b_y*b_y)*s6_0;
-        const double s6_37 = b_y*b_z*s6_0;
-        const double s6_38 = -s6_37;
-        const double s6_39 = (b_z*b_z)*s6_0;
-        const double s6_40 = 6*a_v;
-        const double s6_41 = (s6_7*s6_7);
-        const double s6_42 = L*(2 + s6_41/(L*L));
-        const double s6_43 = 3*a_v;
-        const double s6_44 = -3*L + s6_42 + s6_43;
-        const double s6_45 = 18*c_v*s6_0/((c_v*c_v)*s6_41*(s6_44*s6_44) + 36);
-        const double s6_46 = s6_45*(6*L - s6_10*s6_41 - s6_40 - s6_42);
-        const double s6_47 = s6_26*s6_46;
-        const double s6_48 = -n_x*s6_0;
-        const double s6_49 = s6_22 + s6_48;
-        const double s6_50 = b_y*n_x*s6_0;
-        const double s6_51 = b_x*s6_30 + s6_50;
-        const double s6_52 = b_x*s6_17;
-        const double s6_53 = -b_z*n_x*s6_0;
-        const double s6_54 = b_x*s6_35 + s6_53;
-        const double s6_55 = -b_x*n_y*s6_0;
-        const double s6_56 = b_y*s6_22 + s6_55;
-        const double s6_57 = n_y*s6_0;
-        const double s6_58 = s6_30 + s6_57;
-        const double s6_59 = -b_z*n_y*s6_0;
-        const double s6_60 = b_y*s6_35 + s6_59;
-        const double s6_61 = -b_x*n_z*s6_0;
-        const double s6_62 = b_z*s6_22 + s6_61;
-        const double s6_63 = b_y*n_z*s6_0;
-        const double s6_64 = b_z*s6_30 + s6_63;
-        const double s6_65 = -n_z*s6_0;
-        const double s6_66 = s6_35 + s6_65;
-        const double s6_67 = s6_5*s6_9;
-        const double s6_68 = L - s6_43;
-        const double s6_69 = -s6_68*s6_8;
-        const double s6_70 = s6_0*(s6_13 + s6_14*s6_69*s6_9);
-        const double s6_71 = s6_70/(-s6_67*s6_69 + 3);
-        const double s6_72 = s6_3*(s6_21 + s6_4*s6_71);
-        const double s6_73 = (1.0/(-s6_67*s6_68*s6_7 + 3));
-        const double s6_74 = s6_19*s6_73;
-        const double s6_75 = s6_3*(-s6_29 - s6_70*s6_74);
-        const double s6_76 = s6_3*(s6_17*s6_71 + s6_34);
-        const double s6_77 = s6_45*(6*L - s6_0*s6_44*s6_7 + s6_11*s6_7 - s6_40 - s6_42);
-        const double s6_78 = s6_73*s6_77;
-        const double o_0 = -L*(n_x*s6_22 + s6_1) + 1;
-        const double o_1 = L*(n_x*s6_30 + s6_25);
-        const double o_2 = -L*(n_x*s6_35 + s6_31);
-        const double o_3 = -L*(n_y*s6_22 + s6_24);
-        const double o_4 = L*(n_y*s6_30 + s6_36) + 1;
-        const double o_5 = -L*(n_y*s6_35 + s6_37);
-        const double o_6 = -L*(n_z*s6_22 + s6_31);
-        const double o_7 = L*(n_z*s6_30 + s6_38);
-        const double o_8 = -L*(n_z*s6_35 + s6_39) + 1;
-        const double o_9 = b_x*(-s6_4*s6_47 - s6_49);
-        const double o_10 = -s6_32*s6_47 + s6_51;
-        const double o_11 = -s6_47*s6_52 - s6_54;
-        const double o_12 = -s6_33*s6_47 - s6_56;
-        const double o_13 = b_y*(-s6_27*s6_46 + s6_58);
-        const double o_14 = -s6_18*s6_47 - s6_60;
-        const double o_15 = -s6_28*s6_47 - s6_62;
-        const double o_16 = -s6_20*s6_47 + s6_64;
-        const double o_17 = b_z*(-s6_17*s6_47 - s6_66);
-        const double o_18 = -b_x*s6_49;
-        const double o_19 = s6_51;
-        const double o_20 = -s6_54;
-        const double o_21 = -s6_56;
-        const double o_22 = b_y*s6_58;
-        const double o_23 = -s6_60;
-        const double o_24 = -s6_62;
-        const double o_25 = s6_64;
-        const double o_26 = -b_z*s6_66;
-        const double o_27 = -L*(n_x*s6_72 + s6_1) + 1;
-        const double o_28 = L*(n_x*s6_75 + s6_25);
-        const double o_29 = -L*(n_x*s6_76 + s6_31);
-        const double o_30 = -L*(n_y*s6_72 + s6_24);
-        const double o_31 = L*(n_y*s6_75 + s6_36) + 1;
-        const double o_32 = -L*(n_y*s6_76 + s6_37);
-        const double o_33 = -L*(n_z*s6_72 + s6_31);
-        const double o_34 = L*(n_z*s6_75 + s6_38);
-        const double o_35 = -L*(n_z*s6_76 + s6_39) + 1;
-        const double o_36 = b_x*(-s6_4*s6_78 - s6_48 - s6_72);
-        const double o_37 = b_x*s6_75 - s6_32*s6_78 + s6_50;
-        const double o_38 = -b_x*s6_76 - s6_52*s6_78 - s6_53;
-        const double o_39 = -b_y*s6_72 - s6_33*s6_78 - s6_55;
-        const double o_40 = b_y*(s6_57 - s6_74*s6_77 + s6_75);
-        const double o_41 = -b_y*s6_76 - s6_18*s6_78 - s6_59;
-        const double o_42 = -b_z*s6_72 - s6_28*s6_78 - s6_61;
-        const double o_43 = b_z*s6_75 - s6_20*s6_78 + s6_63;
-        const double o_44 = b_z*(-s6_17*s6_78 - s6_65 - s6_76);
+        const double s4_0 = (pn_inv_k*pn_inv_k);
+        const double lam1_v = pn_g*pn_k*pn_q0*pn_r*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
+        const double lam2_v = pn_lam2*s4_0;
+        const double b_x = pn_inv_k*(pn_cth*pn_w0 - pn_sth*pn_u0);
+        const double b_y = pn_inv_k*(pn_cth*pn_w1 - pn_sth*pn_u1);
+        const double b_z = pn_inv_k*(pn_cth*pn_w2 - pn_sth*pn_u2);
+        const double est_beta = b_x*chat_x + b_y*chat_y + b_z*chat_z;
+        const double est_p0 = -b_x*est_beta + chat_x;
+        const double est_p1 = -b_y*est_beta + chat_y;
+        const double est_p2 = -b_z*est_beta + chat_z;
+        const double est_m0 = b_y*est_p2 - b_z*est_p1;
+        const double est_m1 = -b_x*est_p2 + b_z*est_p0;
+        const double est_m2 = b_x*est_p1 - b_y*est_p0;
+        const double est_D0 = est_p0*tw_x + est_p1*tw_y + est_p2*tw_z;
+        const double est_N0 = est_m0*tw_x + est_m1*tw_y + est_m2*tw_z;
+        const double est_DL = est_p0*tt_x + est_p1*tt_y + est_p2*tt_z;
+        const double est_NL = est_m0*tt_x + est_m1*tt_y + est_m2*tt_z;
+        const double est_root_p = sqrt((est_p0*est_p0) + (est_p1*est_p1) + (est_p2*est_p2));
+        const double est_prod1 = est_D0*est_DL*est_root_p;
+        const double q1_v = (1.0/est_prod1);
+        const double est_inv_p = est_D0*est_DL*q1_v;
+        const double s0_v = est_DL*est_N0*est_root_p*q1_v;
+        const double sL_v = est_D0*est_NL*est_root_p*q1_v;
+        const double est_d = -s0_v + sL_v;
+        const double est_u1 = s0_v + 2*sL_v;
+        const double est_u2 = 2*s0_v + sL_v;
+        const double est_prod2 = est_d*est_u1*est_u2;
+        const double q2_v = (1.0/est_prod2);
+        const double est_inv_d = est_u1*est_u2*q2_v;
+        const double a_v = L*est_inv_d*est_u1;
+        const double inv_a = (est_d*est_d)*est_u2*q2_v/L;
+        const double c_v = -2*(est_d*est_d*est_d*est_d)*q2_v/(L*L);
+        const double y_v = (2.0/3.0)*L*est_inv_d*est_u1*est_u2;
+        const double e_x = est_inv_p*est_p0;
+        const double e_y = est_inv_p*est_p1;
+        const double e_z = est_inv_p*est_p2;
+        const double n_x = est_inv_p*est_m0;
+        const double n_y = est_inv_p*est_m1;
+        const double n_z = est_inv_p*est_m2;
+        const double port_x = a_v*e_x + n_x*y_v + x_w;
+        const double port_y = a_v*e_y + n_y*y_v + y_w;
+        const double port_z = a_v*e_z + n_z*y_v + z_w;
+        const double dy_v = (2.0/3.0)*a_v*c_v*(-L + 2*a_v)*(L - a_v)/L;
+        const double jd2_v = (a_v*a_v) + (y_v*y_v);
+        const double jden_v = a_v + dy_v*y_v;
+        const double j_prod3 = jd2_v*jden_v;
+        const double q3_v = (1.0/j_prod3);
+        const double s6_0 = (b_x*b_x);
+        const double s6_1 = port_y - y_w;
+        const double s6_2 = b_z*s6_1;
+        const double s6_3 = port_z - z_w;
+        const double s6_4 = b_y*s6_3;
+        const double s6_5 = port_x - x_w;
+        const double s6_6 = jd2_v*q3_v*(a_v*dy_v - y_v);
+        const double s6_7 = s6_2 - s6_4 + s6_5*s6_6;
+        const double s6_8 = jden_v*q3_v;
+        const double s6_9 = n_x*s6_8;
+        const double s6_10 = b_x*inv_a;
+        const double s6_11 = b_y*s6_10;
+        const double s6_12 = b_x*s6_3;
+        const double s6_13 = b_z*s6_5;
+        const double s6_14 = s6_1*s6_6 + s6_12 - s6_13;
+        const double s6_15 = b_z*s6_10;
+        const double s6_16 = b_y*s6_5;
+        const double s6_17 = b_x*s6_1;
+        const double s6_18 = s6_16 - s6_17 + s6_3*s6_6;
+        const double s6_19 = n_y*s6_8;
+        const double s6_20 = (b_y*b_y);
+        const double s6_21 = b_y*b_z;
+        const double s6_22 = inv_a*s6_21;
+        const double s6_23 = n_z*s6_8;
+        const double s6_24 = (b_z*b_z);
+        const double s6_25 = L - a_v;
+        const double s6_26 = L - 2*a_v;
+        const double s6_27 = (1.0/L);
+        const double s6_28 = 2*s6_27;
+        const double s6_29 = c_v*y_v;
+        const double s6_30 = (1.0/(-s6_25*s6_26*s6_28*s6_29 + 3));
+        const double s6_31 = 6*a_v;
+        const double s6_32 = (s6_25*s6_25);
+        const double s6_33 = L*(2 + s6_32/(L*L));
+        const double s6_34 = (1.0/a_v);
+        const double s6_35 = 3*a_v;
+        const double s6_36 = -3*L + s6_33 + s6_35;
+        const double s6_37 = 18*c_v*s6_34/((c_v*c_v)*s6_32*(s6_36*s6_36) + 36);
+        const double s6_38 = s6_37*(6*L - s6_28*s6_32 - s6_31 - s6_33);
+        const double s6_39 = s6_30*s6_38;
+        const double s6_40 = -n_x*s6_34;
+        const double s6_41 = (a_v*a_v);
+        const double s6_42 = (1.0/(s6_41 + (y_v*y_v)));
+        const double s6_43 = -s6_25;
+        const double s6_44 = s6_28*s6_43;
+        const double s6_45 = -s6_26*s6_44;
+        const double s6_46 = 3*y_v;
+        const double s6_47 = c_v*s6_41;
+        const double s6_48 = s6_34*(s6_45*s6_47 + s6_46);
+        const double s6_49 = s6_48/(-s6_29*s6_45 + 3);
+        const double s6_50 = -s6_2 + s6_4;
+        const double s6_51 = s6_42*(s6_49*s6_5 + s6_50);
+        const double s6_52 = s6_40 + s6_51;
+        const double s6_53 = b_y*n_x*s6_34;
+        const double s6_54 = s6_1*s6_30;
+        const double s6_55 = -b_x*s6_3 + s6_13;
+        const double s6_56 = s6_42*(-s6_48*s6_54 - s6_55);
+        const double s6_57 = b_x*s6_56 + s6_53;
+        const double s6_58 = -b_z*n_x*s6_34;
+        const double s6_59 = -s6_16 + s6_17;
+        const double s6_60 = s6_42*(s6_3*s6_49 + s6_59);
+        const double s6_61 = b_x*s6_60 + s6_58;
+        const double s6_62 = -b_x*n_y*s6_34;
+        const double s6_63 = b_y*s6_51 + s6_62;
+        const double s6_64 = n_y*s6_34;
+        const double s6_65 = s6_56 + s6_64;
+        const double s6_66 = -b_z*n_y*s6_34;
+        const double s6_67 = b_y*s6_60 + s6_66;
+        const double s6_68 = -b_x*n_z*s6_34;
+        const double s6_69 = b_z*s6_51 + s6_68;
+        const double s6_70 = b_y*n_z*s6_34;
+        const double s6_71 = b_z*s6_56 + s6_70;
+        const double s6_72 = -n_z*s6_34;
+        const double s6_73 = s6_60 + s6_72;
+        const double s6_74 = s6_27*s6_29;
+        const double s6_75 = L - s6_35;
+        const double s6_76 = -s6_43*s6_75;
+        const double s6_77 = s6_34*(s6_27*s6_47*s6_76 + s6_46);
+        const double s6_78 = s6_77/(-s6_74*s6_76 + 3);
+        const double s6_79 = s6_42*(s6_5*s6_78 + s6_50);
+        const double s6_80 = b_x*s6_34;
+        const double s6_81 = b_y*s6_80;
+        const double s6_82 = (1.0/(-s6_25*s6_74*s6_75 + 3));
+        const double s6_83 = s6_1*s6_82;
+        const double s6_84 = s6_42*(-s6_55 - s6_77*s6_83);
+        const double s6_85 = b_z*s6_80;
+        const double s6_86 = s6_42*(s6_3*s6_78 + s6_59);
+        const double s6_87 = s6_21*s6_34;
+        const double s6_88 = s6_37*(6*L - s6_25*s6_34*s6_36 + s6_25*s6_44 - s6_31 - s6_33);
+        const double s6_89 = s6_82*s6_88;
+        const double o_0 = -L*(inv_a*s6_0 - s6_7*s6_9) + 1;
+        const double o_1 = -L*(s6_11 - s6_14*s6_9);
+        const double o_2 = -L*(s6_15 - s6_18*s6_9);
+        const double o_3 = -L*(s6_11 - s6_19*s6_7);
+        const double o_4 = -L*(inv_a*s6_20 - s6_14*s6_19) + 1;
+        const double o_5 = -L*(-s6_18*s6_19 + s6_22);
+        const double o_6 = -L*(s6_15 - s6_23*s6_7);
+        const double o_7 = -L*(-s6_14*s6_23 + s6_22);
+        const double o_8 = -L*(inv_a*s6_24 - s6_18*s6_23) + 1;
+        const double o_9 = b_x*(-s6_39*s6_5 - s6_52);
+        const double o_10 = -s6_17*s6_39 + s6_57;
+        const double o_11 = -s6_12*s6_39 - s6_61;
+        const double o_12 = -s6_16*s6_39 - s6_63;
+        const double o_13 = b_y*(-s6_38*s6_54 + s6_65);
+        const double o_14 = -s6_39*s6_4 - s6_67;
+        const double o_15 = -s6_13*s6_39 - s6_69;
+        const double o_16 = -s6_2*s6_39 + s6_71;
+        const double o_17 = b_z*(-s6_3*s6_39 - s6_73);
+        const double o_18 = -b_x*s6_52;
+        const double o_19 = s6_57;
+        const double o_20 = -s6_61;
+        const double o_21 = -s6_63;
+        const double o_22 = b_y*s6_65;
+        const double o_23 = -s6_67;
+        const double o_24 = -s6_69;
+        const double o_25 = s6_71;
+        const double o_26 = -b_z*s6_73;
+        const double o_27 = -L*(n_x*s6_79 + s6_0*s6_34) + 1;
+        const double o_28 = L*(n_x*s6_84 - s6_81);
+        const double o_29 = -L*(n_x*s6_86 + s6_85);
+        const double o_30 = -L*(n_y*s6_79 + s6_81);
+        const double o_31 = L*(n_y*s6_84 - s6_20*s6_34) + 1;
+        const double o_32 = -L*(n_y*s6_86 + s6_87);
+        const double o_33 = -L*(n_z*s6_79 + s6_85);
+        const double o_34 = L*(n_z*s6_84 - s6_87);
+        const double o_35 = -L*(n_z*s6_86 + s6_24*s6_34) + 1;
+        const double o_36 = b_x*(-s6_40 - s6_5*s6_89 - s6_79);
+        const double o_37 = b_x*s6_84 - s6_17*s6_89 + s6_53;
+        const double o_38 = -b_x*s6_86 - s6_12*s6_89 - s6_58;
+        const double o_39 = -b_y*s6_79 - s6_16*s6_89 - s6_62;
+        const double o_40 = b_y*(s6_64 - s6_83*s6_88 + s6_84);
+        const double o_41 = -b_y*s6_86 - s6_4*s6_89 - s6_66;
+        const double o_42 = -b_z*s6_79 - s6_13*s6_89 - s6_68;
+        const double o_43 = b_z*s6_84 - s6_2*s6_89 + s6_70;
+        const double o_44 = b_z*(-s6_3*s6_89 - s6_72 - s6_86);
         const double o_45 = a_v;
         const double o_46 = c_v;
         const double o_47 = port_x;
@@ -988,8 +823,14 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
-                /* |twist| = |atan2(s, c)| < T  <=>  c > 0 and |s| < tan(T) c */
-                & (twist_c > 0.0) & (fabs(twist_s) < 0.050041708325497085 * twist_c)
+                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c|; a wider margin (1e-3): the
+                   checked path's twist formula (carried x axes) differs by O(quaternion norm error) */
+                & (fabs(twist_s) < 0.0249802044261104 * fabs(twist_c))
+                /* the products of shared denominators far from overflow and the subnormals */
+                & (fabs(est_prod1) > 1e-150) & (fabs(est_prod1) < 1e150)
+                & (fabs(est_prod2) > 1e-150) & (fabs(est_prod2) < 1e150)
+                & (fabs(j_prod3) > 1e-150) & (fabs(j_prod3) < 1e150)
+                & (fabs(pn_prod) > 1e-150) & (fabs(pn_prod) < 1e150)
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
