@@ -112,12 +112,6 @@ def _stages():
     return inv, vec, (aa, yy, dyy, dbt), mats, held
 
 
-@functools.cache
-def _plane():
-    u = [inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T]
-    return rewrite3d.plane_normal(u, inversion3d.V3, inversion3d.HINT)
-
-
 def pipeline_outputs(x: dict) -> list:
     """The pipeline on CasADi SX inputs (``x``: name -> SX vector), as a list of SX."""
     inv, vec, (aa, yy, dyy, dbt), mats, held = _stages()
@@ -127,11 +121,18 @@ def pipeline_outputs(x: dict) -> list:
     t1 = Translator(poses)
     tw = [t1(v) for v in inv.wrist_tangent]
     tt = [t1(v) for v in inv.tip_tangent]
-    ch = [t1(v) for v in inv.chord_direction]
-    S = inv.scatter
-    s6 = [t1(S[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
-    twist = ca.atan2(*[t1(v) for v in rewrite3d.twist(inversion3d.Q_W, inversion3d.Q_T,
-                                                      inv.wrist_tangent, inv.tip_tangent)])
+    # the chord direction with one root and one division, S of the unit vectors (stage 1's S)
+    chord = [tp[k] - wp[k] for k in range(3)]
+    rs = 1 / ca.sqrt(square(chord[0]) + square(chord[1]) + square(chord[2]))
+    ch = [chord[k] * rs for k in range(3)]
+    sym = lambda M, vals: dict(zip(list(M), vals))  # noqa: E731
+    u_vecs = [sp.Matrix(inversion3d.C_HAT), sp.Matrix(inversion3d.T_W), sp.Matrix(inversion3d.T_T)]
+    S = sum((v * v.T for v in u_vecs), sp.zeros(3, 3))
+    tS = Translator({**sym(inversion3d.C_HAT, ch), **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt)})
+    s6 = [tS(S[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+    # the twist by the swing-twist decomposition (rewrite3d.twist_half: equal to inversion3d's)
+    tw_s, tw_c = [t1(v) for v in rewrite3d.twist_half(inversion3d.Q_W, inversion3d.Q_T)]
+    twist = 2 * ca.atan(tw_s / tw_c)
     # lam_3 and the plane normal by derive/threed/rewrite3d.py (checked equal to Viete's root and
     # the atan2 form of inversion3d, without their five transcendental calls)
     coeffs, t_step = rewrite3d.newton_step()
@@ -143,21 +144,27 @@ def pipeline_outputs(x: dict) -> list:
     t2b = Translator({**dict(zip(inversion3d.S_UNIQUE, s6)), inversion3d.LAM3: lam3,
                       **dict(zip(inversion3d.C_HAT, ch))})
     v3 = [t2b(v) for v in inv.largest_eigenvector]
-    sym = lambda M, vals: dict(zip(list(M), vals))  # noqa: E731
-    t2c = Translator({**sym(inversion3d.C_HAT, ch), **sym(inversion3d.T_W, tw),
-                      **sym(inversion3d.T_T, tt), **sym(inversion3d.V3, v3),
-                      **sym(inversion3d.HINT, [hint[k] for k in range(3)])})
-    (lam1_e, lam2_e), b_e = _plane()
-    lam1, lam2 = t2c(lam1_e), t2c(lam2_e)
-    b = [t2c(v) for v in b_e]
-    t3 = Translator({**sym(inversion3d.P_W, [wp[k] for k in range(3)]), **sym(inversion3d.C_HAT, ch),
-                     **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt),
-                     **sym(inversion3d.B_SYM, b), L: length})
-    e = [t3(v) for v in inv.chord]
-    n = [t3(v) for v in inv.deflection_direction]
-    s0, sL = t3(inv.wrist_slope), t3(inv.tip_slope)
-    arc, force, y = t3(inv.port_arc_length), t3(inv.port_force_over_ei), t3(inv.port_deflection)
-    port = [t3(v) for v in inv.port]
+    env = {**sym(inversion3d.C_HAT, ch), **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt),
+           **sym(inversion3d.V3, v3), **sym(inversion3d.HINT, [hint[k] for k in range(3)]),
+           **sym(inversion3d.P_W, [wp[k] for k in range(3)]), L: length}
+
+    def run(stmts):  # a straight-line program of rewrite3d, statement by statement
+        for s_, e_ in stmts:
+            env[s_] = Translator(env)(e_)
+
+    # the plane with one shared division, the estimate with three (rewrite3d, checked there)
+    pn_stmts, (lam1_e, lam2_e), b_e, _ = rewrite3d.plane_normal_shared(
+        [inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T], inversion3d.V3, inversion3d.HINT)
+    run(pn_stmts)
+    lam1, lam2 = Translator(env)(lam1_e), Translator(env)(lam2_e)
+    b = [Translator(env)(v) for v in b_e]
+    env.update(sym(inversion3d.B_SYM, b))
+    est_stmts, named = rewrite3d.estimate_staged()
+    run(est_stmts)
+    e = [env[named[f"e{k}"]] for k in range(3)]
+    n = [env[named[f"n{k}"]] for k in range(3)]
+    s0, sL, arc, force, y = (env[named[k]] for k in ("s0", "sL", "a", "c", "y"))
+    port = [env[named[f"port{k}"]] for k in range(3)]
     delta = [port[k] - wp[k] for k in range(3)]
     out = []
     for h in ("port", "tip"):
@@ -167,8 +174,17 @@ def pipeline_outputs(x: dict) -> list:
         tj = Translator({**sym(vec[0], e), **sym(vec[1], n), **sym(vec[2], b), **sym(vec[3], delta),
                          aa: arc, yy: y, dyy: th(dy_h), dbt: th(dbt_h), L: length})
         J, W_reg, W = mats
-        out += ([tj(v) for v in _flat(J)] + [tj(v) for v in _flat(W)] + [tj(v) for v in _flat(W_reg)]
-                if h == "port" else [tj(v) for v in _flat(J)] + [tj(v) for v in _flat(W)])
+        if h == "port":  # J with its reciprocals shared (rewrite3d.j_staged)
+            dyv = sp.Symbol("dy_port", real=True)
+            env[dyv] = th(dy_h)
+            j_stmts, J_staged = rewrite3d.j_staged(*vec, aa, yy, dyv, sp.Symbol("inv_a", real=True), L)
+            env.update({**sym(vec[0], e), **sym(vec[1], n), **sym(vec[2], b), **sym(vec[3], delta),
+                        aa: arc, yy: y})
+            run(j_stmts)
+            J_out = [Translator(env)(v) for v in _flat(J_staged)]
+            out += J_out + [tj(v) for v in _flat(W)] + [tj(v) for v in _flat(W_reg)]
+        else:
+            out += [tj(v) for v in _flat(J)] + [tj(v) for v in _flat(W)]
     hv = ca.vertcat(hint[0], hint[1], hint[2])
     off = ca.norm_2(ca.cross(hv, ca.vertcat(*v3))) / ca.norm_2(hv)
     dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731

@@ -18,8 +18,13 @@ evaluates the same quantities algebraically; the golden vectors stay the derivat
    Y/(2 r cos th); for X < 0, sin th = sign(Y) sqrt((r - X)/(2 r)), cos th = Y/(2 r sin th)
    (each branch divides by a number >= sqrt(r/2)); r = 0 gives th = 0 as atan2(0, 0) does.
 
-:func:`check` compares both with the derived forms on bent, nearly straight and th ~ +-pi/2
-configurations (float64, relative 1e-12).
+3. The same with one division (:func:`plane_normal_shared`, what the C and the SIMD loop use).
+4. The twist by the swing-twist decomposition (:func:`twist_half`): two degree-2 polynomials.
+5. Stage 3 (e, n, eqs. 8-14) and J with three shared divisions (:func:`estimate_staged`,
+   :func:`j_staged`): the slopes from the unnormalized in-plane chord, eqs. (10)-(12) in d, u1, u2.
+
+:func:`check` compares each with the derived forms on bent, nearly straight and th ~ +-pi/2
+configurations (float64, relative 1e-12; the plane within its own conditioning).
 """
 
 from __future__ import annotations
@@ -58,22 +63,6 @@ def newton_start() -> sp.Expr:
     """The first lam_3, t - m/t, in the symbols COEFFS (see the module docstring)."""
     t, m, _ = COEFFS
     return t - m / t
-
-
-def twist(q_w: sp.Matrix, q_t: sp.Matrix, tw: sp.Matrix, tt: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
-    """(s, c) with twist = atan2(s, c): the tip sensor's x axis against the wrist's x axis carried
-    to the tip by the shortest arc from t_w to t_t (Rodrigues: R x = x + v x x + v x (v x x)/(1 +
-    t_w . t_t), v = t_w x t_t), about t_t.  Vectors, not quaternions: no sign to reconcile, and
-    about half the operations of inversion3d.twist, which it equals."""
-    def x_axis(q):
-        x, y, z, w = q
-        return sp.Matrix([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)])
-
-    xw, xt = x_axis(q_w), x_axis(q_t)
-    v = tw.cross(tt)
-    vx = v.cross(xw)
-    carried = xw + vx + v.cross(vx) / (1 + tw.dot(tt))
-    return carried.cross(xt).dot(tt), carried.dot(xt)
 
 
 def plane_normal(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix) -> tuple[tuple, sp.Matrix]:
@@ -175,7 +164,8 @@ def estimate_staged(length=None) -> tuple[list[tuple[sp.Symbol, sp.Expr]], dict[
     Returns (statements, named results: e_x.., n_x.., s0, sL, a, c, y, port_x.., inv_a, and the
     guarded products prod1, prod2)."""
     L = beam.L if length is None else length
-    b, ch, tw, tt, pw = inversion3d.B_SYM, inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T, inversion3d.P_W
+    b, ch, tw, tt = inversion3d.B_SYM, inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T
+    pw = inversion3d.P_W
     sym = sp.Symbol
     stmts: list[tuple[sp.Symbol, sp.Expr]] = []
 
@@ -356,11 +346,12 @@ def check() -> list[str]:
     worst_t = _check_twist()
     require(worst_b < 1, f"half-angle plane normal equals the atan2 form: {worst_b}")
     return [f"generated plane fit: lam_3 by {NEWTON_STEPS} Newton steps equals Viete's root (max rel. "
-            f"difference {worst_l:.1e}), the half-angle normals (the C's, and the SIMD loop's with one shared division) equal the atan2 form (to {worst_b:.2f} of "
+            f"difference {worst_l:.1e}), the half-angle normals (plane_normal, and plane_normal_shared "
+            f"with one division) equal the atan2 form (to {worst_b:.2f} of "
             "max(1e-12, 1e-15/spread), the plane's own conditioning; 60 random spreads 0.15 to 1e-7 rad)",
-            f"generated twist: the x axes carried by the shortest arc equal inversion3d.twist (max "
-            f"difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign), and so does the "
-            "SIMD loop's swing-twist 2 atan(q_z/q_w) of q_w^-1 q_t"] + check_staged()
+            f"generated twist: the swing-twist 2 atan(q_z/q_w) of q = q_w^-1 q_t equals inversion3d.twist "
+            f"(max difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign)"] \
+        + check_staged()
 
 
 def _check_twist() -> float:
@@ -368,8 +359,6 @@ def _check_twist() -> float:
 
     inv = inversion3d.invert()
     syms = list(inversion3d.Q_W) + list(inversion3d.Q_T)
-    s, c = twist(inversion3d.Q_W, inversion3d.Q_T, inv.wrist_tangent, inv.tip_tangent)
-    f_new = sp.lambdify(syms, [s, c])
     f_half = sp.lambdify(syms, list(twist_half(inversion3d.Q_W, inversion3d.Q_T)))
     f_old = sp.lambdify(syms, inv.twist)
     rng = np.random.default_rng(78)
@@ -384,9 +373,7 @@ def _check_twist() -> float:
         qt = np.array([w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
                        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2])
         qt *= (-1) ** k  # the sensors' signs are their own
-        sn, cn = f_new(*qw, *qt)
         sh, ch = f_half(*qw, *qt)
-        worst = max(worst, abs(np.arctan2(sn, cn) - f_old(*qw, *qt)), abs(2 * np.arctan(sh / ch) - f_old(*qw, *qt)))
-    require(worst < 1e-12, f"the generated twists (C: carried x axes; SIMD loop: the unnormalized "
-                           f"quaternion half angle) equal inversion3d.twist: {worst}")
+        worst = max(worst, abs(2 * np.arctan(sh / ch) - f_old(*qw, *qt)))
+    require(worst < 1e-12, f"the generated twist (swing-twist) equals inversion3d.twist: {worst}")
     return worst

@@ -40,7 +40,6 @@ KERNEL = "flexjac_threed_batch"
 KERNEL_J = "flexjac_threed_batch_j"
 RECHECK = 100
 MARGIN = 1e-9
-TWIST_MARGIN = 1e-3
 J_LIMIT = 1e8
 L = beam.L
 
@@ -179,8 +178,8 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
     def o(key):
         return f"o_{idx[key]}"
 
-    return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip, double length,
-              const double *restrict sign_hint, double bending_tol, double *restrict out,
+    return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip,
+              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
               int *restrict codes) {{
     const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
     long i;
@@ -201,9 +200,8 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
                 & ({o("hint_off_shaft")} > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & ({o("wrist_tangent_along_chord")} > {m!r}) & ({o("tip_tangent_along_chord")} > {m!r})
                 & ({o("plane_residual")} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}))
-                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c|; a wider margin (1e-3): the
-                   checked path's twist formula (carried x axes) differs by O(quaternion norm error) */
-                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - TWIST_MARGIN)!r} * fabs(twist_c))
+                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
+                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
                 /* the products of shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod1) > 1e-150) & (fabs(est_prod1) < 1e150)
                 & (fabs(est_prod2) > 1e-150) & (fabs(est_prod2) < 1e150)

@@ -5,8 +5,8 @@
 #include "flexjac_threed_batch.h"
 #include "flexjac_threed_decide.h"
 
-void flexjac_threed_batch(long n, const double *restrict wrist, const double *restrict tip, double length,
-              const double *restrict sign_hint, double bending_tol, double *restrict out,
+void flexjac_threed_batch(long n, const double *restrict wrist, const double *restrict tip,
+              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
               int *restrict codes) {
     const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
     long i;
@@ -404,9 +404,8 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
-                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c|; a wider margin (1e-3): the
-                   checked path's twist formula (carried x axes) differs by O(quaternion norm error) */
-                & (fabs(twist_s) < 0.0249802044261104 * fabs(twist_c))
+                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
+                & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 /* the products of shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod1) > 1e-150) & (fabs(est_prod1) < 1e150)
                 & (fabs(est_prod2) > 1e-150) & (fabs(est_prod2) < 1e150)
@@ -424,8 +423,8 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
 #if defined(__GNUC__) && !defined(__clang__)
 __attribute__((optimize("schedule-insns", "sched-pressure")))
 #endif
-void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *restrict tip, double length,
-              const double *restrict sign_hint, double bending_tol, double *restrict out,
+void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *restrict tip,
+              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
               int *restrict codes) {
     const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
     long i;
@@ -823,9 +822,8 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
-                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c|; a wider margin (1e-3): the
-                   checked path's twist formula (carried x axes) differs by O(quaternion norm error) */
-                & (fabs(twist_s) < 0.0249802044261104 * fabs(twist_c))
+                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
+                & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 /* the products of shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod1) > 1e-150) & (fabs(est_prod1) < 1e150)
                 & (fabs(est_prod2) > 1e-150) & (fabs(est_prod2) < 1e150)
