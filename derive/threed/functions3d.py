@@ -97,6 +97,11 @@ class Translator(_Translator):
         return out
 
 
+def _reciprocal(b):
+    """1/b that CasADi does not fold into a division per use (Translator's copysign)."""
+    return ca.copysign(1 / b, b)
+
+
 def _flat(M) -> list:
     return [M[i, j] for i in range(3) for j in range(3)]
 
@@ -123,7 +128,7 @@ def pipeline_outputs(x: dict) -> list:
     tt = [t1(v) for v in inv.tip_tangent]
     # the chord direction with one root and one division, S of the unit vectors (stage 1's S)
     chord = [tp[k] - wp[k] for k in range(3)]
-    rs = 1 / ca.sqrt(square(chord[0]) + square(chord[1]) + square(chord[2]))
+    rs = _reciprocal(ca.sqrt(square(chord[0]) + square(chord[1]) + square(chord[2])))
     ch = [chord[k] * rs for k in range(3)]
     sym = lambda M, vals: dict(zip(list(M), vals))  # noqa: E731
     u_vecs = [sp.Matrix(inversion3d.C_HAT), sp.Matrix(inversion3d.T_W), sp.Matrix(inversion3d.T_T)]
@@ -150,7 +155,10 @@ def pipeline_outputs(x: dict) -> list:
 
     def run(stmts):  # a straight-line program of rewrite3d, statement by statement
         for s_, e_ in stmts:
-            env[s_] = Translator(env)(e_)
+            if e_.is_Pow and e_.exp == -1:  # a shared reciprocal: computed once, not per use
+                env[s_] = _reciprocal(Translator(env)(e_.base))
+            else:
+                env[s_] = Translator(env)(e_)
 
     # the plane with one shared division, the estimate with three (rewrite3d, checked there)
     pn_stmts, (lam1_e, lam2_e), b_e, _ = rewrite3d.plane_normal_shared(
