@@ -60,6 +60,22 @@ def test_c_api_pipeline_matches_golden_and_is_the_flexion_path():
         assert _rel_err(out[0], [float(v) for v in outs]) < TOL
 
 
+def test_simd_loop_matches_golden_and_accepts_the_golden_rows():
+    """The SIMD loop itself (flexjac_threed_batch.c, its own rewrites: the swing-twist test, the
+    shared divisions; not the checked path it hands rows to) reproduces the golden pipeline to
+    1e-12, full and J-only, and certifies every golden row as the flexion path (code 0)."""
+    g = GOLDEN["pipeline"]
+    if C.variant == "none":
+        pytest.skip("no SIMD loop in this build")
+    for ins, outs in zip(g["inputs"], g["outputs"]):
+        want = [float(v) for v in outs]
+        w, t = np.array([ins[0]] * 5), np.array([ins[1]] * 5)  # a vector's worth and a remainder
+        for full, width in ((True, C.n_out), (False, 9)):
+            out, codes = C.kernel(w, t, ins[2][0], np.array(ins[3], float), 1e-9, full)
+            assert list(codes) == [0] * 5
+            assert _rel_err(out, [want[:width]] * 5) < TOL
+
+
 def test_manifest_lists_every_file_with_its_hash_and_the_build_matches():
     """The artifact loads with every file checked, and the prebuilt binding was built from it."""
     art = _artifact.load(FOLDER)

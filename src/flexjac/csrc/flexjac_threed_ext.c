@@ -153,7 +153,7 @@ static int is_f64_2d(PyObject *o, npy_intp width) {
            PyArray_NDIM((PyArrayObject *)o) == 2 && PyArray_DIMS((PyArrayObject *)o)[1] == width;
 }
 
-#define CHUNK 256
+#define CHUNK 64
 
 /* Rows [0, n) through the SIMD loop in chunks (transposed to structure of arrays and back);
  * rows it flags (and every row when there is no loop, or length / bending_tol are refused) go
@@ -332,6 +332,46 @@ static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t n
     Py_RETURN_NONE;
 }
 
+/* The SIMD loop alone on n rows, without the recheck (tests): kernel(wrist, tip, length,
+ * sign_hint (3,), bending_tol, full) -> (out (n, 67 or 9), loop codes (n,)); None without a loop. */
+static PyObject *py_kernel(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 6 || !is_f64_2d(args[0], 7) || !is_f64_2d(args[1], 7) ||
+        PyArray_DIMS((PyArrayObject *)args[0])[0] != PyArray_DIMS((PyArrayObject *)args[1])[0] ||
+        !PyArray_Check(args[3]) || PyArray_TYPE((PyArrayObject *)args[3]) != NPY_DOUBLE ||
+        PyArray_SIZE((PyArrayObject *)args[3]) != 3 || !PyArray_ISCARRAY_RO((PyArrayObject *)args[3])) {
+        PyErr_SetString(PyExc_TypeError, "kernel(wrist (N, 7), tip (N, 7), length, sign_hint (3,), "
+                                         "bending_tol, full)");
+        return NULL;
+    }
+    double length = PyFloat_AsDouble(args[2]), tol = PyFloat_AsDouble(args[4]);
+    int full = PyObject_IsTrue(args[5]);
+    if (PyErr_Occurred()) return NULL;
+    kernel_fn *kernel = full ? KERNEL_FULL : KERNEL_J;
+    if (!kernel) Py_RETURN_NONE;
+    npy_intp n = PyArray_DIMS((PyArrayObject *)args[0])[0];
+    long kw = full ? FLEXJAC_THREED_N_OUT : 9;
+    double *buf = malloc(sizeof(double) * (size_t)(n ? n : 1) * (14 + kw));
+    npy_intp dims[2] = {n, kw};
+    PyObject *out = PyArray_SimpleNew(2, dims, NPY_DOUBLE), *codes = PyArray_SimpleNew(1, dims, NPY_INT32);
+    if (!buf || !out || !codes) {
+        free(buf);
+        Py_XDECREF(out);
+        Py_XDECREF(codes);
+        return PyErr_NoMemory();
+    }
+    const double *w = PyArray_DATA((PyArrayObject *)args[0]), *t = PyArray_DATA((PyArrayObject *)args[1]);
+    double *sw = buf, *st = buf + 7 * n, *so = buf + 14 * n, *o = PyArray_DATA((PyArrayObject *)out);
+    for (npy_intp r = 0; r < n; ++r)
+        for (int k = 0; k < 7; ++k) sw[k * n + r] = w[7 * r + k], st[k * n + r] = t[7 * r + k];
+    kernel((long)n, sw, st, length, PyArray_DATA((PyArrayObject *)args[3]), tol, so,
+           PyArray_DATA((PyArrayObject *)codes));
+    for (npy_intp r = 0; r < n; ++r)
+        for (long k = 0; k < kw; ++k) o[kw * r + k] = so[k * n + r];
+    free(buf);
+    return Py_BuildValue("(NN)", out, codes);
+}
+
 static PyObject *py_functions(PyObject *self, PyObject *unused) {
     (void)self, (void)unused;
     PyObject *list = PyList_New(N_TABLE);
@@ -351,6 +391,7 @@ static PyMethodDef METHODS[] = {
     {"jacobian", (PyCFunction)(void (*)(void))py_jacobian, METH_FASTCALL, "one configuration, fast"},
     {"pipeline", (PyCFunction)(void (*)(void))py_pipeline, METH_FASTCALL, "N configurations"},
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "a generated function on rows"},
+    {"kernel", (PyCFunction)(void (*)(void))py_kernel, METH_FASTCALL, "the SIMD loop alone (tests)"},
     {"functions", py_functions, METH_NOARGS, "the function table's names (symbols)"},
     {"reason", py_reason, METH_O, "the sentence of a path code or refusal (generated C)"},
     {NULL, NULL, 0, NULL}};
