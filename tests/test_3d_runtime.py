@@ -142,6 +142,34 @@ def test_straight_limit_is_continuous_and_the_lever_about_the_hint():
                                W_l, atol=1e-12)
 
 
+def test_an_exactly_straight_shaft_is_the_lever_single_and_batch():
+    """The common servo-loop case (user promise: the straight shaft is the lever limit): poses
+    whose tangents are bit-for-bit the chord direction (all three unit vectors equal: any plane
+    through the shaft) are path code 4 without a hint and 1 with one, J the 3-D lever about it,
+    the estimate's plane residual 0 (not NaN) -- one row, and a batch through the SIMD loop."""
+    L, hint = 0.355, np.array([0.12, 0.0, 0.0])
+    # sensor +z along world +x (q rotates z to x), +y, and a diagonal
+    quats = [np.r_[0.5, 0.5, 0.5, 0.5], np.r_[-np.sqrt(0.5), 0, 0, np.sqrt(0.5)]]
+    rows_w, rows_t = [], []
+    for q in quats:
+        z = np.array([2 * (q[0] * q[2] + q[1] * q[3]), 2 * (q[1] * q[2] - q[0] * q[3]),
+                      1 - 2 * (q[0] ** 2 + q[1] ** 2)])  # the sensor's +z in the world
+        rows_w.append(np.r_[0.0, 0.0, 0.0, q])
+        rows_t.append(np.r_[L * z, q])
+    for w, t in zip(rows_w, rows_t):
+        port = 0.4 * t[:3]
+        J, info = flexjac.flexion_jacobian_3d(w, t, L, return_info=True)
+        assert info.path_code == 4 and np.isnan(J).all()
+        assert flexjac.estimate_3d(w, t, L).plane_residual == 0.0
+        J, info = flexjac.flexion_jacobian_3d(w, t, L, port_hint=port, return_info=True)
+        assert info.path_code == 1
+        np.testing.assert_allclose(J, flexjac.lever_jacobian_3d(w[:3], port, L), atol=1e-12)
+    W, T = np.repeat(np.array(rows_w), 100, axis=0), np.repeat(np.array(rows_t), 100, axis=0)
+    J, info = flexjac.flexion_jacobian_3d(W, T, L, port_hint=hint, return_info=True)
+    assert (info.path_code == 1).all()
+    np.testing.assert_allclose(J, flexjac.lever_jacobian_3d(W[:, :3], hint, L), atol=1e-12)
+
+
 def test_bad_quaternions_are_errors_naming_argument_row_and_columns():
     """A quaternion whose norm is not 1 within 1e-6, or NaN: ValueError with the argument, the
     row and the columns (the dataset contract), never a number."""

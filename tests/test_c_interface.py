@@ -34,7 +34,9 @@ MATRIX = {
     "clang++-c++17": ("clang++", STRICT_CXX),
 }
 GENERATED = [C / "flexjac.c", C / "flexjac_batch.c", C / "flexjac_api.c",
-             ROOT / "generated" / "catalogue" / "c" / "flexjac_catalogue.c"]
+             ROOT / "generated" / "catalogue" / "c" / "flexjac_catalogue.c",
+             *sorted((ROOT / "generated" / "threed" / "c").glob("*.c")),
+             *sorted((ROOT / "generated" / "wrench" / "c").glob("*.c"))]
 EXAMPLES = [ROOT / "examples" / "c" / "servo_loop.c", ROOT / "examples" / "c" / "flexion_demo.c",
             CONSUMER / "consumer.c"]
 
@@ -61,7 +63,7 @@ def test_all_generated_c_compiles_warning_free(config, tmp_path):
     _need(cc)
     sources = GENERATED + ([CONSUMER / "consumer.cpp"] if "++" in cc else EXAMPLES)
     for src in sources:
-        _run([cc, *flags, f"-I{C}", "-c", src, "-o", tmp_path / "x.o"])
+        _run([cc, *flags, f"-I{C}", f"-I{src.parent}", "-c", src, "-o", tmp_path / "x.o"])
 
 
 def _defines(text: str, prefix: str) -> dict[str, int]:

@@ -134,12 +134,19 @@ def plane_normal_shared(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix):
     r = let("pn_r", sp.sqrt(X**2 + Y**2))
     g = let("pn_g", sp.sqrt(2 * r * (r + sp.Abs(X))))
     lam2 = let("pn_lam2", (s_uu + s_ww + r) / 2)  # k^2 times lam_2
-    prod = let("pn_prod", k * r * g * lam2)
+    # An exactly straight shaft (chord and tangents one direction: the common case in a servo
+    # loop) has s = X = Y = r = g = lam_2 = 0 and any plane through the shaft; r, g and lam_2
+    # enter the shared division as 1 there, so 1/k stays 1/k, lam_1 = lam_2 = 0 and b = w/k (a
+    # plane through the shaft and the hint): finite, and the decisions see a straight shaft.
+    # Where r > 0 the three are themselves: the same numbers as without the guard.
+    r_s, g_s, lam2_s = (let(f"pn_{n}_s", sp.Piecewise((v, r > 0), (1, True)))
+                        for n, v in (("r", r), ("g", g), ("lam2", lam2)))
+    prod = let("pn_prod", k * r_s * g_s * lam2_s)
     q0 = let("pn_q0", 1 / prod)
-    inv_k = let("pn_inv_k", q0 * r * g * lam2)
-    big = let("pn_big", g * (q0 * k * g * lam2) / 2)  # g/(2 r)
-    small = let("pn_small", Y * (q0 * k * r * lam2))  # Y/g
-    inv_lam2 = q0 * k * r * g
+    inv_k = let("pn_inv_k", q0 * r_s * g_s * lam2_s)
+    big = let("pn_big", g * (q0 * k * g_s * lam2_s) / 2)  # g/(2 r)
+    small = let("pn_small", Y * (q0 * k * r_s * lam2_s))  # Y/g
+    inv_lam2 = q0 * k * r_s * g_s
     sgn = sp.Piecewise((-1, Y < 0), (1, True))
     cth = let("pn_cth", sp.Piecewise((sp.Piecewise((big, X >= 0), (sp.Abs(small), True)), r > 0), (1, True)))
     sth = let("pn_sth", sp.Piecewise((sp.Piecewise((small, X >= 0), (sgn * big, True)), r > 0), (0, True)))

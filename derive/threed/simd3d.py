@@ -219,6 +219,14 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
 
 
 def _source(stamp: str) -> str:
+    # C99 / C++17 warning-free with and without OpenMP, as the planar loop (derive/simd.py): the
+    # pragma only where it is understood, restrict only in C, and sqrt(2) as a number (M_SQRT2
+    # is POSIX, not C99)
+    kernels = (_kernel(KERNEL, list(range(len(PIPELINE_OUT)))) + "\n"
+               + _kernel(KERNEL_J, list(range(9)), SCHEDULE))
+    kernels = (kernels.replace("#pragma omp simd", "FLEXJAC_THREED_SIMD_LOOP")
+               .replace("restrict", "FLEXJAC_THREED_RESTRICT")
+               .replace("M_SQRT2", repr(math.sqrt(2.0))))
     return f"""/* {stamp}
  * The 3-D pipeline as a vectorizable loop (derive/threed/simd3d.py); see {STEM}.h.
  */
@@ -226,8 +234,20 @@ def _source(stamp: str) -> str:
 #include "{STEM}.h"
 #include "flexjac_threed_decide.h"
 
-{_kernel(KERNEL, list(range(len(PIPELINE_OUT))))}
-{_kernel(KERNEL_J, list(range(9)), SCHEDULE)}"""
+/* Without -fopenmp the loops are still correct, but glibc declares its vector math only with
+ * __FAST_MATH__ and _OPENMP both defined, so they stay scalar. */
+#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)
+#define FLEXJAC_THREED_SIMD_LOOP _Pragma("omp simd")
+#else
+#define FLEXJAC_THREED_SIMD_LOOP
+#endif
+#ifdef __cplusplus
+#define FLEXJAC_THREED_RESTRICT __restrict__
+#else
+#define FLEXJAC_THREED_RESTRICT restrict
+#endif
+
+{kernels}"""
 
 
 def _header(stamp: str) -> str:

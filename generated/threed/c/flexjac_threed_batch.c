@@ -5,12 +5,25 @@
 #include "flexjac_threed_batch.h"
 #include "flexjac_threed_decide.h"
 
-void flexjac_threed_batch(long n, const double *restrict wrist, const double *restrict tip,
-              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
-              int *restrict codes) {
+/* Without -fopenmp the loops are still correct, but glibc declares its vector math only with
+ * __FAST_MATH__ and _OPENMP both defined, so they stay scalar. */
+#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)
+#define FLEXJAC_THREED_SIMD_LOOP _Pragma("omp simd")
+#else
+#define FLEXJAC_THREED_SIMD_LOOP
+#endif
+#ifdef __cplusplus
+#define FLEXJAC_THREED_RESTRICT __restrict__
+#else
+#define FLEXJAC_THREED_RESTRICT restrict
+#endif
+
+void flexjac_threed_batch(long n, const double *FLEXJAC_THREED_RESTRICT wrist, const double *FLEXJAC_THREED_RESTRICT tip,
+              double length, const double *FLEXJAC_THREED_RESTRICT sign_hint, double bending_tol, double *FLEXJAC_THREED_RESTRICT out,
+              int *FLEXJAC_THREED_RESTRICT codes) {
     const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
     long i;
-#pragma omp simd
+FLEXJAC_THREED_SIMD_LOOP
     for (i = 0; i < n; ++i) {
         const double x_w = wrist[0 * n + i];
         const double y_w = wrist[1 * n + i];
@@ -91,13 +104,31 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
         const double pn_X = pn_suu - pn_sww;
         const double pn_Y = 2*pn_suw;
         const double pn_r = sqrt((pn_X*pn_X) + (pn_Y*pn_Y));
-        const double pn_g = M_SQRT2*sqrt(pn_r*(pn_r + fabs(pn_X)));
+        const double pn_g = 1.4142135623730951*sqrt(pn_r*(pn_r + fabs(pn_X)));
         const double pn_lam2 = (1.0/2.0)*pn_r + (1.0/2.0)*pn_suu + (1.0/2.0)*pn_sww;
-        const double pn_prod = pn_g*pn_k*pn_lam2*pn_r;
+        const double pn_r_s = ((pn_r > 0) ? (
+   pn_r
+)
+: (
+   1
+));
+        const double pn_g_s = ((pn_r > 0) ? (
+   pn_g
+)
+: (
+   1
+));
+        const double pn_lam2_s = ((pn_r > 0) ? (
+   pn_lam2
+)
+: (
+   1
+));
+        const double pn_prod = pn_g_s*pn_k*pn_lam2_s*pn_r_s;
         const double pn_q0 = (1.0/pn_prod);
-        const double pn_inv_k = pn_g*pn_lam2*pn_q0*pn_r;
-        const double pn_big = (1.0/2.0)*(pn_g*pn_g)*pn_k*pn_lam2*pn_q0;
-        const double pn_small = pn_Y*pn_k*pn_lam2*pn_q0*pn_r;
+        const double pn_inv_k = pn_g_s*pn_lam2_s*pn_q0*pn_r_s;
+        const double pn_big = (1.0/2.0)*pn_g*pn_g_s*pn_k*pn_lam2_s*pn_q0;
+        const double pn_small = pn_Y*pn_k*pn_lam2_s*pn_q0*pn_r_s;
         const double pn_cth = ((pn_r > 0) ? (
    ((pn_X >= 0) ? (
       pn_big
@@ -126,7 +157,7 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
    0
 ));
         const double s4_0 = (pn_inv_k*pn_inv_k);
-        const double lam1_v = pn_g*pn_k*pn_q0*pn_r*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
+        const double lam1_v = pn_g_s*pn_k*pn_q0*pn_r_s*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
         const double lam2_v = pn_lam2*s4_0;
         const double b_x = pn_inv_k*(pn_cth*pn_w0 - pn_sth*pn_u0);
         const double b_y = pn_inv_k*(pn_cth*pn_w1 - pn_sth*pn_u1);
@@ -423,12 +454,12 @@ void flexjac_threed_batch(long n, const double *restrict wrist, const double *re
 #if defined(__GNUC__) && !defined(__clang__)
 __attribute__((optimize("schedule-insns", "sched-pressure")))
 #endif
-void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *restrict tip,
-              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
-              int *restrict codes) {
+void flexjac_threed_batch_j(long n, const double *FLEXJAC_THREED_RESTRICT wrist, const double *FLEXJAC_THREED_RESTRICT tip,
+              double length, const double *FLEXJAC_THREED_RESTRICT sign_hint, double bending_tol, double *FLEXJAC_THREED_RESTRICT out,
+              int *FLEXJAC_THREED_RESTRICT codes) {
     const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
     long i;
-#pragma omp simd
+FLEXJAC_THREED_SIMD_LOOP
     for (i = 0; i < n; ++i) {
         const double x_w = wrist[0 * n + i];
         const double y_w = wrist[1 * n + i];
@@ -509,13 +540,31 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
         const double pn_X = pn_suu - pn_sww;
         const double pn_Y = 2*pn_suw;
         const double pn_r = sqrt((pn_X*pn_X) + (pn_Y*pn_Y));
-        const double pn_g = M_SQRT2*sqrt(pn_r*(pn_r + fabs(pn_X)));
+        const double pn_g = 1.4142135623730951*sqrt(pn_r*(pn_r + fabs(pn_X)));
         const double pn_lam2 = (1.0/2.0)*pn_r + (1.0/2.0)*pn_suu + (1.0/2.0)*pn_sww;
-        const double pn_prod = pn_g*pn_k*pn_lam2*pn_r;
+        const double pn_r_s = ((pn_r > 0) ? (
+   pn_r
+)
+: (
+   1
+));
+        const double pn_g_s = ((pn_r > 0) ? (
+   pn_g
+)
+: (
+   1
+));
+        const double pn_lam2_s = ((pn_r > 0) ? (
+   pn_lam2
+)
+: (
+   1
+));
+        const double pn_prod = pn_g_s*pn_k*pn_lam2_s*pn_r_s;
         const double pn_q0 = (1.0/pn_prod);
-        const double pn_inv_k = pn_g*pn_lam2*pn_q0*pn_r;
-        const double pn_big = (1.0/2.0)*(pn_g*pn_g)*pn_k*pn_lam2*pn_q0;
-        const double pn_small = pn_Y*pn_k*pn_lam2*pn_q0*pn_r;
+        const double pn_inv_k = pn_g_s*pn_lam2_s*pn_q0*pn_r_s;
+        const double pn_big = (1.0/2.0)*pn_g*pn_g_s*pn_k*pn_lam2_s*pn_q0;
+        const double pn_small = pn_Y*pn_k*pn_lam2_s*pn_q0*pn_r_s;
         const double pn_cth = ((pn_r > 0) ? (
    ((pn_X >= 0) ? (
       pn_big
@@ -544,7 +593,7 @@ void flexjac_threed_batch_j(long n, const double *restrict wrist, const double *
    0
 ));
         const double s4_0 = (pn_inv_k*pn_inv_k);
-        const double lam1_v = pn_g*pn_k*pn_q0*pn_r*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
+        const double lam1_v = pn_g_s*pn_k*pn_q0*pn_r_s*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
         const double lam2_v = pn_lam2*s4_0;
         const double b_x = pn_inv_k*(pn_cth*pn_w0 - pn_sth*pn_u0);
         const double b_y = pn_inv_k*(pn_cth*pn_w1 - pn_sth*pn_u1);
