@@ -389,7 +389,7 @@ def forward_3d(wrist_position: ArrayLike, port_position: ArrayLike, load_directi
     bad = np.flatnonzero(~((d > 0) & (d < length)))
     if bad.size:
         raise ValueError(f"forward_3d: row {bad[0]}: |port_position - wrist_position| = "
-                         f"{d[bad[0]]!r} m is not in (0, length = {length!r})")
+                         f"{float(d[bad[0]])!r} m is not in (0, length = {length!r})")
     bad = np.flatnonzero(~(cross > 1e-9 * d * np.linalg.norm(m, axis=1)))
     if bad.size:
         raise ValueError(f"forward_3d: row {bad[0]}: load_direction is zero or along the wrist-port "
