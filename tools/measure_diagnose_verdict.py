@@ -50,9 +50,18 @@ def run(csv_path: Path, label: str = ""):
     t0, c0 = time.perf_counter(), time.process_time()
     rep = diagnose(csv_path, progress=None)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    print(f"{label}: wall {wall:.1f} s CPU {cpu:.1f} s, {len(rep.summary['steps'])} steps",
-          file=sys.stderr, flush=True)
+    print(f"{label}: wall {wall:.1f} s CPU {cpu:.1f} s, {len(rep.summary['steps'])} steps; "
+          f"answer {json.dumps(answer(rep.summary))}", file=sys.stderr, flush=True)
     return rep, (wall, cpu)
+
+
+def answer(summary: dict) -> dict:
+    """What a speed change must leave as it is: the verdict, the names, each step's name and
+    not-named candidates, the partial (stand-in) effects."""
+    partial = summary["verdict"].get("partial")
+    return {"verdict": summary["verdict"]["verdict"], "named": summary["named_effects"],
+            "steps": [[s["name"], [c["name"] for c in s["not_named"]]] for s in summary["steps"]],
+            "partial": partial["effects"] if partial else None}
 
 
 def ratio(after: dict, ref: dict) -> float:

@@ -218,8 +218,9 @@ class Evaluator:
         self.rows = rows
         self.backend = _backend.load(_artifact.shipped(_artifact.CATALOGUE) if USER is None
                                      else USER.folder)
-        self._warm: dict[bool, np.ndarray] = {}
+        self._warm: dict[tuple[bool, str], np.ndarray] = {}
         self._sensitivities: dict = {}
+        self._unlagged_memo: dict = {}
         self._recorded = np.c_[rows.tip, rows.wrist[:, 2]]  # what residual_of subtracts from
         self.evaluations = 0
 
@@ -232,30 +233,54 @@ class Evaluator:
         ``wrist`` replaces the recorded wrist pose (for sensitivities).
         """
         r = self.rows
+        recorded = wrist is None
         wrist = r.wrist if wrist is None else np.ascontiguousarray(wrist)
         self.evaluations += 1
         tau = model.lag(r.sample_interval)
         if tau == 0:
-            return self._predict_rows(model, wrist, r.port, r.force)
+            return self._predict_rows(model, wrist, r.port, r.force, "now", recorded)
         # stream_lag: the tip pose from the configuration at t - tau, the wrist angle (its own
         # stream, not late) from the row's own
         pred_lag, valid_lag = self._predict_rows(
-            model, *stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau))
-        pred_now, valid_now = self._predict_rows(model, wrist, r.port, r.force)
+            model, *stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau), "lag", recorded)
+        pred_now, valid_now = self._unlagged(model, wrist, recorded)
         return stream_lag.combine(pred_lag, pred_now), valid_lag & valid_now
 
-    def _predict_rows(self, model: Candidate, wrist, port, force) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`predict` of the per-row effects for the inputs given."""
+    def _unlagged(self, model: Candidate, wrist, recorded: bool) -> tuple[np.ndarray, np.ndarray]:
+        """The prediction at the rows' own inputs, which tau does not change: an elastica
+        model's is kept for the recorded wrist (a fit's Jacobian column of tau, and its steps
+        in tau alone, solve only the lagged configuration)."""
+        r = self.rows
+        if not (model.large and recorded):
+            return self._predict_rows(model, wrist, r.port, r.force, "now", recorded)
+        key = (model.effects, tuple(sorted((k, v) for k, v in model.coords.items()
+                                           if k != "stream_lag")))
+        if key not in self._unlagged_memo:
+            if len(self._unlagged_memo) >= _MEMO:
+                self._unlagged_memo.pop(next(iter(self._unlagged_memo)))
+            self._unlagged_memo[key] = self._predict_rows(model, wrist, r.port, r.force, "now", True)
+        pred, valid = self._unlagged_memo[key]
+        return pred.copy(), valid.copy()
+
+    def _predict_rows(self, model: Candidate, wrist, port, force, kind: str = "now",
+                      recorded: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`predict` of the per-row effects for the inputs given.  The elastica starts
+        from its last converged solution for inputs of the same ``kind`` ("now": the rows'
+        own, "lag": lagged ones) and wrist; solutions with a perturbed wrist (``recorded``
+        False) are not kept as starts."""
         r = self.rows
         p = model.backend_params(r.load_scale, r.length)
         if model.large:
-            warm = self._warm.get(model.clamped)
+            key = (model.clamped, kind)
+            warm = self._warm.get(key)
+            if warm is None:
+                warm = self._warm.get((model.clamped, "lag" if kind == "now" else "now"))
             sol = elastica_model.solve(wrist, port, force, length=r.length, ei=r.ei, q=p[0, 0],
                                        beta=p[0, 1], kappa=p[0, 2], compliance=p[0, 3],
                                        clamp=model.clamped, initial=warm, offset=p[0, 4],
                                        epsilon=p[0, 5])
-            if sol.converged.all():
-                self._warm[model.clamped] = sol.unknowns
+            if sol.converged.all() and (recorded or warm is None):
+                self._warm[key] = sol.unknowns
             pred, valid = np.c_[sol.tip_pose, sol.wrist_angle], sol.converged.copy()
         else:
             name = "clamped_predict" if model.clamped else "pinned_predict"

@@ -129,6 +129,13 @@ def _solver(H_train: np.ndarray) -> np.ndarray:
     return np.linalg.pinv(H_train, rcond=1e-10).T
 
 
+def _apply(P: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """P @ u for a short-wide P (p, m) and u (m, b), by einsum's own loop: multithreaded
+    OpenBLAS spent ~30 ms of CPU per product of this shape spinning its threads (more wall
+    on a loaded machine) against ~0.3 ms single-threaded (measured, 400-row sessions)."""
+    return np.einsum("pm,mb->pb", P, u)
+
+
 def null_evidence(base: Structure, Sigma: np.ndarray, candidates: list[Structure], train: np.ndarray,
                   test: np.ndarray, draws: int, rng: np.random.Generator,
                   ) -> tuple[np.ndarray, np.ndarray]:
@@ -179,19 +186,19 @@ def null_evidence(base: Structure, Sigma: np.ndarray, candidates: list[Structure
         xi = np.moveaxis(rng.standard_normal((b, Sigma.shape[0], 4)), 0, -1)  # (N, 4, b)
         xi_tr, xi_te = np.ascontiguousarray(xi[train]), np.ascontiguousarray(xi[test])
         um_tr, um_te = mapped(Mm, xi_tr, xi_te, b)
-        r_m = um_te - Hm_te @ (Pm_tr @ um_tr)
+        r_m = um_te - Hm_te @ _apply(Pm_tr, um_tr)
         nll_m = 0.5 * np.sum(r_m * r_m, axis=0)
         chi2[start:start + b] = 2.0 * nll_m
         for j, (M, d, P_tr, H_te, reduced, offset, c) in enumerate(prepared):
             u_tr, u_te = (um_tr, um_te) if M is None else mapped(M, xi_tr, xi_te, b)
             u_tr, u_te = u_tr - d[0], u_te - d[1]
-            coef = P_tr @ u_tr
+            coef = _apply(P_tr, u_tr)
             r_j = u_te - H_te @ coef
             if reduced is not None:
                 hit = coef[c.bounded] < 0
                 if hit.any():
                     R_tr, R_te = reduced
-                    r_j[:, hit] = u_te[:, hit] - R_te @ (R_tr @ u_tr[:, hit])
+                    r_j[:, hit] = u_te[:, hit] - R_te @ _apply(R_tr, u_tr[:, hit])
             nll_j = 0.5 * np.sum(r_j * r_j, axis=0)
             out[start:start + b, j] = nll_m - nll_j - offset
     return out, chi2
