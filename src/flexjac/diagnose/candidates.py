@@ -221,6 +221,7 @@ class Evaluator:
         self._warm: dict[tuple[bool, str], np.ndarray] = {}
         self._sensitivities: dict = {}
         self._unlagged_memo: dict = {}
+        self._lagged_memo: dict = {}
         self._recorded = np.c_[rows.tip, rows.wrist[:, 2]]  # what residual_of subtracts from
         self.evaluations = 0
 
@@ -241,17 +242,29 @@ class Evaluator:
             return self._predict_rows(model, wrist, r.port, r.force, "now", recorded)
         # stream_lag: the tip pose from the configuration at t - tau, the wrist angle (its own
         # stream, not late) from the row's own
-        pred_lag, valid_lag = self._predict_rows(
-            model, *stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau), "lag", recorded)
+        pred_lag, valid_lag = self._predict_rows(model, *self._lagged(wrist, tau, recorded), "lag",
+                                                 recorded)
         pred_now, valid_now = self._unlagged(model, wrist, recorded)
         return stream_lag.combine(pred_lag, pred_now), valid_lag & valid_now
 
-    def _unlagged(self, model: Candidate, wrist, recorded: bool) -> tuple[np.ndarray, np.ndarray]:
-        """The prediction at the rows' own inputs, which tau does not change: an elastica
-        model's is kept for the recorded wrist (a fit's Jacobian column of tau, and its steps
-        in tau alone, solve only the lagged configuration)."""
+    def _lagged(self, wrist, tau: float, recorded: bool):
+        """stream_lag.lagged_inputs of the rows (kept per tau for the recorded wrist: a fit
+        asks for the same tau in every Jacobian column but tau's own)."""
         r = self.rows
-        if not (model.large and recorded):
+        if not recorded:
+            return stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau)
+        if tau not in self._lagged_memo:
+            if len(self._lagged_memo) >= _MEMO:
+                self._lagged_memo.pop(next(iter(self._lagged_memo)))
+            self._lagged_memo[tau] = stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau)
+        return self._lagged_memo[tau]
+
+    def _unlagged(self, model: Candidate, wrist, recorded: bool) -> tuple[np.ndarray, np.ndarray]:
+        """The prediction at the rows' own inputs, which tau does not change: kept for the
+        recorded wrist (a fit's Jacobian column of tau, and its steps in tau alone, solve
+        only the lagged configuration)."""
+        r = self.rows
+        if not recorded:
             return self._predict_rows(model, wrist, r.port, r.force, "now", recorded)
         key = (model.effects, tuple(sorted((k, v) for k, v in model.coords.items()
                                            if k != "stream_lag")))
@@ -299,6 +312,11 @@ class Evaluator:
                                   wrist[bad, 1] + r.length * np.sin(direction), direction,
                                   wrist[bad, 2] if model.clamped else direction], axis=1)
         return pred, valid
+
+    def solves_elastica(self, model: Candidate) -> bool:
+        """Whether ``model``'s predictions come from the elastica's Newton solve (their
+        numerical noise is its tolerance's, flexjac.diagnose.fit)."""
+        return model.large
 
     def residual(self, model: Candidate) -> tuple[np.ndarray, np.ndarray]:
         """(recorded - predicted (N, 4): tip pose and wrist angle, angles wrapped; valid (N,))."""

@@ -21,6 +21,12 @@ from scipy.optimize import least_squares
 from .candidates import BOUNDS, Candidate, Evaluator
 from .noise import Scoring
 
+#: ftol of a fit whose predictions come from the elastica's Newton solve (scaled residual
+#: 1e-12): its numerical noise moves the training cost by ~1e-11 of itself (measured, 400
+#: rows: 1211.36698474 +- 1e-8 over the last 13 of 21 evaluations), so a relative ftol of
+#: 1e-12 only chases that noise; the compiled linear models keep 1e-12
+ELASTICA_FTOL = 1e-10
+
 
 @dataclass(frozen=True)
 class Fitted:
@@ -68,6 +74,7 @@ def fit_candidate(ev: Evaluator, model: Candidate, train: np.ndarray, score: Sco
     lo = np.array([BOUNDS[n][0] for n in names])
     hi = np.array([BOUNDS[n][1] for n in names])
     u0 = np.clip([model.coords[n] for n in names], lo, hi)
+    ftol = ELASTICA_FTOL if ev.solves_elastica(model) else 1e-12
     sol = least_squares(fun, u0, jac=jac, bounds=(lo, hi), method="trf", x_scale="jac",
-                        xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=60)
+                        xtol=1e-12, ftol=ftol, gtol=1e-12, max_nfev=60)
     return evaluate(ev, model.with_coords(sol.x))

@@ -76,6 +76,9 @@ class Corrected(Evaluator):
             self._departure[clamped] = (wrap_residual(p_large - p_lin), v_large & v_lin)
         return self._departure[clamped]
 
+    def solves_elastica(self, model: Candidate) -> bool:
+        return False  # the departure is held: the compiled linear beam's precision
+
     def predict(self, model: Candidate, wrist: np.ndarray | None = None):
         if not model.large:
             return self._exact.predict(model, wrist)
