@@ -10,7 +10,9 @@ noise sigmas, tests/diagnose_sessions.py):
 - one more small effect added (a tip angle bias of a few noise sigmas, a distributed load),
   the screened prediction stays within 5 % of the elastica's departure of the exact
   prediction, where the linear beam alone misses by the whole departure;
-- a model without large_deflection is predicted exactly (the compiled linear beam).
+- a model without large_deflection is predicted exactly (the compiled linear beam);
+- what the Evaluator keeps across stream_lag models (lagged inputs, unlagged predictions)
+  never goes stale.
 """
 
 from __future__ import annotations
@@ -72,3 +74,22 @@ def test_a_linear_model_is_predicted_exactly(evaluator):
     current = evaluate(evaluator, Candidate(("large_deflection",)))
     model = Candidate(("tip_angle_bias",), {"tip_angle_bias": 0.001})
     assert np.array_equal(Corrected(evaluator, current).predict(model)[0], evaluator.predict(model)[0])
+
+
+@pytest.mark.parametrize("large", [False, True])
+def test_what_the_evaluator_keeps_across_a_lag_never_goes_stale(evaluator, large):
+    """The Evaluator keeps, per tau, the lagged inputs and, per coordinates but tau, the
+    prediction at the rows' own inputs (a fit's Jacobian column of tau solves only the lagged
+    configuration): a sequence of stream_lag models asked of one Evaluator predicts what a
+    fresh Evaluator predicts for each (the linear beam to the last bit; the elastica, whose
+    Newton starts from its last solution, to well under its tolerance)."""
+    effects = ("tip_angle_bias", "stream_lag") + (("large_deflection",) if large else ())
+    for beta, tau in ((0.001, 0.4), (0.001, -1.3), (0.002, 0.4), (0.001, 0.4)):
+        model = Candidate(effects, {"tip_angle_bias": beta, "stream_lag": tau})
+        kept, reference = evaluator.predict(model)[0], Evaluator(evaluator.rows).predict(model)[0]
+        if large:
+            assert np.max(np.abs(wrap_residual(kept - reference))) < 1e-9
+        else:
+            assert np.array_equal(kept, reference)
+    assert evaluator.solves_elastica(model) == large
+    assert not Corrected(evaluator, evaluate(evaluator, Candidate())).solves_elastica(model)
