@@ -16,7 +16,10 @@ Sessions (400 samples, random shaft, stiffness, port, loads and noise: tests/dia
   1.5-4x the floor: the share judged ``unexplained``, and ``unexplained`` with no name.
 
 Prints one line per case; the wall time per diagnosis (median, max; with --jobs N the
-sessions run in N processes, each time that of one diagnosis in its process).
+sessions run in N processes, each time that of one diagnosis in its process).  On stderr,
+one line per session: its wall and CPU time and its answer (JSON: verdict, names, each
+step's name and not-named candidates, the partial effects), to compare two versions of the
+code session by session.
 """
 
 from __future__ import annotations
