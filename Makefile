@@ -8,7 +8,7 @@ OUT    ?= out
 # What the compiled core is built from: a change rebuilds it (make install).
 CORE   := setup.py pyproject.toml $(wildcard generated/paper/c/*) $(wildcard generated/wrench/c/*) $(wildcard generated/catalogue/c/*) \
           $(wildcard generated/threed/c/*) \
-          $(wildcard src/flexjac/csrc/*.c)
+          $(wildcard src/flexjac/csrc/*.c) $(wildcard src/flexjac/csrc/*.h)
 FAST_TESTS := tests/test_artifact.py tests/test_inversion.py tests/test_jacobian.py \
               tests/test_limits.py tests/test_appendix.py tests/test_rays.py tests/test_control.py
 

@@ -135,7 +135,7 @@ class BuildExt(build_ext):
 
 #: Everything a library is built from: a change rebuilds it (distutils compares these dates).
 DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + ["src/flexjac/csrc/flexjac_ext.c",
-                                                       "src/flexjac/csrc/flexjac_batch_ext.c"]
+                                                       "src/flexjac/csrc/flexjac_batch_ext.c", "src/flexjac/csrc/flexjac_cpu.h"]
 
 
 def artifact_extension(module: str, folder: Path, stem: str) -> Extension:
@@ -172,14 +172,14 @@ extensions = [
     Extension(
         "flexjac._wrench_fast", ["src/flexjac/csrc/flexjac_wrench_ext.c"],
         include_dirs=[str(WRENCH_C)], depends=sorted(str(p) for p in WRENCH_C.glob("*"))
-        + ["src/flexjac/csrc/flexjac_wrench_ext.c"],
+        + ["src/flexjac/csrc/flexjac_wrench_ext.c", "src/flexjac/csrc/flexjac_cpu.h"],
         define_macros=[("FLEXJAC_WRENCH_BATCH_SOURCE_HASH",
                         f'"{_sha256(WRENCH_C / "flexjac_wrench_batch.c")}"')],
         extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
     # the 3-D model (generated/threed): its own binding (the fast single call, the SIMD loop)
     Extension(
         "flexjac._threed", ["src/flexjac/csrc/flexjac_threed_ext.c"], include_dirs=[str(THREED_C)],
-        depends=sorted(str(p) for p in THREED_C.glob("*")) + ["src/flexjac/csrc/flexjac_threed_ext.c"],
+        depends=sorted(str(p) for p in THREED_C.glob("*")) + ["src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h"],
         define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
                        ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
                        ("FLEXJAC_THREED_BATCH_HASH",

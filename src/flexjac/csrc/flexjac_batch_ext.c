@@ -48,18 +48,7 @@ static flexjac_batch_flexion_jacobian_fn *KERNEL_FN;
 static flexjac_batch_flexion_jacobian_info_fn *INFO_FN;
 static const char *VARIANT = "native";
 
-static int cpu_supports(const char *v) {
-    if (!strcmp(v, "baseline") || !strcmp(v, "native")) return 1;
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-    __builtin_cpu_init();
-    if (!strcmp(v, "avx2")) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    if (!strcmp(v, "avx512"))
-        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
-               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-#endif
-    return 0;
-}
+#include "flexjac_cpu.h" /* cpu_supports */
 
 /* 0, or -1 with an exception set (a forced variant that is unknown or unsupported). */
 static int choose_variant(void) {

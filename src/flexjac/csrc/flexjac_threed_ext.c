@@ -53,18 +53,7 @@ FLEXJAC_THREED_VARIANTS
 static kernel_fn *KERNEL_FULL, *KERNEL_J;
 static const char *VARIANT = "none";
 
-static int cpu_supports(const char *v) {
-    if (!strcmp(v, "baseline")) return 1;
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-    __builtin_cpu_init();
-    if (!strcmp(v, "avx2")) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    if (!strcmp(v, "avx512"))
-        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
-               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-#endif
-    return 0;
-}
+#include "flexjac_cpu.h" /* cpu_supports */
 
 static void choose_variant(void) {
     const char *want = getenv("FLEXJAC_SIMD");

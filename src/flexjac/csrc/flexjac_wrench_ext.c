@@ -55,18 +55,7 @@ static const char *FIELD_NAMES[N_FIELDS] = {
     "chord_angle", "tip_pose", "tip_force", "tip_force_axial", "tip_force_over_ei",
     "clamp_moment", "wrist_angle_residual", "jacobian", "valid", "reason"};
 
-static int cpu_supports(const char *v) {
-    if (!strcmp(v, "baseline") || !strcmp(v, "native")) return 1;
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-    __builtin_cpu_init();
-    if (!strcmp(v, "avx2")) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    if (!strcmp(v, "avx512"))
-        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
-               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-#endif
-    return 0;
-}
+#include "flexjac_cpu.h" /* cpu_supports */
 
 static int choose_variant(void) {
     const char *want = getenv("FLEXJAC_SIMD");
