@@ -2,6 +2,8 @@
 
 1. One bent configuration of the paper's ZEUS instrument: its estimate, the
    flexion and lever Jacobians, and the lever's motion error ||G||.
+   The same shaft in 3-D, bent in an oblique plane: 6-DoF poses, the bending plane found
+   from them, the 3x3 position and orientation Jacobians, the 3-D lever's motion error.
 2. The paper's evaluation (`flexjac reproduce`): figures, CSVs and JSON.
 3. A diagnosis of the dataset shipped in data/ (`flexjac diagnose`), then the corrected
    model regenerated from its model.toml and used for a Jacobian.
@@ -45,6 +47,31 @@ def bent_configuration(out=print) -> None:
         "fraction of the error)")
 
 
+def bent_configuration_3d(out=print) -> None:
+    """The shaft of bent_configuration, its wrist 0.25 m from the port along an oblique line and
+    the tip load in an oblique plane (docs/model-3d.md): what a 6-DoF tracker would report."""
+    L = ZEUS.length_m
+    port, wrist = np.zeros(3), -0.25 * np.array([0.8, 0.36, 0.48])  # |wrist - port| = 0.25 m
+    load = np.array([0.0, 0.8, -0.6])  # the tip load's direction (its transverse part bends)
+    fw = flexjac.forward_3d(wrist, port, load, 3.0 * L / 0.25, L, held="port")
+    est = flexjac.estimate_3d(fw.wrist_pose, fw.tip_pose, L)
+    J = flexjac.flexion_jacobian_3d(fw.wrist_pose, fw.tip_pose, L)
+    W = flexjac.orientation_jacobian(fw.wrist_pose, fw.tip_pose, L)
+    lever = flexjac.lever_jacobian_3d(wrist, port, L)
+    out("\n== the same shaft in 3-D (6-DoF poses: x, y, z, qx, qy, qz, qw) ==")
+    out(f"  wrist pose  {np.array2string(fw.wrist_pose, precision=4)}")
+    out(f"  tip pose    {np.array2string(fw.tip_pose, precision=4)}")
+    out(f"  bending plane normal {np.array2string(est.plane_normal, precision=4)}, a = "
+        f"{est.port_arc_length:.5f} m, F_p/EI = {est.port_force_over_ei:.4f} 1/m^2, port = "
+        f"{np.array2string(est.port_position * 1e3, precision=4)} mm (true: 0, 0, 0)")
+    out("  flexion Jacobian d p_t / d p_w (3x3, world):\n" + np.array2string(J, precision=4))
+    out("  orientation Jacobian (tip angular velocity per wrist velocity, rad/m):\n"
+        + np.array2string(W, precision=4))
+    out(f"  motion error of the 3-D lever ||I - J_i J_lever^-1||_2 = "
+        f"{float(np.linalg.norm(np.eye(3) - J @ np.linalg.inv(lever), 2)):.4f}  (the planar value: "
+        "the same shaft, turned out of the world plane)")
+
+
 def corrected_model(model_toml: Path, out=print) -> None:
     """Step 5 of the workflow: `make regenerate MODEL=...`, then the corrected model in the loop."""
     import subprocess
@@ -75,6 +102,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     print(f"== flexjac demo (backend: {flexjac.paper_model().backend.kind}) ==")
     bent_configuration()
+    bent_configuration_3d()
     try:
         from flexjac.reproduce import run_reproduction
     except ImportError:
