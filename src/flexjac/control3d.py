@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from flexjac import _quaternion as Q
 from flexjac._errors import FlexionError
 
 
@@ -50,23 +51,6 @@ def _rows(value, width: int, name: str) -> tuple[np.ndarray, bool]:
         row = int(np.argwhere(~np.isfinite(np.atleast_2d(a)))[0][0])
         raise ValueError(f"{name}: row {row} is not finite")
     return np.atleast_2d(a), a.ndim == 2
-
-
-def _rotvec_of_quat(q: np.ndarray) -> np.ndarray:
-    """Rotation vectors (N, 3), rad, of unit quaternions (N, 4) scalar last (shortest arc)."""
-    q = np.where(q[:, 3:] < 0, -q, q)
-    s = np.linalg.norm(q[:, :3], axis=1)
-    angle = 2 * np.arctan2(s, q[:, 3])
-    k = np.where(s > 1e-12, angle / np.where(s > 0, s, 1.0), 2.0)
-    return q[:, :3] * k[:, None]
-
-
-def _quat_conj_mul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """p (x) q^-1 for unit quaternions (N, 4), scalar last."""
-    qv, qw = -q[:, :3], q[:, 3:]
-    pv, pw = p[:, :3], p[:, 3:]
-    return np.column_stack([pw * qv + qw * pv + np.cross(pv, qv),
-                            pw * qw - (pv * qv).sum(axis=1, keepdims=True)])
 
 
 def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_position: ArrayLike,
@@ -142,7 +126,7 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
             if not (np.isfinite(w) and w > 0):
                 raise ValueError(f"{name}: expected a finite number > 0, got {w!r}")
         W = np.asarray(orient(wrist, tip, length, reading=orientation_reading)).reshape(n, 3, 3)
-        rot_err = _rotvec_of_quat(_quat_conj_mul(np.broadcast_to(q_d, (n, 4)), tip[:, 3:]))
+        rot_err = Q.to_rotvec(Q.multiply(np.broadcast_to(q_d, (n, 4)), Q.inverse(tip[:, 3:])))
         A = np.concatenate([position_weight * J, orientation_weight * W], axis=1)
         rhs = np.concatenate([position_weight * rhs, orientation_weight * rot_err], axis=1)
     unresolved = ~np.isfinite(A).all(axis=(1, 2))

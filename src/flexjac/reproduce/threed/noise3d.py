@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
+from flexjac import _quaternion as Q
 from flexjac.reproduce.noise import NoiseLevel
 from flexjac.reproduce.threed import model3d
 from flexjac.reproduce.threed.geometry3d import Configurations3D
@@ -71,27 +72,10 @@ def ball_directions() -> np.ndarray:
     return box_vertices() / np.sqrt(3.0)
 
 
-def _rotvec_quat(v: np.ndarray) -> np.ndarray:
-    """Unit quaternions (K, 4), scalar last, of rotation vectors (K, 3) (rad)."""
-    angle = np.linalg.norm(v, axis=1)
-    half = 0.5 * angle
-    # sin(x/2)/x without 0/0: its series below 1e-4 rad (error < 1e-17)
-    k = np.where(angle > 1e-4, np.sin(half) / np.where(angle > 0, angle, 1.0),
-                 0.5 - angle**2 / 48)
-    return np.column_stack([v * k[:, None], np.cos(half)])
-
-
-def _quat_mul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Hamilton products p (x) q of (K, 4) quaternions, scalar last."""
-    pv, pw, qv, qw = p[:, :3], p[:, 3:], q[:, :3], q[:, 3:]
-    return np.column_stack([pw * qv + qw * pv + np.cross(pv, qv),
-                            pw * qw - (pv * qv).sum(axis=1, keepdims=True)])
-
-
 def noisy_poses(wrist: np.ndarray, tip: np.ndarray, offsets: np.ndarray):
     """Poses (K, 7) with offsets (K, 12) (m, rad; AXES order) applied (rotation: world side)."""
     def apply(pose, off):
-        q = _quat_mul(_rotvec_quat(off[:, 3:]), pose[:, 3:])
+        q = Q.multiply(Q.from_rotvec(off[:, 3:]), pose[:, 3:])
         return np.column_stack([pose[:, :3] + off[:, :3], q])
 
     return apply(wrist, offsets[:, :6]), apply(tip, offsets[:, 6:])
