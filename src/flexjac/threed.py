@@ -34,14 +34,6 @@ __all__ = ["Estimate3D", "FlexionInfo3D", "ForwardResult3D", "PATHS", "estimate_
            "flexion_jacobian_3d", "forward_3d", "lever_jacobian_3d", "orientation_jacobian",
            "path_reason"]
 
-_J, _W, _W_REG, _J_TIP, _W_TIP, _EST = 0, 9, 18, 27, 36, 45
-_N_OUT = 67
-_EST_NAMES = ("port_arc_length", "port_force_over_ei", "port_x", "port_y", "port_z",
-              "plane_normal_x", "plane_normal_y", "plane_normal_z", "chord_direction_x",
-              "chord_direction_y", "chord_direction_z", "in_plane_normal_x", "in_plane_normal_y",
-              "in_plane_normal_z", "plane_residual", "plane_definition", "twist", "slope_difference",
-              "port_deflection", "wrist_tangent_along_chord", "tip_tangent_along_chord",
-              "hint_off_shaft")
 _FAST = _c.jacobian
 
 
@@ -55,14 +47,27 @@ def _artifact3d():
         if files.get(rel) != built:
             raise StaleBuildError(f"flexjac._threed was built from another {rel} than "
                                   f"{art.folder / rel}: run `make install`")
-    blocks = [name for name, _ in art.manifest["c_api"]["blocks"]]
-    if blocks != ["J", "W", "W_reg", "J_tip_held", "W_tip_held", "estimate"] or \
-            list(art.manifest["c_api"]["estimate"]) != list(_EST_NAMES):
-        raise StaleBuildError(f"{art.folder}: the pipeline's output layout changed: update flexjac.threed")
     return art
 
 
-_artifact3d()  # at import: a stale build is an error here, not a wrong number later
+def _layout() -> tuple[dict[str, int], int, dict[str, int]]:
+    """Where each output block starts in a pipeline row, the row's width, and each estimate
+    entry's column: read from the manifest's C API layout (derive/threed/emit3d.py), the one
+    definition the generated C and its header were printed from."""
+    api = _artifact3d().manifest["c_api"]
+    start, width = {}, 0
+    for name, size in api["blocks"]:
+        start[name], width = width, width + size
+    if width != _c.n_out or start.get("estimate", -1) + _c.n_estimate != width:
+        raise StaleBuildError(f"flexjac._threed returns {_c.n_out} outputs per row, the manifest "
+                              f"{width}: run `make install`")
+    return start, width, {name: k for k, name in enumerate(api["estimate"])}
+
+
+# at import: a stale build is an error here, not a wrong number later
+_BLOCK, _N_OUT, _EST_COLUMN = _layout()
+_J, _W, _W_REG = _BLOCK["J"], _BLOCK["W"], _BLOCK["W_reg"]
+_J_TIP, _W_TIP, _EST = _BLOCK["J_tip_held"], _BLOCK["W_tip_held"], _BLOCK["estimate"]
 
 
 def _decide():
@@ -160,14 +165,22 @@ def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width,
 
 
 def _estimate(out: np.ndarray, codes: np.ndarray, batched: bool) -> Estimate3D:
-    e = out[:, _EST:]
     pick = (lambda x: x) if batched else (lambda x: x[0])
-    vec = lambda k: pick(e[:, k:k + 3].copy())  # noqa: E731
-    col = lambda k: pick(e[:, k].copy())  # noqa: E731
-    return Estimate3D(port_arc_length=col(0), port_force_over_ei=col(1), port_position=vec(2),
-                      plane_normal=vec(5), chord_direction=vec(8), in_plane_normal=vec(11),
-                      plane_residual=col(14), plane_definition=col(15), twist=col(16),
-                      slope_difference=col(17), port_deflection=col(18),
+
+    def col(name):
+        k = _EST + _EST_COLUMN[name]
+        return pick(out[:, k].copy())
+
+    def vec(name):  # the x, y, z columns of a vector entry, adjacent in the layout
+        k = _EST + _EST_COLUMN[name + "_x"]
+        return pick(out[:, k:k + 3].copy())
+
+    return Estimate3D(port_arc_length=col("port_arc_length"),
+                      port_force_over_ei=col("port_force_over_ei"), port_position=vec("port"),
+                      plane_normal=vec("plane_normal"), chord_direction=vec("chord_direction"),
+                      in_plane_normal=vec("in_plane_normal"), plane_residual=col("plane_residual"),
+                      plane_definition=col("plane_definition"), twist=col("twist"),
+                      slope_difference=col("slope_difference"), port_deflection=col("port_deflection"),
                       path_code=pick(codes.astype(int)), valid=pick(codes == 0))
 
 
