@@ -337,6 +337,21 @@ def output_paths(out_dir: Path, name: str) -> tuple[Path, Path, Path]:
             out_dir / f"{name}.answers.json")
 
 
+def write_csv(csv_path: Path, session, numeric: list[str], overwrite: bool) -> None:
+    """The session's rows: sample, the ``numeric`` columns of session.recorded at full precision
+    (repr), then split if there is one (never over an existing file unless ``overwrite``)."""
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    columns = ["sample", *numeric] + (["split"] if session.split is not None else [])
+    with open(csv_path, "w" if overwrite else "x", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(columns)
+        for i in range(session.config.n_samples):
+            row = [str(i)] + [repr(float(session.recorded[c][i])) for c in numeric]
+            if session.split is not None:
+                row.append(session.split[i])
+            writer.writerow(row)
+
+
 def check_writable(out_dir: Path, name: str, overwrite: bool = False) -> None:
     """Raise SimulationError if the outputs cannot or must not be written."""
     out_dir = Path(out_dir)
@@ -354,19 +369,10 @@ def write_session(session: Session, out_dir: Path, name: str,
     """Write NAME.csv + NAME.json (the contract) and NAME.answers.json (the truth)."""
     check_writable(out_dir, name, overwrite)
     csv_path, json_path, answers_path = output_paths(out_dir, name)
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
     mode = "w" if overwrite else "x"
     cfg, n = session.config, session.config.n_samples
     numeric = list(CSV_COLUMNS[1:]) + (list(WRENCH_COLUMNS) if cfg.wrench else [])
-    columns = ["sample", *numeric] + (["split"] if session.split is not None else [])
-    with open(csv_path, mode, newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle, lineterminator="\n")
-        writer.writerow(columns)
-        for i in range(n):
-            row = [str(i)] + [repr(float(session.recorded[c][i])) for c in numeric]
-            if session.split is not None:
-                row.append(session.split[i])
-            writer.writerow(row)
+    write_csv(csv_path, session, numeric, overwrite)
     sidecar = {
         "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2,
         "noise": {"position_m": cfg.position_noise_m, "angle_rad": cfg.angle_noise_rad},

@@ -36,7 +36,6 @@ Imports only the standard library, numpy and flexjac_truth.
 
 from __future__ import annotations
 
-import csv
 import json
 import math
 from collections.abc import Callable
@@ -56,6 +55,7 @@ from .sessions import (
     _write_json,
     check_writable,
     output_paths,
+    write_csv,
 )
 
 DIRECTION_HALF_ANGLE_RAD = 0.5
@@ -204,19 +204,10 @@ def write_session_3d(session: Session3D, out_dir: Path, name: str,
     """Write NAME.csv + NAME.json (the contract's 3-D columns) and NAME.answers.json."""
     check_writable(out_dir, name, overwrite)
     csv_path, json_path, answers_path = output_paths(out_dir, name)
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
     mode = "w" if overwrite else "x"
     cfg, n = session.config, session.config.n_samples
     numeric = ["t", *POSE_COLUMNS_3D] + (list(WRENCH_COLUMNS_3D) if cfg.wrench else [])
-    columns = ["sample", *numeric] + (["split"] if session.split is not None else [])
-    with open(csv_path, mode, newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle, lineterminator="\n")
-        writer.writerow(columns)
-        for i in range(n):
-            row = [str(i)] + [repr(float(session.recorded[c][i])) for c in numeric]
-            if session.split is not None:
-                row.append(session.split[i])
-            writer.writerow(row)
+    write_csv(csv_path, session, numeric, overwrite)
     sidecar = {
         "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2,
         "noise": {"position_m": cfg.position_noise_m, "angle_rad": cfg.angle_noise_rad},
