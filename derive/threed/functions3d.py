@@ -24,7 +24,7 @@ import sympy as sp
 
 from derive import beam, forward
 from derive.functions import Spec, sized_inputs
-from derive.threed import forward3d, inversion3d, jacobian3d, rewrite3d
+from derive.threed import forward3d, inversion3d, jacobian3d, rewrite3d, staged3d
 from derive.to_casadi import Translator as _Translator
 from derive.to_casadi import square
 
@@ -167,11 +167,12 @@ def pipeline_outputs(x: dict) -> list:
     lam1, lam2 = Translator(env)(lam1_e), Translator(env)(lam2_e)
     b = [Translator(env)(v) for v in b_e]
     env.update(sym(inversion3d.B_SYM, b))
-    est_stmts, named = rewrite3d.estimate_staged()
+    # e, n, eqs. (8)-(14) and J with one shared division (derive/threed/staged3d.py, checked there)
+    est_stmts, named = staged3d.program()
     run(est_stmts)
     e = [env[named[f"e{k}"]] for k in range(3)]
     n = [env[named[f"n{k}"]] for k in range(3)]
-    s0, sL, arc, force, y = (env[named[k]] for k in ("s0", "sL", "a", "c", "y"))
+    arc, force, y, slope_difference = (env[named[k]] for k in ("a", "c", "y", "slope_difference"))
     port = [env[named[f"port{k}"]] for k in range(3)]
     delta = [port[k] - wp[k] for k in range(3)]
     out = []
@@ -182,21 +183,16 @@ def pipeline_outputs(x: dict) -> list:
         tj = Translator({**sym(vec[0], e), **sym(vec[1], n), **sym(vec[2], b), **sym(vec[3], delta),
                          aa: arc, yy: y, dyy: th(dy_h), dbt: th(dbt_h), L: length})
         J, W_reg, W = mats
-        if h == "port":  # J with its reciprocals shared (rewrite3d.j_staged)
-            dyv = sp.Symbol("dy_port", real=True)
-            env[dyv] = th(dy_h)
-            j_stmts, J_staged = rewrite3d.j_staged(*vec, aa, yy, dyv, sp.Symbol("inv_a", real=True), L)
-            env.update({**sym(vec[0], e), **sym(vec[1], n), **sym(vec[2], b), **sym(vec[3], delta),
-                        aa: arc, yy: y})
-            run(j_stmts)
-            J_out = [Translator(env)(v) for v in _flat(J_staged)]
+        if h == "port":  # J from the staged program's three coefficients (staged3d)
+            J_out = [Translator(env)(v) for v in _flat(named["J"])]
             out += J_out + [tj(v) for v in _flat(W)] + [tj(v) for v in _flat(W_reg)]
         else:
             out += [tj(v) for v in _flat(J)] + [tj(v) for v in _flat(W)]
     hv = ca.vertcat(hint[0], hint[1], hint[2])
     off = ca.norm_2(ca.cross(hv, ca.vertcat(*v3))) / ca.norm_2(hv)
     dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731
-    est = [arc, force, *port, *b, *e, *n, lam1, lam2, twist, sL - s0, y, dot(tw, ch), dot(tt, ch), off]
+    est = [arc, force, *port, *b, *e, *n, lam1, lam2, twist, slope_difference, y, dot(tw, ch), dot(tt, ch),
+           off]
     return out + est
 
 

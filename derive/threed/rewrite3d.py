@@ -20,8 +20,7 @@ evaluates the same quantities algebraically; the golden vectors stay the derivat
 
 3. The same with one division (:func:`plane_normal_shared`, what the C and the SIMD loop use).
 4. The twist by the swing-twist decomposition (:func:`twist_half`): two degree-2 polynomials.
-5. Stage 3 (e, n, eqs. 8-14) and J with three shared divisions (:func:`estimate_staged`,
-   :func:`j_staged`): the slopes from the unnormalized in-plane chord, eqs. (10)-(12) in d, u1, u2.
+5. Stage 3 (e, n, eqs. 8-14) and J: derive/threed/staged3d.py (one shared division).
 
 :func:`check` compares each with the derived forms on bent, nearly straight and th ~ +-pi/2
 configurations (float64, relative 1e-12; the plane within its own conditioning).
@@ -34,9 +33,8 @@ import random
 
 import sympy as sp
 
-from derive import beam
 from derive.proof import require
-from derive.threed import inversion3d, jacobian3d
+from derive.threed import inversion3d, staged3d
 
 NEWTON_STEPS = 3
 LAM = sp.Symbol("lambda_k", real=True)
@@ -155,144 +153,6 @@ def plane_normal_shared(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix):
     return stmts, (lam1, lam2 * inv_k**2), b, prod
 
 
-#: The reciprocals of the staged estimate and J (:func:`estimate_staged`): each level one division.
-RECIP = sp.symbols("q1_v q2_v q3_v", real=True)
-
-
-def estimate_staged(length=None) -> tuple[list[tuple[sp.Symbol, sp.Expr]], dict[str, sp.Expr]]:
-    """Stage 3 of inversion3d.invert (e, n, eqs. (13), (14), (12), (11), (10), (8)) as a
-    straight-line program over the symbols B_SYM, C_HAT, T_W, T_T, P_W, with three divisions.
-
-    The slopes are ratios, so the in-plane chord p = c - (c.b) b and m = b x p need no
-    normalization for eqs. (13)-(14); 1/(t_w.p), 1/(t_t.p) and 1/|p| share one division and one
-    root (Montgomery's trick: q1 = 1/(D0 DL |p|)).  With d = sL - s0, u1 = 2 sL + s0 and
-    u2 = sL + 2 s0 (so a - L = L u2/d), eqs. (11) and (10) become F_p/EI = -2 d^3/(L^2 u1 u2) and
-    y_m(a) = 2 L u1 u2/(3 d): 1/d, 1/(u1 u2) and 1/a = d/(L u1) share q2 = 1/(d u1 u2).
-    Returns (statements, named results: e_x.., n_x.., s0, sL, a, c, y, port_x.., inv_a, and the
-    guarded products prod1, prod2)."""
-    L = beam.L if length is None else length
-    b, ch, tw, tt = inversion3d.B_SYM, inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T
-    pw = inversion3d.P_W
-    sym = sp.Symbol
-    stmts: list[tuple[sp.Symbol, sp.Expr]] = []
-
-    def let(name, expr):
-        s_ = sym(name, real=True)
-        stmts.append((s_, expr))
-        return s_
-
-    beta = let("est_beta", b.dot(ch))
-    p = sp.Matrix([let(f"est_p{k}", ch[k] - beta * b[k]) for k in range(3)])
-    mm = b.cross(p)
-    m = sp.Matrix([let(f"est_m{k}", mm[k]) for k in range(3)])
-    D0, N0 = let("est_D0", tw.dot(p)), let("est_N0", tw.dot(m))
-    DL, NL = let("est_DL", tt.dot(p)), let("est_NL", tt.dot(m))
-    root_p = let("est_root_p", sp.sqrt(p.dot(p)))
-    prod1 = let("est_prod1", D0 * DL * root_p)
-    q1 = RECIP[0]
-    stmts.append((q1, 1 / prod1))
-    inv_p = let("est_inv_p", q1 * D0 * DL)
-    s0 = let("s0_v", N0 * (q1 * DL * root_p))  # eq. (13)
-    sL = let("sL_v", NL * (q1 * D0 * root_p))  # eq. (14)
-    d = let("est_d", sL - s0)
-    u1 = let("est_u1", 2 * sL + s0)
-    u2 = let("est_u2", sL + 2 * s0)
-    prod2 = let("est_prod2", d * u1 * u2)
-    q2 = RECIP[1]
-    stmts.append((q2, 1 / prod2))
-    inv_d = let("est_inv_d", q2 * u1 * u2)
-    a = let("a_v", L * u1 * inv_d)  # eq. (12)
-    inv_a = let("inv_a", d * d * u2 * q2 / L)
-    c = let("c_v", -2 * d**3 * (q2 * d) / L**2)  # eq. (11)
-    y = let("y_v", 2 * L * u1 * u2 * inv_d / 3)  # eq. (10)
-    e = [let(f"e_{k}", p[i] * inv_p) for i, k in enumerate("xyz")]
-    n = [let(f"n_{k}", m[i] * inv_p) for i, k in enumerate("xyz")]
-    port = [let(f"port_{k}", pw[i] + a * e[i] + y * n[i]) for i, k in enumerate("xyz")]  # eq. (8)
-    named = {"s0": s0, "sL": sL, "a": a, "c": c, "y": y, "inv_a": inv_a, "prod1": prod1, "prod2": prod2}
-    named.update({f"e{i}": v for i, v in enumerate(e)})
-    named.update({f"n{i}": v for i, v in enumerate(n)})
-    named.update({f"port{i}": v for i, v in enumerate(port)})
-    return stmts, named
-
-
-def j_staged(e, n, b, delta, a, y, dy, inv_a, length):
-    """J (F_p/EI held) of jacobian3d.compact with its three reciprocals shared: 1/a given, and
-    1/(a^2 + y^2), 1/(a + y dy) from q3 = 1/((a^2 + y^2)(a + y dy)).  (statements, J)."""
-    d2 = sp.Symbol("jd2_v", real=True)
-    den = sp.Symbol("jden_v", real=True)
-    q3 = RECIP[2]
-    stmts = [(d2, a**2 + y**2), (den, a + y * dy), (sp.Symbol("j_prod3", real=True), d2 * den),
-             (q3, 1 / sp.Symbol("j_prod3", real=True))]
-    J, _, _ = jacobian3d.compact(e, n, b, delta, a, y, dy, 0, length)
-    rep = {1 / (a**2 + y**2): q3 * den, 1 / (a + y * dy): q3 * d2, 1 / a: inv_a}
-    J = J.xreplace(rep)
-    for x in J:
-        for pw_ in x.atoms(sp.Pow):
-            if pw_.exp.is_negative and pw_.base.free_symbols - {length}:
-                raise ArithmeticError(f"j_staged: a division left in J: {pw_}")
-    return stmts, J
-
-
-def check_staged(n: int = 40) -> list[str]:
-    """The staged estimate, J and twist equal the derivation's stage-3 forms, jacobian3d.compact
-    and inversion3d.twist (float64, random bent planes)."""
-    import numpy as np
-
-    inv = inversion3d.invert()
-    L = beam.L
-    stmts, named = estimate_staged()
-    ins = list(inversion3d.B_SYM) + list(inversion3d.C_HAT) + list(inversion3d.T_W) \
-        + list(inversion3d.T_T) + list(inversion3d.P_W) + [L]
-    steps = [(s_, sp.lambdify(sorted(e.free_symbols, key=str), e), sorted(e.free_symbols, key=str))
-             for s_, e in stmts]
-    want = sp.lambdify(ins, [*inv.chord, *inv.deflection_direction, inv.wrist_slope, inv.tip_slope,
-                             inv.port_arc_length, inv.port_force_over_ei, inv.port_deflection, *inv.port])
-    keys = ["e0", "e1", "e2", "n0", "n1", "n2", "s0", "sL", "a", "c", "y", "port0", "port1", "port2"]
-    rng = np.random.default_rng(79)
-    worst = 0.0
-    for _ in range(n):
-        b = rng.normal(size=3)
-        b /= np.linalg.norm(b)
-        e0 = np.cross(b, rng.normal(size=3))
-        e0 /= np.linalg.norm(e0)
-        n0 = np.cross(b, e0)
-        ch = e0 + 1e-3 * rng.normal() * b
-        ch /= np.linalg.norm(ch)
-        s0_, sL_ = rng.uniform(0.02, 0.2), -rng.uniform(0.02, 0.2)
-        tw = e0 + s0_ * n0 + 1e-3 * rng.normal() * b
-        tt = e0 + sL_ * n0 + 1e-3 * rng.normal() * b
-        tw, tt = tw / np.linalg.norm(tw), tt / np.linalg.norm(tt)
-        vals = [*b, *ch, *tw, *tt, *rng.normal(size=3) * 0.05, 0.355]
-        env = dict(zip(ins, vals))
-        for s_, f, args in steps:
-            env[s_] = float(f(*[env[x] for x in args]))
-        ref = want(*vals)
-        got = [env[named[k]] for k in keys]
-        worst = max(worst, max(abs(g - r) / max(abs(r), 1.0) for g, r in zip(got, ref)))
-    require(worst < 1e-12, f"the staged estimate equals inversion3d's stage 3: {worst}")
-    # the staged J against compact with plain divisions
-    es, ns, bs, ds = (sp.Matrix(sp.symbols(f"{k}0:3", real=True)) for k in "ENBD")
-    A, Y, DY, IA = sp.symbols("A Y DY IA", real=True)
-    jst, Js = j_staged(es, ns, bs, ds, A, Y, DY, IA, L)
-    Jr = jacobian3d.compact(es, ns, bs, ds, A, Y, DY, 0, L)[0]
-    allin = [*es, *ns, *bs, *ds, A, Y, DY, L]
-    fr = sp.lambdify(allin, Jr)
-    worst_j = 0.0
-    for _ in range(n):
-        v = [*rng.normal(size=12), rng.uniform(0.05, 0.3), rng.normal() * 1e-3, rng.normal() * 1e-2, 0.355]
-        env = dict(zip(allin, v))
-        env[IA] = 1.0 / env[A]
-        for s_, e in jst:
-            env[s_] = float(e.xreplace(env))
-        got = np.array(Js.xreplace(env), dtype=float)
-        ref = np.array(fr(*v), dtype=float)
-        worst_j = max(worst_j, float(np.max(np.abs(got - ref) / np.maximum(np.abs(ref), 1.0))))
-    require(worst_j < 1e-12, f"the staged J equals jacobian3d.compact: {worst_j}")
-    return [f"SIMD loop's staged estimate (3 divisions: e, n, eqs. 8-14) equals inversion3d's stage 3 (max "
-            f"rel. difference {worst:.1e}, {n} random bent planes); its staged J equals "
-            f"jacobian3d.compact ({worst_j:.1e})"]
-
-
 def check() -> list[str]:
     import numpy as np
 
@@ -358,7 +218,7 @@ def check() -> list[str]:
             "max(1e-12, 1e-15/spread), the plane's own conditioning; 60 random spreads 0.15 to 1e-7 rad)",
             f"generated twist: the swing-twist 2 atan(q_z/q_w) of q = q_w^-1 q_t equals inversion3d.twist "
             f"(max difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign)"] \
-        + check_staged()
+        + staged3d.check_identities() + staged3d.check()
 
 
 def _check_twist() -> float:

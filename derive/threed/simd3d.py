@@ -32,7 +32,7 @@ from sympy.printing.c import C99CodePrinter
 
 from derive import beam
 from derive.threed import decisions3d as D
-from derive.threed import inversion3d, jacobian3d, rewrite3d
+from derive.threed import inversion3d, jacobian3d, rewrite3d, staged3d
 from derive.threed.functions3d import ESTIMATE_OUT, PIPELINE_OUT
 
 STEM = "flexjac_threed_batch"
@@ -116,20 +116,15 @@ def program() -> list[str]:
     pn_stmts, (lam1_e, lam2_e), b_e, _ = rewrite3d.plane_normal_shared(u, inversion3d.V3, inversion3d.HINT)
     body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pn_stmts]
     body += _stage(pr, ["lam1_v", "lam2_v"] + _names(inversion3d.B_SYM), [lam1_e, lam2_e, *b_e], "s4")
-    # e, n, eqs. (13), (14), (12), (11), (10), (8) with three divisions (rewrite3d.estimate_staged)
-    stmts, _ = rewrite3d.estimate_staged()
+    # e, n, eqs. (8)-(14) and J (F_p/EI held) with one shared division (derive/threed/staged3d.py)
+    stmts, named = staged3d.program(guard=False)
     body += [f"        const double {t} = {pr.doprint(e)};" for t, e in stmts]
-    e, n = (sp.Matrix(sp.symbols(f"{k}_x {k}_y {k}_z", real=True)) for k in ("e", "n"))
+    e, n = sp.Matrix(staged3d.E_SYM), sp.Matrix(staged3d.N_SYM)
     b = sp.Matrix(inversion3d.B_SYM)
-    av, cv, yv, inv_a, dyv = sp.symbols("a_v c_v y_v inv_a dy_v", real=True)
+    av, cv, yv = named["a"], named["c"], named["y"]
     pw = inversion3d.P_W
-    delta = sp.Matrix(sp.symbols("port_x port_y port_z", real=True)) - pw
-    # J (F_p/EI held) with its reciprocals shared; W, W_reg and the F_t/EI-held blocks as derived
-    _, dy_port, _ = jacobian3d.held_derivatives("port")
-    sub_port = {beam.a: av, jacobian3d.forward3d.force_symbol("port"): cv}
-    body += _stage(pr, ["dy_v"], [dy_port.xreplace(sub_port)], "s6d")
-    j_stmts, J_port = rewrite3d.j_staged(e, n, b, delta, av, yv, dyv, inv_a, L)
-    body += [f"        const double {t} = {pr.doprint(x)};" for t, x in j_stmts]
+    delta = sp.Matrix(staged3d.PORT_SYM) - pw
+    J_port = named["J"]
     mats = []
     for held in ("port", "tip"):
         y_h, dy_h, dbt_h = jacobian3d.held_derivatives(held)
@@ -144,7 +139,7 @@ def program() -> list[str]:
     off = h.cross(sp.Matrix(inversion3d.V3)).norm() / h.norm()
     chat = sp.Matrix(inversion3d.C_HAT)
     tail = [av, cv, *sp.symbols("port_x port_y port_z"), *b, *e, *n, sp.Symbol("lam1_v"),
-            sp.Symbol("lam2_v"), sp.Symbol("twist_v"), sp.Symbol("sL_v") - sp.Symbol("s0_v"), yv,
+            sp.Symbol("lam2_v"), sp.Symbol("twist_v"), named["slope_difference"], yv,
             sp.Matrix(inversion3d.T_W).dot(chat), sp.Matrix(inversion3d.T_T).dot(chat), off]
     body += _stage(pr, [f"o_{len(flat) + k}" for k in range(len(tail))], tail, "s7")
     return body
@@ -203,9 +198,7 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
                 /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
                 & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
                 /* the products of shared denominators far from overflow and the subnormals */
-                & (fabs(est_prod1) > 1e-150) & (fabs(est_prod1) < 1e150)
-                & (fabs(est_prod2) > 1e-150) & (fabs(est_prod2) < 1e150)
-                & (fabs(j_prod3) > 1e-150) & (fabs(j_prod3) < 1e150)
+                & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
                 & (fabs(pn_prod) > 1e-150) & (fabs(pn_prod) < 1e150)
                 & (fabs({o("slope_difference")}) > bending_tol * (1.0 + {m!r}) + 1e-12)
                 & ({o("port_arc_length")} > {m!r} * L) & ({o("port_arc_length")} < L * (1.0 - {m!r}))
