@@ -24,7 +24,7 @@ import sympy as sp
 
 from derive import beam, forward
 from derive.functions import Spec, sized_inputs
-from derive.threed import forward3d, inversion3d, jacobian3d, rewrite3d, staged3d
+from derive.threed import forward3d, inversion3d, jacobian3d, plane3d, rewrite3d, staged3d
 from derive.to_casadi import Translator as _Translator
 from derive.to_casadi import square
 
@@ -126,49 +126,32 @@ def pipeline_outputs(x: dict) -> list:
     t1 = Translator(poses)
     tw = [t1(v) for v in inv.wrist_tangent]
     tt = [t1(v) for v in inv.tip_tangent]
-    # the chord direction with one root and one division, S of the unit vectors (stage 1's S)
-    chord = [tp[k] - wp[k] for k in range(3)]
-    rs = _reciprocal(ca.sqrt(square(chord[0]) + square(chord[1]) + square(chord[2])))
-    ch = [chord[k] * rs for k in range(3)]
     sym = lambda M, vals: dict(zip(list(M), vals))  # noqa: E731
-    u_vecs = [sp.Matrix(inversion3d.C_HAT), sp.Matrix(inversion3d.T_W), sp.Matrix(inversion3d.T_T)]
-    S = sum((v * v.T for v in u_vecs), sp.zeros(3, 3))
-    tS = Translator({**sym(inversion3d.C_HAT, ch), **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt)})
-    s6 = [tS(S[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
     # the twist by the swing-twist decomposition (rewrite3d.twist_half: equal to inversion3d's)
     tw_s, tw_c = [t1(v) for v in rewrite3d.twist_half(inversion3d.Q_W, inversion3d.Q_T)]
     twist = 2 * ca.atan(tw_s / tw_c)
-    # lam_3 and the plane normal by derive/threed/rewrite3d.py (checked equal to Viete's root and
-    # the atan2 form of inversion3d, without their five transcendental calls)
-    coeffs, t_step = rewrite3d.newton_step()
-    tc = Translator(dict(zip(inversion3d.S_UNIQUE, s6)))
-    cf = dict(zip(rewrite3d.COEFFS, [tc(v) for v in coeffs]))
-    lam3 = Translator(cf)(rewrite3d.newton_start())
-    for _ in range(rewrite3d.NEWTON_STEPS):
-        lam3 = Translator({**cf, rewrite3d.LAM: lam3})(t_step)
-    t2b = Translator({**dict(zip(inversion3d.S_UNIQUE, s6)), inversion3d.LAM3: lam3,
-                      **dict(zip(inversion3d.C_HAT, ch))})
-    v3 = [t2b(v) for v in inv.largest_eigenvector]
-    env = {**sym(inversion3d.C_HAT, ch), **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt),
-           **sym(inversion3d.V3, v3), **sym(inversion3d.HINT, [hint[k] for k in range(3)]),
+    chord = [tp[k] - wp[k] for k in range(3)]
+    env = {**sym(plane3d.CHORD, chord), **sym(inversion3d.T_W, tw), **sym(inversion3d.T_T, tt),
+           **sym(inversion3d.HINT, [hint[k] for k in range(3)]),
            **sym(inversion3d.P_W, [wp[k] for k in range(3)]), L: length}
 
-    def run(stmts):  # a straight-line program of rewrite3d, statement by statement
+    def run(stmts):  # a straight-line program (plane3d, staged3d), statement by statement
         for s_, e_ in stmts:
             if e_.is_Pow and e_.exp == -1:  # a shared reciprocal: computed once, not per use
                 env[s_] = _reciprocal(Translator(env)(e_.base))
             else:
                 env[s_] = Translator(env)(e_)
 
-    # the plane with one shared division, the estimate with three (rewrite3d, checked there)
-    pn_stmts, (lam1_e, lam2_e), b_e, _ = rewrite3d.plane_normal_shared(
-        [inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T], inversion3d.V3, inversion3d.HINT)
-    run(pn_stmts)
-    lam1, lam2 = Translator(env)(lam1_e), Translator(env)(lam2_e)
-    b = [Translator(env)(v) for v in b_e]
+    # the plane by least squares without leading normalizations, one shared division
+    # (derive/threed/plane3d.py: equal to inversion3d's Viete and atan2 forms, checked there)
+    pl_stmts, plane = plane3d.program()
+    run(pl_stmts)
+    lam1, lam2, off = (env[plane[k]] for k in ("lam1", "lam2", "hint_off"))
+    b = [env[plane[f"b{k}"]] for k in range(3)]
+    ch = [env[plane[f"chat{k}"]] for k in range(3)]
     env.update(sym(inversion3d.B_SYM, b))
     # e, n, eqs. (8)-(14) and J with one shared division (derive/threed/staged3d.py, checked there)
-    est_stmts, named = staged3d.program()
+    est_stmts, named = staged3d.program(chord=plane3d.CHORD)  # scale-free: the chord as it is
     run(est_stmts)
     e = [env[named[f"e{k}"]] for k in range(3)]
     n = [env[named[f"n{k}"]] for k in range(3)]
@@ -188,8 +171,6 @@ def pipeline_outputs(x: dict) -> list:
             out += J_out + [tj(v) for v in _flat(W)] + [tj(v) for v in _flat(W_reg)]
         else:
             out += [tj(v) for v in _flat(J)] + [tj(v) for v in _flat(W)]
-    hv = ca.vertcat(hint[0], hint[1], hint[2])
-    off = ca.norm_2(ca.cross(hv, ca.vertcat(*v3))) / ca.norm_2(hv)
     dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731
     est = [arc, force, *port, *b, *e, *n, lam1, lam2, twist, slope_difference, y, dot(tw, ch), dot(tt, ch),
            off]

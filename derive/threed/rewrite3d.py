@@ -34,7 +34,7 @@ import random
 import sympy as sp
 
 from derive.proof import require
-from derive.threed import inversion3d, staged3d
+from derive.threed import inversion3d
 
 NEWTON_STEPS = 3
 LAM = sp.Symbol("lambda_k", real=True)
@@ -217,8 +217,8 @@ def check() -> list[str]:
             f"with one division) equal the atan2 form (to {worst_b:.2f} of "
             "max(1e-12, 1e-15/spread), the plane's own conditioning; 60 random spreads 0.15 to 1e-7 rad)",
             f"generated twist: the swing-twist 2 atan(q_z/q_w) of q = q_w^-1 q_t equals inversion3d.twist "
-            f"(max difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign)"] \
-        + staged3d.check_identities() + staged3d.check()
+            f"(max difference {worst_t:.1e} rad, 40 random pose pairs, either quaternion sign)"]
+
 
 
 def _check_twist() -> float:

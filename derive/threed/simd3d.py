@@ -32,7 +32,7 @@ from sympy.printing.c import C99CodePrinter
 
 from derive import beam
 from derive.threed import decisions3d as D
-from derive.threed import inversion3d, jacobian3d, rewrite3d, staged3d
+from derive.threed import inversion3d, jacobian3d, plane3d, rewrite3d, staged3d
 from derive.threed.functions3d import ESTIMATE_OUT, PIPELINE_OUT
 
 STEM = "flexjac_threed_batch"
@@ -92,33 +92,18 @@ def program() -> list[str]:
     twist_s, twist_c = rewrite3d.twist_half(inversion3d.Q_W, inversion3d.Q_T)
     body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + ["twist_s", "twist_c"],
                    list(inv.wrist_tangent) + list(inv.tip_tangent) + [twist_s, twist_c], "s1")
-    # the chord direction with one root and one division; S of the unit vectors (stage 1's S)
-    body.append("        const double chord_rs = 1.0 / sqrt(chord2);")
-    body += [f"        const double {c} = {d} * chord_rs;" for c, d in
-             zip(_names(inversion3d.C_HAT), ("(x_t - x_w)", "(y_t - y_w)", "(z_t - z_w)"))]
-    u_vecs = [sp.Matrix(inversion3d.C_HAT), sp.Matrix(inversion3d.T_W), sp.Matrix(inversion3d.T_T)]
-    S = sum((v * v.T for v in u_vecs), sp.zeros(3, 3))
-    body += _stage(pr, [str(x) for x in inversion3d.S_UNIQUE],
-                   [S[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))], "s1s")
     body.append("        const double twist_v = 2.0 * atan(twist_s / twist_c);")
-    # lam_3 and the plane normal without transcendental calls (derive/threed/rewrite3d.py)
-    coeffs, t_step = rewrite3d.newton_step()
-    lam = str(rewrite3d.LAM)
-    body += _stage(pr, [str(s) for s in rewrite3d.COEFFS], coeffs, "s2i")
-    body += _stage(pr, [f"{lam}_0"], [rewrite3d.newton_start()], "s2s")
-    for k in range(rewrite3d.NEWTON_STEPS):
-        body += _stage(pr, [f"{lam}_{k + 1}"],
-                       [t_step.xreplace({rewrite3d.LAM: sp.Symbol(f"{lam}_{k}")})], f"s2n{k}")
-    body.append(f"        const double {inversion3d.LAM3} = {lam}_{rewrite3d.NEWTON_STEPS};")
-    body += _stage(pr, _names(inversion3d.V3), list(inv.largest_eigenvector), "s3")
-    u = [inversion3d.C_HAT, inversion3d.T_W, inversion3d.T_T]
-    # the plane normal with one division (rewrite3d.plane_normal_shared)
-    pn_stmts, (lam1_e, lam2_e), b_e, _ = rewrite3d.plane_normal_shared(u, inversion3d.V3, inversion3d.HINT)
-    body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pn_stmts]
-    body += _stage(pr, ["lam1_v", "lam2_v"] + _names(inversion3d.B_SYM), [lam1_e, lam2_e, *b_e], "s4")
+    body += [f"        const double {c} = {d};" for c, d in
+             zip(_names(plane3d.CHORD), ("(x_t - x_w)", "(y_t - y_w)", "(z_t - z_w)"))]
+    # the plane without leading normalizations, one division (derive/threed/plane3d.py)
+    pl_stmts, plane = plane3d.program()
+    body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pl_stmts]
+    body += [f"        const double {t} = {plane[k]};" for t, k in
+             zip(["lam1_v", "lam2_v", *_names(inversion3d.B_SYM)], ["lam1", "lam2", "b0", "b1", "b2"])]
     # e, n, eqs. (8)-(14) and J (F_p/EI held) with one shared division (derive/threed/staged3d.py)
-    stmts, named = staged3d.program(guard=False)
-    body += [f"        const double {t} = {pr.doprint(e)};" for t, e in stmts]
+    stmts, named = staged3d.program(guard=False, chord=plane3d.CHORD)
+    unused = {named["inv_a"], named["dy"]}  # the W blocks below take their own forms
+    body += [f"        const double {t} = {pr.doprint(e)};" for t, e in stmts if t not in unused]
     e, n = sp.Matrix(staged3d.E_SYM), sp.Matrix(staged3d.N_SYM)
     b = sp.Matrix(inversion3d.B_SYM)
     av, cv, yv = named["a"], named["c"], named["y"]
@@ -135,9 +120,8 @@ def program() -> list[str]:
         mats += [J_port, W, W_reg] if held == "port" else [J, W]
     flat = [M[i, j] for M in mats for i in range(3) for j in range(3)]
     body += _stage(pr, [f"o_{k}" for k in range(len(flat))], flat, "s6")
-    h = sp.Matrix(inversion3d.HINT)
-    off = h.cross(sp.Matrix(inversion3d.V3)).norm() / h.norm()
-    chat = sp.Matrix(inversion3d.C_HAT)
+    chat = sp.Matrix([plane[f"chat{k}"] for k in range(3)])
+    off = plane["hint_off"]
     tail = [av, cv, *sp.symbols("port_x port_y port_z"), *b, *e, *n, sp.Symbol("lam1_v"),
             sp.Symbol("lam2_v"), sp.Symbol("twist_v"), named["slope_difference"], yv,
             sp.Matrix(inversion3d.T_W).dot(chat), sp.Matrix(inversion3d.T_T).dot(chat), off]
@@ -199,7 +183,7 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
                 & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
                 /* the products of shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs(pn_prod) > 1e-150) & (fabs(pn_prod) < 1e150)
+                & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
                 & (fabs({o("slope_difference")}) > bending_tol * (1.0 + {m!r}) + 1e-12)
                 & ({o("port_arc_length")} > {m!r} * L) & ({o("port_arc_length")} < L * (1.0 - {m!r}))
                 & {jmax}

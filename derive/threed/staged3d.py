@@ -52,16 +52,18 @@ N_SYM = sp.symbols("n_x n_y n_z", real=True)
 PORT_SYM = sp.symbols("port_x port_y port_z", real=True)
 
 
-def program(length=None, guard: bool = True):
+def program(length=None, guard: bool = True, chord=None):
     """(statements, named): the straight-line program over B_SYM, C_HAT, T_W, T_T, P_W and L.
 
     ``named``: e0..e2, n0..n2 (chord direction and in-plane normal), port0..port2 (eq. 8),
     a, c (F_p/EI), y (port deflection), slope_difference (sL - s0), inv_a (1/a), dy (dy_m/da,
     F_p/EI held), J (a 3x3 sp.Matrix of F_p/EI-held J in the statement symbols) and prod (the
-    product of the shared denominators, for the SIMD loop's range test)."""
+    product of the shared denominators, for the SIMD loop's range test).  ``chord``: the symbols
+    of the chord (default inversion3d.C_HAT); any positive multiple of the unit chord gives the
+    same results (every quantity is homogeneous of degree 0 in p)."""
     L = beam.L if length is None else length
-    b, ch, tw, tt = (sp.Matrix(v) for v in (inversion3d.B_SYM, inversion3d.C_HAT, inversion3d.T_W,
-                                            inversion3d.T_T))
+    b, ch, tw, tt = (sp.Matrix(v) for v in (inversion3d.B_SYM, chord or inversion3d.C_HAT,
+                                            inversion3d.T_W, inversion3d.T_T))
     pw = inversion3d.P_W
     stmts: list[tuple[sp.Symbol, sp.Expr]] = []
 
@@ -206,8 +208,9 @@ def check(n: int = 40) -> list[str]:
         tw, tt = tw / np.linalg.norm(tw), tt / np.linalg.norm(tt)
         vals = [*b, *ch, *tw, *tt, *rng.normal(size=3) * 0.05, 0.355]
         ref = want(*vals)
-        for guard in (True, False):
-            got, J, dy = run(guard, vals)
+        scaled = [*vals[:3], *(0.37 * ch), *vals[6:]]  # the chord of any length: the same results
+        for guard, vals_ in ((True, vals), (False, vals), (True, scaled)):
+            got, J, dy = run(guard, vals_)
             worst = max(worst, max(abs(g - r) / max(abs(r), 1.0) for g, r in zip(got, ref)))
             delta = np.array(got[7]) * np.array(got[:3]) + got[9] * np.array(got[3:6])
             Jr = np.array(J_ref(*got[:3], *got[3:6], *vals[:3], *delta, got[7], got[9], dy, 0.355),
@@ -222,5 +225,5 @@ def check(n: int = 40) -> list[str]:
             and np.isnan(J).all(),
             f"staged3d: a straight shaft keeps e, n, sL - s0 and has no a, y, J: {got}")
     return [f"staged 3-D estimate and J (one division): equal inversion3d's stage 3 (max rel. difference "
-            f"{worst:.1e}) and jacobian3d.compact ({worst_j:.1e}), {n} random bent planes, guarded and not; "
-            "a straight shaft keeps e, n and sL - s0 = 0, and a, y, J are NaN"]
+            f"{worst:.1e}) and jacobian3d.compact ({worst_j:.1e}), {n} random bent planes, guarded and not, "
+            "unit and scaled chords; a straight shaft keeps e, n and sL - s0 = 0, and a, y, J are NaN"]

@@ -51,101 +51,101 @@ FLEXJAC_THREED_SIMD_LOOP
         const double tt_z = -2*(qx_t*qx_t) - 2*(qy_t*qy_t) + 1;
         const double twist_s = -qw_t*qz_w + qw_w*qz_t + qx_t*qy_w - qx_w*qy_t;
         const double twist_c = qw_t*qw_w + qx_t*qx_w + qy_t*qy_w + qz_t*qz_w;
-        const double chord_rs = 1.0 / sqrt(chord2);
-        const double chat_x = (x_t - x_w) * chord_rs;
-        const double chat_y = (y_t - y_w) * chord_rs;
-        const double chat_z = (z_t - z_w) * chord_rs;
-        const double S_00 = (chat_x*chat_x) + (tt_x*tt_x) + (tw_x*tw_x);
-        const double S_01 = chat_x*chat_y + tt_x*tt_y + tw_x*tw_y;
-        const double S_02 = chat_x*chat_z + tt_x*tt_z + tw_x*tw_z;
-        const double S_11 = (chat_y*chat_y) + (tt_y*tt_y) + (tw_y*tw_y);
-        const double S_12 = chat_y*chat_z + tt_y*tt_z + tw_y*tw_z;
-        const double S_22 = (chat_z*chat_z) + (tt_z*tt_z) + (tw_z*tw_z);
         const double twist_v = 2.0 * atan(twist_s / twist_c);
-        const double s2i_0 = S_11*S_22 - (S_12*S_12);
-        const double char_trace = S_00 + S_11 + S_22;
-        const double char_minors = S_00*S_11 + S_00*S_22 - (S_01*S_01) - (S_02*S_02) + s2i_0;
-        const double char_det = S_00*s2i_0 - S_01*(S_01*S_22 - S_02*S_12) + S_02*(S_01*S_12 - S_02*S_11);
-        const double lambda_k_0 = -char_minors/char_trace + char_trace;
-        const double lambda_k_1 = lambda_k_0 + (char_det - lambda_k_0*(char_minors - lambda_k_0*(char_trace - lambda_k_0)))/(char_minors - lambda_k_0*(2*char_trace - 3*lambda_k_0));
-        const double lambda_k_2 = lambda_k_1 + (char_det - lambda_k_1*(char_minors - lambda_k_1*(char_trace - lambda_k_1)))/(char_minors - lambda_k_1*(2*char_trace - 3*lambda_k_1));
-        const double lambda_k_3 = lambda_k_2 + (char_det - lambda_k_2*(char_minors - lambda_k_2*(char_trace - lambda_k_2)))/(char_minors - lambda_k_2*(2*char_trace - 3*lambda_k_2));
-        const double lambda_3 = lambda_k_3;
-        const double s3_0 = -lambda_3;
-        const double s3_1 = S_22 + s3_0;
-        const double s3_2 = S_01*s3_1 - S_02*S_12;
-        const double s3_3 = S_11 + s3_0;
-        const double s3_4 = S_01*S_12 - S_02*s3_3;
-        const double s3_5 = chat_x*((S_12*S_12) - s3_1*s3_3) + chat_y*s3_2 - chat_z*s3_4;
-        const double s3_6 = S_00 + s3_0;
-        const double s3_7 = S_01*S_02 - S_12*s3_6;
-        const double s3_8 = chat_x*s3_4 + chat_y*s3_7 - chat_z*((S_01*S_01) - s3_3*s3_6);
-        const double s3_9 = chat_x*s3_2 + chat_y*((S_02*S_02) - s3_1*s3_6) - chat_z*s3_7;
-        const double s3_10 = pow((s3_5*s3_5) + (s3_8*s3_8) + (s3_9*s3_9), -1.0/2.0);
-        const double v3_x = -s3_10*s3_5;
-        const double v3_y = -s3_10*s3_9;
-        const double v3_z = s3_10*s3_8;
-        const double pn_u0 = h_y*v3_z - h_z*v3_y;
-        const double pn_u1 = -h_x*v3_z + h_z*v3_x;
-        const double pn_u2 = h_x*v3_y - h_y*v3_x;
-        const double pn_w0 = -pn_u1*v3_z + pn_u2*v3_y;
-        const double pn_w1 = pn_u0*v3_z - pn_u2*v3_x;
-        const double pn_w2 = -pn_u0*v3_y + pn_u1*v3_x;
-        const double pn_k = sqrt((pn_u0*pn_u0) + (pn_u1*pn_u1) + (pn_u2*pn_u2));
-        const double pn_pu0 = chat_x*pn_u0 + chat_y*pn_u1 + chat_z*pn_u2;
-        const double pn_pu1 = pn_u0*tw_x + pn_u1*tw_y + pn_u2*tw_z;
-        const double pn_pu2 = pn_u0*tt_x + pn_u1*tt_y + pn_u2*tt_z;
-        const double pn_pw0 = chat_x*pn_w0 + chat_y*pn_w1 + chat_z*pn_w2;
-        const double pn_pw1 = pn_w0*tw_x + pn_w1*tw_y + pn_w2*tw_z;
-        const double pn_pw2 = pn_w0*tt_x + pn_w1*tt_y + pn_w2*tt_z;
-        const double pn_suu = (pn_pu0*pn_pu0) + (pn_pu1*pn_pu1) + (pn_pu2*pn_pu2);
-        const double pn_sww = (pn_pw0*pn_pw0) + (pn_pw1*pn_pw1) + (pn_pw2*pn_pw2);
-        const double pn_suw = pn_pu0*pn_pw0 + pn_pu1*pn_pw1 + pn_pu2*pn_pw2;
-        const double pn_X = pn_suu - pn_sww;
-        const double pn_Y = 2*pn_suw;
-        const double pn_r = sqrt((pn_X*pn_X) + (pn_Y*pn_Y));
-        const double pn_g = 1.4142135623730951*sqrt(pn_r*(pn_r + fabs(pn_X)));
-        const double pn_lam2 = (1.0/2.0)*pn_r + (1.0/2.0)*pn_suu + (1.0/2.0)*pn_sww;
-        const double pn_r_s = ((pn_r > 0) ? (
-   pn_r
+        const double chord_x = (x_t - x_w);
+        const double chord_y = (y_t - y_w);
+        const double chord_z = (z_t - z_w);
+        const double pl_c2 = (chord_x*chord_x) + (chord_y*chord_y) + (chord_z*chord_z);
+        const double pl_S00 = (chord_x*chord_x) + pl_c2*((tt_x*tt_x) + (tw_x*tw_x));
+        const double pl_S01 = chord_x*chord_y + pl_c2*(tt_x*tt_y + tw_x*tw_y);
+        const double pl_S02 = chord_x*chord_z + pl_c2*(tt_x*tt_z + tw_x*tw_z);
+        const double pl_S11 = (chord_y*chord_y) + pl_c2*((tt_y*tt_y) + (tw_y*tw_y));
+        const double pl_S12 = chord_y*chord_z + pl_c2*(tt_y*tt_z + tw_y*tw_z);
+        const double pl_S22 = (chord_z*chord_z) + pl_c2*((tt_z*tt_z) + (tw_z*tw_z));
+        const double pl_t = pl_S00 + pl_S11 + pl_S22;
+        const double pl_m = pl_S00*pl_S11 + pl_S00*pl_S22 - (pl_S01*pl_S01) - (pl_S02*pl_S02) + pl_S11*pl_S22 - (pl_S12*pl_S12);
+        const double pl_d = pl_S00*(pl_S11*pl_S22 - (pl_S12*pl_S12)) - pl_S01*(pl_S01*pl_S22 - pl_S02*pl_S12) + pl_S02*(pl_S01*pl_S12 - pl_S02*pl_S11);
+        const double pl_newton0 = -pl_m/pl_t + pl_t;
+        const double pl_newton1 = pl_newton0 - (pl_d + pl_newton0*(-pl_m + pl_newton0*(-pl_newton0 + pl_t)))/(-pl_m + pl_newton0*(-3*pl_newton0 + 2*pl_t));
+        const double pl_newton2 = pl_newton1 - (pl_d + pl_newton1*(-pl_m + pl_newton1*(-pl_newton1 + pl_t)))/(-pl_m + pl_newton1*(-3*pl_newton1 + 2*pl_t));
+        const double pl_newton3 = pl_newton2 - (pl_d + pl_newton2*(-pl_m + pl_newton2*(-pl_newton2 + pl_t)))/(-pl_m + pl_newton2*(-3*pl_newton2 + 2*pl_t));
+        const double pl_v0 = chord_x*(-(pl_S12*pl_S12) + (pl_S11 - pl_newton3)*(pl_S22 - pl_newton3)) + chord_y*(-pl_S01*(pl_S22 - pl_newton3) + pl_S02*pl_S12) + chord_z*(pl_S01*pl_S12 - pl_S02*(pl_S11 - pl_newton3));
+        const double pl_v1 = chord_x*(-pl_S01*(pl_S22 - pl_newton3) + pl_S02*pl_S12) + chord_y*(-(pl_S02*pl_S02) + (pl_S00 - pl_newton3)*(pl_S22 - pl_newton3)) + chord_z*(pl_S01*pl_S02 - pl_S12*(pl_S00 - pl_newton3));
+        const double pl_v2 = chord_x*(pl_S01*pl_S12 - pl_S02*(pl_S11 - pl_newton3)) + chord_y*(pl_S01*pl_S02 - pl_S12*(pl_S00 - pl_newton3)) + chord_z*(-(pl_S01*pl_S01) + (pl_S00 - pl_newton3)*(pl_S11 - pl_newton3));
+        const double pl_nu2 = (pl_v0*pl_v0) + (pl_v1*pl_v1) + (pl_v2*pl_v2);
+        const double pl_nu = sqrt(pl_nu2);
+        const double pl_u0 = h_y*pl_v2 - h_z*pl_v1;
+        const double pl_u1 = -h_x*pl_v2 + h_z*pl_v0;
+        const double pl_u2 = h_x*pl_v1 - h_y*pl_v0;
+        const double pl_w0 = -pl_u1*pl_v2 + pl_u2*pl_v1;
+        const double pl_w1 = pl_u0*pl_v2 - pl_u2*pl_v0;
+        const double pl_w2 = -pl_u0*pl_v1 + pl_u1*pl_v0;
+        const double pl_K = sqrt((pl_w0*pl_w0) + (pl_w1*pl_w1) + (pl_w2*pl_w2));
+        const double pl_pu0 = chord_x*pl_u0 + chord_y*pl_u1 + chord_z*pl_u2;
+        const double pl_pu1 = pl_u0*tw_x + pl_u1*tw_y + pl_u2*tw_z;
+        const double pl_pu2 = pl_u0*tt_x + pl_u1*tt_y + pl_u2*tt_z;
+        const double pl_pw0 = chord_x*pl_w0 + chord_y*pl_w1 + chord_z*pl_w2;
+        const double pl_pw1 = pl_w0*tw_x + pl_w1*tw_y + pl_w2*tw_z;
+        const double pl_pw2 = pl_w0*tt_x + pl_w1*tt_y + pl_w2*tt_z;
+        const double pl_A11 = pl_c2*((pl_pu1*pl_pu1) + (pl_pu2*pl_pu2)) + (pl_pu0*pl_pu0);
+        const double pl_A22 = pl_c2*((pl_pw1*pl_pw1) + (pl_pw2*pl_pw2)) + (pl_pw0*pl_pw0);
+        const double pl_A12 = pl_c2*(pl_pu1*pl_pw1 + pl_pu2*pl_pw2) + pl_pu0*pl_pw0;
+        const double pl_M11 = pl_A11*pl_nu2;
+        const double pl_X = -pl_A22 + pl_M11;
+        const double pl_Y = 2*pl_A12*pl_nu;
+        const double pl_r = sqrt(4*(pl_A12*pl_A12)*pl_nu2 + (pl_X*pl_X));
+        const double pl_g = 1.4142135623730951*sqrt(pl_r*(pl_r + fabs(pl_X)));
+        const double pl_lam2 = (1.0/2.0)*pl_A22 + (1.0/2.0)*pl_M11 + (1.0/2.0)*pl_r;
+        const double pl_r_s = ((pl_r > 0) ? (
+   pl_r
 )
 : (
    1
 ));
-        const double pn_g_s = ((pn_r > 0) ? (
-   pn_g
+        const double pl_g_s = ((pl_r > 0) ? (
+   pl_g
 )
 : (
    1
 ));
-        const double pn_lam2_s = ((pn_r > 0) ? (
-   pn_lam2
+        const double pl_lam2_s = ((pl_r > 0) ? (
+   pl_lam2
 )
 : (
    1
 ));
-        const double pn_prod = pn_g_s*pn_k*pn_lam2_s*pn_r_s;
-        const double pn_q0 = (1.0/pn_prod);
-        const double pn_inv_k = pn_g_s*pn_lam2_s*pn_q0*pn_r_s;
-        const double pn_big = (1.0/2.0)*pn_g*pn_g_s*pn_k*pn_lam2_s*pn_q0;
-        const double pn_small = pn_Y*pn_k*pn_lam2_s*pn_q0*pn_r_s;
-        const double pn_cth = ((pn_r > 0) ? (
-   ((pn_X >= 0) ? (
-      pn_big
+        const double pl_KR = pl_K*pl_r_s;
+        const double pl_GL = pl_g_s*pl_lam2_s;
+        const double pl_KRGL = pl_GL*pl_KR;
+        const double pl_prod = pl_KRGL*pl_c2;
+        const double pl_q0 = (1.0/pl_prod);
+        const double pl_inv_c2 = pl_KRGL*pl_q0;
+        const double pl_iKRGL = pl_c2*pl_q0;
+        const double pl_iKR = pl_GL*pl_iKRGL;
+        const double pl_iGL = pl_KR*pl_iKRGL;
+        const double pl_inv_K = pl_iKR*pl_r_s;
+        const double pl_inv_r = pl_K*pl_iKR;
+        const double pl_inv_g = pl_iGL*pl_lam2_s;
+        const double pl_inv_lam2 = pl_g_s*pl_iGL;
+        const double pl_big = (1.0/2.0)*pl_g*pl_inv_r;
+        const double pl_small = pl_Y*pl_inv_g;
+        const double pl_cth = ((pl_r > 0) ? (
+   ((pl_X >= 0) ? (
+      pl_big
    )
    : (
-      fabs(pn_small)
+      fabs(pl_small)
    ))
 )
 : (
    1
 ));
-        const double pn_sth = ((pn_r > 0) ? (
-   ((pn_X >= 0) ? (
-      pn_small
+        const double pl_sth = ((pl_r > 0) ? (
+   ((pl_X >= 0) ? (
+      pl_small
    )
    : (
-      pn_big*((pn_Y < 0) ? (
+      pl_big*((pl_Y < 0) ? (
          -1
       )
       : (
@@ -156,16 +156,27 @@ FLEXJAC_THREED_SIMD_LOOP
 : (
    0
 ));
-        const double s4_0 = (pn_inv_k*pn_inv_k);
-        const double lam1_v = pn_g_s*pn_k*pn_q0*pn_r_s*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
-        const double lam2_v = pn_lam2*s4_0;
-        const double b_x = pn_inv_k*(pn_cth*pn_w0 - pn_sth*pn_u0);
-        const double b_y = pn_inv_k*(pn_cth*pn_w1 - pn_sth*pn_u1);
-        const double b_z = pn_inv_k*(pn_cth*pn_w2 - pn_sth*pn_u2);
-        const double est_beta = b_x*chat_x + b_y*chat_y + b_z*chat_z;
-        const double est_p0 = -b_x*est_beta + chat_x;
-        const double est_p1 = -b_y*est_beta + chat_y;
-        const double est_p2 = -b_z*est_beta + chat_z;
+        const double pl_scale = (pl_inv_K*pl_inv_K)*pl_inv_c2;
+        const double pl_b0 = pl_inv_K*(pl_cth*pl_w0 - pl_nu*pl_sth*pl_u0);
+        const double pl_b1 = pl_inv_K*(pl_cth*pl_w1 - pl_nu*pl_sth*pl_u1);
+        const double pl_b2 = pl_inv_K*(pl_cth*pl_w2 - pl_nu*pl_sth*pl_u2);
+        const double pl_lam1_v = pl_inv_lam2*pl_nu2*pl_scale*(pl_A11*pl_A22 - (pl_A12*pl_A12));
+        const double pl_lam2_v = pl_lam2*pl_scale;
+        const double pl_rho = sqrt(pl_c2);
+        const double pl_inv_rho = (1.0/pl_rho);
+        const double pl_chat0 = chord_x*pl_inv_rho;
+        const double pl_chat1 = chord_y*pl_inv_rho;
+        const double pl_chat2 = chord_z*pl_inv_rho;
+        const double pl_hint_off = sqrt(1/(pl_nu2*((h_x*h_x) + (h_y*h_y) + (h_z*h_z))))*sqrt((pl_u0*pl_u0) + (pl_u1*pl_u1) + (pl_u2*pl_u2));
+        const double lam1_v = pl_lam1_v;
+        const double lam2_v = pl_lam2_v;
+        const double b_x = pl_b0;
+        const double b_y = pl_b1;
+        const double b_z = pl_b2;
+        const double est_beta = b_x*chord_x + b_y*chord_y + b_z*chord_z;
+        const double est_p0 = -b_x*est_beta + chord_x;
+        const double est_p1 = -b_y*est_beta + chord_y;
+        const double est_p2 = -b_z*est_beta + chord_z;
         const double est_m0 = b_y*est_p2 - b_z*est_p1;
         const double est_m1 = -b_x*est_p2 + b_z*est_p0;
         const double est_m2 = b_x*est_p1 - b_y*est_p0;
@@ -207,9 +218,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double a_v = L*est_U1*est_iD;
         const double c_v = -2*(est_Delta*est_Delta*est_Delta)*est_iP*est_iU1*est_iU2/(L*L);
         const double y_v = (2.0/3.0)*L*est_U1*est_U2*est_iD*est_iP;
-        const double dy_v = 4*est_V*est_iP;
         const double inv_a_L = est_Delta*est_iU1;
-        const double inv_a = inv_a_L/L;
         const double e_x = est_inv_p*est_p0;
         const double e_y = est_inv_p*est_p1;
         const double e_z = est_inv_p*est_p2;
@@ -372,9 +381,9 @@ FLEXJAC_THREED_SIMD_LOOP
         const double o_61 = twist_v;
         const double o_62 = est_sd;
         const double o_63 = y_v;
-        const double o_64 = chat_x*tw_x + chat_y*tw_y + chat_z*tw_z;
-        const double o_65 = chat_x*tt_x + chat_y*tt_y + chat_z*tt_z;
-        const double o_66 = sqrt(((h_x*v3_y - h_y*v3_x)*(h_x*v3_y - h_y*v3_x)) + ((h_x*v3_z - h_z*v3_x)*(h_x*v3_z - h_z*v3_x)) + ((h_y*v3_z - h_z*v3_y)*(h_y*v3_z - h_z*v3_y)))/sqrt((h_x*h_x) + (h_y*h_y) + (h_z*h_z));
+        const double o_64 = pl_chat0*tw_x + pl_chat1*tw_y + pl_chat2*tw_z;
+        const double o_65 = pl_chat0*tt_x + pl_chat1*tt_y + pl_chat2*tt_z;
+        const double o_66 = pl_hint_off;
         out[0 * n + i] = o_0;
         out[1 * n + i] = o_1;
         out[2 * n + i] = o_2;
@@ -454,7 +463,7 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 /* the products of shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs(pn_prod) > 1e-150) & (fabs(pn_prod) < 1e150)
+                & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
@@ -500,101 +509,101 @@ FLEXJAC_THREED_SIMD_LOOP
         const double tt_z = -2*(qx_t*qx_t) - 2*(qy_t*qy_t) + 1;
         const double twist_s = -qw_t*qz_w + qw_w*qz_t + qx_t*qy_w - qx_w*qy_t;
         const double twist_c = qw_t*qw_w + qx_t*qx_w + qy_t*qy_w + qz_t*qz_w;
-        const double chord_rs = 1.0 / sqrt(chord2);
-        const double chat_x = (x_t - x_w) * chord_rs;
-        const double chat_y = (y_t - y_w) * chord_rs;
-        const double chat_z = (z_t - z_w) * chord_rs;
-        const double S_00 = (chat_x*chat_x) + (tt_x*tt_x) + (tw_x*tw_x);
-        const double S_01 = chat_x*chat_y + tt_x*tt_y + tw_x*tw_y;
-        const double S_02 = chat_x*chat_z + tt_x*tt_z + tw_x*tw_z;
-        const double S_11 = (chat_y*chat_y) + (tt_y*tt_y) + (tw_y*tw_y);
-        const double S_12 = chat_y*chat_z + tt_y*tt_z + tw_y*tw_z;
-        const double S_22 = (chat_z*chat_z) + (tt_z*tt_z) + (tw_z*tw_z);
         const double twist_v = 2.0 * atan(twist_s / twist_c);
-        const double s2i_0 = S_11*S_22 - (S_12*S_12);
-        const double char_trace = S_00 + S_11 + S_22;
-        const double char_minors = S_00*S_11 + S_00*S_22 - (S_01*S_01) - (S_02*S_02) + s2i_0;
-        const double char_det = S_00*s2i_0 - S_01*(S_01*S_22 - S_02*S_12) + S_02*(S_01*S_12 - S_02*S_11);
-        const double lambda_k_0 = -char_minors/char_trace + char_trace;
-        const double lambda_k_1 = lambda_k_0 + (char_det - lambda_k_0*(char_minors - lambda_k_0*(char_trace - lambda_k_0)))/(char_minors - lambda_k_0*(2*char_trace - 3*lambda_k_0));
-        const double lambda_k_2 = lambda_k_1 + (char_det - lambda_k_1*(char_minors - lambda_k_1*(char_trace - lambda_k_1)))/(char_minors - lambda_k_1*(2*char_trace - 3*lambda_k_1));
-        const double lambda_k_3 = lambda_k_2 + (char_det - lambda_k_2*(char_minors - lambda_k_2*(char_trace - lambda_k_2)))/(char_minors - lambda_k_2*(2*char_trace - 3*lambda_k_2));
-        const double lambda_3 = lambda_k_3;
-        const double s3_0 = -lambda_3;
-        const double s3_1 = S_22 + s3_0;
-        const double s3_2 = S_01*s3_1 - S_02*S_12;
-        const double s3_3 = S_11 + s3_0;
-        const double s3_4 = S_01*S_12 - S_02*s3_3;
-        const double s3_5 = chat_x*((S_12*S_12) - s3_1*s3_3) + chat_y*s3_2 - chat_z*s3_4;
-        const double s3_6 = S_00 + s3_0;
-        const double s3_7 = S_01*S_02 - S_12*s3_6;
-        const double s3_8 = chat_x*s3_4 + chat_y*s3_7 - chat_z*((S_01*S_01) - s3_3*s3_6);
-        const double s3_9 = chat_x*s3_2 + chat_y*((S_02*S_02) - s3_1*s3_6) - chat_z*s3_7;
-        const double s3_10 = pow((s3_5*s3_5) + (s3_8*s3_8) + (s3_9*s3_9), -1.0/2.0);
-        const double v3_x = -s3_10*s3_5;
-        const double v3_y = -s3_10*s3_9;
-        const double v3_z = s3_10*s3_8;
-        const double pn_u0 = h_y*v3_z - h_z*v3_y;
-        const double pn_u1 = -h_x*v3_z + h_z*v3_x;
-        const double pn_u2 = h_x*v3_y - h_y*v3_x;
-        const double pn_w0 = -pn_u1*v3_z + pn_u2*v3_y;
-        const double pn_w1 = pn_u0*v3_z - pn_u2*v3_x;
-        const double pn_w2 = -pn_u0*v3_y + pn_u1*v3_x;
-        const double pn_k = sqrt((pn_u0*pn_u0) + (pn_u1*pn_u1) + (pn_u2*pn_u2));
-        const double pn_pu0 = chat_x*pn_u0 + chat_y*pn_u1 + chat_z*pn_u2;
-        const double pn_pu1 = pn_u0*tw_x + pn_u1*tw_y + pn_u2*tw_z;
-        const double pn_pu2 = pn_u0*tt_x + pn_u1*tt_y + pn_u2*tt_z;
-        const double pn_pw0 = chat_x*pn_w0 + chat_y*pn_w1 + chat_z*pn_w2;
-        const double pn_pw1 = pn_w0*tw_x + pn_w1*tw_y + pn_w2*tw_z;
-        const double pn_pw2 = pn_w0*tt_x + pn_w1*tt_y + pn_w2*tt_z;
-        const double pn_suu = (pn_pu0*pn_pu0) + (pn_pu1*pn_pu1) + (pn_pu2*pn_pu2);
-        const double pn_sww = (pn_pw0*pn_pw0) + (pn_pw1*pn_pw1) + (pn_pw2*pn_pw2);
-        const double pn_suw = pn_pu0*pn_pw0 + pn_pu1*pn_pw1 + pn_pu2*pn_pw2;
-        const double pn_X = pn_suu - pn_sww;
-        const double pn_Y = 2*pn_suw;
-        const double pn_r = sqrt((pn_X*pn_X) + (pn_Y*pn_Y));
-        const double pn_g = 1.4142135623730951*sqrt(pn_r*(pn_r + fabs(pn_X)));
-        const double pn_lam2 = (1.0/2.0)*pn_r + (1.0/2.0)*pn_suu + (1.0/2.0)*pn_sww;
-        const double pn_r_s = ((pn_r > 0) ? (
-   pn_r
+        const double chord_x = (x_t - x_w);
+        const double chord_y = (y_t - y_w);
+        const double chord_z = (z_t - z_w);
+        const double pl_c2 = (chord_x*chord_x) + (chord_y*chord_y) + (chord_z*chord_z);
+        const double pl_S00 = (chord_x*chord_x) + pl_c2*((tt_x*tt_x) + (tw_x*tw_x));
+        const double pl_S01 = chord_x*chord_y + pl_c2*(tt_x*tt_y + tw_x*tw_y);
+        const double pl_S02 = chord_x*chord_z + pl_c2*(tt_x*tt_z + tw_x*tw_z);
+        const double pl_S11 = (chord_y*chord_y) + pl_c2*((tt_y*tt_y) + (tw_y*tw_y));
+        const double pl_S12 = chord_y*chord_z + pl_c2*(tt_y*tt_z + tw_y*tw_z);
+        const double pl_S22 = (chord_z*chord_z) + pl_c2*((tt_z*tt_z) + (tw_z*tw_z));
+        const double pl_t = pl_S00 + pl_S11 + pl_S22;
+        const double pl_m = pl_S00*pl_S11 + pl_S00*pl_S22 - (pl_S01*pl_S01) - (pl_S02*pl_S02) + pl_S11*pl_S22 - (pl_S12*pl_S12);
+        const double pl_d = pl_S00*(pl_S11*pl_S22 - (pl_S12*pl_S12)) - pl_S01*(pl_S01*pl_S22 - pl_S02*pl_S12) + pl_S02*(pl_S01*pl_S12 - pl_S02*pl_S11);
+        const double pl_newton0 = -pl_m/pl_t + pl_t;
+        const double pl_newton1 = pl_newton0 - (pl_d + pl_newton0*(-pl_m + pl_newton0*(-pl_newton0 + pl_t)))/(-pl_m + pl_newton0*(-3*pl_newton0 + 2*pl_t));
+        const double pl_newton2 = pl_newton1 - (pl_d + pl_newton1*(-pl_m + pl_newton1*(-pl_newton1 + pl_t)))/(-pl_m + pl_newton1*(-3*pl_newton1 + 2*pl_t));
+        const double pl_newton3 = pl_newton2 - (pl_d + pl_newton2*(-pl_m + pl_newton2*(-pl_newton2 + pl_t)))/(-pl_m + pl_newton2*(-3*pl_newton2 + 2*pl_t));
+        const double pl_v0 = chord_x*(-(pl_S12*pl_S12) + (pl_S11 - pl_newton3)*(pl_S22 - pl_newton3)) + chord_y*(-pl_S01*(pl_S22 - pl_newton3) + pl_S02*pl_S12) + chord_z*(pl_S01*pl_S12 - pl_S02*(pl_S11 - pl_newton3));
+        const double pl_v1 = chord_x*(-pl_S01*(pl_S22 - pl_newton3) + pl_S02*pl_S12) + chord_y*(-(pl_S02*pl_S02) + (pl_S00 - pl_newton3)*(pl_S22 - pl_newton3)) + chord_z*(pl_S01*pl_S02 - pl_S12*(pl_S00 - pl_newton3));
+        const double pl_v2 = chord_x*(pl_S01*pl_S12 - pl_S02*(pl_S11 - pl_newton3)) + chord_y*(pl_S01*pl_S02 - pl_S12*(pl_S00 - pl_newton3)) + chord_z*(-(pl_S01*pl_S01) + (pl_S00 - pl_newton3)*(pl_S11 - pl_newton3));
+        const double pl_nu2 = (pl_v0*pl_v0) + (pl_v1*pl_v1) + (pl_v2*pl_v2);
+        const double pl_nu = sqrt(pl_nu2);
+        const double pl_u0 = h_y*pl_v2 - h_z*pl_v1;
+        const double pl_u1 = -h_x*pl_v2 + h_z*pl_v0;
+        const double pl_u2 = h_x*pl_v1 - h_y*pl_v0;
+        const double pl_w0 = -pl_u1*pl_v2 + pl_u2*pl_v1;
+        const double pl_w1 = pl_u0*pl_v2 - pl_u2*pl_v0;
+        const double pl_w2 = -pl_u0*pl_v1 + pl_u1*pl_v0;
+        const double pl_K = sqrt((pl_w0*pl_w0) + (pl_w1*pl_w1) + (pl_w2*pl_w2));
+        const double pl_pu0 = chord_x*pl_u0 + chord_y*pl_u1 + chord_z*pl_u2;
+        const double pl_pu1 = pl_u0*tw_x + pl_u1*tw_y + pl_u2*tw_z;
+        const double pl_pu2 = pl_u0*tt_x + pl_u1*tt_y + pl_u2*tt_z;
+        const double pl_pw0 = chord_x*pl_w0 + chord_y*pl_w1 + chord_z*pl_w2;
+        const double pl_pw1 = pl_w0*tw_x + pl_w1*tw_y + pl_w2*tw_z;
+        const double pl_pw2 = pl_w0*tt_x + pl_w1*tt_y + pl_w2*tt_z;
+        const double pl_A11 = pl_c2*((pl_pu1*pl_pu1) + (pl_pu2*pl_pu2)) + (pl_pu0*pl_pu0);
+        const double pl_A22 = pl_c2*((pl_pw1*pl_pw1) + (pl_pw2*pl_pw2)) + (pl_pw0*pl_pw0);
+        const double pl_A12 = pl_c2*(pl_pu1*pl_pw1 + pl_pu2*pl_pw2) + pl_pu0*pl_pw0;
+        const double pl_M11 = pl_A11*pl_nu2;
+        const double pl_X = -pl_A22 + pl_M11;
+        const double pl_Y = 2*pl_A12*pl_nu;
+        const double pl_r = sqrt(4*(pl_A12*pl_A12)*pl_nu2 + (pl_X*pl_X));
+        const double pl_g = 1.4142135623730951*sqrt(pl_r*(pl_r + fabs(pl_X)));
+        const double pl_lam2 = (1.0/2.0)*pl_A22 + (1.0/2.0)*pl_M11 + (1.0/2.0)*pl_r;
+        const double pl_r_s = ((pl_r > 0) ? (
+   pl_r
 )
 : (
    1
 ));
-        const double pn_g_s = ((pn_r > 0) ? (
-   pn_g
+        const double pl_g_s = ((pl_r > 0) ? (
+   pl_g
 )
 : (
    1
 ));
-        const double pn_lam2_s = ((pn_r > 0) ? (
-   pn_lam2
+        const double pl_lam2_s = ((pl_r > 0) ? (
+   pl_lam2
 )
 : (
    1
 ));
-        const double pn_prod = pn_g_s*pn_k*pn_lam2_s*pn_r_s;
-        const double pn_q0 = (1.0/pn_prod);
-        const double pn_inv_k = pn_g_s*pn_lam2_s*pn_q0*pn_r_s;
-        const double pn_big = (1.0/2.0)*pn_g*pn_g_s*pn_k*pn_lam2_s*pn_q0;
-        const double pn_small = pn_Y*pn_k*pn_lam2_s*pn_q0*pn_r_s;
-        const double pn_cth = ((pn_r > 0) ? (
-   ((pn_X >= 0) ? (
-      pn_big
+        const double pl_KR = pl_K*pl_r_s;
+        const double pl_GL = pl_g_s*pl_lam2_s;
+        const double pl_KRGL = pl_GL*pl_KR;
+        const double pl_prod = pl_KRGL*pl_c2;
+        const double pl_q0 = (1.0/pl_prod);
+        const double pl_inv_c2 = pl_KRGL*pl_q0;
+        const double pl_iKRGL = pl_c2*pl_q0;
+        const double pl_iKR = pl_GL*pl_iKRGL;
+        const double pl_iGL = pl_KR*pl_iKRGL;
+        const double pl_inv_K = pl_iKR*pl_r_s;
+        const double pl_inv_r = pl_K*pl_iKR;
+        const double pl_inv_g = pl_iGL*pl_lam2_s;
+        const double pl_inv_lam2 = pl_g_s*pl_iGL;
+        const double pl_big = (1.0/2.0)*pl_g*pl_inv_r;
+        const double pl_small = pl_Y*pl_inv_g;
+        const double pl_cth = ((pl_r > 0) ? (
+   ((pl_X >= 0) ? (
+      pl_big
    )
    : (
-      fabs(pn_small)
+      fabs(pl_small)
    ))
 )
 : (
    1
 ));
-        const double pn_sth = ((pn_r > 0) ? (
-   ((pn_X >= 0) ? (
-      pn_small
+        const double pl_sth = ((pl_r > 0) ? (
+   ((pl_X >= 0) ? (
+      pl_small
    )
    : (
-      pn_big*((pn_Y < 0) ? (
+      pl_big*((pl_Y < 0) ? (
          -1
       )
       : (
@@ -605,16 +614,27 @@ FLEXJAC_THREED_SIMD_LOOP
 : (
    0
 ));
-        const double s4_0 = (pn_inv_k*pn_inv_k);
-        const double lam1_v = pn_g_s*pn_k*pn_q0*pn_r_s*s4_0*(pn_suu*pn_sww - (pn_suw*pn_suw));
-        const double lam2_v = pn_lam2*s4_0;
-        const double b_x = pn_inv_k*(pn_cth*pn_w0 - pn_sth*pn_u0);
-        const double b_y = pn_inv_k*(pn_cth*pn_w1 - pn_sth*pn_u1);
-        const double b_z = pn_inv_k*(pn_cth*pn_w2 - pn_sth*pn_u2);
-        const double est_beta = b_x*chat_x + b_y*chat_y + b_z*chat_z;
-        const double est_p0 = -b_x*est_beta + chat_x;
-        const double est_p1 = -b_y*est_beta + chat_y;
-        const double est_p2 = -b_z*est_beta + chat_z;
+        const double pl_scale = (pl_inv_K*pl_inv_K)*pl_inv_c2;
+        const double pl_b0 = pl_inv_K*(pl_cth*pl_w0 - pl_nu*pl_sth*pl_u0);
+        const double pl_b1 = pl_inv_K*(pl_cth*pl_w1 - pl_nu*pl_sth*pl_u1);
+        const double pl_b2 = pl_inv_K*(pl_cth*pl_w2 - pl_nu*pl_sth*pl_u2);
+        const double pl_lam1_v = pl_inv_lam2*pl_nu2*pl_scale*(pl_A11*pl_A22 - (pl_A12*pl_A12));
+        const double pl_lam2_v = pl_lam2*pl_scale;
+        const double pl_rho = sqrt(pl_c2);
+        const double pl_inv_rho = (1.0/pl_rho);
+        const double pl_chat0 = chord_x*pl_inv_rho;
+        const double pl_chat1 = chord_y*pl_inv_rho;
+        const double pl_chat2 = chord_z*pl_inv_rho;
+        const double pl_hint_off = sqrt(1/(pl_nu2*((h_x*h_x) + (h_y*h_y) + (h_z*h_z))))*sqrt((pl_u0*pl_u0) + (pl_u1*pl_u1) + (pl_u2*pl_u2));
+        const double lam1_v = pl_lam1_v;
+        const double lam2_v = pl_lam2_v;
+        const double b_x = pl_b0;
+        const double b_y = pl_b1;
+        const double b_z = pl_b2;
+        const double est_beta = b_x*chord_x + b_y*chord_y + b_z*chord_z;
+        const double est_p0 = -b_x*est_beta + chord_x;
+        const double est_p1 = -b_y*est_beta + chord_y;
+        const double est_p2 = -b_z*est_beta + chord_z;
         const double est_m0 = b_y*est_p2 - b_z*est_p1;
         const double est_m1 = -b_x*est_p2 + b_z*est_p0;
         const double est_m2 = b_x*est_p1 - b_y*est_p0;
@@ -656,9 +676,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double a_v = L*est_U1*est_iD;
         const double c_v = -2*(est_Delta*est_Delta*est_Delta)*est_iP*est_iU1*est_iU2/(L*L);
         const double y_v = (2.0/3.0)*L*est_U1*est_U2*est_iD*est_iP;
-        const double dy_v = 4*est_V*est_iP;
         const double inv_a_L = est_Delta*est_iU1;
-        const double inv_a = inv_a_L/L;
         const double e_x = est_inv_p*est_p0;
         const double e_y = est_inv_p*est_p1;
         const double e_z = est_inv_p*est_p2;
@@ -821,9 +839,9 @@ FLEXJAC_THREED_SIMD_LOOP
         const double o_61 = twist_v;
         const double o_62 = est_sd;
         const double o_63 = y_v;
-        const double o_64 = chat_x*tw_x + chat_y*tw_y + chat_z*tw_z;
-        const double o_65 = chat_x*tt_x + chat_y*tt_y + chat_z*tt_z;
-        const double o_66 = sqrt(((h_x*v3_y - h_y*v3_x)*(h_x*v3_y - h_y*v3_x)) + ((h_x*v3_z - h_z*v3_x)*(h_x*v3_z - h_z*v3_x)) + ((h_y*v3_z - h_z*v3_y)*(h_y*v3_z - h_z*v3_y)))/sqrt((h_x*h_x) + (h_y*h_y) + (h_z*h_z));
+        const double o_64 = pl_chat0*tw_x + pl_chat1*tw_y + pl_chat2*tw_z;
+        const double o_65 = pl_chat0*tt_x + pl_chat1*tt_y + pl_chat2*tt_z;
+        const double o_66 = pl_hint_off;
         out[0 * n + i] = o_0;
         out[1 * n + i] = o_1;
         out[2 * n + i] = o_2;
@@ -903,7 +921,7 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 /* the products of shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs(pn_prod) > 1e-150) & (fabs(pn_prod) < 1e150)
+                & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
