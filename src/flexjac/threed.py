@@ -16,6 +16,7 @@ velocity (world, rad/m) per unit wrist velocity along world axis j.
 from __future__ import annotations
 
 import functools
+import inspect
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -202,10 +203,10 @@ def _raise_invalid(codes, batched, where):
 
 
 # --- the public API ----------------------------------------------------------------------------
-def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
-                        port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
-                        return_info: bool = False, bending_tol: float = BENDING_TOL,
-                        held: str = "port") -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
+def _flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                         port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
+                         return_info: bool = False, bending_tol: float = BENDING_TOL,
+                         held: str = "port") -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
     """J = d p_tip / d p_wrist (3x3, world frame) from 6-DoF wrist and tip poses, port fixed.
 
     The pipeline of docs/model-3d.md: the bending plane by least squares over the chord and both
@@ -269,10 +270,10 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     return J, info
 
 
-def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
-                         reading: str = "exact", port_hint: ArrayLike | None = None,
-                         sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
-                         held: str = "port") -> np.ndarray:
+def _orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                          reading: str = "exact", port_hint: ArrayLike | None = None,
+                          sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
+                          held: str = "port") -> np.ndarray:
     """W: the tip frame's angular velocity per unit wrist velocity (3x3, world), port fixed.
 
     Parameters
@@ -312,6 +313,28 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
                                offset + 9, where)
     _raise_invalid(codes, batched, where)
     return _matrices(out, offset, batched)
+
+
+def _public(impl, block: int):
+    """``impl`` as a C callable (``_threed.public``): the call with three positional arguments
+    is the C fast path at ``block`` with the default bending_tol, every other call ``impl``'s,
+    so results, errors and messages are ``impl``'s.  Same name, signature (a CPython text
+    signature: inspect.signature, help) and docstring; ~230 ns less per common call than a
+    Python function in front of the fast path (issue 12: threed_single)."""
+    name = impl.__name__.lstrip("_")
+    sig = inspect.signature(impl)
+    bare = sig.replace(parameters=[p.replace(annotation=p.empty) for p in sig.parameters.values()],
+                       return_annotation=sig.empty)
+    return _c.public(name, impl, float(sig.parameters["bending_tol"].default), block, __name__,
+                     f"{name}{bare}\n--\n\n{impl.__doc__}")
+
+
+if TYPE_CHECKING:  # type checkers see the Python functions, with their hints
+    flexion_jacobian_3d = _flexion_jacobian_3d
+    orientation_jacobian = _orientation_jacobian
+else:
+    flexion_jacobian_3d = _public(_flexion_jacobian_3d, _J)
+    orientation_jacobian = _public(_orientation_jacobian, _W)
 
 
 def estimate_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,

@@ -4,12 +4,16 @@
  * (flexjac_threed_api.c: the checked pipeline with the decisions of
  * flexjac_threed_decide.h); the SIMD loop (flexjac_threed_batch.c) is compiled apart, once per
  * CPU level (setup.py), with suffixed symbols, and picked when the module loads.
- * No mutable global state besides the kernel pointers set once at import; batch calls release
+ * No mutable global state besides the kernel pointers set once at import (and each public()
+ * function's state, set when it is made); batch calls release
  * the GIL.  No decision is made here: codes come from the generated C.
  *
  *   jacobian(wrist, tip, length, bending_tol, block) -> (3, 3) ndarray, or the int path code /
  *       refusal when the block is not usable, or None for input this fast path does not take
  *       (anything but two 7-vectors: float64 1-D arrays, lists or tuples of floats).
+ *   public(name, python_impl, bending_tol, block, module, doc) -> a builtin function: a public
+ *       function whose common call (three positional arguments) is jacobian()'s fast path in C,
+ *       every other call the Python implementation's (flexjac.threed).
  *   pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width) -> (out, codes):
  *       wrist, tip float64 C-contiguous (N, 7); port_hint None or (N or 1, 3); sign_hint None
  *       or (3,); out (N, width) = the first `width` outputs of the pipeline's layout (9: J
@@ -97,43 +101,143 @@ static int pose7(PyObject *o, double v[7]) {
     return 0;
 }
 
+/* The fast path of one configuration: a new (3, 3) ndarray (the 9 outputs at `block`), or NULL
+ * with *code = the path code / refusal when the block is not usable, or *code = NOT_TAKEN for
+ * input this path does not take; NULL with an exception only when allocation fails. */
+#define NOT_TAKEN 1000
+static PyObject *fast_jacobian(PyObject *wo, PyObject *to, PyObject *lo, double tol, long block,
+                               int *code) {
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], j[9];
+    const double *src = out + block;
+    *code = NOT_TAKEN;
+    if (!pose7(wo, w) || !pose7(to, t) || !PyFloat_Check(lo) && !PyLong_Check(lo)) return NULL;
+    double length = PyFloat_AsDouble(lo);
+    if (length == -1.0 && PyErr_Occurred()) { /* an int too large for a double */
+        PyErr_Clear();
+        return NULL;
+    }
+    if (block == FLEXJAC_THREED_OUT_J) { /* J only: the cheaper entry point */
+        *code = flexjac_threed_jacobian(w, t, length, tol, j);
+        src = j;
+    } else {
+        *code = flexjac_threed_flexion_jacobian(w, t, length, NULL, NULL, tol, out);
+    }
+    if (*code < 0 || !flexjac_threed_path_valid(*code)) return NULL;
+    npy_intp dims[2] = {3, 3};
+    PyObject *J = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+    if (J) memcpy(PyArray_DATA((PyArrayObject *)J), src, 9 * sizeof(double));
+    return J;
+}
+
+static int block_ok(long block) {
+    if (block < 0 || block > FLEXJAC_THREED_OUT_ESTIMATE - 9) {
+        PyErr_SetString(PyExc_ValueError, "jacobian: block offset out of range");
+        return 0;
+    }
+    return 1;
+}
+
 static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
-    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], length, tol;
-    long block;
     (void)self;
     if (nargs != 5) {
         PyErr_SetString(PyExc_TypeError, "jacobian(wrist, tip, length, bending_tol, block)");
         return NULL;
     }
-    if (!pose7(args[0], w) || !pose7(args[1], t) || !PyFloat_Check(args[2]) && !PyLong_Check(args[2]))
-        Py_RETURN_NONE;
-    length = PyFloat_AsDouble(args[2]);
-    tol = PyFloat_AsDouble(args[3]);
-    block = PyLong_AsLong(args[4]);
+    double tol = PyFloat_AsDouble(args[3]);
+    long block = PyLong_AsLong(args[4]);
     if (PyErr_Occurred()) {
         PyErr_Clear();
         Py_RETURN_NONE;
     }
-    if (block < 0 || block > FLEXJAC_THREED_OUT_ESTIMATE - 9) {
-        PyErr_SetString(PyExc_ValueError, "jacobian: block offset out of range");
+    if (!block_ok(block)) return NULL;
+    int code;
+    PyObject *J = fast_jacobian(args[0], args[1], args[2], tol, block, &code);
+    if (J || PyErr_Occurred()) return J;
+    if (code == NOT_TAKEN) Py_RETURN_NONE;
+    return PyLong_FromLong(code);
+}
+
+/* --- public(): a public function as a C callable -------------------------------------------
+ * The builtin function's `self` is a small module object of its own whose state holds the
+ * Python implementation, the default bending_tol and the block: a module (not a tuple) so the
+ * function's repr, help() and pickling are those of a plain module-level function
+ * (pickle by reference to __module__.__name__).  The state is set once when public() makes the
+ * function and only read afterwards. */
+typedef struct {
+    PyObject *impl;
+    double tol;
+    long block;
+} entry_state;
+
+static int entry_traverse(PyObject *m, visitproc visit, void *arg) {
+    entry_state *s = PyModule_GetState(m);
+    Py_VISIT(s->impl);
+    return 0;
+}
+
+static int entry_clear(PyObject *m) {
+    entry_state *s = PyModule_GetState(m);
+    Py_CLEAR(s->impl);
+    return 0;
+}
+
+/* The common call (three positional arguments the fast path takes, a usable block) in C; every
+ * other call, and every configuration the fast path does not answer, is the Python
+ * implementation's, so its results, errors and messages are unchanged. */
+static PyObject *entry_call(PyObject *self, PyObject *const *args, size_t nargsf, PyObject *kwnames) {
+    entry_state *s = PyModule_GetState(self);
+    if (!s->impl) { /* cleared: only while the interpreter shuts down */
+        PyErr_SetString(PyExc_RuntimeError, "flexjac._threed: the function was finalized");
         return NULL;
     }
-    npy_intp dims[2] = {3, 3};
-    int code;
-    if (block == FLEXJAC_THREED_OUT_J) { /* J only: the cheaper entry point */
-        double j[9];
-        code = flexjac_threed_jacobian(w, t, length, tol, j);
-        if (code < 0 || !flexjac_threed_path_valid(code)) return PyLong_FromLong(code);
-        PyObject *J = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
-        if (J) memcpy(PyArray_DATA((PyArrayObject *)J), j, 9 * sizeof(double));
-        return J;
+    if (PyVectorcall_NARGS(nargsf) == 3 && (!kwnames || !PyTuple_GET_SIZE(kwnames))) {
+        int code;
+        PyObject *J = fast_jacobian(args[0], args[1], args[2], s->tol, s->block, &code);
+        if (J || PyErr_Occurred()) return J;
     }
-    code = flexjac_threed_flexion_jacobian(w, t, length, NULL, NULL, tol, out);
-    if (code < 0 || !flexjac_threed_path_valid(code)) return PyLong_FromLong(code);
-    PyObject *J = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
-    if (!J) return NULL;
-    memcpy(PyArray_DATA((PyArrayObject *)J), out + block, 9 * sizeof(double));
-    return J;
+    return PyObject_Vectorcall(s->impl, args, nargsf, kwnames);
+}
+
+/* public(name, python_impl, bending_tol, block, module, doc) -> builtin function.  doc is the
+ * ml_doc: a text signature ("name(...)\n--\n\n") and the docstring.  The PyMethodDef, the
+ * PyModuleDef of the state module and both strings are allocated here and never freed: the
+ * function lives as long as the interpreter (made once per public function at import). */
+static PyObject *py_public(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 6 || !PyUnicode_Check(args[0]) || !PyCallable_Check(args[1]) ||
+        !PyFloat_Check(args[2]) || !PyLong_Check(args[3]) || !PyUnicode_Check(args[4]) ||
+        !PyUnicode_Check(args[5])) {
+        PyErr_SetString(PyExc_TypeError, "public(name: str, python_impl: callable, bending_tol: float, "
+                                         "block: int, module: str, doc: str)");
+        return NULL;
+    }
+    long block = PyLong_AsLong(args[3]);
+    if (PyErr_Occurred() || !block_ok(block)) return NULL;
+    Py_ssize_t n_name, n_doc;
+    const char *name = PyUnicode_AsUTF8AndSize(args[0], &n_name);
+    const char *doc = PyUnicode_AsUTF8AndSize(args[5], &n_doc);
+    if (!name || !doc) return NULL;
+    struct {
+        PyMethodDef method;
+        PyModuleDef module;
+    } *defs = PyMem_Calloc(1, sizeof(*defs) + (size_t)n_name + (size_t)n_doc + 2);
+    if (!defs) return PyErr_NoMemory();
+    char *name_copy = (char *)(defs + 1), *doc_copy = name_copy + n_name + 1;
+    memcpy(name_copy, name, (size_t)n_name + 1);
+    memcpy(doc_copy, doc, (size_t)n_doc + 1);
+    defs->method = (PyMethodDef){name_copy, (PyCFunction)(void (*)(void))entry_call,
+                                 METH_FASTCALL | METH_KEYWORDS, doc_copy};
+    defs->module = (PyModuleDef){PyModuleDef_HEAD_INIT, "flexjac._threed.entry", NULL,
+                                 sizeof(entry_state), NULL, NULL, entry_traverse, entry_clear, NULL};
+    PyObject *state = PyModule_Create(&defs->module);
+    if (!state) return NULL; /* defs leak: an import that fails */
+    entry_state *s = PyModule_GetState(state);
+    s->impl = Py_NewRef(args[1]);
+    s->tol = PyFloat_AS_DOUBLE(args[2]);
+    s->block = block;
+    PyObject *fn = PyCFunction_NewEx(&defs->method, state, args[4]);
+    Py_DECREF(state);
+    return fn;
 }
 
 static int is_f64_2d(PyObject *o, npy_intp width) {
@@ -378,6 +482,8 @@ static PyObject *py_reason(PyObject *self, PyObject *arg) {
 
 static PyMethodDef METHODS[] = {
     {"jacobian", (PyCFunction)(void (*)(void))py_jacobian, METH_FASTCALL, "one configuration, fast"},
+    {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
+     "a public function as a C callable: the common call in C, the rest the Python implementation's"},
     {"pipeline", (PyCFunction)(void (*)(void))py_pipeline, METH_FASTCALL, "N configurations"},
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "a generated function on rows"},
     {"kernel", (PyCFunction)(void (*)(void))py_kernel, METH_FASTCALL, "the SIMD loop alone (tests)"},
