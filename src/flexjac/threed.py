@@ -203,10 +203,12 @@ def _raise_invalid(codes, batched, where):
 
 
 # --- the public API ----------------------------------------------------------------------------
-def _flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
-                         port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
-                         return_info: bool = False, bending_tol: float = BENDING_TOL,
-                         held: str = "port") -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
+# The Python implementations keep the public names (messages, tracebacks); the public objects
+# are their C entries (_public, at the end of this section).
+def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                        port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
+                        return_info: bool = False, bending_tol: float = BENDING_TOL,
+                        held: str = "port") -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
     """J = d p_tip / d p_wrist (3x3, world frame) from 6-DoF wrist and tip poses, port fixed.
 
     The pipeline of docs/model-3d.md: the bending plane by least squares over the chord and both
@@ -270,10 +272,10 @@ def _flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
     return J, info
 
 
-def _orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
-                          reading: str = "exact", port_hint: ArrayLike | None = None,
-                          sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
-                          held: str = "port") -> np.ndarray:
+def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                         reading: str = "exact", port_hint: ArrayLike | None = None,
+                         sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
+                         held: str = "port") -> np.ndarray:
     """W: the tip frame's angular velocity per unit wrist velocity (3x3, world), port fixed.
 
     Parameters
@@ -321,7 +323,7 @@ def _public(impl, block: int):
     so results, errors and messages are ``impl``'s.  Same name, signature (a CPython text
     signature: inspect.signature, help) and docstring; ~230 ns less per common call than a
     Python function in front of the fast path (issue 12: threed_single)."""
-    name = impl.__name__.lstrip("_")
+    name = impl.__name__
     sig = inspect.signature(impl)
     bare = sig.replace(parameters=[p.replace(annotation=p.empty) for p in sig.parameters.values()],
                        return_annotation=sig.empty)
@@ -329,10 +331,8 @@ def _public(impl, block: int):
                      f"{name}{bare}\n--\n\n{impl.__doc__}")
 
 
-if TYPE_CHECKING:  # type checkers see the Python functions, with their hints
-    flexion_jacobian_3d = _flexion_jacobian_3d
-    orientation_jacobian = _orientation_jacobian
-else:
+_flexion_jacobian_3d, _orientation_jacobian = flexion_jacobian_3d, orientation_jacobian
+if not TYPE_CHECKING:  # type checkers see the Python functions, with their hints
     flexion_jacobian_3d = _public(_flexion_jacobian_3d, _J)
     orientation_jacobian = _public(_orientation_jacobian, _W)
 

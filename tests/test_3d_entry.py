@@ -1,0 +1,232 @@
+"""The C entry of the 3-D public functions (issue 12, threed_single): ``flexion_jacobian_3d`` and
+``orientation_jacobian`` are builtin functions (``flexjac._threed.public``) whose common call
+(three positional arguments) runs in C and whose every other call is the Python implementation
+(``flexjac.threed._flexion_jacobian_3d`` / ``_orientation_jacobian``).  The promise: a user
+cannot tell them from the Python functions except by speed: same numbers (bitwise), errors,
+messages, signature, docstring, module, pickling.  J and W against finite differences:
+tests/test_3d_jacobian.py."""
+
+from __future__ import annotations
+
+import dataclasses
+import inspect
+import pickle
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import flexjac
+from flexjac import threed
+from flexjac.bench.threed import configurations
+from tests.test_docstrings import check
+
+ENTRIES = [(flexjac.flexion_jacobian_3d, threed._flexion_jacobian_3d),
+           (flexjac.orientation_jacobian, threed._orientation_jacobian)]
+IDS = ["flexion_jacobian_3d", "orientation_jacobian"]
+WRIST, TIP, L = configurations(300, seed=12)
+
+
+def outcome(f, *args, **kwargs):
+    """What a call gives: its result, or (exception type, message)."""
+    try:
+        return f(*args, **kwargs)
+    except Exception as exc:  # noqa: BLE001 - the exception is the outcome compared
+        return type(exc), str(exc)
+
+
+def assert_same(got, want):
+    """Bitwise the same: arrays (dtype, shape, every bit; NaN where NaN), tuples, dataclasses."""
+    assert type(got) is type(want), (got, want)
+    if isinstance(got, np.ndarray):
+        assert got.dtype == want.dtype and got.shape == want.shape
+        assert np.array_equal(got.view(np.uint8), want.view(np.uint8)), (got, want)
+    elif isinstance(got, tuple):
+        assert len(got) == len(want)
+        for g, w in zip(got, want, strict=True):
+            assert_same(g, w)
+    elif dataclasses.is_dataclass(got):
+        for field in dataclasses.fields(got):
+            assert_same(getattr(got, field.name), getattr(want, field.name))
+    else:
+        assert got == want
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_the_common_call_is_the_python_implementations_result_bitwise(public, impl):
+    """Over 300 bent shafts, (7,) float64 arrays: the C entry's J / W is bit for bit the Python
+    implementation's, and within 1e-12 of the batch pipeline's row (the SIMD loop)."""
+    batch = public(WRIST, TIP, L)
+    for k in range(len(WRIST)):
+        got = public(WRIST[k], TIP[k], L)
+        assert_same(got, impl(WRIST[k], TIP[k], L))
+        assert got.flags.writeable and got.flags.owndata
+        np.testing.assert_allclose(got, batch[k], rtol=1e-12, atol=1e-12 * np.abs(got).max())
+
+
+def python_calls(f, *args):
+    """The Python functions a call enters (sys.setprofile 'call' events)."""
+    events = []
+    sys.setprofile(lambda frame, event, arg: events.append((event, frame.f_code.co_name)))
+    try:
+        f(*args)
+    finally:
+        sys.setprofile(None)
+    return [name for event, name in events if event == "call"]
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_the_common_call_runs_no_python_code(public, impl):
+    """The three-positional call with (7,) arrays enters no Python function (the ~230 ns the
+    wrapper cost, issue 12); the cases the C path does not answer do (the delegation)."""
+    assert inspect.isbuiltin(public)
+    assert python_calls(public, WRIST[0], TIP[0], L) == []
+    assert public.__name__ in python_calls(outcome, public, STRAIGHT_WRIST, STRAIGHT_TIP, 0.355)
+
+
+KEYWORDS = {
+    "flexion_jacobian_3d": [dict(bending_tol=1e-6), dict(bending_tol=0.0), dict(return_info=True),
+                            dict(held="tip"), dict(held="port"), dict(port_hint=None),
+                            dict(sign_hint=[1.0, 0.0, 0.0]), dict(held="nope")],
+    "orientation_jacobian": [dict(reading="registration"), dict(held="tip"), dict(bending_tol=1e-6),
+                             dict(reading="registration", held="tip"), dict(reading="exact")],
+}
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_keyword_calls_are_the_python_implementations(public, impl):
+    """Any keyword (bending_tol, return_info, held, port_hint, reading, a bad value) gives the
+    Python implementation's result or its exception and message."""
+    for kwargs in KEYWORDS[public.__name__]:
+        for k in range(5):
+            assert_same(outcome(public, WRIST[k], TIP[k], L, **kwargs),
+                        outcome(impl, WRIST[k], TIP[k], L, **kwargs))
+        assert_same(outcome(public, WRIST[:4], TIP[:4], L, **kwargs),
+                    outcome(impl, WRIST[:4], TIP[:4], L, **kwargs))
+    # the keywords given by position are a TypeError, worded by the Python function
+    got = outcome(public, WRIST[0], TIP[0], L, None)
+    assert got[0] is TypeError and got[1].startswith(public.__name__ + "()")
+    assert_same(got, outcome(impl, WRIST[0], TIP[0], L, None))
+
+
+def bad_inputs():
+    w, t = WRIST[0], TIP[0]
+    off = w.copy()
+    off[3:] *= 1.1
+    nan = t.copy()
+    nan[5] = np.nan
+    rows_bad = TIP[:3].copy()
+    rows_bad[2, 3:] *= 1 + 1e-5
+    return [("non-unit quaternion", (off, t, L)), ("NaN", (w, nan, L)), ("inf length", (w, t, np.inf)),
+            ("wrong shape", (w[:6], t, L)), ("(7, 1)", (w[:, None], t, L)), ("strings", ("w", t, L)),
+            ("list of 7 floats", (list(w), list(t), L)), ("tuple, bad quaternion", (tuple(off), t, L)),
+            ("list with a string", ([*w[:6], "1"], t, L)), ("(N, 7) batch", (WRIST[:3], TIP[:3], L)),
+            ("(N, 7) with a bad row", (WRIST[:3], rows_bad, L)), ("rows disagree", (WRIST[:3], TIP[:2], L)),
+            ("length 0", (w, t, 0.0)), ("length -1 (int)", (w, t, -1)), ("length int 1", (w, t, 1)),
+            ("length None", (w, t, None)), ("length a string", (w, t, "0.3")),
+            ("length float32", (w, t, np.float32(L))), ("huge int length", (w, t, 10 ** 400)),
+            ("float32 poses", (w.astype(np.float32), t, L)),
+            ("strided", (np.repeat(w, 2)[::2], t, L)),
+            ("two arguments", (w, t)), ("four arguments", (w, t, L, 1e-9))]
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+@pytest.mark.parametrize("case, args", bad_inputs(), ids=[c for c, _ in bad_inputs()])
+def test_bad_and_unusual_inputs_are_the_python_implementations(public, impl, case, args):
+    """Non-unit quaternions, NaN, wrong shapes, lists, batches, length <= 0, other types, other
+    argument counts: the same result, or the same exception type and message, as the Python
+    implementation."""
+    assert_same(outcome(public, *args), outcome(impl, *args))
+
+
+STRAIGHT_WRIST = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
+STRAIGHT_TIP = np.array([0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 1.0])
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_a_straight_shaft_is_the_python_implementations_error_or_lever(public, impl):
+    """Tangents along the chord (no bending, path code 1): without a port_hint the same
+    FlexionError as the Python implementation; with one, the lever about it."""
+    got = outcome(public, STRAIGHT_WRIST, STRAIGHT_TIP, 0.355)
+    assert got[0] is flexjac.FlexionError
+    assert_same(got, outcome(impl, STRAIGHT_WRIST, STRAIGHT_TIP, 0.355))
+    port = np.array([0.0, 0.0, 0.1])
+    J = public(STRAIGHT_WRIST, STRAIGHT_TIP, 0.355, port_hint=port)
+    assert_same(J, impl(STRAIGHT_WRIST, STRAIGHT_TIP, 0.355, port_hint=port))
+    lever = flexjac.lever_jacobian_3d(STRAIGHT_WRIST[:3], port, 0.355, orientation=True)
+    np.testing.assert_allclose(J, lever[0] if public is flexjac.flexion_jacobian_3d else lever[1],
+                               atol=1e-12)
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_the_c_entry_uses_the_default_bending_tol(public, impl):
+    """The C path's bending_tol is the signature's default (1e-9): a shaft bent by a slope
+    difference of 1.5e-7 is answered in C (no Python call) with the Python implementation's
+    J / W; one bent by 1.5e-10 is straight: the same FlexionError as the Python implementation."""
+    def shaft(force):
+        fr = flexjac.forward_3d([0.0, 0.0, 0.0], [0.02, 0.03, 0.15], [1.0, 0.0, 0.0], force, 0.355)
+        return fr.wrist_pose, fr.tip_pose, 0.355
+
+    bent, straight = shaft(1e-5), shaft(1e-8)
+    assert 1e-8 < abs(flexjac.estimate_3d(*bent).slope_difference) < 1e-6
+    assert 1e-11 < abs(flexjac.estimate_3d(*straight).slope_difference) < 1e-9
+    assert python_calls(public, *bent) == []
+    assert_same(public(*bent), impl(*bent))
+    got = outcome(public, *straight)
+    assert got[0] is flexjac.FlexionError
+    assert_same(got, outcome(impl, *straight))
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_it_looks_like_the_python_function(public, impl):
+    """inspect.signature (names, kinds, defaults) and the docstring are the Python
+    implementation's (help() shows them); __module__ is flexjac.threed; pickle (multiprocessing)
+    sends it by reference; the implementation keeps its documentation and type hints
+    (test_docstrings sees Python functions only)."""
+    want = inspect.signature(impl).parameters
+    got = inspect.signature(public).parameters
+    assert [(p.name, p.kind, p.default) for p in got.values()] == \
+        [(p.name, p.kind, p.default) for p in want.values()]
+    assert public.__doc__ == impl.__doc__ and "Parameters\n" in public.__doc__
+    assert public.__module__ == "flexjac.threed" and public.__name__ == impl.__name__
+    assert public.__qualname__ == public.__name__
+    assert getattr(threed, public.__name__) is public and getattr(flexjac, public.__name__) is public
+    assert public.__name__ in threed.__all__ and public.__name__ in flexjac.__all__
+    assert repr(public) == f"<built-in function {public.__name__}>"
+    assert pickle.loads(pickle.dumps(public)) is public
+    check(impl)
+    sig = inspect.signature(impl)
+    assert all(p.annotation is not p.empty for p in sig.parameters.values())
+    assert sig.return_annotation is not sig.empty
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_two_threads_at_once_give_the_same_results(public, impl):
+    """Re-entrant: two threads calling the entry at once (fast path and delegated calls
+    interleaved) each get the results of one thread alone."""
+    want = [impl(WRIST[k], TIP[k], L) for k in range(100)]
+    straight = outcome(impl, STRAIGHT_WRIST, STRAIGHT_TIP, 0.355)
+    failures = []
+    start = threading.Barrier(2)
+
+    def work():
+        start.wait()
+        for _ in range(5):
+            for k in range(100):
+                if not np.array_equal(public(WRIST[k], TIP[k], L), want[k]):
+                    failures.append(k)
+                if k % 10 == 0 and outcome(public, STRAIGHT_WRIST, STRAIGHT_TIP, 0.355) != straight:
+                    failures.append(("straight", k))
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)  # switch threads as often as possible
+    try:
+        for th in threads:
+            th.start()
+        for th in threads:
+            th.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert not failures
