@@ -246,7 +246,41 @@ static int is_f64_2d(PyObject *o, npy_intp width) {
            PyArray_NDIM((PyArrayObject *)o) == 2 && PyArray_DIMS((PyArrayObject *)o)[1] == width;
 }
 
-#define CHUNK 64
+#define CHUNK 256 /* rows per chunk: 256 x (14 + 9) doubles stay in L1/L2 */
+
+/* The (de)interleaving loops run on every row: compiled here for the baseline CPU, they get one
+ * clone per CPU level, picked at load by the dynamic linker (gcc's target_clones), as the
+ * planar batch binding's do (flexjac_batch_ext.c). */
+#if defined(FLEXJAC_THREED_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define PER_CPU __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define PER_CPU
+#endif
+
+/* Rows [i0, i0 + m) of the (N, 7) poses into the chunk's structure of arrays. */
+PER_CPU static void load_chunk(const double *w, const double *t, long i0, long m, double *sw,
+                               double *st) {
+    for (long r = 0; r < m; ++r) {
+        const double *wr = w + 7 * (i0 + r), *tr = t + 7 * (i0 + r);
+        for (int k = 0; k < 7; ++k) {
+            sw[k * m + r] = wr[k];
+            st[k * m + r] = tr[k];
+        }
+    }
+}
+
+/* The chunk's outputs of the rows the loop answered (kc 0) into out (width per row). */
+PER_CPU static void store_chunk(const double *so, const int *kc, long m, long width, double *out) {
+    if (width == 9) {
+        for (long r = 0; r < m; ++r)
+            if (kc[r] == 0)
+                for (int k = 0; k < 9; ++k) out[9 * r + k] = so[k * m + r];
+        return;
+    }
+    for (long r = 0; r < m; ++r)
+        if (kc[r] == 0)
+            for (long k = 0; k < width; ++k) out[width * r + k] = so[k * m + r];
+}
 
 /* Rows [0, n) through the SIMD loop in chunks (transposed to structure of arrays and back);
  * rows it flags (and every row when there is no loop, or length / bending_tol are refused) go
@@ -276,17 +310,12 @@ static int run_batch(long n, const double *w, const double *t, double length, co
     double *sw = buf, *st = buf + 7 * CHUNK, *so = buf + 14 * CHUNK;
     for (long i0 = 0; i0 < n; i0 += CHUNK) {
         long m = n - i0 < CHUNK ? n - i0 : CHUNK;
-        for (long r = 0; r < m; ++r)
-            for (int k = 0; k < 7; ++k) {
-                sw[k * m + r] = w[7 * (i0 + r) + k];
-                st[k * m + r] = t[7 * (i0 + r) + k];
-            }
+        load_chunk(w, t, i0, m, sw, st);
         kernel(m, sw, st, length, sh ? sh : up, tol, so, kc);
+        store_chunk(so, kc, m, width, out + width * i0);
         for (long r = 0; r < m; ++r) {
             long i = i0 + r;
             if (kc[r] == 0) {
-                double *o = out + width * i;
-                for (long k = 0; k < width; ++k) o[k] = so[k * m + r];
                 codes[i] = 0;
             } else {
                 codes[i] = flexjac_threed_flexion_jacobian(w + 7 * i, t + 7 * i, length,
