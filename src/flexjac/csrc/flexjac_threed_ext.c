@@ -56,6 +56,7 @@ FLEXJAC_THREED_VARIANTS
 /* Set once at module initialization, read-only afterwards (NULL: no SIMD loop built). */
 static kernel_fn *KERNEL_FULL, *KERNEL_J;
 static const char *VARIANT = "none";
+static int AVX2_TRANSPOSE; /* the batch's chunk transposes with AVX2 (set with the variant) */
 
 #include "flexjac_cpu.h" /* cpu_supports */
 
@@ -72,6 +73,7 @@ static void choose_variant(void) {
     FLEXJAC_THREED_VARIANTS
 #undef X
 #endif
+    AVX2_TRANSPOSE = !strcmp(VARIANT, "avx2") || !strcmp(VARIANT, "avx512");
     (void)want;
 }
 
@@ -282,6 +284,71 @@ PER_CPU static void store_chunk(const double *so, const int *kc, long m, long wi
             for (long k = 0; k < width; ++k) out[width * r + k] = so[k * m + r];
 }
 
+#if defined(FLEXJAC_THREED_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define HAVE_AVX2_TRANSPOSE 1
+#include <immintrin.h>
+
+/* The same two loops four rows at a time with AVX2 4x4 transposes (what gcc does not find in
+ * the scalar loops): a pose row's columns 0-3 and 3-6 as two unaligned loads, a J row as
+ * columns 0-3, 4-7 and 8.  Run only when the SIMD loop's AVX2 (or AVX-512) copy was chosen. */
+#define TR4(a, b, c, d, o0, o1, o2, o3)                         \
+    do {                                                        \
+        __m256d t0_ = _mm256_unpacklo_pd(a, b), t1_ = _mm256_unpackhi_pd(a, b); \
+        __m256d t2_ = _mm256_unpacklo_pd(c, d), t3_ = _mm256_unpackhi_pd(c, d); \
+        o0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);            \
+        o1 = _mm256_permute2f128_pd(t1_, t3_, 0x20);            \
+        o2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);            \
+        o3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);            \
+    } while (0)
+
+__attribute__((target("avx2"))) static void load_pose_avx2(const double *p, long m, double *s) {
+    long r = 0;
+    for (; r + 4 <= m; r += 4) {
+        const double *q = p + 7 * r;
+        __m256d o0, o1, o2, o3, o4, o5, o6, o7;
+        TR4(_mm256_loadu_pd(q), _mm256_loadu_pd(q + 7), _mm256_loadu_pd(q + 14),
+            _mm256_loadu_pd(q + 21), o0, o1, o2, o3);
+        TR4(_mm256_loadu_pd(q + 3), _mm256_loadu_pd(q + 10), _mm256_loadu_pd(q + 17),
+            _mm256_loadu_pd(q + 24), o4, o5, o6, o7);
+        (void)o4;
+        _mm256_storeu_pd(s + 0 * m + r, o0);
+        _mm256_storeu_pd(s + 1 * m + r, o1);
+        _mm256_storeu_pd(s + 2 * m + r, o2);
+        _mm256_storeu_pd(s + 3 * m + r, o3);
+        _mm256_storeu_pd(s + 4 * m + r, o5);
+        _mm256_storeu_pd(s + 5 * m + r, o6);
+        _mm256_storeu_pd(s + 6 * m + r, o7);
+    }
+    for (; r < m; ++r)
+        for (int k = 0; k < 7; ++k) s[k * m + r] = p[7 * r + k];
+}
+
+/* Every row's J (the caller overwrites the rows it rechecks). */
+__attribute__((target("avx2"))) static void store_j_avx2(const double *so, long m, double *out) {
+    long r = 0;
+    for (; r + 4 <= m; r += 4) {
+        double *q = out + 9 * r;
+        __m256d o0, o1, o2, o3;
+        TR4(_mm256_loadu_pd(so + 0 * m + r), _mm256_loadu_pd(so + 1 * m + r),
+            _mm256_loadu_pd(so + 2 * m + r), _mm256_loadu_pd(so + 3 * m + r), o0, o1, o2, o3);
+        _mm256_storeu_pd(q, o0);
+        _mm256_storeu_pd(q + 9, o1);
+        _mm256_storeu_pd(q + 18, o2);
+        _mm256_storeu_pd(q + 27, o3);
+        TR4(_mm256_loadu_pd(so + 4 * m + r), _mm256_loadu_pd(so + 5 * m + r),
+            _mm256_loadu_pd(so + 6 * m + r), _mm256_loadu_pd(so + 7 * m + r), o0, o1, o2, o3);
+        _mm256_storeu_pd(q + 4, o0);
+        _mm256_storeu_pd(q + 13, o1);
+        _mm256_storeu_pd(q + 22, o2);
+        _mm256_storeu_pd(q + 31, o3);
+        q[8] = so[8 * m + r], q[17] = so[8 * m + r + 1], q[26] = so[8 * m + r + 2];
+        q[35] = so[8 * m + r + 3];
+    }
+    for (; r < m; ++r)
+        for (int k = 0; k < 9; ++k) out[9 * r + k] = so[k * m + r];
+}
+#endif
+
 /* Rows [0, n) through the SIMD loop in chunks (transposed to structure of arrays and back);
  * rows it flags (and every row when there is no loop, or length / bending_tol are refused) go
  * through the checked scalar entry point, with the port_hint. */
@@ -310,9 +377,20 @@ static int run_batch(long n, const double *w, const double *t, double length, co
     double *sw = buf, *st = buf + 7 * CHUNK, *so = buf + 14 * CHUNK;
     for (long i0 = 0; i0 < n; i0 += CHUNK) {
         long m = n - i0 < CHUNK ? n - i0 : CHUNK;
-        load_chunk(w, t, i0, m, sw, st);
+#ifdef HAVE_AVX2_TRANSPOSE
+        if (AVX2_TRANSPOSE) {
+            load_pose_avx2(w + 7 * i0, m, sw);
+            load_pose_avx2(t + 7 * i0, m, st);
+        } else
+#endif
+            load_chunk(w, t, i0, m, sw, st);
         kernel(m, sw, st, length, sh ? sh : up, tol, so, kc);
-        store_chunk(so, kc, m, width, out + width * i0);
+#ifdef HAVE_AVX2_TRANSPOSE
+        if (AVX2_TRANSPOSE && width == 9)
+            store_j_avx2(so, m, out + 9 * i0);
+        else
+#endif
+            store_chunk(so, kc, m, width, out + width * i0);
         for (long r = 0; r < m; ++r) {
             long i = i0 + r;
             if (kc[r] == 0) {
