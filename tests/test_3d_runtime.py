@@ -264,3 +264,25 @@ def test_quaternion_signs_do_not_matter():
         assert inf.path_code == 0 and abs(inf.estimate.twist) < 1e-9
         np.testing.assert_allclose(Jf, J, atol=1e-12)
         np.testing.assert_allclose(flexjac.flexion_jacobian_3d(np.tile(w, (2, 1)), t, L)[1], J, atol=1e-12)
+
+
+@pytest.mark.parametrize("n", [1, 3, 4, 5, 255, 256, 257, 517])
+def test_every_batch_row_is_its_single_call_whatever_the_chunking(n):
+    """User promise: a batch's row i is the single call's J of row i for any batch size (the
+    binding transposes chunks of 256 rows four at a time: tails of 1-3 rows, chunk edges), and a
+    row the SIMD loop rechecks (here an exactly straight shaft among bent ones, with a port_hint)
+    lands in its own place."""
+    from flexjac.bench.threed import configurations
+
+    wrist, tip, L = configurations(n, seed=40 + n)
+    J = flexjac.flexion_jacobian_3d(wrist, tip, L)
+    single = np.array([flexjac.flexion_jacobian_3d(wrist[i], tip[i], L) for i in range(n)])
+    np.testing.assert_allclose(J, single, rtol=1e-10, atol=1e-11)
+    k = n // 2
+    wrist[k] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+    tip[k] = [0.0, 0.0, L, 0.0, 0.0, 0.0, 1.0]
+    hint = np.array([0.0, 0.0, 0.5 * L])
+    Jh = flexjac.flexion_jacobian_3d(wrist, tip, L, port_hint=hint)
+    np.testing.assert_allclose(Jh[k], flexjac.lever_jacobian_3d(wrist[k, :3], hint, L), atol=1e-12)
+    rows = np.arange(n) != k
+    np.testing.assert_allclose(Jh[rows], single[rows], rtol=1e-10, atol=1e-11)

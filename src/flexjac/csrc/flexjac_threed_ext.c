@@ -562,12 +562,23 @@ static PyObject *py_kernel(PyObject *self, PyObject *const *args, Py_ssize_t nar
     }
     const double *w = PyArray_DATA((PyArrayObject *)args[0]), *t = PyArray_DATA((PyArrayObject *)args[1]);
     double *sw = buf, *st = buf + 7 * n, *so = buf + 14 * n, *o = PyArray_DATA((PyArrayObject *)out);
-    for (npy_intp r = 0; r < n; ++r)
-        for (int k = 0; k < 7; ++k) sw[k * n + r] = w[7 * r + k], st[k * n + r] = t[7 * r + k];
+    /* the batch's own (de)interleaving routines, so that this test entry covers them too */
+#ifdef HAVE_AVX2_TRANSPOSE
+    if (AVX2_TRANSPOSE) {
+        load_pose_avx2(w, (long)n, sw);
+        load_pose_avx2(t, (long)n, st);
+    } else
+#endif
+        load_chunk(w, t, 0, (long)n, sw, st);
     kernel((long)n, sw, st, length, PyArray_DATA((PyArrayObject *)args[3]), tol, so,
            PyArray_DATA((PyArrayObject *)codes));
-    for (npy_intp r = 0; r < n; ++r)
-        for (long k = 0; k < kw; ++k) o[kw * r + k] = so[k * n + r];
+#ifdef HAVE_AVX2_TRANSPOSE
+    if (AVX2_TRANSPOSE && kw == 9)
+        store_j_avx2(so, (long)n, o);
+    else
+#endif
+        for (npy_intp r = 0; r < n; ++r)
+            for (long k = 0; k < kw; ++k) o[kw * r + k] = so[k * n + r];
     free(buf);
     return Py_BuildValue("(NN)", out, codes);
 }
