@@ -10,6 +10,7 @@ import re
 import pytest
 
 import flexjac
+import flexjac.threed
 from flexjac.effects_model import EffectModel
 
 
@@ -30,8 +31,18 @@ def documented_names(params: str) -> set[str]:
     return names
 
 
-FUNCTIONS = [getattr(flexjac, name) for name in flexjac.__all__
-             if inspect.isfunction(getattr(flexjac, name))]
+def implementation(obj):
+    """A public function itself, or for a C entry (flexjac.threed's builtins: the common call in
+    C) the Python function it hands every other call to; None for anything else."""
+    if inspect.isfunction(obj):
+        return obj
+    impl = getattr(flexjac.threed, "_" + getattr(obj, "__name__", ""), None)
+    return impl if inspect.isbuiltin(obj) and inspect.isfunction(impl) else None
+
+
+FUNCTIONS = [implementation(getattr(flexjac, name)) for name in flexjac.__all__
+             if implementation(getattr(flexjac, name)) is not None]
+C_ENTRIES = [getattr(flexjac, name) for name in flexjac.__all__ if inspect.isbuiltin(getattr(flexjac, name))]
 METHODS = [(cls, name, member) for cls in (flexjac.Model, EffectModel)
            for name, member in vars(cls).items()
            if inspect.isfunction(member) and not name.startswith("_")]
@@ -51,12 +62,22 @@ def check(func, skip=("self",)) -> None:
 
 def test_the_lists_are_not_empty():
     """The public functions and methods are found (a test over nothing would pass)."""
-    assert len(FUNCTIONS) >= 10 and len(METHODS) >= 10
+    assert len(FUNCTIONS) >= 10 and len(METHODS) >= 10 and len(C_ENTRIES) >= 2
 
 
 @pytest.mark.parametrize("func", FUNCTIONS, ids=lambda f: f.__name__)
 def test_public_function_is_documented(func):
     check(func)
+
+
+@pytest.mark.parametrize("func", C_ENTRIES, ids=lambda f: f.__name__)
+def test_a_c_entry_documents_itself_as_its_python_function(func):
+    """help() and inspect.signature on a public C entry show the same sections and parameters as
+    its Python implementation (the text signature and docstring are copied when it is made)."""
+    check(func)
+    impl = implementation(func)
+    assert [p.name for p in inspect.signature(func).parameters.values()] == \
+        list(inspect.signature(impl).parameters)
 
 
 @pytest.mark.parametrize("cls, name, method", METHODS, ids=lambda x: getattr(x, "__name__", x))
