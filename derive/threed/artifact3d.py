@@ -107,10 +107,10 @@ def vectors(specs, funcs) -> dict:
 
 
 def facts() -> list[str]:
-    from derive.threed import beam3d, inversion3d, jacobian3d, plane3d, rewrite3d, staged3d
+    from derive.threed import beam3d, inversion3d, jacobian3d, plane3d, plane_power, rewrite3d, staged3d
 
     return (beam3d.check() + forward3d.check() + inversion3d.check()
-            + jacobian3d.check(readings=()) + rewrite3d.check() + plane3d.check()
+            + jacobian3d.check(readings=()) + rewrite3d.check() + plane3d.check() + plane_power.check()
             + staged3d.check_identities() + staged3d.check() + decisions3d.check())
 
 

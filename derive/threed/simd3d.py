@@ -32,7 +32,7 @@ from sympy.printing.c import C99CodePrinter
 
 from derive import beam
 from derive.threed import decisions3d as D
-from derive.threed import inversion3d, jacobian3d, plane3d, rewrite3d, staged3d
+from derive.threed import inversion3d, jacobian3d, plane3d, plane_power, rewrite3d, staged3d
 from derive.threed.functions3d import ESTIMATE_OUT, PIPELINE_OUT
 
 STEM = "flexjac_threed_batch"
@@ -83,8 +83,11 @@ def _names(M) -> list[str]:
     return [str(s) for s in M]
 
 
-def program() -> list[str]:
-    """The loop body: C statements from the inputs to the outputs (named as in the stages)."""
+def program(j_only: bool = False) -> list[str]:
+    """The loop body: C statements from the inputs to the outputs (named as in the stages).
+    ``j_only``: the J loop's body, to o_0..o_8 only, with the certified plane of
+    derive/threed/plane_power.py instead of plane3d's eigenvalue route (no twist angle either:
+    its test reads twist_s and twist_c)."""
     inv = inversion3d.invert()
     pr = _Printer()
     body = []
@@ -92,16 +95,31 @@ def program() -> list[str]:
     twist_s, twist_c = rewrite3d.twist_half(inversion3d.Q_W, inversion3d.Q_T)
     body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + ["twist_s", "twist_c"],
                    list(inv.wrist_tangent) + list(inv.tip_tangent) + [twist_s, twist_c], "s1")
-    body.append("        const double twist_v = 2.0 * atan(twist_s / twist_c);")
+    if not j_only:
+        body.append("        const double twist_v = 2.0 * atan(twist_s / twist_c);")
     body += [f"        const double {c} = {d};" for c, d in
              zip(_names(plane3d.CHORD), ("(x_t - x_w)", "(y_t - y_w)", "(z_t - z_w)"))]
-    # the plane without leading normalizations, one division (derive/threed/plane3d.py)
-    pl_stmts, plane = plane3d.program()
-    body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pl_stmts]
-    body += [f"        const double {t} = {plane[k]};" for t, k in
-             zip(["lam1_v", "lam2_v", *_names(inversion3d.B_SYM)], ["lam1", "lam2", "b0", "b1", "b2"])]
+    if j_only:  # the certified plane by repeated squaring (derive/threed/plane_power.py)
+        pp_stmts, pp = plane_power.program()
+        body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pp_stmts]
+        body += [f"        const double {t} = {pp[f'b{k}']};"
+                 for k, t in enumerate(_names(inversion3d.B_SYM))]
+    else:  # the plane without leading normalizations, one division (derive/threed/plane3d.py)
+        pl_stmts, plane = plane3d.program()
+        body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pl_stmts]
+        body += [f"        const double {t} = {plane[k]};" for t, k in
+                 zip(["lam1_v", "lam2_v", *_names(inversion3d.B_SYM)], ["lam1", "lam2", "b0", "b1", "b2"])]
     # e, n, eqs. (8)-(14) and J (F_p/EI held) with one shared division (derive/threed/staged3d.py)
     stmts, named = staged3d.program(guard=False, chord=plane3d.CHORD)
+    if j_only:  # only what J and the loop's tests read
+        need = set().union(*(x.free_symbols for x in named["J"])) | {named["prod"], named["a"],
+                                                                     named["slope_difference"]}
+        kept = []
+        for t, e in reversed(stmts):
+            if t in need:
+                kept.append((t, e))
+                need |= e.free_symbols
+        stmts = kept[::-1]
     unused = {named["inv_a"], named["dy"]}  # the W blocks below take their own forms
     body += [f"        const double {t} = {pr.doprint(e)};" for t, e in stmts if t not in unused]
     e, n = sp.Matrix(staged3d.E_SYM), sp.Matrix(staged3d.N_SYM)
@@ -110,6 +128,10 @@ def program() -> list[str]:
     pw = inversion3d.P_W
     delta = sp.Matrix(staged3d.PORT_SYM) - pw
     J_port = named["J"]
+    if j_only:
+        body += _stage(pr, [f"o_{k}" for k in range(9)],
+                       [J_port[i, j] for i in range(3) for j in range(3)], "s6")
+        return body
     mats = []
     for held in ("port", "tip"):
         y_h, dy_h, dbt_h = jacobian3d.held_derivatives(held)
@@ -195,12 +217,69 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
 """
 
 
+def _kernel_j(name: str, attribute: str = "") -> str:
+    """The J loop: program(j_only=True) and the tests of :func:`_kernel` in the forms its plane
+    gives without a root or a division (plane_power: the certificate, c2 lam_1, the tangents on
+    the unnormalized chord).  It does not test the sign hint's distance from the shaft: J does not
+    depend on b's sign, and the default hint's fallback (+x) answers the same J with code 0; a
+    caller with a sign hint of its own runs the full loop, which tests it."""
+    loads = ([f"        const double {s} = wrist[{k} * n + i];" for k, s in
+              enumerate(list(inversion3d.P_W) + list(inversion3d.Q_W))]
+             + [f"        const double {s} = tip[{k} * n + i];" for k, s in
+                enumerate(list(inversion3d.P_T) + list(inversion3d.Q_T))])
+    _, pp = plane_power.program()
+    _, named = staged3d.program(guard=False, chord=plane3d.CHORD)
+    stores = [f"        out[{k} * n + i] = o_{k};" for k in range(9)]
+    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
+    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in range(9))
+    m, a, sd = MARGIN, named["a"], named["slope_difference"]
+    return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip,
+              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
+              int *restrict codes) {{
+    const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
+    long i;
+#pragma omp simd
+    for (i = 0; i < n; ++i) {{
+{chr(10).join(loads)}
+        const double nw = qx_w * qx_w + qy_w * qy_w + qz_w * qz_w + qw_w * qw_w;
+        const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
+        const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
+                              + (z_t - z_w) * (z_t - z_w);
+{chr(10).join(program(j_only=True))}
+{chr(10).join(stores)}
+        {{
+            /* certainly the flexion path: every test passes with a margin, else recheck */
+            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
+                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
+                & (chord2 > 1e-12 * L * L)
+                /* the plane certified (plane_power: sin angle <= {plane_power.EPSILON!r}) */
+                & ({pp["gap"]} > 0.0) & ({pp["cert_lhs"]} <= {pp["cert_rhs"]})
+                /* t.c_hat > margin, on the unnormalized chord */
+                & ({pp["tw_c"]} > 0.0) & ({pp["tw_c"]} * {pp["tw_c"]} > {m * m!r} * {pp["c2"]})
+                & ({pp["tt_c"]} > 0.0) & ({pp["tt_c"]} * {pp["tt_c"]} > {m * m!r} * {pp["c2"]})
+                /* lam_1 = b^T S b below the plane residual's limit, times c2 */
+                & ({pp["c2_lam1"]} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}) * {pp["c2"]})
+                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
+                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
+                /* the product of the estimate's shared denominators far from overflow and the subnormals */
+                & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
+                & (fabs({sd}) > bending_tol * (1.0 + {m!r}) + 1e-12)
+                & ({a} > {m!r} * L) & ({a} < L * (1.0 - {m!r}))
+                & {jmax}
+                & {fin};
+            codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
+        }}
+    }}
+}}
+"""
+
+
 def _source(stamp: str) -> str:
     # C99 / C++17 warning-free with and without OpenMP, as the planar loop (derive/simd.py): the
     # pragma only where it is understood, restrict only in C, and sqrt(2) as a number (M_SQRT2
     # is POSIX, not C99)
     kernels = (_kernel(KERNEL, list(range(len(PIPELINE_OUT)))) + "\n"
-               + _kernel(KERNEL_J, list(range(9)), SCHEDULE))
+               + _kernel_j(KERNEL_J, SCHEDULE))
     kernels = (kernels.replace("#pragma omp simd", "FLEXJAC_THREED_SIMD_LOOP")
                .replace("restrict", "FLEXJAC_THREED_RESTRICT")
                .replace("M_SQRT2", repr(math.sqrt(2.0))))
@@ -235,7 +314,10 @@ def _header(stamp: str) -> str:
  * Structure of arrays: wrist[k * n + i], tip[k * n + i] is coordinate k (x, y, z, qx, qy, qz,
  * qw; unit quaternion scalar last) of row i; sign_hint: [3], not along any shaft (the caller
  * rechecks rows where it is); {KERNEL}: out[k * n + i] is output k of row i, k < {len(PIPELINE_OUT)}
- * (flexjac_threed_api.h's layout); {KERNEL_J}: the same for the J block only (k < 9).
+ * (flexjac_threed_api.h's layout); {KERNEL_J}: the same for the J block only (k < 9), its
+ * plane by the certified repeated squaring of derive/threed/plane_power.py; it does not test
+ * the sign hint's distance from the shaft (J does not depend on the plane normal's sign): for
+ * the default hint (0, 0, 1) only; a caller with its own sign hint runs {KERNEL}.
  * codes[i]: 0 for a row whose
  * out is the flexion path's answer, FLEXJAC_THREED_BATCH_RECHECK for a row the caller must
  * re-evaluate with flexjac_threed_flexion_jacobian (the checked path decides its code).

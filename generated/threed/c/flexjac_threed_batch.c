@@ -509,128 +509,84 @@ FLEXJAC_THREED_SIMD_LOOP
         const double tt_z = -2*(qx_t*qx_t) - 2*(qy_t*qy_t) + 1;
         const double twist_s = -qw_t*qz_w + qw_w*qz_t + qx_t*qy_w - qx_w*qy_t;
         const double twist_c = qw_t*qw_w + qx_t*qx_w + qy_t*qy_w + qz_t*qz_w;
-        const double twist_v = 2.0 * atan(twist_s / twist_c);
         const double chord_x = (x_t - x_w);
         const double chord_y = (y_t - y_w);
         const double chord_z = (z_t - z_w);
-        const double pl_c2 = (chord_x*chord_x) + (chord_y*chord_y) + (chord_z*chord_z);
-        const double pl_S00 = (chord_x*chord_x) + pl_c2*((tt_x*tt_x) + (tw_x*tw_x));
-        const double pl_S01 = chord_x*chord_y + pl_c2*(tt_x*tt_y + tw_x*tw_y);
-        const double pl_S02 = chord_x*chord_z + pl_c2*(tt_x*tt_z + tw_x*tw_z);
-        const double pl_S11 = (chord_y*chord_y) + pl_c2*((tt_y*tt_y) + (tw_y*tw_y));
-        const double pl_S12 = chord_y*chord_z + pl_c2*(tt_y*tt_z + tw_y*tw_z);
-        const double pl_S22 = (chord_z*chord_z) + pl_c2*((tt_z*tt_z) + (tw_z*tw_z));
-        const double pl_t = pl_S00 + pl_S11 + pl_S22;
-        const double pl_m = pl_S00*pl_S11 + pl_S00*pl_S22 - (pl_S01*pl_S01) - (pl_S02*pl_S02) + pl_S11*pl_S22 - (pl_S12*pl_S12);
-        const double pl_d = pl_S00*(pl_S11*pl_S22 - (pl_S12*pl_S12)) - pl_S01*(pl_S01*pl_S22 - pl_S02*pl_S12) + pl_S02*(pl_S01*pl_S12 - pl_S02*pl_S11);
-        const double pl_newton0 = -pl_m/pl_t + pl_t;
-        const double pl_newton1 = pl_newton0 - (pl_d + pl_newton0*(-pl_m + pl_newton0*(-pl_newton0 + pl_t)))/(-pl_m + pl_newton0*(-3*pl_newton0 + 2*pl_t));
-        const double pl_newton2 = pl_newton1 - (pl_d + pl_newton1*(-pl_m + pl_newton1*(-pl_newton1 + pl_t)))/(-pl_m + pl_newton1*(-3*pl_newton1 + 2*pl_t));
-        const double pl_newton3 = pl_newton2 - (pl_d + pl_newton2*(-pl_m + pl_newton2*(-pl_newton2 + pl_t)))/(-pl_m + pl_newton2*(-3*pl_newton2 + 2*pl_t));
-        const double pl_v0 = chord_x*(-(pl_S12*pl_S12) + (pl_S11 - pl_newton3)*(pl_S22 - pl_newton3)) + chord_y*(-pl_S01*(pl_S22 - pl_newton3) + pl_S02*pl_S12) + chord_z*(pl_S01*pl_S12 - pl_S02*(pl_S11 - pl_newton3));
-        const double pl_v1 = chord_x*(-pl_S01*(pl_S22 - pl_newton3) + pl_S02*pl_S12) + chord_y*(-(pl_S02*pl_S02) + (pl_S00 - pl_newton3)*(pl_S22 - pl_newton3)) + chord_z*(pl_S01*pl_S02 - pl_S12*(pl_S00 - pl_newton3));
-        const double pl_v2 = chord_x*(pl_S01*pl_S12 - pl_S02*(pl_S11 - pl_newton3)) + chord_y*(pl_S01*pl_S02 - pl_S12*(pl_S00 - pl_newton3)) + chord_z*(-(pl_S01*pl_S01) + (pl_S00 - pl_newton3)*(pl_S11 - pl_newton3));
-        const double pl_nu2 = (pl_v0*pl_v0) + (pl_v1*pl_v1) + (pl_v2*pl_v2);
-        const double pl_nu = sqrt(pl_nu2);
-        const double pl_u0 = h_y*pl_v2 - h_z*pl_v1;
-        const double pl_u1 = -h_x*pl_v2 + h_z*pl_v0;
-        const double pl_u2 = h_x*pl_v1 - h_y*pl_v0;
-        const double pl_w0 = -pl_u1*pl_v2 + pl_u2*pl_v1;
-        const double pl_w1 = pl_u0*pl_v2 - pl_u2*pl_v0;
-        const double pl_w2 = -pl_u0*pl_v1 + pl_u1*pl_v0;
-        const double pl_K = sqrt((pl_w0*pl_w0) + (pl_w1*pl_w1) + (pl_w2*pl_w2));
-        const double pl_pu0 = chord_x*pl_u0 + chord_y*pl_u1 + chord_z*pl_u2;
-        const double pl_pu1 = pl_u0*tw_x + pl_u1*tw_y + pl_u2*tw_z;
-        const double pl_pu2 = pl_u0*tt_x + pl_u1*tt_y + pl_u2*tt_z;
-        const double pl_pw0 = chord_x*pl_w0 + chord_y*pl_w1 + chord_z*pl_w2;
-        const double pl_pw1 = pl_w0*tw_x + pl_w1*tw_y + pl_w2*tw_z;
-        const double pl_pw2 = pl_w0*tt_x + pl_w1*tt_y + pl_w2*tt_z;
-        const double pl_A11 = pl_c2*((pl_pu1*pl_pu1) + (pl_pu2*pl_pu2)) + (pl_pu0*pl_pu0);
-        const double pl_A22 = pl_c2*((pl_pw1*pl_pw1) + (pl_pw2*pl_pw2)) + (pl_pw0*pl_pw0);
-        const double pl_A12 = pl_c2*(pl_pu1*pl_pw1 + pl_pu2*pl_pw2) + pl_pu0*pl_pw0;
-        const double pl_M11 = pl_A11*pl_nu2;
-        const double pl_X = -pl_A22 + pl_M11;
-        const double pl_Y = 2*pl_A12*pl_nu;
-        const double pl_r = sqrt(4*(pl_A12*pl_A12)*pl_nu2 + (pl_X*pl_X));
-        const double pl_g = 1.4142135623730951*sqrt(pl_r*(pl_r + fabs(pl_X)));
-        const double pl_lam2 = (1.0/2.0)*pl_A22 + (1.0/2.0)*pl_M11 + (1.0/2.0)*pl_r;
-        const double pl_r_s = ((pl_r > 0) ? (
-   pl_r
-)
-: (
-   1
-));
-        const double pl_g_s = ((pl_r > 0) ? (
-   pl_g
-)
-: (
-   1
-));
-        const double pl_lam2_s = ((pl_r > 0) ? (
-   pl_lam2
-)
-: (
-   1
-));
-        const double pl_KR = pl_K*pl_r_s;
-        const double pl_GL = pl_g_s*pl_lam2_s;
-        const double pl_KRGL = pl_GL*pl_KR;
-        const double pl_prod = pl_KRGL*pl_c2;
-        const double pl_q0 = (1.0/pl_prod);
-        const double pl_inv_c2 = pl_KRGL*pl_q0;
-        const double pl_iKRGL = pl_c2*pl_q0;
-        const double pl_iKR = pl_GL*pl_iKRGL;
-        const double pl_iGL = pl_KR*pl_iKRGL;
-        const double pl_inv_K = pl_iKR*pl_r_s;
-        const double pl_inv_r = pl_K*pl_iKR;
-        const double pl_inv_g = pl_iGL*pl_lam2_s;
-        const double pl_inv_lam2 = pl_g_s*pl_iGL;
-        const double pl_big = (1.0/2.0)*pl_g*pl_inv_r;
-        const double pl_small = pl_Y*pl_inv_g;
-        const double pl_cth = ((pl_r > 0) ? (
-   ((pl_X >= 0) ? (
-      pl_big
-   )
-   : (
-      fabs(pl_small)
-   ))
-)
-: (
-   1
-));
-        const double pl_sth = ((pl_r > 0) ? (
-   ((pl_X >= 0) ? (
-      pl_small
-   )
-   : (
-      pl_big*((pl_Y < 0) ? (
-         -1
-      )
-      : (
-         1
-      ))
-   ))
-)
-: (
-   0
-));
-        const double pl_scale = (pl_inv_K*pl_inv_K)*pl_inv_c2;
-        const double pl_b0 = pl_inv_K*(pl_cth*pl_w0 - pl_nu*pl_sth*pl_u0);
-        const double pl_b1 = pl_inv_K*(pl_cth*pl_w1 - pl_nu*pl_sth*pl_u1);
-        const double pl_b2 = pl_inv_K*(pl_cth*pl_w2 - pl_nu*pl_sth*pl_u2);
-        const double pl_lam1_v = pl_inv_lam2*pl_nu2*pl_scale*(pl_A11*pl_A22 - (pl_A12*pl_A12));
-        const double pl_lam2_v = pl_lam2*pl_scale;
-        const double pl_rho = sqrt(pl_c2);
-        const double pl_inv_rho = (1.0/pl_rho);
-        const double pl_chat0 = chord_x*pl_inv_rho;
-        const double pl_chat1 = chord_y*pl_inv_rho;
-        const double pl_chat2 = chord_z*pl_inv_rho;
-        const double pl_hint_off = sqrt(1/(pl_nu2*((h_x*h_x) + (h_y*h_y) + (h_z*h_z))))*sqrt((pl_u0*pl_u0) + (pl_u1*pl_u1) + (pl_u2*pl_u2));
-        const double lam1_v = pl_lam1_v;
-        const double lam2_v = pl_lam2_v;
-        const double b_x = pl_b0;
-        const double b_y = pl_b1;
-        const double b_z = pl_b2;
+        const double pp_c2 = (chord_x*chord_x) + (chord_y*chord_y) + (chord_z*chord_z);
+        const double pp_r00 = -tt_y*tw_z + tt_z*tw_y;
+        const double pp_r01 = tt_x*tw_z - tt_z*tw_x;
+        const double pp_r02 = -tt_x*tw_y + tt_y*tw_x;
+        const double pp_r10 = -chord_y*tt_z + chord_z*tt_y;
+        const double pp_r11 = chord_x*tt_z - chord_z*tt_x;
+        const double pp_r12 = -chord_x*tt_y + chord_y*tt_x;
+        const double pp_r20 = chord_y*tw_z - chord_z*tw_y;
+        const double pp_r21 = -chord_x*tw_z + chord_z*tw_x;
+        const double pp_r22 = chord_x*tw_y - chord_y*tw_x;
+        const double pp_q0 = pp_c2*pp_r00;
+        const double pp_q1 = pp_c2*pp_r01;
+        const double pp_q2 = pp_c2*pp_r02;
+        const double pp_R00 = pp_q0*pp_r00 + (pp_r10*pp_r10) + (pp_r20*pp_r20);
+        const double pp_R01 = pp_q0*pp_r01 + pp_r10*pp_r11 + pp_r20*pp_r21;
+        const double pp_R02 = pp_q0*pp_r02 + pp_r10*pp_r12 + pp_r20*pp_r22;
+        const double pp_R11 = pp_q1*pp_r01 + (pp_r11*pp_r11) + (pp_r21*pp_r21);
+        const double pp_R12 = pp_q1*pp_r02 + pp_r11*pp_r12 + pp_r21*pp_r22;
+        const double pp_R22 = pp_q2*pp_r02 + (pp_r12*pp_r12) + (pp_r22*pp_r22);
+        const double pp_inv_tr = (1.0/(pp_R00 + pp_R11 + pp_R22));
+        const double pp_A00 = pp_R00*pp_inv_tr;
+        const double pp_A01 = pp_R01*pp_inv_tr;
+        const double pp_A02 = pp_R02*pp_inv_tr;
+        const double pp_A11 = pp_R11*pp_inv_tr;
+        const double pp_A12 = pp_R12*pp_inv_tr;
+        const double pp_A22 = pp_R22*pp_inv_tr;
+        const double pp_P0_00 = (pp_A00*pp_A00) + (pp_A01*pp_A01) + (pp_A02*pp_A02);
+        const double pp_P0_01 = pp_A00*pp_A01 + pp_A01*pp_A11 + pp_A02*pp_A12;
+        const double pp_P0_02 = pp_A00*pp_A02 + pp_A01*pp_A12 + pp_A02*pp_A22;
+        const double pp_P0_11 = (pp_A01*pp_A01) + (pp_A11*pp_A11) + (pp_A12*pp_A12);
+        const double pp_P0_12 = pp_A01*pp_A02 + pp_A11*pp_A12 + pp_A12*pp_A22;
+        const double pp_P0_22 = (pp_A02*pp_A02) + (pp_A12*pp_A12) + (pp_A22*pp_A22);
+        const double pp_P1_00 = (pp_P0_00*pp_P0_00) + (pp_P0_01*pp_P0_01) + (pp_P0_02*pp_P0_02);
+        const double pp_P1_01 = pp_P0_00*pp_P0_01 + pp_P0_01*pp_P0_11 + pp_P0_02*pp_P0_12;
+        const double pp_P1_02 = pp_P0_00*pp_P0_02 + pp_P0_01*pp_P0_12 + pp_P0_02*pp_P0_22;
+        const double pp_P1_11 = (pp_P0_01*pp_P0_01) + (pp_P0_11*pp_P0_11) + (pp_P0_12*pp_P0_12);
+        const double pp_P1_12 = pp_P0_01*pp_P0_02 + pp_P0_11*pp_P0_12 + pp_P0_12*pp_P0_22;
+        const double pp_P1_22 = (pp_P0_02*pp_P0_02) + (pp_P0_12*pp_P0_12) + (pp_P0_22*pp_P0_22);
+        const double pp_P2_00 = (pp_P1_00*pp_P1_00) + (pp_P1_01*pp_P1_01) + (pp_P1_02*pp_P1_02);
+        const double pp_P2_01 = pp_P1_00*pp_P1_01 + pp_P1_01*pp_P1_11 + pp_P1_02*pp_P1_12;
+        const double pp_P2_02 = pp_P1_00*pp_P1_02 + pp_P1_01*pp_P1_12 + pp_P1_02*pp_P1_22;
+        const double pp_P2_11 = (pp_P1_01*pp_P1_01) + (pp_P1_11*pp_P1_11) + (pp_P1_12*pp_P1_12);
+        const double pp_P2_12 = pp_P1_01*pp_P1_02 + pp_P1_11*pp_P1_12 + pp_P1_12*pp_P1_22;
+        const double pp_P2_22 = (pp_P1_02*pp_P1_02) + (pp_P1_12*pp_P1_12) + (pp_P1_22*pp_P1_22);
+        const double pp_P3_00 = (pp_P2_00*pp_P2_00) + (pp_P2_01*pp_P2_01) + (pp_P2_02*pp_P2_02);
+        const double pp_P3_01 = pp_P2_00*pp_P2_01 + pp_P2_01*pp_P2_11 + pp_P2_02*pp_P2_12;
+        const double pp_P3_02 = pp_P2_00*pp_P2_02 + pp_P2_01*pp_P2_12 + pp_P2_02*pp_P2_22;
+        const double pp_P3_11 = (pp_P2_01*pp_P2_01) + (pp_P2_11*pp_P2_11) + (pp_P2_12*pp_P2_12);
+        const double pp_P3_12 = pp_P2_01*pp_P2_02 + pp_P2_11*pp_P2_12 + pp_P2_12*pp_P2_22;
+        const double pp_P3_22 = (pp_P2_02*pp_P2_02) + (pp_P2_12*pp_P2_12) + (pp_P2_22*pp_P2_22);
+        const double pp_x0 = h_x*pp_P3_00 + h_y*pp_P3_01 + h_z*pp_P3_02;
+        const double pp_x1 = h_x*pp_P3_01 + h_y*pp_P3_11 + h_z*pp_P3_12;
+        const double pp_x2 = h_x*pp_P3_02 + h_y*pp_P3_12 + h_z*pp_P3_22;
+        const double pp_y0 = pp_A00*pp_x0 + pp_A01*pp_x1 + pp_A02*pp_x2;
+        const double pp_y1 = pp_A01*pp_x0 + pp_A11*pp_x1 + pp_A12*pp_x2;
+        const double pp_y2 = pp_A02*pp_x0 + pp_A12*pp_x1 + pp_A22*pp_x2;
+        const double pp_xx = (pp_x0*pp_x0) + (pp_x1*pp_x1) + (pp_x2*pp_x2);
+        const double pp_xy = pp_x0*pp_y0 + pp_x1*pp_y1 + pp_x2*pp_y2;
+        const double pp_yy = (pp_y0*pp_y0) + (pp_y1*pp_y1) + (pp_y2*pp_y2);
+        const double pp_z0 = -pp_x0*pp_xy + pp_xx*pp_y0;
+        const double pp_z1 = -pp_x1*pp_xy + pp_xx*pp_y1;
+        const double pp_z2 = -pp_x2*pp_xy + pp_xx*pp_y2;
+        const double pp_gap = -pp_xx + 2*pp_xy;
+        const double pp_cert_lhs = (pp_z0*pp_z0) + (pp_z1*pp_z1) + (pp_z2*pp_z2);
+        const double pp_cert_rhs = 9.9999999999999997e-29*(pp_gap*pp_gap)*pp_xx;
+        const double pp_inv_y = pow(pp_yy, -1.0/2.0);
+        const double pp_b0 = pp_inv_y*pp_y0;
+        const double pp_b1 = pp_inv_y*pp_y1;
+        const double pp_b2 = pp_inv_y*pp_y2;
+        const double pp_c2_lam1 = pp_c2*(((pp_b0*tt_x + pp_b1*tt_y + pp_b2*tt_z)*(pp_b0*tt_x + pp_b1*tt_y + pp_b2*tt_z)) + ((pp_b0*tw_x + pp_b1*tw_y + pp_b2*tw_z)*(pp_b0*tw_x + pp_b1*tw_y + pp_b2*tw_z))) + ((chord_x*pp_b0 + chord_y*pp_b1 + chord_z*pp_b2)*(chord_x*pp_b0 + chord_y*pp_b1 + chord_z*pp_b2));
+        const double pp_tw_c = chord_x*tw_x + chord_y*tw_y + chord_z*tw_z;
+        const double pp_tt_c = chord_x*tt_x + chord_y*tt_y + chord_z*tt_z;
+        const double b_x = pp_b0;
+        const double b_y = pp_b1;
+        const double b_z = pp_b2;
         const double est_beta = b_x*chord_x + b_y*chord_y + b_z*chord_z;
         const double est_p0 = -b_x*est_beta + chord_x;
         const double est_p1 = -b_y*est_beta + chord_y;
@@ -671,11 +627,8 @@ FLEXJAC_THREED_SIMD_LOOP
         const double est_iQ1 = est_U2*est_iC;
         const double est_iD = est_iA*est_root_p;
         const double est_iU1 = est_P*est_iB;
-        const double est_iU2 = est_Q1*est_iC;
         const double est_sd = est_Delta*est_iP;
         const double a_v = L*est_U1*est_iD;
-        const double c_v = -2*(est_Delta*est_Delta*est_Delta)*est_iP*est_iU1*est_iU2/(L*L);
-        const double y_v = (2.0/3.0)*L*est_U1*est_U2*est_iD*est_iP;
         const double inv_a_L = est_Delta*est_iU1;
         const double e_x = est_inv_p*est_p0;
         const double e_y = est_inv_p*est_p1;
@@ -683,165 +636,26 @@ FLEXJAC_THREED_SIMD_LOOP
         const double n_x = est_inv_p*est_m0;
         const double n_y = est_inv_p*est_m1;
         const double n_z = est_inv_p*est_m2;
-        const double port_x = a_v*e_x + n_x*y_v + x_w;
-        const double port_y = a_v*e_y + n_y*y_v + y_w;
-        const double port_z = a_v*e_z + n_z*y_v + z_w;
         const double j_common = est_Delta*est_P*est_iQ1*est_iQ2*est_iU1;
         const double j_ce = 6*j_common*(3*(est_P*est_P)*est_W5 + est_Q2*est_U2);
         const double j_cn = 3*est_P*j_common*(-3*est_Q2 + 4*est_U2*est_W5);
         const double s6_0 = j_ce*n_x;
-        const double s6_1 = (b_x*b_x);
-        const double s6_2 = j_cn*n_x;
-        const double s6_3 = b_x*inv_a_L;
-        const double s6_4 = -b_y*s6_3 + n_y*s6_2;
-        const double s6_5 = -b_z*s6_3 + n_z*s6_2;
-        const double s6_6 = j_ce*n_y;
-        const double s6_7 = (b_y*b_y);
-        const double s6_8 = b_y*b_z;
-        const double s6_9 = -inv_a_L*s6_8 + j_cn*n_y*n_z;
-        const double s6_10 = j_ce*n_z;
-        const double s6_11 = (b_z*b_z);
-        const double s6_12 = port_x - x_w;
-        const double s6_13 = L - a_v;
-        const double s6_14 = L - 2*a_v;
-        const double s6_15 = (1.0/L);
-        const double s6_16 = 2*s6_15;
-        const double s6_17 = c_v*y_v;
-        const double s6_18 = (1.0/(-s6_13*s6_14*s6_16*s6_17 + 3));
-        const double s6_19 = 6*a_v;
-        const double s6_20 = (s6_13*s6_13);
-        const double s6_21 = L*(2 + s6_20/(L*L));
-        const double s6_22 = (1.0/a_v);
-        const double s6_23 = 3*a_v;
-        const double s6_24 = -3*L + s6_21 + s6_23;
-        const double s6_25 = 18*c_v*s6_22/((c_v*c_v)*s6_20*(s6_24*s6_24) + 36);
-        const double s6_26 = s6_25*(6*L - s6_16*s6_20 - s6_19 - s6_21);
-        const double s6_27 = s6_18*s6_26;
-        const double s6_28 = -n_x*s6_22;
-        const double s6_29 = (a_v*a_v);
-        const double s6_30 = (1.0/(s6_29 + (y_v*y_v)));
-        const double s6_31 = -s6_13;
-        const double s6_32 = s6_16*s6_31;
-        const double s6_33 = -s6_14*s6_32;
-        const double s6_34 = 3*y_v;
-        const double s6_35 = c_v*s6_29;
-        const double s6_36 = s6_22*(s6_33*s6_35 + s6_34);
-        const double s6_37 = s6_36/(-s6_17*s6_33 + 3);
-        const double s6_38 = port_z - z_w;
-        const double s6_39 = b_y*s6_38;
-        const double s6_40 = port_y - y_w;
-        const double s6_41 = b_z*s6_40;
-        const double s6_42 = s6_39 - s6_41;
-        const double s6_43 = s6_30*(s6_12*s6_37 + s6_42);
-        const double s6_44 = s6_28 + s6_43;
-        const double s6_45 = b_x*s6_40;
-        const double s6_46 = b_y*n_x*s6_22;
-        const double s6_47 = s6_18*s6_40;
-        const double s6_48 = b_z*s6_12;
-        const double s6_49 = -b_x*s6_38 + s6_48;
-        const double s6_50 = s6_30*(-s6_36*s6_47 - s6_49);
-        const double s6_51 = b_x*s6_50 + s6_46;
-        const double s6_52 = b_x*s6_38;
-        const double s6_53 = -b_z*n_x*s6_22;
-        const double s6_54 = b_y*s6_12;
-        const double s6_55 = s6_45 - s6_54;
-        const double s6_56 = s6_30*(s6_37*s6_38 + s6_55);
-        const double s6_57 = b_x*s6_56 + s6_53;
-        const double s6_58 = -b_x*n_y*s6_22;
-        const double s6_59 = b_y*s6_43 + s6_58;
-        const double s6_60 = n_y*s6_22;
-        const double s6_61 = s6_50 + s6_60;
-        const double s6_62 = -b_z*n_y*s6_22;
-        const double s6_63 = b_y*s6_56 + s6_62;
-        const double s6_64 = -b_x*n_z*s6_22;
-        const double s6_65 = b_z*s6_43 + s6_64;
-        const double s6_66 = b_y*n_z*s6_22;
-        const double s6_67 = b_z*s6_50 + s6_66;
-        const double s6_68 = -n_z*s6_22;
-        const double s6_69 = s6_56 + s6_68;
-        const double s6_70 = s6_15*s6_17;
-        const double s6_71 = L - s6_23;
-        const double s6_72 = -s6_31*s6_71;
-        const double s6_73 = s6_22*(s6_15*s6_35*s6_72 + s6_34);
-        const double s6_74 = s6_73/(-s6_70*s6_72 + 3);
-        const double s6_75 = s6_30*(s6_12*s6_74 + s6_42);
-        const double s6_76 = b_x*s6_22;
-        const double s6_77 = b_y*s6_76;
-        const double s6_78 = (1.0/(-s6_13*s6_70*s6_71 + 3));
-        const double s6_79 = s6_40*s6_78;
-        const double s6_80 = s6_30*(-s6_49 - s6_73*s6_79);
-        const double s6_81 = b_z*s6_76;
-        const double s6_82 = s6_30*(s6_38*s6_74 + s6_55);
-        const double s6_83 = s6_22*s6_8;
-        const double s6_84 = s6_25*(6*L - s6_13*s6_22*s6_24 + s6_13*s6_32 - s6_19 - s6_21);
-        const double s6_85 = s6_78*s6_84;
-        const double o_0 = e_x*s6_0 - inv_a_L*s6_1 + j_cn*(n_x*n_x) + 1;
-        const double o_1 = e_y*s6_0 + s6_4;
-        const double o_2 = e_z*s6_0 + s6_5;
-        const double o_3 = e_x*s6_6 + s6_4;
-        const double o_4 = e_y*s6_6 - inv_a_L*s6_7 + j_cn*(n_y*n_y) + 1;
-        const double o_5 = e_z*s6_6 + s6_9;
-        const double o_6 = e_x*s6_10 + s6_5;
-        const double o_7 = e_y*s6_10 + s6_9;
-        const double o_8 = e_z*s6_10 - inv_a_L*s6_11 + j_cn*(n_z*n_z) + 1;
-        const double o_9 = b_x*(-s6_12*s6_27 - s6_44);
-        const double o_10 = -s6_27*s6_45 + s6_51;
-        const double o_11 = -s6_27*s6_52 - s6_57;
-        const double o_12 = -s6_27*s6_54 - s6_59;
-        const double o_13 = b_y*(-s6_26*s6_47 + s6_61);
-        const double o_14 = -s6_27*s6_39 - s6_63;
-        const double o_15 = -s6_27*s6_48 - s6_65;
-        const double o_16 = -s6_27*s6_41 + s6_67;
-        const double o_17 = b_z*(-s6_27*s6_38 - s6_69);
-        const double o_18 = -b_x*s6_44;
-        const double o_19 = s6_51;
-        const double o_20 = -s6_57;
-        const double o_21 = -s6_59;
-        const double o_22 = b_y*s6_61;
-        const double o_23 = -s6_63;
-        const double o_24 = -s6_65;
-        const double o_25 = s6_67;
-        const double o_26 = -b_z*s6_69;
-        const double o_27 = -L*(n_x*s6_75 + s6_1*s6_22) + 1;
-        const double o_28 = L*(n_x*s6_80 - s6_77);
-        const double o_29 = -L*(n_x*s6_82 + s6_81);
-        const double o_30 = -L*(n_y*s6_75 + s6_77);
-        const double o_31 = L*(n_y*s6_80 - s6_22*s6_7) + 1;
-        const double o_32 = -L*(n_y*s6_82 + s6_83);
-        const double o_33 = -L*(n_z*s6_75 + s6_81);
-        const double o_34 = L*(n_z*s6_80 - s6_83);
-        const double o_35 = -L*(n_z*s6_82 + s6_11*s6_22) + 1;
-        const double o_36 = b_x*(-s6_12*s6_85 - s6_28 - s6_75);
-        const double o_37 = b_x*s6_80 - s6_45*s6_85 + s6_46;
-        const double o_38 = -b_x*s6_82 - s6_52*s6_85 - s6_53;
-        const double o_39 = -b_y*s6_75 - s6_54*s6_85 - s6_58;
-        const double o_40 = b_y*(s6_60 - s6_79*s6_84 + s6_80);
-        const double o_41 = -b_y*s6_82 - s6_39*s6_85 - s6_62;
-        const double o_42 = -b_z*s6_75 - s6_48*s6_85 - s6_64;
-        const double o_43 = b_z*s6_80 - s6_41*s6_85 + s6_66;
-        const double o_44 = b_z*(-s6_38*s6_85 - s6_68 - s6_82);
-        const double o_45 = a_v;
-        const double o_46 = c_v;
-        const double o_47 = port_x;
-        const double o_48 = port_y;
-        const double o_49 = port_z;
-        const double o_50 = b_x;
-        const double o_51 = b_y;
-        const double o_52 = b_z;
-        const double o_53 = e_x;
-        const double o_54 = e_y;
-        const double o_55 = e_z;
-        const double o_56 = n_x;
-        const double o_57 = n_y;
-        const double o_58 = n_z;
-        const double o_59 = lam1_v;
-        const double o_60 = lam2_v;
-        const double o_61 = twist_v;
-        const double o_62 = est_sd;
-        const double o_63 = y_v;
-        const double o_64 = pl_chat0*tw_x + pl_chat1*tw_y + pl_chat2*tw_z;
-        const double o_65 = pl_chat0*tt_x + pl_chat1*tt_y + pl_chat2*tt_z;
-        const double o_66 = pl_hint_off;
+        const double s6_1 = j_cn*n_x;
+        const double s6_2 = b_x*inv_a_L;
+        const double s6_3 = -b_y*s6_2 + n_y*s6_1;
+        const double s6_4 = -b_z*s6_2 + n_z*s6_1;
+        const double s6_5 = j_ce*n_y;
+        const double s6_6 = -b_y*b_z*inv_a_L + j_cn*n_y*n_z;
+        const double s6_7 = j_ce*n_z;
+        const double o_0 = -(b_x*b_x)*inv_a_L + e_x*s6_0 + j_cn*(n_x*n_x) + 1;
+        const double o_1 = e_y*s6_0 + s6_3;
+        const double o_2 = e_z*s6_0 + s6_4;
+        const double o_3 = e_x*s6_5 + s6_3;
+        const double o_4 = -(b_y*b_y)*inv_a_L + e_y*s6_5 + j_cn*(n_y*n_y) + 1;
+        const double o_5 = e_z*s6_5 + s6_6;
+        const double o_6 = e_x*s6_7 + s6_4;
+        const double o_7 = e_y*s6_7 + s6_6;
+        const double o_8 = -(b_z*b_z)*inv_a_L + e_z*s6_7 + j_cn*(n_z*n_z) + 1;
         out[0 * n + i] = o_0;
         out[1 * n + i] = o_1;
         out[2 * n + i] = o_2;
@@ -851,79 +665,24 @@ FLEXJAC_THREED_SIMD_LOOP
         out[6 * n + i] = o_6;
         out[7 * n + i] = o_7;
         out[8 * n + i] = o_8;
-        (void)o_9;
-        (void)o_10;
-        (void)o_11;
-        (void)o_12;
-        (void)o_13;
-        (void)o_14;
-        (void)o_15;
-        (void)o_16;
-        (void)o_17;
-        (void)o_18;
-        (void)o_19;
-        (void)o_20;
-        (void)o_21;
-        (void)o_22;
-        (void)o_23;
-        (void)o_24;
-        (void)o_25;
-        (void)o_26;
-        (void)o_27;
-        (void)o_28;
-        (void)o_29;
-        (void)o_30;
-        (void)o_31;
-        (void)o_32;
-        (void)o_33;
-        (void)o_34;
-        (void)o_35;
-        (void)o_36;
-        (void)o_37;
-        (void)o_38;
-        (void)o_39;
-        (void)o_40;
-        (void)o_41;
-        (void)o_42;
-        (void)o_43;
-        (void)o_44;
-        (void)o_45;
-        (void)o_46;
-        (void)o_47;
-        (void)o_48;
-        (void)o_49;
-        (void)o_50;
-        (void)o_51;
-        (void)o_52;
-        (void)o_53;
-        (void)o_54;
-        (void)o_55;
-        (void)o_56;
-        (void)o_57;
-        (void)o_58;
-        (void)o_59;
-        (void)o_60;
-        (void)o_61;
-        (void)o_62;
-        (void)o_63;
-        (void)o_64;
-        (void)o_65;
-        (void)o_66;
         {
             /* certainly the flexion path: every test passes with a margin, else recheck */
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
-                & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
-                & (o_64 > 1e-09) & (o_65 > 1e-09)
-                & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
+                /* the plane certified (plane_power: sin angle <= 1e-14) */
+                & (pp_gap > 0.0) & (pp_cert_lhs <= pp_cert_rhs)
+                /* t.c_hat > margin, on the unnormalized chord */
+                & (pp_tw_c > 0.0) & (pp_tw_c * pp_tw_c > 1e-18 * pp_c2)
+                & (pp_tt_c > 0.0) & (pp_tt_c * pp_tt_c > 1e-18 * pp_c2)
+                /* lam_1 = b^T S b below the plane residual's limit, times c2 */
+                & (pp_c2_lam1 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09) * pp_c2)
                 /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
                 & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
-                /* the products of shared denominators far from overflow and the subnormals */
+                /* the product of the estimate's shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
-                & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
-                & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
+                & (fabs(est_sd) > bending_tol * (1.0 + 1e-09) + 1e-12)
+                & (a_v > 1e-09 * L) & (a_v < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
                 & flexjac_threed_is_finite(o_0) & flexjac_threed_is_finite(o_1) & flexjac_threed_is_finite(o_2) & flexjac_threed_is_finite(o_3) & flexjac_threed_is_finite(o_4) & flexjac_threed_is_finite(o_5) & flexjac_threed_is_finite(o_6) & flexjac_threed_is_finite(o_7) & flexjac_threed_is_finite(o_8);
             codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;

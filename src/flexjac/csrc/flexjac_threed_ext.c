@@ -176,8 +176,10 @@ static int run_batch(long n, const double *w, const double *t, double length, co
                      long ph_stride, const double *sh, double tol, long width, double *out,
                      int *codes) {
     static const double up[3] = {0.0, 0.0, 1.0};
-    kernel_fn *kernel = width <= 9 ? KERNEL_J : KERNEL_FULL;
-    long kw = width <= 9 ? 9 : FLEXJAC_THREED_N_OUT;
+    /* the J loop for the default sign hint only (it does not test the hint, see its header) */
+    int j_only = width <= 9 && !sh;
+    kernel_fn *kernel = j_only ? KERNEL_J : KERNEL_FULL;
+    long kw = j_only ? 9 : FLEXJAC_THREED_N_OUT;
     double row[FLEXJAC_THREED_N_OUT];
     if (!kernel || !(length > 0.0) || !(tol >= 0.0) || !isfinite(length) || !isfinite(tol)) {
         for (long i = 0; i < n; ++i) {
@@ -206,7 +208,7 @@ static int run_batch(long n, const double *w, const double *t, double length, co
             load_chunk(w, t, i0, m, sw, st);
         kernel(m, sw, st, length, sh ? sh : up, tol, so, kc);
 #ifdef HAVE_AVX2_TRANSPOSE
-        if (AVX2_TRANSPOSE && width == 9)
+        if (AVX2_TRANSPOSE && width == 9 && j_only)
             store_j_avx2(so, m, out + 9 * i0);
         else
 #endif
