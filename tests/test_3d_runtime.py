@@ -286,3 +286,22 @@ def test_every_batch_row_is_its_single_call_whatever_the_chunking(n):
     np.testing.assert_allclose(Jh[k], flexjac.lever_jacobian_3d(wrist[k, :3], hint, L), atol=1e-12)
     rows = np.arange(n) != k
     np.testing.assert_allclose(Jh[rows], single[rows], rtol=1e-10, atol=1e-11)
+
+
+def test_a_sign_hint_along_one_rows_shaft_is_refused_in_a_batch_too():
+    """User promise (bad input is refused, batch or not): a sign_hint within 1e-3 of a row's
+    shaft axis is a ValueError naming sign_hint in a batch as in the single call (the SIMD loops
+    must hand that row to the checked path), and a fine sign_hint changes no J."""
+    from flexjac.bench.threed import _tangent, configurations
+
+    wrist, tip, L = configurations(40, seed=11)
+    chord = tip[7, :3] - wrist[7, :3]
+    vecs = [chord / np.linalg.norm(chord), _tangent(wrist[7:8, 3:])[0], _tangent(tip[7:8, 3:])[0]]
+    axes = np.linalg.eigh(sum(np.outer(v, v) for v in vecs))[1]
+    along = axes[:, 2] + 5e-4 * axes[:, 0]  # within 1e-3 of the shaft's mean axis, off the plane
+    with pytest.raises(ValueError, match="sign_hint"):
+        flexjac.flexion_jacobian_3d(wrist[7], tip[7], L, sign_hint=along)
+    with pytest.raises(ValueError, match="sign_hint"):
+        flexjac.flexion_jacobian_3d(wrist, tip, L, sign_hint=along)
+    J = flexjac.flexion_jacobian_3d(wrist, tip, L, sign_hint=[0.3, -0.2, 0.9])
+    np.testing.assert_allclose(J, flexjac.flexion_jacobian_3d(wrist, tip, L), rtol=1e-10, atol=1e-11)
