@@ -18,7 +18,9 @@ r = y - mu x, sin angle(x, b) <= |r| / (mu - mu_2) and mu - mu_2 >= 2 mu - 1 (th
 1), so ``certified`` holds only where sin angle <= EPSILON, tested without a division as
 |z|^2 <= EPSILON^2 (x.x) (2 x.y - x.x)^2 with z = (x.x) y - (x.y) x.  A row that is not certified
 (a plane the poses barely define, a hint in the bending plane, a straight shaft: tr R = 0) is
-rechecked by the caller's exact path, as any other flagged row.  The SIMD loop's plane-residual
+rechecked by the caller's exact path, as any other flagged row.  The rounding of A^16 h leaves
+~1e-16 / |b.h| in the other directions, so a hint within ~1e-2 of the shaft axis (where b.h is
+that small) is never certified either.  The SIMD loop's plane-residual
 test reads lam_1 = b^T S b (the Rayleigh quotient at the minimum: exact to second order in the
 angle) as c2 lam_1 = (b.c)^2 + c2 ((b.t_w)^2 + (b.t_t)^2), again without a division.
 """
