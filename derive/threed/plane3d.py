@@ -6,20 +6,25 @@ unit(adj(S - lam_3 I) c), then the 2x2 problem in the plane normal to v3.  rewri
 transcendental calls; this program also removes the two normalizations that every later step waited
 for (a root and a division each, at the head of the chain):
 
-1. The chord is not normalized: S' = c c^T + |c|^2 (t_w t_w^T + t_t t_t^T) = |c|^2 S (the same
-   eigenvectors; the eigenvalues times |c|^2 = c2), Newton's lam_3 on S' (rewrite3d.newton_step,
-   scale-free) and v = adj(S' - lam_3' I) c, a positive multiple nu v3 of the unit eigenvector.
+1. The chord is not normalized, and lam_3 is not needed: v3 is the dominant eigenvector of
+   A = S / 3 = (c c^T / c2 + t_w t_w^T + t_t t_t^T) / 3 (c2 = |c|^2, one division that overlaps
+   the tangents), separated from the others by lam_2 / lam_3 (~ the bending squared / 3), and
+   v = A^32 c (five squarings: fifteen multiply-add levels, where Newton's lam_3 took four
+   divisions in a row and the adjugate two more levels) is a multiple nu v3 of the unit
+   eigenvector, exact to rounding for lam_2 / lam_3 up to 0.3 (bending of about 1 rad).
 2. v is not normalized: with u1 = h x v (length nu k) and w = v x u1 (length K = nu^2 k, k =
    |h x v3|), and the projections of the unnormalized chord and the tangents on u1 and w,
    A11 = (c.u1)^2 + c2 ((t_w.u1)^2 + (t_t.u1)^2), A22 likewise on w, A12 the cross terms, the 2x2
    scatter in the orthonormal frame (u1/(nu k), w/K) is M / (c2 K^2) with
    M = [[nu^2 A11, nu A12], [nu A12, A22]]: X = nu^2 A11 - A22, Y = 2 nu A12, r = sqrt(X^2 +
-   4 nu^2 A12^2) and the half-angle formulas of rewrite3d.plane_normal_shared give b =
+   4 nu^2 A12^2) and the half-angle formulas give b =
    (-sin th nu u1 + cos th w) / K; lam_2 = (nu^2 A11 + A22 + r)/2 / (c2 K^2) and lam_1 =
    nu^2 (A11 A22 - A12^2) / (lam_2 c2^2 K^4).  nu = |v| enters only as a factor (computed beside
    the cross products, off the chain), and 1/K, 1/r, 1/g, 1/lam_2 and 1/c2 share one division.
 
-An exactly straight shaft (r = 0: any plane through the shaft) keeps rewrite3d's guard: r, g and
+The half-angle formulas: (cos th, sin th) of th = atan2(Y, X)/2 with g = sqrt(2 r (r + |X|)) are
+(g/(2r), Y/g) for X >= 0 and (|Y|/g, sign(Y) g/(2r)) for X < 0, each dividing by the larger
+factor.  An exactly straight shaft (r = 0: any plane through the shaft) is guarded: r, g and
 lam_2 enter the shared division as 1, b = w/K, lam_1 = lam_2 = 0.  :func:`check` compares b,
 lam_1, lam_2 and the hint's distance from the shaft with rewrite3d's and inversion3d's forms.
 """
@@ -31,8 +36,10 @@ import functools
 import sympy as sp
 
 from derive.proof import require
-from derive.threed import inversion3d, rewrite3d
+from derive.threed import inversion3d
 
+#: Squarings of S/3 for its largest eigenvector (A^(2^SQUARINGS)).
+SQUARINGS = 5
 #: The unnormalized chord p_t - p_w (m), the program's input beside T_W, T_T and HINT.
 CHORD = sp.symbols("chord_x chord_y chord_z", real=True)
 
@@ -54,17 +61,17 @@ def program():
     tw, tt, h = (sp.Matrix(v) for v in (inversion3d.T_W, inversion3d.T_T, inversion3d.HINT))
     c2 = let("pl_c2", ch.dot(ch))
     idx = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
-    s6 = [let(f"pl_S{i}{j}", ch[i] * ch[j] + c2 * (tw[i] * tw[j] + tt[i] * tt[j])) for i, j in idx]
-    coeffs, step = rewrite3d.newton_step()
-    sub = dict(zip(inversion3d.S_UNIQUE, s6))
-    cf = [let(f"pl_{name}", e.xreplace(sub)) for name, e in zip(("t", "m", "d"), coeffs)]
-    cfs = dict(zip(rewrite3d.COEFFS, cf))
-    lam = let("pl_newton0", rewrite3d.newton_start().xreplace(cfs))
-    for k in range(rewrite3d.NEWTON_STEPS):  # lam_3' (= c2 lam_3) by Newton
-        lam = let(f"pl_newton{k + 1}", step.xreplace({**cfs, rewrite3d.LAM: lam}))
-    Sp = sp.Matrix(3, 3, lambda i, j: s6[idx.index((min(i, j), max(i, j)))])
-    adj = inversion3d.adjugate3(Sp - lam * sp.eye(3))
-    v = sp.Matrix([let(f"pl_v{k}", (adj * ch)[k]) for k in range(3)])  # nu v3, nu > 0
+    # v3 by repeated squaring: A = S/3 (the unit vectors' scatter: trace 3 within the quaternion
+    # tolerance, so A's eigenvalues lie in [0, 1]); A^32 leaves the other directions at
+    # (lam_2/lam_3)^32 of v3's, below rounding for lam_2/lam_3 up to 0.3 (bending of ~1 rad)
+    inv_c2 = let("pl_ic2", 1 / c2)
+    P = {(i, j): let(f"pl_a{i}{j}", (ch[i] * ch[j] * inv_c2 + tw[i] * tw[j] + tt[i] * tt[j]) / 3)
+         for i, j in idx}
+    for k in range(SQUARINGS):
+        P = {(i, j): let(f"pl_P{k}_{i}{j}", sum(P[min(i, m), max(i, m)] * P[min(m, j), max(m, j)]
+                                                for m in range(3))) for i, j in idx}
+    v = sp.Matrix([let(f"pl_v{i}", sum(P[min(i, m), max(i, m)] * ch[m] for m in range(3)))
+                   for i in range(3)])  # nu v3 (a multiple of v3; its sign does not matter)
     nu2 = let("pl_nu2", v.dot(v))
     nu = let("pl_nu", sp.sqrt(nu2))
     u1 = sp.Matrix([let(f"pl_u{k}", x) for k, x in enumerate(h.cross(v))])
@@ -81,7 +88,7 @@ def program():
     r = let("pl_r", sp.sqrt(X**2 + 4 * nu2 * A12**2))
     g = let("pl_g", sp.sqrt(2 * r * (r + sp.Abs(X))))
     lam2 = let("pl_lam2", (M11 + A22 + r) / 2)  # c2 K^2 times lam_2
-    # the straight shaft's guard (rewrite3d.plane_normal_shared): r, g, lam_2 as 1 where r = 0
+    # the straight shaft's guard: r, g, lam_2 as 1 where r = 0 (below)
     r_s, g_s, lam2_s = (let(f"pl_{n}_s", sp.Piecewise((x, r > 0), (1, True)))
                         for n, x in (("r", r), ("g", g), ("lam2", lam2)))
     KR, GL = let("pl_KR", K * r_s), let("pl_GL", g_s * lam2_s)
