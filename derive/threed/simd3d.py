@@ -160,25 +160,12 @@ __attribute__((optimize("schedule-insns", "sched-pressure")))
 """
 
 
-def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
-    """One loop storing the outputs ``stored`` (indices of the pipeline's layout); gcc drops
-    whatever they do not need."""
-    n_out = len(PIPELINE_OUT)
-    n_mat = n_out - len(ESTIMATE_OUT)
-    idx = {k: n_mat + i for i, k in enumerate(ESTIMATE_OUT)}
+def _loop_head(attribute: str, name: str) -> str:
+    """A loop's signature, its row's loads and the quantities every test reads (both loops)."""
     loads = ([f"        const double {s} = wrist[{k} * n + i];" for k, s in
               enumerate(list(inversion3d.P_W) + list(inversion3d.Q_W))]
              + [f"        const double {s} = tip[{k} * n + i];" for k, s in
                 enumerate(list(inversion3d.P_T) + list(inversion3d.Q_T))])
-    stores = [f"        out[{j} * n + i] = o_{k};" for j, k in enumerate(stored)]
-    stores += [f"        (void)o_{k};" for k in range(n_out) if k not in stored]
-    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
-    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in sorted(set(stored) | set(range(9))))
-    m = MARGIN
-
-    def o(key):
-        return f"o_{idx[key]}"
-
     return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip,
               double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
               int *restrict codes) {{
@@ -190,7 +177,25 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
         const double nw = qx_w * qx_w + qy_w * qy_w + qz_w * qz_w + qw_w * qw_w;
         const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
         const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
-                              + (z_t - z_w) * (z_t - z_w);
+                              + (z_t - z_w) * (z_t - z_w);"""
+
+
+def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
+    """One loop storing the outputs ``stored`` (indices of the pipeline's layout); gcc drops
+    whatever they do not need."""
+    n_out = len(PIPELINE_OUT)
+    n_mat = n_out - len(ESTIMATE_OUT)
+    idx = {k: n_mat + i for i, k in enumerate(ESTIMATE_OUT)}
+    stores = [f"        out[{j} * n + i] = o_{k};" for j, k in enumerate(stored)]
+    stores += [f"        (void)o_{k};" for k in range(n_out) if k not in stored]
+    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
+    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in sorted(set(stored) | set(range(9))))
+    m = MARGIN
+
+    def o(key):
+        return f"o_{idx[key]}"
+
+    return f"""{_loop_head(attribute, name)}
 {chr(10).join(program())}
 {chr(10).join(stores)}
         {{
@@ -223,28 +228,13 @@ def _kernel_j(name: str, attribute: str = "") -> str:
     the unnormalized chord).  It does not test the sign hint's distance from the shaft: J does not
     depend on b's sign, and the default hint's fallback (+x) answers the same J with code 0; a
     caller with a sign hint of its own runs the full loop, which tests it."""
-    loads = ([f"        const double {s} = wrist[{k} * n + i];" for k, s in
-              enumerate(list(inversion3d.P_W) + list(inversion3d.Q_W))]
-             + [f"        const double {s} = tip[{k} * n + i];" for k, s in
-                enumerate(list(inversion3d.P_T) + list(inversion3d.Q_T))])
     _, pp = plane_power.program()
     _, named = staged3d.program(guard=False, chord=plane3d.CHORD)
     stores = [f"        out[{k} * n + i] = o_{k};" for k in range(9)]
     jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
     fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in range(9))
     m, a, sd = MARGIN, named["a"], named["slope_difference"]
-    return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip,
-              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
-              int *restrict codes) {{
-    const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
-    long i;
-#pragma omp simd
-    for (i = 0; i < n; ++i) {{
-{chr(10).join(loads)}
-        const double nw = qx_w * qx_w + qy_w * qy_w + qz_w * qz_w + qw_w * qw_w;
-        const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
-        const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
-                              + (z_t - z_w) * (z_t - z_w);
+    return f"""{_loop_head(attribute, name)}
 {chr(10).join(program(j_only=True))}
 {chr(10).join(stores)}
         {{
