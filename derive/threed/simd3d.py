@@ -225,15 +225,16 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
 def _kernel_j(name: str, attribute: str = "") -> str:
     """The J loop: program(j_only=True) and the tests of :func:`_kernel` in the forms its plane
     gives without a root or a division (plane_power: the certificate, c2 lam_1, the tangents on
-    the unnormalized chord).  It does not test the sign hint's distance from the shaft: J does not
-    depend on b's sign, and the default hint's fallback (+x) answers the same J with code 0; a
-    caller with a sign hint of its own runs the full loop, which tests it."""
+    the unnormalized chord).  The sign hint's distance from the shaft, |h x v3| / |h| >= 2 MIN, is
+    tested through b without v3: b is normal to v3, so |h x v3| >= |b.h|, and (b.h)^2 >
+    4 MIN^2 (h.h) implies it (a row that fails this is rechecked)."""
     _, pp = plane_power.program()
     _, named = staged3d.program(guard=False, chord=plane3d.CHORD)
     stores = [f"        out[{k} * n + i] = o_{k};" for k in range(9)]
     jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
     fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in range(9))
     m, a, sd = MARGIN, named["a"], named["slope_difference"]
+    b_h = f"({pp['b0']} * h_x + {pp['b1']} * h_y + {pp['b2']} * h_z)"
     return f"""{_loop_head(attribute, name)}
 {chr(10).join(program(j_only=True))}
 {chr(10).join(stores)}
@@ -242,6 +243,9 @@ def _kernel_j(name: str, attribute: str = "") -> str:
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
+                /* the sign hint off the shaft: |h x v3| >= |b.h| (b normal to v3) */
+                & ({b_h} * {b_h} > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN
+                   * (h_x * h_x + h_y * h_y + h_z * h_z))
                 /* the plane certified (plane_power: sin angle <= {plane_power.EPSILON!r}) */
                 & ({pp["gap"]} > 0.0) & ({pp["cert_lhs"]} <= {pp["cert_rhs"]})
                 /* t.c_hat > margin, on the unnormalized chord */
@@ -305,9 +309,8 @@ def _header(stamp: str) -> str:
  * qw; unit quaternion scalar last) of row i; sign_hint: [3], not along any shaft (the caller
  * rechecks rows where it is); {KERNEL}: out[k * n + i] is output k of row i, k < {len(PIPELINE_OUT)}
  * (flexjac_threed_api.h's layout); {KERNEL_J}: the same for the J block only (k < 9), its
- * plane by the certified repeated squaring of derive/threed/plane_power.py; it does not test
- * the sign hint's distance from the shaft (J does not depend on the plane normal's sign): for
- * the default hint (0, 0, 1) only; a caller with its own sign hint runs {KERNEL}.
+ * plane by the certified repeated squaring of derive/threed/plane_power.py (the sign hint's
+ * distance from the shaft tested through the plane normal: |h x v3| >= |b.h|).
  * codes[i]: 0 for a row whose
  * out is the flexion path's answer, FLEXJAC_THREED_BATCH_RECHECK for a row the caller must
  * re-evaluate with flexjac_threed_flexion_jacobian (the checked path decides its code).

@@ -694,6 +694,9 @@ FLEXJAC_THREED_SIMD_LOOP
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
+                /* the sign hint off the shaft: |h x v3| >= |b.h| (b normal to v3) */
+                & ((pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) * (pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN
+                   * (h_x * h_x + h_y * h_y + h_z * h_z))
                 /* the plane certified (plane_power: sin angle <= 1e-14) */
                 & (pp_gap > 0.0) & (pp_cert_lhs <= pp_cert_rhs)
                 /* t.c_hat > margin, on the unnormalized chord */

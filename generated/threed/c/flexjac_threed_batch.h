@@ -6,9 +6,8 @@
  * qw; unit quaternion scalar last) of row i; sign_hint: [3], not along any shaft (the caller
  * rechecks rows where it is); flexjac_threed_batch: out[k * n + i] is output k of row i, k < 67
  * (flexjac_threed_api.h's layout); flexjac_threed_batch_j: the same for the J block only (k < 9), its
- * plane by the certified repeated squaring of derive/threed/plane_power.py; it does not test
- * the sign hint's distance from the shaft (J does not depend on the plane normal's sign): for
- * the default hint (0, 0, 1) only; a caller with its own sign hint runs flexjac_threed_batch.
+ * plane by the certified repeated squaring of derive/threed/plane_power.py (the sign hint's
+ * distance from the shaft tested through the plane normal: |h x v3| >= |b.h|).
  * codes[i]: 0 for a row whose
  * out is the flexion path's answer, FLEXJAC_THREED_BATCH_RECHECK for a row the caller must
  * re-evaluate with flexjac_threed_flexion_jacobian (the checked path decides its code).

@@ -176,8 +176,7 @@ static int run_batch(long n, const double *w, const double *t, double length, co
                      long ph_stride, const double *sh, double tol, long width, double *out,
                      int *codes) {
     static const double up[3] = {0.0, 0.0, 1.0};
-    /* the J loop for the default sign hint only (it does not test the hint, see its header) */
-    int j_only = width <= 9 && !sh;
+    int j_only = width <= 9;
     kernel_fn *kernel = j_only ? KERNEL_J : KERNEL_FULL;
     long kw = j_only ? 9 : FLEXJAC_THREED_N_OUT;
     double row[FLEXJAC_THREED_N_OUT];
