@@ -142,7 +142,7 @@ def pipeline_outputs(x: dict) -> list:
             else:
                 env[s_] = Translator(env)(e_)
 
-    # the plane by least squares without leading normalizations, one shared division
+    # the plane by least squares without leading normalizations, two divisions
     # (derive/threed/plane3d.py: equal to inversion3d's Viete and atan2 forms, checked there)
     pl_stmts, plane = plane3d.program()
     run(pl_stmts)

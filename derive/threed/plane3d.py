@@ -20,7 +20,8 @@ for (a root and a division each, at the head of the chain):
    4 nu^2 A12^2) and the half-angle formulas give b =
    (-sin th nu u1 + cos th w) / K; lam_2 = (nu^2 A11 + A22 + r)/2 / (c2 K^2) and lam_1 =
    nu^2 (A11 A22 - A12^2) / (lam_2 c2^2 K^4).  nu = |v| enters only as a factor (computed beside
-   the cross products, off the chain), and 1/K, 1/r, 1/g, 1/lam_2 and 1/c2 share one division.
+   the cross products, off the chain), and 1/K, 1/r, 1/g and 1/lam_2 share one division (1/c2
+   is the first one).
 
 The half-angle formulas: (cos th, sin th) of th = atan2(Y, X)/2 with g = sqrt(2 r (r + |X|)) are
 (g/(2r), Y/g) for X >= 0 and (|Y|/g, sign(Y) g/(2r)) for X < 0, each dividing by the larger
@@ -92,12 +93,9 @@ def program():
     r_s, g_s, lam2_s = (let(f"pl_{n}_s", sp.Piecewise((x, r > 0), (1, True)))
                         for n, x in (("r", r), ("g", g), ("lam2", lam2)))
     KR, GL = let("pl_KR", K * r_s), let("pl_GL", g_s * lam2_s)
-    KRGL = let("pl_KRGL", KR * GL)
-    prod = let("pl_prod", KRGL * c2)
+    prod = let("pl_prod", KR * GL)  # 1/c2 is the program's first reciprocal (above)
     q0 = let("pl_q0", 1 / prod)
-    inv_c2 = let("pl_inv_c2", q0 * KRGL)
-    inv_KRGL = let("pl_iKRGL", q0 * c2)
-    inv_KR, inv_GL = let("pl_iKR", inv_KRGL * GL), let("pl_iGL", inv_KRGL * KR)
+    inv_KR, inv_GL = let("pl_iKR", q0 * GL), let("pl_iGL", q0 * KR)
     inv_K, inv_r = let("pl_inv_K", inv_KR * r_s), let("pl_inv_r", inv_KR * K)
     inv_g, inv_lam2 = let("pl_inv_g", inv_GL * lam2_s), let("pl_inv_lam2", inv_GL * g_s)
     big = let("pl_big", g * inv_r / 2)  # g/(2 r)
@@ -109,8 +107,7 @@ def program():
     b = [let(f"pl_b{k}", (-sth * nu * u1[k] + cth * w[k]) * inv_K) for k in range(3)]
     lam1_v = let("pl_lam1_v", nu2 * (A11 * A22 - A12**2) * inv_lam2 * scale)
     lam2_v = let("pl_lam2_v", lam2 * scale)
-    rho = let("pl_rho", sp.sqrt(c2))
-    inv_rho = let("pl_inv_rho", 1 / rho)  # one reciprocal for the three components
+    inv_rho = let("pl_inv_rho", sp.sqrt(inv_c2))  # 1/|c| from 1/c2: a root, no division
     chat = [let(f"pl_chat{k}", ch[k] * inv_rho) for k in range(3)]
     hint_off = let("pl_hint_off", sp.sqrt(u1.dot(u1) / (nu2 * h.dot(h))))
     named = {"lam1": lam1_v, "lam2": lam2_v, "hint_off": hint_off, "prod": prod}
@@ -188,6 +185,6 @@ def check(n: int = 48) -> list[str]:
     b = [got[named[f"b{i}"]] for i in range(3)]
     require(all(np.isfinite(b)) and abs(b[2]) == 0 and got[named["lam1"]] == 0 == got[named["lam2"]],
             f"plane3d: an exactly straight shaft has a finite plane through it: {b}")
-    return [f"plane3d's plane (unnormalized chord and v3, one division) equals inversion3d's Viete/atan2 "
+    return [f"plane3d's plane (unnormalized chord and v3, two divisions) equals inversion3d's Viete/atan2 "
             f"form to {worst:.2f} of max(1e-12, 1e-15/spread) ({n} sets, spreads 0.15 to 1e-6 rad, chords "
             "0.05-2 m); an exactly straight shaft gives a finite b normal to it and lam_1 = lam_2 = 0"]

@@ -104,7 +104,7 @@ def program(j_only: bool = False) -> list[str]:
         body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pp_stmts]
         body += [f"        const double {t} = {pp[f'b{k}']};"
                  for k, t in enumerate(_names(inversion3d.B_SYM))]
-    else:  # the plane without leading normalizations, one division (derive/threed/plane3d.py)
+    else:  # the plane without leading normalizations, two divisions (derive/threed/plane3d.py)
         pl_stmts, plane = plane3d.program()
         body += [f"        const double {t} = {pr.doprint(x)};" for t, x in pl_stmts]
         body += [f"        const double {t} = {plane[k]};" for t, k in
@@ -120,8 +120,7 @@ def program(j_only: bool = False) -> list[str]:
                 kept.append((t, e))
                 need |= e.free_symbols
         stmts = kept[::-1]
-    unused = {named["inv_a"], named["dy"]}  # the W blocks below take their own forms
-    body += [f"        const double {t} = {pr.doprint(e)};" for t, e in stmts if t not in unused]
+    body += [f"        const double {t} = {pr.doprint(e)};" for t, e in stmts]
     e, n = sp.Matrix(staged3d.E_SYM), sp.Matrix(staged3d.N_SYM)
     b = sp.Matrix(inversion3d.B_SYM)
     av, cv, yv = named["a"], named["c"], named["y"]
@@ -188,31 +187,43 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
     idx = {k: n_mat + i for i, k in enumerate(ESTIMATE_OUT)}
     stores = [f"        out[{j} * n + i] = o_{k};" for j, k in enumerate(stored)]
     stores += [f"        (void)o_{k};" for k in range(n_out) if k not in stored]
-    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
-    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in sorted(set(stored) | set(range(9))))
     m = MARGIN
 
     def o(key):
         return f"o_{idx[key]}"
 
+    plane_tests = [
+        f"({o('hint_off_shaft')} > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)",
+        f"({o('wrist_tangent_along_chord')} > {m!r}) & ({o('tip_tangent_along_chord')} > {m!r})",
+        f"({o('plane_residual')} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}))",
+        "/* the plane's shared denominators far from overflow and the subnormals */",
+        "(fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)"]
     return f"""{_loop_head(attribute, name)}
 {chr(10).join(program())}
 {chr(10).join(stores)}
-        {{
+{_loop_tail(plane_tests, o("slope_difference"), o("port_arc_length"), sorted(set(stored) | set(range(9))))}"""
+
+
+def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int]) -> str:
+    """A loop's tests (both loops: the plane's own, ``plane_tests``, among the common ones) and its
+    end: a row is 0 only where every test passes with the margin."""
+    m = MARGIN
+    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
+    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in finite)
+    tests = "\n".join(t if t.startswith("/*") else f"& {t}" for t in plane_tests)
+    tests = "\n".join(" " * 16 + line for line in tests.split("\n"))
+    return f"""        {{
             /* certainly the flexion path: every test passes with a margin, else recheck */
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
-                & ({o("hint_off_shaft")} > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
-                & ({o("wrist_tangent_along_chord")} > {m!r}) & ({o("tip_tangent_along_chord")} > {m!r})
-                & ({o("plane_residual")} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}))
+{tests}
                 /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
                 & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
-                /* the products of shared denominators far from overflow and the subnormals */
+                /* the estimate's shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
-                & (fabs({o("slope_difference")}) > bending_tol * (1.0 + {m!r}) + 1e-12)
-                & ({o("port_arc_length")} > {m!r} * L) & ({o("port_arc_length")} < L * (1.0 - {m!r}))
+                & (fabs({slope_difference}) > bending_tol * (1.0 + {m!r}) + 1e-12)
+                & ({arc} > {m!r} * L) & ({arc} < L * (1.0 - {m!r}))
                 & {jmax}
                 & {fin};
             codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
@@ -231,41 +242,23 @@ def _kernel_j(name: str, attribute: str = "") -> str:
     _, pp = plane_power.program()
     _, named = staged3d.program(guard=False, chord=plane3d.CHORD)
     stores = [f"        out[{k} * n + i] = o_{k};" for k in range(9)]
-    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
-    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in range(9))
     m, a, sd = MARGIN, named["a"], named["slope_difference"]
     b_h = f"({pp['b0']} * h_x + {pp['b1']} * h_y + {pp['b2']} * h_z)"
+    plane_tests = [
+        "/* the sign hint off the shaft: |h x v3| >= |b.h| (b normal to v3) */",
+        f"({b_h} * {b_h} > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN"
+        " * (h_x * h_x + h_y * h_y + h_z * h_z))",
+        f"/* the plane certified (plane_power: sin angle <= {plane_power.EPSILON!r}) */",
+        f"({pp['gap']} > 0.0) & ({pp['cert_lhs']} <= {pp['cert_rhs']})",
+        "/* t.c_hat > margin, on the unnormalized chord */",
+        f"({pp['tw_c']} > 0.0) & ({pp['tw_c']} * {pp['tw_c']} > {m * m!r} * {pp['c2']})",
+        f"({pp['tt_c']} > 0.0) & ({pp['tt_c']} * {pp['tt_c']} > {m * m!r} * {pp['c2']})",
+        "/* lam_1 = b^T S b below the plane residual's limit, times c2 */",
+        f"({pp['c2_lam1']} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}) * {pp['c2']})"]
     return f"""{_loop_head(attribute, name)}
 {chr(10).join(program(j_only=True))}
 {chr(10).join(stores)}
-        {{
-            /* certainly the flexion path: every test passes with a margin, else recheck */
-            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
-                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
-                & (chord2 > 1e-12 * L * L)
-                /* the sign hint off the shaft: |h x v3| >= |b.h| (b normal to v3) */
-                & ({b_h} * {b_h} > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN
-                   * (h_x * h_x + h_y * h_y + h_z * h_z))
-                /* the plane certified (plane_power: sin angle <= {plane_power.EPSILON!r}) */
-                & ({pp["gap"]} > 0.0) & ({pp["cert_lhs"]} <= {pp["cert_rhs"]})
-                /* t.c_hat > margin, on the unnormalized chord */
-                & ({pp["tw_c"]} > 0.0) & ({pp["tw_c"]} * {pp["tw_c"]} > {m * m!r} * {pp["c2"]})
-                & ({pp["tt_c"]} > 0.0) & ({pp["tt_c"]} * {pp["tt_c"]} > {m * m!r} * {pp["c2"]})
-                /* lam_1 = b^T S b below the plane residual's limit, times c2 */
-                & ({pp["c2_lam1"]} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}) * {pp["c2"]})
-                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
-                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
-                /* the product of the estimate's shared denominators far from overflow and the subnormals */
-                & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs({sd}) > bending_tol * (1.0 + {m!r}) + 1e-12)
-                & ({a} > {m!r} * L) & ({a} < L * (1.0 - {m!r}))
-                & {jmax}
-                & {fin};
-            codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
-        }}
-    }}
-}}
-"""
+{_loop_tail(plane_tests, sd, a, list(range(9)))}"""
 
 
 def _source(stamp: str) -> str:

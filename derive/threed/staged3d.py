@@ -56,11 +56,11 @@ def program(length=None, guard: bool = True, chord=None):
     """(statements, named): the straight-line program over B_SYM, C_HAT, T_W, T_T, P_W and L.
 
     ``named``: e0..e2, n0..n2 (chord direction and in-plane normal), port0..port2 (eq. 8),
-    a, c (F_p/EI), y (port deflection), slope_difference (sL - s0), inv_a (1/a), dy (dy_m/da,
-    F_p/EI held), J (a 3x3 sp.Matrix of F_p/EI-held J in the statement symbols) and prod (the
-    product of the shared denominators, for the SIMD loop's range test).  ``chord``: the symbols
-    of the chord (default inversion3d.C_HAT); any positive multiple of the unit chord gives the
-    same results (every quantity is homogeneous of degree 0 in p)."""
+    a, c (F_p/EI), y (port deflection), slope_difference (sL - s0), J (a 3x3 sp.Matrix of the
+    F_p/EI-held J in the statement symbols) and prod (the product of the shared denominators,
+    for the SIMD loop's range test).  ``chord``: the symbols of the chord (default
+    inversion3d.C_HAT); any positive multiple of the unit chord gives the same results (every
+    quantity is homogeneous of degree 0 in p)."""
     L = beam.L if length is None else length
     b, ch, tw, tt = (sp.Matrix(v) for v in (inversion3d.B_SYM, chord or inversion3d.C_HAT,
                                             inversion3d.T_W, inversion3d.T_T))
@@ -114,9 +114,7 @@ def program(length=None, guard: bool = True, chord=None):
     a = let("a_v", L * U1 * inv_D)  # eq. (12)
     c = let("c_v", -2 * delta_**3 * inv_U1 * inv_U2 * inv_P / L**2)  # eq. (11)
     y = let("y_v", sp.Rational(2, 3) * L * U1 * U2 * inv_D * inv_P)  # eq. (10)
-    dy = let("dy_v", 4 * V * inv_P)
     cb = let("inv_a_L", delta_ * inv_U1)  # L/a
-    inv_a = let("inv_a", cb / L)
     e = [let(str(E_SYM[k]), p[k] * inv_p) for k in range(3)]
     n = [let(str(N_SYM[k]), m[k] * inv_p) for k in range(3)]
     port = [let(str(PORT_SYM[k]), pw[k] + a * e[k] + y * n[k]) for k in range(3)]  # eq. (8)
@@ -125,7 +123,7 @@ def program(length=None, guard: bool = True, chord=None):
     cn = let("j_cn", 3 * common * P * (4 * W5 * U2 - 3 * Q2))
     ev, nv, bv = sp.Matrix(e), sp.Matrix(n), b
     J = sp.eye(3) + ce * nv * ev.T + cn * nv * nv.T - cb * bv * bv.T
-    named = {"a": a, "c": c, "y": y, "slope_difference": sd, "inv_a": inv_a, "dy": dy, "J": J,
+    named = {"a": a, "c": c, "y": y, "slope_difference": sd, "J": J,
              "prod": prod}
     named.update({f"e{k}": v for k, v in enumerate(e)})
     named.update({f"n{k}": v for k, v in enumerate(n)})
@@ -182,6 +180,8 @@ def check(n: int = 40) -> list[str]:
     J_ref = sp.lambdify([*es, *ns, *bs, *ds, A, Y, DY, L],
                         jacobian3d.compact(es, ns, bs, ds, A, Y, DY, 0, L)[0])
     keys = ["e0", "e1", "e2", "n0", "n1", "n2", "slope_difference", "a", "c", "y", "port0", "port1", "port2"]
+    _, dy_h, _ = jacobian3d.held_derivatives("port")  # dy_m/da with F_p/EI held, of (a, F_p/EI, L)
+    f_dy = sp.lambdify([beam.a, jacobian3d.forward3d.force_symbol("port"), L], dy_h)
     rng = np.random.default_rng(79)
 
     def run(guard, vals):
@@ -191,7 +191,8 @@ def check(n: int = 40) -> list[str]:
             f = sp.lambdify(sorted(e_.free_symbols, key=str), e_)
             env[s_] = float(f(*[env[x] for x in sorted(e_.free_symbols, key=str)]))
         J = np.array(named["J"].xreplace(env), dtype=float)
-        return [env[named[k]] for k in keys], J, env[named["dy"]]
+        got = [env[named[k]] for k in keys]
+        return got, J, float(f_dy(got[7], got[8], vals[-1]))
 
     worst, worst_j = 0.0, 0.0
     for _ in range(n):

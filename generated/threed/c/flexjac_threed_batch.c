@@ -140,13 +140,10 @@ FLEXJAC_THREED_SIMD_LOOP
 ));
         const double pl_KR = pl_K*pl_r_s;
         const double pl_GL = pl_g_s*pl_lam2_s;
-        const double pl_KRGL = pl_GL*pl_KR;
-        const double pl_prod = pl_KRGL*pl_c2;
+        const double pl_prod = pl_GL*pl_KR;
         const double pl_q0 = (1.0/pl_prod);
-        const double pl_inv_c2 = pl_KRGL*pl_q0;
-        const double pl_iKRGL = pl_c2*pl_q0;
-        const double pl_iKR = pl_GL*pl_iKRGL;
-        const double pl_iGL = pl_KR*pl_iKRGL;
+        const double pl_iKR = pl_GL*pl_q0;
+        const double pl_iGL = pl_KR*pl_q0;
         const double pl_inv_K = pl_iKR*pl_r_s;
         const double pl_inv_r = pl_K*pl_iKR;
         const double pl_inv_g = pl_iGL*pl_lam2_s;
@@ -180,14 +177,13 @@ FLEXJAC_THREED_SIMD_LOOP
 : (
    0
 ));
-        const double pl_scale = (pl_inv_K*pl_inv_K)*pl_inv_c2;
+        const double pl_scale = pl_ic2*(pl_inv_K*pl_inv_K);
         const double pl_b0 = pl_inv_K*(pl_cth*pl_w0 - pl_nu*pl_sth*pl_u0);
         const double pl_b1 = pl_inv_K*(pl_cth*pl_w1 - pl_nu*pl_sth*pl_u1);
         const double pl_b2 = pl_inv_K*(pl_cth*pl_w2 - pl_nu*pl_sth*pl_u2);
         const double pl_lam1_v = pl_inv_lam2*pl_nu2*pl_scale*(pl_A11*pl_A22 - (pl_A12*pl_A12));
         const double pl_lam2_v = pl_lam2*pl_scale;
-        const double pl_rho = sqrt(pl_c2);
-        const double pl_inv_rho = (1.0/pl_rho);
+        const double pl_inv_rho = sqrt(pl_ic2);
         const double pl_chat0 = chord_x*pl_inv_rho;
         const double pl_chat1 = chord_y*pl_inv_rho;
         const double pl_chat2 = chord_z*pl_inv_rho;
@@ -483,11 +479,12 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
+                /* the plane's shared denominators far from overflow and the subnormals */
+                & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
                 /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
                 & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
-                /* the products of shared denominators far from overflow and the subnormals */
+                /* the estimate's shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
                 & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
@@ -695,8 +692,7 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
                 /* the sign hint off the shaft: |h x v3| >= |b.h| (b normal to v3) */
-                & ((pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) * (pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN
-                   * (h_x * h_x + h_y * h_y + h_z * h_z))
+                & ((pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) * (pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * (h_x * h_x + h_y * h_y + h_z * h_z))
                 /* the plane certified (plane_power: sin angle <= 1e-14) */
                 & (pp_gap > 0.0) & (pp_cert_lhs <= pp_cert_rhs)
                 /* t.c_hat > margin, on the unnormalized chord */
@@ -706,7 +702,7 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (pp_c2_lam1 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09) * pp_c2)
                 /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
                 & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
-                /* the product of the estimate's shared denominators far from overflow and the subnormals */
+                /* the estimate's shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
                 & (fabs(est_sd) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (a_v > 1e-09 * L) & (a_v < L * (1.0 - 1e-09))
