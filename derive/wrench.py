@@ -37,7 +37,7 @@ import casadi as ca
 import numpy as np
 import sympy as sp
 
-from derive import beam, forward, inversion
+from derive import beam, forward, inversion, wrench_fast
 from derive.proof import require
 from derive.to_casadi import Translator
 
@@ -107,8 +107,6 @@ def check() -> list[str]:
                  "F_p = (L R_w - mz_w)/(L - a) and F_t = (a R_w - mz_w)/(L - a)")
     facts += [f"identifiability: {line}" for line in identifiability()]
     facts += _check_inversion()
-    from derive import wrench_fast
-
     facts += wrench_fast.check()
     return facts
 
@@ -233,8 +231,6 @@ def _unpack(x):
 def pinned_builder(x):
     """The pinned inversion in CasADi: derive/wrench_fast.py's program (c in closed form given
     a, Newton on eq. 18 in a alone), then the loads, the tip, J."""
-    from derive import wrench_fast
-
     wp, wr, pp, length, ei = _unpack(x)
     row = [wp[0], wp[1], wp[2], wr[0], wr[1], wr[2], pp[0], pp[1]]
     return wrench_fast.casadi_outputs(row, length, ei)

@@ -66,11 +66,7 @@ def _statements():
         st.append((sp.Symbol(f"o_{name}"), named[name]))
     for name, (num, scale) in checks.items():  # compared as |num| <= tol scale (no division)
         st += [(sp.Symbol(f"o_{name}"), num), (sp.Symbol(f"o_{name}_scale"), scale)]
-    sins = set()
-    for _, e in st:
-        sins |= {f.args[0] for f in e.atoms(sp.sin)}
-    exprs = [e.replace(lambda x: isinstance(x, sp.cos) and x.args[0] in sins,
-                       lambda x: simd.sin_shifted(x.args[0])) for _, e in st]
+    exprs = simd._unfuse_sincos([e for _, e in st])
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("w"), order="none")
     # a shared subexpression is printed just before the first statement that needs it
     # (directly or through another one): sympy.cse lists them all up front, but they may

@@ -28,9 +28,9 @@ from __future__ import annotations
 import math
 
 import sympy as sp
-from sympy.printing.c import C99CodePrinter
 
 from derive import beam
+from derive.simd import _Printer, _unfuse_sincos  # the planar loop's printer and sincos rule
 from derive.threed import decisions3d as D
 from derive.threed import inversion3d, jacobian3d, plane3d, plane_power, rewrite3d, staged3d
 from derive.threed.functions3d import ESTIMATE_OUT, PIPELINE_OUT
@@ -44,35 +44,8 @@ J_LIMIT = 1e8
 L = beam.L
 
 
-class sin_shifted(sp.Function):  # noqa: N801
-    """sin(u + pi/2), kept unevaluated so that SymPy does not turn it back into cos(u)."""
-
-
-class _Printer(C99CodePrinter):
-    def _print_Pow(self, expr):
-        base, ex = expr.as_base_exp()
-        b = self.parenthesize(base, 100)
-        if ex.is_Integer and 1 < ex <= 4:
-            return "(" + "*".join([b] * int(ex)) + ")"
-        if ex == -1:
-            return f"(1.0/{b})"
-        if ex.is_Integer and -4 <= ex < -1:
-            return "(1.0/(" + "*".join([b] * int(-ex)) + "))"
-        return super()._print_Pow(expr)
-
-    def _print_sin_shifted(self, expr):
-        return f"sin({self._print(expr.args[0])} + 1.5707963267948966)"
-
-
-def _unfuse(exprs: list) -> list:
-    """cos(u) -> sin_shifted(u) where sin(u) also occurs."""
-    sins = {s.args[0] for e in exprs for s in e.atoms(sp.sin)}
-    rep = {c_: sin_shifted(c_.args[0]) for e in exprs for c_ in e.atoms(sp.cos) if c_.args[0] in sins}
-    return [e.xreplace(rep) for e in exprs] if rep else exprs
-
-
 def _stage(pr: _Printer, targets: list[str], exprs: list, tag: str) -> list[str]:
-    exprs = _unfuse(list(exprs))
+    exprs = _unfuse_sincos(list(exprs))
     subs, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(f"{tag}_"), optimizations="basic")
     lines = [f"        const double {s} = {pr.doprint(e)};" for s, e in subs]
     lines += [f"        const double {t} = {pr.doprint(e)};" for t, e in zip(targets, reduced)]

@@ -56,7 +56,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double chord_y = (y_t - y_w);
         const double chord_z = (z_t - z_w);
         const double pl_c2 = (chord_x*chord_x) + (chord_y*chord_y) + (chord_z*chord_z);
-        const double pl_ic2 = (1.0/pl_c2);
+        const double pl_ic2 = (1.0/(pl_c2));
         const double pl_a00 = (1.0/3.0)*(chord_x*chord_x)*pl_ic2 + (1.0/3.0)*(tt_x*tt_x) + (1.0/3.0)*(tw_x*tw_x);
         const double pl_a01 = (1.0/3.0)*chord_x*chord_y*pl_ic2 + (1.0/3.0)*tt_x*tt_y + (1.0/3.0)*tw_x*tw_y;
         const double pl_a02 = (1.0/3.0)*chord_x*chord_z*pl_ic2 + (1.0/3.0)*tt_x*tt_z + (1.0/3.0)*tw_x*tw_z;
@@ -118,7 +118,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double pl_X = -pl_A22 + pl_M11;
         const double pl_Y = 2*pl_A12*pl_nu;
         const double pl_r = sqrt(4*(pl_A12*pl_A12)*pl_nu2 + (pl_X*pl_X));
-        const double pl_g = 1.4142135623730951*sqrt(pl_r*(pl_r + fabs(pl_X)));
+        const double pl_g = sqrt(2)*sqrt(pl_r*(pl_r + fabs(pl_X)));
         const double pl_lam2 = (1.0/2.0)*pl_A22 + (1.0/2.0)*pl_M11 + (1.0/2.0)*pl_r;
         const double pl_r_s = ((pl_r > 0) ? (
    pl_r
@@ -141,7 +141,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double pl_KR = pl_K*pl_r_s;
         const double pl_GL = pl_g_s*pl_lam2_s;
         const double pl_prod = pl_GL*pl_KR;
-        const double pl_q0 = (1.0/pl_prod);
+        const double pl_q0 = (1.0/(pl_prod));
         const double pl_iKR = pl_GL*pl_q0;
         const double pl_iGL = pl_KR*pl_q0;
         const double pl_inv_K = pl_iKR*pl_r_s;
@@ -221,7 +221,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double est_AB = est_A*est_B;
         const double est_CQ = est_C*est_Q2;
         const double est_prod = est_AB*est_CQ;
-        const double est_q = (1.0/est_prod);
+        const double est_q = (1.0/(est_prod));
         const double est_iAB = est_CQ*est_q;
         const double est_iCQ = est_AB*est_q;
         const double est_iA = est_B*est_iAB;
@@ -266,14 +266,14 @@ FLEXJAC_THREED_SIMD_LOOP
         const double s6_12 = port_x - x_w;
         const double s6_13 = L - a_v;
         const double s6_14 = L - 2*a_v;
-        const double s6_15 = (1.0/L);
+        const double s6_15 = (1.0/(L));
         const double s6_16 = 2*s6_15;
         const double s6_17 = c_v*y_v;
-        const double s6_18 = (1.0/(-s6_13*s6_14*s6_16*s6_17 + 3));
+        const double s6_18 = (1.0/((-s6_13*s6_14*s6_16*s6_17 + 3)));
         const double s6_19 = 6*a_v;
         const double s6_20 = (s6_13*s6_13);
         const double s6_21 = L*(2 + s6_20/(L*L));
-        const double s6_22 = (1.0/a_v);
+        const double s6_22 = (1.0/(a_v));
         const double s6_23 = 3*a_v;
         const double s6_24 = -3*L + s6_21 + s6_23;
         const double s6_25 = 18*c_v*s6_22/((c_v*c_v)*s6_20*(s6_24*s6_24) + 36);
@@ -281,7 +281,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double s6_27 = s6_18*s6_26;
         const double s6_28 = -n_x*s6_22;
         const double s6_29 = (a_v*a_v);
-        const double s6_30 = (1.0/(s6_29 + (y_v*y_v)));
+        const double s6_30 = (1.0/((s6_29 + (y_v*y_v))));
         const double s6_31 = -s6_13;
         const double s6_32 = s6_16*s6_31;
         const double s6_33 = -s6_14*s6_32;
@@ -329,7 +329,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double s6_75 = s6_30*(s6_12*s6_74 + s6_42);
         const double s6_76 = b_x*s6_22;
         const double s6_77 = b_y*s6_76;
-        const double s6_78 = (1.0/(-s6_13*s6_70*s6_71 + 3));
+        const double s6_78 = (1.0/((-s6_13*s6_70*s6_71 + 3)));
         const double s6_79 = s6_40*s6_78;
         const double s6_80 = s6_30*(-s6_49 - s6_73*s6_79);
         const double s6_81 = b_z*s6_76;
@@ -552,7 +552,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double pp_R11 = pp_q1*pp_r01 + (pp_r11*pp_r11) + (pp_r21*pp_r21);
         const double pp_R12 = pp_q1*pp_r02 + pp_r11*pp_r12 + pp_r21*pp_r22;
         const double pp_R22 = pp_q2*pp_r02 + (pp_r12*pp_r12) + (pp_r22*pp_r22);
-        const double pp_inv_tr = (1.0/(pp_R00 + pp_R11 + pp_R22));
+        const double pp_inv_tr = (1.0/((pp_R00 + pp_R11 + pp_R22)));
         const double pp_A00 = pp_R00*pp_inv_tr;
         const double pp_A01 = pp_R01*pp_inv_tr;
         const double pp_A02 = pp_R02*pp_inv_tr;
@@ -598,7 +598,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double pp_gap = -pp_xx + 2*pp_xy;
         const double pp_cert_lhs = (pp_z0*pp_z0) + (pp_z1*pp_z1) + (pp_z2*pp_z2);
         const double pp_cert_rhs = 9.9999999999999997e-29*(pp_gap*pp_gap)*pp_xx;
-        const double pp_inv_y = pow(pp_yy, -1.0/2.0);
+        const double pp_inv_y = (1.0/sqrt(pp_yy));
         const double pp_b0 = pp_inv_y*pp_y0;
         const double pp_b1 = pp_inv_y*pp_y1;
         const double pp_b2 = pp_inv_y*pp_y2;
@@ -636,7 +636,7 @@ FLEXJAC_THREED_SIMD_LOOP
         const double est_AB = est_A*est_B;
         const double est_CQ = est_C*est_Q2;
         const double est_prod = est_AB*est_CQ;
-        const double est_q = (1.0/est_prod);
+        const double est_q = (1.0/(est_prod));
         const double est_iAB = est_CQ*est_q;
         const double est_iCQ = est_AB*est_q;
         const double est_iA = est_B*est_iAB;
