@@ -151,16 +151,19 @@ class WorstCase:
 
 def maximize_over_box(values: Callable[[np.ndarray], np.ndarray], starts, *,
                       max_iter: int = 40, step: float = 1e-6) -> tuple[float, np.ndarray]:
-    """Local maximum of a function over the unit box [-1, 1]^6, from several starts.
+    """Local maximum of a function over the unit box [-1, 1]^D, from several starts (D = the
+    starts' width: 6 for the planar noise, 12 for the 3-D study).
 
-    values: vectorised function (K, 6) -> (K,) (here ||G||, possibly inf).
-    starts: (S, 6) starting points.  L-BFGS-B on -log(value) with bounds,
-    gradients by central differences evaluated as one batch of 13 points
+    values: vectorised function (K, D) -> (K,) (here ||G||, possibly inf).
+    starts: (S, D) starting points.  L-BFGS-B on -log(value) with bounds,
+    gradients by central differences evaluated as one batch of 2 D + 1 points
     (one-sided at the bounds).  Returns the largest value seen at any
     evaluated point (inf if one was unresolvable) and that point.
     """
-    eye = np.eye(6)
-    best = {"value": -np.inf, "u": np.asarray(starts[0], dtype=float)}
+    starts = np.atleast_2d(np.asarray(starts, dtype=float))
+    dim = starts.shape[1]
+    eye = np.eye(dim)
+    best = {"value": -np.inf, "u": starts[0].copy()}
 
     def fun(u):
         pts = np.vstack([u, np.clip(u + step * eye, -1, 1), np.clip(u - step * eye, -1, 1)])
@@ -169,12 +172,12 @@ def maximize_over_box(values: Callable[[np.ndarray], np.ndarray], starts, *,
         if g[i] > best["value"]:
             best["value"], best["u"] = float(g[i]), pts[i].copy()
         f = -np.log(np.clip(g, 1e-300, _OBJECTIVE_CAP))
-        h = np.diag(pts[1:7] - pts[7:])
-        return f[0], (f[1:7] - f[7:]) / h
+        h = np.diag(pts[1:dim + 1] - pts[dim + 1:])
+        return f[0], (f[1:dim + 1] - f[dim + 1:]) / h
 
-    for x0 in np.atleast_2d(starts):
-        minimize(fun, np.asarray(x0, dtype=float), jac=True, method="L-BFGS-B",
-                 bounds=[(-1.0, 1.0)] * 6, options={"maxiter": max_iter})
+    for x0 in starts:
+        minimize(fun, x0, jac=True, method="L-BFGS-B", bounds=[(-1.0, 1.0)] * dim,
+                 options={"maxiter": max_iter})
     return best["value"], best["u"]
 
 

@@ -37,20 +37,18 @@ ORIENTATION_CHORDS = {"x": (1.0, 0.0, 0.0), "xy_diagonal": (1.0, 1.0, 0.0),
                       "cube_diagonal": (1.0, 1.0, 1.0)}
 
 
-def band(grid, level: NoiseLevel = LIBERTY, *, orientation=None, axes=None, ball: bool = False,
-         bisection_steps: int = 30, hw_scale: float = 1.0) -> dict:
+def band(grid, level: NoiseLevel = LIBERTY, *, orientation=None, axes=None, values=None,
+         bisection_steps: int = 30) -> dict:
     """The vertex worst case on ``grid``, its minimum and its convergent bands (edges bisected).
 
-    hw_scale multiplies the noise (the ball of radius sqrt(3) x the half-width: hw_scale
-    = sqrt(3)).
-    """
+    values: the vertex worst case on ``grid`` when the caller has it already (the same numbers;
+    the edges' bisection still evaluates its own depths)."""
     x = np.asarray(grid, float)
-    scaled = NoiseLevel(level.position_over_length * hw_scale, level.angle_rad * hw_scale)
 
     def fn(r):
-        return N.vertex_worst_case_at(r, scaled, orientation=orientation, axes=axes, ball=ball)
+        return N.vertex_worst_case_at(r, level, orientation=orientation, axes=axes)
 
-    values = fn(x)
+    values = fn(x) if values is None else np.asarray(values)
     xm, vm = grid_minimum(x, values)
     return {"values": values, "min_r_over_length": xm, "min_motion_error": vm,
             "convergent_bands": convergent_bands(x, values, refine=fn,
@@ -92,7 +90,9 @@ def fig7_3d(grid, *, level: NoiseLevel = LIBERTY, n_random: int = 2000, n_starts
                "axis_sets": {}}
     for name, axes in AXIS_SETS.items():
         say(f"fig7_3d: band with noise on {name} ({2 ** len(axes)} vertices)")
-        b = band(x, level, axes=axes, bisection_steps=bisection_steps)
+        # every axis: the 4096 vertices the box's worst case above evaluated already
+        b = band(x, level, axes=axes, bisection_steps=bisection_steps,
+                 values=wc.vertex if name == "all" else None)
         cols[f"motion_error_{name}"] = b["values"]
         summary["axis_sets"][name] = {k: b[k] for k in ("convergent_bands", "min_r_over_length",
                                                         "min_motion_error")}
