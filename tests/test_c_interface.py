@@ -249,8 +249,9 @@ def _check3d_against_python(out: str) -> None:
             assert code < 0, line
             continue
         assert code == int(info.path_code), line
-        # the library is built with CMake's flags, the binding with -O3 -march=native (FMA
-        # contraction): ~100 operations deep, they agree to rounding at the matrix's scale
+        # the library is built with CMake's flags, the binding with setup.py's (-O3): the two
+        # compilers' contractions differ; ~100 operations deep, they agree to rounding at the
+        # matrix's scale
         np.testing.assert_allclose(J, want.ravel(), rtol=0, atol=1e-12 * np.abs(want).max())
         if code == 0:
             W_want = flexjac.orientation_jacobian(r[:7], r[7:14], r[14], bending_tol=r[15])

@@ -103,8 +103,9 @@ def test_optimizer_finds_an_interior_maximum_in_twelve_dimensions():
     assert value > 1 - 1e-8
 
 
-def test_cli_flag_runs_the_3d_study(tmp_path, capsys):
-    """``flexjac reproduce --3d --quick`` exits 0 and refuses to overwrite without --force."""
+def test_cli_3d_refuses_to_overwrite_its_figures(tmp_path, capsys):
+    """``flexjac reproduce --3d`` refuses (non-zero exit, the file named) to overwrite a figure
+    without --force (user promise: never an overwritten input); the run itself: test_quick_run."""
     out = tmp_path / "o"
     out.mkdir()
     (out / "fig7_3d.png").write_bytes(b"x")

@@ -14,7 +14,8 @@ int main(void) {
                  &L, &tol) == 16) {
         code = flexjac_threed_flexion_jacobian(w, t, L, NULL, NULL, tol, out);
         printf("%d", code);
-        for (k = 0; k < 18; ++k) printf(" %.17g", out[FLEXJAC_THREED_OUT_J + k]);
+        for (k = 0; k < 9; ++k) printf(" %.17g", out[FLEXJAC_THREED_OUT_J + k]);
+        for (k = 0; k < 9; ++k) printf(" %.17g", out[FLEXJAC_THREED_OUT_W + k]);
         printf("\n");
     }
     /* bad input is a status, not a crash */
