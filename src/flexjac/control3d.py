@@ -110,7 +110,9 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
     if not (isinstance(length, (int, float, np.floating)) and np.isfinite(length) and length > 0):
         raise ValueError(f"length: expected a finite number > 0 (m), got {length!r}")
     jac, orient = _model()
-    J = np.asarray(jac(wrist, tip, length)).reshape(n, 3, 3)
+    # one configuration as (7,) poses: the runtime's single-call path in C, not a batch of one
+    w_in, t_in = (wrist[0], tip[0]) if n == 1 else (wrist, tip)
+    J = np.asarray(jac(w_in, t_in, length)).reshape(n, 3, 3)
     A, rhs = J, target - tip[:, :3]
     if target_orientation is not None:
         q_d, batched_q = _rows(target_orientation, 4, "target_orientation")
@@ -125,15 +127,11 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
                         ("orientation_weight", orientation_weight)):
             if not (np.isfinite(w) and w > 0):
                 raise ValueError(f"{name}: expected a finite number > 0, got {w!r}")
-        W = np.asarray(orient(wrist, tip, length, reading=orientation_reading)).reshape(n, 3, 3)
+        W = np.asarray(orient(w_in, t_in, length, reading=orientation_reading)).reshape(n, 3, 3)
         rot_err = Q.to_rotvec(Q.multiply(np.broadcast_to(q_d, (n, 4)), Q.inverse(tip[:, 3:])))
         A = np.concatenate([position_weight * J, orientation_weight * W], axis=1)
         rhs = np.concatenate([position_weight * rhs, orientation_weight * rot_err], axis=1)
-    unresolved = ~np.isfinite(A).all(axis=(1, 2))
-    if unresolved.any():
-        raise FlexionError(f"configuration {int(np.argmax(unresolved))}: the poses do not give a "
-                           "3-D flexion Jacobian (a straight shaft, a port outside (0, L), or a "
-                           "tip behind the wrist)")
+    # J and W are finite here: both raise FlexionError for every row without a Jacobian
     if robot_jacobian is not None:
         jr = np.asarray(robot_jacobian, dtype=float)
         if jr.ndim not in (2, 3) or jr.shape[-2] != 3 or (jr.ndim == 3 and len(jr) != n) \
@@ -144,13 +142,11 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
     if target_orientation is None and A.shape[2] != 3:
         raise ValueError(f"robot_jacobian: without orientation rows J_i J_r must be square "
                          f"(k = 3), got k = {A.shape[2]}")
-    s = np.linalg.svd(A, compute_uv=False)
+    u, s, vt = np.linalg.svd(A, full_matrices=False)  # one factorisation: the test and the solve
     singular = ~(s[:, -1] > _singular_rel() * s[:, 0])
     if singular.any():
         raise FlexionError(f"configuration {int(np.argmax(singular))}: J_i J_r is singular: "
                            "eq. (4) has no step")
-    if A.shape[1] == A.shape[2]:
-        step = np.linalg.solve(A, rhs[..., None])[..., 0]  # eq. (4)
-    else:
-        step = (np.linalg.pinv(A) @ rhs[..., None])[..., 0]  # eq. (4), least squares
+    # eq. (4): A^-1 rhs, or its least-squares solution with orientation rows
+    step = np.einsum("nji,nj->ni", vt, np.einsum("nji,nj->ni", u, rhs) / s)
     return step if batched else step[0]
