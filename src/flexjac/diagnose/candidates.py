@@ -80,6 +80,15 @@ _MEMO = 64
 _VALID_RESIDUAL = 1e3 * EQ18_TOL  # the generated Newton's |residual| / d accepted (as EffectModel)
 
 
+def _kept(memo: dict, key, compute):
+    """memo[key], computed once; the oldest entry goes when the memo holds _MEMO (bounded)."""
+    if key not in memo:
+        if len(memo) >= _MEMO:
+            memo.pop(next(iter(memo)))
+        memo[key] = compute()
+    return memo[key]
+
+
 @dataclass(frozen=True)
 class Rows:
     """Dataset rows as model inputs (SI, world frame).
@@ -253,11 +262,8 @@ class Evaluator:
         r = self.rows
         if not recorded:
             return stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau)
-        if tau not in self._lagged_memo:
-            if len(self._lagged_memo) >= _MEMO:
-                self._lagged_memo.pop(next(iter(self._lagged_memo)))
-            self._lagged_memo[tau] = stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau)
-        return self._lagged_memo[tau]
+        return _kept(self._lagged_memo, tau,
+                     lambda: stream_lag.lagged_inputs(wrist, r.port, r.force, r.t, tau))
 
     def _unlagged(self, model: Candidate, wrist, recorded: bool) -> tuple[np.ndarray, np.ndarray]:
         """The prediction at the rows' own inputs, which tau does not change: kept for the
@@ -268,11 +274,8 @@ class Evaluator:
             return self._predict_rows(model, wrist, r.port, r.force, "now", recorded)
         key = (model.effects, tuple(sorted((k, v) for k, v in model.coords.items()
                                            if k != "stream_lag")))
-        if key not in self._unlagged_memo:
-            if len(self._unlagged_memo) >= _MEMO:
-                self._unlagged_memo.pop(next(iter(self._unlagged_memo)))
-            self._unlagged_memo[key] = self._predict_rows(model, wrist, r.port, r.force, "now", True)
-        pred, valid = self._unlagged_memo[key]
+        pred, valid = _kept(self._unlagged_memo, key,
+                            lambda: self._predict_rows(model, wrist, r.port, r.force, "now", True))
         return pred.copy(), valid.copy()
 
     def _predict_rows(self, model: Candidate, wrist, port, force, kind: str = "now",
@@ -361,10 +364,7 @@ class Evaluator:
             w = self.rows.wrist.copy()
             w[:, 2] += 1e-6
             s_theta = wrap_residual(self.predict(model, w)[0] - base) / 1e-6
-        if len(self._sensitivities) >= _MEMO:
-            self._sensitivities.pop(next(iter(self._sensitivities)))
-        self._sensitivities[key] = (S, s_theta)
-        return S, s_theta
+        return _kept(self._sensitivities, key, lambda: (S, s_theta))
 
 
 def wrap_residual(r: np.ndarray) -> np.ndarray:

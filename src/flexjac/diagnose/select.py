@@ -123,10 +123,10 @@ def _flat(H: np.ndarray) -> np.ndarray:
 
 
 def _solver(H_train: np.ndarray) -> np.ndarray:
-    """(m, p): u_train @ it are the least-squares coefficients of design H_train (m, p)."""
+    """(p, m): it @ u_train are the least-squares coefficients of design H_train (m, p)."""
     if H_train.shape[1] == 0:
-        return np.zeros((H_train.shape[0], 0))
-    return np.linalg.pinv(H_train, rcond=1e-10).T
+        return np.zeros((0, H_train.shape[0]))
+    return np.linalg.pinv(H_train, rcond=1e-10)
 
 
 def _apply(P: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -154,12 +154,14 @@ def null_evidence(base: Structure, Sigma: np.ndarray, candidates: list[Structure
         xi; d (3 rows, 1): its offset; P^T (p, 3 n_train): the least-squares solver; H
         (3 n_test, p): the whitened design on the test rows)."""
         same = c.A is base.A and c.score is base.score  # the current model's likelihood
-        WA = np.einsum("nij,njk->nik", c.score.W, c.A)
-        M = None if same else (WA[train] @ chol_tr, WA[test] @ chol_te)
+        M = None
+        if not same:
+            WA = np.einsum("nij,njk->nik", c.score.W, c.A)
+            M = (WA[train] @ chol_tr, WA[test] @ chol_te)
         d = np.einsum("nij,nj->ni", c.score.W, c.delta)
         H = np.einsum("nij,njp->nip", c.score.W, c.G)
         H_tr = _flat(H[train])
-        return (M, (d[train].reshape(-1, 1), d[test].reshape(-1, 1)), _solver(H_tr).T, H_tr,
+        return (M, (d[train].reshape(-1, 1), d[test].reshape(-1, 1)), _solver(H_tr), H_tr,
                 _flat(H[test]))
 
     _, _, Pm_tr, _, Hm_te = prepare(base)
@@ -171,7 +173,7 @@ def null_evidence(base: Structure, Sigma: np.ndarray, candidates: list[Structure
         reduced = None
         if c.bounded is not None:
             keep = [k for k in range(H_tr.shape[1]) if k != c.bounded]
-            reduced = (_solver(H_tr[:, keep]).T, H_te[:, keep])
+            reduced = (_solver(H_tr[:, keep]), H_te[:, keep])
         const = 0.5 * float(np.sum(c.score.logdet[test]) - np.sum(base.score.logdet[test]))
         prepared.append((M, d, P_tr, H_te, reduced, const + penalty(c.new_parameters, n_train), c))
     out = np.empty((draws, len(candidates)))
