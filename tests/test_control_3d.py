@@ -77,7 +77,8 @@ def test_orientation_rows_are_the_weighted_least_squares_step():
     # the current orientation as the target: the orientation rows ask for no rotation, and the
     # step is no longer the pure position step (the rows pull against the tip's rotation)
     same = controller_step_3d(w, t, target, L, target_orientation=t[3:])
-    assert np.linalg.norm(same - controller_step_3d(w, t, target, L)) > 0
+    pure = controller_step_3d(w, t, target, L)
+    assert np.linalg.norm(W @ same) < 0.9 * np.linalg.norm(W @ pure)
 
 
 def test_orientation_rows_reduce_the_orientation_error_in_closed_loop():
