@@ -116,13 +116,14 @@ static int cmp(const void *a, const void *b) {
     return (x > y) - (x < y);
 }
 int main(int argc, char **argv) {
+    if (argc < 6) return 2;
     long rows = atol(argv[3]);
     int reps = atoi(argv[4]);
     double L = atof(argv[5]);
     double *in = malloc(sizeof(double) * 14 * rows), *out = malloc(sizeof(double) * 9 * rows);
     double *t = malloc(sizeof(double) * reps);
     FILE *f = fopen(argv[1], "rb");
-    if (argc < 6 || fread(in, sizeof(double), 14 * rows, f) != (size_t)(14 * rows)) return 2;
+    if (!f || fread(in, sizeof(double), 14 * rows, f) != (size_t)(14 * rows)) return 2;
     fclose(f);
     for (int r = 0; r < reps; ++r) {
         double t0 = now();
@@ -175,12 +176,13 @@ def run(bench, overhead: float, say) -> None:
     cfg = bench.cfg
     n = cfg.n_threed
     wrist, tip, L = configurations(n, cfg.seed)
-    golden = json.loads((Path(flexjac.threed._artifact3d().folder) / "golden.json").read_text())
+    golden = flexjac.threed._artifact3d().golden()["pipeline"]  # the artifact's own reader
+    w_g, t_g, l_g, h_g = golden["input_arrays"]
     worst = 0.0
-    for ins, outs in zip(golden["pipeline"]["inputs"], golden["pipeline"]["outputs"]):
-        got, _ = _threed.pipeline(np.array([ins[0]]), np.array([ins[1]]), ins[2][0], None,
-                                  np.array(ins[3]), 1e-9, _threed.n_out)
-        worst = max(worst, max_rel_error(got, np.array([[float(v) for v in outs]])))
+    for k in range(len(w_g)):
+        got, _ = _threed.pipeline(w_g[k:k + 1], t_g[k:k + 1], float(l_g[k, 0]), None,
+                                  np.ascontiguousarray(h_g[k]), 1e-9, _threed.n_out)
+        worst = max(worst, max_rel_error(got, golden["output_array"][k:k + 1]))
     if not worst <= 1e-12:
         bench.failures.append(f"the compiled 3-D pipeline differs from its golden vectors: {worst:.3g}")
     P = min(cfg.n_pool, n)
