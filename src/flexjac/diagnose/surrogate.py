@@ -47,7 +47,7 @@ class Corrected(Evaluator):
     large_deflection), held fixed; models without large_deflection are predicted exactly."""
 
     def __init__(self, ev: Evaluator, reference: Fitted):
-        self.rows, self.backend, self._warm, self.evaluations = ev.rows, ev.backend, ev._warm, 0
+        self.rows, self.backend, self._warm = ev.rows, ev.backend, ev._warm
         self._sensitivities: dict = {}  # its own: a screened model's differ from the exact ones
         self._recorded = ev._recorded
         self._exact, self._reference = ev, reference
@@ -82,7 +82,6 @@ class Corrected(Evaluator):
     def predict(self, model: Candidate, wrist: np.ndarray | None = None):
         if not model.large:
             return self._exact.predict(model, wrist)
-        self.evaluations += 1
         d, valid = self.departure(model.clamped)
         pred, valid_lin = self._exact.predict(linear_part(model), wrist)
         pred = pred + d
