@@ -41,7 +41,8 @@ class Estimate3D:
     port_deflection : ndarray, shape () or (N,)
         y_m(a), m (eq. 10).
     path_code : ndarray of int, shape () or (N,)
-        The pipeline's path code without a port_hint (flexjac.threed.PATHS).
+        The run's path code (flexjac.threed.PATHS): estimate_3d takes no port_hint; from
+        flexion_jacobian_3d(..., port_hint=..., return_info=True) a lever row reads 1-3.
     valid : ndarray of bool, shape () or (N,)
         True where the flexion model applies (path_code 0).
     """
