@@ -266,10 +266,10 @@ def test_quaternion_signs_do_not_matter():
         np.testing.assert_allclose(flexjac.flexion_jacobian_3d(np.tile(w, (2, 1)), t, L)[1], J, atol=1e-12)
 
 
-@pytest.mark.parametrize("n", [1, 3, 4, 5, 255, 256, 257, 517])
+@pytest.mark.parametrize("n", [1, 3, 4, 5, 127, 128, 129, 255, 256, 257, 517])
 def test_every_batch_row_is_its_single_call_whatever_the_chunking(n):
     """User promise: a batch's row i is the single call's J of row i for any batch size (the
-    binding transposes chunks of 256 rows four at a time: tails of 1-3 rows, chunk edges), and a
+    binding transposes chunks of 128 rows four at a time: tails of 1-3 rows, chunk edges), and a
     row the SIMD loop rechecks (here an exactly straight shaft among bent ones, with a port_hint)
     lands in its own place."""
     from flexjac.bench.threed import configurations

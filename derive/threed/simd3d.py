@@ -19,7 +19,7 @@ straight-line C99 (small integer powers as products); a ``cos(u)`` whose ``sin(u
 computed is printed as ``sin(u + pi/2)`` (gcc would fuse the pair into sincos, which has no
 vector variant and keeps the loop scalar).  The rows flagged for the recheck: any threshold
 within a relative margin (:data:`MARGIN`) of deciding otherwise, a quaternion norm beyond
-half the tolerance, a non-finite value, |J_ij| >= :data:`J_LIMIT`.  Meant for
+half the tolerance, a non-finite value, sum |J_ij| >= :data:`J_LIMIT`.  Meant for
 ``-O3 -ffast-math -fopenmp -lmvec``; finiteness is tested on the exponent bits.
 """
 
@@ -181,12 +181,16 @@ def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int])
     """A loop's tests (both loops: the plane's own, ``plane_tests``, among the common ones) and its
     end: a row is 0 only where every test passes with the margin."""
     m = MARGIN
-    jmax = " & ".join(f"(fabs(o_{k}) < {J_LIMIT!r})" for k in range(9))
-    fin = " & ".join(f"flexjac_threed_is_finite(o_{k})" for k in finite)
+    # One sum for the nine |J_ij| (it bounds each entry and is not finite where one is not):
+    # 18 tests per row were ~4% of the J loop (measured on AVX2, 2026-12-23).
+    j_abs = " + ".join(f"fabs(o_{k})" for k in range(9))
+    fin = " & ".join(["flexjac_threed_is_finite(j_abs)"]
+                     + [f"flexjac_threed_is_finite(o_{k})" for k in finite if k >= 9])
     tests = "\n".join(t if t.startswith("/*") else f"& {t}" for t in plane_tests)
     tests = "\n".join(" " * 16 + line for line in tests.split("\n"))
     return f"""        {{
             /* certainly the flexion path: every test passes with a margin, else recheck */
+            const double j_abs = {j_abs};
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
@@ -197,7 +201,8 @@ def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int])
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
                 & (fabs({slope_difference}) > bending_tol * (1.0 + {m!r}) + 1e-12)
                 & ({arc} > {m!r} * L) & ({arc} < L * (1.0 - {m!r}))
-                & {jmax}
+                /* sum |J_ij| < J_LIMIT: every entry below it */
+                & (j_abs < {J_LIMIT!r})
                 & {fin};
             codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
         }}

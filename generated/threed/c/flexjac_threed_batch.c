@@ -473,6 +473,7 @@ FLEXJAC_THREED_SIMD_LOOP
         out[66 * n + i] = o_66;
         {
             /* certainly the flexion path: every test passes with a margin, else recheck */
+            const double j_abs = fabs(o_0) + fabs(o_1) + fabs(o_2) + fabs(o_3) + fabs(o_4) + fabs(o_5) + fabs(o_6) + fabs(o_7) + fabs(o_8);
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
@@ -487,8 +488,9 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (o_45 > 1e-09 * L) & (o_45 < L * (1.0 - 1e-09))
-                & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
-                & flexjac_threed_is_finite(o_0) & flexjac_threed_is_finite(o_1) & flexjac_threed_is_finite(o_2) & flexjac_threed_is_finite(o_3) & flexjac_threed_is_finite(o_4) & flexjac_threed_is_finite(o_5) & flexjac_threed_is_finite(o_6) & flexjac_threed_is_finite(o_7) & flexjac_threed_is_finite(o_8) & flexjac_threed_is_finite(o_9) & flexjac_threed_is_finite(o_10) & flexjac_threed_is_finite(o_11) & flexjac_threed_is_finite(o_12) & flexjac_threed_is_finite(o_13) & flexjac_threed_is_finite(o_14) & flexjac_threed_is_finite(o_15) & flexjac_threed_is_finite(o_16) & flexjac_threed_is_finite(o_17) & flexjac_threed_is_finite(o_18) & flexjac_threed_is_finite(o_19) & flexjac_threed_is_finite(o_20) & flexjac_threed_is_finite(o_21) & flexjac_threed_is_finite(o_22) & flexjac_threed_is_finite(o_23) & flexjac_threed_is_finite(o_24) & flexjac_threed_is_finite(o_25) & flexjac_threed_is_finite(o_26) & flexjac_threed_is_finite(o_27) & flexjac_threed_is_finite(o_28) & flexjac_threed_is_finite(o_29) & flexjac_threed_is_finite(o_30) & flexjac_threed_is_finite(o_31) & flexjac_threed_is_finite(o_32) & flexjac_threed_is_finite(o_33) & flexjac_threed_is_finite(o_34) & flexjac_threed_is_finite(o_35) & flexjac_threed_is_finite(o_36) & flexjac_threed_is_finite(o_37) & flexjac_threed_is_finite(o_38) & flexjac_threed_is_finite(o_39) & flexjac_threed_is_finite(o_40) & flexjac_threed_is_finite(o_41) & flexjac_threed_is_finite(o_42) & flexjac_threed_is_finite(o_43) & flexjac_threed_is_finite(o_44) & flexjac_threed_is_finite(o_45) & flexjac_threed_is_finite(o_46) & flexjac_threed_is_finite(o_47) & flexjac_threed_is_finite(o_48) & flexjac_threed_is_finite(o_49) & flexjac_threed_is_finite(o_50) & flexjac_threed_is_finite(o_51) & flexjac_threed_is_finite(o_52) & flexjac_threed_is_finite(o_53) & flexjac_threed_is_finite(o_54) & flexjac_threed_is_finite(o_55) & flexjac_threed_is_finite(o_56) & flexjac_threed_is_finite(o_57) & flexjac_threed_is_finite(o_58) & flexjac_threed_is_finite(o_59) & flexjac_threed_is_finite(o_60) & flexjac_threed_is_finite(o_61) & flexjac_threed_is_finite(o_62) & flexjac_threed_is_finite(o_63) & flexjac_threed_is_finite(o_64) & flexjac_threed_is_finite(o_65) & flexjac_threed_is_finite(o_66);
+                /* sum |J_ij| < J_LIMIT: every entry below it */
+                & (j_abs < 100000000.0)
+                & flexjac_threed_is_finite(j_abs) & flexjac_threed_is_finite(o_9) & flexjac_threed_is_finite(o_10) & flexjac_threed_is_finite(o_11) & flexjac_threed_is_finite(o_12) & flexjac_threed_is_finite(o_13) & flexjac_threed_is_finite(o_14) & flexjac_threed_is_finite(o_15) & flexjac_threed_is_finite(o_16) & flexjac_threed_is_finite(o_17) & flexjac_threed_is_finite(o_18) & flexjac_threed_is_finite(o_19) & flexjac_threed_is_finite(o_20) & flexjac_threed_is_finite(o_21) & flexjac_threed_is_finite(o_22) & flexjac_threed_is_finite(o_23) & flexjac_threed_is_finite(o_24) & flexjac_threed_is_finite(o_25) & flexjac_threed_is_finite(o_26) & flexjac_threed_is_finite(o_27) & flexjac_threed_is_finite(o_28) & flexjac_threed_is_finite(o_29) & flexjac_threed_is_finite(o_30) & flexjac_threed_is_finite(o_31) & flexjac_threed_is_finite(o_32) & flexjac_threed_is_finite(o_33) & flexjac_threed_is_finite(o_34) & flexjac_threed_is_finite(o_35) & flexjac_threed_is_finite(o_36) & flexjac_threed_is_finite(o_37) & flexjac_threed_is_finite(o_38) & flexjac_threed_is_finite(o_39) & flexjac_threed_is_finite(o_40) & flexjac_threed_is_finite(o_41) & flexjac_threed_is_finite(o_42) & flexjac_threed_is_finite(o_43) & flexjac_threed_is_finite(o_44) & flexjac_threed_is_finite(o_45) & flexjac_threed_is_finite(o_46) & flexjac_threed_is_finite(o_47) & flexjac_threed_is_finite(o_48) & flexjac_threed_is_finite(o_49) & flexjac_threed_is_finite(o_50) & flexjac_threed_is_finite(o_51) & flexjac_threed_is_finite(o_52) & flexjac_threed_is_finite(o_53) & flexjac_threed_is_finite(o_54) & flexjac_threed_is_finite(o_55) & flexjac_threed_is_finite(o_56) & flexjac_threed_is_finite(o_57) & flexjac_threed_is_finite(o_58) & flexjac_threed_is_finite(o_59) & flexjac_threed_is_finite(o_60) & flexjac_threed_is_finite(o_61) & flexjac_threed_is_finite(o_62) & flexjac_threed_is_finite(o_63) & flexjac_threed_is_finite(o_64) & flexjac_threed_is_finite(o_65) & flexjac_threed_is_finite(o_66);
             codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
         }
     }
@@ -688,6 +690,7 @@ FLEXJAC_THREED_SIMD_LOOP
         out[8 * n + i] = o_8;
         {
             /* certainly the flexion path: every test passes with a margin, else recheck */
+            const double j_abs = fabs(o_0) + fabs(o_1) + fabs(o_2) + fabs(o_3) + fabs(o_4) + fabs(o_5) + fabs(o_6) + fabs(o_7) + fabs(o_8);
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (chord2 > 1e-12 * L * L)
@@ -706,8 +709,9 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
                 & (fabs(est_sd) > bending_tol * (1.0 + 1e-09) + 1e-12)
                 & (a_v > 1e-09 * L) & (a_v < L * (1.0 - 1e-09))
-                & (fabs(o_0) < 100000000.0) & (fabs(o_1) < 100000000.0) & (fabs(o_2) < 100000000.0) & (fabs(o_3) < 100000000.0) & (fabs(o_4) < 100000000.0) & (fabs(o_5) < 100000000.0) & (fabs(o_6) < 100000000.0) & (fabs(o_7) < 100000000.0) & (fabs(o_8) < 100000000.0)
-                & flexjac_threed_is_finite(o_0) & flexjac_threed_is_finite(o_1) & flexjac_threed_is_finite(o_2) & flexjac_threed_is_finite(o_3) & flexjac_threed_is_finite(o_4) & flexjac_threed_is_finite(o_5) & flexjac_threed_is_finite(o_6) & flexjac_threed_is_finite(o_7) & flexjac_threed_is_finite(o_8);
+                /* sum |J_ij| < J_LIMIT: every entry below it */
+                & (j_abs < 100000000.0)
+                & flexjac_threed_is_finite(j_abs);
             codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
         }
     }

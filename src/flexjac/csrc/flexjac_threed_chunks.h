@@ -4,7 +4,9 @@
 #ifndef FLEXJAC_THREED_CHUNKS_H
 #define FLEXJAC_THREED_CHUNKS_H
 
-#define CHUNK 256 /* rows per chunk: 256 x (14 + 9) doubles stay in L1/L2 */
+/* Rows per chunk: 128 x (14 + 9) doubles (23.5 KB) stay in the 32 KB L1; 256 rows did not, and
+ * were 4-6% slower over 10^5 rows in alternating runs (AMD EPYC, AVX2, 2026-12-23). */
+#define CHUNK 128
 
 /* The (de)interleaving loops run on every row: compiled here for the baseline CPU, they get one
  * clone per CPU level, picked at load by the dynamic linker (gcc's target_clones), as the
