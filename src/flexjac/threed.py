@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import functools
 import inspect
+import os
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -151,13 +152,30 @@ def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched:
     return ValueError(f"{where}:{at} {path_reason(code)}")
 
 
-def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width, where):
+def _workers(workers) -> int:
+    """The thread count of a batch: an int >= 1, or negative as scipy's ``workers`` (-1 every CPU
+    this process may run on, -2 one fewer, ...)."""
+    if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)):
+        raise ValueError(f"workers: expected an int (1, 2, ... or -1 for every CPU), got {workers!r}")
+    count = int(workers)
+    if count < 0:
+        cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+        count += cpus + 1
+        if count < 1:
+            raise ValueError(f"workers: {workers} leaves no thread on this process's {cpus} CPUs "
+                             f"(-1 is every CPU, -{cpus} one)")
+    if count == 0:
+        raise ValueError("workers: 0 threads cannot run a batch (1, 2, ... or -1 for every CPU)")
+    return count
+
+
+def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width, where, workers=1):
     wrist, tip, batched = _poses(wrist_pose, tip_pose, where)
     length = V.positive_scalar(length, "length")
     tol = V.nonnegative_scalar(bending_tol, "bending_tol")
     ph = _hint(port_hint, "port_hint", len(wrist))
     sh = _sign_hint(sign_hint)
-    out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width)
+    out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width, workers)
     refused = codes < 0
     if refused.any():
         rows = np.flatnonzero(refused)
@@ -208,7 +226,8 @@ def _raise_invalid(codes, batched, where):
 def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                         port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
                         return_info: bool = False, bending_tol: float = BENDING_TOL,
-                        held: str = "port") -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
+                        held: str = "port",
+                        workers: int = 1) -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
     """J = d p_tip / d p_wrist (3x3, world frame) from 6-DoF wrist and tip poses, port fixed.
 
     The pipeline of docs/model-3d.md: the bending plane by least squares over the chord and both
@@ -233,6 +252,10 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         |slope difference| at or below which the shaft counts as straight.
     held : {"port", "tip"}, default "port"
         What is held during the wrist motion: F_p/EI (the paper's reading) or F_t/EI.
+    workers : int, default 1
+        Threads for a batch (as scipy's ``workers``: -1 every CPU).  The rows are split into
+        contiguous ranges, at least 8192 rows each (fewer rows, fewer threads); every row's
+        result is the same whatever the count.  A single configuration ignores it.
 
     Returns
     -------
@@ -250,6 +273,7 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         1e-6 (the message names the argument, row and columns), wrist and tip coinciding,
         length <= 0, bending_tol < 0, a sign_hint along the shaft.
     """
+    workers = _workers(workers)
     if port_hint is None and sign_hint is None and not return_info and held == "port":
         J = _FAST(wrist_pose, tip_pose, length, bending_tol, 0)
         if J.__class__ is np.ndarray:
@@ -260,7 +284,7 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     where = "flexion_jacobian_3d"
     width = _N_OUT if return_info else offset + 9
     out, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
-                               width, where)
+                               width, where, workers)
     J = _matrices(out, offset, batched)
     if not return_info:
         _raise_invalid(codes, batched, where)
@@ -275,12 +299,12 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
 def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                          reading: str = "exact", port_hint: ArrayLike | None = None,
                          sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
-                         held: str = "port") -> np.ndarray:
+                         held: str = "port", workers: int = 1) -> np.ndarray:
     """W: the tip frame's angular velocity per unit wrist velocity (3x3, world), port fixed.
 
     Parameters
     ----------
-    wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol
+    wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, workers
         As in :func:`flexion_jacobian_3d`.
     reading : {"exact", "registration"}, default "exact"
         "exact": the forward model differentiated (a follows eq. 18, the tip slope changes);
@@ -301,6 +325,7 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
     FlexionError, ValueError
         As :func:`flexion_jacobian_3d`.
     """
+    workers = _workers(workers)
     offsets = {("exact", "port"): _W, ("registration", "port"): _W_REG, ("exact", "tip"): _W_TIP}
     offset = offsets.get((reading, held))
     if offset is None:
@@ -312,7 +337,7 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
             return W
     where = "orientation_jacobian"
     out, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
-                               offset + 9, where)
+                               offset + 9, where, workers)
     _raise_invalid(codes, batched, where)
     return _matrices(out, offset, batched)
 
@@ -338,12 +363,13 @@ if not TYPE_CHECKING:  # type checkers see the Python functions, with their hint
 
 
 def estimate_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
-                sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL) -> Estimate3D:
+                sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
+                workers: int = 1) -> Estimate3D:
     """The bending plane, a, F_p/EI and the port from 6-DoF poses (docs/model-3d.md, section 3).
 
     Parameters
     ----------
-    wrist_pose, tip_pose, length, sign_hint, bending_tol
+    wrist_pose, tip_pose, length, sign_hint, bending_tol, workers
         As in :func:`flexion_jacobian_3d`.
 
     Returns
@@ -358,7 +384,7 @@ def estimate_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
         As :func:`flexion_jacobian_3d`.
     """
     out, codes, batched = _run(wrist_pose, tip_pose, length, None, sign_hint, bending_tol, _N_OUT,
-                               "estimate_3d")
+                               "estimate_3d", _workers(workers))
     return _estimate(out, codes, batched)
 
 

@@ -8,6 +8,8 @@
      scatter's smallest eigenvector by ``numpy.linalg.eigh``, eqs. 8-14 in the plane, the closed
      form J of docs/model-3d.md section 4);
 13c. ``casadi_threed_map``: ``Function.map(N)`` of the CasADi Function over the rows;
+13d. ``threed_batch_workers``: row 13 with ``workers=-1`` (every CPU; beside the target, which
+     row 13 meets or misses on one thread);
 14. ``c_threed_scalar``: generated/threed/c's checked entry point ``flexjac_threed_jacobian``
     from a C loop (-O3 -march=native), median over passes.
 
@@ -40,8 +42,16 @@ TARGETS = (
 BASELINES = {
     "threed_single": ("casadi_threed_single", "flexjac_single"),
     "threed_batch": ("numpy_threed_batch", "casadi_threed_map", "flexjac_batch", "c_threed_scalar"),
+    "threed_batch_workers": ("threed_batch",),
     "c_threed_scalar": ("c_scalar",),
 }
+
+
+def _cpus() -> int:
+    """The threads of workers=-1 (flexjac.threed._workers)."""
+    from flexjac.threed import _workers
+
+    return _workers(-1)
 
 
 def configurations(n: int, seed: int = 2026, length: float = 0.355):
@@ -221,7 +231,9 @@ def run(bench, overhead: float, say) -> None:
                 f"flexjac.flexion_jacobian_3d(W, T, L), (N, 7) arrays, N = {n} (the SIMD loop)"),
                ("numpy_threed_batch", "13b", numpy_batch,
                 "the same 3-D pipeline in vectorized numpy (eigh for the plane)"),
-               ("casadi_threed_map", "13c", casadi_map, "Function.map(N) of the CasADi pipeline_jacobian")]
+               ("casadi_threed_map", "13c", casadi_map, "Function.map(N) of the CasADi pipeline_jacobian"),
+               ("threed_batch_workers", "13d", functools.partial(flexjac.flexion_jacobian_3d, workers=-1),
+                f"row 13 with workers=-1: {_cpus()} threads on contiguous row ranges")]
     say(f"3-D pipeline, batches of {n} (each call timed whole, per configuration):")
     args = (wrist, tip, L)
     errs = {name: err(fn(*args)) for name, _, fn, _ in batches}

@@ -14,10 +14,11 @@
  *   public(name, python_impl, bending_tol, block, module, doc) -> a builtin function: a public
  *       function whose common call (three positional arguments) is jacobian()'s fast path in C,
  *       every other call the Python implementation's (flexjac.threed).
- *   pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width) -> (out, codes):
- *       wrist, tip float64 C-contiguous (N, 7); port_hint None or (N or 1, 3); sign_hint None
- *       or (3,); out (N, width) = the first `width` outputs of the pipeline's layout (9: J
- *       only), codes int32 (N,).
+ *   pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width[, workers])
+ *       -> (out, codes): wrist, tip float64 C-contiguous (N, 7); port_hint None or (N or 1, 3);
+ *       sign_hint None or (3,); out (N, width) = the first `width` outputs of the pipeline's
+ *       layout (9: J only), codes int32 (N,); workers >= 1 threads (default 1), fewer where
+ *       the rows are few (flexjac_threed_workers.h).
  *   evaluate(index, inputs, out): out[i] = function index of the table on row i of inputs
  *       (float64 C-contiguous (N or 1, width) each), for the forward model and the lever.
  */
@@ -228,11 +229,13 @@ static int run_batch(long n, const double *w, const double *t, double length, co
     return 0;
 }
 
+#include "flexjac_threed_workers.h" /* run_workers */
+
 static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs != 7) {
+    if (nargs != 7 && nargs != 8) {
         PyErr_SetString(PyExc_TypeError,
-                        "pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width)");
+                        "pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width[, workers])");
         return NULL;
     }
     if (!is_f64_2d(args[0], 7) || !is_f64_2d(args[1], 7) ||
@@ -261,10 +264,10 @@ static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t n
         sh = PyArray_DATA((PyArrayObject *)args[4]);
     }
     double length = PyFloat_AsDouble(args[2]), tol = PyFloat_AsDouble(args[5]);
-    long width = PyLong_AsLong(args[6]);
+    long width = PyLong_AsLong(args[6]), workers = nargs == 8 ? PyLong_AsLong(args[7]) : 1;
     if (PyErr_Occurred()) return NULL;
-    if (width < 1 || width > FLEXJAC_THREED_N_OUT) {
-        PyErr_SetString(PyExc_ValueError, "pipeline: width out of range");
+    if (width < 1 || width > FLEXJAC_THREED_N_OUT || workers < 1) {
+        PyErr_SetString(PyExc_ValueError, "pipeline: width or workers out of range");
         return NULL;
     }
     npy_intp dims[2] = {n, width};
@@ -279,7 +282,7 @@ static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t n
     double *o = PyArray_DATA((PyArrayObject *)out);
     int *c = PyArray_DATA((PyArrayObject *)codes), rc;
     Py_BEGIN_ALLOW_THREADS
-    rc = run_batch((long)n, w, t, length, ph, ph_stride, sh, tol, width, o, c);
+    rc = run_workers((long)n, w, t, length, ph, ph_stride, sh, tol, width, o, c, workers);
     Py_END_ALLOW_THREADS
     if (rc) {
         Py_DECREF(out);
