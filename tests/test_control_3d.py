@@ -118,12 +118,14 @@ def test_robot_jacobian_enters_as_J_i_J_r():
 
 def test_bad_input_is_a_clear_error():
     """Malformed shapes, NaN, a non-unit target quaternion, a non-positive length or weight, a
-    non-square J_i J_r without orientation rows, a singular J_r: errors naming the argument."""
+    non-square J_i J_r without orientation rows, a singular J_r, text for a pose: errors naming
+    the argument (and row and column), in the planar controller_step's words where it has the
+    same mistake (the shared flexjac._validate)."""
     cfg = configurations_3d([0.7])
     w, t, g = cfg.wrist_pose[0], cfg.tip_pose[0], cfg.tip_pose[0, :3]
     with pytest.raises(ValueError, match="wrist_pose"):
         controller_step_3d(w[:6], t, g, L)
-    with pytest.raises(ValueError, match="tip_pose: row 0"):
+    with pytest.raises(ValueError, match="tip_pose: non-finite value nan at row 0, column 6"):
         controller_step_3d(w, np.r_[t[:6], np.nan], g, L)
     with pytest.raises(ValueError, match="target_orientation: row 0 is not a unit"):
         controller_step_3d(w, t, g, L, target_orientation=[0, 0, 0, 2.0])
@@ -135,5 +137,5 @@ def test_bad_input_is_a_clear_error():
         controller_step_3d(w, t, g, L, robot_jacobian=np.eye(3)[:, :2])
     with pytest.raises(FlexionError, match="singular"):
         controller_step_3d(w, t, g, L, robot_jacobian=np.diag([1.0, 1.0, 0.0]))
-    with pytest.raises(TypeError):
+    with pytest.raises(ValueError, match="wrist_pose: expected numbers"):
         controller_step_3d("pose", t, g, L)

@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from flexjac import _quaternion as Q
+from flexjac import _validate as V
 from flexjac._errors import FlexionError
 
 
@@ -40,17 +41,15 @@ def _model():
     return flexjac.flexion_jacobian_3d, flexjac.orientation_jacobian
 
 
-def _rows(value, width: int, name: str) -> tuple[np.ndarray, bool]:
-    try:
-        a = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name}: expected numbers, got {type(value).__name__}") from None
-    if a.ndim not in (1, 2) or a.shape[-1] != width:
-        raise ValueError(f"{name}: expected shape ({width},) or (N, {width}), got {a.shape}")
-    if not np.isfinite(a).all():
-        row = int(np.argwhere(~np.isfinite(np.atleast_2d(a)))[0][0])
-        raise ValueError(f"{name}: row {row} is not finite")
-    return np.atleast_2d(a), a.ndim == 2
+def _common_rows(named: dict[str, np.ndarray], n: int | None = None) -> int:
+    """The common row count N (the largest, unless given); a single row broadcasts to it.  Rows
+    that differ otherwise are refused in the planar controller's words (_validate.same_rows)."""
+    n = max(len(a) for a in named.values()) if n is None else n
+    longest = next(k for k, a in named.items() if len(a) == n)
+    for name, arr in named.items():
+        if len(arr) not in (1, n):
+            raise ValueError(f"{name} has {len(arr)} rows but {longest} has {n}")
+    return n
 
 
 def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_position: ArrayLike,
@@ -93,35 +92,31 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
         J_i (or W) cannot be formed from the poses, or the system is singular (eq. (4) has no
         step): sigma_min <= STEP_SINGULAR_REL sigma_max.
     ValueError
-        Malformed input: shapes, non-finite numbers, a non-unit target quaternion, length <= 0,
-        weights <= 0, robot_jacobian of the wrong shape.
-    TypeError
-        Input that is not numbers.
+        Malformed input, named by argument (row and column for the arrays, as in the planar
+        :func:`flexjac.controller_step`): input that is not real numbers, shapes, non-finite
+        numbers, a non-unit target quaternion, length <= 0, weights <= 0, robot_jacobian of
+        the wrong shape.
     """
-    wrist, batched = _rows(wrist_pose, 7, "wrist_pose")
-    tip, batched_t = _rows(tip_pose, 7, "tip_pose")
-    target, batched_g = _rows(target_position, 3, "target_position")
-    n = max(len(wrist), len(tip), len(target))
-    for name, arr in (("wrist_pose", wrist), ("tip_pose", tip), ("target_position", target)):
-        if len(arr) not in (1, n):
-            raise ValueError(f"{name}: {len(arr)} rows where the other inputs have {n}")
+    wrist, batched = V.rows(wrist_pose, "wrist_pose", 7)
+    tip, batched_t = V.rows(tip_pose, "tip_pose", 7)
+    target, batched_g = V.rows(target_position, "target_position", 3)
+    given = {"wrist_pose": wrist, "tip_pose": tip, "target_position": target}
+    n = _common_rows(given)
     wrist, tip, target = (np.broadcast_to(a, (n, a.shape[1])) for a in (wrist, tip, target))
     batched = batched or batched_t or batched_g
-    if not (isinstance(length, (int, float, np.floating)) and np.isfinite(length) and length > 0):
-        raise ValueError(f"length: expected a finite number > 0 (m), got {length!r}")
+    length = V.positive_scalar(length, "length")
     jac, orient = _model()
     # one configuration as (7,) poses: the runtime's single-call path in C, not a batch of one
     w_in, t_in = (wrist[0], tip[0]) if n == 1 else (wrist, tip)
     J = np.asarray(jac(w_in, t_in, length)).reshape(n, 3, 3)
     A, rhs = J, target - tip[:, :3]
     if target_orientation is not None:
-        q_d, batched_q = _rows(target_orientation, 4, "target_orientation")
+        q_d, batched_q = V.rows(target_orientation, "target_orientation", 4)
         bad = np.abs(np.linalg.norm(q_d, axis=1) - 1) > 1e-6
         if bad.any():
             raise ValueError(f"target_orientation: row {int(np.argmax(bad))} is not a unit "
                              "quaternion (norm 1 within 1e-6)")
-        if len(q_d) not in (1, n):
-            raise ValueError(f"target_orientation: {len(q_d)} rows, the poses have {n}")
+        _common_rows({**given, "target_orientation": q_d}, n)
         batched = batched or batched_q
         for name, w in (("position_weight", position_weight),
                         ("orientation_weight", orientation_weight)):
@@ -133,7 +128,7 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
         rhs = np.concatenate([position_weight * rhs, orientation_weight * rot_err], axis=1)
     # J and W are finite here: both raise FlexionError for every row without a Jacobian
     if robot_jacobian is not None:
-        jr = np.asarray(robot_jacobian, dtype=float)
+        jr = V.as_array(robot_jacobian, "robot_jacobian")
         if jr.ndim not in (2, 3) or jr.shape[-2] != 3 or (jr.ndim == 3 and len(jr) != n) \
                 or not np.isfinite(jr).all():
             raise ValueError(f"robot_jacobian: expected finite values of shape (3, k) or "
