@@ -34,6 +34,8 @@ class Configurations3D:
     orientation: the rotation Q (sensor-independent) applied about the port.
     wrist_pose, tip_pose: (N, 7).  port_position: (N, 3) m.  plane_normal b, in_plane_normal
     n (normal to the chord in the plane), chord_direction e: (N, 3) unit, world.
+    load_direction: (N, 3) unit, world: the held load direction m = +-n with which
+    model3d.forward_3d gives these poses (its sign found once, by :func:`lift`).
     """
 
     planar: Configurations
@@ -44,6 +46,7 @@ class Configurations3D:
     plane_normal: np.ndarray
     in_plane_normal: np.ndarray
     chord_direction: np.ndarray
+    load_direction: np.ndarray
 
     def __len__(self) -> int:
         return len(self.planar)
@@ -69,7 +72,8 @@ class Configurations3D:
         return Configurations3D(self.planar.take(index), self.orientation,
                                 self.wrist_pose[index], self.tip_pose[index],
                                 self.port_position[index], self.plane_normal[index],
-                                self.in_plane_normal[index], self.chord_direction[index])
+                                self.in_plane_normal[index], self.chord_direction[index],
+                                self.load_direction[index])
 
 
 def lift(planar: Configurations, orientation: Rotation | None = None,
@@ -78,7 +82,8 @@ def lift(planar: Configurations, orientation: Rotation | None = None,
 
     The wrist and port positions are the planar ones (z = 0) turned by Q; the poses come from
     the 3-D forward model (port, F_p/EI, the load along +-Q n), and must put the tip where the
-    planar model does (checked: 1e-9 L).
+    planar model does (checked: 1e-9 L).  The sign that does is the held load direction kept in
+    the result (the forward model's convention decides it, not this module).
     """
     Q = Rotation.identity() if orientation is None else orientation
     n = len(planar)
@@ -93,12 +98,12 @@ def lift(planar: Configurations, orientation: Rotation | None = None,
     for sign in (1.0, -1.0):
         f = model3d.forward_3d(wrist, port, sign * normal, planar.port_force_over_ei,
                                planar.length, wrist_roll=np.full(n, roll_rad))
-        fits.append((np.abs(np.asarray(f.tip_pose)[:, :3] - tip).max(), f))
-    miss, f = min(fits, key=lambda t: t[0])
+        fits.append((np.abs(np.asarray(f.tip_pose)[:, :3] - tip).max(), sign, f))
+    miss, sign, f = min(fits, key=lambda t: t[0])
     if not miss < 1e-9 * planar.length:
         raise RuntimeError(f"the 3-D forward model misses the planar tip by {miss:g} m")
     return Configurations3D(planar, Q, np.asarray(f.wrist_pose), np.asarray(f.tip_pose), port,
-                            Q.apply(b), normal, Q.apply(e))
+                            Q.apply(b), normal, Q.apply(e), sign * normal)
 
 
 def configurations_3d(r_over_length, *, orientation: Rotation | None = None,
@@ -125,18 +130,6 @@ def plane_orientation(roll_rad: float = 0.0, chord=(1.0, 0.0, 0.0)) -> Rotation:
 
 
 def load_direction(config: Configurations3D) -> np.ndarray:
-    """The held load direction m (N, 3) for which model3d.forward_3d gives these shapes.
-
-    The transverse load is along +-n; the sign is the one whose forward model reproduces the
-    noise-free tip (the forward model's convention decides it, not this module).
-    """
-    m = config.in_plane_normal
-    tips = []
-    for sign in (1.0, -1.0):
-        f = model3d.forward_3d(config.wrist_pose[:, :3], config.port_position, sign * m,
-                               config.port_force_over_ei, config.length)
-        tips.append(np.linalg.norm(np.asarray(f.tip_pose)[:, :3] - config.tip_pose[:, :3], axis=1))
-    sign = np.where(tips[0] <= tips[1], 1.0, -1.0)
-    if not np.all(np.minimum(*tips) < 1e-9 * config.length):
-        raise RuntimeError("the 3-D forward model does not reproduce the lifted configurations")
-    return sign[:, None] * m
+    """The held load direction m (N, 3) for which model3d.forward_3d gives these shapes: the
+    sign of +-n that :func:`lift` found reproducing the noise-free tip."""
+    return config.load_direction
