@@ -166,29 +166,15 @@ def fig9_3d(grid, fig9: FigureData, *, level: NoiseLevel = LIBERTY, n_random: in
     return FigureData("fig9_3d", fig9.title, cols, summary)
 
 
-def _fd_jacobian(cfg, m, held: str, h: float = 1e-7) -> np.ndarray:
-    """d p_tip / d p_wrist (N, 3, 3) by central differences of forward_3d (port, m, force held)."""
-    force = cfg.port_force_over_ei if held == "port" else np.full(len(cfg), cfg.planar.tip_force_over_ei)
-    J = np.empty((len(cfg), 3, 3))
-    for j in range(3):
-        d = np.zeros(3)
-        d[j] = h
-        tips = [np.asarray(model3d.forward_3d(cfg.wrist_pose[:, :3] + s * d, cfg.port_position, m,
-                                              force, cfg.length, held=held).tip_pose)[:, :3]
-                for s in (1.0, -1.0)]
-        J[:, :, j] = (tips[0] - tips[1]) / (2 * h)
-    return J
-
-
 def fig6_3d(grid, *, orientation=None) -> FigureData:
-    """Fig. 6 in 3-D: ||G|| of the 3-D lever about the true port against the true J (central
-    differences of the 3-D forward model, F_p/EI or F_t/EI held), beside the planar ||G||."""
+    """Fig. 6 in 3-D: ||G|| of the 3-D lever about the true port against the true J (the
+    runtime's closed form from the noise-free poses, F_p/EI or F_t/EI held: docs/model-3d.md
+    section 4), beside the planar ||G||."""
     import flexjac
     from flexjac.reproduce.geometry import true_flexion_jacobian
 
     x = np.asarray(grid, float)
     cfg = configurations_3d(x, orientation=orientation)
-    m = load_direction(cfg)
     lever = np.asarray(model3d.lever_jacobian_3d(cfg.wrist_pose[:, :3], cfg.port_position,
                                                  cfg.length)).reshape(-1, 3, 3)
     p = cfg.planar
@@ -200,7 +186,8 @@ def fig6_3d(grid, *, orientation=None) -> FigureData:
     cols["out_of_plane_gain_true"] = 1 - cfg.length / a
     cols["out_of_plane_gain_lever"] = 1 - cfg.length / d
     for held, tag in (("port", "fp"), ("tip", "ft")):
-        j3 = _fd_jacobian(cfg, m, held)
+        j3 = np.asarray(model3d.flexion_jacobian_3d(cfg.wrist_pose, cfg.tip_pose, cfg.length,
+                                                    held=held)).reshape(-1, 3, 3)
         g3 = N.motion_error_3d(j3, lever)
         g2 = flexjac.motion_error(true_flexion_jacobian(p, held), lever2)
         cols[f"motion_error_lever_3d_{tag}_fixed"] = g3
