@@ -303,11 +303,16 @@ def _from_kernel(out, sd: float, sigmas: float) -> WrenchEstimate:
             table[code] = text.get(key, "")
         reason = np.array(table, dtype=object)[status]
         bad_m = np.flatnonzero(status == meta["pinned_kernel"]["status"]["moment"])
-        reason[bad_m] = [f"{text['moment']} (|mz_w| = {abs(m):.3g} N m > {sigmas:g} x "
-                         f"{sd:.3g} N m)" for m in mz[bad_m]]
+        reason[bad_m] = [_moment_reason(text, m, sigmas, sd) for m in mz[bad_m]]
         reason = reason.astype(str)
     return WrenchEstimate("pinned", a, c, fp, ya, ph, tip, f_tip, f_ax, ct, mz, d_th, J, valid,
                           reason)
+
+
+def _moment_reason(text: dict, mz: float, sigmas: float, sd: float) -> str:
+    """The reason of a pinned row flagged for its wrist moment: derive/wrench.py's text and the
+    figures behind it (|mz_w| against sigmas x sd, N m)."""
+    return f"{text['moment']} (|mz_w| = {abs(mz):.3g} N m > {sigmas:g} x {sd:.3g} N m)"
 
 
 def _positive(x, name: str, unit: str) -> float:
@@ -341,8 +346,7 @@ def _one(model, o, wrist_pose, wrist_wrench, port_position, length, sd, sigmas, 
         if not reason and not (0.0 < a < length):
             reason = text["outside"]
         if not reason and not abs(mz) <= sigmas * sd:
-            reason = (f"{text['moment']} (|mz_w| = {abs(mz):.3g} N m > {sigmas:g} x "
-                      f"{sd:.3g} N m)")
+            reason = _moment_reason(text, mz, sigmas, sd)
         J = o[:4].reshape(2, 2) if not reason else np.full((2, 2), np.nan)
         return WrenchEstimate(model, o[4], o[5], o[6], o[7], o[8], o[9:12], o[12:14], o[14],
                               f64(c * a / length), f64(mz), o[15], J, np.bool_(not reason),
@@ -396,8 +400,7 @@ def _rows(model, out, wrist, wr, port, length, sd, moment_sigmas, batched, b) ->
     reason = np.array(["", text["outside"], text["nonfinite"], text["no_convergence"], ""],
                       dtype=object)[code]
     bad_m = np.flatnonzero(code == 4)
-    reason[bad_m] = [f"{text['moment']} (|mz_w| = {abs(m):.3g} N m > {moment_sigmas:g} x "
-                     f"{sd:.3g} N m)" for m in mz[bad_m]]
+    reason[bad_m] = [_moment_reason(text, m, moment_sigmas, sd) for m in mz[bad_m]]
     s = (lambda x: x) if batched else (lambda x: x[0])
     return WrenchEstimate(model, s(a), s(c), s(fp), s(ya), s(ph), s(np.ascontiguousarray(tip)),
                           s(np.ascontiguousarray(f_tip)), s(f_ax), s(ct), s(mz), s(d_th), s(J),
