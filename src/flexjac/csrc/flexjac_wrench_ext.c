@@ -25,10 +25,10 @@
 #include <numpy/arrayobject.h>
 #include <numpy/arrayscalars.h>
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "flexjac_decide.h" /* flexjac_is_finite: the kernel's own finiteness test */
 #include "flexjac_wrench_batch.h"
 
 #ifdef FLEXJAC_WRENCH_VARIANTS
@@ -80,12 +80,6 @@ static int choose_variant(void) {
     return 0;
 }
 
-static int is_finite(double x) {
-    uint64_t u;
-    memcpy(&u, &x, sizeof u);
-    return (u & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL;
-}
-
 /* n doubles of a float64 1-D array of exactly n elements (any stride), else 0 */
 static int vec(PyObject *o, int n, double *out) {
     if (!PyArray_Check(o)) return 0;
@@ -97,7 +91,7 @@ static int vec(PyObject *o, int n, double *out) {
     npy_intp s = PyArray_STRIDE(a, 0);
     for (int k = 0; k < n; ++k) {
         memcpy(out + k, p + k * s, sizeof(double));
-        if (!is_finite(out[k])) return 0;
+        if (!flexjac_is_finite(out[k])) return 0;
     }
     return 1;
 }
@@ -106,7 +100,7 @@ static int vec(PyObject *o, int n, double *out) {
 static int num(PyObject *o, double *out) {
     if (!PyFloat_Check(o)) return 0;
     *out = PyFloat_AS_DOUBLE(o);
-    return is_finite(*out);
+    return flexjac_is_finite(*out);
 }
 
 static PyObject *scalar(double v) {
@@ -178,12 +172,8 @@ static npy_intp rows(PyObject *o, int width) {
 }
 
 static int all_finite(const double *x, npy_intp n) {
-    uint64_t bad = 0;
-    for (npy_intp k = 0; k < n; ++k) {
-        uint64_t u;
-        memcpy(&u, x + k, sizeof u);
-        bad |= (uint64_t)((u & 0x7ff0000000000000ULL) == 0x7ff0000000000000ULL);
-    }
+    int bad = 0; /* no early exit: a branch-free loop over the whole input */
+    for (npy_intp k = 0; k < n; ++k) bad |= !flexjac_is_finite(x[k]);
     return !bad;
 }
 
