@@ -153,8 +153,8 @@ def forward_rows(rel_a, load, axial, length, ei, phi, x_w=0.0, y_w=0.0, dtype=np
     rel_a, load, axial, length, ei, phi = np.broadcast_arrays(*cv)
     a = rel_a * length
     c = load / length**2
-    ya = -c * a**2 * (length - a) ** 2 / (3 * length)  # eq. (10)
-    s0 = -c / 6 * length * (length - a) * (1 - (length - a) ** 2 / length**2)  # eq. (2), x_m = 0
+    ya = beam.port_deflection(a, c, length)  # eq. (10), on arrays (plain arithmetic)
+    s0 = beam.wrist_slope(a, c, length)  # eq. (2), x_m = 0
     t = np.stack([np.cos(phi), np.sin(phi)])
     n = np.stack([-np.sin(phi), np.cos(phi)])
     port = np.stack([x_w + 0 * a, y_w + 0 * a]) + a * t + ya * n  # eq. (8)
