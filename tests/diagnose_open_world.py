@@ -25,8 +25,7 @@ physics is the catalogue's plain case, what is recorded is not.
   EI(s) = EI (1 + g (1/2 - s / L)) (a shaft thicker at the wrist than at the tip, its mean
   the nominal EI): the compliance each row sees depends on where the port and the load
   sit along the shaft, which no constant stiffness scale follows.  The session is re-solved
-  by flexjac_truth's own shooting with its RK4 step swapped for one with 1/EI(s) (the
-  module's function is restored after; nothing of it is changed on disk).
+  by flexjac_truth's elastica with that stiffness profile (its ``ei_profile``).
 
 None is a catalogue effect (nor the tip sensor offset, stream lag or wrist angle scale
 that are becoming ones).  Each is sized by its *gap*: the RMS of what the fault moves the
@@ -37,14 +36,12 @@ the larger of position and angle.
 from __future__ import annotations
 
 import math
-from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
 
 import diagnose_sessions as D
 import numpy as np
 
-import flexjac_truth.elastica as E
 from flexjac.diagnose.candidates import Candidate, Evaluator, Rows
 from flexjac_truth.elastica import solve_elastica_batch
 from flexjac_truth.sessions import simulate_session, write_session
@@ -77,52 +74,16 @@ def lateral(cfg, q_scaled: float, wrist_xy, port, force) -> dict:
             "theta_w": _wrap(sol.theta_w + math.pi / 2)}
 
 
-@contextmanager
-def _taper(g: float):
-    """flexjac_truth's elastica with EI(s) = EI (1 + g (1/2 - s / L)) while inside."""
-    original = E._integrate
-
-    def integrate(x, y, th, m, s0, h, steps, nx, ny0, q, length, inv_ei, record=None):
-        # the RK4 of flexjac_truth.elastica._integrate with 1/EI at each stage's arc length
-        def dm(th_, ny):
-            return nx * np.sin(th_) - ny * np.cos(th_)
-
-        def inv(s):
-            return inv_ei / (1.0 + g * (0.5 - s / length))
-
-        for _ in range(steps):
-            ny_a = ny0 - q * (length - s0)
-            ny_b, ny_c = ny_a + q * (0.5 * h), ny_a + q * h
-            i_a, i_b, i_c = inv(s0), inv(s0 + 0.5 * h), inv(s0 + h)
-            dth1, dm1 = m * i_a, dm(th, ny_a)
-            th2, m2 = th + 0.5 * h * dth1, m + 0.5 * h * dm1
-            dth2, dm2 = m2 * i_b, dm(th2, ny_b)
-            th3, m3 = th + 0.5 * h * dth2, m + 0.5 * h * dm2
-            dth3, dm3 = m3 * i_b, dm(th3, ny_b)
-            th4, m4 = th + h * dth3, m + h * dm3
-            dth4, dm4 = m4 * i_c, dm(th4, ny_c)
-            h6 = h / 6.0
-            x = x + h6 * (np.cos(th) + 2 * np.cos(th2) + 2 * np.cos(th3) + np.cos(th4))
-            y = y + h6 * (np.sin(th) + 2 * np.sin(th2) + 2 * np.sin(th3) + np.sin(th4))
-            th = th + h6 * (dth1 + 2 * dth2 + 2 * dth3 + dth4)
-            m = m + h6 * (dm1 + 2 * dm2 + 2 * dm3 + dm4)
-            s0 = s0 + h
-            if record is not None:
-                record.append((s0, x, y, th, m))
-        return x, y, th, m
-
-    E._integrate = integrate
-    try:
-        yield
-    finally:
-        E._integrate = original
+def taper(g: float):
+    """The EI multiplier of the tapered shaft, w(s / L) = 1 + g (1/2 - s / L) (its mean 1)."""
+    return lambda u: 1.0 + g * (0.5 - u)
 
 
 def tapered(cfg, g: float, wrist_xy, port, force) -> dict:
     """Tip pose and wrist angle of the elastica with the tapered stiffness (pinned wrist,
     rigid port, no distributed load: the plain case the sessions are made in)."""
-    with _taper(g):
-        sol = solve_elastica_batch(wrist_xy, port, force, length=cfg.length_m, ei=cfg.ei_n_m2)
+    sol = solve_elastica_batch(wrist_xy, port, force, length=cfg.length_m, ei=cfg.ei_n_m2,
+                               ei_profile=taper(g))
     assert sol.converged.all()
     return {"x_t": sol.x_t, "y_t": sol.y_t, "theta_t": sol.theta_t, "theta_w": sol.theta_w}
 

@@ -277,6 +277,38 @@ def test_distributed_load_bends_the_shaft_downward():
     assert solve_elastica(*args, length=L, ei=EI).y_t == pytest.approx(0.0, abs=1e-15)
 
 
+
+def test_ei_profile_varies_the_stiffness_along_the_shaft():
+    """With ``ei_profile`` w the stiffness at arc length s is EI w(s / L): for a taper the
+    reported wrist state and reactions, integrated by scipy's DOP853 with theta' = m / (EI w),
+    pass through the port and reach the tip pose; a constant w = kappa is stiffness_scale =
+    kappa; a profile that is not positive along the shaft is refused."""
+    wrist, port, force = np.array([0.0, 0.0]), np.array([0.15, 0.03]), np.array([2.0, 5.0])
+
+    def w(u):
+        return 1.0 + 1.2 * (0.5 - u)
+
+    sol = solve_elastica(wrist, port, force, length=L, ei=EI, wrist_angle=0.1, ei_profile=w)
+    uniform = solve_elastica(wrist, port, force, length=L, ei=EI, wrist_angle=0.1)
+    assert np.linalg.norm(sol.tip_position - uniform.tip_position) > 1e-3
+
+    def rhs(s, z, n):
+        return [math.cos(z[2]), math.sin(z[2]), z[3] / (EI * w(s / L)),
+                n[0] * math.sin(z[2]) - n[1] * math.cos(z[2])]
+
+    n0, opts = -sol.wrist_force, dict(method="DOP853", rtol=1e-12, atol=1e-14)
+    first = solve_ivp(rhs, (0.0, sol.a), [*wrist, sol.theta_w, -sol.wrist_moment], args=(n0,),
+                      **opts)
+    assert np.allclose(first.y[:2, -1], port, atol=1e-9)
+    tip = solve_ivp(rhs, (sol.a, L), first.y[:, -1], args=(n0 - sol.port_force,), **opts).y[:, -1]
+    assert np.allclose(tip[:3], [sol.x_t, sol.y_t, sol.theta_t], atol=1e-9)
+    assert abs(tip[3]) < 1e-9 * np.linalg.norm(force) * L
+    constant = solve_elastica(wrist, port, force, length=L, ei=EI, ei_profile=lambda u: 2.0 + 0 * u)
+    scaled = solve_elastica(wrist, port, force, length=L, ei=EI, stiffness_scale=2.0)
+    assert np.allclose(constant.tip_position, scaled.tip_position, rtol=0, atol=1e-12)
+    with pytest.raises(ElasticaError, match="ei_profile"):
+        solve_elastica(wrist, port, force, length=L, ei=EI, ei_profile=lambda u: 0.5 - u)
+
 # ---------------------------------------------------------------- failures, batches
 def test_unreachable_port_is_reported():
     """A port farther from the wrist than L (or on the wrist) has no solution,

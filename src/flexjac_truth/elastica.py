@@ -15,13 +15,15 @@ distal part (s' > s) exerts on the proximal part; it is known in closed
 form once the port force is::
 
     n(s) = f_t + q_vec * (L - s) + [s < a] * F_p,      q_vec = (0, -q)
-    x' = cos(theta),  y' = sin(theta),  theta' = m / (kappa EI),
+    x' = cos(theta),  y' = sin(theta),  theta' = m / (kappa EI w(s / L)),
     m' = n_x sin(theta) - n_y cos(theta).
 
 Loads: tip force ``f_t`` at s = L (free end, m(L) = 0); the port force
 ``F_p`` on the shaft at the unknown arc length ``a`` where the shaft passes
 through the port (frictionless, so ``F_p`` is normal to the shaft there);
 an optional uniform load ``q`` [N/m] in world -y along the whole shaft.
+The stiffness is uniform (w = 1) unless an ``ei_profile`` w gives its
+dimensionless multiplier along the shaft (a tapered shaft).
 A compliant port of stiffness ``k`` [N/m] sits at ``p_p + F_on_port / k``
 with ``F_on_port = -F_p``.  The wrist is a pin (m(0) = 0, ``theta_w``
 unknown) or a clamp (``theta_w`` given, the wrist transmits a moment).
@@ -42,11 +44,15 @@ Reactions are reported as loads *on the shaft*: ``wrist_force = -n(0)``,
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 STEPS_PER_SEGMENT = 48
+#: EI multiplier w(s / L) > 0 of a non-uniform shaft, given the normalised arc length (array)
+EIProfile = Callable[[np.ndarray], np.ndarray]
+_PROFILE_CHECK_NODES = 257  # where an ei_profile is checked positive and finite before solving
 _TOL = 1e-11  # max scaled residual (positions / L, forces / F_scale, moment / (F_scale L))
 _MAX_NEWTON = 25
 
@@ -144,23 +150,28 @@ def _as_pairs(value, n: int, name: str) -> np.ndarray:
     return arr
 
 
-def _integrate(x, y, th, m, s0, h, steps, nx, ny0, q, length, inv_ei, record=None):
-    """RK4 over ``steps`` steps of size h (arrays); n_y(s) = ny0 - q (L - s)."""
+def _integrate(x, y, th, m, s0, h, steps, nx, ny0, q, length, inv_ei, record=None,
+               ei_profile: EIProfile | None = None):
+    """RK4 over ``steps`` steps of size h (arrays); n_y(s) = ny0 - q (L - s); 1 / EI at each
+    stage's arc length divided by ``ei_profile(s / L)`` (None: uniform, inv_ei throughout)."""
+    i_a = i_b = i_c = inv_ei
     for _ in range(steps):
         ny_a = ny0 - q * (length - s0)
         ny_b = ny_a + q * (0.5 * h)
         ny_c = ny_a + q * h
+        if ei_profile is not None:
+            i_a, i_b, i_c = (inv_ei / ei_profile(s / length) for s in (s0, s0 + 0.5 * h, s0 + h))
         c1, s1 = np.cos(th), np.sin(th)
-        dth1, dm1 = m * inv_ei, nx * s1 - ny_a * c1
+        dth1, dm1 = m * i_a, nx * s1 - ny_a * c1
         th2, m2 = th + 0.5 * h * dth1, m + 0.5 * h * dm1
         c2, s2 = np.cos(th2), np.sin(th2)
-        dth2, dm2 = m2 * inv_ei, nx * s2 - ny_b * c2
+        dth2, dm2 = m2 * i_b, nx * s2 - ny_b * c2
         th3, m3 = th + 0.5 * h * dth2, m + 0.5 * h * dm2
         c3, s3 = np.cos(th3), np.sin(th3)
-        dth3, dm3 = m3 * inv_ei, nx * s3 - ny_b * c3
+        dth3, dm3 = m3 * i_b, nx * s3 - ny_b * c3
         th4, m4 = th + h * dth3, m + h * dm3
         c4, s4 = np.cos(th4), np.sin(th4)
-        dth4, dm4 = m4 * inv_ei, nx * s4 - ny_c * c4
+        dth4, dm4 = m4 * i_c, nx * s4 - ny_c * c4
         h6 = h / 6.0
         x = x + h6 * (c1 + 2 * c2 + 2 * c3 + c4)
         y = y + h6 * (s1 + 2 * s2 + 2 * s3 + s4)
@@ -172,7 +183,7 @@ def _integrate(x, y, th, m, s0, h, steps, nx, ny0, q, length, inv_ei, record=Non
     return x, y, th, m
 
 
-def _shoot(u, p, steps, record=None):
+def _shoot(u, p, steps, record=None, ei_profile=None):
     """Scaled residual (N, 4) of the shooting conditions for unknowns u (N, 4)."""
     length, clamp = p["L"], p["clamp"]
     th0 = np.where(clamp, p["theta_clamp"], u[:, 0])
@@ -182,9 +193,9 @@ def _shoot(u, p, steps, record=None):
         record.append((np.zeros_like(a), p["xw"], p["yw"], th0, m0))
     xa, ya, tha, ma = _integrate(p["xw"], p["yw"], th0, m0, 0.0, a / steps, steps,
                                  p["fx"] + fpx, p["fy"] + fpy, p["q"], length,
-                                 p["inv_ei"], record)
+                                 p["inv_ei"], record, ei_profile)
     _, _, _, m_l = _integrate(xa, ya, tha, ma, a, (length - a) / steps, steps,
-                              p["fx"], p["fy"], p["q"], length, p["inv_ei"], record)
+                              p["fx"], p["fy"], p["q"], length, p["inv_ei"], record, ei_profile)
     port_x = p["xp"] - fpx * p["inv_k"]
     port_y = p["yp"] - fpy * p["inv_k"]
     f_scale = p["f_scale"]
@@ -197,11 +208,11 @@ def _take(p: dict, idx: np.ndarray) -> dict:
     return {k: v[idx] for k, v in p.items()}
 
 
-def _newton(u, p, steps, max_iter=_MAX_NEWTON):
+def _newton(u, p, steps, max_iter=_MAX_NEWTON, ei_profile=None):
     """Damped Newton on every sample of the batch; returns (u, residual, converged)."""
     n = len(u)
     u = u.copy()
-    res = _shoot(u, p, steps)
+    res = _shoot(u, p, steps, ei_profile=ei_profile)
     merit = np.max(np.abs(res), axis=1)
     converged = merit < _TOL
     length = p["L"]
@@ -218,7 +229,7 @@ def _newton(u, p, steps, max_iter=_MAX_NEWTON):
         for j in range(4):
             perturbed[j, :, j] += fda[:, j]
         p4 = {key: np.tile(val, 4) for key, val in pa.items()}
-        r4 = _shoot(perturbed.reshape(4 * k, 4), p4, steps).reshape(4, k, 4)
+        r4 = _shoot(perturbed.reshape(4 * k, 4), p4, steps, ei_profile=ei_profile).reshape(4, k, 4)
         jac = np.transpose((r4 - ra[None]) / fda.T[:, :, None], (1, 2, 0))  # (k, eq, unk)
         try:
             step = -np.linalg.solve(jac, ra[:, :, None])[:, :, 0]
@@ -236,7 +247,7 @@ def _newton(u, p, steps, max_iter=_MAX_NEWTON):
             trial = ua[idx] + alpha[idx, None] * step[idx]
             la = pa["L"][idx]
             trial[:, 1] = np.clip(trial[:, 1], 1e-6 * la, (1 - 1e-6) * la)
-            rt = _shoot(trial, _take(pa, idx), steps)
+            rt = _shoot(trial, _take(pa, idx), steps, ei_profile=ei_profile)
             ok = np.all(np.isfinite(rt), axis=1) & (np.sum(rt**2, axis=1) < old[idx])
             new_u[idx[ok]], new_r[idx[ok]] = trial[ok], rt[ok]
             todo[idx[ok]] = False
@@ -277,6 +288,7 @@ def solve_elastica_batch(
     port_stiffness: float | np.ndarray | None = None,
     steps: int = STEPS_PER_SEGMENT,
     tip_moment: float | np.ndarray = 0.0,
+    ei_profile: EIProfile | None = None,
 ) -> ElasticaBatch:
     """Solve N independent elastica problems at once.
 
@@ -287,8 +299,11 @@ def solve_elastica_batch(
     for a pinned wrist, else the clamped wrist tangent angle (scalar or
     (N,); NaN entries mean pin).  port_stiffness k [N/m]: None or inf for a
     rigid port.  tip_moment [N m, CCW]: a moment applied at the tip (m(L) = it instead of 0;
-    e.g. a tendon-driven wrist).  Raises :class:`ElasticaError` when a port is out of reach;
-    samples that fail to converge are flagged in ``converged``.
+    e.g. a tendon-driven wrist).  ei_profile: None for a uniform shaft, else w with the
+    bending stiffness at arc length s equal to stiffness_scale * ei * w(s / L) (w takes and
+    returns arrays, must be > 0 on [0, 1]; e.g. a taper ``lambda u: 1 + g * (0.5 - u)``).
+    Raises :class:`ElasticaError` when a port is out of reach or ``ei_profile`` is not
+    positive; samples that fail to converge are flagged in ``converged``.
     """
     wrist = np.atleast_2d(np.asarray(wrist, dtype=float))
     n = max(wrist.shape[0], np.atleast_2d(port).shape[0], np.atleast_2d(tip_force).shape[0])
@@ -300,6 +315,10 @@ def solve_elastica_batch(
     q = _as_col(distributed_load, n, "distributed_load")
     if np.any(length <= 0) or np.any(ei_eff <= 0):
         raise ElasticaError("length and stiffness_scale * ei must be > 0")
+    if ei_profile is not None:
+        w = np.asarray(ei_profile(np.linspace(0.0, 1.0, _PROFILE_CHECK_NODES)), dtype=float)
+        if not np.all(np.isfinite(w) & (w > 0)):
+            raise ElasticaError("ei_profile must be finite and > 0 along the shaft, s / L in [0, 1]")
     theta_clamp = np.full(n, np.nan) if clamp_angle is None else np.broadcast_to(
         np.asarray(clamp_angle, dtype=float), (n,)).copy()
     clamp = np.isfinite(theta_clamp)
@@ -324,14 +343,14 @@ def solve_elastica_batch(
          "theta_clamp": np.where(clamp, theta_clamp, 0.0), "mt": _as_col(tip_moment, n, "tip_moment"),
          "f_scale": np.hypot(*force.T) + np.abs(q) * length + 1e-6 * ei_eff / length**2}
     p["f_scale"] = p["f_scale"] + np.abs(p["mt"]) / length
-    u, res, ok = _newton(_initial_guess(p), p, steps)
+    u, res, ok = _newton(_initial_guess(p), p, steps, ei_profile=ei_profile)
     hard = np.flatnonzero(~ok)
     if hard.size:  # rare hard cases: load continuation
-        u[hard], res[hard], ok[hard] = _continuation(_take(p, hard), steps)
-    return _collect(u, res, ok, p, steps)
+        u[hard], res[hard], ok[hard] = _continuation(_take(p, hard), steps, ei_profile)
+    return _collect(u, res, ok, p, steps, ei_profile)
 
 
-def _continuation(p, steps):
+def _continuation(p, steps, ei_profile=None):
     """Ramp tip force and distributed load from 0 to 1, adaptive increments per sample."""
     n = len(p["L"])
     u = _initial_guess(p, 0.0)
@@ -345,17 +364,17 @@ def _continuation(p, steps):
         pa = _take(p, act)
         pa.update(fx=pa["fx"] * target, fy=pa["fy"] * target, q=pa["q"] * target,
                   mt=pa["mt"] * target)
-        u_new, _, ok = _newton(u[act], pa, steps, max_iter=12)
+        u_new, _, ok = _newton(u[act], pa, steps, max_iter=12, ei_profile=ei_profile)
         good, bad = act[ok], act[~ok]
         u[good], lam[good], dlam[good] = u_new[ok], target[ok], dlam[good] * 1.5
         dlam[bad] *= 0.25  # near a fold (no solution beyond): give up quickly
         done[good[lam[good] >= 1.0]] = True
-    return u, _shoot(u, p, steps), done
+    return u, _shoot(u, p, steps, ei_profile=ei_profile), done
 
 
-def _collect(u, res, ok, p, steps) -> ElasticaBatch:
+def _collect(u, res, ok, p, steps, ei_profile=None) -> ElasticaBatch:
     record: list = []
-    _shoot(u, p, steps, record)
+    _shoot(u, p, steps, record, ei_profile)
     s, x, y, th, m = (np.stack([r[i] * np.ones_like(u[:, 0]) for r in record], axis=1)
                       for i in range(5))
     s[:, steps], s[:, -1] = u[:, 1], p["L"]  # exact node positions despite round-off
@@ -382,6 +401,7 @@ def solve_elastica(
     port_stiffness: float | None = None,
     steps: int = STEPS_PER_SEGMENT,
     raise_on_failure: bool = True,
+    ei_profile: EIProfile | None = None,
 ) -> ElasticaSolution:
     """Solve one elastica: wrist (2,) [m], calibrated port (2,) [m], tip force (2,) [N].
 
@@ -395,7 +415,8 @@ def solve_elastica(
     batch = solve_elastica_batch(
         wrist, port, tip_force, length=length, ei=ei, stiffness_scale=stiffness_scale,
         clamp_angle=None if wrist_angle is None else float(wrist_angle),
-        distributed_load=distributed_load, port_stiffness=port_stiffness, steps=steps)
+        distributed_load=distributed_load, port_stiffness=port_stiffness, steps=steps,
+        ei_profile=ei_profile)
     if raise_on_failure and not batch.converged[0]:
         raise ElasticaError(
             f"no static equilibrium found (scaled residual {batch.max_residual[0]:.3g}): the "
