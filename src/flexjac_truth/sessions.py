@@ -384,44 +384,49 @@ def write_session(session: Session, out_dir: Path, name: str,
     if cfg.wrench:
         sidecar["noise"].update(force_n=cfg.force_noise_n, moment_n_m=cfg.moment_noise_n_m)
     _write_json(json_path, sidecar, mode)
-    effects = []
-    for effect, value in cfg.effects.items():
-        spec = EFFECTS[effect]
-        effects.append({"name": effect, "parameter": None if spec is None else spec[0],
-                        "value": value})
-    answers = {
-        "format": "flexjac-simulation-answers/1",
-        "dataset": csv_path.name,
-        "effects": effects,
-        "session": {
-            "seed": cfg.seed, "n_samples": n, "length_m": cfg.length_m,
-            "ei_nominal_n_m2": cfg.ei_n_m2,
-            "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
-            "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
-            "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
-            "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
-            "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
-            "stream_lag_s": cfg.effects.get("stream_lag") or 0.0,
-            "wrist_angle_scale": cfg.effects.get("wrist_angle_scale") or 0.0,
-            "sample_period_s": cfg.sample_period_s,
-            "path": "smooth" if cfg.smooth_path else "independent draws",
-            "wrist": "clamp" if "wrist_clamp" in cfg.effects else "pin",
-            "port_calibrated_m": list(session.port_calibrated),
-            "direction_center_rad": session.direction_center_rad,
-            "direction_half_width_rad": DIRECTION_HALF_WIDTH_RAD,
-            "depth_range_fraction": [cfg.depth_min, cfg.depth_max],
-            "force_range_n": list(cfg.force_range()),
-            "noise": sidecar["noise"],
-        },
-        "truth": "@TRUTH@",
+    fields = {
+        "seed": cfg.seed, "n_samples": n, "length_m": cfg.length_m,
+        "ei_nominal_n_m2": cfg.ei_n_m2,
+        "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
+        "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
+        "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
+        "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
+        "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
+        "stream_lag_s": cfg.effects.get("stream_lag") or 0.0,
+        "wrist_angle_scale": cfg.effects.get("wrist_angle_scale") or 0.0,
+        "sample_period_s": cfg.sample_period_s,
+        "path": "smooth" if cfg.smooth_path else "independent draws",
+        "wrist": "clamp" if "wrist_clamp" in cfg.effects else "pin",
+        "port_calibrated_m": list(session.port_calibrated),
+        "direction_center_rad": session.direction_center_rad,
+        "direction_half_width_rad": DIRECTION_HALF_WIDTH_RAD,
+        "depth_range_fraction": [cfg.depth_min, cfg.depth_max],
+        "force_range_n": list(cfg.force_range()),
+        "noise": sidecar["noise"],
     }
+    write_answers(answers_path, mode, csv_path.name, cfg, fields, session.truth)
+    return csv_path, json_path, answers_path
+
+
+def write_answers(answers_path: Path, mode: str, dataset: str, config: SessionConfig,
+                  session_fields: dict, truth: dict[str, np.ndarray],
+                  dimension: int | None = None) -> None:
+    """NAME.answers.json (planar and 3-D sessions): the format, the dataset it answers, its
+    ``dimension`` (3-D only), the simulated effects with their parameters, ``session_fields``
+    (what the session was drawn from) and the ``truth`` columns; ``mode`` "x" or "w"."""
+    answers: dict = {"format": "flexjac-simulation-answers/1", "dataset": dataset}
+    if dimension is not None:
+        answers["dimension"] = dimension
+    answers["effects"] = [{"name": effect,
+                           "parameter": None if EFFECTS[effect] is None else EFFECTS[effect][0],
+                           "value": value} for effect, value in config.effects.items()]
+    answers.update(session=session_fields, truth="@TRUTH@")
     # one compact line per truth column keeps the file small and still readable
-    truth = ",\n".join(f"  {json.dumps(key)}: {json.dumps([float(v) for v in arr])}"
-                        for key, arr in session.truth.items())
-    text = json.dumps(answers, indent=1).replace('"@TRUTH@"', "{\n" + truth + "\n }")
+    lines = ",\n".join(f"  {json.dumps(key)}: {json.dumps([float(v) for v in arr])}"
+                        for key, arr in truth.items())
+    text = json.dumps(answers, indent=1).replace('"@TRUTH@"', "{\n" + lines + "\n }")
     with open(answers_path, mode, encoding="utf-8") as handle:
         handle.write(text + "\n")
-    return csv_path, json_path, answers_path
 
 
 def _write_json(path: Path, payload: dict, mode: str) -> None:

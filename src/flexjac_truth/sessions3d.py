@@ -36,7 +36,6 @@ Imports only the standard library, numpy and flexjac_truth.
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -55,6 +54,7 @@ from .sessions import (
     _write_json,
     check_writable,
     output_paths,
+    write_answers,
     write_csv,
 )
 
@@ -220,38 +220,25 @@ def write_session_3d(session: Session3D, out_dir: Path, name: str,
     if cfg.wrench:
         sidecar["noise"].update(force_n=cfg.force_noise_n, moment_n_m=cfg.moment_noise_n_m)
     _write_json(json_path, sidecar, mode)
-    effects = [{"name": effect, "parameter": None if EFFECTS[effect] is None else EFFECTS[effect][0],
-                "value": value} for effect, value in cfg.effects.items()]
-    answers = {
-        "format": "flexjac-simulation-answers/1",
-        "dataset": csv_path.name,
-        "dimension": 3,
-        "effects": effects,
-        "session": {
-            "seed": cfg.seed, "n_samples": n, "length_m": cfg.length_m,
-            "ei_nominal_n_m2": cfg.ei_n_m2,
-            "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
-            "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
-            "distributed_load_direction": [0.0, 0.0, -1.0],
-            "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
-            "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
-            "tip_angle_bias_axis": "tip sensor y",
-            "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
-            "sample_period_s": cfg.sample_period_s,
-            "wrist": "clamp" if "wrist_clamp" in cfg.effects else "spherical pin",
-            "port_calibrated_m": list(session.port_calibrated),
-            "direction_center": list(session.direction_center),
-            "direction_half_angle_rad": DIRECTION_HALF_ANGLE_RAD,
-            "depth_range_fraction": [cfg.depth_min, cfg.depth_max],
-            "force_range_n": list(cfg.force_range()),
-            "orientation_noise": "rotation vector in the sensor frame, each component N(0, angle_rad)",
-            "noise": sidecar["noise"],
-        },
-        "truth": "@TRUTH@",
+    fields = {
+        "seed": cfg.seed, "n_samples": n, "length_m": cfg.length_m,
+        "ei_nominal_n_m2": cfg.ei_n_m2,
+        "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
+        "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
+        "distributed_load_direction": [0.0, 0.0, -1.0],
+        "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
+        "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
+        "tip_angle_bias_axis": "tip sensor y",
+        "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
+        "sample_period_s": cfg.sample_period_s,
+        "wrist": "clamp" if "wrist_clamp" in cfg.effects else "spherical pin",
+        "port_calibrated_m": list(session.port_calibrated),
+        "direction_center": list(session.direction_center),
+        "direction_half_angle_rad": DIRECTION_HALF_ANGLE_RAD,
+        "depth_range_fraction": [cfg.depth_min, cfg.depth_max],
+        "force_range_n": list(cfg.force_range()),
+        "orientation_noise": "rotation vector in the sensor frame, each component N(0, angle_rad)",
+        "noise": sidecar["noise"],
     }
-    truth = ",\n".join(f"  {json.dumps(key)}: {json.dumps([float(v) for v in arr])}"
-                        for key, arr in session.truth.items())
-    text = json.dumps(answers, indent=1).replace('"@TRUTH@"', "{\n" + truth + "\n }")
-    with open(answers_path, mode, encoding="utf-8") as handle:
-        handle.write(text + "\n")
+    write_answers(answers_path, mode, csv_path.name, cfg, fields, session.truth, dimension=3)
     return csv_path, json_path, answers_path
