@@ -119,11 +119,14 @@ def forward_step(ev: Evaluator, current: Fitted, noise: Noise, train, test, draw
         results[-1][1]["screened"] = results[-1][1]["_fitted"].model.large
     progress(f"{label}: bootstrap threshold ({draws} null draws, {len(results)} candidates)")
     null, chi2 = null_evidence(base, Sigma, [r[0] for r in results], train, test, draws, rng)
-    threshold = calibrated_threshold(null, alpha)
+    refit_from = EXACT_FROM * calibrated_threshold(null, alpha)
+
+    def needs_refit(k: int) -> bool:  # screened, and its evidence near enough to be named
+        return results[k][1]["screened"] and results[k][1]["adjusted_evidence"] > refit_from
+
     order = sorted(range(len(results)), key=lambda k: (not results[k][1]["lowers_tip_error"],
                                                        -results[k][1]["adjusted_evidence"]))
-    exact = [k for k in order[:SCREEN] if results[k][1]["screened"]
-             and results[k][1]["adjusted_evidence"] > EXACT_FROM * threshold]
+    exact = [k for k in order[:SCREEN] if needs_refit(k)]
     while exact:
         for k in exact:
             progress(f"{label}: refitting {remaining[k]} with the elastica")
@@ -132,8 +135,7 @@ def forward_step(ev: Evaluator, current: Fitted, noise: Noise, train, test, draw
         # the decision's candidate must be an exact one (the refit may reorder them)
         eligible = [k for k in range(len(results)) if results[k][1]["lowers_tip_error"]]
         best = max(eligible or range(len(results)), key=lambda k: results[k][1]["adjusted_evidence"])
-        exact = [best] if (results[best][1]["screened"]
-                           and results[best][1]["adjusted_evidence"] > EXACT_FROM * threshold) else []
+        exact = [best] if needs_refit(best) else []
     return [r[1] for r in results], null, chi2
 
 
