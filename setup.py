@@ -1,6 +1,6 @@
 """Build the compiled core with the package, so that an installed wheel needs no compiler.
 
-Three extensions over the generated artifacts (shipped as package data of
+Six extensions over the generated artifacts (shipped as package data of
 ``flexjac.artifacts``):
 
 - ``flexjac._core``: the scalar binding (src/flexjac/csrc/flexjac_ext.c) over CasADi's C of
@@ -28,10 +28,12 @@ Three extensions over the generated artifacts (shipped as package data of
   artifact on first use, so the staleness check (the source hash recorded here against the
   manifest's) is the same code for both, and a regenerated wrench never invalidates the
   paper's core (nor the reverse).
+- ``flexjac._catalogue``: the same binding over generated/catalogue/c (every effect's parameter
+  an input): what ``flexjac diagnose`` and ``load_model(model.toml)`` evaluate without a compiler.
 
-Why setuptools and not meson-python / scikit-build-core: two C extensions with one source
-compiled three times is a few lines of ``build_ext``; the project already builds with
-setuptools, and neither alternative would remove a dependency.
+Why setuptools and not meson-python / scikit-build-core: three SIMD loops, each compiled once
+per CPU level, are one helper (``_compile_variants``) called from ``build_ext``; the project
+already builds with setuptools, and neither alternative would remove a dependency.
 """
 
 from __future__ import annotations
@@ -75,6 +77,25 @@ def _sha256(rel: Path) -> str:
     return hashlib.sha256((ROOT / rel).read_bytes()).hexdigest()
 
 
+def _compile_variants(cmd: build_ext, ext: Extension, source: Path, symbols: tuple, tag: str,
+                      macro: str, extra_flags: tuple = ()) -> None:
+    """Compile the SIMD loop ``source`` once per CPU level (_variants()) into ``ext``.
+
+    Each copy goes to build_temp/``tag``_<variant> with ``symbols`` renamed ``<symbol>__<variant>``
+    (so the copies link side by side) and flags KERNEL_FLAGS + ``extra_flags`` + the variant's;
+    the binding learns the copies from ``macro`` ("X(baseline) X(avx2) ...").  A compile error
+    propagates before ``ext`` is touched: the caller decides what falls back.
+    """
+    objects = []
+    for variant, flags in _variants():
+        objects += cmd.compiler.compile(
+            [str(source)], output_dir=str(Path(cmd.build_temp) / f"{tag}_{variant}"),
+            macros=[(s, f"{s}__{variant}") for s in symbols], include_dirs=[str(source.parent)],
+            extra_postargs=[*KERNEL_FLAGS, *extra_flags, *flags])
+    ext.extra_objects = objects
+    ext.define_macros.append((macro, " ".join(f"X({v})" for v, _ in _variants())))
+
+
 class BuildExt(build_ext):
     """numpy's include folder at build time, and the per-CPU copies of the SIMD loop."""
 
@@ -86,29 +107,14 @@ class BuildExt(build_ext):
             ext.include_dirs.append(numpy.get_include())
 
     def build_extension(self, ext):
+        # _batch and _wrench_fast are optional extensions: a compile error in their loop skips
+        # the module (setuptools reports it), and the runtime falls back to the scalar path
         if ext.name == "flexjac._batch":
-            objects = []
-            for variant, flags in _variants():
-                macros = [(s, f"{s}__{variant}") for s in KERNEL_SYMBOLS]
-                objects += self.compiler.compile(
-                    [str(PAPER_C / "flexjac_batch.c")],
-                    output_dir=str(Path(self.build_temp) / f"kernel_{variant}"),
-                    macros=macros, include_dirs=[str(PAPER_C)],
-                    extra_postargs=KERNEL_FLAGS + flags)
-            ext.extra_objects = objects
-            ext.define_macros.append(("FLEXJAC_BATCH_VARIANTS",
-                                      " ".join(f"X({v})" for v, _ in _variants())))
-        elif ext.name == "flexjac._wrench_fast":  # the same per-CPU copies of the wrench loop
-            objects = []
-            for variant, flags in _variants():
-                objects += self.compiler.compile(
-                    [str(WRENCH_C / "flexjac_wrench_batch.c")],
-                    output_dir=str(Path(self.build_temp) / f"wrench_{variant}"),
-                    macros=[(s, f"{s}__{variant}") for s in WRENCH_KERNEL_SYMBOLS],
-                    include_dirs=[str(WRENCH_C)], extra_postargs=KERNEL_FLAGS + flags)
-            ext.extra_objects = objects
-            ext.define_macros.append(("FLEXJAC_WRENCH_VARIANTS",
-                                      " ".join(f"X({v})" for v, _ in _variants())))
+            _compile_variants(self, ext, PAPER_C / "flexjac_batch.c", KERNEL_SYMBOLS, "kernel",
+                              "FLEXJAC_BATCH_VARIANTS")
+        elif ext.name == "flexjac._wrench_fast":
+            _compile_variants(self, ext, WRENCH_C / "flexjac_wrench_batch.c", WRENCH_KERNEL_SYMBOLS,
+                              "wrench", "FLEXJAC_WRENCH_VARIANTS")
         elif ext.name == "flexjac._threed":
             self._threed_kernels(ext)
         super().build_extension(ext)
@@ -116,21 +122,13 @@ class BuildExt(build_ext):
     def _threed_kernels(self, ext):
         """The 3-D SIMD loop, once per CPU level (as flexjac._batch's); without libmvec (or
         where it does not compile) the binding runs every row on the checked scalar path."""
-        objects = []
         try:
-            for variant, flags in _variants():
-                macros = [(s, f"{s}__{variant}") for s in THREED_KERNEL_SYMBOLS]
-                objects += self.compiler.compile(
-                    [str(THREED_C / "flexjac_threed_batch.c")],
-                    output_dir=str(Path(self.build_temp) / f"threed_kernel_{variant}"),
-                    macros=macros, include_dirs=[str(THREED_C)],
-                    extra_postargs=KERNEL_FLAGS + ["-Wno-unused-variable"] + flags)
+            _compile_variants(self, ext, THREED_C / "flexjac_threed_batch.c", THREED_KERNEL_SYMBOLS,
+                              "threed_kernel", "FLEXJAC_THREED_VARIANTS", ("-Wno-unused-variable",))
         except Exception as exc:  # noqa: BLE001  (a compiler error: the scalar path serves)
             print(f"flexjac._threed: SIMD loop not built ({exc}); scalar path only")
             return
-        ext.extra_objects = objects
         ext.libraries = ["mvec", "m"]
-        ext.define_macros.append(("FLEXJAC_THREED_VARIANTS", " ".join(f"X({v})" for v, _ in _variants())))
 
 
 #: Everything a library is built from: a change rebuilds it (distutils compares these dates).
