@@ -215,7 +215,6 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
     if model == "clamped":
         return _fuse_clamped(x, have, ins, length, ei_v, batched, n)
     start = _start(x, have, length, ei_v)
-    reason = np.full(n, "", dtype=object)
     bad_start = ~np.isfinite(start).all(axis=1)
     start[bad_start] = [0.0, 0.0, 0.0, 0.5 * length, 0.0]
     b = W.backend()
@@ -239,39 +238,16 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
         with np.errstate(invalid="ignore"):
             converged[again] = fin & ((np.abs(redo[:, -1]) <= STEP_TOL)
                                       | (np.abs(redo[:, :5] - first) <= 0.01 * sd).all(axis=1))
-    info = out[:, 9:34].reshape(n, 5, 5)
-    det1, null1 = _classify(info, length)
-    determined = det0 & det1 & converged
-    names = b.manifest["model_meta"]["fusion_state"]
-    used = "+".join(k for k in SENSORS if k in have)
-    for i in np.flatnonzero(~determined):
-        if not (det0[i] and det1[i]):
-            v = null0[i] if not det0[i] else null1[i]
-            free = [names[j] for j in np.flatnonzero(np.abs(v) > 0.3)] or [names[int(np.argmax(np.abs(v)))]]
-            why = (f"the sensors {used} cannot determine the model: {', '.join(free)} "
-                   f"{'stays' if len(free) == 1 else 'stay'} free")
-            if "wrist_wrench" in have and "port_position" not in have and "tip_pose" not in have:
-                why += f" ({W.reasons()['no_port']})"
-            elif have == {"wrist_pose", "tip_pose"}:
-                why += " (a straight shaft: the poses carry no port information; add a port or a wrench)"
-            reason[i] = why
-        else:
-            reason[i] = "the Gauss-Newton solve did not converge (deflection beyond the model?)"
-    P = np.full((n, 5, 5), np.nan)
-    if determined.any():
-        P[determined] = np.linalg.inv(info[determined])
-    G = out[:, 34:54].reshape(n, 4, 5)
-    Dq = out[:, 61:96].reshape(n, 7, 5)
-    cov_J = G @ P @ G.transpose(0, 2, 1)
-    cov_q = Dq @ P @ Dq.transpose(0, 2, 1)
-    state, J, q = out[:, :5].copy(), out[:, 5:9].reshape(n, 2, 2).copy(), out[:, 54:61].copy()
-    for arr in (state, J, q):
-        arr[~determined] = np.nan
-    sdq = np.sqrt(np.clip(np.diagonal(cov_q, axis1=1, axis2=2), 0, None))
-    s = (lambda v: v) if batched else (lambda v: v[0])
-    return FusedEstimate(s(state), s(P), s(J), s(cov_J), s(q[:, 0:2]), s(sdq[:, 0:2]), s(q[:, 2:5]),
-                         s(sdq[:, 2:5]), s(q[:, 6]), s(sdq[:, 6]), s(cov_q), s(out[:, 96]),
-                         s(determined), s(reason.astype(str)), tuple(k for k in SENSORS if k in have))
+    hint = ""
+    if "wrist_wrench" in have and "port_position" not in have and "tip_pose" not in have:
+        hint = f" ({W.reasons()['no_port']})"
+    elif have == {"wrist_pose", "tip_pose"}:
+        hint = " (a straight shaft: the poses carry no port information; add a port or a wrench)"
+    return _finish(out[:, :5], out[:, 9:34].reshape(n, 5, 5), det0, null0, converged,
+                   out[:, 54:61], out[:, 61:96].reshape(n, 7, 5), 6, out[:, 96],
+                   length=length, have=have, batched=batched,
+                   names=b.manifest["model_meta"]["fusion_state"], what="the model", hint=hint,
+                   jacobian=out[:, 5:9].reshape(n, 2, 2), G=out[:, 34:54].reshape(n, 4, 5))
 
 
 def _start_clamped(x, have, length, ei):
@@ -305,13 +281,34 @@ def _fuse_clamped(x, have, ins, length, ei, batched, n) -> FusedEstimate:
     start = np.ascontiguousarray(start)
     info0 = b.evaluate("information_clamped", ins + [start], n).reshape(n, 6, 6)
     out = b.evaluate("fuse_clamped", ins + [start], n)
-    info = out[:, 6:42].reshape(n, 6, 6)
     det0, null0 = _classify(info0, length)
-    det1, null1 = _classify(info, length)
     converged = np.abs(out[:, -1]) <= STEP_TOL
+    nq = len(b.manifest["model_meta"]["fusion_clamped_derived"])
+    return _finish(out[:, :6], out[:, 6:42].reshape(n, 6, 6), det0, null0, converged,
+                   out[:, 42:42 + nq], out[:, 42 + nq:42 + nq + 6 * nq].reshape(n, nq, 6), 5,
+                   out[:, -2], length=length, have=have, batched=batched,
+                   names=b.manifest["model_meta"]["fusion_clamped_state"],
+                   what="the clamped model", hint=" (a clamped wrist needs the wrench)",
+                   model="clamped")
+
+
+def _finish(state, info, det0, null0, converged, q, Dq, force, chi2, *, length, have, batched,
+            names, what, hint, jacobian=None, G=None, model="pinned") -> FusedEstimate:
+    """The tail fuse() shares between the models, from the generated solve's outputs (N rows).
+
+    state (N, k), info = H^T W H at the estimate (N, k, k), q the derived quantities (N, m)
+    with their sensitivities Dq (N, m, k) (q[:, force] is F_p), chi2 (N,); det0/null0 the
+    start's _classify, converged the step test.  A row is determined where both information
+    matrices are and the solve converged; otherwise its reason names the free components
+    (``what`` cannot determine, then ``hint``) and its numbers are NaN.  P = info^-1, G P G^T
+    for J_i (``jacobian`` (N, 2, 2) and G = dJ/dstate (N, 4, k); NaN where the model has no
+    J), Dq P Dq^T for q.  One row is unwrapped where the inputs had no leading axis.
+    """
+    n, k = info.shape[0], info.shape[-1]
+    det1, null1 = _classify(info, length)
     determined = det0 & det1 & converged
-    names = b.manifest["model_meta"]["fusion_clamped_state"]
-    used = "+".join(k for k in SENSORS if k in have)
+    sensors = tuple(name for name in SENSORS if name in have)
+    used = "+".join(sensors)
     reason = np.full(n, "", dtype=object)
     for i in np.flatnonzero(~determined):
         if det0[i] and det1[i]:
@@ -319,21 +316,21 @@ def _fuse_clamped(x, have, ins, length, ei, batched, n) -> FusedEstimate:
             continue
         v = null0[i] if not det0[i] else null1[i]
         free = [names[j] for j in np.flatnonzero(np.abs(v) > 0.3)] or [names[int(np.argmax(np.abs(v)))]]
-        reason[i] = (f"the sensors {used} cannot determine the clamped model: {', '.join(free)} "
-                     f"{'stays' if len(free) == 1 else 'stay'} free (a clamped wrist needs the wrench)")
-    P = np.full((n, 6, 6), np.nan)
+        reason[i] = (f"the sensors {used} cannot determine {what}: {', '.join(free)} "
+                     f"{'stays' if len(free) == 1 else 'stay'} free{hint}")
+    P = np.full((n, k, k), np.nan)
     if determined.any():
         P[determined] = np.linalg.inv(info[determined])
-    nq = len(b.manifest["model_meta"]["fusion_clamped_derived"])
-    Dq = out[:, 42 + nq:42 + nq + 6 * nq].reshape(n, nq, 6)
     cov_q = Dq @ P @ Dq.transpose(0, 2, 1)
-    state, q = out[:, :6].copy(), out[:, 42:42 + nq].copy()
-    state[~determined] = np.nan
-    q[~determined] = np.nan
+    if jacobian is None:
+        J, cov_J = np.full((n, 2, 2), np.nan), np.full((n, 4, 4), np.nan)
+    else:
+        J, cov_J = jacobian.copy(), G @ P @ G.transpose(0, 2, 1)
+    state, q = state.copy(), q.copy()
+    for arr in (state, J, q):
+        arr[~determined] = np.nan
     sdq = np.sqrt(np.clip(np.diagonal(cov_q, axis1=1, axis2=2), 0, None))
-    nan_J, nan_cJ = np.full((n, 2, 2), np.nan), np.full((n, 4, 4), np.nan)
     s = (lambda v: v) if batched else (lambda v: v[0])
-    return FusedEstimate(s(state), s(P), s(nan_J), s(nan_cJ), s(q[:, 0:2]), s(sdq[:, 0:2]),
-                         s(q[:, 2:5]), s(sdq[:, 2:5]), s(q[:, 5]), s(sdq[:, 5]), s(cov_q),
-                         s(out[:, -2]), s(determined), s(reason.astype(str)),
-                         tuple(k for k in SENSORS if k in have), "clamped")
+    return FusedEstimate(s(state), s(P), s(J), s(cov_J), s(q[:, 0:2]), s(sdq[:, 0:2]), s(q[:, 2:5]),
+                         s(sdq[:, 2:5]), s(q[:, force]), s(sdq[:, force]), s(cov_q), s(chi2),
+                         s(determined), s(reason.astype(str)), sensors, model)
