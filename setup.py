@@ -132,8 +132,9 @@ class BuildExt(build_ext):
 
 
 #: Everything a library is built from: a change rebuilds it (distutils compares these dates).
-DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + ["src/flexjac/csrc/flexjac_ext.c",
-                                                       "src/flexjac/csrc/flexjac_batch_ext.c", "src/flexjac/csrc/flexjac_cpu.h"]
+DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + [
+    "src/flexjac/csrc/flexjac_ext.c", "src/flexjac/csrc/flexjac_batch_ext.c",
+    "src/flexjac/csrc/flexjac_cpu.h"]
 
 
 def artifact_extension(module: str, folder: Path, stem: str) -> Extension:
@@ -177,8 +178,9 @@ extensions = [
     # the 3-D model (generated/threed): its own binding (the fast single call, the SIMD loop)
     Extension(
         "flexjac._threed", ["src/flexjac/csrc/flexjac_threed_ext.c"], include_dirs=[str(THREED_C)],
-        depends=sorted(str(p) for p in THREED_C.glob("*")) + ["src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
-                     "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_threed_public.h"],
+        depends=sorted(str(p) for p in THREED_C.glob("*")) + [
+            "src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
+            "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_threed_public.h"],
         define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
                        ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
                        ("FLEXJAC_THREED_BATCH_HASH",
