@@ -180,12 +180,14 @@ extensions = [
         "flexjac._threed", ["src/flexjac/csrc/flexjac_threed_ext.c"], include_dirs=[str(THREED_C)],
         depends=sorted(str(p) for p in THREED_C.glob("*")) + [
             "src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
-            "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_threed_public.h"],
+            "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_threed_public.h",
+            "src/flexjac/csrc/flexjac_threed_workers.h"],
         define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
                        ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
                        ("FLEXJAC_THREED_BATCH_HASH",
                         f'"{_sha256(THREED_C / "flexjac_threed_batch.c")}"')],
-        extra_compile_args=CORE_FLAGS, libraries=["m"]),
+        # pthread: the batch's workers (glibc >= 2.34 has it in libc; older ones need the library)
+        extra_compile_args=CORE_FLAGS, libraries=["m", "pthread"]),
     # the catalogue (every effect's parameter an input): what `flexjac diagnose` and
     # load_model(model.toml) evaluate, so that neither needs a compiler where users install
     artifact_extension("_catalogue", CATALOGUE_C, "flexjac_catalogue"),
