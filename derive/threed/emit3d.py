@@ -17,9 +17,11 @@ implementation.
 from __future__ import annotations
 
 from derive.threed import decisions3d as D
+from derive.threed import simd3d
 from derive.threed.functions3d import ESTIMATE_OUT, JACOBIAN_DECISION, PIPELINE_BLOCKS, PIPELINE_OUT
 
 API_H, API_C = "c/flexjac_threed_api.h", "c/flexjac_threed_api.c"
+CERTAIN = "flexjac_threed_certain_jacobian"  # the J entry point's first try (static)
 EST_UNITS = {
     "port_arc_length": "m, a: wrist to port along the shaft (eq. 12)",
     "port_force_over_ei": "1/m^2, F_p/EI (eq. 11); > 0 pushes the port along -in_plane_normal",
@@ -239,6 +241,10 @@ int flexjac_threed_flexion_jacobian(const double wrist[7], const double tip[7], 
     return code;
 }}
 
+/* The SIMD J loop's row (derive/threed/simd3d.py: the certified plane of plane_power.py, J with
+ * one shared division, every decision tested with a margin): 1 with J where it is certainly the
+ * flexion path's, else 0. */
+{simd3d.row_function(CERTAIN)}
 int flexjac_threed_jacobian(const double wrist[7], const double tip[7], double length,
                             double bending_tol, double J[9]) {{
     static const double up[3] = {{0.0, 0.0, 1.0}};
@@ -252,6 +258,8 @@ int flexjac_threed_jacobian(const double wrist[7], const double tip[7], double l
         flexjac_threed_nan(J, 9);
         return code;
     }}
+    /* the common case, ~1/3 cheaper: certainly the flexion path (the SIMD J loop's row) */
+    if ({CERTAIN}(wrist, tip, length, bending_tol, J)) return FLEXJAC_THREED_PATH_FLEXION;
     arg[0] = wrist, arg[1] = tip, arg[2] = &length, arg[3] = up;
     res[0] = o;
     flexjac_threed_pipeline_jacobian(arg, res, 0, 0, 0);

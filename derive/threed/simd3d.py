@@ -132,12 +132,21 @@ __attribute__((optimize("schedule-insns", "sched-pressure")))
 """
 
 
-def _loop_head(attribute: str, name: str) -> str:
-    """A loop's signature, its row's loads and the quantities every test reads (both loops)."""
-    loads = ([f"        const double {s} = wrist[{k} * n + i];" for k, s in
+def _row_start(index: str) -> str:
+    """A row's loads (coordinate k at ``index`` with {k}) and the quantities every test reads."""
+    loads = ([f"        const double {s} = wrist[{index.format(k=k)}];" for k, s in
               enumerate(list(inversion3d.P_W) + list(inversion3d.Q_W))]
-             + [f"        const double {s} = tip[{k} * n + i];" for k, s in
+             + [f"        const double {s} = tip[{index.format(k=k)}];" for k, s in
                 enumerate(list(inversion3d.P_T) + list(inversion3d.Q_T))])
+    return f"""{chr(10).join(loads)}
+        const double nw = qx_w * qx_w + qy_w * qy_w + qz_w * qz_w + qw_w * qw_w;
+        const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
+        const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
+                              + (z_t - z_w) * (z_t - z_w);"""
+
+
+def _loop_head(attribute: str, name: str) -> str:
+    """A loop's signature and its row's start (both loops)."""
     return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip,
               double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
               int *restrict codes) {{
@@ -145,11 +154,7 @@ def _loop_head(attribute: str, name: str) -> str:
     long i;
 #pragma omp simd
     for (i = 0; i < n; ++i) {{
-{chr(10).join(loads)}
-        const double nw = qx_w * qx_w + qy_w * qy_w + qz_w * qz_w + qw_w * qw_w;
-        const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
-        const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
-                              + (z_t - z_w) * (z_t - z_w);"""
+{_row_start("{k} * n + i")}"""
 
 
 def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
@@ -180,6 +185,18 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
 def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int]) -> str:
     """A loop's tests (both loops: the plane's own, ``plane_tests``, among the common ones) and its
     end: a row is 0 only where every test passes with the margin."""
+    return f"""        {{
+{_certain(plane_tests, slope_difference, arc, finite)}
+            codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
+        }}
+    }}
+}}
+"""
+
+
+def _certain(plane_tests: list[str], slope_difference, arc, finite: list[int]) -> str:
+    """The C of ``ok``: 1 where every test passes with the margin (the row is certainly on the
+    flexion path, its outputs the checked path's), else 0."""
     m = MARGIN
     # One sum for the nine |J_ij| (it bounds each entry and is not finite where one is not):
     # 18 tests per row were ~4% of the J loop (measured on AVX2, 2026-12-23).
@@ -188,8 +205,7 @@ def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int])
                      + [f"flexjac_threed_is_finite(o_{k})" for k in finite if k >= 9])
     tests = "\n".join(t if t.startswith("/*") else f"& {t}" for t in plane_tests)
     tests = "\n".join(" " * 16 + line for line in tests.split("\n"))
-    return f"""        {{
-            /* certainly the flexion path: every test passes with a margin, else recheck */
+    return f"""            /* certainly the flexion path: every test passes with a margin, else recheck */
             const double j_abs = {j_abs};
             const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
                 & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
@@ -203,12 +219,7 @@ def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int])
                 & ({arc} > {m!r} * L) & ({arc} < L * (1.0 - {m!r}))
                 /* sum |J_ij| < J_LIMIT: every entry below it */
                 & (j_abs < {J_LIMIT!r})
-                & {fin};
-            codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
-        }}
-    }}
-}}
-"""
+                & {fin};"""
 
 
 def _kernel_j(name: str, attribute: str = "") -> str:
@@ -217,9 +228,17 @@ def _kernel_j(name: str, attribute: str = "") -> str:
     the unnormalized chord).  The sign hint's distance from the shaft, |h x v3| / |h| >= 2 MIN, is
     tested through b without v3: b is normal to v3, so |h x v3| >= |b.h|, and (b.h)^2 >
     4 MIN^2 (h.h) implies it (a row that fails this is rechecked)."""
+    stores = [f"        out[{k} * n + i] = o_{k};" for k in range(9)]
+    return f"""{_loop_head(attribute, name)}
+{chr(10).join(program(j_only=True))}
+{chr(10).join(stores)}
+{_loop_tail(*_j_tests())}"""
+
+
+def _j_tests() -> tuple[list[str], str, str, list[int]]:
+    """The J loop's _certain arguments: its plane's tests, the slope difference, a, finite."""
     _, pp = plane_power.program()
     _, named = staged3d.program(guard=False, chord=plane3d.CHORD)
-    stores = [f"        out[{k} * n + i] = o_{k};" for k in range(9)]
     m, a, sd = MARGIN, named["a"], named["slope_difference"]
     b_h = f"({pp['b0']} * h_x + {pp['b1']} * h_y + {pp['b2']} * h_z)"
     plane_tests = [
@@ -233,10 +252,27 @@ def _kernel_j(name: str, attribute: str = "") -> str:
         f"({pp['tt_c']} > 0.0) & ({pp['tt_c']} * {pp['tt_c']} > {m * m!r} * {pp['c2']})",
         "/* lam_1 = b^T S b below the plane residual's limit, times c2 */",
         f"({pp['c2_lam1']} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}) * {pp['c2']})"]
-    return f"""{_loop_head(attribute, name)}
-{chr(10).join(program(j_only=True))}
+    return plane_tests, sd, a, list(range(9))
+
+
+def row_function(name: str) -> str:
+    """The J loop's row as a plain C function, for the C API's J entry point (emit3d): 1 with
+    J[9] the flexion path's J where every test of the loop passes with the margin, else 0 (J
+    undefined; the caller takes the checked path).  The default sign hint +z (the loop's
+    hint test then also covers the +x fallback: a shaft near z fails it).  Plain C: correct
+    with or without -ffast-math (finiteness on the exponent bits)."""
+    stores = [f"    J[{k}] = o_{k};" for k in range(9)]
+    body = [line[4:] for line in (_row_start("{k}") + "\n" + "\n".join(program(j_only=True))).split("\n")]
+    body += [line[8:] for line in _certain(*_j_tests()).split("\n")]
+    return f"""static int {name}(const double *wrist, const double *tip, double length,
+                              double bending_tol, double J[9]) {{
+    const double L = length, h_x = 0.0, h_y = 0.0, h_z = 1.0;
+{chr(10).join(body)}
+    if (!ok) return 0;
 {chr(10).join(stores)}
-{_loop_tail(plane_tests, sd, a, list(range(9)))}"""
+    return 1;
+}}
+"""
 
 
 def _source(stamp: str) -> str:
