@@ -112,8 +112,11 @@ int flexjac_threed_flexion_jacobian(const double wrist[7], const double tip[7], 
 
 /* J only (F_p/EI held, no port_hint, sign_hint NULL): the same path code as
  * flexjac_threed_flexion_jacobian, J[9] row-major (NaN where the code is not 0-3).  Evaluates
- * only what J and the decisions need; any row that is not the flexion path is answered by
- * flexjac_threed_flexion_jacobian itself. */
+ * only what J and the decisions need: first the SIMD J loop's row (the plane by certified
+ * repeated squaring, every decision tested with a relative margin of 1e-9), then the
+ * pipeline_jacobian function and the decisions; any row that is not the flexion path is
+ * answered by flexjac_threed_flexion_jacobian itself.  J agrees with that function's to
+ * rounding (~5e-13 on the bench's rows), not bit for bit. */
 int flexjac_threed_jacobian(const double wrist[7], const double tip[7], double length,
                             double bending_tol, double J[9]);
 
