@@ -176,10 +176,11 @@ def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width,
     ph = _hint(port_hint, "port_hint", len(wrist))
     sh = _sign_hint(sign_hint)
     out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width, workers)
-    refused = codes < 0
-    if refused.any():
-        rows = np.flatnonzero(refused)
-        raise _refusal_error(int(codes[rows[0]]), where, wrist, tip, rows, batched, ph)
+    if codes.any():  # the common batch is all 0: one pass instead of a comparison and a pass
+        refused = codes < 0
+        if refused.any():
+            rows = np.flatnonzero(refused)
+            raise _refusal_error(int(codes[rows[0]]), where, wrist, tip, rows, batched, ph)
     return out, codes, batched
 
 
