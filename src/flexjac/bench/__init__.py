@@ -77,6 +77,8 @@ class Config:
     servo_steps: int = 1_000_000
     seed: int = 2026
     pinned_cpu: int | None = None
+    #: the CPUs the process could use before the pin (row 13d's threads run on them)
+    allowed_cpus: tuple[int, ...] | None = None
 
     @classmethod
     def tiny(cls) -> Config:

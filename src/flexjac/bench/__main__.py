@@ -44,9 +44,10 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.out is None:
         args.out = Path("bench/build/results-tiny.json" if args.tiny else "bench/results.json")
+    allowed = tuple(sorted(os.sched_getaffinity(0))) if hasattr(os, "sched_getaffinity") else None
     cpu = bench.pin_to_one_core(args.cpu)
     cfg = bench.Config.tiny() if args.tiny else bench.Config()
-    cfg.pinned_cpu = cpu
+    cfg.pinned_cpu, cfg.allowed_cpus = cpu, allowed
     if args.n_batch:
         cfg.n_batch = args.n_batch
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))

@@ -8,8 +8,8 @@
      scatter's smallest eigenvector by ``numpy.linalg.eigh``, eqs. 8-14 in the plane, the closed
      form J of docs/model-3d.md section 4);
 13c. ``casadi_threed_map``: ``Function.map(N)`` of the CasADi Function over the rows;
-13d. ``threed_batch_workers``: row 13 with ``workers=-1`` (every CPU; beside the target, which
-     row 13 meets or misses on one thread);
+13d. ``threed_batch_workers``: row 13 with one worker per CPU the process may use (the bench's
+     one-CPU pin widened for the call; beside the target, which row 13 meets or misses alone);
 14. ``c_threed_scalar``: generated/threed/c's checked entry point ``flexjac_threed_jacobian``
     from a C loop (-O3 -march=native), median over passes.
 
@@ -47,11 +47,26 @@ BASELINES = {
 }
 
 
-def _cpus() -> int:
-    """The threads of workers=-1 (flexjac.threed._workers)."""
-    from flexjac.threed import _workers
+def _on_every_cpu(cfg):
+    """Row 13d's call: flexion_jacobian_3d with one worker per CPU of ``cfg.allowed_cpus`` (the
+    process's CPUs before the bench pinned it to one), the calling thread's pin widened to them
+    for the call (threads inherit it) and restored after; two syscalls in a ~4 ms call."""
+    import os
 
-    return _workers(-1)
+    import flexjac
+
+    cpus = set(cfg.allowed_cpus or ())
+    pinned = {cfg.pinned_cpu} if cfg.pinned_cpu is not None else None
+    if not cpus or pinned is None or not hasattr(os, "sched_setaffinity"):
+        return functools.partial(flexjac.flexion_jacobian_3d, workers=max(len(cpus), 1))
+
+    def call(wrist, tip, length):
+        os.sched_setaffinity(0, cpus)  # 0: this thread
+        try:
+            return flexjac.flexion_jacobian_3d(wrist, tip, length, workers=len(cpus))
+        finally:
+            os.sched_setaffinity(0, pinned)
+    return call
 
 
 def configurations(n: int, seed: int = 2026, length: float = 0.355):
@@ -232,8 +247,9 @@ def run(bench, overhead: float, say) -> None:
                ("numpy_threed_batch", "13b", numpy_batch,
                 "the same 3-D pipeline in vectorized numpy (eigh for the plane)"),
                ("casadi_threed_map", "13c", casadi_map, "Function.map(N) of the CasADi pipeline_jacobian"),
-               ("threed_batch_workers", "13d", functools.partial(flexjac.flexion_jacobian_3d, workers=-1),
-                f"row 13 with workers=-1: {_cpus()} threads on contiguous row ranges")]
+               ("threed_batch_workers", "13d", _on_every_cpu(cfg),
+                f"row 13 with workers={len(cfg.allowed_cpus or (0,))}: one thread per CPU the process "
+                "may use (the bench's one-CPU pin widened for this call only)")]
     say(f"3-D pipeline, batches of {n} (each call timed whole, per configuration):")
     args = (wrist, tip, L)
     errs = {name: err(fn(*args)) for name, _, fn, _ in batches}
