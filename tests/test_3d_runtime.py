@@ -198,12 +198,13 @@ def test_bad_quaternions_are_errors_naming_argument_row_and_columns():
 
 def test_inconsistent_poses_are_flagged_rows_with_their_path_codes():
     """Tip behind the wrist (8), port outside (0, L) (5, or the lever with a hint: 2), tangents off
-    the plane (9), twist (10): flagged rows with NaN J in a batch, the others untouched.  (lam_1 <=
+    the plane (9), twist of either sign (10): flagged rows with NaN J in a batch, the others
+    untouched.  (lam_1 <=
     lam_2 ~ bending^2, so only a shaft bent well beyond 0.05 rad can show code 9; a less bent one
     absorbs the disagreement into its plane.)"""
     _, _, _, L, fr = _config(4, force=8.0)
-    wrist = np.tile(fr.wrist_pose, (5, 1))
-    tip = np.tile(fr.tip_pose, (5, 1))
+    wrist = np.tile(fr.wrist_pose, (6, 1))
+    tip = np.tile(fr.tip_pose, (6, 1))
     R_w = _R(fr.wrist_pose[3:])
     wrist[1, 3:] = _q_of(_rot(R_w[:, 0], np.pi) @ R_w)  # the wrist tangent reversed
     chord = (fr.tip_pose[:3] - fr.wrist_pose[:3]) / np.linalg.norm(fr.tip_pose[:3] - fr.wrist_pose[:3])
@@ -211,19 +212,20 @@ def test_inconsistent_poses_are_flagged_rows_with_their_path_codes():
     b = flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L).plane_normal
     tip[3, :3] += 0.1 * L * b  # the chord 0.1 rad off the tangents' plane
     tip[4, 3:] = _q_of(_rot(R_t[:, 2], 0.1) @ R_t)  # 0.1 rad twist about the tip tangent
+    tip[5, 3:] = _q_of(_rot(R_t[:, 2], -0.1) @ R_t)  # and -0.1 rad
     # row 2: a planar-like port outside: wrist tangent along the chord, tip slightly turned
     R_c = np.column_stack([np.cross(b, chord), b, chord])
     wrist[2, 3:] = _q_of(R_c)
     tip[2, 3:] = _q_of(_rot(b, 0.01) @ R_c)
     J, info = flexjac.flexion_jacobian_3d(wrist, tip, L, return_info=True)
-    assert list(info.path_code) == [0, 8, 5, 9, 10]
-    assert list(info.valid) == [True, False, False, False, False]
+    assert list(info.path_code) == [0, 8, 5, 9, 10, 10]
+    assert list(info.valid) == [True, False, False, False, False, False]
     assert np.isfinite(J[0]).all() and np.isnan(J[1:]).all()
     assert "behind" in info.reasons[1] and "outside" in info.reasons[2]
     _, info = flexjac.flexion_jacobian_3d(wrist, tip, L, port_hint=fr.wrist_pose[:3] + 0.1 * chord,
                                           return_info=True)
-    assert list(info.path_code) == [0, 8, 2, 9, 10]
-    with pytest.raises(flexjac.FlexionError, match="configuration 1 .and 3 more.: a tangent points"):
+    assert list(info.path_code) == [0, 8, 2, 9, 10, 10]
+    with pytest.raises(flexjac.FlexionError, match="configuration 1 .and 4 more.: a tangent points"):
         flexjac.flexion_jacobian_3d(wrist, tip, L)
 
 

@@ -14,13 +14,14 @@ scratch copy is re-derived (`python -m derive --out scratch/generated`, which ru
 symbolic check and raises on a failed one), and then the listed numeric tests run against
 the re-derived, re-compiled model (finite differences, inversion round trips).  Mutations of
 the C binding compile into a scratch cache ($FLEXJAC_CACHE_DIR) so that the user's cache is
-untouched.
+untouched.  The 3-D binding (flexjac._threed) is compiled at install only, so mutations of
+derive/threed and of its C rebuild the scratch's extensions in place (setup.py build_ext).
 
     .venv/bin/python tools/mutation.py [--only ID ...] [--list] [--json PATH] [--keep]
 
 Prints the score (killed / applied) and the survivors; writes a JSON report (default
 out/mutation.json).  Exit status 0 when nothing survived and nothing errored, else 1.
-Too slow for CI (about 10-15 minutes on 2 cores).
+Too slow for CI (about 15-25 minutes on 2 cores: the 3-D mutations rebuild the scratch's extensions).
 """
 
 from __future__ import annotations
@@ -61,6 +62,8 @@ CONTROL = ("tests/test_control.py",)
 DIAG = ("tests/test_diagnose_residuals.py", "tests/test_diagnose_effects.py")
 TRUTH = ("tests/test_truth_elastica.py",)
 DATASET = ("tests/test_dataset.py",)
+THREED = ("tests/test_3d_runtime.py", "tests/test_3d_entry.py", "tests/test_3d_generated.py",
+          "tests/test_3d_certified.py")
 
 MUTATIONS: tuple[Mutation, ...] = (
     # ---- derive/: the symbolic model (checked by derive itself, then numerically)
@@ -219,6 +222,30 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("dataset-positive", "src/flexjac/dataset.py",
       "    if number <= 0:\n", "    if number < 0:\n",
       DATASET, "a zero length/EI accepted"),
+    # ---- the 3-D model (issue 12): derive/threed re-derived, the scratch's _threed rebuilt
+    M("threed-j-out-of-plane-sign", "derive/threed/jacobian3d.py",
+      "J = sp.eye(3) + length * (n * g.T - b * b.T / arm)",
+      "J = sp.eye(3) + length * (n * g.T + b * b.T / arm)",
+      ("tests/test_3d_jacobian.py",), "3-D J: the plane's rotation about the port line with the wrong sign"),
+    M("threed-decide-twist-abs", "derive/threed/decisions3d.py",
+      "sp.Abs(twist) <= TWIST_MAX", "twist <= TWIST_MAX",
+      ("tests/test_3d_inversion.py", "tests/test_3d_runtime.py"), "a negative twist beyond the limit not flagged"),
+    M("threed-plane-certificate", "derive/threed/plane_power.py",
+      "EPSILON = 1e-14", "EPSILON = 1e-6",
+      THREED, "the SIMD plane certified at sin angle 1e-6 instead of 1e-14"),
+    M("threed-certain-gate", "derive/threed/simd3d.py",
+      "    if (!ok) return 0;\n", "    (void)ok;\n",
+      THREED, "the C API's J entry answers from the J loop's row even where a test failed"),
+    M("threed-certain-store", "derive/threed/simd3d.py",
+      'stores = [f"    J[{k}] = o_{k};" for k in range(9)]',
+      'stores = [f"    J[{k}] = o_{[0, 3, 2, 1, 4, 5, 6, 7, 8][k]};" for k in range(9)]',
+      THREED, "the C API's J entry stores J[0, 1] and J[1, 0] swapped"),
+    M("threed-transpose-column-8", "src/flexjac/csrc/flexjac_threed_chunks.h",
+      "q[8] = so[8 * m + r], q[17] = so[8 * m + r + 1],", "q[8] = so[8 * m + r + 1], q[17] = so[8 * m + r],",
+      ("tests/test_3d_runtime.py",), "the batch's AVX2 store swaps J[2, 2] of two rows"),
+    M("threed-workers-hint-offset", "src/flexjac/csrc/flexjac_threed_workers.h",
+      "ph ? ph + ph_stride * i0 : NULL, sh,", "ph, sh,",
+      ("tests/test_3d_workers.py",), "every worker reads the first range's port hints"),
     # ---- flexjac_truth/
     M("truth-rk4-weight", "src/flexjac_truth/elastica.py",
       "x = x + h6 * (c1 + 2 * c2 + 2 * c3 + c4)", "x = x + h6 * (c1 + 2 * c2 + c3 + 2 * c4)",
@@ -231,6 +258,10 @@ MUTATIONS: tuple[Mutation, ...] = (
       "\"theta_t\": _wrap(theta_t + bias + noise[\"theta_w\"]),",
       ("tests/test_truth_dataset_cli.py",), "tip angle noise reuses the wrist's draw"),
 )
+
+
+#: sources compiled into flexjac._threed at install (setup.py), not on first use
+THREED_BUILT = ("derive/threed/", "src/flexjac/csrc/flexjac_threed")
 
 
 def scratch_copy(dest: Path) -> None:
@@ -282,6 +313,13 @@ def apply_one(m: Mutation, python: str, keep: bool) -> dict:
             if rc != 0:
                 return {"id": m.id, "status": "killed", "by": "python -m derive (its own checks)",
                         "output": out, "seconds": time.perf_counter() - t0}
+        if m.file.startswith(THREED_BUILT):
+            # the 3-D binding has no build on first use: the scratch's extensions are built in
+            # place from its (re-derived, mutated) sources, as `make install` would
+            rc, out = run([python, "setup.py", "-q", "build_ext", "--inplace", "--force"], scratch, env, TIMEOUT_S)
+            if rc != 0:
+                return {"id": m.id, "status": "error", "reason": f"the scratch's build failed: {out}",
+                        "seconds": time.perf_counter() - t0}
         rc, out = run([python, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider", *m.tests],
                       scratch, env, TIMEOUT_S)
         status = "survived" if rc == 0 else "killed"
