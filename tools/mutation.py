@@ -229,7 +229,8 @@ MUTATIONS: tuple[Mutation, ...] = (
       ("tests/test_3d_jacobian.py",), "3-D J: the plane's rotation about the port line with the wrong sign"),
     M("threed-decide-twist-abs", "derive/threed/decisions3d.py",
       "sp.Abs(twist) <= TWIST_MAX", "twist <= TWIST_MAX",
-      ("tests/test_3d_inversion.py", "tests/test_3d_runtime.py"), "a negative twist beyond the limit not flagged"),
+      ("tests/test_3d_inversion.py", "tests/test_3d_runtime.py"),
+      "a negative twist beyond the limit not flagged"),
     M("threed-plane-certificate", "derive/threed/plane_power.py",
       "EPSILON = 1e-14", "EPSILON = 1e-6",
       THREED, "the SIMD plane certified at sin angle 1e-6 instead of 1e-14"),
@@ -316,7 +317,8 @@ def apply_one(m: Mutation, python: str, keep: bool) -> dict:
         if m.file.startswith(THREED_BUILT):
             # the 3-D binding has no build on first use: the scratch's extensions are built in
             # place from its (re-derived, mutated) sources, as `make install` would
-            rc, out = run([python, "setup.py", "-q", "build_ext", "--inplace", "--force"], scratch, env, TIMEOUT_S)
+            rc, out = run([python, "setup.py", "-q", "build_ext", "--inplace", "--force"], scratch, env,
+                          TIMEOUT_S)
             if rc != 0:
                 return {"id": m.id, "status": "error", "reason": f"the scratch's build failed: {out}",
                         "seconds": time.perf_counter() - t0}
