@@ -74,7 +74,7 @@ def test_a_bad_thread_count_is_refused_naming_workers(batch, bad):
 def test_minus_one_is_every_cpu_and_small_batches_still_answer(batch):
     """workers=-1 counts this process's CPUs; a batch too small to split is answered by one
     thread (the same numbers)."""
-    from flexjac.threed import _workers
+    from flexjac._threed_inputs import workers as _workers
 
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     assert _workers(-1) == cpus and _workers(np.int64(3)) == 3

@@ -17,13 +17,13 @@ from __future__ import annotations
 
 import functools
 import inspect
-import os
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from flexjac import _artifact
 from flexjac import _threed as _c
+from flexjac import _threed_inputs as I
 from flexjac import _validate as V
 from flexjac._constants import BENDING_TOL
 from flexjac._errors import FlexionError, StaleBuildError
@@ -85,49 +85,7 @@ def path_reason(code: int) -> str:
     return _c.reason(int(code))
 
 
-# --- input checks and errors -------------------------------------------------------------------
-def _rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
-    """``x`` as C-contiguous float64 (N, width) and whether it was batched; finiteness is the C
-    entry point's check (NONFINITE_INPUT), whose error :func:`_refusal_error` words as V.rows."""
-    arr = V.as_array(x, name)
-    if arr.ndim == 1 and arr.shape[0] == width:
-        return arr[None, :], False
-    if arr.ndim == 2 and arr.shape[1] == width:
-        return np.ascontiguousarray(arr), True
-    raise ValueError(f"{name}: expected shape ({width},) or (N, {width}), got {arr.shape}")
-
-
-def _poses(wrist_pose, tip_pose, where: str):
-    wrist, bw = _rows(wrist_pose, "wrist_pose", 7)
-    tip, bt = _rows(tip_pose, "tip_pose", 7)
-    if bw and bt and len(wrist) != len(tip):
-        raise ValueError(f"{where}: wrist_pose has {len(wrist)} rows but tip_pose has {len(tip)}")
-    n = max(len(wrist), len(tip))
-    if len(wrist) != n:
-        wrist = np.ascontiguousarray(np.broadcast_to(wrist, (n, 7)))
-    if len(tip) != n:
-        tip = np.ascontiguousarray(np.broadcast_to(tip, (n, 7)))
-    return wrist, tip, bw or bt
-
-
-def _hint(hint, name: str, n: int, width: int = 3):
-    if hint is None:
-        return None
-    arr, batched = _rows(hint, name, width)
-    if batched and len(arr) not in (1, n):
-        raise ValueError(f"{name} has {len(arr)} rows but the poses have {n}")
-    return arr
-
-
-def _sign_hint(sign_hint):
-    if sign_hint is None:
-        return None
-    arr = V.as_array(sign_hint, "sign_hint")
-    if arr.shape != (3,) or not np.isfinite(arr).all():
-        raise ValueError(f"sign_hint: expected 3 finite numbers (a world direction), got {arr!r}")
-    return np.ascontiguousarray(arr)
-
-
+# --- errors ------------------------------------------------------------------------------------
 def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched: bool,
                    port_hint=None) -> ValueError:
     """A ValueError for a refused configuration, naming the argument, the row and the columns."""
@@ -152,30 +110,23 @@ def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched:
     return ValueError(f"{where}:{at} {path_reason(code)}")
 
 
-def _workers(workers) -> int:
-    """The thread count of a batch: an int >= 1, or negative as scipy's ``workers`` (-1 every CPU
-    this process may run on, -2 one fewer, ...)."""
-    if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)):
-        raise ValueError(f"workers: expected an int (1, 2, ... or -1 for every CPU), got {workers!r}")
-    count = int(workers)
-    if count < 0:
-        cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-        count += cpus + 1
-        if count < 1:
-            raise ValueError(f"workers: {workers} leaves no thread on this process's {cpus} CPUs "
-                             f"(-1 is every CPU, -{cpus} one)")
-    if count == 0:
-        raise ValueError("workers: 0 threads cannot run a batch (1, 2, ... or -1 for every CPU)")
-    return count
-
-
-def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width, where, workers=1):
-    wrist, tip, batched = _poses(wrist_pose, tip_pose, where)
+def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width, where, workers=1,
+         out=None):
+    """(rows (N, width), codes, batched); a caller's ``out`` (the 3x3 blocks' shape) is checked
+    and, where the J block starts the layout (width 9), filled by the C directly."""
+    wrist, tip, batched = I.poses(wrist_pose, tip_pose, where)
     length = V.positive_scalar(length, "length")
     tol = V.nonnegative_scalar(bending_tol, "bending_tol")
-    ph = _hint(port_hint, "port_hint", len(wrist))
-    sh = _sign_hint(sign_hint)
-    out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width, workers)
+    ph = I.hint(port_hint, "port_hint", len(wrist))
+    sh = I.sign_hint(sign_hint)
+    direct = None
+    if out is not None:
+        I.out_array(out, (len(wrist), 3, 3) if batched else (3, 3), where,
+                    {"wrist_pose": wrist_pose, "tip_pose": tip_pose, "port_hint": port_hint,
+                     "sign_hint": sign_hint})
+        direct = out if width == 9 else None
+    out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width, workers, direct)
+    out = out.reshape(len(wrist), width)
     if codes.any():  # the common batch is all 0: one pass instead of a comparison and a pass
         refused = codes < 0
         if refused.any():
@@ -209,6 +160,15 @@ def _matrices(out, offset, batched):
     return M if batched else M[0]
 
 
+def _into(out, M):
+    """``M`` in the caller's ``out`` (returned), unless the C already wrote it there."""
+    if out is None:
+        return M
+    if not np.may_share_memory(out, M):
+        out[...] = M
+    return out
+
+
 def _raise_invalid(codes, batched, where):
     if not codes.any():  # every row the flexion path (code 0): the common case, ~10x cheaper
         return
@@ -227,8 +187,8 @@ def _raise_invalid(codes, batched, where):
 def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                         port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
                         return_info: bool = False, bending_tol: float = BENDING_TOL,
-                        held: str = "port",
-                        workers: int = 1) -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
+                        held: str = "port", workers: int = 1,
+                        out: np.ndarray | None = None) -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
     """J = d p_tip / d p_wrist (3x3, world frame) from 6-DoF wrist and tip poses, port fixed.
 
     The pipeline of docs/model-3d.md: the bending plane by least squares over the chord and both
@@ -257,6 +217,11 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         Threads for a batch (as scipy's ``workers``: -1 every CPU).  The rows are split into
         contiguous ranges, at least 8192 rows each (fewer rows, fewer threads); every row's
         result is the same whatever the count.  A single configuration ignores it.
+    out : ndarray, shape (3, 3) or (N, 3, 3), optional
+        A writeable C-contiguous float64 array to receive J (numpy's ``out``), returned in its
+        place; no new array, so a batch repeated into the same buffer skips the allocation and
+        first-touch page faults.  It may not share memory with an input; after an error its
+        contents are unspecified.
 
     Returns
     -------
@@ -274,8 +239,8 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         1e-6 (the message names the argument, row and columns), wrist and tip coinciding,
         length <= 0, bending_tol < 0, a sign_hint along the shaft.
     """
-    workers = _workers(workers)
-    if port_hint is None and sign_hint is None and not return_info and held == "port":
+    workers = I.workers(workers)
+    if port_hint is None and sign_hint is None and not return_info and held == "port" and out is None:
         J = _FAST(wrist_pose, tip_pose, length, bending_tol, 0)
         if J.__class__ is np.ndarray:
             return J
@@ -284,29 +249,30 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         raise ValueError(f"held must be 'port' or 'tip', not {held!r}")
     where = "flexion_jacobian_3d"
     width = _N_OUT if return_info else offset + 9
-    out, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
-                               width, where, workers)
-    J = _matrices(out, offset, batched)
+    rows, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
+                                width, where, workers, out)
+    J = _into(out, _matrices(rows, offset, batched))
     if not return_info:
         _raise_invalid(codes, batched, where)
         return J
     d = _decide()
     info = FlexionInfo3D(codes.astype(int) if batched else int(codes[0]),
                          d.path_valid(codes).astype(bool) if batched else bool(d.path_valid(codes[0])),
-                         _estimate(out, codes, batched))
+                         _estimate(rows, codes, batched))
     return J, info
 
 
 def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                          reading: str = "exact", port_hint: ArrayLike | None = None,
                          sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
-                         held: str = "port", workers: int = 1) -> np.ndarray:
+                         held: str = "port", workers: int = 1,
+                         out: np.ndarray | None = None) -> np.ndarray:
     """W: the tip frame's angular velocity per unit wrist velocity (3x3, world), port fixed.
 
     Parameters
     ----------
-    wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, workers
-        As in :func:`flexion_jacobian_3d`.
+    wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, workers, out
+        As in :func:`flexion_jacobian_3d` (``out`` receives W).
     reading : {"exact", "registration"}, default "exact"
         "exact": the forward model differentiated (a follows eq. 18, the tip slope changes);
         "registration": the paper's Discussion, only the registration of the fixed shape turns
@@ -326,21 +292,21 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
     FlexionError, ValueError
         As :func:`flexion_jacobian_3d`.
     """
-    workers = _workers(workers)
+    workers = I.workers(workers)
     offsets = {("exact", "port"): _W, ("registration", "port"): _W_REG, ("exact", "tip"): _W_TIP}
     offset = offsets.get((reading, held))
     if offset is None:
         raise ValueError(f"reading must be 'exact' or 'registration' (held='port' only), held 'port' or "
                          f"'tip'; got reading={reading!r}, held={held!r}")
-    if port_hint is None and sign_hint is None:
+    if port_hint is None and sign_hint is None and out is None:
         W = _FAST(wrist_pose, tip_pose, length, bending_tol, offset)
         if W.__class__ is np.ndarray:
             return W
     where = "orientation_jacobian"
-    out, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
-                               offset + 9, where, workers)
+    rows, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
+                                offset + 9, where, workers, out)
     _raise_invalid(codes, batched, where)
-    return _matrices(out, offset, batched)
+    return _into(out, _matrices(rows, offset, batched))
 
 
 def _public(impl, block: int):
@@ -385,7 +351,7 @@ def estimate_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
         As :func:`flexion_jacobian_3d`.
     """
     out, codes, batched = _run(wrist_pose, tip_pose, length, None, sign_hint, bending_tol, _N_OUT,
-                               "estimate_3d", _workers(workers))
+                               "estimate_3d", I.workers(workers))
     return _estimate(out, codes, batched)
 
 

@@ -67,7 +67,7 @@ class Config:
         "flexjac_batch_sliced": 21, "flexjac_batch_info": 11,
         "wrench_batch": 11, "casadi_wrench_map": 3, "wrench_batch_evaluate": 11,
         "threed_batch": 21, "numpy_threed_batch": 5, "casadi_threed_map": 3,
-        "threed_batch_workers": 21})
+        "threed_batch_workers": 21, "threed_batch_out": 21})
     #: rows of the wrench batch (issue 13: 10^5)
     n_wrench: int = 100_000
     #: rows of the 3-D batch (issue 12; flexjac.bench.threed)

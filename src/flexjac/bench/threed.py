@@ -8,6 +8,7 @@
      scatter's smallest eigenvector by ``numpy.linalg.eigh``, eqs. 8-14 in the plane, the closed
      form J of docs/model-3d.md section 4);
 13c. ``casadi_threed_map``: ``Function.map(N)`` of the CasADi Function over the rows;
+13e. ``threed_batch_out``: row 13 into one preallocated (N, 3, 3) buffer (``out=``);
 13d. ``threed_batch_workers``: row 13 with one worker per CPU the process may use (the bench's
      one-CPU pin widened for the call; beside the target, which row 13 meets or misses alone);
 14. ``c_threed_scalar``: generated/threed/c's checked entry point ``flexjac_threed_jacobian``
@@ -43,6 +44,7 @@ BASELINES = {
     "threed_single": ("casadi_threed_single", "flexjac_single"),
     "threed_batch": ("numpy_threed_batch", "casadi_threed_map", "flexjac_batch", "c_threed_scalar"),
     "threed_batch_workers": ("threed_batch",),
+    "threed_batch_out": ("threed_batch",),
     "c_threed_scalar": ("c_scalar",),
 }
 
@@ -247,6 +249,10 @@ def run(bench, overhead: float, say) -> None:
                ("numpy_threed_batch", "13b", numpy_batch,
                 "the same 3-D pipeline in vectorized numpy (eigh for the plane)"),
                ("casadi_threed_map", "13c", casadi_map, "Function.map(N) of the CasADi pipeline_jacobian"),
+               ("threed_batch_out", "13e", functools.partial(flexjac.flexion_jacobian_3d,
+                                                             out=np.empty((n, 3, 3))),
+                "row 13 into a caller's buffer (out=, allocated once): no new array, no first-touch "
+                "page faults"),
                ("threed_batch_workers", "13d", _on_every_cpu(cfg),
                 f"row 13 with workers={len(cfg.allowed_cpus or (0,))}: one thread per CPU the process "
                 "may use (the bench's one-CPU pin widened for this call only)")]

@@ -14,11 +14,13 @@
  *   public(name, python_impl, bending_tol, block, module, doc) -> a builtin function: a public
  *       function whose common call (three positional arguments) is jacobian()'s fast path in C,
  *       every other call the Python implementation's (flexjac.threed).
- *   pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width[, workers])
+ *   pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width[, workers[, out]])
  *       -> (out, codes): wrist, tip float64 C-contiguous (N, 7); port_hint None or (N or 1, 3);
  *       sign_hint None or (3,); out (N, width) = the first `width` outputs of the pipeline's
  *       layout (9: J only), codes int32 (N,); workers >= 1 threads (default 1), fewer where
- *       the rows are few (flexjac_threed_workers.h).
+ *       the rows are few (flexjac_threed_workers.h); out: None (a new array) or a caller's
+ *       float64 C-contiguous writeable array of N * width values, filled and returned (the
+ *       caller has checked that it overlaps no input).
  *   evaluate(index, inputs, out): out[i] = function index of the table on row i of inputs
  *       (float64 C-contiguous (N or 1, width) each), for the forward model and the lever.
  */
@@ -233,9 +235,9 @@ static int run_batch(long n, const double *w, const double *t, double length, co
 
 static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs != 7 && nargs != 8) {
-        PyErr_SetString(PyExc_TypeError,
-                        "pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width[, workers])");
+    if (nargs < 7 || nargs > 9) {
+        PyErr_SetString(PyExc_TypeError, "pipeline(wrist, tip, length, port_hint, sign_hint, "
+                                         "bending_tol, width[, workers[, out]])");
         return NULL;
     }
     if (!is_f64_2d(args[0], 7) || !is_f64_2d(args[1], 7) ||
@@ -264,14 +266,27 @@ static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t n
         sh = PyArray_DATA((PyArrayObject *)args[4]);
     }
     double length = PyFloat_AsDouble(args[2]), tol = PyFloat_AsDouble(args[5]);
-    long width = PyLong_AsLong(args[6]), workers = nargs == 8 ? PyLong_AsLong(args[7]) : 1;
+    long width = PyLong_AsLong(args[6]), workers = nargs >= 8 ? PyLong_AsLong(args[7]) : 1;
     if (PyErr_Occurred()) return NULL;
     if (width < 1 || width > FLEXJAC_THREED_N_OUT || workers < 1) {
         PyErr_SetString(PyExc_ValueError, "pipeline: width or workers out of range");
         return NULL;
     }
     npy_intp dims[2] = {n, width};
-    PyObject *out = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+    PyObject *out, *given = nargs == 9 ? args[8] : Py_None;
+    if (given != Py_None) { /* the caller's buffer: no allocation, no first-touch page faults */
+        PyArrayObject *a = (PyArrayObject *)given;
+        if (!PyArray_Check(given) || PyArray_TYPE(a) != NPY_DOUBLE || !PyArray_ISCARRAY(a) ||
+            !PyArray_ISNOTSWAPPED(a) || PyArray_SIZE(a) != n * width) {
+            PyErr_SetString(PyExc_TypeError, "pipeline: out must be a writeable float64 C-contiguous "
+                                             "array of N * width values");
+            return NULL;
+        }
+        Py_INCREF(given);
+        out = given;
+    } else {
+        out = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+    }
     PyObject *codes = PyArray_SimpleNew(1, dims, NPY_INT32);
     if (!out || !codes) {
         Py_XDECREF(out);
