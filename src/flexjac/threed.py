@@ -237,7 +237,8 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     ValueError
         Malformed input: shapes, non-finite numbers, a quaternion whose norm is not 1 within
         1e-6 (the message names the argument, row and columns), wrist and tip coinciding,
-        length <= 0, bending_tol < 0, a sign_hint along the shaft.
+        length <= 0, bending_tol < 0, a sign_hint along the shaft, a workers that is no thread
+        count, an out of the wrong kind or sharing memory with an input.
     """
     workers = I.workers(workers)
     if port_hint is None and sign_hint is None and not return_info and held == "port" and out is None:
