@@ -52,3 +52,20 @@ def test_dataset_format_is_documented_in_the_repository():
 def test_py_typed_is_package_data():
     assert (ROOT / "src" / "flexjac" / "py.typed").is_file()
     assert '"py.typed"' in (ROOT / "setup.py").read_text()
+
+
+def test_every_mutation_of_make_mutation_still_finds_its_source_text():
+    """Project promise (tests are specifications, checked by `make mutation`): each mutation's
+    old text occurs exactly once in its file, so that a refactor which moves the code shows up
+    here at CI time rather than as an ERROR in the slow mutation run (three had gone stale)."""
+    import importlib.util
+    import sys
+
+    spec = importlib.util.spec_from_file_location("_flexjac_tools_mutation",
+                                                  ROOT / "tools" / "mutation.py")
+    mutation = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mutation  # its dataclasses look their module up there
+    spec.loader.exec_module(mutation)
+    stale = [(m.id, m.file, (ROOT / m.file).read_text().count(m.old)) for m in mutation.MUTATIONS
+             if (ROOT / m.file).read_text().count(m.old) != 1]
+    assert not stale, f"mutations whose old text is not found exactly once (id, file, count): {stale}"

@@ -158,8 +158,8 @@ MUTATIONS: tuple[Mutation, ...] = (
       "sd > tol + m_sd)",
       DERIVE_NUMERIC + ("tests/test_artifact.py",), "negative bending taken for a straight shaft"),
     # ---- the runtime (Python)
-    M("model-numpy-product", "src/flexjac/model.py",
-      "            J = J @ jr\n", "            J = jr @ J\n",
+    M("model-numpy-product", "src/flexjac/_eq4.py",
+      "        J = J @ jr\n", "        J = jr @ J\n",
       ("tests/test_per_row_inputs.py",), "numpy controller_step: J_r J_i instead of J_i J_r"),
     M("validate-positive", "src/flexjac/_validate.py",
       "if not (np.isfinite(value) and value > 0):", "if not (np.isfinite(value) and value >= 0):",
@@ -252,11 +252,11 @@ MUTATIONS: tuple[Mutation, ...] = (
       "x = x + h6 * (c1 + 2 * c2 + 2 * c3 + c4)", "x = x + h6 * (c1 + 2 * c2 + c3 + 2 * c4)",
       TRUTH, "RK4 weights swapped in x"),
     M("truth-shear", "src/flexjac_truth/elastica.py",
-      "dth1, dm1 = m * inv_ei, nx * s1 - ny_a * c1", "dth1, dm1 = m * inv_ei, nx * s1 + ny_a * c1",
+      "dth1, dm1 = m * i_a, nx * s1 - ny_a * c1", "dth1, dm1 = m * i_a, nx * s1 + ny_a * c1",
       TRUTH, "m' = n_x sin - n_y cos with a sign flipped (first RK stage)"),
     M("truth-noise", "src/flexjac_truth/sessions.py",
-      "\"theta_t\": _wrap(theta_t + bias + noise[\"theta_t\"]),",
-      "\"theta_t\": _wrap(theta_t + bias + noise[\"theta_w\"]),",
+      "\"theta_t\": _wrap(sensor_theta + bias + noise[\"theta_t\"]),",
+      "\"theta_t\": _wrap(sensor_theta + bias + noise[\"theta_w\"]),",
       ("tests/test_truth_dataset_cli.py",), "tip angle noise reuses the wrist's draw"),
 )
 
