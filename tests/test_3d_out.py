@@ -41,9 +41,9 @@ def test_out_for_one_configuration_and_for_w(batch):
     assert np.array_equal(W, flexjac.orientation_jacobian(wrist, tip, L))
 
 
-@pytest.mark.parametrize("bad", [np.empty((1000, 9)), np.empty((999, 3, 3)), np.empty((1000, 3, 3), np.float32),
-                                 np.empty((1000, 3, 3), order="F"), np.empty((3, 1000, 3)).transpose(1, 0, 2),
-                                 [[0.0] * 3] * 3, "out"])
+@pytest.mark.parametrize("bad", [np.empty((1000, 9)), np.empty((999, 3, 3)),
+                                 np.empty((1000, 3, 3), np.float32), np.empty((1000, 3, 3), order="F"),
+                                 np.empty((3, 1000, 3)).transpose(1, 0, 2), [[0.0] * 3] * 3, "out"])
 def test_a_buffer_of_the_wrong_kind_is_refused_naming_out(batch, bad):
     """Shape, dtype, layout or type wrong: a ValueError that names out and says what it needs."""
     wrist, tip, L = batch
