@@ -161,11 +161,12 @@ extensions = [
         extra_compile_args=CORE_FLAGS, libraries=["m"]),
     Extension(
         "flexjac._batch", ["src/flexjac/csrc/flexjac_batch_ext.c"], include_dirs=[str(PAPER_C)],
-        depends=DEPENDS,
+        depends=DEPENDS + ["src/flexjac/csrc/flexjac_batch_workers.h"],
         define_macros=[("FLEXJAC_BATCH_MODULE", "_batch"),
                        ("FLEXJAC_BATCH_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac_batch.c")}"'),
                        ("FLEXJAC_BATCH_FLAGS", '"' + " ".join(KERNEL_FLAGS) + ' + per-CPU -m flags"')],
-        extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
+        # pthread: the batch's workers (glibc >= 2.34 has it in libc; older ones need the library)
+        extra_compile_args=CORE_FLAGS, libraries=["mvec", "m", "pthread"], optional=True),
     artifact_extension("_wrench", WRENCH_C, "flexjac_wrench"),
     # the thin path of estimate_from_wrench: generated/wrench's SIMD loop and its own binding
     Extension(

@@ -56,6 +56,8 @@ from flexjac._errors import BuildError, FlexionError
 log = logging.getLogger("flexjac")
 
 BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_batch_ext.c"
+#: The headers the binding includes from its own folder (part of the build key).
+BINDING_HEADERS = tuple(BINDING.parent / name for name in ("flexjac_cpu.h", "flexjac_batch_workers.h"))
 #: Flags of the generated loop (the only code built with -ffast-math).
 KERNEL_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-march=native", "-mprefer-vector-width=512",
                 "-fPIC")
@@ -63,7 +65,7 @@ KERNEL_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-march=native", "-mprefer-vec
 BINDING_FLAGS = ("-O3", "-march=native", "-fPIC", "-fno-strict-aliasing", "-Wall",
                  "-Wno-unused-function")
 LINK_FLAGS = ("-shared",)
-LIBS = ("-lmvec", "-lm")
+LIBS = ("-lmvec", "-lm", "-lpthread")  # pthread: the batch's workers (flexjac_batch_workers.h)
 #: Batches of at least this many rows use the loop (below it the scalar path is as fast).
 MIN_ROWS = BATCH_MIN_ROWS
 
@@ -111,6 +113,8 @@ def build_key(c_source: Path, source_hash: str, compiler: str) -> str:
                  sysconfig.get_config_var("EXT_SUFFIX") or ""):
         h.update(part.encode() + b"\0")
     h.update(BINDING.read_bytes())
+    for header in BINDING_HEADERS:
+        h.update(header.read_bytes())
     h.update(c_source.with_suffix(".h").read_bytes())
     h.update((c_source.parent / "flexjac_decide.h").read_bytes())
     return h.hexdigest()[:16]

@@ -13,8 +13,9 @@
  *
  * The (N, 3) pose arrays are deinterleaved chunk by chunk (CHUNK rows, which stay in
  * L1/L2) into stack scratch, the loop runs on the chunk, and the results are
- * interleaved into the (N, 2, 2) output.  No mutable global state: re-entrant, and the
- * GIL is released for the whole batch.
+ * interleaved into the (N, 2, 2) output (a new array, or the caller's).  No mutable global
+ * state: re-entrant, and the GIL is released for the whole batch, which may be split into
+ * contiguous ranges over several threads (flexjac_batch_workers.h).
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -188,18 +189,87 @@ PER_CPU static void store_chunk(double *jo, double *eo, int port_only, Py_ssize_
             for (int c = 0; c < N_EST; ++c) eo[N_EST * k + c] = s[10 + c][k];
 }
 
-/* flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate) -> (J, flagged) or None
+/* One contiguous range of a batch's rows, [off, off + n), run by one thread: the whole arrays
+ * with their strides (the range indexes them at its own rows only), its own scratch and its own
+ * list of flagged rows.  A range starts on a multiple of CHUNK, so that its chunks are the
+ * chunks a single thread would run: every row is computed by the same code wherever the
+ * split puts it. */
+typedef struct {
+    Py_ssize_t off, n;
+    const double *w, *t;
+    Py_ssize_t sw, st;
+    double length, tol, thr2;
+    int *codes;         /* NULL, or int32 (N,) */
+    double *est;        /* NULL, or float64 (N, 7) or (N, 2) (port_only) */
+    int port_only;
+    double *jd;         /* J (N, 2, 2) */
+    rowlist flagged;    /* this range's rows whose status is not 0, ascending */
+    int refused, nomem; /* a row the loop does not take (the caller runs the checked path) */
+} range_t;
+
+/* Run the range's rows chunk by chunk: deinterleave, the loop, interleave; rows the loop
+ * flags get a NaN J and go on the range's list.  Touches only the range's rows. */
+static void run_range(range_t *r) {
+    /* scratch on the heap, not the stack: a thread with a small stack must not overflow */
+    double (*s)[CHUNK] = (double (*)[CHUNK])malloc(sizeof(double[6 + 4 + N_EST][CHUNK]));
+    int *st_local = (int *)malloc(sizeof(int[CHUNK]));
+    if (!s || !st_local) {
+        free(s);
+        free(st_local);
+        r->nomem = 1;
+        return;
+    }
+    const Py_ssize_t end = r->off + r->n, est_width = r->port_only ? 2 : N_EST;
+    for (Py_ssize_t off = r->off; off < end && !r->refused && !r->nomem; off += CHUNK) {
+        const Py_ssize_t m = end - off < CHUNK ? end - off : CHUNK;
+        if (load_chunk(r->w, r->sw, r->t, r->st, off, m, r->thr2, s)) {
+            r->refused = 1;
+            break;
+        }
+        int *st = r->codes ? r->codes + off : st_local;
+        if (r->est)
+            INFO_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], r->length, r->tol, s[6], s[7], s[8],
+                    s[9], s[10], s[11], s[12], s[13], s[14], s[15], s[16], st);
+        else
+            KERNEL_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], r->length, r->tol, s[6], s[7], s[8],
+                      s[9], st);
+        double *jo = r->jd + 4 * off;
+        store_chunk(jo, r->est ? r->est + est_width * off : NULL, r->port_only, m, s);
+        int any = 0;
+        for (Py_ssize_t k = 0; k < m; ++k) any |= st[k];
+        if (any) {
+            for (Py_ssize_t k = 0; k < m; ++k) {
+                if (st[k] == FLEXJAC_BATCH_FLEXION) continue;
+                jo[4 * k] = jo[4 * k + 1] = jo[4 * k + 2] = jo[4 * k + 3] = NAN;
+                if (rowlist_push(&r->flagged, off + k)) {
+                    r->nomem = 1;
+                    break;
+                }
+            }
+        }
+    }
+    free(s);
+    free(st_local);
+}
+
+#include "flexjac_batch_workers.h" /* run_workers: the ranges over threads */
+
+/* flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate[, workers, out])
+ *     -> (J, flagged) or None
  *
  * wrist, tip: C-contiguous float64 (N, 3), N >= 1.  codes: None or int32 (N,) to receive
  * the loop's status per row; estimate: None or float64 (N, 7) to receive the estimate.
+ * workers: the thread count (>= 1; fewer where the rows are too few to be worth a thread);
+ * out: None, or a writeable C-contiguous float64 array of N x 4 entries that receives J and
+ * is returned as it (no new array).
  * Returns J (N, 2, 2) and the int64 indices of the rows whose status is not 0 (their J
  * is NaN: the caller re-evaluates them with the checked scalar path).  Returns None,
  * having computed nothing usable, for anything it does not take (other types or
  * shapes, a non-finite value, wrist and tip within rounding of coinciding): the
  * caller then runs the checked path, which accepts or rejects with its own messages. */
 static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
-    if (nargs != 6) {
-        PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 6 arguments");
+    if (nargs != 6 && nargs != 8) {
+        PyErr_SetString(PyExc_TypeError, "flexion_jacobian takes 6 or 8 arguments");
         return NULL;
     }
     Py_ssize_t sw = 0, stt = 0;
@@ -229,79 +299,63 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         port_only = size == 2 * n && N_EST * n != 2 * n;
         est = (double *)PyArray_DATA((PyArrayObject *)args[5]);
     }
-    npy_intp dims[3] = {n, 2, 2};
-    PyObject *J = PyArray_SimpleNew(3, dims, NPY_DOUBLE);
-    if (!J) return NULL;
-    const double *w = (const double *)PyArray_DATA((PyArrayObject *)args[0]);
-    const double *t = (const double *)PyArray_DATA((PyArrayObject *)args[1]);
-    double *jd = (double *)PyArray_DATA((PyArrayObject *)J);
-    /* the scalar path refuses hypot(dx, dy) <= 1e-12 L; anything near that goes back to it */
-    const double thr = 1e-12 * length * (1.0 + 1e-6), thr2 = thr * thr;
-    rowlist flagged = {0, 0, NULL};
-    int refused = 0, nomem = 0;
-    /* scratch on the heap, not the stack: a thread with a small stack must not overflow */
-    double (*s)[CHUNK] = (double (*)[CHUNK])malloc(sizeof(double[6 + 4 + N_EST][CHUNK]));
-    int *st_local = (int *)malloc(sizeof(int[CHUNK]));
-    if (!s || !st_local) {
-        free(s);
-        free(st_local);
-        Py_DECREF(J);
-        return PyErr_NoMemory();
-    }
-    Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t off = 0; off < n && !refused && !nomem; off += CHUNK) {
-        const Py_ssize_t m = n - off < CHUNK ? n - off : CHUNK;
-        if (load_chunk(w, sw, t, stt, off, m, thr2, s)) {
-            refused = 1;
-            break;
+    long workers = 1;
+    PyObject *J = NULL;
+    if (nargs == 8) {
+        workers = PyLong_AsLong(args[6]);
+        if (workers == -1 && PyErr_Occurred()) return NULL;
+        if (workers < 1) {
+            PyErr_SetString(PyExc_ValueError, "workers: expected a thread count >= 1");
+            return NULL;
         }
-        int *st = codes ? codes + off : st_local;
-        if (est)
-            INFO_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol,
-                                                s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
-                                                s[14], s[15], s[16], st);
-        else
-            KERNEL_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], length, tol, s[6],
-                                           s[7], s[8], s[9], st);
-        double *jo = jd + 4 * off;
-        store_chunk(jo, est ? est + (port_only ? 2 : N_EST) * off : NULL, port_only, m, s);
-        int any = 0;
-        for (Py_ssize_t k = 0; k < m; ++k) any |= st[k];
-        if (any) {
-            for (Py_ssize_t k = 0; k < m; ++k) {
-                if (st[k] == FLEXJAC_BATCH_FLEXION) continue;
-                jo[4 * k] = jo[4 * k + 1] = jo[4 * k + 2] = jo[4 * k + 3] = NAN;
-                if (rowlist_push(&flagged, off + k)) {
-                    nomem = 1;
-                    break;
-                }
+        if (args[7] != Py_None) {
+            PyArrayObject *o = (PyArrayObject *)args[7];
+            if (!PyArray_Check(args[7]) || PyArray_TYPE(o) != NPY_DOUBLE || PyArray_SIZE(o) != 4 * n ||
+                !PyArray_ISCARRAY(o) || !PyArray_ISNOTSWAPPED(o)) {
+                PyErr_SetString(PyExc_TypeError, "out: expected a writeable C-contiguous float64 "
+                                                 "array of N x 4 entries");
+                return NULL;
             }
+            J = args[7];
+            Py_INCREF(J);
         }
     }
+    if (!J) {
+        npy_intp dims[3] = {n, 2, 2};
+        J = PyArray_SimpleNew(3, dims, NPY_DOUBLE);
+        if (!J) return NULL;
+    }
+    /* the scalar path refuses hypot(dx, dy) <= 1e-12 L; anything near that goes back to it */
+    const double thr = 1e-12 * length * (1.0 + 1e-6);
+    range_t whole = {0, n, (const double *)PyArray_DATA((PyArrayObject *)args[0]),
+                     (const double *)PyArray_DATA((PyArrayObject *)args[1]), sw, stt, length, tol,
+                     thr * thr, codes, est, port_only, (double *)PyArray_DATA((PyArrayObject *)J),
+                     {0, 0, NULL}, 0, 0};
+    Py_BEGIN_ALLOW_THREADS
+    run_workers(&whole, workers);
     Py_END_ALLOW_THREADS
-    free(s);
-    free(st_local);
-    if (refused || nomem) {
-        free(flagged.rows);
+    if (whole.refused || whole.nomem) {
+        free(whole.flagged.rows);
         Py_DECREF(J);
-        if (nomem) return PyErr_NoMemory();
+        if (whole.nomem) return PyErr_NoMemory();
         Py_RETURN_NONE;
     }
-    npy_intp nf = flagged.n;
+    npy_intp nf = whole.flagged.n;
     PyObject *rows = PyArray_SimpleNew(1, &nf, NPY_INTP);
     if (!rows) {
-        free(flagged.rows);
+        free(whole.flagged.rows);
         Py_DECREF(J);
         return NULL;
     }
-    if (nf) memcpy(PyArray_DATA((PyArrayObject *)rows), flagged.rows, (size_t)nf * sizeof(npy_intp));
-    free(flagged.rows);
+    if (nf) memcpy(PyArray_DATA((PyArrayObject *)rows), whole.flagged.rows, (size_t)nf * sizeof(npy_intp));
+    free(whole.flagged.rows);
     return Py_BuildValue("(NN)", J, rows);
 }
 
 static PyMethodDef METHODS[] = {
     {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL,
-     "flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate) -> (J, flagged) or None"},
+     "flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate[, workers, out]) -> "
+     "(J, flagged) or None"},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, STR(FLEXJAC_BATCH_MODULE), NULL, -1, METHODS};
