@@ -41,3 +41,14 @@ def out_array(out, shape: tuple[int, ...], where: str, inputs: dict) -> np.ndarr
         if isinstance(arr, np.ndarray) and np.may_share_memory(out, arr):
             raise ValueError(f"{where}: out shares memory with {name} (an input is never overwritten)")
     return out
+
+
+def into(out, result: np.ndarray) -> np.ndarray:
+    """``result`` in the caller's ``out`` (returned), unless the C already wrote it there; with
+    ``out`` None, ``result`` itself.  The paths without a direct write copy here: the same
+    numbers either way."""
+    if out is None:
+        return result
+    if not np.may_share_memory(out, result):
+        out[...] = result
+    return out

@@ -25,6 +25,7 @@ from flexjac import _artifact
 from flexjac import _threed as _c
 from flexjac import _threed_inputs as I
 from flexjac import _validate as V
+from flexjac._batch_args import into
 from flexjac._constants import BENDING_TOL
 from flexjac._errors import FlexionError, StaleBuildError
 from flexjac._threed_results import Estimate3D, FlexionInfo3D, ForwardResult3D
@@ -160,15 +161,6 @@ def _matrices(out, offset, batched):
     return M if batched else M[0]
 
 
-def _into(out, M):
-    """``M`` in the caller's ``out`` (returned), unless the C already wrote it there."""
-    if out is None:
-        return M
-    if not np.may_share_memory(out, M):
-        out[...] = M
-    return out
-
-
 def _raise_invalid(codes, batched, where):
     if not codes.any():  # every row the flexion path (code 0): the common case, ~10x cheaper
         return
@@ -252,7 +244,7 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     width = _N_OUT if return_info else offset + 9
     rows, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
                                 width, where, workers, out)
-    J = _into(out, _matrices(rows, offset, batched))
+    J = into(out, _matrices(rows, offset, batched))
     if not return_info:
         _raise_invalid(codes, batched, where)
         return J
@@ -307,7 +299,7 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
     rows, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
                                 offset + 9, where, workers, out)
     _raise_invalid(codes, batched, where)
-    return _into(out, _matrices(rows, offset, batched))
+    return into(out, _matrices(rows, offset, batched))
 
 
 def _public(impl, block: int):
