@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING as _TYPE_CHECKING
 
 from flexjac._constants import BATCH_MIN_ROWS as _BATCH_MIN_ROWS
 from flexjac._constants import BENDING_TOL
+from flexjac._constants import ONE_THREAD as _ONE_THREAD
 from flexjac._errors import ArtifactError, BuildError, FlexionError, MissingExtraError, StaleBuildError
 
 if _TYPE_CHECKING:  # annotations only (strings at run time: nothing imported for them)
@@ -154,8 +155,8 @@ def casadi_function(name: str, model: Model | None = None, *,
 
 def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                      port_hint: ArrayLike | None = None, return_info: bool = False,
-                     bending_tol: float = BENDING_TOL
-                     ) -> ndarray | tuple[ndarray, FlexionInfo]:
+                     bending_tol: float = BENDING_TOL, workers: int = _ONE_THREAD,
+                     out: ndarray | None = None) -> ndarray | tuple[ndarray, FlexionInfo]:
     """J_i = d p_t / d p_w from the endpoint poses (the paper's pipeline).
 
     Parameters
@@ -171,11 +172,20 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
         Also return a :class:`FlexionInfo`; unresolvable rows are NaN and flagged there.
     bending_tol : float, default BENDING_TOL
         |slope difference| at or below which the shaft counts as straight.
+    workers : int, default 1
+        Threads for a batch (as scipy's ``workers``: -1 every CPU).  The rows are split into
+        contiguous ranges, at least 8192 rows each (fewer rows, fewer threads); every row's
+        result is the same whatever the count.  A single configuration ignores it.
+    out : ndarray, shape (2, 2) or (N, 2, 2), optional
+        A writeable C-contiguous float64 array to receive J (numpy's ``out``), returned in its
+        place; a large batch is written into it directly (no new array), other calls copy J
+        in.  It may not share memory with an input; after an error its contents are
+        unspecified.
 
     Returns
     -------
     J : ndarray, shape (2, 2) or (N, 2, 2)
-        J[i, j] = d tip_i / d wrist_j.
+        J[i, j] = d tip_i / d wrist_j (``out`` itself when given).
     info : FlexionInfo
         Only with ``return_info=True``.
 
@@ -184,7 +194,9 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
     FlexionError
         A configuration neither the poses nor port_hint resolve (without return_info).
     ValueError
-        Malformed input (shapes, non-finite numbers, length <= 0, negative bending_tol).
+        Malformed input (shapes, non-finite numbers, length <= 0, negative bending_tol), a
+        workers that is no thread count, an out of the wrong kind or sharing memory with an
+        input.
     TypeError
         Input that is not numbers.
 
@@ -194,7 +206,8 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
     """
     model = _PAPER or paper_model()
     fast = model._fast
-    if fast is not None:
+    # workers and out (any but the defaults) are the model's to check and honour
+    if fast is not None and out is None and workers is _ONE_THREAD:
         # the C binding answers a single call or a small batch itself, and hands a large
         # batch back (NotImplemented) for the SIMD loop
         if not return_info:
@@ -208,7 +221,8 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
                 return J, model._info_type(codes, valid, port, (
                     model._estimate_from, est, length, bending_tol, batched), model._paths)
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
-                                  return_info=return_info, bending_tol=bending_tol)
+                                  return_info=return_info, bending_tol=bending_tol,
+                                  workers=workers, out=out)
 
 
 def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_position: ArrayLike,

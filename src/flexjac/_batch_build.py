@@ -236,18 +236,20 @@ def _recheck(fast, wrist, tip, length, hint, tol, J, rows, codes, est) -> np.nda
     return sub_codes
 
 
-def flexion(model, wrist, tip, length, hint, tol):
+def flexion(model, wrist, tip, length, hint, tol, workers=1, out=None):
     """J (N, 2, 2) of a batch through the loop, raising FlexionError as the scalar path
     does; or None when the call is one for the checked path (any input the loop does
-    not take as given: other types or shapes, non-finite values, coinciding poses)."""
+    not take as given: other types or shapes, non-finite values, coinciding poses).
+    ``workers`` threads split the rows (the same numbers); a checked ``out`` (N, 2, 2)
+    receives J and is returned."""
     ext = kernel_for(model)
     if ext is None or not _hint_usable(hint, len(wrist)):
         return None
-    res = ext.flexion_jacobian(wrist, tip, length, tol, None, None)
+    res = ext.flexion_jacobian(wrist, tip, length, tol, None, None, workers, out)
     if res is None and wrist.ndim == 2 and not (wrist.flags.c_contiguous and tip.flags.c_contiguous):
         # a layout the loop does not read in place (Fortran order, strided columns): copied once
         wrist, tip = np.ascontiguousarray(wrist), np.ascontiguousarray(tip)
-        res = ext.flexion_jacobian(wrist, tip, length, tol, None, None)
+        res = ext.flexion_jacobian(wrist, tip, length, tol, None, None, workers, out)
     if res is None:
         return None
     J, rows = res
@@ -260,13 +262,14 @@ def flexion(model, wrist, tip, length, hint, tol):
     return J
 
 
-def flexion_into(model, wrist, tip, length, hint, tol, codes, est):
+def flexion_into(model, wrist, tip, length, hint, tol, codes, est, workers=1, out=None):
     """The same for validated arrays, filling ``codes`` (N,) and ``est`` (N, 7) as the
-    scalar path does; returns J (N, 2, 2), or None when the loop is unavailable."""
+    scalar path does; returns J (N, 2, 2) (``out`` when given), or None when the loop is
+    unavailable."""
     ext = kernel_for(model)
     if ext is None:
         return None
-    res = ext.flexion_jacobian(wrist, tip, length, tol, codes, est)
+    res = ext.flexion_jacobian(wrist, tip, length, tol, codes, est, workers, out)
     if res is None:
         return None
     J, rows = res

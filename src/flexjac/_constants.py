@@ -6,3 +6,7 @@
 BENDING_TOL = 1e-9
 #: Batches of at least this many rows use the SIMD loop (below it the scalar path is as fast).
 BATCH_MIN_ROWS = 64
+#: The default of the batch keyword ``workers`` (one thread).  The public calls test
+#: ``workers is ONE_THREAD`` to skip its check on the common call: a shortcut only (any other
+#: object, an equal one included, is checked by flexjac._batch_args.workers).
+ONE_THREAD = 1

@@ -14,17 +14,30 @@ from pathlib import Path
 
 import numpy as np
 
-from flexjac import _backend
+from flexjac import _backend, _batch_args
 from flexjac import _batch_build as _batch
 from flexjac import _results as R
 from flexjac import _validate as V
 from flexjac._batch_build import MIN_ROWS as _BATCH_MIN_ROWS
 from flexjac._constants import BENDING_TOL  # noqa: E402  (re-exported)
+from flexjac._constants import ONE_THREAD as _ONE_THREAD
 from flexjac._eq4 import joint_step
 from flexjac._errors import FlexionError
 
 #: Largest accepted |residual of eq. (18)| / d^2 after the Newton steps.
 EQ18_TOL = 1e-10
+
+
+def _checked_out(out, wrist_pose, tip_pose, port_hint):
+    """wrist_pose as an array (converted once if it is not float64) after checking ``out``
+    against the J of the call: (N, 2, 2) for (N, 3) poses, (2, 2) for one pose (poses of another
+    shape are left to the pipeline's own error).  ``out`` may not share memory with an input."""
+    wrist = _batch.as_rows(wrist_pose, "wrist_pose")
+    if wrist.ndim in (1, 2):
+        _batch_args.out_array(out, (len(wrist), 2, 2) if wrist.ndim == 2 else (2, 2),
+                              "flexion_jacobian", {"wrist_pose": wrist_pose, "tip_pose": tip_pose,
+                                                   "port_hint": port_hint})
+    return wrist
 
 
 class Model:
@@ -87,7 +100,8 @@ class Model:
 
     # -- the paper's pipeline ------------------------------------------------
     def flexion_jacobian(self, wrist_pose, tip_pose, length, *, port_hint=None,
-                         return_info: bool = False, bending_tol: float = BENDING_TOL
+                         return_info: bool = False, bending_tol: float = BENDING_TOL,
+                         workers: int = _ONE_THREAD, out: np.ndarray | None = None
                          ) -> np.ndarray | tuple[np.ndarray, R.FlexionInfo]:
         """J_i = d p_t / d p_w from the measured endpoint poses (the paper's pipeline).
 
@@ -109,11 +123,23 @@ class Model:
             unresolvable rows are then NaN and flagged instead of raising.
         bending_tol : float, default BENDING_TOL
             |slope difference| at or below which the shaft counts as straight (>= 0).
+        workers : int, default 1
+            Threads for a batch (as scipy's ``workers``: -1 every CPU this process may run
+            on, -2 one fewer).  The SIMD loop splits the rows into contiguous ranges, at least
+            8192 rows each (fewer rows, fewer threads); every row's result is the same
+            whatever the count.  A single configuration, a small batch and the other backends
+            (CasADi, effect models) run on one thread.
+        out : ndarray, shape (2, 2) or (N, 2, 2), optional
+            A writeable C-contiguous float64 array to receive J (numpy's ``out``), returned in
+            its place.  The SIMD loop of a large batch writes into it directly (no new array,
+            no first-touch page faults when a buffer is reused); every other path computes J
+            as without it and copies it in (the same numbers).  It may not share memory with
+            an input; after an error its contents are unspecified.
 
         Returns
         -------
         J : ndarray, shape (2, 2) or (N, 2, 2)
-            J[i, j] = d tip_i / d wrist_j.
+            J[i, j] = d tip_i / d wrist_j (``out`` itself when given).
         info : FlexionInfo
             Only with ``return_info=True``: ``(J, info)``.
 
@@ -123,10 +149,16 @@ class Model:
             A configuration neither the poses nor port_hint resolve (without return_info).
         ValueError
             Malformed input: shapes, non-finite numbers, length <= 0, negative bending_tol,
-            wrist and tip coinciding.
+            wrist and tip coinciding; a workers that is no thread count; an out of the wrong
+            kind (shape, dtype, layout, read-only) or sharing memory with an input.
         TypeError
             Input that is not numbers (text, complex, bool).
         """
+        # the keywords' checks only when one is given: the common call pays two identity tests
+        if out is not None or workers is not _ONE_THREAD:
+            workers = _batch_args.workers(workers)
+            if out is not None:
+                wrist_pose = _checked_out(out, wrist_pose, tip_pose, port_hint)
         fast = self._fast
         if fast is not None and not return_info:
             if _batch.is_large_batch(wrist_pose):
@@ -135,10 +167,11 @@ class Model:
                 J = _batch.flexion(self, _batch.as_rows(wrist_pose, "wrist_pose"),
                                    _batch.as_rows(tip_pose, "tip_pose"), length,
                                    None if port_hint is None else V.as_array(port_hint, "port_hint"),
-                                   bending_tol)
+                                   bending_tol, workers, out)
                 if J is not None:
                     return J
-            return fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
+            J = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
+            return J if out is None else _batch_args.into(out, J)
         wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
         tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
         V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
@@ -157,7 +190,7 @@ class Model:
         if fast is not None and batched and n >= _BATCH_MIN_ROWS:  # a large batch: the SIMD loop
             # the pivot port only now (N, 2); the estimate again if FlexionInfo.estimate is read
             port = np.empty((n, 2))
-            J = _batch.flexion_into(self, wrist, tip, length, hint, tol, codes, port)
+            J = _batch.flexion_into(self, wrist, tip, length, hint, tol, codes, port, workers, out)
             if J is not None:
                 if not return_info:
                     return self._raise_unresolved(codes, J, batched)
@@ -169,9 +202,9 @@ class Model:
         elif J is None:
             J = self._flexion_generic(wrist, tip, length, hint, tol, codes, est)
         if not return_info:
-            return self._raise_unresolved(codes, J, batched)
+            return _batch_args.into(out, self._raise_unresolved(codes, J, batched))
         info = self._info(codes, est, hint, length, tol, batched)
-        return (J if batched else J[0]), info
+        return _batch_args.into(out, J if batched else J[0]), info
 
     def _raise_unresolved(self, codes, J, batched):
         bad = np.flatnonzero(~self.decide.path_valid(codes))
