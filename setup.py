@@ -161,7 +161,7 @@ extensions = [
         extra_compile_args=CORE_FLAGS, libraries=["m"]),
     Extension(
         "flexjac._batch", ["src/flexjac/csrc/flexjac_batch_ext.c"], include_dirs=[str(PAPER_C)],
-        depends=DEPENDS + ["src/flexjac/csrc/flexjac_batch_workers.h"],
+        depends=DEPENDS + ["src/flexjac/csrc/flexjac_batch_workers.h", "src/flexjac/csrc/flexjac_workers.h"],
         define_macros=[("FLEXJAC_BATCH_MODULE", "_batch"),
                        ("FLEXJAC_BATCH_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac_batch.c")}"'),
                        ("FLEXJAC_BATCH_FLAGS", '"' + " ".join(KERNEL_FLAGS) + ' + per-CPU -m flags"')],
@@ -182,7 +182,7 @@ extensions = [
         depends=sorted(str(p) for p in THREED_C.glob("*")) + [
             "src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
             "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_threed_public.h",
-            "src/flexjac/csrc/flexjac_threed_workers.h"],
+            "src/flexjac/csrc/flexjac_threed_workers.h", "src/flexjac/csrc/flexjac_workers.h"],
         define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
                        ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
                        ("FLEXJAC_THREED_BATCH_HASH",

@@ -57,7 +57,8 @@ log = logging.getLogger("flexjac")
 
 BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_batch_ext.c"
 #: The headers the binding includes from its own folder (part of the build key).
-BINDING_HEADERS = tuple(BINDING.parent / name for name in ("flexjac_cpu.h", "flexjac_batch_workers.h"))
+BINDING_HEADERS = tuple(BINDING.parent / name for name in ("flexjac_cpu.h", "flexjac_batch_workers.h",
+                                                           "flexjac_workers.h"))
 #: Flags of the generated loop (the only code built with -ffast-math).
 KERNEL_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-march=native", "-mprefer-vector-width=512",
                 "-fPIC")
