@@ -247,6 +247,9 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("threed-workers-hint-offset", "src/flexjac/csrc/flexjac_threed_workers.h",
       "ph ? ph + ph_stride * i0 : NULL, sh,", "ph, sh,",
       ("tests/test_3d_workers.py",), "every worker reads the first range's port hints"),
+    M("planar-workers-range-offset", "src/flexjac/csrc/flexjac_batch_workers.h",
+      "ranges[k].off = whole->off + start[k];", "ranges[k].off = whole->off;",
+      ("tests/test_planar_batch_args.py",), "every planar worker runs the first range's rows"),
     # ---- flexjac_truth/
     M("truth-rk4-weight", "src/flexjac_truth/elastica.py",
       "x = x + h6 * (c1 + 2 * c2 + 2 * c3 + c4)", "x = x + h6 * (c1 + 2 * c2 + c3 + 2 * c4)",
