@@ -8,8 +8,9 @@
 #include <pthread.h>
 #include <stddef.h>
 
-/* Fewer rows per worker than this and a thread costs more than it saves (a thread start is
- * ~30-60 us here; 8192 rows are 0.2-0.3 ms of work in either binding). */
+/* Fewer rows per worker than this and a thread costs more than it saves: creating and joining
+ * one took 33 us (median; p90 41 us) on the AMD EPYC VM of docs/performance.md, and 8192 rows
+ * are 0.16 ms (planar) to 0.3 ms (3-D) of one thread's work. */
 #define FLEXJAC_MIN_ROWS_PER_WORKER 8192
 #define FLEXJAC_MAX_WORKERS 64
 
