@@ -20,7 +20,7 @@ def workers(value) -> int:
         count += cpus + 1
         if count < 1:
             raise ValueError(f"workers: {value} leaves no thread on this process's {cpus} CPUs "
-                             f"(-1 is every CPU, -{cpus} one)")
+                             f"(-1 is every CPU, -{cpus} one thread)")
     if count == 0:
         raise ValueError("workers: 0 threads cannot run a batch (1, 2, ... or -1 for every CPU)")
     return count
