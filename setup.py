@@ -128,7 +128,7 @@ class BuildExt(build_ext):
         except Exception as exc:  # noqa: BLE001  (a compiler error: the scalar path serves)
             print(f"flexjac._threed: SIMD loop not built ({exc}); scalar path only")
             return
-        ext.libraries = ["mvec", "m"]
+        ext.libraries = ["mvec", *ext.libraries]  # the loop's vector math, before -lm -lpthread
 
 
 #: Everything a library is built from: a change rebuilds it (distutils compares these dates).
