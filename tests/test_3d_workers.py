@@ -3,8 +3,6 @@ that the thread count changes the time, never a number, and that a bad count is 
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 import pytest
 
@@ -71,13 +69,10 @@ def test_a_bad_thread_count_is_refused_naming_workers(batch, bad):
         flexjac.estimate_3d(wrist[:10], tip[:10], L, workers=bad)
 
 
-def test_minus_one_is_every_cpu_and_small_batches_still_answer(batch):
-    """workers=-1 counts this process's CPUs; a batch too small to split is answered by one
-    thread (the same numbers)."""
-    from flexjac._threed_inputs import workers as _workers
-
-    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    assert _workers(-1) == cpus and _workers(np.int64(3)) == 3
+def test_a_batch_too_small_to_split_gives_the_same_numbers(batch):
+    """A batch below one worker's share (8192 rows) is answered by one thread whatever workers
+    asks: the same numbers.  (What -1 counts is flexjac._batch_args.workers', checked once, in
+    tests/test_planar_batch_args.py.)"""
     wrist, tip, L = batch
     small = flexjac.flexion_jacobian_3d(wrist[10:310], tip[10:310], L, workers=8)
     assert np.array_equal(small, flexjac.flexion_jacobian_3d(wrist[10:310], tip[10:310], L))
