@@ -8,9 +8,9 @@
      scatter's smallest eigenvector by ``numpy.linalg.eigh``, eqs. 8-14 in the plane, the closed
      form J of docs/model-3d.md section 4);
 13c. ``casadi_threed_map``: ``Function.map(N)`` of the CasADi Function over the rows;
-13e. ``threed_batch_out``: row 13 into one preallocated (N, 3, 3) buffer (``out=``);
 13d. ``threed_batch_workers``: row 13 with one worker per CPU the process may use (the bench's
      one-CPU pin widened for the call; beside the target, which row 13 meets or misses alone);
+13e. ``threed_batch_out``: row 13 into one preallocated (N, 3, 3) buffer (``out=``);
 14. ``c_threed_scalar``: generated/threed/c's checked entry point ``flexjac_threed_jacobian``
     from a C loop (-O3 -march=native), median over passes.
 
