@@ -179,14 +179,14 @@ def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
     return f"""{_loop_head(attribute, name)}
 {chr(10).join(program())}
 {chr(10).join(stores)}
-{_loop_tail(plane_tests, o("slope_difference"), o("port_arc_length"), sorted(set(stored) | set(range(9))))}"""
+{_loop_tail(plane_tests, o("slope_difference"), o("port_arc_length"), [k for k in stored if k >= 9])}"""
 
 
-def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int]) -> str:
+def _loop_tail(plane_tests: list[str], slope_difference, arc, finite_beyond_j: list[int]) -> str:
     """A loop's tests (both loops: the plane's own, ``plane_tests``, among the common ones) and its
     end: a row is 0 only where every test passes with the margin."""
     return f"""        {{
-{_certain(plane_tests, slope_difference, arc, finite)}
+{_certain(plane_tests, slope_difference, arc, finite_beyond_j)}
             codes[i] = ok ? 0 : FLEXJAC_THREED_BATCH_RECHECK;
         }}
     }}
@@ -194,15 +194,16 @@ def _loop_tail(plane_tests: list[str], slope_difference, arc, finite: list[int])
 """
 
 
-def _certain(plane_tests: list[str], slope_difference, arc, finite: list[int]) -> str:
+def _certain(plane_tests: list[str], slope_difference, arc, finite_beyond_j: list[int]) -> str:
     """The C of ``ok``: 1 where every test passes with the margin (the row is certainly on the
-    flexion path, its outputs the checked path's), else 0."""
+    flexion path, its outputs the checked path's), else 0.  ``finite_beyond_j``: the outputs
+    after J (o_9 ...) that must be finite too; J's are through their sum."""
     m = MARGIN
     # One sum for the nine |J_ij| (it bounds each entry and is not finite where one is not):
     # 18 tests per row were ~4% of the J loop (measured on AVX2, 2026-12-23).
     j_abs = " + ".join(f"fabs(o_{k})" for k in range(9))
     fin = " & ".join(["flexjac_threed_is_finite(j_abs)"]
-                     + [f"flexjac_threed_is_finite(o_{k})" for k in finite if k >= 9])
+                     + [f"flexjac_threed_is_finite(o_{k})" for k in finite_beyond_j])
     tests = "\n".join(t if t.startswith("/*") else f"& {t}" for t in plane_tests)
     tests = "\n".join(" " * 16 + line for line in tests.split("\n"))
     return f"""            /* certainly the flexion path: every test passes with a margin, else recheck */
@@ -236,7 +237,8 @@ def _kernel_j(name: str, attribute: str = "") -> str:
 
 
 def _j_tests() -> tuple[list[str], str, str, list[int]]:
-    """The J loop's _certain arguments: its plane's tests, the slope difference, a, finite."""
+    """The J loop's _certain arguments: its plane's tests, the slope difference, a, and no
+    outputs beyond J."""
     _, pp = plane_power.program()
     _, named = staged3d.program(guard=False, chord=plane3d.CHORD)
     m, a, sd = MARGIN, named["a"], named["slope_difference"]
@@ -252,7 +254,7 @@ def _j_tests() -> tuple[list[str], str, str, list[int]]:
         f"({pp['tt_c']} > 0.0) & ({pp['tt_c']} * {pp['tt_c']} > {m * m!r} * {pp['c2']})",
         "/* lam_1 = b^T S b below the plane residual's limit, times c2 */",
         f"({pp['c2_lam1']} < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - {m!r}) * {pp['c2']})"]
-    return plane_tests, sd, a, list(range(9))
+    return plane_tests, sd, a, []
 
 
 def row_function(name: str) -> str:
