@@ -5,7 +5,7 @@
 #define FLEXJAC_THREED_CHUNKS_H
 
 /* Rows per chunk: 128 x (14 + 9) doubles (23.5 KB) stay in the 32 KB L1; 256 rows did not, and
- * were 4-6% slower over 10^5 rows in alternating runs (AMD EPYC, AVX2, 2026-12-23). */
+ * were 1-3% slower over 10^5 rows in alternating runs (AMD EPYC, AVX2, 2026-12-23). */
 #define CHUNK 128
 
 /* The (de)interleaving loops run on every row: compiled here for the baseline CPU, they get one
