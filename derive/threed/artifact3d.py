@@ -8,9 +8,11 @@ casadi/functions.py (rebuilds every function on the installed CasADi) with the s
 cache, golden.json and manifest.json (stamped, hashed, op counts, the path table).
 
 Golden vectors: the pipeline's reference is the SymPy stages evaluated independently of the
-CasADi translation (derive/threed/inversion3d.numeric and jacobian3d.numeric_from_frame,
-float64); the lever's is its SymPy expressions in 30 digits; the forward model's (unrolled Newton)
-is its CasADi graph in float64, as for the planar forward model.
+CasADi translation (derive/threed/inversion3d.numeric and jacobian3d.numeric_from_frame), each
+stage in mpmath and rounded to float64 (derive/exact.py: numpy's float64 loops differ between
+CPU levels, and the committed vectors must not); the lever's is its SymPy expressions in 30
+digits; the forward model's (unrolled Newton) is its CasADi graph in float64, as for the planar
+forward model.  The configurations come from the forward model in mpmath too.
 """
 
 from __future__ import annotations
@@ -23,10 +25,11 @@ import tempfile
 from pathlib import Path
 
 import casadi as ca
+import mpmath
 import numpy as np
 import sympy as sp
 
-from derive import codegen, emit_casadi, forward, golden
+from derive import codegen, emit_casadi, exact, forward, golden
 from derive.functions import STAMP
 from derive.threed import decisions3d, emit3d, forward3d, functions3d, simd3d
 
@@ -39,7 +42,7 @@ POINTS = 8
 def _configurations(seed: int = 31):
     """Noise-free bent configurations in random (non-world) planes: forward-model poses."""
     rng = random.Random(seed)
-    f = forward3d.numeric("port")
+    f = forward3d.numeric("port", exact=True)
     out = []
     for _ in range(POINTS):
         v = forward3d.random_configuration(rng, "port")
@@ -54,26 +57,42 @@ def _configurations(seed: int = 31):
     return out
 
 
+def _dot(u, v) -> float:
+    """u . v rounded once (numpy's dot goes to a BLAS whose kernel, and so its rounding, is per CPU)."""
+    with mpmath.workdps(exact.DIGITS):
+        return float(mpmath.fsum(mpmath.mpf(float(x)) * mpmath.mpf(float(y)) for x, y in zip(u, v)))
+
+
+def _hint_sine(hint, scatter) -> float:
+    """|hint x v3| / |hint|, v3 the scatter's largest eigenvector (mpmath's, not LAPACK's)."""
+    with mpmath.workdps(exact.DIGITS):
+        values, vectors = mpmath.eigsy(mpmath.matrix([[float(x) for x in row] for row in scatter]))
+        k = max(range(3), key=lambda i: values[i])
+        v3 = [vectors[i, k] for i in range(3)]
+        h = [mpmath.mpf(float(x)) for x in hint]
+        cross = [h[1] * v3[2] - h[2] * v3[1], h[2] * v3[0] - h[0] * v3[2], h[0] * v3[1] - h[1] * v3[0]]
+        norm = lambda u: mpmath.sqrt(mpmath.fsum(x * x for x in u))  # noqa: E731
+        return float(norm(cross) / norm(h))
+
+
 def _pipeline_reference(cfg) -> list[float]:
     from derive.threed import inversion3d, jacobian3d
 
     pw = np.array(cfg["wrist"][:3])
-    r = inversion3d.numeric()(cfg["wrist"][:3], cfg["wrist"][3:], cfg["tip"][:3], cfg["tip"][3:],
-                              cfg["L"], cfg["hint"])
+    r = inversion3d.numeric(exact=True)(cfg["wrist"][:3], cfg["wrist"][3:], cfg["tip"][:3],
+                                        cfg["tip"][3:], cfg["L"], cfg["hint"])
     delta = r["port"] - pw
-    Jp, Wrp, Wp = jacobian3d.numeric_from_frame("port")(
+    Jp, Wrp, Wp = jacobian3d.numeric_from_frame("port", exact=True)(
         r["chord"], r["deflection_direction"], r["normal"], delta, r["port_arc_length"],
         r["port_force_over_ei"], cfg["L"])
-    Jt, _, Wt = jacobian3d.numeric_from_frame("tip")(
+    Jt, _, Wt = jacobian3d.numeric_from_frame("tip", exact=True)(
         r["chord"], r["deflection_direction"], r["normal"], delta, r["port_arc_length"],
         r["port_force_over_ei"] * r["port_arc_length"] / cfg["L"], cfg["L"])
     ch, tw, tt = r["chord_direction"], r["wrist_tangent"], r["tip_tangent"]
-    v3 = np.linalg.eigh(r["scatter"])[1][:, 2]
-    h = np.asarray(cfg["hint"], float)
     est = [r["port_arc_length"], r["port_force_over_ei"], *r["port"], *r["normal"], *r["chord"],
            *r["deflection_direction"], r["eigenvalues"][0], r["eigenvalues"][1], r["twist"],
-           r["tip_slope"] - r["wrist_slope"], r["port_deflection"], tw @ ch, tt @ ch,
-           np.linalg.norm(np.cross(h, v3)) / np.linalg.norm(h)]
+           r["tip_slope"] - r["wrist_slope"], r["port_deflection"], _dot(tw, ch), _dot(tt, ch),
+           _hint_sine(cfg["hint"], r["scatter"])]
     blocks = [Jp, Wp, Wrp, Jt, Wt]
     return [repr(float(x)) for B in blocks for x in np.asarray(B).ravel()] + [repr(float(x)) for x in est]
 
@@ -86,8 +105,9 @@ def vectors(specs, funcs) -> dict:
         for cfg in cfgs:
             if spec.name in ("pipeline", "pipeline_jacobian"):
                 ins = [cfg["wrist"], cfg["tip"], [cfg["L"]], cfg["hint"]]
-                vals, ref = _pipeline_reference(cfg), ("sympy stages (inversion3d.numeric, "
-                                                       "jacobian3d.numeric_from_frame), float64")
+                vals = _pipeline_reference(cfg)
+                ref = ("sympy stages (inversion3d.numeric, jacobian3d.numeric_from_frame), "
+                       "mpmath rounded to float64")
                 if spec.name == "pipeline_jacobian":
                     n_mat = len(functions3d.PIPELINE_OUT) - len(functions3d.ESTIMATE_OUT)
                     vals = vals[:9] + [vals[n_mat + functions3d.ESTIMATE_OUT.index(k)]

@@ -165,16 +165,20 @@ FIELDS = ("normal", "chord", "deflection_direction", "tip", "wrist_tangent", "ti
 
 
 @functools.cache
-def numeric(held: str = "port"):
+def numeric(held: str = "port", exact: bool = False):
     """The forward model as a float function (pw, pp, m, force, L, a, roll) -> dict of numpy arrays.
 
     ``a`` must satisfy eq. (18) (:func:`port_arc_length`).  One configuration per call.
+    ``exact``: evaluated in mpmath and rounded once (derive/exact.py: the golden vectors' inputs,
+    the same bits on every machine); else numpy.
     """
     import numpy as np
 
+    from derive import exact as exact_eval
+
     fw = pose(held)
     syms = list(P_W) + list(P_P) + list(M) + [a, force_symbol(held), L, rho]
-    f = sp.lambdify(syms, [getattr(fw, k) for k in FIELDS])
+    f = (exact_eval.lambdify if exact else sp.lambdify)(syms, [getattr(fw, k) for k in FIELDS])
 
     def evaluate(pw, pp, m, force, length, arc, wrist_roll=0.0):
         out = f(*pw, *pp, *m, arc, force, length, wrist_roll)

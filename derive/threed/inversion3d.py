@@ -190,18 +190,22 @@ STAGE3 = ("chord", "deflection_direction", "wrist_slope", "tip_slope", "port_arc
 
 
 @functools.cache
-def numeric():
-    """Float function (p_w, q_w, p_t, q_t, L, hint=(0, 0, 1)) -> dict (one configuration per call)."""
+def numeric(exact: bool = False):
+    """Float function (p_w, q_w, p_t, q_t, L, hint=(0, 0, 1)) -> dict (one configuration per call).
+    ``exact``: each stage in mpmath, rounded once (derive/exact.py: the golden vectors); else numpy."""
     import numpy as np
 
+    from derive import exact as exact_eval
+
+    lam = exact_eval.lambdify if exact else sp.lambdify
     inv = invert()
-    f1 = sp.lambdify(list(P_W) + list(Q_W) + list(P_T) + list(Q_T),
+    f1 = lam(list(P_W) + list(Q_W) + list(P_T) + list(Q_T),
                      [inv.wrist_tangent, inv.tip_tangent, inv.chord_direction, inv.scatter, inv.twist])
-    f2a = sp.lambdify(S_UNIQUE, inv.eigenvalues[2])
-    f2b = sp.lambdify(S_UNIQUE + [LAM3] + list(C_HAT), inv.largest_eigenvector)
-    f2 = sp.lambdify(list(C_HAT) + list(T_W) + list(T_T) + list(V3) + list(HINT),
+    f2a = lam(S_UNIQUE, inv.eigenvalues[2])
+    f2b = lam(S_UNIQUE + [LAM3] + list(C_HAT), inv.largest_eigenvector)
+    f2 = lam(list(C_HAT) + list(T_W) + list(T_T) + list(V3) + list(HINT),
                      [*inv.eigenvalues[:2], inv.normal], cse=True)
-    f3 = sp.lambdify(list(P_W) + list(C_HAT) + list(T_W) + list(T_T) + list(B_SYM) + [L],
+    f3 = lam(list(P_W) + list(C_HAT) + list(T_W) + list(T_T) + list(B_SYM) + [L],
                      [getattr(inv, k) for k in STAGE3])
     vec = lambda v: np.array(v, dtype=float).reshape(-1)  # noqa: E731
 

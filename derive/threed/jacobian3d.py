@@ -206,17 +206,21 @@ def check(readings: tuple[str, ...] = ("port", "tip")) -> list[str]:
 
 
 @functools.cache
-def numeric_from_frame(held: str = "port"):
+def numeric_from_frame(held: str = "port", exact: bool = False):
     """Float function (e, n, b, delta, a, force, L, mu=0) -> (J, W_reg, W): the closed forms at an
-    estimate (derive/threed/inversion3d.py gives e, n, b, a and F_p/EI; delta = port - p_w)."""
+    estimate (derive/threed/inversion3d.py gives e, n, b, a and F_p/EI; delta = port - p_w).
+    ``exact``: in mpmath, rounded once (derive/exact.py: the golden vectors); else numpy."""
     import numpy as np
+
+    from derive import exact as exact_eval
 
     vecs = [sp.Matrix(sp.symbols(f"{k}_x {k}_y {k}_z", real=True)) for k in ("e", "n", "b", "Delta")]
     mu = sp.Symbol("mu", real=True)
     force = forward3d.force_symbol(held)
     y, dy, dbt = held_derivatives(held)
     out = compact(*vecs, a, y, dy, dbt, L, mu)
-    f = sp.lambdify([s for v in vecs for s in v] + [a, force, L, mu], list(out), cse=True)
+    f = (exact_eval.lambdify if exact else sp.lambdify)([s for v in vecs for s in v] + [a, force, L, mu],
+                                                         list(out), cse=True)
 
     def evaluate(e, n, b, delta, arc, force_value, length, mu_value=0.0):
         return [np.array(X, dtype=float) for X in f(*e, *n, *b, *delta, arc, force_value, length, mu_value)]
