@@ -63,7 +63,9 @@ static int AVX2_TRANSPOSE; /* the batch's chunk transposes with AVX2 (set with t
 
 #include "flexjac_cpu.h" /* cpu_supports */
 
-static void choose_variant(void) {
+/* 0, or -1 with an exception set (a forced variant that is unknown or unsupported), as in
+ * flexjac._batch and flexjac._wrench_fast: FLEXJAC_SIMD never silently runs another copy. */
+static int choose_variant(void) {
     const char *want = getenv("FLEXJAC_SIMD");
     if (want && !*want) want = NULL;
 #ifdef FLEXJAC_THREED_VARIANTS
@@ -77,7 +79,11 @@ static void choose_variant(void) {
 #undef X
 #endif
     AVX2_TRANSPOSE = !strcmp(VARIANT, "avx2") || !strcmp(VARIANT, "avx512");
-    (void)want;
+    if (want && strcmp(want, VARIANT)) {
+        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
+        return -1;
+    }
+    return 0;
 }
 
 /* A 7-vector argument of the fast path: 1 with v filled, 0 when the fast path does not take it
@@ -452,7 +458,7 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_threed", NULL, -1, 
 
 PyMODINIT_FUNC PyInit__threed(void) {
     import_array();
-    choose_variant();
+    if (choose_variant()) return NULL;
     PyObject *m = PyModule_Create(&MODULE);
     if (!m) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_THREED_SOURCE_HASH);
