@@ -12,11 +12,10 @@ import os
 import subprocess
 import sys
 
-import pytest
-
 import flexjac._batch
 import flexjac._threed
 import flexjac._wrench_fast
+import pytest
 
 PROBE = r"""
 import json, os
