@@ -40,6 +40,7 @@ check-generated: $(STAMP)
 PYTEST_JOBS ?= 2
 test: $(STAMP)
 	$(PY) -m derive --check
+	$(VENV)/bin/ruff check src derive tests tools
 	$(PY) -m pytest -q $(if $(filter-out 0,$(PYTEST_JOBS)),-n $(PYTEST_JOBS) --dist loadfile)
 	$(MAKE) test-wheel
 
