@@ -134,7 +134,7 @@ class BuildExt(build_ext):
 #: Everything a library is built from: a change rebuilds it (distutils compares these dates).
 DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + [
     "src/flexjac/csrc/flexjac_ext.c", "src/flexjac/csrc/flexjac_batch_ext.c",
-    "src/flexjac/csrc/flexjac_cpu.h"]
+    "src/flexjac/csrc/flexjac_cpu.h", "src/flexjac/csrc/flexjac_public.h"]
 
 
 def artifact_extension(module: str, folder: Path, stem: str) -> Extension:
@@ -181,7 +181,7 @@ extensions = [
         "flexjac._threed", ["src/flexjac/csrc/flexjac_threed_ext.c"], include_dirs=[str(THREED_C)],
         depends=sorted(str(p) for p in THREED_C.glob("*")) + [
             "src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
-            "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_threed_public.h",
+            "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_public.h",
             "src/flexjac/csrc/flexjac_threed_workers.h", "src/flexjac/csrc/flexjac_workers.h"],
         define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
                        ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
@@ -204,7 +204,7 @@ ARTIFACT_PACKAGES = ["flexjac.artifacts"] + [
 setup(
     packages=[*find_packages("src"), "flexjac.csrc", *ARTIFACT_PACKAGES],
     package_dir={"": "src", "flexjac.artifacts": "generated"},
-    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c"], "flexjac.bench": ["*.c"],
+    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c", "*.h"], "flexjac.bench": ["*.c"],
                   **{pkg: ["*"] for pkg in ARTIFACT_PACKAGES}},
     ext_modules=extensions,
     cmdclass={"build_ext": BuildExt},

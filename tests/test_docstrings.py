@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import inspect
 import re
+import sys
 
 import pytest
 
@@ -32,11 +33,13 @@ def documented_names(params: str) -> set[str]:
 
 
 def implementation(obj):
-    """A public function itself, or for a C entry (flexjac.threed's builtins: the common call in
-    C) the Python function it hands every other call to; None for anything else."""
+    """A public function itself, or for a C entry (flexjac._entry's builtins: the common call in
+    C) the Python function it hands every other call to (``_<name>`` of its module); None for
+    anything else."""
     if inspect.isfunction(obj):
         return obj
-    impl = getattr(flexjac.threed, "_" + getattr(obj, "__name__", ""), None)
+    module = sys.modules.get(getattr(obj, "__module__", None) or "")
+    impl = getattr(module, "_" + getattr(obj, "__name__", ""), None)
     return impl if inspect.isbuiltin(obj) and inspect.isfunction(impl) else None
 
 

@@ -266,3 +266,26 @@ def test_cli_reports_path_problems_without_a_traceback(tmp_path, capsys):
     assert cli.main(["reproduce", "--out", str(blocker), "--quick"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("flexjac: error:") and "a_file" in err and "Traceback" not in err
+
+
+def test_the_build_key_covers_every_header_the_binding_includes(tmp_path):
+    """User promise (skip rebuilding only when nothing changed): a model built on first use is
+    keyed on the binding's source and every csrc/ header it includes, so an edited header
+    rebuilds it; those headers ship in the wheel (setup.py's package data) beside the binding."""
+    import re
+
+    text = _build.BINDING.read_text()
+    included = {name for name in re.findall(r'#include "([^"]+)"', text)
+                if (_build.BINDING.parent / name).exists()}
+    assert included and included == set(_build.BINDING_HEADERS)
+    setup = (Path(__file__).resolve().parents[1] / "setup.py").read_text()
+    assert '"flexjac.csrc": ["*.c", "*.h"]' in setup
+    binding = tmp_path / _build.BINDING.name
+    shutil.copy(_build.BINDING, binding)
+    for name in _build.BINDING_HEADERS:
+        shutil.copy(_build.BINDING.parent / name, tmp_path / name)
+    key = _build.build_key("a" * 64, "flexjac_", "cc", binding=binding)
+    assert key == _build.build_key("a" * 64, "flexjac_", "cc")
+    header = tmp_path / _build.BINDING_HEADERS[0]
+    header.write_bytes(header.read_bytes() + b"\n")
+    assert _build.build_key("a" * 64, "flexjac_", "cc", binding=binding) != key

@@ -41,6 +41,8 @@ _LAZY = {"Estimate": "flexjac._results", "FlexionInfo": "flexjac._results",
 
 
 def __getattr__(name: str):
+    if name == "flexion_jacobian":
+        return _flexion_jacobian_entry()
     module = _LAZY.get(name)
     if module is None:
         raise AttributeError(f"module 'flexjac' has no attribute {name!r}")
@@ -223,6 +225,34 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
                                   return_info=return_info, bending_tol=bending_tol,
                                   workers=workers, out=out)
+
+
+_flexion_jacobian = flexion_jacobian
+if not _TYPE_CHECKING:  # type checkers see the Python function, with its hints
+    del flexion_jacobian  # flexjac.flexion_jacobian is made on first look-up (__getattr__)
+
+
+def _flexion_jacobian_entry():
+    """flexjac.flexion_jacobian, made when the name is first looked up: the C entry of the paper
+    model's binding (flexjac._entry: the common three-argument call without entering Python;
+    bench row 1), or the Python function where the model has no compiled pipeline or does not
+    load (its call then raises what loading raised)."""
+    try:
+        model = paper_model()
+    except (ArtifactError, BuildError, StaleBuildError, MissingExtraError):
+        return _flexion_jacobian
+    public = model.backend.public_entry if model._fast is not None else None
+    entry = _flexion_jacobian
+    if public is not None:
+        from flexjac._entry import c_entry
+
+        entry = c_entry(public, _flexion_jacobian, _BATCH_MIN_ROWS, __name__)
+    globals()["flexion_jacobian"] = entry
+    return entry
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
 
 
 def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_position: ArrayLike,

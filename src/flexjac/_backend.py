@@ -3,7 +3,7 @@
 A :class:`Backend` evaluates any function of an artifact's manifest on a batch:
 ``evaluate(name, inputs, n) -> (n, n_out)`` with ``inputs`` float64 arrays of shape
 (n or 1, n_in).  The compiled backend also exposes the pipeline entry points
-(``fast_flexion``, ``fast_controller_step``) of its C binding.
+(``fast_flexion``, ``fast_controller_step``, ``public_entry``) of its C binding.
 
 Which library: the shipped artifacts use the extensions built with the package
 (``flexjac._core`` for the paper's model, ``flexjac._wrench`` for generated/wrench: see
@@ -54,6 +54,12 @@ class Backend:
     @property
     def fast_controller_step(self):
         return getattr(self._ext, "controller_step", None)
+
+    @property
+    def public_entry(self):
+        """The binding's ``public`` (csrc/flexjac_public.h), which makes flexjac.flexion_jacobian's
+        C entry; None without a compiled pipeline."""
+        return getattr(self._ext, "public", None)
 
     def has(self, name: str) -> bool:
         return name in self.artifact.functions

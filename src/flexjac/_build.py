@@ -35,6 +35,8 @@ from flexjac._errors import BuildError, StaleBuildError
 log = logging.getLogger("flexjac")
 
 BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_ext.c"
+#: The headers of csrc/ the binding includes: part of the build key, as the binding is.
+BINDING_HEADERS = ("flexjac_public.h",)
 CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-strict-aliasing", "-Wall", "-Wno-unused-function",
           "-Wno-unused-variable", "-Wno-unused-parameter")
 DEFAULT_TIMEOUT_S = 600.0
@@ -91,6 +93,8 @@ def build_key(source_hash: str, prefix: str, compiler: str, binding: Path = BIND
                  sysconfig.get_config_var("EXT_SUFFIX") or "", *extra):
         h.update(part.encode() + b"\0")
     h.update(binding.read_bytes())
+    for header in BINDING_HEADERS:
+        h.update((binding.parent / header).read_bytes())
     return h.hexdigest()[:16]
 
 

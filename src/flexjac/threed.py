@@ -16,7 +16,6 @@ velocity (world, rad/m) per unit wrist velocity along world axis j.
 from __future__ import annotations
 
 import functools
-import inspect
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -27,6 +26,7 @@ from flexjac import _threed_inputs as I
 from flexjac import _validate as V
 from flexjac._batch_args import into
 from flexjac._constants import BENDING_TOL
+from flexjac._entry import c_entry
 from flexjac._errors import FlexionError, StaleBuildError
 from flexjac._threed_results import Estimate3D, FlexionInfo3D, ForwardResult3D
 
@@ -175,7 +175,7 @@ def _raise_invalid(codes, batched, where):
 
 # --- the public API ----------------------------------------------------------------------------
 # The Python implementations keep the public names (messages, tracebacks); the public objects
-# are their C entries (_public, at the end of this section).
+# are their C entries (flexjac._entry.c_entry, at the end of this section).
 def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                         port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
                         return_info: bool = False, bending_tol: float = BENDING_TOL,
@@ -302,24 +302,10 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
     return into(out, _matrices(rows, offset, batched))
 
 
-def _public(impl, block: int):
-    """``impl`` as a C callable (``_threed.public``): the call with three positional arguments
-    is the C fast path at ``block`` with the default bending_tol, every other call ``impl``'s,
-    so results, errors and messages are ``impl``'s.  Same name, signature (a CPython text
-    signature: inspect.signature, help) and docstring; ~230 ns less per common call than a
-    Python function in front of the fast path (issue 12: threed_single)."""
-    name = impl.__name__
-    sig = inspect.signature(impl)
-    bare = sig.replace(parameters=[p.replace(annotation=p.empty) for p in sig.parameters.values()],
-                       return_annotation=sig.empty)
-    return _c.public(name, impl, float(sig.parameters["bending_tol"].default), block, __name__,
-                     f"{name}{bare}\n--\n\n{impl.__doc__}")
-
-
 _flexion_jacobian_3d, _orientation_jacobian = flexion_jacobian_3d, orientation_jacobian
 if not TYPE_CHECKING:  # type checkers see the Python functions, with their hints
-    flexion_jacobian_3d = _public(_flexion_jacobian_3d, _J)
-    orientation_jacobian = _public(_orientation_jacobian, _W)
+    flexion_jacobian_3d = c_entry(_c.public, _flexion_jacobian_3d, _J, __name__)
+    orientation_jacobian = c_entry(_c.public, _orientation_jacobian, _W, __name__)
 
 
 def estimate_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,

@@ -486,6 +486,31 @@ done:
     return step;
 }
 
+/* public(): flexjac.flexion_jacobian as a C callable (flexjac._entry.c_entry makes it).  Its
+ * common call, (wrist, tip, length) and nothing else, is what the Python function does with its
+ * defaults: flexion_jacobian(wrist, tip, length, None, bending_tol, None, None, min_rows), whose
+ * NotImplemented (a batch of min_rows rows or more, for the SIMD loop) hands the call back. */
+#define PUBLIC_STATE_MODULE "flexjac._core.entry"
+#include "flexjac_public.h" /* py_public */
+
+static PyObject *public_fast(PyObject *const *args, const entry_state *s) {
+    PyObject *all[8] = {args[0], args[1], args[2], Py_None, s->tol_obj, Py_None, Py_None, s->block_obj};
+    PyObject *J = py_flexion_jacobian(NULL, all, 8);
+    if (J == Py_NotImplemented) {
+        Py_DECREF(J);
+        return NULL;
+    }
+    return J;
+}
+
+static int public_block_ok(long min_rows) {
+    if (min_rows < 1) {
+        PyErr_SetString(PyExc_ValueError, "public: the batch size handed back must be >= 1");
+        return 0;
+    }
+    return 1;
+}
+
 #endif /* FLEXJAC_HAS_PIPELINE */
 
 /* The function table entry args[0] names, after checking there are `want` arguments;
@@ -630,6 +655,8 @@ static PyMethodDef METHODS[] = {
 #if FLEXJAC_HAS_PIPELINE
     {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL, "the pipeline"},
     {"controller_step", (PyCFunction)(void (*)(void))py_controller_step, METH_FASTCALL, "eq. (4)"},
+    {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
+     "flexion_jacobian as a C callable: the common call in C, the rest the Python implementation's"},
 #endif
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "batched generated function"},
     {"call", (PyCFunction)(void (*)(void))py_call, METH_FASTCALL, "checked call on user inputs"},

@@ -168,7 +168,17 @@ static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t n
     return PyLong_FromLong(code);
 }
 
-#include "flexjac_threed_public.h" /* py_public */
+#define PUBLIC_STATE_MODULE "flexjac._threed.entry"
+#include "flexjac_public.h" /* py_public */
+
+/* public()'s common call: the fast path at the function's block (NULL without an exception:
+ * the Python implementation answers, as for every configuration the fast path declines). */
+static PyObject *public_fast(PyObject *const *args, const entry_state *s) {
+    int code;
+    return fast_jacobian(args[0], args[1], args[2], s->tol, s->block, &code);
+}
+
+static int public_block_ok(long block) { return block_ok(block); }
 
 static int is_f64_2d(PyObject *o, npy_intp width) {
     return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&

@@ -1,0 +1,157 @@
+"""The C entry of flexjac.flexion_jacobian (the planar servo-loop call, bench row 1): a builtin
+function (the paper binding's ``public``, csrc/flexjac_public.h, made by flexjac._entry when the
+name is first looked up) whose common call, three positional arguments, runs in C, and whose
+every other call is the Python implementation ``flexjac._flexion_jacobian``.  The promise, as
+for the 3-D entries (tests/test_3d_entry.py, whose helpers these are): a user cannot tell it from
+the Python function except by speed: same numbers (bitwise), errors, messages, signature,
+docstring, module, pickling.  J against finite differences: tests/test_jacobian.py."""
+
+from __future__ import annotations
+
+import inspect
+import pickle
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import flexjac
+from flexjac._constants import BATCH_MIN_ROWS
+from flexjac.bench.workload import bent_configurations
+from tests.test_3d_entry import assert_same, outcome, python_calls
+from tests.test_docstrings import check
+
+PUBLIC, IMPL = flexjac.flexion_jacobian, flexjac._flexion_jacobian
+WORK = bent_configurations(300, seed=21)
+W, T, L = WORK.wrist, WORK.tip, WORK.length
+STRAIGHT_W, STRAIGHT_T = np.array([0.0, 0.0, 0.3]), np.array([0.3 * np.cos(0.3), 0.3 * np.sin(0.3), 0.3])
+
+
+def test_the_common_call_is_the_python_implementations_result_bitwise():
+    """Over 300 bent shafts, (3,) float64 arrays and lists: bit for bit the Python function's,
+    and the batch's row; a small batch is answered in C as well, a large one (BATCH_MIN_ROWS
+    rows or more) is handed back for the SIMD loop and is the Python function's too."""
+    assert inspect.isbuiltin(PUBLIC)
+    for k in range(len(W)):
+        got = PUBLIC(W[k], T[k], L)
+        assert_same(got, IMPL(W[k], T[k], L))
+        assert got.flags.writeable and got.flags.owndata
+    assert_same(PUBLIC(list(W[0]), list(T[0]), L), IMPL(list(W[0]), list(T[0]), L))
+    assert_same(PUBLIC(W[:5], T[:5], L), IMPL(W[:5], T[:5], L))
+    big = bent_configurations(BATCH_MIN_ROWS + 3, seed=22)
+    assert_same(PUBLIC(big.wrist, big.tip, big.length), IMPL(big.wrist, big.tip, big.length))
+
+
+def test_the_common_call_runs_no_python_code():
+    """The three-positional call with (3,) arrays enters no Python function (bench row 1 paid
+    for one); the calls the C path hands back do (a large batch, keywords)."""
+    assert python_calls(PUBLIC, W[0], T[0], L) == []
+    assert python_calls(PUBLIC, W[:5], T[:5], L) == []
+    big = bent_configurations(BATCH_MIN_ROWS, seed=23)
+    assert "flexion_jacobian" in python_calls(PUBLIC, big.wrist, big.tip, big.length)
+    assert "flexion_jacobian" in python_calls(lambda: PUBLIC(W[0], T[0], L, bending_tol=1e-6))
+
+
+KEYWORDS = [dict(bending_tol=1e-6), dict(bending_tol=0.0), dict(return_info=True),
+            dict(port_hint=[0.1, 0.02]), dict(port_hint=None), dict(workers=1), dict(workers=0),
+            dict(out=np.empty((2, 2))), dict(bending_tol=-1.0), dict(nope=1)]
+
+
+@pytest.mark.parametrize("kwargs", KEYWORDS, ids=[str(k) for k in KEYWORDS])
+def test_keyword_calls_are_the_python_implementations(kwargs):
+    """Any keyword (a bad value or an unknown name included) gives the Python function's result
+    or its exception and message; a fourth positional argument is its TypeError."""
+    for k in range(3):
+        assert_same(outcome(PUBLIC, W[k], T[k], L, **kwargs), outcome(IMPL, W[k], T[k], L, **kwargs))
+    got = outcome(PUBLIC, W[0], T[0], L, None)
+    assert got[0] is TypeError and got[1].startswith("flexion_jacobian()")
+    assert_same(got, outcome(IMPL, W[0], T[0], L, None))
+
+
+def bad_inputs():
+    w, t = W[0], T[0]
+    nan = t.copy()
+    nan[2] = np.nan
+    return [("NaN", (w, nan, L)), ("inf length", (w, t, np.inf)), ("wrong shape", (w[:2], t, L)),
+            ("(3, 1)", (w[:, None], t, L)), ("strings", ("w", t, L)),
+            ("list with a string", ([0.0, 0.0, "1"], t, L)),
+            ("rows disagree", (W[:3], T[:2], L)), ("length 0", (w, t, 0.0)), ("length -1 (int)", (w, t, -1)),
+            ("length None", (w, t, None)), ("length a string", (w, t, "0.3")),
+            ("huge int length", (w, t, 10 ** 400)), ("float32 poses", (w.astype(np.float32), t, L)),
+            ("complex", (w.astype(complex), t, L)), ("bool", (np.array([True, False, True]), t, L)),
+            ("strided", (np.repeat(w, 2)[::2], t, L)), ("wrist = tip", (w, w, L)),
+            ("two arguments", (w, t)), ("no arguments", ())]
+
+
+@pytest.mark.parametrize("case, args", bad_inputs(), ids=[c for c, _ in bad_inputs()])
+def test_bad_and_unusual_inputs_are_the_python_implementations(case, args):
+    """NaN, wrong shapes, text, other dtypes, length <= 0, other argument counts: the same
+    result, or the same exception type and message, as the Python function."""
+    assert_same(outcome(PUBLIC, *args), outcome(IMPL, *args))
+
+
+def test_a_straight_shaft_and_the_default_bending_tol():
+    """The C path's bending_tol is the signature's default (1e-9): tangents 1.5e-10 apart are a
+    straight shaft (the Python function's FlexionError), 1.5e-7 apart a bent one answered in C."""
+    bent_t, straight_t = STRAIGHT_T.copy(), STRAIGHT_T.copy()
+    bent_t[2] += 1.5e-7
+    straight_t[2] += 1.5e-10
+    got = outcome(PUBLIC, STRAIGHT_W, straight_t, 0.355)
+    assert got[0] is flexjac.FlexionError
+    assert_same(got, outcome(IMPL, STRAIGHT_W, straight_t, 0.355))
+    assert python_calls(outcome, PUBLIC, STRAIGHT_W, bent_t, 0.355) == ["outcome"]
+    assert_same(outcome(PUBLIC, STRAIGHT_W, bent_t, 0.355), outcome(IMPL, STRAIGHT_W, bent_t, 0.355))
+
+
+def test_it_looks_like_the_python_function():
+    """Signature (names, kinds, defaults) and docstring are the Python function's; __module__ is
+    flexjac; pickle sends it by reference; `from flexjac import flexion_jacobian` and dir(flexjac)
+    find it; the implementation keeps its documentation and type hints."""
+    want = inspect.signature(IMPL).parameters
+    got = inspect.signature(PUBLIC).parameters
+    assert [(p.name, p.kind, p.default) for p in got.values()] == \
+        [(p.name, p.kind, p.default) for p in want.values()]
+    assert PUBLIC.__doc__ == IMPL.__doc__ and "Parameters\n" in PUBLIC.__doc__
+    assert PUBLIC.__module__ == "flexjac" and PUBLIC.__name__ == PUBLIC.__qualname__ == "flexion_jacobian"
+    assert repr(PUBLIC) == "<built-in function flexion_jacobian>"
+    assert pickle.loads(pickle.dumps(PUBLIC)) is PUBLIC
+    assert "flexion_jacobian" in dir(flexjac) and "flexion_jacobian" in flexjac.__all__
+    check(IMPL)
+    sig = inspect.signature(IMPL)
+    assert all(p.annotation is not p.empty for p in sig.parameters.values())
+    code = ("from flexjac import flexion_jacobian as f; import flexjac, inspect; "
+            "assert inspect.isbuiltin(f) and flexjac.flexion_jacobian is f")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+
+
+def test_two_threads_at_once_give_the_same_results():
+    """Re-entrant: two threads calling the entry at once (fast path and handed-back calls
+    interleaved) each get the results of one thread alone."""
+    want = [IMPL(W[k], T[k], L) for k in range(100)]
+    straight = outcome(IMPL, STRAIGHT_W, STRAIGHT_T, 0.355)
+    failures = []
+    start = threading.Barrier(2)
+
+    def work():
+        start.wait()
+        for _ in range(5):
+            for k in range(100):
+                if not np.array_equal(PUBLIC(W[k], T[k], L), want[k]):
+                    failures.append(k)
+                if k % 10 == 0 and outcome(PUBLIC, STRAIGHT_W, STRAIGHT_T, 0.355) != straight:
+                    failures.append(("straight", k))
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)
+    try:
+        for th in threads:
+            th.start()
+        for th in threads:
+            th.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert not failures
