@@ -66,6 +66,11 @@ def test_tiny_bench_runs_and_every_answer_is_checked(tiny_run):
     for key in ("python", "numpy", "casadi", "gcc"):
         assert res["versions"][key]
     assert "| flexjac_single |" in proc.stdout and "| target |" in proc.stdout
+    # the batch rows' figures depend on the SIMD copy that ran: the results and the header say which
+    import flexjac._threed
+
+    assert res["backend"]["simd_copies"]["threed"] == flexjac._threed.variant
+    assert f"threed {flexjac._threed.variant}" in proc.stdout
 
 
 def test_a_wrong_answer_fails_the_bench(monkeypatch):

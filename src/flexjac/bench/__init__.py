@@ -382,7 +382,8 @@ class Bench:
             "machine": report.machine(), "versions": report.versions(),
             "backend": {"kind": model.backend.kind, "scalar_extension": model.backend.detail,
                         "batch_extension": getattr(ext, "__file__", None),
-                        "batch_min_rows": _batch_build.MIN_ROWS},
+                        "batch_min_rows": _batch_build.MIN_ROWS,
+                        "simd_copies": report.simd_copies()},
             "operations": {
                 "scalar_pipeline_casadi_instructions": next(
                     f["operations"] for f in manifest["functions"] if f["name"] == "flexion_jacobian"),

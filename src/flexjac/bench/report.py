@@ -191,9 +191,27 @@ def table(results: dict) -> str:
     return "\n".join(rows)
 
 
+def simd_copies() -> dict:
+    """Which per-CPU copy of each SIMD loop ran (the batch rows' figures depend on it: on one
+    AVX-512 machine the 3-D batch took 25 ns with the AVX-512 copy, 33-37 ns with the AVX2 one)."""
+    import importlib
+
+    out = {}
+    for name, module in (("planar", "flexjac._batch"), ("threed", "flexjac._threed"),
+                         ("wrench", "flexjac._wrench_fast")):
+        try:
+            out[name] = importlib.import_module(module).variant
+        except ImportError:
+            out[name] = None
+    return out
+
+
 def header(results: dict) -> str:
     m, v = results["machine"], results["versions"]
+    copies = results.get("backend", {}).get("simd_copies") or {}
     return (f"flexjac bench: {m['cpu']}, {m['cores']} cores ({', '.join(m['simd'])}), pinned to CPU "
-            f"{results['config'].get('pinned_cpu')}; Python {v['python']}, numpy {v['numpy']}, "
+            f"{results['config'].get('pinned_cpu')}; SIMD copies "
+            f"{', '.join(f'{k} {c}' for k, c in copies.items()) or 'unknown'}; "
+            f"Python {v['python']}, numpy {v['numpy']}, "
             f"CasADi {v['casadi']}, SymPy {v['sympy']}, {v['gcc']}, glibc {v['glibc']}; "
             f"load average before {m['load_average']}")
