@@ -169,6 +169,25 @@ def test_bad_input_is_refused_with_a_message_naming_the_argument(bad, match):
         flexjac.flexion_jacobian(*bad)
 
 
+@pytest.mark.parametrize("wrist", [np.array(["0", "0", "0"]), np.zeros(3, complex),
+                                   np.array([True, False, True]), None,
+                                   np.array([0.0, 0.0, None], dtype=object)],
+                         ids=["text", "complex", "bool", "None", "object"])
+def test_input_that_is_not_real_numbers_is_the_documented_value_error(wrist):
+    """The docstrings' promise (Raises: ValueError, input that is not real numbers): text,
+    complex, bool and None poses are a ValueError naming wrist_pose, from the module functions
+    and the Model methods, the C entry and the Python function alike."""
+    model = flexjac.paper_model()
+    calls = [lambda: flexjac.flexion_jacobian(wrist, [0.3, 0, 0], L),
+             lambda: flexjac._flexion_jacobian(wrist, [0.3, 0, 0], L),
+             lambda: model.flexion_jacobian(wrist, [0.3, 0, 0], L),
+             lambda: flexjac.controller_step(wrist, [0.3, 0, 0], [0.3, 0.01], L),
+             lambda: model.controller_step(wrist, [0.3, 0, 0], [0.3, 0.01], L)]
+    for call in calls:
+        with pytest.raises(ValueError, match="wrist_pose"):
+            call()
+
+
 def test_bad_input_through_the_fast_path_names_row_and_column():
     """The compiled fast path checks too (float64 arrays go straight to C)."""
     wrist = np.zeros((3, 3))

@@ -196,11 +196,9 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
     FlexionError
         A configuration neither the poses nor port_hint resolve (without return_info).
     ValueError
-        Malformed input (shapes, non-finite numbers, length <= 0, negative bending_tol), a
-        workers that is no thread count, an out of the wrong kind or sharing memory with an
-        input.
-    TypeError
-        Input that is not numbers.
+        Malformed input (shapes, non-finite numbers, input that is not real numbers: text,
+        complex, bool, None; length <= 0, negative bending_tol), a workers that is no thread
+        count, an out of the wrong kind or sharing memory with an input.
 
     See Also
     --------
@@ -297,9 +295,8 @@ def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_po
     FlexionError
         J_i cannot be formed (or the wrench estimate is flagged), or J_i J_r is singular.
     ValueError
-        Malformed input; a wrench without port_position or ei.
-    TypeError
-        Input that is not numbers.
+        Malformed input (shapes, non-finite numbers, input that is not real numbers: text,
+        complex, bool, None; length <= 0); a wrench without port_position or ei.
     """
     if wrist_wrench is not None:
         from flexjac import wrench

@@ -150,9 +150,8 @@ class Model:
         ValueError
             Malformed input: shapes, non-finite numbers, length <= 0, negative bending_tol,
             wrist and tip coinciding; a workers that is no thread count; an out of the wrong
-            kind (shape, dtype, layout, read-only) or sharing memory with an input.
-        TypeError
-            Input that is not numbers (text, complex, bool).
+            kind (shape, dtype, layout, read-only) or sharing memory with an input; input
+            that is not real numbers (text, complex, bool, None).
         """
         # the keywords' checks only when one is given: the common call pays two identity tests
         if out is not None or workers is not _ONE_THREAD:
@@ -314,9 +313,8 @@ class Model:
         FlexionError
             J_i cannot be formed, or J_i J_r is singular (eq. (4) has no step).
         ValueError
-            Malformed input (shapes, non-finite numbers, length <= 0).
-        TypeError
-            Input that is not numbers.
+            Malformed input (shapes, non-finite numbers, input that is not real numbers:
+            text, complex, bool, None; length <= 0).
         """
         fast = self._fast_step
         if fast is not None:
