@@ -250,6 +250,18 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("planar-workers-range-offset", "src/flexjac/csrc/flexjac_batch_workers.h",
       "ranges[k].off = whole->off + start[k];", "ranges[k].off = whole->off;",
       ("tests/test_planar_batch_args.py",), "every planar worker runs the first range's rows"),
+    M("planar-entry-hand-back", "src/flexjac/csrc/flexjac_ext.c",
+      "    if (J == Py_NotImplemented) {\n        Py_DECREF(J);\n        return NULL;\n    }\n    return J;",
+      "    return J;",
+      ("tests/test_planar_entry.py",),
+      "flexjac.flexion_jacobian's C entry returns NotImplemented for a large batch instead of "
+      "handing it to the SIMD loop"),
+    M("planar-entry-tol", "src/flexjac/csrc/flexjac_public.h",
+      "    s->tol = PyFloat_AS_DOUBLE(args[2]);\n    s->block = block;",
+      "    s->tol = PyFloat_AS_DOUBLE(args[2]);\n    s->block = block;\n"
+      "    Py_SETREF(s->tol_obj, PyFloat_FromDouble(1e-6));",
+      ("tests/test_planar_entry.py",),
+      "the planar C entry decides straight shafts with bending_tol 1e-6, not the default 1e-9"),
     # ---- flexjac_truth/
     M("truth-rk4-weight", "src/flexjac_truth/elastica.py",
       "x = x + h6 * (c1 + 2 * c2 + 2 * c3 + c4)", "x = x + h6 * (c1 + 2 * c2 + c3 + 2 * c4)",
@@ -264,8 +276,10 @@ MUTATIONS: tuple[Mutation, ...] = (
 )
 
 
-#: sources compiled into flexjac._threed at install (setup.py), not on first use
-THREED_BUILT = ("derive/threed/", "src/flexjac/csrc/flexjac_threed")
+#: sources of extensions compiled at install (setup.py): the 3-D binding has no build on first
+#: use, and a binding's source or header (csrc/) feeds more than one extension (flexjac_public.h:
+#: _core and _threed), so the scratch rebuilds them all, as `make install` would
+BUILT_AT_INSTALL = ("derive/threed/", "src/flexjac/csrc/")
 
 
 def scratch_copy(dest: Path) -> None:
@@ -317,9 +331,8 @@ def apply_one(m: Mutation, python: str, keep: bool) -> dict:
             if rc != 0:
                 return {"id": m.id, "status": "killed", "by": "python -m derive (its own checks)",
                         "output": out, "seconds": time.perf_counter() - t0}
-        if m.file.startswith(THREED_BUILT):
-            # the 3-D binding has no build on first use: the scratch's extensions are built in
-            # place from its (re-derived, mutated) sources, as `make install` would
+        if m.file.startswith(BUILT_AT_INSTALL):
+            # the scratch's extensions built in place from its (re-derived, mutated) sources
             rc, out = run([python, "setup.py", "-q", "build_ext", "--inplace", "--force"], scratch, env,
                           TIMEOUT_S)
             if rc != 0:
