@@ -66,6 +66,7 @@ __version__ = "0.1.0"
 
 _PAPER = None
 _PAPER_LOCK = _threading.Lock()
+_ENTRY_LOCK = _threading.Lock()
 
 
 def paper_model() -> Model:
@@ -239,13 +240,16 @@ def _flexion_jacobian_entry():
         model = paper_model()
     except (ArtifactError, BuildError, StaleBuildError, MissingExtraError):
         return _flexion_jacobian
-    public = model.backend.public_entry if model._fast is not None else None
-    entry = _flexion_jacobian
-    if public is not None:
-        from flexjac._entry import c_entry
+    with _ENTRY_LOCK:  # one entry, whichever thread looks the name up first
+        entry = globals().get("flexion_jacobian")
+        if entry is None:
+            public = model.backend.public_entry if model._fast is not None else None
+            entry = _flexion_jacobian
+            if public is not None:
+                from flexjac._entry import c_entry
 
-        entry = c_entry(public, _flexion_jacobian, _BATCH_MIN_ROWS, __name__)
-    globals()["flexion_jacobian"] = entry
+                entry = c_entry(public, _flexion_jacobian, _BATCH_MIN_ROWS, __name__)
+            globals()["flexion_jacobian"] = entry
     return entry
 
 
