@@ -364,6 +364,29 @@ def check_writable(out_dir: Path, name: str, overwrite: bool = False) -> None:
         raise SimulationError(f"refusing to overwrite existing {', '.join(existing)}")
 
 
+def sensor_noise(cfg: SessionConfig) -> dict:
+    """The sidecar's noise block (planar and 3-D sessions): the poses' standard deviations, and
+    the wrist force/torque sensor's where the session has one."""
+    noise = {"position_m": cfg.position_noise_m, "angle_rad": cfg.angle_noise_rad}
+    if cfg.wrench:
+        noise.update(force_n=cfg.force_noise_n, moment_n_m=cfg.moment_noise_n_m)
+    return noise
+
+
+def common_answers(cfg: SessionConfig) -> dict:
+    """The answer-file fields planar and 3-D sessions share: the seed, the shaft and the
+    parameters of the effects both simulate (0, 1 or None where the effect is absent)."""
+    return {
+        "seed": cfg.seed, "n_samples": cfg.n_samples, "length_m": cfg.length_m,
+        "ei_nominal_n_m2": cfg.ei_n_m2,
+        "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
+        "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
+        "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
+        "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
+        "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
+    }
+
+
 def write_session(session: Session, out_dir: Path, name: str,
                   overwrite: bool = False) -> tuple[Path, Path, Path]:
     """Write NAME.csv + NAME.json (the contract) and NAME.answers.json (the truth)."""
@@ -374,24 +397,15 @@ def write_session(session: Session, out_dir: Path, name: str,
     numeric = list(CSV_COLUMNS[1:]) + (list(WRENCH_COLUMNS) if cfg.wrench else [])
     write_csv(csv_path, session, numeric, overwrite)
     sidecar = {
-        "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2,
-        "noise": {"position_m": cfg.position_noise_m, "angle_rad": cfg.angle_noise_rad},
+        "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2, "noise": sensor_noise(cfg),
         "description": (f"Simulated planar instrument session: {n} static samples in time "
                         f"order, {cfg.sample_period_s:g} s apart; wrist and tip poses carry "
                         "Gaussian sensor noise" + (", and so does the wrist force/torque sensor "
                                                    "(fx_w, fy_w, mz_w)." if cfg.wrench else ".")),
     }
-    if cfg.wrench:
-        sidecar["noise"].update(force_n=cfg.force_noise_n, moment_n_m=cfg.moment_noise_n_m)
     _write_json(json_path, sidecar, mode)
     fields = {
-        "seed": cfg.seed, "n_samples": n, "length_m": cfg.length_m,
-        "ei_nominal_n_m2": cfg.ei_n_m2,
-        "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
-        "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
-        "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
-        "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
-        "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
+        **common_answers(cfg),
         "stream_lag_s": cfg.effects.get("stream_lag") or 0.0,
         "wrist_angle_scale": cfg.effects.get("wrist_angle_scale") or 0.0,
         "sample_period_s": cfg.sample_period_s,

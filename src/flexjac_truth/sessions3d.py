@@ -53,7 +53,9 @@ from .sessions import (
     SimulationError,
     _write_json,
     check_writable,
+    common_answers,
     output_paths,
+    sensor_noise,
     write_answers,
     write_csv,
 )
@@ -209,27 +211,18 @@ def write_session_3d(session: Session3D, out_dir: Path, name: str,
     numeric = ["t", *POSE_COLUMNS_3D] + (list(WRENCH_COLUMNS_3D) if cfg.wrench else [])
     write_csv(csv_path, session, numeric, overwrite)
     sidecar = {
-        "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2,
-        "noise": {"position_m": cfg.position_noise_m, "angle_rad": cfg.angle_noise_rad},
+        "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2, "noise": sensor_noise(cfg),
         "description": (f"Simulated 3-D instrument session: {n} static samples in time order, "
                         f"{cfg.sample_period_s:g} s apart; 6-DoF wrist and tip poses (unit "
                         "quaternions scalar last, sensor to world, +z along the shaft) carry "
                         "Gaussian sensor noise" + (", and so does the wrist force/torque sensor."
                                                    if cfg.wrench else ".")),
     }
-    if cfg.wrench:
-        sidecar["noise"].update(force_n=cfg.force_noise_n, moment_n_m=cfg.moment_noise_n_m)
     _write_json(json_path, sidecar, mode)
     fields = {
-        "seed": cfg.seed, "n_samples": n, "length_m": cfg.length_m,
-        "ei_nominal_n_m2": cfg.ei_n_m2,
-        "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
-        "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
+        **common_answers(cfg),
         "distributed_load_direction": [0.0, 0.0, -1.0],
-        "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
-        "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
         "tip_angle_bias_axis": "tip sensor y",
-        "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
         "sample_period_s": cfg.sample_period_s,
         "wrist": "clamp" if "wrist_clamp" in cfg.effects else "spherical pin",
         "port_calibrated_m": list(session.port_calibrated),
