@@ -8,6 +8,7 @@ docstring, module, pickling.  J against finite differences: tests/test_jacobian.
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 import pickle
 import subprocess
@@ -29,6 +30,25 @@ W, T, L = WORK.wrist, WORK.tip, WORK.length
 STRAIGHT_W, STRAIGHT_T = np.array([0.0, 0.0, 0.3]), np.array([0.3 * np.cos(0.3), 0.3 * np.sin(0.3), 0.3])
 
 
+def same_result(got, want):
+    """assert_same, but a FlexionInfo compared by what a user reads (path_code, valid,
+    port_position, path, reason, estimate: bitwise), not by its private estimate maker."""
+    if isinstance(want, tuple) and len(want) == 2 and isinstance(want[1], flexjac.FlexionInfo):
+        assert isinstance(got, tuple) and len(got) == 2 and type(got[1]) is type(want[1])
+        assert_same(got[0], want[0])
+        est_got, est_want = got[1].estimate, want[1].estimate
+        fields = [(got[1], want[1], name)
+                  for name in ("path_code", "valid", "port_position", "path", "reason")]
+        fields += [(est_got, est_want, f.name) for f in dataclasses.fields(est_want) if f.repr]
+        fields += [(est_got, est_want, name) for name in ("path_code", "valid", "reason")]
+        for g_obj, w_obj, name in fields:
+            g, w = np.asarray(getattr(g_obj, name)), np.asarray(getattr(w_obj, name))
+            assert g.dtype == w.dtype and g.shape == w.shape, name
+            assert np.array_equal(g, w, equal_nan=g.dtype.kind == "f"), name
+    else:
+        assert_same(got, want)
+
+
 def test_the_common_call_is_the_python_implementations_result_bitwise():
     """Over 300 bent shafts, (3,) float64 arrays and lists: bit for bit the Python function's,
     and the batch's row; a small batch is answered in C as well, a large one (BATCH_MIN_ROWS
@@ -45,18 +65,30 @@ def test_the_common_call_is_the_python_implementations_result_bitwise():
 
 
 def test_the_common_call_runs_no_python_code():
-    """The three-positional call with (3,) arrays enters no Python function (bench row 1 paid
-    for one); the calls the C path hands back do (a large batch, keywords)."""
+    """The three-positional call with (3,) arrays, with port_hint, bending_tol or return_info
+    (bench rows 1, 1c, 1d), enters no Python function but FlexionInfo's own __init__ (the
+    Python function was ~0.1-0.3 us of each); the calls the C path hands back do (a large batch,
+    workers, out, a return_info that is not a bool)."""
     assert python_calls(PUBLIC, W[0], T[0], L) == []
     assert python_calls(PUBLIC, W[:5], T[:5], L) == []
+    in_c = python_calls(lambda: (PUBLIC(W[0], T[0], L, port_hint=[0.1, 0.0]),
+                                 PUBLIC(W[0], T[0], L, bending_tol=1e-6),
+                                 PUBLIC(W[0], T[0], L, return_info=False),
+                                 PUBLIC(W[0], T[0], L, port_hint=None, return_info=True, bending_tol=1e-9)))
+    assert "flexion_jacobian" not in in_c and "_with_info" not in in_c, in_c
     big = bent_configurations(BATCH_MIN_ROWS, seed=23)
     assert "flexion_jacobian" in python_calls(PUBLIC, big.wrist, big.tip, big.length)
-    assert "flexion_jacobian" in python_calls(lambda: PUBLIC(W[0], T[0], L, bending_tol=1e-6))
+    assert "flexion_jacobian" in python_calls(lambda: PUBLIC(W[0], T[0], L, workers=1))
+    assert "flexion_jacobian" in python_calls(lambda: PUBLIC(W[0], T[0], L, out=np.empty((2, 2))))
+    assert "flexion_jacobian" in python_calls(lambda: PUBLIC(W[0], T[0], L, return_info=1))
 
 
 KEYWORDS = [dict(bending_tol=1e-6), dict(bending_tol=0.0), dict(return_info=True),
-            dict(port_hint=[0.1, 0.02]), dict(port_hint=None), dict(workers=1), dict(workers=0),
-            dict(out=np.empty((2, 2))), dict(bending_tol=-1.0), dict(nope=1)]
+            dict(return_info=False), dict(return_info=1), dict(return_info=True, port_hint=[0.1, 0.02]),
+            dict(return_info=True, bending_tol=0.5), dict(port_hint=[0.1, 0.02]), dict(port_hint=None),
+            dict(port_hint=[[0.1, 0.02]] * 3), dict(port_hint=[0.1, np.nan]), dict(port_hint="x"),
+            dict(workers=1), dict(workers=0), dict(out=np.empty((2, 2))), dict(bending_tol=-1.0),
+            dict(bending_tol="1e-9"), dict(nope=1)]
 
 
 @pytest.mark.parametrize("kwargs", KEYWORDS, ids=[str(k) for k in KEYWORDS])
@@ -64,7 +96,12 @@ def test_keyword_calls_are_the_python_implementations(kwargs):
     """Any keyword (a bad value or an unknown name included) gives the Python function's result
     or its exception and message; a fourth positional argument is its TypeError."""
     for k in range(3):
-        assert_same(outcome(PUBLIC, W[k], T[k], L, **kwargs), outcome(IMPL, W[k], T[k], L, **kwargs))
+        same_result(outcome(PUBLIC, W[k], T[k], L, **kwargs), outcome(IMPL, W[k], T[k], L, **kwargs))
+    same_result(outcome(PUBLIC, W[:3], T[:3], L, **kwargs), outcome(IMPL, W[:3], T[:3], L, **kwargs))
+    big = bent_configurations(BATCH_MIN_ROWS, seed=24)
+    if "out" not in kwargs and "port_hint" not in kwargs:
+        same_result(outcome(PUBLIC, big.wrist, big.tip, big.length, **kwargs),
+                    outcome(IMPL, big.wrist, big.tip, big.length, **kwargs))
     got = outcome(PUBLIC, W[0], T[0], L, None)
     assert got[0] is TypeError and got[1].startswith("flexion_jacobian()")
     assert_same(got, outcome(IMPL, W[0], T[0], L, None))
@@ -90,6 +127,17 @@ def test_bad_and_unusual_inputs_are_the_python_implementations(case, args):
     """NaN, wrong shapes, text, other dtypes, length <= 0, other argument counts: the same
     result, or the same exception type and message, as the Python function."""
     assert_same(outcome(PUBLIC, *args), outcome(IMPL, *args))
+
+
+def test_return_info_from_the_c_entry_is_the_python_functions():
+    """return_info=True answered in C gives the FlexionInfo the Python function gives: path
+    codes, validity, the pivot port and the (lazily made) estimate, field by field, for bent
+    shafts, a straight one with and without a port_hint, and a small batch mixing them."""
+    hint = np.array([0.1, 0.02])
+    cases = [(W[0], T[0], {}), (STRAIGHT_W, STRAIGHT_T, {"port_hint": hint}),
+             (STRAIGHT_W, STRAIGHT_T, {}), (np.r_[W[:3], [STRAIGHT_W]], np.r_[T[:3], [STRAIGHT_T]], {})]
+    for w, t, kw in cases:
+        same_result(PUBLIC(w, t, 0.355, return_info=True, **kw), IMPL(w, t, 0.355, return_info=True, **kw))
 
 
 def test_a_straight_shaft_and_the_default_bending_tol():

@@ -217,10 +217,8 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
                 return J
         else:
             r = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, True, None, _BATCH_MIN_ROWS)
-            if r is not NotImplemented:  # (J, codes, valid, port, estimate, batched), built in C
-                J, codes, valid, port, est, batched = r
-                return J, model._info_type(codes, valid, port, (
-                    model._estimate_from, est, length, bending_tol, batched), model._paths)
+            if r is not NotImplemented:
+                return model._with_info(r, length, bending_tol)
     return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
                                   return_info=return_info, bending_tol=bending_tol,
                                   workers=workers, out=out)
@@ -248,7 +246,8 @@ def _flexion_jacobian_entry():
             if public is not None:
                 from flexjac._entry import c_entry
 
-                entry = c_entry(public, _flexion_jacobian, _BATCH_MIN_ROWS, __name__)
+                entry = c_entry(public, _flexion_jacobian, _BATCH_MIN_ROWS, __name__,
+                                extra=(model._info_type, model._estimate_from, model._paths))
             globals()["flexion_jacobian"] = entry
     return entry
 

@@ -1,9 +1,11 @@
-"""A public function as a C entry (csrc/flexjac_public.h): its common call, three positional
-arguments, runs in the binding without entering Python; every other call is the Python
-implementation's, so results, errors and messages are unchanged.  The entry carries the
-implementation's name, text signature (inspect.signature, help) and docstring, and pickles by
-reference as a module-level function.  ~150-230 ns less per common call than a Python function
-in front of the same fast path (bench rows 1 and 12)."""
+"""A public function as a C entry (csrc/flexjac_public.h): its common call (the positional
+arguments and keywords the binding takes itself: flexjac.flexion_jacobian's three with
+port_hint, bending_tol and return_info; the 3-D functions' three alone) runs in the binding
+without entering the Python function; every other call is the Python implementation's, so
+results, errors and messages are unchanged.  The entry carries the implementation's name, text
+signature (inspect.signature, help) and docstring, and pickles by reference as a module-level
+function.  ~100-300 ns less per common call than a Python function in front of the same fast
+path (bench rows 1, 1c, 1d and 12)."""
 
 from __future__ import annotations
 
@@ -11,13 +13,14 @@ import inspect
 from collections.abc import Callable
 
 
-def c_entry(public: Callable, impl: Callable, block: int, module: str) -> Callable:
-    """``impl`` as the builtin ``public(name, impl, bending_tol, block, module, doc)`` makes it
-    (a binding's ``public``); the entry's default bending_tol is ``impl``'s, ``block`` the
-    binding's own parameter of its fast path."""
+def c_entry(public: Callable, impl: Callable, block: int, module: str, *,
+            extra: object = None) -> Callable:
+    """``impl`` as the builtin ``public(name, impl, bending_tol, block, module, doc, extra)``
+    makes it (a binding's ``public``); the entry's default bending_tol is ``impl``'s, ``block``
+    and ``extra`` the binding's own parameters of its fast path."""
     name = impl.__name__
     sig = inspect.signature(impl)
     bare = sig.replace(parameters=[p.replace(annotation=p.empty) for p in sig.parameters.values()],
                        return_annotation=sig.empty)
     return public(name, impl, float(sig.parameters["bending_tol"].default), block, module,
-                  f"{name}{bare}\n--\n\n{impl.__doc__}")
+                  f"{name}{bare}\n--\n\n{impl.__doc__}", extra)

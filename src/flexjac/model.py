@@ -211,6 +211,14 @@ class Model:
             raise FlexionError(f"configuration {bad[0]}: {self._paths[codes[bad[0]]][4]}")
         return J if batched else J[0]
 
+    def _with_info(self, r, length, bending_tol):
+        """(J, FlexionInfo) from the binding's info-mode tuple r = (J, codes, valid, port,
+        estimate, batched): flexjac.flexion_jacobian's return_info=True (its C entry builds the
+        same in C, csrc/flexjac_ext.c public_fast); the estimate is made only if it is read."""
+        J, codes, valid, port, est, batched = r
+        make = (self._estimate_from, est, length, bending_tol, batched)
+        return J, self._info_type(codes, valid, port, make, self._paths)
+
     def _pivot_port(self, codes, port, hint):
         """``port`` (N, 2, the estimate's) made the port each Jacobian pivots about, in place
         (the generated ``pivot`` rule): port_hint where the lever was used, NaN where there

@@ -486,21 +486,58 @@ done:
     return step;
 }
 
-/* public(): flexjac.flexion_jacobian as a C callable (flexjac._entry.c_entry makes it).  Its
- * common call, (wrist, tip, length) and nothing else, is what the Python function does with its
- * defaults: flexion_jacobian(wrist, tip, length, None, bending_tol, None, None, min_rows), whose
- * NotImplemented (a batch of min_rows rows or more, for the SIMD loop) hands the call back. */
+/* public(): flexjac.flexion_jacobian as a C callable (flexjac._entry.c_entry makes it).  A call
+ * (wrist, tip, length) with at most the keywords port_hint, bending_tol and return_info (True or
+ * False) is what the Python function does with them: flexion_jacobian(wrist, tip, length,
+ * port_hint, bending_tol, info, None, min_rows), whose NotImplemented (a batch of min_rows rows
+ * or more, for the SIMD loop) hands the call back; with return_info=True the info-mode tuple
+ * becomes (J, FlexionInfo) as Model._with_info makes it, from `extra` = (the FlexionInfo type,
+ * Model._estimate_from, the path table) of the paper model.  Any other keyword or value (workers, out, a return_info that is
+ * not a bool) is the Python function's. */
 #define PUBLIC_STATE_MODULE "flexjac._core.entry"
 #include "flexjac_public.h" /* py_public */
 
-static PyObject *public_fast(PyObject *const *args, const entry_state *s) {
+static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                             const entry_state *s) {
+    if (nargs != 3) return NULL;
     PyObject *all[8] = {args[0], args[1], args[2], Py_None, s->tol_obj, Py_None, Py_None, s->block_obj};
-    PyObject *J = py_flexion_jacobian(NULL, all, 8);
-    if (J == Py_NotImplemented) {
-        Py_DECREF(J);
+    int info = 0;
+    if (kwnames) {
+        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
+        for (Py_ssize_t k = 0; k < nk; ++k) {
+            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[3 + k];
+            if (PyUnicode_CompareWithASCIIString(key, "port_hint") == 0) all[3] = value;
+            else if (PyUnicode_CompareWithASCIIString(key, "bending_tol") == 0) all[4] = value;
+            else if (PyUnicode_CompareWithASCIIString(key, "return_info") == 0 &&
+                     (value == Py_True || value == Py_False)) info = value == Py_True;
+            else return NULL; /* the Python function's (its keywords, its TypeError) */
+        }
+    }
+    if (info) {
+        if (!PyTuple_Check(s->extra) || PyTuple_GET_SIZE(s->extra) != 3) return NULL;
+        all[5] = Py_True;
+    }
+    PyObject *r = py_flexion_jacobian(NULL, all, 8);
+    if (r == Py_NotImplemented) {
+        Py_DECREF(r);
         return NULL;
     }
-    return J;
+    if (!info || !r) return r;
+    /* (J, info_type(codes, valid, port, (estimate_from, estimate, length, bending_tol, batched),
+     * paths)): Model._with_info's construction, without its Python frame (~0.1 us) */
+    PyObject *make = PyTuple_Pack(5, PyTuple_GET_ITEM(s->extra, 1), PyTuple_GET_ITEM(r, 4), args[2], all[4],
+                                  PyTuple_GET_ITEM(r, 5));
+    PyObject *pair = NULL;
+    if (make) {
+        PyObject *call[5] = {PyTuple_GET_ITEM(r, 1), PyTuple_GET_ITEM(r, 2), PyTuple_GET_ITEM(r, 3), make,
+                             PyTuple_GET_ITEM(s->extra, 2)};
+        PyObject *info_obj = PyObject_Vectorcall(PyTuple_GET_ITEM(s->extra, 0), call, 5, NULL);
+        Py_DECREF(make);
+        if (info_obj) pair = PyTuple_Pack(2, PyTuple_GET_ITEM(r, 0), info_obj);
+        Py_XDECREF(info_obj);
+    }
+    Py_DECREF(r);
+    return pair;
 }
 
 static int public_block_ok(long min_rows) {

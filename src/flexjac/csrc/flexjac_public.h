@@ -6,10 +6,12 @@
  * The including file defines, before including this header:
  *   PUBLIC_STATE_MODULE   the name of the functions' state modules (a string literal);
  * and after it (they are declared here):
- *   public_fast(args, s)  the common call (three positional arguments): a new result; or NULL
- *                         with an exception set (the error the Python implementation would
- *                         raise for these arguments); or NULL without one: the call is the
- *                         Python implementation's;
+ *   public_fast(args, nargs, kwnames, s)
+ *                         a call with nargs positional arguments (args[nargs...] the values of
+ *                         the keywords kwnames, NULL for none): a new result; or NULL with an
+ *                         exception set (the error the Python implementation would raise for
+ *                         these arguments); or NULL without one: the call is the Python
+ *                         implementation's (every keyword the binding does not take itself);
  *   public_block_ok(b)    1 when `block` (public()'s fourth argument, passed to public_fast in
  *                         s->block) is usable, else 0 with an exception set. */
 #ifndef FLEXJAC_PUBLIC_H
@@ -17,17 +19,19 @@
 
 /* The builtin function's `self` is a small module object of its own whose state holds the
  * Python implementation, the default bending_tol and the block, as numbers and as the objects
- * public() was given (a binding whose fast path takes Python objects passes those on): a
+ * public() was given (a binding whose fast path takes Python objects passes those on), and
+ * `extra`, public()'s optional seventh argument (the binding's own, None if not given): a
  * module (not a tuple) so the function's repr, help() and pickling are those of a plain
  * module-level function (pickle by reference to __module__.__name__).  The state is set once
  * when public() makes the function and only read afterwards. */
 typedef struct {
-    PyObject *impl, *tol_obj, *block_obj;
+    PyObject *impl, *tol_obj, *block_obj, *extra;
     double tol;
     long block;
 } entry_state;
 
-static PyObject *public_fast(PyObject *const *args, const entry_state *s);
+static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                             const entry_state *s);
 static int public_block_ok(long block);
 
 static int entry_traverse(PyObject *m, visitproc visit, void *arg) {
@@ -35,6 +39,7 @@ static int entry_traverse(PyObject *m, visitproc visit, void *arg) {
     Py_VISIT(s->impl);
     Py_VISIT(s->tol_obj);
     Py_VISIT(s->block_obj);
+    Py_VISIT(s->extra);
     return 0;
 }
 
@@ -43,36 +48,36 @@ static int entry_clear(PyObject *m) {
     Py_CLEAR(s->impl);
     Py_CLEAR(s->tol_obj);
     Py_CLEAR(s->block_obj);
+    Py_CLEAR(s->extra);
     return 0;
 }
 
-/* The common call (three positional arguments the fast path takes) in C; every other call, and
- * every configuration the fast path does not answer, is the Python implementation's, so its
- * results, errors and messages are unchanged. */
+/* The common call (the positional arguments and keywords the binding takes) in C; every other
+ * call, and every configuration the fast path does not answer, is the Python implementation's,
+ * so its results, errors and messages are unchanged. */
 static PyObject *entry_call(PyObject *self, PyObject *const *args, size_t nargsf, PyObject *kwnames) {
     entry_state *s = PyModule_GetState(self);
     if (!s->impl) { /* cleared: only while the interpreter shuts down */
         PyErr_SetString(PyExc_RuntimeError, PUBLIC_STATE_MODULE ": the function was finalized");
         return NULL;
     }
-    if (PyVectorcall_NARGS(nargsf) == 3 && (!kwnames || !PyTuple_GET_SIZE(kwnames))) {
-        PyObject *result = public_fast(args, s);
-        if (result || PyErr_Occurred()) return result;
-    }
+    PyObject *result = public_fast(args, PyVectorcall_NARGS(nargsf),
+                                   kwnames && PyTuple_GET_SIZE(kwnames) ? kwnames : NULL, s);
+    if (result || PyErr_Occurred()) return result;
     return PyObject_Vectorcall(s->impl, args, nargsf, kwnames);
 }
 
-/* public(name, python_impl, bending_tol, block, module, doc) -> builtin function.  doc is the
+/* public(name, python_impl, bending_tol, block, module, doc[, extra]) -> builtin function.  doc is the
  * ml_doc: a text signature ("name(...)\n--\n\n") and the docstring.  The PyMethodDef, the
  * PyModuleDef of the state module and both strings are allocated here and never freed: the
  * function lives as long as the interpreter (made once per public function). */
 static PyObject *py_public(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs != 6 || !PyUnicode_Check(args[0]) || !PyCallable_Check(args[1]) ||
+    if ((nargs != 6 && nargs != 7) || !PyUnicode_Check(args[0]) || !PyCallable_Check(args[1]) ||
         !PyFloat_Check(args[2]) || !PyLong_Check(args[3]) || !PyUnicode_Check(args[4]) ||
         !PyUnicode_Check(args[5])) {
         PyErr_SetString(PyExc_TypeError, "public(name: str, python_impl: callable, bending_tol: float, "
-                                         "block: int, module: str, doc: str)");
+                                         "block: int, module: str, doc: str[, extra])");
         return NULL;
     }
     long block = PyLong_AsLong(args[3]);
@@ -99,6 +104,7 @@ static PyObject *py_public(PyObject *self, PyObject *const *args, Py_ssize_t nar
     s->impl = Py_NewRef(args[1]);
     s->tol_obj = Py_NewRef(args[2]);
     s->block_obj = Py_NewRef(args[3]);
+    s->extra = Py_NewRef(nargs == 7 ? args[6] : Py_None);
     s->tol = PyFloat_AS_DOUBLE(args[2]);
     s->block = block;
     PyObject *fn = PyCFunction_NewEx(&defs->method, state, args[4]);

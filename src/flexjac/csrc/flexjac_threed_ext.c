@@ -172,8 +172,11 @@ static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t n
 #include "flexjac_public.h" /* py_public */
 
 /* public()'s common call: the fast path at the function's block (NULL without an exception:
- * the Python implementation answers, as for every configuration the fast path declines). */
-static PyObject *public_fast(PyObject *const *args, const entry_state *s) {
+ * the Python implementation answers, as for every keyword and every configuration the fast
+ * path declines). */
+static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                             const entry_state *s) {
+    if (nargs != 3 || kwnames) return NULL;
     int code;
     return fast_jacobian(args[0], args[1], args[2], s->tol, s->block, &code);
 }
