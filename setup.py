@@ -172,7 +172,8 @@ extensions = [
     Extension(
         "flexjac._wrench_fast", ["src/flexjac/csrc/flexjac_wrench_ext.c"],
         include_dirs=[str(WRENCH_C)], depends=sorted(str(p) for p in WRENCH_C.glob("*"))
-        + ["src/flexjac/csrc/flexjac_wrench_ext.c", "src/flexjac/csrc/flexjac_cpu.h"],
+        + ["src/flexjac/csrc/flexjac_wrench_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
+           "src/flexjac/csrc/flexjac_public.h"],
         define_macros=[("FLEXJAC_WRENCH_BATCH_SOURCE_HASH",
                         f'"{_sha256(WRENCH_C / "flexjac_wrench_batch.c")}"')],
         extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),

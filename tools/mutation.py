@@ -251,8 +251,8 @@ MUTATIONS: tuple[Mutation, ...] = (
       "ranges[k].off = whole->off + start[k];", "ranges[k].off = whole->off;",
       ("tests/test_planar_batch_args.py",), "every planar worker runs the first range's rows"),
     M("planar-entry-hand-back", "src/flexjac/csrc/flexjac_ext.c",
-      "    if (J == Py_NotImplemented) {\n        Py_DECREF(J);\n        return NULL;\n    }\n    return J;",
-      "    return J;",
+      "    if (r == Py_NotImplemented) {\n        Py_DECREF(r);\n        return NULL;\n    }\n",
+      "",
       ("tests/test_planar_entry.py",),
       "flexjac.flexion_jacobian's C entry returns NotImplemented for a large batch instead of "
       "handing it to the SIMD loop"),
@@ -262,6 +262,12 @@ MUTATIONS: tuple[Mutation, ...] = (
       "    Py_SETREF(s->tol_obj, PyFloat_FromDouble(1e-6));",
       ("tests/test_planar_entry.py",),
       "the planar C entry decides straight shafts with bending_tol 1e-6, not the default 1e-9"),
+    M("wrench-entry-model", "src/flexjac/csrc/flexjac_wrench_ext.c",
+      '            else if (PyUnicode_CompareWithASCIIString(key, "model") != 0 || !PyUnicode_CheckExact(value) ||\n'
+      '                     PyUnicode_CompareWithASCIIString(value, "pinned") != 0)',
+      '            else if (PyUnicode_CompareWithASCIIString(key, "model") != 0)',
+      ("tests/test_wrench_entry.py",),
+      "estimate_from_wrench's C entry answers model='clamped' with the pinned inversion"),
     # ---- flexjac_truth/
     M("truth-rk4-weight", "src/flexjac_truth/elastica.py",
       "x = x + h6 * (c1 + 2 * c2 + 2 * c3 + c4)", "x = x + h6 * (c1 + 2 * c2 + c3 + 2 * c4)",

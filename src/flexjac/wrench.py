@@ -288,6 +288,30 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
 _NO_REASON = np.str_("")
 
 
+def _c_entry():
+    """estimate_from_wrench as the C entry of flexjac._wrench_fast (flexjac._entry: the common
+    pinned call without entering the Python function; bench row 10) where the thin path serves
+    the shipped artifact, else the Python function (its first call then says why not)."""
+    from flexjac._errors import ArtifactError, BuildError, MissingExtraError, StaleBuildError
+
+    try:
+        fast = _fast()
+    except (ArtifactError, BuildError, StaleBuildError, MissingExtraError):
+        return _estimate_from_wrench
+    if not fast:
+        return _estimate_from_wrench
+    from flexjac import _wrench_fast
+    from flexjac._entry import c_entry
+
+    return c_entry(_wrench_fast.public, _estimate_from_wrench, 0, __name__,
+                   extra=(WrenchEstimate, _NO_REASON, MOMENT_SIGMAS), tol="moment_sd")
+
+
+_estimate_from_wrench = estimate_from_wrench
+if not TYPE_CHECKING:  # type checkers see the Python function, with its hints
+    estimate_from_wrench = _c_entry()
+
+
 def _from_kernel(out, sd: float, sigmas: float) -> WrenchEstimate:
     """The batch estimate from flexjac._wrench_fast.pinned_batch's arrays (its status per row:
     derive/wrench_simd.py's STATUS, whose keys name derive/wrench.py's REASONS)."""

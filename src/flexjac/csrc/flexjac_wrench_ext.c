@@ -253,7 +253,47 @@ static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize
     return t;
 }
 
+/* public(): flexjac.estimate_from_wrench as a C callable (flexjac._entry.c_entry makes it).  A
+ * call (wrist_pose, wrist_wrench, port_position, length, ei) with at most the keywords model
+ * ("pinned" only), moment_sd and moment_sigmas is what the Python function does with them:
+ * pinned_one(WrenchEstimate, no_reason, ..., moment_sd, moment_sigmas), whose None hands the
+ * call back (the checked path).  extra = (WrenchEstimate, the empty reason, the default
+ * moment_sigmas); the state's tol is the default moment_sd. */
+#define PUBLIC_STATE_MODULE "flexjac._wrench_fast.entry"
+#include "flexjac_public.h" /* py_public */
+
+static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                             const entry_state *s) {
+    if (nargs != 5 || !PyTuple_Check(s->extra) || PyTuple_GET_SIZE(s->extra) != 3) return NULL;
+    PyObject *all[9] = {PyTuple_GET_ITEM(s->extra, 0), PyTuple_GET_ITEM(s->extra, 1), args[0], args[1],
+                        args[2], args[3], args[4], s->tol_obj, PyTuple_GET_ITEM(s->extra, 2)};
+    if (kwnames) {
+        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
+        for (Py_ssize_t k = 0; k < nk; ++k) {
+            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[5 + k];
+            if (PyUnicode_CompareWithASCIIString(key, "moment_sd") == 0) all[7] = value;
+            else if (PyUnicode_CompareWithASCIIString(key, "moment_sigmas") == 0) all[8] = value;
+            else if (PyUnicode_CompareWithASCIIString(key, "model") != 0 || !PyUnicode_CheckExact(value) ||
+                     PyUnicode_CompareWithASCIIString(value, "pinned") != 0)
+                return NULL; /* the Python function's (the clamped model, its TypeError) */
+        }
+    }
+    PyObject *est = py_pinned_one(NULL, all, 9);
+    if (est == Py_None) {
+        Py_DECREF(est);
+        return NULL;
+    }
+    return est;
+}
+
+static int public_block_ok(long block) {
+    (void)block;
+    return 1;
+}
+
 static PyMethodDef METHODS[] = {
+    {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
+     "estimate_from_wrench as a C callable: the common call in C, the rest the Python implementation's"},
     {"pinned_one", (PyCFunction)(void (*)(void))py_pinned_one, METH_FASTCALL,
      "pinned_one(cls, empty_reason, wrist, wrench, port, length, ei, moment_sd, moment_sigmas)"
      " -> cls instance or None"},
