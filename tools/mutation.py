@@ -263,9 +263,9 @@ MUTATIONS: tuple[Mutation, ...] = (
       ("tests/test_planar_entry.py",),
       "the planar C entry decides straight shafts with bending_tol 1e-6, not the default 1e-9"),
     M("wrench-entry-model", "src/flexjac/csrc/flexjac_wrench_ext.c",
-      '            else if (PyUnicode_CompareWithASCIIString(key, "model") != 0 || !PyUnicode_CheckExact(value) ||\n'
+      '"model") != 0 || !PyUnicode_CheckExact(value) ||\n'
       '                     PyUnicode_CompareWithASCIIString(value, "pinned") != 0)',
-      '            else if (PyUnicode_CompareWithASCIIString(key, "model") != 0)',
+      '"model") != 0)',
       ("tests/test_wrench_entry.py",),
       "estimate_from_wrench's C entry answers model='clamped' with the pinned inversion"),
     # ---- flexjac_truth/
