@@ -203,3 +203,57 @@ def test_two_threads_at_once_give_the_same_results():
     finally:
         sys.setswitchinterval(old)
     assert not failures
+
+
+# --- flexjac.controller_step: the same kind of entry (eq. 4, bench row 9) -------------------------
+STEP, STEP_IMPL = flexjac.controller_step, flexjac._controller_step
+TARGET = T[:, :2] + 0.01
+
+
+def test_the_controller_step_entry_is_the_python_functions_step_bitwise():
+    """Eq. (4) from the C entry: bit for bit the Python function's step over 300 bent shafts
+    ((3,) arrays; lists; a batch), in C without entering Python, with robot_jacobian, port_hint
+    and bending_tol too."""
+    assert inspect.isbuiltin(STEP)
+    for k in range(len(W)):
+        assert_same(STEP(W[k], T[k], TARGET[k], L), STEP_IMPL(W[k], T[k], TARGET[k], L))
+    lists = (list(W[0]), list(T[0]), list(TARGET[0]), L)
+    assert_same(STEP(*lists), STEP_IMPL(*lists))
+    assert_same(STEP(W, T, TARGET, L), STEP_IMPL(W, T, TARGET, L))
+    rj = np.array([[1.0, 0.2], [-0.1, 0.9]])
+    kw = dict(robot_jacobian=rj, port_hint=[0.1, 0.02], bending_tol=1e-8)
+    assert_same(STEP(W[0], T[0], TARGET[0], L, **kw), STEP_IMPL(W[0], T[0], TARGET[0], L, **kw))
+    assert python_calls(STEP, W[0], T[0], TARGET[0], L) == []
+    assert python_calls(lambda: STEP(W[0], T[0], TARGET[0], L, **kw)) == ["<lambda>"]
+
+
+STEP_CASES = [
+    ("straight, no hint", (STRAIGHT_W, STRAIGHT_T, [0.31, 0.1], 0.355), {}),
+    ("straight, a hint", (STRAIGHT_W, STRAIGHT_T, [0.31, 0.1], 0.355), {"port_hint": [0.1, 0.03]}),
+    ("tip None", (W[0], None, TARGET[0], L), {}),
+    ("wrench without ei", (W[0], None, TARGET[0], L), {"wrist_wrench": [0.0, 0.1, 0.0]}),
+    ("wrist_wrench None", (W[0], T[0], TARGET[0], L), {"wrist_wrench": None}),
+    ("NaN target", (W[0], T[0], [np.nan, 0.0], L), {}), ("target shape", (W[0], T[0], [0.1], L), {}),
+    ("singular robot J", (W[0], T[0], TARGET[0], L), {"robot_jacobian": np.zeros((2, 2))}),
+    ("robot J shape", (W[0], T[0], TARGET[0], L), {"robot_jacobian": np.eye(3)}),
+    ("bad tol", (W[0], T[0], TARGET[0], L), {"bending_tol": -1.0}),
+    ("unknown", (W[0], T[0], TARGET[0], L), {"x": 1}),
+    ("three arguments", (W[0], T[0], TARGET[0]), {}), ("five arguments", (W[0], T[0], TARGET[0], L, 1.0), {}),
+    ("length text", (W[0], T[0], TARGET[0], "L"), {}), ("text pose", ("w", T[0], TARGET[0], L), {}),
+]
+
+
+@pytest.mark.parametrize("case, args, kwargs", STEP_CASES, ids=[c for c, _, _ in STEP_CASES])
+def test_the_controller_step_entrys_other_calls_are_the_python_functions(case, args, kwargs):
+    """Straight shafts, the wrench keywords, bad targets, singular or malformed robot
+    Jacobians, other argument counts: the Python function's step or its exception and message."""
+    assert_same(outcome(STEP, *args, **kwargs), outcome(STEP_IMPL, *args, **kwargs))
+
+
+def test_the_controller_step_entry_looks_like_the_python_function():
+    want, got = inspect.signature(STEP_IMPL).parameters, inspect.signature(STEP).parameters
+    assert [(p.name, p.kind, p.default) for p in got.values()] == \
+        [(p.name, p.kind, p.default) for p in want.values()]
+    assert STEP.__doc__ == STEP_IMPL.__doc__ and STEP.__module__ == "flexjac"
+    assert pickle.loads(pickle.dumps(STEP)) is STEP and "controller_step" in dir(flexjac)
+    check(STEP_IMPL)

@@ -262,6 +262,10 @@ MUTATIONS: tuple[Mutation, ...] = (
       "    Py_SETREF(s->tol_obj, PyFloat_FromDouble(1e-6));",
       ("tests/test_planar_entry.py",),
       "the planar C entry decides straight shafts with bending_tol 1e-6, not the default 1e-9"),
+    M("step-entry-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
+      'else if (key_is(key, "robot_jacobian")) all[6] = value;',
+      'else if (key_is(key, "robot_jacobian")) (void)value;',
+      ("tests/test_planar_entry.py",), "controller_step's C entry ignores robot_jacobian"),
     M("wrench-entry-model", "src/flexjac/csrc/flexjac_wrench_ext.c",
       '"model") != 0 || !PyUnicode_CheckExact(value) ||\n'
       '                     PyUnicode_CompareWithASCIIString(value, "pinned") != 0)',

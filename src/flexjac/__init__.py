@@ -41,8 +41,8 @@ _LAZY = {"Estimate": "flexjac._results", "FlexionInfo": "flexjac._results",
 
 
 def __getattr__(name: str):
-    if name == "flexion_jacobian":
-        return _flexion_jacobian_entry()
+    if name in ("flexion_jacobian", "controller_step"):
+        return _c_entry(name)
     module = _LAZY.get(name)
     if module is None:
         raise AttributeError(f"module 'flexjac' has no attribute {name!r}")
@@ -229,26 +229,30 @@ if not _TYPE_CHECKING:  # type checkers see the Python function, with its hints
     del flexion_jacobian  # flexjac.flexion_jacobian is made on first look-up (__getattr__)
 
 
-def _flexion_jacobian_entry():
-    """flexjac.flexion_jacobian, made when the name is first looked up: the C entry of the paper
-    model's binding (flexjac._entry: the common three-argument call without entering Python;
-    bench row 1), or the Python function where the model has no compiled pipeline or does not
-    load (its call then raises what loading raised)."""
+def _c_entry(name: str):
+    """flexjac.flexion_jacobian or flexjac.controller_step, made when the name is first looked
+    up: the C entry of the paper model's binding (flexjac._entry: the common call without
+    entering the Python function; bench rows 1 and 9), or the Python function where the model
+    has no compiled pipeline or does not load (its call then raises what loading raised)."""
+    impl = {"flexion_jacobian": _flexion_jacobian, "controller_step": _controller_step}[name]
     try:
         model = paper_model()
     except (ArtifactError, BuildError, StaleBuildError, MissingExtraError):
-        return _flexion_jacobian
+        return impl
     with _ENTRY_LOCK:  # one entry, whichever thread looks the name up first
-        entry = globals().get("flexion_jacobian")
+        entry = globals().get(name)
         if entry is None:
             public = model.backend.public_entry if model._fast is not None else None
-            entry = _flexion_jacobian
+            entry = impl
             if public is not None:
                 from flexjac._entry import c_entry
 
-                entry = c_entry(public, _flexion_jacobian, _BATCH_MIN_ROWS, __name__,
-                                extra=(model._info_type, model._estimate_from, model._paths))
-            globals()["flexion_jacobian"] = entry
+                if name == "flexion_jacobian":
+                    entry = c_entry(public, impl, _BATCH_MIN_ROWS, __name__,
+                                    extra=(model._info_type, model._estimate_from, model._paths))
+                elif model._fast_step is not None:
+                    entry = c_entry(public, impl, 0, __name__)  # block 0: controller_step
+            globals()[name] = entry
     return entry
 
 
@@ -321,6 +325,11 @@ def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_po
     return model.controller_step(wrist_pose, tip_pose, target_position, length,
                                  robot_jacobian=robot_jacobian, port_hint=port_hint,
                                  bending_tol=bending_tol)
+
+
+_controller_step = controller_step
+if not _TYPE_CHECKING:
+    del controller_step  # flexjac.controller_step is made on first look-up (__getattr__)
 
 
 def _tip_position(tip_pose):

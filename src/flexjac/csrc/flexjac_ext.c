@@ -486,19 +486,49 @@ done:
     return step;
 }
 
-/* public(): flexjac.flexion_jacobian as a C callable (flexjac._entry.c_entry makes it).  A call
- * (wrist, tip, length) with at most the keywords port_hint, bending_tol and return_info (True or
- * False) is what the Python function does with them: flexion_jacobian(wrist, tip, length,
- * port_hint, bending_tol, info, None, min_rows), whose NotImplemented (a batch of min_rows rows
- * or more, for the SIMD loop) hands the call back; with return_info=True the info-mode tuple
- * becomes (J, FlexionInfo) as Model._with_info makes it, from `extra` = (the FlexionInfo type,
- * Model._estimate_from, the path table) of the paper model.  Any other keyword or value (workers, out, a return_info that is
- * not a bool) is the Python function's. */
+/* public(): flexjac.flexion_jacobian and flexjac.controller_step as C callables
+ * (flexjac._entry.c_entry makes them; the block says which: >= 1 flexion_jacobian, whose large
+ * batches of `block` rows or more go back to Python for the SIMD loop, 0 controller_step).
+ *
+ * flexion_jacobian: a call (wrist, tip, length) with at most the keywords port_hint,
+ * bending_tol and return_info (True or False) is what the Python function does with them:
+ * flexion_jacobian(wrist, tip, length, port_hint, bending_tol, info, None, min_rows), whose
+ * NotImplemented hands the call back; with return_info=True the info-mode tuple becomes
+ * (J, FlexionInfo) as Model._with_info makes it, from `extra` = (the FlexionInfo type,
+ * Model._estimate_from, the path table) of the paper model.
+ *
+ * controller_step: a call (wrist, tip, target, length) with at most robot_jacobian, port_hint
+ * and bending_tol is controller_step(wrist, tip, length, target, port_hint, bending_tol,
+ * robot_jacobian), as the Python function calls it; a tip_pose None and the wrench keywords
+ * (wrist_wrench, port_position, ei) are the Python function's.
+ *
+ * Any other keyword or value (workers, out, a return_info that is not a bool) is the Python
+ * function's. */
 #define PUBLIC_STATE_MODULE "flexjac._core.entry"
 #include "flexjac_public.h" /* py_public */
 
+static int key_is(PyObject *key, const char *name) { return PyUnicode_CompareWithASCIIString(key, name) == 0; }
+
+static PyObject *public_step(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                             const entry_state *s) {
+    if (nargs != 4 || args[1] == Py_None) return NULL;
+    PyObject *all[7] = {args[0], args[1], args[3], args[2], Py_None, s->tol_obj, Py_None};
+    if (kwnames) {
+        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
+        for (Py_ssize_t k = 0; k < nk; ++k) {
+            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[4 + k];
+            if (key_is(key, "port_hint")) all[4] = value;
+            else if (key_is(key, "bending_tol")) all[5] = value;
+            else if (key_is(key, "robot_jacobian")) all[6] = value;
+            else return NULL; /* the wrench keywords, unknown names: the Python function's */
+        }
+    }
+    return py_controller_step(NULL, all, 7);
+}
+
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
+    if (s->block == 0) return public_step(args, nargs, kwnames, s);
     if (nargs != 3) return NULL;
     PyObject *all[8] = {args[0], args[1], args[2], Py_None, s->tol_obj, Py_None, Py_None, s->block_obj};
     int info = 0;
@@ -506,10 +536,9 @@ static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *
         const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
         for (Py_ssize_t k = 0; k < nk; ++k) {
             PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[3 + k];
-            if (PyUnicode_CompareWithASCIIString(key, "port_hint") == 0) all[3] = value;
-            else if (PyUnicode_CompareWithASCIIString(key, "bending_tol") == 0) all[4] = value;
-            else if (PyUnicode_CompareWithASCIIString(key, "return_info") == 0 &&
-                     (value == Py_True || value == Py_False)) info = value == Py_True;
+            if (key_is(key, "port_hint")) all[3] = value;
+            else if (key_is(key, "bending_tol")) all[4] = value;
+            else if (key_is(key, "return_info") && (value == Py_True || value == Py_False)) info = value == Py_True;
             else return NULL; /* the Python function's (its keywords, its TypeError) */
         }
     }
@@ -540,9 +569,10 @@ static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *
     return pair;
 }
 
-static int public_block_ok(long min_rows) {
-    if (min_rows < 1) {
-        PyErr_SetString(PyExc_ValueError, "public: the batch size handed back must be >= 1");
+static int public_block_ok(long block) {
+    if (block < 0) {
+        PyErr_SetString(PyExc_ValueError, "public: block must be >= 1 (flexion_jacobian's large batch) "
+                                          "or 0 (controller_step)");
         return 0;
     }
     return 1;
@@ -693,7 +723,8 @@ static PyMethodDef METHODS[] = {
     {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL, "the pipeline"},
     {"controller_step", (PyCFunction)(void (*)(void))py_controller_step, METH_FASTCALL, "eq. (4)"},
     {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
-     "flexion_jacobian as a C callable: the common call in C, the rest the Python implementation's"},
+     "flexion_jacobian or controller_step as a C callable: the common call in C, the rest the "
+     "Python implementation's"},
 #endif
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "batched generated function"},
     {"call", (PyCFunction)(void (*)(void))py_call, METH_FASTCALL, "checked call on user inputs"},
