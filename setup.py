@@ -134,7 +134,8 @@ class BuildExt(build_ext):
 #: Everything a library is built from: a change rebuilds it (distutils compares these dates).
 DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + [
     "src/flexjac/csrc/flexjac_ext.c", "src/flexjac/csrc/flexjac_batch_ext.c",
-    "src/flexjac/csrc/flexjac_cpu.h", "src/flexjac/csrc/flexjac_public.h"]
+    "src/flexjac/csrc/flexjac_cpu.h", "src/flexjac/csrc/flexjac_public.h",
+    "src/flexjac/csrc/flexjac_gil.h", "src/flexjac/csrc/flexjac_slots.h"]
 
 
 def artifact_extension(module: str, folder: Path, stem: str) -> Extension:
@@ -142,7 +143,9 @@ def artifact_extension(module: str, folder: Path, stem: str) -> Extension:
     only), as flexjac.``module`` (flexjac._backend.PREBUILT names which artifact it serves)."""
     return Extension(
         f"flexjac.{module}", ["src/flexjac/csrc/flexjac_ext.c"], include_dirs=[str(folder)],
-        depends=sorted(str(p) for p in folder.glob("*")) + ["src/flexjac/csrc/flexjac_ext.c"],
+        depends=sorted(str(p) for p in folder.glob("*"))
+        + ["src/flexjac/csrc/flexjac_ext.c", "src/flexjac/csrc/flexjac_gil.h",
+           "src/flexjac/csrc/flexjac_slots.h"],
         define_macros=[("FLEXJAC_MODEL_C", f'"{stem}.c"'), ("FLEXJAC_MODEL_H", f'"{stem}.h"'),
                        ("FLEXJAC_PREFIX", f"{stem}_"), ("FLEXJAC_MODULE", module),
                        ("FLEXJAC_HAS_PIPELINE", "0"),
@@ -173,7 +176,8 @@ extensions = [
         "flexjac._wrench_fast", ["src/flexjac/csrc/flexjac_wrench_ext.c"],
         include_dirs=[str(WRENCH_C)], depends=sorted(str(p) for p in WRENCH_C.glob("*"))
         + ["src/flexjac/csrc/flexjac_wrench_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
-           "src/flexjac/csrc/flexjac_public.h"],
+           "src/flexjac/csrc/flexjac_public.h", "src/flexjac/csrc/flexjac_gil.h",
+           "src/flexjac/csrc/flexjac_slots.h"],
         define_macros=[("FLEXJAC_WRENCH_BATCH_SOURCE_HASH",
                         f'"{_sha256(WRENCH_C / "flexjac_wrench_batch.c")}"')],
         extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
@@ -183,7 +187,8 @@ extensions = [
         depends=sorted(str(p) for p in THREED_C.glob("*")) + [
             "src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
             "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_public.h",
-            "src/flexjac/csrc/flexjac_threed_workers.h", "src/flexjac/csrc/flexjac_workers.h"],
+            "src/flexjac/csrc/flexjac_threed_workers.h", "src/flexjac/csrc/flexjac_workers.h",
+            "src/flexjac/csrc/flexjac_gil.h"],
         define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
                        ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
                        ("FLEXJAC_THREED_BATCH_HASH",

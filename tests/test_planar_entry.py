@@ -66,16 +66,17 @@ def test_the_common_call_is_the_python_implementations_result_bitwise():
 
 def test_the_common_call_runs_no_python_code():
     """The three-positional call with (3,) arrays, with port_hint, bending_tol or return_info
-    (bench rows 1, 1c, 1d), enters no Python function but FlexionInfo's own __init__ (the
-    Python function was ~0.1-0.3 us of each); the calls the C path hands back do (a large batch,
-    workers, out, a return_info that is not a bool)."""
+    (bench rows 1, 1c, 1d), enters no Python function, FlexionInfo's __init__ included (its
+    slots are written in C, csrc/flexjac_slots.h; the Python function was ~0.1-0.3 us of each);
+    the calls the C path hands back do (a large batch, workers, out, a return_info that is not a
+    bool)."""
     assert python_calls(PUBLIC, W[0], T[0], L) == []
     assert python_calls(PUBLIC, W[:5], T[:5], L) == []
     in_c = python_calls(lambda: (PUBLIC(W[0], T[0], L, port_hint=[0.1, 0.0]),
                                  PUBLIC(W[0], T[0], L, bending_tol=1e-6),
                                  PUBLIC(W[0], T[0], L, return_info=False),
                                  PUBLIC(W[0], T[0], L, port_hint=None, return_info=True, bending_tol=1e-9)))
-    assert "flexion_jacobian" not in in_c and "_with_info" not in in_c, in_c
+    assert in_c == ["<lambda>"], in_c
     big = bent_configurations(BATCH_MIN_ROWS, seed=23)
     assert "flexion_jacobian" in python_calls(PUBLIC, big.wrist, big.tip, big.length)
     assert "flexion_jacobian" in python_calls(lambda: PUBLIC(W[0], T[0], L, workers=1))
@@ -88,7 +89,8 @@ KEYWORDS = [dict(bending_tol=1e-6), dict(bending_tol=0.0), dict(return_info=True
             dict(return_info=True, bending_tol=0.5), dict(port_hint=[0.1, 0.02]), dict(port_hint=None),
             dict(port_hint=[[0.1, 0.02]] * 3), dict(port_hint=[0.1, np.nan]), dict(port_hint="x"),
             dict(workers=1), dict(workers=0), dict(out=np.empty((2, 2))), dict(bending_tol=-1.0),
-            dict(bending_tol="1e-9"), dict(nope=1)]
+            dict(bending_tol="1e-9"), dict(nope=1),
+            dict(port_hint_m=[0.1, 0.02]), dict(bending_tolerance=1e-6)]  # a known name as a prefix
 
 
 @pytest.mark.parametrize("kwargs", KEYWORDS, ids=[str(k) for k in KEYWORDS])

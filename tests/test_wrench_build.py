@@ -8,6 +8,7 @@ Python checks do."""
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import shutil
@@ -81,8 +82,13 @@ def test_a_regenerated_wrench_is_compiled_on_first_use(fresh_cache, tmp_path):
     assert _golden_error(jit, "pinned_inversion") < 1e-12
 
 
+def _by_name(est) -> dict:
+    """A WrenchEstimate's fields by name (slots: it has no __dict__)."""
+    return {f.name: getattr(est, f.name) for f in dataclasses.fields(est)}
+
+
 def _fields(est):
-    return {k: np.asarray(v) for k, v in vars(est).items()}
+    return {k: np.asarray(v) for k, v in _by_name(est).items()}
 
 
 def _same(one, row):
@@ -114,7 +120,7 @@ def test_one_configuration_is_the_batch_row(model):
     rows = [np.array(c) for c in zip(*CASES)]
     batch = flexjac.estimate_from_wrench(*rows, 0.355, 1.15, model=model)
     for i, (w, f, p) in enumerate(CASES):
-        row = type(batch)(**{k: (v if k == "model" else v[i]) for k, v in vars(batch).items()})
+        row = type(batch)(**{k: (v if k == "model" else v[i]) for k, v in _by_name(batch).items()})
         for args in ((w, f, p), tuple(map(tuple, (w, f, p))), tuple(map(np.array, (w, f, p)))):
             _same(flexjac.estimate_from_wrench(*args, 0.355, 1.15, model=model), row)
     assert [bool(v) for v in batch.valid] == ([True, False, False, True] if model == "pinned"
@@ -130,7 +136,7 @@ def test_casadi_backend_gives_the_compiled_numbers(monkeypatch):
     monkeypatch.setattr(W, "_BACKEND", _backend.load(_artifact.shipped("wrench"), prefer="casadi"))
     assert not W.backend().can_call
     fallback = flexjac.estimate_from_wrench(*rows, 0.355, 1.15)
-    for k, v in vars(compiled).items():
+    for k, v in _by_name(compiled).items():
         if np.asarray(v).dtype.kind == "f":
             np.testing.assert_allclose(getattr(fallback, k), v, rtol=1e-12, atol=1e-15, err_msg=k)
         else:

@@ -70,7 +70,8 @@ def test_the_common_call_runs_no_python_code():
 
 KEYWORDS = [dict(model="pinned"), dict(model="clamped"), dict(model="nope"), dict(model=1),
             dict(moment_sd=1e-3), dict(moment_sd=1), dict(moment_sd=-1.0), dict(moment_sd=np.nan),
-            dict(moment_sigmas=3.0), dict(moment_sigmas="x"), dict(nope=1)]
+            dict(moment_sigmas=3.0), dict(moment_sigmas="x"), dict(nope=1),
+            dict(model="pinnedX"), dict(moment_sd_n_m=1e-3)]  # a known name as a prefix
 
 
 @pytest.mark.parametrize("kwargs", KEYWORDS, ids=[str(k) for k in KEYWORDS])

@@ -8,6 +8,7 @@ input must still be refused or flagged with its reason."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -21,6 +22,10 @@ from flexjac import wrench as W
 
 ROOT = Path(__file__).resolve().parents[1]
 
+
+def _fields(est) -> dict:
+    """A WrenchEstimate's fields by name (slots: it has no __dict__)."""
+    return {f.name: getattr(est, f.name) for f in dataclasses.fields(est)}
 
 def _rows(rel_a, load, axial, length=0.355, ei=1.15, phi=0.7, x_w=0.02, y_w=-0.01):
     """Noise-free (wrist, wrench, port) rows and the truth (a, c, tip pose) of the pinned shaft."""
@@ -135,7 +140,7 @@ def test_batch_is_the_single_call_row_by_row():
     assert list(batch.valid) == [True, True, False, True, False, True]
     for i in range(len(wrist)):
         one = flexjac.estimate_from_wrench(wrist[i], wrench[i], port[i], 0.355, 1.15)
-        for k, v in vars(batch).items():
+        for k, v in _fields(batch).items():
             if k == "model":
                 continue
             got = np.asarray(getattr(one, k))
@@ -147,7 +152,7 @@ def test_batch_is_the_single_call_row_by_row():
     same = np.broadcast_to(port[0], port.shape)
     a = flexjac.estimate_from_wrench(wrist, wrench, port[0], 0.355, 1.15)
     b = flexjac.estimate_from_wrench(wrist, wrench, np.ascontiguousarray(same), 0.355, 1.15)
-    for k, v in vars(a).items():
+    for k, v in _fields(a).items():
         if np.asarray(v).dtype.kind == "f":
             np.testing.assert_allclose(v, getattr(b, k), rtol=1e-13, atol=1e-13, err_msg=k)
         else:

@@ -247,9 +247,10 @@ def _c_entry(name: str):
             if public is not None:
                 from flexjac._entry import c_entry
 
-                if name == "flexion_jacobian":
+                if name == "flexion_jacobian":  # return_info's FlexionInfo is made in C
+                    layout = model.backend.layout(model._info_type)
                     entry = c_entry(public, impl, _BATCH_MIN_ROWS, __name__,
-                                    extra=(model._info_type, model._estimate_from, model._paths))
+                                    extra=(layout, model._estimate_from, model._paths))
                 elif model._fast_step is not None:
                     entry = c_entry(public, impl, 0, __name__)  # block 0: controller_step
             globals()[name] = entry

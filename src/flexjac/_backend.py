@@ -15,6 +15,7 @@ warning; a compiler that fails raises :class:`~flexjac.BuildError` with its mess
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import logging
 import os
@@ -60,6 +61,12 @@ class Backend:
         """The binding's ``public`` (csrc/flexjac_public.h), which makes flexjac.flexion_jacobian's
         C entry; None without a compiled pipeline."""
         return getattr(self._ext, "public", None)
+
+    def layout(self, cls):
+        """The binding's layout of the dataclass ``cls`` (slots=True; csrc/flexjac_slots.h), with
+        which its C entry makes ``cls``'s instances; None without a compiled pipeline."""
+        make = getattr(self._ext, "layout", None)
+        return make(cls, tuple(f.name for f in dataclasses.fields(cls))) if make else None
 
     def has(self, name: str) -> bool:
         return name in self.artifact.functions

@@ -36,7 +36,7 @@ log = logging.getLogger("flexjac")
 
 BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_ext.c"
 #: The headers of csrc/ the binding includes: part of the build key, as the binding is.
-BINDING_HEADERS = ("flexjac_public.h",)
+BINDING_HEADERS = ("flexjac_public.h", "flexjac_gil.h", "flexjac_slots.h")
 CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-strict-aliasing", "-Wall", "-Wno-unused-function",
           "-Wno-unused-variable", "-Wno-unused-parameter")
 DEFAULT_TIMEOUT_S = 600.0

@@ -26,6 +26,7 @@ error) takes the checked path below (generated/wrench's CasADi C through flexjac
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import threading
 from dataclasses import dataclass
@@ -109,7 +110,8 @@ def _load_fast():
     names = tuple(f.name for f in dataclasses.fields(WrenchEstimate))
     if not b.can_call or digest != _wrench_fast.source_hash or names != _wrench_fast.fields:
         return False
-    return _wrench_fast.pinned_one, _wrench_fast.pinned_batch
+    layout = _wrench_fast.layout(WrenchEstimate, names)
+    return functools.partial(_wrench_fast.pinned_one, layout), _wrench_fast.pinned_batch, layout
 
 
 def casadi_function(name: str):
@@ -150,7 +152,7 @@ def reasons() -> dict:
     return backend().manifest["model_meta"]["reasons"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # slots: flexjac._wrench_fast writes them (a single call)
 class WrenchEstimate:
     """The model recovered from the wrist pose, the wrist wrench and the calibrated port.
 
@@ -241,8 +243,8 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
         Malformed input, a missing port_position, length or ei <= 0, an unknown model.
     """
     if model == "pinned":  # plain float64 arrays and floats, no flag: no conversion in Python
-        est = _thin_one(WrenchEstimate, _NO_REASON, wrist_pose, wrist_wrench, port_position,
-                        length, ei, moment_sd, moment_sigmas)
+        est = _thin_one(_NO_REASON, wrist_pose, wrist_wrench, port_position, length, ei,
+                        moment_sd, moment_sigmas)
         if est is not None:
             return est
         fast = _FAST or _fast()
@@ -304,7 +306,7 @@ def _c_entry():
     from flexjac._entry import c_entry
 
     return c_entry(_wrench_fast.public, _estimate_from_wrench, 0, __name__,
-                   extra=(WrenchEstimate, _NO_REASON, MOMENT_SIGMAS), tol="moment_sd")
+                   extra=(fast[2], _NO_REASON, MOMENT_SIGMAS), tol="moment_sd")
 
 
 _estimate_from_wrench = estimate_from_wrench

@@ -18,6 +18,7 @@
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include "flexjac_gil.h" /* FLEXJAC_BEGIN_ROWS: the GIL released for long loops only */
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
 #include <numpy/arrayobject.h>
 #include <float.h>
@@ -206,6 +207,7 @@ static int number_arg(PyObject *o, const char *arg, double *value) {
 /* The pipeline and eq. (4) are the generated C API's (derive/emit_c_api.py): the binding
  * checks and converts its arguments, then calls FN(pipeline) and FN(step) per row. */
 #include "flexjac_api.c"
+#include "flexjac_slots.h" /* layout: FlexionInfo made in C */
 
 /* The arguments both entry points share, checked once.  Owns its converted arrays. */
 typedef struct {
@@ -378,7 +380,7 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     double *jd = (double *)PyArray_DATA((PyArrayObject *)J);
     Py_ssize_t bad = -1;
     int bad_code = 0;
-    Py_BEGIN_ALLOW_THREADS
+    FLEXJAC_BEGIN_ROWS(n)
     for (Py_ssize_t i = 0; i < n; ++i) {
         const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
         int code = FN(pipeline)(p.wrist + 3 * i, p.tip + 3 * i, p.length, h, p.tol, jd + 4 * i,
@@ -386,7 +388,7 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         if (codes) codes[i] = code;
         else if (!flexjac_path_valid(code) && bad < 0) { bad = i; bad_code = code; }
     }
-    Py_END_ALLOW_THREADS
+    FLEXJAC_END_ROWS
     if (info) { /* the port each Jacobian pivots about (flexjac_pivot) and whether it is valid */
         double *port = (double *)PyArray_DATA((PyArrayObject *)port_arr);
         for (Py_ssize_t i = 0; i < n; ++i) {
@@ -466,7 +468,7 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
     double *sd = (double *)PyArray_DATA((PyArrayObject *)step);
     Py_ssize_t bad = -1;
     int bad_code = 0;
-    Py_BEGIN_ALLOW_THREADS
+    FLEXJAC_BEGIN_ROWS(n)
     for (Py_ssize_t i = 0; i < n; ++i) {
         const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
         const double *r = jr ? jr + (nj ? 4 * i : 0) : NULL;
@@ -474,7 +476,7 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
                             sd + 2 * i, NULL);
         if (!flexjac_path_valid(code)) { bad = i; bad_code = code; break; }
     }
-    Py_END_ALLOW_THREADS
+    FLEXJAC_END_ROWS
     if (bad >= 0) {
         Py_CLEAR(step);
         PyErr_Format(FlexionError, "configuration %zd: %s", bad, FN(status_reason)(bad_code));
@@ -494,8 +496,8 @@ done:
  * bending_tol and return_info (True or False) is what the Python function does with them:
  * flexion_jacobian(wrist, tip, length, port_hint, bending_tol, info, None, min_rows), whose
  * NotImplemented hands the call back; with return_info=True the info-mode tuple becomes
- * (J, FlexionInfo) as Model._with_info makes it, from `extra` = (the FlexionInfo type,
- * Model._estimate_from, the path table) of the paper model.
+ * (J, FlexionInfo) as Model._with_info makes it, from `extra` = (FlexionInfo's layout
+ * (csrc/flexjac_slots.h), Model._estimate_from, the path table) of the paper model.
  *
  * controller_step: a call (wrist, tip, target, length) with at most robot_jacobian, port_hint
  * and bending_tol is controller_step(wrist, tip, length, target, port_hint, bending_tol,
@@ -507,7 +509,6 @@ done:
 #define PUBLIC_STATE_MODULE "flexjac._core.entry"
 #include "flexjac_public.h" /* py_public */
 
-static int key_is(PyObject *key, const char *name) { return PyUnicode_CompareWithASCIIString(key, name) == 0; }
 
 static PyObject *public_step(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
@@ -542,8 +543,13 @@ static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *
             else return NULL; /* the Python function's (its keywords, its TypeError) */
         }
     }
+    const flexjac_layout *info_layout = NULL;
     if (info) {
         if (!PyTuple_Check(s->extra) || PyTuple_GET_SIZE(s->extra) != 3) return NULL;
+        if (!(info_layout = layout_of(PyTuple_GET_ITEM(s->extra, 0), 6))) {
+            PyErr_Clear(); /* no layout: the Python implementation makes the FlexionInfo */
+            return NULL;
+        }
         all[5] = Py_True;
     }
     PyObject *r = py_flexion_jacobian(NULL, all, 8);
@@ -552,19 +558,16 @@ static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *
         return NULL;
     }
     if (!info || !r) return r;
-    /* (J, info_type(codes, valid, port, (estimate_from, estimate, length, bending_tol, batched),
-     * paths)): Model._with_info's construction, without its Python frame (~0.1 us) */
-    PyObject *make = PyTuple_Pack(5, PyTuple_GET_ITEM(s->extra, 1), PyTuple_GET_ITEM(r, 4), args[2], all[4],
-                                  PyTuple_GET_ITEM(r, 5));
-    PyObject *pair = NULL;
-    if (make) {
-        PyObject *call[5] = {PyTuple_GET_ITEM(r, 1), PyTuple_GET_ITEM(r, 2), PyTuple_GET_ITEM(r, 3), make,
-                             PyTuple_GET_ITEM(s->extra, 2)};
-        PyObject *info_obj = PyObject_Vectorcall(PyTuple_GET_ITEM(s->extra, 0), call, 5, NULL);
-        Py_DECREF(make);
-        if (info_obj) pair = PyTuple_Pack(2, PyTuple_GET_ITEM(r, 0), info_obj);
-        Py_XDECREF(info_obj);
-    }
+    /* (J, FlexionInfo(codes, valid, port, (estimate_from, estimate, length, bending_tol,
+     * batched), paths, None)): Model._with_info's construction, written into the slots */
+    PyObject *v[6] = {Py_NewRef(PyTuple_GET_ITEM(r, 1)), Py_NewRef(PyTuple_GET_ITEM(r, 2)),
+                      Py_NewRef(PyTuple_GET_ITEM(r, 3)),
+                      PyTuple_Pack(5, PyTuple_GET_ITEM(s->extra, 1), PyTuple_GET_ITEM(r, 4), args[2], all[4],
+                                   PyTuple_GET_ITEM(r, 5)),
+                      Py_NewRef(PyTuple_GET_ITEM(s->extra, 2)), Py_NewRef(Py_None)};
+    PyObject *info_obj = layout_make(info_layout, v), *pair = NULL;
+    if (info_obj) pair = PyTuple_Pack(2, PyTuple_GET_ITEM(r, 0), info_obj);
+    Py_XDECREF(info_obj);
     Py_DECREF(r);
     return pair;
 }
@@ -629,7 +632,7 @@ static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t n
         stride[k] = PyArray_DIMS((PyArrayObject *)o)[0] == 1 ? 0 : width;
     }
     double *o = (double *)PyArray_DATA(out);
-    Py_BEGIN_ALLOW_THREADS
+    FLEXJAC_BEGIN_ROWS(n)
     const casadi_real *arg[MAX_IN];
     casadi_real *res[1];
     for (Py_ssize_t i = 0; i < n; ++i) {
@@ -637,7 +640,7 @@ static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t n
         res[0] = o + i * n_out;
         e->fn(arg, res, 0, 0, 0);
     }
-    Py_END_ALLOW_THREADS
+    FLEXJAC_END_ROWS
     Py_RETURN_NONE;
 }
 
@@ -691,14 +694,14 @@ static PyObject *py_call(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     double *o = (double *)PyArray_DATA((PyArrayObject *)out);
     const casadi_real *arg[MAX_IN];
     casadi_real *res[1];
-    Py_BEGIN_ALLOW_THREADS
+    FLEXJAC_BEGIN_ROWS(n)
     for (Py_ssize_t i = 0; i < n; ++i) {
         for (Py_ssize_t k = 0; k < n_in; ++k)
             arg[k] = in[k].data + i * stride[k];
         res[0] = o + i * n_out;
         e->fn(arg, res, 0, 0, 0);
     }
-    Py_END_ALLOW_THREADS
+    FLEXJAC_END_ROWS
     result = Py_BuildValue("(NO)", out, batched ? Py_True : Py_False);
 done:
     for (Py_ssize_t k = 0; k < used; ++k) Py_XDECREF(in[k].arr);
@@ -725,6 +728,7 @@ static PyMethodDef METHODS[] = {
     {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
      "flexion_jacobian or controller_step as a C callable: the common call in C, the rest the "
      "Python implementation's"},
+    LAYOUT_METHOD,
 #endif
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "batched generated function"},
     {"call", (PyCFunction)(void (*)(void))py_call, METH_FASTCALL, "checked call on user inputs"},

@@ -16,6 +16,7 @@
  *                         s->block) is usable, else 0 with an exception set. */
 #ifndef FLEXJAC_PUBLIC_H
 #define FLEXJAC_PUBLIC_H
+#include <string.h>
 
 /* The builtin function's `self` is a small module object of its own whose state holds the
  * Python implementation, the default bending_tol and the block, as numbers and as the objects
@@ -32,6 +33,15 @@ typedef struct {
 
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s);
+
+/* key == name: a keyword is an ASCII str (its length, then its bytes: a few ns, against ~10 for
+ * PyUnicode_CompareWithASCIIString's general loop); anything else the general comparison */
+static inline int key_is(PyObject *key, const char *name) {
+    if (!PyUnicode_IS_COMPACT_ASCII(key)) return PyUnicode_CompareWithASCIIString(key, name) == 0;
+    const size_t n = strlen(name);
+    return (size_t)PyUnicode_GET_LENGTH(key) == n && memcmp(PyUnicode_DATA(key), name, n) == 0;
+}
+
 static int public_block_ok(long block);
 
 static int entry_traverse(PyObject *m, visitproc visit, void *arg) {

@@ -26,6 +26,7 @@
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include "flexjac_gil.h" /* FLEXJAC_BEGIN_ROWS: the GIL released for long loops only */
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
 #include <numpy/arrayobject.h>
 #include <math.h>
@@ -315,9 +316,9 @@ static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t n
     const double *w = PyArray_DATA((PyArrayObject *)args[0]), *t = PyArray_DATA((PyArrayObject *)args[1]);
     double *o = PyArray_DATA((PyArrayObject *)out);
     int *c = PyArray_DATA((PyArrayObject *)codes), rc;
-    Py_BEGIN_ALLOW_THREADS
+    FLEXJAC_BEGIN_ROWS(n)
     rc = run_workers((long)n, w, t, length, ph, ph_stride, sh, tol, width, o, c, workers);
-    Py_END_ALLOW_THREADS
+    FLEXJAC_END_ROWS
     if (rc) {
         Py_DECREF(out);
         Py_DECREF(codes);
@@ -378,7 +379,7 @@ static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t n
         stride[k] = PyArray_DIMS((PyArrayObject *)o)[0] == 1 ? 0 : width;
     }
     double *out = PyArray_DATA((PyArrayObject *)args[2]);
-    Py_BEGIN_ALLOW_THREADS
+    FLEXJAC_BEGIN_ROWS(n)
     const casadi_real *arg[MAX_IN];
     casadi_real *res[1];
     for (npy_intp i = 0; i < n; ++i) {
@@ -386,7 +387,7 @@ static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t n
         res[0] = out + i * n_out;
         e->fn(arg, res, 0, 0, 0);
     }
-    Py_END_ALLOW_THREADS
+    FLEXJAC_END_ROWS
     Py_RETURN_NONE;
 }
 

@@ -10,8 +10,9 @@
  * Two METH_FASTCALL functions; each returns None for anything it does not take as is (lists,
  * other dtypes or layouts, non-finite values, a flagged row for the single call), and the caller
  * then runs the checked path, which raises the canonical error or writes the reason:
- *   pinned_one(cls, empty_reason, wrist(3,), wrench(3,), port(2,), length, ei, moment_sd,
- *              moment_sigmas) -> cls instance (flexjac.wrench.WrenchEstimate) or None
+ *   pinned_one(layout, empty_reason, wrist(3,), wrench(3,), port(2,), length, ei, moment_sd,
+ *              moment_sigmas) -> a flexjac.wrench.WrenchEstimate or None (layout: this
+ *              module's layout(WrenchEstimate, fields), csrc/flexjac_slots.h)
  *   pinned_batch(wrist(N,3), wrench(N,3), port(2,)|(N,2), length, ei, moment_limit)
  *              -> (J (N,2,2), a, c, F_p, y_a, phi, tip (N,3), f_tip (N,2), f_ax, F_t/EI,
  *                  wrist residual, mz, status (N,) int32) or None: the order of
@@ -21,6 +22,7 @@
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include "flexjac_gil.h" /* FLEXJAC_BEGIN_ROWS: the GIL released for long loops only */
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
 #include <numpy/arrayobject.h>
 #include <numpy/arrayscalars.h>
@@ -30,6 +32,7 @@
 
 #include "flexjac_decide.h" /* flexjac_is_finite: the kernel's own finiteness test */
 #include "flexjac_wrench_batch.h"
+#include "flexjac_slots.h" /* layout: WrenchEstimate made in C */
 
 #ifdef FLEXJAC_WRENCH_VARIANTS
 #define X(v)                                                           \
@@ -49,7 +52,6 @@ static const char *VARIANT = "native";
 static PyObject *MODEL_NAME; /* "pinned" */
 #define N_FIELDS 15
 static PyObject *FIELD[N_FIELDS]; /* WrenchEstimate's field names, interned */
-static PyObject *TEMPLATE;        /* {field: None}: copied (no rehashing), then filled */
 static const char *FIELD_NAMES[N_FIELDS] = {
     "model", "port_arc_length", "port_force_over_ei", "port_force", "port_deflection",
     "chord_angle", "tip_pose", "tip_force", "tip_force_axial", "tip_force_over_ei",
@@ -124,16 +126,17 @@ static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t
         PyErr_SetString(PyExc_TypeError, "pinned_one takes 9 arguments");
         return NULL;
     }
+    const flexjac_layout *l = layout_of(args[0], N_FIELDS);
+    if (!l) return NULL;
     double w[3], f[3], p[2], length, ei, sd, sigmas;
-    if (!PyType_Check(args[0]) || !vec(args[2], 3, w) || !vec(args[3], 3, f) ||
-        !vec(args[4], 2, p) || !num(args[5], &length) || !num(args[6], &ei) ||
-        !num(args[7], &sd) || !num(args[8], &sigmas) || !(length > 0) || !(ei > 0) || !(sd > 0))
+    if (!vec(args[2], 3, w) || !vec(args[3], 3, f) || !vec(args[4], 2, p) || !num(args[5], &length) ||
+        !num(args[6], &ei) || !num(args[7], &sd) || !num(args[8], &sigmas) || !(length > 0) ||
+        !(ei > 0) || !(sd > 0))
         Py_RETURN_NONE;
     double o[FLEXJAC_WRENCH_N_OUT];
     if (ONE_FN(w, f, p, length, ei, sigmas * sd, o) != FLEXJAC_WRENCH_STATUS_VALID) Py_RETURN_NONE;
-    PyTypeObject *cls = (PyTypeObject *)args[0];
     npy_intp d3 = 3, d2 = 2, d22[2] = {2, 2};
-    PyObject *v[N_FIELDS];
+    PyObject *v[N_FIELDS]; /* WrenchEstimate's fields in FIELD_NAMES order */
     v[0] = Py_NewRef(MODEL_NAME);
     for (int k = 0; k < 5; ++k) v[1 + k] = scalar(o[4 + k]); /* a, c, F_p, y_a, phi */
     v[6] = array(1, &d3, o + 9);
@@ -145,20 +148,7 @@ static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t
     v[12] = array(2, d22, o);
     v[13] = Py_NewRef(PyArrayScalar_True);
     v[14] = Py_NewRef(args[1]);
-    PyObject *dict = NULL, *obj = NULL;
-    for (int k = 0; k < N_FIELDS; ++k)
-        if (!v[k]) goto done;
-    dict = PyDict_Copy(TEMPLATE);
-    if (!dict) goto done;
-    for (int k = 0; k < N_FIELDS; ++k)
-        if (PyDict_SetItem(dict, FIELD[k], v[k])) goto done;
-    /* object.__new__ and the instance dict, as the frozen dataclass's __init__ fills it */
-    obj = cls->tp_alloc(cls, 0);
-    if (obj && PyObject_GenericSetDict(obj, dict, NULL)) Py_CLEAR(obj);
-done:
-    for (int k = 0; k < N_FIELDS; ++k) Py_XDECREF(v[k]);
-    Py_XDECREF(dict);
-    return obj;
+    return layout_make(l, v);
 }
 
 /* rows of a C-contiguous, aligned, native float64 (N, width) array with N >= 1, else 0 */
@@ -225,13 +215,13 @@ static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize
     double *D[12];
     for (int k = 0; k < 12; ++k) D[k] = (double *)PyArray_DATA((PyArrayObject *)out[k]);
     int *st = (int *)PyArray_DATA((PyArrayObject *)out[12]);
-    Py_BEGIN_ALLOW_THREADS
+    FLEXJAC_BEGIN_ROWS(n)
     BATCH_FN((long)n, w, f, port, port_rows, length, ei, limit, D[0], D[1], D[2], D[3], D[4],
              D[5], D[6], D[7], D[8], D[9], D[10], D[11], st);
     for (npy_intp k = 0; k < n; ++k)
         if (st[k] != FLEXJAC_WRENCH_STATUS_VALID)
             D[0][k] = D[0][n + k] = D[0][2 * n + k] = D[0][3 * n + k] = NAN;
-    Py_END_ALLOW_THREADS
+    FLEXJAC_END_ROWS
     npy_intp permJ[3] = {2, 0, 1}, perm2[2] = {1, 0};
     PyArray_Dims pJ = {permJ, 3}, p2 = {perm2, 2};
     PyObject *views[3] = {PyArray_Transpose((PyArrayObject *)out[0], &pJ),
@@ -256,8 +246,8 @@ static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize
 /* public(): flexjac.estimate_from_wrench as a C callable (flexjac._entry.c_entry makes it).  A
  * call (wrist_pose, wrist_wrench, port_position, length, ei) with at most the keywords model
  * ("pinned" only), moment_sd and moment_sigmas is what the Python function does with them:
- * pinned_one(WrenchEstimate, no_reason, ..., moment_sd, moment_sigmas), whose None hands the
- * call back (the checked path).  extra = (WrenchEstimate, the empty reason, the default
+ * pinned_one(layout, no_reason, ..., moment_sd, moment_sigmas), whose None hands the call back
+ * (the checked path).  extra = (WrenchEstimate's layout, the empty reason, the default
  * moment_sigmas); the state's tol is the default moment_sd. */
 #define PUBLIC_STATE_MODULE "flexjac._wrench_fast.entry"
 #include "flexjac_public.h" /* py_public */
@@ -271,10 +261,9 @@ static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *
         const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
         for (Py_ssize_t k = 0; k < nk; ++k) {
             PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[5 + k];
-            if (PyUnicode_CompareWithASCIIString(key, "moment_sd") == 0) all[7] = value;
-            else if (PyUnicode_CompareWithASCIIString(key, "moment_sigmas") == 0) all[8] = value;
-            else if (PyUnicode_CompareWithASCIIString(key, "model") != 0 || !PyUnicode_CheckExact(value) ||
-                     PyUnicode_CompareWithASCIIString(value, "pinned") != 0)
+            if (key_is(key, "moment_sd")) all[7] = value;
+            else if (key_is(key, "moment_sigmas")) all[8] = value;
+            else if (!key_is(key, "model") || !PyUnicode_CheckExact(value) || !key_is(value, "pinned"))
                 return NULL; /* the Python function's (the clamped model, its TypeError) */
         }
     }
@@ -295,8 +284,9 @@ static PyMethodDef METHODS[] = {
     {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
      "estimate_from_wrench as a C callable: the common call in C, the rest the Python implementation's"},
     {"pinned_one", (PyCFunction)(void (*)(void))py_pinned_one, METH_FASTCALL,
-     "pinned_one(cls, empty_reason, wrist, wrench, port, length, ei, moment_sd, moment_sigmas)"
-     " -> cls instance or None"},
+     "pinned_one(layout, empty_reason, wrist, wrench, port, length, ei, moment_sd, moment_sigmas)"
+     " -> an instance of the layout's class (WrenchEstimate) or None"},
+    LAYOUT_METHOD,
     {"pinned_batch", (PyCFunction)(void (*)(void))py_pinned_batch, METH_FASTCALL,
      "pinned_batch(wrist, wrench, port, length, ei, moment_limit) -> tuple of 13 arrays or None"},
     {NULL, NULL, 0, NULL}};
@@ -308,11 +298,8 @@ PyMODINIT_FUNC PyInit__wrench_fast(void) {
     if (choose_variant()) return NULL;
     MODEL_NAME = PyUnicode_InternFromString("pinned");
     if (!MODEL_NAME) return NULL;
-    if (!(TEMPLATE = PyDict_New())) return NULL;
     for (int k = 0; k < N_FIELDS; ++k)
-        if (!(FIELD[k] = PyUnicode_InternFromString(FIELD_NAMES[k])) ||
-            PyDict_SetItem(TEMPLATE, FIELD[k], Py_None))
-            return NULL;
+        if (!(FIELD[k] = PyUnicode_InternFromString(FIELD_NAMES[k]))) return NULL;
     PyObject *m = PyModule_Create(&MODULE);
     if (!m) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_WRENCH_BATCH_SOURCE_HASH);
