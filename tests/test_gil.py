@@ -1,0 +1,64 @@
+"""The bindings' loops over configurations run without the GIL when they are long (from
+csrc/flexjac_gil.h's FLEXJAC_GIL_ROWS rows on), so a user's other Python threads (a GUI, a
+logger, a second servo loop) go on while a large batch is computed.  Short calls keep it: a
+release and reacquisition costs as much as one configuration (docs/performance.md), and no other
+thread could use so short a window.
+
+How it is seen without timing anything: a second thread appends time stamps while it holds the
+GIL; a stamp between the start and the end of one call into C can only be taken if that call
+let the GIL go."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import numpy as np
+
+from flexjac import _core, _wrench_fast
+from flexjac import wrench as W
+from flexjac.bench.workload import bent_configurations
+from tests.test_wrench_fast import _rows
+
+ROWS = 200_000
+
+
+def stamps_during(call) -> int:
+    """How many stamps the other thread took while ``call()`` ran."""
+    stamps: list[float] = []
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            stamps.append(time.perf_counter())
+
+    other = threading.Thread(target=count)
+    other.start()
+    while not stamps:  # the other thread is running and wants the GIL
+        time.sleep(1e-3)
+    start = time.perf_counter()
+    call()
+    end = time.perf_counter()
+    stop.set()
+    other.join()
+    return sum(start < s < end for s in stamps)
+
+
+def test_a_long_pipeline_batch_lets_other_threads_run():
+    """flexjac._core's pipeline loop (flexion_jacobian's batches below the SIMD loop's size,
+    estimate, controller_step) over 2x10^5 rows."""
+    work = bent_configurations(ROWS, seed=3)
+    J = []
+    assert stamps_during(lambda: J.append(_core.flexion_jacobian(work.wrist, work.tip, work.length, None,
+                                                                 1e-9, None, None, 0))) > 0
+    assert np.isfinite(J[0]).all() and J[0].shape == (ROWS, 2, 2)
+
+
+def test_a_long_wrench_batch_lets_other_threads_run():
+    """flexjac._wrench_fast's pinned loop over 2x10^5 rows."""
+    wrist, wrench, port, *_ = _rows(np.linspace(0.1, 0.9, ROWS), np.linspace(-4.0, 4.0, ROWS), np.zeros(ROWS))
+    out = []
+    limit = W.MOMENT_SIGMAS * W.MOMENT_SD_N_M
+    assert stamps_during(lambda: out.append(_wrench_fast.pinned_batch(wrist, wrench, port, 0.355, 1.15,
+                                                                      limit))) > 0
+    assert out[0] is not None and (out[0][-1] == 0).all()
