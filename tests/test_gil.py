@@ -5,11 +5,13 @@ release and reacquisition costs as much as one configuration (docs/performance.m
 thread could use so short a window.
 
 How it is seen without timing anything: a second thread appends time stamps while it holds the
-GIL; a stamp between the start and the end of one call into C can only be taken if that call
-let the GIL go."""
+GIL.  With the interpreter's switch interval set far above the call's length, a thread holding
+the GIL keeps it until it waits for something; so a stamp between the start and the end of one
+call into C can only be taken if that call let the GIL go."""
 
 from __future__ import annotations
 
+import sys
 import threading
 import time
 
@@ -24,7 +26,7 @@ ROWS = 200_000
 
 
 def stamps_during(call) -> int:
-    """How many stamps the other thread took while ``call()`` ran."""
+    """How many stamps the other thread took while ``call()`` ran (~30 ms here)."""
     stamps: list[float] = []
     stop = threading.Event()
 
@@ -32,15 +34,20 @@ def stamps_during(call) -> int:
         while not stop.is_set():
             stamps.append(time.perf_counter())
 
-    other = threading.Thread(target=count)
-    other.start()
-    while not stamps:  # the other thread is running and wants the GIL
-        time.sleep(1e-3)
-    start = time.perf_counter()
-    call()
-    end = time.perf_counter()
-    stop.set()
-    other.join()
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(0.25)  # no forced switch within the call
+    try:
+        other = threading.Thread(target=count)
+        other.start()
+        while not stamps:  # the other thread has run, and waits for the GIL again
+            time.sleep(1e-3)
+        start = time.perf_counter()
+        call()
+        end = time.perf_counter()
+        stop.set()
+        other.join()
+    finally:
+        sys.setswitchinterval(interval)
     return sum(start < s < end for s in stamps)
 
 
