@@ -201,12 +201,12 @@ def test_it_looks_like_the_python_function(public, impl):
     assert sig.return_annotation is not sig.empty
 
 
-@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
-def test_two_threads_at_once_give_the_same_results(public, impl):
-    """Re-entrant: two threads calling the entry at once (fast path and delegated calls
-    interleaved) each get the results of one thread alone."""
-    want = [impl(WRIST[k], TIP[k], L) for k in range(100)]
-    straight = outcome(impl, STRAIGHT_WRIST, STRAIGHT_TIP, 0.355)
+def two_threads_agree(public, impl, wrist, tip, length, straight_wrist, straight_tip) -> list:
+    """Two threads calling ``public`` at once, switching as often as the interpreter can: the
+    rows where either got something other than ``impl``'s answer alone (100 configurations of
+    ``wrist``, ``tip``, and the handed-back straight shaft every tenth call)."""
+    want = [impl(wrist[k], tip[k], length) for k in range(100)]
+    straight = outcome(impl, straight_wrist, straight_tip, 0.355)
     failures = []
     start = threading.Barrier(2)
 
@@ -214,9 +214,9 @@ def test_two_threads_at_once_give_the_same_results(public, impl):
         start.wait()
         for _ in range(5):
             for k in range(100):
-                if not np.array_equal(public(WRIST[k], TIP[k], L), want[k]):
+                if not np.array_equal(public(wrist[k], tip[k], length), want[k]):
                     failures.append(k)
-                if k % 10 == 0 and outcome(public, STRAIGHT_WRIST, STRAIGHT_TIP, 0.355) != straight:
+                if k % 10 == 0 and outcome(public, straight_wrist, straight_tip, 0.355) != straight:
                     failures.append(("straight", k))
 
     threads = [threading.Thread(target=work) for _ in range(2)]
@@ -229,4 +229,11 @@ def test_two_threads_at_once_give_the_same_results(public, impl):
             th.join()
     finally:
         sys.setswitchinterval(old)
-    assert not failures
+    return failures
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_two_threads_at_once_give_the_same_results(public, impl):
+    """Re-entrant: two threads calling the entry at once (fast path and delegated calls
+    interleaved) each get the results of one thread alone."""
+    assert not two_threads_agree(public, impl, WRIST, TIP, L, STRAIGHT_WRIST, STRAIGHT_TIP)

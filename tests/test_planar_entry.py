@@ -13,7 +13,6 @@ import inspect
 import pickle
 import subprocess
 import sys
-import threading
 
 import numpy as np
 import pytest
@@ -21,7 +20,7 @@ import pytest
 import flexjac
 from flexjac._constants import BATCH_MIN_ROWS
 from flexjac.bench.workload import bent_configurations
-from tests.test_3d_entry import assert_same, outcome, python_calls
+from tests.test_3d_entry import assert_same, outcome, python_calls, two_threads_agree
 from tests.test_docstrings import check
 
 PUBLIC, IMPL = flexjac.flexion_jacobian, flexjac._flexion_jacobian
@@ -180,31 +179,7 @@ def test_it_looks_like_the_python_function():
 def test_two_threads_at_once_give_the_same_results():
     """Re-entrant: two threads calling the entry at once (fast path and handed-back calls
     interleaved) each get the results of one thread alone."""
-    want = [IMPL(W[k], T[k], L) for k in range(100)]
-    straight = outcome(IMPL, STRAIGHT_W, STRAIGHT_T, 0.355)
-    failures = []
-    start = threading.Barrier(2)
-
-    def work():
-        start.wait()
-        for _ in range(5):
-            for k in range(100):
-                if not np.array_equal(PUBLIC(W[k], T[k], L), want[k]):
-                    failures.append(k)
-                if k % 10 == 0 and outcome(PUBLIC, STRAIGHT_W, STRAIGHT_T, 0.355) != straight:
-                    failures.append(("straight", k))
-
-    threads = [threading.Thread(target=work) for _ in range(2)]
-    old = sys.getswitchinterval()
-    sys.setswitchinterval(1e-6)
-    try:
-        for th in threads:
-            th.start()
-        for th in threads:
-            th.join()
-    finally:
-        sys.setswitchinterval(old)
-    assert not failures
+    assert not two_threads_agree(PUBLIC, IMPL, W, T, L, STRAIGHT_W, STRAIGHT_T)
 
 
 # --- flexjac.controller_step: the same kind of entry (eq. 4, bench row 9) -------------------------
