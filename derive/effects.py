@@ -148,11 +148,18 @@ def check() -> list[str]:
             "sp.simplify(sp.diff(yr, x, 4) - w) == 0")
     facts.append("clamped wrist: y(0) = y'(0) = 0, continuity at the port, shear jump -F_p, "
                  "free tip (y''(L) = 0, EI y'''(L) = -F_t), EI y'''' = w")
-    # the pinned moment balance: zero moment at the wrist pin from the loads
+    # the pinned moment balance.  The shape's y''(0) = 0 holds for any port force (eq. 1 is
+    # simply supported), so it does not test the balance; the tip's shear does: with F_p from
+    # the balance the tip support carries exactly the tip force, EI y'''(L) = -F_t (the
+    # clamped branch's convention above); any other F_p leaves a residual reaction there.
     yp = pinned_shape(x, aa, pinned_port_force(aa, ct, w, LL), w, LL)
-    require(sp.simplify(sp.diff(yp, x, 2).subs(x, 0)) == 0,
-            "sp.simplify(sp.diff(yp, x, 2).subs(x, 0)) == 0")
-    facts.append("pinned: F_p a = F_t L + w L^2/2 leaves no moment at the wrist")
+    moment = sp.diff(yp, x, 2)
+    require(sp.simplify(moment.subs(x, 0)) == 0 and sp.simplify(moment.subs(x, LL)) == 0,
+            "pinned: no moment at the wrist pin or the tip")
+    require(sp.simplify(sp.diff(yp, x, 3).subs(x, LL) + ct) == 0,
+            "pinned: the tip's shear is F_t (the moment balance about the wrist)")
+    facts.append("pinned: F_p a = F_t L + w L^2/2 leaves no moment at the wrist or the tip and "
+                 "the tip force as the tip's shear (EI y'''(L) = -F_t)")
     # the tip sensor: at d = 0 it is the tip (pinned: on the chord, y(L) = 0); a straight
     # shaft puts it at L - d along the axis with the axis' tangent
     dd = sp.Symbol("d", nonnegative=True)

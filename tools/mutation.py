@@ -127,10 +127,9 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("effects-pinned-balance", "derive/effects.py",
       "return (ct * L + w * L**2 / 2) / a", "return (ct * L + w * L**2) / a",
       ("tests/test_effects_model.py",),
-      # equivalent: pinned_port_force is used only inside effects.check(), whose assertion
-      # (y''(0) = 0 of the pinned shape) holds for any port force, so no generated code and
-      # no behaviour changes.  It shows that check proves nothing; reported, kept as a marker.
-      "pinned moment balance: w L^2 / 2 -> w L^2 (equivalent: only a vacuous check uses it)"),
+      # pinned_port_force is used only inside effects.check(); its old assertion (y''(0) = 0)
+      # held for any port force, so this survived until the check tested the tip's shear
+      "pinned moment balance: w L^2 / 2 -> w L^2 (effects.check's tip shear)"),
     # ---- the C binding (controller_step and the pipeline's branches)
     M("c-per-row-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
       "const double *r = jr ? jr + (nj ? 4 * i : 0) : NULL;", "const double *r = jr;",
