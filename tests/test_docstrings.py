@@ -46,8 +46,10 @@ def implementation(obj):
 FUNCTIONS = [implementation(getattr(flexjac, name)) for name in flexjac.__all__
              if implementation(getattr(flexjac, name)) is not None]
 C_ENTRIES = [getattr(flexjac, name) for name in flexjac.__all__ if inspect.isbuiltin(getattr(flexjac, name))]
+# the methods each class defines or inherits from flexjac's own mixins (flexjac._model_port_given)
 METHODS = [(cls, name, member) for cls in (flexjac.Model, EffectModel)
-           for name, member in vars(cls).items()
+           for klass in cls.__mro__ if klass.__module__.startswith("flexjac")
+           for name, member in vars(klass).items()
            if inspect.isfunction(member) and not name.startswith("_")]
 
 
