@@ -5,9 +5,10 @@ release and reacquisition costs as much as one configuration (docs/performance.m
 thread could use so short a window.
 
 How it is seen without timing anything: a second thread appends time stamps while it holds the
-GIL.  With the interpreter's switch interval set far above the call's length, a thread holding
-the GIL keeps it until it waits for something; so a stamp between the start and the end of one
-call into C can only be taken if that call let the GIL go."""
+GIL, and gives it up after each (time.sleep(0)).  With the interpreter's switch interval set far
+above the calls' length, the main thread keeps the GIL until it waits for something; so a stamp
+between the start and the end of a run of calls into C can only be taken if a call let the GIL
+go.  The run is long (~0.1 s) so that the other thread gets a CPU within it on a busy machine."""
 
 from __future__ import annotations
 
@@ -25,24 +26,26 @@ from tests.test_wrench_fast import _rows
 ROWS = 200_000
 
 
-def stamps_during(call) -> int:
-    """How many stamps the other thread took while ``call()`` ran (~30 ms here)."""
+def stamps_during(call, times: int) -> int:
+    """How many stamps the other thread took while ``call()`` ran ``times`` times."""
     stamps: list[float] = []
     stop = threading.Event()
 
     def count():
         while not stop.is_set():
             stamps.append(time.perf_counter())
+            time.sleep(0)  # the GIL back to whoever waits for it
 
     interval = sys.getswitchinterval()
-    sys.setswitchinterval(0.25)  # no forced switch within the call
+    sys.setswitchinterval(5.0)  # no forced switch within the calls
     try:
         other = threading.Thread(target=count)
         other.start()
-        while not stamps:  # the other thread has run, and waits for the GIL again
+        while not stamps:  # the other thread has run
             time.sleep(1e-3)
         start = time.perf_counter()
-        call()
+        for _ in range(times):
+            call()
         end = time.perf_counter()
         stop.set()
         other.join()
@@ -57,7 +60,7 @@ def test_a_long_pipeline_batch_lets_other_threads_run():
     work = bent_configurations(ROWS, seed=3)
     J = []
     assert stamps_during(lambda: J.append(_core.flexion_jacobian(work.wrist, work.tip, work.length, None,
-                                                                 1e-9, None, None, 0))) > 0
+                                                                 1e-9, None, None, 0)), 4) > 0
     assert np.isfinite(J[0]).all() and J[0].shape == (ROWS, 2, 2)
 
 
@@ -67,5 +70,5 @@ def test_a_long_wrench_batch_lets_other_threads_run():
     out = []
     limit = W.MOMENT_SIGMAS * W.MOMENT_SD_N_M
     assert stamps_during(lambda: out.append(_wrench_fast.pinned_batch(wrist, wrench, port, 0.355, 1.15,
-                                                                      limit))) > 0
+                                                                      limit)), 25) > 0
     assert out[0] is not None and (out[0][-1] == 0).all()
