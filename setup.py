@@ -188,7 +188,7 @@ extensions = [
             "src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
             "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_public.h",
             "src/flexjac/csrc/flexjac_threed_workers.h", "src/flexjac/csrc/flexjac_workers.h",
-            "src/flexjac/csrc/flexjac_gil.h"],
+            "src/flexjac/csrc/flexjac_gil.h", "src/flexjac/csrc/flexjac_slots.h"],
         define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
                        ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
                        ("FLEXJAC_THREED_BATCH_HASH",

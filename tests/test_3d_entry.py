@@ -37,11 +37,14 @@ def outcome(f, *args, **kwargs):
 
 
 def assert_same(got, want):
-    """Bitwise the same: arrays (dtype, shape, every bit; NaN where NaN), tuples, dataclasses."""
+    """Bitwise the same: arrays and numpy scalars (dtype, shape, every bit; NaN where NaN),
+    tuples, dataclasses."""
     assert type(got) is type(want), (got, want)
-    if isinstance(got, np.ndarray):
-        assert got.dtype == want.dtype and got.shape == want.shape
-        assert np.array_equal(got.view(np.uint8), want.view(np.uint8)), (got, want)
+    if isinstance(got, np.ndarray | np.generic):  # numpy scalars too (NaN where NaN)
+        got_a, want_a = np.asarray(got), np.asarray(want)
+        assert got_a.dtype == want_a.dtype and got_a.shape == want_a.shape
+        got_bits, want_bits = got_a.reshape(-1).view(np.uint8), want_a.reshape(-1).view(np.uint8)
+        assert np.array_equal(got_bits, want_bits), (got, want)
     elif isinstance(got, tuple):
         assert len(got) == len(want)
         for g, w in zip(got, want, strict=True):
@@ -87,8 +90,10 @@ def test_the_common_call_runs_no_python_code(public, impl):
 
 KEYWORDS = {
     "flexion_jacobian_3d": [dict(bending_tol=1e-6), dict(bending_tol=0.0), dict(return_info=True),
-                            dict(held="tip"), dict(held="port"), dict(port_hint=None),
-                            dict(sign_hint=[1.0, 0.0, 0.0]), dict(held="nope")],
+                            dict(return_info=False), dict(return_info=1), dict(return_info=None),
+                            dict(return_info=True, bending_tol=1e-6), dict(return_info=True, held="tip"),
+                            dict(return_info_x=True), dict(held="tip"), dict(held="port"),
+                            dict(port_hint=None), dict(sign_hint=[1.0, 0.0, 0.0]), dict(held="nope")],
     "orientation_jacobian": [dict(reading="registration"), dict(held="tip"), dict(bending_tol=1e-6),
                              dict(reading="registration", held="tip"), dict(reading="exact")],
 }
@@ -157,6 +162,32 @@ def test_a_straight_shaft_is_the_python_implementations_error_or_lever(public, i
     lever = flexjac.lever_jacobian_3d(STRAIGHT_WRIST[:3], port, 0.355, orientation=True)
     np.testing.assert_allclose(J, lever[0] if public is flexjac.flexion_jacobian_3d else lever[1],
                                atol=1e-12)
+
+
+def test_return_info_from_the_c_entry_is_the_python_functions_bitwise():
+    """flexion_jacobian_3d(w, t, L, return_info=True) for one configuration is answered in C (no
+    Python function entered; 17 us -> 0.75 us, docs/performance.md) with the Python
+    implementation's (J, FlexionInfo3D), field by field and bit for bit (the row through the
+    same SIMD loop): 300 bent shafts, a straight one (path 4: NaN J, flagged), a port estimate
+    outside the shaft; a refused one (a bad quaternion) is the Python function's ValueError."""
+    public, impl = flexjac.flexion_jacobian_3d, threed._flexion_jacobian_3d
+    far = TIP[0].copy()
+    far[:3] = WRIST[0][:3] + 0.9 * (TIP[0][:3] - WRIST[0][:3])  # the chord shorter than bent
+    off = WRIST[1].copy()
+    off[3:] *= 1.1
+    cases = [(WRIST[k], TIP[k]) for k in range(len(WRIST))]
+    cases += [(STRAIGHT_WRIST, STRAIGHT_TIP), (WRIST[0], far), (off, TIP[1])]
+    codes = set()
+    for w, t in cases:
+        got, want = outcome(public, w, t, L, return_info=True), outcome(impl, w, t, L, return_info=True)
+        assert_same(got, want)
+        if isinstance(want[1], threed.FlexionInfo3D):
+            codes.add(want[1].path_code)
+            assert got[0].flags.owndata and got[1].reasons == want[1].reasons
+    assert {0, 4} <= codes, codes
+    assert outcome(public, off, TIP[1], L, return_info=True)[0] is ValueError
+    assert python_calls(lambda: public(WRIST[0], TIP[0], L, return_info=True)) == ["<lambda>"]
+    assert "flexion_jacobian_3d" in python_calls(lambda: public(WRIST[:2], TIP[:2], L, return_info=True))
 
 
 @pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)

@@ -23,7 +23,8 @@ EXPECTED = {"flexjac_single", "casadi_single", "math_single", "lambdify_single",
             "controller_step_c_one", "servo_loop_c",
             "wrench_single", "casadi_wrench_single", "wrench_single_evaluate", "wrench_batch",
             "casadi_wrench_map", "wrench_batch_evaluate",
-            "threed_single", "casadi_threed_single", "threed_batch", "numpy_threed_batch",
+            "threed_single", "casadi_threed_single", "threed_single_info", "threed_batch",
+            "numpy_threed_batch",
             "casadi_threed_map", "c_threed_scalar", "threed_batch_workers",
             "threed_batch_out"}
 

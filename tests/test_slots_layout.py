@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import pickle
 import sys
+import tracemalloc
 
 import numpy as np
 import pytest
@@ -67,6 +68,31 @@ def test_single_calls_leak_no_reference():
         J, info = flexjac.flexion_jacobian(BENT_WRIST, BENT_TIP, L, return_info=True)
     del J, info
     assert (sys.getrefcount(reason), sys.getrefcount("pinned"), sys.getrefcount(paths)) == before
+
+
+def test_results_made_in_c_are_freed():
+    """Every object a C-made result holds (numpy scalars, arrays, the estimate inside a 3-D info)
+    is freed with it: 20000 results of each kind made and dropped leave under 64 KB traced
+    (numpy's arrays are traced by tracemalloc; one leaked field per call would be >= 1 MB)."""
+    from flexjac.bench.threed import configurations
+
+    w3, t3, l3 = configurations(1, seed=4)
+    w3, t3 = w3[0], t3[0]
+    calls = (c_made_estimate,
+             lambda: flexjac.flexion_jacobian(BENT_WRIST, BENT_TIP, L, return_info=True),
+             lambda: flexjac.flexion_jacobian_3d(w3, t3, l3, return_info=True))
+    for call in calls:
+        call()
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        for _ in range(20000):
+            for call in calls:
+                call()
+        grown = tracemalloc.get_traced_memory()[0] - before
+    finally:
+        tracemalloc.stop()
+    assert grown < 64 * 1024, grown
 
 
 def test_a_c_made_flexion_info_reads_like_the_python_ones():

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # slots: the C entry's return_info writes them
 class Estimate3D:
     """The 3-D model's parameters from 6-DoF wrist and tip poses (world frame, SI).
 
@@ -62,7 +62,7 @@ class Estimate3D:
     valid: np.ndarray
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # slots: the C entry's return_info writes them
 class FlexionInfo3D:
     """What :func:`flexjac.threed.flexion_jacobian_3d` did per configuration.
 

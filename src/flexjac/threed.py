@@ -137,24 +137,25 @@ def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width,
     return out, codes, batched
 
 
+#: Estimate3D's fields read from a pipeline row: (field, column of the row, width: 1 a scalar, 3
+#: a world vector's x, y, z, adjacent in the layout).  The one table _estimate and the C entry's
+#: return_info (csrc/flexjac_threed_ext.c, fast_info) read; path_code and valid follow them.
+_EST_FIELDS = tuple(
+    (field, _EST + _EST_COLUMN[entry if width == 1 else entry + "_x"], width)
+    for field, entry, width in (
+        ("port_arc_length", "port_arc_length", 1), ("port_force_over_ei", "port_force_over_ei", 1),
+        ("port_position", "port", 3), ("plane_normal", "plane_normal", 3),
+        ("chord_direction", "chord_direction", 3), ("in_plane_normal", "in_plane_normal", 3),
+        ("plane_residual", "plane_residual", 1), ("plane_definition", "plane_definition", 1),
+        ("twist", "twist", 1), ("slope_difference", "slope_difference", 1),
+        ("port_deflection", "port_deflection", 1)))
+
+
 def _estimate(out: np.ndarray, codes: np.ndarray, batched: bool) -> Estimate3D:
     pick = (lambda x: x) if batched else (lambda x: x[0])
-
-    def col(name):
-        k = _EST + _EST_COLUMN[name]
-        return pick(out[:, k].copy())
-
-    def vec(name):  # the x, y, z columns of a vector entry, adjacent in the layout
-        k = _EST + _EST_COLUMN[name + "_x"]
-        return pick(out[:, k:k + 3].copy())
-
-    return Estimate3D(port_arc_length=col("port_arc_length"),
-                      port_force_over_ei=col("port_force_over_ei"), port_position=vec("port"),
-                      plane_normal=vec("plane_normal"), chord_direction=vec("chord_direction"),
-                      in_plane_normal=vec("in_plane_normal"), plane_residual=col("plane_residual"),
-                      plane_definition=col("plane_definition"), twist=col("twist"),
-                      slope_difference=col("slope_difference"), port_deflection=col("port_deflection"),
-                      path_code=pick(codes.astype(int)), valid=pick(codes == 0))
+    fields = {name: pick(out[:, k:k + 3].copy() if width == 3 else out[:, k].copy())
+              for name, k, width in _EST_FIELDS}
+    return Estimate3D(**fields, path_code=pick(codes.astype(int)), valid=pick(codes == 0))
 
 
 def _matrices(out, offset, batched):
@@ -305,7 +306,10 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
 
 _flexion_jacobian_3d, _orientation_jacobian = flexion_jacobian_3d, orientation_jacobian
 if not TYPE_CHECKING:  # type checkers see the Python functions, with their hints
-    flexion_jacobian_3d = c_entry(_c.public, _flexion_jacobian_3d, _J, __name__)
+    flexion_jacobian_3d = c_entry(_c.public, _flexion_jacobian_3d, _J, __name__, extra=(
+        _c.layout(FlexionInfo3D, ("path_code", "valid", "estimate")),
+        _c.layout(Estimate3D, tuple(f for f, _, _ in _EST_FIELDS) + ("path_code", "valid")),
+        np.array([(k, width) for _, k, width in _EST_FIELDS], np.intc).tobytes()))
     orientation_jacobian = c_entry(_c.public, _orientation_jacobian, _W, __name__)
 
 

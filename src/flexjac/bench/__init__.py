@@ -60,7 +60,7 @@ class Config:
         "lambdify_single": 5_000, "math_controller_step": 50_000, "flexjac_single_lists": 100_000,
         "flexjac_single_hint_list": 100_000, "flexjac_single_info": 20_000,
         "wrench_single": 50_000, "casadi_wrench_single": 20_000, "wrench_single_evaluate": 50_000,
-        "threed_single": 100_000, "casadi_threed_single": 20_000})
+        "threed_single": 100_000, "casadi_threed_single": 20_000, "threed_single_info": 50_000})
     steps: int = 100_000
     batch_reps: dict = field(default_factory=lambda: {
         "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3,

@@ -3,6 +3,7 @@
 12. ``threed_single``: ``flexjac.flexion_jacobian_3d(w, t, L)``, (7,) float64 arrays;
 12b. ``casadi_threed_single``: the CasADi Function of the same pipeline (generated/threed's
      ``pipeline_jacobian``, rebuilt from casadi/functions.py), DM -> (3, 3) ndarray;
+12c. ``threed_single_info``: row 12 with ``return_info=True`` (J and a FlexionInfo3D);
 13. ``threed_batch``: ``flexion_jacobian_3d`` over ``n_threed`` rows (N, 7) at once (the SIMD loop);
 13b. ``numpy_threed_batch``: the same 3-D pipeline written in vectorized numpy (tangents, the
      scatter's smallest eigenvector by ``numpy.linalg.eigh``, eqs. 8-14 in the plane, the closed
@@ -39,9 +40,12 @@ TARGETS = (
     ("threed_single", "ratio:casadi_threed_single", ">=", 20.0),
     ("threed_batch", "ratio:numpy_threed_batch", ">=", 5.0),
     ("threed_batch", "ratio:casadi_threed_map", ">=", 30.0),
+    # the path information costs at most what it does in the planar case (row 1d: <= 3x) plus
+    # its 13 estimate fields: 1 us, a thousandth of a 1 kHz servo period (17 us before 12-24)
+    ("threed_single_info", "median_ns", "<=", 1000.0),
 )
 BASELINES = {
-    "threed_single": ("casadi_threed_single", "flexjac_single"),
+    "threed_single": ("casadi_threed_single", "flexjac_single", "threed_single_info"),
     "threed_batch": ("numpy_threed_batch", "casadi_threed_map", "flexjac_batch", "c_threed_scalar"),
     "threed_batch_workers": ("threed_batch",),
     "threed_batch_out": ("threed_batch",),
@@ -228,11 +232,20 @@ def run(bench, overhead: float, say) -> None:
     singles = [("threed_single", "12", flexjac.flexion_jacobian_3d,
                 "flexjac.flexion_jacobian_3d(w, t, L), (7,) float64 arrays"),
                ("casadi_threed_single", "12b", casadi_single,
-                "the CasADi Function of generated/threed's pipeline_jacobian (w, t, L, h), DM -> ndarray")]
+                "the CasADi Function of generated/threed's pipeline_jacobian (w, t, L, h), DM -> ndarray"),
+               ("threed_single_info", "12c", flexjac.flexion_jacobian_3d,
+                "flexjac.flexion_jacobian_3d(w, t, L, return_info=True): J and FlexionInfo3D")]
+    keywords = {"threed_single_info": {"return_info": True}}
     say(f"3-D pipeline, single calls (each timed alone; {n} configurations):")
-    errs = {name: err(np.array([fn(*a) for a in pool]), P) for name, _, fn, _ in singles}
+
+    def jacobian_of(result):  # return_info=True gives (J, info)
+        return result[0] if isinstance(result, tuple) else result
+
+    errs = {name: err(np.array([jacobian_of(fn(*a, **keywords.get(name, {}))) for a in pool]), P)
+            for name, _, fn, _ in singles}
     per_round = {name: max(cfg.calls[name] // ROUNDS, 1) for name, *_ in singles}
-    timed = interleaved({name: functools.partial(time_calls, fn, pool, per_round[name])
+    timed = interleaved({name: functools.partial(time_calls, fn, pool, per_round[name],
+                                                 keywords=keywords.get(name))
                          for name, _, fn, _ in singles if errs[name] <= 1e-9}, ROUNDS)
     for name, label, _, how in singles:
         samples = timed[name] - overhead if name in timed else None

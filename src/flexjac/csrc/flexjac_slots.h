@@ -9,11 +9,14 @@
  * (each name a member slot of cls itself, an object slot inside the instance).  The capsule holds
  * cls; a call is given the capsule, so there is no state but the caller's.
  *
- * The including file defines nothing; it adds LAYOUT_METHOD to its method table. */
+ * The including file defines nothing; it adds LAYOUT_METHOD to its method table, and includes
+ * numpy's arrayobject.h before this header. */
 #ifndef FLEXJAC_SLOTS_H
 #define FLEXJAC_SLOTS_H
 #include <Python.h>
 #include <structmember.h>
+#include <string.h>
+#include <numpy/arrayscalars.h> /* after numpy/arrayobject.h, which the including file has */
 
 #if PY_VERSION_HEX >= 0x030C0000
 #define FLEXJAC_T_OBJECT_EX Py_T_OBJECT_EX
@@ -89,6 +92,21 @@ static const flexjac_layout *layout_of(PyObject *capsule, Py_ssize_t n) {
     PyErr_Clear();
     PyErr_Format(PyExc_TypeError, "expected a layout() capsule of %zd fields", n);
     return NULL;
+}
+
+/* The field values of the result objects, as the Python implementations make them: a numpy
+ * float64 scalar, a new float64 array of `n` values with shape `dims` (ndim 1 or 2).  NULL with
+ * the error set when allocation fails (layout_make then fails too). */
+static PyObject *result_float64(double v) {
+    PyObject *o = PyArrayScalar_New(Double);
+    if (o) PyArrayScalar_ASSIGN(o, Double, v);
+    return o;
+}
+
+static PyObject *result_array(int nd, npy_intp *dims, const double *v) {
+    PyObject *o = PyArray_SimpleNew(nd, dims, NPY_DOUBLE);
+    if (o) memcpy(PyArray_DATA((PyArrayObject *)o), v, (size_t)PyArray_SIZE((PyArrayObject *)o) * sizeof(double));
+    return o;
 }
 
 /* An instance of l->cls with its slots set to values[0..n) (new references, all taken, also

@@ -29,6 +29,7 @@
 #include "flexjac_gil.h" /* FLEXJAC_BEGIN_ROWS: the GIL released for long loops only */
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
 #include <numpy/arrayobject.h>
+#include "flexjac_slots.h" /* layout: FlexionInfo3D and Estimate3D made in C */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -172,12 +173,83 @@ static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t n
 #define PUBLIC_STATE_MODULE "flexjac._threed.entry"
 #include "flexjac_public.h" /* py_public */
 
-/* public()'s common call: the fast path at the function's block (NULL without an exception:
- * the Python implementation answers, as for every keyword and every configuration the fast
- * path declines). */
+/* flexion_jacobian_3d(wrist, tip, length, return_info=True) for one configuration: (J,
+ * FlexionInfo3D) as the Python implementation makes them, or NULL without an exception for
+ * what it answers itself (a refusal, which it words; input the fast path does not take; an
+ * `extra` that is not this entry's).  extra = (FlexionInfo3D's layout (path_code, valid,
+ * estimate), Estimate3D's layout (its row fields in the order of `columns`, then path_code,
+ * valid), columns: int32 pairs (column of the pipeline row, width 1 or 3), one per row field:
+ * flexjac.threed._EST_FIELDS, the table its Python _estimate reads too). */
+static int run_batch(long n, const double *w, const double *t, double length, const double *ph,
+                     long ph_stride, const double *sh, double tol, long width, double *out,
+                     int *codes);
+
+#define EST_ROW_FIELDS 11
+static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol) {
+    if (!PyTuple_Check(extra) || PyTuple_GET_SIZE(extra) != 3) return NULL;
+    const flexjac_layout *info_l = layout_of(PyTuple_GET_ITEM(extra, 0), 3);
+    const flexjac_layout *est_l = info_l ? layout_of(PyTuple_GET_ITEM(extra, 1), EST_ROW_FIELDS + 2) : NULL;
+    PyObject *columns = PyTuple_GET_ITEM(extra, 2);
+    if (!est_l || !PyBytes_CheckExact(columns) ||
+        PyBytes_GET_SIZE(columns) != (Py_ssize_t)(2 * EST_ROW_FIELDS * sizeof(int))) {
+        PyErr_Clear();
+        return NULL;
+    }
+    int col[2 * EST_ROW_FIELDS];
+    memcpy(col, PyBytes_AS_STRING(columns), sizeof(col));
+    for (int f = 0; f < EST_ROW_FIELDS; ++f)
+        if (col[2 * f] < 0 || (col[2 * f + 1] != 1 && col[2 * f + 1] != 3) ||
+            col[2 * f] + col[2 * f + 1] > FLEXJAC_THREED_N_OUT)
+            return NULL;
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT];
+    if (!pose7(args[0], w) || !pose7(args[1], t) || (!PyFloat_Check(args[2]) && !PyLong_Check(args[2])))
+        return NULL;
+    const double length = PyFloat_AsDouble(args[2]);
+    if (length == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        return NULL;
+    }
+    /* the row as the Python implementation computes it (pipeline(), one row: the SIMD loop,
+     * the checked entry point for a row it flags), so the two agree to the bit */
+    int code;
+    if (run_batch(1, w, t, length, NULL, 0, NULL, tol, FLEXJAC_THREED_N_OUT, out, &code))
+        return PyErr_NoMemory();
+    if (code < 0) return NULL; /* refused: the Python implementation's error names the input */
+    /* the rows without a Jacobian (codes 4-11) carry NaN blocks from the generated C */
+    npy_intp d3 = 3, d33[2] = {3, 3};
+    PyObject *ev[EST_ROW_FIELDS + 2];
+    for (int f = 0; f < EST_ROW_FIELDS; ++f)
+        ev[f] = col[2 * f + 1] == 1 ? result_float64(out[col[2 * f]]) : result_array(1, &d3, out + col[2 * f]);
+    PyObject *code64 = PyArrayScalar_New(Int64); /* codes.astype(int)[0] */
+    if (code64) PyArrayScalar_ASSIGN(code64, Int64, code);
+    ev[EST_ROW_FIELDS] = code64;
+    ev[EST_ROW_FIELDS + 1] = Py_NewRef(code == 0 ? PyArrayScalar_True : PyArrayScalar_False);
+    PyObject *iv[3] = {PyLong_FromLong(code), Py_NewRef(flexjac_threed_path_valid(code) ? Py_True : Py_False),
+                       layout_make(est_l, ev)};
+    PyObject *info = layout_make(info_l, iv);
+    PyObject *J = info ? result_array(2, d33, out + FLEXJAC_THREED_OUT_J) : NULL;
+    PyObject *pair = J ? PyTuple_Pack(2, J, info) : NULL;
+    Py_XDECREF(J);
+    Py_XDECREF(info);
+    return pair;
+}
+
+/* public()'s common call: the fast path at the function's block, and for flexion_jacobian_3d
+ * (block J, with its `extra`) return_info=True/False (NULL without an exception: the Python
+ * implementation answers, as for every other keyword and every configuration the fast path
+ * declines). */
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
-    if (nargs != 3 || kwnames) return NULL;
+    if (nargs != 3) return NULL;
+    int info = 0;
+    if (kwnames) {
+        if (PyTuple_GET_SIZE(kwnames) != 1 || s->block != FLEXJAC_THREED_OUT_J) return NULL;
+        PyObject *value = args[3];
+        if (!key_is(PyTuple_GET_ITEM(kwnames, 0), "return_info") || (value != Py_True && value != Py_False))
+            return NULL;
+        info = value == Py_True;
+    }
+    if (info) return fast_info(args, s->extra, s->tol);
     int code;
     return fast_jacobian(args[0], args[1], args[2], s->tol, s->block, &code);
 }
@@ -466,6 +538,7 @@ static PyMethodDef METHODS[] = {
     {"kernel", (PyCFunction)(void (*)(void))py_kernel, METH_FASTCALL, "the SIMD loop alone (tests)"},
     {"functions", py_functions, METH_NOARGS, "the function table's names (symbols)"},
     {"reason", py_reason, METH_O, "the sentence of a path code or refusal (generated C)"},
+    LAYOUT_METHOD,
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_threed", NULL, -1, METHODS};

@@ -105,21 +105,6 @@ static int num(PyObject *o, double *out) {
     return flexjac_is_finite(*out);
 }
 
-static PyObject *scalar(double v) {
-    PyObject *o = PyArrayScalar_New(Double);
-    if (o) PyArrayScalar_ASSIGN(o, Double, v);
-    return o;
-}
-
-static PyObject *array(int nd, npy_intp *dims, const double *v) {
-    PyObject *o = PyArray_SimpleNew(nd, dims, NPY_DOUBLE);
-    if (o) {
-        npy_intp n = PyArray_SIZE((PyArrayObject *)o);
-        memcpy(PyArray_DATA((PyArrayObject *)o), v, (size_t)n * sizeof(double));
-    }
-    return o;
-}
-
 static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
     if (nargs != 9) {
@@ -138,14 +123,14 @@ static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t
     npy_intp d3 = 3, d2 = 2, d22[2] = {2, 2};
     PyObject *v[N_FIELDS]; /* WrenchEstimate's fields in FIELD_NAMES order */
     v[0] = Py_NewRef(MODEL_NAME);
-    for (int k = 0; k < 5; ++k) v[1 + k] = scalar(o[4 + k]); /* a, c, F_p, y_a, phi */
-    v[6] = array(1, &d3, o + 9);
-    v[7] = array(1, &d2, o + 12);
-    v[8] = scalar(o[14]);
-    v[9] = scalar(o[16]);
-    v[10] = scalar(f[2]);
-    v[11] = scalar(o[15]);
-    v[12] = array(2, d22, o);
+    for (int k = 0; k < 5; ++k) v[1 + k] = result_float64(o[4 + k]); /* a, c, F_p, y_a, phi */
+    v[6] = result_array(1, &d3, o + 9);
+    v[7] = result_array(1, &d2, o + 12);
+    v[8] = result_float64(o[14]);
+    v[9] = result_float64(o[16]);
+    v[10] = result_float64(f[2]);
+    v[11] = result_float64(o[15]);
+    v[12] = result_array(2, d22, o);
     v[13] = Py_NewRef(PyArrayScalar_True);
     v[14] = Py_NewRef(args[1]);
     return layout_make(l, v);
