@@ -55,6 +55,24 @@ def test_a_c_made_estimate_is_an_ordinary_frozen_wrench_estimate():
     assert all(f"{name}=" in repr(est) for name in fields)
 
 
+def test_a_c_made_3d_info_is_an_ordinary_frozen_flexion_info_3d():
+    """flexion_jacobian_3d's return_info from the C entry: FlexionInfo3D and its Estimate3D are
+    frozen, pickle and dataclasses.replace round-trip them, every field is set, reasons reads."""
+    from flexjac.bench.threed import configurations
+
+    w3, t3, l3 = configurations(1, seed=4)
+    _, info = flexjac.flexion_jacobian_3d(w3[0], t3[0], l3, return_info=True)
+    est = info.estimate
+    assert all(v is not None for v in _by_name(est).values())
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        info.path_code = 3
+    back = pickle.loads(pickle.dumps(info))
+    assert back.path_code == info.path_code and back.reasons == info.reasons
+    for name, value in _by_name(est).items():
+        assert np.array_equal(np.asarray(getattr(back.estimate, name)), np.asarray(value)), name
+    assert dataclasses.replace(est, twist=np.float64(1.0)).twist == 1.0
+
+
 def test_single_calls_leak_no_reference():
     """The C path's shared objects (the empty reason, the model name, the path table) are held
     once per live result: after 2000 results are made and dropped, their counts are back."""
