@@ -190,6 +190,35 @@ def test_return_info_from_the_c_entry_is_the_python_functions_bitwise():
     assert "flexion_jacobian_3d" in python_calls(lambda: public(WRIST[:2], TIP[:2], L, return_info=True))
 
 
+HINTS = [np.array([0.0, 0.0, 0.1]), [0.0, 0.0, 0.1], (0.0, 0.0, 0.1), [True, 0, 0.1], [0.0, 0.0, 0.0],
+         np.array([0.0, 0.0, np.nan]), [0.0, 0.0], "x", np.array([0.0, 0.0, 0.1], np.float32),
+         np.array([[0.0, 0.0, 0.1]]), [10 ** 400, 0, 0], None]
+
+
+@pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
+def test_port_hint_and_bending_tol_from_the_c_entry_are_the_python_functions(public, impl):
+    """port_hint (an array, a list, a tuple; at the wrist; NaN, the wrong size, text, float32,
+    (1, 3), an int too large: the Python function's errors) and bending_tol (a float, 0, -1, an
+    int, text) give the Python implementation's outcome bit for bit, with and without
+    return_info, for bent shafts (the hint unused) and a straight one (the lever about it, path
+    1; at the wrist, no Jacobian); the common ones enter no Python function."""
+    shafts = [(WRIST[k], TIP[k]) for k in range(20)] + [(STRAIGHT_WRIST, STRAIGHT_TIP)]
+    extra = [{"return_info": True}] if public is flexjac.flexion_jacobian_3d else [{}]
+    for w, t in shafts:
+        for hint in HINTS:
+            for more in [{}, *extra]:
+                assert_same(outcome(public, w, t, 0.355, port_hint=hint, **more),
+                            outcome(impl, w, t, 0.355, port_hint=hint, **more))
+        for tol in (1e-6, 0.0, -1.0, 0, "1e-9", np.float64(1e-6)):
+            assert_same(outcome(public, w, t, 0.355, bending_tol=tol, port_hint=HINTS[0]),
+                        outcome(impl, w, t, 0.355, bending_tol=tol, port_hint=HINTS[0]))
+    lever = public(STRAIGHT_WRIST, STRAIGHT_TIP, 0.355, port_hint=HINTS[1])
+    assert np.isfinite(lever).all()
+    in_c = [lambda: public(STRAIGHT_WRIST, STRAIGHT_TIP, 0.355, port_hint=HINTS[0]),
+            lambda: public(WRIST[0], TIP[0], L, port_hint=HINTS[1], bending_tol=1e-6)]
+    assert all(python_calls(call) == ["<lambda>"] for call in in_c)
+
+
 @pytest.mark.parametrize("public, impl", ENTRIES, ids=IDS)
 def test_the_c_entry_uses_the_default_bending_tol(public, impl):
     """The C path's bending_tol is the signature's default (1e-9): a shaft bent by a slope

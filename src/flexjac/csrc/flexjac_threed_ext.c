@@ -173,7 +173,7 @@ static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t n
 #define PUBLIC_STATE_MODULE "flexjac._threed.entry"
 #include "flexjac_public.h" /* py_public */
 
-/* flexion_jacobian_3d(wrist, tip, length, return_info=True) for one configuration: (J,
+/* flexion_jacobian_3d(wrist, tip, length, return_info=True[, port_hint]) for one configuration: (J,
  * FlexionInfo3D) as the Python implementation makes them, or NULL without an exception for
  * what it answers itself (a refusal, which it words; input the fast path does not take; an
  * `extra` that is not this entry's).  extra = (FlexionInfo3D's layout (path_code, valid,
@@ -185,7 +185,7 @@ static int run_batch(long n, const double *w, const double *t, double length, co
                      int *codes);
 
 #define EST_ROW_FIELDS 11
-static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol) {
+static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol, const double *hint) {
     if (!PyTuple_Check(extra) || PyTuple_GET_SIZE(extra) != 3) return NULL;
     const flexjac_layout *info_l = layout_of(PyTuple_GET_ITEM(extra, 0), 3);
     const flexjac_layout *est_l = info_l ? layout_of(PyTuple_GET_ITEM(extra, 1), EST_ROW_FIELDS + 2) : NULL;
@@ -212,7 +212,7 @@ static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol) {
     /* the row as the Python implementation computes it (pipeline(), one row: the SIMD loop,
      * the checked entry point for a row it flags), so the two agree to the bit */
     int code;
-    if (run_batch(1, w, t, length, NULL, 0, NULL, tol, FLEXJAC_THREED_N_OUT, out, &code))
+    if (run_batch(1, w, t, length, hint, 0, NULL, tol, FLEXJAC_THREED_N_OUT, out, &code))
         return PyErr_NoMemory();
     if (code < 0) return NULL; /* refused: the Python implementation's error names the input */
     /* the rows without a Jacobian (codes 4-11) carry NaN blocks from the generated C */
@@ -234,24 +234,83 @@ static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol) {
     return pair;
 }
 
-/* public()'s common call: the fast path at the function's block, and for flexion_jacobian_3d
- * (block J, with its `extra`) return_info=True/False (NULL without an exception: the Python
- * implementation answers, as for every other keyword and every configuration the fast path
- * declines). */
+/* One configuration with a port_hint: the J / W block as the Python implementation computes it
+ * (pipeline(), one row of `block + 9` outputs: the SIMD loop, the checked entry point with the
+ * hint for a row it flags, e.g. a straight shaft's lever), or NULL without an exception where
+ * the Python implementation answers (no Jacobian: its FlexionError; a refusal: its ValueError). */
+static PyObject *fast_hinted(PyObject *const *args, double tol, long block, const double *hint) {
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT];
+    if (!pose7(args[0], w) || !pose7(args[1], t) || (!PyFloat_Check(args[2]) && !PyLong_Check(args[2])))
+        return NULL;
+    const double length = PyFloat_AsDouble(args[2]);
+    if (length == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        return NULL;
+    }
+    int code;
+    if (run_batch(1, w, t, length, hint, 0, NULL, tol, block + 9, out, &code)) return PyErr_NoMemory();
+    if (code < 0 || !flexjac_threed_path_valid(code)) return NULL;
+    npy_intp d33[2] = {3, 3};
+    return result_array(2, d33, out + block);
+}
+
+/* A port_hint the C path takes: a float64 (3,) array or a list / tuple of 3 floats or ints, all
+ * finite (1, v filled); anything else (0) is the Python implementation's to check and word. */
+static int hint3(PyObject *o, double v[3]) {
+    if (PyArray_Check(o)) {
+        PyArrayObject *a = (PyArrayObject *)o;
+        if (PyArray_NDIM(a) != 1 || PyArray_DIMS(a)[0] != 3 || PyArray_TYPE(a) != NPY_DOUBLE ||
+            !PyArray_ISCARRAY_RO(a) || !PyArray_ISNOTSWAPPED(a))
+            return 0;
+        memcpy(v, PyArray_DATA(a), 3 * sizeof(double));
+    } else if ((PyList_CheckExact(o) || PyTuple_CheckExact(o)) && PySequence_Fast_GET_SIZE(o) == 3) {
+        PyObject **items = PySequence_Fast_ITEMS(o);
+        for (int k = 0; k < 3; ++k) {
+            if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return 0;
+            v[k] = PyFloat_AsDouble(items[k]);
+            if (v[k] == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                return 0;
+            }
+        }
+    } else {
+        return 0;
+    }
+    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+/* public()'s common call: the fast path at the function's block, with at most the keywords
+ * port_hint and bending_tol, and for flexion_jacobian_3d (block J, with its `extra`)
+ * return_info=True/False.  NULL without an exception: the Python implementation answers, as for
+ * every other keyword or value and every configuration the fast path declines. */
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
     if (nargs != 3) return NULL;
     int info = 0;
+    double tol = s->tol, hint[3];
+    const double *h = NULL;
     if (kwnames) {
-        if (PyTuple_GET_SIZE(kwnames) != 1 || s->block != FLEXJAC_THREED_OUT_J) return NULL;
-        PyObject *value = args[3];
-        if (!key_is(PyTuple_GET_ITEM(kwnames, 0), "return_info") || (value != Py_True && value != Py_False))
-            return NULL;
-        info = value == Py_True;
+        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
+        for (Py_ssize_t k = 0; k < nk; ++k) {
+            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[3 + k];
+            if (key_is(key, "return_info") && s->block == FLEXJAC_THREED_OUT_J &&
+                (value == Py_True || value == Py_False))
+                info = value == Py_True;
+            else if (key_is(key, "port_hint") && value == Py_None)
+                h = NULL;
+            else if (key_is(key, "port_hint") && hint3(value, hint))
+                h = hint;
+            else if (key_is(key, "bending_tol") && PyFloat_CheckExact(value) &&
+                     PyFloat_AS_DOUBLE(value) >= 0.0 && isfinite(PyFloat_AS_DOUBLE(value)))
+                tol = PyFloat_AS_DOUBLE(value);
+            else
+                return NULL; /* the Python implementation's (its keywords, checks, TypeError) */
+        }
     }
-    if (info) return fast_info(args, s->extra, s->tol);
+    if (info) return fast_info(args, s->extra, tol, h);
+    if (h) return fast_hinted(args, tol, s->block, h);
     int code;
-    return fast_jacobian(args[0], args[1], args[2], s->tol, s->block, &code);
+    return fast_jacobian(args[0], args[1], args[2], tol, s->block, &code);
 }
 
 static int public_block_ok(long block) { return block_ok(block); }
