@@ -114,21 +114,30 @@ static int pose7(PyObject *o, double v[7]) {
     return 0;
 }
 
+/* One configuration's arguments as the fast paths take them: two 7-vectors (pose7) and a
+ * length that is a Python float or int; 1 with w, t, *length filled, else 0 (no exception set:
+ * the Python implementation then checks and words them). */
+static int one_configuration(PyObject *wo, PyObject *to, PyObject *lo, double w[7], double t[7],
+                             double *length) {
+    if (!pose7(wo, w) || !pose7(to, t) || (!PyFloat_Check(lo) && !PyLong_Check(lo))) return 0;
+    *length = PyFloat_AsDouble(lo);
+    if (*length == -1.0 && PyErr_Occurred()) { /* an int too large for a double */
+        PyErr_Clear();
+        return 0;
+    }
+    return 1;
+}
+
 /* The fast path of one configuration: a new (3, 3) ndarray (the 9 outputs at `block`), or NULL
  * with *code = the path code / refusal when the block is not usable, or *code = NOT_TAKEN for
  * input this path does not take; NULL with an exception only when allocation fails. */
 #define NOT_TAKEN 1000
 static PyObject *fast_jacobian(PyObject *wo, PyObject *to, PyObject *lo, double tol, long block,
                                int *code) {
-    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], j[9];
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], j[9], length;
     const double *src = out + block;
     *code = NOT_TAKEN;
-    if (!pose7(wo, w) || !pose7(to, t) || !PyFloat_Check(lo) && !PyLong_Check(lo)) return NULL;
-    double length = PyFloat_AsDouble(lo);
-    if (length == -1.0 && PyErr_Occurred()) { /* an int too large for a double */
-        PyErr_Clear();
-        return NULL;
-    }
+    if (!one_configuration(wo, to, lo, w, t, &length)) return NULL;
     if (block == FLEXJAC_THREED_OUT_J) { /* J only: the cheaper entry point */
         *code = flexjac_threed_jacobian(w, t, length, tol, j);
         src = j;
@@ -201,14 +210,8 @@ static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol, c
         if (col[2 * f] < 0 || (col[2 * f + 1] != 1 && col[2 * f + 1] != 3) ||
             col[2 * f] + col[2 * f + 1] > FLEXJAC_THREED_N_OUT)
             return NULL;
-    double w[7], t[7], out[FLEXJAC_THREED_N_OUT];
-    if (!pose7(args[0], w) || !pose7(args[1], t) || (!PyFloat_Check(args[2]) && !PyLong_Check(args[2])))
-        return NULL;
-    const double length = PyFloat_AsDouble(args[2]);
-    if (length == -1.0 && PyErr_Occurred()) {
-        PyErr_Clear();
-        return NULL;
-    }
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], length;
+    if (!one_configuration(args[0], args[1], args[2], w, t, &length)) return NULL;
     /* the row as the Python implementation computes it (pipeline(), one row: the SIMD loop,
      * the checked entry point for a row it flags), so the two agree to the bit */
     int code;
@@ -239,14 +242,8 @@ static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol, c
  * hint for a row it flags, e.g. a straight shaft's lever), or NULL without an exception where
  * the Python implementation answers (no Jacobian: its FlexionError; a refusal: its ValueError). */
 static PyObject *fast_hinted(PyObject *const *args, double tol, long block, const double *hint) {
-    double w[7], t[7], out[FLEXJAC_THREED_N_OUT];
-    if (!pose7(args[0], w) || !pose7(args[1], t) || (!PyFloat_Check(args[2]) && !PyLong_Check(args[2])))
-        return NULL;
-    const double length = PyFloat_AsDouble(args[2]);
-    if (length == -1.0 && PyErr_Occurred()) {
-        PyErr_Clear();
-        return NULL;
-    }
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], length;
+    if (!one_configuration(args[0], args[1], args[2], w, t, &length)) return NULL;
     int code;
     if (run_batch(1, w, t, length, hint, 0, NULL, tol, block + 9, out, &code)) return PyErr_NoMemory();
     if (code < 0 || !flexjac_threed_path_valid(code)) return NULL;
