@@ -88,20 +88,21 @@ static int choose_variant(void) {
     return 0;
 }
 
-/* A 7-vector argument of the fast path: 1 with v filled, 0 when the fast path does not take it
- * (no exception set). */
-static int pose7(PyObject *o, double v[7]) {
+/* An n-vector argument of the fast paths: a float64 (n,) array (C-contiguous, native order) or a
+ * list / tuple of n floats or ints; 1 with v filled, 0 when the fast path does not take it (no
+ * exception set: the Python implementation checks and words it). */
+static int vector_n(PyObject *o, int n, double *v) {
     if (PyArray_Check(o)) {
         PyArrayObject *a = (PyArrayObject *)o;
-        if (PyArray_NDIM(a) != 1 || PyArray_DIMS(a)[0] != 7 || PyArray_TYPE(a) != NPY_DOUBLE ||
+        if (PyArray_NDIM(a) != 1 || PyArray_DIMS(a)[0] != n || PyArray_TYPE(a) != NPY_DOUBLE ||
             !PyArray_ISCARRAY_RO(a) || !PyArray_ISNOTSWAPPED(a))
             return 0;
-        memcpy(v, PyArray_DATA(a), 7 * sizeof(double));
+        memcpy(v, PyArray_DATA(a), (size_t)n * sizeof(double));
         return 1;
     }
-    if ((PyList_Check(o) || PyTuple_Check(o)) && PySequence_Fast_GET_SIZE(o) == 7) {
+    if ((PyList_Check(o) || PyTuple_Check(o)) && PySequence_Fast_GET_SIZE(o) == n) {
         PyObject **items = PySequence_Fast_ITEMS(o);
-        for (int k = 0; k < 7; ++k) {
+        for (int k = 0; k < n; ++k) {
             if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return 0;
             v[k] = PyFloat_AsDouble(items[k]);
             if (v[k] == -1.0 && PyErr_Occurred()) {
@@ -113,6 +114,9 @@ static int pose7(PyObject *o, double v[7]) {
     }
     return 0;
 }
+
+/* A pose (finiteness and the quaternion's norm are the generated C's checks). */
+static int pose7(PyObject *o, double v[7]) { return vector_n(o, 7, v); }
 
 /* One configuration's arguments as the fast paths take them: two 7-vectors (pose7) and a
  * length that is a Python float or int; 1 with w, t, *length filled, else 0 (no exception set:
@@ -251,29 +255,10 @@ static PyObject *fast_hinted(PyObject *const *args, double tol, long block, cons
     return result_array(2, d33, out + block);
 }
 
-/* A port_hint the C path takes: a float64 (3,) array or a list / tuple of 3 floats or ints, all
- * finite (1, v filled); anything else (0) is the Python implementation's to check and word. */
+/* A port_hint the C path takes: a 3-vector (vector_n), all finite (the Python implementation
+ * words a non-finite one). */
 static int hint3(PyObject *o, double v[3]) {
-    if (PyArray_Check(o)) {
-        PyArrayObject *a = (PyArrayObject *)o;
-        if (PyArray_NDIM(a) != 1 || PyArray_DIMS(a)[0] != 3 || PyArray_TYPE(a) != NPY_DOUBLE ||
-            !PyArray_ISCARRAY_RO(a) || !PyArray_ISNOTSWAPPED(a))
-            return 0;
-        memcpy(v, PyArray_DATA(a), 3 * sizeof(double));
-    } else if ((PyList_CheckExact(o) || PyTuple_CheckExact(o)) && PySequence_Fast_GET_SIZE(o) == 3) {
-        PyObject **items = PySequence_Fast_ITEMS(o);
-        for (int k = 0; k < 3; ++k) {
-            if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return 0;
-            v[k] = PyFloat_AsDouble(items[k]);
-            if (v[k] == -1.0 && PyErr_Occurred()) {
-                PyErr_Clear();
-                return 0;
-            }
-        }
-    } else {
-        return 0;
-    }
-    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+    return vector_n(o, 3, v) && isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
 
 /* public()'s common call: the fast path at the function's block, with at most the keywords
