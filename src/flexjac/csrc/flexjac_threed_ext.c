@@ -324,6 +324,19 @@ static int run_batch(long n, const double *w, const double *t, double length, co
         }
         return 0;
     }
+    if (n == 1) { /* one row is its own structure of arrays (stride 1): no chunk buffers */
+        double so1[FLEXJAC_THREED_N_OUT];
+        int kc1;
+        kernel(1, w, t, length, sh ? sh : up, tol, so1, &kc1);
+        if (kc1 == 0) {
+            codes[0] = 0;
+            memcpy(out, so1, width * sizeof(double));
+        } else {
+            codes[0] = flexjac_threed_flexion_jacobian(w, t, length, ph, sh, tol, row);
+            memcpy(out, row, width * sizeof(double));
+        }
+        return 0;
+    }
     double *buf = malloc(sizeof(double) * (size_t)CHUNK * (14 + kw));
     int *kc = malloc(sizeof(int) * CHUNK);
     if (!buf || !kc) {
