@@ -1,12 +1,14 @@
 """A public function as a C entry (csrc/flexjac_public.h): its common call (the positional
 arguments and keywords the binding takes itself: flexjac.flexion_jacobian's three with
-port_hint, bending_tol and return_info; estimate_from_wrench's five with model="pinned",
-moment_sd and moment_sigmas; the 3-D functions' three alone) runs in the binding
+port_hint, bending_tol and return_info; controller_step's four with robot_jacobian, port_hint
+and bending_tol; estimate_from_wrench's five with model="pinned", moment_sd and moment_sigmas;
+the 3-D functions' three with port_hint, bending_tol and, for flexion_jacobian_3d,
+return_info) runs in the binding
 without entering the Python function; every other call is the Python implementation's, so
 results, errors and messages are unchanged.  The entry carries the implementation's name, text
 signature (inspect.signature, help) and docstring, and pickles by reference as a module-level
 function.  ~100-300 ns less per common call than a Python function in front of the same fast
-path (bench rows 1, 1c, 1d, 10 and 12)."""
+path (bench rows 1, 1c, 1d, 9, 10, 12 and 12c)."""
 
 from __future__ import annotations
 

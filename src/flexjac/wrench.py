@@ -53,9 +53,9 @@ MODELS = ("pinned", "clamped")
 
 _BACKEND = None
 _LOCK = threading.Lock()
-#: (pinned_one, pinned_batch) of flexjac._wrench_fast once checked against the artifact, or
-#: False where it is not built or was built from another generated/wrench (then the checked
-#: path below serves every call).
+#: (pinned_one bound to WrenchEstimate's layout, pinned_batch, the layout) of
+#: flexjac._wrench_fast once checked against the artifact, or False where it is not built or
+#: was built from another generated/wrench (then the checked path below serves every call).
 _FAST = None
 
 

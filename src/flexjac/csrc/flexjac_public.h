@@ -1,7 +1,8 @@
 /* public(): a public Python function as a C callable, for the bindings whose common call is
- * worth a C entry: flexjac._core (flexjac.flexion_jacobian) and flexjac._threed
- * (flexion_jacobian_3d, orientation_jacobian).  The common call in C, every other call the
- * Python implementation's.  No state but each function's own, set when public() makes it.
+ * worth a C entry: flexjac._core (flexion_jacobian, controller_step), flexjac._wrench_fast
+ * (estimate_from_wrench) and flexjac._threed (flexion_jacobian_3d, orientation_jacobian).  The
+ * common call in C, every other call the Python implementation's.  No state but each
+ * function's own, set when public() makes it.
  *
  * The including file defines, before including this header:
  *   PUBLIC_STATE_MODULE   the name of the functions' state modules (a string literal);

@@ -5,15 +5,18 @@
  * flexjac_threed_decide.h); the SIMD loop (flexjac_threed_batch.c) is compiled apart, once per
  * CPU level (setup.py), with suffixed symbols, and picked when the module loads.
  * No mutable global state besides the kernel pointers set once at import (and each public()
- * function's state, set when it is made); batch calls release
- * the GIL.  No decision is made here: codes come from the generated C.
+ * function's state, set when it is made); batch calls of 32 rows or more release the GIL
+ * (flexjac_gil.h).  No decision is made here: codes come from the generated C.
  *
  *   jacobian(wrist, tip, length, bending_tol, block) -> (3, 3) ndarray, or the int path code /
  *       refusal when the block is not usable, or None for input this fast path does not take
  *       (anything but two 7-vectors: float64 1-D arrays, lists or tuples of floats).
- *   public(name, python_impl, bending_tol, block, module, doc) -> a builtin function: a public
- *       function whose common call (three positional arguments) is jacobian()'s fast path in C,
- *       every other call the Python implementation's (flexjac.threed).
+ *   public(name, python_impl, bending_tol, block, module, doc[, extra]) -> a builtin function:
+ *       a public function whose common call (three positional arguments, with port_hint,
+ *       bending_tol and, for flexion_jacobian_3d, return_info) runs in C, every other call the
+ *       Python implementation's (flexjac.threed).
+ *   layout(cls, names) -> the slots layout FlexionInfo3D and Estimate3D are made with
+ *       (csrc/flexjac_slots.h).
  *   pipeline(wrist, tip, length, port_hint, sign_hint, bending_tol, width[, workers[, out]])
  *       -> (out, codes): wrist, tip float64 C-contiguous (N, 7); port_hint None or (N or 1, 3);
  *       sign_hint None or (3,); out (N, width) = the first `width` outputs of the pipeline's
