@@ -40,7 +40,7 @@ check-generated: $(STAMP)
 PYTEST_JOBS ?= 2
 test: $(STAMP)
 	$(PY) -m derive --check
-	$(VENV)/bin/ruff check src derive tests tools
+	$(MAKE) lint
 	$(PY) -m pytest -q $(if $(filter-out 0,$(PYTEST_JOBS)),-n $(PYTEST_JOBS) --dist loadfile)
 	$(MAKE) test-wheel
 
@@ -61,10 +61,12 @@ test-sanitize: $(STAMP)
 	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(PY) -m pytest -q tests/test_fuzz.py
 
 bench: $(STAMP)
-	$(PY) -m flexjac.bench --out bench/results.json
+	$(PY) -m benchmarks --out bench/results.json
 
+# ruff, and the import boundaries of pyproject.toml's [tool.importlinter] (docs/architecture.md)
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src derive tests tools
+	$(VENV)/bin/ruff check src derive tests tools benchmarks
+	cd src && ../$(VENV)/bin/lint-imports --config ../pyproject.toml --no-cache
 
 # The project's own mutation check (tools/mutation.py): too slow for CI.
 mutation: $(STAMP)

@@ -140,7 +140,7 @@ DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + [
 
 def artifact_extension(module: str, folder: Path, stem: str) -> Extension:
     """The binding over one artifact's generated C without the pose pipeline (functions
-    only), as flexjac.``module`` (flexjac._backend.PREBUILT names which artifact it serves)."""
+    only), as flexjac.``module`` (flexjac._runtime.backend.PREBUILT names which artifact it serves)."""
     return Extension(
         f"flexjac.{module}", ["src/flexjac/csrc/flexjac_ext.c"], include_dirs=[str(folder)],
         depends=sorted(str(p) for p in folder.glob("*"))
@@ -210,7 +210,7 @@ ARTIFACT_PACKAGES = ["flexjac.artifacts"] + [
 setup(
     packages=[*find_packages("src"), "flexjac.csrc", *ARTIFACT_PACKAGES],
     package_dir={"": "src", "flexjac.artifacts": "generated"},
-    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c", "*.h"], "flexjac.bench": ["*.c"],
+    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c", "*.h"],
                   **{pkg: ["*"] for pkg in ARTIFACT_PACKAGES}},
     ext_modules=extensions,
     cmdclass={"build_ext": BuildExt},

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.bench.threed import configurations
+from benchmarks.threed import configurations
 
 
 def _noisy(n: int, angle_sd: float, position_sd: float, seed: int):

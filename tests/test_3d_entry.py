@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import threed
-from flexjac.bench.threed import configurations
+from benchmarks.threed import configurations
+from flexjac.threed import api as threed
 from tests.test_docstrings import check
 
 ENTRIES = [(flexjac.flexion_jacobian_3d, threed._flexion_jacobian_3d),
@@ -249,7 +249,7 @@ def test_it_looks_like_the_python_function(public, impl):
     assert [(p.name, p.kind, p.default) for p in got.values()] == \
         [(p.name, p.kind, p.default) for p in want.values()]
     assert public.__doc__ == impl.__doc__ and "Parameters\n" in public.__doc__
-    assert public.__module__ == "flexjac.threed" and public.__name__ == impl.__name__
+    assert public.__module__ == "flexjac.threed.api" and public.__name__ == impl.__name__
     assert public.__qualname__ == public.__name__
     assert getattr(threed, public.__name__) is public and getattr(flexjac, public.__name__) is public
     assert public.__name__ in threed.__all__ and public.__name__ in flexjac.__all__

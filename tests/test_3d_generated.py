@@ -12,8 +12,8 @@ import json
 import numpy as np
 import pytest
 
-from flexjac import _artifact
 from flexjac import _threed as C
+from flexjac._runtime import artifact as _artifact
 
 FOLDER = _artifact.shipped("threed")
 MANIFEST = json.loads((FOLDER / "manifest.json").read_text())

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.bench.threed import configurations
+from benchmarks.threed import configurations
 
 
 @pytest.fixture(scope="module")

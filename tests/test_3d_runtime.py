@@ -104,7 +104,7 @@ def _planar_pose(x, y, theta):
 def test_planar_reduction_equals_flexion_jacobian():
     """Everything in the world x-y plane: the x-y block of J is flexjac.flexion_jacobian's, the
     out-of-plane couplings vanish and J_zz = 1 - L/a."""
-    from flexjac.bench.workload import bent_configurations
+    from benchmarks.workload import bent_configurations
 
     wl = bent_configurations(6, seed=7)
     for w, t in zip(wl.wrist, wl.tip):
@@ -274,7 +274,7 @@ def test_every_batch_row_is_its_single_call_whatever_the_chunking(n):
     binding transposes chunks of 128 rows four at a time: tails of 1-3 rows, chunk edges), and a
     row the SIMD loop rechecks (here an exactly straight shaft among bent ones, with a port_hint)
     lands in its own place."""
-    from flexjac.bench.threed import configurations
+    from benchmarks.threed import configurations
 
     wrist, tip, L = configurations(n, seed=40 + n)
     J = flexjac.flexion_jacobian_3d(wrist, tip, L)
@@ -294,7 +294,7 @@ def test_a_sign_hint_along_one_rows_shaft_is_refused_in_a_batch_too():
     """User promise (bad input is refused, batch or not): a sign_hint within 1e-3 of a row's
     shaft axis is a ValueError naming sign_hint in a batch as in the single call (the SIMD loops
     must hand that row to the checked path), and a fine sign_hint changes no J."""
-    from flexjac.bench.threed import _tangent, configurations
+    from benchmarks.threed import _tangent, configurations
 
     wrist, tip, L = configurations(40, seed=11)
     chord = tip[7, :3] - wrist[7, :3]

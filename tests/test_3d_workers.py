@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.bench.threed import configurations
+from benchmarks.threed import configurations
 
 # 3 x 8192 rows and a tail: three ranges of whole chunks, the last one short
 N_ROWS = 3 * 8192 + 517
@@ -71,7 +71,7 @@ def test_a_bad_thread_count_is_refused_naming_workers(batch, bad):
 
 def test_a_batch_too_small_to_split_gives_the_same_numbers(batch):
     """A batch below one worker's share (8192 rows) is answered by one thread whatever workers
-    asks: the same numbers.  (What -1 counts is flexjac._batch_args.workers', checked once, in
+    asks: the same numbers.  (What -1 counts is flexjac._runtime.batch_args.workers', checked once, in
     tests/test_planar_batch_args.py.)"""
     wrist, tip, L = batch
     small = flexjac.flexion_jacobian_3d(wrist[10:310], tip[10:310], L, workers=8)

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import _artifact
+from flexjac._runtime import artifact as _artifact
 from tests.conftest import assert_close_rel, bent_configurations
 
 ROOT = Path(__file__).resolve().parents[1]

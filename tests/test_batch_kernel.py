@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import _batch_build as B
-from flexjac import _results as R
-from flexjac._errors import FlexionError, StaleBuildError
-from flexjac.bench.workload import bent_configurations as bench_configurations
-from flexjac.bench.workload import max_rel_error
+from benchmarks.workload import bent_configurations as bench_configurations
+from benchmarks.workload import max_rel_error
+from flexjac._runtime import batch_build as B
+from flexjac._runtime.errors import FlexionError, StaleBuildError
+from flexjac.planar import results as R
 
 TOL = flexjac.BENDING_TOL
 

@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.bench import baselines, report
-from flexjac.bench.workload import Reference, bent_configurations, max_rel_error
+from benchmarks import baselines, report
+from benchmarks.workload import Reference, bent_configurations, max_rel_error
 
 EXPECTED = {"flexjac_single", "casadi_single", "math_single", "lambdify_single", "flexjac_batch",
             "flexjac_single_lists", "flexjac_single_hint_list", "flexjac_single_info",
@@ -34,7 +34,7 @@ def tiny_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("bench") / "results.json"
     env = dict(os.environ)
     env.pop("FLEXJAC_BENCH_CHILD", None)
-    proc = subprocess.run([sys.executable, "-m", "flexjac.bench", "--tiny", "--out", str(out)],
+    proc = subprocess.run([sys.executable, "-m", "benchmarks", "--tiny", "--out", str(out)],
                           capture_output=True, text=True, env=env, timeout=600)
     return proc, out
 
@@ -76,7 +76,7 @@ def test_tiny_bench_runs_and_every_answer_is_checked(tiny_run):
 
 def test_a_wrong_answer_fails_the_bench(monkeypatch):
     """A fast wrong answer is reported as wrong and never timed."""
-    from flexjac import bench
+    import benchmarks as bench
 
     monkeypatch.setattr(baselines, "numpy_batch", lambda w, t, L: np.zeros((len(w), 2, 2)))
     cfg = bench.Config.tiny()

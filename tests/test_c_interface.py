@@ -299,7 +299,7 @@ def test_servo_loop_converges_and_reports_step_times():
     """examples/c/servo_loop.c (as `make bench` runs it, far fewer steps): the loop
     converges on its moving target, prints p50/p99/max step times, and its last eq. (4)
     step is flexjac.controller_step's."""
-    from flexjac.bench import servo
+    from benchmarks import servo
 
     sv = servo.run(PAPER, 3000)
     assert sv["exit_code"] == 0 and sv["converged"], sv["report"]

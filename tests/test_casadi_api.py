@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import _backend
+from flexjac._runtime import backend as _backend
 
 ca = pytest.importorskip("casadi")
 ROOT = Path(__file__).resolve().parents[1]

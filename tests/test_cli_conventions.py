@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 
 import flexjac
-from flexjac import cli
+import flexjac.cli.command as cli
 
 FLEXJAC = [sys.executable, "-m", "flexjac"]
 COMMANDS = ("info", "simulate-dataset", "reproduce", "simulate", "diagnose")
@@ -71,7 +71,7 @@ def test_python_dash_m_flexjac_is_the_command():
 def test_building_the_parser_imports_nothing_heavy():
     """Registering every subcommand imports no scipy, matplotlib, casadi, sympy, nor the
     application packages (what made --help take 2 s)."""
-    code = ("import sys; from flexjac.cli import build_parser; build_parser(); "
+    code = ("import sys; from flexjac.cli.command import build_parser; build_parser(); "
             f"print([m for m in {HEAVY!r} if m in sys.modules])")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=60)
@@ -124,7 +124,7 @@ def test_every_command_takes_quiet_and_one_meaning_of_json():
 def test_diagnose_help_defaults_are_the_implementations():
     """The parser states diagnose's defaults without importing it: they must be its own."""
     from flexjac import diagnose
-    from flexjac.commands import diagnose as parser_module
+    from flexjac.cli import diagnose as parser_module
     from flexjac.diagnose import sanity, select
 
     assert parser_module.DEFAULT_MAX_EFFECTS == diagnose.DEFAULT_MAX_EFFECTS
@@ -135,7 +135,7 @@ def test_diagnose_help_defaults_are_the_implementations():
 
 def test_missing_extra_is_named_in_help_and_on_use(tmp_path):
     """Without scipy the applications still appear, say which extra to install, exit 2."""
-    code = ("import sys; sys.modules['scipy'] = None; from flexjac.cli import main; "
+    code = ("import sys; sys.modules['scipy'] = None; from flexjac.cli.command import main; "
             "sys.exit(main(sys.argv[1:]))")
     help_text = subprocess.run([sys.executable, "-c", code, "--help"], capture_output=True,
                                text=True, timeout=60).stdout

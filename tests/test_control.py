@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.control import TwoLinkArm, simulate
+from flexjac.reproduce.control import TwoLinkArm, simulate
 from flexjac.reproduce.geometry import configurations_at_depths, true_flexion_jacobian
 from flexjac.reproduce.noise import LIBERTY, box_vertices, evaluate_noise
 

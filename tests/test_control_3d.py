@@ -7,10 +7,10 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 import flexjac
-from flexjac._errors import FlexionError
-from flexjac.control3d import controller_step_3d
+from flexjac._runtime.errors import FlexionError
 from flexjac.reproduce.threed import model3d
 from flexjac.reproduce.threed.geometry3d import configurations_3d, load_direction, plane_orientation
+from flexjac.threed.control import controller_step_3d
 
 L = 0.355
 
@@ -120,7 +120,7 @@ def test_bad_input_is_a_clear_error():
     """Malformed shapes, NaN, a non-unit target quaternion, a non-positive length or weight, a
     non-square J_i J_r without orientation rows, a singular J_r, text for a pose: errors naming
     the argument (and row and column), in the planar controller_step's words where it has the
-    same mistake (the shared flexjac._validate)."""
+    same mistake (the shared flexjac._runtime.validate)."""
     cfg = configurations_3d([0.7])
     w, t, g = cfg.wrist_pose[0], cfg.tip_pose[0], cfg.tip_pose[0, :3]
     with pytest.raises(ValueError, match="wrist_pose"):

@@ -1,4 +1,4 @@
-"""Specification of the 3-D dataset reader (src/flexjac/dataset3d.py) and of the planar tools'
+"""Specification of the 3-D dataset reader (src/flexjac/dataset/threed.py) and of the planar tools'
 refusal of 3-D files (the contract's "3-D sessions", shared/spec/dataset.md).
 
 A 3-D file loads into arrays (poses (N, 7): position then the quaternion scalar last);
@@ -14,9 +14,9 @@ import json
 import numpy as np
 import pytest
 
-from flexjac.cli import main
+from flexjac.cli.command import main
 from flexjac.dataset import DatasetError, load_dataset
-from flexjac.dataset3d import REQUIRED_COLUMNS_3D, WRENCH_COLUMNS_3D, load_dataset_3d
+from flexjac.dataset.threed import REQUIRED_COLUMNS_3D, WRENCH_COLUMNS_3D, load_dataset_3d
 
 # a straight shaft along world x, sensor frames turned so that their +z is world +x:
 # the rotation by +90 degrees about world y, (x, y, z, w) = (0, sin 45, 0, cos 45)
@@ -101,7 +101,7 @@ def test_a_quaternion_within_the_tolerance_loads_unchanged(tmp_path):
 def test_planar_loader_and_diagnose_refuse_a_3d_file(tmp_path, capsys):
     """`flexjac diagnose` stays planar (issue 12): a 3-D file is refused by the planar
     loader with a DatasetError saying 3-D sessions are not diagnosed yet, and the CLI exits
-    with the user-error code (2, flexjac.cli's convention), one line, no traceback."""
+    with the user-error code (2, flexjac.cli.command's convention), one line, no traceback."""
     path = _write(tmp_path)
     with pytest.raises(DatasetError, match="3-D sessions are not diagnosed yet"):
         load_dataset(path)

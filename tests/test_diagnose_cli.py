@@ -24,7 +24,7 @@ import pytest
 
 import flexjac
 from derive.models import load_toml
-from flexjac.cli import main
+from flexjac.cli.command import main
 from flexjac.dataset import load_dataset
 from flexjac.diagnose import run_demo_diagnosis
 
@@ -40,7 +40,7 @@ def cli_run(tmp_path_factory):
     cfg = replace(cfg, effects={"distributed_load": D.calibrate(cfg, "distributed_load", 4.0)})
     csv_path, _ = D.write(cfg, folder)
     out, report = folder / "diag", folder / "diag" / "report.json"
-    command = [sys.executable, "-m", "flexjac.cli", "diagnose", str(csv_path), "--out", str(out),
+    command = [sys.executable, "-m", "flexjac.cli.command", "diagnose", str(csv_path), "--out", str(out),
                "--json", str(report), "--draws", "1000"]
     proc = subprocess.run(command, cwd=folder, capture_output=True, text=True)
     return csv_path, out, report, proc

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from flexjac.cli import main
+from flexjac.cli.command import main
 from flexjac.diagnose import fleet as F
 from flexjac.diagnose import fleet_report as FR
 from flexjac.diagnose.trend import LEVEL, fit_trend
@@ -58,7 +58,7 @@ def fleet_dir(tmp_path_factory) -> Path:
 def local_run(fleet_dir, tmp_path_factory):
     out = tmp_path_factory.mktemp("out") / "diag"
     copy = out.parent / "copy.json"
-    proc = subprocess.run([sys.executable, "-m", "flexjac.cli", "diagnose", str(fleet_dir), "--out",
+    proc = subprocess.run([sys.executable, "-m", "flexjac.cli.command", "diagnose", str(fleet_dir), "--out",
                            str(out), "--json", str(copy), "--jobs", "2", *FAST],
                           capture_output=True, text=True, timeout=600)
     return out, copy, proc

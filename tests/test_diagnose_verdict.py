@@ -27,7 +27,7 @@ import diagnose_sessions as D
 import numpy as np
 import pytest
 
-from flexjac.cli import main
+from flexjac.cli.command import main
 from flexjac.diagnose import _decide, diagnose
 from flexjac.diagnose.candidates import Candidate, Evaluator, Rows
 from flexjac.diagnose.fit import evaluate

@@ -12,7 +12,7 @@ import pytest
 
 import flexjac
 import flexjac.threed
-from flexjac.effects_model import EffectModel
+from flexjac.effects.model import EffectModel
 
 
 def section(doc: str, title: str) -> str | None:
@@ -33,7 +33,7 @@ def documented_names(params: str) -> set[str]:
 
 
 def implementation(obj):
-    """A public function itself, or for a C entry (flexjac._entry's builtins: the common call in
+    """A public function itself, or for a C entry (flexjac._runtime.entry's builtins: the common call in
     C) the Python function it hands every other call to (``_<name>`` of its module); None for
     anything else."""
     if inspect.isfunction(obj):
@@ -46,7 +46,7 @@ def implementation(obj):
 FUNCTIONS = [implementation(getattr(flexjac, name)) for name in flexjac.__all__
              if implementation(getattr(flexjac, name)) is not None]
 C_ENTRIES = [getattr(flexjac, name) for name in flexjac.__all__ if inspect.isbuiltin(getattr(flexjac, name))]
-# the methods each class defines or inherits from flexjac's own mixins (flexjac._model_port_given)
+# the methods each class defines or inherits from flexjac's own mixins (flexjac.planar.port_given)
 METHODS = [(cls, name, member) for cls in (flexjac.Model, EffectModel)
            for klass in cls.__mro__ if klass.__module__.startswith("flexjac")
            for name, member in vars(klass).items()

@@ -1,4 +1,4 @@
-"""flexjac.elastica_model: the numeric geometrically exact model behind ``large_deflection``.
+"""flexjac.effects.elastica: the numeric geometrically exact model behind ``large_deflection``.
 
 Promises checked: it is the small-deflection beam of the generated model in the
 limit of small loads (with every linear effect), it is the truth simulator's
@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import elastica_model
+from flexjac.effects import elastica as elastica_model
 from flexjac_truth.elastica import solve_elastica_batch
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -118,7 +118,7 @@ def test_unreachable_rows_are_flagged_not_raised():
 
 def test_independent_of_the_truth_simulator():
     """The judge must not be the model: elastica_model imports nothing from flexjac_truth."""
-    tree = ast.parse((ROOT / "src/flexjac/elastica_model.py").read_text())
+    tree = ast.parse((ROOT / "src/flexjac/effects/elastica.py").read_text())
     names = [a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names]
     names += [node.module or "" for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)]
     assert not [n for n in names if "truth" in n], names

@@ -86,7 +86,7 @@ def test_every_backend_reproduces_the_golden_vectors(artifact, backend):
     backend to 1e-12 relative: checked with numpy alone, as a user's install can.
     "casadi-from-source" is what a user with another CasADi version gets: every function
     rebuilt from the generated graph source, not loaded from the serialized cache."""
-    from flexjac import _backend
+    from flexjac._runtime import backend as _backend
 
     b = _backend.load(ARTIFACTS[artifact], prefer=backend.split("-")[0])
     if backend == "casadi-from-source":

@@ -18,9 +18,9 @@ import time
 
 import numpy as np
 
+from benchmarks.workload import bent_configurations
 from flexjac import _core, _wrench_fast
-from flexjac import wrench as W
-from flexjac.bench.workload import bent_configurations
+from flexjac.wrench import api as W
 from tests.test_wrench_fast import _rows
 
 ROWS = 200_000

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import flexjac
+from flexjac.planar import api as planar_api
 
 L = 0.355
 
@@ -179,7 +180,7 @@ def test_input_that_is_not_real_numbers_is_the_documented_value_error(wrist):
     and the Model methods, the C entry and the Python function alike."""
     model = flexjac.paper_model()
     calls = [lambda: flexjac.flexion_jacobian(wrist, [0.3, 0, 0], L),
-             lambda: flexjac._flexion_jacobian(wrist, [0.3, 0, 0], L),
+             lambda: planar_api._flexion_jacobian(wrist, [0.3, 0, 0], L),
              lambda: model.flexion_jacobian(wrist, [0.3, 0, 0], L),
              lambda: flexjac.controller_step(wrist, [0.3, 0, 0], [0.3, 0.01], L),
              lambda: model.controller_step(wrist, [0.3, 0, 0], [0.3, 0.01], L)]

@@ -19,8 +19,8 @@ import pytest
 from conftest import bent_configurations
 
 import flexjac
-from flexjac.control import TwoLinkArm
-from flexjac.model import Model
+from flexjac.planar.model import Model
+from flexjac.reproduce.control import TwoLinkArm
 
 L = 0.355
 

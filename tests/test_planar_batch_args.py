@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.bench.workload import bent_configurations
+from benchmarks.workload import bent_configurations
 
 # 3 x 8192 rows and a tail: ranges of whole chunks (512 rows), the last one short
 N_ROWS = 3 * 8192 + 517
@@ -98,7 +98,7 @@ def test_a_bad_thread_count_is_refused_naming_workers(batch, bad):
 def test_minus_one_is_every_cpu_and_small_batches_still_answer(batch):
     """workers=-1 counts this process's CPUs; a batch too small to split is answered by one
     thread (the same numbers)."""
-    from flexjac._batch_args import workers as _workers
+    from flexjac._runtime.batch_args import workers as _workers
 
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     assert _workers(-1) == cpus and _workers(np.int64(3)) == 3

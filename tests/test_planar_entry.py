@@ -1,7 +1,7 @@
 """The C entry of flexjac.flexion_jacobian (the planar servo-loop call, bench row 1): a builtin
-function (the paper binding's ``public``, csrc/flexjac_public.h, made by flexjac._entry when the
+function (the paper binding's ``public``, csrc/flexjac_public.h, made by flexjac._runtime.entry when the
 name is first looked up) whose common call, three positional arguments, runs in C, and whose
-every other call is the Python implementation ``flexjac._flexion_jacobian``.  The promise, as
+every other call is the Python implementation ``planar_api._flexion_jacobian``.  The promise, as
 for the 3-D entries (tests/test_3d_entry.py, whose helpers these are): a user cannot tell it from
 the Python function except by speed: same numbers (bitwise), errors, messages, signature,
 docstring, module, pickling.  J against finite differences: tests/test_jacobian.py."""
@@ -18,12 +18,14 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac._constants import BATCH_MIN_ROWS
-from flexjac.bench.workload import bent_configurations
+from benchmarks.workload import bent_configurations
+from flexjac._runtime.constants import BATCH_MIN_ROWS
+from flexjac.planar import api as planar_api
+from flexjac.wrench import step as wrench_step
 from tests.test_3d_entry import assert_same, outcome, python_calls, two_threads_agree
 from tests.test_docstrings import check
 
-PUBLIC, IMPL = flexjac.flexion_jacobian, flexjac._flexion_jacobian
+PUBLIC, IMPL = flexjac.flexion_jacobian, planar_api._flexion_jacobian
 WORK = bent_configurations(300, seed=21)
 W, T, L = WORK.wrist, WORK.tip, WORK.length
 STRAIGHT_W, STRAIGHT_T = np.array([0.0, 0.0, 0.3]), np.array([0.3 * np.cos(0.3), 0.3 * np.sin(0.3), 0.3])
@@ -163,7 +165,8 @@ def test_it_looks_like_the_python_function():
     assert [(p.name, p.kind, p.default) for p in got.values()] == \
         [(p.name, p.kind, p.default) for p in want.values()]
     assert PUBLIC.__doc__ == IMPL.__doc__ and "Parameters\n" in PUBLIC.__doc__
-    assert PUBLIC.__module__ == "flexjac" and PUBLIC.__name__ == PUBLIC.__qualname__ == "flexion_jacobian"
+    assert PUBLIC.__module__ == "flexjac.planar.api"
+    assert PUBLIC.__name__ == PUBLIC.__qualname__ == "flexion_jacobian"
     assert repr(PUBLIC) == "<built-in function flexion_jacobian>"
     assert pickle.loads(pickle.dumps(PUBLIC)) is PUBLIC
     assert "flexion_jacobian" in dir(flexjac) and "flexion_jacobian" in flexjac.__all__
@@ -183,7 +186,7 @@ def test_two_threads_at_once_give_the_same_results():
 
 
 # --- flexjac.controller_step: the same kind of entry (eq. 4, bench row 9) -------------------------
-STEP, STEP_IMPL = flexjac.controller_step, flexjac._controller_step
+STEP, STEP_IMPL = flexjac.controller_step, wrench_step._controller_step
 TARGET = T[:, :2] + 0.01
 
 
@@ -231,6 +234,6 @@ def test_the_controller_step_entry_looks_like_the_python_function():
     want, got = inspect.signature(STEP_IMPL).parameters, inspect.signature(STEP).parameters
     assert [(p.name, p.kind, p.default) for p in got.values()] == \
         [(p.name, p.kind, p.default) for p in want.values()]
-    assert STEP.__doc__ == STEP_IMPL.__doc__ and STEP.__module__ == "flexjac"
+    assert STEP.__doc__ == STEP_IMPL.__doc__ and STEP.__module__ == "flexjac.wrench.step"
     assert pickle.loads(pickle.dumps(STEP)) is STEP and "controller_step" in dir(flexjac)
     check(STEP_IMPL)

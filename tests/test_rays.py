@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from flexjac.rays import port_from_rays
+from flexjac.planar.rays import port_from_rays
 
 
 def _rays_through(port, distances, angles):

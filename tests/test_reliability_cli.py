@@ -24,8 +24,8 @@ from pathlib import Path
 import pytest
 
 import flexjac.diagnose as diagnose_module
-from flexjac.cli import main
-from flexjac.model_file import read_model_toml
+from flexjac.cli.command import main
+from flexjac.effects.model_file import read_model_toml
 
 DRAWS = ["--draws", "200", "--no-plots"]
 
@@ -242,12 +242,12 @@ def test_unusable_build_cache_is_named_as_the_cache(tmp_path, monkeypatch):
     """The shipped model needs no build cache (compiled at install): a command runs with an
     unusable one.  Where a cache is needed (the OSError of a path inside it, e.g. a model a
     user regenerated), the one line names the path and says it is the build cache."""
-    from flexjac import cli
+    import flexjac.cli.command as cli
 
     blocker = tmp_path / "file"
     blocker.write_text("")
     env = {**os.environ, "FLEXJAC_CACHE_DIR": str(blocker / "cache")}
-    proc = subprocess.run([sys.executable, "-m", "flexjac.cli", "simulate", "--steps", "2"],
+    proc = subprocess.run([sys.executable, "-m", "flexjac.cli.command", "simulate", "--steps", "2"],
                           env=env, capture_output=True, text=True, timeout=300)
     assert proc.returncode in (0, 1), proc.stderr
     monkeypatch.setenv("FLEXJAC_CACHE_DIR", str(blocker / "cache"))

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pytest
 
-import flexjac.dataset as dataset_module
+import flexjac.dataset.planar as dataset_module
 from flexjac.dataset import REQUIRED_COLUMNS, DatasetError, load_dataset
 
 HEADER = "sample,x_w,y_w,theta_w,x_t,y_t,theta_t,x_p,y_p,fx_t,fy_t,split"

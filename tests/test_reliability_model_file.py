@@ -1,4 +1,4 @@
-"""model.toml (flexjac.model_file): escaped on writing, strict on reading (issue 9).
+"""model.toml (flexjac.effects.model_file): escaped on writing, strict on reading (issue 9).
 
 Promises checked: every string is written as an escaped TOML string, so no path or name
 adds a line, a key or an effect; read_model_toml returns exactly what write_model_toml was
@@ -17,7 +17,7 @@ import pytest
 
 from derive.models import load_toml
 from flexjac.diagnose.candidates import CANDIDATES
-from flexjac.model_file import (
+from flexjac.effects.model_file import (
     EFFECT_VALUES,
     ModelFileError,
     ModelToml,

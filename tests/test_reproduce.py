@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.cli import main as cli_main
+from flexjac.cli.command import main as cli_main
 from flexjac.reproduce import depth_grid, run_reproduction
 from flexjac.reproduce import figures as F
 from flexjac.reproduce import studies as S

@@ -11,7 +11,7 @@ import json
 import numpy as np
 import pytest
 
-from flexjac.cli import main as cli_main
+from flexjac.cli.command import main as cli_main
 from flexjac.reproduce.noise import LIBERTY
 from flexjac.reproduce.noise import vertex_worst_case_at as planar_vertex_worst_case
 from flexjac.reproduce.threed import FIGURES_3D, run_reproduction_3d

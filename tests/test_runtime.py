@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import _build, cli
+import flexjac.cli.command as cli
+from flexjac._runtime import build as _build
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -208,7 +209,7 @@ def test_all_paths_agree_on_a_mixed_batch(bent):
 def test_path_reasons_match_between_c_and_python():
     """The C header and decide.py are generated from one table (derive/decisions.py)."""
     ext = flexjac.paper_model().backend._ext
-    from flexjac import _results
+    from flexjac.planar import results as _results
 
     assert tuple(ext.path_reasons) == _results.PATH_REASONS
 
@@ -246,7 +247,7 @@ def test_cantilever_of_the_introduction():
     """Paper, Sec. I: ZEUS shaft (355 mm, OD 3.35 mm, ID 1.47 mm), 1 N at the tip,
     about 15 mm.  EI from the tube: 1.149 N m^2 with E = 193 GPa, giving 13.0 mm;
     15 mm implies E = 167 GPa."""
-    from flexjac.instruments import ZEUS, zeus_cantilever
+    from flexjac.reproduce.instruments import ZEUS, zeus_cantilever
 
     c = zeus_cantilever()
     assert ZEUS.second_moment_m4 == pytest.approx(np.pi * (3.35e-3**4 - 1.47e-3**4) / 64)
@@ -254,7 +255,7 @@ def test_cantilever_of_the_introduction():
     assert c["deflection_m"] == pytest.approx(0.0130, abs=1e-4)
     assert c["implied_youngs_modulus_pa"] == pytest.approx(167e9, rel=1e-2)
     # the implied E reproduces the paper's 15 mm exactly
-    from flexjac.instruments import cantilever_tip_deflection
+    from flexjac.reproduce.instruments import cantilever_tip_deflection
 
     assert cantilever_tip_deflection(1.0, 0.355, c["implied_ei_n_m2"]) == pytest.approx(0.015)
 

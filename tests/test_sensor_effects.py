@@ -28,9 +28,9 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import stream_lag
 from flexjac.dataset import DatasetError, load_dataset
 from flexjac.diagnose import diagnose
+from flexjac.effects import stream_lag
 from flexjac_truth.elastica import solve_elastica
 from flexjac_truth.sessions import SessionConfig, simulate_session
 
@@ -107,7 +107,7 @@ def test_time_column_is_written_loaded_and_must_not_go_back(tmp_path):
 
 
 def test_lagged_inputs_interpolate_in_time():
-    """flexjac.stream_lag: an integer lag in samples shifts the rows (ends held); a half
+    """flexjac.effects.stream_lag: an integer lag in samples shifts the rows (ends held); a half
     sample interpolates halfway; with t, tau is in seconds."""
     values = np.c_[np.arange(6.0), 10 * np.arange(6.0)]
     np.testing.assert_allclose(stream_lag.lagged(values, None, 2.0)[2:], values[:-2])

@@ -22,8 +22,8 @@ import json, os
 import numpy as np
 import flexjac
 from flexjac import _batch, _threed, _wrench_fast
-from flexjac.bench import threed, wrench
-from flexjac.bench.workload import bent_configurations, max_rel_error
+from benchmarks import threed, wrench
+from benchmarks.workload import bent_configurations, max_rel_error
 
 out = {"variants": [_batch.variant, _threed.variant, _wrench_fast.variant]}
 work = bent_configurations(3000, seed=11)

@@ -17,10 +17,11 @@ import numpy as np
 import pytest
 
 import flexjac
+from benchmarks.workload import bent_configurations
 from flexjac import _core, _wrench_fast
-from flexjac import wrench as W
-from flexjac._results import FlexionInfo
-from flexjac.bench.workload import bent_configurations
+from flexjac.planar import api as planar_api
+from flexjac.planar.results import FlexionInfo
+from flexjac.wrench import api as W
 from tests.test_wrench_fast import _rows
 
 WRIST, WRENCH, PORT, *_ = _rows(np.linspace(0.1, 0.9, 3), np.linspace(-4.0, 4.0, 3), np.zeros(3))
@@ -58,7 +59,7 @@ def test_a_c_made_estimate_is_an_ordinary_frozen_wrench_estimate():
 def test_a_c_made_3d_info_is_an_ordinary_frozen_flexion_info_3d():
     """flexion_jacobian_3d's return_info from the C entry: FlexionInfo3D and its Estimate3D are
     frozen, pickle and dataclasses.replace round-trip them, every field is set, reasons reads."""
-    from flexjac.bench.threed import configurations
+    from benchmarks.threed import configurations
 
     w3, t3, l3 = configurations(1, seed=4)
     _, info = flexjac.flexion_jacobian_3d(w3[0], t3[0], l3, return_info=True)
@@ -92,7 +93,7 @@ def test_results_made_in_c_are_freed():
     """Every object a C-made result holds (numpy scalars, arrays, the estimate inside a 3-D info)
     is freed with it: 20000 results of each kind made and dropped leave under 64 KB traced
     (numpy's arrays are traced by tracemalloc; one leaked field per call would be >= 1 MB)."""
-    from flexjac.bench.threed import configurations
+    from benchmarks.threed import configurations
 
     w3, t3, l3 = configurations(1, seed=4)
     w3, t3 = w3[0], t3[0]
@@ -122,7 +123,7 @@ def test_a_c_made_flexion_info_reads_like_the_python_ones():
     est = info.estimate
     assert info._estimate is est
     np.testing.assert_array_equal(info.port_position, est.port_position)
-    np.testing.assert_array_equal(J, flexjac._flexion_jacobian(BENT_WRIST, BENT_TIP, L))
+    np.testing.assert_array_equal(J, planar_api._flexion_jacobian(BENT_WRIST, BENT_TIP, L))
 
 
 @pytest.mark.parametrize("make", [_core.layout, _wrench_fast.layout])

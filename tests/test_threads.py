@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import _batch_build as B
-from flexjac.bench.workload import bent_configurations
+from benchmarks.workload import bent_configurations
+from flexjac._runtime import batch_build as B
 
 N_THREADS = 4
 

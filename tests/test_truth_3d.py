@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from flexjac.cli import main
-from flexjac.dataset3d import load_dataset_3d
+from flexjac.cli.command import main
+from flexjac.dataset.threed import load_dataset_3d
 from flexjac_truth.elastica import solve_elastica_batch
 from flexjac_truth.elastica3d import solve_elastica3d_batch
 from flexjac_truth.frames3d import frame_quaternions
@@ -155,7 +155,7 @@ def test_frames_follow_the_contract_and_are_parallel_transported():
 
 def test_a_3d_session_writes_a_contract_dataset_with_noise_on_the_poses(tmp_path):
     """`flexjac simulate-dataset --3d` writes the contract's 3-D columns (unit quaternions,
-    the wrist wrench, the port and tip force exact) that flexjac.dataset3d loads; the recorded
+    the wrist wrench, the port and tip force exact) that flexjac.dataset.threed loads; the recorded
     poses are the truth plus noise of the configured size; effects without a 3-D meaning
     are refused (exit 2, one line)."""
     assert main(["simulate-dataset", "--3d", "--effect", "distributed_load", "--samples", "20",

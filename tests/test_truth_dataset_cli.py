@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from flexjac.cli import main
+from flexjac.cli.command import main
 from flexjac.dataset import load_dataset
 from flexjac_truth import sessions
 from flexjac_truth.sessions import EFFECTS

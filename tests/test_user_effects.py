@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac.cli import main
+from flexjac.cli.command import main
 from flexjac.dataset import write_dataset
 from flexjac.diagnose import user_effects
 from flexjac_truth.elastica import solve_elastica_batch

@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import wrench as W
 from flexjac.reproduce.geometry import configurations_at_depths, true_flexion_jacobian
+from flexjac.wrench import api as W
 
 ROOT = Path(__file__).resolve().parents[1]
 EI = 1.15

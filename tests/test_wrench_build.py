@@ -18,8 +18,9 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import _artifact, _backend
-from flexjac import wrench as W
+from flexjac._runtime import artifact as _artifact
+from flexjac._runtime import backend as _backend
+from flexjac.wrench import api as W
 
 ROOT = Path(__file__).resolve().parents[1]
 WRENCH = ROOT / "generated" / "wrench"

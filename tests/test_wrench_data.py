@@ -179,7 +179,7 @@ def test_a_wrench_without_a_port_calibration_is_a_clear_error():
 def test_simulate_dataset_options_for_the_wrench(tmp_path, capsys):
     """`flexjac simulate-dataset`: --no-wrench omits the columns, --force-noise and
     --moment-noise set the sidecar's levels, a negative level exits 2 with one line."""
-    from flexjac.cli import main
+    from flexjac.cli.command import main
 
     base = ["simulate-dataset", "--effect", "none", "--samples", "12", "--seed", "3",
             "--out", str(tmp_path)]

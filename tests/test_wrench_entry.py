@@ -1,5 +1,5 @@
 """The C entry of flexjac.estimate_from_wrench (bench row 10): a builtin function (the wrench
-binding's ``public``, csrc/flexjac_public.h, made by flexjac._entry where the thin path serves
+binding's ``public``, csrc/flexjac_public.h, made by flexjac._runtime.entry where the thin path serves
 the shipped artifact) whose common call, the five positional arguments with at most
 model="pinned", moment_sd and moment_sigmas, runs in C, and whose every other call is the Python
 implementation ``flexjac.wrench._estimate_from_wrench``.  The promise, as for the other entries
@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import wrench as W
+from flexjac.wrench import api as W
 from tests.test_3d_entry import assert_same, outcome, python_calls
 from tests.test_docstrings import check
 from tests.test_wrench_fast import _rows
@@ -104,7 +104,7 @@ def test_it_looks_like_the_python_function():
     got = inspect.signature(PUBLIC).parameters
     assert [(p.name, p.kind, p.default) for p in got.values()] == \
         [(p.name, p.kind, p.default) for p in want.values()]
-    assert PUBLIC.__doc__ == IMPL.__doc__ and PUBLIC.__module__ == "flexjac.wrench"
+    assert PUBLIC.__doc__ == IMPL.__doc__ and PUBLIC.__module__ == "flexjac.wrench.api"
     assert PUBLIC.__name__ == PUBLIC.__qualname__ == "estimate_from_wrench"
     assert W.estimate_from_wrench is PUBLIC and pickle.loads(pickle.dumps(PUBLIC)) is PUBLIC
     check(IMPL)

@@ -18,7 +18,7 @@ import pytest
 import flexjac
 from derive import beam
 from derive import wrench_fast as WF
-from flexjac import wrench as W
+from flexjac.wrench import api as W
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -1,4 +1,4 @@
-"""Fusion of any sensor subset (derive/fusion.py, flexjac.fusion): exact on noise-free data
+"""Fusion of any sensor subset (derive/fusion.py, flexjac.wrench.fusion): exact on noise-free data
 for every determining subset, a flag naming what stays free for one that cannot determine
 the model, and a first-order covariance (through the generated sensitivities) that matches a
 Monte Carlo of the noise to 10 %; the same for the clamped wrist (mz_w the clamp moment)."""
@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import flexjac
-from flexjac import wrench as W
-from flexjac.fusion import SensorNoise
 from flexjac.reproduce.geometry import configurations_at_depths, true_flexion_jacobian
+from flexjac.wrench import api as W
+from flexjac.wrench.fusion import SensorNoise
 
 EI = 1.15
 

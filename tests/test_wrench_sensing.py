@@ -9,8 +9,9 @@ import json
 
 import numpy as np
 
-from flexjac.reproduce import _jsonable, sensing
+from flexjac.reproduce import sensing
 from flexjac.reproduce.plots import PLOTTERS
+from flexjac.reproduce.run import _jsonable
 
 
 def test_sensing_study_writes_its_figure_csv_and_keys(tmp_path):

@@ -32,8 +32,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: What the wheel must hold beyond the modules an import would miss at once: the typing
 #: marker (PEP 561), the parsers of the command line and the licence text.
-WHEEL_FILES = ("flexjac/py.typed", "flexjac/__main__.py", "flexjac/commands/reproduce.py",
-               "flexjac/commands/diagnose.py", "flexjac-*.dist-info/licenses/LICENSE",
+WHEEL_FILES = ("flexjac/py.typed", "flexjac/__main__.py", "flexjac/cli/reproduce.py",
+               "flexjac/cli/diagnose.py", "flexjac-*.dist-info/licenses/LICENSE",
                "flexjac/artifacts/wrench/manifest.json", "flexjac/artifacts/wrench/c/flexjac_wrench.c",
                "flexjac/_wrench.*.so", "flexjac/_catalogue.*.so", "flexjac/_threed.*.so",
                "flexjac/artifacts/threed/manifest.json")
@@ -57,12 +57,12 @@ out["backend"] = flexjac.paper_model().backend.kind
 wr = flexjac.estimate_from_wrench(wrist, [0.05, 1.2, 0.0], [0.0, 0.0], 0.355, 1.15)
 out["wrench"] = [*wr.tip_pose.tolist(), float(wr.port_force), bool(wr.valid)]
 data = Path(sys.argv[1])
-info = subprocess.run([sys.executable, "-m", "flexjac.cli", "info"], capture_output=True, text=True)
+info = subprocess.run([sys.executable, "-m", "flexjac.cli.command", "info"], capture_output=True, text=True)
 out["info_rc"], out["info"] = info.returncode, info.stdout.splitlines()[:1]
 version = subprocess.run([sys.executable, "-m", "flexjac", "--version"], capture_output=True,
                          text=True)
 out["version"] = version.stdout.strip()
-diag = subprocess.run([sys.executable, "-m", "flexjac.cli", "diagnose", str(data / "session.csv"),
+diag = subprocess.run([sys.executable, "-m", "flexjac.cli.command", "diagnose", str(data / "session.csv"),
                        "--out", "diag", "--json", "diag/report.json"], capture_output=True, text=True)
 out["diagnose_rc"], out["diagnose_err"] = diag.returncode, diag.stderr[-2000:]
 model = flexjac.load_model("diag/model.toml")
@@ -111,9 +111,10 @@ W3 = flexjac.orientation_jacobian(f3.wrist_pose, f3.tip_pose, 0.355)
 e3 = flexjac.estimate_3d(f3.wrist_pose[0], f3.tip_pose[0], 0.355)
 out["threed"] = [*f3.tip_pose.ravel().tolist(), *J3.ravel().tolist(), *W3.ravel().tolist(),
                  *info3.path_code.tolist(), *e3.port_position.tolist()]
-from flexjac import threed
+from flexjac.threed import api as threed
 out["threed_module"] = threed._c.__file__
-from flexjac import _artifact, _backend
+from flexjac._runtime import artifact as _artifact
+from flexjac._runtime import backend as _backend
 c = _backend.load(_artifact.shipped(_artifact.CATALOGUE))  # what diagnose and load_model use
 out["catalogue_backend"] = [c.kind, c.detail]
 cache = Path(os.environ.get("FLEXJAC_CACHE_DIR", "/nonexistent"))

@@ -21,7 +21,7 @@ import tempfile
 import time
 from pathlib import Path
 
-FLEXJAC = [sys.executable, "-m", "flexjac.cli"]
+FLEXJAC = [sys.executable, "-m", "flexjac.cli.command"]
 LOAD = ("import sys, time; from flexjac.dataset import load_dataset; t = time.perf_counter(); "
         "ds = load_dataset(sys.argv[1]); print(len(ds), time.perf_counter() - t)")
 

@@ -65,7 +65,7 @@ def main() -> int:
             list(pool.map(make_session, [(data, i, args.sessions, args.rows) for i in range(args.sessions)]))
         print(f"simulated {args.sessions} sessions of {args.rows} rows into {data} in "
               f"{time.perf_counter() - t0:.0f} s (not timed below)", file=sys.stderr)
-        command = [sys.executable, "-m", "flexjac.cli", "diagnose", str(data), "--jobs", str(args.jobs),
+        command = [sys.executable, "-m", "flexjac", "diagnose", str(data), "--jobs", str(args.jobs),
                    "--out", str(out), "--quiet", *args.extra]
         load = os.getloadavg()[0]
         cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)

@@ -40,7 +40,7 @@ def main() -> int:
     if len(sys.argv) > 1:
         toml = Path(sys.argv[1])
     else:
-        subprocess.run([sys.executable, "-m", "flexjac.cli", "diagnose", str(ROOT / "data/session.csv"),
+        subprocess.run([sys.executable, "-m", "flexjac", "diagnose", str(ROOT / "data/session.csv"),
                         "--out", str(tmp / "diag")], check=False, capture_output=True)
         toml = tmp / "diag" / "model.toml"
     catalogue = flexjac.load_model(toml)

@@ -15,7 +15,7 @@
  * Each controller step (read the poses -> flexjac_step -> new wrist command; the plant's
  * simulation excluded) is timed with clock_gettime(CLOCK_MONOTONIC).  At the end it prints
  * the step-time percentiles and the tracking error, then one JSON line with the same
- * figures (read by `python -m flexjac.bench`).  --realtime sleeps to each 1 ms period
+ * figures (read by `python -m benchmarks`).  --realtime sleeps to each 1 ms period
  * (clock_nanosleep, TIMER_ABSTIME) as a real loop would; without it the loop runs free.
  * Exit status: 0, 1 when the loop did not converge or a step was refused, 2 bad usage.
  */

@@ -2,7 +2,7 @@
 
 import sys
 
-from flexjac.cli import main
+from flexjac.cli.command import main
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-import flexjac
-from flexjac.instruments import ZEUS
+from flexjac import effects, planar, threed
+from flexjac.reproduce.instruments import ZEUS
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -28,11 +28,11 @@ def bent_configuration(out=print) -> None:
     L, tip_force_over_ei = ZEUS.length_m, 3.0  # the paper's Figs. 7-9 setting
     port = np.array([0.0, 0.0])
     wrist = np.array([-0.25, 0.0])  # 0.25 m of shaft outside the port
-    fw = flexjac.forward(wrist, port, L, tip_force_over_ei=tip_force_over_ei)
+    fw = planar.forward(wrist, port, L, tip_force_over_ei=tip_force_over_ei)
     wrist_pose = np.r_[wrist, fw.wrist_angle]
-    est = flexjac.estimate(wrist_pose, fw.tip_pose, L)
-    J = flexjac.flexion_jacobian(wrist_pose, fw.tip_pose, L)
-    lever = flexjac.lever_jacobian(wrist, port, L)
+    est = planar.estimate(wrist_pose, fw.tip_pose, L)
+    J = planar.flexion_jacobian(wrist_pose, fw.tip_pose, L)
+    lever = planar.lever_jacobian(wrist, port, L)
     out(f"ZEUS shaft L = {L} m, EI = {ZEUS.ei_n_m2:.3f} N m^2, F_t/EI = {tip_force_over_ei} 1/m^2")
     out(f"  wrist pose  {np.array2string(wrist_pose, precision=5)}")
     out(f"  tip pose    {np.array2string(fw.tip_pose, precision=5)}  (F_t = "
@@ -43,7 +43,7 @@ def bent_configuration(out=print) -> None:
     out("  flexion Jacobian J_i = d p_t / d p_w:\n" + np.array2string(J, precision=5))
     out("  lever Jacobian (rigid shaft about the port):\n" + np.array2string(lever, precision=5))
     out(f"  motion error of the lever model ||I - J_i J_lever^-1||_2 = "
-        f"{flexjac.motion_error(J, lever):.4f}  (< 1: converges, but each step leaves this "
+        f"{planar.motion_error(J, lever):.4f}  (< 1: converges, but each step leaves this "
         "fraction of the error)")
 
 
@@ -53,11 +53,11 @@ def bent_configuration_3d(out=print) -> None:
     L = ZEUS.length_m
     port, wrist = np.zeros(3), -0.25 * np.array([0.8, 0.36, 0.48])  # |wrist - port| = 0.25 m
     load = np.array([0.0, 0.8, -0.6])  # the tip load's direction (its transverse part bends)
-    fw = flexjac.forward_3d(wrist, port, load, 3.0 * L / 0.25, L, held="port")
-    est = flexjac.estimate_3d(fw.wrist_pose, fw.tip_pose, L)
-    J = flexjac.flexion_jacobian_3d(fw.wrist_pose, fw.tip_pose, L)
-    W = flexjac.orientation_jacobian(fw.wrist_pose, fw.tip_pose, L)
-    lever = flexjac.lever_jacobian_3d(wrist, port, L)
+    fw = threed.forward_3d(wrist, port, load, 3.0 * L / 0.25, L, held="port")
+    est = threed.estimate_3d(fw.wrist_pose, fw.tip_pose, L)
+    J = threed.flexion_jacobian_3d(fw.wrist_pose, fw.tip_pose, L)
+    W = threed.orientation_jacobian(fw.wrist_pose, fw.tip_pose, L)
+    lever = threed.lever_jacobian_3d(wrist, port, L)
     out("\n== the same shaft in 3-D (6-DoF poses: x, y, z, qx, qy, qz, qw) ==")
     out(f"  wrist pose  {np.array2string(fw.wrist_pose, precision=4)}")
     out(f"  tip pose    {np.array2string(fw.tip_pose, precision=4)}")
@@ -78,19 +78,19 @@ def corrected_model(model_toml: Path, out=print) -> None:
 
     out(f"\n== the corrected model: make regenerate MODEL={model_toml} ==")
     subprocess.run([sys.executable, "-m", "derive", "--model", str(model_toml)], check=True, cwd=ROOT)
-    model = flexjac.load_model(model_toml)
+    model = effects.load_model(model_toml)
     L, port, wrist = 0.355, np.array([0.0, 0.0]), np.array([-0.2, 0.0, 0.0])
     pred = model.predict(wrist, port, [0.0, -1.0])  # 1 N on the tip, world -y
     wrist_pose = np.r_[wrist[:2], pred.wrist_angle]
     J = model.flexion_jacobian(wrist_pose, pred.tip_pose, L)
-    J_paper = flexjac.flexion_jacobian(wrist_pose, pred.tip_pose, L)
+    J_paper = planar.flexion_jacobian(wrist_pose, pred.tip_pose, L)
     out(f"  {model!r}")
     tip = np.array2string(pred.tip_pose, precision=5)
     out(f"  1 N on the tip, wrist 0.2 m from the port: tip pose {tip}")
     out("  its flexion Jacobian:\n" + np.array2string(J, precision=5))
     out("  the paper model's, from the same poses:\n" + np.array2string(J_paper, precision=5))
     out(f"  motion error if the paper model were used: ||I - J J_paper^-1|| = "
-        f"{flexjac.motion_error(J, J_paper):.2e} (the poses already locate the displaced port;"
+        f"{planar.motion_error(J, J_paper):.2e} (the poses already locate the displaced port;"
         " the compliance shows in the predicted pose, above)")
 
 
@@ -100,7 +100,7 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    print(f"== flexjac demo (backend: {flexjac.paper_model().backend.kind}) ==")
+    print(f"== flexjac demo (backend: {planar.paper_model().backend.kind}) ==")
     bent_configuration()
     bent_configuration_3d()
     try:

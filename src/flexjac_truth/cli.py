@@ -4,7 +4,7 @@ Writes ``DIR/NAME.csv`` and ``DIR/NAME.json`` (the dataset contract) and
 ``DIR/NAME.answers.json`` (the hidden truth: effects, their true values
 and the per-sample noise-free state), which diagnosis tools never read.
 User mistakes raise :class:`~flexjac_truth.sessions.SimulationError`
-(a ValueError), which ``flexjac.cli.main`` prints as one line, exit 2.
+(a ValueError), which ``flexjac.cli.command.main`` prints as one line, exit 2.
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ def register(subparsers) -> None:
                    "the contract's '3-D sessions' columns)")
     p.add_argument("--overwrite", "--force", dest="overwrite", action="store_true",
                    help="replace an existing dataset")
-    # its own option (not flexjac.cli.add_quiet): this package never imports flexjac
+    # its own option (not flexjac.cli.command.add_quiet): this package never imports flexjac
     p.add_argument("--quiet", "-q", action="store_true",
                    help="no progress lines or messages on stderr (errors still show)")
     p.set_defaults(func=run)

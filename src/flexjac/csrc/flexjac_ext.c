@@ -742,7 +742,7 @@ PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_MODULE)(void) {
     PyObject *m = PyModule_Create(&MODULE);
     if (!m) return NULL;
     /* The exception class is the runtime's own, so both backends raise the same. */
-    PyObject *errors = PyImport_ImportModule("flexjac._errors");
+    PyObject *errors = PyImport_ImportModule("flexjac._runtime.errors");
     if (!errors) return NULL;
     FlexionError = PyObject_GetAttrString(errors, "FlexionError");
     Py_DECREF(errors);

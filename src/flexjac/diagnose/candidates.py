@@ -24,8 +24,8 @@ Bounds: d in [0, L/2), |tau| <= 5 dt, |epsilon| < 0.5.  ``wrist_clamp`` and
 ``large_deflection`` have no parameter.  Predictions come from the generated,
 compiled ``pinned_predict`` / ``clamped_predict`` of the shipped parametric
 catalogue (derive/models.py: every per-row effect's parameter is an input), or
-from :mod:`flexjac.elastica_model` when ``large_deflection`` is in the set;
-``stream_lag`` moves their inputs (:mod:`flexjac.stream_lag`).
+from :mod:`flexjac.effects.elastica` when ``large_deflection`` is in the set;
+``stream_lag`` moves their inputs (:mod:`flexjac.effects.stream_lag`).
 """
 
 from __future__ import annotations
@@ -36,8 +36,9 @@ from functools import cached_property
 
 import numpy as np
 
-from flexjac import elastica_model, stream_lag
-from flexjac.model import EQ18_TOL
+from flexjac.effects import elastica as elastica_model
+from flexjac.effects import stream_lag
+from flexjac.planar.model import EQ18_TOL
 
 #: The contract's effects that diagnose may name (shared/spec/dataset.md), in report order.
 #: Lists, not tuples: effects a user adds (flexjac.diagnose.user_effects) join them while
@@ -222,7 +223,8 @@ class Evaluator:
     """
 
     def __init__(self, rows: Rows):
-        from flexjac import _artifact, _backend
+        from flexjac._runtime import artifact as _artifact
+        from flexjac._runtime import backend as _backend
 
         self.rows = rows
         self.backend = _backend.load(_artifact.shipped(_artifact.CATALOGUE) if USER is None

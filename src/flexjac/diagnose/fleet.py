@@ -31,9 +31,9 @@ from contextlib import contextmanager
 from datetime import UTC, datetime
 from pathlib import Path
 
-from flexjac._outputs import OutputError, check_outputs, same_file
+from flexjac._runtime.outputs import OutputError, check_outputs, same_file
+from flexjac.diagnose.session import output_paths as session_output_paths
 
-from . import output_paths as session_output_paths
 from .report import jsonable
 
 FLEET_FILES = ("fleet.json", "fleet.txt")
@@ -155,7 +155,7 @@ def fleet_output_paths(out_dir: Path, json_path: str | Path | None, plots: bool)
 
 def _message(exc: BaseException) -> str:
     if isinstance(exc, OSError):
-        from flexjac.cli import describe_os_error
+        from flexjac._runtime.outputs import describe_os_error
 
         return describe_os_error(exc)
     return str(exc) or type(exc).__name__
@@ -171,7 +171,7 @@ def run_session(task: dict) -> dict:
     """Diagnose one session (the worker; a plain dict in and out, so that it pickles for
     processes and Dask).  A refusal (ValueError, OSError: the message names file, row,
     column) is status "refused", any other exception "failed" with its traceback."""
-    from . import diagnose
+    from flexjac.diagnose.session import diagnose
 
     t0 = time.perf_counter()
     try:

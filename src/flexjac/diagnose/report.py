@@ -1,5 +1,5 @@
 """What `flexjac diagnose` writes: the printed table, the JSON report, the plots
-(model.toml: flexjac.model_file)."""
+(model.toml: flexjac.effects.model_file)."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ A user effects file describes one effect in SymPy (derive/user_effects.py: its n
 parameter, unit, bounds, scale and the shape it adds to the beam).  :func:`prepare`
 derives and generates the predict functions with it (``python -m derive --user-effects
 FILE --out CACHE``, in a cache folder keyed by the files' and derive/'s hashes, never in
-the installed package), and the runtime compiles them on first use (flexjac._build, cached
+the installed package), and the runtime compiles them on first use (flexjac._runtime.build, cached
 by hash).  :func:`registered` makes them candidates for the diagnoses run inside it: their
 names join CANDIDATES/PARAMETRIC and model.toml's known effects, the Evaluator uses the
 user catalogue, and a model.toml naming one records its file ([[user_effects]]), which
@@ -28,7 +28,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from flexjac import _build, model_file
+from flexjac._runtime import build as _build
+from flexjac.effects import model_file
 
 from . import candidates, report
 

@@ -14,14 +14,14 @@ frame; shared/spec/dataset.md).  It changes nothing the search decided; it check
 - **clamp test**: under a pinned wrist mz_w is noise: chi^2 = sum (mz_w / sd_m)^2 with N
   degrees of freedom; p < CLAMP_P contradicts the pinned wrist (a clamped wrist shows
   directly), and the section says whether the search named ``wrist_clamp``.
-- **EI**: the recorded poses are linear in F_p/EI (flexjac.forward, eq. 18, linearised; the
+- **EI**: the recorded poses are linear in F_p/EI (planar.forward, eq. 18, linearised; the
   clamped beam's tip offset and turn from the recorded wrist line when ``wrist_clamp`` is
   named or the clamp test contradicts the pinned wrist), the
-  wrench gives F_p in newtons (flexjac.estimate_from_wrench): the weighted slope of one on the
+  wrench gives F_p in newtons (wrench.estimate_from_wrench): the weighted slope of one on the
   other is 1/EI, with a 95 % interval, beside the nominal EI and the fitted
   ``stiffness_scale`` if named.
 - **added**: the held-out tip predicted from the wrist pose, the wrench and the calibrated
-  port alone (flexjac.estimate_from_wrench, nominal EI and the estimated EI; the clamped model
+  port alone (wrench.estimate_from_wrench, nominal EI and the estimated EI; the clamped model
   under the same condition as the EI) beside the pose model's held-out residual.
 
 Cost: a few batched generated calls, ~10 ms on 400 rows.
@@ -140,12 +140,12 @@ def _pose_response(rows, c0: np.ndarray, sd_p: float, sd_a: float):
     """The recorded poses as y = g c (pinned, eq. 18 linearised at c0 = F_p/EI): the
     observables (tip x, y, angle, wrist angle) minus the prediction at c0 plus g c0, the
     derivative g and the weights 1/sd, each (N, 4)."""
-    import flexjac
+    from flexjac import planar
 
     h = 1e-4 / rows.length**2
     wp, pp, L = rows.wrist[:, :2], rows.port, rows.length
-    f0 = flexjac.forward(wp, pp, L, port_force_over_ei=c0, allow_invalid=True)
-    f1 = flexjac.forward(wp, pp, L, port_force_over_ei=c0 + h, allow_invalid=True)
+    f0 = planar.forward(wp, pp, L, port_force_over_ei=c0, allow_invalid=True)
+    f1 = planar.forward(wp, pp, L, port_force_over_ei=c0 + h, allow_invalid=True)
 
     def obs(f):
         return np.c_[f.tip_pose, f.wrist_angle]
@@ -163,7 +163,7 @@ def ei_estimate(rows, wrench, values: dict, pose_noise: tuple[float, float]) -> 
     """EI from the poses' F_p/EI against the wrench's F_p (all rows): the poses are linear
     in F_p/EI (y = g F_p / EI), the wrench gives F_p in newtons; weighted least squares of
     y on g F_p through the origin gives 1/EI."""
-    import flexjac
+    from flexjac.wrench import api as wrench_api
 
     L = rows.length
     out = {"nominal_ei_n_m2": rows.ei, "relation": None}
@@ -185,14 +185,14 @@ def ei_estimate(rows, wrench, values: dict, pose_noise: tuple[float, float]) -> 
         out["relation"] = ("clamped: the tip's offset and turn from the recorded wrist line "
                            "against the wrench's loads")
     else:
-        est = flexjac.estimate_from_wrench(rows.wrist, wrench, rows.port, L, rows.ei,
+        est = wrench_api.estimate_from_wrench(rows.wrist, wrench, rows.port, L, rows.ei,
                                            moment_sd=1e300)  # the moment is the clamp test's
         Fp = np.where(np.asarray(est.valid), np.asarray(est.port_force, float), np.nan)
         ei0 = rows.ei * float(values.get("stiffness_scale") or 1.0)  # linearised there
         yy, g, w = _pose_response(rows, np.nan_to_num(Fp) / ei0, sd_p, sd_a)
         x, y, wt = (g * Fp[:, None]).ravel(), yy.ravel(), np.tile(w, len(Fp))
         out["relation"] = ("pinned: the recorded poses (eq. 18 linearised in F_p/EI) against the "
-                           "wrench's F_p (flexjac.estimate_from_wrench)")
+                           "wrench's F_p (wrench.estimate_from_wrench)")
     ei, lo, hi = _slope_inverse(y * wt, x * wt)
     out.update(ei_n_m2=ei, interval_95_n_m2=[lo, hi], ratio_to_nominal=ei / rows.ei,
                interval_note="from the scatter only: the small-deflection relation's own bias "
@@ -207,9 +207,9 @@ def ei_estimate(rows, wrench, values: dict, pose_noise: tuple[float, float]) -> 
 
 
 def _tip_gap(rows, wrench, idx, ei, model) -> dict:
-    import flexjac
+    from flexjac.wrench import api as wrench_api
 
-    est = flexjac.estimate_from_wrench(rows.wrist[idx], wrench[idx], rows.port[idx], rows.length, ei,
+    est = wrench_api.estimate_from_wrench(rows.wrist[idx], wrench[idx], rows.port[idx], rows.length, ei,
                                        model=model, moment_sd=1e300)  # the moment is judged by the clamp test
     ok = np.asarray(est.valid)
     d = est.tip_pose[ok] - rows.tip[idx][ok]

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-import flexjac
-from flexjac.rays import port_from_rays
+from flexjac import planar
+from flexjac.planar.rays import port_from_rays
 from flexjac.reproduce.geometry import (
     PAPER_FORCE_SIGN,
     PAPER_LENGTH_M,
@@ -136,7 +136,7 @@ def fig6_rigid_comparison(r_over_length, *, length: float = PAPER_LENGTH_M,
     """Fig. 6: the rigid lever controller against the flexed shaft.
 
     Tip error: |p_t - p_t,lever| with p_t the true tip (eq. 18 solved, then
-    eqs. 1, 6, 7: :func:`flexjac.forward`) and p_t,lever = p_w + L (p_p -
+    eqs. 1, 6, 7: :func:`planar.forward`) and p_t,lever = p_w + L (p_p -
     p_w) / |p_p - p_w| (eq. 17) about the ray-estimated port and, for
     comparison, about the true port.  Motion error ||I - J_i J_lever^-1||
     (eqs. 15-16) with J_i the flexion Jacobian held at fixed F_p/EI and at
@@ -160,7 +160,7 @@ def fig6_rigid_comparison(r_over_length, *, length: float = PAPER_LENGTH_M,
         j_true = true_flexion_jacobian(config, held)
         for name, p in (("ray_port", ray_port), ("true_port", port)):
             key = f"motion_error_lever_{name}_{'fp' if held == 'port' else 'ft'}_fixed"
-            cols[key] = flexjac.motion_error(j_true, flexjac.lever_jacobian(wrist, p, length))
+            cols[key] = planar.motion_error(j_true, planar.lever_jacobian(wrist, p, length))
             summary["fits"][key] = proportionality(config.r_over_length, cols[key])
     fits = summary["fits"]
     best = max(("fp", "ft"), key=lambda h: fits[f"motion_error_lever_ray_port_{h}_fixed"]

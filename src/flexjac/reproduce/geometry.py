@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-import flexjac
+from flexjac import planar
 
 #: Sign of flexjac's tip_force_over_ei for the paper's "F_t in -y_m" (see module doc).
 PAPER_FORCE_SIGN = -1.0
@@ -48,7 +48,7 @@ class Configurations:
     r_over_length: (N,) insertion depth r / L.  rotation_rad: (N,) angle of
     the wrist-to-tip chord from world +x.  port_position: (N, 2) m.
     wrist_pose, tip_pose: (N, 3) (x, y, theta), m and rad, from
-    :func:`flexjac.forward` (eq. 18).  port_arc_length: (N,) a, m.
+    :func:`planar.forward` (eq. 18).  port_arc_length: (N,) a, m.
     port_force_over_ei: (N,) F_p/EI = (F_t/EI) L / a, 1/m^2.
     """
 
@@ -110,7 +110,7 @@ def configurations_at_depths(r_over_length, *, length: float = PAPER_LENGTH_M,
     r_over_length: (N,) in (0, 1).  length: L, m.  tip_force_over_ei: F_t/EI
     in flexjac's sign (default: the paper's 3 1/m^2 along -y_m, see module
     doc).  rotation_rad: a number or (N,), the chord angle from world +x.
-    port_position: (2,), m, world.  The poses come from :func:`flexjac.forward`
+    port_position: (2,), m, world.  The poses come from :func:`planar.forward`
     with F_t/EI held, so they satisfy eq. (18) to its tolerance.
     """
     rl = np.atleast_1d(np.asarray(r_over_length, dtype=float))
@@ -124,7 +124,7 @@ def configurations_at_depths(r_over_length, *, length: float = PAPER_LENGTH_M,
     y_a = -c * a * (L - a) ** 2 / 3  # eq. (10), model space
     cos, sin = np.cos(rot), np.sin(rot)
     wrist = port - np.stack([cos * a - sin * y_a, sin * a + cos * y_a], axis=1)  # eq. (8) inverted
-    fwd = flexjac.forward(wrist, port, L, tip_force_over_ei=c)
+    fwd = planar.forward(wrist, port, L, tip_force_over_ei=c)
     wrist_pose = np.column_stack([wrist, fwd.wrist_angle])
     return Configurations(L, c, rl, rot, port, wrist_pose, np.asarray(fwd.tip_pose),
                           np.asarray(fwd.port_arc_length), np.asarray(fwd.port_force_over_ei))
@@ -134,11 +134,11 @@ def true_flexion_jacobian(config: Configurations, held: str = "port") -> np.ndar
     """The noise-free J_i (N, 2, 2) with the port and F_p/EI ("port") or F_t/EI ("tip") fixed."""
     wrist = config.wrist_pose[:, :2]
     if held == "port":
-        return flexjac.fixed_port_jacobian(wrist, config.port_position, config.port_arc_length,
+        return planar.fixed_port_jacobian(wrist, config.port_position, config.port_arc_length,
                                            config.length,
                                            port_force_over_ei=config.port_force_over_ei)
     if held == "tip":
-        return flexjac.fixed_port_jacobian(wrist, config.port_position, config.port_arc_length,
+        return planar.fixed_port_jacobian(wrist, config.port_position, config.port_arc_length,
                                            config.length,
                                            tip_force_over_ei=np.full(len(config),
                                                                      config.tip_force_over_ei))

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-import flexjac
+from flexjac import planar
 from flexjac.reproduce.geometry import Configurations, configurations_at_depths
 
 #: Rows per call into flexjac (bounds memory; the compiled backend is row-wise anyway).
@@ -103,12 +103,12 @@ def evaluate_noise(config: Configurations, j_true: np.ndarray, half_widths: np.n
     resolved = np.zeros(n * m, dtype=bool)
     for s in range(0, n * m, CHUNK_ROWS):
         sl = slice(s, min(s + CHUNK_ROWS, n * m))
-        j_est, info = flexjac.flexion_jacobian(wrist[sl], tip[sl], config.length,
+        j_est, info = planar.flexion_jacobian(wrist[sl], tip[sl], config.length,
                                                return_info=True)
         ok = info.valid & np.isfinite(j_est).all(axis=(1, 2))
         idx = np.flatnonzero(ok) + s
         if idx.size:
-            g[idx] = flexjac.motion_error(jt[idx], j_est[ok])  # eqs. (15)-(16); inf if singular
+            g[idx] = planar.motion_error(jt[idx], j_est[ok])  # eqs. (15)-(16); inf if singular
         resolved[sl] = ok
         est = info.estimate
         ce = np.abs(est.port_force_over_ei / c_true[sl] - 1.0)

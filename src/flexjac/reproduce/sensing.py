@@ -5,7 +5,7 @@ vertices as in :mod:`flexjac.reproduce.noise`) for three measurements of the sam
 
 (a) the endpoint poses, the paper's pipeline (eqs. 8-14), Liberty noise on both poses;
 (b) the wrist pose (Liberty) + the wrist wrench + the calibrated port, fused
-    (:func:`flexjac.fuse`): no tip tracker;
+    (:func:`wrench.fuse`): no tip tracker;
 (c) all of them fused.
 
 Noise half-widths: the Liberty level the paper quotes (0.0021 L, 0.0026 rad); the force
@@ -24,9 +24,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-import flexjac
-from flexjac import wrench as W
-from flexjac.fusion import SensorNoise
+from flexjac import planar, wrench
 from flexjac.reproduce.figures import FigureData, grid_minimum
 from flexjac.reproduce.geometry import (
     PAPER_FORCE_SIGN,
@@ -36,6 +34,8 @@ from flexjac.reproduce.geometry import (
     true_flexion_jacobian,
 )
 from flexjac.reproduce.noise import LIBERTY, NoiseLevel, convergent_bands, vertex_worst_case_at
+from flexjac.wrench import api as W
+from flexjac.wrench.fusion import SensorNoise
 
 #: ATI Gamma SI-32-2.5 resolution of Fx, Fy: 1/160 N = 6.25 mN (docs/sensing.md: the source).
 GAMMA_FORCE_N = 1.0 / 160.0
@@ -126,12 +126,12 @@ def fused_motion_error(config, j_true, sensors, hw, offsets, ei: float = EI_N_M2
 def _evaluate(config, j_true, cols, hw, ei, v):
     """(||G|| (N, V), |predicted - true tip| (N, V), m) of the fused estimates of ``cols``."""
     n = len(config)
-    est = flexjac.fuse(config.length, ei, noise=_noise(hw), **cols)
+    est = wrench.fuse(config.length, ei, noise=_noise(hw), **cols)
     g = np.full(n * v, np.inf)
     tip_err = np.full(n * v, np.inf)
     ok = est.determined & np.isfinite(est.jacobian).all(axis=(1, 2))
     if ok.any():
-        g[ok] = flexjac.motion_error(np.repeat(j_true, v, axis=0)[ok], est.jacobian[ok])
+        g[ok] = planar.motion_error(np.repeat(j_true, v, axis=0)[ok], est.jacobian[ok])
         tip_err[ok] = np.hypot(*(est.tip_pose[ok, :2] - np.repeat(config.tip_pose[:, :2], v, axis=0)[ok]).T)
     return g.reshape(n, v), tip_err.reshape(n, v)
 
@@ -328,13 +328,13 @@ def _run_b(cfg, bias, start_error_m, n_steps, hw, fd_step_m: float = 1e-6):
     noise = _noise(hw)
 
     def sense(wrist):
-        f = flexjac.forward(wrist, port, length, port_force_over_ei=c, allow_invalid=True)
+        f = planar.forward(wrist, port, length, port_force_over_ei=c, allow_invalid=True)
         if not bool(f.valid):
             return f, None
         tip = np.asarray(f.tip_pose)
         ph = np.arctan2(tip[1] - wrist[1], tip[0] - wrist[0])
         wr = W.wrist_wrench_of(ph, float(f.port_arc_length), c, length, EI_N_M2)
-        est = flexjac.fuse(length, EI_N_M2, noise=noise, wrist_pose=np.r_[wrist, f.wrist_angle] + bias[:3],
+        est = wrench.fuse(length, EI_N_M2, noise=noise, wrist_pose=np.r_[wrist, f.wrist_angle] + bias[:3],
                            wrist_wrench=wr + np.r_[bias[3:5], 0.0], port_position=port + bias[5:7])
         return f, est
 
@@ -348,7 +348,7 @@ def _run_b(cfg, bias, start_error_m, n_steps, hw, fd_step_m: float = 1e-6):
             out["status"] = f"left the model: {f.reason}" if est is None else f"no estimate: {est.reason}"
             break
         tip, tip_hat = np.asarray(f.tip_pose), np.asarray(est.tip_pose)[:2]
-        j_true = flexjac.fixed_port_jacobian(wrist, port, f.port_arc_length, length, port_force_over_ei=c)
+        j_true = planar.fixed_port_jacobian(wrist, port, f.port_arc_length, length, port_force_over_ei=c)
         if target is None:  # the start error along the worst direction of G
             G = np.eye(2) - j_true @ np.linalg.inv(est.jacobian)
             target = tip_hat + start_error_m * np.linalg.svd(G)[2][0]
@@ -358,13 +358,13 @@ def _run_b(cfg, bias, start_error_m, n_steps, hw, fd_step_m: float = 1e-6):
             break  # at the target to rounding: no ratio to take
         out["predicted_error_m"].append(err)
         out["true_error_m"].append(float(np.linalg.norm(target - tip[:2])))
-        out["motion_error"].append(float(flexjac.motion_error(j_true, est.jacobian)))
+        out["motion_error"].append(float(planar.motion_error(j_true, est.jacobian)))
         j_pred = np.empty((2, 2))
         for j in range(2):
             e = np.zeros(2)
             e[j] = fd_step_m
             hi, lo = sense(wrist + e)[1], sense(wrist - e)[1]
             j_pred[:, j] = (np.asarray(hi.tip_pose)[:2] - np.asarray(lo.tip_pose)[:2]) / (2 * fd_step_m)
-        out["motion_error_predicted"].append(float(flexjac.motion_error(j_pred, est.jacobian)))
+        out["motion_error_predicted"].append(float(planar.motion_error(j_pred, est.jacobian)))
         wrist = wrist + np.linalg.solve(est.jacobian, target - tip_hat)  # eq. (4), J_r = I
     return out

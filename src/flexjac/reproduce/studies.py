@@ -9,8 +9,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-import flexjac
-from flexjac.control import TwoLinkArm, simulate
+from flexjac import planar
+from flexjac.reproduce.control import TwoLinkArm, simulate
 from flexjac.reproduce.figures import FigureData, grid_minimum
 from flexjac.reproduce.geometry import (
     PAPER_FORCE_SIGN,
@@ -171,7 +171,7 @@ def closed_loop_study(*, converging_depth: float = 0.7, diverging_depth: float =
         u = vertices[int(np.argmax(g))]
         w_meas = cfg.wrist_pose[0] + u[:3] * hw[:3]
         t_meas = cfg.tip_pose[0] + u[3:] * hw[3:]
-        G = np.eye(2) - j_true[0] @ np.linalg.inv(flexjac.flexion_jacobian(w_meas, t_meas, length))
+        G = np.eye(2) - j_true[0] @ np.linalg.inv(planar.flexion_jacobian(w_meas, t_meas, length))
         top_in = np.linalg.svd(G)[2][0]
         wrist0, port = cfg.wrist_pose[0, :2], cfg.port_position[0]
         arm = TwoLinkArm(base=tuple(wrist0 - np.array([0.1, 0.45])))
@@ -228,8 +228,8 @@ def closed_loop_study(*, converging_depth: float = 0.7, diverging_depth: float =
 
 
 def cantilever() -> dict:
-    """The introduction's 15 mm cantilever (flexjac.instruments), plus what F_t/EI = 3 means."""
-    from flexjac.instruments import zeus_cantilever
+    """The introduction's 15 mm cantilever (flexjac.reproduce.instruments), plus what F_t/EI = 3 means."""
+    from flexjac.reproduce.instruments import zeus_cantilever
 
     out = dict(zeus_cantilever())
     out["tip_force_n_for_paper_force_over_ei"] = PAPER_TIP_FORCE_OVER_EI * out["ei_n_m2"]

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from flexjac import _quaternion as Q
+from flexjac._runtime import quaternion as Q
 from flexjac.reproduce.noise import NoiseLevel, maximize_over_box
 from flexjac.reproduce.threed import model3d
 from flexjac.reproduce.threed.geometry3d import Configurations3D, configurations_3d

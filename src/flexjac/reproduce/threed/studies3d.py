@@ -12,8 +12,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from flexjac._errors import FlexionError
-from flexjac.control3d import controller_step_3d
+from flexjac._runtime.errors import FlexionError
 from flexjac.reproduce.figures import FigureData, grid_minimum, proportionality
 from flexjac.reproduce.noise import LIBERTY, NoiseLevel, convergent_bands
 from flexjac.reproduce.studies import liberty_band
@@ -24,6 +23,7 @@ from flexjac.reproduce.threed.geometry3d import (
     load_direction,
     plane_orientation,
 )
+from flexjac.threed.control import controller_step_3d
 
 #: Noise-axis subsets (AXES indices) for bending in the world x-y plane (b = +z).
 AXIS_SETS = {
@@ -170,7 +170,7 @@ def fig6_3d(grid, *, orientation=None) -> FigureData:
     """Fig. 6 in 3-D: ||G|| of the 3-D lever about the true port against the true J (the
     runtime's closed form from the noise-free poses, F_p/EI or F_t/EI held: docs/model-3d.md
     section 4), beside the planar ||G||."""
-    import flexjac
+    from flexjac import planar
     from flexjac.reproduce.geometry import true_flexion_jacobian
 
     x = np.asarray(grid, float)
@@ -178,7 +178,7 @@ def fig6_3d(grid, *, orientation=None) -> FigureData:
     lever = np.asarray(model3d.lever_jacobian_3d(cfg.wrist_pose[:, :3], cfg.port_position,
                                                  cfg.length)).reshape(-1, 3, 3)
     p = cfg.planar
-    lever2 = flexjac.lever_jacobian(p.wrist_pose[:, :2], p.port_position, p.length)
+    lever2 = planar.lever_jacobian(p.wrist_pose[:, :2], p.port_position, p.length)
     cols = {"r_over_length": x}
     summary = {"fits": {}}
     a = cfg.port_arc_length
@@ -189,7 +189,7 @@ def fig6_3d(grid, *, orientation=None) -> FigureData:
         j3 = np.asarray(model3d.flexion_jacobian_3d(cfg.wrist_pose, cfg.tip_pose, cfg.length,
                                                     held=held)).reshape(-1, 3, 3)
         g3 = N.motion_error_3d(j3, lever)
-        g2 = flexjac.motion_error(true_flexion_jacobian(p, held), lever2)
+        g2 = planar.motion_error(true_flexion_jacobian(p, held), lever2)
         cols[f"motion_error_lever_3d_{tag}_fixed"] = g3
         cols[f"motion_error_lever_planar_{tag}_fixed"] = g2
         b = cfg.plane_normal

@@ -1,0 +1,217 @@
+"""Machine and versions, targets, the results table and JSON."""
+
+from __future__ import annotations
+
+import os
+import platform
+import subprocess
+import sys
+
+import numpy as np
+
+#: The issue's targets: (method, quantity, op, bound).  "ratio:X" is X's median over this
+#: method's median, i.e. how many times faster than X.
+TARGETS = (
+    ("flexjac_single", "median_ns", "<=", 1000.0),
+    ("flexjac_single", "ratio:casadi_single", ">=", 20.0),
+    ("flexjac_single", "ratio:math_single", ">=", 4.0),
+    ("flexjac_batch", "median_ns", "<=", 30.0),
+    ("flexjac_batch", "ratio:numpy_batch", ">=", 5.0),
+    ("flexjac_batch", "ratio:casadi_map", ">=", 30.0),
+    ("c_scalar", "median_ns", "<=", 120.0),
+    ("controller_step_python", "median_ns", "<=", 2000.0),
+    ("controller_step_python", "p99_ns", "<=", 10000.0),
+    ("controller_step_c", "median_ns", "<=", 200.0),
+    # the same two targets on the other generated C (flexjac_batch.c's one-configuration function)
+    ("c_one", "median_ns", "<=", 120.0),
+    ("controller_step_c_one", "median_ns", "<=", 200.0),
+    # issue 10: the inputs as users write them cost little more than float64 arrays
+    ("flexjac_single", "ratio:flexjac_single_lists", "<=", 3.0),
+    ("flexjac_single", "ratio:flexjac_single_hint_list", "<=", 1.2),
+    ("flexjac_single", "ratio:flexjac_single_info", "<=", 3.0),
+    ("flexjac_batch", "ratio:flexjac_batch_sliced", "<=", 1.3),
+    ("flexjac_batch", "ratio:flexjac_batch_info", "<=", 3.0),
+    # issue 13: the wrench inversion as thin as the rest (<= 1 us a call, <= 60 ns a row: at
+    # most 3x the planar rows of the same run; the CasADi ratios of the pose pipeline's targets)
+    ("wrench_single", "median_ns", "<=", 1000.0),
+    ("wrench_single", "ratio:flexjac_single", ">=", 0.33),
+    ("wrench_batch", "median_ns", "<=", 60.0),
+    ("wrench_batch", "ratio:flexjac_batch", ">=", 0.33),
+    ("wrench_single", "ratio:casadi_wrench_single", ">=", 20.0),
+    ("wrench_batch", "ratio:casadi_wrench_map", ">=", 30.0),
+)
+
+#: Which baselines each method's ratios are taken against.
+BASELINES = {
+    "flexjac_single": ("casadi_single", "math_single", "lambdify_single", "flexjac_single_lists",
+                       "flexjac_single_hint_list", "flexjac_single_info"),
+    "flexjac_batch": ("numpy_batch", "casadi_map", "flexjac_batch_scalar_path", "c_scalar",
+                      "flexjac_batch_sliced", "flexjac_batch_info"),
+    "c_batch_loop": ("c_scalar",),
+    "c_one": ("c_scalar",),
+    "controller_step_python": ("math_controller_step",),
+    "controller_step_c_one": ("controller_step_c",),
+    "wrench_single": ("casadi_wrench_single", "flexjac_single", "wrench_single_evaluate"),
+    "wrench_batch": ("casadi_wrench_map", "flexjac_batch", "wrench_batch_evaluate"),
+}
+# issue 12: the 3-D rows' targets and baselines, defined with them (benchmarks.threed)
+from benchmarks.threed import BASELINES as _THREED_BASELINES  # noqa: E402
+from benchmarks.threed import TARGETS as _THREED_TARGETS  # noqa: E402
+
+TARGETS += _THREED_TARGETS
+BASELINES.update(_THREED_BASELINES)
+
+
+def machine() -> dict:
+    """CPU model (from /proc/cpuinfo), cores, the bench's CPU affinity, OS."""
+    model, flags = "", ""
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith("model name") and not model:
+                    model = line.split(":", 1)[1].strip()
+                if line.startswith("flags") and not flags:
+                    flags = line.split(":", 1)[1]
+    except OSError:
+        pass
+    simd = [f for f in ("sse4_2", "avx", "avx2", "fma", "avx512f", "avx512dq", "avx512vl")
+            if f in flags.split()]
+    mhz = None
+    try:
+        with open("/proc/cpuinfo") as fh:
+            mhz = next(float(ln.split(":")[1]) for ln in fh if ln.startswith("cpu MHz"))
+    except (OSError, StopIteration, ValueError):
+        pass
+    return {"cpu": model or platform.processor() or "unknown", "cores": os.cpu_count(),
+            "cpu_mhz": mhz, "simd": simd,
+            "affinity": sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None,
+            "platform": platform.platform(), "load_average": _loadavg()}
+
+
+def _loadavg():
+    try:
+        return list(os.getloadavg())
+    except OSError:
+        return None
+
+
+def versions() -> dict:
+    """python, numpy, casadi, sympy, gcc, glibc, flexjac."""
+    import casadi
+
+    import flexjac
+    from flexjac._runtime.build import find_compiler
+
+    out = {"python": platform.python_version(), "numpy": np.__version__,
+           "casadi": casadi.__version__, "flexjac": flexjac.__version__,
+           "glibc": "-".join(platform.libc_ver())}
+    try:
+        import sympy
+
+        out["sympy"] = sympy.__version__
+    except ImportError:
+        out["sympy"] = None
+    try:
+        cc = find_compiler()
+        out["cc"] = cc
+        out["gcc"] = subprocess.run([*cc.split(), "--version"], capture_output=True, text=True,
+                                    timeout=30).stdout.splitlines()[0]
+    except Exception:  # noqa: BLE001  (a version string is informative only)
+        out["gcc"] = None
+    out["executable"] = sys.executable
+    return out
+
+
+def summarize(samples_ns, n_work: int = 1) -> dict:
+    """median, p99, min, mean (ns per unit of work) and the number of samples."""
+    s = np.asarray(samples_ns, dtype=float) / n_work
+    return {"median_ns": float(np.median(s)), "p99_ns": float(np.percentile(s, 99)),
+            "min_ns": float(s.min()), "mean_ns": float(s.mean()), "samples": int(s.size)}
+
+
+def evaluate(results: dict) -> list[dict]:
+    """Ratios against the baselines and the targets' pass/fail (in place, and as a list)."""
+    methods = results["methods"]
+    for name, bases in BASELINES.items():
+        m = methods.get(name)
+        if not m or "median_ns" not in m:
+            continue
+        m["ratios"] = {b: methods[b]["median_ns"] / m["median_ns"] for b in bases
+                       if b in methods and "median_ns" in methods[b]}
+    checks = []
+    for name, qty, op, bound in TARGETS:
+        m = methods.get(name, {})
+        if qty.startswith("ratio:"):
+            value = m.get("ratios", {}).get(qty.split(":", 1)[1])
+        else:
+            value = m.get(qty)
+        ok = None if value is None else (value <= bound if op == "<=" else value >= bound)
+        if value is None:
+            margin = None
+        elif op == "<=":
+            margin = bound / value  # > 1: headroom; < 1: missed by that factor
+        else:
+            margin = value / bound
+        entry = {"method": name, "quantity": qty, "target": f"{op} {bound:g}", "value": value,
+                 "pass": ok, "margin": margin}
+        checks.append(entry)
+        m.setdefault("targets", []).append(entry)
+    results["targets"] = checks
+    return checks
+
+
+def _fmt_ns(v) -> str:
+    if v is None:
+        return "-"
+    if v >= 1e6:
+        return f"{v / 1e6:.2f} ms"
+    if v >= 1e3:
+        return f"{v / 1e3:.2f} µs"
+    return f"{v:.1f} ns"
+
+
+def table(results: dict) -> str:
+    """The markdown table the bench prints (and docs/performance.md quotes)."""
+    rows = ["| # | method | unit | median | p99 | samples | x faster than | correct (max rel. err.) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for name, m in results["methods"].items():
+        ratios = ", ".join(f"{b}: {r:.1f}x" for b, r in m.get("ratios", {}).items()) or ""
+        err = m.get("max_rel_error")
+        ok = "-" if err is None else (f"yes ({err:.1e})" if m.get("correct") else f"NO ({err:.1e})")
+        rows.append(f"| {m.get('label', '')} | {name} | {m.get('unit', '')} | "
+                    f"{_fmt_ns(m.get('median_ns'))} | {_fmt_ns(m.get('p99_ns'))} | "
+                    f"{m.get('samples', '-')} | {ratios} | {ok} |")
+    rows += ["", "| target | value | pass | margin |", "| --- | --- | --- | --- |"]
+    for t in results.get("targets", []):
+        v = t["value"]
+        val = "-" if v is None else (f"{v:.1f}x" if t["quantity"].startswith("ratio") else _fmt_ns(v))
+        status = {True: "pass", False: "MISS", None: "not measured"}[t["pass"]]
+        margin = "-" if t["margin"] is None else f"{t['margin']:.2f}"
+        rows.append(f"| {t['method']} {t['quantity']} {t['target']} | {val} | {status} | {margin} |")
+    return "\n".join(rows)
+
+
+def simd_copies() -> dict:
+    """Which per-CPU copy of each SIMD loop ran (the batch rows' figures depend on it: on one
+    AVX-512 machine the 3-D batch took 25 ns with the AVX-512 copy, 33-37 ns with the AVX2 one)."""
+    import importlib
+
+    out = {}
+    for name, module in (("planar", "flexjac._batch"), ("threed", "flexjac._threed"),
+                         ("wrench", "flexjac._wrench_fast")):
+        try:
+            out[name] = importlib.import_module(module).variant
+        except ImportError:
+            out[name] = None
+    return out
+
+
+def header(results: dict) -> str:
+    m, v = results["machine"], results["versions"]
+    copies = results.get("backend", {}).get("simd_copies") or {}
+    return (f"flexjac bench: {m['cpu']}, {m['cores']} cores ({', '.join(m['simd'])}), pinned to CPU "
+            f"{results['config'].get('pinned_cpu')}; SIMD copies "
+            f"{', '.join(f'{k} {c}' for k, c in copies.items()) or 'unknown'}; "
+            f"Python {v['python']}, numpy {v['numpy']}, "
+            f"CasADi {v['casadi']}, SymPy {v['sympy']}, {v['gcc']}, glibc {v['glibc']}; "
+            f"load average before {m['load_average']}")

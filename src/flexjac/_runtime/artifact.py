@@ -1,0 +1,123 @@
+"""A model artifact: a folder of generated code that describes itself (derive/codegen.py).
+
+``manifest.json`` lists every file with its sha256, the functions with their inputs and
+outputs, the path table and the provenance.  :func:`load` reads it and checks every file it
+lists before anything is used, so a missing or edited file is an :class:`ArtifactError`
+naming that file, never a crash or a silent fallback.  The shipped artifacts (the paper's
+model and the parametric catalogue of effects) are package data of ``flexjac.artifacts``,
+found with :mod:`importlib.resources`.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import importlib.resources
+import importlib.util
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from flexjac._runtime.errors import ArtifactError
+
+PAPER = "paper"
+CATALOGUE = "catalogue"
+FORMAT = 2
+
+
+def shipped(name: str) -> Path:
+    """The folder of a shipped artifact ("paper", "catalogue" or "wrench")."""
+    root = importlib.resources.files("flexjac.artifacts") / name
+    path = Path(str(root))
+    if not (path / "manifest.json").is_file():
+        raise ArtifactError(f"{path / 'manifest.json'} not found: the flexjac installation is "
+                            "incomplete (reinstall it; in a checkout run `make regenerate`)")
+    return path
+
+
+@dataclass
+class Artifact:
+    folder: Path
+    manifest: dict
+    decide: object  # the generated decide.py module
+    functions: dict = field(default_factory=dict)  # name -> manifest entry
+
+    @property
+    def name(self) -> str:
+        return self.manifest.get("model", "paper")
+
+    def path(self, rel: str) -> Path:
+        return self.folder / rel
+
+    def golden(self) -> dict:
+        """{function: {"input_arrays": [(P, width) per input], "output_array": (P, n_out),
+        "reference", "input_names", "output_names"}}: P points, float64."""
+        return _golden(self.folder / self.manifest["golden"])
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def read_manifest(folder: Path) -> dict:
+    path = Path(folder) / "manifest.json"
+    try:
+        manifest = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ArtifactError(f"{path} not found: not a flexjac model artifact (give the folder "
+                            "`make regenerate` wrote)") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ArtifactError(f"{path}: unreadable manifest ({exc})") from None
+    found = manifest.get("format") if isinstance(manifest, dict) else None
+    if found != FORMAT:
+        raise ArtifactError(f"{path}: manifest format {found}, this flexjac reads format {FORMAT}: "
+                            "regenerate the model")
+    for key in ("files", "functions", "prefix", "c_source", "decide", "golden", "paths"):
+        if key not in manifest:
+            raise ArtifactError(f"{path}: manifest has no {key!r}: regenerate the model")
+    return manifest
+
+
+@functools.lru_cache(maxsize=16)
+def _load_cached(folder: str, manifest_digest: str) -> Artifact:
+    folder_p = Path(folder)
+    manifest = read_manifest(folder_p)
+    for rel, digest in manifest["files"].items():
+        path = folder_p / rel
+        if not path.is_file():
+            raise ArtifactError(f"{path} is missing from the model artifact {folder_p}")
+        if _sha256(path) != digest:
+            raise ArtifactError(f"{path} does not match its manifest hash (edited or damaged): "
+                                "regenerate the model instead of editing generated files")
+    spec = importlib.util.spec_from_file_location(f"_flexjac_decide_{manifest_digest[:12]}",
+                                                  folder_p / manifest["decide"])
+    decide = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(decide)
+    return Artifact(folder_p, manifest, decide, {f["name"]: f for f in manifest["functions"]})
+
+
+def load(folder: Path | str) -> Artifact:
+    """The artifact in ``folder``, every file checked against the manifest (cached by the
+    manifest's own hash, so an artifact rewritten in place is read again)."""
+    folder = Path(folder).resolve()
+    mpath = folder / "manifest.json"
+    try:
+        digest = _sha256(mpath)
+    except FileNotFoundError:
+        raise ArtifactError(f"{mpath} not found: not a flexjac model artifact (give the folder "
+                            "`make regenerate` wrote)") from None
+    return _load_cached(str(folder), digest)
+
+
+@functools.lru_cache(maxsize=8)
+def _golden(path: Path) -> dict:
+    raw = json.loads(Path(path).read_text())
+    out = {}
+    for name, entry in raw.items():
+        out[name] = {**entry,
+                     "input_arrays": [np.array([p[k] for p in entry["inputs"]], dtype=float)
+                                      for k in range(len(entry["input_names"]))],
+                     "output_array": np.array([[float(v) for v in row] for row in entry["outputs"]])}
+    return out

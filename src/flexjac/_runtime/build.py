@@ -1,0 +1,230 @@
+"""Compile a generated model's C into a CPython extension on first use, once per source hash.
+
+Only for models a user regenerates (``make regenerate MODEL=...``) or a source checkout whose
+install-time extension is missing or stale: the shipped models are compiled when the package
+is built (setup.py).  The build is keyed on a hash of everything that determines the binary:
+the generated C (whose hash the manifest records), the binding source, the compiler and its
+flags, and the Python and NumPy ABI.  An existing build with that key is loaded without
+recompiling, after its bytes are checked against the hash recorded when it was built (a
+truncated or damaged library is rebuilt, never mapped).  Concurrent first users build once
+(a lock file per key); the compiler gets a timeout (``$FLEXJAC_BUILD_TIMEOUT``, s).  Builds
+live in ``$FLEXJAC_CACHE_DIR`` or ``$XDG_CACHE_HOME/flexjac`` (default ``~/.cache/flexjac``);
+the compiler is ``$CC`` or ``cc``/``gcc``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import fcntl
+import hashlib
+import importlib.machinery
+import importlib.util
+import logging
+import os
+import shutil
+import subprocess
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from flexjac._runtime.errors import BuildError, StaleBuildError
+
+log = logging.getLogger("flexjac")
+
+BINDING = Path(__file__).resolve().parents[1] / "csrc" / "flexjac_ext.c"
+#: The headers of csrc/ the binding includes: part of the build key, as the binding is.
+BINDING_HEADERS = ("flexjac_public.h", "flexjac_gil.h", "flexjac_slots.h")
+CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-strict-aliasing", "-Wall", "-Wno-unused-function",
+          "-Wno-unused-variable", "-Wno-unused-parameter")
+DEFAULT_TIMEOUT_S = 600.0
+#: With FLEXJAC_SANITIZE=1 (`make test-sanitize`) every library is built on first use with
+#: these (the install-time ones are skipped); run Python with libasan/libubsan preloaded.
+SANITIZE_FLAGS = ("-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-g",
+                  "-fno-sanitize-recover=undefined")
+
+
+def sanitizing() -> bool:
+    return os.environ.get("FLEXJAC_SANITIZE", "") == "1"
+
+
+def sanitize_flags() -> tuple[str, ...]:
+    return SANITIZE_FLAGS if sanitizing() else ()
+
+
+class CompilerUnavailable(RuntimeError):
+    """No C compiler at all: the runtime falls back to CasADi (one warning)."""
+
+
+def cache_dir() -> Path:
+    if os.environ.get("FLEXJAC_CACHE_DIR"):
+        return Path(os.environ["FLEXJAC_CACHE_DIR"])
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "flexjac"
+
+
+def find_compiler() -> str:
+    """``$CC`` if set (and only it), else the first of cc, gcc on PATH."""
+    wanted = os.environ.get("CC")
+    for cand in ([wanted] if wanted else ["cc", "gcc"]):
+        if cand.split() and shutil.which(cand.split()[0]):
+            return cand
+    raise CompilerUnavailable(f"no C compiler found ({'CC=' + wanted if wanted else 'cc, gcc'})")
+
+
+def timeout_s() -> float:
+    raw = os.environ.get("FLEXJAC_BUILD_TIMEOUT", "")
+    try:
+        value = float(raw) if raw else DEFAULT_TIMEOUT_S
+    except ValueError:
+        raise BuildError(f"FLEXJAC_BUILD_TIMEOUT must be a number of seconds, got {raw!r}") from None
+    if not value > 0:
+        raise BuildError(f"FLEXJAC_BUILD_TIMEOUT must be > 0 s, got {raw!r}")
+    return value
+
+
+def build_key(source_hash: str, prefix: str, compiler: str, binding: Path = BINDING,
+              extra: tuple[str, ...] = ()) -> str:
+    h = hashlib.sha256()
+    for part in (source_hash, prefix, compiler, " ".join(CFLAGS + sanitize_flags()), sys.version,
+                 np.__version__,
+                 sysconfig.get_config_var("EXT_SUFFIX") or "", *extra):
+        h.update(part.encode() + b"\0")
+    h.update(binding.read_bytes())
+    for header in BINDING_HEADERS:
+        h.update((binding.parent / header).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def run_compiler(cmd: list[str], compiler: str) -> None:
+    """Run one compiler command; BuildError with its message on failure or timeout."""
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s())
+    except FileNotFoundError as exc:
+        raise CompilerUnavailable(f"{compiler} could not run: {exc}") from exc
+    except subprocess.TimeoutExpired:
+        raise BuildError(f"{compiler} did not finish within {timeout_s():g} s "
+                         f"(FLEXJAC_BUILD_TIMEOUT): {' '.join(cmd)}") from None
+    except OSError as exc:
+        raise BuildError(f"{compiler} could not run: {exc}") from exc
+    if proc.returncode != 0:
+        raise BuildError(f"{compiler} failed (exit {proc.returncode}):\n{' '.join(cmd)}\n"
+                         f"{proc.stderr[-4000:]}")
+
+
+def _writable_cache() -> Path:
+    folder = cache_dir()
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = tempfile.NamedTemporaryFile(dir=folder, prefix=".probe-", delete=True)
+        probe.close()
+    except OSError as exc:
+        raise BuildError(f"flexjac's build cache {folder} is not writable ({exc.strerror or exc}): "
+                         "set FLEXJAC_CACHE_DIR to a writable folder") from None
+    return folder
+
+
+@contextlib.contextmanager
+def _locked(path: Path):
+    """An exclusive lock on ``path`` (a file beside the build): one builder at a time."""
+    with open(path, "a+") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def cached_build(module: str, compile_into, what: str):
+    """The library ``module`` from the cache, checked byte for byte, else built by
+    ``compile_into(tmp_target)`` under a lock and recorded with its hash.  Returns its path."""
+    folder = _writable_cache()
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    target = folder / f"{module}{suffix}"
+    record = folder / f"{module}.sha256"
+
+    def intact() -> bool:
+        try:
+            return target.exists() and record.read_text().strip() == _digest(target)
+        except OSError:
+            return False
+
+    if intact():
+        return target
+    with _locked(folder / f"{module}.lock"):
+        if intact():  # another process or thread built it while we waited
+            return target
+        if target.exists():
+            log.warning("flexjac: %s is damaged (its bytes differ from the build's record); "
+                        "rebuilding", target)
+        log.info("flexjac: compiling %s -> %s", what, target)
+        with tempfile.TemporaryDirectory(dir=folder) as tmp:
+            tmp_target = Path(tmp) / target.name
+            compile_into(tmp_target)
+            digest = _digest(tmp_target)
+            os.replace(tmp_target, target)  # atomic: readers never see half a file
+            record.write_text(digest + "\n")
+    return target
+
+
+def build(c_source: Path, source_hash: str, prefix: str, *, pipeline: bool = True):
+    """The loaded extension module for ``c_source`` (compiled if needed).
+
+    ``source_hash`` is the manifest's sha256 of ``c_source``; a file on disk that does not
+    match it is refused (StaleBuildError) rather than compiled.  ``pipeline``: the model has
+    "flexion_jacobian" and "lever_jacobian" (the binding's pipeline entry points).
+    """
+    c_source = Path(c_source)
+    check_source(c_source, source_hash)
+    compiler = find_compiler()
+    api = c_source.parent / "flexjac_api.c"  # included by the binding (checked with the artifact)
+    api_hash = _digest(api) if pipeline and api.exists() else ""
+    module = f"_flexjac_ext_{build_key(source_hash, prefix, compiler, extra=(str(pipeline), api_hash))}"
+
+    def compile_into(out: Path) -> None:
+        run_compiler([*compiler.split(), *CFLAGS, *sanitize_flags(),
+                      f"-I{sysconfig.get_paths()['include']}",
+                      f"-I{np.get_include()}", f"-I{c_source.parent}",
+                      f"-DFLEXJAC_MODEL_C=\"{c_source.name}\"",
+                      f"-DFLEXJAC_MODEL_H=\"{c_source.with_suffix('.h').name}\"",
+                      f"-DFLEXJAC_PREFIX={prefix}", f"-DFLEXJAC_MODULE={module}",
+                      f"-DFLEXJAC_HAS_PIPELINE={int(pipeline)}",
+                      f"-DFLEXJAC_SOURCE_HASH=\"{source_hash}\"", f"-DFLEXJAC_API_HASH=\"{api_hash}\"",
+                      str(BINDING), "-o", str(out),
+                      "-lm"], compiler)
+
+    target = cached_build(module, compile_into, f"{c_source.name} ({compiler})")
+    return load_extension(module, target, source_hash)
+
+
+def check_source(c_source: Path, source_hash: str) -> None:
+    """Refuse a generated file that does not match the hash its manifest records."""
+    try:
+        data = Path(c_source).read_bytes()
+    except OSError as exc:
+        raise StaleBuildError(f"{c_source}: cannot read the generated source ({exc.strerror})") from None
+    if hashlib.sha256(data).hexdigest() != source_hash:
+        raise StaleBuildError(f"{c_source} does not match its manifest hash: regenerate "
+                              "(`make regenerate`) instead of editing generated files")
+
+
+def load_extension(module: str, target: Path, source_hash: str):
+    """Import the built library ``target`` as ``module``; refuse one built from other sources."""
+    loader = importlib.machinery.ExtensionFileLoader(module, str(target))
+    spec = importlib.util.spec_from_file_location(module, str(target), loader=loader)
+    try:
+        ext = importlib.util.module_from_spec(spec)
+        loader.exec_module(ext)
+    except ImportError as exc:
+        raise StaleBuildError(f"{target} could not be loaded ({exc}); delete it and flexjac "
+                              "rebuilds it") from None
+    if ext.source_hash != source_hash:
+        raise StaleBuildError(f"{target} was built from other sources than the manifest names; "
+                              "delete it and flexjac rebuilds it")
+    return ext

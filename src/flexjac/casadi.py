@@ -1,0 +1,146 @@
+"""CasADi functions of a model, with named inputs and outputs: :func:`casadi_function`.
+
+Needs the ``casadi`` extra (``pip install 'flexjac[casadi]'``); ``import flexjac`` never
+imports casadi, this module does on first use.  The functions are generated with the
+artifact (derive/casadi_api.py: ``casadi/api.py`` and its serialized cache), so nothing
+here decides anything: it loads a function and binds the inputs a model fixes.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import TYPE_CHECKING
+
+from flexjac._runtime import backend as _backend
+from flexjac.planar.model import BENDING_TOL
+
+if TYPE_CHECKING:
+    import casadi
+
+    from flexjac.planar.model import Model
+
+_CACHE: dict = {}
+
+
+def _entries(model) -> dict:
+    api = model.artifact.manifest.get("casadi_api")
+    if api is None:
+        raise _backend.StaleBuildError(f"{model.artifact.folder} carries no named CasADi functions "
+                                       "(generated before flexjac had them): regenerate it")
+    return api, {e["name"]: e for e in api["functions"]}
+
+
+def names(model=None) -> list[str]:
+    """The names :func:`casadi_function` accepts for ``model`` (default: the paper's)."""
+    model = _model(model)
+    return sorted(_public(model))
+
+
+def _public(model) -> dict:
+    """Public name -> manifest entry (an effect model maps estimate to pinned_estimate, ...)."""
+    _, entries = _entries(model)
+    out = {}
+    for n, e in entries.items():
+        public = re.sub(r"^(pinned|clamped)_", "", n)
+        if model._fn(public) == n:
+            out[public] = e
+    return out
+
+
+def _model(model):
+    if model is None:
+        from flexjac.planar.api import paper_model
+
+        return paper_model()
+    return model
+
+
+def casadi_function(name: str, model: Model | None = None, *,
+                    bending_tol: float = BENDING_TOL) -> casadi.Function:
+    """A ``casadi.Function`` of ``model`` with named inputs and outputs (needs the casadi extra).
+
+    Parameters
+    ----------
+    name : str
+        The function ("flexion_jacobian", "estimate", "lever_jacobian", "forward_port_force",
+        ...; :func:`names` lists them).
+    model : Model or EffectModel, optional
+        Default: the paper's model.  An effect model's bound inputs (``ei``, ``params``) become
+        constants.
+    bending_tol : float, default BENDING_TOL
+        The straight-shaft tolerance of the ``status`` output, bound as a constant (as in
+        :func:`flexjac.flexion_jacobian`).
+
+    Returns
+    -------
+    casadi.Function
+        SX function: J as 2x2 (J[i, j] = d tip_i / d wrist_j), the estimate by field,
+        and ``status`` (the path codes of FlexionInfo.path_code).
+
+    Raises
+    ------
+    KeyError
+        An unknown name (the message lists the known ones).
+    ValueError
+        A bending_tol that is not a finite number >= 0.
+    MissingExtraError
+        CasADi is not installed: pip install 'flexjac[casadi]'.
+
+    Notes
+    -----
+
+    Frames, units and layout as in the Python API (world frame, SI, poses (x, y, theta)):
+
+    * ``flexion_jacobian(wrist_pose 3x1, tip_pose 3x1, length, port_hint 2x1)`` ->
+      ``J`` 2x2 with J[i, j] = d tip_i / d wrist_j (the orientation of
+      ``flexjac.flexion_jacobian``, not its transpose), ``port_arc_length``,
+      ``port_force_over_ei``, ``port_deflection``, ``port_position`` 2x1,
+      ``chord_angle``, ``slope_difference``, ``status`` (the path code of
+      :class:`flexjac.FlexionInfo`: 0 the flexion model).
+    * ``estimate(wrist_pose, tip_pose, length)`` -> the same fields and ``status``;
+      ``lever_jacobian(wrist_position 2x1, port_position 2x1, length)`` -> ``J``;
+      ``forward_port_force(wrist_position, port_position, force_over_ei, length)`` ->
+      ``tip_position`` 2x1, ``tip_angle``, ``wrist_angle``, ``port_arc_length``,
+      ``residual_eq18``; the other functions likewise (2x2 matrices as ``J``).
+
+    **The straight shaft.**  With no bending (|slope difference| <= bending_tol) the poses
+    cannot locate the port and the flexion Jacobian is a 0/0 limit.  There ``J`` is the
+    lever Jacobian about ``port_hint`` (the limit of the flexion Jacobian as the bending
+    vanishes) and ``status`` is 1; a port estimate outside the shaft gives status 2 and a
+    non-finite flexion Jacobian 3, both with the lever Jacobian too.  So an optimizer that
+    steps onto a straight shaft gets a finite J with finite derivatives, never a NaN from
+    the branch not taken (CasADi ``if_else`` masks it, derivatives included).  The estimate
+    fields themselves are what the poses give: NaN at the straight shaft (status says so).
+    Without a usable ``port_hint`` (left out of a keyword call: its default is NaN) the
+    status is 4-6 and J is NaN; a hint at the wrist gives 7, a non-finite lever 9.  A
+    model with a clamped wrist takes the port as the input ``port_position`` and uses it as
+    the hint; its estimated port is the output ``port_position_estimate``.
+
+    Works on SX and MX arguments, in ``casadi.Opti`` and ``nlpsol``, under ``jacobian`` and
+    ``hessian``: the result is a plain SX function.
+    """
+    model = _model(model)
+    if not (isinstance(bending_tol, (int, float)) and math.isfinite(bending_tol) and bending_tol >= 0):
+        raise ValueError(f"bending_tol must be a finite number >= 0, got {bending_tol!r}")
+    key = (id(model), name, float(bending_tol))
+    hit = _CACHE.get(key)
+    if hit is not None and hit[0] is model:
+        return hit[1]
+    ca = _backend._casadi()
+    api, _ = _entries(model)
+    entry = _public(model).get(name)
+    if entry is None:
+        raise KeyError(f"no CasADi function {name!r} in model {model.name!r}; known: {names(model)}")
+    inner = _backend.load_casadi(model.artifact, entry["symbol"], entry["casadi"], api["source"])
+    bound = {k: ca.DM(v.reshape(-1)) for k, v in model._bound.items()}
+    bound["bending_tol"] = ca.DM(float(bending_tol))
+    free = [(n, r, c) for n, r, c in entry["inputs"] if n not in bound]
+    syms = {n: ca.SX.sym(n, r, c) for n, r, c in free}
+    res = inner.call({**syms, **{k: v for k, v in bound.items() if k in inner.name_in()}})
+    out_names = [n for n, _, _ in entry["outputs"]]
+    defaults = [float(entry["defaults"].get(n, 0.0)) for n, _, _ in free]
+    f = ca.Function(name, [syms[n] for n, _, _ in free], [res[n] for n in out_names],
+                    [n for n, _, _ in free], out_names, {"default_in": defaults})
+    _CACHE[key] = (model, f)
+    return f

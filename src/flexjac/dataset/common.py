@@ -1,0 +1,136 @@
+"""What the planar and 3-D dataset readers share: the error type, the sidecar, the cell
+reader, the bounds of the sidecar's numbers, and the cue that a file is a 3-D session."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+
+SPLIT_VALUES = ("train", "test")
+TIME_COLUMN = "t"  # optional, s, non-decreasing
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+_COINCIDE_REL = 1e-9  # wrist and tip coincide if closer than this times L
+
+
+class DatasetError(ValueError):
+    """A dataset that breaks the contract; the message names file, row, column."""
+
+
+
+LENGTH_BOUNDS_M = (1e-6, 1e3)
+EI_BOUNDS_N_M2 = (1e-15, 1e12)
+NOISE_MIN = 1e-12  # a noise std below this (but > 0) is 0 for float64 covariances
+
+
+def _finite_float(value, where: str, unit: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise DatasetError(f"{where} must be a number ({unit}), got {value!r:.80}")
+    try:
+        number = float(value)
+    except OverflowError:  # a JSON integer of hundreds of digits
+        raise DatasetError(f"{where} must be a finite number ({unit}), got an integer of "
+                           f"{len(str(abs(value)))} digits") from None
+    if not math.isfinite(number):
+        raise DatasetError(f"{where} must be a finite number ({unit}), got {value!r}")
+    return number
+
+
+def _positive(value, where: str, unit: str, bounds: tuple[float, float] | None = None) -> float:
+    number = _finite_float(value, where, unit)
+    if number <= 0:
+        raise DatasetError(f"{where} must be a finite number > 0 ({unit}), got {value!r}")
+    if bounds is not None and not bounds[0] <= number <= bounds[1]:
+        raise DatasetError(f"{where} must lie in [{bounds[0]:g}, {bounds[1]:g}] {unit}, "
+                           f"got {value!r}")
+    return number
+
+
+def _read_sidecar(csv_path: Path, length, ei):
+    """(length_m, ei_n_m2, noise, description) from NAME.json and the overrides."""
+    json_path = csv_path.with_suffix(".json")
+    if length is not None:
+        length = _positive(length, f"{csv_path}: --length", "m", LENGTH_BOUNDS_M)
+    if ei is not None:
+        ei = _positive(ei, f"{csv_path}: --ei", "N m^2", EI_BOUNDS_N_M2)
+    if not json_path.is_file():
+        if length is not None and ei is not None:
+            return length, ei, None, ""
+        raise DatasetError(f"{json_path}: sidecar not found (it must sit next to {csv_path.name}"
+                           "; or give both --length and --ei)")
+    try:
+        meta = json.loads(json_path.read_bytes().decode("utf-8-sig"))
+    except UnicodeDecodeError as exc:
+        raise DatasetError(f"{json_path}: not UTF-8 text ({exc.reason})") from None
+    except json.JSONDecodeError as exc:
+        raise DatasetError(f"{json_path}: malformed JSON at line {exc.lineno}, "
+                           f"column {exc.colno}: {exc.msg}") from None
+    except RecursionError:  # deeply nested (even unknown) keys
+        raise DatasetError(f"{json_path}: JSON nested too deeply to read") from None
+    except ValueError as exc:  # an integer beyond Python's 4300-digit conversion limit
+        raise DatasetError(f"{json_path}: unreadable JSON number ({exc})") from None
+    if not isinstance(meta, dict):
+        raise DatasetError(f"{json_path}: must hold a JSON object, got {type(meta).__name__}")
+    for key, override in (("length_m", length), ("ei_n_m2", ei)):
+        if override is None and key not in meta:
+            raise DatasetError(f"{json_path}: missing required key '{key}'")
+    length = length if length is not None else _positive(
+        meta["length_m"], f"{json_path}: key 'length_m'", "m", LENGTH_BOUNDS_M)
+    ei = ei if ei is not None else _positive(
+        meta["ei_n_m2"], f"{json_path}: key 'ei_n_m2'", "N m^2", EI_BOUNDS_N_M2)
+    noise = meta.get("noise")
+    if noise is not None:
+        if not isinstance(noise, dict):
+            raise DatasetError(f"{json_path}: key 'noise' must be an object, got {noise!r}")
+        parsed = {}
+        for key, unit, top in (("position_m", "m", length), ("angle_rad", "rad", math.pi),
+                               ("force_n", "N", 1e6), ("moment_n_m", "N m", 1e6)):
+            if key in noise:
+                where = f"{json_path}: key 'noise.{key}'"
+                value = _finite_float(noise[key], where, unit)
+                if value != 0 and not NOISE_MIN <= value <= top:
+                    raise DatasetError(f"{where} must be 0 (unknown) or in [{NOISE_MIN:g}, "
+                                       f"{top:.6g}] {unit} (at most the shaft length / pi / 1e6), "
+                                       f"got {noise[key]!r}")
+                parsed[key] = value
+        noise = parsed
+    description = meta.get("description")
+    return length, ei, noise, "" if description is None else str(description)
+
+
+# ------------------------------------------------------------------ CSV
+def _cell_value(cell: str, where: str) -> float:
+    text = cell.strip()
+    if not text:
+        raise DatasetError(f"{where}: empty cell")
+    if not _NUMBER.fullmatch(text):
+        lowered = text.lower().lstrip("+-")
+        if lowered == "nan":
+            raise DatasetError(f"{where}: nan is not a finite number")
+        if lowered in ("inf", "infinity"):
+            raise DatasetError(f"{where}: {text} is not a finite number")
+        raise DatasetError(f"{where}: not a number: {text!r}")
+    value = float(text)
+    if not math.isfinite(value):
+        raise DatasetError(f"{where}: {text} overflows (not a finite number)")
+    return value
+
+
+# columns only a 3-D session has (the planar loader's cue to refuse the file)
+THREE_D_MARKERS = ("z_w", "qw_w", "z_t", "qw_t")
+
+
+def is_3d_header(names) -> bool:
+    """True if the column names are a 3-D session's (the contract's 3-D pose columns)."""
+    return all(name in names for name in THREE_D_MARKERS)
+
+
+def refuse_3d_header(path: Path, header_row: int, names) -> None:
+    """Raise DatasetError if ``names`` (a planar load's header) is a 3-D session's."""
+    if is_3d_header(names):
+        raise DatasetError(
+            f"{path}: row {header_row} (header): a 3-D session (columns z_w, qx_w..qw_w, z_t, "
+            "qx_t..qw_t): 3-D sessions are not diagnosed yet; flexjac diagnose and the planar "
+            "loader read planar sessions (x_w, y_w, theta_w, ...) only "
+            "(flexjac.dataset.threed.load_dataset_3d reads this file)")

@@ -1,0 +1,235 @@
+"""The planar model's public functions: the paper's model, shipped with the package.
+
+Every function evaluates :func:`paper_model`, loaded on first use.  ``flexion_jacobian`` and
+``controller_step`` are made when their name is first looked up (module ``__getattr__``,
+PEP 562): the C entry of the paper binding, which answers the common call without entering
+Python, or the Python function where the model has no compiled pipeline.  The others are
+the :class:`Model` methods bound to the paper's model (one definition, one docstring).
+"""
+
+from __future__ import annotations
+
+import functools
+import inspect
+import threading
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Concatenate, ParamSpec, TypeVar
+
+from flexjac._runtime.constants import BATCH_MIN_ROWS, BENDING_TOL, ONE_THREAD
+from flexjac._runtime.errors import ArtifactError, BuildError, MissingExtraError, StaleBuildError
+from flexjac.planar.model import Model
+
+if TYPE_CHECKING:
+    from numpy import ndarray
+    from numpy.typing import ArrayLike
+
+    from flexjac.planar.results import FlexionInfo
+
+__all__ = ["controller_step", "estimate", "fixed_port_jacobian", "flexion_jacobian", "forward",
+           "lever_jacobian", "motion_error", "paper_model"]
+
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
+_PAPER: Model | None = None
+_PAPER_LOCK = threading.Lock()
+_ENTRY_LOCK = threading.Lock()
+
+
+def paper_model() -> Model:
+    """The paper's model (the artifact shipped with the package), loaded on first use.
+
+    Returns
+    -------
+    Model
+        The same object on every call (thread-safe).
+
+    Raises
+    ------
+    ArtifactError
+        The shipped artifact is missing a file or does not match its manifest.
+    """
+    global _PAPER
+    if _PAPER is None:
+        with _PAPER_LOCK:
+            if _PAPER is None:
+                _PAPER = Model()
+    return _PAPER
+
+
+def _on_paper_model(method: Callable[Concatenate[Model, _P], _R]) -> Callable[_P, _R]:
+    """``method`` of the paper's model as a module function: its signature less ``self``, its
+    docstring, its hints."""
+    name = method.__name__
+
+    @functools.wraps(method)
+    def function(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+        return getattr(_PAPER or paper_model(), name)(*args, **kwargs)
+
+    sig = inspect.signature(method)
+    function.__signature__ = sig.replace(parameters=list(sig.parameters.values())[1:])  # type: ignore[attr-defined]
+    function.__qualname__ = name
+    function.__module__ = __name__
+    del function.__wrapped__  # inspect.signature and help() read __signature__, without self
+    return function
+
+
+estimate = _on_paper_model(Model.estimate)
+forward = _on_paper_model(Model.forward)
+fixed_port_jacobian = _on_paper_model(Model.fixed_port_jacobian)
+lever_jacobian = _on_paper_model(Model.lever_jacobian)
+motion_error = _on_paper_model(Model.motion_error)
+
+
+def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                     port_hint: ArrayLike | None = None, return_info: bool = False,
+                     bending_tol: float = BENDING_TOL, workers: int = ONE_THREAD,
+                     out: ndarray | None = None) -> ndarray | tuple[ndarray, FlexionInfo]:
+    """J_i = d p_t / d p_w from the endpoint poses (the paper's pipeline).
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+        (x, y, theta), m and rad, world frame.
+    length : float
+        Shaft length L, m (> 0).
+    port_hint : array_like, shape (2,) or (N, 2), optional
+        Port position, m, world, used where the poses cannot locate the port (a straight
+        shaft, a port estimate outside (0, L)): there J is the lever Jacobian about it.
+    return_info : bool, default False
+        Also return a :class:`FlexionInfo`; unresolvable rows are NaN and flagged there.
+    bending_tol : float, default BENDING_TOL
+        |slope difference| at or below which the shaft counts as straight.
+    workers : int, default 1
+        Threads for a batch (as scipy's ``workers``: -1 every CPU).  The rows are split into
+        contiguous ranges, at least 8192 rows each (fewer rows, fewer threads); every row's
+        result is the same whatever the count.  A single configuration ignores it.
+    out : ndarray, shape (2, 2) or (N, 2, 2), optional
+        A writeable C-contiguous float64 array to receive J (numpy's ``out``), returned in its
+        place; a large batch is written into it directly (no new array), other calls copy J
+        in.  It may not share memory with an input; after an error its contents are
+        unspecified.
+
+    Returns
+    -------
+    J : ndarray, shape (2, 2) or (N, 2, 2)
+        J[i, j] = d tip_i / d wrist_j (``out`` itself when given).
+    info : FlexionInfo
+        Only with ``return_info=True``.
+
+    Raises
+    ------
+    FlexionError
+        A configuration neither the poses nor port_hint resolve (without return_info).
+    ValueError
+        Malformed input (shapes, non-finite numbers, input that is not real numbers: text,
+        complex, bool, None; length <= 0, negative bending_tol), a workers that is no thread
+        count, an out of the wrong kind or sharing memory with an input.
+
+    See Also
+    --------
+    Model.flexion_jacobian : the same for any model.
+    """
+    model = _PAPER or paper_model()
+    fast = model._fast
+    # workers and out (any but the defaults) are the model's to check and honour
+    if fast is not None and out is None and workers is ONE_THREAD:
+        # the C binding answers a single call or a small batch itself, and hands a large
+        # batch back (NotImplemented) for the SIMD loop
+        if not return_info:
+            J = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None, BATCH_MIN_ROWS)
+            if J is not NotImplemented:
+                return J
+        else:
+            r = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, True, None, BATCH_MIN_ROWS)
+            if r is not NotImplemented:
+                return model._with_info(r, length, bending_tol)
+    return model.flexion_jacobian(wrist_pose, tip_pose, length, port_hint=port_hint,
+                                  return_info=return_info, bending_tol=bending_tol,
+                                  workers=workers, out=out)
+
+
+def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_position: ArrayLike,
+                    length: float, *, robot_jacobian: ArrayLike | None = None,
+                    port_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL) -> ndarray:
+    """Eq. (4): the joint step (J_i J_r)^-1 (p_desired - p_t) from the tip tracker.
+
+    :func:`flexjac.controller_step` takes the wrist force/torque sensor instead, too.
+
+    Parameters
+    ----------
+    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
+        Measured (x, y, theta), m and rad, world frame.
+    target_position : array_like, shape (2,) or (N, 2)
+        p_desired, m, world frame.
+    length : float
+        Shaft length L, m (> 0).
+    robot_jacobian : array_like, shape (2, 2) or (N, 2, 2), optional
+        J_r = d p_w / d theta (default: the identity, a Cartesian wrist).
+    port_hint : array_like, shape (2,) or (N, 2), optional
+        As in :func:`flexion_jacobian`.
+    bending_tol : float, default BENDING_TOL
+        As in :func:`flexion_jacobian`.
+
+    Returns
+    -------
+    ndarray, shape (2,) or (N, 2)
+        The joint increment; with J_r = I the wrist position increment, m.
+
+    Raises
+    ------
+    FlexionError
+        J_i cannot be formed, or J_i J_r is singular.
+    ValueError
+        Malformed input (shapes, non-finite numbers, input that is not real numbers: text,
+        complex, bool, None; length <= 0).
+    """
+    model = _PAPER or paper_model()
+    fast = model._fast_step
+    if fast is not None:
+        return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
+                    robot_jacobian)
+    return model.controller_step(wrist_pose, tip_pose, target_position, length,
+                                 robot_jacobian=robot_jacobian, port_hint=port_hint,
+                                 bending_tol=bending_tol)
+
+
+#: The Python function behind the C entry (what the entry hands back to).
+_flexion_jacobian = flexion_jacobian
+if not TYPE_CHECKING:  # type checkers see the Python function, with its hints
+    del flexion_jacobian  # made on first look-up (__getattr__)
+
+
+def c_entry_of(impl, block: int, module: str, lock: threading.Lock, namespace: dict):
+    """The C entry of the paper model's binding for ``impl`` (flexjac._runtime.entry: the
+    common call without entering the Python function), stored in ``namespace`` under its name;
+    ``impl`` itself where the model has no compiled pipeline or does not load (its call then
+    raises what loading raised).  ``block`` 1 is flexion_jacobian's fast path, 0
+    controller_step's."""
+    name = impl.__name__
+    try:
+        model = paper_model()
+    except (ArtifactError, BuildError, StaleBuildError, MissingExtraError):
+        return impl
+    with lock:  # one entry, whichever thread looks the name up first
+        entry = namespace.get(name)
+        if entry is None:
+            public = model.backend.public_entry if model._fast is not None else None
+            entry = impl
+            if public is not None:
+                from flexjac._runtime.entry import c_entry
+
+                if block:  # return_info's FlexionInfo is made in C
+                    layout = model.backend.layout(model._info_type)
+                    entry = c_entry(public, impl, BATCH_MIN_ROWS, module,
+                                    extra=(layout, model._estimate_from, model._paths))
+                elif model._fast_step is not None:
+                    entry = c_entry(public, impl, 0, module)
+            namespace[name] = entry
+    return entry
+
+
+def __getattr__(name: str):
+    if name == "flexion_jacobian":
+        return c_entry_of(_flexion_jacobian, 1, __name__, _ENTRY_LOCK, globals())
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

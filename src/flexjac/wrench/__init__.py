@@ -1,0 +1,22 @@
+"""The wrist force/torque sensor as the measurement, and its fusion with the pose trackers."""
+
+from flexjac.wrench.api import (
+    FORCE_SD_N,
+    MODELS,
+    MOMENT_SD_N_M,
+    MOMENT_SIGMAS,
+    backend,
+    casadi_function,
+    controller_step,
+    estimate_from_wrench,
+    flexion_jacobian_from_wrench,
+    reasons,
+    wrist_wrench_of,
+)
+from flexjac.wrench.fusion import FusedEstimate, SensorNoise, fuse
+from flexjac.wrench.results import WrenchEstimate
+
+__all__ = ["FORCE_SD_N", "MODELS", "MOMENT_SD_N_M", "MOMENT_SIGMAS", "FusedEstimate",
+           "SensorNoise", "WrenchEstimate", "backend", "casadi_function", "controller_step",
+           "estimate_from_wrench", "flexion_jacobian_from_wrench", "fuse", "reasons",
+           "wrist_wrench_of"]
