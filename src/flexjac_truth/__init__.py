@@ -13,6 +13,8 @@ this), never flexjac's model, ``derive`` or ``generated``.
   spherical pin, frictionless port, tip force, gravity along -z), solved in 3-D;
   :mod:`flexjac_truth.frames3d`: its sensor frames as quaternions (scalar last);
   :mod:`flexjac_truth.sessions3d`: 3-D sessions (``simulate-dataset --3d``).
+- :mod:`flexjac_truth.newton`: the shooting solver both rods use (damped Newton, then load
+  continuation); :mod:`flexjac_truth.inputs`: the argument checks both rods share.
 - :mod:`flexjac_truth.cli`: ``flexjac simulate-dataset``.
 """
 

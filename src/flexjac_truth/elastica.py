@@ -35,7 +35,8 @@ y(a)`` on the port, ``F_p . t(a) = 0`` and ``m(L) = 0``.  Each segment
 (so the residual is a smooth function of ``a``), vectorised over a batch of
 samples; the 4x4 Jacobian is by forward differences inside the same batch;
 a damped Newton iteration starts from the straight shaft through the port
-and falls back to load continuation for hard cases.
+and falls back to load continuation for hard cases (:mod:`flexjac_truth.newton`,
+shared with the 3-D rod).
 
 Reactions are reported as loads *on the shaft*: ``wrist_force = -n(0)``,
 ``wrist_moment = -m(0)`` (counter-clockwise positive), so that
@@ -49,11 +50,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .inputs import as_col, check_reach, port_compliance, shaft_columns
+from .newton import Shooting, solve
+
 STEPS_PER_SEGMENT = 48
 #: EI multiplier w(s / L) > 0 of a non-uniform shaft, given the normalised arc length (array)
 EIProfile = Callable[[np.ndarray], np.ndarray]
 _PROFILE_CHECK_NODES = 257  # where an ei_profile is checked positive and finite before solving
-_TOL = 1e-11  # max scaled residual (positions / L, forces / F_scale, moment / (F_scale L))
 _MAX_NEWTON = 25
 
 
@@ -133,13 +136,6 @@ class ElasticaSolution:
         return np.array([self.x_t, self.y_t])
 
 
-def _as_col(value, n: int, name: str) -> np.ndarray:
-    arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
-    if not np.all(np.isfinite(arr)):
-        raise ElasticaError(f"{name} must be finite")
-    return arr
-
-
 def _as_pairs(value, n: int, name: str) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if arr.shape[-1:] != (2,):
@@ -204,62 +200,20 @@ def _shoot(u, p, steps, record=None, ei_profile=None):
                      (m_l - p["mt"]) / (f_scale * length)], axis=1)
 
 
-def _take(p: dict, idx: np.ndarray) -> dict:
-    return {k: v[idx] for k, v in p.items()}
-
-
-def _newton(u, p, steps, max_iter=_MAX_NEWTON, ei_profile=None):
-    """Damped Newton on every sample of the batch; returns (u, residual, converged)."""
-    n = len(u)
-    u = u.copy()
-    res = _shoot(u, p, steps, ei_profile=ei_profile)
-    merit = np.max(np.abs(res), axis=1)
-    converged = merit < _TOL
-    length = p["L"]
+def _fd_steps(p: dict) -> np.ndarray:
+    """Forward-difference steps (N, 4) of the unknowns (theta_w or m(0), a, F_px, F_py)."""
+    n, length = len(p["L"]), p["L"]
     fd = np.stack([np.full(n, 1e-7), 1e-7 * length, 1e-7 * p["f_scale"],
                    1e-7 * p["f_scale"]], axis=1)
     fd[:, 0] = np.where(p["clamp"], 1e-7 * p["f_scale"] * length, 1e-7)
-    for _ in range(max_iter):
-        act = np.flatnonzero(~converged & np.isfinite(merit))
-        if act.size == 0:
-            break
-        pa, ua, ra, fda = _take(p, act), u[act], res[act], fd[act]
-        k = act.size
-        perturbed = np.repeat(ua[None], 4, axis=0)  # (4, k, 4)
-        for j in range(4):
-            perturbed[j, :, j] += fda[:, j]
-        p4 = {key: np.tile(val, 4) for key, val in pa.items()}
-        r4 = _shoot(perturbed.reshape(4 * k, 4), p4, steps, ei_profile=ei_profile).reshape(4, k, 4)
-        jac = np.transpose((r4 - ra[None]) / fda.T[:, :, None], (1, 2, 0))  # (k, eq, unk)
-        try:
-            step = -np.linalg.solve(jac, ra[:, :, None])[:, :, 0]
-        except np.linalg.LinAlgError:
-            step = -np.stack([np.linalg.lstsq(j_, r_, rcond=None)[0]
-                              for j_, r_ in zip(jac, ra, strict=True)])
-        # keep steps physical: bounded angle change, a inside (0, L)
-        step[:, 0] = np.where(pa["clamp"], step[:, 0], np.clip(step[:, 0], -0.5, 0.5))
-        alpha = np.ones(k)
-        old = np.sum(ra**2, axis=1)
-        todo = np.ones(k, dtype=bool)
-        new_u, new_r = ua.copy(), ra.copy()
-        for _ in range(8):
-            idx = np.flatnonzero(todo)
-            trial = ua[idx] + alpha[idx, None] * step[idx]
-            la = pa["L"][idx]
-            trial[:, 1] = np.clip(trial[:, 1], 1e-6 * la, (1 - 1e-6) * la)
-            rt = _shoot(trial, _take(pa, idx), steps, ei_profile=ei_profile)
-            ok = np.all(np.isfinite(rt), axis=1) & (np.sum(rt**2, axis=1) < old[idx])
-            new_u[idx[ok]], new_r[idx[ok]] = trial[ok], rt[ok]
-            todo[idx[ok]] = False
-            alpha[idx[~ok]] *= 0.5
-            if not todo.any():
-                break
-        stalled = act[todo]
-        u[act], res[act] = new_u, new_r
-        merit[act] = np.max(np.abs(new_r), axis=1)
-        converged = merit < _TOL
-        merit[stalled] = np.where(converged[stalled], merit[stalled], np.inf)
-    return u, res, converged
+    return fd
+
+
+def _problem(steps: int, ei_profile: EIProfile | None) -> Shooting:
+    return Shooting(
+        residual=lambda u, p: _shoot(u, p, steps, ei_profile=ei_profile),
+        fd_steps=_fd_steps, initial_guess=_initial_guess, loads=("fx", "fy", "q", "mt"),
+        angle_columns=slice(0, 1), arc_column=1, max_iter=_MAX_NEWTON)
 
 
 def _initial_guess(p, load_factor=1.0):
@@ -310,11 +264,8 @@ def solve_elastica_batch(
     wrist = _as_pairs(wrist, n, "wrist")
     port = _as_pairs(port, n, "port")
     force = _as_pairs(tip_force, n, "tip_force")
-    length = _as_col(length, n, "length")
-    ei_eff = _as_col(ei, n, "ei") * _as_col(stiffness_scale, n, "stiffness_scale")
-    q = _as_col(distributed_load, n, "distributed_load")
-    if np.any(length <= 0) or np.any(ei_eff <= 0):
-        raise ElasticaError("length and stiffness_scale * ei must be > 0")
+    length, ei_eff, q = shaft_columns(length, ei, stiffness_scale, distributed_load, n,
+                                      ElasticaError)
     if ei_profile is not None:
         w = np.asarray(ei_profile(np.linspace(0.0, 1.0, _PROFILE_CHECK_NODES)), dtype=float)
         if not np.all(np.isfinite(w) & (w > 0)):
@@ -322,54 +273,17 @@ def solve_elastica_batch(
     theta_clamp = np.full(n, np.nan) if clamp_angle is None else np.broadcast_to(
         np.asarray(clamp_angle, dtype=float), (n,)).copy()
     clamp = np.isfinite(theta_clamp)
-    if port_stiffness is None:
-        inv_k = np.zeros(n)
-    else:
-        k = np.broadcast_to(np.asarray(port_stiffness, dtype=float), (n,))
-        if np.any(~(k > 0)):
-            raise ElasticaError("port_stiffness must be > 0 (or None/inf for a rigid port)")
-        inv_k = 1.0 / k
-    dist = np.hypot(*(port - wrist).T)
-    bad = np.flatnonzero(~((dist > 1e-9 * length) & (dist < length * (1 - 1e-9))))
-    if bad.size:
-        i = bad[0]
-        raise ElasticaError(
-            f"sample {i}: the port is {dist[i]:.6g} m from the wrist; it must lie strictly "
-            f"between the wrist and the shaft length L = {length[i]:.6g} m, else the shaft "
-            f"cannot pass through it ({bad.size} such sample(s))")
+    inv_k = port_compliance(port_stiffness, n, ElasticaError)
+    check_reach(np.hypot(*(port - wrist).T), length, ElasticaError)
+    mt = as_col(tip_moment, n, "tip_moment", ElasticaError)
     p = {"xw": wrist[:, 0], "yw": wrist[:, 1], "xp": port[:, 0], "yp": port[:, 1],
          "fx": force[:, 0], "fy": force[:, 1], "q": q, "L": length,
          "inv_ei": 1.0 / ei_eff, "inv_k": inv_k, "clamp": clamp,
-         "theta_clamp": np.where(clamp, theta_clamp, 0.0), "mt": _as_col(tip_moment, n, "tip_moment"),
+         "theta_clamp": np.where(clamp, theta_clamp, 0.0), "mt": mt,
          "f_scale": np.hypot(*force.T) + np.abs(q) * length + 1e-6 * ei_eff / length**2}
     p["f_scale"] = p["f_scale"] + np.abs(p["mt"]) / length
-    u, res, ok = _newton(_initial_guess(p), p, steps, ei_profile=ei_profile)
-    hard = np.flatnonzero(~ok)
-    if hard.size:  # rare hard cases: load continuation
-        u[hard], res[hard], ok[hard] = _continuation(_take(p, hard), steps, ei_profile)
+    u, res, ok = solve(_problem(steps, ei_profile), p)
     return _collect(u, res, ok, p, steps, ei_profile)
-
-
-def _continuation(p, steps, ei_profile=None):
-    """Ramp tip force and distributed load from 0 to 1, adaptive increments per sample."""
-    n = len(p["L"])
-    u = _initial_guess(p, 0.0)
-    lam, dlam = np.zeros(n), np.full(n, 0.125)
-    done = np.zeros(n, dtype=bool)
-    for _ in range(60):
-        act = np.flatnonzero(~done & (dlam > 1.0 / 128))
-        if act.size == 0:
-            break
-        target = np.minimum(1.0, lam[act] + dlam[act])
-        pa = _take(p, act)
-        pa.update(fx=pa["fx"] * target, fy=pa["fy"] * target, q=pa["q"] * target,
-                  mt=pa["mt"] * target)
-        u_new, _, ok = _newton(u[act], pa, steps, max_iter=12, ei_profile=ei_profile)
-        good, bad = act[ok], act[~ok]
-        u[good], lam[good], dlam[good] = u_new[ok], target[ok], dlam[good] * 1.5
-        dlam[bad] *= 0.25  # near a fold (no solution beyond): give up quickly
-        done[good[lam[good] >= 1.0]] = True
-    return u, _shoot(u, p, steps, ei_profile=ei_profile), done
 
 
 def _collect(u, res, ok, p, steps, ei_profile=None) -> ElasticaBatch:

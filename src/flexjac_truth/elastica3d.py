@@ -30,7 +30,8 @@ rigid when k is None) and ``F_p . t(a) = 0``; the tip free, ``m(L) = 0`` (two co
 the one along ``t(L)`` is zero already).  Unknowns ``(u1, u2, a, F_p)``: six, for six
 conditions.  Shooting from the wrist with fixed-step RK4 per segment [0, a], [a, L]
 (smooth in ``a``), vectorised over a batch; damped Newton with a forward-difference 6x6
-Jacobian from the straight shaft through the port, load continuation for hard cases.
+Jacobian from the straight shaft through the port, load continuation for hard cases
+(:mod:`flexjac_truth.newton`, shared with the planar rod).
 The shape is solved in 3-D as it is (gravity out of the plane of the tip force bends the
 shaft out of that plane), never by superposing planar solutions.
 
@@ -44,8 +45,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .inputs import as_col, check_reach, port_compliance, shaft_columns
+from .newton import Shooting, solve
+
 STEPS_PER_SEGMENT = 48
-_TOL = 1e-11  # max scaled residual (positions / L, forces / F_scale, moments / (F_scale L))
 _MAX_NEWTON = 30
 _N_UNKNOWN = 6
 
@@ -94,13 +97,6 @@ def _as_vectors(value, n: int, name: str) -> np.ndarray:
         arr = np.broadcast_to(arr, (n, 3)).copy()
     except ValueError:
         raise Elastica3DError(f"{name} has {arr.shape[0]} rows, expected {n}") from None
-    if not np.all(np.isfinite(arr)):
-        raise Elastica3DError(f"{name} must be finite")
-    return arr
-
-
-def _as_col(value, n: int, name: str) -> np.ndarray:
-    arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
     if not np.all(np.isfinite(arr)):
         raise Elastica3DError(f"{name} must be finite")
     return arr
@@ -194,60 +190,18 @@ def _shoot(u, p, steps, record=None):
         (np.sum(m_l * w2, axis=1) / m_scale)[:, None]], axis=1)
 
 
-def _take(p: dict, idx: np.ndarray) -> dict:
-    return {k: v[idx] for k, v in p.items()}
+def _fd_steps(p: dict) -> np.ndarray:
+    """Forward-difference steps (N, 6) of the unknowns (u1, u2, a, F_p)."""
+    n = len(p["L"])
+    return np.column_stack([np.full(n, 1e-7), np.full(n, 1e-7), 1e-7 * p["L"],
+                            *(1e-7 * p["f_scale"] for _ in range(3))])
 
 
-def _newton(u, p, steps, max_iter=_MAX_NEWTON):
-    """Damped Newton on every sample of the batch; returns (u, residual, converged)."""
-    n, k_unk = len(u), _N_UNKNOWN
-    u = u.copy()
-    res = _shoot(u, p, steps)
-    merit = np.max(np.abs(res), axis=1)
-    converged = merit < _TOL
-    fd = np.column_stack([np.full(n, 1e-7), np.full(n, 1e-7), 1e-7 * p["L"],
-                          *(1e-7 * p["f_scale"] for _ in range(3))])
-    for _ in range(max_iter):
-        act = np.flatnonzero(~converged & np.isfinite(merit))
-        if act.size == 0:
-            break
-        pa, ua, ra, fda = _take(p, act), u[act], res[act], fd[act]
-        k = act.size
-        perturbed = np.repeat(ua[None], k_unk, axis=0)
-        for j in range(k_unk):
-            perturbed[j, :, j] += fda[:, j]
-        pk = {key: np.concatenate([val] * k_unk) for key, val in pa.items()}
-        rk = _shoot(perturbed.reshape(k_unk * k, k_unk), pk, steps).reshape(k_unk, k, k_unk)
-        jac = np.transpose((rk - ra[None]) / fda.T[:, :, None], (1, 2, 0))  # (k, eq, unk)
-        try:
-            step = -np.linalg.solve(jac, ra[:, :, None])[:, :, 0]
-        except np.linalg.LinAlgError:
-            step = -np.stack([np.linalg.lstsq(j_, r_, rcond=None)[0]
-                              for j_, r_ in zip(jac, ra, strict=True)])
-        pin = ~pa["clamp"]
-        step[pin, 0:2] = np.clip(step[pin, 0:2], -0.5, 0.5)  # bounded tangent change
-        alpha = np.ones(k)
-        old = np.sum(ra**2, axis=1)
-        todo = np.ones(k, dtype=bool)
-        new_u, new_r = ua.copy(), ra.copy()
-        for _ in range(8):
-            idx = np.flatnonzero(todo)
-            trial = ua[idx] + alpha[idx, None] * step[idx]
-            la = pa["L"][idx]
-            trial[:, 2] = np.clip(trial[:, 2], 1e-6 * la, (1 - 1e-6) * la)
-            rt = _shoot(trial, _take(pa, idx), steps)
-            ok = np.all(np.isfinite(rt), axis=1) & (np.sum(rt**2, axis=1) < old[idx])
-            new_u[idx[ok]], new_r[idx[ok]] = trial[ok], rt[ok]
-            todo[idx[ok]] = False
-            alpha[idx[~ok]] *= 0.5
-            if not todo.any():
-                break
-        stalled = act[todo]
-        u[act], res[act] = new_u, new_r
-        merit[act] = np.max(np.abs(new_r), axis=1)
-        converged = merit < _TOL
-        merit[stalled] = np.where(converged[stalled], merit[stalled], np.inf)
-    return u, res, converged
+def _problem(steps: int) -> Shooting:
+    return Shooting(
+        residual=lambda u, p: _shoot(u, p, steps), fd_steps=_fd_steps,
+        initial_guess=_initial_guess, loads=("ft", "q"), angle_columns=slice(0, 2),
+        arc_column=2, max_iter=_MAX_NEWTON)
 
 
 def _initial_guess(p, load_factor=1.0):
@@ -296,27 +250,12 @@ def solve_elastica3d_batch(
     wrist = _as_vectors(wrist, n, "wrist")
     port = _as_vectors(port, n, "port")
     force = _as_vectors(tip_force, n, "tip_force")
-    length = _as_col(length, n, "length")
-    ei_eff = _as_col(ei, n, "ei") * _as_col(stiffness_scale, n, "stiffness_scale")
-    q = _as_col(distributed_load, n, "distributed_load")
-    if np.any(length <= 0) or np.any(ei_eff <= 0):
-        raise Elastica3DError("length and stiffness_scale * ei must be > 0")
-    if port_stiffness is None:
-        inv_k = np.zeros(n)
-    else:
-        k = np.broadcast_to(np.asarray(port_stiffness, dtype=float), (n,))
-        if np.any(~(k > 0)):
-            raise Elastica3DError("port_stiffness must be > 0 (or None for a rigid port)")
-        inv_k = 1.0 / k
+    length, ei_eff, q = shaft_columns(length, ei, stiffness_scale, distributed_load, n,
+                                      Elastica3DError)
+    inv_k = port_compliance(port_stiffness, n, Elastica3DError)
     delta = port - wrist
     dist = np.linalg.norm(delta, axis=1)
-    bad = np.flatnonzero(~((dist > 1e-9 * length) & (dist < length * (1 - 1e-9))))
-    if bad.size:
-        i = bad[0]
-        raise Elastica3DError(
-            f"sample {i}: the port is {dist[i]:.6g} m from the wrist; it must lie strictly "
-            f"between the wrist and the shaft length L = {length[i]:.6g} m, else the shaft "
-            f"cannot pass through it ({bad.size} such sample(s))")
+    check_reach(dist, length, Elastica3DError)
     base = delta / dist[:, None]
     clamp = np.zeros(n, dtype=bool)
     if clamp_direction is not None:
@@ -332,33 +271,9 @@ def solve_elastica3d_batch(
     p = {"wrist": wrist, "port": port, "ft": force, "q": q, "L": length,
          "inv_ei": 1.0 / ei_eff, "inv_k": inv_k, "clamp": clamp, "base": base, "v1": v1,
          "v2": v2, "dist": dist, "f_scale": f_scale, "hint": hint,
-         "roll": _as_col(wrist_roll, n, "wrist_roll")}
-    u, res, ok = _newton(_initial_guess(p), p, steps)
-    hard = np.flatnonzero(~ok)
-    if hard.size:
-        u[hard], res[hard], ok[hard] = _continuation(_take(p, hard), steps)
+         "roll": as_col(wrist_roll, n, "wrist_roll", Elastica3DError)}
+    u, res, ok = solve(_problem(steps), p)
     return _collect(u, res, ok, p, steps)
-
-
-def _continuation(p, steps):
-    """Ramp the tip force and the distributed load from 0 to 1, adaptive increments."""
-    n = len(p["L"])
-    u = _initial_guess(p, 0.0)
-    lam, dlam = np.zeros(n), np.full(n, 0.125)
-    done = np.zeros(n, dtype=bool)
-    for _ in range(60):
-        act = np.flatnonzero(~done & (dlam > 1.0 / 128))
-        if act.size == 0:
-            break
-        target = np.minimum(1.0, lam[act] + dlam[act])
-        pa = _take(p, act)
-        pa.update(ft=pa["ft"] * target[:, None], q=pa["q"] * target)
-        u_new, _, ok = _newton(u[act], pa, steps, max_iter=12)
-        good, bad = act[ok], act[~ok]
-        u[good], lam[good], dlam[good] = u_new[ok], target[ok], dlam[good] * 1.5
-        dlam[bad] *= 0.25
-        done[good[lam[good] >= 1.0]] = True
-    return u, _shoot(u, p, steps), done
 
 
 def _collect(u, res, ok, p, steps) -> Elastica3DBatch:
