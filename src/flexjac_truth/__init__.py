@@ -6,7 +6,8 @@ this), never flexjac's model, ``derive`` or ``generated``.
 
 - :mod:`flexjac_truth.elastica`: the static rod solver.
 - :mod:`flexjac_truth.sessions`: random sessions, written as contract datasets
-  plus a hidden answers file.
+  plus a hidden answers file; :mod:`flexjac_truth.config`: what a session is asked for
+  (``SessionConfig``, the effects); :mod:`flexjac_truth.session_files`: the files written.
 - :mod:`flexjac_truth.paths`: how a session moves (independent draws, or a smooth
   path in time for ``stream_lag``) and the shaft point a tip tracker reads.
 - :mod:`flexjac_truth.elastica3d`: the 3-D rod (Kirchhoff, isotropic, torsion-free loads:

@@ -56,155 +56,36 @@ This module imports only the standard library, numpy and flexjac_truth.
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 
 from .catalogue import EFFECTS, MAX_SAMPLES  # noqa: F401  (re-exported)
+from .config import (  # noqa: F401  (re-exported: the request is made through this module)
+    EI_BOUNDS_N_M2,
+    FORCE_NOISE_N,
+    LARGE_LOAD_RANGE,
+    LENGTH_BOUNDS_M,
+    MOMENT_NOISE_N_M,
+    NORMAL_LOAD_RANGE,
+    SessionConfig,
+    SimulationError,
+    resolve_effects,
+)
 from .elastica import solve_elastica_batch
 from .paths import DIRECTION_HALF_WIDTH_RAD, configurations_of, shaft_point  # noqa: F401
+from .session_files import check_writable, output_paths, write_dataset  # noqa: F401
 
-# default F L^2 / EI: small enough that the elastica's departure from the small-deflection
-# beam stays ~1/100 of the noise floor, so that a `none` session is "nothing significant
-# beyond sensor noise" as the contract says (at 0.3 it reached ~0.1 and diagnose named
-# large_deflection in 1-5 of 20 sessions; docs/diagnose.md)
-NORMAL_LOAD_RANGE = (0.03, 0.1)
-LARGE_LOAD_RANGE = (1.0, 2.5)  # F L^2 / EI for large_deflection
 PORT_BOX_HALF_WIDTH_M = 0.1
 CHUNK = 250  # samples solved per batch (progress granularity)
 CSV_COLUMNS = ("sample", "t", "x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t",
                "x_p", "y_p", "fx_t", "fy_t")
 WRENCH_COLUMNS = ("fx_w", "fy_w", "mz_w")  # written after CSV_COLUMNS when config.wrench
-# the wrist F/T sensor's default noise (docs/sensing.md): the force resolution of the ATI
-# Gamma SI-32-2.5, 1/160 N; the moment figure is the project's stated assumption, 0.5 mN m
-FORCE_NOISE_N = 1.0 / 160.0
-MOMENT_NOISE_N_M = 5e-4
-
-
-# as flexjac.dataset's bounds (this module imports no flexjac): a dataset written here loads
-LENGTH_BOUNDS_M = (1e-6, 1e3)
-EI_BOUNDS_N_M2 = (1e-15, 1e12)
-
-
-class SimulationError(ValueError):
-    """A bad simulation request or an unsolvable session (a user mistake)."""
-
-
-def resolve_effects(pairs: list[tuple[str, float | None]]) -> dict[str, float | None]:
-    """Validate (name, value) pairs; fill defaults.  Returns name -> value (None if none)."""
-    resolved: dict[str, float | None] = {}
-    for name, value in pairs:
-        if name not in EFFECTS:
-            raise SimulationError(
-                f"unknown effect {name!r} (expected one of: {', '.join(EFFECTS)})")
-        if name in resolved:
-            raise SimulationError(f"effect {name!r} given twice")
-        spec = EFFECTS[name]
-        if spec is None:
-            if value is not None:
-                raise SimulationError(f"effect {name!r} takes no --value")
-            resolved[name] = None
-            continue
-        value = spec[1] if value is None else float(value)
-        if not math.isfinite(value):
-            raise SimulationError(f"--value for {name!r} must be a finite number")
-        if name in ("stiffness_scale", "port_compliance") and value <= 0:
-            raise SimulationError(f"--value for {name!r} must be > 0, got {value:g}")
-        if name == "tip_sensor_offset" and value < 0:
-            raise SimulationError(f"--value for {name!r} must be >= 0 m, got {value:g}")
-        if name == "wrist_angle_scale" and not -0.5 < value < 0.5:
-            raise SimulationError(f"--value for {name!r} must lie in (-0.5, 0.5), got {value:g}")
-        resolved[name] = value
-    if not resolved:
-        resolved["none"] = None
-    if "none" in resolved and len(resolved) > 1:
-        raise SimulationError("effect 'none' cannot be combined with other effects")
-    return resolved
-
-
-@dataclass(frozen=True)
-class SessionConfig:
-    """What to simulate.  Lengths m, angles rad, forces N, EI N m^2."""
-
-    n_samples: int
-    seed: int
-    effects: dict[str, float | None] = field(default_factory=lambda: {"none": None})
-    length_m: float = 0.355
-    ei_n_m2: float = 1.15
-    depth_min: float = 0.2  # insertion depth r / L
-    depth_max: float = 0.8
-    force_min: float | None = None  # None: from NORMAL_/LARGE_LOAD_RANGE
-    force_max: float | None = None
-    position_noise_m: float = 3e-4
-    angle_noise_rad: float = 2e-3
-    split: bool = True
-    test_fraction: float = 0.3
-    sample_period_s: float = 0.05  # dt of the t column
-    smooth: bool | None = None  # a smooth path in time; None: only with stream_lag
-    wrench: bool = True  # write the wrist F/T sensor's fx_w, fy_w, mz_w
-    force_noise_n: float = FORCE_NOISE_N
-    moment_noise_n_m: float = MOMENT_NOISE_N_M
-
-    @property
-    def smooth_path(self) -> bool:
-        return ("stream_lag" in self.effects) if self.smooth is None else bool(self.smooth)
-
-    def force_range(self) -> tuple[float, float]:
-        """Tip force magnitude range [N] actually used."""
-        table = LARGE_LOAD_RANGE if "large_deflection" in self.effects else NORMAL_LOAD_RANGE
-        scale = self.ei_n_m2 / self.length_m**2
-        low = table[0] * scale if self.force_min is None else self.force_min
-        high = table[1] * scale if self.force_max is None else self.force_max
-        return low, high
-
-    def validate(self) -> None:
-        """Raise SimulationError for inconsistent or unusable options (each names its option).
-
-        Every number must be finite, and L and EI within the bounds the dataset loader
-        accepts (flexjac.dataset.LENGTH_BOUNDS_M, EI_BOUNDS_N_M2), checked before anything
-        is computed from them (EI / L^2 divided by zero for --length 0)."""
-        numbers = [("--length", self.length_m), ("--ei", self.ei_n_m2),
-                   ("--depth-min", self.depth_min), ("--depth-max", self.depth_max),
-                   ("--force-min", self.force_min), ("--force-max", self.force_max),
-                   ("--position-noise", self.position_noise_m),
-                   ("--angle-noise", self.angle_noise_rad),
-                   ("--force-noise", self.force_noise_n), ("--moment-noise", self.moment_noise_n_m)]
-        for option, value in numbers:
-            if value is not None and not math.isfinite(value):
-                raise SimulationError(f"{option} must be a finite number, got {value}")
-        checks = [
-            (self.n_samples >= 1, f"--samples must be >= 1, got {self.n_samples}"),
-            (self.n_samples <= MAX_SAMPLES,
-             f"--samples must be <= {MAX_SAMPLES} (a 212 MB file), got {self.n_samples}"),
-            (self.seed >= 0, f"--seed must be >= 0, got {self.seed}"),
-            (LENGTH_BOUNDS_M[0] <= self.length_m <= LENGTH_BOUNDS_M[1],
-             f"--length must lie in [{LENGTH_BOUNDS_M[0]:g}, {LENGTH_BOUNDS_M[1]:g}] m, "
-             f"got {self.length_m:g}"),
-            (EI_BOUNDS_N_M2[0] <= self.ei_n_m2 <= EI_BOUNDS_N_M2[1],
-             f"--ei must lie in [{EI_BOUNDS_N_M2[0]:g}, {EI_BOUNDS_N_M2[1]:g}] N m^2, "
-             f"got {self.ei_n_m2:g}"),
-            (0 < self.depth_min <= self.depth_max < 1,
-             "need 0 < --depth-min <= --depth-max < 1 (fractions of the length)"),
-            (self.position_noise_m >= 0 and self.angle_noise_rad >= 0
-             and self.force_noise_n >= 0 and self.moment_noise_n_m >= 0,
-             "noise standard deviations must be >= 0"),
-            (math.isfinite(self.sample_period_s) and self.sample_period_s > 0,
-             f"the sample period must be > 0 s, got {self.sample_period_s}"),
-            ((self.effects.get("tip_sensor_offset") or 0.0) < self.length_m / 2,
-             "--value for 'tip_sensor_offset' must be below half the --length"),
-        ]
-        for ok, message in checks:
-            if not ok:
-                raise SimulationError(message)
-        low, high = self.force_range()
-        if not 0 <= low <= high:
-            raise SimulationError(f"need 0 <= --force-min <= --force-max, got {low:g} and "
-                                  f"{high:g} N")
+_Batch = TypeVar("_Batch")
 
 
 @dataclass(frozen=True)
@@ -223,34 +104,67 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return (np.asarray(angle) + math.pi) % (2 * math.pi) - math.pi
 
 
-def _solve(config: SessionConfig, port, direction, depth, force, progress, done=0, total=None):
-    """The elastica of every configuration; a dict of (N, ...) arrays of ElasticaBatch."""
-    n, length, effects = len(direction), config.length_m, config.effects
-    total = n if total is None else total
-    e = np.stack([np.cos(direction), np.sin(direction)], axis=1)
-    wrist = port - (length - depth)[:, None] * e
-    clamp = direction if "wrist_clamp" in effects else None  # the robot aims at the port
+def shaft_keywords(config: SessionConfig) -> dict:
+    """The solver keywords planar and 3-D sessions share: L [m], nominal EI [N m^2] and the
+    effects on the shaft (stiffness scale, distributed load [N/m], port stiffness [N/m])."""
+    effects = config.effects
+    return {"length": config.length_m, "ei": config.ei_n_m2,
+            "stiffness_scale": effects.get("stiffness_scale") or 1.0,
+            "distributed_load": effects.get("distributed_load") or 0.0,
+            "port_stiffness": effects.get("port_compliance")}
+
+
+def solve_in_chunks(solve_chunk: Callable[[slice], _Batch], n: int,
+                    progress: Callable[[int, int], None] | None, done: int = 0,
+                    total: int | None = None) -> list[_Batch]:
+    """``solve_chunk`` of the samples 0..n in slices of CHUNK; ``progress(done + solved,
+    total)`` (total: n unless given) after each."""
     parts = []
     for start in range(0, n, CHUNK):
         sl = slice(start, min(n, start + CHUNK))
-        parts.append(solve_elastica_batch(
-            wrist[sl], port, force[sl], length=length, ei=config.ei_n_m2,
-            stiffness_scale=effects.get("stiffness_scale") or 1.0,
-            clamp_angle=None if clamp is None else clamp[sl],
-            distributed_load=effects.get("distributed_load") or 0.0,
-            port_stiffness=effects.get("port_compliance")))
+        parts.append(solve_chunk(sl))
         if progress is not None:
-            progress(done + sl.stop, total)
+            progress(done + sl.stop, n if total is None else total)
+    return parts
+
+
+def require_converged(converged: np.ndarray, force: np.ndarray) -> None:
+    """Raise SimulationError naming the first sample without a static solution: ``converged``
+    (N,) bool, ``force`` (N, 2) or (N, 3) the tip forces [N]."""
+    if not converged.all():
+        bad = np.flatnonzero(~converged)
+        raise SimulationError(
+            f"{bad.size} of {len(converged)} samples have no static equilibrium (first: sample "
+            f"{bad[0]}, tip force {np.linalg.norm(force[bad[0]]):.3g} N); lower --force-max or "
+            "change the effect value")
+
+
+def draw_split(config: SessionConfig, rng: np.random.Generator, n: int) -> np.ndarray | None:
+    """The train/test column (n,) of 'train'/'test' (test_fraction of the samples, at least one
+    of each when n >= 2), or None without a split."""
+    if not config.split:
+        return None
+    n_test = int(round(config.test_fraction * n))
+    n_test = min(max(n_test, 1), n - 1) if n >= 2 else 0
+    split = np.full(n, "train", dtype=object)
+    split[rng.permutation(n)[:n_test]] = "test"
+    return split
+
+
+def _solve(config: SessionConfig, port, direction, depth, force, progress, done=0, total=None):
+    """The elastica of every configuration; a dict of (N, ...) arrays of ElasticaBatch."""
+    n, length, effects = len(direction), config.length_m, config.effects
+    e = np.stack([np.cos(direction), np.sin(direction)], axis=1)
+    wrist = port - (length - depth)[:, None] * e
+    clamp = direction if "wrist_clamp" in effects else None  # the robot aims at the port
+    parts = solve_in_chunks(lambda sl: solve_elastica_batch(
+        wrist[sl], port, force[sl], clamp_angle=None if clamp is None else clamp[sl],
+        **shaft_keywords(config)), n, progress, done, total)
     keys = ("converged", "theta_w", "theta_t", "x_t", "y_t", "port_force", "port_position",
             "wrist_force", "wrist_moment", "a", "shape_s", "shape_x", "shape_y", "shape_theta")
     out = {k: np.concatenate([getattr(part, k) for part in parts]) for k in keys}
     out["wrist"] = wrist
-    if not out["converged"].all():
-        bad = np.flatnonzero(~out["converged"])
-        raise SimulationError(
-            f"{bad.size} of {n} samples have no static equilibrium (first: sample {bad[0]}, "
-            f"tip force {np.hypot(*force[bad[0]]):.3g} N); lower --force-max or change the "
-            "effect value")
+    require_converged(out["converged"], force)
     return out
 
 
@@ -310,12 +224,7 @@ def simulate_session(config: SessionConfig,
         "x_p": np.full(n, port[0]), "y_p": np.full(n, port[1]),
         "fx_t": force[:, 0], "fy_t": force[:, 1],
     }
-    split = None
-    if config.split:
-        n_test = int(round(config.test_fraction * n))
-        n_test = min(max(n_test, 1), n - 1) if n >= 2 else 0
-        split = np.full(n, "train", dtype=object)
-        split[rng.permutation(n)[:n_test]] = "test"
+    split = draw_split(config, rng, n)
     if config.wrench:
         # drawn after everything else, so the other columns of a seeded session are the same
         # with or without the wrench.  The elastica's wrist reaction is the load on the shaft
@@ -330,82 +239,16 @@ def simulate_session(config: SessionConfig,
                    direction_center_rad=center)
 
 
-def output_paths(out_dir: Path, name: str) -> tuple[Path, Path, Path]:
-    """(NAME.csv, NAME.json, NAME.answers.json) inside ``out_dir``."""
-    out_dir = Path(out_dir)
-    return (out_dir / f"{name}.csv", out_dir / f"{name}.json",
-            out_dir / f"{name}.answers.json")
-
-
-def write_csv(csv_path: Path, session, numeric: list[str], overwrite: bool) -> None:
-    """The session's rows: sample, the ``numeric`` columns of session.recorded at full precision
-    (repr), then split if there is one (never over an existing file unless ``overwrite``)."""
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
-    columns = ["sample", *numeric] + (["split"] if session.split is not None else [])
-    with open(csv_path, "w" if overwrite else "x", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle, lineterminator="\n")
-        writer.writerow(columns)
-        for i in range(session.config.n_samples):
-            row = [str(i)] + [repr(float(session.recorded[c][i])) for c in numeric]
-            if session.split is not None:
-                row.append(session.split[i])
-            writer.writerow(row)
-
-
-def check_writable(out_dir: Path, name: str, overwrite: bool = False) -> None:
-    """Raise SimulationError if the outputs cannot or must not be written."""
-    out_dir = Path(out_dir)
-    if not name or any(ch in name for ch in "/\\") or name in (".", ".."):
-        raise SimulationError(f"--name must be a plain file name, got {name!r}")
-    if out_dir.exists() and not out_dir.is_dir():
-        raise SimulationError(f"--out {out_dir} exists and is not a directory")
-    existing = [str(p) for p in output_paths(out_dir, name) if p.exists()]
-    if existing and not overwrite:
-        raise SimulationError(f"refusing to overwrite existing {', '.join(existing)}")
-
-
-def sensor_noise(cfg: SessionConfig) -> dict:
-    """The sidecar's noise block (planar and 3-D sessions): the poses' standard deviations, and
-    the wrist force/torque sensor's where the session has one."""
-    noise = {"position_m": cfg.position_noise_m, "angle_rad": cfg.angle_noise_rad}
-    if cfg.wrench:
-        noise.update(force_n=cfg.force_noise_n, moment_n_m=cfg.moment_noise_n_m)
-    return noise
-
-
-def common_answers(cfg: SessionConfig) -> dict:
-    """The answer-file fields planar and 3-D sessions share: the seed, the shaft and the
-    parameters of the effects both simulate (0, 1 or None where the effect is absent)."""
-    return {
-        "seed": cfg.seed, "n_samples": cfg.n_samples, "length_m": cfg.length_m,
-        "ei_nominal_n_m2": cfg.ei_n_m2,
-        "stiffness_scale": cfg.effects.get("stiffness_scale") or 1.0,
-        "distributed_load_n_per_m": cfg.effects.get("distributed_load") or 0.0,
-        "port_stiffness_n_per_m": cfg.effects.get("port_compliance"),
-        "tip_angle_bias_rad": cfg.effects.get("tip_angle_bias") or 0.0,
-        "tip_sensor_offset_m": cfg.effects.get("tip_sensor_offset") or 0.0,
-    }
-
-
 def write_session(session: Session, out_dir: Path, name: str,
                   overwrite: bool = False) -> tuple[Path, Path, Path]:
     """Write NAME.csv + NAME.json (the contract) and NAME.answers.json (the truth)."""
-    check_writable(out_dir, name, overwrite)
-    csv_path, json_path, answers_path = output_paths(out_dir, name)
-    mode = "w" if overwrite else "x"
     cfg, n = session.config, session.config.n_samples
     numeric = list(CSV_COLUMNS[1:]) + (list(WRENCH_COLUMNS) if cfg.wrench else [])
-    write_csv(csv_path, session, numeric, overwrite)
-    sidecar = {
-        "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2, "noise": sensor_noise(cfg),
-        "description": (f"Simulated planar instrument session: {n} static samples in time "
-                        f"order, {cfg.sample_period_s:g} s apart; wrist and tip poses carry "
-                        "Gaussian sensor noise" + (", and so does the wrist force/torque sensor "
-                                                   "(fx_w, fy_w, mz_w)." if cfg.wrench else ".")),
-    }
-    _write_json(json_path, sidecar, mode)
+    description = (f"Simulated planar instrument session: {n} static samples in time "
+                   f"order, {cfg.sample_period_s:g} s apart; wrist and tip poses carry "
+                   "Gaussian sensor noise" + (", and so does the wrist force/torque sensor "
+                                              "(fx_w, fy_w, mz_w)." if cfg.wrench else "."))
     fields = {
-        **common_answers(cfg),
         "stream_lag_s": cfg.effects.get("stream_lag") or 0.0,
         "wrist_angle_scale": cfg.effects.get("wrist_angle_scale") or 0.0,
         "sample_period_s": cfg.sample_period_s,
@@ -416,34 +259,6 @@ def write_session(session: Session, out_dir: Path, name: str,
         "direction_half_width_rad": DIRECTION_HALF_WIDTH_RAD,
         "depth_range_fraction": [cfg.depth_min, cfg.depth_max],
         "force_range_n": list(cfg.force_range()),
-        "noise": sidecar["noise"],
     }
-    write_answers(answers_path, mode, csv_path.name, cfg, fields, session.truth)
-    return csv_path, json_path, answers_path
-
-
-def write_answers(answers_path: Path, mode: str, dataset: str, config: SessionConfig,
-                  session_fields: dict, truth: dict[str, np.ndarray],
-                  dimension: int | None = None) -> None:
-    """NAME.answers.json (planar and 3-D sessions): the format, the dataset it answers, its
-    ``dimension`` (3-D only), the simulated effects with their parameters, ``session_fields``
-    (what the session was drawn from) and the ``truth`` columns; ``mode`` "x" or "w"."""
-    answers: dict = {"format": "flexjac-simulation-answers/1", "dataset": dataset}
-    if dimension is not None:
-        answers["dimension"] = dimension
-    answers["effects"] = [{"name": effect,
-                           "parameter": None if EFFECTS[effect] is None else EFFECTS[effect][0],
-                           "value": value} for effect, value in config.effects.items()]
-    answers.update(session=session_fields, truth="@TRUTH@")
-    # one compact line per truth column keeps the file small and still readable
-    lines = ",\n".join(f"  {json.dumps(key)}: {json.dumps([float(v) for v in arr])}"
-                        for key, arr in truth.items())
-    text = json.dumps(answers, indent=1).replace('"@TRUTH@"', "{\n" + lines + "\n }")
-    with open(answers_path, mode, encoding="utf-8") as handle:
-        handle.write(text + "\n")
-
-
-def _write_json(path: Path, payload: dict, mode: str) -> None:
-    with open(path, mode, encoding="utf-8") as handle:
-        json.dump(payload, handle, indent=1)
-        handle.write("\n")
+    return write_dataset(session, out_dir, name, overwrite, numeric=numeric,
+                         description=description, fields=fields)

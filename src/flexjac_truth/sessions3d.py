@@ -47,17 +47,14 @@ from .catalogue import EFFECTS
 from .elastica3d import solve_elastica3d_batch
 from .frames3d import frame_quaternions, rotation_matrices, shape_point
 from .sessions import (
-    CHUNK,
     PORT_BOX_HALF_WIDTH_M,
     SessionConfig,
     SimulationError,
-    _write_json,
-    check_writable,
-    common_answers,
-    output_paths,
-    sensor_noise,
-    write_answers,
-    write_csv,
+    draw_split,
+    require_converged,
+    shaft_keywords,
+    solve_in_chunks,
+    write_dataset,
 )
 
 DIRECTION_HALF_ANGLE_RAD = 0.5
@@ -128,27 +125,14 @@ def simulate_session_3d(config: SessionConfig,
     force = rng.uniform(*config.force_range(), n)[:, None] * f_dir
     roll = rng.uniform(-math.pi, math.pi, n)
     wrist = port - (length - depth)[:, None] * direction
-    parts = []
-    for start in range(0, n, CHUNK):
-        sl = slice(start, min(n, start + CHUNK))
-        parts.append(solve_elastica3d_batch(
-            wrist[sl], port, force[sl], length=length, ei=config.ei_n_m2,
-            stiffness_scale=effects.get("stiffness_scale") or 1.0,
-            distributed_load=effects.get("distributed_load") or 0.0,
-            port_stiffness=effects.get("port_compliance"),
-            clamp_direction=direction[sl] if "wrist_clamp" in effects else None,
-            wrist_roll=roll[sl]))
-        if progress is not None:
-            progress(sl.stop, n)
+    clamp = direction if "wrist_clamp" in effects else None
+    parts = solve_in_chunks(lambda sl: solve_elastica3d_batch(
+        wrist[sl], port, force[sl], clamp_direction=None if clamp is None else clamp[sl],
+        wrist_roll=roll[sl], **shaft_keywords(config)), n, progress)
     sol = {k: np.concatenate([getattr(part, k) for part in parts])
            for k in ("tip", "tip_tangent", "wrist_tangent", "wrist_x_axis", "tip_x_axis", "a",
                      "port_force", "port_position", "wrist_force", "wrist_moment", "converged")}
-    if not sol["converged"].all():
-        bad = np.flatnonzero(~sol["converged"])
-        raise SimulationError(
-            f"{bad.size} of {n} samples have no static equilibrium (first: sample {bad[0]}, "
-            f"tip force {np.linalg.norm(force[bad[0]]):.3g} N); lower --force-max or change the "
-            "effect value")
+    require_converged(sol["converged"], force)
     offset = effects.get("tip_sensor_offset") or 0.0
     if offset:
         pieces = [shape_point(part, length - offset) for part in parts]
@@ -185,12 +169,7 @@ def simulate_session_3d(config: SessionConfig,
                       ("f_w", sol["wrist_force"]), ("m_w", sol["wrist_moment"]), ("f_t", force)):
         for i in range(arr.shape[1]):
             truth[f"{name}_{'xyzw'[i]}"] = arr[:, i]
-    split = None
-    if config.split:
-        n_test = int(round(config.test_fraction * n))
-        n_test = min(max(n_test, 1), n - 1) if n >= 2 else 0
-        split = np.full(n, "train", dtype=object)
-        split[rng.permutation(n)[:n_test]] = "test"
+    split = draw_split(config, rng, n)
     if config.wrench:  # drawn last: the other columns of a seeded session do not depend on it
         wf = sol["wrist_force"] + rng.normal(0.0, config.force_noise_n, (n, 3))
         wm = sol["wrist_moment"] + rng.normal(0.0, config.moment_noise_n_m, (n, 3))
@@ -204,23 +183,14 @@ def simulate_session_3d(config: SessionConfig,
 def write_session_3d(session: Session3D, out_dir: Path, name: str,
                      overwrite: bool = False) -> tuple[Path, Path, Path]:
     """Write NAME.csv + NAME.json (the contract's 3-D columns) and NAME.answers.json."""
-    check_writable(out_dir, name, overwrite)
-    csv_path, json_path, answers_path = output_paths(out_dir, name)
-    mode = "w" if overwrite else "x"
     cfg, n = session.config, session.config.n_samples
     numeric = ["t", *POSE_COLUMNS_3D] + (list(WRENCH_COLUMNS_3D) if cfg.wrench else [])
-    write_csv(csv_path, session, numeric, overwrite)
-    sidecar = {
-        "length_m": cfg.length_m, "ei_n_m2": cfg.ei_n_m2, "noise": sensor_noise(cfg),
-        "description": (f"Simulated 3-D instrument session: {n} static samples in time order, "
-                        f"{cfg.sample_period_s:g} s apart; 6-DoF wrist and tip poses (unit "
-                        "quaternions scalar last, sensor to world, +z along the shaft) carry "
-                        "Gaussian sensor noise" + (", and so does the wrist force/torque sensor."
-                                                   if cfg.wrench else ".")),
-    }
-    _write_json(json_path, sidecar, mode)
+    description = (f"Simulated 3-D instrument session: {n} static samples in time order, "
+                   f"{cfg.sample_period_s:g} s apart; 6-DoF wrist and tip poses (unit "
+                   "quaternions scalar last, sensor to world, +z along the shaft) carry "
+                   "Gaussian sensor noise" + (", and so does the wrist force/torque sensor."
+                                              if cfg.wrench else "."))
     fields = {
-        **common_answers(cfg),
         "distributed_load_direction": [0.0, 0.0, -1.0],
         "tip_angle_bias_axis": "tip sensor y",
         "sample_period_s": cfg.sample_period_s,
@@ -231,7 +201,6 @@ def write_session_3d(session: Session3D, out_dir: Path, name: str,
         "depth_range_fraction": [cfg.depth_min, cfg.depth_max],
         "force_range_n": list(cfg.force_range()),
         "orientation_noise": "rotation vector in the sensor frame, each component N(0, angle_rad)",
-        "noise": sidecar["noise"],
     }
-    write_answers(answers_path, mode, csv_path.name, cfg, fields, session.truth, dimension=3)
-    return csv_path, json_path, answers_path
+    return write_dataset(session, out_dir, name, overwrite, numeric=numeric,
+                         description=description, fields=fields, dimension=3)
