@@ -16,6 +16,6 @@ EFFECTS: dict[str, tuple[str, float] | None] = {
     "stream_lag": ("tau_s", 0.05),
     "wrist_angle_scale": ("epsilon", 0.02),
 }
-# The largest session: 10^6 rows is a 212 MB file that took ~5 minutes to simulate; more would
-# run for hours and exceed what `flexjac diagnose` reads (it subsamples) or the loader promises.
+# The largest session, 10^6 rows (a 212 MB file): a larger one would be slow to simulate and
+# exceed what `flexjac diagnose` reads (it subsamples) or the loader promises.
 MAX_SAMPLES = 1_000_000

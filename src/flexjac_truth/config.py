@@ -13,8 +13,7 @@ from .catalogue import EFFECTS, MAX_SAMPLES
 
 # default F L^2 / EI: small enough that the elastica's departure from the small-deflection
 # beam stays ~1/100 of the noise floor, so that a `none` session is "nothing significant
-# beyond sensor noise" as the contract says (at 0.3 it reached ~0.1 and diagnose named
-# large_deflection in 1-5 of 20 sessions; docs/diagnose.md)
+# beyond sensor noise" as the contract says (docs/diagnose.md)
 NORMAL_LOAD_RANGE = (0.03, 0.1)
 LARGE_LOAD_RANGE = (1.0, 2.5)  # F L^2 / EI for large_deflection
 # the wrist F/T sensor's default noise (docs/sensing.md): the force resolution of the ATI

@@ -35,7 +35,7 @@ def configurations_of(config, rng: np.random.Generator, center: float, n: int):
     independent draws per sample (times only count them), or a smooth path in time."""
     length = config.length_m
     f_low, f_high = config.force_range()
-    if not config.smooth_path:  # the draws in their historical order (seeded sessions keep)
+    if not config.smooth_path:  # the draws in a fixed order: a seeded session depends on it
         direction = center + rng.uniform(-DIRECTION_HALF_WIDTH_RAD, DIRECTION_HALF_WIDTH_RAD, n)
         depth = rng.uniform(config.depth_min, config.depth_max, n) * length
         f_angle = rng.uniform(0, 2 * math.pi, n)
