@@ -29,7 +29,7 @@ class _EffectToken(argparse.Action):
         setattr(namespace, self.dest, tokens)
 
 
-def register(subparsers) -> None:
+def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``simulate-dataset`` subcommand to ``flexjac``'s subparsers."""
     p = subparsers.add_parser(
         "simulate-dataset",

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 
-def as_col(value, n: int, name: str, error: type[ValueError]) -> np.ndarray:
+def as_col(value: float | np.ndarray, n: int, name: str, error: type[ValueError]) -> np.ndarray:
     """``value`` (scalar or (n,)) as a new finite float array (n,); else raises ``error``."""
     arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
     if not np.all(np.isfinite(arr)):
@@ -15,8 +15,9 @@ def as_col(value, n: int, name: str, error: type[ValueError]) -> np.ndarray:
     return arr
 
 
-def shaft_columns(length, ei, stiffness_scale, distributed_load, n: int,
-                  error: type[ValueError]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def shaft_columns(length: float | np.ndarray, ei: float | np.ndarray,
+                  stiffness_scale: float | np.ndarray, distributed_load: float | np.ndarray,
+                  n: int, error: type[ValueError]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(L [m], true stiffness kappa EI [N m^2], q [N/m]), each (n,), with L and kappa EI > 0."""
     length = as_col(length, n, "length", error)
     ei_eff = as_col(ei, n, "ei", error) * as_col(stiffness_scale, n, "stiffness_scale", error)
@@ -26,7 +27,7 @@ def shaft_columns(length, ei, stiffness_scale, distributed_load, n: int,
     return length, ei_eff, q
 
 
-def port_compliance(port_stiffness, n: int, error: type[ValueError]) -> np.ndarray:
+def port_compliance(port_stiffness: float | np.ndarray | None, n: int, error: type[ValueError]) -> np.ndarray:
     """1 / k [m/N] (n,) of a port of stiffness k [N/m] (scalar or (n,)); 0 for a rigid port
     (``port_stiffness`` None or inf)."""
     if port_stiffness is None:

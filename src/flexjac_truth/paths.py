@@ -4,14 +4,22 @@ Samples are either independent draws (the default: each sample's shaft direction
 and tip force drawn afresh) or a smooth path in time (sessions with ``stream_lag``:
 a lag is a shift along the path, so consecutive samples must be nearby
 configurations).  :func:`shaft_point` reads an elastica solution at any arc length
-(``tip_sensor_offset``).  Imports only the standard library and numpy.
+(``tip_sensor_offset``).  Imports only the standard library, numpy and flexjac_truth.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .config import SessionConfig
+
+#: times [s] (n,) -> (shaft direction [rad] (n,), depth [m] (n,), tip force [N] (n, 2))
+Configurations = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
 
 DIRECTION_HALF_WIDTH_RAD = 0.5
 PERIODS_S = (4.0, 20.0)  # the smooth path's sinusoid periods
@@ -30,7 +38,8 @@ def _smooth(rng: np.random.Generator):
     return g
 
 
-def configurations_of(config, rng: np.random.Generator, center: float, n: int):
+def configurations_of(config: SessionConfig, rng: np.random.Generator, center: float,
+                      n: int) -> Configurations:
     """f(times) -> (direction rad, depth m, tip force (n, 2) N) of the session's samples:
     independent draws per sample (times only count them), or a smooth path in time."""
     length = config.length_m
