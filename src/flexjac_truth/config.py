@@ -1,7 +1,6 @@
 """What a simulated session is asked for: :class:`SessionConfig`, the effects it hides
 (:func:`resolve_effects`) and :class:`SimulationError`, for planar and 3-D sessions alike.
-Imports only the standard library and flexjac_truth (no numpy: the command line builds its
-request before the simulator loads).
+Imports only the standard library and flexjac_truth.catalogue (no numpy).
 """
 
 from __future__ import annotations

@@ -65,7 +65,7 @@ from typing import TypeVar
 import numpy as np
 
 from .catalogue import EFFECTS, MAX_SAMPLES  # noqa: F401  (re-exported)
-from .config import (  # noqa: F401  (re-exported: the request is made through this module)
+from .config import (  # noqa: F401  (re-exported: callers import them from here)
     EI_BOUNDS_N_M2,
     FORCE_NOISE_N,
     LARGE_LOAD_RANGE,
