@@ -6,7 +6,11 @@ from __future__ import annotations
 import json
 import math
 import re
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
+from typing import Self
+
+import numpy as np
 
 SPLIT_VALUES = ("train", "test")
 TIME_COLUMN = "t"  # optional, s, non-decreasing
@@ -17,6 +21,62 @@ _COINCIDE_REL = 1e-9  # wrist and tip coincide if closer than this times L
 class DatasetError(ValueError):
     """A dataset that breaks the contract; the message names file, row, column."""
 
+
+
+@dataclass(frozen=True, kw_only=True)
+class Session:
+    """What every loaded session has, planar or 3-D: ``sample`` (N,) the ids (str), ``split``
+    (N,) 'train'/'test' labels or None, the sidecar's ``length_m`` (m), ``ei_n_m2`` (N m^2),
+    ``noise`` and ``description``, the ``path`` read, ``t`` (N,) the time column (s,
+    non-decreasing) or None, and the wrist force/torque sensor's ``wrist_wrench`` or None."""
+
+    sample: np.ndarray
+    split: np.ndarray | None
+    length_m: float
+    ei_n_m2: float
+    noise: dict[str, float] | None = None
+    description: str = ""
+    path: Path | None = None
+    t: np.ndarray | None = None
+    wrist_wrench: np.ndarray | None = None
+
+    def __len__(self) -> int:
+        return len(self.sample)
+
+    @property
+    def n_samples(self) -> int:
+        """Number of samples N."""
+        return len(self.sample)
+
+    def subset(self, indices: np.ndarray) -> Self:
+        """The samples at ``indices`` (same metadata): every per-sample array indexed."""
+        idx = np.asarray(indices, dtype=np.intp)
+        n = len(self)
+        rows = {f.name: value[idx] for f in fields(self)
+                if isinstance(value := getattr(self, f.name), np.ndarray) and value.shape[:1] == (n,)}
+        return replace(self, **rows)
+
+    def split_indices(self, seed: int = 0,
+                      test_fraction: float = 0.3) -> tuple[np.ndarray, np.ndarray]:
+        """(train_idx, test_idx), sorted integer arrays.
+
+        The file's ``split`` column if present (either part may then be
+        empty), else a reproducible random split: round(test_fraction * N)
+        test samples (at least 1 and at most N - 1 when N >= 2) drawn with
+        ``numpy.random.default_rng(seed)``.
+        """
+        n = self.n_samples
+        if self.split is not None:
+            return (np.flatnonzero(self.split == "train"), np.flatnonzero(self.split == "test"))
+        if not 0.0 <= test_fraction < 1.0:
+            raise ValueError(f"test_fraction must be in [0, 1), got {test_fraction}")
+        n_test = int(round(test_fraction * n))
+        if n >= 2:
+            n_test = min(max(n_test, 1), n - 1)
+        else:
+            n_test = 0
+        order = np.random.default_rng(seed).permutation(n)
+        return np.sort(order[n_test:]), np.sort(order[:n_test])
 
 
 LENGTH_BOUNDS_M = (1e-6, 1e3)

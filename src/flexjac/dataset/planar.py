@@ -31,7 +31,7 @@ import io
 import json
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -41,6 +41,7 @@ from flexjac.dataset.common import (
     SPLIT_VALUES,
     TIME_COLUMN,
     DatasetError,
+    Session,
     _cell_value,
     _positive,
     _read_sidecar,
@@ -54,8 +55,8 @@ WRENCH_COLUMNS = ("fx_w", "fy_w", "mz_w")  # optional, all three or none: N, N, 
 
 
 
-@dataclass(frozen=True)
-class Dataset:
+@dataclass(frozen=True, kw_only=True)
+class Dataset(Session):
     """A loaded dataset.  Every array has shape (N,); SI units, world frame.
 
     Positions in m, angles in rad (unwrapped, see the module docstring),
@@ -77,58 +78,10 @@ class Dataset:
     y_p: np.ndarray
     fx_t: np.ndarray
     fy_t: np.ndarray
-    sample: np.ndarray
-    split: np.ndarray | None
-    length_m: float
-    ei_n_m2: float
-    noise: dict[str, float] | None = None
-    description: str = ""
-    path: Path | None = None
-    t: np.ndarray | None = None
-    wrist_wrench: np.ndarray | None = None
-
-    def __len__(self) -> int:
-        return len(self.x_w)
-
-    @property
-    def n_samples(self) -> int:
-        """Number of samples N."""
-        return len(self.x_w)
 
     def columns(self) -> dict[str, np.ndarray]:
         """The required columns by name (the arrays themselves, not copies)."""
         return {name: getattr(self, name) for name in REQUIRED_COLUMNS}
-
-    def subset(self, indices: np.ndarray) -> Dataset:
-        """The samples at ``indices`` (same metadata)."""
-        idx = np.asarray(indices, dtype=np.intp)
-        arrays = {name: getattr(self, name)[idx] for name in (*REQUIRED_COLUMNS, "sample")}
-        split = None if self.split is None else self.split[idx]
-        t = None if self.t is None else self.t[idx]
-        wrench = None if self.wrist_wrench is None else self.wrist_wrench[idx]
-        return replace(self, split=split, t=t, wrist_wrench=wrench, **arrays)
-
-    def split_indices(self, seed: int = 0,
-                      test_fraction: float = 0.3) -> tuple[np.ndarray, np.ndarray]:
-        """(train_idx, test_idx), sorted integer arrays.
-
-        The file's ``split`` column if present (either part may then be
-        empty), else a reproducible random split: round(test_fraction * N)
-        test samples (at least 1 and at most N - 1 when N >= 2) drawn with
-        ``numpy.random.default_rng(seed)``.
-        """
-        n = self.n_samples
-        if self.split is not None:
-            return (np.flatnonzero(self.split == "train"), np.flatnonzero(self.split == "test"))
-        if not 0.0 <= test_fraction < 1.0:
-            raise ValueError(f"test_fraction must be in [0, 1), got {test_fraction}")
-        n_test = int(round(test_fraction * n))
-        if n >= 2:
-            n_test = min(max(n_test, 1), n - 1)
-        else:
-            n_test = 0
-        order = np.random.default_rng(seed).permutation(n)
-        return np.sort(order[n_test:]), np.sort(order[:n_test])
 
 
 def _wrap(angle: np.ndarray) -> np.ndarray:

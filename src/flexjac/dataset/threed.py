@@ -34,6 +34,7 @@ from flexjac.dataset.common import (
     SPLIT_VALUES,
     TIME_COLUMN,
     DatasetError,
+    Session,
     _cell_value,
     _read_sidecar,
     is_3d_header,
@@ -52,8 +53,8 @@ WRENCH_COLUMNS_3D = ("fx_w", "fy_w", "fz_w", "mx_w", "my_w", "mz_w")
 QUATERNION_NORM_TOL = 1e-6  # the contract: a quaternion whose norm is not 1 within 1e-6 is an error
 
 
-@dataclass(frozen=True)
-class Dataset3D:
+@dataclass(frozen=True, kw_only=True)
+class Dataset3D(Session):
     """A loaded 3-D dataset; SI units, world frame, N samples.
 
     ``wrist_pose``, ``tip_pose`` (N, 7): position (m) then the unit quaternion (x, y, z, w),
@@ -67,23 +68,6 @@ class Dataset3D:
     tip_pose: np.ndarray
     port: np.ndarray
     tip_force: np.ndarray
-    sample: np.ndarray
-    split: np.ndarray | None
-    length_m: float
-    ei_n_m2: float
-    noise: dict[str, float] | None = None
-    description: str = ""
-    path: Path | None = None
-    t: np.ndarray | None = None
-    wrist_wrench: np.ndarray | None = None
-
-    def __len__(self) -> int:
-        return len(self.wrist_pose)
-
-    @property
-    def n_samples(self) -> int:
-        """Number of samples N."""
-        return len(self.wrist_pose)
 
 
 def _records(path: Path, text: str):
