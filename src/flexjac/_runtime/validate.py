@@ -80,3 +80,12 @@ def same_rows(x_a: np.ndarray, x_b: np.ndarray, batched_a: bool, batched_b: bool
                          f"{'a batch' if batched_b else 'one configuration'}")
     if len(x_a) != len(x_b):
         raise ValueError(f"{a} has {len(x_a)} rows but {b} has {len(x_b)}")
+
+
+def poses(wrist_pose, tip_pose) -> tuple[np.ndarray, np.ndarray, bool]:
+    """The planar (wrist, tip) poses as (N, 3) rows of the same count, and whether a batch
+    was given."""
+    wrist, batched = rows(wrist_pose, "wrist_pose", 3)
+    tip, batched_t = rows(tip_pose, "tip_pose", 3)
+    same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
+    return wrist, tip, batched

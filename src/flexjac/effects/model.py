@@ -222,10 +222,8 @@ class EffectModel(Model):
 
         Parameters
         ----------
-        wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
-            (x, y, theta), m and rad, world frame.
-        length : float
-            Shaft length L, m (> 0).
+        wrist_pose, tip_pose, length
+            As in :meth:`Model.estimate`: (x, y, theta) in m and rad, world frame; L in m.
         port_hint : array_like, shape (2,) or (N, 2), optional
             The port, m, world: required for a clamped wrist, whose poses cannot locate
             it; ignored for a pinned wrist.
@@ -246,9 +244,7 @@ class EffectModel(Model):
         if port_hint is None:
             raise ValueError("port_hint: this model has a clamped wrist: the poses cannot locate "
                              "the port; pass port_hint")
-        wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
-        tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
-        V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
+        wrist, tip, batched = V.poses(wrist_pose, tip_pose)
         port, _ = V.rows(port_hint, "port_hint", 2)
         length = V.positive_scalar(length, "length")
         out = self._eval("estimate", [wrist, tip, np.array([[length]]), port], len(wrist))

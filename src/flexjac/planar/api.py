@@ -79,57 +79,13 @@ forward = _on_paper_model(Model.forward)
 fixed_port_jacobian = _on_paper_model(Model.fixed_port_jacobian)
 lever_jacobian = _on_paper_model(Model.lever_jacobian)
 motion_error = _on_paper_model(Model.motion_error)
+controller_step = _on_paper_model(Model.controller_step)
 
 
 def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                      port_hint: ArrayLike | None = None, return_info: bool = False,
                      bending_tol: float = BENDING_TOL, workers: int = ONE_THREAD,
                      out: ndarray | None = None) -> ndarray | tuple[ndarray, FlexionInfo]:
-    """J_i = d p_t / d p_w from the endpoint poses (the paper's pipeline).
-
-    Parameters
-    ----------
-    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
-        (x, y, theta), m and rad, world frame.
-    length : float
-        Shaft length L, m (> 0).
-    port_hint : array_like, shape (2,) or (N, 2), optional
-        Port position, m, world, used where the poses cannot locate the port (a straight
-        shaft, a port estimate outside (0, L)): there J is the lever Jacobian about it.
-    return_info : bool, default False
-        Also return a :class:`FlexionInfo`; unresolvable rows are NaN and flagged there.
-    bending_tol : float, default BENDING_TOL
-        |slope difference| at or below which the shaft counts as straight.
-    workers : int, default 1
-        Threads for a batch (as scipy's ``workers``: -1 every CPU).  The rows are split into
-        contiguous ranges, at least 8192 rows each (fewer rows, fewer threads); every row's
-        result is the same whatever the count.  A single configuration ignores it.
-    out : ndarray, shape (2, 2) or (N, 2, 2), optional
-        A writeable C-contiguous float64 array to receive J (numpy's ``out``), returned in its
-        place; a large batch is written into it directly (no new array), other calls copy J
-        in.  It may not share memory with an input; after an error its contents are
-        unspecified.
-
-    Returns
-    -------
-    J : ndarray, shape (2, 2) or (N, 2, 2)
-        J[i, j] = d tip_i / d wrist_j (``out`` itself when given).
-    info : FlexionInfo
-        Only with ``return_info=True``.
-
-    Raises
-    ------
-    FlexionError
-        A configuration neither the poses nor port_hint resolve (without return_info).
-    ValueError
-        Malformed input (shapes, non-finite numbers, input that is not real numbers: text,
-        complex, bool, None; length <= 0, negative bending_tol), a workers that is no thread
-        count, an out of the wrong kind or sharing memory with an input.
-
-    See Also
-    --------
-    Model.flexion_jacobian : the same for any model.
-    """
     model = _PAPER or paper_model()
     fast = model._fast
     # workers and out (any but the defaults) are the model's to check and honour
@@ -149,50 +105,7 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
                                   workers=workers, out=out)
 
 
-def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_position: ArrayLike,
-                    length: float, *, robot_jacobian: ArrayLike | None = None,
-                    port_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL) -> ndarray:
-    """Eq. (4): the joint step (J_i J_r)^-1 (p_desired - p_t) from the tip tracker.
-
-    :func:`flexjac.controller_step` takes the wrist force/torque sensor instead, too.
-
-    Parameters
-    ----------
-    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
-        Measured (x, y, theta), m and rad, world frame.
-    target_position : array_like, shape (2,) or (N, 2)
-        p_desired, m, world frame.
-    length : float
-        Shaft length L, m (> 0).
-    robot_jacobian : array_like, shape (2, 2) or (N, 2, 2), optional
-        J_r = d p_w / d theta (default: the identity, a Cartesian wrist).
-    port_hint : array_like, shape (2,) or (N, 2), optional
-        As in :func:`flexion_jacobian`.
-    bending_tol : float, default BENDING_TOL
-        As in :func:`flexion_jacobian`.
-
-    Returns
-    -------
-    ndarray, shape (2,) or (N, 2)
-        The joint increment; with J_r = I the wrist position increment, m.
-
-    Raises
-    ------
-    FlexionError
-        J_i cannot be formed, or J_i J_r is singular.
-    ValueError
-        Malformed input (shapes, non-finite numbers, input that is not real numbers: text,
-        complex, bool, None; length <= 0).
-    """
-    model = _PAPER or paper_model()
-    fast = model._fast_step
-    if fast is not None:
-        return fast(wrist_pose, tip_pose, length, target_position, port_hint, bending_tol,
-                    robot_jacobian)
-    return model.controller_step(wrist_pose, tip_pose, target_position, length,
-                                 robot_jacobian=robot_jacobian, port_hint=port_hint,
-                                 bending_tol=bending_tol)
-
+flexion_jacobian.__doc__ = Model.flexion_jacobian.__doc__  # one text: the paper's model is a Model
 
 #: The Python function behind the C entry (what the entry hands back to).
 _flexion_jacobian = flexion_jacobian

@@ -175,9 +175,7 @@ class Model(PortGivenMethods):
                     return J
             J = fast(wrist_pose, tip_pose, length, port_hint, bending_tol, None, None)
             return J if out is None else _batch_args.into(out, J)
-        wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
-        tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
-        V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
+        wrist, tip, batched = V.poses(wrist_pose, tip_pose)
         length = V.positive_scalar(length, "length")
         tol = V.nonnegative_scalar(bending_tol, "bending_tol")
         n = len(wrist)
@@ -294,9 +292,10 @@ class Model(PortGivenMethods):
         return R.FlexionInfo(s(codes), s(self.decide.path_valid(codes)), s(port),
                              lambda: self._estimate_from(est, length, tol, batched), self._paths)
 
-    def controller_step(self, wrist_pose, tip_pose, target_position, length, *,
-                        robot_jacobian=None, port_hint=None, bending_tol: float = BENDING_TOL
-                        ) -> np.ndarray:
+    def controller_step(self, wrist_pose: ArrayLike, tip_pose: ArrayLike,
+                        target_position: ArrayLike, length: float, *,
+                        robot_jacobian: ArrayLike | None = None, port_hint: ArrayLike | None = None,
+                        bending_tol: float = BENDING_TOL) -> np.ndarray:
         """The joint increment of the inverse-Jacobian controller, eq. (4).
 
         Parameters
@@ -372,9 +371,7 @@ class Model(PortGivenMethods):
             Malformed input (shapes, non-finite numbers, length <= 0, negative
             bending_tol, row counts that differ).
         """
-        wrist, batched = V.rows(wrist_pose, "wrist_pose", 3)
-        tip, batched_t = V.rows(tip_pose, "tip_pose", 3)
-        V.same_rows(wrist, tip, batched, batched_t, "wrist_pose", "tip_pose")
+        wrist, tip, batched = V.poses(wrist_pose, tip_pose)
         length = V.positive_scalar(length, "length")
         tol = V.nonnegative_scalar(bending_tol, "bending_tol")
         n = len(wrist)

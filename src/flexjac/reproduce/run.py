@@ -45,6 +45,16 @@ def _jsonable(obj):
     return obj
 
 
+def finished(summary: dict, t0: float, json_path) -> dict:
+    """The summary with its run time (s, since ``t0``) as plain JSON types, also written to
+    ``json_path`` unless that is None."""
+    summary = _jsonable({**summary, "runtime_s": time.perf_counter() - t0})
+    if json_path is not None:
+        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
+        Path(json_path).write_text(json.dumps(summary, indent=1))
+    return summary
+
+
 def run_reproduction(out_dir, json_path=None, progress: Callable[[str], None] | None = print, *,
                      quick: bool = False, seed: int = 7) -> dict:
     """Run the whole evaluation; PNG + CSV per figure into out_dir; return the key numbers.
@@ -140,11 +150,7 @@ def run_reproduction(out_dir, json_path=None, progress: Callable[[str], None] | 
         "sensing": by_name["sensing"].summary,
         "files": files,
     }
-    summary["runtime_s"] = time.perf_counter() - t0
-    summary = _jsonable(summary)
-    if json_path is not None:
-        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
-        Path(json_path).write_text(json.dumps(summary, indent=1))
+    summary = finished(summary, t0, json_path)
     lib = summary["liberty"]
     sens = summary["sensing"]["setups"]
     stamp("sensing bands (r/L): " + "; ".join(f"{v['label']} {v['convergent_bands']}"

@@ -36,18 +36,9 @@ def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_po
 
     Parameters
     ----------
-    wrist_pose, tip_pose : array_like, shape (3,) or (N, 3)
-        Measured (x, y, theta), m and rad, world frame (tip_pose may be None with a wrench).
-    target_position : array_like, shape (2,) or (N, 2)
-        p_desired, m, world frame.
-    length : float
-        Shaft length L, m (> 0).
-    robot_jacobian : array_like, shape (2, 2) or (N, 2, 2), optional
-        J_r = d p_w / d theta (default: the identity, a Cartesian wrist).
-    port_hint : array_like, shape (2,) or (N, 2), optional
-        As in :func:`flexion_jacobian`.
-    bending_tol : float, default BENDING_TOL
-        As in :func:`flexion_jacobian`.
+    wrist_pose, tip_pose, target_position, length, robot_jacobian, port_hint, bending_tol
+        As in :func:`flexjac.planar.controller_step` (m, rad, world frame); tip_pose may be
+        None with a wrench.
     wrist_wrench : array_like, shape (3,) or (N, 3), optional
         (fx_w, fy_w, mz_w), N and N m, world: the wrench as the measurement.
     port_position : array_like, shape (2,) or (N, 2), optional

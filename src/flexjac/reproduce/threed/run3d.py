@@ -7,7 +7,6 @@ beside the planar study's.  See docs/reproduction-3d.md.
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -31,7 +30,7 @@ def run_reproduction_3d(out_dir, json_path=None, progress: Callable[[str], None]
     """
     from flexjac.reproduce.geometry import PAPER_FORCE_SIGN, PAPER_LENGTH_M, PAPER_TIP_FORCE_OVER_EI
     from flexjac.reproduce.noise import LIBERTY
-    from flexjac.reproduce.run import _jsonable, depth_grid
+    from flexjac.reproduce.run import depth_grid, finished
     from flexjac.reproduce.threed import studies3d as S
     from flexjac.reproduce.threed.plots3d import PLOTTERS_3D
 
@@ -85,11 +84,7 @@ def run_reproduction_3d(out_dir, json_path=None, progress: Callable[[str], None]
         "closed_loop_3d": loop.summary,
         "files": files,
     }
-    summary["runtime_s"] = time.perf_counter() - t0
-    summary = _jsonable(summary)
-    if json_path is not None:
-        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
-        Path(json_path).write_text(json.dumps(summary, indent=1))
+    summary = finished(summary, t0, json_path)
     lib = summary["liberty_3d"]
     stamp(f"done: 3-D Liberty band (4096 vertices) {lib['convergent_bands']}, minimum "
           f"{lib['min_motion_error']:.3f}; planar {lib['planar']['convergent_bands']}; "
