@@ -3,6 +3,8 @@ reader, the bounds of the sidecar's numbers, and the cue that a file is a 3-D se
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import math
 import re
@@ -160,6 +162,37 @@ def _read_sidecar(csv_path: Path, length, ei):
 
 
 # ------------------------------------------------------------------ CSV
+def records(path: Path, text: str) -> tuple[list[str], int, list[tuple[int, list[str]]]]:
+    """(header, its row, [(row, cells)]) of a CSV text, blank lines skipped (row numbers are
+    the file's lines)."""
+    reader = csv.reader(io.StringIO(text, newline=""))
+    header, header_row, rows = None, 0, []
+    try:
+        for record in reader:
+            if not record or (len(record) == 1 and not record[0].strip()):
+                continue
+            if header is None:
+                header, header_row = [name.strip() for name in record], reader.line_num
+            else:
+                rows.append((reader.line_num, record))
+    except csv.Error as exc:
+        raise DatasetError(f"{path}: row {reader.line_num}: malformed CSV ({exc})") from None
+    if header is None:
+        raise DatasetError(f"{path}: empty file (no header row, no data rows)")
+    return header, header_row, rows
+
+
+def column_index(header: list[str], where_header: str) -> dict[str, int]:
+    """Each column name's index; a name given twice is a DatasetError at ``where_header``."""
+    seen: dict[str, int] = {}
+    for i, name in enumerate(header):
+        if name in seen:
+            raise DatasetError(f"{where_header}, column '{name}': duplicated column name "
+                               f"(columns {seen[name] + 1} and {i + 1})")
+        seen[name] = i
+    return seen
+
+
 def _cell_value(cell: str, where: str) -> float:
     text = cell.strip()
     if not text:

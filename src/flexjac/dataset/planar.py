@@ -45,6 +45,8 @@ from flexjac.dataset.common import (
     _cell_value,
     _positive,
     _read_sidecar,
+    column_index,
+    records,
     refuse_3d_header,
 )
 from flexjac.dataset.fast import read_fast
@@ -105,29 +107,9 @@ def unwrap_angles(x_w, y_w, theta_w, x_t, y_t, theta_t) -> tuple[np.ndarray, np.
 def _parse_slow(path: Path, text: str):
     """(values, sample, split, row numbers) by the csv module, cell by cell: every breach
     of the contract raises a DatasetError naming its row and column."""
-    reader = csv.reader(io.StringIO(text, newline=""))
-    header = None
-    rows: list[tuple[int, list[str]]] = []
-    try:
-        for record in reader:
-            if not record or (len(record) == 1 and not record[0].strip()):
-                continue  # blank line
-            if header is None:
-                header = [name.strip() for name in record]
-                header_row = reader.line_num
-            else:
-                rows.append((reader.line_num, record))
-    except csv.Error as exc:
-        raise DatasetError(f"{path}: row {reader.line_num}: malformed CSV ({exc})") from None
-    if header is None:
-        raise DatasetError(f"{path}: empty file (no header row, no data rows)")
+    header, header_row, rows = records(path, text)
     where_header = f"{path}: row {header_row}"
-    seen: dict[str, int] = {}
-    for i, name in enumerate(header):
-        if name in seen:
-            raise DatasetError(f"{where_header}, column '{name}': duplicated column name "
-                               f"(columns {seen[name] + 1} and {i + 1})")
-        seen[name] = i
+    seen = column_index(header, where_header)
     missing = [name for name in REQUIRED_COLUMNS if name not in seen]
     if missing:
         refuse_3d_header(path, header_row, seen)

@@ -22,8 +22,6 @@ saying so (:func:`refuse_3d_header`): ``flexjac diagnose`` is planar.
 
 from __future__ import annotations
 
-import csv
-import io
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -37,7 +35,9 @@ from flexjac.dataset.common import (
     Session,
     _cell_value,
     _read_sidecar,
+    column_index,
     is_3d_header,
+    records,
     refuse_3d_header,
 )
 
@@ -70,24 +70,6 @@ class Dataset3D(Session):
     tip_force: np.ndarray
 
 
-def _records(path: Path, text: str):
-    reader = csv.reader(io.StringIO(text, newline=""))
-    header, header_row, rows = None, 0, []
-    try:
-        for record in reader:
-            if not record or (len(record) == 1 and not record[0].strip()):
-                continue
-            if header is None:
-                header, header_row = [name.strip() for name in record], reader.line_num
-            else:
-                rows.append((reader.line_num, record))
-    except csv.Error as exc:
-        raise DatasetError(f"{path}: row {reader.line_num}: malformed CSV ({exc})") from None
-    if header is None:
-        raise DatasetError(f"{path}: empty file (no header row, no data rows)")
-    return header, header_row, rows
-
-
 def load_dataset_3d(csv_path: str | Path, *, length: float | None = None,
                     ei: float | None = None) -> Dataset3D:
     """Load and validate a 3-D ``NAME.csv`` with its sidecar ``NAME.json``.
@@ -102,14 +84,9 @@ def load_dataset_3d(csv_path: str | Path, *, length: float | None = None,
         text = path.read_bytes().decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         raise DatasetError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
-    header, header_row, rows = _records(path, text)
+    header, header_row, rows = records(path, text)
     where_header = f"{path}: row {header_row} (header)"
-    seen: dict[str, int] = {}
-    for i, name in enumerate(header):
-        if name in seen:
-            raise DatasetError(f"{where_header}, column '{name}': duplicated column name "
-                               f"(columns {seen[name] + 1} and {i + 1})")
-        seen[name] = i
+    seen = column_index(header, where_header)
     missing = [name for name in REQUIRED_COLUMNS_3D if name not in seen]
     if missing:
         hint = (" (this looks like a planar session: use flexjac.dataset.load_dataset)"
