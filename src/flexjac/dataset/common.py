@@ -193,6 +193,18 @@ def column_index(header: list[str], where_header: str) -> dict[str, int]:
     return seen
 
 
+def labels(record: list[str], seen: dict[str, int], k: int, where: str) -> tuple[str, str | None]:
+    """The row's sample id ("k" without a ``sample`` column) and its split label (None without
+    a ``split`` column; anything but train/test is a DatasetError at ``where``)."""
+    sample = record[seen["sample"]].strip() if "sample" in seen else str(k)
+    if "split" not in seen:
+        return sample, None
+    label = record[seen["split"]].strip()
+    if label not in SPLIT_VALUES:
+        raise DatasetError(f"{where}, column 'split': must be 'train' or 'test', got {label!r}")
+    return sample, label
+
+
 def _cell_value(cell: str, where: str) -> float:
     text = cell.strip()
     if not text:

@@ -46,6 +46,7 @@ from flexjac.dataset.common import (
     _positive,
     _read_sidecar,
     column_index,
+    labels,
     records,
     refuse_3d_header,
 )
@@ -133,12 +134,8 @@ def _parse_slow(path: Path, text: str):
         for name in REQUIRED_COLUMNS + tuple(c for c in (TIME_COLUMN, *WRENCH_COLUMNS) if c in seen):
             where = f"{path}: row {row_no}, column '{name}'"
             values.setdefault(name, np.empty(len(rows)))[k] = _cell_value(record[seen[name]], where)
-        sample[k] = record[seen["sample"]].strip() if "sample" in seen else str(k)
+        sample[k], label = labels(record, seen, k, f"{path}: row {row_no}")
         if split is not None:
-            label = record[seen["split"]].strip()
-            if label not in SPLIT_VALUES:
-                raise DatasetError(f"{path}: row {row_no}, column 'split': must be 'train' "
-                                   f"or 'test', got {label!r}")
             split[k] = label
     return values, sample, split, np.array([row_no for row_no, _ in rows])
 

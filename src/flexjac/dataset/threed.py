@@ -29,7 +29,6 @@ import numpy as np
 
 from flexjac.dataset.common import (
     _COINCIDE_REL,
-    SPLIT_VALUES,
     TIME_COLUMN,
     DatasetError,
     Session,
@@ -37,6 +36,7 @@ from flexjac.dataset.common import (
     _read_sidecar,
     column_index,
     is_3d_header,
+    labels,
     records,
     refuse_3d_header,
 )
@@ -112,12 +112,8 @@ def load_dataset_3d(csv_path: str | Path, *, length: float | None = None,
                                f"header {len(header)}")
         for name in numeric:
             values[name][k] = _cell_value(record[seen[name]], f"{path}: row {row_no}, column '{name}'")
-        sample[k] = record[seen["sample"]].strip() if "sample" in seen else str(k)
+        sample[k], label = labels(record, seen, k, f"{path}: row {row_no}")
         if split is not None:
-            label = record[seen["split"]].strip()
-            if label not in SPLIT_VALUES:
-                raise DatasetError(f"{path}: row {row_no}, column 'split': must be 'train' "
-                                   f"or 'test', got {label!r}")
             split[k] = label
     for end, cols in QUATERNION_COLUMNS.items():
         norm = np.sqrt(sum(values[c] ** 2 for c in cols))
