@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from derive import codegen
+from derive.codegen import artifact as codegen
 
 
 def main(argv=None) -> int:
@@ -21,13 +21,13 @@ def main(argv=None) -> int:
                    "(flexjac diagnose --effects)")
     args = p.parse_args(argv)
     if args.user_effects:
-        from derive import user_effects
+        from derive.effects import user_effects
 
         if args.out is None:
             p.error("--user-effects needs --out")
         return user_effects.user_main(args.user_effects, args.out)
     if args.model is not None:
-        from derive import models
+        from derive.effects import models
 
         return models.main(args.model, args.out, check=args.check)
     root = args.out or codegen.GENERATED
@@ -40,7 +40,7 @@ def main(argv=None) -> int:
         if not problems:
             print(f"check-generated: {root} is up to date with derive/")
         return 1 if problems else 0
-    from derive import models
+    from derive.effects import models
 
     t0 = time.perf_counter()
     root.mkdir(parents=True, exist_ok=True)
@@ -48,16 +48,17 @@ def main(argv=None) -> int:
                                       '(package data of flexjac.artifacts)."""\n')
     docs = None if args.out else codegen.ROOT / "docs"
     for name, folder in artifacts.items():
-        if name == "threed":  # the 3-D model (derive/threed/artifact3d.py: its own layout writer)
-            from derive.threed import artifact3d
+        if name == "threed":  # the 3-D model (derive/threed/artifact.py: its own layout writer)
+            from derive.threed import artifact as artifact3d
 
             manifest = artifact3d.generate(folder)
             ops = sum(f["operations"] for f in manifest["functions"])
             print(f"regenerate: {name}: {len(manifest['functions'])} functions, {ops} operations, "
                   f"{len(manifest['facts'])} facts checked -> {folder}")
             continue
-        if name == "wrench":  # the wrist wrench and the fusion of sensors (derive/wrench.py)
-            from derive import fusion, wrench, wrench_simd
+        if name == "wrench":  # the wrist wrench and the fusion of sensors (derive/wrench/wrench.py)
+            from derive.wrench import fusion, wrench
+            from derive.wrench import simd as wrench_simd
 
             kw = {"prefix": "flexjac_wrench_", "specs": fusion.specs(), "model_name": "wrench",
                   "batch": False, "docs": None, "extra_facts": wrench.check(),

@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 import mpmath
 import sympy as sp
 
-#: Digits of the golden vectors' high-precision references (derive/golden.py).
+#: Digits of the golden vectors' high-precision references (derive/codegen/golden.py).
 DIGITS = 30
 
 

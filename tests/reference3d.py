@@ -1,4 +1,4 @@
-"""An independent numeric 3-D forward model (not derive/threed/forward3d.py's plane construction) and
+"""An independent numeric 3-D forward model (not derive/threed/forward.py's plane construction) and
 central finite differences of it: the reference the 3-D Jacobians are tested against.
 
 The shaft: p(x) = p_w + x e + y_m(x) n, y_m of eq. (1) (flexjac's sign: a positive F_p/EI deflects

@@ -1,7 +1,7 @@
 """The certified fast paths of the 3-D J (issue 12, item 3) on noisy poses: the SIMD J loop and
 the C API's first try take the bending plane from derive/threed/plane_power.py (repeated
 squaring, answered only where a Rayleigh certificate bounds the plane's error by sin 1e-14);
-the full loop and the checked path take it from the eigenvalue route (derive/threed/plane3d.py).
+the full loop and the checked path take it from the eigenvalue route (derive/threed/plane.py).
 A user promise: with tracker noise, where the squaring converges slowly on some rows, J is the
 exact plane's J to rounding, whichever path answered a row."""
 

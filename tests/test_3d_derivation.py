@@ -1,10 +1,13 @@
-"""Issue 12: the symbolic facts of the 3-D derivation (derive/threed/beam3d.py, forward3d.py,
+"""Issue 12: the symbolic facts of the 3-D derivation (derive/threed/beam.py, forward3d.py,
 inversion3d.py, jacobian3d.py), each module's check(): the statics give one bending plane and
 no out-of-plane deflection, the planar model holds in it, the tip frame is the wrist frame
 parallel-transported, the closed-form Jacobians are the forward model differentiated, the
 rotating-plane line, the straight limit.  Each check raises DerivationError naming the fact."""
 
-from derive.threed import beam3d, forward3d, inversion3d, jacobian3d
+from derive.threed import beam as beam3d
+from derive.threed import forward as forward3d
+from derive.threed import inversion as inversion3d
+from derive.threed import jacobian as jacobian3d
 
 
 def test_statics_one_bending_plane_planar_shape_torsion_free():

@@ -94,8 +94,8 @@ def test_manifest_lists_every_file_with_its_hash_and_the_build_matches():
 
 def test_source_hash_covers_derive_threed_and_is_current():
     """make check-generated fails when derive/threed changes: its hash is in the manifest's."""
-    codegen = pytest.importorskip("derive.codegen")
-    assert codegen.source_hash(threed=True) != codegen.source_hash()
+    codegen = pytest.importorskip("derive.codegen.artifact")
+    assert codegen.source_hash(model="threed") != codegen.source_hash()
     assert codegen.check(FOLDER) == []
 
 

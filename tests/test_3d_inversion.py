@@ -1,4 +1,4 @@
-"""Issue 12, item 1: the inversion from 6-DoF poses (derive/threed/inversion3d.py): the bending plane by
+"""Issue 12, item 1: the inversion from 6-DoF poses (derive/threed/inversion.py): the bending plane by
 least squares from the chord and both tangents, then eqs. (8)-(14) in it.  Poses from the
 independent forward model of tests/reference3d.py, quaternions scalar last (scipy)."""
 
@@ -6,7 +6,7 @@ import numpy as np
 import reference3d as ref
 from scipy.spatial.transform import Rotation
 
-from derive.threed import inversion3d
+from derive.threed import inversion as inversion3d
 
 
 def poses(rng, c=None, roll=None):

@@ -1,5 +1,5 @@
 """Issue 12, item 2: the 3-D Jacobians of the tip with respect to the wrist, port fixed
-(derive/threed/jacobian3d.py), against central finite differences of an independent 3-D forward model
+(derive/threed/jacobian.py), against central finite differences of an independent 3-D forward model
 (tests/reference3d.py), in random bending planes that are not world planes."""
 
 import numpy as np
@@ -7,7 +7,8 @@ import pytest
 import reference3d as ref
 
 import flexjac
-from derive.threed import inversion3d, jacobian3d
+from derive.threed import inversion as inversion3d
+from derive.threed import jacobian as jacobian3d
 
 FORCE_KW = {"port": "port_force_over_ei", "tip": "tip_force_over_ei"}
 
@@ -118,7 +119,7 @@ def test_planar_reduction_equals_flexjac(c):
 
 
 def test_pipeline_from_poses_matches_finite_differences():
-    """6-DoF poses -> derive/threed/inversion3d.py (plane, a, F_p/EI, port) -> J and W equal the finite
+    """6-DoF poses -> derive/threed/inversion.py (plane, a, F_p/EI, port) -> J and W equal the finite
     differences of the forward model about the true port (transverse load, F_p/EI held)."""
     for wrist, port, load, L, c in cases(10, 8):
         sol = ref.solve(wrist, port, L, load=load, port_force_over_ei=c)

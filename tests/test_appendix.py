@@ -8,7 +8,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from derive import appendix
+from derive.planar import appendix
 
 ROOT = Path(__file__).resolve().parents[1]
 

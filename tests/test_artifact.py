@@ -1,6 +1,6 @@
 """User promises of the model artifact (issue 8): a generated model is a self-describing
 folder (code, decisions, golden vectors, manifest) shipped as package data, loaded from
-anywhere, with each decision defined once (derive/decisions.py) and generated into C and
+anywhere, with each decision defined once (derive/planar/decisions.py) and generated into C and
 Python; the parametric catalogue with neutral parameters is the paper's model."""
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ def test_the_shipped_artifacts_are_package_data():
 
 def test_one_path_table_in_c_python_and_the_manifest():
     """The path codes and reasons of the C binding (flexjac_decide.h), of decide.py and of
-    the manifest are one table, generated from derive/decisions.py."""
+    the manifest are one table, generated from derive/planar/decisions.py."""
     model = flexjac.paper_model()
     table = model.artifact.manifest["paths"]
     assert [(p["code"], p["name"], p["reason"]) for p in table] == [

@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from derive.models import load_toml
+from derive.effects.models import load_toml
 from flexjac.cli import main
 from flexjac.dataset import load_dataset
 from flexjac.diagnose import run_demo_diagnosis

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import flexjac
-from derive import effects, models
+from derive.effects import effects, models
 
 ROOT = Path(__file__).resolve().parents[1]
 L, EI = 0.355, 1.15
@@ -52,7 +52,7 @@ def regenerate(path: Path) -> None:
 
 
 def test_effect_shapes_solve_the_beam_equation():
-    """Each closed form of derive/effects.py solves EI y'''' = w with its boundary conditions."""
+    """Each closed form of derive/effects/effects.py solves EI y'''' = w with its boundary conditions."""
     assert len(effects.check()) == 5
 
 

@@ -14,7 +14,8 @@ import pytest
 import sympy as sp
 
 import flexjac
-from derive import codegen, functions
+from derive.codegen import artifact as codegen
+from derive.planar import functions
 from tests.conftest import assert_close_rel, bent_configurations
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -145,7 +146,7 @@ def test_compiled_casadi_and_sympy_agree(spec):
 def test_forward_agrees_with_an_exact_root_of_eq18():
     """The unrolled Newton solve of eq. (18) in C and in CasADi hits the
     physical root (bisection in SymPy's arbitrary precision) to 1e-12."""
-    from derive import forward as fwd
+    from derive.planar import forward as fwd
 
     rng = np.random.default_rng(11)
     L = 0.355

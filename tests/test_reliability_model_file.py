@@ -4,7 +4,7 @@ Promises checked: every string is written as an escaped TOML string, so no path 
 adds a line, a key or an effect; read_model_toml returns exactly what write_model_toml was
 given and refuses anything diagnose does not write (unknown key, unknown or repeated
 effect, a value where none belongs or out of its bounds, a non-finite or oversized number,
-TOML nested too deep) with a ModelFileError naming the file and the key; derive/models.py
+TOML nested too deep) with a ModelFileError naming the file and the key; derive/effects/models.py
 reads the same file to the same model.
 """
 
@@ -15,7 +15,7 @@ import tomllib
 
 import pytest
 
-from derive.models import load_toml
+from derive.effects.models import load_toml
 from flexjac.diagnose.candidates import CANDIDATES
 from flexjac.model_file import (
     EFFECT_VALUES,

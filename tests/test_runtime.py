@@ -206,7 +206,7 @@ def test_all_paths_agree_on_a_mixed_batch(bent):
 
 
 def test_path_reasons_match_between_c_and_python():
-    """The C header and decide.py are generated from one table (derive/decisions.py)."""
+    """The C header and decide.py are generated from one table (derive/planar/decisions.py)."""
     ext = flexjac.paper_model().backend._ext
     from flexjac import _results
 

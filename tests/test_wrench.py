@@ -1,4 +1,4 @@
-"""The wrist force/torque sensor as the measurement (derive/wrench.py, flexjac.wrench): the
+"""The wrist force/torque sensor as the measurement (derive/wrench/wrench.py, flexjac.wrench): the
 wrench inversion recovers the model exactly on noise-free forward-simulated data, its J is
 eq. (5) (finite differences), the straight shaft is the lever limit, and bad input is refused
 or flagged with its reason, never a silent number."""
@@ -157,7 +157,7 @@ def test_controller_step_accepts_the_wrench_as_its_measurement():
 
 
 def test_the_derivation_states_what_the_wrench_determines():
-    """The manifest lists the identifiability facts derive/wrench.py proved: the poses do not
+    """The manifest lists the identifiability facts derive/wrench/wrench.py proved: the poses do not
     determine EI, poses + wrench do; a wrench without a port does not determine the model;
     wrench + port stay determined for a straight shaft; a clamped wrist needs the wrench."""
     facts = json.loads((ROOT / "generated" / "wrench" / "manifest.json").read_text())["facts"]

@@ -3,7 +3,7 @@ in the dataset loader and in `flexjac diagnose`.
 
 The contract (shared/spec/dataset.md): fx_w, fy_w, mz_w are the force and the moment about the
 wrist point that the robot applies to the shaft, world frame; optional, all three or none.
-The statics they must obey are derive/wrench.py's (docs/sensing.md).
+The statics they must obey are derive/wrench/wrench.py's (docs/sensing.md).
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ def _rows(session):
 @pytest.mark.parametrize("effect,model", [("none", "pinned"), ("wrist_clamp", "clamped")])
 def test_noise_free_simulated_wrench_is_the_models_wrench(effect, model):
     """The simulator's wrench is its own elastica's wrist reaction, in the contract's sign
-    convention: flexjac.estimate_from_wrench (derive/wrench.py's statics) recovers the
+    convention: flexjac.estimate_from_wrench (derive/wrench/wrench.py's statics) recovers the
     simulated port force and tip pose from it to small-deflection accuracy; a pinned wrist
     carries no moment, a clamped one its clamp moment."""
     s = simulate_session(SessionConfig(n_samples=120, seed=4, effects={effect: None}, **QUIET))
@@ -156,7 +156,7 @@ def test_a_clamped_wrist_contradicts_the_pinned_model_in_the_wrench_section(sess
 
 
 def test_the_wrench_makes_ei_identifiable(sessions):
-    """With poses and wrench EI is identified (derive/wrench.py's identifiability): on a
+    """With poses and wrench EI is identified (derive/wrench/wrench.py's identifiability): on a
     session whose true stiffness is 0.6 EI the estimate's interval holds 0.6 EI and not the
     nominal EI, and the tip predicted from the wrench with the estimated EI beats the nominal."""
     rep = _diagnose(sessions["soft"])
@@ -168,7 +168,7 @@ def test_the_wrench_makes_ei_identifiable(sessions):
 
 
 def test_a_wrench_without_a_port_calibration_is_a_clear_error():
-    """Bad input: the wrench alone cannot locate the port (derive/wrench.py: not determined);
+    """Bad input: the wrench alone cannot locate the port (derive/wrench/wrench.py: not determined);
     diagnose always has the port columns, the inversion it uses refuses None, naming it."""
     s = simulate_session(SessionConfig(n_samples=5, seed=1, effects={"none": None}))
     wp, wr, _, _ = _inputs(s)

@@ -1,5 +1,5 @@
 """The fast pinned wrench inversion (issue 13, "generated and fast like the rest"):
-derive/wrench_fast.py's program (F_p/EI in closed form given a, NEWTON_STEPS Newton steps on
+derive/wrench/fast.py's program (F_p/EI in closed form given a, NEWTON_STEPS Newton steps on
 eq. 18 from a = |p_p - p_w|), printed as generated/wrench/c/flexjac_wrench_batch.c and called
 through flexjac._wrench_fast.  It must recover the model exactly on noise-free forward data
 over its stated domain, its C, CasADi and SymPy forms must agree, its iteration must leave no
@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 import flexjac
-from derive import beam
-from derive import wrench_fast as WF
+from derive.planar import beam
+from derive.wrench import fast as WF
 from flexjac import wrench as W
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""Fusion of any sensor subset (derive/fusion.py, flexjac.fusion): exact on noise-free data
+"""Fusion of any sensor subset (derive/wrench/fusion.py, flexjac.fusion): exact on noise-free data
 for every determining subset, a flag naming what stays free for one that cannot determine
 the model, and a first-order covariance (through the generated sensitivities) that matches a
 Monte Carlo of the noise to 10 %; the same for the clamped wrist (mz_w the clamp moment)."""
@@ -90,10 +90,10 @@ def test_covariance_matches_a_monte_carlo_of_the_noise(subset):
 
 
 def _clamped_rows():
-    """Noise-free sensors of clamped shafts (derive/wrench.py's clamped measurement model: the
+    """Noise-free sensors of clamped shafts (derive/wrench/wrench.py's clamped measurement model: the
     cantilever superposition, mz_w the clamp moment) and their states."""
     sp = pytest.importorskip("sympy")
-    from derive import wrench as WR
+    from derive.wrench import wrench as WR
 
     meas, unknowns = WR._measurements(True)
     f = sp.lambdify(unknowns + [WR.L], [meas[k] for k in ("wrist_pose", "tip_pose", "wrist_wrench",

@@ -5,7 +5,7 @@ shearable and extensible) is run to steady state on configurations whose bending
 a world plane, with the wrist a spherical pin, the port a frictionless contact and a tip force
 (and, in two configurations, gravity along world -z).  Compared at steady state:
 
-(a) the small-deflection 3-D model (derive/threed/forward3d.py ``numeric("tip")``: the tip
+(a) the small-deflection 3-D model (derive/threed/forward.py ``numeric("tip")``: the tip
     force held; a developer tool may import derive) against PyElastica: the tip position within
     ``L B`` and the tip tangent within ``B`` (rad), ``B = theta (theta + lambda_ax)`` with
     ``theta = max(|y_m'(0)|, |y_m'(L)|)`` the model's largest slope and
@@ -192,9 +192,9 @@ def _pyelastica_job(args):
 
 # ----------------------------------------------------------------------------- model, truth
 def small_deflection_model(cfg: dict) -> dict:
-    """derive/threed/forward3d.py numeric('tip'): F_t/EI = the tip force's part normal to the
+    """derive/threed/forward.py numeric('tip'): F_t/EI = the tip force's part normal to the
     model's chord e, found by a fixed point (the chord depends on the force)."""
-    from derive.threed.forward3d import numeric, port_arc_length
+    from derive.threed.forward import numeric, port_arc_length
 
     evaluate = numeric("tip")
     wrist, port, force = cfg["wrist"], cfg["port"], cfg["force"]

@@ -1,6 +1,6 @@
 """The bending plane for the SIMD loop of J: the adjugate scatter by repeated squaring, certified.
 
-The least-squares plane normal b is the scatter's smallest eigenvector (derive/threed/inversion3d.py).
+The least-squares plane normal b is the scatter's smallest eigenvector (derive/threed/inversion.py).
 With U = [c_hat, t_w, t_t], S = U U^T and adj(S) = adj(U)^T adj(U) = sum r_i r_i^T, the scatter of
 the three cross products r = (t_w x t_t, t_t x c_hat, c_hat x t_w): its eigenvalues are lam_2 lam_3,
 lam_1 lam_3, lam_1 lam_2, so b is its DOMINANT eigenvector, separated by the ratio lam_1 / lam_2
@@ -32,7 +32,8 @@ import functools
 import sympy as sp
 
 from derive.proof import require
-from derive.threed import inversion3d, plane3d
+from derive.threed import inversion as inversion3d
+from derive.threed import plane as plane3d
 
 SQUARINGS = 4
 #: The certified bound on sin(angle(b, the least-squares normal)).

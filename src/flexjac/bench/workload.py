@@ -67,10 +67,10 @@ def import_derive():
             import derive  # noqa: F401
         except ImportError:
             root = Path(__file__).resolve().parents[3]
-            if not (root / "derive" / "functions.py").exists():
+            if not (root / "derive" / "planar" / "functions.py").exists():
                 return None
             sys.path.insert(0, str(root))
-        from derive import beam, functions, inversion
+        from derive.planar import beam, functions, inversion
     except ImportError:
         return None
     return beam, functions, inversion

@@ -1,0 +1,211 @@
+"""Write the 3-D artifact, generated/threed (called by `python -m derive`).
+
+The same layout as the planar artifacts (derive/codegen/artifact.py): c/flexjac_threed.{c,h} (CasADi's C
+of every function of derive/threed/functions.py, symbol prefix flexjac_threed_),
+c/flexjac_threed_decide.h and decide.py (derive/threed/decisions.py), c/flexjac_threed_api.{c,h}
+(derive/threed/c_api.py), c/flexjac_threed_batch.{c,h} (the SIMD loop, derive/threed/simd.py),
+casadi/functions.py (rebuilds every function on the installed CasADi) with the serialized
+cache, golden.json and manifest.json (stamped, hashed, op counts, the path table).
+
+Golden vectors: the pipeline's reference is the SymPy stages evaluated independently of the
+CasADi translation (derive/threed/inversion3d.numeric and jacobian3d.numeric_from_frame), each
+stage in mpmath and rounded to float64 (derive/exact.py: numpy's float64 loops differ between
+CPU levels, and the committed vectors must not); the lever's is its SymPy expressions in 30
+digits; the forward model's (unrolled Newton) is its CasADi graph in float64, as for the planar
+forward model.  The configurations come from the forward model in mpmath too.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import platform
+import random
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+import mpmath
+import numpy as np
+import sympy as sp
+
+from derive import exact
+from derive.codegen import artifact as codegen
+from derive.codegen import emit_casadi, golden
+from derive.planar import forward
+from derive.planar.functions import STAMP
+from derive.threed import c_api as emit3d
+from derive.threed import decisions as decisions3d
+from derive.threed import forward as forward3d
+from derive.threed import functions as functions3d
+from derive.threed import simd as simd3d
+
+PREFIX = "flexjac_threed_"
+STEM = "flexjac_threed"
+DECIDE_H = "c/flexjac_threed_decide.h"
+POINTS = 8
+
+
+def _configurations(seed: int = 31):
+    """Noise-free bent configurations in random (non-world) planes: forward-model poses."""
+    rng = random.Random(seed)
+    f = forward3d.numeric("port", exact=True)
+    out = []
+    for _ in range(POINTS):
+        v = forward3d.random_configuration(rng, "port")
+        pw, pp, m, force, length, arc, roll = forward3d._args(v, "port")
+        o = f(pw, pp, m, force, length, arc, roll)
+        qw = forward3d._quaternion_from_matrix(o["wrist_frame"].tolist())
+        qt = forward3d._quaternion_from_matrix(o["tip_frame"].tolist())
+        hint = [rng.gauss(0, 1) for _ in range(3)]
+        out.append({"wrist": list(pw) + qw, "tip": [float(t) for t in o["tip"]] + qt, "L": length,
+                    "hint": hint, "pw": list(pw), "pp": list(pp), "m": list(m), "force": force,
+                    "roll": roll})
+    return out
+
+
+def _dot(u, v) -> float:
+    """u . v rounded once (numpy's dot goes to a BLAS whose kernel, and so its rounding, is per CPU)."""
+    with mpmath.workdps(exact.DIGITS):
+        return float(mpmath.fsum(mpmath.mpf(float(x)) * mpmath.mpf(float(y)) for x, y in zip(u, v)))
+
+
+def _hint_sine(hint, scatter) -> float:
+    """|hint x v3| / |hint|, v3 the scatter's largest eigenvector (mpmath's, not LAPACK's)."""
+    with mpmath.workdps(exact.DIGITS):
+        values, vectors = mpmath.eigsy(mpmath.matrix([[float(x) for x in row] for row in scatter]))
+        k = max(range(3), key=lambda i: values[i])
+        v3 = [vectors[i, k] for i in range(3)]
+        h = [mpmath.mpf(float(x)) for x in hint]
+        cross = [h[1] * v3[2] - h[2] * v3[1], h[2] * v3[0] - h[0] * v3[2], h[0] * v3[1] - h[1] * v3[0]]
+        norm = lambda u: mpmath.sqrt(mpmath.fsum(x * x for x in u))  # noqa: E731
+        return float(norm(cross) / norm(h))
+
+
+def _pipeline_reference(cfg) -> list[float]:
+    from derive.threed import inversion as inversion3d
+    from derive.threed import jacobian as jacobian3d
+
+    pw = np.array(cfg["wrist"][:3])
+    r = inversion3d.numeric(exact=True)(cfg["wrist"][:3], cfg["wrist"][3:], cfg["tip"][:3],
+                                        cfg["tip"][3:], cfg["L"], cfg["hint"])
+    delta = r["port"] - pw
+    Jp, Wrp, Wp = jacobian3d.numeric_from_frame("port", exact=True)(
+        r["chord"], r["deflection_direction"], r["normal"], delta, r["port_arc_length"],
+        r["port_force_over_ei"], cfg["L"])
+    Jt, _, Wt = jacobian3d.numeric_from_frame("tip", exact=True)(
+        r["chord"], r["deflection_direction"], r["normal"], delta, r["port_arc_length"],
+        r["port_force_over_ei"] * r["port_arc_length"] / cfg["L"], cfg["L"])
+    ch, tw, tt = r["chord_direction"], r["wrist_tangent"], r["tip_tangent"]
+    est = [r["port_arc_length"], r["port_force_over_ei"], *r["port"], *r["normal"], *r["chord"],
+           *r["deflection_direction"], r["eigenvalues"][0], r["eigenvalues"][1], r["twist"],
+           r["tip_slope"] - r["wrist_slope"], r["port_deflection"], _dot(tw, ch), _dot(tt, ch),
+           _hint_sine(cfg["hint"], r["scatter"])]
+    blocks = [Jp, Wp, Wrp, Jt, Wt]
+    return [repr(float(x)) for B in blocks for x in np.asarray(B).ravel()] + [repr(float(x)) for x in est]
+
+
+def vectors(specs, funcs) -> dict:
+    out = {}
+    cfgs = _configurations()
+    for spec, func in zip(specs, funcs):
+        rows_in, rows_out = [], []
+        for cfg in cfgs:
+            if spec.name in ("pipeline", "pipeline_jacobian"):
+                ins = [cfg["wrist"], cfg["tip"], [cfg["L"]], cfg["hint"]]
+                vals = _pipeline_reference(cfg)
+                ref = ("sympy stages (inversion3d.numeric, jacobian3d.numeric_from_frame), "
+                       "mpmath rounded to float64")
+                if spec.name == "pipeline_jacobian":
+                    n_mat = len(functions3d.PIPELINE_OUT) - len(functions3d.ESTIMATE_OUT)
+                    vals = vals[:9] + [vals[n_mat + functions3d.ESTIMATE_OUT.index(k)]
+                                       for k in functions3d.JACOBIAN_DECISION]
+            else:
+                if spec.name == "lever_jacobian":
+                    ins = [cfg["pw"], cfg["pp"], [cfg["L"]]]
+                else:
+                    force = cfg["force"] if spec.name.endswith("port_force") else cfg["force"] / 2
+                    ins = [cfg["pw"], cfg["pp"], cfg["m"], [force], [cfg["L"]], [cfg["roll"]]]
+                vals, ref = golden._reference(spec, func, ins)
+            rows_in.append([[float(x) for x in v] for v in ins])
+            rows_out.append(vals)
+        out[spec.name] = {"reference": ref, "input_names": [n for n, _ in spec.inputs],
+                          "output_names": list(spec.outputs), "inputs": rows_in, "outputs": rows_out}
+    return out
+
+
+def facts() -> list[str]:
+    from derive.threed import beam as beam3d
+    from derive.threed import inversion as inversion3d
+    from derive.threed import jacobian as jacobian3d
+    from derive.threed import plane as plane3d
+    from derive.threed import plane_power
+    from derive.threed import rewrite as rewrite3d
+    from derive.threed import staged as staged3d
+
+    return (beam3d.check() + forward3d.check() + inversion3d.check()
+            + jacobian3d.check(readings=()) + rewrite3d.check() + plane3d.check() + plane_power.check()
+            + staged3d.check_identities() + staged3d.check() + decisions3d.check())
+
+
+def generate(out: Path) -> dict:
+    specs = functions3d.catalogue()
+    funcs = [s.casadi(PREFIX) for s in specs]
+    checked = facts()
+    with tempfile.TemporaryDirectory() as tmp:
+        texts = codegen._c_files(PREFIX, specs, funcs, Path(tmp), derivatives=False)
+        blobs = {}
+        for f in funcs:
+            path = Path(tmp) / f"{f.name()}.casadi"
+            f.save(str(path))
+            blobs[f"casadi/{f.name()}.casadi"] = path.read_bytes()
+    texts[codegen.CASADI_SOURCE] = emit_casadi.emit(funcs, STAMP)
+    texts[DECIDE_H] = decisions3d.c_header(STAMP)
+    texts["decide.py"] = decisions3d.python_source(STAMP)
+    texts.update(emit3d.files(STAMP))
+    batch_texts, batch_entry = simd3d.write()
+    texts.update(batch_texts)
+    texts["golden.json"] = golden.json_text(vectors(specs, funcs))
+    out.mkdir(parents=True, exist_ok=True)
+    for rel, data in [*texts.items(), *blobs.items()]:
+        data = data.encode() if isinstance(data, str) else data
+        target = out / rel
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if not (target.is_file() and target.read_bytes() == data):
+            target.write_bytes(data)
+    manifest = {
+        "stamp": STAMP, "format": 2, "model": "threed",
+        "source_hash": codegen.source_hash(model="threed"),
+        "prefix": PREFIX,
+        "versions": {"casadi": ca.__version__, "sympy": sp.__version__,
+                     "python": platform.python_version()},
+        "c_source": f"c/{STEM}.c", "c_header": f"c/{STEM}.h", "decide": "decide.py",
+        "casadi_source": codegen.CASADI_SOURCE, "golden": "golden.json",
+        "c_api": {"header": emit3d.API_H, "source": emit3d.API_C, "entry": PREFIX + "flexion_jacobian",
+                  "n_out": len(functions3d.PIPELINE_OUT), "blocks": functions3d.PIPELINE_BLOCKS,
+                  "estimate": functions3d.ESTIMATE_OUT},
+        "batch": batch_entry,
+        "files": {rel: hashlib.sha256((out / rel).read_bytes()).hexdigest()
+                  for rel in sorted([*texts, *blobs])},
+        "functions": [],
+        "paths": decisions3d.table(),
+        "refusals": [{"code": r.code, "const": r.const, "argument": r.argument, "reason": r.reason}
+                     for r in decisions3d.REFUSALS],
+        "thresholds": {"plane_residual_max": decisions3d.PLANE_RESIDUAL_MAX,
+                       "twist_max": decisions3d.TWIST_MAX,
+                       "quaternion_norm_tol": decisions3d.QUATERNION_NORM_TOL,
+                       "hint_off_shaft_min": decisions3d.HINT_OFF_SHAFT_MIN,
+                       "default_bending_tol": decisions3d.DEFAULT_BENDING_TOL},
+        "newton_steps_eq18": forward.NEWTON_STEPS,
+        "facts": checked,
+        "model_meta": {},
+    }
+    for spec, f in zip(specs, funcs):
+        manifest["functions"].append({
+            "name": spec.name, "symbol": f.name(), "doc": spec.doc,
+            "inputs": [[n, len(s)] for n, s in spec.inputs], "outputs": spec.outputs,
+            "operations": f.n_instructions(), "casadi": f"casadi/{f.name()}.casadi"})
+    text = json.dumps(manifest, indent=1) + "\n"
+    if not ((out / "manifest.json").is_file() and (out / "manifest.json").read_text() == text):
+        (out / "manifest.json").write_text(text)
+    return manifest

@@ -1,0 +1,316 @@
+"""The 3-D pipeline's decisions, defined once: path codes, refusals, thresholds, status logic.
+
+Printed as ``c/flexjac_threed_decide.h`` (the C API, the SIMD loop, the Python binding) and
+``decide.py`` (the runtime names codes and reasons from it), like derive/planar/decisions.py for the
+planar pipeline (same printers, same codes 0-7 where the meaning is the same).
+
+Step 1, the **bend status** of the poses (first failing test wins, non-finite fails):
+
+- 8 TIP_BEHIND: t_w . c <= 0 or t_t . c <= 0 (c the chord direction): a tangent points away
+  from the tip, the end slopes of eqs. (13)-(14) are undefined;
+- 9 PLANE_RESIDUAL: lam_1 > :data:`PLANE_RESIDUAL_MAX` (the poses disagree with any one plane);
+- 10 TWIST: |twist| > :data:`TWIST_MAX` (the poses are not of a torsion-free shaft);
+- 1 straight (|slope difference| <= bending_tol), 2 port outside (a not in (0, L)),
+  3 J not finite, as the planar pipeline;
+- 0 bent: the flexion model.
+
+Step 2, the **path code**: 0 -> 0; 1-3 with a port_hint -> the 3-D lever about it (1-3), without
+one -> invalid (4-6); a hint at the wrist 7, a lever not finite 11; 8-10 stay invalid whatever
+the hint (the poses themselves are inconsistent).
+
+Thresholds.  lam_1 is the sum of the squared out-of-plane sines of the chord and the two
+tangents (derive/threed/inversion.py); sensor noise of the dataset contract's order
+(angle 0.002 rad, position 3e-4 m over L ~ 0.35 m) gives lam_1 ~ 1e-5.  PLANE_RESIDUAL_MAX =
+0.05^2 admits out-of-plane disagreement up to ~0.05 rad (25 times that noise, where the
+least-squares plane is still the compromise the model absorbs: the in-plane slopes move only to
+second order) and flags rows beyond it, where the tangents are no longer one plane's and the
+fitted plane is decided by the disagreement, not by the bending (slopes of the small-deflection
+model are themselves ~0.05-0.3 rad).  TWIST_MAX = 0.05 rad for the same reason: a relative
+roll of the two sensors that large is a mis-registered sensor, not noise.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+
+import sympy as sp
+
+from derive.planar import decisions
+
+DEFAULT_BENDING_TOL = decisions.DEFAULT_BENDING_TOL
+#: Largest accepted plane residual lam_1 (dimensionless: squared sines).
+PLANE_RESIDUAL_MAX = 2.5e-3  # (0.05 rad)^2
+#: Largest accepted |twist| between the wrist and tip sensor frames (rad).
+TWIST_MAX = 0.05
+#: A quaternion whose norm differs from 1 by more than this is refused (dataset contract).
+QUATERNION_NORM_TOL = 1e-6
+#: A sign hint within this sine of the shaft axis is refused (b's sign would be undefined);
+#: the default hint (+z) falls back to +x there.
+HINT_OFF_SHAFT_MIN = 1e-3
+POSES_COINCIDE_REL = decisions.POSES_COINCIDE_REL
+HINT_AT_WRIST_REL = decisions.HINT_AT_WRIST_REL
+
+
+@dataclass(frozen=True)
+class Path:
+    code: int
+    const: str
+    name: str
+    valid: bool
+    reason: str
+
+
+PATHS = (
+    Path(0, "FLEXION", "flexion", True,
+         "flexion model: bending plane, port and force located from the poses"),
+    Path(1, "HINT_STRAIGHT", "port_hint", True,
+         "straight shaft (|slope difference| <= bending_tol): 3-D lever about port_hint"),
+    Path(2, "HINT_OUTSIDE", "port_hint", True,
+         "port estimate outside the shaft (a not in (0, L)): 3-D lever about port_hint"),
+    Path(3, "HINT_NONFINITE", "port_hint", True,
+         "flexion Jacobian not finite (deflection beyond the model): 3-D lever about port_hint"),
+    Path(4, "NO_PORT_STRAIGHT", "invalid", False,
+         "straight shaft (|slope difference| <= bending_tol): the poses cannot locate the port; "
+         "pass port_hint"),
+    Path(5, "NO_PORT_OUTSIDE", "invalid", False,
+         "port estimate outside the shaft (a not in (0, L)); pass port_hint"),
+    Path(6, "NO_PORT_NONFINITE", "invalid", False,
+         "flexion Jacobian not finite (deflection beyond the model); pass port_hint"),
+    Path(7, "HINT_AT_WRIST", "invalid", False, "port_hint coincides with the wrist: no lever Jacobian"),
+    Path(8, "TIP_BEHIND", "invalid", False,
+         "a tangent points away from the tip (t . chord <= 0): the tip is behind the wrist along the "
+         "shaft, the end slopes (eqs. 13-14) are undefined"),
+    Path(9, "PLANE_RESIDUAL", "invalid", False,
+         f"the chord and the tangents disagree with one bending plane (plane residual lam_1 > "
+         f"{PLANE_RESIDUAL_MAX!r}, ~0.05 rad out of plane): beyond what the model absorbs"),
+    Path(10, "TWIST", "invalid", False,
+         f"the tip frame is twisted against the wrist frame by more than {TWIST_MAX!r} rad: the "
+         "torsion-free model cannot explain the poses (mis-registered sensor?)"),
+    Path(11, "HINT_LEVER_NONFINITE", "invalid", False,
+         "lever Jacobian about port_hint not finite (port_hint too far from the wrist)"),
+)
+CODES = {p.const: p.code for p in PATHS}
+NO_HINT_OFFSET = CODES["NO_PORT_STRAIGHT"] - CODES["HINT_STRAIGHT"]
+
+
+@dataclass(frozen=True)
+class Refusal:
+    code: int
+    const: str
+    argument: str  # the Python argument it names
+    reason: str
+
+
+REFUSALS = (
+    Refusal(-1, "NULL_ARGUMENT", "", "a required pointer argument is NULL"),
+    Refusal(-2, "BAD_LENGTH", "length", "length must be a finite number > 0 (m)"),
+    Refusal(-3, "BAD_BENDING_TOL", "bending_tol", "bending_tol must be a finite number >= 0"),
+    Refusal(-4, "NONFINITE_INPUT", "", "an input (pose, port_hint, sign_hint) is Inf or NaN"),
+    Refusal(-5, "POSES_COINCIDE", "tip_pose",
+            "wrist and tip closer than 1e-12 of length: the chord is undefined (is length in m?)"),
+    Refusal(-6, "WRIST_QUATERNION", "wrist_pose",
+            f"the wrist quaternion's norm is not 1 within {QUATERNION_NORM_TOL!r} (columns 3-6: "
+            "qx, qy, qz, qw, scalar last)"),
+    Refusal(-7, "TIP_QUATERNION", "tip_pose",
+            f"the tip quaternion's norm is not 1 within {QUATERNION_NORM_TOL!r} (columns 3-6: "
+            "qx, qy, qz, qw, scalar last)"),
+    Refusal(-8, "HINT_ALONG_SHAFT", "sign_hint",
+            f"sign_hint is zero or along the shaft (sine to the shaft axis < {HINT_OFF_SHAFT_MIN!r}): "
+            "it cannot choose the sign of the plane normal"),
+)
+
+# --- the logic, as SymPy expressions ---------------------------------------------------------
+sd, a, L, tol = sp.symbols("slope_difference port_arc_length length bending_tol", real=True)
+tw_c, tt_c, lam1, twist = sp.symbols("wrist_tangent_along_chord tip_tangent_along_chord "
+                                     "plane_residual twist", real=True)
+j_ok, has_hint, at_wrist, lever_ok, status = sp.symbols("j_ok has_hint hint_at_wrist lever_ok bend_status")
+code_sym = sp.Symbol("path_code", integer=True)
+fin = lambda x: sp.Eq(decisions.is_finite(x), 1)  # noqa: E731
+
+
+def bend_status_expr() -> sp.Expr:
+    ahead = sp.And(fin(tw_c), fin(tt_c), tw_c > 0, tt_c > 0)
+    planar = sp.And(fin(lam1), lam1 <= PLANE_RESIDUAL_MAX)
+    untwisted = sp.And(fin(twist), sp.Abs(twist) <= TWIST_MAX)
+    bent = sp.And(fin(sd), sp.Abs(sd) > tol)
+    inside = sp.And(fin(a), a > 0, a < L)
+    return sp.Piecewise((CODES["TIP_BEHIND"], sp.Not(ahead)),
+                        (CODES["PLANE_RESIDUAL"], sp.Not(planar)),
+                        (CODES["TWIST"], sp.Not(untwisted)),
+                        (CODES["HINT_STRAIGHT"], sp.Not(bent)),
+                        (CODES["HINT_OUTSIDE"], sp.Not(inside)),
+                        (CODES["HINT_NONFINITE"], sp.Not(sp.Eq(j_ok, 1))),
+                        (CODES["FLEXION"], True))
+
+
+def path_code_expr() -> sp.Expr:
+    lever_status = sp.Or(*(sp.Eq(status, k) for k in (1, 2, 3)))
+    return sp.Piecewise((status, sp.Not(lever_status)),  # 0 and the inconsistent poses 8-10
+                        (status + NO_HINT_OFFSET, sp.Eq(has_hint, 0)),
+                        (CODES["HINT_AT_WRIST"], sp.Eq(at_wrist, 1)),
+                        (CODES["HINT_LEVER_NONFINITE"], sp.Eq(lever_ok, 0)),
+                        (status, True))
+
+
+def path_valid_expr() -> sp.Expr:
+    return sp.Piecewise((1, sp.Or(*(sp.Eq(code_sym, p.code) for p in PATHS if p.valid))), (0, True))
+
+
+def check() -> list[str]:
+    """The printed logic agrees with the table on every case (evaluated through SymPy)."""
+    import math
+
+    f_status = sp.lambdify([tw_c, tt_c, lam1, twist, sd, a, L, tol, j_ok], bend_status_expr(),
+                           {"is_finite": lambda x: int(math.isfinite(x))})
+    f_code = sp.lambdify([status, has_hint, at_wrist, lever_ok], path_code_expr())
+    nan = float("nan")
+    cases = [((1, 1, 0, 0, 0.1, 0.1, 0.3, 1e-9, 1), 0), ((-0.1, 1, 0, 0, 0.1, 0.1, 0.3, 1e-9, 1), 8),
+             ((1, nan, 0, 0, 0.1, 0.1, 0.3, 1e-9, 1), 8), ((1, 1, 0.01, 0, 0.1, 0.1, 0.3, 1e-9, 1), 9),
+             ((1, 1, 0, 0.2, 0.1, 0.1, 0.3, 1e-9, 1), 10), ((1, 1, 0, 0, 0.0, 0.1, 0.3, 1e-9, 1), 1),
+             ((1, 1, 0, 0, 0.1, 0.4, 0.3, 1e-9, 1), 2), ((1, 1, 0, 0, 0.1, 0.1, 0.3, 1e-9, 0), 3)]
+    for args, want in cases:
+        if int(f_status(*args)) != want:
+            raise ArithmeticError(f"3-D bend status of {args}: {f_status(*args)}, want {want}")
+    for s in (0, 1, 2, 3, 8, 9, 10):
+        for hint in (0, 1):
+            got = int(f_code(s, hint, 0, 1))
+            want = s if s in (0, 8, 9, 10) or hint else s + NO_HINT_OFFSET
+            if got != want:
+                raise ArithmeticError(f"3-D path code of status {s}, hint {hint}: {got}")
+    if int(f_code(1, 1, 1, 1)) != 7 or int(f_code(2, 1, 0, 0)) != 11:
+        raise ArithmeticError("3-D path code: hint at wrist / lever not finite")
+    return ["3-D decisions: bend status and path code agree with their specification on every case"]
+
+
+def table() -> list[dict]:
+    return [{"code": p.code, "const": p.const, "name": p.name, "valid": p.valid, "reason": p.reason}
+            for p in PATHS]
+
+
+def c_header(stamp: str) -> str:
+    c = decisions._C()
+    enum = ",\n".join(f"    FLEXJAC_THREED_PATH_{p.const} = {p.code}" for p in PATHS)
+    errs = ",\n".join(f"    FLEXJAC_THREED_ERR_{r.const} = {r.code}" for r in REFUSALS)
+    reasons = "\n".join(f"    case {p.code}: return \"{p.reason}\";" for p in PATHS)
+    reasons += "\n" + "\n".join(f"    case {r.code}: return \"{r.reason}\";" for r in REFUSALS)
+    return f"""/* {stamp}
+ * The 3-D pipeline's decisions (derive/threed/decisions3d.py): path codes, refusals,
+ * thresholds, the bend status of a configuration and its path code.  Header-only, no state.
+ */
+#ifndef FLEXJAC_THREED_DECIDE_H
+#define FLEXJAC_THREED_DECIDE_H
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#ifdef __cplusplus
+extern "C" {{
+#endif
+
+/* Path codes: 0-3 a valid Jacobian, 4-11 none. */
+enum flexjac_threed_path {{
+{enum}
+}};
+/* Refusals of bad input (negative; outputs NaN). */
+enum flexjac_threed_refusal {{
+{errs}
+}};
+#define FLEXJAC_THREED_N_PATHS {len(PATHS)}
+#define FLEXJAC_THREED_NO_HINT_OFFSET {NO_HINT_OFFSET}
+#define FLEXJAC_THREED_PLANE_RESIDUAL_MAX {PLANE_RESIDUAL_MAX!r}
+#define FLEXJAC_THREED_TWIST_MAX {TWIST_MAX!r}
+#define FLEXJAC_THREED_QUATERNION_NORM_TOL {QUATERNION_NORM_TOL!r}
+#define FLEXJAC_THREED_HINT_OFF_SHAFT_MIN {HINT_OFF_SHAFT_MIN!r}
+#define FLEXJAC_THREED_POSES_COINCIDE_REL {POSES_COINCIDE_REL!r}
+#define FLEXJAC_THREED_HINT_AT_WRIST_REL {HINT_AT_WRIST_REL!r}
+#define FLEXJAC_THREED_DEFAULT_BENDING_TOL {DEFAULT_BENDING_TOL!r}
+
+/* x is neither Inf nor NaN (an integer test that -ffast-math cannot fold away). */
+static inline int flexjac_threed_is_finite(double x) {{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return (u & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL;
+}}
+#define flexjac_is_finite flexjac_threed_is_finite
+
+/* Step 1: the bend status (0 bent, 1 straight, 2 outside, 3 J not finite, 8-10 inconsistent). */
+static inline int flexjac_threed_bend_status(double wrist_tangent_along_chord,
+        double tip_tangent_along_chord, double plane_residual, double twist,
+        double slope_difference, double port_arc_length, double length, double bending_tol,
+        int j_ok) {{
+    return {c.doprint(bend_status_expr())};
+}}
+
+/* Step 2: the path code from the bend status and the caller's port_hint. */
+static inline int flexjac_threed_path_code(int bend_status, int has_hint, int hint_at_wrist,
+                                           int lever_ok) {{
+    return {c.doprint(path_code_expr())};
+}}
+
+static inline int flexjac_threed_path_valid(int path_code) {{
+    return {c.doprint(path_valid_expr())};
+}}
+
+/* A sentence for any path code or refusal. */
+static inline const char *flexjac_threed_reason(int code) {{
+    switch (code) {{
+{reasons}
+    default: return "unknown code";
+    }}
+}}
+#undef flexjac_is_finite
+
+#ifdef __cplusplus
+}} /* extern "C" */
+#endif
+#endif
+"""
+
+
+def python_source(stamp: str) -> str:
+    p = decisions._Py()
+    rows = "\n".join(f"    ({x.code}, {x.const!r}, {x.name!r}, {x.valid!r}, {x.reason!r}),"
+                     for x in PATHS)
+    refs = "\n".join(f"    ({r.code}, {r.const!r}, {r.argument!r}, {r.reason!r}),"
+                     for r in REFUSALS)
+    consts = "\n".join(f"{x.const} = {x.code}" for x in PATHS)
+    return f'''"""{stamp}
+The 3-D pipeline's decisions (derive/threed/decisions3d.py) over numpy arrays."""
+
+import numpy
+
+PATHS = (  # code, constant, name, valid, reason
+{rows}
+)
+REFUSALS = (  # code, constant, argument, reason
+{refs}
+)
+{consts}
+NO_HINT_OFFSET = {NO_HINT_OFFSET}
+PLANE_RESIDUAL_MAX = {PLANE_RESIDUAL_MAX!r}
+TWIST_MAX = {TWIST_MAX!r}
+QUATERNION_NORM_TOL = {QUATERNION_NORM_TOL!r}
+HINT_OFF_SHAFT_MIN = {HINT_OFF_SHAFT_MIN!r}
+POSES_COINCIDE_REL = {POSES_COINCIDE_REL!r}
+HINT_AT_WRIST_REL = {HINT_AT_WRIST_REL!r}
+DEFAULT_BENDING_TOL = {DEFAULT_BENDING_TOL!r}
+
+
+def bend_status(wrist_tangent_along_chord, tip_tangent_along_chord, plane_residual, twist,
+                slope_difference, port_arc_length, length, bending_tol, j_ok):
+    return {p.doprint(bend_status_expr())}
+
+
+def path_code(bend_status, has_hint, hint_at_wrist, lever_ok):
+    return {p.doprint(path_code_expr())}
+
+
+def path_valid(path_code):
+    return {p.doprint(path_valid_expr())}
+'''
+
+
+def json_text() -> str:
+    return json.dumps(table(), indent=1) + "\n"
