@@ -7,7 +7,8 @@ import sys
 import time
 from pathlib import Path
 
-from derive.codegen import artifact as codegen
+from derive.codegen import artifact, registry
+from derive.codegen.spec import STAMP
 
 
 def main(argv=None) -> int:
@@ -30,53 +31,24 @@ def main(argv=None) -> int:
         from derive.effects import models
 
         return models.main(args.model, args.out, check=args.check)
-    root = args.out or codegen.GENERATED
-    artifacts = {"paper": root / "paper", "catalogue": root / "catalogue", "wrench": root / "wrench",
-                 "threed": root / "threed"}
+    root = args.out or artifact.GENERATED
     if args.check:
-        problems = [p for folder in artifacts.values() for p in codegen.check(folder)]
+        problems = [p for art in registry.ARTIFACTS for p in artifact.check(root / art.name)]
         for line in problems:
             print(f"check-generated: {line}", file=sys.stderr)
         if not problems:
             print(f"check-generated: {root} is up to date with derive/")
         return 1 if problems else 0
-    from derive.effects import models
-
     t0 = time.perf_counter()
     root.mkdir(parents=True, exist_ok=True)
-    (root / "__init__.py").write_text(f'"""{codegen.STAMP}\nThe shipped model artifacts '
+    (root / "__init__.py").write_text(f'"""{STAMP}\nThe shipped model artifacts '
                                       '(package data of flexjac.artifacts)."""\n')
-    docs = None if args.out else codegen.ROOT / "docs"
-    for name, folder in artifacts.items():
-        if name == "threed":  # the 3-D model (derive/threed/artifact.py: its own layout writer)
-            from derive.threed import artifact as artifact3d
-
-            manifest = artifact3d.generate(folder)
-            ops = sum(f["operations"] for f in manifest["functions"])
-            print(f"regenerate: {name}: {len(manifest['functions'])} functions, {ops} operations, "
-                  f"{len(manifest['facts'])} facts checked -> {folder}")
-            continue
-        if name == "wrench":  # the wrist wrench and the fusion of sensors (derive/wrench/wrench.py)
-            from derive.wrench import fusion, wrench
-            from derive.wrench import simd as wrench_simd
-
-            kw = {"prefix": "flexjac_wrench_", "specs": fusion.specs(), "model_name": "wrench",
-                  "batch": False, "docs": None, "extra_facts": wrench.check(),
-                  "extra_files": wrench_simd.files(codegen.STAMP),
-                  "model_meta": {"reasons": wrench.REASONS, "newton_tol": wrench.NEWTON_TOL,
-                                 "fusion_state": list(fusion.STATE), "fusion_axes": list(fusion.AXES),
-                                 "fusion_derived": list(fusion.DERIVED),
-                                 "fusion_steps": fusion.FUSE_STEPS,
-                                 "fusion_clamped_state": list(fusion.CLAMPED_STATE),
-                                 "fusion_clamped_derived": list(fusion.CLAMPED_DERIVED),
-                                 "pinned_kernel": wrench_simd.manifest_entry()}}
-        else:
-            kw = ({"docs": docs} if name == "paper" else
-                  {"prefix": "flexjac_catalogue_", "specs": models.parametric_catalogue(),
-                   "model_name": "catalogue", "batch": False, "docs": None})
-        manifest = codegen.generate(folder, **kw)
+    docs = None if args.out else artifact.ROOT / "docs"  # reports only beside the shipped artifacts
+    for art in registry.ARTIFACTS:
+        folder = root / art.name
+        manifest = artifact.write(art, folder, docs=docs)
         ops = sum(f["operations"] for f in manifest["functions"])
-        print(f"regenerate: {name}: {len(manifest['functions'])} functions, {ops} operations, "
+        print(f"regenerate: {art.name}: {len(manifest['functions'])} functions, {ops} operations, "
               f"{len(manifest['facts'])} facts checked -> {folder}")
     print(f"regenerate: {time.perf_counter() - t0:.1f} s")
     return 0

@@ -1,15 +1,15 @@
 """Write a model artifact: C source + header, the decisions, the CasADi functions, golden
-vectors and a manifest.
+vectors and a manifest, from the :class:`Artifact` a physics package describes.
 
 An artifact is one folder (``generated/paper`` for the paper's model, ``generated/catalogue``
-for the effects of the dataset contract with their parameters as inputs, or the
-``generated/`` beside a model.toml for a specialized model)::
+for the effects of the dataset contract with their parameters as inputs, ``generated/wrench``,
+``generated/threed``, or the ``generated/`` beside a model.toml for a specialized model)::
 
     manifest.json          provenance (hash of derive/, tool versions), file hashes, functions
-    decide.py              path codes, reasons, status logic (derive/planar/decisions.py) for Python
+    decide.py              path codes, reasons, status logic (the model's decisions) for Python
     golden.json            inputs and reference outputs of every function (derive/codegen/golden.py)
-    c/NAME.c, c/NAME.h     CasADi's C of every function (+ flexjac_batch.{c,h}: the SIMD loop)
-    c/flexjac_decide.h     the same decisions for C
+    c/NAME.c, c/NAME.h     CasADi's C of every function (+ the SIMD loop where the model has one)
+    c/..._decide.h         the same decisions for C
     casadi/functions.py    Python source that rebuilds every CasADi function on any CasADi >= 3.6
     casadi/*.casadi        serialized functions: a cache valid for the CasADi that wrote them
 
@@ -20,35 +20,72 @@ derive --check` (``make check-generated``) fails when that hash differs from der
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import json
 import platform
-import re
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import casadi as ca
 import sympy as sp
 
-from derive.planar import c_api as emit_c_api
-from derive.planar.functions import STAMP
+from derive.codegen import c_files, emit_casadi, golden
+from derive.codegen.spec import STAMP
 
 ROOT = Path(__file__).resolve().parents[2]
 DERIVE = ROOT / "derive"
 GENERATED = ROOT / "generated"
-PAPER = GENERATED / "paper"
-CATALOGUE = GENERATED / "catalogue"
-WRENCH = GENERATED / "wrench"
 #: Subpackages that feed one artifact alone, by model name: left out of every other artifact's
 #: source hash, which they do not feed, so that an edit to derive/wrench/ stales only
 #: generated/wrench and one to derive/threed/ only generated/threed.
 OWN_PACKAGES = {"wrench": "wrench", "threed": "threed"}
-THREED = GENERATED / "threed"
-DECIDE_H = "flexjac_decide.h"
-#: Python source that rebuilds every CasADi function on the installed CasADi (derive/codegen/emit_casadi.py).
+#: Python source that rebuilds every CasADi function on the installed CasADi (emit_casadi.py).
 CASADI_SOURCE = "casadi/functions.py"
-#: The same for the named functions of flexjac.casadi_function (derive/planar/casadi_api.py).
+#: The same for the named functions of flexjac.casadi_function (Artifact.named_api).
 CASADI_API_SOURCE = "casadi/api.py"
+
+
+@dataclass
+class Built:
+    """What :func:`write` derived, for the manifest hooks of an :class:`Artifact`."""
+
+    specs: list
+    funcs: list
+    api_entries: list = field(default_factory=list)
+    batch_entry: dict | None = None
+
+
+def _none(_: Built) -> dict:
+    return {}
+
+
+@dataclass(frozen=True)
+class Artifact:
+    """One artifact, as its physics package describes it: every field is data or a callable
+    that derives its part when :func:`write` asks (nothing is derived at import)."""
+
+    name: str  # the manifest's "model" and the folder under generated/
+    prefix: str  # of every C symbol
+    specs: Callable[[], list]  # the functions (derive/codegen/spec.py)
+    facts: Callable[[], list[str]]  # the symbolic facts checked, each with an explicit raise
+    decisions: Any  # a module with c_header(stamp), python_source(stamp) and table()
+    golden: Callable[[list, list], dict]  # (specs, casadi functions) -> golden vectors
+    before_files: Callable[[Built], dict]  # manifest entries between casadi_source and files
+    decide_h: str = "c/flexjac_decide.h"
+    differentiated: tuple[str, ...] = ()  # name suffixes whose fwd1_/adj1_ go into the C
+    named_api: Callable | None = None  # (specs, funcs, prefix) -> (functions, entries): api.py
+    c_api: Callable[[list], dict[str, str]] | None = None  # specs -> the C API's files
+    batch: Callable[[Path], tuple[dict, dict | None]] | None = None  # the SIMD loop's files
+    extra_files: Callable[[], dict[str, str]] | None = None
+    report: Callable[[Path], list[str]] | None = None  # writes a report there; its facts
+    newton_steps: int = 0  # the manifest's newton_steps_eq18
+    model_extra: bytes = b""  # hashed with derive/ (a model file and its user effects)
+    model_meta: Callable[[], dict] = dict
+    after_paths: Callable[[Built], dict] = _none  # manifest entries after "paths"
+    last: Callable[[Built], dict] = _none  # manifest entries at the end
 
 
 def source_hash(extra: bytes = b"", *, model: str = "paper") -> str:
@@ -71,168 +108,75 @@ def file_hash(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _c_header_comment(prefix: str, specs, funcs, derivatives: bool = True) -> str:
-    lines = [f"/* {STAMP}",
-             f" * Symbol prefix: {prefix}   (written with CasADi {ca.__version__})",
-             " * ABI: int NAME(const double** arg, double** res, long long* iw, double* w, int mem);",
-             " *   arg[i] -> input vector i, res[0] -> the single output vector (row-major",
-             " *   for matrices); iw/w are caller-owned work (sizes NAME_SZ_IW/NAME_SZ_W,",
-             " *   0 for every function here); no allocation, no mutable static state.",
-             f" *   Path codes and the status logic of the pipeline: {DECIDE_H}.",
-             *([" * Derivatives for casadi.external (named fwd1_NAME, adj1_NAME as it expects):",
-                " *   fwd1_NAME(inputs, out, input seeds) -> forward derivative of out;",
-                " *   adj1_NAME(inputs, out, seed of out) -> one adjoint per input; for the",
-                f" *   functions whose name ends in {', '.join(DIFFERENTIATED)}."] if derivatives else []),
-             " * Functions (operations = CasADi instructions):"]
-    for spec, f in zip(specs, funcs):
-        ins = ", ".join(f"{n}[{len(s)}]" for n, s in spec.inputs)
-        lines.append(f" *   {f.name()}({ins}) -> [{', '.join(spec.outputs)}]")
-        lines.append(f" *     {spec.doc}  ({f.n_instructions()} operations)")
-    lines.append(" */")
-    return "\n".join(lines) + "\n"
+def _write_if_changed(target: Path, data: bytes) -> None:
+    """A file whose bytes are unchanged is not rewritten (its date stays, so nothing rebuilds)."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    if not (target.is_file() and target.read_bytes() == data):
+        target.write_bytes(data)
 
 
-#: Functions users differentiate: their first forward and reverse derivatives go into the C
-#: too, as fwd1_<symbol> and adj1_<symbol>, the names casadi.external looks up.
-#: Not in the parametric catalogue: load_model compiles it on first use, and its derivatives
-#: would triple that C (CasADi users of a catalogue model differentiate casadi_function).
-DIFFERENTIATED = ("estimate", "flexion_jacobian", "forward_port_force", "lever_jacobian")
-
-
-def _c_files(prefix: str, specs, funcs, tmp: Path, derivatives: bool = True) -> dict[str, str]:
-    stem = prefix.rstrip("_") or "flexjac"
-    cg = ca.CodeGenerator(f"{stem}.c", {"with_header": True, "prefix": prefix})
-    for f in funcs:
-        cg.add(f)
-    for spec, f in zip(specs, funcs):
-        if derivatives and spec.name.endswith(DIFFERENTIATED):
-            cg.add(f.forward(1))
-            cg.add(f.reverse(1))
-    tmp.mkdir(parents=True, exist_ok=True)
-    cg.generate(str(tmp) + "/")
-    comment = _c_header_comment(prefix, specs, funcs, derivatives)
-    out = {}
-    for ext in ("c", "h"):
-        text = (tmp / f"{stem}.{ext}").read_text()
-        # CasADi's own banner names its version only; ours names the source and the ops.
-        text = re.sub(r"^/\* This file was automatically generated by CasADi.*?\*/\n", "", text, flags=re.S)
-        if ext == "h":
-            listing = " ".join(f"X({f.name()})" for f in funcs)
-            text = text.replace("#ifdef __cplusplus\n} /* extern \"C\" */",
-                                f"/* Every function of this file, for X-macro tables. */\n"
-                                f"#define {prefix}FUNCTION_LIST(X) {listing}\n"
-                                "#ifdef __cplusplus\n} /* extern \"C\" */")
-        # -std=c99 -Wall -Wextra -pedantic and C++ warning-free, an include guard
-        text = emit_c_api.warning_free(text) if ext == "c" else emit_c_api.guard_header(text, prefix)
-        out[f"c/{stem}.{ext}"] = comment + text
-    return out
-
-
-def facts_checked() -> list[str]:
-    """Every symbolic fact of the derivation, each checked with an explicit raise (once per
-    process: the paper's and the catalogue's artifacts share them)."""
-    return list(_facts())
-
-
-@functools.lru_cache(maxsize=1)
-def _facts() -> tuple[str, ...]:
-    from derive.effects import effects
-    from derive.planar import beam, decisions, forward, inversion, jacobian
-
-    return tuple(beam.check() + inversion.check() + forward.check() + effects.check()
-            + jacobian.check() + decisions.check())
-
-
-def generate(out: Path, prefix: str = "flexjac_", specs=None, model_extra: bytes = b"",
-             model_name: str = "paper", model_meta: dict | None = None, *,
-             batch: bool | None = None, docs: Path | None = ROOT / "docs",
-             extra_facts: list[str] | None = None, extra_files: dict[str, str] | None = None) -> dict:
-    """Derive, check and write the artifact of ``specs`` (default: the paper's) into ``out``.
-
-    ``batch``: also write the SIMD loop (default: for the paper's model).  ``docs``: where
-    the appendix report goes (the paper's model only; None writes none).  ``extra_facts``:
-    facts the artifact's own derivation checked (listed in the manifest with the shared ones).
-    A file whose text is unchanged is not rewritten (its date stays, so nothing rebuilds).
-    """
-    import tempfile
-
-    from derive.codegen import emit_casadi, golden
-    from derive.planar import appendix, casadi_api, decisions, forward, functions, simd
-
-    specs = specs if specs is not None else functions.catalogue()
-    batch = (model_name == "paper") if batch is None else batch
-    facts = facts_checked() + list(extra_facts or [])
-    funcs = [spec.casadi(prefix) for spec in specs]
-    api_funcs, api_entries = casadi_api.build(specs, funcs, prefix)
+def write(art: Artifact, out: Path, docs: Path | None = None) -> dict:
+    """Derive, check and write ``art`` into ``out``; returns the manifest.  ``docs``: where
+    the artifact's report goes (None: checked, written to a scratch folder)."""
+    specs = art.specs()
+    funcs = [spec.casadi(art.prefix) for spec in specs]
+    facts = list(art.facts())
+    built = Built(specs, funcs)
+    api_funcs = []
+    if art.named_api is not None:
+        api_funcs, built.api_entries = art.named_api(specs, funcs, art.prefix)
     with tempfile.TemporaryDirectory() as tmp:
-        texts = _c_files(prefix, specs, funcs, Path(tmp), derivatives=model_name != "catalogue")
+        texts = c_files.files(art.prefix, specs, funcs, Path(tmp), art.differentiated)
         blobs = {}
         for f in funcs + api_funcs:
             path = Path(tmp) / f"{f.name()}.casadi"
             f.save(str(path))
             blobs[f"casadi/{f.name()}.casadi"] = path.read_bytes()
     texts[CASADI_SOURCE] = emit_casadi.emit(funcs, STAMP)
-    texts[CASADI_API_SOURCE] = emit_casadi.emit(api_funcs, STAMP)
-    texts[f"c/{DECIDE_H}"] = decisions.c_header(STAMP)
-    texts.update(emit_c_api.files(STAMP, prefix, specs))  # the C/C++ API (models with a pipeline)
-    texts["decide.py"] = decisions.python_source(STAMP)
-    texts["golden.json"] = golden.json_text(golden.vectors(specs, funcs))
-    texts.update(extra_files or {})
-    batch_entry = None
-    if batch:
-        more, batch_entry = simd.write(out)
+    if art.named_api is not None:
+        texts[CASADI_API_SOURCE] = emit_casadi.emit(api_funcs, STAMP)
+    texts[art.decide_h] = art.decisions.c_header(STAMP)
+    texts["decide.py"] = art.decisions.python_source(STAMP)
+    if art.c_api is not None:
+        texts.update(art.c_api(specs))
+    texts["golden.json"] = golden.json_text(art.golden(specs, funcs))
+    if art.extra_files is not None:
+        texts.update(art.extra_files())
+    if art.batch is not None:
+        more, built.batch_entry = art.batch(out)
         texts.update(more)
-    if model_name == "paper":  # checked always; the report is written only where asked
+    if art.report is not None:  # checked always; the report is kept only where asked
         with tempfile.TemporaryDirectory() as tmp:
-            appendix.write_report(Path(docs if docs is not None else tmp) / "appendix-check.md")
-        facts.append("appendix corrected reading agrees with the derivation (docs/appendix-check.md)")
-    out.mkdir(parents=True, exist_ok=True)
+            facts += art.report(Path(docs if docs is not None else tmp))
     for rel, data in [*texts.items(), *blobs.items()]:
-        data = data.encode() if isinstance(data, str) else data
-        target = out / rel
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if not (target.is_file() and target.read_bytes() == data):
-            target.write_bytes(data)
-    stem = prefix.rstrip("_") or "flexjac"
+        _write_if_changed(out / rel, data.encode() if isinstance(data, str) else data)
+    stem = art.prefix.rstrip("_") or "flexjac"
     manifest = {
-        "stamp": STAMP,
-        "format": 2,
-        "model": model_name,
-        "source_hash": source_hash(model_extra, model=model_name),
-        "prefix": prefix,
+        "stamp": STAMP, "format": 2, "model": art.name,
+        "source_hash": source_hash(art.model_extra, model=art.name),
+        "prefix": art.prefix,
         "versions": {"casadi": ca.__version__, "sympy": sp.__version__,
                      "python": platform.python_version()},
-        "c_source": f"c/{stem}.c",
-        "c_header": f"c/{stem}.h",
-        "decide": "decide.py",
+        "c_source": f"c/{stem}.c", "c_header": f"c/{stem}.h", "decide": "decide.py",
         "casadi_source": CASADI_SOURCE,
-        "casadi_api": {"source": CASADI_API_SOURCE, "functions": api_entries},
-        "golden": "golden.json",
-        "files": {rel: hashlib.sha256((out / rel).read_bytes()).hexdigest()
-                  for rel in sorted([*texts, *blobs])},
-        "functions": [],
-        "paths": decisions.table(),
-        "newton_steps_eq18": forward.NEWTON_STEPS,
+        **art.before_files(built),
+        "files": {rel: file_hash(out / rel) for rel in sorted([*texts, *blobs])},
+        "functions": [{"name": spec.name, "symbol": f.name(), "doc": spec.doc,
+                       "inputs": [[n, len(s)] for n, s in spec.inputs], "outputs": spec.outputs,
+                       "operations": f.n_instructions(), "casadi": f"casadi/{f.name()}.casadi"}
+                      for spec, f in zip(specs, funcs)],
+        "paths": art.decisions.table(),
+        **art.after_paths(built),
+        "newton_steps_eq18": art.newton_steps,
         "facts": facts,
-        "model_meta": model_meta or {},
+        "model_meta": art.model_meta(),
+        **art.last(built),
     }
-    if batch_entry is not None:
-        manifest["batch"] = batch_entry
-    if emit_c_api.has_pipeline(specs):
-        manifest["c_api"] = emit_c_api.manifest_entry(prefix)
-    for spec, f in zip(specs, funcs):
-        manifest["functions"].append({
-            "name": spec.name, "symbol": f.name(), "doc": spec.doc,
-            "inputs": [[n, len(s)] for n, s in spec.inputs], "outputs": spec.outputs,
-            "operations": f.n_instructions(), "casadi": f"casadi/{f.name()}.casadi",
-        })
-    text = json.dumps(manifest, indent=1) + "\n"
-    if not ((out / "manifest.json").is_file() and (out / "manifest.json").read_text() == text):
-        (out / "manifest.json").write_text(text)
+    _write_if_changed(out / "manifest.json", (json.dumps(manifest, indent=1) + "\n").encode())
     return manifest
 
 
-def check(out: Path = PAPER, model_extra: bytes = b"") -> list[str]:
+def check(out: Path, model_extra: bytes = b"") -> list[str]:
     """Problems that make an artifact stale or tampered with (empty when fine)."""
     problems = []
     mpath = out / "manifest.json"

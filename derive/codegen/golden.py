@@ -4,76 +4,22 @@ the artifact so that tests and `make bench` can check any backend with numpy alo
 A function with SymPy expressions is evaluated from those expressions (before any
 rewrite) in 30-digit arithmetic (mpmath); one built numerically (the unrolled Newton
 solves of eq. 18 and the effect equilibria) from its CasADi graph in float64, and says so.
+Each physics package chooses the inputs (derive/planar/golden.py, derive/threed/artifact.py).
 """
 
 from __future__ import annotations
 
 import json
-import math
-import random
 
 import casadi as ca
 import mpmath
 import numpy as np
 import sympy as sp
 
-from derive.planar import identities
-
-POINTS = 8
 DIGITS = 30
 
 
-def _inputs(spec, rng: random.Random, pose: dict) -> list[list[float]]:
-    """Plausible inputs by name (bent poses for the pipeline; SI units)."""
-    wrist = [float(pose[s]) for _, s in identities.INPUTS[:3]]
-    tip = [float(pose[s]) for _, s in identities.INPUTS[3:]]
-    length = float(pose[identities.beam.L])
-    out = []
-    for name, syms in spec.inputs:
-        width = len(syms)
-        if name == "wrist_pose":
-            v = wrist
-        elif name == "tip_pose":
-            v = tip
-        elif name == "length":
-            v = [length]
-        elif name == "wrist_position":
-            v = wrist[:2]
-        elif name == "port_position":  # on the chord, between 0.2 L and 0.8 L from the wrist
-            f = rng.uniform(0.2, 0.8)
-            v = [wrist[0] + f * (tip[0] - wrist[0]), wrist[1] + f * (tip[1] - wrist[1])]
-        elif name in ("port_arc_length", "x_m"):
-            v = [rng.uniform(0.2, 0.8) * length]
-        elif name in ("force_over_ei", "port_force_over_ei"):
-            v = [rng.choice([-1, 1]) * rng.uniform(0.5, 8.0)]
-        elif name in ("j_true", "j_est"):
-            v = [1 + rng.gauss(0, 0.3), rng.gauss(0, 0.3), rng.gauss(0, 0.3), 1 + rng.gauss(0, 0.3)]
-        elif name == "tip_force":
-            v = [rng.uniform(-1, 1), rng.uniform(-1, 1)]
-        elif name == "ei":
-            v = [rng.uniform(0.8, 1.5)]
-        elif name == "params":  # q N/m, beta rad, kappa, 1/k m/N[, d m, epsilon] (derive/effects/effects.py)
-            v = [rng.uniform(0, 20), rng.uniform(-0.02, 0.02), rng.uniform(0.7, 1.3),
-                 rng.uniform(0, 1e-3)]
-            if width >= 6:  # the catalogue's sensor effects: d m, epsilon
-                v += [rng.uniform(0, 0.02), rng.uniform(-0.05, 0.05)]
-            v += [0.0] * (width - len(v))  # user effects (derive/effects/user_effects.py): neutral
-        elif name == "wrist_wrench":  # fx, fy (N), mz (N m): derive/wrench/wrench.py
-            v = [rng.uniform(-2, 2), rng.uniform(-2, 2), 0.0]
-        elif name == "weights":  # 1/sd^2 of the fused sensor axes (derive/wrench/fusion.py)
-            v = [1e6, 1e6, 1e5, 1e6, 1e6, 1e5, 1e4, 1e4, 1e4, 1e6, 1e6]
-        elif name == "start":  # the fused state (x_w, y_w, phi, a, F_p/EI[, F_t/EI clamped])
-            v = [wrist[0], wrist[1], math.atan2(tip[1] - wrist[1], tip[0] - wrist[0]),
-                 0.5 * length, 1.0] + [0.5] * (width - 5)
-        else:
-            raise KeyError(f"golden: no input generator for {spec.name}.{name}")
-        if len(v) != width:
-            raise ValueError(f"golden: {spec.name}.{name} has width {width}, generator gave {len(v)}")
-        out.append([float(x) for x in v])
-    return out
-
-
-def _reference(spec, func: ca.Function, inputs: list[list[float]]) -> tuple[list[str], str]:
+def reference(spec, func: ca.Function, inputs: list[list[float]]) -> tuple[list[str], str]:
     if spec.exprs is not None:
         syms = [s for _, ss in spec.inputs for s in ss]
         f = sp.lambdify(syms, spec.exprs, modules="mpmath")
@@ -83,23 +29,6 @@ def _reference(spec, func: ca.Function, inputs: list[list[float]]) -> tuple[list
                 f"sympy expressions, mpmath {DIGITS} digits"
     out = np.asarray(func(*[ca.DM(v) for v in inputs])).ravel()
     return [repr(float(v)) for v in out], "casadi graph, float64"
-
-
-def vectors(specs, funcs, seed: int = 5) -> dict:
-    """{function name: {"reference", "inputs": [point][input][k], "outputs": [point][k]}}."""
-    out = {}
-    for spec, func in zip(specs, funcs):
-        rng = random.Random(f"{seed}:{spec.name}")
-        poses = identities.bent_points(POINTS, seed=seed)
-        rows_in, rows_out, ref = [], [], ""
-        for pose in poses:
-            ins = _inputs(spec, rng, pose)
-            vals, ref = _reference(spec, func, ins)
-            rows_in.append(ins)
-            rows_out.append(vals)
-        out[spec.name] = {"reference": ref, "input_names": [n for n, _ in spec.inputs],
-                          "output_names": list(spec.outputs), "inputs": rows_in, "outputs": rows_out}
-    return out
 
 
 def json_text(vecs: dict) -> str:

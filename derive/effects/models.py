@@ -35,10 +35,11 @@ from pathlib import Path
 import casadi as ca
 import sympy as sp
 
+from derive.codegen.spec import Spec, sized_inputs
 from derive.codegen.to_casadi import Translator
 from derive.effects import effects
 from derive.planar import beam, functions, inversion
-from derive.planar.functions import ESTIMATE_OUT, J_OUT, Spec, sized_inputs
+from derive.planar.functions import ESTIMATE_OUT, J_OUT
 
 
 @dataclass
@@ -388,7 +389,8 @@ def output_folder(model_path: Path) -> Path:
 
 
 def main(model_path: Path, out: Path | None, check: bool = False) -> int:
-    from derive.codegen import artifact as codegen
+    from derive.codegen import artifact
+    from derive.planar.artifact import planar
 
     try:
         spec = load_toml(model_path)
@@ -399,18 +401,17 @@ def main(model_path: Path, out: Path | None, check: bool = False) -> int:
     toml_sha256 = hashlib.sha256(Path(model_path).read_bytes()).hexdigest()  # load_model's key
     extra = Path(model_path).read_bytes() + user_bytes(spec)
     if check:
-        problems = codegen.check(out, model_extra=extra)
+        problems = artifact.check(out, model_extra=extra)
         for p in problems:
             print(f"check-generated: {p}", file=sys.stderr)
         return 1 if problems else 0
-    manifest = codegen.generate(out, prefix=f"flexjac_{spec.name}_", specs=catalogue(spec),
-                                model_extra=extra, model_name=spec.name, batch=False, docs=None,
-                                model_meta={"length_m": spec.length_m, "ei_n_m2": spec.ei_n_m2,
-                                            "model_toml_sha256": toml_sha256,
-                                            "effects": spec.effects, "clamp": spec.clamp,
-                                            "numeric_effects": [e for e in spec.effects
-                                                                if e in effects.RUNTIME],
-                                            "user_effects": [e.meta() for e in spec.user]})
+    specs = catalogue(spec)
+    meta = {"length_m": spec.length_m, "ei_n_m2": spec.ei_n_m2, "model_toml_sha256": toml_sha256,
+            "effects": spec.effects, "clamp": spec.clamp,
+            "numeric_effects": [e for e in spec.effects if e in effects.RUNTIME],
+            "user_effects": [e.meta() for e in spec.user]}
+    manifest = artifact.write(planar(spec.name, f"flexjac_{spec.name}_", specs=lambda: specs,
+                                     model_extra=extra, model_meta=lambda: meta), out)
     ops = sum(f["operations"] for f in manifest["functions"])
     print(f"regenerate: model '{spec.name}' ({', '.join(spec.effects) or 'no effects'}): "
           f"{len(manifest['functions'])} functions, {ops} operations -> {out}")

@@ -41,9 +41,9 @@ from pathlib import Path
 
 import sympy as sp
 
+from derive.codegen.spec import Spec, sized_inputs
 from derive.effects import effects
 from derive.planar import beam
-from derive.planar.functions import Spec, sized_inputs
 from derive.proof import require
 
 #: the symbols a user shape is written in (beam.x_m and beam.L are the model's)
@@ -211,7 +211,8 @@ def user_catalogue(user) -> list[Spec]:
 
 def user_main(paths, out: Path) -> int:
     """`python -m derive --user-effects FILE... --out DIR`: the user catalogue artifact."""
-    from derive.codegen import artifact as codegen
+    from derive.codegen import artifact
+    from derive.planar.artifact import planar
 
     try:
         user = load_all(paths)
@@ -220,9 +221,10 @@ def user_main(paths, out: Path) -> int:
         return 2
     extra = b"".join(e.path.read_bytes() for e in user)
     tag = hashlib.sha256(extra).hexdigest()[:10]
-    manifest = codegen.generate(out, prefix=f"flexjac_user_{tag}_", specs=user_catalogue(user),
-                                model_extra=extra, model_name="user_catalogue", batch=False,
-                                docs=None, model_meta={"user_effects": [e.meta() for e in user]})
+    specs = user_catalogue(user)
+    meta = {"user_effects": [e.meta() for e in user]}
+    manifest = artifact.write(planar("user_catalogue", f"flexjac_user_{tag}_", specs=lambda: specs,
+                                     model_extra=extra, model_meta=lambda: meta), out)
     print(f"regenerate: user effects {', '.join(e.name for e in user)}: "
           f"{len(manifest['functions'])} functions -> {out}")
     return 0

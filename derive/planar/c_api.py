@@ -12,15 +12,9 @@ flexjac_decide.h's (derive/planar/decisions.py, PATHS), the refusals of bad inpu
 derive/planar/decisions.py's REFUSALS, printed into the header.  The Python binding
 (src/flexjac/csrc/flexjac_ext.c) calls these functions, so C users and Python run one
 implementation.
-
-It also makes CasADi's C warning-free for ``-std=c99 -Wall -Wextra -pedantic`` and C++
-(:func:`warning_free`: the unused work arguments cast to void) and gives its header an
-include guard (:func:`guard_header`).
 """
 
 from __future__ import annotations
-
-import re
 
 from derive.planar import decisions
 from derive.planar.functions import ESTIMATE_OUT
@@ -31,25 +25,6 @@ EST_UNITS = {"port_arc_length": "m, a: wrist to port along the shaft",
              "port_force_over_ei": "1/m^2, F_p / EI", "port_deflection": "m, y_m(a), eq. (10)",
              "port_x": "m, world", "port_y": "m, world", "chord_angle": "rad, eq. (9)",
              "slope_difference": "1, y_m'(L) - y_m'(0): the bending the poses show"}
-_PARAMS = ("iw", "w", "mem")
-
-
-def warning_free(c_text: str) -> str:
-    """CasADi's C with ``(void)x;`` for each work argument (iw, w, mem) of every function
-    definition, so that -Wextra finds no unused parameter (harmless where one is used)."""
-    def fix(m: re.Match) -> str:
-        names = [p for p in _PARAMS if re.search(rf"\b{p}\s*(?:,|$)", m.group(1))]
-        casts = " ".join(f"(void){p};" for p in names)
-        return m.group(0) + (f"\n  {casts}" if casts else "")
-    return re.sub(r"^(?:CASADI_SYMBOL_EXPORT |static )?[\w ]+?\b\w+\(([^;{)]*)\)\s*\{",
-                  fix, c_text, flags=re.M)
-
-
-def guard_header(h_text: str, prefix: str) -> str:
-    """An include guard around a CasADi header (after its leading comment)."""
-    guard = f"{prefix.upper()}H_INCLUDED"
-    head, sep, body = h_text.partition("*/\n")
-    return f"{head}{sep}#ifndef {guard}\n#define {guard}\n{body}#endif /* {guard} */\n"
 
 
 def has_pipeline(specs) -> bool:

@@ -9,42 +9,17 @@ state).  Matrices are stored row-major: J = [J11, J12, J21, J22].
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, field
 
-import casadi as ca
 import sympy as sp
 
+from derive.codegen.spec import Spec, sized_inputs
 from derive.codegen.to_casadi import Translator, square
 from derive.effects import effects
 from derive.planar import appendix, beam, forward, inversion, jacobian
 from derive.planar import identities as identities_mod
 
 L, a, c = beam.L, beam.a, beam.c
-STAMP = "GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`."
 ct = forward.tip_force_over_ei
-
-
-@dataclass
-class Spec:
-    name: str  # without the file prefix
-    doc: str
-    inputs: list[tuple[str, list[sp.Symbol]]]
-    outputs: list[str]  # names of the entries of the single output vector
-    exprs: list[sp.Expr] | None = None  # SymPy reference (None: built numerically)
-    builder: object = None  # callable(dict[str, SX]) -> list[SX], when exprs is None
-    extra: dict = field(default_factory=dict)
-
-    def casadi(self, prefix: str) -> ca.Function:
-        sx_in = [ca.SX.sym(name, len(syms)) for name, syms in self.inputs]
-        if self.exprs is not None:
-            mapping = {s: sx[i] for (_, syms), sx in zip(self.inputs, sx_in) for i, s in enumerate(syms)}
-            tr = Translator(mapping)
-            out = [tr(e) for e in self.exprs]
-        else:
-            named = {name: sx for (name, _), sx in zip(self.inputs, sx_in)}
-            out = self.builder(named)
-        return ca.Function(prefix + self.name, sx_in, [ca.vertcat(*out)],
-                           [n for n, _ in self.inputs], ["out"])
 
 
 # --- the inputs, as SymPy symbols -----------------------------------------
@@ -129,9 +104,6 @@ def _motion_error():
 J_OUT = ["J11", "J12", "J21", "J22"]
 
 
-def sized_inputs(inputs):
-    """(name, width) pairs as Spec inputs (placeholder symbols: numeric builders use the width)."""
-    return [(name, [sp.Dummy() for _ in range(width)]) for name, width in inputs]
 FORWARD_OUT = ["tip_x", "tip_y", "tip_angle", "wrist_angle", "port_arc_length", "residual_eq18"]
 
 

@@ -66,6 +66,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
 from derive.codegen.opcount import count as _count
+from derive.codegen.spec import STAMP
 from derive.planar import beam, decisions, functions, inversion
 from derive.planar import identities as identities_mod
 from derive.planar.divisions import PRODUCT_RANGE, check_program, share_divisions
@@ -334,7 +335,7 @@ def render(stamp: str, identities: bool = True,
 def write(out: Path) -> tuple[dict[str, str], dict]:
     """Write c/flexjac_batch.{c,h} into ``out``: returns their texts by path and the manifest's
     "batch" entry."""
-    c, h, k = render(functions.STAMP)
+    c, h, k = render(STAMP)
     files = {f"c/{STEM}.c": c, f"c/{STEM}.h": h}
     entry = {
         "c_source": f"c/{STEM}.c", "c_header": f"c/{STEM}.h",

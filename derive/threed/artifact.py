@@ -1,14 +1,14 @@
-"""Write the 3-D artifact, generated/threed (called by `python -m derive`).
+"""The 3-D artifact's description, generated/threed (derive/codegen/artifact.py writes it).
 
-The same layout as the planar artifacts (derive/codegen/artifact.py): c/flexjac_threed.{c,h} (CasADi's C
-of every function of derive/threed/functions.py, symbol prefix flexjac_threed_),
-c/flexjac_threed_decide.h and decide.py (derive/threed/decisions.py), c/flexjac_threed_api.{c,h}
-(derive/threed/c_api.py), c/flexjac_threed_batch.{c,h} (the SIMD loop, derive/threed/simd.py),
-casadi/functions.py (rebuilds every function on the installed CasADi) with the serialized
-cache, golden.json and manifest.json (stamped, hashed, op counts, the path table).
+The same layout as the planar artifacts: c/flexjac_threed.{c,h} (CasADi's C of every
+function of derive/threed/functions.py, symbol prefix flexjac_threed_), c/flexjac_threed_decide.h
+and decide.py (derive/threed/decisions.py), c/flexjac_threed_api.{c,h} (derive/threed/c_api.py),
+c/flexjac_threed_batch.{c,h} (the SIMD loop, derive/threed/simd.py), casadi/functions.py
+(rebuilds every function on the installed CasADi) with the serialized cache, golden.json and
+manifest.json (stamped, hashed, op counts, the path table).
 
 Golden vectors: the pipeline's reference is the SymPy stages evaluated independently of the
-CasADi translation (derive/threed/inversion3d.numeric and jacobian3d.numeric_from_frame), each
+CasADi translation (derive/threed/inversion.numeric and jacobian.numeric_from_frame), each
 stage in mpmath and rounded to float64 (derive/exact.py: numpy's float64 loops differ between
 CPU levels, and the committed vectors must not); the lever's is its SymPy expressions in 30
 digits; the forward model's (unrolled Newton) is its CasADi graph in float64, as for the planar
@@ -17,23 +17,16 @@ forward model.  The configurations come from the forward model in mpmath too.
 
 from __future__ import annotations
 
-import hashlib
-import json
-import platform
 import random
-import tempfile
-from pathlib import Path
 
-import casadi as ca
 import mpmath
 import numpy as np
-import sympy as sp
 
 from derive import exact
-from derive.codegen import artifact as codegen
-from derive.codegen import emit_casadi, golden
+from derive.codegen import golden
+from derive.codegen.artifact import Artifact, Built
+from derive.codegen.spec import STAMP
 from derive.planar import forward
-from derive.planar.functions import STAMP
 from derive.threed import c_api as emit3d
 from derive.threed import decisions as decisions3d
 from derive.threed import forward as forward3d
@@ -126,7 +119,7 @@ def vectors(specs, funcs) -> dict:
                 else:
                     force = cfg["force"] if spec.name.endswith("port_force") else cfg["force"] / 2
                     ins = [cfg["pw"], cfg["pp"], cfg["m"], [force], [cfg["L"]], [cfg["roll"]]]
-                vals, ref = golden._reference(spec, func, ins)
+                vals, ref = golden.reference(spec, func, ins)
             rows_in.append([[float(x) for x in v] for v in ins])
             rows_out.append(vals)
         out[spec.name] = {"reference": ref, "input_names": [n for n, _ in spec.inputs],
@@ -148,64 +141,27 @@ def facts() -> list[str]:
             + staged3d.check_identities() + staged3d.check() + decisions3d.check())
 
 
-def generate(out: Path) -> dict:
-    specs = functions3d.catalogue()
-    funcs = [s.casadi(PREFIX) for s in specs]
-    checked = facts()
-    with tempfile.TemporaryDirectory() as tmp:
-        texts = codegen._c_files(PREFIX, specs, funcs, Path(tmp), derivatives=False)
-        blobs = {}
-        for f in funcs:
-            path = Path(tmp) / f"{f.name()}.casadi"
-            f.save(str(path))
-            blobs[f"casadi/{f.name()}.casadi"] = path.read_bytes()
-    texts[codegen.CASADI_SOURCE] = emit_casadi.emit(funcs, STAMP)
-    texts[DECIDE_H] = decisions3d.c_header(STAMP)
-    texts["decide.py"] = decisions3d.python_source(STAMP)
-    texts.update(emit3d.files(STAMP))
-    batch_texts, batch_entry = simd3d.write()
-    texts.update(batch_texts)
-    texts["golden.json"] = golden.json_text(vectors(specs, funcs))
-    out.mkdir(parents=True, exist_ok=True)
-    for rel, data in [*texts.items(), *blobs.items()]:
-        data = data.encode() if isinstance(data, str) else data
-        target = out / rel
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if not (target.is_file() and target.read_bytes() == data):
-            target.write_bytes(data)
-    manifest = {
-        "stamp": STAMP, "format": 2, "model": "threed",
-        "source_hash": codegen.source_hash(model="threed"),
-        "prefix": PREFIX,
-        "versions": {"casadi": ca.__version__, "sympy": sp.__version__,
-                     "python": platform.python_version()},
-        "c_source": f"c/{STEM}.c", "c_header": f"c/{STEM}.h", "decide": "decide.py",
-        "casadi_source": codegen.CASADI_SOURCE, "golden": "golden.json",
-        "c_api": {"header": emit3d.API_H, "source": emit3d.API_C, "entry": PREFIX + "flexion_jacobian",
-                  "n_out": len(functions3d.PIPELINE_OUT), "blocks": functions3d.PIPELINE_BLOCKS,
-                  "estimate": functions3d.ESTIMATE_OUT},
-        "batch": batch_entry,
-        "files": {rel: hashlib.sha256((out / rel).read_bytes()).hexdigest()
-                  for rel in sorted([*texts, *blobs])},
-        "functions": [],
-        "paths": decisions3d.table(),
-        "refusals": [{"code": r.code, "const": r.const, "argument": r.argument, "reason": r.reason}
-                     for r in decisions3d.REFUSALS],
-        "thresholds": {"plane_residual_max": decisions3d.PLANE_RESIDUAL_MAX,
-                       "twist_max": decisions3d.TWIST_MAX,
-                       "quaternion_norm_tol": decisions3d.QUATERNION_NORM_TOL,
-                       "hint_off_shaft_min": decisions3d.HINT_OFF_SHAFT_MIN,
-                       "default_bending_tol": decisions3d.DEFAULT_BENDING_TOL},
-        "newton_steps_eq18": forward.NEWTON_STEPS,
-        "facts": checked,
-        "model_meta": {},
-    }
-    for spec, f in zip(specs, funcs):
-        manifest["functions"].append({
-            "name": spec.name, "symbol": f.name(), "doc": spec.doc,
-            "inputs": [[n, len(s)] for n, s in spec.inputs], "outputs": spec.outputs,
-            "operations": f.n_instructions(), "casadi": f"casadi/{f.name()}.casadi"})
-    text = json.dumps(manifest, indent=1) + "\n"
-    if not ((out / "manifest.json").is_file() and (out / "manifest.json").read_text() == text):
-        (out / "manifest.json").write_text(text)
-    return manifest
+def _before_files(b: Built) -> dict:
+    return {"golden": "golden.json",
+            "c_api": {"header": emit3d.API_H, "source": emit3d.API_C,
+                      "entry": PREFIX + "flexion_jacobian", "n_out": len(functions3d.PIPELINE_OUT),
+                      "blocks": functions3d.PIPELINE_BLOCKS, "estimate": functions3d.ESTIMATE_OUT},
+            "batch": b.batch_entry}
+
+
+def _after_paths(_: Built) -> dict:
+    return {"refusals": [{"code": r.code, "const": r.const, "argument": r.argument, "reason": r.reason}
+                         for r in decisions3d.REFUSALS],
+            "thresholds": {"plane_residual_max": decisions3d.PLANE_RESIDUAL_MAX,
+                           "twist_max": decisions3d.TWIST_MAX,
+                           "quaternion_norm_tol": decisions3d.QUATERNION_NORM_TOL,
+                           "hint_off_shaft_min": decisions3d.HINT_OFF_SHAFT_MIN,
+                           "default_bending_tol": decisions3d.DEFAULT_BENDING_TOL}}
+
+
+#: The 3-D model (generated/threed): no derivatives in its C, no named CasADi functions.
+THREED = Artifact(
+    name="threed", prefix=PREFIX, specs=functions3d.catalogue, facts=facts, decisions=decisions3d,
+    golden=vectors, before_files=_before_files, after_paths=_after_paths, decide_h=DECIDE_H,
+    c_api=lambda _: emit3d.files(STAMP), batch=lambda _: simd3d.write(),
+    newton_steps=forward.NEWTON_STEPS)

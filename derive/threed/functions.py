@@ -22,10 +22,10 @@ import functools
 import casadi as ca
 import sympy as sp
 
+from derive.codegen.spec import Spec, sized_inputs
 from derive.codegen.to_casadi import Translator as _Translator
 from derive.codegen.to_casadi import square
 from derive.planar import beam, forward
-from derive.planar.functions import Spec, sized_inputs
 from derive.threed import forward as forward3d
 from derive.threed import inversion as inversion3d
 from derive.threed import jacobian as jacobian3d

@@ -348,7 +348,7 @@ void {KERNEL_J}(long n, const double *wrist, const double *tip, double length,
 
 
 def write(stamp: str | None = None) -> tuple[dict, dict]:
-    from derive.planar.functions import STAMP
+    from derive.codegen.spec import STAMP
 
     stamp = stamp or STAMP
     c_text = _source(stamp)

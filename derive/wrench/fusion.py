@@ -136,7 +136,7 @@ def information_builder(x):
 
 def specs():
     """The functions of the generated/wrench artifact."""
-    from derive.planar.functions import Spec, sized_inputs
+    from derive.codegen.spec import Spec, sized_inputs
 
     return [
         Spec("pinned_inversion", "Wrist pose + wrist wrench + calibrated port -> a, F_p/EI, the loads, "

@@ -1,0 +1,23 @@
+"""The wrench artifact (generated/wrench): the wrist wrench and the fusion of sensors
+(derive/wrench/fusion.py) on the planar writer, with the pinned SIMD kernel
+(derive/wrench/simd.py) and the wrench's own facts (derive/wrench/wrench.py)."""
+
+from __future__ import annotations
+
+from derive.codegen.spec import STAMP
+from derive.planar.artifact import planar
+from derive.wrench import fusion, wrench
+from derive.wrench import simd as wrench_simd
+
+
+def _model_meta() -> dict:
+    return {"reasons": wrench.REASONS, "newton_tol": wrench.NEWTON_TOL,
+            "fusion_state": list(fusion.STATE), "fusion_axes": list(fusion.AXES),
+            "fusion_derived": list(fusion.DERIVED), "fusion_steps": fusion.FUSE_STEPS,
+            "fusion_clamped_state": list(fusion.CLAMPED_STATE),
+            "fusion_clamped_derived": list(fusion.CLAMPED_DERIVED),
+            "pinned_kernel": wrench_simd.manifest_entry()}
+
+
+WRENCH = planar("wrench", "flexjac_wrench_", specs=fusion.specs, extra_facts=wrench.check,
+                extra_files=lambda: wrench_simd.files(STAMP), model_meta=_model_meta)
