@@ -23,22 +23,13 @@ The logic, in two steps:
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 
 import sympy as sp
-from sympy.printing.c import C99CodePrinter
-from sympy.printing.numpy import NumPyPrinter
 
-
-@dataclass(frozen=True)
-class Path:
-    code: int
-    const: str  # C / Python constant name
-    name: str  # FlexionInfo.path
-    valid: bool  # a usable Jacobian
-    reason: str
-
+from derive.codegen import decisions as shared
+from derive.codegen.decisions import Path, is_finite
+from derive.codegen.template import render
 
 PATHS = (
     Path(0, "FLEXION", "flexion", True, "flexion model: port located from the endpoint poses"),
@@ -79,11 +70,6 @@ path_code_symbol = sp.Symbol("path_code", integer=True)
 #: The port a path's Jacobian pivots about (FlexionInfo.port_position): the estimate's
 #: (the flexion model), the caller's port_hint (the lever paths) or none (no Jacobian).
 PIVOT_ESTIMATE, PIVOT_HINT, PIVOT_NONE = 0, 1, 2
-
-
-class is_finite(sp.Function):  # noqa: N801  (printed as a call in each language)
-    """1 where the argument is neither Inf nor NaN."""
-
 
 
 def bend_status_expr() -> sp.Expr:
@@ -156,144 +142,28 @@ def check() -> list[str]:
     return facts
 
 
-# --- printers ----------------------------------------------------------------------------
-class _C(C99CodePrinter):
-    def _print_is_finite(self, expr):
-        return f"flexjac_is_finite({self._print(expr.args[0])})"
-
-    def _print_Piecewise(self, expr):  # nested ternaries, evaluated branch-free by the caller
-        *pieces, (last, _) = expr.args
-        out = self._print(last)
-        for value, cond in reversed(pieces):
-            out = f"(({self._print(cond)}) ? {self._print(value)} : {out})"
-        return out
-
-    def _print_Abs(self, expr):
-        return f"fabs({self._print(expr.args[0])})"
-
-    def _print_And(self, expr):  # & not &&: no branches in the vector loop; (int): clang's
-        return " & ".join(f"((int)({self._print(x)}))" for x in expr.args)  # -Wbitwise-instead-of-logical
-
-    def _print_Or(self, expr):
-        return " | ".join(f"((int)({self._print(x)}))" for x in expr.args)
-
-
-class _Py(NumPyPrinter):
-    def _print_is_finite(self, expr):
-        return f"numpy.isfinite({self._print(expr.args[0])})"
-
-    def _print_And(self, expr):  # elementwise, broadcasting scalars and arrays
-        return " & ".join(f"({self._print(x)})" for x in expr.args)
-
-    def _print_Or(self, expr):
-        return " | ".join(f"({self._print(x)})" for x in expr.args)
-
-    def _print_Piecewise(self, expr):  # nested where: broadcasts scalars and arrays alike
-        *pieces, (last, _) = expr.args
-        out = self._print(last)
-        for value, cond in reversed(pieces):
-            out = f"numpy.where({self._print(cond)}, {self._print(value)}, {out})"
-        return out
-
-
 def table() -> list[dict]:
     """The path table as JSON-ready rows (the manifest's "paths")."""
-    return [{"code": p.code, "const": p.const, "name": p.name, "valid": p.valid, "reason": p.reason}
-            for p in PATHS]
+    return shared.table(PATHS)
 
 
 def c_header(stamp: str) -> str:
     """flexjac_decide.h: the codes, the two steps as inline functions, names and reasons."""
-    c = _C()
-    enum = ",\n".join(f"    FLEXJAC_PATH_{p.const} = {p.code}" for p in PATHS)
-    reasons = "\n".join(f"    case {p.code}: return \"{p.reason}\";" for p in PATHS)
-    names = "\n".join(f"    case {p.code}: return \"{p.name}\";" for p in PATHS)
-    return f"""/* {stamp}
- * The pipeline's decisions (derive/decisions.py): path codes, the bend status of a
- * configuration and its path code given the caller's port_hint.  Header-only, no state.
- */
-#ifndef FLEXJAC_DECIDE_H
-#define FLEXJAC_DECIDE_H
-
-#include <math.h>
-#include <stdint.h>
-#include <string.h>
-
-#ifdef __cplusplus
-extern "C" {{
-#endif
-
-/* Path codes of flexion_jacobian: 0-3 a valid Jacobian, 4-9 none (see the reasons below). */
-enum flexjac_path {{
-{enum}
-}};
-#define FLEXJAC_N_PATHS {len(PATHS)}
-#define FLEXJAC_NO_HINT_OFFSET {NO_HINT_OFFSET}
-#define FLEXJAC_HINT_AT_WRIST_REL {HINT_AT_WRIST_REL!r}
-#define FLEXJAC_PIVOT_ESTIMATE {PIVOT_ESTIMATE}
-#define FLEXJAC_PIVOT_HINT {PIVOT_HINT}
-#define FLEXJAC_PIVOT_NONE {PIVOT_NONE}
-
-/* x is neither Inf nor NaN: an integer test of the exponent bits, which -ffast-math
- * (that assumes finite values) cannot fold away as it may fold isfinite(). */
-static inline int flexjac_is_finite(double x) {{
-    uint64_t u;
-    memcpy(&u, &x, sizeof u);
-    return (u & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL;
-}}
-
-/* Step 1: 0 bent (flexion model), 1 straight, 2 port outside (0, L), 3 J not finite.
- * j_ok: the four entries of J are usable (finite); margins 0 for an exact decision. */
-static inline int flexjac_bend_status(double slope_difference, double port_arc_length,
-                                      double length, int j_ok, double bending_tol,
-                                      double margin_sd, double margin_a) {{
-    return {c.doprint(bend_status_expr())};
-}}
-
-/* Step 2: the path code from the bend status and the caller's port_hint. */
-static inline int flexjac_path_code(int bend_status, int has_hint, int hint_at_wrist,
-                                    int lever_ok) {{
-    return {c.doprint(path_code_expr())};
-}}
-
-/* 1 where the path code gives a usable Jacobian (codes 0-3), else 0. */
-static inline int flexjac_path_valid(int path_code) {{
-    return {c.doprint(path_valid_expr())};
-}}
-
-/* The port the Jacobian of a path pivots about (FlexionInfo.port_position):
- * FLEXJAC_PIVOT_ESTIMATE the port the poses locate, FLEXJAC_PIVOT_HINT the caller's
- * port_hint, FLEXJAC_PIVOT_NONE none (no Jacobian: NaN). */
-static inline int flexjac_pivot(int path_code) {{
-    return {c.doprint(pivot_expr())};
-}}
-
-static inline const char *flexjac_path_reason(int code) {{
-    switch (code) {{
-{reasons}
-    default: return "unknown path code";
-    }}
-}}
-
-static inline const char *flexjac_path_name(int code) {{
-    switch (code) {{
-{names}
-    default: return "invalid";
-    }}
-}}
-
-#ifdef __cplusplus
-}} /* extern "C" */
-#endif
-#endif
-"""
+    c = shared.CPrinter()
+    return render(
+        "planar_decide.h.in", stamp=stamp,
+        path_enum=",\n".join(f"    FLEXJAC_PATH_{p.const} = {p.code}" for p in PATHS),
+        n_paths=len(PATHS), no_hint_offset=NO_HINT_OFFSET, hint_at_wrist_rel=repr(HINT_AT_WRIST_REL),
+        pivot_estimate=PIVOT_ESTIMATE, pivot_hint=PIVOT_HINT, pivot_none=PIVOT_NONE,
+        bend_status=c.doprint(bend_status_expr()), path_code=c.doprint(path_code_expr()),
+        path_valid=c.doprint(path_valid_expr()), pivot=c.doprint(pivot_expr()),
+        reason_cases=shared.cases(PATHS), name_cases=shared.cases(PATHS, "name"))
 
 
 def python_source(stamp: str) -> str:
     """decide.py: the same two steps over numpy arrays, and the path table."""
-    p = _Py()
-    rows = "\n".join(f"    ({x.code}, {x.const!r}, {x.name!r}, {x.valid!r}, {x.reason!r})," for x in PATHS)
-    consts = "\n".join(f"{x.const} = {x.code}" for x in PATHS)
+    p = shared.PyPrinter()
+    rows, consts = shared.path_rows(PATHS), shared.path_constants(PATHS)
     return f'''"""{stamp}
 The pipeline's decisions (derive/decisions.py) over numpy arrays."""
 
@@ -338,7 +208,7 @@ def pivot(path_code):
 
 
 def json_text() -> str:
-    return json.dumps(table(), indent=1) + "\n"
+    return shared.json_text(PATHS)
 
 
 # --- refusals of the C API (derive/planar/c_api.py): bad input as a negative status ---------

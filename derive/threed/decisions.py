@@ -31,11 +31,13 @@ roll of the two sensors that large is a mis-registered sensor, not noise.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 
 import sympy as sp
 
+from derive.codegen import decisions as shared
+from derive.codegen.decisions import Path, is_finite
+from derive.codegen.template import render
 from derive.planar import decisions
 
 DEFAULT_BENDING_TOL = decisions.DEFAULT_BENDING_TOL
@@ -50,15 +52,6 @@ QUATERNION_NORM_TOL = 1e-6
 HINT_OFF_SHAFT_MIN = 1e-3
 POSES_COINCIDE_REL = decisions.POSES_COINCIDE_REL
 HINT_AT_WRIST_REL = decisions.HINT_AT_WRIST_REL
-
-
-@dataclass(frozen=True)
-class Path:
-    code: int
-    const: str
-    name: str
-    valid: bool
-    reason: str
 
 
 PATHS = (
@@ -126,7 +119,7 @@ tw_c, tt_c, lam1, twist = sp.symbols("wrist_tangent_along_chord tip_tangent_alon
                                      "plane_residual twist", real=True)
 j_ok, has_hint, at_wrist, lever_ok, status = sp.symbols("j_ok has_hint hint_at_wrist lever_ok bend_status")
 code_sym = sp.Symbol("path_code", integer=True)
-fin = lambda x: sp.Eq(decisions.is_finite(x), 1)  # noqa: E731
+fin = lambda x: sp.Eq(is_finite(x), 1)  # noqa: E731
 
 
 def bend_status_expr() -> sp.Expr:
@@ -184,98 +177,31 @@ def check() -> list[str]:
 
 
 def table() -> list[dict]:
-    return [{"code": p.code, "const": p.const, "name": p.name, "valid": p.valid, "reason": p.reason}
-            for p in PATHS]
+    return shared.table(PATHS)
 
 
 def c_header(stamp: str) -> str:
-    c = decisions._C()
-    enum = ",\n".join(f"    FLEXJAC_THREED_PATH_{p.const} = {p.code}" for p in PATHS)
-    errs = ",\n".join(f"    FLEXJAC_THREED_ERR_{r.const} = {r.code}" for r in REFUSALS)
-    reasons = "\n".join(f"    case {p.code}: return \"{p.reason}\";" for p in PATHS)
-    reasons += "\n" + "\n".join(f"    case {r.code}: return \"{r.reason}\";" for r in REFUSALS)
-    return f"""/* {stamp}
- * The 3-D pipeline's decisions (derive/threed/decisions3d.py): path codes, refusals,
- * thresholds, the bend status of a configuration and its path code.  Header-only, no state.
- */
-#ifndef FLEXJAC_THREED_DECIDE_H
-#define FLEXJAC_THREED_DECIDE_H
-
-#include <math.h>
-#include <stdint.h>
-#include <string.h>
-
-#ifdef __cplusplus
-extern "C" {{
-#endif
-
-/* Path codes: 0-3 a valid Jacobian, 4-11 none. */
-enum flexjac_threed_path {{
-{enum}
-}};
-/* Refusals of bad input (negative; outputs NaN). */
-enum flexjac_threed_refusal {{
-{errs}
-}};
-#define FLEXJAC_THREED_N_PATHS {len(PATHS)}
-#define FLEXJAC_THREED_NO_HINT_OFFSET {NO_HINT_OFFSET}
-#define FLEXJAC_THREED_PLANE_RESIDUAL_MAX {PLANE_RESIDUAL_MAX!r}
-#define FLEXJAC_THREED_TWIST_MAX {TWIST_MAX!r}
-#define FLEXJAC_THREED_QUATERNION_NORM_TOL {QUATERNION_NORM_TOL!r}
-#define FLEXJAC_THREED_HINT_OFF_SHAFT_MIN {HINT_OFF_SHAFT_MIN!r}
-#define FLEXJAC_THREED_POSES_COINCIDE_REL {POSES_COINCIDE_REL!r}
-#define FLEXJAC_THREED_HINT_AT_WRIST_REL {HINT_AT_WRIST_REL!r}
-#define FLEXJAC_THREED_DEFAULT_BENDING_TOL {DEFAULT_BENDING_TOL!r}
-
-/* x is neither Inf nor NaN (an integer test that -ffast-math cannot fold away). */
-static inline int flexjac_threed_is_finite(double x) {{
-    uint64_t u;
-    memcpy(&u, &x, sizeof u);
-    return (u & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL;
-}}
-#define flexjac_is_finite flexjac_threed_is_finite
-
-/* Step 1: the bend status (0 bent, 1 straight, 2 outside, 3 J not finite, 8-10 inconsistent). */
-static inline int flexjac_threed_bend_status(double wrist_tangent_along_chord,
-        double tip_tangent_along_chord, double plane_residual, double twist,
-        double slope_difference, double port_arc_length, double length, double bending_tol,
-        int j_ok) {{
-    return {c.doprint(bend_status_expr())};
-}}
-
-/* Step 2: the path code from the bend status and the caller's port_hint. */
-static inline int flexjac_threed_path_code(int bend_status, int has_hint, int hint_at_wrist,
-                                           int lever_ok) {{
-    return {c.doprint(path_code_expr())};
-}}
-
-static inline int flexjac_threed_path_valid(int path_code) {{
-    return {c.doprint(path_valid_expr())};
-}}
-
-/* A sentence for any path code or refusal. */
-static inline const char *flexjac_threed_reason(int code) {{
-    switch (code) {{
-{reasons}
-    default: return "unknown code";
-    }}
-}}
-#undef flexjac_is_finite
-
-#ifdef __cplusplus
-}} /* extern "C" */
-#endif
-#endif
-"""
+    c = shared.CPrinter()
+    return render(
+        "threed_decide.h.in", stamp=stamp,
+        path_enum=",\n".join(f"    FLEXJAC_THREED_PATH_{p.const} = {p.code}" for p in PATHS),
+        refusal_enum=",\n".join(f"    FLEXJAC_THREED_ERR_{r.const} = {r.code}" for r in REFUSALS),
+        n_paths=len(PATHS), no_hint_offset=NO_HINT_OFFSET,
+        plane_residual_max=repr(PLANE_RESIDUAL_MAX), twist_max=repr(TWIST_MAX),
+        quaternion_norm_tol=repr(QUATERNION_NORM_TOL), hint_off_shaft_min=repr(HINT_OFF_SHAFT_MIN),
+        poses_coincide_rel=repr(POSES_COINCIDE_REL), hint_at_wrist_rel=repr(HINT_AT_WRIST_REL),
+        default_bending_tol=repr(DEFAULT_BENDING_TOL),
+        bend_status=c.doprint(bend_status_expr()), path_code=c.doprint(path_code_expr()),
+        path_valid=c.doprint(path_valid_expr()),
+        reason_cases=shared.cases(PATHS) + "\n" + shared.cases(REFUSALS))
 
 
 def python_source(stamp: str) -> str:
-    p = decisions._Py()
-    rows = "\n".join(f"    ({x.code}, {x.const!r}, {x.name!r}, {x.valid!r}, {x.reason!r}),"
-                     for x in PATHS)
+    p = shared.PyPrinter()
+    rows = shared.path_rows(PATHS)
     refs = "\n".join(f"    ({r.code}, {r.const!r}, {r.argument!r}, {r.reason!r}),"
                      for r in REFUSALS)
-    consts = "\n".join(f"{x.const} = {x.code}" for x in PATHS)
+    consts = shared.path_constants(PATHS)
     return f'''"""{stamp}
 The 3-D pipeline's decisions (derive/threed/decisions3d.py) over numpy arrays."""
 
@@ -313,4 +239,4 @@ def path_valid(path_code):
 
 
 def json_text() -> str:
-    return json.dumps(table(), indent=1) + "\n"
+    return shared.json_text(PATHS)
