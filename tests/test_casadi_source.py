@@ -14,7 +14,8 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from derive.codegen.check_casadi_versions import evaluate, max_relative_difference, plausible_inputs
+from derive.codegen._casadi_version_child import max_relative_difference
+from derive.codegen.check_casadi_versions import evaluate, plausible_inputs
 from derive.codegen.emit_casadi import UnsupportedFunction, emit, op_coverage_function
 from derive.planar.functions import catalogue
 

@@ -17,8 +17,13 @@ import casadi as ca
 import numpy as np
 
 
-def max_relative_difference(a, b):
-    # Same rule as derive.codegen.check_casadi_versions.max_relative_difference (this file cannot import it).
+def max_relative_difference(a, b) -> float:
+    """max |a - b| / max(|a|, |b|) over entries.
+
+    0 where equal (nan == nan and inf == inf count as equal), inf for nan against a number.
+    The one definition: check_casadi_versions.py imports it from here, as this file, copied
+    into a venv of another CasADi, can import nothing of derive/.
+    """
     a, b = np.asarray(a, float), np.asarray(b, float)
     same = (a == b) | (np.isnan(a) & np.isnan(b))
     if same.all():

@@ -83,21 +83,6 @@ def evaluate(f: ca.Function, inputs: list[np.ndarray]) -> list[np.ndarray]:
     return [np.array(r.full()).T for r in res]
 
 
-def max_relative_difference(a: np.ndarray, b: np.ndarray) -> float:
-    """max |a - b| / max(|a|, |b|) over entries.
-
-    0 where equal (nan == nan and inf == inf count as equal), inf for nan against a number.
-    """
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    same = (a == b) | (np.isnan(a) & np.isnan(b))
-    if same.all():
-        return 0.0
-    a, b = a[~same], b[~same]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        rel = np.abs(a - b) / np.maximum(np.abs(a), np.abs(b))
-    return float(np.nanmax(np.where(np.isfinite(rel), rel, np.inf)))
-
-
 def latest_patches(series: tuple[str, ...] = SERIES) -> list[str]:
     """The newest casadi release of each series on the package index, for this Python."""
     text = subprocess.run([sys.executable, "-m", "pip", "index", "versions", "casadi"],

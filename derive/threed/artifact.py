@@ -45,12 +45,7 @@ def _configurations(seed: int = 31):
     f = forward3d.numeric("port", exact=True)
     out = []
     for _ in range(POINTS):
-        v = forward3d.random_configuration(rng, "port")
-        pw, pp, m, force, length, arc, roll = forward3d._args(v, "port")
-        o = f(pw, pp, m, force, length, arc, roll)
-        qw = forward3d._quaternion_from_matrix(o["wrist_frame"].tolist())
-        qt = forward3d._quaternion_from_matrix(o["tip_frame"].tolist())
-        hint = [rng.gauss(0, 1) for _ in range(3)]
+        (pw, pp, m, force, length, _, roll), o, qw, qt, hint = forward3d.sampled_poses(rng, f)
         out.append({"wrist": list(pw) + qw, "tip": [float(t) for t in o["tip"]] + qt, "L": length,
                     "hint": hint, "pw": list(pw), "pp": list(pp), "m": list(m), "force": force,
                     "roll": roll})

@@ -31,7 +31,7 @@ roll of the two sensors that large is a mis-registered sensor, not noise.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
@@ -57,20 +57,10 @@ HINT_AT_WRIST_REL = decisions.HINT_AT_WRIST_REL
 PATHS = (
     Path(0, "FLEXION", "flexion", True,
          "flexion model: bending plane, port and force located from the poses"),
-    Path(1, "HINT_STRAIGHT", "port_hint", True,
-         "straight shaft (|slope difference| <= bending_tol): 3-D lever about port_hint"),
-    Path(2, "HINT_OUTSIDE", "port_hint", True,
-         "port estimate outside the shaft (a not in (0, L)): 3-D lever about port_hint"),
-    Path(3, "HINT_NONFINITE", "port_hint", True,
-         "flexion Jacobian not finite (deflection beyond the model): 3-D lever about port_hint"),
-    Path(4, "NO_PORT_STRAIGHT", "invalid", False,
-         "straight shaft (|slope difference| <= bending_tol): the poses cannot locate the port; "
-         "pass port_hint"),
-    Path(5, "NO_PORT_OUTSIDE", "invalid", False,
-         "port estimate outside the shaft (a not in (0, L)); pass port_hint"),
-    Path(6, "NO_PORT_NONFINITE", "invalid", False,
-         "flexion Jacobian not finite (deflection beyond the model); pass port_hint"),
-    Path(7, "HINT_AT_WRIST", "invalid", False, "port_hint coincides with the wrist: no lever Jacobian"),
+    # 1-7 mean what the planar pipeline's mean (the lever about port_hint is the 3-D one)
+    *(replace(p, reason=p.reason.replace(": lever about", ": 3-D lever about"))
+      for p in decisions.PATHS[1:4]),
+    *decisions.PATHS[4:8],
     Path(8, "TIP_BEHIND", "invalid", False,
          "a tangent points away from the tip (t . chord <= 0): the tip is behind the wrist along the "
          "shaft, the end slopes (eqs. 13-14) are undefined"),

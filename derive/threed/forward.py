@@ -278,3 +278,14 @@ def _quaternion_from_matrix(R) -> list[float]:
     q = [0.0, 0.0, 0.0, (R[l][j] - R[j][l]) / (4 * qi)]
     q[i], q[j], q[l] = qi, (R[j][i] + R[i][j]) / (4 * qi), (R[l][i] + R[i][l]) / (4 * qi)
     return q
+
+
+def sampled_poses(rng: random.Random, f) -> tuple:
+    """A random bent configuration (port fixed) through ``f`` (:func:`numeric`): its arguments,
+    f's outputs, the wrist and tip quaternions and a random sign hint, drawn from ``rng`` in
+    that order (the golden vectors and the inversion's check depend on it)."""
+    args = _args(random_configuration(rng, "port"), "port")
+    o = f(*args)
+    qw = _quaternion_from_matrix(o["wrist_frame"].tolist())
+    qt = _quaternion_from_matrix(o["tip_frame"].tolist())
+    return args, o, qw, qt, [rng.gauss(0, 1) for _ in range(3)]

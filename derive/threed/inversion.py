@@ -238,12 +238,7 @@ def check() -> list[str]:
     f_fw, f_inv = forward3d.numeric("port"), numeric()
     worst = 0.0
     for _ in range(20):
-        v = forward3d.random_configuration(rng, "port")
-        pw, pp, m, force, length, arc, roll = forward3d._args(v, "port")
-        o = f_fw(pw, pp, m, force, length, arc, roll)
-        qw = forward3d._quaternion_from_matrix(o["wrist_frame"].tolist())
-        qt = forward3d._quaternion_from_matrix(o["tip_frame"].tolist())
-        hint = [rng.gauss(0, 1) for _ in range(3)]
+        (pw, pp, _, force, length, arc, _), o, qw, qt, hint = forward3d.sampled_poses(rng, f_fw)
         r = f_inv(pw, qw, o["tip"], qt, length, hint)
         sign = 1.0 if o["normal"] @ np.asarray(hint) > 0 else -1.0
         errs = [r["normal"] - sign * o["normal"], r["port"] - np.asarray(pp),
