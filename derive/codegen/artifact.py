@@ -32,7 +32,7 @@ from typing import Any
 import casadi as ca
 import sympy as sp
 
-from derive.codegen import c_files, emit_casadi, golden
+from derive.codegen import c_files, decisions, emit_casadi, golden
 from derive.codegen.spec import STAMP
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -71,7 +71,7 @@ class Artifact:
     prefix: str  # of every C symbol
     specs: Callable[[], list]  # the functions (derive/codegen/spec.py)
     facts: Callable[[], list[str]]  # the symbolic facts checked, each with an explicit raise
-    decisions: Any  # a module with c_header(stamp), python_source(stamp) and table()
+    decisions: Any  # a module with PATHS, c_header(stamp) and python_source(stamp)
     golden: Callable[[list, list], dict]  # (specs, casadi functions) -> golden vectors
     before_files: Callable[[Built], dict]  # manifest entries between casadi_source and files
     decide_h: str = "c/flexjac_decide.h"
@@ -165,7 +165,7 @@ def write(art: Artifact, out: Path, docs: Path | None = None) -> dict:
                        "inputs": [[n, len(s)] for n, s in spec.inputs], "outputs": spec.outputs,
                        "operations": f.n_instructions(), "casadi": f"casadi/{f.name()}.casadi"}
                       for spec, f in zip(specs, funcs)],
-        "paths": art.decisions.table(),
+        "paths": decisions.table(art.decisions.PATHS),
         **art.after_paths(built),
         "newton_steps_eq18": art.newton_steps,
         "facts": facts,

@@ -8,7 +8,6 @@ derive/threed/decisions.py) as SymPy expressions; these printers turn them into 
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 
 import sympy as sp
@@ -74,8 +73,10 @@ def table(paths) -> list[dict]:
             for p in paths]
 
 
-def json_text(paths) -> str:
-    return json.dumps(table(paths), indent=1) + "\n"
+
+def enum(rows, prefix: str) -> str:
+    """The entries of a C enum, ``PREFIXCONST = CODE`` (no trailing comma, C89)."""
+    return ",\n".join(f"    {prefix}{r.const} = {r.code}" for r in rows)
 
 
 def cases(rows, field: str = "reason") -> str:

@@ -4,7 +4,7 @@ the status logic that picks a path for each configuration.
 Everything a runtime needs to decide which Jacobian a configuration gets is here and
 nowhere else: :func:`c_header` prints it as ``flexjac_decide.h`` (used by the scalar
 binding, the SIMD loop and C users), :func:`python_source` as ``decide.py`` (used by the
-CasADi backend and to name codes in Python), and :func:`table` as JSON for the manifest.
+CasADi backend and to name codes in Python), and PATHS as JSON for the manifest (derive/codegen/decisions.py).
 
 The logic, in two steps:
 
@@ -142,17 +142,12 @@ def check() -> list[str]:
     return facts
 
 
-def table() -> list[dict]:
-    """The path table as JSON-ready rows (the manifest's "paths")."""
-    return shared.table(PATHS)
-
-
 def c_header(stamp: str) -> str:
     """flexjac_decide.h: the codes, the two steps as inline functions, names and reasons."""
     c = shared.CPrinter()
     return render(
         "planar_decide.h.in", stamp=stamp,
-        path_enum=",\n".join(f"    FLEXJAC_PATH_{p.const} = {p.code}" for p in PATHS),
+        path_enum=shared.enum(PATHS, "FLEXJAC_PATH_"),
         n_paths=len(PATHS), no_hint_offset=NO_HINT_OFFSET, hint_at_wrist_rel=repr(HINT_AT_WRIST_REL),
         pivot_estimate=PIVOT_ESTIMATE, pivot_hint=PIVOT_HINT, pivot_none=PIVOT_NONE,
         bend_status=c.doprint(bend_status_expr()), path_code=c.doprint(path_code_expr()),
@@ -206,9 +201,6 @@ def pivot(path_code):
     return numpy.asarray({p.doprint(pivot_expr())}, dtype=numpy.int32)
 '''
 
-
-def json_text() -> str:
-    return shared.json_text(PATHS)
 
 
 # --- refusals of the C API (derive/planar/c_api.py): bad input as a negative status ---------

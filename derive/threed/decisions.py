@@ -166,16 +166,12 @@ def check() -> list[str]:
     return ["3-D decisions: bend status and path code agree with their specification on every case"]
 
 
-def table() -> list[dict]:
-    return shared.table(PATHS)
-
-
 def c_header(stamp: str) -> str:
     c = shared.CPrinter()
     return render(
         "threed_decide.h.in", stamp=stamp,
-        path_enum=",\n".join(f"    FLEXJAC_THREED_PATH_{p.const} = {p.code}" for p in PATHS),
-        refusal_enum=",\n".join(f"    FLEXJAC_THREED_ERR_{r.const} = {r.code}" for r in REFUSALS),
+        path_enum=shared.enum(PATHS, "FLEXJAC_THREED_PATH_"),
+        refusal_enum=shared.enum(REFUSALS, "FLEXJAC_THREED_ERR_"),
         n_paths=len(PATHS), no_hint_offset=NO_HINT_OFFSET,
         plane_residual_max=repr(PLANE_RESIDUAL_MAX), twist_max=repr(TWIST_MAX),
         quaternion_norm_tol=repr(QUATERNION_NORM_TOL), hint_off_shaft_min=repr(HINT_OFF_SHAFT_MIN),
@@ -227,6 +223,3 @@ def path_valid(path_code):
     return {p.doprint(path_valid_expr())}
 '''
 
-
-def json_text() -> str:
-    return shared.json_text(PATHS)
