@@ -65,6 +65,7 @@ from pathlib import Path
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
+from derive.codegen import template
 from derive.codegen.opcount import count as _count
 from derive.codegen.spec import STAMP
 from derive.planar import beam, decisions, functions, inversion
@@ -305,30 +306,17 @@ def render(stamp: str, identities: bool = True,
     """(C source, header, Kernel) as :func:`write` would write them."""
     k = build(identities, share)
     banner = _banner(stamp, k)
-    guard = "FLEXJAC_BATCH_H_INCLUDED"
-    h = (banner + f"#ifndef {guard}\n#define {guard}\n\n"
-         "#if defined(__cplusplus)\n#define FLEXJAC_RESTRICT __restrict\n#else\n"
-         "#define FLEXJAC_RESTRICT restrict\n#endif\n\n"
-         "#include \"flexjac_decide.h\"\n\n"
-         "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
-         f"#define FLEXJAC_BATCH_FLEXION {FLEXION}\n"
-         f"#define FLEXJAC_BATCH_NO_PORT_STRAIGHT {NO_PORT_STRAIGHT}\n"
-         f"#define FLEXJAC_BATCH_NO_PORT_OUTSIDE {NO_PORT_OUTSIDE}\n"
-         f"#define FLEXJAC_BATCH_NO_PORT_NONFINITE {NO_PORT_NONFINITE}\n"
-         f"#define FLEXJAC_BATCH_N_ESTIMATE {len(EST_OUTPUTS)}\n\n"
-         + (k.h_text + "\n\n" + _typedefs(k)).replace("restrict", "FLEXJAC_RESTRICT") + "\n\n"
-         "#ifdef __cplusplus\n} /* extern \"C\" */\n#endif\n#endif\n")
     # C99/C++17 warning-free with and without OpenMP: the pragma only where it is understood
     # (-fopenmp, or -fopenmp-simd with -DFLEXJAC_OPENMP_SIMD), FLEXJAC_RESTRICT for C++.
-    c = (banner + "#include <math.h>\n\n"
-         f"#include \"{STEM}.h\"\n\n"
-         "/* Without -fopenmp the loops are still correct, but glibc declares its vector math\n"
-         " * only with __FAST_MATH__ and _OPENMP both defined, so they stay scalar. */\n"
-         "#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)\n"
-         "#define FLEXJAC_SIMD_LOOP _Pragma(\"omp simd\")\n"
-         "#else\n#define FLEXJAC_SIMD_LOOP\n#endif\n\n"
-         + k.c_text.replace("restrict", "FLEXJAC_RESTRICT").replace("#pragma omp simd",
-                                                                    "FLEXJAC_SIMD_LOOP"))
+    h = template.render(
+        "planar_batch.h.in", banner=banner, flexion=FLEXION, no_port_straight=NO_PORT_STRAIGHT,
+        no_port_outside=NO_PORT_OUTSIDE, no_port_nonfinite=NO_PORT_NONFINITE,
+        n_estimate=len(EST_OUTPUTS),
+        prototypes=(k.h_text + "\n\n" + _typedefs(k)).replace("restrict", "FLEXJAC_RESTRICT"))
+    c = template.render(
+        "planar_batch.c.in", banner=banner, stem=STEM,
+        kernels=k.c_text.replace("restrict", "FLEXJAC_RESTRICT").replace("#pragma omp simd",
+                                                                         "FLEXJAC_SIMD_LOOP"))
     return c, h, k
 
 

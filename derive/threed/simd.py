@@ -29,6 +29,7 @@ import math
 
 import sympy as sp
 
+from derive.codegen.template import render
 from derive.planar import beam
 from derive.planar.simd import _Printer, _unfuse_sincos  # the planar loop's printer and sincos rule
 from derive.threed import decisions as D
@@ -291,60 +292,12 @@ def _source(stamp: str) -> str:
     kernels = (kernels.replace("#pragma omp simd", "FLEXJAC_THREED_SIMD_LOOP")
                .replace("restrict", "FLEXJAC_THREED_RESTRICT")
                .replace("M_SQRT2", repr(math.sqrt(2.0))))
-    return f"""/* {stamp}
- * The 3-D pipeline as a vectorizable loop (derive/threed/simd3d.py); see {STEM}.h.
- */
-#include <math.h>
-#include "{STEM}.h"
-#include "flexjac_threed_decide.h"
-
-/* Without -fopenmp the loops are still correct, but glibc declares its vector math only with
- * __FAST_MATH__ and _OPENMP both defined, so they stay scalar. */
-#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)
-#define FLEXJAC_THREED_SIMD_LOOP _Pragma("omp simd")
-#else
-#define FLEXJAC_THREED_SIMD_LOOP
-#endif
-#ifdef __cplusplus
-#define FLEXJAC_THREED_RESTRICT __restrict__
-#else
-#define FLEXJAC_THREED_RESTRICT restrict
-#endif
-
-{kernels}"""
+    return render("threed_batch.c.in", stamp=stamp, stem=STEM, kernels=kernels)
 
 
 def _header(stamp: str) -> str:
-    return f"""/* {stamp}
- * The 3-D pipeline as a structure-of-rows loop that gcc vectorizes with libmvec
- * (derive/threed/simd3d.py).  Build: -O3 -ffast-math -fopenmp, link -lmvec.
- *
- * Structure of arrays: wrist[k * n + i], tip[k * n + i] is coordinate k (x, y, z, qx, qy, qz,
- * qw; unit quaternion scalar last) of row i; sign_hint: [3], not along any shaft (the caller
- * rechecks rows where it is); {KERNEL}: out[k * n + i] is output k of row i, k < {len(PIPELINE_OUT)}
- * (flexjac_threed_api.h's layout); {KERNEL_J}: the same for the J block only (k < 9), its
- * plane by the certified repeated squaring of derive/threed/plane_power.py (the sign hint's
- * distance from the shaft tested through the plane normal: |h x v3| >= |b.h|).
- * codes[i]: 0 for a row whose
- * out is the flexion path's answer, FLEXJAC_THREED_BATCH_RECHECK for a row the caller must
- * re-evaluate with flexjac_threed_flexion_jacobian (the checked path decides its code).
- * No allocation, no state.
- */
-#ifndef FLEXJAC_THREED_BATCH_H
-#define FLEXJAC_THREED_BATCH_H
-#define FLEXJAC_THREED_BATCH_RECHECK {RECHECK}
-#ifdef __cplusplus
-extern "C" {{
-#endif
-void {KERNEL}(long n, const double *wrist, const double *tip, double length,
-              const double *sign_hint, double bending_tol, double *out, int *codes);
-void {KERNEL_J}(long n, const double *wrist, const double *tip, double length,
-                const double *sign_hint, double bending_tol, double *out, int *codes);
-#ifdef __cplusplus
-}}
-#endif
-#endif
-"""
+    return render("threed_batch.h.in", stamp=stamp, kernel=KERNEL, kernel_j=KERNEL_J,
+                  n_out=len(PIPELINE_OUT), recheck=RECHECK)
 
 
 def write(stamp: str | None = None) -> tuple[dict, dict]:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from derive.codegen import template
 from derive.planar import decisions, simd
 from derive.wrench import fast as wrench_fast
 from derive.wrench import wrench
@@ -159,23 +160,15 @@ def render(stamp: str) -> tuple[str, str]:
         " * in closed form), for -O3 -ffast-math -fopenmp (+ -march per CPU level), -lmvec.",
         " * status: " + ", ".join(f"{v} {k}" for k, v in STATUS.items()),
         " *   (the keys of the manifest's model_meta.reasons).", " */", ""])
-    guard = "FLEXJAC_WRENCH_BATCH_H_INCLUDED"
     typedefs = (one_proto.replace(f"int {ONE}(", f"typedef int {ONE}_fn(", 1) + ";\n"
                 + batch_proto.replace(f"void {BATCH}(", f"typedef void {BATCH}_fn(", 1) + ";\n")
-    h = (banner + f"#ifndef {guard}\n#define {guard}\n\n"
-         "#if defined(__cplusplus)\n#define FLEXJAC_RESTRICT __restrict\n#else\n"
-         "#define FLEXJAC_RESTRICT restrict\n#endif\n\n"
-         + "".join(f"#define FLEXJAC_WRENCH_STATUS_{k.upper()} {v}\n" for k, v in STATUS.items())
-         + f"#define FLEXJAC_WRENCH_N_OUT {len(KERNEL_OUT)}\n\n"
-         "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
-         + (one_proto + ";\n" + batch_proto + ";\n\n" + typedefs).replace(
-             "restrict", "FLEXJAC_RESTRICT")
-         + "\n#ifdef __cplusplus\n} /* extern \"C\" */\n#endif\n#endif\n")
-    c = (banner + "#include <math.h>\n\n#include \"flexjac_decide.h\"\n"
-         f"#include \"{STEM}.h\"\n\n"
-         "#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)\n"
-         "#define FLEXJAC_SIMD_LOOP _Pragma(\"omp simd\")\n#else\n#define FLEXJAC_SIMD_LOOP\n#endif\n\n"
-         + "\n".join(one + batch).replace("restrict", "FLEXJAC_RESTRICT"))
+    h = template.render(
+        "wrench_batch.h.in", banner=banner, n_out=len(KERNEL_OUT),
+        status_defines="\n".join(f"#define FLEXJAC_WRENCH_STATUS_{k.upper()} {v}" for k, v in STATUS.items()),
+        prototypes=(one_proto + ";\n" + batch_proto + ";\n\n" + typedefs).replace(
+            "restrict", "FLEXJAC_RESTRICT"))
+    c = template.render("wrench_batch.c.in", banner=banner, stem=STEM,
+                        kernels="\n".join(one + batch).replace("restrict", "FLEXJAC_RESTRICT"))
     return c, h
 
 
