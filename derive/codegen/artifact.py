@@ -77,6 +77,7 @@ class Artifact:
     decide_h: str = "c/flexjac_decide.h"
     differentiated: tuple[str, ...] = ()  # name suffixes whose fwd1_/adj1_ go into the C
     named_api: Callable | None = None  # (specs, funcs, prefix) -> (functions, entries): api.py
+    named_api_source: Callable | None = None  # (specs, funcs, prefix, stamp, functions) -> api.py
     c_api: Callable[[list], dict[str, str]] | None = None  # specs -> the C API's files
     batch: Callable[[Path], tuple[dict, dict | None]] | None = None  # the SIMD loop's files
     extra_files: Callable[[], dict[str, str]] | None = None
@@ -134,7 +135,9 @@ def write(art: Artifact, out: Path, docs: Path | None = None) -> dict:
             blobs[f"casadi/{f.name()}.casadi"] = path.read_bytes()
     texts[CASADI_SOURCE] = emit_casadi.emit(funcs, STAMP)
     if art.named_api is not None:
-        texts[CASADI_API_SOURCE] = emit_casadi.emit(api_funcs, STAMP)
+        texts[CASADI_API_SOURCE] = (
+            art.named_api_source(specs, funcs, art.prefix, STAMP, api_funcs) if art.named_api_source
+            else emit_casadi.emit(api_funcs, STAMP))
     texts[art.decide_h] = art.decisions.c_header(STAMP)
     texts["decide.py"] = art.decisions.python_source(STAMP)
     if art.c_api is not None:

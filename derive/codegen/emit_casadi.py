@@ -206,12 +206,15 @@ def op_coverage_function(name: str = "emit_all_ops") -> ca.Function:
     return ca.Function(name, [x, y], [ca.vertcat(*out)], ["x", "y"], ["out"])
 
 
-def emit(functions: list[ca.Function], stamp: str) -> str:
+def emit(functions: list[ca.Function], stamp: str, *, builder: str = "build",
+         about: tuple[str, ...] | None = None) -> str:
     """Text of one Python module whose ``build(name)`` rebuilds each of ``functions``.
 
     Raises :class:`UnsupportedFunction` (naming the function and the op) for MX
     functions, sparse inputs or outputs, duplicate names and ops without a
-    public spelling.  The same functions give byte-identical text.
+    public spelling.  The same functions give byte-identical text.  ``builder``
+    names that function and ``about`` replaces the docstring's description, for a
+    module that builds on these functions (derive/codegen/templates/named_api.py.in).
     """
     table, names = _op_table(), _op_names()
     seen: set[str] = set()
@@ -223,12 +226,12 @@ def emit(functions: list[ca.Function], stamp: str) -> str:
     bodies = [_body(f, table, names) for f in functions]
     width = max((len(f.name()) for f in functions), default=0)
     # the stamp goes into a docstring: keep it literal (backslashes) and closed (triple quotes)
-    out = ['"""' + stamp.replace("\\", "\\\\").replace('"""', "'''"), "",
-           "Rebuilds CasADi SX functions from source on the installed CasADi (3.6 or newer),",
-           "replaying each function's algorithm through public CasADi calls.  Serialized",
-           ".casadi files load only on the CasADi that wrote them; this module does not",
-           "depend on the CasADi version that emitted it.",
-           "",
+    about = about if about is not None else (
+        "Rebuilds CasADi SX functions from source on the installed CasADi (3.6 or newer),",
+        "replaying each function's algorithm through public CasADi calls.  Serialized",
+        ".casadi files load only on the CasADi that wrote them; this module does not",
+        "depend on the CasADi version that emitted it.")
+    out = ['"""' + stamp.replace("\\", "\\\\").replace('"""', "'''"), "", *about, "",
            "Functions (operations = CasADi instructions):"]
     out += [f"  {f.name():<{width}}  {f.n_instructions()} operations" for f in functions]
     out += ['"""', "", "# ruff: noqa", "",
@@ -240,7 +243,7 @@ def emit(functions: list[ca.Function], stamp: str) -> str:
         out.append("")
     out += ["", "_BUILDERS = {", *(f"    {f.name()!r}: _build_{_identifier(f.name())}," for f in functions),
             "}", "", "",
-            "def build(name):",
+            f"def {builder}(name):",
             '    """The casadi.Function called name, rebuilt on the installed CasADi."""',
             "    try:",
             "        builder = _BUILDERS[name]",

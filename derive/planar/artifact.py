@@ -56,6 +56,12 @@ def _named_api(specs, funcs, prefix):
     return casadi_api.build(specs, funcs, prefix)
 
 
+def _named_api_source(specs, funcs, prefix, stamp, api_funcs) -> str:
+    from derive.planar import casadi_api
+
+    return casadi_api.source(specs, funcs, prefix, stamp, api_funcs)
+
+
 def _batch(out):
     from derive.planar import simd
 
@@ -93,7 +99,8 @@ def planar(name: str = "paper", prefix: str = "flexjac_", specs: Callable[[], li
         facts=lambda: facts_checked() + list(extra_facts()),
         decisions=decisions, golden=_golden, before_files=before_files, last=last,
         differentiated=differentiated,
-        named_api=_named_api, c_api=lambda s: c_api.files(STAMP, prefix, s),
+        named_api=_named_api, named_api_source=_named_api_source,
+        c_api=lambda s: c_api.files(STAMP, prefix, s),
         batch=_batch if batch else None, extra_files=extra_files,
         report=_report if report else None,
         newton_steps=forward.NEWTON_STEPS, model_extra=model_extra, model_meta=model_meta)

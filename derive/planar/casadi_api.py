@@ -103,67 +103,89 @@ def _group(names, values):
     return out
 
 
-def named(spec, f: ca.Function, prefix: str, lever: ca.Function | None):
-    """The named SX function of ``spec`` (flat function ``f``) and its manifest entry."""
-    ins, flat = [], []
+def _flatten(m):
+    """A named input as the flat function takes it (2x2 matrices row-major)."""
+    return ca.vertcat(m[0, 0], m[0, 1], m[1, 0], m[1, 1]) if m.size2() == 2 else m
+
+
+def _inputs(spec):
+    """The named inputs: the spec's (2x2 for MATRIX_INPUTS), then port_hint and bending_tol
+    where the function decides a path; and which kind of function it is."""
+    ins = []
     for name, syms in spec.inputs:
         width = len(syms)
-        if name in MATRIX_INPUTS and width == 4:
-            m = ca.SX.sym(name, 2, 2)
-            flat.append(ca.vertcat(m[0, 0], m[0, 1], m[1, 0], m[1, 1]))
-        else:
-            m = ca.SX.sym(name, width)
-            flat.append(m)
-        ins.append((name, m))
-    raw = f(*flat)
-    values = [raw[k] for k in range(raw.numel())]
+        shape = (2, 2) if name in MATRIX_INPUTS and width == 4 else (width, 1)
+        ins.append((name, ca.SX.sym(name, *shape)))
     is_flex = spec.name.endswith("flexion_jacobian") and spec.outputs[:4] == ["J11", "J12", "J21", "J22"]
     is_est = spec.name.endswith("estimate")
-    names_in = [n for n, _ in ins]
-    needs_port = "port_position" in names_in  # clamped wrist: the port is an input
-    extra_out = []
-    if is_flex or is_est:
-        length = ins[names_in.index("length")][1]
-        off = 4 if is_flex else 0
-        a, sd = values[off], values[off + 6]
-        if needs_port:
-            tol = ca.SX(0)
-        else:
-            tol = ca.SX.sym("bending_tol")
+    needs_port = "port_position" in [n for n, _ in ins]  # clamped wrist: the port is an input
+    n_flat = len(ins)
+    if (is_flex or is_est) and not needs_port:
+        tol = ca.SX.sym("bending_tol")
         if is_flex:
-            if needs_port:
-                hint = ins[names_in.index("port_position")][1]
-                status = bend_status(ca.SX(1), a, length, _all_finite(values[:4]), ca.SX(0))
-            else:
-                hint = ca.SX.sym("port_hint", 2)
-                ins.append(("port_hint", hint))
-                status = bend_status(sd, a, length, _all_finite(values[:4]), tol)
-            wrist = ins[names_in.index("wrist_pose")][1][:2]
-            jl = lever(wrist, hint, length)
-            lever_v = [jl[k] for k in range(4)]
-            at_wrist = ca.norm_2(hint - wrist) <= D.HINT_AT_WRIST_REL * length
-            code = path_code(status, _all_finite([hint[0], hint[1]]), at_wrist, _all_finite(lever_v))
-            # J from a second evaluation whose inputs are a fixed, bent configuration unless
-            # its branch is taken, so the branch not taken has finite values and derivatives
-            # (a masked 0/0 would still give 0 * NaN = NaN in the derivatives).
-            use_flex = code == D.CODES["FLEXION"]
-            use_lever = ca.logic_and(code >= D.CODES["HINT_STRAIGHT"], code <= D.CODES["HINT_NONFINITE"])
-            safe = [_safe(use_flex, name, m) for (name, m) in ins[:len(flat)]]
-            safe_flat = [ca.vertcat(m[0, 0], m[0, 1], m[1, 0], m[1, 1]) if m.size2() == 2 else m
-                         for m in safe]
-            jf = f(*safe_flat)
-            wl, pl = ca.if_else(use_lever, wrist, SAFE["wrist_pose"][:2]), ca.if_else(use_lever, hint, [0, 0])
-            jl = lever(wl, pl, ca.if_else(use_lever, length, SAFE["length"][0]))
-            values[:4] = [ca.if_else(use_flex, jf[k],
-                                     ca.if_else(use_lever, jl[k], ca.SX(float("nan")))) for k in range(4)]
-        else:
-            code = path_code(bend_status(sd, a, length, ca.SX(1), tol), ca.SX(0), ca.SX(0), ca.SX(0))
-        if not needs_port:
-            ins.append(("bending_tol", tol))
+            ins.append(("port_hint", ca.SX.sym("port_hint", 2)))
+        ins.append(("bending_tol", tol))
+    return ins, n_flat, is_flex, is_est, needs_port
+
+
+def _choose(ins, n_flat, values, lever, needs_port):
+    """The flexion Jacobian's path (first stage): its code, and the inputs of the second
+    evaluations: a fixed, bent configuration unless its branch is taken, so that the branch
+    not taken has finite values and derivatives (a masked 0/0 would still give 0 * NaN = NaN
+    in the derivatives)."""
+    by = dict(ins)
+    length = by["length"]
+    a, sd = values[4], values[4 + 6]
+    if needs_port:
+        hint = by["port_position"]
+        status = bend_status(ca.SX(1), a, length, _all_finite(values[:4]), ca.SX(0))
+    else:
+        hint = by["port_hint"]
+        status = bend_status(sd, a, length, _all_finite(values[:4]), by["bending_tol"])
+    wrist = by["wrist_pose"][:2]
+    jl = lever(wrist, hint, length)
+    lever_v = [jl[k] for k in range(4)]
+    at_wrist = ca.norm_2(hint - wrist) <= D.HINT_AT_WRIST_REL * length
+    code = path_code(status, _all_finite([hint[0], hint[1]]), at_wrist, _all_finite(lever_v))
+    use_flex = code == D.CODES["FLEXION"]
+    use_lever = ca.logic_and(code >= D.CODES["HINT_STRAIGHT"], code <= D.CODES["HINT_NONFINITE"])
+    safe_flat = [_flatten(_safe(use_flex, name, m)) for name, m in ins[:n_flat]]
+    wl, pl = ca.if_else(use_lever, wrist, SAFE["wrist_pose"][:2]), ca.if_else(use_lever, hint, [0, 0])
+    return [code, use_flex, use_lever], safe_flat, [wl, pl, ca.if_else(use_lever, length, SAFE["length"][0])]
+
+
+def _outputs(spec, ins, values, needs_port, is_flex, is_est, chosen=None, jf=None, jl=None):
+    """The named outputs (second stage): the flat outputs grouped and renamed, and for the
+    decided functions J by path and the status."""
+    by = dict(ins)
+    values = list(values)
+    extra_out = []
+    if is_flex:
+        code, use_flex, use_lever = chosen
+        values[:4] = [ca.if_else(use_flex, jf[k],
+                                 ca.if_else(use_lever, jl[k], ca.SX(float("nan")))) for k in range(4)]
+        extra_out.append(("status", code))
+    elif is_est:
+        tol = ca.SX(0) if needs_port else by["bending_tol"]
+        code = path_code(bend_status(values[6], values[0], by["length"], ca.SX(1), tol),
+                         ca.SX(0), ca.SX(0), ca.SX(0))
         extra_out.append(("status", code))
     # a clamped wrist's port (at rest) is an input: the estimate's (loaded) port is renamed
+    names_in = [n for n, _ in ins]
     outs = [(n + "_estimate" if n in names_in else n, v) for n, v in _group(spec.outputs, values)]
-    outs += extra_out
+    return outs + extra_out
+
+
+def named(spec, f: ca.Function, prefix: str, lever: ca.Function | None):
+    """The named SX function of ``spec`` (flat function ``f``) and its manifest entry."""
+    ins, n_flat, is_flex, is_est, needs_port = _inputs(spec)
+    raw = f(*[_flatten(m) for _, m in ins[:n_flat]])
+    values = [raw[k] for k in range(raw.numel())]
+    chosen = jf = jl = None
+    if is_flex:
+        chosen, safe_flat, lever_args = _choose(ins, n_flat, values, lever, needs_port)
+        jf, jl = f(*safe_flat), lever(*lever_args)
+    outs = _outputs(spec, ins, values, needs_port, is_flex, is_est, chosen, jf, jl)
     fun = ca.Function(SYMBOL.format(prefix=prefix, name=spec.name), [m for _, m in ins],
                       [v for _, v in outs], [n for n, _ in ins], [n for n, _ in outs])
     entry = {"name": spec.name, "symbol": fun.name(), "doc": spec.doc,
@@ -183,3 +205,65 @@ def build(specs, funcs, prefix: str):
         raise ValueError("flexion_jacobian needs lever_jacobian in the same artifact")
     out = [named(s, f, prefix, lever) for s, f in zip(specs, funcs) if s.name not in SKIP]
     return [f for f, _ in out], [e for _, e in out]
+
+
+def _stages(spec, f: ca.Function, lever: ca.Function | None, symbol: str) -> list[ca.Function]:
+    """The stages of :func:`named` as SX functions of placeholders (the named inputs, the flat
+    output ``raw`` and, for the flexion Jacobian, what :func:`_choose` chose and the second
+    evaluations), for casadi/api.py to compose over casadi/functions.py."""
+    ins, n_flat, is_flex, is_est, needs_port = _inputs(spec)
+    raw = ca.SX.sym("raw", f.numel_out(0))
+    values = [raw[k] for k in range(raw.numel())]
+    args, out = [m for _, m in ins] + [raw], []
+    chosen = jf = jl = None
+    if is_flex:
+        chosen, safe_flat, lever_args = _choose(ins, n_flat, values, lever, needs_port)
+        out.append(ca.Function(symbol + "_choose", args, chosen + safe_flat + lever_args))
+        chosen = [ca.SX.sym(n) for n in ("code", "use_flex", "use_lever")]
+        jf, jl = ca.SX.sym("jf", f.numel_out(0)), ca.SX.sym("jl", lever.numel_out(0))
+        args += chosen + [jf, jl]
+    outs = _outputs(spec, ins, values, needs_port, is_flex, is_est, chosen, jf, jl)
+    out.append(ca.Function(symbol + "_outputs", args, [v for _, v in outs]))
+    return out
+
+
+API_ABOUT = (
+    "The named functions of flexjac.casadi_function (derive/planar/casadi_api.py), rebuilt on the",
+    "installed CasADi (3.6 or newer) over the flat functions of functions.py beside this file:",
+    "each calls its flat function (and, deciding a path, the flat function and the lever again)",
+    "through the stages below, which hold only what the named function adds (shapes, names, the",
+    "path code and its branches).")
+
+
+def source(specs, funcs, prefix: str, stamp: str, api_funcs) -> str:
+    """casadi/api.py: the stages of every named function and the recipe that composes them
+    over casadi/functions.py.  Checked here: on this CasADi it rebuilds each of ``api_funcs``
+    to the same serialized bytes, so it and the .casadi cache are one function."""
+    import tempfile
+    from pathlib import Path
+
+    from derive.codegen import emit_casadi
+    from derive.codegen.template import render
+
+    lever = {s.name: f for s, f in zip(specs, funcs)}.get("lever_jacobian")
+    stages, recipes = [], []
+    for (spec, f), fun in zip([(s, f) for s, f in zip(specs, funcs) if s.name not in SKIP], api_funcs):
+        ins, n_flat, is_flex, _, _ = _inputs(spec)
+        stages += _stages(spec, f, lever, fun.name())
+        inputs = [(n, m.size1(), m.size2()) for n, m in ins]
+        recipes.append(f"    {fun.name()!r}: ({f.name()!r}, {lever.name() if is_flex else None!r}, "
+                       f"{inputs!r}, {n_flat}, {tuple(fun.name_out())!r}),")
+    text = (emit_casadi.emit(stages, stamp, builder="_stage", about=API_ABOUT)
+            + render("named_api.py.in", recipes="\n".join(recipes)))
+    with tempfile.TemporaryDirectory() as tmp:
+        (Path(tmp) / "functions.py").write_text(emit_casadi.emit(funcs, stamp))
+        (Path(tmp) / "api.py").write_text(text)
+        namespace = {"__file__": str(Path(tmp) / "api.py"), "__name__": "flexjac_api_check"}
+        exec(compile(text, "api.py", "exec"), namespace)  # noqa: S102 - the module just written
+        for fun in api_funcs:
+            a, b = Path(tmp) / "a.casadi", Path(tmp) / "b.casadi"
+            fun.save(str(a))
+            namespace["build"](fun.name()).save(str(b))
+            if a.read_bytes() != b.read_bytes():
+                raise ArithmeticError(f"casadi/api.py rebuilds {fun.name()} differently")
+    return text
