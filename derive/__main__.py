@@ -28,9 +28,9 @@ def main(argv=None) -> int:
             p.error("--user-effects needs --out")
         return user_effects.user_main(args.user_effects, args.out)
     if args.model is not None:
-        from derive.effects import models
+        from derive.effects import artifact as effects_artifact
 
-        return models.main(args.model, args.out, check=args.check)
+        return effects_artifact.main(args.model, args.out, check=args.check)
     root = args.out or artifact.GENERATED
     if args.check:
         problems = [p for art in registry.ARTIFACTS for p in artifact.check(root / art.name)]

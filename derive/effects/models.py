@@ -1,4 +1,6 @@
-"""`python -m derive --model MODEL.toml`: the catalogue of a model with effects.
+"""`python -m derive --model MODEL.toml`: the catalogue of a model with effects (written by
+derive/effects/artifact.py).
+
 
 MODEL.toml (written by `flexjac diagnose`)::
 
@@ -24,10 +26,8 @@ time (flexjac.elastica_model).
 
 from __future__ import annotations
 
-import hashlib
 import math
 import re
-import sys
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -382,37 +382,3 @@ def parametric_catalogue() -> list[Spec]:
             out.append(s)
     base = {f.name: f for f in functions.catalogue()}
     return out + [base["lever_jacobian"], base["motion_error"]]
-
-
-def output_folder(model_path: Path) -> Path:
-    return Path(model_path).parent / "generated"
-
-
-def main(model_path: Path, out: Path | None, check: bool = False) -> int:
-    from derive.codegen import artifact
-    from derive.planar.artifact import planar
-
-    try:
-        spec = load_toml(model_path)
-    except ModelFileError as exc:
-        print(f"regenerate: error: {exc}", file=sys.stderr)
-        return 2
-    out = out or output_folder(model_path)
-    toml_sha256 = hashlib.sha256(Path(model_path).read_bytes()).hexdigest()  # load_model's key
-    extra = Path(model_path).read_bytes() + user_bytes(spec)
-    if check:
-        problems = artifact.check(out, model_extra=extra)
-        for p in problems:
-            print(f"check-generated: {p}", file=sys.stderr)
-        return 1 if problems else 0
-    specs = catalogue(spec)
-    meta = {"length_m": spec.length_m, "ei_n_m2": spec.ei_n_m2, "model_toml_sha256": toml_sha256,
-            "effects": spec.effects, "clamp": spec.clamp,
-            "numeric_effects": [e for e in spec.effects if e in effects.RUNTIME],
-            "user_effects": [e.meta() for e in spec.user]}
-    manifest = artifact.write(planar(spec.name, f"flexjac_{spec.name}_", specs=lambda: specs,
-                                     model_extra=extra, model_meta=lambda: meta), out)
-    ops = sum(f["operations"] for f in manifest["functions"])
-    print(f"regenerate: model '{spec.name}' ({', '.join(spec.effects) or 'no effects'}): "
-          f"{len(manifest['functions'])} functions, {ops} operations -> {out}")
-    return 0
