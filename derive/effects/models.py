@@ -1,7 +1,6 @@
 """`python -m derive --model MODEL.toml`: the catalogue of a model with effects (written by
 derive/effects/artifact.py).
 
-
 MODEL.toml (written by `flexjac diagnose`)::
 
     name = "session"            # symbol prefix flexjac_<name>_
