@@ -134,8 +134,9 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("c-per-row-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
       "const double *r = jr ? jr + (nj ? 4 * i : 0) : NULL;", "const double *r = jr;",
       ("tests/test_per_row_inputs.py",), "controller_step reads J_r of row 0 for every row"),
-    # eq. (4) is the generated C API's (derive/planar/c_api.py), which the binding calls
-    M("c-product-order", "derive/planar/c_api.py",
+    # eq. (4) is the generated C API's (its template, derive/codegen/templates/planar_api.c.in),
+    # which the binding calls
+    M("c-product-order", "derive/codegen/templates/planar_api.c.in",
       "M[0] = j[0] * r[0] + j[1] * r[2]; M[1] = j[0] * r[1] + j[1] * r[3];",
       "M[0] = j[0] * r[0] + j[1] * r[1]; M[1] = j[0] * r[2] + j[1] * r[3];",
       ("tests/test_per_row_inputs.py",), "J_i J_r with J_r transposed in the first row"),
@@ -143,7 +144,7 @@ MUTATIONS: tuple[Mutation, ...] = (
       "int code = FN(step)(p.wrist + 3 * i, t + 3 * i, gd + 2 * i, p.length, h, p.tol, r,",
       "int code = FN(step)(p.wrist + 3 * i, t + 3 * i, gd + 2 * i, p.length, p.hint, p.tol, r,",
       ("tests/test_per_row_inputs.py",), "controller_step uses row 0's port_hint for every row"),
-    M("c-step-sign", "derive/planar/c_api.py",
+    M("c-step-sign", "derive/codegen/templates/planar_api.c.in",
       "step[1] = (-M[2] * ex + M[0] * ey) / det;",
       "step[1] = (M[2] * ex + M[0] * ey) / det;",
       ("tests/test_per_row_inputs.py", "tests/test_control.py"), "eq. (4) inverse: sign of M[2]"),
