@@ -17,11 +17,11 @@ TEMPLATES = Path(__file__).resolve().parent / "templates"
 _PLACEHOLDER = re.compile(r"@([a-z][a-z0-9_]*)@")
 
 
-def render(name: str, **values) -> str:
-    """The text of templates/``name`` with every ``@key@`` replaced by ``str(values[key])``."""
-    text = (TEMPLATES / name).read_text()
+def render(template: str, /, **values) -> str:
+    """The text of templates/``template`` with every ``@key@`` replaced by ``str(values[key])``."""
+    text = (TEMPLATES / template).read_text()
     wanted = set(_PLACEHOLDER.findall(text))
     if wanted != set(values):
-        raise KeyError(f"template {name}: placeholders without a value {sorted(wanted - set(values))}, "
+        raise KeyError(f"template {template}: placeholders without a value {sorted(wanted - set(values))}, "
                        f"values without a placeholder {sorted(set(values) - wanted)}")
     return _PLACEHOLDER.sub(lambda m: str(values[m.group(1)]), text)

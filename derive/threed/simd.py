@@ -144,23 +144,13 @@ def _row_start(index: str) -> str:
               enumerate(list(inversion3d.P_W) + list(inversion3d.Q_W))]
              + [f"        const double {s} = tip[{index.format(k=k)}];" for k, s in
                 enumerate(list(inversion3d.P_T) + list(inversion3d.Q_T))])
-    return f"""{chr(10).join(loads)}
-        const double nw = qx_w * qx_w + qy_w * qy_w + qz_w * qz_w + qw_w * qw_w;
-        const double nt = qx_t * qx_t + qy_t * qy_t + qz_t * qz_t + qw_t * qw_t;
-        const double chord2 = (x_t - x_w) * (x_t - x_w) + (y_t - y_w) * (y_t - y_w)
-                              + (z_t - z_w) * (z_t - z_w);"""
+    return render("threed_row_start.c.in", loads="\n".join(loads))
 
 
 def _loop_head(attribute: str, name: str) -> str:
     """A loop's signature and its row's start (both loops)."""
-    return f"""{attribute}void {name}(long n, const double *restrict wrist, const double *restrict tip,
-              double length, const double *restrict sign_hint, double bending_tol, double *restrict out,
-              int *restrict codes) {{
-    const double L = length, h_x = sign_hint[0], h_y = sign_hint[1], h_z = sign_hint[2];
-    long i;
-#pragma omp simd
-    for (i = 0; i < n; ++i) {{
-{_row_start("{k} * n + i")}"""
+    return render("threed_loop_head.c.in", attribute=attribute, name=name,
+                  row_start=_row_start("{k} * n + i"))
 
 
 def _kernel(name: str, stored: list[int], attribute: str = "") -> str:
@@ -212,21 +202,9 @@ def _certain(plane_tests: list[str], slope_difference, arc, finite_beyond_j: lis
                      + [f"flexjac_threed_is_finite(o_{k})" for k in finite_beyond_j])
     tests = "\n".join(t if t.startswith("/*") else f"& {t}" for t in plane_tests)
     tests = "\n".join(" " * 16 + line for line in tests.split("\n"))
-    return f"""            /* certainly the flexion path: every test passes with a margin, else recheck */
-            const double j_abs = {j_abs};
-            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
-                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
-                & (chord2 > 1e-12 * L * L)
-{tests}
-                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
-                & (fabs(twist_s) < {math.tan(D.TWIST_MAX / 2) * (1 - m)!r} * fabs(twist_c))
-                /* the estimate's shared denominators far from overflow and the subnormals */
-                & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
-                & (fabs({slope_difference}) > bending_tol * (1.0 + {m!r}) + 1e-12)
-                & ({arc} > {m!r} * L) & ({arc} < L * (1.0 - {m!r}))
-                /* sum |J_ij| < J_LIMIT: every entry below it */
-                & (j_abs < {J_LIMIT!r})
-                & {fin};"""
+    return render("threed_certain.c.in", j_abs=j_abs, plane_tests=tests, slope_difference=slope_difference,
+                  twist_tan=repr(math.tan(D.TWIST_MAX / 2) * (1 - m)), margin=repr(m), arc=arc,
+                  j_limit=repr(J_LIMIT), finite=fin)
 
 
 def _kernel_j(name: str, attribute: str = "") -> str:
