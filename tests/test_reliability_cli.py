@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-import flexjac.diagnose as diagnose_module
+import flexjac.diagnose.session as diagnose_module
 from flexjac.cli.command import main
 from flexjac.effects.model_file import read_model_toml
 
