@@ -7,8 +7,9 @@ return_info) runs in the binding
 without entering the Python function; every other call is the Python implementation's, so
 results, errors and messages are unchanged.  The entry carries the implementation's name, text
 signature (inspect.signature, help) and docstring, and pickles by reference as a module-level
-function.  ~100-300 ns less per common call than a Python function in front of the same fast
-path (bench rows 1, 1c, 1d, 9, 10, 12 and 12c)."""
+function.  A Python function in front of the same fast path would add its frame and its own
+argument handling to every common call, a large share of a call this short (docs/performance.md,
+"Figures behind the code's choices")."""
 
 from __future__ import annotations
 

@@ -66,7 +66,7 @@ class FlexionInfo:
     estimate: the full :class:`Estimate` from the poses (built on first access).
     """
     # make_estimate: a () -> Estimate callable, or a (function, *args) tuple called the
-    # same way; a tuple costs the single return_info call ~0.1 us less than a partial
+    # same way; a tuple, because building one per return_info call is cheaper than a partial
 
     path_code: np.ndarray
     valid: np.ndarray
@@ -85,7 +85,8 @@ class FlexionInfo:
 
     @property
     def estimate(self) -> Estimate:
-        """Built on first access (slots, not a frozen dataclass: one call costs ~0.3 µs less)."""
+        """Built on first access (slots, not a frozen dataclass: a frozen one sets each field through
+        object.__setattr__, a cost every return_info call would pay)."""
         if self._estimate is None:
             make = self.make_estimate
             self._estimate = make[0](*make[1:]) if type(make) is tuple else make()

@@ -164,7 +164,7 @@ def _matrices(out, offset, batched):
 
 
 def _raise_invalid(codes, batched, where):
-    if not codes.any():  # every row the flexion path (code 0): the common case, ~10x cheaper
+    if not codes.any():  # every row the flexion path (code 0): the common case, no table lookup
         return
     d = _decide()
     bad = np.flatnonzero(~d.path_valid(codes).astype(bool))
