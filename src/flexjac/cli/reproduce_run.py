@@ -19,7 +19,7 @@ import numpy as np
 from flexjac._runtime.outputs import check_outputs
 from flexjac.cli.conventions import EXIT_FINDING, UserError, json_to_stdout, messenger, write_json
 
-MAX_STEPS = 10_000  # controller cycles of `simulate`: ~1 ms each, printed one line each
+MAX_STEPS = 10_000  # controller cycles of `simulate`, printed one line each: bounds output and run time
 # closed-loop outcomes that are a finding (exit 1): the loop did not bring the tip to the target
 FAILED = ("diverged", "no_jacobian", "left_domain")
 

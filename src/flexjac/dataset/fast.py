@@ -1,10 +1,11 @@
 """The dataset loader's fast path: the whole CSV parsed by numpy's C reader in one pass.
 
 The contract's error messages name the row and the column of a bad cell, which the
-csv-module path of flexjac.dataset finds, at ~40 us a row (42 s for 10^6 rows).  Most
-files are clean, so this path parses them with ``np.loadtxt`` (~2 us a row) and gives up
-(returns None) on anything it cannot prove it reads exactly as the slow path does: then the
-slow path runs and either finds the bad cell or gives the same arrays.  It gives up on
+csv-module path of flexjac.dataset finds, with Python work per cell (slow on large files).
+Most files are clean, so this path parses them with ``np.loadtxt``, an order of magnitude
+faster (docs/performance.md), and gives up (returns None) on anything it cannot prove it
+reads exactly as the slow path does: then the slow path runs and either finds the bad cell
+or gives the same arrays.  It gives up on
 
 * quotes, NUL bytes or a lone CR (csv-module semantics that loadtxt does not share),
 * a header that is not on line 1 or breaks the contract (the slow path words the error),

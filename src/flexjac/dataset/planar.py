@@ -216,7 +216,7 @@ def load_dataset(csv_path: str | Path, *, length: float | None = None,
     override the sidecar; a missing sidecar is an error unless both are
     given.  Unknown columns and sidecar keys are ignored.  Raises
     :class:`DatasetError` on any breach of the contract.  A clean file is parsed
-    by numpy in one pass (flexjac.dataset.fast, 10^6 rows in ~3 s); any doubt
+    by numpy in one pass (flexjac.dataset.fast); any doubt
     sends it through the csv module, which finds and names the bad cell.
     """
     path = Path(csv_path)

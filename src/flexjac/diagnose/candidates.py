@@ -218,8 +218,8 @@ class Evaluator:
     pose and the wrist angle, (N, 4), with residuals, parameter Jacobians and wrist
     sensitivities by forward differences.
 
-    The compiled generated functions cost ~1 us per row; the elastica (large_deflection)
-    ~50 ms per 400 rows, warm-started from its last solution.
+    The compiled generated functions are cheap per row; the elastica (large_deflection) is a
+    Newton solve per row, far dearer, so it is warm-started from its last solution.
     """
 
     def __init__(self, rows: Rows):

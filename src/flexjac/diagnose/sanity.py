@@ -42,7 +42,9 @@ from __future__ import annotations
 
 import numpy as np
 
-MAX_ROWS = 3000  # worst case measured: 2 effects incl. large_deflection + swap, ~35 s
+# above it a seeded random subset is diagnosed: the slowest sessions (two elastica steps and a
+# swap pass) stay within tens of seconds (docs/diagnose.md, "Cost")
+MAX_ROWS = 3000
 MAX_DRAWS = 10_000
 CHORD_OVER_LENGTH = (0.5, 1.05)
 PORT_DISTANCE_OVER_LENGTH = 1.0

@@ -28,7 +28,7 @@ held-out likelihood is never named): on data with no missing effect some
 effect is named with probability at most alpha.  Everything is matrix algebra
 on whitened residuals; the draws are processed in blocks.
 
-The decision (issue 11): E_j is the right score when one of the models is right.
+The decision: E_j is the right score when one of the models is right.
 When none is, the one that claims more noise wins (a clamped wrist's covariance is
 larger than a pinned model's conditional one), and under a gross misfit every
 likelihood difference is inflated.  So a candidate is named only if (1) it lowers the
@@ -130,9 +130,9 @@ def _solver(H_train: np.ndarray) -> np.ndarray:
 
 
 def _apply(P: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """P @ u for a short-wide P (p, m) and u (m, b), by einsum's own loop: multithreaded
-    OpenBLAS spent ~30 ms of CPU per product of this shape spinning its threads (more wall
-    on a loaded machine) against ~0.3 ms single-threaded (measured, 400-row sessions)."""
+    """P @ u for a short-wide P (p, m) and u (m, b), by einsum's own loop: for this shape
+    multithreaded OpenBLAS spends far more CPU spinning its threads than one thread takes for
+    the product, and more wall time when the cores are busy (docs/performance.md)."""
     return np.einsum("pm,mb->pb", P, u)
 
 

@@ -1,6 +1,6 @@
 """`flexjac diagnose`: where the paper's model and a tracker log disagree, and why.
 
-Workflow (issue 5; method and calibration in docs/diagnose.md):
+Workflow (method and calibration in docs/diagnose.md):
 
 1. load and validate the dataset (shared/spec/dataset.md; flexjac.dataset);
 2. fit the paper's model (it predicts the recorded tip pose from the wrist,

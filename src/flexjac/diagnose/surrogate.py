@@ -1,17 +1,18 @@
-"""A cheap stand-in for the elastica while the search screens candidates (issue 11, speed).
+"""A cheap stand-in for the elastica while the search screens candidates.
 
 Once ``large_deflection`` is in the model every candidate of a step, and every swap trial,
-is an elastica fit (~50 ms per prediction of 400 rows, tens of predictions per fit): a
-session naming it took 13-24 s, most of it fitting candidates that were not named.  The
-elastica's departure from the linear beam changes little when one more small effect is
-added, so the screen holds it fixed at the current fit:
+is an elastica fit (a Newton solve per row for each prediction, tens of predictions per fit),
+and fitting every candidate exactly would spend most of a session's time on candidates that
+are not named (docs/diagnose.md, "Speed"; docs/performance.md).  The elastica's departure
+from the linear beam changes little when one more small effect is added, so the screen holds
+it fixed at the current fit:
 
     pred_large(model) ~ pred_linear(model without large_deflection) + D_c,
     D_c = pred_large(current_c) - pred_linear(current_c without large_deflection),
 
 current_c the current model (with large_deflection, or with it added: one elastica solve)
 with the wrist pinned (c = pinned) or clamped (c = clamped), its coordinates held.  The
-compiled linear predictions cost ~1 us per row.  The screen only ranks: of the
+compiled linear predictions cost a small fraction of an elastica solve.  The screen only ranks: of the
 large-deflection candidates it scores, the first :data:`SCREEN` whose screened evidence
 reaches :data:`EXACT_FROM` of the step's threshold (those a step may name) are fitted and
 scored again with the elastica itself, so what a step names, and the evidence it reports

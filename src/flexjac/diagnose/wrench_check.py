@@ -24,7 +24,7 @@ frame; shared/spec/dataset.md).  It changes nothing the search decided; it check
   port alone (wrench.estimate_from_wrench, nominal EI and the estimated EI; the clamped model
   under the same condition as the EI) beside the pose model's held-out residual.
 
-Cost: a few batched generated calls, ~10 ms on 400 rows.
+Cost: a few batched generated calls, small beside the search's fits.
 """
 
 from __future__ import annotations

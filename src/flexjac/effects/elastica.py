@@ -35,7 +35,9 @@ forward-difference Jacobian (batched with the rows), started from the
 straight shaft through the port, with load continuation for rows that do
 not converge.  Accuracy against the truth solver (48 RK4 steps per segment to
 these 24): below 1e-7 L in position and 1e-6 rad in angle up to F L^2/EI = 2.5,
-tip slopes of about 1 rad (tests/test_elastica_model.py); ~50 ms per 400 rows.
+tip slopes of about 1 rad (tests/test_elastica_model.py).  A Newton solve per row makes a
+prediction far dearer than the linear model's compiled functions, which is why diagnose
+screens large-deflection candidates (flexjac.diagnose.surrogate; docs/performance.md).
 """
 
 from __future__ import annotations
