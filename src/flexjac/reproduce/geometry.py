@@ -14,7 +14,7 @@ maps one sign onto the other and maps the axis-aligned noise box onto itself
 when the chord is along world x, so every metric of the reproduction is the
 same for either sign (``tests/test_reproduce.py`` checks this).
 
-Default geometry (the issue's): the port at the world origin, the
+Default geometry: the port at the world origin, the
 noise-free wrist-to-tip chord along world +x; ``rotation_rad`` turns the
 whole configuration about the port.  In model space (x_m along the chord,
 wrist at the origin) the port is at (a, y_m(a)); so the wrist is at

@@ -1,4 +1,4 @@
-"""The one door from the 3-D reproduction to the 3-D model (issue 12 item 5).
+"""The one door from the 3-D reproduction to the 3-D model.
 
 Every 3-D model evaluation of ``flexjac.reproduce.threed`` goes through these names of the
 runtime API (flexjac.threed, docs/model-3d.md): ``flexion_jacobian_3d``, ``orientation_jacobian``,

@@ -81,7 +81,8 @@ def noisy_poses(wrist: np.ndarray, tip: np.ndarray, offsets: np.ndarray):
 
 def spectral_norm_3x3(G: np.ndarray) -> np.ndarray:
     """||G||_2 (K,) of (K, 3, 3): the root of the largest eigenvalue of G^T G (Viete's closed
-    form, trig; a batched singular-value-only SVD took 3.2x as long for 10^4 matrices, 2026-12-18)."""
+    form, trig: elementwise numpy over the K matrices, cheaper than a batched singular-value-only
+    SVD; docs/performance.md)."""
     A = G.transpose(0, 2, 1) @ G
     q = np.trace(A, axis1=1, axis2=2) / 3
     off = A[:, 0, 1] ** 2 + A[:, 0, 2] ** 2 + A[:, 1, 2] ** 2

@@ -1,4 +1,4 @@
-"""The paper's evaluation in 3-D (issue 12 item 5; ``flexjac reproduce --3d``).
+"""The paper's evaluation in 3-D (``flexjac reproduce --3d``).
 
 ``run_reproduction_3d(out_dir)`` writes ``<name>.png`` and ``<name>.csv`` for every figure of
 PLOTTERS_3D into out_dir and returns (and optionally writes as JSON) the key numbers, each

@@ -1,4 +1,4 @@
-"""The 3-D evaluation (issue 12 item 5): Fig. 7's band for 6-DoF noise, Figs. 6 and 9 in 3-D,
+"""The 3-D evaluation: Fig. 7's band for 6-DoF noise, Figs. 6 and 9 in 3-D,
 the planar results recovered, the bending plane's orientation, ball noise, the closed loop.
 
 Each function returns a :class:`~flexjac.reproduce.figures.FigureData` (CSV columns, SI units,
