@@ -50,7 +50,8 @@ TOL = 1e-9
 
 @dataclass
 class Config:
-    """Sizes of one bench run (the defaults are the issue's; :meth:`tiny` is for tests)."""
+    """Sizes of one bench run (the defaults are the documented bench's, docs/performance.md;
+    :meth:`tiny` is for tests)."""
 
     n_batch: int = 1_000_000
     n_pool: int = 1000
@@ -68,9 +69,9 @@ class Config:
         "wrench_batch": 11, "casadi_wrench_map": 3, "wrench_batch_evaluate": 11,
         "threed_batch": 21, "numpy_threed_batch": 5, "casadi_threed_map": 3,
         "threed_batch_workers": 21, "threed_batch_out": 21})
-    #: rows of the wrench batch (issue 13: 10^5)
+    #: rows of the wrench batch (benchmarks.wrench)
     n_wrench: int = 100_000
-    #: rows of the 3-D batch (issue 12; benchmarks.threed)
+    #: rows of the 3-D batch (benchmarks.threed)
     n_threed: int = 100_000
     c_rows: int = 100_000
     c_reps: int = 31
@@ -251,7 +252,8 @@ class Bench:
             ("math_single", "3", baselines.math_single, "the paper's formulas in plain Python math"),
         ] + ([("lambdify_single", "4", lam.single,
                "sympy.lambdify(..., 'numpy', cse=True)(*w, *t, L)")] if lam.available else [])
-        # the same call with the inputs as users also write them (issue 10's fast paths)
+        # the same call with the inputs as users also write them (lists, a list port_hint,
+        # return_info): each has a fast path, which the targets hold close to the plain call
         hint_list = [0.0, 0.0]
         pools = {"flexjac_single_lists": [(w.tolist(), t.tolist(), length) for w, t, length in pool]}
         singles += [
@@ -333,12 +335,12 @@ class Bench:
             samples = time_calls(fn, step_pool, n) - overhead if err <= TOL else None
             self._record(name, label, "per step", how, err, samples)
 
-        # -- the wrist wrench inversion (issue 13; benchmarks.wrench) --------------------
+        # -- the wrist wrench inversion (benchmarks.wrench) ------------------------------
         from benchmarks import wrench as wrench_rows
 
         wrench_rows.run(self, work, overhead, say)
 
-        # -- the 3-D pipeline (issue 12; benchmarks.threed) -------------------------------
+        # -- the 3-D pipeline (benchmarks.threed) -----------------------------------------
         from benchmarks import threed as threed_rows
 
         threed_rows.run(self, overhead, say)

@@ -9,7 +9,7 @@ import sys
 
 import numpy as np
 
-#: The issue's targets: (method, quantity, op, bound).  "ratio:X" is X's median over this
+#: The bench's targets: (method, quantity, op, bound).  "ratio:X" is X's median over this
 #: method's median, i.e. how many times faster than X.
 TARGETS = (
     ("flexjac_single", "median_ns", "<=", 1000.0),
@@ -25,13 +25,13 @@ TARGETS = (
     # the same two targets on the other generated C (flexjac_batch.c's one-configuration function)
     ("c_one", "median_ns", "<=", 120.0),
     ("controller_step_c_one", "median_ns", "<=", 200.0),
-    # issue 10: the inputs as users write them cost little more than float64 arrays
+    # the inputs as users write them cost little more than float64 arrays
     ("flexjac_single", "ratio:flexjac_single_lists", "<=", 3.0),
     ("flexjac_single", "ratio:flexjac_single_hint_list", "<=", 1.2),
     ("flexjac_single", "ratio:flexjac_single_info", "<=", 3.0),
     ("flexjac_batch", "ratio:flexjac_batch_sliced", "<=", 1.3),
     ("flexjac_batch", "ratio:flexjac_batch_info", "<=", 3.0),
-    # issue 13: the wrench inversion as thin as the rest (<= 1 us a call, <= 60 ns a row: at
+    # the wrench inversion as thin as the rest (<= 1 us a call, <= 60 ns a row: at
     # most 3x the planar rows of the same run; the CasADi ratios of the pose pipeline's targets)
     ("wrench_single", "median_ns", "<=", 1000.0),
     ("wrench_single", "ratio:flexjac_single", ">=", 0.33),
@@ -54,7 +54,7 @@ BASELINES = {
     "wrench_single": ("casadi_wrench_single", "flexjac_single", "wrench_single_evaluate"),
     "wrench_batch": ("casadi_wrench_map", "flexjac_batch", "wrench_batch_evaluate"),
 }
-# issue 12: the 3-D rows' targets and baselines, defined with them (benchmarks.threed)
+# the 3-D rows' targets and baselines, defined with them (benchmarks.threed)
 from benchmarks.threed import BASELINES as _THREED_BASELINES  # noqa: E402
 from benchmarks.threed import TARGETS as _THREED_TARGETS  # noqa: E402
 
@@ -192,8 +192,8 @@ def table(results: dict) -> str:
 
 
 def simd_copies() -> dict:
-    """Which per-CPU copy of each SIMD loop ran (the batch rows' figures depend on it: on one
-    AVX-512 machine the 3-D batch took 25 ns with the AVX-512 copy, 33-37 ns with the AVX2 one)."""
+    """Which per-CPU copy of each SIMD loop ran (the batch rows' figures depend on it: the
+    AVX-512 copy of a loop is markedly faster than its AVX2 copy; docs/performance.md)."""
     import importlib
 
     out = {}

@@ -1,4 +1,4 @@
-"""The 3-D rows of the bench (issue 12, item 3): 6-DoF poses to the 3x3 J, in the same run.
+"""The 3-D rows of the bench: 6-DoF poses to the 3x3 J, in the same run.
 
 12. ``threed_single``: ``flexjac.flexion_jacobian_3d(w, t, L)``, (7,) float64 arrays;
 12b. ``casadi_threed_single``: the CasADi Function of the same pipeline (generated/threed's
@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-#: (method, quantity, op, bound): the issue's 3-D targets (report.TARGETS adds them).
+#: (method, quantity, op, bound): the 3-D targets (report.TARGETS adds them).
 TARGETS = (
     ("threed_single", "median_ns", "<=", 600.0),
     ("threed_batch", "median_ns", "<=", 40.0),
@@ -41,7 +41,7 @@ TARGETS = (
     ("threed_batch", "ratio:numpy_threed_batch", ">=", 5.0),
     ("threed_batch", "ratio:casadi_threed_map", ">=", 30.0),
     # the path information costs at most what it does in the planar case (row 1d: <= 3x) plus
-    # its 13 estimate fields: 1 us, a thousandth of a 1 kHz servo period (17 us before 12-24)
+    # its 13 estimate fields: 1 us, a thousandth of a 1 kHz servo period
     ("threed_single_info", "median_ns", "<=", 1000.0),
 )
 BASELINES = {
@@ -56,7 +56,8 @@ BASELINES = {
 def _on_every_cpu(cfg):
     """Row 13d's call: flexion_jacobian_3d with one worker per CPU of ``cfg.allowed_cpus`` (the
     process's CPUs before the bench pinned it to one), the calling thread's pin widened to them
-    for the call (threads inherit it) and restored after; two syscalls in a ~4 ms call."""
+    for the call (threads inherit it) and restored after; two syscalls, negligible beside a batch
+    of ``n_threed`` rows."""
     import os
 
     import flexjac

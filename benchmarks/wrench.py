@@ -1,4 +1,4 @@
-"""The wrench rows of the bench (issue 13): the pinned wrench inversion from the wrist pose,
+"""The wrench rows of the bench: the pinned wrench inversion from the wrist pose,
 the wrist wrench, the calibrated port and EI to J_i and the tip pose
 (:func:`flexjac.estimate_from_wrench`, generated/wrench's ``pinned_inversion``).
 
@@ -15,7 +15,7 @@ Rows, in the same run as the others:
 11c. ``wrench_batch_evaluate``: CasADi's generated C alone over the rows.
 
 Rows 10 and 11 are compared with rows 1 and 5 (the planar pose pipeline, same run): the
-targets of report.py ask for at most 3x those (issue 13's ~1 us and ~60 ns).
+targets of report.py ask for at most 3x those, and for at most 1 us a call and 60 ns a row.
 
 The configurations are the bench's bent shafts (:mod:`benchmarks.workload`), their port
 from eqs. (8) and (10) and their wrist wrench from the pinned statics
