@@ -1,4 +1,4 @@
-"""Rates of `flexjac diagnose`'s verdict and names over seeded sweeps (issue 11).
+"""Rates of `flexjac diagnose`'s verdict and names over seeded sweeps (docs/diagnose.md).
 
     .venv/bin/python tools/measure_diagnose_verdict.py [--seeds 40] [--effect-seeds 10]
         [--parts null open catalogue threes] [--faults NAME ...] [--jobs 1]

@@ -1,5 +1,5 @@
 """How long `flexjac diagnose FOLDER` takes on a fleet: 100 simulated sessions of 400 rows
-on 2 local processes (issue 11, item 6: the figure for docs/diagnose.md, "Many sessions").
+on 2 local processes (the figure for docs/diagnose.md, "Many sessions").
 
     .venv/bin/python tools/measure_fleet.py [--sessions 100] [--rows 400] [--jobs 2] [--keep DIR]
 

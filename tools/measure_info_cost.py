@@ -1,5 +1,5 @@
 """The cost of return_info=True and of estimate against the plain flexion_jacobian call at
-N = 10^6 (issue 9): median of 7 runs each, same process, time and peak traced memory.
+N = 10^6: median of 7 runs each, same process, time and peak traced memory.
 
     python tools/measure_info_cost.py [N]
 """

@@ -1,4 +1,4 @@
-"""Outside check of the 3-D model and the 3-D truth simulator against PyElastica (issue 12 item 4).
+"""Outside check of the 3-D model and the 3-D truth simulator against PyElastica (docs/validation.md).
 
 PyElastica (``pyelastica``, the ``validate`` extra; a public Cosserat-rod simulator, dynamic,
 shearable and extensible) is run to steady state on configurations whose bending plane is not
