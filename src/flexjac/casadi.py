@@ -2,7 +2,7 @@
 
 Needs the ``casadi`` extra (``pip install 'flexjac[casadi]'``); ``import flexjac`` never
 imports casadi, this module does on first use.  The functions are generated with the
-artifact (derive/casadi_api.py: ``casadi/api.py`` and its serialized cache), so nothing
+artifact (derive/planar/casadi_api.py: ``casadi/api.py`` and its serialized cache), so nothing
 here decides anything: it loads a function and binds the inputs a model fixes.
 """
 

@@ -1,4 +1,4 @@
-"""A model artifact: a folder of generated code that describes itself (derive/codegen.py).
+"""A model artifact: a folder of generated code that describes itself (derive/codegen/).
 
 ``manifest.json`` lists every file with its sha256, the functions with their inputs and
 outputs, the path table and the provenance.  :func:`load` reads it and checks every file it

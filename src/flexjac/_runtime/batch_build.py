@@ -1,7 +1,7 @@
 """The SIMD batch loop: send large batches of :meth:`flexjac.Model.flexion_jacobian`
 through it.
 
-The loop (written by ``derive/simd.py``) is built with the package (``flexjac._batch``,
+The loop (written by ``derive/planar/simd.py``) is built with the package (``flexjac._batch``,
 setup.py: one copy per CPU level, chosen when it loads).  Where that extension is missing
 or was built from other generated C (a source checkout after `make regenerate`), it is
 compiled here on first use with ``-O3 -ffast-math -fopenmp

@@ -23,7 +23,7 @@ sample interval of the ``t`` column; without one tau is in samples (dt = 1).
 Bounds: d in [0, L/2), |tau| <= 5 dt, |epsilon| < 0.5.  ``wrist_clamp`` and
 ``large_deflection`` have no parameter.  Predictions come from the generated,
 compiled ``pinned_predict`` / ``clamped_predict`` of the shipped parametric
-catalogue (derive/models.py: every per-row effect's parameter is an input), or
+catalogue (derive/effects/models.py: every per-row effect's parameter is an input), or
 from :mod:`flexjac.effects.elastica` when ``large_deflection`` is in the set;
 ``stream_lag`` moves their inputs (:mod:`flexjac.effects.stream_lag`).
 """
@@ -192,7 +192,7 @@ class Candidate:
 
     def backend_params(self, load_scale: float, length: float = 1.0) -> np.ndarray:
         """(q N/m, beta rad, kappa, 1/k m/N, d m, epsilon) of the catalogue's predict
-        functions (derive/models.py)."""
+        functions (derive/effects/models.py)."""
         c = self.coords
         user = [] if USER is None else [c.get(n, 0.0) * USER.scales[n](length, load_scale * length**3)
                                         for n in USER.names]

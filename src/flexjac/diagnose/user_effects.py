@@ -1,6 +1,6 @@
 """``flexjac diagnose --effects FILE``: candidates a user adds, beside the contract's.
 
-A user effects file describes one effect in SymPy (derive/user_effects.py: its name,
+A user effects file describes one effect in SymPy (derive/effects/user_effects.py: its name,
 parameter, unit, bounds, scale and the shape it adds to the beam).  :func:`prepare`
 derives and generates the predict functions with it (``python -m derive --user-effects
 FILE --out CACHE``, in a cache folder keyed by the files' and derive/'s hashes, never in

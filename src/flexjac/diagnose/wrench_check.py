@@ -7,7 +7,7 @@ frame; shared/spec/dataset.md).  It changes nothing the search decided; it check
 - **residual**: measured minus predicted wrist wrench of the paper's model and of the final
   one, per component, RMS over the held-out rows against the wrench noise (sidecar
   ``noise.force_n``, ``noise.moment_n_m``, else the defaults of flexjac.wrench).  The
-  prediction is the small-deflection statics of derive/wrench.py (docs/sensing.md) with the
+  prediction is the small-deflection statics of derive/wrench/wrench.py (docs/sensing.md) with the
   recorded tip force: pinned, F_p = L F_t / a and m_z = 0; with ``distributed_load`` q its
   share; with ``wrist_clamp`` the clamped beam's F_p from the port's offset from the recorded
   wrist line, and m_z = a F_p - L F_t (+ the load's moment).

@@ -2,7 +2,7 @@
 
 The dataset contract's ``large_deflection`` effect has no closed form: the
 small-deflection beam of the paper (eqs. 1-2, with the effects of
-derive/effects.py) is replaced by Kirchhoff's planar rod, solved here
+derive/effects/effects.py) is replaced by Kirchhoff's planar rod, solved here
 numerically at run time.  :func:`flexjac.load_model` calls :func:`predict`
 when a model.toml names ``large_deflection``; ``flexjac diagnose`` calls
 :func:`solve` to score it as a candidate.

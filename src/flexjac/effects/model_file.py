@@ -1,6 +1,6 @@
 """model.toml: what `flexjac diagnose` writes and the only thing :func:`read_model_toml` accepts.
 
-The file (also read by derive/models.py for ``make regenerate MODEL=...``)::
+The file (also read by derive/effects/models.py for ``make regenerate MODEL=...``)::
 
     # written by flexjac diagnose; ...       (fixed text: no user data in comments)
     name = "session"                          # [a-z0-9_], the C symbol prefix

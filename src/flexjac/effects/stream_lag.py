@@ -9,7 +9,7 @@ configuration (and after the last, the last's): the ends are held, not
 extrapolated.
 
 Why this is not in the generated code: every other effect is a function of one
-row (derive/effects.py, compiled per row); a lag couples each row to its
+row (derive/effects/effects.py, compiled per row); a lag couples each row to its
 neighbours, so it is applied here, on the inputs of the per-row model, once,
 for both `flexjac diagnose` (flexjac.diagnose.candidates.Evaluator) and
 :meth:`flexjac.effects.model.EffectModel.predict`.

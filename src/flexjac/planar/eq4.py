@@ -14,7 +14,7 @@ def joint_step(J: np.ndarray, error: np.ndarray, robot_jacobian, singular_rel: f
 
     J (N, 2, 2) the flexion Jacobians; error (N, 2) p_desired - p_t, m; robot_jacobian None
     (J_r = I), (2, 2) or (N, 2, 2); singular_rel: |det| <= this times ||J_i J_r||_F^2 has no
-    step (derive/decisions.py STEP_SINGULAR_REL, read from the artifact's decide.py).
+    step (derive/planar/decisions.py STEP_SINGULAR_REL, read from the artifact's decide.py).
     Raises ValueError for a malformed robot_jacobian, FlexionError for a singular J_i J_r.
     """
     n = len(J)

@@ -240,7 +240,7 @@ class Model(PortGivenMethods):
 
     def _flexion_generic(self, wrist, tip, length, hint, tol, codes, est):
         """The pipeline through ``evaluate`` (the CasADi backend, effect models), with the
-        artifact's own decisions (decide.py, generated from derive/decisions.py)."""
+        artifact's own decisions (decide.py, generated from derive/planar/decisions.py)."""
         d = self.decide
         n = len(wrist)
         chord = np.hypot(tip[:, 0] - wrist[:, 0], tip[:, 1] - wrist[:, 1])

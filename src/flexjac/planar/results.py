@@ -58,7 +58,7 @@ class Estimate:
 class FlexionInfo:
     """Which path flexion_jacobian took per configuration, and why.
 
-    path_code: the int code (the model artifact's path table, derive/decisions.py).
+    path_code: the int code (the model artifact's path table, derive/planar/decisions.py).
     path: "flexion" (port from the poses), "port_hint" (lever about the caller's
     port_hint) or "invalid" (Jacobian is NaN); looked up from path_code on access.
     valid: path != "invalid".  reason: human-readable text, looked up likewise.
@@ -114,7 +114,7 @@ class ForwardResult:
 
 def __getattr__(name: str):
     """Path codes by name (FLEXION, NO_PORT_STRAIGHT, ...), PATH_NAMES and PATH_REASONS: read
-    from the paper artifact's generated decisions (derive/decisions.py), never kept here."""
+    from the paper artifact's generated decisions (derive/planar/decisions.py), never kept here."""
     from flexjac._runtime import artifact as _artifact
 
     decide = _artifact.load(_artifact.shipped(_artifact.PAPER)).decide

@@ -3,7 +3,7 @@
 A thin runtime over the generated artifact ``generated/threed`` (derived in derive/threed,
 docs/model-3d.md), through its compiled binding ``flexjac._threed``: one checked C entry point
 per configuration, a SIMD loop for batches.  The path codes, refusals and thresholds are the
-generated ``decide.py``'s (derive/threed/decisions3d.py): :data:`PATHS`.
+generated ``decide.py``'s (derive/threed/decisions.py): :data:`PATHS`.
 
 Conventions (every function).  World frame, SI units.  A pose is (x, y, z, qx, qy, qz, qw):
 position m and a unit quaternion **scalar last** (scipy ``as_quat``, ROS) rotating the sensor
@@ -56,7 +56,7 @@ def _artifact3d():
 
 def _layout() -> tuple[dict[str, int], int, dict[str, int]]:
     """Where each output block starts in a pipeline row, the row's width, and each estimate
-    entry's column: read from the manifest's C API layout (derive/threed/emit3d.py), the one
+    entry's column: read from the manifest's C API layout (derive/threed/c_api.py), the one
     definition the generated C and its header were printed from."""
     api = _artifact3d().manifest["c_api"]
     start, width = {}, 0
@@ -78,7 +78,7 @@ def _decide():
     return _artifact3d().decide
 
 
-#: (code, constant, name, valid, reason): the generated path table (derive/threed/decisions3d.py).
+#: (code, constant, name, valid, reason): the generated path table (derive/threed/decisions.py).
 PATHS = _decide().PATHS
 
 

@@ -27,7 +27,7 @@ from flexjac._runtime.errors import FlexionError
 
 def _singular_rel() -> float:
     """sigma_min / sigma_max of J_i J_r (or of the weighted stack) at or below which eq. (4) has
-    no step: the planar pipeline's STEP_SINGULAR_REL (derive/decisions.py; its |det| / ||J||_F^2
+    no step: the planar pipeline's STEP_SINGULAR_REL (derive/planar/decisions.py; its |det| / ||J||_F^2
     is ~ sigma_min / sigma_max for 2x2), read from the paper model's generated decisions."""
     from flexjac.planar.api import paper_model
 

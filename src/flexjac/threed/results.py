@@ -70,7 +70,7 @@ class FlexionInfo3D:
     ----------
     path_code : ndarray of int, shape () or (N,)
         0 flexion model; 1-3 the 3-D lever about port_hint; 4-11 no Jacobian (NaN), the reason
-        in :attr:`reasons` (flexjac.threed.PATHS, generated from derive/threed/decisions3d.py).
+        in :attr:`reasons` (flexjac.threed.PATHS, generated from derive/threed/decisions.py).
     valid : ndarray of bool, shape () or (N,)
         The Jacobian is usable (codes 0-3).
     estimate : Estimate3D

@@ -2,7 +2,7 @@
 
 From the wrist pose, the wrist wrench (fx_w, fy_w, mz_w: the force and the moment about the
 wrist point that the robot applies to the shaft, world frame, N and N m; the dataset contract's
-columns), the calibrated port and the nominal EI (derive/wrench.py, generated/wrench):
+columns), the calibrated port and the nominal EI (derive/wrench/wrench.py, generated/wrench):
 
 - pinned wrist (the paper's model): a and F_p/EI from eq. (18) and the wrist's normal force
   R_w = F_p (L - a)/L, then the tip pose (eqs. 6, 14), the tip force in newtons and J_i (eq. 5,
@@ -17,7 +17,7 @@ batch with a leading axis N.
 
 Two paths give the same numbers (to the last bits: vector math in the batch loop).  The thin
 one, for the pinned wrist on float64 arrays and floats: flexjac._wrench_fast
-(csrc/flexjac_wrench_ext.c over generated/wrench/c/flexjac_wrench_batch.c, derive/wrench_simd.py),
+(csrc/flexjac_wrench_ext.c over generated/wrench/c/flexjac_wrench_batch.c, derive/wrench/simd.py),
 which flags in the generated C and builds the WrenchEstimate itself.  Everything else (lists,
 the clamped wrist, a flagged row, which needs its reason written, bad input, which needs its
 error) takes the checked path below (generated/wrench's CasADi C through flexjac._wrench).
@@ -148,7 +148,7 @@ def casadi_function(name: str):
 
 
 def reasons() -> dict:
-    """The flag texts, defined in derive/wrench.py (the artifact's manifest)."""
+    """The flag texts, defined in derive/wrench/wrench.py (the artifact's manifest)."""
     return backend().manifest["model_meta"]["reasons"]
 
 

@@ -1,4 +1,4 @@
-"""Fuse any subset of {wrist pose, tip pose, wrist wrench, calibrated port} (derive/fusion.py).
+"""Fuse any subset of {wrist pose, tip pose, wrist wrench, calibrated port} (derive/wrench/fusion.py).
 
 Weighted least squares over the pinned shaft's state (x_w, y_w, phi, a, F_p/EI) with weights
 1/sd^2 from the given noise levels; the generated ``fuse`` returns the estimate, J_i and the
@@ -272,7 +272,7 @@ def _start_clamped(x, have, length, ei):
 
 
 def _fuse_clamped(x, have, ins, length, ei, batched, n) -> FusedEstimate:
-    """fuse() for model "clamped" (derive/fusion.py fuse_clamped): one Gauss-Newton pass from
+    """fuse() for model "clamped" (derive/wrench/fusion.py fuse_clamped): one Gauss-Newton pass from
     the start, flagged where the subset cannot determine the six states."""
     b = W.backend()
     start = _start_clamped(x, have, length, ei)

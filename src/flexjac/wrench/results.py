@@ -1,7 +1,7 @@
 """flexjac.wrench's result, :class:`WrenchEstimate`, and how it is assembled from the outputs
 of generated/wrench's functions: one row on Python floats (``_one``), many rows on arrays
 (``_rows``), the thin path's arrays (``_from_kernel``), with the same flags and reasons
-(derive/wrench.py's REASONS, from the artifact's manifest) in each.  The thin path's single call
+(derive/wrench/wrench.py's REASONS, from the artifact's manifest) in each.  The thin path's single call
 builds the same object in C (csrc/flexjac_wrench_ext.c, by its slots)."""
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ class WrenchEstimate:
 
 def _from_kernel(out, sd: float, sigmas: float, meta: dict) -> WrenchEstimate:
     """The batch estimate from flexjac._wrench_fast.pinned_batch's arrays (its status per row:
-    derive/wrench_simd.py's STATUS, whose keys name derive/wrench.py's REASONS; ``meta``:
+    derive/wrench/simd.py's STATUS, whose keys name derive/wrench/wrench.py's REASONS; ``meta``:
     the artifact manifest's model_meta)."""
     J, a, c, fp, ya, ph, tip, f_tip, f_ax, ct, d_th, mz, status = out
     valid = status == 0
@@ -68,7 +68,7 @@ def _from_kernel(out, sd: float, sigmas: float, meta: dict) -> WrenchEstimate:
 
 
 def _moment_reason(text: dict, mz: float, sigmas: float, sd: float) -> str:
-    """The reason of a pinned row flagged for its wrist moment: derive/wrench.py's text and the
+    """The reason of a pinned row flagged for its wrist moment: derive/wrench/wrench.py's text and the
     figures behind it (|mz_w| against sigmas x sd, N m)."""
     return f"{text['moment']} (|mz_w| = {abs(mz):.3g} N m > {sigmas:g} x {sd:.3g} N m)"
 
