@@ -20,6 +20,7 @@ import pytest
 import flexjac
 from flexjac._runtime import artifact as _artifact
 from flexjac._runtime import backend as _backend
+from flexjac._runtime.once import on_first_use
 from flexjac.wrench import api as W
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,7 +30,7 @@ WRENCH = ROOT / "generated" / "wrench"
 @pytest.fixture
 def fresh_cache(tmp_path, monkeypatch):
     monkeypatch.setenv("FLEXJAC_CACHE_DIR", str(tmp_path / "cache"))
-    monkeypatch.setattr(W, "_BACKEND", None)  # load the backend again under this test's env
+    monkeypatch.setattr(W, "backend", on_first_use(W.backend.__wrapped__))  # loaded again here
     return tmp_path / "cache"
 
 
@@ -134,7 +135,8 @@ def test_casadi_backend_gives_the_compiled_numbers(monkeypatch):
     pytest.importorskip("casadi")
     rows = [np.array(c) for c in zip(*CASES)]
     compiled = flexjac.estimate_from_wrench(*rows, 0.355, 1.15)
-    monkeypatch.setattr(W, "_BACKEND", _backend.load(_artifact.shipped("wrench"), prefer="casadi"))
+    casadi_backend = _backend.load(_artifact.shipped("wrench"), prefer="casadi")
+    monkeypatch.setattr(W, "backend", lambda: casadi_backend)
     assert not W.backend().can_call
     fallback = flexjac.estimate_from_wrench(*rows, 0.355, 1.15)
     for k, v in _by_name(compiled).items():

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Concatenate, ParamSpec, TypeVar
 
 from flexjac._runtime.constants import BATCH_MIN_ROWS, BENDING_TOL, ONE_THREAD
 from flexjac._runtime.errors import ArtifactError, BuildError, MissingExtraError, StaleBuildError
+from flexjac._runtime.once import on_first_use
 from flexjac.planar.model import Model
 
 if TYPE_CHECKING:
@@ -31,11 +32,10 @@ __all__ = ["controller_step", "estimate", "fixed_port_jacobian", "flexion_jacobi
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
 
-_PAPER: Model | None = None
-_PAPER_LOCK = threading.Lock()
 _ENTRY_LOCK = threading.Lock()
 
 
+@on_first_use
 def paper_model() -> Model:
     """The paper's model (the artifact shipped with the package), loaded on first use.
 
@@ -49,12 +49,7 @@ def paper_model() -> Model:
     ArtifactError
         The shipped artifact is missing a file or does not match its manifest.
     """
-    global _PAPER
-    if _PAPER is None:
-        with _PAPER_LOCK:
-            if _PAPER is None:
-                _PAPER = Model()
-    return _PAPER
+    return Model()
 
 
 def _on_paper_model(method: Callable[Concatenate[Model, _P], _R]) -> Callable[_P, _R]:
@@ -64,7 +59,7 @@ def _on_paper_model(method: Callable[Concatenate[Model, _P], _R]) -> Callable[_P
 
     @functools.wraps(method)
     def function(*args: _P.args, **kwargs: _P.kwargs) -> _R:
-        return getattr(_PAPER or paper_model(), name)(*args, **kwargs)
+        return getattr(paper_model(), name)(*args, **kwargs)
 
     sig = inspect.signature(method)
     function.__signature__ = sig.replace(parameters=list(sig.parameters.values())[1:])  # type: ignore[attr-defined]
@@ -86,7 +81,7 @@ def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, 
                      port_hint: ArrayLike | None = None, return_info: bool = False,
                      bending_tol: float = BENDING_TOL, workers: int = ONE_THREAD,
                      out: ndarray | None = None) -> ndarray | tuple[ndarray, FlexionInfo]:
-    model = _PAPER or paper_model()
+    model = paper_model()
     fast = model._fast
     # workers and out (any but the defaults) are the model's to check and honour
     if fast is not None and out is None and workers is ONE_THREAD:

@@ -15,7 +15,6 @@ velocity (world, rad/m) per unit wrist velocity along world axis j.
 
 from __future__ import annotations
 
-import functools
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -27,6 +26,7 @@ from flexjac._runtime.batch_args import into
 from flexjac._runtime.constants import BENDING_TOL
 from flexjac._runtime.entry import c_entry
 from flexjac._runtime.errors import FlexionError, StaleBuildError
+from flexjac._runtime.once import on_first_use
 from flexjac.threed import inputs as I
 from flexjac.threed.port_given import forward_3d, lever_jacobian_3d
 from flexjac.threed.results import Estimate3D, FlexionInfo3D, ForwardResult3D
@@ -41,7 +41,7 @@ __all__ = ["Estimate3D", "FlexionInfo3D", "ForwardResult3D", "PATHS", "estimate_
 _FAST = _c.jacobian
 
 
-@functools.lru_cache(maxsize=1)
+@on_first_use
 def _artifact3d():
     """The shipped artifact, every file checked; the binding must be built from it."""
     art = _artifact.load(_artifact.shipped("threed"))

@@ -28,7 +28,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -36,6 +35,7 @@ import numpy as np
 from flexjac._runtime import artifact as _artifact
 from flexjac._runtime import validate as V
 from flexjac._runtime.errors import FlexionError
+from flexjac._runtime.once import on_first_use
 from flexjac.planar.eq4 import joint_step
 from flexjac.wrench.results import WrenchEstimate, _from_kernel, _one, _rows
 
@@ -51,35 +51,21 @@ MOMENT_SD_N_M = 0.5e-3
 MOMENT_SIGMAS = 5.0
 MODELS = ("pinned", "clamped")
 
-_BACKEND = None
-_LOCK = threading.Lock()
-#: (pinned_one bound to WrenchEstimate's layout, pinned_batch, the layout) of
-#: flexjac._wrench_fast once checked against the artifact, or False where it is not built or
-#: was built from another generated/wrench (then the checked path below serves every call).
-_FAST = None
-
-
+@on_first_use
 def backend():
     """The generated/wrench artifact through the compiled backend (built on first use)."""
-    global _BACKEND
-    if _BACKEND is None:
-        with _LOCK:
-            if _BACKEND is None:
-                from flexjac._runtime import backend as _backend
+    from flexjac._runtime import backend as _backend
 
-                _BACKEND = _backend.load(_artifact.shipped(WRENCH))
-    return _BACKEND
+    return _backend.load(_artifact.shipped(WRENCH))
 
 
+@on_first_use
 def _fast():
-    """The thin path (flexjac._wrench_fast, csrc/flexjac_wrench_ext.c), if it serves this artifact."""
-    global _FAST
-    if _FAST is None:
-        backend()  # takes the lock itself
-        with _LOCK:
-            if _FAST is None:
-                _FAST = _load_fast()
-    return _FAST
+    """The thin path (flexjac._wrench_fast, csrc/flexjac_wrench_ext.c) where it serves this
+    artifact: (pinned_one bound to WrenchEstimate's layout, pinned_batch, the layout), or False
+    where it is not built or was built from another generated/wrench (then the checked path
+    serves every call)."""
+    return _load_fast()
 
 
 def _none(*args):
@@ -213,7 +199,7 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
                         moment_sd, moment_sigmas)
         if est is not None:
             return est
-        fast = _FAST or _fast()
+        fast = _fast()
         if fast:
             if np.ndim(wrist_pose) == 2:
                 sd = _positive(moment_sd, "moment_sd", "N m")
