@@ -140,3 +140,22 @@ def _only_re_exports(tree: ast.Module) -> list[str]:
 def test_package_init_files_only_re_export(init):
     problems = _only_re_exports(ast.parse((SRC / init).read_text()))
     assert problems == [], problems
+
+
+SHIMS = {"flexjac.rays": "flexjac.planar.rays", "flexjac.model_file": "flexjac.effects.model_file",
+         "flexjac.stream_lag": "flexjac.effects.stream_lag", "flexjac.control": "flexjac.reproduce.control",
+         "flexjac.control3d": "flexjac.threed.control", "flexjac.dataset3d": "flexjac.dataset.threed",
+         "flexjac.casadi_api": "flexjac.casadi"}
+
+
+@pytest.mark.parametrize("old, new", sorted(SHIMS.items()))
+def test_an_import_path_the_docs_named_works_for_one_release_with_a_warning(old, new):
+    """CHANGELOG.md, "Deprecated": the old path is the new module itself (private names too),
+    and says where it went."""
+    import importlib
+
+    sys.modules.pop(old, None)
+    with pytest.warns(DeprecationWarning, match=new.replace(".", r"\.")):
+        module = importlib.import_module(old)
+    assert module is importlib.import_module(new)
+    sys.modules.pop(old, None)
