@@ -85,20 +85,31 @@ def plot_fig6(data: FigureData, path: Path) -> Path:
     return _save(fig, path)
 
 
-def _depth_axes(ax, ylabel: str, title: str, *, ylim=None, xlim=(0, 1), title_size=10,
-                legend: dict | None = None) -> None:
-    """The log-scale axes against insertion depth that Figs. 7-9 share (legend: the keyword
-    arguments of ax.legend, None for no legend)."""
-    ax.set_yscale("log")
+def _axes(ax, xlabel: str, ylabel: str, title: str, *, log=False, xlim=None, ylim=None,
+          title_size=None, legend: dict | None = None, grid=False) -> None:
+    """Labels, limits, a legend (the keyword arguments of ax.legend; None for none) and the
+    grid of one panel, the same calls for every figure."""
+    if log:
+        ax.set_yscale("log")
     if ylim is not None:
         ax.set_ylim(*ylim)
-    ax.set_xlim(*xlim)
-    ax.set_xlabel("insertion depth r/L")
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=title_size)
+    ax.set_title(title, **({} if title_size is None else {"fontsize": title_size}))
     if legend is not None:
-        ax.legend(**{"fontsize": 7, **legend})
-    ax.grid(alpha=0.3, which="both")
+        ax.legend(**legend)
+    if grid:
+        ax.grid(alpha=0.3, which="both")
+
+
+def _depth_axes(ax, ylabel: str, title: str, *, ylim=None, xlim=(0, 1), title_size=10,
+                legend: dict | None = None) -> None:
+    """The log-scale axes against insertion depth that Figs. 7-9 share."""
+    _axes(ax, "insertion depth r/L", ylabel, title, log=True, xlim=xlim, ylim=ylim,
+          title_size=title_size, legend=None if legend is None else {"fontsize": 7, **legend},
+          grid=True)
 
 
 def _level_curves(ax, data: FigureData, prefix: str, scale=1.0) -> list:
@@ -259,18 +270,11 @@ def plot_closed_loop(data: FigureData, path: Path) -> Path:
             a2.plot(k, 1e3 * c[f"true_error_m_{s['name']}"], "-" if flexion else ":",
                     marker="o" if flexion else "x", ms=4, color=colors[depth],
                     label=f"{lab}: {what}")
-    a1.set_yscale("log")
-    a1.set_xlabel("controller cycle k")
-    a1.set_ylabel("measured tip error |p_desired - p_t|, mm")
-    a1.set_title("(a) flexion J, constant worst-vertex sensor bias", fontsize=10)
-    a1.legend(fontsize=7)
-    a1.grid(alpha=0.3, which="both")
-    a2.set_yscale("log")
-    a2.set_xlabel("controller cycle k")
-    a2.set_ylabel("true tip error, mm")
-    a2.set_title("(b) per-cycle Liberty noise; noise-free lever", fontsize=10)
-    a2.legend(fontsize=7)
-    a2.grid(alpha=0.3, which="both")
+    panel = {"log": True, "title_size": 10, "legend": {"fontsize": 7}, "grid": True}
+    _axes(a1, "controller cycle k", "measured tip error |p_desired - p_t|, mm",
+          "(a) flexion J, constant worst-vertex sensor bias", **panel)
+    _axes(a2, "controller cycle k", "true tip error, mm",
+          "(b) per-cycle Liberty noise; noise-free lever", **panel)
     fig.suptitle("Closed loop, eq. (4): L = 0.355 m, |F_t/EI| = 3 1/m^2, plant holds F_p/EI",
                  fontsize=10)
     return _save(fig, path)

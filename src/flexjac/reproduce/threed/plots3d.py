@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from flexjac.reproduce.figures import FigureData
-from flexjac.reproduce.plots import _OUTSIDE, _finite, _mark_convergence, _save, plt
+from flexjac.reproduce.plots import _OUTSIDE, _axes, _finite, _mark_convergence, _save, plt
 
 
 def plot_fig7_3d(data: FigureData, path: Path) -> Path:
@@ -27,11 +27,9 @@ def plot_fig7_3d(data: FigureData, path: Path) -> Path:
     ax.semilogy(x, _finite(c["motion_error_ball"]), "s-", ms=3, color="tab:blue",
                 label="3-D ball noise (radius = half-width)")
     _mark_convergence(ax)
-    ax.set_xlabel("insertion depth r/L")
-    ax.set_ylabel("worst-case ||G|| (eqs. 15-16)")
-    ax.set_title("Fig. 7 in 3-D: Liberty noise on all six axes of wrist and tip")
-    ax.set_xlim(0, 1)
-    ax.legend(fontsize=8, **_OUTSIDE)
+    _axes(ax, "insertion depth r/L", "worst-case ||G|| (eqs. 15-16)",
+          "Fig. 7 in 3-D: Liberty noise on all six axes of wrist and tip", xlim=(0, 1),
+          legend={"fontsize": 8, **_OUTSIDE})
     return _save(fig, path)
 
 
@@ -47,15 +45,11 @@ def plot_fig7_3d_orientation(data: FigureData, path: Path) -> Path:
         a2.plot(deg, c["band_upper_r_over_length"][sel].astype(float), "^--", ms=4,
                 label=f"chord {chord}: upper edge")
     a1.axhline(1.0, color="k", lw=0.8, ls="--", label="||G|| = 1")
-    a1.set_xlabel("roll of the bending plane about the chord, deg")
-    a1.set_ylabel("minimum over depth of the worst-case ||G||")
-    a1.set_title("(a) best depth's worst case")
-    a1.legend(fontsize=8)
-    a2.set_xlabel("roll of the bending plane about the chord, deg")
-    a2.set_ylabel("convergent band edge, r/L")
-    a2.set_title("(b) the band (missing: no convergent depth)")
-    a2.set_ylim(0, 1)
-    a2.legend(fontsize=7, **_OUTSIDE)
+    roll = "roll of the bending plane about the chord, deg"
+    _axes(a1, roll, "minimum over depth of the worst-case ||G||", "(a) best depth's worst case",
+          legend={"fontsize": 8})
+    _axes(a2, roll, "convergent band edge, r/L", "(b) the band (missing: no convergent depth)",
+          ylim=(0, 1), legend={"fontsize": 7, **_OUTSIDE})
     return _save(fig, path)
 
 
@@ -69,11 +63,9 @@ def plot_fig6_3d(data: FigureData, path: Path) -> Path:
         ax.plot(x, c[f"motion_error_lever_3d_{tag}_fixed"], "--", label=f"3-D, {name}")
         ax.plot(x, c[f"motion_error_out_of_plane_{tag}_fixed"], ":",
                 label=f"3-D out-of-plane part, {name}")
-    ax.set_xlabel("insertion depth r/L")
-    ax.set_ylabel("||G|| of the lever about the true port")
-    ax.set_title("Fig. 6 in 3-D: the rigid lever's motion error")
-    ax.set_xlim(0, 1)
-    ax.legend(fontsize=8, **_OUTSIDE)
+    _axes(ax, "insertion depth r/L", "||G|| of the lever about the true port",
+          "Fig. 6 in 3-D: the rigid lever's motion error", xlim=(0, 1),
+          legend={"fontsize": 8, **_OUTSIDE})
     return _save(fig, path)
 
 
@@ -85,14 +77,11 @@ def plot_fig9_3d(data: FigureData, path: Path) -> Path:
                 label="in-plane noise only (the planar study)")
     a1.semilogy(x, 1e3 * _finite(c["port_position_error_m_3d"]), "o-", ms=3, color="tab:red",
                 label="6-DoF noise")
-    a1.set_xlabel("insertion depth r/L")
-    a1.set_ylabel("worst port position error, mm")
-    a1.set_title("(a) the port estimate, eq. (8) in the plane")
-    a1.legend(fontsize=8)
+    _axes(a1, "insertion depth r/L", "worst port position error, mm",
+          "(a) the port estimate, eq. (8) in the plane", legend={"fontsize": 8})
     a2.semilogy(x, _finite(c["plane_normal_error_rad"]), "o-", ms=3)
-    a2.set_xlabel("insertion depth r/L")
-    a2.set_ylabel("worst plane normal error, rad")
-    a2.set_title("(b) the least-squares bending plane")
+    _axes(a2, "insertion depth r/L", "worst plane normal error, rad",
+          "(b) the least-squares bending plane")
     return _save(fig, path)
 
 
