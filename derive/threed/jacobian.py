@@ -1,4 +1,4 @@
-"""The 3-D Jacobians of the tip with respect to the wrist position, port fixed (issue 12, item 2).
+"""The 3-D Jacobians of the tip with respect to the wrist position, port fixed.
 
 Frame and ordering: world frame; J[i, j] = d p_t[i] / d p_w[j] (3x3); the orientation Jacobian
 W[i, j] = omega_t[i] per unit wrist velocity along world axis j (rad/m), omega_t the tip

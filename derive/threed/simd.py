@@ -130,8 +130,8 @@ def program(j_only: bool = False) -> list[str]:
 
 
 #: gcc's pre-register-allocation scheduler with register pressure: the J loop's ~250 live values
-#: per row spill heavily on 16 ymm registers, and scheduling for pressure cut its time by 17 %
-#: (42.7 -> 35.5 ns per row on the AVX2 copy, 4096 cached rows); the full loop does not gain.
+#: per row spill heavily on 16 ymm registers, and scheduling for pressure shortens it (the figure:
+#: docs/performance.md, "Figures behind the code's choices"); the full loop does not gain.
 SCHEDULE = """#if defined(__GNUC__) && !defined(__clang__)
 __attribute__((optimize("schedule-insns", "sched-pressure")))
 #endif
@@ -196,7 +196,7 @@ def _certain(plane_tests: list[str], slope_difference, arc, finite_beyond_j: lis
     after J (o_9 ...) that must be finite too; J's are through their sum."""
     m = MARGIN
     # One sum for the nine |J_ij| (it bounds each entry and is not finite where one is not):
-    # 18 tests per row were ~4% of the J loop (measured on AVX2, 2026-12-23).
+    # one test instead of eighteen per row in the J loop.
     j_abs = " + ".join(f"fabs(o_{k})" for k in range(9))
     fin = " & ".join(["flexjac_threed_is_finite(j_abs)"]
                      + [f"flexjac_threed_is_finite(o_{k})" for k in finite_beyond_j])
