@@ -10,7 +10,9 @@
 # loop), the CMake package `flexjac` (find_package(flexjac) -> flexjac::flexjac) and
 # pkg-config's flexjac.pc.  add_subdirectory(path/to/flexjac) gives flexjac::flexjac too.
 # Nothing here is generated: the sources are derive/'s output (make regenerate).
-cmake_minimum_required(VERSION 3.14)
+# 3.19: string(JSON), to read the sources from src/flexjac/csrc/extensions.json, the table the
+# wheel's build (setup.py) and flexjac's build on first use read too.
+cmake_minimum_required(VERSION 3.19)
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" _flexjac_version REGEX "^version = ")
 string(REGEX REPLACE "^version = \"([^\"]+)\".*" "\\1" _flexjac_version "${_flexjac_version}")
 project(flexjac VERSION ${_flexjac_version} LANGUAGES C)
@@ -18,27 +20,43 @@ project(flexjac VERSION ${_flexjac_version} LANGUAGES C)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(FLEXJAC_C_DIR "${CMAKE_CURRENT_SOURCE_DIR}/generated/paper/c")
-set(FLEXJAC_HEADERS
-    ${FLEXJAC_C_DIR}/flexjac.h ${FLEXJAC_C_DIR}/flexjac_api.h ${FLEXJAC_C_DIR}/flexjac_decide.h
-    ${FLEXJAC_C_DIR}/flexjac_batch.h ${FLEXJAC_C_DIR}/flexjac.hpp)
+# The library's models and their parts (model, api and batch sources, public headers): the
+# table's "library" entry.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/src/flexjac/csrc/extensions.json" _flexjac_table)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${CMAKE_CURRENT_SOURCE_DIR}/src/flexjac/csrc/extensions.json")
+set(FLEXJAC_SOURCES)
+set(FLEXJAC_HEADERS)
+set(FLEXJAC_INCLUDE_DIRS)
+string(JSON _n_models LENGTH "${_flexjac_table}" library models)
+string(JSON _n_parts LENGTH "${_flexjac_table}" library parts)
+math(EXPR _last_model "${_n_models} - 1")
+math(EXPR _last_part "${_n_parts} - 1")
+foreach(_i RANGE ${_last_model})
+  string(JSON _model GET "${_flexjac_table}" library models ${_i})
+  string(JSON _dir GET "${_flexjac_table}" models ${_model} dir)
+  set(_dir "${CMAKE_CURRENT_SOURCE_DIR}/${_dir}")
+  list(APPEND FLEXJAC_INCLUDE_DIRS "$<BUILD_INTERFACE:${_dir}>")
+  foreach(_k RANGE ${_last_part})
+    string(JSON _part GET "${_flexjac_table}" library parts ${_k})
+    string(JSON _file GET "${_flexjac_table}" models ${_model} ${_part})
+    list(APPEND FLEXJAC_SOURCES "${_dir}/${_file}")
+  endforeach()
+  string(JSON _n_headers LENGTH "${_flexjac_table}" models ${_model} headers)
+  math(EXPR _last_header "${_n_headers} - 1")
+  foreach(_k RANGE ${_last_header})
+    string(JSON _file GET "${_flexjac_table}" models ${_model} headers ${_k})
+    list(APPEND FLEXJAC_HEADERS "${_dir}/${_file}")
+  endforeach()
+endforeach()
 
-# The 3-D model (generated/threed/c, prefix flexjac_threed_): the same library, its own headers.
-set(FLEXJAC_THREED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/generated/threed/c")
-list(APPEND FLEXJAC_HEADERS
-    ${FLEXJAC_THREED_DIR}/flexjac_threed.h ${FLEXJAC_THREED_DIR}/flexjac_threed_api.h
-    ${FLEXJAC_THREED_DIR}/flexjac_threed_decide.h ${FLEXJAC_THREED_DIR}/flexjac_threed_batch.h)
-
-add_library(flexjac
-    ${FLEXJAC_C_DIR}/flexjac.c ${FLEXJAC_C_DIR}/flexjac_api.c ${FLEXJAC_C_DIR}/flexjac_batch.c
-    ${FLEXJAC_THREED_DIR}/flexjac_threed.c ${FLEXJAC_THREED_DIR}/flexjac_threed_api.c
-    ${FLEXJAC_THREED_DIR}/flexjac_threed_batch.c)
+add_library(flexjac ${FLEXJAC_SOURCES})
 add_library(flexjac::flexjac ALIAS flexjac)
 set_target_properties(flexjac PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME flexjac)
 target_include_directories(flexjac PUBLIC
-    $<BUILD_INTERFACE:${FLEXJAC_C_DIR}> $<BUILD_INTERFACE:${FLEXJAC_THREED_DIR}>
+    ${FLEXJAC_INCLUDE_DIRS}
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/flexjac>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_library(FLEXJAC_LIBM m)

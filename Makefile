@@ -5,10 +5,9 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 MODEL  ?=
 OUT    ?= out
-# What the compiled core is built from: a change rebuilds it (make install).
-CORE   := setup.py pyproject.toml $(wildcard generated/paper/c/*) $(wildcard generated/wrench/c/*) $(wildcard generated/catalogue/c/*) \
-          $(wildcard generated/threed/c/*) \
-          $(wildcard src/flexjac/csrc/*.c) $(wildcard src/flexjac/csrc/*.h)
+# What the compiled core is built from: a change rebuilds it (make install).  The files are
+# csrc/extensions.json's (its bindings, their headers, its model folders), listed by its reader.
+CORE   := setup.py pyproject.toml $(shell $(PYTHON) src/flexjac/csrc/extensions.py)
 FAST_TESTS := tests/test_artifact.py tests/test_inversion.py tests/test_jacobian.py \
               tests/test_limits.py tests/test_appendix.py tests/test_rays.py tests/test_control.py
 

@@ -31,6 +31,11 @@ Six extensions over the generated artifacts (shipped as package data of
 - ``flexjac._catalogue``: the same binding over generated/catalogue/c (every effect's parameter
   an input): what ``flexjac diagnose`` and ``load_model(model.toml)`` evaluate without a compiler.
 
+What each extension is built from (its binding, its model's generated C, its macros, flags,
+libraries and SIMD copies) is src/flexjac/csrc/extensions.json, which the C library's CMake,
+flexjac's build on first use and tools/mutation.py read too (csrc/extensions.py reads it
+here); this file turns each entry into an Extension.
+
 Why setuptools and not meson-python / scikit-build-core: three SIMD loops, each compiled once
 per CPU level, are one helper (``_compile_variants``) called from ``build_ext``; the project
 already builds with setuptools, and neither alternative would remove a dependency.
@@ -38,66 +43,53 @@ already builds with setuptools, and neither alternative would remove a dependenc
 
 from __future__ import annotations
 
-import hashlib
-import platform
-import sys
+import importlib.util
 from pathlib import Path
 
 from setuptools import Extension, find_packages, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = Path(__file__).resolve().parent
-PAPER_C = Path("generated") / "paper" / "c"
-WRENCH_C = Path("generated") / "wrench" / "c"
-CATALOGUE_C = Path("generated") / "catalogue" / "c"
-CORE_FLAGS = ["-O3", "-fno-strict-aliasing", "-Wno-unused-parameter", "-Wno-unused-function",
-              "-Wno-unused-variable"]
-KERNEL_FLAGS = ["-O3", "-ffast-math", "-fopenmp", "-fPIC"]
-#: (variant, extra flags): each one a copy of the loop for one CPU level (the x86-64 psABI
-#: levels: v3 = AVX2 + FMA, v4 = AVX-512 F/BW/CD/DQ/VL).
-X86_VARIANTS = (
-    ("baseline", []),
-    ("avx2", ["-march=x86-64-v3"]),
-    ("avx512", ["-march=x86-64-v4", "-mprefer-vector-width=512"]),
-)
-KERNEL_SYMBOLS = ("flexjac_batch_flexion_jacobian", "flexjac_batch_flexion_jacobian_info",
-                  "flexjac_batch_flexion_jacobian_one")
-WRENCH_KERNEL_SYMBOLS = ("flexjac_wrench_pinned_one", "flexjac_wrench_pinned_batch")
-THREED_C = Path("generated") / "threed" / "c"
-THREED_KERNEL_SYMBOLS = ("flexjac_threed_batch", "flexjac_threed_batch_j")
+CSRC = Path("src") / "flexjac" / "csrc"
 
 
-def _variants() -> tuple:
-    if platform.machine().lower() in ("x86_64", "amd64") and sys.platform.startswith("linux"):
-        return X86_VARIANTS
-    return (("baseline", []),)
+def _table_reader():
+    """csrc/extensions.py, loaded by its path: the package is not importable before it is built."""
+    spec = importlib.util.spec_from_file_location("flexjac_extensions", ROOT / CSRC / "extensions.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
-def _sha256(rel: Path) -> str:
-    return hashlib.sha256((ROOT / rel).read_bytes()).hexdigest()
+TABLE = _table_reader()
+SPEC = TABLE.table()
+BINDING_FLAGS = SPEC["flags"]["binding"]
+KERNEL_FLAGS = SPEC["flags"]["kernel"]
 
 
-def _compile_variants(cmd: build_ext, ext: Extension, source: Path, symbols: tuple, tag: str,
-                      macro: str, extra_flags: tuple = ()) -> None:
-    """Compile the SIMD loop ``source`` once per CPU level (_variants()) into ``ext``.
+def _compile_variants(cmd: build_ext, ext: Extension, source: Path, simd: dict) -> None:
+    """Compile the SIMD loop ``source`` once per CPU level (TABLE.variants()) into ``ext``.
 
-    Each copy goes to build_temp/``tag``_<variant> with ``symbols`` renamed ``<symbol>__<variant>``
-    (so the copies link side by side) and flags KERNEL_FLAGS + ``extra_flags`` + the variant's;
-    the binding learns the copies from ``macro`` ("X(baseline) X(avx2) ...").  A compile error
-    propagates before ``ext`` is touched: the caller decides what falls back.
+    Each copy goes to build_temp/<module>_<variant> with the entry's ``symbols`` renamed
+    ``<symbol>__<variant>`` (so the copies link side by side) and flags KERNEL_FLAGS + the
+    entry's + the variant's; the binding learns the copies from FLEXJAC_VARIANTS ("X(baseline)
+    X(avx2) ...").  A compile error propagates before ``ext`` is touched: the caller decides
+    what falls back.
     """
     objects = []
-    for variant, flags in _variants():
+    for variant, flags in TABLE.variants(SPEC):
         objects += cmd.compiler.compile(
-            [str(source)], output_dir=str(Path(cmd.build_temp) / f"{tag}_{variant}"),
-            macros=[(s, f"{s}__{variant}") for s in symbols], include_dirs=[str(source.parent)],
-            extra_postargs=[*KERNEL_FLAGS, *extra_flags, *flags])
+            [str(source)], output_dir=str(Path(cmd.build_temp) / f"{ext.name}_{variant}"),
+            macros=[(s, f"{s}__{variant}") for s in simd["symbols"]],
+            include_dirs=[str(source.parent)],
+            extra_postargs=[*KERNEL_FLAGS, *simd.get("flags", ()), *flags])
     ext.extra_objects = objects
-    ext.define_macros.append((macro, " ".join(f"X({v})" for v, _ in _variants())))
+    ext.define_macros.append(("FLEXJAC_VARIANTS", " ".join(f"X({v})" for v, _ in TABLE.variants(SPEC))))
+    ext.libraries = [*simd.get("libraries", ()), *ext.libraries]  # before -lm -lpthread
 
 
 class BuildExt(build_ext):
-    """numpy's include folder at build time, and the per-CPU copies of the SIMD loop."""
+    """numpy's include folder at build time, and the per-CPU copies of the SIMD loops."""
 
     def finalize_options(self):
         super().finalize_options()
@@ -107,98 +99,46 @@ class BuildExt(build_ext):
             ext.include_dirs.append(numpy.get_include())
 
     def build_extension(self, ext):
-        # _batch and _wrench_fast are optional extensions: a compile error in their loop skips
-        # the module (setuptools reports it), and the runtime falls back to the scalar path
-        if ext.name == "flexjac._batch":
-            _compile_variants(self, ext, PAPER_C / "flexjac_batch.c", KERNEL_SYMBOLS, "kernel",
-                              "FLEXJAC_BATCH_VARIANTS")
-        elif ext.name == "flexjac._wrench_fast":
-            _compile_variants(self, ext, WRENCH_C / "flexjac_wrench_batch.c", WRENCH_KERNEL_SYMBOLS,
-                              "wrench", "FLEXJAC_WRENCH_VARIANTS")
-        elif ext.name == "flexjac._threed":
-            self._threed_kernels(ext)
+        simd = SIMD.get(ext.name)
+        if simd is not None:
+            source, entry = simd
+            try:
+                _compile_variants(self, ext, source, entry)
+            except Exception as exc:  # noqa: BLE001  (a compiler error)
+                if not entry.get("optional"):
+                    # an optional extension: setuptools reports it and skips the module, and
+                    # the runtime falls back to the scalar path
+                    raise
+                print(f"{ext.name}: SIMD loop not built ({exc}); scalar path only")
         super().build_extension(ext)
 
-    def _threed_kernels(self, ext):
-        """The 3-D SIMD loop, once per CPU level (as flexjac._batch's); without libmvec (or
-        where it does not compile) the binding runs every row on the checked scalar path."""
-        try:
-            _compile_variants(self, ext, THREED_C / "flexjac_threed_batch.c", THREED_KERNEL_SYMBOLS,
-                              "threed_kernel", "FLEXJAC_THREED_VARIANTS", ("-Wno-unused-variable",))
-        except Exception as exc:  # noqa: BLE001  (a compiler error: the scalar path serves)
-            print(f"flexjac._threed: SIMD loop not built ({exc}); scalar path only")
-            return
-        ext.libraries = ["mvec", *ext.libraries]  # the loop's vector math, before -lm -lpthread
+
+#: extension name -> (its SIMD loop's source, the table's simd entry)
+SIMD: dict[str, tuple[Path, dict]] = {}
 
 
-#: Everything a library is built from: a change rebuilds it (distutils compares these dates).
-DEPENDS = sorted(str(p) for p in PAPER_C.glob("*")) + [
-    "src/flexjac/csrc/flexjac_ext.c", "src/flexjac/csrc/flexjac_batch_ext.c",
-    "src/flexjac/csrc/flexjac_cpu.h", "src/flexjac/csrc/flexjac_public.h",
-    "src/flexjac/csrc/flexjac_gil.h", "src/flexjac/csrc/flexjac_slots.h"]
-
-
-def artifact_extension(module: str, folder: Path, stem: str) -> Extension:
-    """The binding over one artifact's generated C without the pose pipeline (functions
-    only), as flexjac.``module`` (flexjac._backend.PREBUILT names which artifact it serves)."""
+def extension(entry: dict) -> Extension:
+    """The table's ``entry`` as an Extension: its binding over its model folder, with the
+    binding's macros filled in from the model, every file it is built from as ``depends`` (a
+    change rebuilds it: distutils compares their dates)."""
+    model = SPEC["models"][entry["model"]]
+    folder = Path(model["dir"])
+    binding = CSRC / entry["binding"]
+    values = {**TABLE.model_values(model, ROOT), "module": entry["module"],
+              "pipeline": str(int(entry.get("pipeline", False))),
+              "kernel_flags": " ".join(KERNEL_FLAGS) + " + per-CPU -m flags"}
+    if "simd" in entry:
+        SIMD[f"flexjac.{entry['module']}"] = (folder / model["batch"], entry["simd"])
     return Extension(
-        f"flexjac.{module}", ["src/flexjac/csrc/flexjac_ext.c"], include_dirs=[str(folder)],
+        f"flexjac.{entry['module']}", [str(binding)], include_dirs=[str(folder)],
         depends=sorted(str(p) for p in folder.glob("*"))
-        + ["src/flexjac/csrc/flexjac_ext.c", "src/flexjac/csrc/flexjac_gil.h",
-           "src/flexjac/csrc/flexjac_slots.h"],
-        define_macros=[("FLEXJAC_MODEL_C", f'"{stem}.c"'), ("FLEXJAC_MODEL_H", f'"{stem}.h"'),
-                       ("FLEXJAC_PREFIX", f"{stem}_"), ("FLEXJAC_MODULE", module),
-                       ("FLEXJAC_HAS_PIPELINE", "0"),
-                       ("FLEXJAC_SOURCE_HASH", f'"{_sha256(folder / (stem + ".c"))}"')],
-        extra_compile_args=CORE_FLAGS, libraries=["m"])
+        + [str(binding)] + [str(CSRC / h.name) for h in TABLE.headers(ROOT / binding)],
+        define_macros=TABLE.defines(entry["binding"], values, SPEC),
+        extra_compile_args=list(BINDING_FLAGS), libraries=list(entry["libraries"]),
+        optional=entry.get("optional", False))
 
 
-extensions = [
-    Extension(
-        "flexjac._core", ["src/flexjac/csrc/flexjac_ext.c"], include_dirs=[str(PAPER_C)],
-        depends=DEPENDS,
-        define_macros=[("FLEXJAC_MODEL_C", '"flexjac.c"'), ("FLEXJAC_MODEL_H", '"flexjac.h"'),
-                       ("FLEXJAC_PREFIX", "flexjac_"), ("FLEXJAC_MODULE", "_core"),
-                       ("FLEXJAC_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac.c")}"'),
-                       ("FLEXJAC_API_HASH", f'"{_sha256(PAPER_C / "flexjac_api.c")}"')],
-        extra_compile_args=CORE_FLAGS, libraries=["m"]),
-    Extension(
-        "flexjac._batch", ["src/flexjac/csrc/flexjac_batch_ext.c"], include_dirs=[str(PAPER_C)],
-        depends=DEPENDS + ["src/flexjac/csrc/flexjac_batch_workers.h", "src/flexjac/csrc/flexjac_workers.h"],
-        define_macros=[("FLEXJAC_BATCH_MODULE", "_batch"),
-                       ("FLEXJAC_BATCH_SOURCE_HASH", f'"{_sha256(PAPER_C / "flexjac_batch.c")}"'),
-                       ("FLEXJAC_BATCH_FLAGS", '"' + " ".join(KERNEL_FLAGS) + ' + per-CPU -m flags"')],
-        # pthread: the batch's workers (glibc >= 2.34 has it in libc; older ones need the library)
-        extra_compile_args=CORE_FLAGS, libraries=["mvec", "m", "pthread"], optional=True),
-    artifact_extension("_wrench", WRENCH_C, "flexjac_wrench"),
-    # the thin path of estimate_from_wrench: generated/wrench's SIMD loop and its own binding
-    Extension(
-        "flexjac._wrench_fast", ["src/flexjac/csrc/flexjac_wrench_ext.c"],
-        include_dirs=[str(WRENCH_C)], depends=sorted(str(p) for p in WRENCH_C.glob("*"))
-        + ["src/flexjac/csrc/flexjac_wrench_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
-           "src/flexjac/csrc/flexjac_public.h", "src/flexjac/csrc/flexjac_gil.h",
-           "src/flexjac/csrc/flexjac_slots.h"],
-        define_macros=[("FLEXJAC_WRENCH_BATCH_SOURCE_HASH",
-                        f'"{_sha256(WRENCH_C / "flexjac_wrench_batch.c")}"')],
-        extra_compile_args=CORE_FLAGS, libraries=["mvec", "m"], optional=True),
-    # the 3-D model (generated/threed): its own binding (the fast single call, the SIMD loop)
-    Extension(
-        "flexjac._threed", ["src/flexjac/csrc/flexjac_threed_ext.c"], include_dirs=[str(THREED_C)],
-        depends=sorted(str(p) for p in THREED_C.glob("*")) + [
-            "src/flexjac/csrc/flexjac_threed_ext.c", "src/flexjac/csrc/flexjac_cpu.h",
-            "src/flexjac/csrc/flexjac_threed_chunks.h", "src/flexjac/csrc/flexjac_public.h",
-            "src/flexjac/csrc/flexjac_threed_workers.h", "src/flexjac/csrc/flexjac_workers.h",
-            "src/flexjac/csrc/flexjac_gil.h", "src/flexjac/csrc/flexjac_slots.h"],
-        define_macros=[("FLEXJAC_THREED_SOURCE_HASH", f'"{_sha256(THREED_C / "flexjac_threed.c")}"'),
-                       ("FLEXJAC_THREED_API_HASH", f'"{_sha256(THREED_C / "flexjac_threed_api.c")}"'),
-                       ("FLEXJAC_THREED_BATCH_HASH",
-                        f'"{_sha256(THREED_C / "flexjac_threed_batch.c")}"')],
-        # pthread: the batch's workers (glibc >= 2.34 has it in libc; older ones need the library)
-        extra_compile_args=CORE_FLAGS, libraries=["m", "pthread"]),
-    # the catalogue (every effect's parameter an input): what `flexjac diagnose` and
-    # load_model(model.toml) evaluate, so that neither needs a compiler where users install
-    artifact_extension("_catalogue", CATALOGUE_C, "flexjac_catalogue"),
-]
+extensions = [extension(entry) for entry in SPEC["extensions"]]
 
 #: The artifact folders are data, but hold Python files (decide.py, casadi/*.py): listed as
 #: packages of flexjac.artifacts so that setuptools ships them without a warning.
@@ -210,7 +150,7 @@ ARTIFACT_PACKAGES = ["flexjac.artifacts"] + [
 setup(
     packages=[*find_packages("src"), "flexjac.csrc", *ARTIFACT_PACKAGES],
     package_dir={"": "src", "flexjac.artifacts": "generated"},
-    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c", "*.h"], "flexjac.bench": ["*.c"],
+    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c", "*.h", "*.json"], "flexjac.bench": ["*.c"],
                   **{pkg: ["*"] for pkg in ARTIFACT_PACKAGES}},
     ext_modules=extensions,
     cmdclass={"build_ext": BuildExt},

@@ -17,7 +17,7 @@ the C binding compile into a scratch cache ($FLEXJAC_CACHE_DIR) so that the user
 untouched.  The 3-D binding (flexjac._threed) is compiled at install only, so mutations of
 derive/threed and of its C rebuild the scratch's extensions in place (setup.py build_ext).
 
-    .venv/bin/python tools/mutation.py [--only ID ...] [--list] [--json PATH] [--keep]
+    .venv/bin/python tools/mutation.py [--only ID ...] [--list] [--check] [--json PATH] [--keep]
 
 Prints the score (killed / applied) and the survivors; writes a JSON report (default
 out/mutation.json).  Exit status 0 when nothing survived and nothing errored, else 1.
@@ -315,10 +315,29 @@ MUTATIONS: tuple[Mutation, ...] = (
 )
 
 
-#: sources of extensions compiled at install (setup.py): the 3-D binding has no build on first
-#: use, and a binding's source or header (csrc/) feeds more than one extension (flexjac_public.h:
-#: _core and _threed), so the scratch rebuilds them all, as `make install` would
-BUILT_AT_INSTALL = ("derive/threed/", "src/flexjac/csrc/")
+
+def _extensions():
+    """src/flexjac/csrc/extensions.py, the reader of the table of compiled parts, by its path
+    (the tool runs with the worktree's sources, whichever flexjac the venv installed)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("flexjac_extensions",
+                                                  ROOT / "src" / "flexjac" / "csrc" / "extensions.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+EXTENSIONS = _extensions()
+#: what the extensions compiled at install (setup.py) are built from, by csrc/extensions.json:
+#: the 3-D binding has no build on first use, and a binding's source or header feeds more than
+#: one extension (flexjac_public.h: _core, _wrench_fast and _threed), so a mutation of any of
+#: them rebuilds the scratch's extensions, as `make install` would; derive/threed/ rewrites
+#: generated/threed/c, which only the install-time build compiles
+BUILT_AT_INSTALL = ("derive/threed/", *sorted(str(p) for p in EXTENSIONS.depends(ROOT)
+                                             if str(p).startswith("src/flexjac/csrc/")))
+#: the compiled modules of the package (csrc/extensions.json's), blanked in the scratch
+MODULES = tuple(e["module"] for e in EXTENSIONS.table()["extensions"])
 
 
 def scratch_copy(dest: Path) -> None:
@@ -355,8 +374,9 @@ def apply_one(m: Mutation, python: str, keep: bool) -> dict:
             # scratch package lacks them): the scratch gets its own artifacts package, and
             # unloadable cores, so that the runtime compiles the scratch's mutated sources.
             (scratch / "src" / "flexjac" / "artifacts").symlink_to(scratch / "generated")
-            for lib in (scratch / "src" / "flexjac").glob("_*.so"):
-                lib.write_bytes(b"not a library: rebuilt from the mutated sources\n")
+            for module in MODULES:
+                for lib in (scratch / "src" / "flexjac").glob(f"{module}.*.so"):
+                    lib.write_bytes(b"not a library: rebuilt from the mutated sources\n")
         check = [python, "-c", "import flexjac, flexjac_truth, derive, sys; "
                  "roots = [m.__file__ for m in (flexjac, flexjac_truth, derive)]; "
                  f"sys.exit(0 if all(r.startswith({str(scratch)!r}) for r in roots) else 3)"]
@@ -393,6 +413,8 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="tools/mutation.py", description=__doc__.split("\n\n")[0])
     p.add_argument("--only", nargs="*", help="mutation ids to run (default: all)")
     p.add_argument("--list", action="store_true", help="list the mutations and exit")
+    p.add_argument("--check", action="store_true",
+                   help="check that each mutation's old text is found exactly once, run nothing")
     p.add_argument("--json", type=Path, default=ROOT / "out" / "mutation.json")
     p.add_argument("--keep", action="store_true", help="keep the scratch copies")
     args = p.parse_args(argv)
@@ -403,6 +425,14 @@ def main(argv=None) -> int:
         for m in chosen:
             print(f"{m.id:28s} {m.file:38s} {m.description}")
         return 0
+    if args.check:
+        stale = [(m, (ROOT / m.file).read_text().count(m.old) if (ROOT / m.file).exists() else 0)
+                 for m in chosen]
+        stale = [(m, n) for m, n in stale if n != 1]
+        for m, n in stale:
+            print(f"  ERROR    {m.id}: old text found {n} times in {m.file}")
+        print(f"{len(chosen) - len(stale)}/{len(chosen)} mutations apply")
+        return 1 if stale else 0
     python = sys.executable
     t0 = time.perf_counter()
     results = []

@@ -52,21 +52,22 @@ from flexjac._build import (
 )
 from flexjac._constants import BATCH_MIN_ROWS
 from flexjac._errors import BuildError, FlexionError
+from flexjac.csrc import extensions as _extensions
 
 log = logging.getLogger("flexjac")
 
-BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_batch_ext.c"
+#: How the loop and its binding are built here: csrc/extensions.json's "runtime" entry.
+_RUNTIME = _extensions.table()["runtime"]["batch"]
+BINDING = _extensions.HERE / _RUNTIME["binding"]
 #: The headers the binding includes from its own folder (part of the build key).
-BINDING_HEADERS = tuple(BINDING.parent / name for name in ("flexjac_cpu.h", "flexjac_batch_workers.h",
-                                                           "flexjac_workers.h"))
+BINDING_HEADERS = _extensions.headers(BINDING)
 #: Flags of the generated loop (the only code built with -ffast-math).
-KERNEL_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-march=native", "-mprefer-vector-width=512",
-                "-fPIC")
+KERNEL_FLAGS = tuple(_RUNTIME["kernel_flags"])
 #: Flags of the binding: no -ffast-math, so that its isfinite() checks hold.
-BINDING_FLAGS = ("-O3", "-march=native", "-fPIC", "-fno-strict-aliasing", "-Wall",
-                 "-Wno-unused-function")
-LINK_FLAGS = ("-shared",)
-LIBS = ("-lmvec", "-lm", "-lpthread")  # pthread: the batch's workers (flexjac_batch_workers.h)
+BINDING_FLAGS = tuple(_RUNTIME["flags"])
+LINK_FLAGS = tuple(_RUNTIME["link_flags"])
+#: pthread: the batch's workers (flexjac_batch_workers.h)
+LIBS = tuple("-l" + lib for lib in _RUNTIME["libraries"])
 #: Batches of at least this many rows use the loop (below it the scalar path is as fast).
 MIN_ROWS = BATCH_MIN_ROWS
 
@@ -138,11 +139,12 @@ def build(c_source: Path, source_hash: str):
         san = sanitize_flags()
         run_compiler([*compiler.split(), *KERNEL_FLAGS, *san, "-c", str(c_source),
                       f"-I{c_source.parent}", "-o", str(tmp / "kernel.o")], compiler)
+        macros = _extensions.defines(BINDING.name, {"module": module, "batch_sha256": source_hash,
+                                                    "kernel_flags": flags})
         run_compiler([*compiler.split(), *BINDING_FLAGS, *san, "-c", str(BINDING),
                       f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}",
-                      f"-I{c_source.parent}", f"-DFLEXJAC_BATCH_MODULE={module}",
-                      f"-DFLEXJAC_BATCH_SOURCE_HASH=\"{source_hash}\"",
-                      f"-DFLEXJAC_BATCH_FLAGS=\"{flags}\"", "-o", str(tmp / "binding.o")], compiler)
+                      f"-I{c_source.parent}", *(f"-D{name}={value}" for name, value in macros),
+                      "-o", str(tmp / "binding.o")], compiler)
         run_compiler([*compiler.split(), *LINK_FLAGS, *san, str(tmp / "kernel.o"),
                       str(tmp / "binding.o"), "-o", str(out), *LIBS], compiler)
 

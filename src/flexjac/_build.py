@@ -31,19 +31,22 @@ from pathlib import Path
 import numpy as np
 
 from flexjac._errors import BuildError, StaleBuildError
+from flexjac.csrc import extensions as _extensions
 
 log = logging.getLogger("flexjac")
 
-BINDING = Path(__file__).resolve().parent / "csrc" / "flexjac_ext.c"
+#: How a model's binding is built here: csrc/extensions.json's "runtime" entry (the one
+#: description of the compiled parts, which setup.py reads too).
+_RUNTIME = _extensions.table()["runtime"]
+BINDING = _extensions.HERE / _RUNTIME["model"]["binding"]
 #: The headers of csrc/ the binding includes: part of the build key, as the binding is.
-BINDING_HEADERS = ("flexjac_public.h", "flexjac_gil.h", "flexjac_slots.h")
-CFLAGS = ("-O3", "-fPIC", "-shared", "-fno-strict-aliasing", "-Wall", "-Wno-unused-function",
-          "-Wno-unused-variable", "-Wno-unused-parameter")
+BINDING_HEADERS = tuple(h.name for h in _extensions.headers(BINDING))
+CFLAGS = tuple(_RUNTIME["model"]["flags"])
+LIBS = tuple("-l" + lib for lib in _RUNTIME["model"]["libraries"])
 DEFAULT_TIMEOUT_S = 600.0
 #: With FLEXJAC_SANITIZE=1 (`make test-sanitize`) every library is built on first use with
 #: these (the install-time ones are skipped); run Python with libasan/libubsan preloaded.
-SANITIZE_FLAGS = ("-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-g",
-                  "-fno-sanitize-recover=undefined")
+SANITIZE_FLAGS = tuple(_RUNTIME["sanitize"])
 
 
 def sanitizing() -> bool:
@@ -187,17 +190,17 @@ def build(c_source: Path, source_hash: str, prefix: str, *, pipeline: bool = Tru
     api_hash = _digest(api) if pipeline and api.exists() else ""
     module = f"_flexjac_ext_{build_key(source_hash, prefix, compiler, extra=(str(pipeline), api_hash))}"
 
+    macros = _extensions.defines(BINDING.name, {
+        "model": c_source.name, "header": c_source.with_suffix(".h").name, "prefix": prefix,
+        "module": module, "pipeline": str(int(pipeline)), "model_sha256": source_hash,
+        "api_sha256": api_hash})
+
     def compile_into(out: Path) -> None:
         run_compiler([*compiler.split(), *CFLAGS, *sanitize_flags(),
                       f"-I{sysconfig.get_paths()['include']}",
                       f"-I{np.get_include()}", f"-I{c_source.parent}",
-                      f"-DFLEXJAC_MODEL_C=\"{c_source.name}\"",
-                      f"-DFLEXJAC_MODEL_H=\"{c_source.with_suffix('.h').name}\"",
-                      f"-DFLEXJAC_PREFIX={prefix}", f"-DFLEXJAC_MODULE={module}",
-                      f"-DFLEXJAC_HAS_PIPELINE={int(pipeline)}",
-                      f"-DFLEXJAC_SOURCE_HASH=\"{source_hash}\"", f"-DFLEXJAC_API_HASH=\"{api_hash}\"",
-                      str(BINDING), "-o", str(out),
-                      "-lm"], compiler)
+                      *(f"-D{name}={value}" for name, value in macros),
+                      str(BINDING), "-o", str(out), *LIBS], compiler)
 
     target = cached_build(module, compile_into, f"{c_source.name} ({compiler})")
     return load_extension(module, target, source_hash)

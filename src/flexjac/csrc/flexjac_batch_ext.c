@@ -32,50 +32,26 @@
 #include "flexjac_batch.h"
 #endif
 
-/* Which copy of the loop runs.  Built by setup.py, FLEXJAC_BATCH_VARIANTS lists the copies
- * compiled (X(baseline) X(avx2) X(avx512): the same generated source with other -m flags
- * and suffixed symbols); the best one the CPU supports is chosen once, when the module
- * loads ($FLEXJAC_SIMD names one to force it).  Built on first use (flexjac/_batch_build.py,
- * -march=native), there is one copy under the plain names. */
-#ifdef FLEXJAC_BATCH_VARIANTS
-#define X(v)                                                                  \
+/* Which copy of the loop runs (flexjac_variant.h): built by setup.py, one per CPU level, the
+ * best one the CPU supports chosen once, when the module loads ($FLEXJAC_SIMD names one to
+ * force it); built on first use (flexjac/_batch_build.py, -march=native), one copy under the
+ * plain names. */
+typedef struct {
+    const char *name;
+    flexjac_batch_flexion_jacobian_fn *kernel;
+    flexjac_batch_flexion_jacobian_info_fn *info;
+} variant_t;
+#define VARIANT_EXTERNS(v)                                                         \
     extern flexjac_batch_flexion_jacobian_fn flexjac_batch_flexion_jacobian__##v; \
     extern flexjac_batch_flexion_jacobian_info_fn flexjac_batch_flexion_jacobian_info__##v;
-FLEXJAC_BATCH_VARIANTS
-#undef X
-#endif
+#define VARIANT_FNS(v) flexjac_batch_flexion_jacobian__##v, flexjac_batch_flexion_jacobian_info__##v
+#define VARIANT_PLAIN flexjac_batch_flexion_jacobian, flexjac_batch_flexion_jacobian_info
+#include "flexjac_variant.h" /* choose_variant */
+
 /* Set once at module initialization, read-only afterwards. */
 static flexjac_batch_flexion_jacobian_fn *KERNEL_FN;
 static flexjac_batch_flexion_jacobian_info_fn *INFO_FN;
 static const char *VARIANT = "native";
-
-#include "flexjac_cpu.h" /* cpu_supports */
-
-/* 0, or -1 with an exception set (a forced variant that is unknown or unsupported). */
-static int choose_variant(void) {
-    const char *want = getenv("FLEXJAC_SIMD");
-    if (want && !*want) want = NULL;
-#ifdef FLEXJAC_BATCH_VARIANTS
-#define X(v)                                                                        \
-    if (cpu_supports(#v) && (!want || !strcmp(want, #v))) {                         \
-        KERNEL_FN = flexjac_batch_flexion_jacobian__##v;                            \
-        INFO_FN = flexjac_batch_flexion_jacobian_info__##v;                         \
-        VARIANT = #v;                                                               \
-    }
-    FLEXJAC_BATCH_VARIANTS
-#undef X
-#else
-    if (!want || !strcmp(want, "native")) {
-        KERNEL_FN = flexjac_batch_flexion_jacobian;
-        INFO_FN = flexjac_batch_flexion_jacobian_info;
-    }
-#endif
-    if (!KERNEL_FN || (want && strcmp(want, VARIANT))) {
-        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
-        return -1;
-    }
-    return 0;
-}
 
 #define CAT_(a, b) a##b
 #define CAT(a, b) CAT_(a, b)
@@ -140,8 +116,8 @@ static int rowlist_push(rowlist *r, npy_intp i) {
 
 /* The (de)interleaving loops run on every row too: built with the package (which compiles
  * this file for the baseline CPU), they get one clone per CPU level, picked at load by the
- * dynamic linker (gcc's target_clones), as the loop itself is (FLEXJAC_BATCH_VARIANTS). */
-#if defined(FLEXJAC_BATCH_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+ * dynamic linker (gcc's target_clones), as the loop itself is (FLEXJAC_VARIANTS). */
+#if defined(FLEXJAC_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PER_CPU __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define PER_CPU
@@ -362,7 +338,9 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, STR(FLEXJAC_BATCH_MOD
 
 PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_BATCH_MODULE)(void) {
     import_array();
-    if (choose_variant()) return NULL;
+    const variant_t *v;
+    if (choose_variant(&v)) return NULL;
+    KERNEL_FN = v->kernel, INFO_FN = v->info, VARIANT = v->name;
     PyObject *m = PyModule_Create(&MODULE);
     if (!m) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_BATCH_SOURCE_HASH);

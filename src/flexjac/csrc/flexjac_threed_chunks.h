@@ -1,6 +1,6 @@
 /* The batch's chunk (de)interleaving for flexjac._threed (flexjac_threed_ext.c): rows of (N, 7)
  * poses into the SIMD loop's structure of arrays and its J block back into rows.  Included by
- * flexjac_threed_ext.c only, after FLEXJAC_THREED_VARIANTS is known: static, no state. */
+ * flexjac_threed_ext.c only, after FLEXJAC_VARIANTS is known: static, no state. */
 #ifndef FLEXJAC_THREED_CHUNKS_H
 #define FLEXJAC_THREED_CHUNKS_H
 
@@ -11,7 +11,7 @@
 /* The (de)interleaving loops run on every row: compiled here for the baseline CPU, they get one
  * clone per CPU level, picked at load by the dynamic linker (gcc's target_clones), as the
  * planar batch binding's do (flexjac_batch_ext.c). */
-#if defined(FLEXJAC_THREED_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#if defined(FLEXJAC_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PER_CPU __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define PER_CPU
@@ -42,7 +42,7 @@ PER_CPU static void store_chunk(const double *so, const int *kc, long m, long wi
             for (long k = 0; k < width; ++k) out[width * r + k] = so[k * m + r];
 }
 
-#if defined(FLEXJAC_THREED_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#if defined(FLEXJAC_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define HAVE_AVX2_TRANSPOSE 1
 #include <immintrin.h>
 

@@ -56,40 +56,21 @@
 
 typedef void kernel_fn(long, const double *, const double *, double, const double *, double,
                        double *, int *);
-#ifdef FLEXJAC_THREED_VARIANTS
-#define X(v) extern kernel_fn flexjac_threed_batch__##v, flexjac_threed_batch_j__##v;
-FLEXJAC_THREED_VARIANTS
-#undef X
-#endif
+/* Which copy of the loop runs (flexjac_variant.h), as in flexjac._batch and flexjac._wrench_fast;
+ * without a loop built ("none", or FLEXJAC_SIMD=none) every row takes the checked scalar path. */
+typedef struct {
+    const char *name;
+    kernel_fn *full, *j;
+} variant_t;
+#define VARIANT_EXTERNS(v) extern kernel_fn flexjac_threed_batch__##v, flexjac_threed_batch_j__##v;
+#define VARIANT_FNS(v) flexjac_threed_batch__##v, flexjac_threed_batch_j__##v
+#define VARIANT_NONE "none"
+#include "flexjac_variant.h" /* choose_variant */
+
 /* Set once at module initialization, read-only afterwards (NULL: no SIMD loop built). */
 static kernel_fn *KERNEL_FULL, *KERNEL_J;
 static const char *VARIANT = "none";
 static int AVX2_TRANSPOSE; /* the batch's chunk transposes with AVX2 (set with the variant) */
-
-#include "flexjac_cpu.h" /* cpu_supports */
-
-/* 0, or -1 with an exception set (a forced variant that is unknown or unsupported), as in
- * flexjac._batch and flexjac._wrench_fast: FLEXJAC_SIMD never silently runs another copy. */
-static int choose_variant(void) {
-    const char *want = getenv("FLEXJAC_SIMD");
-    if (want && !*want) want = NULL;
-#ifdef FLEXJAC_THREED_VARIANTS
-#define X(v)                                                  \
-    if (cpu_supports(#v) && (!want || !strcmp(want, #v))) {   \
-        KERNEL_FULL = flexjac_threed_batch__##v;              \
-        KERNEL_J = flexjac_threed_batch_j__##v;               \
-        VARIANT = #v;                                         \
-    }
-    FLEXJAC_THREED_VARIANTS
-#undef X
-#endif
-    AVX2_TRANSPOSE = !strcmp(VARIANT, "avx2") || !strcmp(VARIANT, "avx512");
-    if (want && strcmp(want, VARIANT)) {
-        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
-        return -1;
-    }
-    return 0;
-}
 
 /* An n-vector argument of the fast paths: a float64 (n,) array (C-contiguous, native order) or a
  * list / tuple of n floats or ints; 1 with v filled, 0 when the fast path does not take it (no
@@ -602,7 +583,10 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_threed", NULL, -1, 
 
 PyMODINIT_FUNC PyInit__threed(void) {
     import_array();
-    if (choose_variant()) return NULL;
+    const variant_t *v;
+    if (choose_variant(&v)) return NULL;
+    if (v) KERNEL_FULL = v->full, KERNEL_J = v->j, VARIANT = v->name;
+    AVX2_TRANSPOSE = !strcmp(VARIANT, "avx2") || !strcmp(VARIANT, "avx512");
     PyObject *m = PyModule_Create(&MODULE);
     if (!m) return NULL;
     PyModule_AddStringConstant(m, "source_hash", FLEXJAC_THREED_SOURCE_HASH);

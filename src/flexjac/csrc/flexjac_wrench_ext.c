@@ -34,13 +34,18 @@
 #include "flexjac_wrench_batch.h"
 #include "flexjac_slots.h" /* layout: WrenchEstimate made in C */
 
-#ifdef FLEXJAC_WRENCH_VARIANTS
-#define X(v)                                                           \
+/* Which copy of the loop runs (flexjac_variant.h): chosen once at import, as for flexjac._batch. */
+typedef struct {
+    const char *name;
+    flexjac_wrench_pinned_one_fn *one;
+    flexjac_wrench_pinned_batch_fn *batch;
+} variant_t;
+#define VARIANT_EXTERNS(v)                                              \
     extern flexjac_wrench_pinned_one_fn flexjac_wrench_pinned_one__##v; \
     extern flexjac_wrench_pinned_batch_fn flexjac_wrench_pinned_batch__##v;
-FLEXJAC_WRENCH_VARIANTS
-#undef X
-#endif
+#define VARIANT_FNS(v) flexjac_wrench_pinned_one__##v, flexjac_wrench_pinned_batch__##v
+#define VARIANT_PLAIN flexjac_wrench_pinned_one, flexjac_wrench_pinned_batch
+#include "flexjac_variant.h" /* choose_variant */
 #ifndef FLEXJAC_WRENCH_BATCH_SOURCE_HASH
 #define FLEXJAC_WRENCH_BATCH_SOURCE_HASH ""
 #endif
@@ -56,31 +61,6 @@ static const char *FIELD_NAMES[N_FIELDS] = {
     "model", "port_arc_length", "port_force_over_ei", "port_force", "port_deflection",
     "chord_angle", "tip_pose", "tip_force", "tip_force_axial", "tip_force_over_ei",
     "clamp_moment", "wrist_angle_residual", "jacobian", "valid", "reason"};
-
-#include "flexjac_cpu.h" /* cpu_supports */
-
-static int choose_variant(void) {
-    const char *want = getenv("FLEXJAC_SIMD");
-    if (want && !*want) want = NULL;
-#ifdef FLEXJAC_WRENCH_VARIANTS
-#define X(v)                                                \
-    if (cpu_supports(#v) && (!want || !strcmp(want, #v))) { \
-        ONE_FN = flexjac_wrench_pinned_one__##v;            \
-        BATCH_FN = flexjac_wrench_pinned_batch__##v;        \
-        VARIANT = #v;                                       \
-    }
-    FLEXJAC_WRENCH_VARIANTS
-#undef X
-#else
-    ONE_FN = flexjac_wrench_pinned_one;
-    BATCH_FN = flexjac_wrench_pinned_batch;
-#endif
-    if (!ONE_FN || (want && strcmp(want, VARIANT))) {
-        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
-        return -1;
-    }
-    return 0;
-}
 
 /* n doubles of a float64 1-D array of exactly n elements (any stride), else 0 */
 static int vec(PyObject *o, int n, double *out) {
@@ -280,7 +260,9 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_wrench_fast", NULL,
 
 PyMODINIT_FUNC PyInit__wrench_fast(void) {
     import_array();
-    if (choose_variant()) return NULL;
+    const variant_t *v;
+    if (choose_variant(&v)) return NULL;
+    ONE_FN = v->one, BATCH_FN = v->batch, VARIANT = v->name;
     MODEL_NAME = PyUnicode_InternFromString("pinned");
     if (!MODEL_NAME) return NULL;
     for (int k = 0; k < N_FIELDS; ++k)

@@ -1,0 +1,72 @@
+/* Which per-CPU copy of a SIMD loop this machine runs: one definition for the extensions that
+ * carry such loops (flexjac._batch, flexjac._threed, flexjac._wrench_fast).  The wheel's build
+ * (setup.py, csrc/extensions.json) compiles each loop once per level and names the copies
+ * <symbol>__baseline, <symbol>__avx2, <symbol>__avx512, listed in FLEXJAC_VARIANTS as
+ * X(baseline) X(avx2) X(avx512); a build on first use (-march=native) has one copy under the
+ * plain names.  Included by their .c files only: static, the choice made once at import.
+ *
+ * The including file defines, before including this header:
+ *   variant_t               a struct whose first member is `const char *name`, then its loop's
+ *                           function pointers;
+ *   VARIANT_EXTERNS(v)      the extern declarations of copy v's symbols;
+ *   VARIANT_FNS(v)          the initializer of copy v's function pointers;
+ *   VARIANT_PLAIN           (optional) the initializer of the plain names' pointers, where a
+ *                           build without FLEXJAC_VARIANTS has the loop ("native");
+ *   VARIANT_NONE            (optional) the name of running no copy at all (the binding then
+ *                           serves every row on its checked scalar path). */
+#ifndef FLEXJAC_VARIANT_H
+#define FLEXJAC_VARIANT_H
+#include <stdlib.h>
+#include <string.h>
+
+/* 1 when this CPU runs the copy compiled for level `v` ("baseline", "native", "avx2",
+ * "avx512": AVX-512 F/DQ/VL/BW with AVX2 and FMA), else 0. */
+static int cpu_supports(const char *v) {
+    if (!strcmp(v, "baseline") || !strcmp(v, "native")) return 1;
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+    __builtin_cpu_init();
+    if (!strcmp(v, "avx2")) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (!strcmp(v, "avx512"))
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+               __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#endif
+    return 0;
+}
+
+#if defined(FLEXJAC_VARIANTS)
+#define X(v) VARIANT_EXTERNS(v)
+FLEXJAC_VARIANTS
+#undef X
+#define X(v) {#v, VARIANT_FNS(v)},
+static const variant_t VARIANTS[] = {FLEXJAC_VARIANTS};
+#undef X
+#define N_VARIANTS ((int)(sizeof(VARIANTS) / sizeof(VARIANTS[0])))
+#elif defined(VARIANT_PLAIN)
+static const variant_t VARIANTS[] = {{"native", VARIANT_PLAIN}};
+#define N_VARIANTS 1
+#else
+static const variant_t *const VARIANTS = NULL;
+#define N_VARIANTS 0
+#endif
+
+/* The copy to run, in *chosen: the last one (the widest) this CPU supports, or the one
+ * $FLEXJAC_SIMD names; NULL for none (VARIANT_NONE).  0, or -1 with an ImportError when
+ * FLEXJAC_SIMD names a copy that is not built or not supported here: a forced variant never
+ * silently runs another copy. */
+static int choose_variant(const variant_t **chosen) {
+    const char *want = getenv("FLEXJAC_SIMD");
+    if (want && !*want) want = NULL;
+    *chosen = NULL;
+    for (int k = 0; k < N_VARIANTS; ++k)
+        if (cpu_supports(VARIANTS[k].name) && (!want || !strcmp(want, VARIANTS[k].name)))
+            *chosen = &VARIANTS[k];
+#ifdef VARIANT_NONE
+    if (!*chosen && (!want || !strcmp(want, VARIANT_NONE))) return 0;
+#endif
+    if (*chosen) return 0;
+    PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
+    return -1;
+}
+
+#endif
