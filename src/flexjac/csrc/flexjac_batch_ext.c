@@ -32,20 +32,18 @@
 #include "flexjac_batch.h"
 #endif
 
+#include "flexjac_module.h" /* CAT, STR, module_create */
+#include "flexjac_args.h"   /* is_f64_c, arg_count */
+
 /* Which copy of the loop runs (flexjac_variant.h): built by setup.py, one per CPU level, the
  * best one the CPU supports chosen once, when the module loads ($FLEXJAC_SIMD names one to
  * force it); built on first use (flexjac/_batch_build.py, -march=native), one copy under the
  * plain names. */
-typedef struct {
-    const char *name;
-    flexjac_batch_flexion_jacobian_fn *kernel;
-    flexjac_batch_flexion_jacobian_info_fn *info;
-} variant_t;
-#define VARIANT_EXTERNS(v)                                                         \
-    extern flexjac_batch_flexion_jacobian_fn flexjac_batch_flexion_jacobian__##v; \
-    extern flexjac_batch_flexion_jacobian_info_fn flexjac_batch_flexion_jacobian_info__##v;
-#define VARIANT_FNS(v) flexjac_batch_flexion_jacobian__##v, flexjac_batch_flexion_jacobian_info__##v
-#define VARIANT_PLAIN flexjac_batch_flexion_jacobian, flexjac_batch_flexion_jacobian_info
+#define VARIANT_A flexjac_batch_flexion_jacobian
+#define VARIANT_A_T flexjac_batch_flexion_jacobian_fn
+#define VARIANT_B flexjac_batch_flexion_jacobian_info
+#define VARIANT_B_T flexjac_batch_flexion_jacobian_info_fn
+#define VARIANT_PLAIN
 #include "flexjac_variant.h" /* choose_variant */
 
 /* Set once at module initialization, read-only afterwards. */
@@ -53,10 +51,6 @@ static flexjac_batch_flexion_jacobian_fn *KERNEL_FN;
 static flexjac_batch_flexion_jacobian_info_fn *INFO_FN;
 static const char *VARIANT = "native";
 
-#define CAT_(a, b) a##b
-#define CAT(a, b) CAT_(a, b)
-#define STR_(a) #a
-#define STR(a) STR_(a)
 
 #ifndef CHUNK
 #define CHUNK 512
@@ -64,12 +58,6 @@ static const char *VARIANT = "native";
 #define N_EST FLEXJAC_BATCH_N_ESTIMATE
 #define EXP_MASK 0x7ff0000000000000ULL
 
-static int is_f64_c(PyObject *o) {
-    return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
-           PyArray_ISCARRAY_RO((PyArrayObject *)o) && PyArray_ISNOTSWAPPED((PyArrayObject *)o);
-}
-
-/* rows of a C-contiguous float64 (N, width) array with N >= 1, else 0 */
 /* rows of a float64 (N, width) array whose rows are `*stride` doubles apart and whose
  * columns are adjacent (C-contiguous, or a column slice of a wider log such as M[:, :3]),
  * aligned and native; else 0 (the caller converts and retries) */
@@ -329,28 +317,23 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
 }
 
 static PyMethodDef METHODS[] = {
-    {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL,
-     "flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate[, workers, out]) -> "
-     "(J, flagged) or None"},
+    FASTCALL("flexion_jacobian", py_flexion_jacobian,
+             "flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate[, workers, out]) -> "
+             "(J, flagged) or None"),
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, STR(FLEXJAC_BATCH_MODULE), NULL, -1, METHODS};
 
 PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_BATCH_MODULE)(void) {
     import_array();
-    const variant_t *v;
-    if (choose_variant(&v)) return NULL;
-    KERNEL_FN = v->kernel, INFO_FN = v->info, VARIANT = v->name;
-    PyObject *m = PyModule_Create(&MODULE);
-    if (!m) return NULL;
-    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_BATCH_SOURCE_HASH);
-    PyModule_AddStringConstant(m, "flags", FLEXJAC_BATCH_FLAGS);
-    PyModule_AddIntConstant(m, "chunk", CHUNK);
-    PyModule_AddStringConstant(m, "variant", VARIANT);
-    PyModule_AddIntConstant(m, "n_estimate", N_EST);
-    PyModule_AddIntConstant(m, "FLEXION", FLEXJAC_BATCH_FLEXION);
-    PyModule_AddIntConstant(m, "NO_PORT_STRAIGHT", FLEXJAC_BATCH_NO_PORT_STRAIGHT);
-    PyModule_AddIntConstant(m, "NO_PORT_OUTSIDE", FLEXJAC_BATCH_NO_PORT_OUTSIDE);
-    PyModule_AddIntConstant(m, "NO_PORT_NONFINITE", FLEXJAC_BATCH_NO_PORT_NONFINITE);
-    return m;
+    const variant_t *v = choose_variant();
+    if (!v) return NULL;
+    KERNEL_FN = v->a, INFO_FN = v->b, VARIANT = v->name;
+    return module_create(&MODULE, (module_constant[]){
+        {"source_hash", FLEXJAC_BATCH_SOURCE_HASH}, {"flags", FLEXJAC_BATCH_FLAGS},
+        {"chunk", NULL, CHUNK}, {"variant", VARIANT}, {"n_estimate", NULL, N_EST},
+        {"FLEXION", NULL, FLEXJAC_BATCH_FLEXION},
+        {"NO_PORT_STRAIGHT", NULL, FLEXJAC_BATCH_NO_PORT_STRAIGHT},
+        {"NO_PORT_OUTSIDE", NULL, FLEXJAC_BATCH_NO_PORT_OUTSIDE},
+        {"NO_PORT_NONFINITE", NULL, FLEXJAC_BATCH_NO_PORT_NONFINITE}, {NULL}});
 }

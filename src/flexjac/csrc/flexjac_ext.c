@@ -29,28 +29,11 @@
 #include FLEXJAC_MODEL_C
 #include "flexjac_decide.h"
 
-#define CAT_(a, b) a##b
-#define CAT(a, b) CAT_(a, b)
-#define STR_(a) #a
-#define STR(a) STR_(a)
+#include "flexjac_module.h" /* CAT, STR, module_create */
+#include "flexjac_args.h"   /* is_f64_c, is_f64_2d */
 #define FN(name) CAT(FLEXJAC_PREFIX, name)
-#define LIST CAT(FLEXJAC_PREFIX, FUNCTION_LIST)
-
-typedef int (*casadi_fn)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
-typedef struct {
-    const char *name;
-    casadi_fn fn;
-    casadi_int (*n_in)(void);
-    const casadi_int *(*sparsity_in)(casadi_int);
-    const casadi_int *(*sparsity_out)(casadi_int);
-    const char *(*name_in)(casadi_int);
-} entry_t;
-
-#define ENTRY(f) {#f, f, CAT(f, _n_in), CAT(f, _sparsity_in), CAT(f, _sparsity_out), CAT(f, _name_in)},
-static const entry_t TABLE[] = {LIST(ENTRY)};
-#define N_TABLE ((Py_ssize_t)(sizeof(TABLE) / sizeof(TABLE[0])))
-#define MAX_IN 8
-#define MAX_OUT 32
+#define FLEXJAC_TABLE_LIST CAT(FLEXJAC_PREFIX, FUNCTION_LIST)
+#include "flexjac_table.h" /* TABLE: the generated functions; table_inputs, table_rows */
 
 /* FLEXJAC_HAS_PIPELINE (set by the builder when the model has "flexion_jacobian" and
  * "lever_jacobian"): the pipeline entry points exist.  A model whose pipeline takes the
@@ -64,11 +47,6 @@ static const entry_t TABLE[] = {LIST(ENTRY)};
 #endif
 
 static PyObject *FlexionError;
-
-static int is_f64_c(PyObject *o) {
-    return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
-           PyArray_ISCARRAY_RO((PyArrayObject *)o) && PyArray_ISNOTSWAPPED((PyArrayObject *)o);
-}
 
 /* An input as an aligned, native, C-contiguous float64 array: a new reference (the object
  * itself when it already is one, else a converted copy), or NULL with a ValueError that
@@ -218,6 +196,11 @@ typedef struct {
     Py_ssize_t n;  /* configurations to evaluate (0 for an empty batch) */
     Py_ssize_t nh; /* 0: one port_hint for all, else one per row */
 } pipeline_args;
+
+/* Row i's port_hint: none, the one for every row, or row i's own. */
+static inline const double *hint_row(const pipeline_args *p, Py_ssize_t i) {
+    return p->hint ? p->hint + (p->nh ? 2 * i : 0) : NULL;
+}
 
 static void release(pipeline_args *p) {
     Py_XDECREF(p->w.arr);
@@ -382,9 +365,8 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
     int bad_code = 0;
     FLEXJAC_BEGIN_ROWS(n)
     for (Py_ssize_t i = 0; i < n; ++i) {
-        const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
-        int code = FN(pipeline)(p.wrist + 3 * i, p.tip + 3 * i, p.length, h, p.tol, jd + 4 * i,
-                                est_out ? est_out + 7 * i : NULL);
+        int code = FN(pipeline)(p.wrist + 3 * i, p.tip + 3 * i, p.length, hint_row(&p, i), p.tol,
+                                jd + 4 * i, est_out ? est_out + 7 * i : NULL);
         if (codes) codes[i] = code;
         else if (!flexjac_path_valid(code) && bad < 0) { bad = i; bad_code = code; }
     }
@@ -393,7 +375,7 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
         double *port = (double *)PyArray_DATA((PyArrayObject *)port_arr);
         for (Py_ssize_t i = 0; i < n; ++i) {
             const int pivot = flexjac_pivot(codes[i]);
-            const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
+            const double *h = hint_row(&p, i);
             const double *src = pivot == FLEXJAC_PIVOT_ESTIMATE ? est_out + 7 * i + 3
                                 : pivot == FLEXJAC_PIVOT_HINT ? h : NULL;
             port[2 * i] = src ? src[0] : NAN;
@@ -470,7 +452,7 @@ static PyObject *py_controller_step(PyObject *self, PyObject *const *args, Py_ss
     int bad_code = 0;
     FLEXJAC_BEGIN_ROWS(n)
     for (Py_ssize_t i = 0; i < n; ++i) {
-        const double *h = p.hint ? p.hint + (p.nh ? 2 * i : 0) : NULL;
+        const double *h = hint_row(&p, i);
         const double *r = jr ? jr + (nj ? 4 * i : 0) : NULL;
         int code = FN(step)(p.wrist + 3 * i, t + 3 * i, gd + 2 * i, p.length, h, p.tol, r,
                             sd + 2 * i, NULL);
@@ -510,39 +492,33 @@ done:
 #include "flexjac_public.h" /* py_public */
 
 
+/* controller_step's keywords, in the order of its arguments 4-6 */
+static const char *const STEP_KEYWORDS[3] = {"port_hint", "bending_tol", "robot_jacobian"};
+
 static PyObject *public_step(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
     if (nargs != 4 || args[1] == Py_None) return NULL;
     PyObject *all[7] = {args[0], args[1], args[3], args[2], Py_None, s->tol_obj, Py_None};
-    if (kwnames) {
-        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
-        for (Py_ssize_t k = 0; k < nk; ++k) {
-            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[4 + k];
-            if (key_is(key, "port_hint")) all[4] = value;
-            else if (key_is(key, "bending_tol")) all[5] = value;
-            else if (key_is(key, "robot_jacobian")) all[6] = value;
-            else return NULL; /* the wrench keywords, unknown names: the Python function's */
-        }
-    }
+    /* the wrench keywords, unknown names: the Python function's */
+    if (read_keywords(kwnames, args + 4, STEP_KEYWORDS, 3, all + 4)) return NULL;
     return py_controller_step(NULL, all, 7);
 }
+
+/* flexion_jacobian's keywords: port_hint, bending_tol (its arguments 3-4), return_info */
+static const char *const FAST_KEYWORDS[3] = {"port_hint", "bending_tol", "return_info"};
 
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
     if (s->block == 0) return public_step(args, nargs, kwnames, s);
     if (nargs != 3) return NULL;
     PyObject *all[8] = {args[0], args[1], args[2], Py_None, s->tol_obj, Py_None, Py_None, s->block_obj};
-    int info = 0;
-    if (kwnames) {
-        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
-        for (Py_ssize_t k = 0; k < nk; ++k) {
-            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[3 + k];
-            if (key_is(key, "port_hint")) all[3] = value;
-            else if (key_is(key, "bending_tol")) all[4] = value;
-            else if (key_is(key, "return_info") && (value == Py_True || value == Py_False)) info = value == Py_True;
-            else return NULL; /* the Python function's (its keywords, its TypeError) */
-        }
-    }
+    PyObject *found[3] = {all[3], all[4], Py_False};
+    /* other keywords, a return_info that is not a bool: the Python function's (its TypeError) */
+    if (read_keywords(kwnames, args + 3, FAST_KEYWORDS, 3, found) ||
+        (found[2] != Py_True && found[2] != Py_False))
+        return NULL;
+    all[3] = found[0], all[4] = found[1];
+    const int info = found[2] == Py_True;
     const flexjac_layout *info_layout = NULL;
     if (info) {
         if (!PyTuple_Check(s->extra) || PyTuple_GET_SIZE(s->extra) != 3) return NULL;
@@ -617,30 +593,9 @@ static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t n
     }
     Py_ssize_t n = PyArray_DIMS(out)[0];
     const double *base[MAX_IN];
-    Py_ssize_t stride[MAX_IN];
-    for (Py_ssize_t k = 0; k < n_in; ++k) {
-        PyObject *o = PyTuple_GET_ITEM(args[1], k);
-        casadi_int width = e->sparsity_in(k)[0];
-        if (!is_f64_c(o) || PyArray_NDIM((PyArrayObject *)o) != 2 ||
-            PyArray_DIMS((PyArrayObject *)o)[1] != width ||
-            (PyArray_DIMS((PyArrayObject *)o)[0] != n && PyArray_DIMS((PyArrayObject *)o)[0] != 1)) {
-            PyErr_Format(PyExc_ValueError, "%s: input %zd must be float64 (N or 1, %lld)", e->name, k,
-                         (long long)width);
-            return NULL;
-        }
-        base[k] = (const double *)PyArray_DATA((PyArrayObject *)o);
-        stride[k] = PyArray_DIMS((PyArrayObject *)o)[0] == 1 ? 0 : width;
-    }
-    double *o = (double *)PyArray_DATA(out);
-    FLEXJAC_BEGIN_ROWS(n)
-    const casadi_real *arg[MAX_IN];
-    casadi_real *res[1];
-    for (Py_ssize_t i = 0; i < n; ++i) {
-        for (Py_ssize_t k = 0; k < n_in; ++k) arg[k] = base[k] + i * stride[k];
-        res[0] = o + i * n_out;
-        e->fn(arg, res, 0, 0, 0);
-    }
-    FLEXJAC_END_ROWS
+    npy_intp stride[MAX_IN];
+    if (table_inputs(e, args[1], n_in, n, base, stride)) return NULL;
+    table_rows(e, n_in, base, stride, (double *)PyArray_DATA(out), n_out, n);
     Py_RETURN_NONE;
 }
 
@@ -662,7 +617,8 @@ static PyObject *py_call(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     const char *first = NULL;
     int batched = 0;
     PyObject *result = NULL;
-    Py_ssize_t stride[MAX_IN];
+    const double *base[MAX_IN];
+    npy_intp stride[MAX_IN];
     for (Py_ssize_t k = 0; k < n_in; ++k) {
         PyObject *o = PyTuple_GET_ITEM(args[1], k);
         int width = (int)e->sparsity_in(k)[0];
@@ -677,6 +633,7 @@ static PyObject *py_call(PyObject *self, PyObject *const *args, Py_ssize_t nargs
             goto done;
         }
         if (check_finite_data(in[k].data, (npy_intp)width * in[k].n, name, width)) goto done;
+        base[k] = in[k].data;
         stride[k] = in[k].batched ? width : 0;
         if (in[k].batched) {
             if (batched && in[k].n != n) {
@@ -691,17 +648,7 @@ static PyObject *py_call(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     npy_intp dims[2] = {n, n_out};
     PyObject *out = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
     if (!out) goto done;
-    double *o = (double *)PyArray_DATA((PyArrayObject *)out);
-    const casadi_real *arg[MAX_IN];
-    casadi_real *res[1];
-    FLEXJAC_BEGIN_ROWS(n)
-    for (Py_ssize_t i = 0; i < n; ++i) {
-        for (Py_ssize_t k = 0; k < n_in; ++k)
-            arg[k] = in[k].data + i * stride[k];
-        res[0] = o + i * n_out;
-        e->fn(arg, res, 0, 0, 0);
-    }
-    FLEXJAC_END_ROWS
+    table_rows(e, n_in, base, stride, (double *)PyArray_DATA((PyArrayObject *)out), n_out, n);
     result = Py_BuildValue("(NO)", out, batched ? Py_True : Py_False);
 done:
     for (Py_ssize_t k = 0; k < used; ++k) Py_XDECREF(in[k].arr);
@@ -723,15 +670,14 @@ static PyObject *py_functions(PyObject *self, PyObject *unused) {
 
 static PyMethodDef METHODS[] = {
 #if FLEXJAC_HAS_PIPELINE
-    {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL, "the pipeline"},
-    {"controller_step", (PyCFunction)(void (*)(void))py_controller_step, METH_FASTCALL, "eq. (4)"},
-    {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
-     "flexion_jacobian or controller_step as a C callable: the common call in C, the rest the "
-     "Python implementation's"},
+    FASTCALL("flexion_jacobian", py_flexion_jacobian, "the pipeline"),
+    FASTCALL("controller_step", py_controller_step, "eq. (4)"),
+    FASTCALL("public", py_public, "flexion_jacobian or controller_step as a C callable: the common "
+                                  "call in C, the rest the Python implementation's"),
     LAYOUT_METHOD,
 #endif
-    {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "batched generated function"},
-    {"call", (PyCFunction)(void (*)(void))py_call, METH_FASTCALL, "checked call on user inputs"},
+    FASTCALL("evaluate", py_evaluate, "batched generated function"),
+    FASTCALL("call", py_call, "checked call on user inputs"),
     {"functions", py_functions, METH_NOARGS, "(name, input sizes, output size) per function"},
     {NULL, NULL, 0, NULL}};
 
@@ -739,7 +685,10 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, STR(FLEXJAC_MODULE), 
 
 PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_MODULE)(void) {
     import_array();
-    PyObject *m = PyModule_Create(&MODULE);
+    PyObject *m = module_create(&MODULE, (module_constant[]){{"source_hash", FLEXJAC_SOURCE_HASH},
+                                                             {"api_hash", FLEXJAC_API_HASH},
+                                                             {"prefix", STR(FLEXJAC_PREFIX)},
+                                                             {NULL}});
     if (!m) return NULL;
     /* The exception class is the runtime's own, so both backends raise the same. */
     PyObject *errors = PyImport_ImportModule("flexjac._errors");
@@ -747,9 +696,6 @@ PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_MODULE)(void) {
     FlexionError = PyObject_GetAttrString(errors, "FlexionError");
     Py_DECREF(errors);
     if (!FlexionError) return NULL;
-    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_SOURCE_HASH);
-    PyModule_AddStringConstant(m, "api_hash", FLEXJAC_API_HASH);
-    PyModule_AddStringConstant(m, "prefix", STR(FLEXJAC_PREFIX));
     PyObject *reasons = PyTuple_New(FLEXJAC_N_PATHS);
     for (int i = 0; i < FLEXJAC_N_PATHS; ++i)
         PyTuple_SET_ITEM(reasons, i, PyUnicode_FromString(flexjac_path_reason(i)));

@@ -43,23 +43,41 @@ static inline int key_is(PyObject *key, const char *name) {
     return (size_t)PyUnicode_GET_LENGTH(key) == n && memcmp(PyUnicode_DATA(key), name, n) == 0;
 }
 
+/* The keywords of a call (kwnames; their values at `values`), each one of the n `names`: the
+ * value of names[i] into found[i], which is left as it is for a name not given.  0, or -1 at
+ * the first keyword not among them: the call is then the Python implementation's. */
+static inline int read_keywords(PyObject *kwnames, PyObject *const *values, const char *const *names,
+                                int n, PyObject **found) {
+    if (!kwnames) return 0;
+    const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
+    for (Py_ssize_t k = 0; k < nk; ++k) {
+        PyObject *key = PyTuple_GET_ITEM(kwnames, k);
+        int i = 0;
+        while (i < n && !key_is(key, names[i])) ++i;
+        if (i == n) return -1;
+        found[i] = values[k];
+    }
+    return 0;
+}
+
 static int public_block_ok(long block);
+
+/* The state's objects, for the garbage collector's visit and clear. */
+#define ENTRY_OBJECTS(X) X(impl) X(tol_obj) X(block_obj) X(extra)
 
 static int entry_traverse(PyObject *m, visitproc visit, void *arg) {
     entry_state *s = PyModule_GetState(m);
-    Py_VISIT(s->impl);
-    Py_VISIT(s->tol_obj);
-    Py_VISIT(s->block_obj);
-    Py_VISIT(s->extra);
+#define VISIT_(f) Py_VISIT(s->f);
+    ENTRY_OBJECTS(VISIT_)
+#undef VISIT_
     return 0;
 }
 
 static int entry_clear(PyObject *m) {
     entry_state *s = PyModule_GetState(m);
-    Py_CLEAR(s->impl);
-    Py_CLEAR(s->tol_obj);
-    Py_CLEAR(s->block_obj);
-    Py_CLEAR(s->extra);
+#define CLEAR_(f) Py_CLEAR(s->f);
+    ENTRY_OBJECTS(CLEAR_)
+#undef CLEAR_
     return 0;
 }
 

@@ -42,8 +42,10 @@
 #include "flexjac_threed_api.c"
 #include "flexjac_threed_batch.h"
 
-#define STR_(a) #a
-#define STR(a) STR_(a)
+#include "flexjac_module.h" /* CAT, STR, module_create */
+#include "flexjac_args.h"   /* is_f64_2d, arg_count */
+#define FLEXJAC_TABLE_LIST flexjac_threed_FUNCTION_LIST
+#include "flexjac_table.h" /* TABLE: the generated functions; table_inputs, table_rows */
 #ifndef FLEXJAC_THREED_SOURCE_HASH
 #define FLEXJAC_THREED_SOURCE_HASH ""
 #endif
@@ -58,12 +60,10 @@ typedef void kernel_fn(long, const double *, const double *, double, const doubl
                        double *, int *);
 /* Which copy of the loop runs (flexjac_variant.h), as in flexjac._batch and flexjac._wrench_fast;
  * without a loop built ("none", or FLEXJAC_SIMD=none) every row takes the checked scalar path. */
-typedef struct {
-    const char *name;
-    kernel_fn *full, *j;
-} variant_t;
-#define VARIANT_EXTERNS(v) extern kernel_fn flexjac_threed_batch__##v, flexjac_threed_batch_j__##v;
-#define VARIANT_FNS(v) flexjac_threed_batch__##v, flexjac_threed_batch_j__##v
+#define VARIANT_A flexjac_threed_batch
+#define VARIANT_A_T kernel_fn
+#define VARIANT_B flexjac_threed_batch_j
+#define VARIANT_B_T kernel_fn
 #define VARIANT_NONE "none"
 #include "flexjac_variant.h" /* choose_variant */
 
@@ -149,10 +149,7 @@ static int block_ok(long block) {
 
 static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs != 5) {
-        PyErr_SetString(PyExc_TypeError, "jacobian(wrist, tip, length, bending_tol, block)");
-        return NULL;
-    }
+    if (arg_count(nargs, 5, 5, "jacobian(wrist, tip, length, bending_tol, block)")) return NULL;
     double tol = PyFloat_AsDouble(args[3]);
     long block = PyLong_AsLong(args[4]);
     if (PyErr_Occurred()) {
@@ -249,29 +246,28 @@ static int hint3(PyObject *o, double v[3]) {
  * port_hint and bending_tol, and for flexion_jacobian_3d (block J, with its `extra`)
  * return_info=True/False.  NULL without an exception: the Python implementation answers, as for
  * every other keyword or value and every configuration the fast path declines. */
+static const char *const FAST_KEYWORDS[3] = {"return_info", "port_hint", "bending_tol"};
+
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
     if (nargs != 3) return NULL;
-    int info = 0;
     double tol = s->tol, hint[3];
     const double *h = NULL;
-    if (kwnames) {
-        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
-        for (Py_ssize_t k = 0; k < nk; ++k) {
-            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[3 + k];
-            if (key_is(key, "return_info") && s->block == FLEXJAC_THREED_OUT_J &&
-                (value == Py_True || value == Py_False))
-                info = value == Py_True;
-            else if (key_is(key, "port_hint") && value == Py_None)
-                h = NULL;
-            else if (key_is(key, "port_hint") && hint3(value, hint))
-                h = hint;
-            else if (key_is(key, "bending_tol") && PyFloat_CheckExact(value) &&
-                     PyFloat_AS_DOUBLE(value) >= 0.0 && isfinite(PyFloat_AS_DOUBLE(value)))
-                tol = PyFloat_AS_DOUBLE(value);
-            else
-                return NULL; /* the Python implementation's (its keywords, checks, TypeError) */
-        }
+    PyObject *kw[3] = {NULL, Py_None, NULL}; /* return_info, port_hint, bending_tol */
+    /* other keywords and values: the Python implementation's (its keywords, checks, TypeError) */
+    if (read_keywords(kwnames, args + 3, FAST_KEYWORDS, 3, kw)) return NULL;
+    if (kw[0] && !(s->block == FLEXJAC_THREED_OUT_J && (kw[0] == Py_True || kw[0] == Py_False)))
+        return NULL;
+    const int info = kw[0] == Py_True;
+    if (kw[1] != Py_None) {
+        if (!hint3(kw[1], hint)) return NULL;
+        h = hint;
+    }
+    if (kw[2]) {
+        if (!PyFloat_CheckExact(kw[2]) || !(PyFloat_AS_DOUBLE(kw[2]) >= 0.0) ||
+            !isfinite(PyFloat_AS_DOUBLE(kw[2])))
+            return NULL;
+        tol = PyFloat_AS_DOUBLE(kw[2]);
     }
     if (info) return fast_info(args, s->extra, tol, h);
     if (h) return fast_hinted(args, tol, s->block, h);
@@ -280,12 +276,6 @@ static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *
 }
 
 static int public_block_ok(long block) { return block_ok(block); }
-
-static int is_f64_2d(PyObject *o, npy_intp width) {
-    return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
-           PyArray_ISCARRAY_RO((PyArrayObject *)o) && PyArray_ISNOTSWAPPED((PyArrayObject *)o) &&
-           PyArray_NDIM((PyArrayObject *)o) == 2 && PyArray_DIMS((PyArrayObject *)o)[1] == width;
-}
 
 #include "flexjac_threed_chunks.h" /* CHUNK, load_chunk, store_chunk, the AVX2 transposes */
 
@@ -437,27 +427,9 @@ static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t n
     return Py_BuildValue("(NN)", out, codes);
 }
 
-typedef int (*casadi_fn)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
-typedef struct {
-    const char *name;
-    casadi_fn fn;
-    casadi_int (*n_in)(void);
-    const casadi_int *(*sparsity_in)(casadi_int);
-    const casadi_int *(*sparsity_out)(casadi_int);
-} entry_t;
-#define CAT_(a, b) a##b
-#define CAT(a, b) CAT_(a, b)
-#define ENTRY(f) {#f, f, CAT(f, _n_in), CAT(f, _sparsity_in), CAT(f, _sparsity_out)},
-static const entry_t TABLE[] = {flexjac_threed_FUNCTION_LIST(ENTRY)};
-#define N_TABLE ((long)(sizeof(TABLE) / sizeof(TABLE[0])))
-#define MAX_IN 8
-
 static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs != 3) {
-        PyErr_SetString(PyExc_TypeError, "evaluate(index, inputs, out)");
-        return NULL;
-    }
+    if (arg_count(nargs, 3, 3, "evaluate(index, inputs, out)")) return NULL;
     long idx = PyLong_AsLong(args[0]);
     if (PyErr_Occurred()) return NULL;
     if (idx < 0 || idx >= N_TABLE) {
@@ -476,28 +448,8 @@ static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t n
     npy_intp n = PyArray_DIMS((PyArrayObject *)args[2])[0];
     const double *base[MAX_IN];
     npy_intp stride[MAX_IN];
-    for (Py_ssize_t k = 0; k < n_in; ++k) {
-        PyObject *o = PyTuple_GET_ITEM(args[1], k);
-        casadi_int width = e->sparsity_in(k)[0];
-        if (!is_f64_2d(o, width) ||
-            (PyArray_DIMS((PyArrayObject *)o)[0] != n && PyArray_DIMS((PyArrayObject *)o)[0] != 1)) {
-            PyErr_Format(PyExc_ValueError, "%s: input %zd must be float64 (N or 1, %lld)", e->name, k,
-                         (long long)width);
-            return NULL;
-        }
-        base[k] = PyArray_DATA((PyArrayObject *)o);
-        stride[k] = PyArray_DIMS((PyArrayObject *)o)[0] == 1 ? 0 : width;
-    }
-    double *out = PyArray_DATA((PyArrayObject *)args[2]);
-    FLEXJAC_BEGIN_ROWS(n)
-    const casadi_real *arg[MAX_IN];
-    casadi_real *res[1];
-    for (npy_intp i = 0; i < n; ++i) {
-        for (Py_ssize_t k = 0; k < n_in; ++k) arg[k] = base[k] + i * stride[k];
-        res[0] = out + i * n_out;
-        e->fn(arg, res, 0, 0, 0);
-    }
-    FLEXJAC_END_ROWS
+    if (table_inputs(e, args[1], n_in, n, base, stride)) return NULL;
+    table_rows(e, n_in, base, stride, PyArray_DATA((PyArrayObject *)args[2]), n_out, n);
     Py_RETURN_NONE;
 }
 
@@ -568,12 +520,12 @@ static PyObject *py_reason(PyObject *self, PyObject *arg) {
 }
 
 static PyMethodDef METHODS[] = {
-    {"jacobian", (PyCFunction)(void (*)(void))py_jacobian, METH_FASTCALL, "one configuration, fast"},
-    {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
-     "a public function as a C callable: the common call in C, the rest the Python implementation's"},
-    {"pipeline", (PyCFunction)(void (*)(void))py_pipeline, METH_FASTCALL, "N configurations"},
-    {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL, "a generated function on rows"},
-    {"kernel", (PyCFunction)(void (*)(void))py_kernel, METH_FASTCALL, "the SIMD loop alone (tests)"},
+    FASTCALL("jacobian", py_jacobian, "one configuration, fast"),
+    FASTCALL("public", py_public, "a public function as a C callable: the common call in C, the rest "
+                                  "the Python implementation's"),
+    FASTCALL("pipeline", py_pipeline, "N configurations"),
+    FASTCALL("evaluate", py_evaluate, "a generated function on rows"),
+    FASTCALL("kernel", py_kernel, "the SIMD loop alone (tests)"),
     {"functions", py_functions, METH_NOARGS, "the function table's names (symbols)"},
     {"reason", py_reason, METH_O, "the sentence of a path code or refusal (generated C)"},
     LAYOUT_METHOD,
@@ -583,17 +535,15 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_threed", NULL, -1, 
 
 PyMODINIT_FUNC PyInit__threed(void) {
     import_array();
-    const variant_t *v;
-    if (choose_variant(&v)) return NULL;
-    if (v) KERNEL_FULL = v->full, KERNEL_J = v->j, VARIANT = v->name;
+    const variant_t *v = choose_variant();
+    if (!v) return NULL;
+    KERNEL_FULL = v->a, KERNEL_J = v->b, VARIANT = v->name;
     AVX2_TRANSPOSE = !strcmp(VARIANT, "avx2") || !strcmp(VARIANT, "avx512");
-    PyObject *m = PyModule_Create(&MODULE);
-    if (!m) return NULL;
-    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_THREED_SOURCE_HASH);
-    PyModule_AddStringConstant(m, "api_hash", FLEXJAC_THREED_API_HASH);
-    PyModule_AddStringConstant(m, "batch_hash", FLEXJAC_THREED_BATCH_HASH);
-    PyModule_AddStringConstant(m, "variant", VARIANT);
-    PyModule_AddIntConstant(m, "n_out", FLEXJAC_THREED_N_OUT);
-    PyModule_AddIntConstant(m, "n_estimate", FLEXJAC_THREED_N_ESTIMATE);
-    return m;
+    return module_create(&MODULE, (module_constant[]){{"source_hash", FLEXJAC_THREED_SOURCE_HASH},
+                                                      {"api_hash", FLEXJAC_THREED_API_HASH},
+                                                      {"batch_hash", FLEXJAC_THREED_BATCH_HASH},
+                                                      {"variant", VARIANT},
+                                                      {"n_out", NULL, FLEXJAC_THREED_N_OUT},
+                                                      {"n_estimate", NULL, FLEXJAC_THREED_N_ESTIMATE},
+                                                      {NULL}});
 }

@@ -6,14 +6,12 @@
  * plain names.  Included by their .c files only: static, the choice made once at import.
  *
  * The including file defines, before including this header:
- *   variant_t               a struct whose first member is `const char *name`, then its loop's
- *                           function pointers;
- *   VARIANT_EXTERNS(v)      the extern declarations of copy v's symbols;
- *   VARIANT_FNS(v)          the initializer of copy v's function pointers;
- *   VARIANT_PLAIN           (optional) the initializer of the plain names' pointers, where a
- *                           build without FLEXJAC_VARIANTS has the loop ("native");
- *   VARIANT_NONE            (optional) the name of running no copy at all (the binding then
- *                           serves every row on its checked scalar path). */
+ *   VARIANT_A, VARIANT_B      the loop's two entry points (their plain symbol names), of the
+ *                             function types VARIANT_A_T and VARIANT_B_T;
+ *   VARIANT_PLAIN             (optional) a build without FLEXJAC_VARIANTS has the loop under the
+ *                             plain names (the copy "native");
+ *   VARIANT_NONE              (optional) the name of running no copy at all, where the binding
+ *                             then serves every row on its checked scalar path. */
 #ifndef FLEXJAC_VARIANT_H
 #define FLEXJAC_VARIANT_H
 #include <stdlib.h>
@@ -34,39 +32,50 @@ static int cpu_supports(const char *v) {
     return 0;
 }
 
+typedef struct {
+    const char *name;
+    VARIANT_A_T *a;
+    VARIANT_B_T *b;
+} variant_t;
+
+/* copy v of the symbol s: s__v */
+#define VARIANT_SYM(s, v) VARIANT_SYM_(s, v)
+#define VARIANT_SYM_(s, v) s##__##v
+
 #if defined(FLEXJAC_VARIANTS)
-#define X(v) VARIANT_EXTERNS(v)
+#define X(v) extern VARIANT_A_T VARIANT_SYM(VARIANT_A, v); extern VARIANT_B_T VARIANT_SYM(VARIANT_B, v);
 FLEXJAC_VARIANTS
 #undef X
-#define X(v) {#v, VARIANT_FNS(v)},
+#define X(v) {#v, VARIANT_SYM(VARIANT_A, v), VARIANT_SYM(VARIANT_B, v)},
 static const variant_t VARIANTS[] = {FLEXJAC_VARIANTS};
 #undef X
 #define N_VARIANTS ((int)(sizeof(VARIANTS) / sizeof(VARIANTS[0])))
 #elif defined(VARIANT_PLAIN)
-static const variant_t VARIANTS[] = {{"native", VARIANT_PLAIN}};
+static const variant_t VARIANTS[] = {{"native", VARIANT_A, VARIANT_B}};
 #define N_VARIANTS 1
 #else
 static const variant_t *const VARIANTS = NULL;
 #define N_VARIANTS 0
 #endif
 
-/* The copy to run, in *chosen: the last one (the widest) this CPU supports, or the one
- * $FLEXJAC_SIMD names; NULL for none (VARIANT_NONE).  0, or -1 with an ImportError when
- * FLEXJAC_SIMD names a copy that is not built or not supported here: a forced variant never
- * silently runs another copy. */
-static int choose_variant(const variant_t **chosen) {
+/* The copy to run: the last one (the widest) this CPU supports, or the one $FLEXJAC_SIMD names;
+ * for none, VARIANT_NONE's entry (no functions).  NULL with an ImportError when FLEXJAC_SIMD
+ * names a copy that is not built or not supported here: a forced variant never silently runs
+ * another copy. */
+static const variant_t *choose_variant(void) {
     const char *want = getenv("FLEXJAC_SIMD");
     if (want && !*want) want = NULL;
-    *chosen = NULL;
+    const variant_t *chosen = NULL;
     for (int k = 0; k < N_VARIANTS; ++k)
         if (cpu_supports(VARIANTS[k].name) && (!want || !strcmp(want, VARIANTS[k].name)))
-            *chosen = &VARIANTS[k];
+            chosen = &VARIANTS[k];
 #ifdef VARIANT_NONE
-    if (!*chosen && (!want || !strcmp(want, VARIANT_NONE))) return 0;
+    static const variant_t none = {VARIANT_NONE, NULL, NULL};
+    if (!chosen && (!want || !strcmp(want, VARIANT_NONE))) return &none;
 #endif
-    if (*chosen) return 0;
-    PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
-    return -1;
+    if (!chosen)
+        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
+    return chosen;
 }
 
 #endif

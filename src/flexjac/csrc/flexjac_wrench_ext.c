@@ -33,18 +33,15 @@
 #include "flexjac_decide.h" /* flexjac_is_finite: the kernel's own finiteness test */
 #include "flexjac_wrench_batch.h"
 #include "flexjac_slots.h" /* layout: WrenchEstimate made in C */
+#include "flexjac_module.h" /* module_create */
+#include "flexjac_args.h"   /* is_f64_2d, arg_count */
 
 /* Which copy of the loop runs (flexjac_variant.h): chosen once at import, as for flexjac._batch. */
-typedef struct {
-    const char *name;
-    flexjac_wrench_pinned_one_fn *one;
-    flexjac_wrench_pinned_batch_fn *batch;
-} variant_t;
-#define VARIANT_EXTERNS(v)                                              \
-    extern flexjac_wrench_pinned_one_fn flexjac_wrench_pinned_one__##v; \
-    extern flexjac_wrench_pinned_batch_fn flexjac_wrench_pinned_batch__##v;
-#define VARIANT_FNS(v) flexjac_wrench_pinned_one__##v, flexjac_wrench_pinned_batch__##v
-#define VARIANT_PLAIN flexjac_wrench_pinned_one, flexjac_wrench_pinned_batch
+#define VARIANT_A flexjac_wrench_pinned_one
+#define VARIANT_A_T flexjac_wrench_pinned_one_fn
+#define VARIANT_B flexjac_wrench_pinned_batch
+#define VARIANT_B_T flexjac_wrench_pinned_batch_fn
+#define VARIANT_PLAIN
 #include "flexjac_variant.h" /* choose_variant */
 #ifndef FLEXJAC_WRENCH_BATCH_SOURCE_HASH
 #define FLEXJAC_WRENCH_BATCH_SOURCE_HASH ""
@@ -87,10 +84,7 @@ static int num(PyObject *o, double *out) {
 
 static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs != 9) {
-        PyErr_SetString(PyExc_TypeError, "pinned_one takes 9 arguments");
-        return NULL;
-    }
+    if (arg_count(nargs, 9, 9, "pinned_one takes 9 arguments")) return NULL;
     const flexjac_layout *l = layout_of(args[0], N_FIELDS);
     if (!l) return NULL;
     double w[3], f[3], p[2], length, ei, sd, sigmas;
@@ -118,12 +112,7 @@ static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t
 
 /* rows of a C-contiguous, aligned, native float64 (N, width) array with N >= 1, else 0 */
 static npy_intp rows(PyObject *o, int width) {
-    if (!PyArray_Check(o)) return 0;
-    PyArrayObject *a = (PyArrayObject *)o;
-    if (PyArray_TYPE(a) != NPY_DOUBLE || PyArray_NDIM(a) != 2 || PyArray_DIM(a, 1) != width ||
-        !PyArray_ISCARRAY_RO(a) || !PyArray_ISNOTSWAPPED(a))
-        return 0;
-    return PyArray_DIM(a, 0);
+    return is_f64_2d(o, width) ? PyArray_DIM((PyArrayObject *)o, 0) : 0;
 }
 
 static int all_finite(const double *x, npy_intp n) {
@@ -135,10 +124,7 @@ static int all_finite(const double *x, npy_intp n) {
 #define N_ARRAYS 13
 static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs != 6) {
-        PyErr_SetString(PyExc_TypeError, "pinned_batch takes 6 arguments");
-        return NULL;
-    }
+    if (arg_count(nargs, 6, 6, "pinned_batch takes 6 arguments")) return NULL;
     double length, ei, limit;
     npy_intp n = rows(args[0], 3);
     if (!n || rows(args[1], 3) != n || !num(args[3], &length) || !num(args[4], &ei) ||
@@ -217,21 +203,20 @@ static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize
 #define PUBLIC_STATE_MODULE "flexjac._wrench_fast.entry"
 #include "flexjac_public.h" /* py_public */
 
+/* estimate_from_wrench's keywords: moment_sd, moment_sigmas (pinned_one's arguments 7-8), model */
+static const char *const FAST_KEYWORDS[3] = {"moment_sd", "moment_sigmas", "model"};
+
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s) {
     if (nargs != 5 || !PyTuple_Check(s->extra) || PyTuple_GET_SIZE(s->extra) != 3) return NULL;
     PyObject *all[9] = {PyTuple_GET_ITEM(s->extra, 0), PyTuple_GET_ITEM(s->extra, 1), args[0], args[1],
                         args[2], args[3], args[4], s->tol_obj, PyTuple_GET_ITEM(s->extra, 2)};
-    if (kwnames) {
-        const Py_ssize_t nk = PyTuple_GET_SIZE(kwnames);
-        for (Py_ssize_t k = 0; k < nk; ++k) {
-            PyObject *key = PyTuple_GET_ITEM(kwnames, k), *value = args[5 + k];
-            if (key_is(key, "moment_sd")) all[7] = value;
-            else if (key_is(key, "moment_sigmas")) all[8] = value;
-            else if (!key_is(key, "model") || !PyUnicode_CheckExact(value) || !key_is(value, "pinned"))
-                return NULL; /* the Python function's (the clamped model, its TypeError) */
-        }
-    }
+    PyObject *kw[3] = {all[7], all[8], NULL};
+    /* other keywords, the clamped model: the Python function's (its TypeError, its inversion) */
+    if (read_keywords(kwnames, args + 5, FAST_KEYWORDS, 3, kw)) return NULL;
+    PyObject *model = kw[2];
+    if (model && (!PyUnicode_CheckExact(model) || !key_is(model, "pinned"))) return NULL;
+    all[7] = kw[0], all[8] = kw[1];
     PyObject *est = py_pinned_one(NULL, all, 9);
     if (est == Py_None) {
         Py_DECREF(est);
@@ -246,32 +231,31 @@ static int public_block_ok(long block) {
 }
 
 static PyMethodDef METHODS[] = {
-    {"public", (PyCFunction)(void (*)(void))py_public, METH_FASTCALL,
-     "estimate_from_wrench as a C callable: the common call in C, the rest the Python implementation's"},
-    {"pinned_one", (PyCFunction)(void (*)(void))py_pinned_one, METH_FASTCALL,
-     "pinned_one(layout, empty_reason, wrist, wrench, port, length, ei, moment_sd, moment_sigmas)"
-     " -> an instance of the layout's class (WrenchEstimate) or None"},
+    FASTCALL("public", py_public, "estimate_from_wrench as a C callable: the common call in C, the "
+                                  "rest the Python implementation's"),
+    FASTCALL("pinned_one", py_pinned_one,
+             "pinned_one(layout, empty_reason, wrist, wrench, port, length, ei, moment_sd, "
+             "moment_sigmas) -> an instance of the layout's class (WrenchEstimate) or None"),
     LAYOUT_METHOD,
-    {"pinned_batch", (PyCFunction)(void (*)(void))py_pinned_batch, METH_FASTCALL,
-     "pinned_batch(wrist, wrench, port, length, ei, moment_limit) -> tuple of 13 arrays or None"},
+    FASTCALL("pinned_batch", py_pinned_batch,
+             "pinned_batch(wrist, wrench, port, length, ei, moment_limit) -> tuple of 13 arrays or None"),
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_wrench_fast", NULL, -1, METHODS};
 
 PyMODINIT_FUNC PyInit__wrench_fast(void) {
     import_array();
-    const variant_t *v;
-    if (choose_variant(&v)) return NULL;
-    ONE_FN = v->one, BATCH_FN = v->batch, VARIANT = v->name;
     MODEL_NAME = PyUnicode_InternFromString("pinned");
     if (!MODEL_NAME) return NULL;
     for (int k = 0; k < N_FIELDS; ++k)
         if (!(FIELD[k] = PyUnicode_InternFromString(FIELD_NAMES[k]))) return NULL;
-    PyObject *m = PyModule_Create(&MODULE);
+    const variant_t *v = choose_variant();
+    if (!v) return NULL;
+    ONE_FN = v->a, BATCH_FN = v->b, VARIANT = v->name;
+    PyObject *m = module_create(&MODULE, (module_constant[]){
+        {"source_hash", FLEXJAC_WRENCH_BATCH_SOURCE_HASH}, {"variant", VARIANT},
+        {"n_out", NULL, FLEXJAC_WRENCH_N_OUT}, {NULL}});
     if (!m) return NULL;
-    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_WRENCH_BATCH_SOURCE_HASH);
-    PyModule_AddStringConstant(m, "variant", VARIANT);
-    PyModule_AddIntConstant(m, "n_out", FLEXJAC_WRENCH_N_OUT);
     PyObject *names = PyTuple_New(N_FIELDS);
     if (!names) return NULL;
     for (int k = 0; k < N_FIELDS; ++k) PyTuple_SET_ITEM(names, k, Py_NewRef(FIELD[k]));
