@@ -140,6 +140,15 @@ def extension(entry: dict) -> Extension:
 
 extensions = [extension(entry) for entry in SPEC["extensions"]]
 
+#: What the wheel ships of csrc/: the table, and the bindings flexjac compiles on first use (the
+#: table's "runtime" entries) with the headers they include.  The other bindings and headers are
+#: built here only, and an installed flexjac never reads them: left out of the wheel (the sdist
+#: has them, as the extensions' sources and depends).
+CSRC_DATA = ["extensions.json", *sorted({
+    name for entry in SPEC["runtime"].values() if isinstance(entry, dict) and "binding" in entry
+    for name in (entry["binding"], *(h.name for h in TABLE.headers(ROOT / CSRC / entry["binding"])))})]
+CSRC_INSTALL_ONLY = sorted({p.name for p in (ROOT / CSRC).glob("*.[ch]")} - set(CSRC_DATA))
+
 #: The artifact folders are data, but hold Python files (decide.py, casadi/*.py): listed as
 #: packages of flexjac.artifacts so that setuptools ships them without a warning.
 ARTIFACT_PACKAGES = ["flexjac.artifacts"] + [
@@ -150,8 +159,9 @@ ARTIFACT_PACKAGES = ["flexjac.artifacts"] + [
 setup(
     packages=[*find_packages("src"), "flexjac.csrc", *ARTIFACT_PACKAGES],
     package_dir={"": "src", "flexjac.artifacts": "generated"},
-    package_data={"flexjac": ["py.typed"], "flexjac.csrc": ["*.c", "*.h", "*.json"], "flexjac.bench": ["*.c"],
+    package_data={"flexjac": ["py.typed"], "flexjac.csrc": CSRC_DATA, "flexjac.bench": ["*.c"],
                   **{pkg: ["*"] for pkg in ARTIFACT_PACKAGES}},
+    exclude_package_data={"flexjac.csrc": CSRC_INSTALL_ONLY},
     ext_modules=extensions,
     cmdclass={"build_ext": BuildExt},
 )

@@ -279,7 +279,7 @@ def test_the_build_key_covers_every_header_the_binding_includes(tmp_path):
                 if (_build.BINDING.parent / name).exists()}
     assert included and included == set(_build.BINDING_HEADERS)
     setup = (Path(__file__).resolve().parents[1] / "setup.py").read_text()
-    assert '"flexjac.csrc": ["*.c", "*.h", "*.json"]' in setup
+    assert '"flexjac.csrc": CSRC_DATA' in setup  # the runtime bindings and the headers they include
     binding = tmp_path / _build.BINDING.name
     shutil.copy(_build.BINDING, binding)
     for name in _build.BINDING_HEADERS:
