@@ -1,7 +1,7 @@
 /* flexjac's batch runtime: a CPython binding over generated/c/flexjac_batch.c, the
  * structure-of-arrays loop of the paper's pipeline that gcc vectorizes.
  *
- * Built by flexjac/_batch_build.py as two objects linked into one extension:
+ * Built by flexjac/_runtime/batch_build.py as two objects linked into one extension:
  *   - the generated loop, compiled with -O3 -ffast-math -fopenmp -march=native (libmvec);
  *   - this file, compiled WITHOUT -ffast-math, so that its checks of the inputs
  *     (finite values, wrist and tip apart) mean what they say.  -ffast-math assumes
@@ -32,55 +32,25 @@
 #include "flexjac_batch.h"
 #endif
 
-/* Which copy of the loop runs.  Built by setup.py, FLEXJAC_BATCH_VARIANTS lists the copies
- * compiled (X(baseline) X(avx2) X(avx512): the same generated source with other -m flags
- * and suffixed symbols); the best one the CPU supports is chosen once, when the module
- * loads ($FLEXJAC_SIMD names one to force it).  Built on first use (flexjac/_batch_build.py,
- * -march=native), there is one copy under the plain names. */
-#ifdef FLEXJAC_BATCH_VARIANTS
-#define X(v)                                                                  \
-    extern flexjac_batch_flexion_jacobian_fn flexjac_batch_flexion_jacobian__##v; \
-    extern flexjac_batch_flexion_jacobian_info_fn flexjac_batch_flexion_jacobian_info__##v;
-FLEXJAC_BATCH_VARIANTS
-#undef X
-#endif
+#include "flexjac_module.h" /* CAT, STR, module_create */
+#include "flexjac_args.h"   /* is_f64_c, arg_count */
+
+/* Which copy of the loop runs (flexjac_variant.h): built by setup.py, one per CPU level, the
+ * best one the CPU supports chosen once, when the module loads ($FLEXJAC_SIMD names one to
+ * force it); built on first use (flexjac/_runtime/batch_build.py, -march=native), one copy under the
+ * plain names. */
+#define VARIANT_A flexjac_batch_flexion_jacobian
+#define VARIANT_A_T flexjac_batch_flexion_jacobian_fn
+#define VARIANT_B flexjac_batch_flexion_jacobian_info
+#define VARIANT_B_T flexjac_batch_flexion_jacobian_info_fn
+#define VARIANT_PLAIN
+#include "flexjac_variant.h" /* choose_variant */
+
 /* Set once at module initialization, read-only afterwards. */
 static flexjac_batch_flexion_jacobian_fn *KERNEL_FN;
 static flexjac_batch_flexion_jacobian_info_fn *INFO_FN;
 static const char *VARIANT = "native";
 
-#include "flexjac_cpu.h" /* cpu_supports */
-
-/* 0, or -1 with an exception set (a forced variant that is unknown or unsupported). */
-static int choose_variant(void) {
-    const char *want = getenv("FLEXJAC_SIMD");
-    if (want && !*want) want = NULL;
-#ifdef FLEXJAC_BATCH_VARIANTS
-#define X(v)                                                                        \
-    if (cpu_supports(#v) && (!want || !strcmp(want, #v))) {                         \
-        KERNEL_FN = flexjac_batch_flexion_jacobian__##v;                            \
-        INFO_FN = flexjac_batch_flexion_jacobian_info__##v;                         \
-        VARIANT = #v;                                                               \
-    }
-    FLEXJAC_BATCH_VARIANTS
-#undef X
-#else
-    if (!want || !strcmp(want, "native")) {
-        KERNEL_FN = flexjac_batch_flexion_jacobian;
-        INFO_FN = flexjac_batch_flexion_jacobian_info;
-    }
-#endif
-    if (!KERNEL_FN || (want && strcmp(want, VARIANT))) {
-        PyErr_Format(PyExc_ImportError, "FLEXJAC_SIMD=%s: no such SIMD variant on this CPU", want);
-        return -1;
-    }
-    return 0;
-}
-
-#define CAT_(a, b) a##b
-#define CAT(a, b) CAT_(a, b)
-#define STR_(a) #a
-#define STR(a) STR_(a)
 
 #ifndef CHUNK
 #define CHUNK 512
@@ -88,12 +58,6 @@ static int choose_variant(void) {
 #define N_EST FLEXJAC_BATCH_N_ESTIMATE
 #define EXP_MASK 0x7ff0000000000000ULL
 
-static int is_f64_c(PyObject *o) {
-    return PyArray_Check(o) && PyArray_TYPE((PyArrayObject *)o) == NPY_DOUBLE &&
-           PyArray_ISCARRAY_RO((PyArrayObject *)o) && PyArray_ISNOTSWAPPED((PyArrayObject *)o);
-}
-
-/* rows of a C-contiguous float64 (N, width) array with N >= 1, else 0 */
 /* rows of a float64 (N, width) array whose rows are `*stride` doubles apart and whose
  * columns are adjacent (C-contiguous, or a column slice of a wider log such as M[:, :3]),
  * aligned and native; else 0 (the caller converts and retries) */
@@ -140,8 +104,8 @@ static int rowlist_push(rowlist *r, npy_intp i) {
 
 /* The (de)interleaving loops run on every row too: built with the package (which compiles
  * this file for the baseline CPU), they get one clone per CPU level, picked at load by the
- * dynamic linker (gcc's target_clones), as the loop itself is (FLEXJAC_BATCH_VARIANTS). */
-#if defined(FLEXJAC_BATCH_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+ * dynamic linker (gcc's target_clones), as the loop itself is (FLEXJAC_VARIANTS). */
+#if defined(FLEXJAC_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PER_CPU __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define PER_CPU
@@ -353,26 +317,23 @@ static PyObject *py_flexion_jacobian(PyObject *self, PyObject *const *args, Py_s
 }
 
 static PyMethodDef METHODS[] = {
-    {"flexion_jacobian", (PyCFunction)(void (*)(void))py_flexion_jacobian, METH_FASTCALL,
-     "flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate[, workers, out]) -> "
-     "(J, flagged) or None"},
+    FASTCALL("flexion_jacobian", py_flexion_jacobian,
+             "flexion_jacobian(wrist, tip, length, bending_tol, codes, estimate[, workers, out]) -> "
+             "(J, flagged) or None"),
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, STR(FLEXJAC_BATCH_MODULE), NULL, -1, METHODS};
 
 PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_BATCH_MODULE)(void) {
     import_array();
-    if (choose_variant()) return NULL;
-    PyObject *m = PyModule_Create(&MODULE);
-    if (!m) return NULL;
-    PyModule_AddStringConstant(m, "source_hash", FLEXJAC_BATCH_SOURCE_HASH);
-    PyModule_AddStringConstant(m, "flags", FLEXJAC_BATCH_FLAGS);
-    PyModule_AddIntConstant(m, "chunk", CHUNK);
-    PyModule_AddStringConstant(m, "variant", VARIANT);
-    PyModule_AddIntConstant(m, "n_estimate", N_EST);
-    PyModule_AddIntConstant(m, "FLEXION", FLEXJAC_BATCH_FLEXION);
-    PyModule_AddIntConstant(m, "NO_PORT_STRAIGHT", FLEXJAC_BATCH_NO_PORT_STRAIGHT);
-    PyModule_AddIntConstant(m, "NO_PORT_OUTSIDE", FLEXJAC_BATCH_NO_PORT_OUTSIDE);
-    PyModule_AddIntConstant(m, "NO_PORT_NONFINITE", FLEXJAC_BATCH_NO_PORT_NONFINITE);
-    return m;
+    const variant_t *v = choose_variant();
+    if (!v) return NULL;
+    KERNEL_FN = v->a, INFO_FN = v->b, VARIANT = v->name;
+    return module_create(&MODULE, (module_constant[]){
+        {"source_hash", FLEXJAC_BATCH_SOURCE_HASH}, {"flags", FLEXJAC_BATCH_FLAGS},
+        {"chunk", NULL, CHUNK}, {"variant", VARIANT}, {"n_estimate", NULL, N_EST},
+        {"FLEXION", NULL, FLEXJAC_BATCH_FLEXION},
+        {"NO_PORT_STRAIGHT", NULL, FLEXJAC_BATCH_NO_PORT_STRAIGHT},
+        {"NO_PORT_OUTSIDE", NULL, FLEXJAC_BATCH_NO_PORT_OUTSIDE},
+        {"NO_PORT_NONFINITE", NULL, FLEXJAC_BATCH_NO_PORT_NONFINITE}, {NULL}});
 }
