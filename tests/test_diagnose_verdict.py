@@ -28,11 +28,12 @@ import numpy as np
 import pytest
 
 from flexjac.cli.command import main
-from flexjac.diagnose import _decide, diagnose
+from flexjac.diagnose import diagnose
 from flexjac.diagnose.candidates import Candidate, Evaluator, Rows
 from flexjac.diagnose.fit import evaluate
 from flexjac.diagnose.noise import Noise
 from flexjac.diagnose.select import adjusted_evidence
+from flexjac.diagnose.session import _decide
 from flexjac.diagnose.verdict import MAX_LEFT, MIN_SHARE, judge, null_chi2
 
 DRAWS = 500
