@@ -9,8 +9,9 @@ OUT    ?= out
 CORE   := setup.py pyproject.toml $(wildcard generated/paper/c/*) $(wildcard generated/wrench/c/*) $(wildcard generated/catalogue/c/*) \
           $(wildcard generated/threed/c/*) \
           $(wildcard src/flexjac/csrc/*.c) $(wildcard src/flexjac/csrc/*.h)
-FAST_TESTS := tests/test_artifact.py tests/test_inversion.py tests/test_jacobian.py \
-              tests/test_limits.py tests/test_appendix.py tests/test_rays.py tests/test_control.py
+FAST_TESTS := tests/runtime/test_artifact.py tests/planar/test_inversion.py \
+              tests/planar/test_jacobian.py tests/planar/test_limits.py \
+              tests/planar/test_appendix.py tests/planar/test_rays.py tests/planar/test_control.py
 
 .PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation validate clean
 
@@ -49,16 +50,16 @@ test-fast: $(STAMP)
 	$(PY) -m pytest -q $(FAST_TESTS)
 
 # The wheel a user gets: built, installed into a fresh venv outside the tree, smoke-tested
-# from another folder with no environment variable set (tests/wheel_smoke.py).
+# from another folder with no environment variable set (tests/support/wheel_smoke.py).
 test-wheel: $(STAMP)
-	$(PY) tests/wheel_smoke.py
+	$(PY) tests/support/wheel_smoke.py
 
-# The fuzz test with every library built under ASan and UBSan (tests/fuzz_api.py).
+# The fuzz test with every library built under ASan and UBSan (tests/support/fuzz_api.py).
 SAN_PRELOAD = $(shell gcc -print-file-name=libasan.so) $(shell gcc -print-file-name=libubsan.so)
 test-sanitize: $(STAMP)
 	FLEXJAC_SANITIZE=1 FLEXJAC_CACHE_DIR=$(CURDIR)/build/sanitize-cache \
 	LD_PRELOAD="$(SAN_PRELOAD)" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
-	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(PY) -m pytest -q tests/test_fuzz.py
+	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(PY) -m pytest -q tests/runtime/test_fuzz.py
 
 bench: $(STAMP)
 	$(PY) -m benchmarks --out bench/results.json

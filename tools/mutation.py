@@ -54,16 +54,16 @@ class Mutation:
 
 
 M = Mutation
-DERIVE_NUMERIC = ("tests/test_jacobian.py", "tests/test_inversion.py", "tests/test_limits.py",
-                  "tests/test_appendix.py")
-RUNTIME = ("tests/test_runtime.py", "tests/test_jacobian.py", "tests/test_limits.py",
-           "tests/test_per_row_inputs.py")
-CONTROL = ("tests/test_control.py",)
-DIAG = ("tests/test_diagnose_residuals.py", "tests/test_diagnose_effects.py")
-TRUTH = ("tests/test_truth_elastica.py",)
-DATASET = ("tests/test_dataset.py",)
-THREED = ("tests/test_3d_runtime.py", "tests/test_3d_entry.py", "tests/test_3d_generated.py",
-          "tests/test_3d_certified.py")
+DERIVE_NUMERIC = ("tests/planar/test_jacobian.py", "tests/planar/test_inversion.py",
+                  "tests/planar/test_limits.py", "tests/planar/test_appendix.py")
+RUNTIME = ("tests/runtime/test_runtime.py", "tests/planar/test_jacobian.py", "tests/planar/test_limits.py",
+           "tests/planar/test_per_row_inputs.py")
+CONTROL = ("tests/planar/test_control.py",)
+DIAG = ("tests/diagnose/test_residuals.py", "tests/diagnose/test_effects.py")
+TRUTH = ("tests/truth/test_elastica.py",)
+DATASET = ("tests/dataset/test_planar.py",)
+THREED = ("tests/threed/test_runtime.py", "tests/threed/test_entry.py", "tests/threed/test_generated.py",
+          "tests/threed/test_certified.py")
 
 MUTATIONS: tuple[Mutation, ...] = (
     # ---- derive/: the symbolic model (checked by derive itself, then numerically)
@@ -112,7 +112,7 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("jacobian-metric-q", "derive/jacobian.py",
       "q = sp.sqrt((G[0, 0] - G[1, 1]) ** 2 + (G[0, 1] + G[1, 0]) ** 2)",
       "q = sp.sqrt((G[0, 0] - G[1, 1]) ** 2 + (G[0, 1] - G[1, 0]) ** 2)",
-      DERIVE_NUMERIC + ("tests/test_control.py",), "eq. (16): 2x2 singular value with a swapped sign"),
+      DERIVE_NUMERIC + ("tests/planar/test_control.py",), "eq. (16): 2x2 singular value with a swapped sign"),
     M("forward-eq18", "derive/forward.py",
       "return a**2 + y_a**2 - d2  # eq. (18)", "return a**2 - y_a**2 - d2  # eq. (18)",
       DERIVE_NUMERIC, "eq. (18): a^2 - y^2 instead of a^2 + y^2"),
@@ -123,30 +123,31 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("effects-udl", "derive/effects.py",
       "return w * x * (L**3 - 2 * L * x**2 + x**3) / 24",
       "return w * x * (L**3 - 2 * L * x**2 + x**3) / 12",
-      ("tests/test_effects_model.py",), "uniform-load deflection doubled (/24 -> /12)"),
+      ("tests/effects/test_model.py",), "uniform-load deflection doubled (/24 -> /12)"),
     M("effects-pinned-balance", "derive/effects.py",
       "return (ct * L + w * L**2 / 2) / a", "return (ct * L + w * L**2) / a",
-      ("tests/test_effects_model.py",),
+      ("tests/effects/test_model.py",),
       # pinned_port_force is used only inside effects.check(); its old assertion (y''(0) = 0)
       # held for any port force, so this survived until the check tested the tip's shear
       "pinned moment balance: w L^2 / 2 -> w L^2 (effects.check's tip shear)"),
     # ---- the C binding (controller_step and the pipeline's branches)
     M("c-per-row-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
       "const double *r = jr ? jr + (nj ? 4 * i : 0) : NULL;", "const double *r = jr;",
-      ("tests/test_per_row_inputs.py",), "controller_step reads J_r of row 0 for every row"),
+      ("tests/planar/test_per_row_inputs.py",), "controller_step reads J_r of row 0 for every row"),
     # eq. (4) is the generated C API's (derive/emit_c_api.py), which the binding calls
     M("c-product-order", "derive/emit_c_api.py",
       "M[0] = j[0] * r[0] + j[1] * r[2]; M[1] = j[0] * r[1] + j[1] * r[3];",
       "M[0] = j[0] * r[0] + j[1] * r[1]; M[1] = j[0] * r[2] + j[1] * r[3];",
-      ("tests/test_per_row_inputs.py",), "J_i J_r with J_r transposed in the first row"),
+      ("tests/planar/test_per_row_inputs.py",), "J_i J_r with J_r transposed in the first row"),
     M("c-per-row-hint-step", "src/flexjac/csrc/flexjac_ext.c",
       "int code = FN(step)(p.wrist + 3 * i, t + 3 * i, gd + 2 * i, p.length, h, p.tol, r,",
       "int code = FN(step)(p.wrist + 3 * i, t + 3 * i, gd + 2 * i, p.length, p.hint, p.tol, r,",
-      ("tests/test_per_row_inputs.py",), "controller_step uses row 0's port_hint for every row"),
+      ("tests/planar/test_per_row_inputs.py",), "controller_step uses row 0's port_hint for every row"),
     M("c-step-sign", "derive/emit_c_api.py",
       "step[1] = (-M[2] * ex + M[0] * ey) / det;",
       "step[1] = (M[2] * ex + M[0] * ey) / det;",
-      ("tests/test_per_row_inputs.py", "tests/test_control.py"), "eq. (4) inverse: sign of M[2]"),
+      ("tests/planar/test_per_row_inputs.py", "tests/planar/test_control.py"),
+      "eq. (4) inverse: sign of M[2]"),
     # the decisions are derive/decisions.py's (generated into C and Python): mutated there
     M("decide-outside-comparison", "derive/decisions.py",
       "(L - a) * sp.Abs(sd) > m_a)",
@@ -155,17 +156,18 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("decide-straight-test", "derive/decisions.py",
       "sp.Abs(sd) > tol + m_sd)",
       "sd > tol + m_sd)",
-      DERIVE_NUMERIC + ("tests/test_artifact.py",), "negative bending taken for a straight shaft"),
+      DERIVE_NUMERIC + ("tests/runtime/test_artifact.py",), "negative bending taken for a straight shaft"),
     # ---- the runtime (Python)
     M("model-numpy-product", "src/flexjac/planar/eq4.py",
       "        J = J @ jr\n", "        J = jr @ J\n",
-      ("tests/test_per_row_inputs.py",), "numpy controller_step: J_r J_i instead of J_i J_r"),
+      ("tests/planar/test_per_row_inputs.py",), "numpy controller_step: J_r J_i instead of J_i J_r"),
     M("validate-positive", "src/flexjac/_runtime/validate.py",
       "if not (np.isfinite(value) and value > 0):", "if not (np.isfinite(value) and value >= 0):",
-      ("tests/test_limits.py", "tests/test_runtime.py"), "length 0 accepted"),
+      ("tests/planar/test_limits.py", "tests/runtime/test_runtime.py"), "length 0 accepted"),
     M("validate-rows", "src/flexjac/_runtime/validate.py",
       "    if len(x_a) != len(x_b):\n", "    if len(x_a) < len(x_b):\n",
-      ("tests/test_limits.py", "tests/test_runtime.py"), "row-count mismatch only caught one way"),
+      ("tests/planar/test_limits.py", "tests/runtime/test_runtime.py"),
+      "row-count mismatch only caught one way"),
     # ---- control.py
     M("control-lever-product", "src/flexjac/reproduce/control.py",
       "J = j_lever if robot_jacobian is None else j_lever @ robot_jacobian",
@@ -185,14 +187,14 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("rays-tol-check", "src/flexjac/planar/rays.py",
       "    if not (np.isfinite(parallel_tol) and parallel_tol >= 0):\n"
       "        raise ValueError(f\"parallel_tol must be a finite angle >= 0 (rad), got {parallel_tol!r}\")\n",
-      "", ("tests/test_rays.py",), "the parallel_tol check removed"),
+      "", ("tests/planar/test_rays.py",), "the parallel_tol check removed"),
     M("rays-projection", "src/flexjac/planar/rays.py",
       "proj = np.eye(2)[None] - u[:, :, None] * u[:, None, :]",
       "proj = np.eye(2)[None] - u[:, None, :] * u[:, None, :]",
-      ("tests/test_rays.py",), "I - u u^T with a broadcast index shifted"),
+      ("tests/planar/test_rays.py",), "I - u u^T with a broadcast index shifted"),
     M("rays-parallel-comparison", "src/flexjac/planar/rays.py",
       "if not spread > parallel_tol:", "if not spread > 10 * parallel_tol:",
-      ("tests/test_rays.py",), "parallel test 10x too strict"),
+      ("tests/planar/test_rays.py",), "parallel test 10x too strict"),
     # ---- diagnose/
     M("residuals-swap", "src/flexjac/diagnose/residuals.py",
       "out = {\"position_normal_m\": np.sum(n * residual[:, :2], axis=1),\n"
@@ -208,11 +210,11 @@ MUTATIONS: tuple[Mutation, ...] = (
       DIAG, "insertion depth measured from the wrist instead of the port"),
     M("select-alpha", "src/flexjac/diagnose/select.py",
       "DEFAULT_ALPHA = 0.01", "DEFAULT_ALPHA = 0.05",
-      ("tests/test_diagnose_none.py",), "false-naming rate 0.05 instead of the promised 0.01"),
+      ("tests/diagnose/test_none.py",), "false-naming rate 0.05 instead of the promised 0.01"),
     M("search-rms", "src/flexjac/diagnose/search.py",
       "\"tip_position_rms_m\": float(np.sqrt(np.mean(r[:, 0] ** 2 + r[:, 1] ** 2))),",
       "\"tip_position_rms_m\": float(np.sqrt(np.mean(r[:, 0] ** 2))),",
-      ("tests/test_diagnose_effects.py", "tests/test_diagnose_cli.py"), "held-out RMS drops y"),
+      ("tests/diagnose/test_effects.py", "tests/diagnose/test_cli.py"), "held-out RMS drops y"),
     # ---- dataset.py
     M("dataset-unwrap", "src/flexjac/dataset/planar.py",
       "tt = tw + _wrap(np.asarray(theta_t, dtype=float) - tw)",
@@ -225,10 +227,11 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("threed-j-out-of-plane-sign", "derive/threed/jacobian3d.py",
       "J = sp.eye(3) + length * (n * g.T - b * b.T / arm)",
       "J = sp.eye(3) + length * (n * g.T + b * b.T / arm)",
-      ("tests/test_3d_jacobian.py",), "3-D J: the plane's rotation about the port line with the wrong sign"),
+      ("tests/threed/test_jacobian.py",),
+      "3-D J: the plane's rotation about the port line with the wrong sign"),
     M("threed-decide-twist-abs", "derive/threed/decisions3d.py",
       "sp.Abs(twist) <= TWIST_MAX", "twist <= TWIST_MAX",
-      ("tests/test_3d_inversion.py", "tests/test_3d_runtime.py"),
+      ("tests/threed/test_inversion.py", "tests/threed/test_runtime.py"),
       "a negative twist beyond the limit not flagged"),
     M("threed-plane-certificate", "derive/threed/plane_power.py",
       "EPSILON = 1e-14", "EPSILON = 1e-6",
@@ -242,64 +245,66 @@ MUTATIONS: tuple[Mutation, ...] = (
       THREED, "the C API's J entry stores J[0, 1] and J[1, 0] swapped"),
     M("threed-transpose-column-8", "src/flexjac/csrc/flexjac_threed_chunks.h",
       "q[8] = so[8 * m + r], q[17] = so[8 * m + r + 1],", "q[8] = so[8 * m + r + 1], q[17] = so[8 * m + r],",
-      ("tests/test_3d_runtime.py",), "the batch's AVX2 store swaps J[2, 2] of two rows"),
+      ("tests/threed/test_runtime.py",), "the batch's AVX2 store swaps J[2, 2] of two rows"),
     M("threed-workers-hint-offset", "src/flexjac/csrc/flexjac_threed_workers.h",
       "ph ? ph + ph_stride * i0 : NULL, sh,", "ph, sh,",
-      ("tests/test_3d_workers.py",), "every worker reads the first range's port hints"),
+      ("tests/threed/test_workers.py",), "every worker reads the first range's port hints"),
     M("planar-workers-range-offset", "src/flexjac/csrc/flexjac_batch_workers.h",
       "ranges[k].off = whole->off + start[k];", "ranges[k].off = whole->off;",
-      ("tests/test_planar_batch_args.py",), "every planar worker runs the first range's rows"),
+      ("tests/planar/test_batch_args.py",), "every planar worker runs the first range's rows"),
     M("planar-entry-hand-back", "src/flexjac/csrc/flexjac_ext.c",
       "    if (r == Py_NotImplemented) {\n        Py_DECREF(r);\n        return NULL;\n    }\n",
       "",
-      ("tests/test_planar_entry.py",),
+      ("tests/planar/test_entry.py",),
       "flexjac.flexion_jacobian's C entry returns NotImplemented for a large batch instead of "
       "handing it to the SIMD loop"),
     M("planar-entry-tol", "src/flexjac/csrc/flexjac_public.h",
       "    s->tol = PyFloat_AS_DOUBLE(args[2]);\n    s->block = block;",
       "    s->tol = PyFloat_AS_DOUBLE(args[2]);\n    s->block = block;\n"
       "    Py_SETREF(s->tol_obj, PyFloat_FromDouble(1e-6));",
-      ("tests/test_planar_entry.py",),
+      ("tests/planar/test_entry.py",),
       "the planar C entry decides straight shafts with bending_tol 1e-6, not the default 1e-9"),
     M("step-entry-robot-jacobian", "src/flexjac/csrc/flexjac_ext.c",
       'else if (key_is(key, "robot_jacobian")) all[6] = value;',
       'else if (key_is(key, "robot_jacobian")) (void)value;',
-      ("tests/test_planar_entry.py",), "controller_step's C entry ignores robot_jacobian"),
+      ("tests/planar/test_entry.py",), "controller_step's C entry ignores robot_jacobian"),
     M("wrench-entry-model", "src/flexjac/csrc/flexjac_wrench_ext.c",
       '!key_is(key, "model") || !PyUnicode_CheckExact(value) || !key_is(value, "pinned"))',
       '!key_is(key, "model"))',
-      ("tests/test_wrench_entry.py",),
+      ("tests/wrench/test_entry.py",),
       "estimate_from_wrench's C entry answers model='clamped' with the pinned inversion"),
     M("entry-key-prefix", "src/flexjac/csrc/flexjac_public.h",
       "return (size_t)PyUnicode_GET_LENGTH(key) == n && memcmp(",
       "return (size_t)PyUnicode_GET_LENGTH(key) >= n && memcmp(",
-      ("tests/test_planar_entry.py", "tests/test_wrench_entry.py"),
+      ("tests/planar/test_entry.py", "tests/wrench/test_entry.py"),
       "a keyword the C entries take is matched by its prefix (port_hint_x as port_hint)"),
     M("gil-never-released", "src/flexjac/csrc/flexjac_gil.h",
       "#define FLEXJAC_GIL_ROWS 32", "#define FLEXJAC_GIL_ROWS ((Py_ssize_t)1 << 40)",
-      ("tests/test_gil.py",), "the bindings hold the GIL through a batch of any size"),
+      ("tests/runtime/test_gil.py",), "the bindings hold the GIL through a batch of any size"),
     M("threed-info-column", "src/flexjac/csrc/flexjac_threed_ext.c",
       "result_float64(out[col[2 * f]])", "result_float64(out[col[2 * f] + 1])",
-      ("tests/test_3d_entry.py",), "the 3-D C entry's return_info reads each scalar from the next column"),
+      ("tests/threed/test_entry.py",),
+      "the 3-D C entry's return_info reads each scalar from the next column"),
     M("threed-info-leak", "src/flexjac/csrc/flexjac_threed_ext.c",
       "    Py_XDECREF(J);\n    Py_XDECREF(info);\n    return pair;",
       "    Py_XDECREF(info);\n    return pair;",
-      ("tests/test_slots_layout.py",), "the 3-D C entry's return_info leaks its J"),
+      ("tests/runtime/test_slots_layout.py",), "the 3-D C entry's return_info leaks its J"),
     M("threed-hint-dropped", "src/flexjac/csrc/flexjac_threed_ext.c",
       "if (run_batch(1, w, t, length, hint, 0, NULL, tol, block + 9, out, &code))",
       "if (run_batch(1, w, t, length, NULL, 0, NULL, tol, block + 9, out, &code))",
-      ("tests/test_3d_entry.py",), "the 3-D C entry drops port_hint (a straight shaft goes back to Python)"),
+      ("tests/threed/test_entry.py",),
+      "the 3-D C entry drops port_hint (a straight shaft goes back to Python)"),
     M("threed-hint-width", "src/flexjac/csrc/flexjac_threed_ext.c",
       "if (run_batch(1, w, t, length, hint, 0, NULL, tol, block + 9, out, &code))",
       "if (run_batch(1, w, t, length, hint, 0, NULL, tol, 9, out, &code))",
-      ("tests/test_3d_entry.py",), "the 3-D C entry's hinted row computes J only, W read unset"),
+      ("tests/threed/test_entry.py",), "the 3-D C entry's hinted row computes J only, W read unset"),
     M("slots-layout-leak", "src/flexjac/csrc/flexjac_slots.h",
       "*(PyObject **)((char *)obj + l->offset[k]) = values[k];",
       "*(PyObject **)((char *)obj + l->offset[k]) = Py_NewRef(values[k]);",
-      ("tests/test_slots_layout.py",), "a result made in C holds each field twice (a leak)"),
+      ("tests/runtime/test_slots_layout.py",), "a result made in C holds each field twice (a leak)"),
     M("slots-layout-readonly", "src/flexjac/csrc/flexjac_slots.h",
       "if (!m || m->type != FLEXJAC_T_OBJECT_EX || (m->flags & READONLY) ||",
-      "if (!m ||", ("tests/test_slots_layout.py",),
+      "if (!m ||", ("tests/runtime/test_slots_layout.py",),
       "layout() takes any member, read-only or not an object"),
     # ---- flexjac_truth/
     M("truth-rk4-weight", "src/flexjac_truth/elastica.py",
@@ -311,7 +316,7 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("truth-noise", "src/flexjac_truth/sessions.py",
       "\"theta_t\": _wrap(sensor_theta + bias + noise[\"theta_t\"]),",
       "\"theta_t\": _wrap(sensor_theta + bias + noise[\"theta_w\"]),",
-      ("tests/test_truth_dataset_cli.py",), "tip angle noise reuses the wrist's draw"),
+      ("tests/truth/test_simulate_dataset.py",), "tip angle noise reuses the wrist's draw"),
 )
 
 

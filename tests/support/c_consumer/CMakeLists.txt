@@ -1,0 +1,17 @@
+# A consumer project of flexjac (tests/runtime/test_c_interface.py): find_package by default,
+# add_subdirectory with -DFLEXJAC_SOURCE_DIR=path/to/flexjac.
+cmake_minimum_required(VERSION 3.14)
+project(flexjac_consumer LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(FLEXJAC_SOURCE_DIR)
+  add_subdirectory(${FLEXJAC_SOURCE_DIR} flexjac)
+else()
+  find_package(flexjac 0.1 REQUIRED)
+endif()
+add_executable(consumer_c consumer.c)
+target_link_libraries(consumer_c PRIVATE flexjac::flexjac)
+add_executable(consumer_cpp consumer.cpp)
+target_link_libraries(consumer_cpp PRIVATE flexjac::flexjac)
+add_executable(consumer3d_c consumer3d.c)
+target_link_libraries(consumer3d_c PRIVATE flexjac::flexjac)
