@@ -57,7 +57,9 @@ def test_py_typed_is_package_data():
 def test_every_mutation_of_make_mutation_still_finds_its_source_text():
     """Project promise (tests are specifications, checked by `make mutation`): each mutation's
     old text occurs exactly once in its file, so that a refactor which moves the code shows up
-    here at CI time rather than as an ERROR in the slow mutation run (three had gone stale)."""
+    here at CI time rather than as an ERROR in the slow mutation run (three had gone stale);
+    and each test file it runs exists (pytest fails on a missing file, which the mutation run
+    would count as a kill)."""
     import importlib.util
     import sys
 
@@ -69,3 +71,5 @@ def test_every_mutation_of_make_mutation_still_finds_its_source_text():
     stale = [(m.id, m.file, (ROOT / m.file).read_text().count(m.old)) for m in mutation.MUTATIONS
              if (ROOT / m.file).read_text().count(m.old) != 1]
     assert not stale, f"mutations whose old text is not found exactly once (id, file, count): {stale}"
+    missing = [(m.id, test) for m in mutation.MUTATIONS for test in m.tests if not (ROOT / test).is_file()]
+    assert not missing, f"mutations whose test files do not exist (id, file): {missing}"
