@@ -123,11 +123,10 @@ def test_every_command_takes_quiet_and_one_meaning_of_json():
 
 def test_diagnose_help_defaults_are_the_implementations():
     """The parser states diagnose's defaults without importing it: they must be its own."""
-    from flexjac import diagnose
     from flexjac.cli import diagnose as parser_module
-    from flexjac.diagnose import sanity, select
+    from flexjac.diagnose import sanity, select, session
 
-    assert parser_module.DEFAULT_MAX_EFFECTS == diagnose.DEFAULT_MAX_EFFECTS
+    assert parser_module.DEFAULT_MAX_EFFECTS == session.DEFAULT_MAX_EFFECTS
     assert parser_module.DEFAULT_ALPHA == select.DEFAULT_ALPHA
     assert parser_module.DEFAULT_DRAWS == select.DEFAULT_DRAWS
     assert parser_module.MAX_DRAWS == sanity.MAX_DRAWS

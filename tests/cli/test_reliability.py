@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-import flexjac.diagnose as diagnose_module
+import flexjac.diagnose.session as diagnose_session
 from flexjac.cli.command import main
 from flexjac.effects.model_file import read_model_toml
 
@@ -259,7 +259,7 @@ def test_unusable_build_cache_is_named_as_the_cache(tmp_path, monkeypatch):
 def test_large_dataset_is_diagnosed_on_a_stated_subset(session, tmp_path, capsys, monkeypatch):
     """Above MAX_ROWS rows, diagnose works on a seeded random subset of MAX_ROWS rows and the
     report and the table say so (how the cost stays bounded at 10^5 rows)."""
-    monkeypatch.setattr(diagnose_module, "MAX_ROWS", 150)
+    monkeypatch.setattr(diagnose_session, "MAX_ROWS", 150)
     data = copy_session(session, tmp_path)
     code, out, err = run(["diagnose", data, "--json", tmp_path / "r.json", "--out", tmp_path / "o",
                           *DRAWS], capsys)

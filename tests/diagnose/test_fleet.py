@@ -196,7 +196,7 @@ def test_command_refused_before_any_work(case, fleet_dir, tmp_path, capsys):
 def test_failed_session_is_recorded_and_the_fleet_goes_on(fleet_dir, tmp_path, monkeypatch):
     """A bug in one session (an unexpected exception) is status "failed" with its traceback;
     a refusal "refused"; the fleet report is still written (exit code 2)."""
-    import flexjac.diagnose as D
+    import flexjac.diagnose.session as D
 
     def fake(csv_path, **_):
         if Path(csv_path).stem == "s01":
