@@ -20,7 +20,7 @@ import re
 import casadi as ca
 
 # Public spelling of each supported op.  On CasADi 3.8 every spelling is
-# simplified back to the very same op (tests/test_casadi_source.py checks this
+# simplified back to the very same op (tests/casadi/test_source.py checks this
 # op by op), so the rebuilt graph is the original graph, not merely an
 # equivalent one; 3.6 and 3.7 keep 2 * a as a product, the same double
 # (docs/casadi-versions.md).  CasADi has no public sq/twice/inv/if_else_zero,

@@ -198,7 +198,7 @@ denominator m^4 * m^2, so the ratio is 1/m^2 like the direction terms dX/L_meas^
 - Eq. (17) as printed omits the wrist offset; the lever tip is
   p_t = p_w + L (p_p - p_w)/|p_p - p_w| (derive/planar/jacobian.py).
 - Tan^-1 in eqs. (7) and (9) is implemented quadrant-safe (atan2).
-- `tests/test_appendix.py` holds the same facts.
+- `tests/planar/test_appendix.py` holds the same facts.
 """
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)

@@ -131,7 +131,7 @@ def plane_normal(u: list[sp.Matrix], v3: sp.Matrix, hint: sp.Matrix) -> tuple[tu
     ~(bending angle)^2 eigenvalues to rounding) has the eigenvalues lam_1 <= lam_2, and its
     largest eigenvector at the angle th = atan2(2 s_uw, s_uu - s_ww)/2.  b = -sin(th) u1 + cos(th) w
     then has b.h = cos(th) |h x v3| >= 0 with no branch.  Equal to the smallest eigenvector of
-    S = sum u_i u_i^T (tests/test_3d_inversion.py); h must not be along the shaft.
+    S = sum u_i u_i^T (tests/threed/test_inversion.py); h must not be along the shaft.
     """
     u1 = forward3d.unit(hint.cross(v3))
     w = v3.cross(u1)

@@ -4,7 +4,7 @@ Each application registers its own subcommand from a small parser module
 (``register(subparsers)`` adds a parser whose ``func(args) -> int`` runs it); the
 parser modules import nothing heavy, and ``func`` imports the application, so that
 ``--help`` costs no scipy, matplotlib or casadi.  Conventions, the same for every
-command (tests/test_cli_conventions.py checks each):
+command (tests/cli/test_conventions.py checks each):
 
 - results on stdout; progress and messages on stderr; ``--quiet`` drops the progress;
 - ``--json FILE`` writes the machine-readable result to FILE, ``--json -`` to stdout

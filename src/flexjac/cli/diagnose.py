@@ -1,7 +1,7 @@
 """Parser of ``flexjac diagnose`` (implementation: flexjac.cli.diagnose_run).
 
 The defaults shown in the help are literals here, because reading them from
-flexjac.diagnose would import scipy; tests/test_cli_conventions.py checks that
+flexjac.diagnose would import scipy; tests/cli/test_conventions.py checks that
 they equal the implementation's.
 """
 

@@ -14,7 +14,7 @@ or gives the same arrays.  It gives up on
 * a ``sample`` id or ``split`` label as long as its field (it might have been truncated).
 
 loadtxt accepts exactly the numbers the slow path's pattern accepts, plus nan/inf
-(checked after) and the same surrounding whitespace (tests/test_reliability_data.py).
+(checked after) and the same surrounding whitespace (tests/dataset/test_reliability.py).
 """
 
 from __future__ import annotations

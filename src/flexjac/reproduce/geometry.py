@@ -12,7 +12,7 @@ the sign of F_p/EI (F_t L = F_p a).  The paper's F_t along -y_m is therefore
 +y_m).  :data:`PAPER_FORCE_SIGN` holds that choice.  The mirror y_m -> -y_m
 maps one sign onto the other and maps the axis-aligned noise box onto itself
 when the chord is along world x, so every metric of the reproduction is the
-same for either sign (``tests/test_reproduce.py`` checks this).
+same for either sign (``tests/reproduce/test_planar.py`` checks this).
 
 Default geometry: the port at the world origin, the
 noise-free wrist-to-tip chord along world +x; ``rotation_rad`` turns the
