@@ -224,7 +224,7 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("dataset-positive", "src/flexjac/dataset/common.py",
       "    if number <= 0:\n", "    if number < 0:\n",
       DATASET, "a zero length/EI accepted"),
-    # ---- the 3-D model (issue 12): derive/threed re-derived, the scratch's _threed rebuilt
+    # ---- the 3-D model: derive/threed re-derived, the scratch's _threed rebuilt
     M("threed-j-out-of-plane-sign", "derive/threed/jacobian.py",
       "J = sp.eye(3) + length * (n * g.T - b * b.T / arm)",
       "J = sp.eye(3) + length * (n * g.T + b * b.T / arm)",

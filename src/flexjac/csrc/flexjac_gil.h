@@ -1,8 +1,6 @@
 /* The GIL around a loop over configurations: released only when the loop is long enough to
- * repay it.  Dropping and retaking it is two mutex round trips and a condition signal (~30 ns
- * on the 2026-12-24 host: flexion_jacobian's single call 221 -> 191 ns without it, timeit;
- * perf: pthread_mutex_lock/unlock were 5 % of a return_info call), as
- * much as one configuration's whole computation; other Python threads gain nothing from a
+ * repay it.  Dropping and retaking it is two mutex round trips and a condition signal, as
+ * much as one configuration's whole computation (docs/performance.md has the figure); other Python threads gain nothing from a
  * release that short.  From FLEXJAC_GIL_ROWS rows on, the loop runs without it as before. */
 #ifndef FLEXJAC_GIL_H
 #define FLEXJAC_GIL_H

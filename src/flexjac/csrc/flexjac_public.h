@@ -35,7 +35,7 @@ typedef struct {
 static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
                              const entry_state *s);
 
-/* key == name: a keyword is an ASCII str (its length, then its bytes: a few ns, against ~10 for
+/* key == name: a keyword is an ASCII str (its length, then its bytes, cheaper than
  * PyUnicode_CompareWithASCIIString's general loop); anything else the general comparison */
 static inline int key_is(PyObject *key, const char *name) {
     if (!PyUnicode_IS_COMPACT_ASCII(key)) return PyUnicode_CompareWithASCIIString(key, name) == 0;

@@ -1,9 +1,8 @@
 /* A result dataclass (slots=True) made in C: its instance allocated and its slots written
  * directly, as its generated __init__ writes them, without a Python frame.
  *
- * Why: a single call's result object cost more than its computation.  On the 2026-12-24 host
- * (perf), FlexionInfo's __init__ was 15 % of a return_info=True call and WrenchEstimate's
- * instance dict (copied, then 15 lookups) 25 % of an estimate_from_wrench call.
+ * Why: a single call's result object cost more than its computation: a dataclass __init__
+ * and an instance dict are Python work per field (docs/performance.md has the profile).
  *
  * layout(cls, names) -> a capsule: where each named field lives in cls's instances, checked once
  * (each name a member slot of cls itself, an object slot inside the instance).  The capsule holds

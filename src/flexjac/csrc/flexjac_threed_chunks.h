@@ -4,8 +4,8 @@
 #ifndef FLEXJAC_THREED_CHUNKS_H
 #define FLEXJAC_THREED_CHUNKS_H
 
-/* Rows per chunk: 128 x (14 + 9) doubles (23.5 KB) stay in the 32 KB L1; 256 rows did not, and
- * were 1-3% slower over 10^5 rows in alternating runs (AMD EPYC, AVX2, 2026-12-23). */
+/* Rows per chunk: 128 x (14 + 9) doubles (23.5 KB) stay in a 32 KB L1; 256 rows do not, and
+ * were slower (docs/performance.md). */
 #define CHUNK 128
 
 /* The (de)interleaving loops run on every row: compiled here for the baseline CPU, they get one
