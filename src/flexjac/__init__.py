@@ -10,6 +10,7 @@ when first used (PEP 562), so that ``import flexjac`` and ``flexjac --help`` loa
 nor the compiled core.
 """
 
+# ruff: noqa: F401  (the TYPE_CHECKING imports below are re-exports for type checkers only)
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
@@ -24,7 +25,6 @@ from flexjac._runtime.errors import (
 )
 
 if TYPE_CHECKING:  # what type checkers see; at run time each name loads on first use
-    # ruff: noqa: F401
     from flexjac.casadi import casadi_function
     from flexjac.effects.model import EffectModel, load_model
     from flexjac.planar.api import (

@@ -55,7 +55,11 @@ def test_a_failed_load_is_tried_again_on_the_next_call():
 def test_every_feature_loads_its_shipped_model_through_it():
     """planar's paper_model, the 3-D artifact and the wrench backend: one pattern, each the
     same object on every call, the accessor keeping its name and docstring."""
+    made_by_on_first_use = on_first_use(object).__code__
     for accessor in (flexjac.paper_model, threed_api._artifact3d, wrench_api.backend):
-        assert hasattr(accessor, "__wrapped__") and accessor() is accessor()
+        # the accessor is on_first_use's own function, not another cache (lru_cache also has
+        # __wrapped__, and a hand-made global would also return one object)
+        assert accessor.__code__ is made_by_on_first_use, accessor
+        assert accessor() is accessor()
     assert flexjac.paper_model.__name__ == "paper_model"
     assert "Returns" in flexjac.paper_model.__doc__
