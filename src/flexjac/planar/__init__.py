@@ -19,7 +19,8 @@ __all__ = ["Estimate", "FlexionInfo", "ForwardResult", "Model", "RayIntersection
 
 
 def __getattr__(name: str):
-    # flexion_jacobian is the C entry, made on first look-up
+    if name != "flexion_jacobian":  # the C entry, made on first look-up
+        raise AttributeError(f"module 'flexjac.planar' has no attribute {name!r}")
     from flexjac.planar import api
 
-    return getattr(api, name)
+    return api.flexion_jacobian
