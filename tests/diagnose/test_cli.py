@@ -89,8 +89,8 @@ def test_derived_model_gives_the_reported_held_out_rms(cli_run):
     assert proc.returncode == 0, proc.stderr
     subprocess.run([sys.executable, "-m", "derive", "--model", str(out / "model.toml")], cwd=ROOT,
                    check=True, capture_output=True)
-    model = flexjac.load_model(out / "model.toml")
-    assert set(model.effects) == {"distributed_load"}
+    model = flexjac.load_model(out / "model.toml", trust=True)  # the build we just made
+    assert model.specialized and set(model.effects) == {"distributed_load"}
     ds = load_dataset(csv_path)
     test = ds.split == "test"
     pred = model.predict(np.c_[ds.x_w, ds.y_w, ds.theta_w][test], np.c_[ds.x_p, ds.y_p][test],

@@ -134,7 +134,7 @@ def test_load_model_predicts_with_the_elastica(tmp_path):
     subprocess.run([sys.executable, "-m", "derive", "--model", str(path)], check=True, cwd=ROOT,
                    capture_output=True)
     with pytest.warns(RuntimeWarning, match="large_deflection"):
-        model = flexjac.load_model(path)
+        model = flexjac.load_model(path, trust=True)  # the build we just made
     wrist, port, force, _, _ = random_rows(4, 7, 1.5, length=0.3, ei=0.9)
     res = model.predict(wrist, port, force)
     ref = elastica_model.solve(wrist, port, force, length=0.3, ei=0.9, kappa=0.8, q=1.5)

@@ -134,7 +134,7 @@ def test_regenerated_model_gives_the_catalogue_numbers(case, model_dir):
     wrist, port, force = rows()
     got = _check(flexjac.load_model(path), wrist, port, force)
     regenerate(path)
-    model = flexjac.load_model(path)
+    model = flexjac.load_model(path, trust=True)  # the build we just made
     assert model.specialized and set(model.effects) == set(SPECIALIZED[case])
     want = _check(model, wrist, port, force)
     for a, b, what in ((got[0].tip_pose, want[0].tip_pose, "predict"),

@@ -194,7 +194,7 @@ def test_regenerated_sensor_model_matches_the_catalogue_and_inverts_its_poses(tm
     catalogue = flexjac.load_model(path)
     subprocess.run([sys.executable, "-m", "derive", "--model", str(path)], check=True, cwd=ROOT,
                    capture_output=True)
-    special = flexjac.load_model(path)
+    special = flexjac.load_model(path, trust=True)  # the build we just made
     assert special.specialized and not catalogue.specialized
     for model in (catalogue, special):
         pred = model.predict(wrist, port, force)

@@ -3,9 +3,13 @@
 ``manifest.json`` lists every file with its sha256, the functions with their inputs and
 outputs, the path table and the provenance.  :func:`load` reads it and checks every file it
 lists before anything is used, so a missing or edited file is an :class:`ArtifactError`
-naming that file, never a crash or a silent fallback.  The shipped artifacts (the paper's
-model and the parametric catalogue of effects) are package data of ``flexjac.artifacts``,
-found with :mod:`importlib.resources`.
+naming that file, never a crash or a silent fallback.  Every path the manifest names must
+lie inside the folder (relative, no ``..``, no symlink that leads out) and be one of the
+hashed files; ``decide.py`` is executed from the very bytes that were hashed.  A hash proves
+that the files are the ones the manifest lists, not who wrote them: loading a folder runs
+its code, so only folders the user chose to trust are loaded (docs/security.md).  The
+shipped artifacts (the paper's model and the parametric catalogue of effects) are package
+data of ``flexjac.artifacts``, found with :mod:`importlib.resources`.
 """
 
 from __future__ import annotations
@@ -80,21 +84,69 @@ def read_manifest(folder: Path) -> dict:
     return manifest
 
 
+#: Manifest keys that name a file of the artifact (each must be one of its hashed files).
+_FILE_KEYS = ("c_source", "c_header", "decide", "casadi_source", "golden")
+
+
+def confined(folder: Path, rel, what: str) -> Path:
+    """``folder / rel`` for a path a manifest names, refused (ArtifactError) unless it is a
+    relative path without ``..`` whose every symlink resolves inside ``folder`` (resolved)."""
+    mpath = folder / "manifest.json"
+    if not isinstance(rel, str) or not rel or "\0" in rel:
+        raise ArtifactError(f"{mpath}: {what} must be a file name inside the folder, got {rel!r:.80}")
+    parts = Path(rel).parts
+    if Path(rel).is_absolute() or rel.startswith(("/", "\\")) or ".." in parts or "\\" in rel:
+        raise ArtifactError(f"{mpath}: {what} {rel!r:.80} leaves the artifact folder (an absolute "
+                            "path or '..'): refused")
+    path = folder / rel
+    try:
+        inside = path.resolve().is_relative_to(folder)
+    except (OSError, RuntimeError):  # a symlink loop
+        inside = False
+    if not inside:
+        raise ArtifactError(f"{path}: a symlink that leads out of the artifact folder {folder}: "
+                            "refused")
+    return path
+
+
+def _verified(folder: Path, manifest: dict) -> dict[str, bytes]:
+    """{relative path: bytes} of every file the manifest lists, each confined to ``folder``
+    and checked against its hash; every other path the manifest names must be one of them."""
+    files = manifest["files"]
+    if not isinstance(files, dict):
+        raise ArtifactError(f"{folder / 'manifest.json'}: 'files' must map paths to sha256")
+    named = [(key, manifest.get(key)) for key in _FILE_KEYS if manifest.get(key) is not None]
+    named += [(f"functions[{f.get('name')!r}].casadi", f["casadi"])
+              for f in manifest["functions"] if isinstance(f, dict) and f.get("casadi")]
+    for what, rel in named:
+        if rel not in files:
+            raise ArtifactError(f"{folder / 'manifest.json'}: {what} {rel!r:.80} is not one of the "
+                                "files it hashes: regenerate the model")
+    out: dict[str, bytes] = {}
+    for rel, digest in files.items():
+        path = confined(folder, rel, "a file")
+        if not path.is_file():
+            raise ArtifactError(f"{path} is missing from the model artifact {folder}")
+        data = path.read_bytes()
+        if hashlib.sha256(data).hexdigest() != digest:
+            raise ArtifactError(f"{path} does not match its manifest hash (edited or damaged): "
+                                "regenerate the model instead of editing generated files")
+        out[rel] = data
+    return out
+
+
 @functools.lru_cache(maxsize=16)
 def _load_cached(folder: str, manifest_digest: str) -> Artifact:
     folder_p = Path(folder)
     manifest = read_manifest(folder_p)
-    for rel, digest in manifest["files"].items():
-        path = folder_p / rel
-        if not path.is_file():
-            raise ArtifactError(f"{path} is missing from the model artifact {folder_p}")
-        if _sha256(path) != digest:
-            raise ArtifactError(f"{path} does not match its manifest hash (edited or damaged): "
-                                "regenerate the model instead of editing generated files")
-    spec = importlib.util.spec_from_file_location(f"_flexjac_decide_{manifest_digest[:12]}",
-                                                  folder_p / manifest["decide"])
+    data = _verified(folder_p, manifest)
+    name = f"_flexjac_decide_{manifest_digest[:12]}"
+    path = folder_p / manifest["decide"]
+    spec = importlib.util.spec_from_loader(name, loader=None, origin=str(path))
     decide = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(decide)
+    decide.__file__ = str(path)
+    # the bytes that were hashed, not the file read again: no window to swap it between
+    exec(compile(data[manifest["decide"]], str(path), "exec"), decide.__dict__)
     return Artifact(folder_p, manifest, decide, {f["name"]: f for f in manifest["functions"]})
 
 

@@ -6,7 +6,8 @@ its parameters as inputs, for a pinned and a clamped wrist; neutral values give 
 paper's model): no compiler, no sympy, nothing regenerated.  `make regenerate
 MODEL=DIR/model.toml` writes DIR/generated/, the same model with the fitted values folded
 into the generated code (specialized: fewer operations, see docs/diagnose.md for what it
-gains); :func:`load` prefers that artifact when its manifest records this very model.toml.
+gains); :func:`load` uses that artifact only when asked (``trust=True``: it runs the
+folder's code) and its manifest records this very model.toml (docs/security.md).
 
 :class:`EffectModel` is a :class:`~flexjac.planar.model.Model` over either artifact, with the same
 method signatures, plus :meth:`EffectModel.predict` (the tip pose of a dataset row from the
@@ -28,7 +29,13 @@ import numpy as np
 from flexjac._runtime import artifact as _artifact
 from flexjac._runtime import validate as V
 from flexjac.effects import stream_lag
-from flexjac.effects.model_file import ModelFileError, ModelToml, read_model_toml
+from flexjac.effects.model_file import (
+    ModelFileError,
+    ModelToml,
+    decode_model_text,
+    parse_model_toml,
+    read_model_bytes,
+)
 from flexjac.planar import results as R
 from flexjac.planar.model import BENDING_TOL, EQ18_TOL, Model
 
@@ -263,45 +270,81 @@ def _forward_result(tip, wrist_angle, a, c, resid, length, batched) -> R.Forward
                            s(np.where(valid, c, np.nan)), s(valid), s(reason.astype(str)))
 
 
-def load_model(path: str | PathLike, *, backend: str | None = None) -> EffectModel:
+def load_model(path: str | PathLike, *, backend: str | None = None,
+               trust: bool = False) -> EffectModel:
     """The model of a model.toml that `flexjac diagnose` wrote.
 
-    Evaluates at once through the shipped catalogue of effects; uses the specialized
-    artifact when it was generated from this very model.toml.
+    By default it evaluates through the shipped catalogue of effects and runs no code from
+    the model's folder, whatever its generated/ folder or manifest says.  With
+    ``trust=True`` it uses the specialized build (`make regenerate MODEL=...` wrote it into
+    generated/ beside the model.toml) when that build was generated from this very
+    model.toml: its decide.py is imported and its C compiled, after every file's hash is
+    checked and every path its manifest names is confined to that folder.  A hash proves
+    that the files are those the manifest lists, not who wrote them: pass ``trust=True``
+    only for a folder you made or trust as you would a Python package (docs/security.md).
 
     Parameters
     ----------
     path : path-like
-        The model.toml, or the generated/ folder `make regenerate MODEL=...` wrote beside it.
+        The model.toml, or the generated/ folder beside it (then its model.toml is read).
     backend : {"compiled", "casadi"}, optional
         As for :class:`Model`.
+    trust : bool, default False
+        Run the specialized build of the model's folder (its code), see above.  Needed for
+        a model that names user effects, which only its specialized build evaluates.
 
     Returns
     -------
     EffectModel
-        The :class:`Model` API plus ``predict``, with the named effects included.
+        The :class:`Model` API plus ``predict``, with the named effects included;
+        ``specialized`` says which artifact evaluates it.
 
     Raises
     ------
-    ValueError
-        A model.toml that is malformed or names an unknown effect.
-    OSError
-        The file cannot be read.
+    ModelFileError (a ValueError)
+        A model.toml that is malformed, names an unknown effect, is not a regular file or
+        too large; user effects without ``trust=True`` or without a build of this very
+        model.toml; a generated/ folder (given with ``trust=True``) made from another
+        model.toml.
     ArtifactError
-        A generated folder that does not match its manifest.
+        With ``trust=True``: a generated folder that does not match its manifest, or whose
+        manifest names a path outside it.
     """
     path = Path(path)
-    if path.is_dir():  # the specialized artifact; its model.toml lies beside it
-        return EffectModel(read_model_toml(path.parent / "model.toml"), path, backend=backend)
-    spec = read_model_toml(path)
-    folder = path.parent / "generated"
-    if (folder / "manifest.json").is_file():
-        meta = _artifact.read_manifest(folder).get("model_meta") or {}
-        if meta.get("model_toml_sha256") == hashlib.sha256(path.read_bytes()).hexdigest():
-            return EffectModel(spec, folder, backend=backend)
+    given_folder = path.is_dir()
+    toml = path.parent / "model.toml" if given_folder else path
+    raw = read_model_bytes(toml)
+    spec = parse_model_toml(decode_model_text(raw, toml), toml)
+    folder = path if given_folder else path.parent / "generated"
+    if trust:
+        built = _specialized(folder, hashlib.sha256(raw).hexdigest())
+        if built is not None:
+            return EffectModel(spec, built, backend=backend)
+        if given_folder:
+            raise ModelFileError(f"{folder}: was generated from another model.toml than {toml} "
+                                 f"(edited since?): regenerate it (make regenerate MODEL={toml}), "
+                                 "or load the model.toml to evaluate it through the catalogue")
     if spec.user_effects:  # the shipped catalogue holds the contract's effects only
         names = ", ".join(spec.user_effects)
-        raise ModelFileError(f"{path}: names the user effect(s) {names}, which the shipped "
-                             f"catalogue does not hold: run `make regenerate MODEL={path}` "
-                             "first (it derives them into the generated/ folder beside it)")
+        if not trust:
+            raise ModelFileError(
+                f"{toml}: names the user effect(s) {names}, which only the model's specialized "
+                "build (its generated/ folder) evaluates, and loading that build runs its code: "
+                "pass trust=True if you made the folder or trust its author "
+                "(docs/security.md)")
+        raise ModelFileError(f"{toml}: names the user effect(s) {names}, which the shipped "
+                             f"catalogue does not hold, and {folder} is no build of this "
+                             f"model.toml: run `make regenerate MODEL={toml}` first (it derives "
+                             "them into the generated/ folder beside it)")
     return EffectModel(spec, backend=backend)
+
+
+def _specialized(folder: Path, toml_sha256: str) -> Path | None:
+    """``folder`` (resolved) when it holds a build generated from the model.toml of this
+    hash, else None; reading the manifest runs nothing (it is JSON)."""
+    if not (folder / "manifest.json").is_file():
+        return None
+    meta = _artifact.read_manifest(folder).get("model_meta") or {}
+    if not isinstance(meta, dict) or meta.get("model_toml_sha256") != toml_sha256:
+        return None
+    return folder.resolve()

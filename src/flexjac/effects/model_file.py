@@ -14,7 +14,8 @@ The file (also read by derive/effects/models.py for ``make regenerate MODEL=...`
 
     [[user_effects]]                          # an effect a user added (diagnose --effects)
     name = "tendon_tip_moment"                # then usable in [[effects]] (with a value)
-    file = "../effects/tendon_tip_moment.py"  # its SymPy file, relative to this model.toml
+    file = "tendon_tip_moment.py"             # its SymPy file, relative to this model.toml
+                                              # (diagnose copies it beside the model.toml)
     sha256 = "..."                            # of that file when diagnosed
 
 Every string is written through :func:`toml_string` (a TOML basic string with
@@ -27,9 +28,13 @@ with a :class:`ModelFileError` (a ValueError) naming the file and the key.
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import math
 import os
 import re
+import stat
+import tempfile
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -130,13 +135,13 @@ def write_model_toml(path: str | Path, name: str, length_m: float, ei_n_m2: floa
              f"length_m = {_toml_float(length_m, 'length_m')}",
              f"ei_n_m2 = {_toml_float(ei_n_m2, 'ei_n_m2')}",
              f"source = {toml_string(os.fsdecode(source))}"]
+    copies: dict[Path, bytes] = {}
     for effect in effects:
         if effect in USER_EFFECTS and effect not in EFFECT_VALUES:
             _, _, file, digest = USER_EFFECTS[effect]
-            try:  # relative to the model.toml when it can be
-                file = os.path.relpath(file, path.resolve().parent)
-            except ValueError:
-                pass
+            file, data = _beside(path, effect, Path(file), digest)
+            if data is not None:
+                copies[path.parent / file] = data
             lines += ["", "[[user_effects]]", f"name = {toml_string(effect)}",
                       f"file = {toml_string(file)}", f"sha256 = {toml_string(digest)}"]
     for effect, value in effects.items():
@@ -148,9 +153,52 @@ def write_model_toml(path: str | Path, name: str, length_m: float, ei_n_m2: floa
     text = "\n".join(lines) + "\n"
     parse_model_toml(text, path)  # never write a file that load_model would then refuse
     path.parent.mkdir(parents=True, exist_ok=True)
+    for target, data in copies.items():
+        _write_new(target, data, overwrite)
     with open(path, "w" if overwrite else "x", encoding="utf-8") as handle:
         handle.write(text)
     return path
+
+
+def _beside(model: Path, effect: str, source: Path, digest: str) -> tuple[str, bytes | None]:
+    """(the path to record, relative to the model.toml; the bytes to copy there or None) for
+    the user effects file ``source`` the user named in this run.  A file outside the
+    model's folder is copied beside it as ``<effect>.py``: regenerating then needs no file
+    from elsewhere (and derive runs only effects files inside the model's folder unless
+    told to trust others, docs/security.md)."""
+    folder = model.parent.resolve()
+    source = source.resolve()
+    if source.is_relative_to(folder):
+        return source.relative_to(folder).as_posix(), None
+    try:
+        data = source.read_bytes()
+    except OSError as exc:
+        raise ValueError(f"{source}: the user effects file cannot be read "
+                         f"({exc.strerror or exc})") from None
+    if hashlib.sha256(data).hexdigest() != digest:
+        raise ValueError(f"{source}: the user effects file changed while diagnose ran "
+                         "(sha256 differs): run diagnose again")
+    return f"{effect}.py", data
+
+
+def _write_new(target: Path, data: bytes, overwrite: bool) -> None:
+    """Write ``data`` to ``target``: a new file, or (``overwrite``) one that replaces what is
+    there, a symlink included, without following it.  The same bytes already there: kept."""
+    if target.is_file() and not target.is_symlink() and target.read_bytes() == data:
+        return
+    if not overwrite:
+        with open(target, "xb") as handle:  # O_EXCL: refuses an existing file or symlink
+            handle.write(data)
+        return
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.replace(tmp, target)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
 
 
 def _number(value, path: Path, key: str, low: float, high: float, inclusive: bool) -> float:
@@ -256,22 +304,59 @@ def parse_model_toml(text: str, path: str | Path = "model.toml") -> ModelToml:
     return ModelToml(name, length, ei, effects, source, user)
 
 
-def read_model_toml(path: str | Path) -> ModelToml:
-    """Parse a model.toml written by :func:`write_model_toml`; anything else raises
-    :class:`ModelFileError` naming the file and the key (a missing file too)."""
+#: A model.toml is a few hundred bytes; anything past this is not one (and reading a
+#: device or a huge file without bound would hang or exhaust memory).
+MAX_MODEL_BYTES = 1 << 20
+
+
+def read_model_bytes(path: str | Path) -> bytes:
+    """The bytes of the model file ``path``: a regular file (a FIFO, device or socket is
+    refused, never waited on) of at most MAX_MODEL_BYTES; ModelFileError otherwise."""
     path = Path(path)
     try:
-        raw = path.read_bytes()
+        # O_NONBLOCK: opening a FIFO must not wait for a writer; checked on the open file
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     except FileNotFoundError:
         raise ModelFileError(f"{path}: no such model file") from None
     except IsADirectoryError:
         raise ModelFileError(f"{path}: is a folder, not a model file") from None
+    except OSError as exc:
+        raise ModelFileError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        if stat.S_ISDIR(mode):
+            raise ModelFileError(f"{path}: is a folder, not a model file")
+        raise ModelFileError(f"{path}: not a regular file (a FIFO, device or socket): a "
+                             "model file must be a plain file")
+    os.set_blocking(fd, True)
+    with os.fdopen(fd, "rb") as handle:
+        try:
+            raw = handle.read(MAX_MODEL_BYTES + 1)
+        except OSError as exc:
+            raise ModelFileError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    if len(raw) > MAX_MODEL_BYTES:
+        raise ModelFileError(f"{path}: larger than {MAX_MODEL_BYTES} bytes: not a model file "
+                             "(flexjac diagnose writes a few hundred bytes)")
+    return raw
+
+
+def decode_model_text(raw: bytes, path: str | Path) -> str:
+    """``raw`` as UTF-8 text; ModelFileError naming ``path`` otherwise."""
     try:
-        text = raw.decode("utf-8")
+        return raw.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise ModelFileError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
-    return parse_model_toml(text, path)
 
 
-__all__ = ["EFFECT_VALUES", "ModelFileError", "ModelToml", "model_name", "parse_model_toml",
-           "read_model_toml", "toml_string", "write_model_toml"]
+def read_model_toml(path: str | Path) -> ModelToml:
+    """Parse a model.toml written by :func:`write_model_toml`; anything else raises
+    :class:`ModelFileError` naming the file and the key (a missing file, one that is not a
+    regular file or is larger than MAX_MODEL_BYTES too)."""
+    path = Path(path)
+    return parse_model_toml(decode_model_text(read_model_bytes(path), path), path)
+
+
+__all__ = ["EFFECT_VALUES", "MAX_MODEL_BYTES", "ModelFileError", "ModelToml", "decode_model_text",
+           "model_name", "parse_model_toml", "read_model_bytes", "read_model_toml",
+           "toml_string", "write_model_toml"]
