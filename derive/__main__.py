@@ -1,4 +1,4 @@
-"""`python -m derive [--check | --update] [--model MODEL.toml] [--out DIR]`."""
+"""`python -m derive [--check | --update] [--model MODEL.toml [--trust]] [--out DIR]`."""
 
 from __future__ import annotations
 
@@ -20,6 +20,9 @@ def main(argv=None) -> int:
     p.add_argument("--user-effects", type=Path, nargs="+", metavar="FILE",
                    help="write the predict functions with these user effects to --out "
                    "(flexjac diagnose --effects)")
+    p.add_argument("--trust", action="store_true",
+                   help="with --model: also run [[user_effects]] files outside the model's "
+                   "folder (their sha256 is checked first either way; docs/security.md)")
     args = p.parse_args(argv)
     if args.user_effects:
         from derive.effects import user_effects
@@ -30,7 +33,7 @@ def main(argv=None) -> int:
     if args.model is not None:
         from derive.effects import artifact as effects_artifact
 
-        return effects_artifact.main(args.model, args.out, check=args.check)
+        return effects_artifact.main(args.model, args.out, check=args.check, trust=args.trust)
     root = args.out or artifact.GENERATED
     if args.check:
         problems = [p for art in registry.ARTIFACTS for p in artifact.check(root / art.name)]

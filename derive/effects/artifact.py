@@ -25,9 +25,9 @@ def output_folder(model_path: Path) -> Path:
     return Path(model_path).parent / "generated"
 
 
-def main(model_path: Path, out: Path | None, check: bool = False) -> int:
+def main(model_path: Path, out: Path | None, check: bool = False, trust: bool = False) -> int:
     try:
-        spec = models.load_toml(model_path)
+        spec = models.load_toml(model_path, trust=trust)
     except models.ModelFileError as exc:
         print(f"regenerate: error: {exc}", file=sys.stderr)
         return 2

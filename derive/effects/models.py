@@ -68,7 +68,7 @@ class ModelFileError(ValueError):
     pass
 
 
-def load_toml(path: Path) -> ModelSpec:
+def load_toml(path: Path, *, trust: bool = False) -> ModelSpec:
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text())
@@ -82,7 +82,7 @@ def load_toml(path: Path) -> ModelSpec:
             raise ModelFileError(f"{path}: '{key}' must be a number > 0, got {value!r}")
     name = re.sub(r"[^a-z0-9]+", "_", str(data.get("name", path.stem)).lower()).strip("_") or "model"
     found: dict[str, float | None] = {}
-    user = _user_effects(path, data)
+    user = _user_effects(path, data, trust)
     for i, entry in enumerate(data.get("effects", [])):
         ename = entry.get("name") if isinstance(entry, dict) else None
         if ename in {e.name for e in user}:
@@ -113,13 +113,16 @@ def load_toml(path: Path) -> ModelSpec:
                      [e for e in user if e.name in found])
 
 
-def _user_effects(path: Path, data: dict) -> list:
-    """The user effects files a model.toml names (key user_effects, paths relative to it)."""
+def _user_effects(path: Path, data: dict, trust: bool = False) -> list:
+    """The user effects files a model.toml names (key user_effects, paths relative to it;
+    outside its folder only with ``trust``, user_effects.locate)."""
     from derive.effects import user_effects
 
     declared = [e for e in data.get("user_effects", []) if isinstance(e, dict)]
-    try:
-        found = user_effects.load_all(path.parent / str(e.get("file")) for e in declared)
+    try:  # confined to the model's folder and hash-checked before any file runs
+        found = user_effects.load_all([user_effects.locate(path, str(e.get("file")), trust=trust)
+                                       for e in declared],
+                                      [str(e.get("sha256")) for e in declared])
     except user_effects.UserEffectError as exc:
         raise ModelFileError(f"{path}: key 'user_effects': {exc}") from None
     for entry, effect in zip(declared, found):

@@ -81,23 +81,50 @@ class UserEffect:
                 "scale_symbols": ["L", "ei"]}
 
 
-def _module(path: Path):
-    spec = importlib.util.spec_from_file_location(f"flexjac_user_effect_{path.stem}", path)
+def _module(path: Path, raw: bytes):
+    # executed from the bytes read (and hashed) once: no window to swap the file in between
+    spec = importlib.util.spec_from_loader(f"flexjac_user_effect_{path.stem}", loader=None,
+                                           origin=str(path))
     module = importlib.util.module_from_spec(spec)
+    module.__file__ = str(path)
     try:
-        spec.loader.exec_module(module)
+        exec(compile(raw, str(path), "exec"), module.__dict__)
     except Exception as exc:  # the user's code: any error is theirs, named with the file
         raise UserEffectError(f"{path}: could not be run: {type(exc).__name__}: {exc}") from None
     return module
 
 
-def load(path: str | Path) -> UserEffect:
-    """Read and check the user effects file ``path`` (module docstring)."""
-    path = Path(path).resolve()
-    if not path.is_file():
+def locate(model: Path, file: str, *, trust: bool = False) -> Path:
+    """The user effects file ``file`` a model.toml ``model`` names (relative to it),
+    resolved.  Unless ``trust``, it must lie inside the model's folder (no absolute path,
+    no ``..`` or symlink that leads out): a model someone sends must not run a file from
+    elsewhere on this machine (docs/security.md)."""
+    folder = Path(model).resolve().parent
+    path = (folder / file).resolve()
+    if not trust and not path.is_relative_to(folder):
+        raise UserEffectError(f"{file}: lies outside the model's folder {folder} (an absolute "
+                              "path, '..' or a symlink): refused without --trust; copy the "
+                              "effects file beside the model.toml, or pass --trust if you "
+                              "trust it")
+    return path
+
+
+def _read(path: Path, sha256: str | None) -> bytes:
+    if not path.is_file():  # a FIFO or device is no effects file either
         raise UserEffectError(f"{path}: no such effects file")
     raw = path.read_bytes()
-    m = _module(path)
+    if sha256 is not None and hashlib.sha256(raw).hexdigest() != sha256:
+        raise UserEffectError(f"{path} changed since the model was diagnosed (sha256 differs; "
+                              "nothing of it was run): diagnose again")
+    return raw
+
+
+def load(path: str | Path, sha256: str | None = None, raw: bytes | None = None) -> UserEffect:
+    """Read and check the user effects file ``path`` (module docstring); with ``sha256``,
+    its hash is checked before any of it runs."""
+    path = Path(path).resolve()
+    raw = _read(path, sha256) if raw is None else raw
+    m = _module(path, raw)
     missing = [k for k in ("NAME", "PARAMETER", "UNIT", "NEUTRAL", "BOUNDS", "scale", "shape")
                if not hasattr(m, k)]
     if missing:
@@ -179,11 +206,15 @@ def shear_rule() -> str:
     return "user effects: the pinned tip-shear balance reproduces the uniform load's (eq. 1 + load)"
 
 
-def load_all(paths) -> list[UserEffect]:
-    """Every file of ``paths``, checked; names must differ."""
+def load_all(paths, sha256s=None) -> list[UserEffect]:
+    """Every file of ``paths``, checked; names must differ.  With ``sha256s`` (one per
+    path), every file's hash is checked before any file runs."""
+    paths = [Path(p).resolve() for p in paths]
+    sha256s = [None] * len(paths) if sha256s is None else list(sha256s)
+    raws = [_read(p, h) for p, h in zip(paths, sha256s, strict=True)]
     out: list[UserEffect] = []
-    for p in paths:
-        e = load(p)
+    for p, raw in zip(paths, raws):
+        e = load(p, raw=raw)
         if any(o.name == e.name for o in out):
             raise UserEffectError(f"{e.path}: NAME {e.name!r} is defined by another file too")
         out.append(e)

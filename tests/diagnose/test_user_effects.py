@@ -76,10 +76,12 @@ def test_diagnose_names_a_user_effect_and_regenerate_folds_it_in(tmp_path, capsy
     model_toml = out / "model.toml"
     assert "[[user_effects]]" in model_toml.read_text()
     with pytest.raises(ValueError, match="make regenerate MODEL="):
-        flexjac.load_model(model_toml)  # the shipped catalogue does not hold it
+        flexjac.load_model(model_toml, trust=True)  # the shipped catalogue does not hold it
+    with pytest.raises(ValueError, match="trust=True"):
+        flexjac.load_model(model_toml)  # only the specialized build has it: its code runs
     subprocess.run([sys.executable, "-m", "derive", "--model", str(model_toml)], check=True,
                    cwd=ROOT, capture_output=True)
-    model = flexjac.load_model(model_toml)
+    model = flexjac.load_model(model_toml, trust=True)
     assert model.specialized and "tendon_tip_moment" in model.effects
     clean = tip_moment_session(2, moment, n=60, noise=False)
     wrist = np.c_[clean["x_w"], clean["y_w"], clean["theta_w"]]
