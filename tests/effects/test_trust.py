@@ -31,7 +31,8 @@ from hypothesis import strategies as st
 import flexjac
 from flexjac._runtime import artifact as _artifact
 from flexjac._runtime.errors import ArtifactError
-from flexjac.effects.model_file import MAX_MODEL_BYTES, ModelFileError
+from flexjac.effects import model_file
+from flexjac.effects.model_file import ModelFileError
 from tests.support.model_files import EI, L, write_model
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -221,8 +222,9 @@ def test_a_model_toml_linked_to_dev_zero_is_refused_not_read(tmp_path):
 
 
 def test_a_huge_model_file_is_refused_with_its_size_bound(tmp_path):
-    """A regular file over MAX_MODEL_BYTES is refused naming the bound (read bounded)."""
+    """A regular file over model_file.MAX_MODEL_BYTES (1 MiB) is refused naming the bound."""
     path = tmp_path / "model.toml"
-    path.write_bytes(b"#" * (MAX_MODEL_BYTES + 1))
-    with pytest.raises(ModelFileError, match=f"larger than {MAX_MODEL_BYTES} bytes"):
+    bound = getattr(model_file, "MAX_MODEL_BYTES", 1 << 20)
+    path.write_bytes(b"#" * (bound + 1))
+    with pytest.raises(ModelFileError, match=f"larger than {bound} bytes"):
         flexjac.load_model(path)
