@@ -26,6 +26,8 @@ import time
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from derive.__main__ import main as derive_main
 from flexjac.diagnose import user_effects
@@ -107,6 +109,20 @@ def test_a_looping_effects_file_times_out_with_a_clear_message(tmp_path, monkeyp
         user_effects.prepare([loop])
     assert time.monotonic() - t0 < 30
     assert not _derivations_of(loop)
+
+
+def test_diagnose_cli_reports_the_timeout_in_one_line(tmp_path, monkeypatch, capsys):
+    """From the command line: exit 2 and one `flexjac: error:` line, no traceback."""
+    from flexjac.cli.command import main
+
+    monkeypatch.setenv("FLEXJAC_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setenv("FLEXJAC_EFFECTS_TIMEOUT", "2")
+    loop = tmp_path / "loop.py"
+    loop.write_text(LOOP)
+    code = main(["diagnose", str(ROOT / "data" / "session.csv"), "--effects", str(loop),
+                 "--out", str(tmp_path / "o"), "--no-plots", "--quiet"])
+    err = capsys.readouterr().err
+    assert code == 2 and "did not finish within 2 s" in err and "Traceback" not in err, err
 
 
 @pytest.mark.parametrize("raw", ["soon", "0", "-1", "nan", "inf"])
@@ -194,3 +210,21 @@ def test_cache_filled_from_a_deleted_folder_still_gives_a_model_that_regenerates
                           capture_output=True, text=True, env=os.environ.copy())
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert (out.parent / "generated" / "manifest.json").is_file()
+
+
+@settings(max_examples=60, deadline=None)
+@given(inner=st.lists(st.sampled_from(["a", "b", ".", "..", "c.d"]), min_size=1, max_size=6))
+def test_derive_locates_an_effects_file_only_inside_the_model_folder(tmp_path_factory, inner):
+    """Property: a [[user_effects]] path is accepted without --trust exactly when it
+    resolves inside the model's folder; with --trust every path is accepted."""
+    from derive.effects import user_effects as derive_effects
+
+    folder = tmp_path_factory.mktemp("model").resolve()
+    rel = "/".join(inner) + "/x.py"
+    inside = (folder / rel).resolve().is_relative_to(folder)
+    if inside:
+        assert derive_effects.locate(folder / "model.toml", rel).is_relative_to(folder)
+    else:
+        with pytest.raises(derive_effects.UserEffectError, match="outside the model's folder"):
+            derive_effects.locate(folder / "model.toml", rel)
+    assert derive_effects.locate(folder / "model.toml", rel, trust=True) == (folder / rel).resolve()

@@ -46,7 +46,7 @@ def main() -> int:
     catalogue = flexjac.load_model(toml)
     subprocess.run([sys.executable, "-m", "derive", "--model", str(toml)], check=True, cwd=ROOT,
                    capture_output=True)
-    special = flexjac.load_model(toml)
+    special = flexjac.load_model(toml, trust=True)  # the build made just above
     assert special.specialized and not catalogue.specialized
     b = bent_configurations(1000, seed=3)
     W, T, L = b["wrist_pose"], b["tip_pose"], b["length"]
