@@ -7,8 +7,8 @@ import sys
 import time
 from pathlib import Path
 
-from derive.codegen import artifact, registry
-from derive.codegen.spec import STAMP
+from .codegen import artifact, registry
+from .codegen.spec import STAMP
 
 
 def main(argv=None) -> int:
@@ -22,13 +22,13 @@ def main(argv=None) -> int:
                    "(flexjac diagnose --effects)")
     args = p.parse_args(argv)
     if args.user_effects:
-        from derive.effects import user_effects
+        from .effects import user_effects
 
         if args.out is None:
             p.error("--user-effects needs --out")
         return user_effects.user_main(args.user_effects, args.out)
     if args.model is not None:
-        from derive.effects import artifact as effects_artifact
+        from .effects import artifact as effects_artifact
 
         return effects_artifact.main(args.model, args.out, check=args.check)
     root = args.out or artifact.GENERATED

@@ -32,8 +32,8 @@ from typing import Any
 import casadi as ca
 import sympy as sp
 
-from derive.codegen import c_files, decisions, emit_casadi, golden
-from derive.codegen.spec import STAMP
+from . import c_files, decisions, emit_casadi, golden
+from .spec import STAMP
 
 ROOT = Path(__file__).resolve().parents[2]
 DERIVE = ROOT / "derive"

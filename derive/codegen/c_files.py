@@ -13,7 +13,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from derive.codegen.spec import STAMP
+from .spec import STAMP
 
 #: The header every banner points to for the path codes (the planar artifacts' name; the 3-D
 #: banner names it too, so that the bytes of its C stay those it was written with).

@@ -26,7 +26,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from derive.codegen.emit_casadi import emit, op_coverage_function
+from .emit_casadi import emit, op_coverage_function
 
 ROOT = Path(__file__).resolve().parents[2]
 SERIALIZED = ROOT / "generated" / "paper" / "casadi"
@@ -98,7 +98,7 @@ def latest_patches(series: tuple[str, ...] = SERIES) -> list[str]:
 
 def write_bundle(out: Path, n: int = 200, seed: int = 2026) -> list[ca.Function]:
     """Emitted module, golden data (golden.json) and child script in out; returns the functions."""
-    from derive.planar.functions import catalogue
+    from ..planar.functions import catalogue
 
     funcs = [spec.casadi("flexjac_") for spec in catalogue()] + [op_coverage_function()]
     (out / MODULE).write_text(emit(funcs, f"Cross-version check bundle, emitted by CasADi {ca.__version__}"))

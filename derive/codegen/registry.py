@@ -3,10 +3,10 @@ description each, from the physics package that owns it."""
 
 from __future__ import annotations
 
-from derive.codegen.artifact import Artifact
-from derive.effects.artifact import CATALOGUE
-from derive.planar.artifact import PAPER
-from derive.threed.artifact import THREED
-from derive.wrench.artifact import WRENCH
+from ..effects.artifact import CATALOGUE
+from ..planar.artifact import PAPER
+from ..threed.artifact import THREED
+from ..wrench.artifact import WRENCH
+from .artifact import Artifact
 
 ARTIFACTS: tuple[Artifact, ...] = (PAPER, CATALOGUE, WRENCH, THREED)

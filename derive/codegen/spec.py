@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import sympy as sp
 
-from derive.codegen.to_casadi import Translator
+from .to_casadi import Translator
 
 #: The first line of every generated file.
 STAMP = "GENERATED FILE - do not edit. Generated from derive/ by `make regenerate`."

@@ -8,9 +8,9 @@ import hashlib
 import sys
 from pathlib import Path
 
-from derive.codegen import artifact
-from derive.effects import effects, models
-from derive.planar.artifact import planar
+from ..codegen import artifact
+from ..planar.artifact import planar
+from . import effects, models
 
 
 def _specs() -> list:

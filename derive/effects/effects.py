@@ -44,9 +44,9 @@ import math
 import casadi as ca
 import sympy as sp
 
-from derive.codegen.to_casadi import Translator
-from derive.planar import beam
-from derive.proof import require
+from ..codegen.to_casadi import Translator
+from ..planar import beam
+from ..proof import require
 
 EFFECTS = ("none", "distributed_load", "wrist_clamp", "tip_angle_bias", "stiffness_scale",
            "port_compliance", "large_deflection", "tip_sensor_offset", "stream_lag",

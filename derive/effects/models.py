@@ -34,11 +34,11 @@ from pathlib import Path
 import casadi as ca
 import sympy as sp
 
-from derive.codegen.spec import Spec, sized_inputs
-from derive.codegen.to_casadi import Translator
-from derive.effects import effects
-from derive.planar import beam, functions, inversion
-from derive.planar.functions import ESTIMATE_OUT, J_OUT
+from ..codegen.spec import Spec, sized_inputs
+from ..codegen.to_casadi import Translator
+from ..planar import beam, functions, inversion
+from ..planar.functions import ESTIMATE_OUT, J_OUT
+from . import effects
 
 
 @dataclass
@@ -115,7 +115,7 @@ def load_toml(path: Path) -> ModelSpec:
 
 def _user_effects(path: Path, data: dict) -> list:
     """The user effects files a model.toml names (key user_effects, paths relative to it)."""
-    from derive.effects import user_effects
+    from . import user_effects
 
     declared = [e for e in data.get("user_effects", []) if isinstance(e, dict)]
     try:

@@ -41,10 +41,10 @@ from pathlib import Path
 
 import sympy as sp
 
-from derive.codegen.spec import Spec, sized_inputs
-from derive.effects import effects
-from derive.planar import beam
-from derive.proof import require
+from ..codegen.spec import Spec, sized_inputs
+from ..planar import beam
+from ..proof import require
+from . import effects
 
 #: the symbols a user shape is written in (beam.x_m and beam.L are the model's)
 KEI = sp.Symbol("kei_user", positive=True)
@@ -211,8 +211,8 @@ def user_catalogue(user) -> list[Spec]:
 
 def user_main(paths, out: Path) -> int:
     """`python -m derive --user-effects FILE... --out DIR`: the user catalogue artifact."""
-    from derive.codegen import artifact
-    from derive.planar.artifact import planar
+    from ..codegen import artifact
+    from ..planar.artifact import planar
 
     try:
         user = load_all(paths)

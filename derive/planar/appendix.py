@@ -29,8 +29,8 @@ from pathlib import Path
 
 import sympy as sp
 
-from derive.planar import beam, forward, jacobian
-from derive.proof import require
+from ..proof import require
+from . import beam, forward, jacobian
 
 x_w, y_w, x_p, y_p = forward.x_w, forward.y_w, forward.x_p, forward.y_p
 L, a, c = beam.L, beam.a, beam.c

@@ -13,9 +13,9 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable
 
-from derive.codegen.artifact import CASADI_API_SOURCE, Artifact, Built
-from derive.codegen.spec import STAMP
-from derive.planar import c_api, decisions, forward
+from ..codegen.artifact import CASADI_API_SOURCE, Artifact, Built
+from ..codegen.spec import STAMP
+from . import c_api, decisions, forward
 
 #: Functions users differentiate: their first forward and reverse derivatives go into the C
 #: too, as fwd1_<symbol> and adj1_<symbol>, the names casadi.external looks up.
@@ -27,8 +27,8 @@ APPENDIX_FACT = "appendix corrected reading agrees with the derivation (docs/app
 def _facts() -> tuple[str, ...]:
     """Every symbolic fact of the planar derivation, each checked with an explicit raise (once
     per process: every planar artifact shares them)."""
-    from derive.effects import effects
-    from derive.planar import beam, decisions, forward, inversion, jacobian
+    from ..effects import effects
+    from . import beam, decisions, forward, inversion, jacobian
 
     return tuple(beam.check() + inversion.check() + forward.check() + effects.check()
                  + jacobian.check() + decisions.check())
@@ -39,37 +39,37 @@ def facts_checked() -> list[str]:
 
 
 def _catalogue() -> list:
-    from derive.planar import functions
+    from . import functions
 
     return functions.catalogue()
 
 
 def _golden(specs, funcs) -> dict:
-    from derive.planar import golden
+    from . import golden
 
     return golden.vectors(specs, funcs)
 
 
 def _named_api(specs, funcs, prefix):
-    from derive.planar import casadi_api
+    from . import casadi_api
 
     return casadi_api.build(specs, funcs, prefix)
 
 
 def _named_api_source(specs, funcs, prefix, stamp, api_funcs) -> str:
-    from derive.planar import casadi_api
+    from . import casadi_api
 
     return casadi_api.source(specs, funcs, prefix, stamp, api_funcs)
 
 
 def _batch(out):
-    from derive.planar import simd
+    from . import simd
 
     return simd.write(out)
 
 
 def _report(folder) -> list[str]:
-    from derive.planar import appendix
+    from . import appendix
 
     appendix.write_report(folder / "appendix-check.md")
     return [APPENDIX_FACT]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.proof import require
+from ..proof import require
 
 x_m = sp.Symbol("x_m", real=True)
 a = sp.Symbol("a", positive=True)  # port arc length from the wrist, m

@@ -17,9 +17,9 @@ pipeline's tail for a pinned or a clamped wrist) and planar.hpp.in.
 
 from __future__ import annotations
 
-from derive.codegen.template import render
-from derive.planar import decisions
-from derive.planar.functions import ESTIMATE_OUT
+from ..codegen.template import render
+from . import decisions
+from .functions import ESTIMATE_OUT
 
 API_H, API_C, HPP = "c/flexjac_api.h", "c/flexjac_api.c", "c/flexjac.hpp"
 #: Units of the estimate entries (SI).

@@ -27,8 +27,8 @@ from __future__ import annotations
 import casadi as ca
 import sympy as sp
 
-from derive.codegen.to_casadi import Translator
-from derive.planar import decisions as D
+from ..codegen.to_casadi import Translator
+from . import decisions as D
 
 #: Functions of derive/planar/functions.py kept for checks only (no named version).
 SKIP = ("appendix_corrected",)
@@ -242,8 +242,8 @@ def source(specs, funcs, prefix: str, stamp: str, api_funcs) -> str:
     import tempfile
     from pathlib import Path
 
-    from derive.codegen import emit_casadi
-    from derive.codegen.template import render
+    from ..codegen import emit_casadi
+    from ..codegen.template import render
 
     lever = {s.name: f for s, f in zip(specs, funcs)}.get("lever_jacobian")
     stages, recipes = [], []

@@ -27,9 +27,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from derive.codegen import decisions as shared
-from derive.codegen.decisions import Path, is_finite
-from derive.codegen.template import render
+from ..codegen import decisions as shared
+from ..codegen.decisions import Path, is_finite
+from ..codegen.template import render
 
 PATHS = (
     Path(0, "FLEXION", "flexion", True, "flexion model: port located from the endpoint poses"),

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from derive.planar import beam
-from derive.planar.identities import INPUTS, bent_points
+from . import beam
+from .identities import INPUTS, bent_points
 
 #: Every partial product of shared denominators must stay in this range, far from overflow
 #: and from the subnormals, where a product would lose digits (the loop flags other rows).

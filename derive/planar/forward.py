@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.planar import beam
-from derive.proof import require
+from ..proof import require
+from . import beam
 
 x_w, y_w, x_p, y_p = sp.symbols("x_w y_w x_p y_p", real=True)
 L, a, c = beam.L, beam.a, beam.c

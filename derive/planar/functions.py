@@ -12,11 +12,11 @@ import functools
 
 import sympy as sp
 
-from derive.codegen.spec import Spec, sized_inputs
-from derive.codegen.to_casadi import Translator, square
-from derive.effects import effects
-from derive.planar import appendix, beam, forward, inversion, jacobian
-from derive.planar import identities as identities_mod
+from ..codegen.spec import Spec, sized_inputs
+from ..codegen.to_casadi import Translator, square
+from ..effects import effects
+from . import appendix, beam, forward, inversion, jacobian
+from . import identities as identities_mod
 
 L, a, c = beam.L, beam.a, beam.c
 ct = forward.tip_force_over_ei

@@ -7,8 +7,8 @@ from __future__ import annotations
 import math
 import random
 
-from derive.codegen.golden import reference
-from derive.planar import identities
+from ..codegen.golden import reference
+from . import identities
 
 POINTS = 8
 

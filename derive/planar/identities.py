@@ -14,7 +14,7 @@ import random
 
 import sympy as sp
 
-from derive.planar import beam, inversion
+from . import beam, inversion
 
 #: The pipeline's inputs in argument order (symbol names of the C loops).
 INPUTS = (("xw", inversion.x_w), ("yw", inversion.y_w), ("thw", inversion.theta_w),

@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from derive.planar import beam
-from derive.proof import require
+from ..proof import require
+from . import beam
 
 x_w, y_w, theta_w = sp.symbols("x_w y_w theta_w", real=True)
 x_t, y_t, theta_t = sp.symbols("x_t y_t theta_t", real=True)

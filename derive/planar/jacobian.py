@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.planar import beam, forward
-from derive.proof import require
+from ..proof import require
+from . import beam, forward
 
 x_w, y_w, x_p, y_p = forward.x_w, forward.y_w, forward.x_p, forward.y_p
 L, a = beam.L, beam.a

@@ -65,13 +65,13 @@ from pathlib import Path
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
-from derive.codegen import template
-from derive.codegen.opcount import count as _count
-from derive.codegen.spec import STAMP
-from derive.planar import beam, decisions, functions, inversion
-from derive.planar import identities as identities_mod
-from derive.planar.divisions import PRODUCT_RANGE, check_program, share_divisions
-from derive.planar.identities import IDENTITIES, INPUTS
+from ..codegen import template
+from ..codegen.opcount import count as _count
+from ..codegen.spec import STAMP
+from . import beam, decisions, functions, inversion
+from . import identities as identities_mod
+from .divisions import PRODUCT_RANGE, check_program, share_divisions
+from .identities import IDENTITIES, INPUTS
 
 STEM = "flexjac_batch"
 KERNEL = "flexjac_batch_flexion_jacobian"

@@ -22,16 +22,16 @@ import random
 import mpmath
 import numpy as np
 
-from derive import exact
-from derive.codegen import golden
-from derive.codegen.artifact import Artifact, Built
-from derive.codegen.spec import STAMP
-from derive.planar import forward
-from derive.threed import c_api as emit3d
-from derive.threed import decisions as decisions3d
-from derive.threed import forward as forward3d
-from derive.threed import functions as functions3d
-from derive.threed import simd as simd3d
+from .. import exact
+from ..codegen import golden
+from ..codegen.artifact import Artifact, Built
+from ..codegen.spec import STAMP
+from ..planar import forward
+from . import c_api as emit3d
+from . import decisions as decisions3d
+from . import forward as forward3d
+from . import functions as functions3d
+from . import simd as simd3d
 
 PREFIX = "flexjac_threed_"
 STEM = "flexjac_threed"
@@ -71,8 +71,8 @@ def _hint_sine(hint, scatter) -> float:
 
 
 def _pipeline_reference(cfg) -> list[float]:
-    from derive.threed import inversion as inversion3d
-    from derive.threed import jacobian as jacobian3d
+    from . import inversion as inversion3d
+    from . import jacobian as jacobian3d
 
     pw = np.array(cfg["wrist"][:3])
     r = inversion3d.numeric(exact=True)(cfg["wrist"][:3], cfg["wrist"][3:], cfg["tip"][:3],
@@ -123,13 +123,13 @@ def vectors(specs, funcs) -> dict:
 
 
 def facts() -> list[str]:
-    from derive.threed import beam as beam3d
-    from derive.threed import inversion as inversion3d
-    from derive.threed import jacobian as jacobian3d
-    from derive.threed import plane as plane3d
-    from derive.threed import plane_power
-    from derive.threed import rewrite as rewrite3d
-    from derive.threed import staged as staged3d
+    from . import beam as beam3d
+    from . import inversion as inversion3d
+    from . import jacobian as jacobian3d
+    from . import plane as plane3d
+    from . import plane_power
+    from . import rewrite as rewrite3d
+    from . import staged as staged3d
 
     return (beam3d.check() + forward3d.check() + inversion3d.check()
             + jacobian3d.check(readings=()) + rewrite3d.check() + plane3d.check() + plane_power.check()

@@ -33,8 +33,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.planar import beam
-from derive.proof import require
+from ..planar import beam
+from ..proof import require
 
 a, L, c = beam.a, beam.L, beam.c
 x = beam.x_m

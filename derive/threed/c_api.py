@@ -16,10 +16,10 @@ implementation.  The fixed C is derive/codegen/templates/threed_api.{h,c}.in.
 
 from __future__ import annotations
 
-from derive.codegen.template import render
-from derive.threed import decisions as D
-from derive.threed import simd as simd3d
-from derive.threed.functions import ESTIMATE_OUT, JACOBIAN_DECISION, PIPELINE_BLOCKS, PIPELINE_OUT
+from ..codegen.template import render
+from . import decisions as D
+from . import simd as simd3d
+from .functions import ESTIMATE_OUT, JACOBIAN_DECISION, PIPELINE_BLOCKS, PIPELINE_OUT
 
 API_H, API_C = "c/flexjac_threed_api.h", "c/flexjac_threed_api.c"
 CERTAIN = "flexjac_threed_certain_jacobian"  # the J entry point's first try (static)

@@ -35,10 +35,10 @@ from dataclasses import dataclass, replace
 
 import sympy as sp
 
-from derive.codegen import decisions as shared
-from derive.codegen.decisions import Path, is_finite
-from derive.codegen.template import render
-from derive.planar import decisions
+from ..codegen import decisions as shared
+from ..codegen.decisions import Path, is_finite
+from ..codegen.template import render
+from ..planar import decisions
 
 DEFAULT_BENDING_TOL = decisions.DEFAULT_BENDING_TOL
 #: Largest accepted plane residual lam_1 (dimensionless: squared sines).

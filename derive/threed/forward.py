@@ -34,9 +34,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from derive.planar import beam, forward
-from derive.proof import require
-from derive.threed import beam as beam3d
+from ..planar import beam, forward
+from ..proof import require
+from . import beam as beam3d
 
 L, a, c = beam.L, beam.a, beam.c
 ct = forward.tip_force_over_ei
@@ -174,7 +174,7 @@ def numeric(held: str = "port", exact: bool = False):
     """
     import numpy as np
 
-    from derive import exact as exact_eval
+    from .. import exact as exact_eval
 
     fw = pose(held)
     syms = list(P_W) + list(P_P) + list(M) + [a, force_symbol(held), L, rho]

@@ -22,16 +22,16 @@ import functools
 import casadi as ca
 import sympy as sp
 
-from derive.codegen.spec import Spec, sized_inputs
-from derive.codegen.to_casadi import Translator as _Translator
-from derive.codegen.to_casadi import square
-from derive.planar import beam, forward
-from derive.threed import forward as forward3d
-from derive.threed import inversion as inversion3d
-from derive.threed import jacobian as jacobian3d
-from derive.threed import plane as plane3d
-from derive.threed import rewrite as rewrite3d
-from derive.threed import staged as staged3d
+from ..codegen.spec import Spec, sized_inputs
+from ..codegen.to_casadi import Translator as _Translator
+from ..codegen.to_casadi import square
+from ..planar import beam, forward
+from . import forward as forward3d
+from . import inversion as inversion3d
+from . import jacobian as jacobian3d
+from . import plane as plane3d
+from . import rewrite as rewrite3d
+from . import staged as staged3d
 
 L, a, c = beam.L, beam.a, beam.c
 ct = forward.tip_force_over_ei

@@ -32,9 +32,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from derive.planar import beam, inversion
-from derive.proof import require
-from derive.threed import forward as forward3d
+from ..planar import beam, inversion
+from ..proof import require
+from . import forward as forward3d
 
 L = beam.L
 P_W = sp.Matrix(sp.symbols("x_w y_w z_w", real=True))
@@ -195,7 +195,7 @@ def numeric(exact: bool = False):
     ``exact``: each stage in mpmath, rounded once (derive/exact.py: the golden vectors); else numpy."""
     import numpy as np
 
-    from derive import exact as exact_eval
+    from .. import exact as exact_eval
 
     lam = exact_eval.lambdify if exact else sp.lambdify
     inv = invert()

@@ -47,9 +47,9 @@ import random
 
 import sympy as sp
 
-from derive.planar import beam, forward
-from derive.proof import require
-from derive.threed import forward as forward3d
+from ..planar import beam, forward
+from ..proof import require
+from . import forward as forward3d
 
 L, a, c = beam.L, beam.a, beam.c
 P_W, P_P, M = forward3d.P_W, forward3d.P_P, forward3d.M
@@ -212,7 +212,7 @@ def numeric_from_frame(held: str = "port", exact: bool = False):
     ``exact``: in mpmath, rounded once (derive/exact.py: the golden vectors); else numpy."""
     import numpy as np
 
-    from derive import exact as exact_eval
+    from .. import exact as exact_eval
 
     vecs = [sp.Matrix(sp.symbols(f"{k}_x {k}_y {k}_z", real=True)) for k in ("e", "n", "b", "Delta")]
     mu = sp.Symbol("mu", real=True)

@@ -36,8 +36,8 @@ import functools
 
 import sympy as sp
 
-from derive.proof import require
-from derive.threed import inversion as inversion3d
+from ..proof import require
+from . import inversion as inversion3d
 
 #: Squarings of S/3 for its largest eigenvector (A^(2^SQUARINGS)).
 SQUARINGS = 5

@@ -31,9 +31,9 @@ import functools
 
 import sympy as sp
 
-from derive.proof import require
-from derive.threed import inversion as inversion3d
-from derive.threed import plane as plane3d
+from ..proof import require
+from . import inversion as inversion3d
+from . import plane as plane3d
 
 SQUARINGS = 4
 #: The certified bound on sin(angle(b, the least-squares normal)).

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.proof import require
-from derive.threed import inversion as inversion3d
+from ..proof import require
+from . import inversion as inversion3d
 
 
 def twist_half(q_w: sp.Matrix, q_t: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:

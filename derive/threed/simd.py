@@ -29,17 +29,17 @@ import math
 
 import sympy as sp
 
-from derive.codegen.template import render
-from derive.planar import beam
-from derive.planar.simd import _Printer, _unfuse_sincos  # the planar loop's printer and sincos rule
-from derive.threed import decisions as D
-from derive.threed import inversion as inversion3d
-from derive.threed import jacobian as jacobian3d
-from derive.threed import plane as plane3d
-from derive.threed import plane_power
-from derive.threed import rewrite as rewrite3d
-from derive.threed import staged as staged3d
-from derive.threed.functions import ESTIMATE_OUT, PIPELINE_OUT
+from ..codegen.template import render
+from ..planar import beam
+from ..planar.simd import _Printer, _unfuse_sincos  # the planar loop's printer and sincos rule
+from . import decisions as D
+from . import inversion as inversion3d
+from . import jacobian as jacobian3d
+from . import plane as plane3d
+from . import plane_power
+from . import rewrite as rewrite3d
+from . import staged as staged3d
+from .functions import ESTIMATE_OUT, PIPELINE_OUT
 
 STEM = "flexjac_threed_batch"
 KERNEL = "flexjac_threed_batch"
@@ -279,7 +279,7 @@ def _header(stamp: str) -> str:
 
 
 def write(stamp: str | None = None) -> tuple[dict, dict]:
-    from derive.codegen.spec import STAMP
+    from ..codegen.spec import STAMP
 
     stamp = stamp or STAMP
     c_text = _source(stamp)

@@ -42,10 +42,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.planar import beam
-from derive.proof import require
-from derive.threed import inversion as inversion3d
-from derive.threed import jacobian as jacobian3d
+from ..planar import beam
+from ..proof import require
+from . import inversion as inversion3d
+from . import jacobian as jacobian3d
 
 #: The names of the program's results the pipeline reads (symbols of the statements).
 E_SYM = sp.symbols("e_x e_y e_z", real=True)

@@ -4,10 +4,10 @@
 
 from __future__ import annotations
 
-from derive.codegen.spec import STAMP
-from derive.planar.artifact import planar
-from derive.wrench import fusion, wrench
-from derive.wrench import simd as wrench_simd
+from ..codegen.spec import STAMP
+from ..planar.artifact import planar
+from . import fusion, wrench
+from . import simd as wrench_simd
 
 
 def _model_meta() -> dict:

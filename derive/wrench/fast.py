@@ -29,8 +29,8 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from derive.planar import beam, jacobian
-from derive.proof import require
+from ..planar import beam, jacobian
+from ..proof import require
 
 L, a_sym, c_sym = beam.L, beam.a, beam.c
 #: Per-row inputs of the program, in the order of the generated C's arrays.
@@ -113,7 +113,7 @@ def casadi_outputs(row, length, ei):
     """The program in CasADi: ``row`` the 8 row inputs (SX), ``length``, ``ei`` (SX)."""
     import casadi as ca
 
-    from derive.codegen.to_casadi import Translator
+    from ..codegen.to_casadi import Translator
 
     class _Translator(Translator):  # with floor (the wrap of the wrist angle residual)
         def _node(self, e):

@@ -30,9 +30,9 @@ from __future__ import annotations
 import casadi as ca
 import sympy as sp
 
-from derive.codegen.to_casadi import Translator
-from derive.planar import beam, jacobian
-from derive.wrench import wrench
+from ..codegen.to_casadi import Translator
+from ..planar import beam, jacobian
+from . import wrench
 
 FUSE_STEPS = 10
 DAMPING = 1e-9
@@ -136,7 +136,7 @@ def information_builder(x):
 
 def specs():
     """The functions of the generated/wrench artifact."""
-    from derive.codegen.spec import Spec, sized_inputs
+    from ..codegen.spec import Spec, sized_inputs
 
     return [
         Spec("pinned_inversion", "Wrist pose + wrist wrench + calibrated port -> a, F_p/EI, the loads, "

@@ -22,10 +22,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.codegen import template
-from derive.planar import decisions, simd
-from derive.wrench import fast as wrench_fast
-from derive.wrench import wrench
+from ..codegen import template
+from ..planar import decisions, simd
+from . import fast as wrench_fast
+from . import wrench
 
 STEM = "flexjac_wrench_batch"
 ONE = "flexjac_wrench_pinned_one"

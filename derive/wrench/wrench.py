@@ -37,10 +37,10 @@ import casadi as ca
 import numpy as np
 import sympy as sp
 
-from derive.codegen.to_casadi import Translator
-from derive.planar import beam, forward, inversion
-from derive.proof import require
-from derive.wrench import fast as wrench_fast
+from ..codegen.to_casadi import Translator
+from ..planar import beam, forward, inversion
+from ..proof import require
+from . import fast as wrench_fast
 
 L, a, c = beam.L, beam.a, beam.c
 x_w, y_w, theta_w = inversion.x_w, inversion.y_w, inversion.theta_w
