@@ -35,8 +35,12 @@ import sympy as sp
 from . import c_files, decisions, emit_casadi, golden
 from .spec import STAMP
 
-ROOT = Path(__file__).resolve().parents[2]
-DERIVE = ROOT / "derive"
+#: This package's folder: derive/ in a checkout, flexjac/_derive in an installed wheel (the same
+#: files, so the same source hash either way).
+DERIVE = Path(__file__).resolve().parents[1]
+#: The checkout's root (in a wheel: the flexjac package, which has no generated/ or docs/; a wheel
+#: derives only a model.toml's folder or a user catalogue, each to a folder it is given).
+ROOT = DERIVE.parent
 GENERATED = ROOT / "generated"
 #: Subpackages that feed one artifact alone, by model name: left out of every other artifact's
 #: source hash, which they do not feed, so that an edit to derive/wrench/ stales only
