@@ -156,10 +156,17 @@ ARTIFACT_PACKAGES = ["flexjac.artifacts"] + [
     for p in sorted(Path("generated").glob("*")) + sorted(Path("generated").glob("*/*"))
     if p.is_dir() and p.name != "__pycache__"]
 
+#: The derivation (derive/, SymPy) ships as flexjac._derive, not as a top-level ``derive`` in the
+#: user's site-packages: what `flexjac regenerate MODEL.toml` and `flexjac diagnose --effects`
+#: run, in a child process (`python -m flexjac._derive`), with the ``derive`` extra's SymPy and
+#: CasADi.  The runtime never imports it.  Its C templates (codegen/templates/*.in) are data.
+DERIVE_PACKAGES = ["flexjac._derive", *(f"flexjac._derive.{p}" for p in find_packages("derive"))]
+
 setup(
-    packages=[*find_packages("src"), "flexjac.csrc", *ARTIFACT_PACKAGES],
-    package_dir={"": "src", "flexjac.artifacts": "generated"},
+    packages=[*find_packages("src"), "flexjac.csrc", *ARTIFACT_PACKAGES, *DERIVE_PACKAGES],
+    package_dir={"": "src", "flexjac.artifacts": "generated", "flexjac._derive": "derive"},
     package_data={"flexjac": ["py.typed"], "flexjac.csrc": CSRC_DATA,
+                  "flexjac._derive.codegen": ["templates/*.in"],
                   **{pkg: ["*"] for pkg in ARTIFACT_PACKAGES}},
     exclude_package_data={"flexjac.csrc": CSRC_INSTALL_ONLY},
     ext_modules=extensions,
