@@ -135,9 +135,9 @@ def test_a_user_effect_that_breaks_the_beam_is_refused_naming_the_file(tmp_path,
 
 
 def test_without_sympy_effects_names_what_to_install(monkeypatch):
-    """--effects derives with SymPy: without it the message names pip install 'flexjac[dev]'."""
-    real = user_effects.importlib.util.find_spec
-    monkeypatch.setattr(user_effects.importlib.util, "find_spec",
+    """--effects derives with SymPy: without it the message names pip install 'flexjac[derive]'."""
+    real = user_effects._derivation.importlib.util.find_spec
+    monkeypatch.setattr(user_effects._derivation.importlib.util, "find_spec",
                         lambda name, *a: None if name == "sympy" else real(name, *a))
-    with pytest.raises(user_effects.UserEffectsError, match=r"pip install 'flexjac\[dev\]'"):
+    with pytest.raises(user_effects.UserEffectsError, match=r"pip install 'flexjac\[derive\]'"):
         user_effects.prepare([EXAMPLE])

@@ -67,7 +67,7 @@ def register(subparsers) -> None:
     p.add_argument("--effects", type=Path, action="append", default=None, metavar="FILE",
                    help="a user effects file (SymPy; docs/diagnose.md, 'Effects a user adds'): "
                    "its effect is derived, generated and considered beside the contract's "
-                   "(repeatable; needs a source checkout with pip install -e '.[dev]')")
+                   "(repeatable; needs pip install 'flexjac[derive]')")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.add_argument("--force", action="store_true", help="replace earlier outputs (model.toml, "
                    "plots, report); an input file is never written over")

@@ -8,53 +8,44 @@ the installed package), and the runtime compiles them on first use (flexjac._run
 by hash).  :func:`registered` makes them candidates for the diagnoses run inside it: their
 names join CANDIDATES/PARAMETRIC and model.toml's known effects, the Evaluator uses the
 user catalogue, and a model.toml naming one records its file ([[user_effects]]), which
-``make regenerate MODEL=...`` folds in.
+``flexjac regenerate MODEL.toml`` (``make regenerate MODEL=...`` in a checkout) folds in.
 
-Deriving needs SymPy and derive/ (a source checkout with ``pip install 'flexjac[dev]'``):
-without them ``--effects`` is refused with that message; the rest of diagnose never
-imports either.
+Deriving needs SymPy and CasADi (``pip install 'flexjac[derive]'``; the derivation itself
+ships in the wheel as flexjac._derive, flexjac._runtime.derivation finds it): without them
+``--effects`` is refused with that message; the rest of diagnose never imports either.
 """
 
 from __future__ import annotations
 
 import contextlib
 import hashlib
-import importlib.util
 import json
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
 from flexjac._runtime import build as _build
+from flexjac._runtime import derivation as _derivation
 from flexjac.effects import model_file
 
 from . import candidates, report
-
-ROOT = Path(__file__).resolve().parents[3]
-DERIVE = ROOT / "derive"
 
 
 class UserEffectsError(ValueError):
     """An effects file that cannot be used, or no means to derive it (names what and why)."""
 
 
-def _needs() -> None:
-    if importlib.util.find_spec("sympy") is None:
-        raise UserEffectsError("--effects derives the effect with SymPy, which is not installed: "
-                               "pip install 'flexjac[dev]'")
-    if not (DERIVE / "__main__.py").is_file():
-        raise UserEffectsError(f"--effects needs flexjac's derivation (derive/, in a source "
-                               f"checkout; not found at {DERIVE}): install flexjac from a "
-                               "checkout with pip install -e '.[dev]'")
+def _needs() -> _derivation.Derivation:
+    try:
+        return _derivation.locate("--effects")
+    except _derivation.DerivationUnavailable as exc:
+        raise UserEffectsError(str(exc)) from None
 
 
-def _key(paths: list[Path]) -> str:
-    h = hashlib.sha256()
-    for path in sorted(DERIVE.glob("*.py")):
-        h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+def _key(paths: list[Path], derive: _derivation.Derivation) -> str:
+    h = hashlib.sha256(derive.source_key().encode())
     for path in paths:
         h.update(path.read_bytes() + b"\0")
     return h.hexdigest()[:16]
@@ -63,20 +54,20 @@ def _key(paths: list[Path]) -> str:
 def prepare(files, progress=None) -> tuple[Path, list[dict]]:
     """(the user catalogue's folder, each effect's metadata) for the effects files ``files``
     (derived once per content; UserEffectsError for a file that cannot be used)."""
-    _needs()
+    derive = _needs()
     paths = [Path(f).resolve() for f in files]
     for path in paths:
         if not path.is_file():
             raise UserEffectsError(f"{path}: --effects: no such effects file")
-    folder = _build.cache_dir() / "user-effects" / _key(paths)
+    folder = _build.cache_dir() / "user-effects" / _key(paths, derive)
     if not (folder / "manifest.json").is_file():
         if progress:
             progress(f"deriving the user effects of {', '.join(p.name for p in paths)} -> {folder}")
         folder.parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(dir=folder.parent, prefix=".derive-"))
         try:
-            proc = subprocess.run([sys.executable, "-m", "derive", "--user-effects", *map(str, paths),
-                                   "--out", str(tmp)], cwd=ROOT, capture_output=True, text=True)
+            proc = subprocess.run([*derive.argv, "--user-effects", *map(str, paths),
+                                   "--out", str(tmp)], cwd=derive.cwd, capture_output=True, text=True)
             if proc.returncode != 0:
                 lines = [line for line in proc.stderr.splitlines() if line.strip()]
                 message = lines[-1] if lines else f"exit {proc.returncode}"
