@@ -41,6 +41,7 @@ _SUBCOMMAND_MODULES = {
     "flexjac.cli.reproduce": (("reproduce", "simulate"), "flexjac.reproduce",
                                    ("scipy", "matplotlib")),
     "flexjac.cli.diagnose": (("diagnose",), "flexjac.diagnose", ("scipy", "matplotlib")),
+    "flexjac.cli.regenerate": (("regenerate",), "flexjac.cli.regenerate_run", ()),
 }
 
 class _UsageError(Exception):

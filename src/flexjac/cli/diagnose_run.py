@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
                        progress=progress, force=args.force)
         table = sys.stderr if to_stdout else sys.stdout
         print(rep.table(), file=table)  # inside: the user effects' symbols are known here
-    print(f"model: {out / 'model.toml'}  (make regenerate MODEL={out / 'model.toml'})", file=table)
+    print(f"model: {out / 'model.toml'}  (flexjac regenerate {out / 'model.toml'})", file=table)
     if to_stdout:
         from flexjac.cli.conventions import write_json
 
