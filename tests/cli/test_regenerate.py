@@ -57,8 +57,15 @@ def test_regenerate_derives_beside_the_model_and_builds_it(tmp_path, capsys):
     report = json.loads((tmp_path / "r.json").read_text())
     assert report["specialized"] and report["effects"] == ["port_compliance"]
     assert report["generated"] == str((tmp_path / "m" / "generated").resolve())
+    assert report["derivation"] == str(derivation_folder())
     kw = {"trust": True} if "trust" in flexjac.load_model.__code__.co_varnames else {}
     assert flexjac.load_model(toml, **kw).specialized
+
+
+def derivation_folder():
+    from flexjac._runtime import derivation
+
+    return derivation.locate().folder
 
 
 def test_the_derivation_is_the_packaged_one_run_in_a_child():

@@ -10,7 +10,14 @@ that names it; the wheel holds py.typed, the command's parser modules and the LI
 configuration and a batch) run again with no compiler (PATH holds only the venv's bin, CC is
 /bin/false, so that any attempt to compile fails loudly), without CasADi and with an empty
 build cache: they must load the wheel's flexjac._wrench, compile nothing, and give the
-checkout's numbers.  Prints the wheel's size.  Run by `make test` (`make test-wheel`).
+checkout's numbers.  Issue 24: then the ``derive`` extra is installed into the same venv
+(``pip install 'flexjac[derive]'``) and, in another empty folder, ``flexjac diagnose
+--effects FILE`` on a session with a tendon tip moment hidden must name that user effect
+and recover its value, ``flexjac regenerate`` its model.toml must derive and build the
+specialized model (the wheel's flexjac._derive, no checkout on any path), and
+``load_model(..., trust=True)`` of it must follow the truth; the wheel holds the derivation
+as flexjac._derive and no top-level ``derive``.  Prints the wheel's size and each part's
+time.  Run by `make test` (`make test-wheel`).
 
     python tests/support/wheel_smoke.py [--keep DIR]
 """
@@ -36,7 +43,9 @@ WHEEL_FILES = ("flexjac/py.typed", "flexjac/__main__.py", "flexjac/cli/reproduce
                "flexjac/cli/diagnose.py", "flexjac-*.dist-info/licenses/LICENSE",
                "flexjac/artifacts/wrench/manifest.json", "flexjac/artifacts/wrench/c/flexjac_wrench.c",
                "flexjac/_wrench.*.so", "flexjac/_catalogue.*.so", "flexjac/_threed.*.so",
-               "flexjac/artifacts/threed/manifest.json")
+               "flexjac/artifacts/threed/manifest.json", "flexjac/cli/regenerate.py",
+               "flexjac/_derive/__main__.py", "flexjac/_derive/effects/user_effects.py",
+               "flexjac/_derive/codegen/templates/planar_api.c.in")
 
 #: Runs inside the fresh venv, in an empty folder; prints one JSON line of results.
 CHILD = r'''
@@ -69,7 +78,8 @@ model = flexjac.load_model("diag/model.toml")
 pred = model.predict(wrist, est.port_position, [0.05, -0.2])
 out["effects"] = model.effects
 out["predict"] = pred.tip_pose.tolist()
-out["sympy_or_derive"] = sorted(m for m in sys.modules if m.split(".")[0] in ("sympy", "derive"))
+out["sympy_or_derive"] = sorted(m for m in sys.modules if m.split(".")[0] in ("sympy", "derive")
+                                or m.startswith("flexjac._derive"))
 try:
     flexjac.Model(backend="casadi")
     out["casadi_missing"] = "no error"
@@ -121,6 +131,112 @@ cache = Path(os.environ.get("FLEXJAC_CACHE_DIR", "/nonexistent"))
 out["cache"] = sorted(p.name for p in cache.glob("*")) if cache.is_dir() else []
 print("RESULT " + json.dumps(out))
 '''
+
+#: Issue 24: `diagnose --effects` and `flexjac regenerate` from the wheel with the derive
+#: extra (see main()); argv: the session folder the checkout wrote (SESSION_MAKER).
+DERIVE_CHILD = r'''
+import inspect, json, subprocess, sys, time
+from pathlib import Path
+import numpy as np
+import flexjac
+
+src = Path(sys.argv[1])
+flexjac_cmd = [sys.executable, "-m", "flexjac"]
+out = {"file": flexjac.__file__}
+derive_main = Path(flexjac.__file__).parent / "_derive" / "__main__.py"
+out["derive_trust_flag"] = '"--trust"' in derive_main.read_text()
+out["load_model_trust"] = "trust" in inspect.signature(flexjac.load_model).parameters
+t0 = time.perf_counter()
+diag = subprocess.run([*flexjac_cmd, "diagnose", str(src / "tendon.csv"), "--effects",
+                       str(src / "tendon_tip_moment.py"), "--out", "diag", "--json",
+                       "diag/report.json", "--no-plots", "--quiet"], capture_output=True, text=True)
+out["diagnose_s"] = time.perf_counter() - t0
+out["diagnose_rc"], out["diagnose_err"] = diag.returncode, diag.stderr[-2000:]
+out["diagnose_tail"] = diag.stdout.strip().splitlines()[-1:] if diag.stdout.strip() else []
+if diag.returncode in (0, 1):
+    report = json.loads(Path("diag/report.json").read_text())
+    out["named"] = report["named_effects"]
+    out["fitted"] = report["fitted_values"].get("tendon_tip_moment")
+    t0 = time.perf_counter()
+    regen = subprocess.run([*flexjac_cmd, "regenerate", "diag/model.toml", "--json", "regen.json",
+                            "--quiet", *(["--trust"] if out["derive_trust_flag"] else [])],
+                           capture_output=True, text=True)
+    out["regenerate_s"] = time.perf_counter() - t0
+    out["regenerate_rc"], out["regenerate_err"] = regen.returncode, regen.stderr[-2000:]
+    if regen.returncode == 0:
+        out["regenerate"] = json.loads(Path("regen.json").read_text())
+        model = flexjac.load_model("diag/model.toml",
+                                   **({"trust": True} if out["load_model_trust"] else {}))
+        out["specialized"], out["effects"] = model.specialized, list(model.effects)
+        clean = json.loads((src / "clean.json").read_text())
+        wrist, port, force = (np.array(clean[k]) for k in ("wrist", "port", "force"))
+        pred = model.predict(wrist, port, force)
+        out["theta_err"] = float(np.abs(pred.tip_pose[:, 2] - np.array(clean["theta_t"])).max())
+        out["paper_theta_err"] = clean["paper_theta_err"]
+        out["generated"] = sorted(p.name for p in Path("diag/generated").glob("*"))
+print("RESULT " + json.dumps(out))
+'''
+
+#: Runs in the checkout (cwd: its root), argv: a folder.  Writes the session of
+#: tests/diagnose/test_user_effects.py (a tip moment M L / EI = 0.01 hidden, 400 rows), the
+#: example effects file, and 60 clean rows with the truth's tip angle and the paper model's
+#: error on them (the regenerated model must do 10 times better, as that test asks).
+SESSION_MAKER = r'''
+import json, shutil, sys
+from pathlib import Path
+import numpy as np
+import flexjac
+from flexjac.dataset import write_dataset
+from tests.diagnose import test_user_effects as t
+
+folder = Path(sys.argv[1])
+folder.mkdir(parents=True, exist_ok=True)
+moment = 0.01 * t.EI / t.L
+write_dataset(t.tip_moment_session(1, moment), folder / "tendon.csv", length_m=t.L, ei_n_m2=t.EI,
+              noise={"position_m": t.SP, "angle_rad": t.SA})
+shutil.copy(t.EXAMPLE, folder / t.EXAMPLE.name)
+clean = t.tip_moment_session(2, moment, n=60, noise=False)
+wrist = np.c_[clean["x_w"], clean["y_w"], clean["theta_w"]]
+port, force = np.c_[clean["x_p"], clean["y_p"]], np.c_[clean["fx_t"], clean["fy_t"]]
+plain = folder / "plain"
+plain.mkdir()
+(plain / "model.toml").write_text(f'name = "plain"\nlength_m = {t.L}\nei_n_m2 = {t.EI}\n')
+paper = flexjac.load_model(plain / "model.toml").predict(wrist, port, force)
+(folder / "clean.json").write_text(json.dumps({
+    "wrist": wrist.tolist(), "port": port.tolist(), "force": force.tolist(),
+    "theta_t": clean["theta_t"].tolist(), "moment": moment,
+    "paper_theta_err": float(np.abs(paper.tip_pose[:, 2] - clean["theta_t"]).max())}))
+'''
+
+
+def derive_problems(got: dict, venv: Path, moment: float) -> list[str]:
+    """What DERIVE_CHILD (the wheel with the derive extra) did wrong."""
+    problems = []
+    if got["diagnose_rc"] not in (0, 1):
+        return [f"derive extra: diagnose --effects exited {got['diagnose_rc']}: {got['diagnose_err']}"]
+    if got["named"][:1] != ["tendon_tip_moment"]:
+        problems.append(f"derive extra: diagnose --effects named {got['named']}, not tendon_tip_moment first")
+    elif abs(got["fitted"] - moment) > 0.1 * abs(moment):
+        problems.append(f"derive extra: fitted M_t = {got['fitted']}, truth {moment}")
+    if not any("flexjac regenerate" in line for line in got["diagnose_tail"]):
+        problems.append(f"derive extra: diagnose's last line names no 'flexjac regenerate': "
+                        f"{got['diagnose_tail']}")
+    if got["regenerate_rc"] != 0:
+        return [*problems, f"derive extra: flexjac regenerate exited {got['regenerate_rc']}: "
+                f"{got['regenerate_err']}"]
+    if not got["regenerate"]["derivation"].startswith(str(venv)):
+        problems.append(f"derive extra: regenerate ran the derivation at "
+                        f"{got['regenerate']['derivation']}, not the wheel's flexjac._derive")
+    if not (got["specialized"] and "tendon_tip_moment" in got["effects"]):
+        problems.append(f"derive extra: load_model after regenerate: specialized={got['specialized']}, "
+                        f"effects {got['effects']}")
+    if not got["theta_err"] < 0.1 * got["paper_theta_err"]:
+        problems.append(f"derive extra: regenerated model's tip angle error {got['theta_err']:.3g} rad, "
+                        f"not 10x below the paper model's {got['paper_theta_err']:.3g}")
+    if "manifest.json" not in got["generated"]:
+        problems.append(f"derive extra: regenerate wrote no diag/generated/manifest.json: {got['generated']}")
+    return problems
+
 
 #: What WRENCH_CHILD returns that must equal the checkout's.
 WRENCH_KEYS = ("wrench", "wrench_batch", "wrench_clamped", "fuse", "threed")
@@ -221,14 +337,40 @@ def main() -> int:
         for pattern in WHEEL_FILES:
             if not any(Path(name).match(pattern) for name in names):
                 problems.append(f"the wheel holds no {pattern}")
+        top = sorted({name.split("/")[0] for name in names} - {"flexjac", "flexjac_truth"}
+                     - {name.split("/")[0] for name in names if ".dist-info/" in name})
+        if top:
+            problems.append(f"the wheel installs other top-level names: {top}")
         if got["version"] != want["version"]:
             problems.append(f"python -m flexjac --version: {got['version']!r}")
+        t_base = time.perf_counter() - t0
+        # issue 24: the derive extra, into the same venv (the checks above need no CasADi)
+        t1 = time.perf_counter()
+        run([str(py), "-m", "pip", "install", "--quiet", f"flexjac[derive] @ {wheel.as_uri()}"])
+        t_pip = time.perf_counter() - t1
+        session = base / "session"
+        run([sys.executable, "-c", SESSION_MAKER, str(session)], cwd=ROOT,
+            env={k: v for k, v in os.environ.items() if not k.startswith("FLEXJAC_")})
+        moment = json.loads((session / "clean.json").read_text())["moment"]
+        work2 = base / "work-derive"
+        work2.mkdir(exist_ok=True)
+        # a build cache of its own: the user catalogue is derived by the wheel, not found in
+        # a cache the checkout filled (its key is the same derivation's)
+        env_d = {**env, "FLEXJAC_CACHE_DIR": str(base / "derive-cache")}
+        got_d = json.loads(run([str(py), "-c", DERIVE_CHILD, str(session)], cwd=work2, env=env_d)
+                           .stdout.split("RESULT ", 1)[1])
+        problems += derive_problems(got_d, venv, moment)
         size = wheel.stat().st_size
         print(f"wheel-smoke: {wheel.name} ({size / 1e6:.2f} MB) installed in a fresh venv: "
               f"{got['backend']} backend, diagnose named {sorted(got['effects'])}, wrench "
               f"without a compiler or CasADi: {got_w['wrench_backend'][0]} "
-              f"{Path(got_w['wrench_backend'][1]).name}, "
-              f"{len(problems)} problems, {time.perf_counter() - t0:.0f} s")
+              f"{Path(got_w['wrench_backend'][1]).name}; derive extra: diagnose --effects named "
+              f"{got_d.get('named')}, regenerate -> {got_d.get('regenerate', {}).get('backend')} "
+              f"specialized model (--trust {'passed' if got_d['derive_trust_flag'] else 'not known'}"
+              f", load_model trust= {'passed' if got_d['load_model_trust'] else 'not known'}); "
+              f"{len(problems)} problems, {time.perf_counter() - t0:.0f} s (base {t_base:.0f} s, "
+              f"derive extra: pip {t_pip:.0f} s, diagnose --effects {got_d['diagnose_s']:.0f} s, "
+              f"regenerate {got_d.get('regenerate_s', 0):.0f} s)")
         for line in problems:
             print(f"wheel-smoke: FAIL {line}")
         return 1 if problems else 0

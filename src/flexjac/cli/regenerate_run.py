@@ -70,7 +70,8 @@ def run(args: argparse.Namespace) -> int:
                         "(was the model.toml edited meanwhile?)")
     result = {"model_toml": str(toml), "generated": str(out), "effects": list(model.effects),
               "specialized": model.specialized, "backend": model.backend.kind,
-              "derive_seconds": round(seconds, 1), "derived": derived[-1] if derived else ""}
+              "derive_seconds": round(seconds, 1), "derived": derived[-1] if derived else "",
+              "derivation": str(derive.folder)}
     text = sys.stderr if json_to_stdout(args) else sys.stdout
     print(f"regenerated: {toml} -> {out} ({', '.join(result['effects']) or 'no effects'}; "
           f"{result['backend']} backend)", file=text)
