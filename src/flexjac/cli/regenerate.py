@@ -27,8 +27,9 @@ def register(subparsers) -> None:
     p.add_argument("model", type=Path, metavar="MODEL.toml", help="the model file (flexjac diagnose "
                    "writes DIR/model.toml); generated/ is written beside it")
     p.add_argument("--trust", action="store_true",
-                   help="run the user effects files the model names (Python: their code runs, "
-                   "docs/security.md); without it a model naming one is refused")
+                   help="also run user effects files the model names outside its folder "
+                   "(Python: their code runs; python -m derive --model's --trust, "
+                   "docs/security.md)")
     add_json(p, "what was generated and built")
     add_quiet(p)
     p.set_defaults(func=_run)

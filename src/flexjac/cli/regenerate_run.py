@@ -54,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     argv = [*derive.argv, "--model", str(toml.resolve())]
     if args.trust:
         argv.append("--trust")
-    say(f"deriving {toml} -> {out} (SymPy: about a minute)")
+    say(f"deriving {toml} -> {out} (SymPy: 10 to 60 s)")
     t0 = time.perf_counter()
     # Ctrl-C: subprocess.run kills the child before the KeyboardInterrupt goes on
     proc = subprocess.run(argv, cwd=derive.cwd, capture_output=True, text=True)
