@@ -19,17 +19,21 @@ and regenerate run there): tests/support/wheel_smoke.py (`make test-wheel`).
 
 from __future__ import annotations
 
+import ast
 import importlib.util
 import json
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 import flexjac
 from flexjac.cli.command import main
 from tests.support.model_files import write_model
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def errors(text: str) -> list[str]:
@@ -145,3 +149,16 @@ def test_user_effects_cache_key_covers_every_derivation_source(tmp_path):
             f.write("\n# edited\n")
         keys.add(derive.source_key())
     assert len(keys) == 3
+
+
+def test_the_derivation_imports_itself_relatively():
+    """Inside derive/ no module imports ``derive`` by that name: from a wheel it runs as
+    flexjac._derive, where no top-level ``derive`` exists (it would fail only there)."""
+    found = []
+    for path in sorted((ROOT / "derive").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            names = ([node.module] if isinstance(node, ast.ImportFrom) and node.level == 0
+                     else [a.name for a in node.names] if isinstance(node, ast.Import) else [])
+            found += [f"{path.relative_to(ROOT)}:{node.lineno}" for n in names
+                      if n and n.split(".")[0] == "derive"]
+    assert found == []
