@@ -11,11 +11,12 @@ trusted: docs/security.md) in a child process that dies with diagnose and is kil
 the diagnoses run inside it: their names join CANDIDATES/PARAMETRIC and model.toml's known
 effects, the Evaluator uses the user catalogue, and a model.toml naming one records the
 file named in this run ([[user_effects]]; copied beside the model.toml when it lies
-elsewhere), which ``make regenerate MODEL=...`` folds in.
+elsewhere), which ``flexjac regenerate MODEL.toml`` (``make regenerate MODEL=...`` in a checkout) folds
+in.
 
-Deriving needs SymPy and derive/ (a source checkout with ``pip install 'flexjac[dev]'``):
-without them ``--effects`` is refused with that message; the rest of diagnose never
-imports either.
+Deriving needs SymPy and CasADi (``pip install 'flexjac[derive]'``; the derivation itself
+ships in the wheel as flexjac._derive, flexjac._runtime.derivation finds it): without them
+``--effects`` is refused with that message; the rest of diagnose never imports either.
 """
 
 from __future__ import annotations
@@ -23,7 +24,6 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import hashlib
-import importlib.util
 import json
 import math
 import os
@@ -35,12 +35,11 @@ import tempfile
 from pathlib import Path
 
 from flexjac._runtime import build as _build
+from flexjac._runtime import derivation as _derivation
 from flexjac.effects import model_file
 
 from . import candidates, report
 
-ROOT = Path(__file__).resolve().parents[3]
-DERIVE = ROOT / "derive"
 #: The default limit on deriving user effects, s (FLEXJAC_EFFECTS_TIMEOUT overrides it): a
 #: derivation takes seconds to a minute on a slow machine.
 DEFAULT_TIMEOUT_S = 600.0
@@ -51,24 +50,15 @@ class UserEffectsError(ValueError):
     """An effects file that cannot be used, or no means to derive it (names what and why)."""
 
 
-def _needs() -> None:
-    if importlib.util.find_spec("sympy") is None:
-        raise UserEffectsError("--effects derives the effect with SymPy, which is not installed: "
-                               "pip install 'flexjac[dev]'")
-    if not (DERIVE / "__main__.py").is_file():
-        raise UserEffectsError(f"--effects needs flexjac's derivation (derive/, in a source "
-                               f"checkout; not found at {DERIVE}): install flexjac from a "
-                               "checkout with pip install -e '.[dev]'")
+def _needs() -> _derivation.Derivation:
+    try:
+        return _derivation.locate("--effects")
+    except _derivation.DerivationUnavailable as exc:
+        raise UserEffectsError(str(exc)) from None
 
 
-def _key(paths: list[Path]) -> str:
-    # every source of the derivation (a change there may change what it generates), then
-    # the effects files' contents: a folder per content, wherever the files lie
-    h = hashlib.sha256()
-    for path in sorted(DERIVE.rglob("*.py")):
-        if "__pycache__" not in path.parts:
-            h.update(path.relative_to(DERIVE).as_posix().encode() + b"\0" + path.read_bytes()
-                     + b"\0")
+def _key(paths: list[Path], derive: _derivation.Derivation) -> str:
+    h = hashlib.sha256(derive.source_key().encode())
     for path in paths:
         h.update(path.read_bytes() + b"\0")
     return h.hexdigest()[:16]
@@ -107,14 +97,15 @@ def _kill_group(proc: subprocess.Popen) -> None:
     proc.wait()
 
 
-def derive_user_effects(paths: list[Path], out: Path, timeout: float | None = None) -> None:
-    """Run ``python -m derive --user-effects PATHS --out OUT`` in a child process of its own
-    session that dies with this process, killed with its group after ``timeout`` s
-    (default :func:`timeout_s`); UserEffectsError with the derivation's message."""
+def derive_user_effects(paths: list[Path], out: Path, derive: _derivation.Derivation,
+                        timeout: float | None = None) -> None:
+    """Run the derivation (``derive.argv``) with ``--user-effects PATHS --out OUT`` in a child
+    process of its own session that dies with this process, killed with its group after
+    ``timeout`` s (default :func:`timeout_s`); UserEffectsError with the derivation's message."""
     timeout = timeout_s() if timeout is None else timeout
     linux = sys.platform.startswith("linux")
-    proc = subprocess.Popen([sys.executable, "-m", "derive", "--user-effects", *map(str, paths),
-                             "--out", str(out)], cwd=ROOT, stdout=subprocess.PIPE,
+    proc = subprocess.Popen([*derive.argv, "--user-effects", *map(str, paths),
+                             "--out", str(out)], cwd=derive.cwd, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, start_new_session=True,
                             preexec_fn=_die_with_parent if linux else None)
     try:
@@ -139,20 +130,20 @@ def prepare(files, progress=None) -> tuple[Path, list[dict]]:
     (derived once per content; UserEffectsError for a file that cannot be used).  The
     metadata's ``file`` is the file named here, in this run, not the one the cache was
     first filled from (which may have moved or gone)."""
-    _needs()
+    derive = _needs()
     paths = [Path(f).resolve() for f in files]
     for path in paths:
         if not path.is_file():
             raise UserEffectsError(f"{path}: --effects: no such effects file")
     digests = [hashlib.sha256(path.read_bytes()).hexdigest() for path in paths]
-    folder = _build.cache_dir() / "user-effects" / _key(paths)
+    folder = _build.cache_dir() / "user-effects" / _key(paths, derive)
     if not (folder / "manifest.json").is_file():
         if progress:
             progress(f"deriving the user effects of {', '.join(p.name for p in paths)} -> {folder}")
         folder.parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(dir=folder.parent, prefix=".derive-"))
         try:
-            derive_user_effects(paths, tmp)
+            derive_user_effects(paths, tmp, derive)
             try:
                 os.replace(tmp, folder)
             except OSError:  # another process derived it meanwhile
