@@ -75,7 +75,7 @@ def test_diagnose_names_a_user_effect_and_regenerate_folds_it_in(tmp_path, capsy
     assert "M_t = " in table
     model_toml = out / "model.toml"
     assert "[[user_effects]]" in model_toml.read_text()
-    with pytest.raises(ValueError, match="make regenerate MODEL="):
+    with pytest.raises(ValueError, match="flexjac regenerate "):
         flexjac.load_model(model_toml, trust=True)  # the shipped catalogue does not hold it
     with pytest.raises(ValueError, match="trust=True"):
         flexjac.load_model(model_toml)  # only the specialized build has it: its code runs

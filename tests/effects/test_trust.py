@@ -151,7 +151,7 @@ def test_user_effects_without_trust_say_to_pass_trust(tmp_path):
         """))
     with pytest.raises(ModelFileError, match=r"trust=True.*(runs its code|security)"):
         flexjac.load_model(toml)
-    with pytest.raises(ModelFileError, match="make regenerate MODEL="):
+    with pytest.raises(ModelFileError, match="flexjac regenerate "):
         flexjac.load_model(toml, trust=True)  # trusted, but no build of it exists
 
 

@@ -322,7 +322,7 @@ def load_model(path: str | PathLike, *, backend: str | None = None,
             return EffectModel(spec, built, backend=backend)
         if given_folder:
             raise ModelFileError(f"{folder}: was generated from another model.toml than {toml} "
-                                 f"(edited since?): regenerate it (make regenerate MODEL={toml}), "
+                                 f"(edited since?): regenerate it (flexjac regenerate {toml}), "
                                  "or load the model.toml to evaluate it through the catalogue")
     if spec.user_effects:  # the shipped catalogue holds the contract's effects only
         names = ", ".join(spec.user_effects)
@@ -334,7 +334,7 @@ def load_model(path: str | PathLike, *, backend: str | None = None,
                 "(docs/security.md)")
         raise ModelFileError(f"{toml}: names the user effect(s) {names}, which the shipped "
                              f"catalogue does not hold, and {folder} is no build of this "
-                             f"model.toml: run `make regenerate MODEL={toml}` first (it derives "
+                             f"model.toml: run `flexjac regenerate {toml}` first (it derives "
                              "them into the generated/ folder beside it)")
     return EffectModel(spec, backend=backend)
 

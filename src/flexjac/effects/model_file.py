@@ -130,7 +130,7 @@ def write_model_toml(path: str | Path, name: str, length_m: float, ei_n_m2: floa
     passes :func:`read_model_toml` (checked before the file is written)."""
     path = Path(path)
     lines = ["# written by flexjac diagnose (the dataset it came from: key 'source')",
-             "# derive it: make regenerate MODEL=<this file>; load it: flexjac.load_model(<this file>)",
+             "# derive it: flexjac regenerate <this file>; load it: flexjac.load_model(<this file>)",
              f"name = {toml_string(model_name(name))}",
              f"length_m = {_toml_float(length_m, 'length_m')}",
              f"ei_n_m2 = {_toml_float(ei_n_m2, 'ei_n_m2')}",
