@@ -46,7 +46,7 @@ LINKED = ("data", "examples", "tools", "tests", "src", "derive", "generated", "b
 BLOCK_TIMEOUT_S = 300
 
 FENCE = re.compile(r"^```(?P<lang>[\w+-]*)[^\n]*\n(?P<body>.*?)^```[ \t]*$", re.M | re.S)
-SHELL = re.compile(r"^```sh[ \t]*\n(?P<source>.*?)^```[ \t]*\n"
+SHELL = re.compile(r"^```sh[ \t]*\n(?P<source>.*?)^```[ \t]*(?:\n|\Z)"
                    r"(?:(?:[ \t]*\n)*```text[ \t]*\n(?P<output>.*?)^```[ \t]*$)?", re.M | re.S)
 EXITS = re.compile(r"#.*\bexits (\d+)\b")
 
