@@ -24,6 +24,12 @@ MOMENT_NOISE_N_M = 5e-4
 # as flexjac.dataset's bounds (this module imports no flexjac): a dataset written here loads
 LENGTH_BOUNDS_M = (1e-6, 1e3)
 EI_BOUNDS_N_M2 = (1e-15, 1e12)
+# and as its sidecar noise bounds (flexjac.dataset.common.NOISE_MIN, NOISE_KEYS): a std is 0
+# (unknown) or in [NOISE_MIN, top], top the shaft length for positions (None below)
+NOISE_MIN = 1e-12
+NOISE_TOPS = {"position_m": ("--position-noise", "m", None),
+              "angle_rad": ("--angle-noise", "rad", math.pi),
+              "force_n": ("--force-noise", "N", 1e6), "moment_n_m": ("--moment-noise", "N m", 1e6)}
 
 
 class SimulationError(ValueError):
@@ -97,6 +103,20 @@ class SessionConfig:
         high = table[1] * scale if self.force_max is None else self.force_max
         return low, high
 
+    def _check_noise(self) -> None:
+        """Refuse a noise std the dataset loader would refuse in the sidecar written from it
+        (the same bounds: flexjac.dataset.common.noise_problem), before anything is solved."""
+        values = {"position_m": self.position_noise_m, "angle_rad": self.angle_noise_rad,
+                  "force_n": self.force_noise_n, "moment_n_m": self.moment_noise_n_m}
+        for key, (option, unit, top) in NOISE_TOPS.items():
+            if key in ("force_n", "moment_n_m") and not self.wrench:
+                continue  # not written to the sidecar
+            value, top = values[key], self.length_m if top is None else top
+            if value != 0 and not NOISE_MIN <= value <= top:
+                raise SimulationError(
+                    f"{option} must be 0 or in [{NOISE_MIN:g}, {top:.6g}] {unit} (a larger "
+                    f"std is a unit mistake, and diagnose refuses it), got {value:g}")
+
     def validate(self) -> None:
         """Raise SimulationError for inconsistent or unusable options (each names its option).
 
@@ -136,6 +156,7 @@ class SessionConfig:
         for ok, message in checks:
             if not ok:
                 raise SimulationError(message)
+        self._check_noise()
         low, high = self.force_range()
         if not 0 <= low <= high:
             raise SimulationError(f"need 0 <= --force-min <= --force-max, got {low:g} and "

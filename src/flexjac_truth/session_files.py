@@ -5,10 +5,13 @@ standard library, numpy and flexjac_truth.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
+import os
+import tempfile
 from pathlib import Path
-from typing import Protocol
+from typing import IO, Protocol
 
 import numpy as np
 
@@ -57,7 +60,7 @@ def write_csv(csv_path: Path, session: RecordedSession, numeric: list[str], over
     (repr), then split if there is one (never over an existing file unless ``overwrite``)."""
     csv_path.parent.mkdir(parents=True, exist_ok=True)
     columns = ["sample", *numeric] + (["split"] if session.split is not None else [])
-    with open(csv_path, "w" if overwrite else "x", newline="", encoding="utf-8") as handle:
+    with replacing(csv_path, overwrite, newline="") as handle:
         writer = csv.writer(handle, lineterminator="\n")
         writer.writerow(columns)
         for i in range(session.config.n_samples):
@@ -65,6 +68,34 @@ def write_csv(csv_path: Path, session: RecordedSession, numeric: list[str], over
             if session.split is not None:
                 row.append(session.split[i])
             writer.writerow(row)
+
+
+@contextlib.contextmanager
+def replacing(path: Path, overwrite: bool, **open_kwargs):
+    """A text file (UTF-8) whose content becomes ``path`` when the block ends: written beside
+    it under a temporary name and renamed over it, so that a symbolic link planted at ``path``
+    is replaced, never followed (``--overwrite`` must not write into the file it points at).
+    Without ``overwrite`` anything at ``path`` (a dangling link too) raises FileExistsError.
+    (flexjac._runtime.outputs.replacing does the same for flexjac; this package imports no
+    flexjac.)"""
+    path = Path(path)
+    if not overwrite and os.path.lexists(path):
+        raise FileExistsError(17, "File exists", str(path))
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        handle: IO
+        with open(fd, "w", encoding="utf-8", **open_kwargs) as handle:
+            yield handle
+        os.chmod(tmp, 0o644)
+        if overwrite:
+            os.replace(tmp, path)
+        else:
+            os.link(tmp, path)  # fails if anything appeared at path meanwhile
+            os.unlink(tmp)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
 
 
 def check_writable(out_dir: Path, name: str, overwrite: bool = False) -> None:
@@ -119,12 +150,12 @@ def write_answers(answers_path: Path, mode: str, dataset: str, config: SessionCo
     lines = ",\n".join(f"  {json.dumps(key)}: {json.dumps([float(v) for v in arr])}"
                         for key, arr in truth.items())
     text = json.dumps(answers, indent=1).replace('"@TRUTH@"', "{\n" + lines + "\n }")
-    with open(answers_path, mode, encoding="utf-8") as handle:
+    with replacing(answers_path, mode == "w") as handle:
         handle.write(text + "\n")
 
 
 def write_json(path: Path, payload: dict, mode: str) -> None:
     """``payload`` as indented JSON and a newline; ``mode`` "x" or "w"."""
-    with open(path, mode, encoding="utf-8") as handle:
+    with replacing(path, mode == "w") as handle:
         json.dump(payload, handle, indent=1)
         handle.write("\n")

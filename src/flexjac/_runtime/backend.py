@@ -191,11 +191,15 @@ def load(folder=None, *, prefer: str | None = None) -> Backend:
     from flexjac._runtime import build as _build
 
     art = _artifact.load(folder if folder is not None else _artifact.shipped(_artifact.PAPER))
+    source = "prefer='casadi'" if prefer else "FLEXJAC_BACKEND=casadi"
     prefer = prefer or os.environ.get("FLEXJAC_BACKEND", "compiled")
     if prefer not in ("compiled", "casadi"):
         raise ValueError(f"FLEXJAC_BACKEND / prefer must be 'compiled' or 'casadi', not {prefer!r}")
     if prefer == "casadi":
-        _casadi()
+        try:
+            _casadi()
+        except MissingExtraError as exc:
+            raise MissingExtraError(f"{source}: {exc} (or ask for the compiled backend)") from None
         return Backend("casadi", art, "requested")
     ext = _prebuilt(art)
     if ext is None:

@@ -49,6 +49,7 @@ from flexjac._runtime.build import (
     run_compiler,
     sanitize_flags,
     sanitizing,
+    simd_error,
 )
 from flexjac._runtime.constants import BATCH_MIN_ROWS
 from flexjac._runtime.errors import BuildError, FlexionError
@@ -164,7 +165,9 @@ def load(backend):
     source_hash = backend.manifest["files"][entry["c_source"]]
     try:
         ext = importlib.import_module("flexjac._batch")
-    except ImportError:
+    except ImportError as exc:
+        if str(exc).startswith("FLEXJAC_SIMD="):  # the setting is wrong: no build mends it
+            raise simd_error(str(exc)) from None
         ext = None
     if ext is not None and ext.source_hash == source_hash and not sanitizing():
         return ext

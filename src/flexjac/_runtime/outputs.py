@@ -1,14 +1,21 @@
 """No command writes over its own input, nor over an earlier output unless told (--force).
 
 Every command that writes files checks all of them before any work starts (a refusal
-after minutes of fitting would be a waste) and names the first offending one.
+after minutes of fitting would be a waste) and names the first offending one.  A file is
+written beside its destination under a temporary name and renamed over it
+(:func:`replacing`): a symbolic link planted at the output path is replaced, never followed,
+so that ``--force`` cannot write through it into the file it points at, and a reader never
+sees half a file.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
-from collections.abc import Iterable
+import tempfile
+from collections.abc import Iterable, Iterator
 from pathlib import Path
+from typing import IO
 
 
 class OutputError(ValueError):
@@ -16,13 +23,87 @@ class OutputError(ValueError):
 
 
 def same_file(a: Path, b: Path) -> bool:
-    """True if ``a`` and ``b`` name the same file (links and relative paths resolved)."""
+    """True if ``a`` and ``b`` name the same file (links and relative paths resolved; a link
+    that loops is compared as the path it names)."""
     try:
         if a.exists() and b.exists():
             return os.path.samefile(a, b)
     except OSError:
         pass
-    return a.resolve() == b.resolve()
+    # realpath, unlike Path.resolve, does not raise on a symbolic-link loop
+    return os.path.realpath(a) == os.path.realpath(b)
+
+
+@contextlib.contextmanager
+def replacing(path: str | os.PathLike, mode: str = "w", *, overwrite: bool = True,
+              **open_kwargs) -> Iterator[IO]:
+    """A file open for writing whose content becomes ``path`` when the block ends.
+
+    The data goes to a temporary file in ``path``'s folder, renamed over ``path`` at the end
+    (``os.replace``: a link at ``path`` is replaced, not followed).  Without ``overwrite`` an
+    existing ``path`` (a dangling link included) raises FileExistsError and is left alone.
+    On an exception inside the block nothing is written.  ``mode``: "w" or "wb".
+    """
+    path = Path(path)
+    if mode not in ("w", "wb"):
+        raise ValueError(f"mode must be 'w' or 'wb', got {mode!r}")
+    if not overwrite and os.path.lexists(path):
+        raise FileExistsError(17, "File exists", str(path))
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with open(fd, mode, **open_kwargs) as handle:
+            yield handle
+        os.chmod(tmp, 0o666 & ~_umask())  # as open() would have made it, not mkstemp's 0600
+        if overwrite:
+            os.replace(tmp, path)
+        else:
+            _place_new(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+def _place_new(tmp: str, path: Path) -> None:
+    """Rename ``tmp`` to ``path`` unless something is at ``path`` (FileExistsError)."""
+    try:
+        os.link(tmp, path)  # atomic: fails if anything appeared at path meanwhile
+    except FileExistsError:
+        raise
+    except OSError:  # a file system without hard links: checked, then renamed
+        if os.path.lexists(path):
+            raise FileExistsError(17, "File exists", str(path)) from None
+        os.replace(tmp, path)
+        return
+    os.unlink(tmp)
+
+
+def _read_umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+#: read once at import: os.umask can only be read by setting it, which other threads would see
+_UMASK = _read_umask()
+
+
+def _umask() -> int:
+    return _UMASK
+
+
+def write_text(path: str | os.PathLike, text: str, *, overwrite: bool = True) -> None:
+    """``text`` (UTF-8) as the file ``path``, through :func:`replacing`."""
+    with replacing(path, "w", overwrite=overwrite, encoding="utf-8") as handle:
+        handle.write(text)
+
+
+def save_figure(fig, path: str | os.PathLike, **savefig_kwargs) -> None:
+    """``fig.savefig`` to ``path`` through :func:`replacing` (the format from its suffix)."""
+    path = Path(path)
+    fmt = savefig_kwargs.pop("format", None) or path.suffix.lstrip(".") or None
+    with replacing(path, "wb") as handle:
+        fig.savefig(handle, format=fmt, **savefig_kwargs)
 
 
 def check_outputs(outputs: Iterable[Path], inputs: Iterable[Path] = (), *, force: bool = False,
@@ -69,4 +150,5 @@ def describe_os_error(exc: OSError) -> str:
     return f"{paths[0]}: {reason}" if paths else reason
 
 
-__all__ = ["OutputError", "check_outputs", "describe_os_error", "same_file"]
+__all__ = ["OutputError", "check_outputs", "describe_os_error", "replacing", "same_file",
+           "save_figure", "write_text"]

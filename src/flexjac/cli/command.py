@@ -22,7 +22,7 @@ import importlib.util
 import os
 import sys
 
-from flexjac._runtime.errors import ArtifactError, BuildError, StaleBuildError
+from flexjac._runtime.errors import ArtifactError, BuildError, MissingExtraError, StaleBuildError
 from flexjac.cli.conventions import (
     EXIT_PIPE,
     EXIT_USAGE,
@@ -122,7 +122,7 @@ def _run(argv: list[str] | None) -> int:
     except ValueError as exc:  # UserError, and the applications' refusals (all ValueErrors)
         print(f"flexjac: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    except (BuildError, ArtifactError, StaleBuildError) as exc:  # the installation, not the input
+    except (BuildError, ArtifactError, StaleBuildError, MissingExtraError) as exc:  # the installation
         print(f"flexjac: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
 

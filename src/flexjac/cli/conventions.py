@@ -59,9 +59,11 @@ def write_json(obj, dest: str | Path) -> None:
     if str(dest) == "-":
         sys.stdout.write(text)
         return
+    from flexjac._runtime.outputs import write_text
+
     path = Path(dest)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
+    path.parent.mkdir(parents=True, exist_ok=True)  # as every command makes its output folder
+    write_text(path, text)
 
 
 def messenger(args: argparse.Namespace, prefix: str):

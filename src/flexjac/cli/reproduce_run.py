@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from flexjac._runtime.outputs import check_outputs
+from flexjac._runtime.outputs import check_outputs, replacing
 from flexjac.cli.conventions import EXIT_FINDING, UserError, json_to_stdout, messenger, write_json
 
 MAX_STEPS = 10_000  # controller cycles of `simulate`, printed one line each: bounds output and run time
@@ -118,7 +118,7 @@ def simulate(args) -> int:
         show(f"{k:5d} {1e3 * tr.error[k]:14.6f} {1e3 * tr.measured_error[k]:12.6f} {me}")
     show(f"# status: {tr.status} ({tr.reason})")
     if args.csv:
-        with Path(args.csv).open("w" if args.overwrite else "x", newline="") as fh:
+        with replacing(args.csv, "w", overwrite=args.overwrite, newline="") as fh:
             w = csv.writer(fh)
             w.writerow(["cycle", "tip_x_m", "tip_y_m", "wrist_x_m", "wrist_y_m", "error_m",
                         "measured_error_m", "motion_error"])

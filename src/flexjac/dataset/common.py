@@ -4,10 +4,13 @@ reader, the bounds of the sidecar's numbers, and the cue that a file is a 3-D se
 from __future__ import annotations
 
 import csv
+import errno
 import io
 import json
 import math
+import os
 import re
+import stat
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Self
@@ -84,6 +87,45 @@ class Session:
 LENGTH_BOUNDS_M = (1e-6, 1e3)
 EI_BOUNDS_N_M2 = (1e-15, 1e12)
 NOISE_MIN = 1e-12  # a noise std below this (but > 0) is 0 for float64 covariances
+#: The sidecar's noise keys: (unit, the largest std accepted; None: the shaft length).  A std
+#: beyond these is a unit mistake (mm for m, degrees for rad), not a sensor.
+NOISE_KEYS = {"position_m": ("m", None), "angle_rad": ("rad", math.pi),
+              "force_n": ("N", 1e6), "moment_n_m": ("N m", 1e6)}
+
+
+def noise_problem(key: str, value: float, length_m: float) -> str | None:
+    """Why the sidecar's ``noise.KEY`` = ``value`` is refused (a shaft ``length_m`` m long),
+    or None if it is accepted: it must be 0 (unknown) or in [NOISE_MIN, top] (NOISE_KEYS).
+    flexjac_truth.config mirrors this for simulate-dataset (it imports no flexjac)."""
+    unit, top = NOISE_KEYS[key]
+    top = length_m if top is None else top
+    if value == 0 or NOISE_MIN <= value <= top:
+        return None
+    return (f"must be 0 (unknown) or in [{NOISE_MIN:g}, {top:.6g}] {unit} "
+            "(at most the shaft length / pi / 1e6)")
+
+
+def check_dataset_file(path: Path) -> None:
+    """Raise DatasetError unless ``path`` is a regular file that can be read: a missing file,
+    a symbolic link that loops or dangles, a folder, a FIFO or a device (which a read would
+    wait on, or never finish) are each named."""
+    try:
+        st = os.stat(path)
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise DatasetError(f"{path}: a symbolic link that loops (it never reaches a "
+                               "file)") from None
+        if os.path.islink(path):
+            raise DatasetError(f"{path}: a symbolic link to a missing file "
+                               f"({os.readlink(path)})") from None
+        if exc.errno == errno.ENOENT:
+            raise DatasetError(f"{path}: no such dataset file") from None
+        raise DatasetError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    if stat.S_ISDIR(st.st_mode):
+        raise DatasetError(f"{path}: is a folder, not a dataset file")
+    if not stat.S_ISREG(st.st_mode):
+        raise DatasetError(f"{path}: not a regular file (a FIFO, socket or device); give "
+                           "the dataset's CSV file")
 
 
 def _finite_float(value, where: str, unit: str) -> float:
@@ -116,11 +158,12 @@ def _read_sidecar(csv_path: Path, length, ei):
         length = _positive(length, f"{csv_path}: --length", "m", LENGTH_BOUNDS_M)
     if ei is not None:
         ei = _positive(ei, f"{csv_path}: --ei", "N m^2", EI_BOUNDS_N_M2)
-    if not json_path.is_file():
+    if not os.path.lexists(json_path) or os.path.isdir(json_path):
         if length is not None and ei is not None:
             return length, ei, None, ""
         raise DatasetError(f"{json_path}: sidecar not found (it must sit next to {csv_path.name}"
                            "; or give both --length and --ei)")
+    check_dataset_file(json_path)
     try:
         meta = json.loads(json_path.read_bytes().decode("utf-8-sig"))
     except UnicodeDecodeError as exc:
@@ -146,15 +189,13 @@ def _read_sidecar(csv_path: Path, length, ei):
         if not isinstance(noise, dict):
             raise DatasetError(f"{json_path}: key 'noise' must be an object, got {noise!r}")
         parsed = {}
-        for key, unit, top in (("position_m", "m", length), ("angle_rad", "rad", math.pi),
-                               ("force_n", "N", 1e6), ("moment_n_m", "N m", 1e6)):
+        for key, (unit, _) in NOISE_KEYS.items():
             if key in noise:
                 where = f"{json_path}: key 'noise.{key}'"
                 value = _finite_float(noise[key], where, unit)
-                if value != 0 and not NOISE_MIN <= value <= top:
-                    raise DatasetError(f"{where} must be 0 (unknown) or in [{NOISE_MIN:g}, "
-                                       f"{top:.6g}] {unit} (at most the shaft length / pi / 1e6), "
-                                       f"got {noise[key]!r}")
+                problem = noise_problem(key, value, length)
+                if problem is not None:
+                    raise DatasetError(f"{where} {problem}, got {noise[key]!r}")
                 parsed[key] = value
         noise = parsed
     description = meta.get("description")

@@ -36,6 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._runtime.outputs import replacing
 from flexjac.dataset.common import (
     _COINCIDE_REL,
     SPLIT_VALUES,
@@ -45,6 +46,7 @@ from flexjac.dataset.common import (
     _cell_value,
     _positive,
     _read_sidecar,
+    check_dataset_file,
     column_index,
     labels,
     records,
@@ -152,8 +154,7 @@ def load_dataset(csv_path: str | Path, *, length: float | None = None,
     sends it through the csv module, which finds and names the bad cell.
     """
     path = Path(csv_path)
-    if not path.is_file():
-        raise DatasetError(f"{path}: no such dataset file")
+    check_dataset_file(path)
     raw = path.read_bytes()
 
     def text() -> str:  # read again: the bytes are not kept while the arrays are built
@@ -274,7 +275,7 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
     csv_path.parent.mkdir(parents=True, exist_ok=True)
     written = [c for c in (*REQUIRED_COLUMNS, TIME_COLUMN, *WRENCH_COLUMNS) if c in arrays]
     header = ["sample", *written] + (["split"] if split is not None else [])
-    with open(csv_path, "w" if overwrite else "x", newline="", encoding="utf-8") as handle:
+    with replacing(csv_path, "w", overwrite=overwrite, newline="", encoding="utf-8") as handle:
         writer = csv.writer(handle, lineterminator="\n")
         writer.writerow(header)
         for i in range(n):
@@ -284,7 +285,7 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
     if noise is not None:
         meta["noise"] = {k: float(v) for k, v in noise.items()}
     meta["description"] = description or ""
-    with open(json_path, "w" if overwrite else "x", encoding="utf-8") as handle:
+    with replacing(json_path, "w", overwrite=overwrite, encoding="utf-8") as handle:
         json.dump(meta, handle, indent=2)
         handle.write("\n")
     return csv_path, json_path

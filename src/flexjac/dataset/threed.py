@@ -34,6 +34,7 @@ from flexjac.dataset.common import (
     Session,
     _cell_value,
     _read_sidecar,
+    check_dataset_file,
     column_index,
     is_3d_header,
     labels,
@@ -78,8 +79,7 @@ def load_dataset_3d(csv_path: str | Path, *, length: float | None = None,
     :class:`~flexjac.dataset.DatasetError` naming file, row and column on any breach.
     """
     path = Path(csv_path)
-    if not path.is_file():
-        raise DatasetError(f"{path}: no such dataset file")
+    check_dataset_file(path)
     try:
         text = path.read_bytes().decode("utf-8-sig")
     except UnicodeDecodeError as exc:

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._runtime.outputs import save_figure, write_text
+
 from .candidates import CANDIDATES, UNITS
 from .report import SYMBOLS, _pyplot, format_value, jsonable
 from .report import write_json as _write_json
@@ -143,7 +145,7 @@ def plot_effects(fleet: dict, path: Path) -> None:
     ax.xaxis.get_major_locator().set_params(integer=True)
     ax.set_title("Effects across the fleet")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
 
 
@@ -180,7 +182,7 @@ def plot_trends(fleet: dict, path: Path) -> None:
         ax.legend(fontsize=8, loc="best")
     axes[-1, 0].set_xlabel(_x_label(fleet["axis"]))
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
 
 
@@ -190,7 +192,7 @@ def write(fleet: dict, out: Path, json_path, plots: bool, progress) -> dict:
     outputs = {"fleet_json": str(out / "fleet.json"), "fleet_txt": str(out / "fleet.txt")}
     if json_path not in (None, "-") and Path(json_path).resolve() != (out / "fleet.json").resolve():
         outputs["json"] = str(json_path)
-    (out / "fleet.txt").write_text(format_fleet(fleet) + "\n")
+    write_text(out / "fleet.txt", format_fleet(fleet) + "\n")
     if plots:
         progress(f"plotting the fleet to {out}")
         plot_effects(fleet, out / "fleet_effects.png")

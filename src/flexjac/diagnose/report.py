@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._runtime.outputs import save_figure, write_text
+
 from .candidates import UNITS, Rows
 from .residuals import LABELS, QUANTITIES, VARIABLES, components, explanatory, sigmas
 from .wrench_check import format_lines as wrench_lines
@@ -96,7 +98,7 @@ def jsonable(x):
 def write_json(report: dict, path: Path) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(jsonable(report), indent=2) + "\n")
+    write_text(path, json.dumps(jsonable(report), indent=2) + "\n")
 
 
 def _pyplot():
@@ -140,7 +142,7 @@ def plot_residuals(rows: Rows, residual: np.ndarray, test: np.ndarray, path: Pat
                 ax.set_ylabel(f"residual {LABELS[q]}")
     axes[0, 0].legend(loc="best", fontsize=8)
     fig.suptitle(title)
-    fig.savefig(path, dpi=75)
+    save_figure(fig, path, dpi=75)
     plt.close(fig)
 
 
@@ -167,5 +169,5 @@ def plot_gap(report: dict, path: Path) -> None:
         ax.legend(fontsize=8)
     fig.suptitle("Gap shrink: held-out residual after each named effect")
     fig.subplots_adjust(left=0.1, right=0.98, bottom=0.2, top=0.88, wspace=0.3)
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)

@@ -148,8 +148,9 @@ def write_model_toml(path: str | Path, name: str, length_m: float, ei_n_m2: floa
     text = "\n".join(lines) + "\n"
     parse_model_toml(text, path)  # never write a file that load_model would then refuse
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w" if overwrite else "x", encoding="utf-8") as handle:
-        handle.write(text)
+    from flexjac._runtime.outputs import write_text
+
+    write_text(path, text, overwrite=overwrite)  # a link at path is replaced, not followed
     return path
 
 

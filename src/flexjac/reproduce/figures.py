@@ -56,7 +56,9 @@ class FigureData:
         path = Path(path)
         names = list(self.columns)
         cols = [np.asarray(self.columns[k]) for k in names]
-        with path.open("w", newline="") as fh:
+        from flexjac._runtime.outputs import replacing
+
+        with replacing(path, "w", newline="") as fh:
             w = csv.writer(fh)
             w.writerow(names)
             for row in zip(*cols):

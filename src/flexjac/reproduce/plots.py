@@ -36,7 +36,9 @@ _OUTSIDE = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0), "borderaxespad":
 def _save(fig, path: Path) -> Path:
     fig.tight_layout()
     # "tight": a legend outside the axes is kept inside the PNG
-    fig.savefig(path, dpi=_DPI, bbox_inches="tight")
+    from flexjac._runtime.outputs import save_figure
+
+    save_figure(fig, path, dpi=_DPI, bbox_inches="tight")
     plt.close(fig)
     return Path(path)
 

@@ -50,8 +50,10 @@ def finished(summary: dict, t0: float, json_path) -> dict:
     ``json_path`` unless that is None."""
     summary = _jsonable({**summary, "runtime_s": time.perf_counter() - t0})
     if json_path is not None:
+        from flexjac._runtime.outputs import write_text
+
         Path(json_path).parent.mkdir(parents=True, exist_ok=True)
-        Path(json_path).write_text(json.dumps(summary, indent=1))
+        write_text(json_path, json.dumps(summary, indent=1))
     return summary
 
 
