@@ -1,8 +1,11 @@
 """``python -m flexjac``: the same as the ``flexjac`` command."""
 
-import sys
+import os
 
-from flexjac.cli.command import main
+try:
+    from flexjac.cli.command import entry
+except KeyboardInterrupt:  # Ctrl-C while the command line loads: the exit status of a Ctrl-C
+    os._exit(130)
 
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

@@ -1,5 +1,6 @@
-"""The ``flexjac`` command line (:func:`main`); conventions in :mod:`flexjac.cli.conventions`."""
+"""The ``flexjac`` command line (:func:`main`; :func:`entry`, the program); conventions in
+:mod:`flexjac.cli.conventions`."""
 
-from flexjac.cli.command import main
+from flexjac.cli.command import entry, main
 
-__all__ = ["main"]
+__all__ = ["entry", "main"]

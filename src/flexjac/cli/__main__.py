@@ -1,7 +1,10 @@
 """``python -m flexjac.cli``: the ``flexjac`` command."""
 
-import sys
+import os
 
-from flexjac.cli.command import main
+try:
+    from flexjac.cli.command import entry
+except KeyboardInterrupt:  # Ctrl-C while the command line loads: the exit status of a Ctrl-C
+    os._exit(130)
 
-sys.exit(main())
+entry()

@@ -21,9 +21,11 @@ import importlib
 import importlib.util
 import os
 import sys
+from typing import NoReturn
 
 from flexjac._runtime.errors import ArtifactError, BuildError, MissingExtraError, StaleBuildError
 from flexjac.cli.conventions import (
+    EXIT_INTERRUPT,
     EXIT_PIPE,
     EXIT_USAGE,
     UserError,
@@ -144,8 +146,50 @@ def main(argv: list[str] | None = None) -> int:
         print(f"flexjac: error: {describe_os_error(exc)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        return 130
+        return EXIT_INTERRUPT
+    except ImportError as exc:
+        if _interrupted(exc):  # Ctrl-C inside an extension module's init: "initialization failed"
+            return EXIT_INTERRUPT
+        raise
+
+
+def _interrupted(exc: BaseException) -> bool:
+    """True if a KeyboardInterrupt is among the causes or contexts of ``exc``."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
+def entry() -> NoReturn:
+    """The ``flexjac`` program (console script, ``python -m flexjac``): :func:`main`, then exit.
+
+    After a Ctrl-C the process ends at once with 130 (its streams flushed) instead of
+    finalizing the interpreter: finalization with an interrupted import (a C extension half
+    initialized) could abort ("Fatal Python error ... finalizing", exit 134), and CPython
+    turns the exit status into death by SIGINT when the interrupt hit code it ran through
+    PyRun_String during an import, even though main() caught it.  In-process callers use
+    main(), which returns 130.
+    """
+    code = main()
+    if code == EXIT_INTERRUPT:
+        hard_exit(EXIT_INTERRUPT)
+    sys.exit(code)
+
+
+def hard_exit(code: int) -> NoReturn:
+    """Flush stdout and stderr (a reader gone away is ignored), then end with ``code`` without
+    finalizing the interpreter."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError, AttributeError):
+            pass
+    os._exit(code)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

@@ -17,6 +17,8 @@ _EXTRAS = {"scipy": "diagnose", "matplotlib": "diagnose", "casadi": "casadi"}
 EXIT_OK, EXIT_FINDING, EXIT_USAGE = 0, 1, 2
 # what a shell reports for a process ended by SIGPIPE (128 + 13); not 1, which means a finding
 EXIT_PIPE = 141
+# Ctrl-C: what a shell reports for a process ended by SIGINT (128 + 2)
+EXIT_INTERRUPT = 130
 
 
 class UserError(ValueError):

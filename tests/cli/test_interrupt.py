@@ -1,0 +1,61 @@
+"""Ctrl-C into a running command: exit status 130, a clean end, at any moment.
+
+Promise checked (the exit codes of flexjac.cli): one SIGINT into `python -m flexjac
+reproduce` ends it with exit status 130, never a "Fatal Python error" (an abort, 134), never
+death by the signal itself (-2: CPython's answer when the interrupt hit code an import ran
+through PyRun_String, even though the command caught it), never exit 1 (an extension's
+"initialization failed" when the interrupt hit its import), and never a traceback.  The
+interrupts land at random moments over the imports, the model's loading and the first
+studies (C loops that release the GIL), two children at a time to keep the test short.
+"""
+
+from __future__ import annotations
+
+import random
+import signal
+import subprocess
+import sys
+import time
+
+TRIES = 30
+DELAY_S = (0.2, 2.2)
+# an interrupt inside the interpreter's own start-up (site.py, before any flexjac code runs)
+# is CPython's to report; such a try is drawn again
+STARTUP = ("init_import_site", "<frozen site>")
+
+
+def _start(out, delay: float) -> tuple[subprocess.Popen, float]:
+    proc = subprocess.Popen([sys.executable, "-m", "flexjac", "reproduce", "--quick", "--quiet",
+                             "--force", "--out", str(out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    return proc, delay
+
+
+def test_one_ctrl_c_into_reproduce_exits_130_at_any_moment(tmp_path):
+    rng = random.Random(24)
+    results: list[tuple[float, int, str]] = []
+    attempts = 0
+    while len(results) < TRIES and attempts < 2 * TRIES:
+        batch = []
+        for _ in range(2):
+            attempts += 1
+            delay = rng.uniform(*DELAY_S)
+            batch.append(_start(tmp_path / f"run{attempts}", delay))
+        t0 = time.monotonic()
+        for proc, delay in sorted(batch, key=lambda b: b[1]):
+            time.sleep(max(0.0, delay - (time.monotonic() - t0)))
+            proc.send_signal(signal.SIGINT)
+        for proc, delay in batch:
+            try:
+                _, err = proc.communicate(timeout=60)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                _, err = proc.communicate()
+                err = "did not end within 60 s after SIGINT\n" + err
+            if any(mark in err for mark in STARTUP):
+                continue
+            results.append((delay, proc.returncode, err))
+    assert len(results) >= TRIES, f"only {len(results)} tries reached flexjac's code"
+    bad = [(round(d, 2), rc, err[-600:]) for d, rc, err in results
+           if rc != 130 or "Fatal Python error" in err or "Traceback" in err]
+    assert not bad, f"{len(bad)} of {len(results)} interrupts did not end cleanly: {bad[:3]}"
