@@ -99,6 +99,34 @@ def test_diagnose_force_replaces_planted_links(session, tmp_path, capsys):
     assert json.loads(report.read_text())["verdict"]
 
 
+def test_write_dataset_overwrite_replaces_planted_links(session, tmp_path):
+    """flexjac.dataset.write_dataset(..., overwrite=True): the CSV and sidecar paths' links
+    are replaced; without overwrite a dangling link there is refused, its target not made."""
+    data = load_dataset(session)
+    target = tmp_path / "copy.csv"
+    plant(target, tmp_path / "victim-csv")
+    plant(target.with_suffix(".json"), tmp_path / "victim-json")
+    from flexjac.dataset import write_dataset
+
+    write_dataset(data, target, overwrite=True)
+    assert (tmp_path / "victim-csv").read_text() == VICTIM
+    assert (tmp_path / "victim-json").read_text() == VICTIM
+    assert len(load_dataset(target)) == len(data)
+    other = tmp_path / "other.csv"
+    other.symlink_to(tmp_path / "nowhere.csv")
+    with pytest.raises(DatasetError, match="exists"):
+        write_dataset(data, other)
+    assert not (tmp_path / "nowhere.csv").exists()
+
+
+def test_an_output_that_is_a_dangling_link_needs_force(tmp_path, capsys):
+    report = tmp_path / "info.json"
+    report.symlink_to(tmp_path / "nowhere.json")
+    code, _, err = run(["info", "--json", report], capsys)
+    assert code == 2 and f"{report}: exists" in one_error_line(err)
+    assert not (tmp_path / "nowhere.json").exists()
+
+
 def test_simulate_csv_overwrite_replaces_a_planted_link(tmp_path, capsys):
     csv_path = tmp_path / "t.csv"
     plant(csv_path, tmp_path / "victim")

@@ -123,7 +123,7 @@ def check_outputs(outputs: Iterable[Path], inputs: Iterable[Path] = (), *, force
                                   "write over it (choose another output path)")
         if out.is_dir():
             raise OutputError(f"{out}: is a folder; refusing to write a file over it")
-        if out.exists() and not force:
+        if os.path.lexists(out) and not force:  # a dangling or looping link is there too
             raise OutputError(f"{out}: exists; refusing to overwrite it (give {force_option} to "
                               "replace it)")
 

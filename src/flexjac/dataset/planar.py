@@ -30,6 +30,7 @@ import csv
 import io
 import json
 import math
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -270,7 +271,7 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
     sample = [str(i) for i in range(n)] if sample is None else [str(s) for s in sample]
     if not overwrite:
         for target in (csv_path, json_path):
-            if target.exists():
+            if os.path.lexists(target):  # a dangling link too: never written through
                 raise DatasetError(f"{target}: exists; refusing to overwrite it")
     csv_path.parent.mkdir(parents=True, exist_ok=True)
     written = [c for c in (*REQUIRED_COLUMNS, TIME_COLUMN, *WRENCH_COLUMNS) if c in arrays]
