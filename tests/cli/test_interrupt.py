@@ -59,3 +59,42 @@ def test_one_ctrl_c_into_reproduce_exits_130_at_any_moment(tmp_path):
     bad = [(round(d, 2), rc, err[-600:]) for d, rc, err in results
            if rc != 130 or "Fatal Python error" in err or "Traceback" in err]
     assert not bad, f"{len(bad)} of {len(results)} interrupts did not end cleanly: {bad[:3]}"
+
+
+def _failing_info(monkeypatch, exc: BaseException) -> None:
+    import flexjac.cli.info as info
+
+    def describe(model=None):
+        raise exc
+
+    monkeypatch.setattr(info, "describe", describe)
+
+
+def test_an_import_failed_by_the_interrupt_is_130(monkeypatch, capsys):
+    """A Ctrl-C inside an extension module's init surfaces as ImportError("initialization
+    failed") with the KeyboardInterrupt as its context: still the exit status of a Ctrl-C."""
+    from flexjac.cli.command import main
+
+    try:
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt:
+            raise ImportError("initialization failed")  # noqa: B904 (as an extension's init does)
+    except ImportError as caught:
+        exc = caught
+    _failing_info(monkeypatch, exc)
+    assert main(["info"]) == 130
+    assert "Traceback" not in capsys.readouterr().err
+
+
+def test_a_compiled_part_refusing_flexjac_simd_is_one_line(monkeypatch, capsys):
+    """Any compiled part (the 3-D loop's too) that refuses $FLEXJAC_SIMD on import: one line
+    naming the variable and the valid values, exit 2."""
+    from flexjac.cli.command import main
+
+    monkeypatch.setenv("FLEXJAC_SIMD", "bogus")
+    _failing_info(monkeypatch, ImportError("FLEXJAC_SIMD=bogus: no such SIMD variant on this CPU"))
+    assert main(["info"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "FLEXJAC_SIMD='bogus' is not a valid value" in err[0]
+    assert "baseline, avx2, avx512" in err[0]

@@ -150,6 +150,11 @@ def main(argv: list[str] | None = None) -> int:
     except ImportError as exc:
         if _interrupted(exc):  # Ctrl-C inside an extension module's init: "initialization failed"
             return EXIT_INTERRUPT
+        if str(exc).startswith("FLEXJAC_SIMD="):  # a compiled part refused the setting
+            from flexjac._runtime.build import simd_error
+
+            print(f"flexjac: error: {simd_error(str(exc))}", file=sys.stderr)
+            return EXIT_USAGE
         raise
 
 
