@@ -17,6 +17,8 @@ _EXTRAS = {"scipy": "diagnose", "matplotlib": "diagnose", "casadi": "casadi"}
 EXIT_OK, EXIT_FINDING, EXIT_USAGE = 0, 1, 2
 # what a shell reports for a process ended by SIGPIPE (128 + 13); not 1, which means a finding
 EXIT_PIPE = 141
+# Ctrl-C: what a shell reports for a process ended by SIGINT (128 + 2)
+EXIT_INTERRUPT = 130
 
 
 class UserError(ValueError):
@@ -59,9 +61,11 @@ def write_json(obj, dest: str | Path) -> None:
     if str(dest) == "-":
         sys.stdout.write(text)
         return
+    from flexjac._runtime.outputs import write_text
+
     path = Path(dest)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
+    path.parent.mkdir(parents=True, exist_ok=True)  # as every command makes its output folder
+    write_text(path, text)
 
 
 def messenger(args: argparse.Namespace, prefix: str):

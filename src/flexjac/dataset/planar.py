@@ -30,12 +30,14 @@ import csv
 import io
 import json
 import math
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from flexjac._runtime.outputs import replacing
 from flexjac.dataset.common import (
     _COINCIDE_REL,
     SPLIT_VALUES,
@@ -45,6 +47,7 @@ from flexjac.dataset.common import (
     _cell_value,
     _positive,
     _read_sidecar,
+    check_dataset_file,
     column_index,
     labels,
     records,
@@ -152,8 +155,7 @@ def load_dataset(csv_path: str | Path, *, length: float | None = None,
     sends it through the csv module, which finds and names the bad cell.
     """
     path = Path(csv_path)
-    if not path.is_file():
-        raise DatasetError(f"{path}: no such dataset file")
+    check_dataset_file(path)
     raw = path.read_bytes()
 
     def text() -> str:  # read again: the bytes are not kept while the arrays are built
@@ -269,12 +271,12 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
     sample = [str(i) for i in range(n)] if sample is None else [str(s) for s in sample]
     if not overwrite:
         for target in (csv_path, json_path):
-            if target.exists():
+            if os.path.lexists(target):  # a dangling link too: never written through
                 raise DatasetError(f"{target}: exists; refusing to overwrite it")
     csv_path.parent.mkdir(parents=True, exist_ok=True)
     written = [c for c in (*REQUIRED_COLUMNS, TIME_COLUMN, *WRENCH_COLUMNS) if c in arrays]
     header = ["sample", *written] + (["split"] if split is not None else [])
-    with open(csv_path, "w" if overwrite else "x", newline="", encoding="utf-8") as handle:
+    with replacing(csv_path, "w", overwrite=overwrite, newline="", encoding="utf-8") as handle:
         writer = csv.writer(handle, lineterminator="\n")
         writer.writerow(header)
         for i in range(n):
@@ -284,7 +286,7 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
     if noise is not None:
         meta["noise"] = {k: float(v) for k, v in noise.items()}
     meta["description"] = description or ""
-    with open(json_path, "w" if overwrite else "x", encoding="utf-8") as handle:
+    with replacing(json_path, "w", overwrite=overwrite, encoding="utf-8") as handle:
         json.dump(meta, handle, indent=2)
         handle.write("\n")
     return csv_path, json_path

@@ -39,6 +39,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from flexjac._runtime.outputs import replacing, write_text
+
 #: effect -> (symbol, unit, lower bound, upper bound, bounds inclusive) of its value, or None
 #: for an effect without a parameter.  The names are the contract's effects that diagnose
 #: may name (flexjac.diagnose.candidates.CANDIDATES); the bounds are those of diagnose's fit
@@ -155,8 +157,7 @@ def write_model_toml(path: str | Path, name: str, length_m: float, ei_n_m2: floa
     path.parent.mkdir(parents=True, exist_ok=True)
     for target, data in copies.items():
         _write_new(target, data, overwrite)
-    with open(path, "w" if overwrite else "x", encoding="utf-8") as handle:
-        handle.write(text)
+    write_text(path, text, overwrite=overwrite)  # a link at path is replaced, not followed
     return path
 
 
@@ -186,19 +187,8 @@ def _write_new(target: Path, data: bytes, overwrite: bool) -> None:
     there, a symlink included, without following it.  The same bytes already there: kept."""
     if target.is_file() and not target.is_symlink() and target.read_bytes() == data:
         return
-    if not overwrite:
-        with open(target, "xb") as handle:  # O_EXCL: refuses an existing file or symlink
-            handle.write(data)
-        return
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.replace(tmp, target)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    with replacing(target, "wb", overwrite=overwrite) as handle:
+        handle.write(data)
 
 
 def _number(value, path: Path, key: str, low: float, high: float, inclusive: bool) -> float:
