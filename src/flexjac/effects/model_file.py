@@ -28,13 +28,11 @@ with a :class:`ModelFileError` (a ValueError) naming the file and the key.
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import math
 import os
 import re
 import stat
-import tempfile
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
