@@ -138,6 +138,12 @@ def check() -> list[str]:
                 else PIVOT_NONE)
         if bool(valid(p.code)) != p.valid or int(pivot(p.code)) != want or (want == PIVOT_NONE) == p.valid:
             raise ArithmeticError(f"path {p.code}: valid / pivot disagree with the table")
+    refuse = sp.lambdify((L,), length_refusal_expr(),
+                         {"is_finite": lambda x: int(bool(sp.Float(x).is_finite))})
+    for length, want in ((1.0, 0), (5e-324, 0), (0.0, -2), (-1.0, -2), (float("nan"), -2),
+                         (float("inf"), -2)):
+        if int(refuse(length)) != want:
+            raise ArithmeticError(f"length refusal of {length}: {int(refuse(length))}, expected {want}")
     facts.append("decisions: bend status and path code agree with their specification on every case")
     return facts
 
@@ -224,6 +230,17 @@ REFUSALS = (
             "(is length in m?)"),
     Refusal(-6, "STEP_SINGULAR", "J_i J_r is singular: eq. (4) has no step"),
 )
+REFUSAL_CODES = {r.const: r.code for r in REFUSALS}
+
+
+def length_refusal_expr() -> sp.Expr:
+    """BAD_LENGTH where ``length`` is not a finite number > 0, else 0: the C API's first test
+    of its arguments, as an expression for the interfaces that cannot raise (the ``status``
+    output of the named CasADi functions, derive/planar/casadi_api.py)."""
+    ok = sp.And(sp.Eq(is_finite(L), 1), L > 0)
+    return sp.Piecewise((REFUSAL_CODES["BAD_LENGTH"], sp.Not(ok)), (0, True))
+
+
 #: Wrist and tip closer than this times L: refused (POSES_COINCIDE).
 POSES_COINCIDE_REL = 1e-12
 #: |det(J_i J_r)| <= this times ||J_i J_r||_F^2: no step (STEP_SINGULAR).

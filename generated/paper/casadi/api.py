@@ -7,8 +7,8 @@ through the stages below, which hold only what the named function adds (shapes, 
 path code and its branches).
 
 Functions (operations = CasADi instructions):
-  flexjac_api_estimate_outputs                           50 operations
-  flexjac_api_flexion_jacobian_choose                    187 operations
+  flexjac_api_estimate_outputs                           63 operations
+  flexjac_api_flexion_jacobian_choose                    200 operations
   flexjac_api_flexion_jacobian_outputs                   63 operations
   flexjac_api_flexion_jacobian_fixed_port_force_outputs  8 operations
   flexjac_api_flexion_jacobian_fixed_tip_force_outputs   8 operations
@@ -40,7 +40,7 @@ NAMES = (
 
 
 def _build_flexjac_api_estimate_outputs():
-    """flexjac_api_estimate_outputs: 50 operations."""
+    """flexjac_api_estimate_outputs: 63 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('i0', 3, 1)
@@ -55,46 +55,59 @@ def _build_flexjac_api_estimate_outputs():
     v8 = i4[4]
     v10 = i4[5]
     v12 = i4[6]
-    v14 = ca.SX(1.0)
-    v15 = ca.fabs(v12)
-    v16 = ca.SX(float("inf"))
-    v17 = v15 < v16
-    v18 = v17 == v14
-    v19 = ca.logic_and(v14, v18)
-    v20 = i3[0]
-    v21 = ca.fabs(v12)
-    v22 = v20 < v21
-    v23 = ca.logic_and(v19, v22)
-    v24 = ca.logic_not(v23)
-    v25 = ca.if_else(v24, v14, 0)
-    v26 = ca.fabs(v0)
-    v27 = v26 < v16
-    v28 = v27 == v14
-    v29 = ca.logic_and(v14, v28)
-    v30 = ca.SX(0.0)
-    v31 = v0 * v21
-    v32 = v30 < v31
-    v33 = ca.logic_and(v29, v32)
-    v34 = i2[0]
-    v35 = v34 - v0
-    v36 = v35 * v21
-    v37 = v30 < v36
-    v38 = ca.logic_and(v33, v37)
-    v39 = ca.logic_not(v38)
-    v40 = ca.SX(2.0)
-    v41 = ca.if_else(v39, v40, 0)
-    v42 = ca.if_else(v23, v41, 0)
-    v43 = v25 + v42
-    v44 = v43 == v30
-    v45 = ca.logic_not(v44)
-    v46 = ca.SX(3.0)
-    v47 = v46 + v43
-    v48 = ca.if_else(v45, v47, 0)
-    return ca.Function('flexjac_api_estimate_outputs', [i0, i1, i2, i3, i4], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6, v8), ca.vertcat(v10), ca.vertcat(v12), ca.vertcat(v48)], ['i0', 'i1', 'i2', 'i3', 'i4'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6'])
+    v14 = ca.SX(0.0)
+    v15 = i2[0]
+    v16 = v14 < v15
+    v17 = ca.fabs(v15)
+    v18 = ca.SX(float("inf"))
+    v19 = v17 < v18
+    v20 = ca.SX(1.0)
+    v21 = v19 == v20
+    v22 = ca.logic_and(v16, v21)
+    v23 = ca.logic_not(v22)
+    v24 = ca.SX(-2.0)
+    v25 = ca.if_else(v23, v24, 0)
+    v26 = v25 != v14
+    v27 = ca.if_else(v26, v25, 0)
+    v28 = ca.logic_not(v26)
+    v29 = ca.fabs(v12)
+    v30 = v29 < v18
+    v31 = v30 == v20
+    v32 = ca.logic_and(v20, v31)
+    v33 = i3[0]
+    v34 = ca.fabs(v12)
+    v35 = v33 < v34
+    v36 = ca.logic_and(v32, v35)
+    v37 = ca.logic_not(v36)
+    v38 = ca.if_else(v37, v20, 0)
+    v39 = ca.fabs(v0)
+    v40 = v39 < v18
+    v41 = v40 == v20
+    v42 = ca.logic_and(v20, v41)
+    v43 = v0 * v34
+    v44 = v14 < v43
+    v45 = ca.logic_and(v42, v44)
+    v46 = v15 - v0
+    v47 = v46 * v34
+    v48 = v14 < v47
+    v49 = ca.logic_and(v45, v48)
+    v50 = ca.logic_not(v49)
+    v51 = ca.SX(2.0)
+    v52 = ca.if_else(v50, v51, 0)
+    v53 = ca.if_else(v36, v52, 0)
+    v54 = v38 + v53
+    v55 = v54 == v14
+    v56 = ca.logic_not(v55)
+    v57 = ca.SX(3.0)
+    v58 = v57 + v54
+    v59 = ca.if_else(v56, v58, 0)
+    v60 = ca.if_else(v28, v59, 0)
+    v61 = v27 + v60
+    return ca.Function('flexjac_api_estimate_outputs', [i0, i1, i2, i3, i4], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6, v8), ca.vertcat(v10), ca.vertcat(v12), ca.vertcat(v61)], ['i0', 'i1', 'i2', 'i3', 'i4'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6'])
 
 
 def _build_flexjac_api_flexion_jacobian_choose():
-    """flexjac_api_flexion_jacobian_choose: 187 operations."""
+    """flexjac_api_flexion_jacobian_choose: 200 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('i0', 3, 1)
@@ -103,179 +116,192 @@ def _build_flexjac_api_flexion_jacobian_choose():
     i3 = ca.SX.sym('i3', 2, 1)
     i4 = ca.SX.sym('i4', 1, 1)
     i5 = ca.SX.sym('i5', 11, 1)
-    v0 = ca.SX(1.0)
-    v1 = i5[10]
-    v2 = ca.fabs(v1)
-    v3 = ca.SX(float("inf"))
-    v4 = v2 < v3
-    v5 = v4 == v0
-    v6 = ca.logic_and(v0, v5)
-    v7 = i4[0]
-    v8 = ca.fabs(v1)
-    v9 = v7 < v8
-    v10 = ca.logic_and(v6, v9)
-    v11 = ca.logic_not(v10)
-    v12 = ca.if_else(v11, v0, 0)
-    v13 = i5[4]
-    v14 = ca.fabs(v13)
-    v15 = v14 < v3
-    v16 = v15 == v0
-    v17 = ca.logic_and(v0, v16)
-    v18 = ca.SX(0.0)
-    v19 = v13 * v8
-    v20 = v18 < v19
-    v21 = ca.logic_and(v17, v20)
-    v22 = i2[0]
-    v23 = v22 - v13
-    v24 = v23 * v8
-    v25 = v18 < v24
-    v26 = ca.logic_and(v21, v25)
-    v27 = ca.logic_not(v26)
-    v28 = ca.SX(2.0)
-    v29 = ca.if_else(v27, v28, 0)
-    v30 = i5[0]
-    v31 = ca.fabs(v30)
-    v32 = v31 < v3
-    v33 = ca.logic_and(v0, v32)
-    v34 = i5[1]
-    v35 = ca.fabs(v34)
-    v36 = v35 < v3
+    v0 = ca.SX(0.0)
+    v1 = i2[0]
+    v2 = v0 < v1
+    v3 = ca.fabs(v1)
+    v4 = ca.SX(float("inf"))
+    v5 = v3 < v4
+    v6 = ca.SX(1.0)
+    v7 = v5 == v6
+    v8 = ca.logic_and(v2, v7)
+    v9 = ca.logic_not(v8)
+    v10 = ca.SX(-2.0)
+    v11 = ca.if_else(v9, v10, 0)
+    v12 = v11 != v0
+    v13 = ca.if_else(v12, v11, 0)
+    v14 = ca.logic_not(v12)
+    v15 = i5[10]
+    v16 = ca.fabs(v15)
+    v17 = v16 < v4
+    v18 = v17 == v6
+    v19 = ca.logic_and(v6, v18)
+    v20 = i4[0]
+    v21 = ca.fabs(v15)
+    v22 = v20 < v21
+    v23 = ca.logic_and(v19, v22)
+    v24 = ca.logic_not(v23)
+    v25 = ca.if_else(v24, v6, 0)
+    v26 = i5[4]
+    v27 = ca.fabs(v26)
+    v28 = v27 < v4
+    v29 = v28 == v6
+    v30 = ca.logic_and(v6, v29)
+    v31 = v26 * v21
+    v32 = v0 < v31
+    v33 = ca.logic_and(v30, v32)
+    v34 = v1 - v26
+    v35 = v34 * v21
+    v36 = v0 < v35
     v37 = ca.logic_and(v33, v36)
-    v38 = i5[2]
-    v39 = ca.fabs(v38)
-    v40 = v39 < v3
-    v41 = ca.logic_and(v37, v40)
-    v42 = i5[3]
-    v43 = ca.fabs(v42)
-    v44 = v43 < v3
-    v45 = ca.logic_and(v41, v44)
-    v46 = v45 != v0
-    v47 = ca.SX(3.0)
-    v48 = ca.if_else(v46, v47, 0)
-    v49 = ca.if_else(v26, v48, 0)
-    v50 = v29 + v49
-    v51 = ca.if_else(v10, v50, 0)
-    v52 = v12 + v51
-    v53 = v52 == v18
-    v54 = ca.logic_not(v53)
-    v55 = i3[0]
-    v56 = ca.fabs(v55)
-    v57 = v56 < v3
-    v58 = ca.logic_and(v0, v57)
-    v59 = i3[1]
-    v60 = ca.fabs(v59)
-    v61 = v60 < v3
-    v62 = ca.logic_and(v58, v61)
-    v63 = v62 == v18
-    v64 = v47 + v52
-    v65 = ca.if_else(v63, v64, 0)
-    v66 = ca.logic_not(v63)
-    v67 = i0[0]
-    v68 = v55 - v67
-    v69 = v68 * v68
-    v70 = i0[1]
-    v71 = v59 - v70
-    v72 = v71 * v71
-    v73 = v69 + v72
-    v74 = ca.sqrt(v73)
-    v75 = ca.SX(1e-12)
-    v76 = v75 * v22
-    v77 = v74 <= v76
-    v78 = v77 == v0
-    v79 = ca.SX(7.0)
-    v80 = ca.if_else(v78, v79, 0)
-    v81 = ca.logic_not(v78)
-    v82 = v55 - v67
+    v38 = ca.logic_not(v37)
+    v39 = ca.SX(2.0)
+    v40 = ca.if_else(v38, v39, 0)
+    v41 = i5[0]
+    v42 = ca.fabs(v41)
+    v43 = v42 < v4
+    v44 = ca.logic_and(v6, v43)
+    v45 = i5[1]
+    v46 = ca.fabs(v45)
+    v47 = v46 < v4
+    v48 = ca.logic_and(v44, v47)
+    v49 = i5[2]
+    v50 = ca.fabs(v49)
+    v51 = v50 < v4
+    v52 = ca.logic_and(v48, v51)
+    v53 = i5[3]
+    v54 = ca.fabs(v53)
+    v55 = v54 < v4
+    v56 = ca.logic_and(v52, v55)
+    v57 = v56 != v6
+    v58 = ca.SX(3.0)
+    v59 = ca.if_else(v57, v58, 0)
+    v60 = ca.if_else(v37, v59, 0)
+    v61 = v40 + v60
+    v62 = ca.if_else(v23, v61, 0)
+    v63 = v25 + v62
+    v64 = v63 == v0
+    v65 = ca.logic_not(v64)
+    v66 = i3[0]
+    v67 = ca.fabs(v66)
+    v68 = v67 < v4
+    v69 = ca.logic_and(v6, v68)
+    v70 = i3[1]
+    v71 = ca.fabs(v70)
+    v72 = v71 < v4
+    v73 = ca.logic_and(v69, v72)
+    v74 = v73 == v0
+    v75 = v58 + v63
+    v76 = ca.if_else(v74, v75, 0)
+    v77 = ca.logic_not(v74)
+    v78 = i0[0]
+    v79 = v66 - v78
+    v80 = v79 * v79
+    v81 = i0[1]
+    v82 = v70 - v81
     v83 = v82 * v82
-    v84 = v59 - v70
-    v85 = v84 * v84
-    v86 = v83 + v85
-    v87 = ca.sqrt(v86)
-    v88 = v22 / v87
-    v89 = v0 - v88
-    v90 = v22 * v83
-    v91 = ca.SX(-1.5)
-    v92 = ca.constpow(v86, v91)
-    v93 = v90 * v92
-    v94 = v89 + v93
-    v95 = ca.fabs(v94)
-    v96 = v95 < v3
-    v97 = ca.logic_and(v0, v96)
-    v98 = v22 * v92
-    v99 = v98 * v82
-    v100 = v99 * v84
-    v101 = ca.fabs(v100)
-    v102 = v101 < v3
-    v103 = ca.logic_and(v97, v102)
-    v104 = ca.fabs(v100)
-    v105 = v104 < v3
-    v106 = ca.logic_and(v103, v105)
-    v107 = v0 - v88
-    v108 = v22 * v85
-    v109 = v108 * v92
-    v110 = v107 + v109
-    v111 = ca.fabs(v110)
-    v112 = v111 < v3
-    v113 = ca.logic_and(v106, v112)
-    v114 = v113 == v18
-    v115 = ca.SX(9.0)
-    v116 = ca.if_else(v114, v115, 0)
-    v117 = ca.logic_not(v114)
-    v118 = ca.if_else(v117, v52, 0)
-    v119 = v116 + v118
-    v120 = ca.if_else(v81, v119, 0)
-    v121 = v80 + v120
-    v122 = ca.if_else(v66, v121, 0)
-    v123 = v65 + v122
-    v124 = ca.if_else(v54, v123, 0)
-    v126 = v124 == v18
-    v128 = v0 <= v124
-    v129 = v124 <= v47
-    v130 = ca.logic_and(v128, v129)
-    v132 = ca.if_else(v126, v67, 0)
-    v133 = ca.logic_not(v126)
-    v134 = ca.SX(-0.25)
-    v135 = ca.if_else(v133, v134, 0)
-    v136 = v132 + v135
-    v138 = ca.if_else(v126, v70, 0)
-    v140 = i0[2]
-    v141 = ca.if_else(v126, v140, 0)
-    v142 = ca.SX(-0.0131)
-    v143 = ca.if_else(v133, v142, 0)
-    v144 = v141 + v143
-    v146 = i1[0]
-    v147 = ca.if_else(v126, v146, 0)
-    v148 = ca.logic_not(v126)
-    v149 = ca.SX(0.105)
-    v150 = ca.if_else(v148, v149, 0)
-    v151 = v147 + v150
-    v153 = i1[1]
-    v154 = ca.if_else(v126, v153, 0)
-    v155 = ca.SX(0.0039)
-    v156 = ca.if_else(v148, v155, 0)
+    v84 = v80 + v83
+    v85 = ca.sqrt(v84)
+    v86 = ca.SX(1e-12)
+    v87 = v86 * v1
+    v88 = v85 <= v87
+    v89 = v88 == v6
+    v90 = ca.SX(7.0)
+    v91 = ca.if_else(v89, v90, 0)
+    v92 = ca.logic_not(v89)
+    v93 = v66 - v78
+    v94 = v93 * v93
+    v95 = v70 - v81
+    v96 = v95 * v95
+    v97 = v94 + v96
+    v98 = ca.sqrt(v97)
+    v99 = v1 / v98
+    v100 = v6 - v99
+    v101 = v1 * v94
+    v102 = ca.SX(-1.5)
+    v103 = ca.constpow(v97, v102)
+    v104 = v101 * v103
+    v105 = v100 + v104
+    v106 = ca.fabs(v105)
+    v107 = v106 < v4
+    v108 = ca.logic_and(v6, v107)
+    v109 = v1 * v103
+    v110 = v109 * v93
+    v111 = v110 * v95
+    v112 = ca.fabs(v111)
+    v113 = v112 < v4
+    v114 = ca.logic_and(v108, v113)
+    v115 = ca.fabs(v111)
+    v116 = v115 < v4
+    v117 = ca.logic_and(v114, v116)
+    v118 = v6 - v99
+    v119 = v1 * v96
+    v120 = v119 * v103
+    v121 = v118 + v120
+    v122 = ca.fabs(v121)
+    v123 = v122 < v4
+    v124 = ca.logic_and(v117, v123)
+    v125 = v124 == v0
+    v126 = ca.SX(9.0)
+    v127 = ca.if_else(v125, v126, 0)
+    v128 = ca.logic_not(v125)
+    v129 = ca.if_else(v128, v63, 0)
+    v130 = v127 + v129
+    v131 = ca.if_else(v92, v130, 0)
+    v132 = v91 + v131
+    v133 = ca.if_else(v77, v132, 0)
+    v134 = v76 + v133
+    v135 = ca.if_else(v65, v134, 0)
+    v136 = ca.if_else(v14, v135, 0)
+    v137 = v13 + v136
+    v139 = v137 == v0
+    v141 = v6 <= v137
+    v142 = v137 <= v58
+    v143 = ca.logic_and(v141, v142)
+    v145 = ca.if_else(v139, v78, 0)
+    v146 = ca.logic_not(v139)
+    v147 = ca.SX(-0.25)
+    v148 = ca.if_else(v146, v147, 0)
+    v149 = v145 + v148
+    v151 = ca.if_else(v139, v81, 0)
+    v153 = i0[2]
+    v154 = ca.if_else(v139, v153, 0)
+    v155 = ca.SX(-0.0131)
+    v156 = ca.if_else(v146, v155, 0)
     v157 = v154 + v156
-    v159 = i1[2]
-    v160 = ca.if_else(v126, v159, 0)
-    v161 = ca.SX(0.0428)
-    v162 = ca.if_else(v148, v161, 0)
-    v163 = v160 + v162
-    v165 = ca.if_else(v126, v22, 0)
-    v166 = ca.logic_not(v126)
-    v167 = ca.SX(0.355)
-    v168 = ca.if_else(v166, v167, 0)
-    v169 = v165 + v168
-    v171 = ca.if_else(v130, v67, 0)
-    v172 = ca.logic_not(v130)
-    v173 = ca.if_else(v172, v134, 0)
-    v174 = v171 + v173
-    v176 = ca.if_else(v130, v70, 0)
-    v178 = ca.if_else(v130, v55, 0)
-    v180 = ca.if_else(v130, v59, 0)
-    v182 = ca.if_else(v130, v22, 0)
-    v183 = ca.logic_not(v130)
-    v184 = ca.if_else(v183, v167, 0)
-    v185 = v182 + v184
-    return ca.Function('flexjac_api_flexion_jacobian_choose', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v124), ca.vertcat(v126), ca.vertcat(v130), ca.vertcat(v136, v138, v144), ca.vertcat(v151, v157, v163), ca.vertcat(v169), ca.vertcat(v174, v176), ca.vertcat(v178, v180), ca.vertcat(v185)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8'])
+    v159 = i1[0]
+    v160 = ca.if_else(v139, v159, 0)
+    v161 = ca.logic_not(v139)
+    v162 = ca.SX(0.105)
+    v163 = ca.if_else(v161, v162, 0)
+    v164 = v160 + v163
+    v166 = i1[1]
+    v167 = ca.if_else(v139, v166, 0)
+    v168 = ca.SX(0.0039)
+    v169 = ca.if_else(v161, v168, 0)
+    v170 = v167 + v169
+    v172 = i1[2]
+    v173 = ca.if_else(v139, v172, 0)
+    v174 = ca.SX(0.0428)
+    v175 = ca.if_else(v161, v174, 0)
+    v176 = v173 + v175
+    v178 = ca.if_else(v139, v1, 0)
+    v179 = ca.logic_not(v139)
+    v180 = ca.SX(0.355)
+    v181 = ca.if_else(v179, v180, 0)
+    v182 = v178 + v181
+    v184 = ca.if_else(v143, v78, 0)
+    v185 = ca.logic_not(v143)
+    v186 = ca.if_else(v185, v147, 0)
+    v187 = v184 + v186
+    v189 = ca.if_else(v143, v81, 0)
+    v191 = ca.if_else(v143, v66, 0)
+    v193 = ca.if_else(v143, v70, 0)
+    v195 = ca.if_else(v143, v1, 0)
+    v196 = ca.logic_not(v143)
+    v197 = ca.if_else(v196, v180, 0)
+    v198 = v195 + v197
+    return ca.Function('flexjac_api_flexion_jacobian_choose', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v137), ca.vertcat(v139), ca.vertcat(v143), ca.vertcat(v149, v151, v157), ca.vertcat(v164, v170, v176), ca.vertcat(v182), ca.vertcat(v187, v189), ca.vertcat(v191, v193), ca.vertcat(v198)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8'])
 
 
 def _build_flexjac_api_flexion_jacobian_outputs():
