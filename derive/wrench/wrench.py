@@ -207,7 +207,7 @@ PINNED_OUT = ["J11", "J12", "J21", "J22", "port_arc_length", "port_force_over_ei
               "residual_force"]
 CLAMPED_OUT = ["port_arc_length", "port_force_over_ei", "tip_force_over_ei", "port_force",
                "tip_force_normal", "clamp_moment", "tip_x", "tip_y", "tip_angle", "tip_force_x",
-               "tip_force_y", "port_lateral_residual"]
+               "tip_force_y", "port_lateral_residual", "port_deflection"]
 INPUTS = [("wrist_pose", 3), ("wrist_wrench", 3), ("port_position", 2), ("length", 1), ("ei", 1)]
 #: Why a wrench estimate is flagged (the runtime's reasons, written into the manifest).
 REASONS = {
@@ -256,8 +256,9 @@ def clamped_builder(x):
     chi = ca.atan(y_L / length)  # the tip sits at L (cos, sin)(theta_w + chi), as derive/effects/effects.py
     tip = wp[:2] + length * ca.vertcat(ca.cos(wp[2] + chi), ca.sin(wp[2] + chi))
     f_tip = Fp * n - wr[:2]
+    # y(a) in the clamp frame: the shape's deflection at the port (WrenchEstimate.port_deflection)
     return [a_k, Fp / ei, Ft / ei, Fp, Ft, M, tip[0], tip[1], wp[2] + ca.atan(s_L), f_tip[0],
-            f_tip[1], v - y_a]
+            f_tip[1], v - y_a, y_a]
 
 
 def _check_inversion() -> list[str]:
@@ -291,14 +292,15 @@ def _check_inversion() -> list[str]:
         cv2, ct = rng.uniform(-6, 6), rng.uniform(-3, 3)
         wp, tp, wr, pp = fmeasc(0.01, -0.02, ph, av, cv2, ct, fa, ei, Lv)
         outc = np.asarray(fc(wp, wr, pp, Lv, ei)).ravel()
+        ya_c = float(clamped_deflection(a)[0].subs({a: av, c: cv2, c_t: ct, L: Lv}))
         worst_c = max(worst_c, max(abs(outc[0] - av), abs(outc[1] - cv2), abs(outc[2] - ct),
                                    abs(outc[6] - tp[0]), abs(outc[7] - tp[1]), abs(outc[8] - tp[2]),
-                                   abs(outc[11])))
+                                   abs(outc[11]), abs(outc[12] - ya_c)))
     require(worst < 1e-10, f"pinned wrench inversion recovers a, F_p/EI and the tip: {worst}")
     require(worst_c < 1e-10, f"clamped wrench inversion recovers a, F_p, F_t and the tip: {worst_c}")
     require(lever_gap < 1e-12, f"straight shaft: the wrench inversion's J is the lever: {lever_gap}")
     return [f"pinned wrench inversion recovers a, F_p/EI and the tip pose (max error {worst:.1e}, "
             "12 random configurations, one straight)",
             f"straight shaft: its J equals the lever Jacobian (max difference {lever_gap:.1e})",
-            f"clamped wrench inversion recovers a, F_p/EI, F_t/EI and the tip pose "
+            f"clamped wrench inversion recovers a, F_p/EI, F_t/EI, y(a) and the tip pose "
             f"(max error {worst_c:.1e})"]

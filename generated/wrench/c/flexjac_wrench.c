@@ -12,8 +12,8 @@
  * Functions (operations = CasADi instructions):
  *   flexjac_wrench_pinned_inversion(wrist_pose[3], wrist_wrench[3], port_position[2], length[1], ei[1]) -> [J11, J12, J21, J22, port_arc_length, port_force_over_ei, port_force, port_deflection, chord_angle, tip_x, tip_y, tip_angle, tip_force_x, tip_force_y, tip_force_axial, wrist_angle_residual, residual_eq18, residual_force]
  *     Wrist pose + wrist wrench + calibrated port -> a, F_p/EI, the loads, the tip pose and J_i (pinned wrist; F_p/EI in closed form given a, Newton on eq. 18 in a).  (325 operations)
- *   flexjac_wrench_clamped_inversion(wrist_pose[3], wrist_wrench[3], port_position[2], length[1], ei[1]) -> [port_arc_length, port_force_over_ei, tip_force_over_ei, port_force, tip_force_normal, clamp_moment, tip_x, tip_y, tip_angle, tip_force_x, tip_force_y, port_lateral_residual]
- *     Clamped wrist (wrist_clamp): a along the clamp, F_p and F_t from the wrench with its clamp moment, the tip pose, the port's lateral residual.  (110 operations)
+ *   flexjac_wrench_clamped_inversion(wrist_pose[3], wrist_wrench[3], port_position[2], length[1], ei[1]) -> [port_arc_length, port_force_over_ei, tip_force_over_ei, port_force, tip_force_normal, clamp_moment, tip_x, tip_y, tip_angle, tip_force_x, tip_force_y, port_lateral_residual, port_deflection]
+ *     Clamped wrist (wrist_clamp): a along the clamp, F_p and F_t from the wrench with its clamp moment, the tip pose, the port's lateral residual.  (111 operations)
  *   flexjac_wrench_fuse(wrist_pose[3], tip_pose[3], wrist_wrench[3], port_position[2], weights[11], length[1], ei[1], start[5]) -> [x_w, y_w, chord_angle, port_arc_length, port_force_over_ei, J11, J12, J21, J22, info_00, info_01, info_02, info_03, info_04, info_10, info_11, info_12, info_13, info_14, info_20, info_21, info_22, info_23, info_24, info_30, info_31, info_32, info_33, info_34, info_40, info_41, info_42, info_43, info_44, dJ0_d0, dJ0_d1, dJ0_d2, dJ0_d3, dJ0_d4, dJ1_d0, dJ1_d1, dJ1_d2, dJ1_d3, dJ1_d4, dJ2_d0, dJ2_d1, dJ2_d2, dJ2_d3, dJ2_d4, dJ3_d0, dJ3_d1, dJ3_d2, dJ3_d3, dJ3_d4, port_x, port_y, tip_x, tip_y, tip_angle, wrist_angle, port_force, dport_x_d0, dport_x_d1, dport_x_d2, dport_x_d3, dport_x_d4, dport_y_d0, dport_y_d1, dport_y_d2, dport_y_d3, dport_y_d4, dtip_x_d0, dtip_x_d1, dtip_x_d2, dtip_x_d3, dtip_x_d4, dtip_y_d0, dtip_y_d1, dtip_y_d2, dtip_y_d3, dtip_y_d4, dtip_angle_d0, dtip_angle_d1, dtip_angle_d2, dtip_angle_d3, dtip_angle_d4, dwrist_angle_d0, dwrist_angle_d1, dwrist_angle_d2, dwrist_angle_d3, dwrist_angle_d4, dport_force_d0, dport_force_d1, dport_force_d2, dport_force_d3, dport_force_d4, chi2, last_step]
  *     Weighted least squares over (x_w, y_w, phi, a, F_p/EI) from any sensor subset (10 Gauss-Newton steps from 'start'); J, information matrix, sensitivities.  (7233 operations)
  *   flexjac_wrench_information(wrist_pose[3], tip_pose[3], wrist_wrench[3], port_position[2], weights[11], length[1], ei[1], start[5]) -> [info_00, info_01, info_02, info_03, info_04, info_10, info_11, info_12, info_13, info_14, info_20, info_21, info_22, info_23, info_24, info_30, info_31, info_32, info_33, info_34, info_40, info_41, info_42, info_43, info_44]
@@ -117,7 +117,7 @@ static const casadi_int casadi_s0[3] = {3, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
 static const casadi_int casadi_s2[3] = {1, 1, 1};
 static const casadi_int casadi_s3[3] = {18, 1, 1};
-static const casadi_int casadi_s4[3] = {12, 1, 1};
+static const casadi_int casadi_s4[3] = {13, 1, 1};
 static const casadi_int casadi_s5[3] = {11, 1, 1};
 static const casadi_int casadi_s6[3] = {5, 1, 1};
 static const casadi_int casadi_s7[3] = {98, 1, 1};
@@ -541,7 +541,7 @@ CASADI_SYMBOL_EXPORT int flexjac_wrench_pinned_inversion_work_bytes(casadi_int *
   return 0;
 }
 
-/* flexjac_wrench_clamped_inversion:(wrist_pose[3],wrist_wrench[3],port_position[2],length,ei)->(out[12]) */
+/* flexjac_wrench_clamped_inversion:(wrist_pose[3],wrist_wrench[3],port_position[2],length,ei)->(out[13]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
@@ -656,6 +656,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a06+a18);
   a04=(a04-a06);
   if (res[0]!=0) res[0][11]=a04;
+  if (res[0]!=0) res[0][12]=a06;
   return 0;
 }
 

@@ -8,7 +8,7 @@ path code and its branches).
 
 Functions (operations = CasADi instructions):
   flexjac_wrench_api_pinned_inversion_outputs     36 operations
-  flexjac_wrench_api_clamped_inversion_outputs    24 operations
+  flexjac_wrench_api_clamped_inversion_outputs    26 operations
   flexjac_wrench_api_fuse_outputs                 196 operations
   flexjac_wrench_api_information_outputs          50 operations
   flexjac_wrench_api_fuse_clamped_outputs         200 operations
@@ -59,7 +59,7 @@ def _build_flexjac_wrench_api_pinned_inversion_outputs():
 
 
 def _build_flexjac_wrench_api_clamped_inversion_outputs():
-    """flexjac_wrench_api_clamped_inversion_outputs: 24 operations."""
+    """flexjac_wrench_api_clamped_inversion_outputs: 26 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('i0', 3, 1)
@@ -67,7 +67,7 @@ def _build_flexjac_wrench_api_clamped_inversion_outputs():
     i2 = ca.SX.sym('i2', 2, 1)
     i3 = ca.SX.sym('i3', 1, 1)
     i4 = ca.SX.sym('i4', 1, 1)
-    i5 = ca.SX.sym('i5', 12, 1)
+    i5 = ca.SX.sym('i5', 13, 1)
     v0 = i5[0]
     v2 = i5[1]
     v4 = i5[2]
@@ -80,7 +80,8 @@ def _build_flexjac_wrench_api_clamped_inversion_outputs():
     v18 = i5[9]
     v20 = i5[10]
     v22 = i5[11]
-    return ca.Function('flexjac_wrench_api_clamped_inversion_outputs', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6), ca.vertcat(v8), ca.vertcat(v10), ca.vertcat(v12, v14), ca.vertcat(v16), ca.vertcat(v18), ca.vertcat(v20), ca.vertcat(v22)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8', 'o9', 'o10'])
+    v24 = i5[12]
+    return ca.Function('flexjac_wrench_api_clamped_inversion_outputs', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6), ca.vertcat(v8), ca.vertcat(v10), ca.vertcat(v12, v14), ca.vertcat(v16), ca.vertcat(v18), ca.vertcat(v20), ca.vertcat(v22), ca.vertcat(v24)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8', 'o9', 'o10', 'o11'])
 
 
 def _build_flexjac_wrench_api_fuse_outputs():
@@ -430,7 +431,7 @@ def _stage(name):
 # decides a path the flat function and the lever again on the inputs the first stage chose.
 RECIPES = {  # symbol: (flat, lever, inputs (name, rows, cols), flat inputs, output names)
     'flexjac_wrench_api_pinned_inversion': ('flexjac_wrench_pinned_inversion', None, [('wrist_pose', 3, 1), ('wrist_wrench', 3, 1), ('port_position', 2, 1), ('length', 1, 1), ('ei', 1, 1)], 5, ('J', 'port_arc_length', 'port_force_over_ei', 'port_force', 'port_deflection', 'chord_angle', 'tip_position', 'tip_angle', 'tip_force_x', 'tip_force_y', 'tip_force_axial', 'wrist_angle_residual', 'residual_eq18', 'residual_force')),
-    'flexjac_wrench_api_clamped_inversion': ('flexjac_wrench_clamped_inversion', None, [('wrist_pose', 3, 1), ('wrist_wrench', 3, 1), ('port_position', 2, 1), ('length', 1, 1), ('ei', 1, 1)], 5, ('port_arc_length', 'port_force_over_ei', 'tip_force_over_ei', 'port_force', 'tip_force_normal', 'clamp_moment', 'tip_position', 'tip_angle', 'tip_force_x', 'tip_force_y', 'port_lateral_residual')),
+    'flexjac_wrench_api_clamped_inversion': ('flexjac_wrench_clamped_inversion', None, [('wrist_pose', 3, 1), ('wrist_wrench', 3, 1), ('port_position', 2, 1), ('length', 1, 1), ('ei', 1, 1)], 5, ('port_arc_length', 'port_force_over_ei', 'tip_force_over_ei', 'port_force', 'tip_force_normal', 'clamp_moment', 'tip_position', 'tip_angle', 'tip_force_x', 'tip_force_y', 'port_lateral_residual', 'port_deflection')),
     'flexjac_wrench_api_fuse': ('flexjac_wrench_fuse', None, [('wrist_pose', 3, 1), ('tip_pose', 3, 1), ('wrist_wrench', 3, 1), ('port_position', 2, 1), ('weights', 11, 1), ('length', 1, 1), ('ei', 1, 1), ('start', 5, 1)], 8, ('x_w', 'y_w', 'chord_angle', 'port_arc_length', 'port_force_over_ei', 'J', 'info_00', 'info_01', 'info_02', 'info_03', 'info_04', 'info_10', 'info_11', 'info_12', 'info_13', 'info_14', 'info_20', 'info_21', 'info_22', 'info_23', 'info_24', 'info_30', 'info_31', 'info_32', 'info_33', 'info_34', 'info_40', 'info_41', 'info_42', 'info_43', 'info_44', 'dJ0_d0', 'dJ0_d1', 'dJ0_d2', 'dJ0_d3', 'dJ0_d4', 'dJ1_d0', 'dJ1_d1', 'dJ1_d2', 'dJ1_d3', 'dJ1_d4', 'dJ2_d0', 'dJ2_d1', 'dJ2_d2', 'dJ2_d3', 'dJ2_d4', 'dJ3_d0', 'dJ3_d1', 'dJ3_d2', 'dJ3_d3', 'dJ3_d4', 'port_position_estimate', 'tip_position', 'tip_angle', 'wrist_angle', 'port_force', 'dport_x_d0', 'dport_x_d1', 'dport_x_d2', 'dport_x_d3', 'dport_x_d4', 'dport_y_d0', 'dport_y_d1', 'dport_y_d2', 'dport_y_d3', 'dport_y_d4', 'dtip_x_d0', 'dtip_x_d1', 'dtip_x_d2', 'dtip_x_d3', 'dtip_x_d4', 'dtip_y_d0', 'dtip_y_d1', 'dtip_y_d2', 'dtip_y_d3', 'dtip_y_d4', 'dtip_angle_d0', 'dtip_angle_d1', 'dtip_angle_d2', 'dtip_angle_d3', 'dtip_angle_d4', 'dwrist_angle_d0', 'dwrist_angle_d1', 'dwrist_angle_d2', 'dwrist_angle_d3', 'dwrist_angle_d4', 'dport_force_d0', 'dport_force_d1', 'dport_force_d2', 'dport_force_d3', 'dport_force_d4', 'chi2', 'last_step')),
     'flexjac_wrench_api_information': ('flexjac_wrench_information', None, [('wrist_pose', 3, 1), ('tip_pose', 3, 1), ('wrist_wrench', 3, 1), ('port_position', 2, 1), ('weights', 11, 1), ('length', 1, 1), ('ei', 1, 1), ('start', 5, 1)], 8, ('info_00', 'info_01', 'info_02', 'info_03', 'info_04', 'info_10', 'info_11', 'info_12', 'info_13', 'info_14', 'info_20', 'info_21', 'info_22', 'info_23', 'info_24', 'info_30', 'info_31', 'info_32', 'info_33', 'info_34', 'info_40', 'info_41', 'info_42', 'info_43', 'info_44')),
     'flexjac_wrench_api_fuse_clamped': ('flexjac_wrench_fuse_clamped', None, [('wrist_pose', 3, 1), ('tip_pose', 3, 1), ('wrist_wrench', 3, 1), ('port_position', 2, 1), ('weights', 11, 1), ('length', 1, 1), ('ei', 1, 1), ('start', 6, 1)], 8, ('x_w', 'y_w', 'wrist_angle', 'port_arc_length', 'port_force_over_ei', 'tip_force_over_ei', 'info_00', 'info_01', 'info_02', 'info_03', 'info_04', 'info_05', 'info_10', 'info_11', 'info_12', 'info_13', 'info_14', 'info_15', 'info_20', 'info_21', 'info_22', 'info_23', 'info_24', 'info_25', 'info_30', 'info_31', 'info_32', 'info_33', 'info_34', 'info_35', 'info_40', 'info_41', 'info_42', 'info_43', 'info_44', 'info_45', 'info_50', 'info_51', 'info_52', 'info_53', 'info_54', 'info_55', 'port_position_estimate', 'tip_position', 'tip_angle', 'port_force', 'tip_force', 'clamp_moment', 'dport_x_d0', 'dport_x_d1', 'dport_x_d2', 'dport_x_d3', 'dport_x_d4', 'dport_x_d5', 'dport_y_d0', 'dport_y_d1', 'dport_y_d2', 'dport_y_d3', 'dport_y_d4', 'dport_y_d5', 'dtip_x_d0', 'dtip_x_d1', 'dtip_x_d2', 'dtip_x_d3', 'dtip_x_d4', 'dtip_x_d5', 'dtip_y_d0', 'dtip_y_d1', 'dtip_y_d2', 'dtip_y_d3', 'dtip_y_d4', 'dtip_y_d5', 'dtip_angle_d0', 'dtip_angle_d1', 'dtip_angle_d2', 'dtip_angle_d3', 'dtip_angle_d4', 'dtip_angle_d5', 'dport_force_d0', 'dport_force_d1', 'dport_force_d2', 'dport_force_d3', 'dport_force_d4', 'dport_force_d5', 'dtip_force_d0', 'dtip_force_d1', 'dtip_force_d2', 'dtip_force_d3', 'dtip_force_d4', 'dtip_force_d5', 'dclamp_moment_d0', 'dclamp_moment_d1', 'dclamp_moment_d2', 'dclamp_moment_d3', 'dclamp_moment_d4', 'dclamp_moment_d5', 'chi2', 'last_step')),

@@ -7,7 +7,7 @@ depend on the CasADi version that emitted it.
 
 Functions (operations = CasADi instructions):
   flexjac_wrench_pinned_inversion     325 operations
-  flexjac_wrench_clamped_inversion    110 operations
+  flexjac_wrench_clamped_inversion    111 operations
   flexjac_wrench_fuse                 7233 operations
   flexjac_wrench_information          293 operations
   flexjac_wrench_fuse_clamped         11239 operations
@@ -346,7 +346,7 @@ def _build_flexjac_wrench_pinned_inversion():
 
 
 def _build_flexjac_wrench_clamped_inversion():
-    """flexjac_wrench_clamped_inversion: 110 operations."""
+    """flexjac_wrench_clamped_inversion: 111 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('wrist_pose', 3, 1)
@@ -452,7 +452,7 @@ def _build_flexjac_wrench_clamped_inversion():
     v106 = v103 * v105
     v107 = v101 + v106
     v108 = v95 - v107
-    return ca.Function('flexjac_wrench_clamped_inversion', [i0, i1, i2, i3, i4], [ca.vertcat(v11, v27, v33, v25, v32, v13, v61, v66, v84, v88, v91, v108)], ['wrist_pose', 'wrist_wrench', 'port_position', 'length', 'ei'], ['out'])
+    return ca.Function('flexjac_wrench_clamped_inversion', [i0, i1, i2, i3, i4], [ca.vertcat(v11, v27, v33, v25, v32, v13, v61, v66, v84, v88, v91, v108, v107)], ['wrist_pose', 'wrist_wrench', 'port_position', 'length', 'ei'], ['out'])
 
 
 def _build_flexjac_wrench_fuse():

@@ -103,7 +103,7 @@ def _one(model, o, wrist_pose, wrist_wrench, port_position, length, sd, sigmas, 
     if not reason and not (0.0 < a < length):
         reason = text["outside"]
     f_ax = row[9] * math.cos(ph) + row[10] * math.sin(ph)
-    return WrenchEstimate(model, o[0], o[1], o[3], f64(math.nan), f64(ph), o[6:9], o[9:11],
+    return WrenchEstimate(model, o[0], o[1], o[3], o[12], f64(ph), o[6:9], o[9:11],
                           f64(f_ax), o[2], o[5], f64(0.0), np.full((2, 2), np.nan),
                           np.bool_(not reason), np.str_(reason))
 
@@ -136,7 +136,7 @@ def _rows(model, out, wrist, wr, port, length, sd, moment_sigmas, batched, b) ->
         else:
             a, c, ct, fp = (out[:, k] for k in range(4))
             mz, tip, f_tip = out[:, 5], out[:, 6:9], out[:, 9:11]
-            ya = np.full(n, np.nan)
+            ya = out[:, 12]
             ph = wrist[:, 2].copy()
             t = np.column_stack([np.cos(ph), np.sin(ph)])
             f_ax = (f_tip * t).sum(axis=1)
