@@ -8,6 +8,9 @@ import os
 
 import numpy as np
 
+#: The largest thread count accepted (a C int; the bindings use at most their own cap).
+MAX_WORKERS = 2**31 - 1
+
 
 def workers(value) -> int:
     """The thread count of a batch: an int >= 1, or negative as scipy's ``workers`` (-1 every CPU
@@ -15,6 +18,9 @@ def workers(value) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise ValueError(f"workers: expected an int (1, 2, ... or -1 for every CPU), got {value!r}")
     count = int(value)
+    if count > MAX_WORKERS:  # the bindings count threads in a C long
+        raise ValueError(f"workers: {value} threads is more than a thread count can be "
+                         f"(at most {MAX_WORKERS}; -1 for every CPU)")
     if count < 0:
         cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
         count += cpus + 1

@@ -203,8 +203,8 @@ def is_large_batch(poses) -> bool:
 def as_rows(x, name: str) -> np.ndarray:
     """A float64 array as it is (the loop reads any row stride with adjacent columns), anything
     else as a C-contiguous float64 copy (refused by name if it is not real numbers)."""
-    if type(x) is np.ndarray and x.dtype == np.float64:
-        return x
+    if type(x) is np.ndarray and x.dtype == np.float64 and x.flags.aligned:
+        return x  # (an unaligned one is copied: the loop reads only aligned rows, same bits)
     from flexjac._runtime import validate as _validate
 
     return _validate.as_array(x, name)

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+import numbers
+
 import numpy as np
 
 
@@ -11,10 +14,16 @@ def as_array(x, name: str) -> np.ndarray:
     try:
         arr = x if isinstance(x, np.ndarray) else np.asarray(x)
     except (TypeError, ValueError, OverflowError) as exc:
+        if "inhomogeneous" in str(exc) or "sequence" in str(exc):
+            raise ValueError(f"{name}: expected a rectangular array of numbers, got rows of "
+                             "different lengths (a ragged list)") from None
         raise ValueError(f"{name}: expected numbers (real): {exc}") from None
     if arr.dtype.kind not in "iuf":
         raise ValueError(f"{name}: expected numbers (real), got dtype {arr.dtype}")
-    return np.asarray(arr, dtype=np.float64, order="C")  # keeps a 0-d input 0-d
+    # one conversion for every dtype, order, byte order and alignment: the same float64 C-order
+    # array (so the same numbers) whatever the caller's layout
+    out = np.array(arr, dtype=np.float64, order="C", copy=None)  # keeps a 0-d input 0-d
+    return out if out.flags.aligned else out.copy()
 
 
 def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
@@ -37,13 +46,35 @@ def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
     return np.ascontiguousarray(arr), batched
 
 
+def is_real_number(x) -> bool:
+    """``x`` is one real number as flexjac takes it: a Python int or float, a numpy integer or
+    floating scalar, a 0-d integer or floating array, or another numbers.Real (Fraction).
+    Never a bool (numpy's either), a complex (a conversion drops its imaginary part), a
+    datetime or timedelta (numpy's timedelta64 is an integer subclass), text or None; the
+    compiled bindings apply the same test (csrc/flexjac_args.h is_real_number)."""
+    if isinstance(x, (bool, np.bool_, np.timedelta64, np.datetime64)):
+        return False
+    if isinstance(x, (int, float, np.integer, np.floating)):
+        return True
+    if isinstance(x, np.ndarray):
+        return x.ndim == 0 and x.dtype.kind in "iuf"
+    return isinstance(x, numbers.Real)
+
+
 def _number(x, name: str) -> float:
-    if isinstance(x, (bool, str, bytes)) or x is None or np.ndim(x) != 0:
-        raise ValueError(f"{name} must be a number, got {x!r}")
+    if not is_real_number(x):
+        raise ValueError(f"{name} must be a number (real: not a bool, complex or text), got {x!r}")
     try:
         return float(x)
     except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{name} must be a real number, got {x!r}") from None
+
+
+def integer(x, name: str, minimum: int) -> int:
+    """An integral number >= ``minimum`` (2 or 2.0; never a bool, 2.5, text)."""
+    if not is_real_number(x) or not math.isfinite(float(x)) or int(x) != x or int(x) < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {x!r}")
+    return int(x)
 
 
 def positive_scalar(x, name: str) -> float:

@@ -75,8 +75,10 @@ static Py_ssize_t rows_2d(PyObject *o, int width, Py_ssize_t *stride) {
     return PyArray_DIMS(a)[0];
 }
 
-/* a number, or NAN (and no exception) when it is not one */
+/* a real number, or NAN (and no exception) when it is not one (a bool, a complex: the
+ * checked path then refuses it by name) */
 static double number(PyObject *o) {
+    if (!is_real_number(o)) return NAN;
     double v = PyFloat_AsDouble(o);
     if (v == -1.0 && PyErr_Occurred()) {
         PyErr_Clear();

@@ -61,7 +61,10 @@ static PyArrayObject *as_f64(PyObject *o, const char *arg) {
     if (!raw) {
         PyObject *type, *value, *tb;
         PyErr_Fetch(&type, &value, &tb);
-        PyErr_Format(PyExc_ValueError, "%s: expected numbers (real), got %R", arg, o);
+        /* numpy fails here on a ragged list above all (the rest converts, then is refused by
+         * its dtype below) */
+        PyErr_Format(PyExc_ValueError, "%s: expected a rectangular array of numbers (real), got "
+                     "%R (rows of different lengths: a ragged list?)", arg, o);
         Py_XDECREF(type);
         Py_XDECREF(value);
         Py_XDECREF(tb);
@@ -165,11 +168,11 @@ static int read_input(PyObject *o, int width, const char *arg, input_t *in) {
     return 0;
 }
 
-/* A number (a Python or numpy real, or a 0-d array), never a bool. */
+/* A real number (flexjac_args.h is_real_number): never a bool, a complex or a timedelta. */
 static int number_arg(PyObject *o, const char *arg, double *value) {
-    if (PyBool_Check(o) || !(PyFloat_Check(o) || PyLong_Check(o) || PyArray_IsScalar(o, Number) ||
-                             (PyArray_Check(o) && PyArray_NDIM((PyArrayObject *)o) == 0))) {
-        PyErr_Format(PyExc_ValueError, "%s must be a number, got %R", arg, o);
+    if (!is_real_number(o)) {
+        PyErr_Format(PyExc_ValueError, "%s must be a number (real: not a bool, complex or text), got %R",
+                     arg, o);
         return -1;
     }
     *value = PyFloat_AsDouble(o);

@@ -107,7 +107,8 @@ static int pose7(PyObject *o, double v[7]) { return vector_n(o, 7, v); }
  * the Python implementation then checks and words them). */
 static int one_configuration(PyObject *wo, PyObject *to, PyObject *lo, double w[7], double t[7],
                              double *length) {
-    if (!pose7(wo, w) || !pose7(to, t) || (!PyFloat_Check(lo) && !PyLong_Check(lo))) return 0;
+    if (!pose7(wo, w) || !pose7(to, t) || (!PyFloat_Check(lo) && !PyLong_Check(lo)) || PyBool_Check(lo))
+        return 0; /* a bool too: the Python implementation refuses it by name */
     *length = PyFloat_AsDouble(lo);
     if (*length == -1.0 && PyErr_Occurred()) { /* an int too large for a double */
         PyErr_Clear();

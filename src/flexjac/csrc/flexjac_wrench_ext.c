@@ -90,7 +90,7 @@ static PyObject *py_pinned_one(PyObject *self, PyObject *const *args, Py_ssize_t
     double w[3], f[3], p[2], length, ei, sd, sigmas;
     if (!vec(args[2], 3, w) || !vec(args[3], 3, f) || !vec(args[4], 2, p) || !num(args[5], &length) ||
         !num(args[6], &ei) || !num(args[7], &sd) || !num(args[8], &sigmas) || !(length > 0) ||
-        !(ei > 0) || !(sd > 0))
+        !(ei > 0) || !(sd > 0) || !(sigmas > 0)) /* the rest: the checked path, its errors */
         Py_RETURN_NONE;
     double o[FLEXJAC_WRENCH_N_OUT];
     if (ONE_FN(w, f, p, length, ei, sigmas * sd, o) != FLEXJAC_WRENCH_STATUS_VALID) Py_RETURN_NONE;

@@ -74,10 +74,8 @@ class PortGivenMethods:
         length = V.positive_scalar(length, "length")
         held = "port" if port_force_over_ei is not None else "tip"
         force_name = f"{held}_force_over_ei"
-        force = V.per_row(port_force_over_ei if held == "port" else tip_force_over_ei,
-                          force_name, n if batched or np.ndim(port_force_over_ei
-                                                             if held == "port" else tip_force_over_ei)
-                          else 1)
+        given = V.as_array(port_force_over_ei if held == "port" else tip_force_over_ei, force_name)
+        force = V.per_row(given, force_name, n if batched or given.ndim else 1)
         n = max(n, len(force))
         out = self._eval(f"forward_{held}_force", [wrist, port, force,
                                                               np.array([[length]])], n)
@@ -112,7 +110,8 @@ class PortGivenMethods:
         wrist_position, port_position : array_like, shape (2,) or (N, 2)
             m, world frame.
         port_arc_length : float or array_like, shape (N,)
-            a, m: the root of eq. (18) for this configuration (:meth:`forward` gives it).
+            a, m, in (0, L): the root of eq. (18) for this configuration (:meth:`forward`
+            gives it).
         length : float
             Shaft length L, m (> 0).
         port_force_over_ei, tip_force_over_ei : float or array_like, shape (N,)
@@ -126,7 +125,8 @@ class PortGivenMethods:
         Raises
         ------
         ValueError
-            Not exactly one force, or malformed input.
+            Not exactly one force, malformed input, a port_arc_length outside (0, L), or a J
+            that is not finite (a within rounding of 0).
         """
         if (port_force_over_ei is None) == (tip_force_over_ei is None):
             raise ValueError("give exactly one of port_force_over_ei and tip_force_over_ei")
@@ -134,15 +134,27 @@ class PortGivenMethods:
         wrist, batched = V.rows(wrist_position, "wrist_position", 2)
         port, bp = V.rows(port_position, "port_position", 2)
         n = max(len(wrist), len(port))
-        batched = batched or bp or np.ndim(port_arc_length) > 0
+        port_arc_length = V.as_array(port_arc_length, "port_arc_length")
+        batched = batched or bp or port_arc_length.ndim > 0
         if batched:
-            n = max(n, np.size(port_arc_length))
+            n = max(n, port_arc_length.size)
         length = V.positive_scalar(length, "length")
         a = V.per_row(port_arc_length, "port_arc_length", n)
+        outside = ~((a[:, 0] > 0) & (a[:, 0] < length))
+        if outside.any():
+            i = int(np.argmax(outside))
+            raise ValueError(f"port_arc_length: {a[i, 0]!r} m at row {i} is not in (0, L) = (0, "
+                             f"{length!r}) m: the port lies between the wrist and the tip")
         force = V.per_row(port_force_over_ei if held == "port" else tip_force_over_ei,
                           f"{held}_force_over_ei", n)
         J = self._eval(f"flexion_jacobian_fixed_{held}_force",
                                   [wrist, port, a, force, np.array([[length]])], n).reshape(n, 2, 2)
+        bad = ~np.isfinite(J).all(axis=(1, 2))
+        if bad.any():  # a within rounding of 0 (1/a overflows) or a load beyond the model
+            i = int(np.argmax(bad))
+            raise ValueError(f"fixed_port_jacobian: J is not finite at row {i} (port_arc_length = "
+                             f"{a[i, 0]!r} m, {held}_force_over_ei = {force[i, 0]!r} 1/m^2): no "
+                             "number to give")
         return J if batched else J[0]
 
     # -- lever and metric -----------------------------------------------------

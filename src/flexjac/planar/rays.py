@@ -30,6 +30,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike  # numpy is imported here anyway
 
+from flexjac._runtime import validate as V
+
 #: Default smallest angular spread of the rays (rad) below which they count as parallel.
 PARALLEL_TOL = 1e-6
 
@@ -86,20 +88,26 @@ def port_from_rays(points: ArrayLike, angles: ArrayLike, *, min_rays: int = 2,
     Raises
     ------
     ValueError
-        Malformed input: shapes, non-finite values, min_rays < 2, a negative tolerance.
+        Malformed input: shapes, non-finite values, input that is not real numbers (text,
+        bool, complex, datetime), min_rays not an integer >= 2, a tolerance that is not a
+        finite number >= 0; each names the argument.
     """
-    pts = np.asarray(points, dtype=float)
-    ang = np.asarray(angles, dtype=float)
+    # real numbers only (text, bools, complex values, datetimes refused by name, never cast)
+    pts = V.as_array(points, "points")
+    ang = V.as_array(angles, "angles")
     if pts.ndim != 2 or pts.shape[1] != 2:
         raise ValueError(f"points: expected shape (N, 2), got {pts.shape}")
     if ang.shape != (len(pts),):
         raise ValueError(f"angles: expected shape ({len(pts)},) to match points, got {ang.shape}")
-    if not (np.isfinite(pts).all() and np.isfinite(ang).all()):
-        raise ValueError("points and angles must be finite")
-    if int(min_rays) != min_rays or min_rays < 2:
-        raise ValueError(f"min_rays must be an integer >= 2, got {min_rays!r}")
-    if not (np.isfinite(parallel_tol) and parallel_tol >= 0):
+    for arr, name in ((pts, "points"), (ang, "angles")):
+        if not np.isfinite(arr).all():
+            raise ValueError(f"{name} must be finite: non-finite value at row "
+                             f"{int(np.argmax(~np.isfinite(arr.reshape(len(arr), -1)).all(axis=1)))}")
+    min_rays = V.integer(min_rays, "min_rays", 2)
+    if not (V.is_real_number(parallel_tol) and np.isfinite(float(parallel_tol))
+            and float(parallel_tol) >= 0):
         raise ValueError(f"parallel_tol must be a finite angle >= 0 (rad), got {parallel_tol!r}")
+    parallel_tol = float(parallel_tol)
     n = len(pts)
     nan2 = np.full(2, np.nan)
     if n < min_rays:

@@ -183,6 +183,8 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
         The moment noise, N m: a pinned estimate whose |mz_w| exceeds moment_sigmas times it is
         flagged (valid False, reason says why).
     moment_sigmas : float, default 5
+        How many moment_sd a pinned |mz_w| may reach before the row is flagged (a finite
+        number > 0).
 
     Returns
     -------
@@ -192,23 +194,36 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     Raises
     ------
     ValueError
-        Malformed input, a missing port_position, length or ei <= 0, an unknown model.
+        Malformed input, a missing port_position, length, ei, moment_sd or moment_sigmas not a
+        finite number > 0, an unknown model.
     """
     if model == "pinned":  # plain float64 arrays and floats, no flag: no conversion in Python
         est = _thin_one(_NO_REASON, wrist_pose, wrist_wrench, port_position, length, ei,
                         moment_sd, moment_sigmas)
         if est is not None:
             return est
+        sigmas = _positive(moment_sigmas, "moment_sigmas", "standard deviations")
         fast = _fast()
-        if fast:
-            if np.ndim(wrist_pose) == 2:
-                sd = _positive(moment_sd, "moment_sd", "N m")
-                out = fast[1](wrist_pose, wrist_wrench, port_position, length, ei,
-                              float(moment_sigmas) * sd)
+        if fast and port_position is not None:
+            # lists, other dtypes, layouts and number types as the same float64 C-order arrays
+            # and floats the thin path takes: the same kernel, so the same bits as for those
+            wrist_pose = V.as_array(wrist_pose, "wrist_pose")
+            wrist_wrench = V.as_array(wrist_wrench, "wrist_wrench")
+            port_position = V.as_array(port_position, "port_position")
+            length, ei = _positive(length, "length", "m"), _positive(ei, "ei", "N m^2")
+            sd = _positive(moment_sd, "moment_sd", "N m")
+            if wrist_pose.ndim == 1:
+                est = _thin_one(_NO_REASON, wrist_pose, wrist_wrench, port_position, length, ei,
+                                sd, sigmas)
+                if est is not None:
+                    return est
+            elif wrist_pose.ndim == 2:
+                out = fast[1](wrist_pose, wrist_wrench, port_position, length, ei, sigmas * sd)
                 if out is not None:
-                    return _from_kernel(out, sd, moment_sigmas, backend().manifest["model_meta"])
+                    return _from_kernel(out, sd, sigmas, backend().manifest["model_meta"])
     if model not in MODELS:
         raise ValueError(f"model must be one of {MODELS}, not {model!r}")
+    moment_sigmas = _positive(moment_sigmas, "moment_sigmas", "standard deviations")
     b = backend()
     name = "pinned_inversion" if model == "pinned" else "clamped_inversion"
     if not b.can_call:  # the CasADi backend: checked and converted here
@@ -223,13 +238,17 @@ def estimate_from_wrench(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     length = _positive(length, "length", "m")
     ei_v = _positive(ei, "ei", "N m^2")
     sd = _positive(moment_sd, "moment_sd", "N m")
+    # real numbers as float64 arrays here (ragged lists, bools, complex named as in every path);
     # shapes and finiteness are checked by the binding (its errors name the input)
+    wrist_pose = V.as_array(wrist_pose, "wrist_pose")
+    wrist_wrench = V.as_array(wrist_wrench, "wrist_wrench")
+    port_position = V.as_array(port_position, "port_position")
     out, batched = b.call(name, (wrist_pose, wrist_wrench, port_position, length, ei_v))
     if not batched:
         return _one(model, out[0], wrist_pose, wrist_wrench, port_position, length, sd,
                     moment_sigmas, b)
-    wrist, wr, port = np.asarray(wrist_pose, float), np.asarray(wrist_wrench, float), \
-        np.asarray(port_position, float)
+    wrist, wr, port = V.as_array(wrist_pose, "wrist_pose"), V.as_array(wrist_wrench, "wrist_wrench"), \
+        V.as_array(port_position, "port_position")
     if wrist.ndim != wr.ndim:
         V.same_rows(wrist, wr, wrist.ndim == 2, wr.ndim == 2, "wrist_pose", "wrist_wrench")
     if port.ndim == 2 and wrist.ndim != 2:

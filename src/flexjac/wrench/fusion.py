@@ -87,7 +87,7 @@ class FusedEstimate:
 
 
 def _sd(noise: SensorNoise, name: str) -> np.ndarray:
-    sd = np.asarray(getattr(noise, name), dtype=float)
+    sd = V.as_array(getattr(noise, name), f"noise.{name}")
     if sd.shape != (WIDTHS[name],) or not (np.isfinite(sd).all() and (sd > 0).all()):
         raise ValueError(f"noise.{name}: expected {WIDTHS[name]} finite standard deviations > 0, "
                          f"got {getattr(noise, name)!r}")
@@ -182,6 +182,8 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
     ------
     ValueError
         No sensor at all, malformed input, non-positive noise, length or ei.
+    TypeError
+        A noise that is not a :class:`SensorNoise`.
     """
     if model not in W.MODELS:
         raise ValueError(f"model must be one of {W.MODELS}, not {model!r}")
@@ -189,6 +191,9 @@ def fuse(length: float, ei: float, *, wrist_pose: ArrayLike | None = None,
     ei_v = V._number(ei, "ei")
     if not (np.isfinite(ei_v) and ei_v > 0):
         raise ValueError(f"ei must be a finite number > 0 (N m^2), got {ei!r}")
+    if not isinstance(noise, SensorNoise):
+        raise TypeError(f"noise: expected a flexjac.SensorNoise (the standard deviation of every "
+                        f"sensor axis), got {type(noise).__name__}")
     given = {"wrist_pose": wrist_pose, "tip_pose": tip_pose, "wrist_wrench": wrist_wrench,
              "port_position": port_position}
     have = {k for k, v in given.items() if v is not None}
@@ -320,11 +325,25 @@ def _finish(state, info, det0, null0, converged, q, Dq, force, chi2, *, length, 
     P = np.full((n, k, k), np.nan)
     if determined.any():
         P[determined] = np.linalg.inv(info[determined])
-    cov_q = Dq @ P @ Dq.transpose(0, 2, 1)
-    if jacobian is None:
-        J, cov_J = np.full((n, 2, 2), np.nan), np.full((n, 4, 4), np.nan)
-    else:
-        J, cov_J = jacobian.copy(), G @ P @ G.transpose(0, 2, 1)
+    with np.errstate(over="ignore", invalid="ignore"):
+        cov_q = Dq @ P @ Dq.transpose(0, 2, 1)
+        if jacobian is None:
+            J, cov_J = np.full((n, 2, 2), np.nan), np.full((n, 4, 4), np.nan)
+        else:
+            J, cov_J = jacobian.copy(), G @ P @ G.transpose(0, 2, 1)
+    # a determined row gives finite numbers or is not determined: an extreme ei (a force that
+    # overflows, 0 x inf in an unused sensor's residual) must not pass as an estimate
+    finite = (np.isfinite(state).all(axis=1) & np.isfinite(P).all(axis=(1, 2)) & np.isfinite(chi2)
+              & np.isfinite(q).all(axis=1) & np.isfinite(cov_q).all(axis=(1, 2)))
+    if jacobian is not None:
+        finite &= np.isfinite(J).all(axis=(1, 2)) & np.isfinite(cov_J).all(axis=(1, 2))
+    overflow = determined & ~finite
+    reason[overflow] = ("the fused estimate or its covariance is not finite (an ei or a noise "
+                        "level so extreme that a force or a weight overflows)")
+    determined = determined & finite
+    P[overflow] = np.nan
+    cov_q[overflow] = np.nan
+    cov_J[overflow] = np.nan
     state, q = state.copy(), q.copy()
     for arr in (state, J, q):
         arr[~determined] = np.nan

@@ -77,11 +77,14 @@ def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_po
 
 
 def _tip_position(tip_pose):
-    """The (x, y) of a measured tip pose (3,) / (N, 3), or a position as given."""
-    import numpy as np
+    """The (x, y) of a measured tip pose (3,) / (N, 3), or a position (2,) / (N, 2) as given;
+    checked here, so that an error names the argument the caller passed (tip_pose)."""
+    from flexjac._runtime import validate as V
 
-    arr = np.asarray(tip_pose, dtype=float)
-    return arr[..., :2] if arr.shape[-1:] == (3,) else arr
+    arr = V.as_array(tip_pose, "tip_pose")
+    width = 2 if arr.shape[-1:] == (2,) else 3
+    rows, batched = V.rows(arr, "tip_pose", width)
+    return rows[:, :2] if batched else rows[0, :2]
 
 
 #: The Python function behind the C entry (what the entry hands back to).
