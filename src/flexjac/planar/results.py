@@ -16,6 +16,12 @@ def _lookup(table: tuple, codes) -> object:
     return str(names[codes]) if codes.ndim == 0 else names[codes]
 
 
+def _given(value):
+    """``value`` itself: a picklable () -> value (functools.partial of this) for a result whose
+    lazy field was decided before it was pickled."""
+    return value
+
+
 @dataclass(frozen=True)
 class Estimate:
     """Flexion-model parameters recovered from the endpoint poses, eqs. (8)-(14).
@@ -44,6 +50,13 @@ class Estimate:
     @functools.cached_property
     def path_code(self):
         return self.make_path_code()
+
+    def __reduce__(self):
+        # the lazy path code (a closure over the model) decided now: the pickle holds numbers
+        # only, so a result crosses processes (multiprocessing.Pool.map) as the 3-D ones do
+        return (type(self), (self.port_arc_length, self.port_force_over_ei, self.port_deflection,
+                             self.port_position, self.chord_angle, self.slope_difference,
+                             functools.partial(_given, self.path_code), tuple(self.paths)))
 
     @property
     def valid(self):
@@ -82,6 +95,11 @@ class FlexionInfo:
     @property
     def reason(self):
         return _lookup(tuple(p[4] for p in self.paths), self.path_code)
+
+    def __reduce__(self):
+        # the lazy estimate (a callable over the model and its compiled binding) built now
+        return (type(self), (self.path_code, self.valid, self.port_position,
+                             functools.partial(_given, self.estimate), tuple(self.paths)))
 
     @property
     def estimate(self) -> Estimate:
