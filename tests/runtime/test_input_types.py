@@ -20,6 +20,7 @@ from tests.support.wrench_rows import pinned_rows
 
 hypothesis = pytest.importorskip("hypothesis")
 st = hypothesis.strategies
+hnp = pytest.importorskip("hypothesis.extra.numpy")
 given, settings = hypothesis.given, hypothesis.settings
 
 L, EI = 0.355, 1.15
@@ -74,6 +75,16 @@ def _threed(n):
             "port_hint": np.c_[p["port_hint"], np.zeros(n)]}
 
 
+def _threed_port_given(n):
+    p = _planar(n)
+    z = (lambda v: np.r_[v, 0.0]) if n is None else (lambda v: np.c_[v, np.zeros(n)])
+    rel = p["port_position"] - p["wrist_position"]
+    load = rel[..., ::-1] * np.array([-1.0, 1.0])  # normal to the wrist-port line, in x-y
+    return {"wrist_position": z(p["wrist_position"]), "port_position": z(p["port_position"]),
+            "load_direction": z(load), "port_force_over_ei": p["port_force_over_ei"],
+            "target_position": z(p["target_position"]), **_threed(n)}
+
+
 # name -> (inputs, call(args, scalars), the array arguments, the scalar arguments and values)
 FUNCTIONS = {
     "flexion_jacobian": (_planar, lambda a, s: flexjac.flexion_jacobian(
@@ -121,6 +132,16 @@ FUNCTIONS = {
         a["wrist_pose"], a["tip_pose"], s["length"], port_hint=a["port_hint"],
         bending_tol=s["bending_tol"]), ("wrist_pose", "tip_pose", "port_hint"),
         {"length": L, "bending_tol": 1e-9}),
+    "lever_jacobian_3d": (_threed_port_given, lambda a, s: flexjac.lever_jacobian_3d(
+        a["wrist_position"], a["port_position"], s["length"]), ("wrist_position", "port_position"),
+        {"length": L}),
+    "forward_3d": (_threed_port_given, lambda a, s: flexjac.forward_3d(
+        a["wrist_position"], a["port_position"], a["load_direction"], a["port_force_over_ei"],
+        s["length"]), ("wrist_position", "port_position", "load_direction", "port_force_over_ei"),
+        {"length": L}),
+    "controller_step_3d": (_threed_port_given, lambda a, s: flexjac.controller_step_3d(
+        a["wrist_pose"], a["tip_pose"], a["target_position"], s["length"]),
+        ("wrist_pose", "tip_pose", "target_position"), {"length": L}),
     "estimate_3d": (_threed, lambda a, s: flexjac.estimate_3d(a["wrist_pose"], a["tip_pose"],
                                                               s["length"]),
                     ("wrist_pose", "tip_pose"), {"length": L}),
@@ -159,7 +180,7 @@ def _same_bits(a, b):
 
 
 def _unaligned(x: np.ndarray) -> np.ndarray:
-    """x's values in a packed structured array's float64 field: not aligned."""
+    """x's values in a packed structured array's float64 field: not aligned, rows strided."""
     rec = np.zeros(x.shape[:1] or (1,), dtype=np.dtype([("pad", "u1"), ("v", "f8", x.shape[1:])]))
     rec["v"] = x if x.ndim else x[None]
     out = rec["v"]
@@ -167,23 +188,48 @@ def _unaligned(x: np.ndarray) -> np.ndarray:
     return out if x.ndim else out[0]
 
 
+def _unaligned_c(x: np.ndarray) -> np.ndarray:
+    """x's values in a C-contiguous float64 array one byte off alignment."""
+    buf = np.zeros(x.size * 8 + 1, np.uint8)
+    out = np.ndarray(x.shape, np.float64, buf.data, 1)
+    out[...] = x
+    assert not out.flags.aligned
+    return out
+
+
+def _readonly(x: np.ndarray) -> np.ndarray:
+    y = np.array(x)
+    y.flags.writeable = False
+    return y
+
+
+def _values(x: np.ndarray, dtype: np.dtype) -> np.ndarray:
+    """x as ``dtype`` (scaled to mm for integer kinds, so that they are not all 0)."""
+    if dtype.kind in "iumM":
+        return np.asarray(np.round(x * 1000).astype(np.int64).astype(dtype))
+    if dtype.kind == "b":
+        return np.asarray((x != 0).astype(dtype))
+    return np.asarray(x.astype(dtype))
+
+
+#: Memory layouts of a numeric array (the dtype is drawn separately).
 LAYOUTS = {
-    "float16": lambda x: x.astype(np.float16), "float32": lambda x: x.astype(np.float32),
-    "int64": lambda x: np.round(x * 1000).astype(np.int64),
-    "int8": lambda x: np.clip(np.round(x * 10), -100, 100).astype(np.int8),
-    "bigendian": lambda x: x.astype(">f8"), "fortran": np.asfortranarray,
+    "c": lambda x: x, "fortran": np.asfortranarray,
     "strided": lambda x: np.repeat(x, 2, axis=-1)[..., ::2] if x.ndim else x,
-    "reversed_rows": lambda x: x[::-1].copy()[::-1] if x.ndim else x,
-    "unaligned": _unaligned, "list": lambda x: x.tolist(),
+    "negative_strides": lambda x: x[::-1].copy()[::-1] if x.ndim else x,
+    "readonly": lambda x: _readonly(x),
+    "list": lambda x: x.tolist(),
 }
-REFUSED_DTYPES = {
-    "bool": lambda x: x != 0, "complex64": lambda x: x.astype(np.complex64),
-    "complex128": lambda x: x + 0j, "str": lambda x: x.astype(str),
-    "datetime64": lambda x: np.round(x * 1000).astype("datetime64[s]"),
-    "timedelta64": lambda x: np.round(x * 1000).astype("timedelta64[s]"),
-    "object": lambda x: x.astype(object), "python_bool_list": lambda x: (x != 0).tolist(),
-    "python_complex_list": lambda x: (x + 1j).tolist(),
-}
+F64_LAYOUTS = {"unaligned_field": _unaligned, "unaligned_c": _unaligned_c}
+REAL_DTYPES = (hnp.floating_dtypes(endianness="?") | hnp.integer_dtypes(endianness="?")
+               | hnp.unsigned_integer_dtypes(endianness="?"))
+NOT_REAL_DTYPES = (hnp.boolean_dtypes() | hnp.complex_number_dtypes(endianness="?")
+                   | hnp.unicode_string_dtypes() | hnp.byte_string_dtypes()
+                   | hnp.datetime64_dtypes(endianness="?") | hnp.timedelta64_dtypes(endianness="?")
+                   | st.just(np.dtype(object)))
+REFUSED_LISTS = {"python_bools": lambda x: (x != 0).tolist(),
+                 "python_complex": lambda x: (x + 1j).tolist(),
+                 "text": lambda x: x.astype(str).tolist()}
 REFUSED_SCALARS = [True, False, np.True_, np.bool_(False), 0.3 + 0j, np.complex128(0.3),
                    np.complex64(0.3), "0.3", np.str_("0.3"), b"0.3", None, np.array(True),
                    np.array(0.3 + 0j), datetime.timedelta(seconds=1), np.timedelta64(1, "s"),
@@ -193,13 +239,9 @@ CASES = [(fn, name) for fn, (_, _, arrays, _) in FUNCTIONS.items() for name in a
 SCALAR_CASES = [(fn, name) for fn, (_, _, _, scalars) in FUNCTIONS.items() for name in scalars]
 
 
-@pytest.mark.parametrize("fn, name", CASES, ids=[f"{f}-{a}" for f, a in CASES])
-@settings(max_examples=12, deadline=None, derandomize=True)
-@given(layout=st.sampled_from(sorted(LAYOUTS)), n=st.sampled_from(SIZES))
-def test_any_real_layout_is_computed_as_its_float64_c_order_equivalent(fn, name, layout, n):
+def _check_same_as_float64(fn, name, n, x):
     args = dict(INPUTS[(fn, n)])
     scalars = FUNCTIONS[fn][3]
-    x = LAYOUTS[layout](np.asarray(args[name]))
     got = _outcome(fn, {**args, name: x}, scalars)
     want = _outcome(fn, {**args, name: np.array(x, dtype=np.float64, order="C")}, scalars)
     assert got[0] == want[0], (got, want)
@@ -208,14 +250,45 @@ def test_any_real_layout_is_computed_as_its_float64_c_order_equivalent(fn, name,
 
 
 @pytest.mark.parametrize("fn, name", CASES, ids=[f"{f}-{a}" for f, a in CASES])
-@settings(max_examples=10, deadline=None, derandomize=True)
-@given(kind=st.sampled_from(sorted(REFUSED_DTYPES)), n=st.sampled_from(SIZES))
-def test_what_is_not_real_numbers_is_refused_naming_the_argument(fn, name, kind, n):
+@settings(max_examples=15, deadline=None, derandomize=True)
+@given(dtype=REAL_DTYPES, layout=st.sampled_from(sorted(LAYOUTS)), n=st.sampled_from(SIZES))
+def test_any_real_dtype_and_layout_is_computed_as_its_float64_c_order_equivalent(fn, name, dtype,
+                                                                                  layout, n):
+    x = LAYOUTS[layout](_values(np.asarray(INPUTS[(fn, n)][name]), dtype))
+    _check_same_as_float64(fn, name, n, x)
+
+
+@pytest.mark.parametrize("layout", sorted(F64_LAYOUTS))
+@pytest.mark.parametrize("n", SIZES)
+@pytest.mark.parametrize("fn, name", CASES, ids=[f"{f}-{a}" for f, a in CASES])
+def test_an_unaligned_float64_array_is_computed_as_the_aligned_one(fn, name, n, layout):
+    """(It was refused with a false message naming no argument, or computed by another kernel.)"""
+    _check_same_as_float64(fn, name, n, F64_LAYOUTS[layout](np.asarray(INPUTS[(fn, n)][name])))
+
+
+@pytest.mark.parametrize("fn, name", CASES, ids=[f"{f}-{a}" for f, a in CASES])
+@settings(max_examples=12, deadline=None, derandomize=True)
+@given(dtype=NOT_REAL_DTYPES, layout=st.sampled_from(sorted(LAYOUTS)), n=st.sampled_from(SIZES))
+def test_what_is_not_real_numbers_is_refused_naming_the_argument(fn, name, dtype, layout, n):
     args = dict(INPUTS[(fn, n)])
-    x = REFUSED_DTYPES[kind](np.asarray(args[name]))
+    x = _values(np.asarray(args[name]), dtype)
+    # (tolist() of an object array gives back floats, of some datetime units plain ints: those
+    # are real numbers, so the list layout is drawn for the other kinds only)
+    x = x if layout == "list" and dtype.kind in "OmM" else LAYOUTS[layout](x)
     kind_, msg = _outcome(fn, {**args, name: x}, FUNCTIONS[fn][3])
-    assert kind_ in ("ValueError", "TypeError"), (kind, msg)
+    assert kind_ in ("ValueError", "TypeError"), (dtype, msg)
     assert name in msg, msg
+
+
+@pytest.mark.parametrize("kind", sorted(REFUSED_LISTS))
+@pytest.mark.parametrize("n", SIZES)
+@pytest.mark.parametrize("fn, name", CASES, ids=[f"{f}-{a}" for f, a in CASES])
+def test_lists_of_python_bools_complex_or_text_are_refused_naming_the_argument(fn, name, n, kind):
+    """(A list of Python True was taken as 1.0 by a batch of 65 and by the 3-D functions.)"""
+    args = dict(INPUTS[(fn, n)])
+    kind_, msg = _outcome(fn, {**args, name: REFUSED_LISTS[kind](np.asarray(args[name]))},
+                          FUNCTIONS[fn][3])
+    assert kind_ in ("ValueError", "TypeError") and name in msg, msg
 
 
 @pytest.mark.parametrize("fn, name", SCALAR_CASES, ids=[f"{f}-{a}" for f, a in SCALAR_CASES])

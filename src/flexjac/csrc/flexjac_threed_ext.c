@@ -87,7 +87,8 @@ static int vector_n(PyObject *o, int n, double *v) {
     if ((PyList_Check(o) || PyTuple_Check(o)) && PySequence_Fast_GET_SIZE(o) == n) {
         PyObject **items = PySequence_Fast_ITEMS(o);
         for (int k = 0; k < n; ++k) {
-            if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return 0;
+            if ((!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) || PyBool_Check(items[k]))
+                return 0; /* True is no 1.0: the Python implementation refuses it by name */
             v[k] = PyFloat_AsDouble(items[k]);
             if (v[k] == -1.0 && PyErr_Occurred()) {
                 PyErr_Clear();
