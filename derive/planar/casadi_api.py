@@ -17,8 +17,9 @@ SX function with named inputs and outputs (``flexjac.casadi_function`` loads the
   masked, never propagated.  A model whose port is an input (clamped wrist) uses it as
   the hint, with the straight-shaft test off, as the Python runtime does.
 * ``estimate`` gains ``bending_tol`` and ``status`` (the path code of ``Estimate.path``).
-* A ``length`` the C API refuses (not a finite number > 0) gives the C API's refusal code as
-  ``status`` (BAD_LENGTH, -2: negative, never a path) and a NaN ``J``.
+* Input the C API refuses gives its refusal code as ``status`` (negative, never a path) and a
+  NaN ``J``: a length that is not a finite number > 0 (BAD_LENGTH, -2), a pose number that is
+  Inf or NaN (NONFINITE_INPUT, -4), wrist and tip closer than 1e-12 L (POSES_COINCIDE, -5).
 
 Inputs the runtime binds as constants (``ei``, ``params`` of the parametric catalogue,
 ``bending_tol``) are listed under "bound" in the manifest entry.
@@ -73,10 +74,14 @@ def path_code(status, has_hint, at_wrist, lever_ok):
                     D.lever_ok: lever_ok})(D.path_code_expr())
 
 
-def refused(code, length):
-    """``code``, or the C API's refusal of ``length`` (BAD_LENGTH, negative: no path, J NaN)
-    where it is not a finite number > 0 (:func:`decisions.length_refusal_expr`)."""
-    refusal = _Decide({D.L: length})(D.length_refusal_expr())
+def refused(code, by):
+    """``code``, or the C API's refusal (negative: no path, J NaN) of the named inputs ``by``
+    (length, wrist_pose, tip_pose) where it refuses them (:func:`decisions.refusal_expr`)."""
+    wrist, tip, length = by["wrist_pose"], by["tip_pose"], by["length"]
+    poses = [wrist[k] for k in range(3)] + [tip[k] for k in range(3)]
+    values = {D.L: length, D.poses_finite: _all_finite(poses),
+              D.chord: ca.hypot(tip[0] - wrist[0], tip[1] - wrist[1])}
+    refusal = _Decide(values)(D.refusal_expr())
     return ca.if_else(refusal != 0, refusal, code)
 
 
@@ -156,7 +161,7 @@ def _choose(ins, n_flat, values, lever, needs_port):
     lever_v = [jl[k] for k in range(4)]
     at_wrist = ca.norm_2(hint - wrist) <= D.HINT_AT_WRIST_REL * length
     code = refused(path_code(status, _all_finite([hint[0], hint[1]]), at_wrist,
-                             _all_finite(lever_v)), length)
+                             _all_finite(lever_v)), by)
     use_flex = code == D.CODES["FLEXION"]
     use_lever = ca.logic_and(code >= D.CODES["HINT_STRAIGHT"], code <= D.CODES["HINT_NONFINITE"])
     safe_flat = [_flatten(_safe(use_flex, name, m)) for name, m in ins[:n_flat]]
@@ -178,7 +183,7 @@ def _outputs(spec, ins, values, needs_port, is_flex, is_est, chosen=None, jf=Non
     elif is_est:
         tol = ca.SX(0) if needs_port else by["bending_tol"]
         code = refused(path_code(bend_status(values[6], values[0], by["length"], ca.SX(1), tol),
-                                 ca.SX(0), ca.SX(0), ca.SX(0)), by["length"])
+                                 ca.SX(0), ca.SX(0), ca.SX(0)), by)
         extra_out.append(("status", code))
     # a clamped wrist's port (at rest) is an input: the estimate's (loaded) port is renamed
     names_in = [n for n, _ in ins]

@@ -138,12 +138,16 @@ def check() -> list[str]:
                 else PIVOT_NONE)
         if bool(valid(p.code)) != p.valid or int(pivot(p.code)) != want or (want == PIVOT_NONE) == p.valid:
             raise ArithmeticError(f"path {p.code}: valid / pivot disagree with the table")
-    refuse = sp.lambdify((L,), length_refusal_expr(),
+    refuse = sp.lambdify((L, poses_finite, chord), refusal_expr(),
                          {"is_finite": lambda x: int(bool(sp.Float(x).is_finite))})
-    for length, want in ((1.0, 0), (5e-324, 0), (0.0, -2), (-1.0, -2), (float("nan"), -2),
-                         (float("inf"), -2)):
-        if int(refuse(length)) != want:
-            raise ArithmeticError(f"length refusal of {length}: {int(refuse(length))}, expected {want}")
+    nan, inf = float("nan"), float("inf")
+    for args, want in (((1.0, 1, 0.5), 0), ((5e-324, 1, 0.5), 0), ((0.0, 1, 0.5), -2),
+                       ((-1.0, 1, 0.5), -2), ((nan, 1, 0.5), -2), ((inf, 1, 0.5), -2),
+                       ((-1.0, 0, 0.0), -2), ((1.0, 0, 0.5), -4), ((1.0, 0, nan), -4),
+                       ((1.0, 1, 0.0), -5), ((1.0, 1, 1e-13), -5), ((1.0, 1, 1e-11), 0)):
+        if int(refuse(*args)) != want:
+            raise ArithmeticError(f"refusal of (length, poses_finite, chord) = {args}: "
+                                  f"{int(refuse(*args))}, expected {want}")
     facts.append("decisions: bend status and path code agree with their specification on every case")
     return facts
 
@@ -233,12 +237,22 @@ REFUSALS = (
 REFUSAL_CODES = {r.const: r.code for r in REFUSALS}
 
 
-def length_refusal_expr() -> sp.Expr:
-    """BAD_LENGTH where ``length`` is not a finite number > 0, else 0: the C API's first test
-    of its arguments, as an expression for the interfaces that cannot raise (the ``status``
-    output of the named CasADi functions, derive/planar/casadi_api.py)."""
-    ok = sp.And(sp.Eq(is_finite(L), 1), L > 0)
-    return sp.Piecewise((REFUSAL_CODES["BAD_LENGTH"], sp.Not(ok)), (0, True))
+#: Inputs of :func:`refusal_expr` besides length: 1 where the six pose numbers are finite, and
+#: the wrist-tip distance (m).
+poses_finite, chord = sp.symbols("poses_finite chord", real=True)
+
+
+def refusal_expr() -> sp.Expr:
+    """The C API's refusal of its pose arguments, in its order, for the interfaces that cannot
+    raise (the ``status`` output of the named CasADi functions, derive/planar/casadi_api.py):
+    BAD_LENGTH where ``length`` is not a finite number > 0, NONFINITE_INPUT where a pose number
+    is Inf or NaN, POSES_COINCIDE where wrist and tip are within POSES_COINCIDE_REL * length;
+    else 0.  (A NaN port_hint is no refusal there: it means "no hint", codes 4-6.)"""
+    length_ok = sp.And(sp.Eq(is_finite(L), 1), L > 0)
+    return sp.Piecewise((REFUSAL_CODES["BAD_LENGTH"], sp.Not(length_ok)),
+                        (REFUSAL_CODES["NONFINITE_INPUT"], sp.Not(sp.Eq(poses_finite, 1))),
+                        (REFUSAL_CODES["POSES_COINCIDE"], sp.Not(chord > POSES_COINCIDE_REL * L)),
+                        (0, True))
 
 
 #: Wrist and tip closer than this times L: refused (POSES_COINCIDE).

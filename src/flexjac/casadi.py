@@ -117,10 +117,12 @@ def casadi_function(name: str, model: Model | None = None, *,
     model with a clamped wrist takes the port as the input ``port_position`` and uses it as
     the hint; its estimated port is the output ``port_position_estimate``.
 
-    **Refused input.**  A ``length`` that is not a finite number > 0 gives the C API's
-    refusal code as ``status`` (FLEXJAC_ERR_BAD_LENGTH, -2: negative, never a path code) and
-    a NaN ``J``, in ``flexion_jacobian`` and ``estimate`` alike (the Python API raises
-    ValueError for it): test ``status >= 0`` before using a result.
+    **Refused input.**  What the C API refuses gives its refusal code as ``status`` (negative,
+    never a path code) and a NaN ``J``, in ``flexion_jacobian`` and ``estimate`` alike (the
+    Python API raises ValueError for the same input): a ``length`` that is not a finite
+    number > 0 (FLEXJAC_ERR_BAD_LENGTH, -2), a pose number that is Inf or NaN
+    (FLEXJAC_ERR_NONFINITE_INPUT, -4), wrist and tip closer than 1e-12 of the length
+    (FLEXJAC_ERR_POSES_COINCIDE, -5).  Test ``status >= 0`` before using a result.
 
     Works on SX and MX arguments, in ``casadi.Opti`` and ``nlpsol``, under ``jacobian`` and
     ``hessian``: the result is a plain SX function.

@@ -7,8 +7,8 @@ through the stages below, which hold only what the named function adds (shapes, 
 path code and its branches).
 
 Functions (operations = CasADi instructions):
-  flexjac_api_estimate_outputs                           63 operations
-  flexjac_api_flexion_jacobian_choose                    200 operations
+  flexjac_api_estimate_outputs                           103 operations
+  flexjac_api_flexion_jacobian_choose                    233 operations
   flexjac_api_flexion_jacobian_outputs                   63 operations
   flexjac_api_flexion_jacobian_fixed_port_force_outputs  8 operations
   flexjac_api_flexion_jacobian_fixed_tip_force_outputs   8 operations
@@ -40,7 +40,7 @@ NAMES = (
 
 
 def _build_flexjac_api_estimate_outputs():
-    """flexjac_api_estimate_outputs: 63 operations."""
+    """flexjac_api_estimate_outputs: 103 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('i0', 3, 1)
@@ -67,47 +67,87 @@ def _build_flexjac_api_estimate_outputs():
     v23 = ca.logic_not(v22)
     v24 = ca.SX(-2.0)
     v25 = ca.if_else(v23, v24, 0)
-    v26 = v25 != v14
-    v27 = ca.if_else(v26, v25, 0)
-    v28 = ca.logic_not(v26)
-    v29 = ca.fabs(v12)
-    v30 = v29 < v18
-    v31 = v30 == v20
-    v32 = ca.logic_and(v20, v31)
-    v33 = i3[0]
-    v34 = ca.fabs(v12)
-    v35 = v33 < v34
-    v36 = ca.logic_and(v32, v35)
-    v37 = ca.logic_not(v36)
-    v38 = ca.if_else(v37, v20, 0)
-    v39 = ca.fabs(v0)
+    v26 = i0[0]
+    v27 = ca.fabs(v26)
+    v28 = v27 < v18
+    v29 = ca.logic_and(v20, v28)
+    v30 = i0[1]
+    v31 = ca.fabs(v30)
+    v32 = v31 < v18
+    v33 = ca.logic_and(v29, v32)
+    v34 = i0[2]
+    v35 = ca.fabs(v34)
+    v36 = v35 < v18
+    v37 = ca.logic_and(v33, v36)
+    v38 = i1[0]
+    v39 = ca.fabs(v38)
     v40 = v39 < v18
-    v41 = v40 == v20
-    v42 = ca.logic_and(v20, v41)
-    v43 = v0 * v34
-    v44 = v14 < v43
-    v45 = ca.logic_and(v42, v44)
-    v46 = v15 - v0
-    v47 = v46 * v34
-    v48 = v14 < v47
+    v41 = ca.logic_and(v37, v40)
+    v42 = i1[1]
+    v43 = ca.fabs(v42)
+    v44 = v43 < v18
+    v45 = ca.logic_and(v41, v44)
+    v46 = i1[2]
+    v47 = ca.fabs(v46)
+    v48 = v47 < v18
     v49 = ca.logic_and(v45, v48)
-    v50 = ca.logic_not(v49)
-    v51 = ca.SX(2.0)
+    v50 = v49 != v20
+    v51 = ca.SX(-4.0)
     v52 = ca.if_else(v50, v51, 0)
-    v53 = ca.if_else(v36, v52, 0)
-    v54 = v38 + v53
-    v55 = v54 == v14
-    v56 = ca.logic_not(v55)
-    v57 = ca.SX(3.0)
-    v58 = v57 + v54
-    v59 = ca.if_else(v56, v58, 0)
-    v60 = ca.if_else(v28, v59, 0)
-    v61 = v27 + v60
-    return ca.Function('flexjac_api_estimate_outputs', [i0, i1, i2, i3, i4], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6, v8), ca.vertcat(v10), ca.vertcat(v12), ca.vertcat(v61)], ['i0', 'i1', 'i2', 'i3', 'i4'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6'])
+    v53 = ca.logic_not(v50)
+    v54 = v38 - v26
+    v55 = v42 - v30
+    v56 = ca.hypot(v54, v55)
+    v57 = ca.SX(1e-12)
+    v58 = v57 * v15
+    v59 = v56 <= v58
+    v60 = ca.SX(-5.0)
+    v61 = ca.if_else(v59, v60, 0)
+    v62 = ca.if_else(v53, v61, 0)
+    v63 = v52 + v62
+    v64 = ca.if_else(v22, v63, 0)
+    v65 = v25 + v64
+    v66 = v65 != v14
+    v67 = ca.if_else(v66, v65, 0)
+    v68 = ca.logic_not(v66)
+    v69 = ca.fabs(v12)
+    v70 = v69 < v18
+    v71 = v70 == v20
+    v72 = ca.logic_and(v20, v71)
+    v73 = i3[0]
+    v74 = ca.fabs(v12)
+    v75 = v73 < v74
+    v76 = ca.logic_and(v72, v75)
+    v77 = ca.logic_not(v76)
+    v78 = ca.if_else(v77, v20, 0)
+    v79 = ca.fabs(v0)
+    v80 = v79 < v18
+    v81 = v80 == v20
+    v82 = ca.logic_and(v20, v81)
+    v83 = v0 * v74
+    v84 = v14 < v83
+    v85 = ca.logic_and(v82, v84)
+    v86 = v15 - v0
+    v87 = v86 * v74
+    v88 = v14 < v87
+    v89 = ca.logic_and(v85, v88)
+    v90 = ca.logic_not(v89)
+    v91 = ca.SX(2.0)
+    v92 = ca.if_else(v90, v91, 0)
+    v93 = ca.if_else(v76, v92, 0)
+    v94 = v78 + v93
+    v95 = v94 == v14
+    v96 = ca.logic_not(v95)
+    v97 = ca.SX(3.0)
+    v98 = v97 + v94
+    v99 = ca.if_else(v96, v98, 0)
+    v100 = ca.if_else(v68, v99, 0)
+    v101 = v67 + v100
+    return ca.Function('flexjac_api_estimate_outputs', [i0, i1, i2, i3, i4], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6, v8), ca.vertcat(v10), ca.vertcat(v12), ca.vertcat(v101)], ['i0', 'i1', 'i2', 'i3', 'i4'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6'])
 
 
 def _build_flexjac_api_flexion_jacobian_choose():
-    """flexjac_api_flexion_jacobian_choose: 200 operations."""
+    """flexjac_api_flexion_jacobian_choose: 233 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('i0', 3, 1)
@@ -128,180 +168,213 @@ def _build_flexjac_api_flexion_jacobian_choose():
     v9 = ca.logic_not(v8)
     v10 = ca.SX(-2.0)
     v11 = ca.if_else(v9, v10, 0)
-    v12 = v11 != v0
-    v13 = ca.if_else(v12, v11, 0)
-    v14 = ca.logic_not(v12)
-    v15 = i5[10]
-    v16 = ca.fabs(v15)
-    v17 = v16 < v4
-    v18 = v17 == v6
-    v19 = ca.logic_and(v6, v18)
-    v20 = i4[0]
-    v21 = ca.fabs(v15)
-    v22 = v20 < v21
+    v12 = i0[0]
+    v13 = ca.fabs(v12)
+    v14 = v13 < v4
+    v15 = ca.logic_and(v6, v14)
+    v16 = i0[1]
+    v17 = ca.fabs(v16)
+    v18 = v17 < v4
+    v19 = ca.logic_and(v15, v18)
+    v20 = i0[2]
+    v21 = ca.fabs(v20)
+    v22 = v21 < v4
     v23 = ca.logic_and(v19, v22)
-    v24 = ca.logic_not(v23)
-    v25 = ca.if_else(v24, v6, 0)
-    v26 = i5[4]
-    v27 = ca.fabs(v26)
-    v28 = v27 < v4
-    v29 = v28 == v6
-    v30 = ca.logic_and(v6, v29)
-    v31 = v26 * v21
-    v32 = v0 < v31
-    v33 = ca.logic_and(v30, v32)
-    v34 = v1 - v26
-    v35 = v34 * v21
-    v36 = v0 < v35
-    v37 = ca.logic_and(v33, v36)
-    v38 = ca.logic_not(v37)
-    v39 = ca.SX(2.0)
-    v40 = ca.if_else(v38, v39, 0)
-    v41 = i5[0]
-    v42 = ca.fabs(v41)
-    v43 = v42 < v4
-    v44 = ca.logic_and(v6, v43)
-    v45 = i5[1]
-    v46 = ca.fabs(v45)
-    v47 = v46 < v4
-    v48 = ca.logic_and(v44, v47)
-    v49 = i5[2]
-    v50 = ca.fabs(v49)
-    v51 = v50 < v4
-    v52 = ca.logic_and(v48, v51)
-    v53 = i5[3]
-    v54 = ca.fabs(v53)
-    v55 = v54 < v4
-    v56 = ca.logic_and(v52, v55)
-    v57 = v56 != v6
-    v58 = ca.SX(3.0)
-    v59 = ca.if_else(v57, v58, 0)
-    v60 = ca.if_else(v37, v59, 0)
-    v61 = v40 + v60
-    v62 = ca.if_else(v23, v61, 0)
-    v63 = v25 + v62
-    v64 = v63 == v0
-    v65 = ca.logic_not(v64)
-    v66 = i3[0]
+    v24 = i1[0]
+    v25 = ca.fabs(v24)
+    v26 = v25 < v4
+    v27 = ca.logic_and(v23, v26)
+    v28 = i1[1]
+    v29 = ca.fabs(v28)
+    v30 = v29 < v4
+    v31 = ca.logic_and(v27, v30)
+    v32 = i1[2]
+    v33 = ca.fabs(v32)
+    v34 = v33 < v4
+    v35 = ca.logic_and(v31, v34)
+    v36 = v35 != v6
+    v37 = ca.SX(-4.0)
+    v38 = ca.if_else(v36, v37, 0)
+    v39 = ca.logic_not(v36)
+    v40 = v24 - v12
+    v41 = v28 - v16
+    v42 = ca.hypot(v40, v41)
+    v43 = ca.SX(1e-12)
+    v44 = v43 * v1
+    v45 = v42 <= v44
+    v46 = ca.SX(-5.0)
+    v47 = ca.if_else(v45, v46, 0)
+    v48 = ca.if_else(v39, v47, 0)
+    v49 = v38 + v48
+    v50 = ca.if_else(v8, v49, 0)
+    v51 = v11 + v50
+    v52 = v51 != v0
+    v53 = ca.if_else(v52, v51, 0)
+    v54 = ca.logic_not(v52)
+    v55 = i5[10]
+    v56 = ca.fabs(v55)
+    v57 = v56 < v4
+    v58 = v57 == v6
+    v59 = ca.logic_and(v6, v58)
+    v60 = i4[0]
+    v61 = ca.fabs(v55)
+    v62 = v60 < v61
+    v63 = ca.logic_and(v59, v62)
+    v64 = ca.logic_not(v63)
+    v65 = ca.if_else(v64, v6, 0)
+    v66 = i5[4]
     v67 = ca.fabs(v66)
     v68 = v67 < v4
-    v69 = ca.logic_and(v6, v68)
-    v70 = i3[1]
-    v71 = ca.fabs(v70)
-    v72 = v71 < v4
-    v73 = ca.logic_and(v69, v72)
-    v74 = v73 == v0
-    v75 = v58 + v63
-    v76 = ca.if_else(v74, v75, 0)
-    v77 = ca.logic_not(v74)
-    v78 = i0[0]
-    v79 = v66 - v78
-    v80 = v79 * v79
-    v81 = i0[1]
-    v82 = v70 - v81
-    v83 = v82 * v82
-    v84 = v80 + v83
-    v85 = ca.sqrt(v84)
-    v86 = ca.SX(1e-12)
-    v87 = v86 * v1
-    v88 = v85 <= v87
-    v89 = v88 == v6
-    v90 = ca.SX(7.0)
-    v91 = ca.if_else(v89, v90, 0)
-    v92 = ca.logic_not(v89)
-    v93 = v66 - v78
-    v94 = v93 * v93
-    v95 = v70 - v81
-    v96 = v95 * v95
-    v97 = v94 + v96
-    v98 = ca.sqrt(v97)
-    v99 = v1 / v98
-    v100 = v6 - v99
-    v101 = v1 * v94
-    v102 = ca.SX(-1.5)
-    v103 = ca.constpow(v97, v102)
-    v104 = v101 * v103
-    v105 = v100 + v104
-    v106 = ca.fabs(v105)
-    v107 = v106 < v4
-    v108 = ca.logic_and(v6, v107)
-    v109 = v1 * v103
-    v110 = v109 * v93
-    v111 = v110 * v95
-    v112 = ca.fabs(v111)
-    v113 = v112 < v4
-    v114 = ca.logic_and(v108, v113)
-    v115 = ca.fabs(v111)
-    v116 = v115 < v4
-    v117 = ca.logic_and(v114, v116)
-    v118 = v6 - v99
-    v119 = v1 * v96
-    v120 = v119 * v103
-    v121 = v118 + v120
-    v122 = ca.fabs(v121)
-    v123 = v122 < v4
-    v124 = ca.logic_and(v117, v123)
-    v125 = v124 == v0
-    v126 = ca.SX(9.0)
-    v127 = ca.if_else(v125, v126, 0)
-    v128 = ca.logic_not(v125)
-    v129 = ca.if_else(v128, v63, 0)
-    v130 = v127 + v129
-    v131 = ca.if_else(v92, v130, 0)
-    v132 = v91 + v131
-    v133 = ca.if_else(v77, v132, 0)
-    v134 = v76 + v133
-    v135 = ca.if_else(v65, v134, 0)
-    v136 = ca.if_else(v14, v135, 0)
-    v137 = v13 + v136
-    v139 = v137 == v0
-    v141 = v6 <= v137
-    v142 = v137 <= v58
-    v143 = ca.logic_and(v141, v142)
-    v145 = ca.if_else(v139, v78, 0)
-    v146 = ca.logic_not(v139)
-    v147 = ca.SX(-0.25)
-    v148 = ca.if_else(v146, v147, 0)
-    v149 = v145 + v148
-    v151 = ca.if_else(v139, v81, 0)
-    v153 = i0[2]
-    v154 = ca.if_else(v139, v153, 0)
-    v155 = ca.SX(-0.0131)
-    v156 = ca.if_else(v146, v155, 0)
-    v157 = v154 + v156
-    v159 = i1[0]
-    v160 = ca.if_else(v139, v159, 0)
-    v161 = ca.logic_not(v139)
-    v162 = ca.SX(0.105)
-    v163 = ca.if_else(v161, v162, 0)
-    v164 = v160 + v163
-    v166 = i1[1]
-    v167 = ca.if_else(v139, v166, 0)
-    v168 = ca.SX(0.0039)
-    v169 = ca.if_else(v161, v168, 0)
-    v170 = v167 + v169
-    v172 = i1[2]
-    v173 = ca.if_else(v139, v172, 0)
-    v174 = ca.SX(0.0428)
-    v175 = ca.if_else(v161, v174, 0)
-    v176 = v173 + v175
-    v178 = ca.if_else(v139, v1, 0)
-    v179 = ca.logic_not(v139)
-    v180 = ca.SX(0.355)
-    v181 = ca.if_else(v179, v180, 0)
-    v182 = v178 + v181
-    v184 = ca.if_else(v143, v78, 0)
-    v185 = ca.logic_not(v143)
-    v186 = ca.if_else(v185, v147, 0)
-    v187 = v184 + v186
-    v189 = ca.if_else(v143, v81, 0)
-    v191 = ca.if_else(v143, v66, 0)
-    v193 = ca.if_else(v143, v70, 0)
-    v195 = ca.if_else(v143, v1, 0)
-    v196 = ca.logic_not(v143)
-    v197 = ca.if_else(v196, v180, 0)
-    v198 = v195 + v197
-    return ca.Function('flexjac_api_flexion_jacobian_choose', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v137), ca.vertcat(v139), ca.vertcat(v143), ca.vertcat(v149, v151, v157), ca.vertcat(v164, v170, v176), ca.vertcat(v182), ca.vertcat(v187, v189), ca.vertcat(v191, v193), ca.vertcat(v198)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8'])
+    v69 = v68 == v6
+    v70 = ca.logic_and(v6, v69)
+    v71 = v66 * v61
+    v72 = v0 < v71
+    v73 = ca.logic_and(v70, v72)
+    v74 = v1 - v66
+    v75 = v74 * v61
+    v76 = v0 < v75
+    v77 = ca.logic_and(v73, v76)
+    v78 = ca.logic_not(v77)
+    v79 = ca.SX(2.0)
+    v80 = ca.if_else(v78, v79, 0)
+    v81 = i5[0]
+    v82 = ca.fabs(v81)
+    v83 = v82 < v4
+    v84 = ca.logic_and(v6, v83)
+    v85 = i5[1]
+    v86 = ca.fabs(v85)
+    v87 = v86 < v4
+    v88 = ca.logic_and(v84, v87)
+    v89 = i5[2]
+    v90 = ca.fabs(v89)
+    v91 = v90 < v4
+    v92 = ca.logic_and(v88, v91)
+    v93 = i5[3]
+    v94 = ca.fabs(v93)
+    v95 = v94 < v4
+    v96 = ca.logic_and(v92, v95)
+    v97 = v96 != v6
+    v98 = ca.SX(3.0)
+    v99 = ca.if_else(v97, v98, 0)
+    v100 = ca.if_else(v77, v99, 0)
+    v101 = v80 + v100
+    v102 = ca.if_else(v63, v101, 0)
+    v103 = v65 + v102
+    v104 = v103 == v0
+    v105 = ca.logic_not(v104)
+    v106 = i3[0]
+    v107 = ca.fabs(v106)
+    v108 = v107 < v4
+    v109 = ca.logic_and(v6, v108)
+    v110 = i3[1]
+    v111 = ca.fabs(v110)
+    v112 = v111 < v4
+    v113 = ca.logic_and(v109, v112)
+    v114 = v113 == v0
+    v115 = v98 + v103
+    v116 = ca.if_else(v114, v115, 0)
+    v117 = ca.logic_not(v114)
+    v118 = v106 - v12
+    v119 = v118 * v118
+    v120 = v110 - v16
+    v121 = v120 * v120
+    v122 = v119 + v121
+    v123 = ca.sqrt(v122)
+    v124 = v43 * v1
+    v125 = v123 <= v124
+    v126 = v125 == v6
+    v127 = ca.SX(7.0)
+    v128 = ca.if_else(v126, v127, 0)
+    v129 = ca.logic_not(v126)
+    v130 = v106 - v12
+    v131 = v130 * v130
+    v132 = v110 - v16
+    v133 = v132 * v132
+    v134 = v131 + v133
+    v135 = ca.sqrt(v134)
+    v136 = v1 / v135
+    v137 = v6 - v136
+    v138 = v1 * v131
+    v139 = ca.SX(-1.5)
+    v140 = ca.constpow(v134, v139)
+    v141 = v138 * v140
+    v142 = v137 + v141
+    v143 = ca.fabs(v142)
+    v144 = v143 < v4
+    v145 = ca.logic_and(v6, v144)
+    v146 = v1 * v140
+    v147 = v146 * v130
+    v148 = v147 * v132
+    v149 = ca.fabs(v148)
+    v150 = v149 < v4
+    v151 = ca.logic_and(v145, v150)
+    v152 = ca.fabs(v148)
+    v153 = v152 < v4
+    v154 = ca.logic_and(v151, v153)
+    v155 = v6 - v136
+    v156 = v1 * v133
+    v157 = v156 * v140
+    v158 = v155 + v157
+    v159 = ca.fabs(v158)
+    v160 = v159 < v4
+    v161 = ca.logic_and(v154, v160)
+    v162 = v161 == v0
+    v163 = ca.SX(9.0)
+    v164 = ca.if_else(v162, v163, 0)
+    v165 = ca.logic_not(v162)
+    v166 = ca.if_else(v165, v103, 0)
+    v167 = v164 + v166
+    v168 = ca.if_else(v129, v167, 0)
+    v169 = v128 + v168
+    v170 = ca.if_else(v117, v169, 0)
+    v171 = v116 + v170
+    v172 = ca.if_else(v105, v171, 0)
+    v173 = ca.if_else(v54, v172, 0)
+    v174 = v53 + v173
+    v176 = v174 == v0
+    v178 = v6 <= v174
+    v179 = v174 <= v98
+    v180 = ca.logic_and(v178, v179)
+    v182 = ca.if_else(v176, v12, 0)
+    v183 = ca.logic_not(v176)
+    v184 = ca.SX(-0.25)
+    v185 = ca.if_else(v183, v184, 0)
+    v186 = v182 + v185
+    v188 = ca.if_else(v176, v16, 0)
+    v190 = ca.if_else(v176, v20, 0)
+    v191 = ca.SX(-0.0131)
+    v192 = ca.if_else(v183, v191, 0)
+    v193 = v190 + v192
+    v195 = ca.if_else(v176, v24, 0)
+    v196 = ca.logic_not(v176)
+    v197 = ca.SX(0.105)
+    v198 = ca.if_else(v196, v197, 0)
+    v199 = v195 + v198
+    v201 = ca.if_else(v176, v28, 0)
+    v202 = ca.SX(0.0039)
+    v203 = ca.if_else(v196, v202, 0)
+    v204 = v201 + v203
+    v206 = ca.if_else(v176, v32, 0)
+    v207 = ca.SX(0.0428)
+    v208 = ca.if_else(v196, v207, 0)
+    v209 = v206 + v208
+    v211 = ca.if_else(v176, v1, 0)
+    v212 = ca.logic_not(v176)
+    v213 = ca.SX(0.355)
+    v214 = ca.if_else(v212, v213, 0)
+    v215 = v211 + v214
+    v217 = ca.if_else(v180, v12, 0)
+    v218 = ca.logic_not(v180)
+    v219 = ca.if_else(v218, v184, 0)
+    v220 = v217 + v219
+    v222 = ca.if_else(v180, v16, 0)
+    v224 = ca.if_else(v180, v106, 0)
+    v226 = ca.if_else(v180, v110, 0)
+    v228 = ca.if_else(v180, v1, 0)
+    v229 = ca.logic_not(v180)
+    v230 = ca.if_else(v229, v213, 0)
+    v231 = v228 + v230
+    return ca.Function('flexjac_api_flexion_jacobian_choose', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v174), ca.vertcat(v176), ca.vertcat(v180), ca.vertcat(v186, v188, v193), ca.vertcat(v199, v204, v209), ca.vertcat(v215), ca.vertcat(v220, v222), ca.vertcat(v224, v226), ca.vertcat(v231)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8'])
 
 
 def _build_flexjac_api_flexion_jacobian_outputs():

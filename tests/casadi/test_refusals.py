@@ -1,8 +1,10 @@
 """User promise: the named CasADi functions refuse what the C API refuses.  A ``length`` that
 is not a finite number > 0 is FLEXJAC_ERR_BAD_LENGTH in the C API (a negative status, no
-Jacobian); ``casadi_function('flexion_jacobian')`` and ``casadi_function('estimate')`` give
-the same code as ``status`` and a NaN J, never a valid status with finite numbers.  The code
-is the one the manifest's C API lists (derive/planar/decisions.py defines it once)."""
+Jacobian), a pose number that is Inf or NaN NONFINITE_INPUT, wrist and tip within 1e-12 L
+POSES_COINCIDE; ``casadi_function('flexion_jacobian')`` and ``casadi_function('estimate')``
+give the same code as ``status`` and a NaN J, never a valid status with finite numbers (a
+NaN tip or coinciding poses gave status 1 and a finite lever J).  The codes are the ones the
+manifest's C API lists (derive/planar/decisions.py defines them once)."""
 
 from __future__ import annotations
 
@@ -17,9 +19,13 @@ WRIST, TIP, HINT = [-0.25, 0.0, -0.0131], [0.105, 0.0039, 0.0428], [0.0, 0.0]
 BAD_LENGTHS = [0.0, -1.0, -0.355, float("nan"), float("inf"), -float("inf")]
 
 
+def _code(const: str) -> int:
+    refusals = flexjac.paper_model().artifact.manifest["c_api"]["refusals"]
+    return next(r["code"] for r in refusals if r["const"] == const)
+
+
 def _bad_length_code(model) -> int:
-    refusals = model.artifact.manifest["c_api"]["refusals"]
-    return next(r["code"] for r in refusals if r["const"] == "BAD_LENGTH")
+    return _code("BAD_LENGTH")
 
 
 @pytest.mark.parametrize("length", BAD_LENGTHS)
@@ -63,3 +69,33 @@ def test_effect_models_refuse_a_bad_length_too(tmp_path, effects):
     r = f(wrist_pose=WRIST, tip_pose=TIP, length=0.0, **kw)
     assert int(r["status"]) == _bad_length_code(flexjac.paper_model())
     assert np.isnan(np.array(r["J"])).all()
+
+
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize("wrist, tip, const", [
+    ([NAN, 0.0, -0.0131], TIP, "NONFINITE_INPUT"),
+    (WRIST, [0.105, NAN, 0.0428], "NONFINITE_INPUT"),
+    (WRIST, [0.105, 0.0039, INF], "NONFINITE_INPUT"),
+    ([-0.25, 0.0, NAN], TIP, "NONFINITE_INPUT"),
+    (WRIST, WRIST, "POSES_COINCIDE"),
+    (WRIST, [-0.25 + 1e-14, 0.0, 0.1], "POSES_COINCIDE"),
+], ids=["nan-wrist-x", "nan-tip-y", "inf-tip-angle", "nan-wrist-angle", "same", "1e-14-apart"])
+@pytest.mark.parametrize("fn", ["flexion_jacobian", "estimate"])
+def test_poses_the_c_api_refuses_are_refused_in_the_status(wrist, tip, const, fn):
+    f = flexjac.casadi_function(fn)
+    kw = {"port_hint": HINT} if fn == "flexion_jacobian" else {}
+    r = f(wrist_pose=wrist, tip_pose=tip, length=0.355, **kw)
+    assert int(r["status"]) == _code(const) < 0
+    if fn == "flexion_jacobian":
+        assert np.isnan(np.array(r["J"])).all()
+    with pytest.raises(ValueError):
+        flexjac.flexion_jacobian(wrist, tip, 0.355, port_hint=HINT)
+
+
+def test_a_nan_port_hint_stays_no_hint_not_a_refusal():
+    """NaN is the port_hint default (no hint): a bent shaft keeps its flexion path."""
+    r = flexjac.casadi_function("flexion_jacobian")(wrist_pose=WRIST, tip_pose=TIP, length=0.355,
+                                                    port_hint=[NAN, NAN])
+    assert int(r["status"]) == 0
