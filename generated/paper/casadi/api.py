@@ -7,8 +7,8 @@ through the stages below, which hold only what the named function adds (shapes, 
 path code and its branches).
 
 Functions (operations = CasADi instructions):
-  flexjac_api_estimate_outputs                           50 operations
-  flexjac_api_flexion_jacobian_choose                    187 operations
+  flexjac_api_estimate_outputs                           103 operations
+  flexjac_api_flexion_jacobian_choose                    233 operations
   flexjac_api_flexion_jacobian_outputs                   63 operations
   flexjac_api_flexion_jacobian_fixed_port_force_outputs  8 operations
   flexjac_api_flexion_jacobian_fixed_tip_force_outputs   8 operations
@@ -40,7 +40,7 @@ NAMES = (
 
 
 def _build_flexjac_api_estimate_outputs():
-    """flexjac_api_estimate_outputs: 50 operations."""
+    """flexjac_api_estimate_outputs: 103 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('i0', 3, 1)
@@ -55,46 +55,99 @@ def _build_flexjac_api_estimate_outputs():
     v8 = i4[4]
     v10 = i4[5]
     v12 = i4[6]
-    v14 = ca.SX(1.0)
-    v15 = ca.fabs(v12)
-    v16 = ca.SX(float("inf"))
-    v17 = v15 < v16
-    v18 = v17 == v14
-    v19 = ca.logic_and(v14, v18)
-    v20 = i3[0]
-    v21 = ca.fabs(v12)
-    v22 = v20 < v21
-    v23 = ca.logic_and(v19, v22)
-    v24 = ca.logic_not(v23)
-    v25 = ca.if_else(v24, v14, 0)
-    v26 = ca.fabs(v0)
-    v27 = v26 < v16
-    v28 = v27 == v14
-    v29 = ca.logic_and(v14, v28)
-    v30 = ca.SX(0.0)
-    v31 = v0 * v21
-    v32 = v30 < v31
+    v14 = ca.SX(0.0)
+    v15 = i2[0]
+    v16 = v14 < v15
+    v17 = ca.fabs(v15)
+    v18 = ca.SX(float("inf"))
+    v19 = v17 < v18
+    v20 = ca.SX(1.0)
+    v21 = v19 == v20
+    v22 = ca.logic_and(v16, v21)
+    v23 = ca.logic_not(v22)
+    v24 = ca.SX(-2.0)
+    v25 = ca.if_else(v23, v24, 0)
+    v26 = i0[0]
+    v27 = ca.fabs(v26)
+    v28 = v27 < v18
+    v29 = ca.logic_and(v20, v28)
+    v30 = i0[1]
+    v31 = ca.fabs(v30)
+    v32 = v31 < v18
     v33 = ca.logic_and(v29, v32)
-    v34 = i2[0]
-    v35 = v34 - v0
-    v36 = v35 * v21
-    v37 = v30 < v36
-    v38 = ca.logic_and(v33, v37)
-    v39 = ca.logic_not(v38)
-    v40 = ca.SX(2.0)
-    v41 = ca.if_else(v39, v40, 0)
-    v42 = ca.if_else(v23, v41, 0)
-    v43 = v25 + v42
-    v44 = v43 == v30
-    v45 = ca.logic_not(v44)
-    v46 = ca.SX(3.0)
-    v47 = v46 + v43
-    v48 = ca.if_else(v45, v47, 0)
-    return ca.Function('flexjac_api_estimate_outputs', [i0, i1, i2, i3, i4], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6, v8), ca.vertcat(v10), ca.vertcat(v12), ca.vertcat(v48)], ['i0', 'i1', 'i2', 'i3', 'i4'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6'])
+    v34 = i0[2]
+    v35 = ca.fabs(v34)
+    v36 = v35 < v18
+    v37 = ca.logic_and(v33, v36)
+    v38 = i1[0]
+    v39 = ca.fabs(v38)
+    v40 = v39 < v18
+    v41 = ca.logic_and(v37, v40)
+    v42 = i1[1]
+    v43 = ca.fabs(v42)
+    v44 = v43 < v18
+    v45 = ca.logic_and(v41, v44)
+    v46 = i1[2]
+    v47 = ca.fabs(v46)
+    v48 = v47 < v18
+    v49 = ca.logic_and(v45, v48)
+    v50 = v49 != v20
+    v51 = ca.SX(-4.0)
+    v52 = ca.if_else(v50, v51, 0)
+    v53 = ca.logic_not(v50)
+    v54 = v38 - v26
+    v55 = v42 - v30
+    v56 = ca.hypot(v54, v55)
+    v57 = ca.SX(1e-12)
+    v58 = v57 * v15
+    v59 = v56 <= v58
+    v60 = ca.SX(-5.0)
+    v61 = ca.if_else(v59, v60, 0)
+    v62 = ca.if_else(v53, v61, 0)
+    v63 = v52 + v62
+    v64 = ca.if_else(v22, v63, 0)
+    v65 = v25 + v64
+    v66 = v65 != v14
+    v67 = ca.if_else(v66, v65, 0)
+    v68 = ca.logic_not(v66)
+    v69 = ca.fabs(v12)
+    v70 = v69 < v18
+    v71 = v70 == v20
+    v72 = ca.logic_and(v20, v71)
+    v73 = i3[0]
+    v74 = ca.fabs(v12)
+    v75 = v73 < v74
+    v76 = ca.logic_and(v72, v75)
+    v77 = ca.logic_not(v76)
+    v78 = ca.if_else(v77, v20, 0)
+    v79 = ca.fabs(v0)
+    v80 = v79 < v18
+    v81 = v80 == v20
+    v82 = ca.logic_and(v20, v81)
+    v83 = v0 * v74
+    v84 = v14 < v83
+    v85 = ca.logic_and(v82, v84)
+    v86 = v15 - v0
+    v87 = v86 * v74
+    v88 = v14 < v87
+    v89 = ca.logic_and(v85, v88)
+    v90 = ca.logic_not(v89)
+    v91 = ca.SX(2.0)
+    v92 = ca.if_else(v90, v91, 0)
+    v93 = ca.if_else(v76, v92, 0)
+    v94 = v78 + v93
+    v95 = v94 == v14
+    v96 = ca.logic_not(v95)
+    v97 = ca.SX(3.0)
+    v98 = v97 + v94
+    v99 = ca.if_else(v96, v98, 0)
+    v100 = ca.if_else(v68, v99, 0)
+    v101 = v67 + v100
+    return ca.Function('flexjac_api_estimate_outputs', [i0, i1, i2, i3, i4], [ca.vertcat(v0), ca.vertcat(v2), ca.vertcat(v4), ca.vertcat(v6, v8), ca.vertcat(v10), ca.vertcat(v12), ca.vertcat(v101)], ['i0', 'i1', 'i2', 'i3', 'i4'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6'])
 
 
 def _build_flexjac_api_flexion_jacobian_choose():
-    """flexjac_api_flexion_jacobian_choose: 187 operations."""
+    """flexjac_api_flexion_jacobian_choose: 233 operations."""
     import casadi as ca
 
     i0 = ca.SX.sym('i0', 3, 1)
@@ -103,179 +156,225 @@ def _build_flexjac_api_flexion_jacobian_choose():
     i3 = ca.SX.sym('i3', 2, 1)
     i4 = ca.SX.sym('i4', 1, 1)
     i5 = ca.SX.sym('i5', 11, 1)
-    v0 = ca.SX(1.0)
-    v1 = i5[10]
-    v2 = ca.fabs(v1)
-    v3 = ca.SX(float("inf"))
-    v4 = v2 < v3
-    v5 = v4 == v0
-    v6 = ca.logic_and(v0, v5)
-    v7 = i4[0]
-    v8 = ca.fabs(v1)
-    v9 = v7 < v8
-    v10 = ca.logic_and(v6, v9)
-    v11 = ca.logic_not(v10)
-    v12 = ca.if_else(v11, v0, 0)
-    v13 = i5[4]
-    v14 = ca.fabs(v13)
-    v15 = v14 < v3
-    v16 = v15 == v0
-    v17 = ca.logic_and(v0, v16)
-    v18 = ca.SX(0.0)
-    v19 = v13 * v8
-    v20 = v18 < v19
-    v21 = ca.logic_and(v17, v20)
-    v22 = i2[0]
-    v23 = v22 - v13
-    v24 = v23 * v8
-    v25 = v18 < v24
-    v26 = ca.logic_and(v21, v25)
-    v27 = ca.logic_not(v26)
-    v28 = ca.SX(2.0)
-    v29 = ca.if_else(v27, v28, 0)
-    v30 = i5[0]
-    v31 = ca.fabs(v30)
-    v32 = v31 < v3
-    v33 = ca.logic_and(v0, v32)
-    v34 = i5[1]
-    v35 = ca.fabs(v34)
-    v36 = v35 < v3
-    v37 = ca.logic_and(v33, v36)
-    v38 = i5[2]
-    v39 = ca.fabs(v38)
-    v40 = v39 < v3
-    v41 = ca.logic_and(v37, v40)
-    v42 = i5[3]
-    v43 = ca.fabs(v42)
-    v44 = v43 < v3
-    v45 = ca.logic_and(v41, v44)
-    v46 = v45 != v0
-    v47 = ca.SX(3.0)
-    v48 = ca.if_else(v46, v47, 0)
-    v49 = ca.if_else(v26, v48, 0)
-    v50 = v29 + v49
-    v51 = ca.if_else(v10, v50, 0)
-    v52 = v12 + v51
-    v53 = v52 == v18
-    v54 = ca.logic_not(v53)
-    v55 = i3[0]
+    v0 = ca.SX(0.0)
+    v1 = i2[0]
+    v2 = v0 < v1
+    v3 = ca.fabs(v1)
+    v4 = ca.SX(float("inf"))
+    v5 = v3 < v4
+    v6 = ca.SX(1.0)
+    v7 = v5 == v6
+    v8 = ca.logic_and(v2, v7)
+    v9 = ca.logic_not(v8)
+    v10 = ca.SX(-2.0)
+    v11 = ca.if_else(v9, v10, 0)
+    v12 = i0[0]
+    v13 = ca.fabs(v12)
+    v14 = v13 < v4
+    v15 = ca.logic_and(v6, v14)
+    v16 = i0[1]
+    v17 = ca.fabs(v16)
+    v18 = v17 < v4
+    v19 = ca.logic_and(v15, v18)
+    v20 = i0[2]
+    v21 = ca.fabs(v20)
+    v22 = v21 < v4
+    v23 = ca.logic_and(v19, v22)
+    v24 = i1[0]
+    v25 = ca.fabs(v24)
+    v26 = v25 < v4
+    v27 = ca.logic_and(v23, v26)
+    v28 = i1[1]
+    v29 = ca.fabs(v28)
+    v30 = v29 < v4
+    v31 = ca.logic_and(v27, v30)
+    v32 = i1[2]
+    v33 = ca.fabs(v32)
+    v34 = v33 < v4
+    v35 = ca.logic_and(v31, v34)
+    v36 = v35 != v6
+    v37 = ca.SX(-4.0)
+    v38 = ca.if_else(v36, v37, 0)
+    v39 = ca.logic_not(v36)
+    v40 = v24 - v12
+    v41 = v28 - v16
+    v42 = ca.hypot(v40, v41)
+    v43 = ca.SX(1e-12)
+    v44 = v43 * v1
+    v45 = v42 <= v44
+    v46 = ca.SX(-5.0)
+    v47 = ca.if_else(v45, v46, 0)
+    v48 = ca.if_else(v39, v47, 0)
+    v49 = v38 + v48
+    v50 = ca.if_else(v8, v49, 0)
+    v51 = v11 + v50
+    v52 = v51 != v0
+    v53 = ca.if_else(v52, v51, 0)
+    v54 = ca.logic_not(v52)
+    v55 = i5[10]
     v56 = ca.fabs(v55)
-    v57 = v56 < v3
-    v58 = ca.logic_and(v0, v57)
-    v59 = i3[1]
-    v60 = ca.fabs(v59)
-    v61 = v60 < v3
-    v62 = ca.logic_and(v58, v61)
-    v63 = v62 == v18
-    v64 = v47 + v52
-    v65 = ca.if_else(v63, v64, 0)
-    v66 = ca.logic_not(v63)
-    v67 = i0[0]
-    v68 = v55 - v67
-    v69 = v68 * v68
-    v70 = i0[1]
-    v71 = v59 - v70
-    v72 = v71 * v71
-    v73 = v69 + v72
-    v74 = ca.sqrt(v73)
-    v75 = ca.SX(1e-12)
-    v76 = v75 * v22
-    v77 = v74 <= v76
-    v78 = v77 == v0
-    v79 = ca.SX(7.0)
+    v57 = v56 < v4
+    v58 = v57 == v6
+    v59 = ca.logic_and(v6, v58)
+    v60 = i4[0]
+    v61 = ca.fabs(v55)
+    v62 = v60 < v61
+    v63 = ca.logic_and(v59, v62)
+    v64 = ca.logic_not(v63)
+    v65 = ca.if_else(v64, v6, 0)
+    v66 = i5[4]
+    v67 = ca.fabs(v66)
+    v68 = v67 < v4
+    v69 = v68 == v6
+    v70 = ca.logic_and(v6, v69)
+    v71 = v66 * v61
+    v72 = v0 < v71
+    v73 = ca.logic_and(v70, v72)
+    v74 = v1 - v66
+    v75 = v74 * v61
+    v76 = v0 < v75
+    v77 = ca.logic_and(v73, v76)
+    v78 = ca.logic_not(v77)
+    v79 = ca.SX(2.0)
     v80 = ca.if_else(v78, v79, 0)
-    v81 = ca.logic_not(v78)
-    v82 = v55 - v67
-    v83 = v82 * v82
-    v84 = v59 - v70
-    v85 = v84 * v84
-    v86 = v83 + v85
-    v87 = ca.sqrt(v86)
-    v88 = v22 / v87
-    v89 = v0 - v88
-    v90 = v22 * v83
-    v91 = ca.SX(-1.5)
-    v92 = ca.constpow(v86, v91)
-    v93 = v90 * v92
-    v94 = v89 + v93
-    v95 = ca.fabs(v94)
-    v96 = v95 < v3
-    v97 = ca.logic_and(v0, v96)
-    v98 = v22 * v92
-    v99 = v98 * v82
-    v100 = v99 * v84
-    v101 = ca.fabs(v100)
-    v102 = v101 < v3
-    v103 = ca.logic_and(v97, v102)
-    v104 = ca.fabs(v100)
-    v105 = v104 < v3
-    v106 = ca.logic_and(v103, v105)
-    v107 = v0 - v88
-    v108 = v22 * v85
-    v109 = v108 * v92
-    v110 = v107 + v109
+    v81 = i5[0]
+    v82 = ca.fabs(v81)
+    v83 = v82 < v4
+    v84 = ca.logic_and(v6, v83)
+    v85 = i5[1]
+    v86 = ca.fabs(v85)
+    v87 = v86 < v4
+    v88 = ca.logic_and(v84, v87)
+    v89 = i5[2]
+    v90 = ca.fabs(v89)
+    v91 = v90 < v4
+    v92 = ca.logic_and(v88, v91)
+    v93 = i5[3]
+    v94 = ca.fabs(v93)
+    v95 = v94 < v4
+    v96 = ca.logic_and(v92, v95)
+    v97 = v96 != v6
+    v98 = ca.SX(3.0)
+    v99 = ca.if_else(v97, v98, 0)
+    v100 = ca.if_else(v77, v99, 0)
+    v101 = v80 + v100
+    v102 = ca.if_else(v63, v101, 0)
+    v103 = v65 + v102
+    v104 = v103 == v0
+    v105 = ca.logic_not(v104)
+    v106 = i3[0]
+    v107 = ca.fabs(v106)
+    v108 = v107 < v4
+    v109 = ca.logic_and(v6, v108)
+    v110 = i3[1]
     v111 = ca.fabs(v110)
-    v112 = v111 < v3
-    v113 = ca.logic_and(v106, v112)
-    v114 = v113 == v18
-    v115 = ca.SX(9.0)
+    v112 = v111 < v4
+    v113 = ca.logic_and(v109, v112)
+    v114 = v113 == v0
+    v115 = v98 + v103
     v116 = ca.if_else(v114, v115, 0)
     v117 = ca.logic_not(v114)
-    v118 = ca.if_else(v117, v52, 0)
-    v119 = v116 + v118
-    v120 = ca.if_else(v81, v119, 0)
-    v121 = v80 + v120
-    v122 = ca.if_else(v66, v121, 0)
-    v123 = v65 + v122
-    v124 = ca.if_else(v54, v123, 0)
-    v126 = v124 == v18
-    v128 = v0 <= v124
-    v129 = v124 <= v47
-    v130 = ca.logic_and(v128, v129)
-    v132 = ca.if_else(v126, v67, 0)
-    v133 = ca.logic_not(v126)
-    v134 = ca.SX(-0.25)
-    v135 = ca.if_else(v133, v134, 0)
-    v136 = v132 + v135
-    v138 = ca.if_else(v126, v70, 0)
-    v140 = i0[2]
-    v141 = ca.if_else(v126, v140, 0)
-    v142 = ca.SX(-0.0131)
-    v143 = ca.if_else(v133, v142, 0)
-    v144 = v141 + v143
-    v146 = i1[0]
-    v147 = ca.if_else(v126, v146, 0)
-    v148 = ca.logic_not(v126)
-    v149 = ca.SX(0.105)
-    v150 = ca.if_else(v148, v149, 0)
-    v151 = v147 + v150
-    v153 = i1[1]
-    v154 = ca.if_else(v126, v153, 0)
-    v155 = ca.SX(0.0039)
-    v156 = ca.if_else(v148, v155, 0)
-    v157 = v154 + v156
-    v159 = i1[2]
-    v160 = ca.if_else(v126, v159, 0)
-    v161 = ca.SX(0.0428)
-    v162 = ca.if_else(v148, v161, 0)
-    v163 = v160 + v162
-    v165 = ca.if_else(v126, v22, 0)
-    v166 = ca.logic_not(v126)
-    v167 = ca.SX(0.355)
-    v168 = ca.if_else(v166, v167, 0)
-    v169 = v165 + v168
-    v171 = ca.if_else(v130, v67, 0)
-    v172 = ca.logic_not(v130)
-    v173 = ca.if_else(v172, v134, 0)
-    v174 = v171 + v173
-    v176 = ca.if_else(v130, v70, 0)
-    v178 = ca.if_else(v130, v55, 0)
-    v180 = ca.if_else(v130, v59, 0)
-    v182 = ca.if_else(v130, v22, 0)
-    v183 = ca.logic_not(v130)
-    v184 = ca.if_else(v183, v167, 0)
-    v185 = v182 + v184
-    return ca.Function('flexjac_api_flexion_jacobian_choose', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v124), ca.vertcat(v126), ca.vertcat(v130), ca.vertcat(v136, v138, v144), ca.vertcat(v151, v157, v163), ca.vertcat(v169), ca.vertcat(v174, v176), ca.vertcat(v178, v180), ca.vertcat(v185)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8'])
+    v118 = v106 - v12
+    v119 = v118 * v118
+    v120 = v110 - v16
+    v121 = v120 * v120
+    v122 = v119 + v121
+    v123 = ca.sqrt(v122)
+    v124 = v43 * v1
+    v125 = v123 <= v124
+    v126 = v125 == v6
+    v127 = ca.SX(7.0)
+    v128 = ca.if_else(v126, v127, 0)
+    v129 = ca.logic_not(v126)
+    v130 = v106 - v12
+    v131 = v130 * v130
+    v132 = v110 - v16
+    v133 = v132 * v132
+    v134 = v131 + v133
+    v135 = ca.sqrt(v134)
+    v136 = v1 / v135
+    v137 = v6 - v136
+    v138 = v1 * v131
+    v139 = ca.SX(-1.5)
+    v140 = ca.constpow(v134, v139)
+    v141 = v138 * v140
+    v142 = v137 + v141
+    v143 = ca.fabs(v142)
+    v144 = v143 < v4
+    v145 = ca.logic_and(v6, v144)
+    v146 = v1 * v140
+    v147 = v146 * v130
+    v148 = v147 * v132
+    v149 = ca.fabs(v148)
+    v150 = v149 < v4
+    v151 = ca.logic_and(v145, v150)
+    v152 = ca.fabs(v148)
+    v153 = v152 < v4
+    v154 = ca.logic_and(v151, v153)
+    v155 = v6 - v136
+    v156 = v1 * v133
+    v157 = v156 * v140
+    v158 = v155 + v157
+    v159 = ca.fabs(v158)
+    v160 = v159 < v4
+    v161 = ca.logic_and(v154, v160)
+    v162 = v161 == v0
+    v163 = ca.SX(9.0)
+    v164 = ca.if_else(v162, v163, 0)
+    v165 = ca.logic_not(v162)
+    v166 = ca.if_else(v165, v103, 0)
+    v167 = v164 + v166
+    v168 = ca.if_else(v129, v167, 0)
+    v169 = v128 + v168
+    v170 = ca.if_else(v117, v169, 0)
+    v171 = v116 + v170
+    v172 = ca.if_else(v105, v171, 0)
+    v173 = ca.if_else(v54, v172, 0)
+    v174 = v53 + v173
+    v176 = v174 == v0
+    v178 = v6 <= v174
+    v179 = v174 <= v98
+    v180 = ca.logic_and(v178, v179)
+    v182 = ca.if_else(v176, v12, 0)
+    v183 = ca.logic_not(v176)
+    v184 = ca.SX(-0.25)
+    v185 = ca.if_else(v183, v184, 0)
+    v186 = v182 + v185
+    v188 = ca.if_else(v176, v16, 0)
+    v190 = ca.if_else(v176, v20, 0)
+    v191 = ca.SX(-0.0131)
+    v192 = ca.if_else(v183, v191, 0)
+    v193 = v190 + v192
+    v195 = ca.if_else(v176, v24, 0)
+    v196 = ca.logic_not(v176)
+    v197 = ca.SX(0.105)
+    v198 = ca.if_else(v196, v197, 0)
+    v199 = v195 + v198
+    v201 = ca.if_else(v176, v28, 0)
+    v202 = ca.SX(0.0039)
+    v203 = ca.if_else(v196, v202, 0)
+    v204 = v201 + v203
+    v206 = ca.if_else(v176, v32, 0)
+    v207 = ca.SX(0.0428)
+    v208 = ca.if_else(v196, v207, 0)
+    v209 = v206 + v208
+    v211 = ca.if_else(v176, v1, 0)
+    v212 = ca.logic_not(v176)
+    v213 = ca.SX(0.355)
+    v214 = ca.if_else(v212, v213, 0)
+    v215 = v211 + v214
+    v217 = ca.if_else(v180, v12, 0)
+    v218 = ca.logic_not(v180)
+    v219 = ca.if_else(v218, v184, 0)
+    v220 = v217 + v219
+    v222 = ca.if_else(v180, v16, 0)
+    v224 = ca.if_else(v180, v106, 0)
+    v226 = ca.if_else(v180, v110, 0)
+    v228 = ca.if_else(v180, v1, 0)
+    v229 = ca.logic_not(v180)
+    v230 = ca.if_else(v229, v213, 0)
+    v231 = v228 + v230
+    return ca.Function('flexjac_api_flexion_jacobian_choose', [i0, i1, i2, i3, i4, i5], [ca.vertcat(v174), ca.vertcat(v176), ca.vertcat(v180), ca.vertcat(v186, v188, v193), ca.vertcat(v199, v204, v209), ca.vertcat(v215), ca.vertcat(v220, v222), ca.vertcat(v224, v226), ca.vertcat(v231)], ['i0', 'i1', 'i2', 'i3', 'i4', 'i5'], ['o0', 'o1', 'o2', 'o3', 'o4', 'o5', 'o6', 'o7', 'o8'])
 
 
 def _build_flexjac_api_flexion_jacobian_outputs():

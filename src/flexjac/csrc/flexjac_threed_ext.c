@@ -87,7 +87,8 @@ static int vector_n(PyObject *o, int n, double *v) {
     if ((PyList_Check(o) || PyTuple_Check(o)) && PySequence_Fast_GET_SIZE(o) == n) {
         PyObject **items = PySequence_Fast_ITEMS(o);
         for (int k = 0; k < n; ++k) {
-            if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return 0;
+            if ((!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) || PyBool_Check(items[k]))
+                return 0; /* True is no 1.0: the Python implementation refuses it by name */
             v[k] = PyFloat_AsDouble(items[k]);
             if (v[k] == -1.0 && PyErr_Occurred()) {
                 PyErr_Clear();
@@ -107,7 +108,8 @@ static int pose7(PyObject *o, double v[7]) { return vector_n(o, 7, v); }
  * the Python implementation then checks and words them). */
 static int one_configuration(PyObject *wo, PyObject *to, PyObject *lo, double w[7], double t[7],
                              double *length) {
-    if (!pose7(wo, w) || !pose7(to, t) || (!PyFloat_Check(lo) && !PyLong_Check(lo))) return 0;
+    if (!pose7(wo, w) || !pose7(to, t) || (!PyFloat_Check(lo) && !PyLong_Check(lo)) || PyBool_Check(lo))
+        return 0; /* a bool too: the Python implementation refuses it by name */
     *length = PyFloat_AsDouble(lo);
     if (*length == -1.0 && PyErr_Occurred()) { /* an int too large for a double */
         PyErr_Clear();
