@@ -23,7 +23,8 @@
  *       layout (9: J only), codes int32 (N,); workers >= 1 threads (default 1), fewer where
  *       the rows are few (flexjac_threed_workers.h); out: None (a new array) or a caller's
  *       float64 C-contiguous writeable array of N * width values, filled and returned (the
- *       caller has checked that it overlaps no input).
+ *       caller has checked that it overlaps no input); keep: None or a float64 C-contiguous
+ *       writeable (2, N, 7) array that receives copies of wrist and tip, made in the same pass.
  *   evaluate(index, inputs, out): out[i] = function index of the table on row i of inputs
  *       (float64 C-contiguous (N or 1, width) each), for the forward model and the lever.
  */
@@ -72,9 +73,13 @@ static kernel_fn *KERNEL_FULL, *KERNEL_J;
 static const char *VARIANT = "none";
 static int AVX2_TRANSPOSE; /* the batch's chunk transposes with AVX2 (set with the variant) */
 
+/* A number of the fast paths: a Python float or int, not a bool (True is an int to Python; the
+ * Python implementation refuses a bool where a number is meant, and words it). */
+static int real_number(PyObject *o) { return PyFloat_Check(o) || (PyLong_Check(o) && !PyBool_Check(o)); }
+
 /* An n-vector argument of the fast paths: a float64 (n,) array (C-contiguous, native order) or a
- * list / tuple of n floats or ints; 1 with v filled, 0 when the fast path does not take it (no
- * exception set: the Python implementation checks and words it). */
+ * list / tuple of n floats or ints (real_number); 1 with v filled, 0 when the fast path does not
+ * take it (no exception set: the Python implementation checks and words it). */
 static int vector_n(PyObject *o, int n, double *v) {
     if (PyArray_Check(o)) {
         PyArrayObject *a = (PyArrayObject *)o;
@@ -87,7 +92,7 @@ static int vector_n(PyObject *o, int n, double *v) {
     if ((PyList_Check(o) || PyTuple_Check(o)) && PySequence_Fast_GET_SIZE(o) == n) {
         PyObject **items = PySequence_Fast_ITEMS(o);
         for (int k = 0; k < n; ++k) {
-            if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return 0;
+            if (!real_number(items[k])) return 0;
             v[k] = PyFloat_AsDouble(items[k]);
             if (v[k] == -1.0 && PyErr_Occurred()) {
                 PyErr_Clear();
@@ -107,7 +112,7 @@ static int pose7(PyObject *o, double v[7]) { return vector_n(o, 7, v); }
  * the Python implementation then checks and words them). */
 static int one_configuration(PyObject *wo, PyObject *to, PyObject *lo, double w[7], double t[7],
                              double *length) {
-    if (!pose7(wo, w) || !pose7(to, t) || (!PyFloat_Check(lo) && !PyLong_Check(lo))) return 0;
+    if (!pose7(wo, w) || !pose7(to, t) || !real_number(lo)) return 0;
     *length = PyFloat_AsDouble(lo);
     if (*length == -1.0 && PyErr_Occurred()) { /* an int too large for a double */
         PyErr_Clear();
@@ -116,26 +121,27 @@ static int one_configuration(PyObject *wo, PyObject *to, PyObject *lo, double w[
     return 1;
 }
 
+static int run_batch(long n, const double *w, const double *t, double length, const double *ph,
+                     long ph_stride, const double *sh, double tol, long width, double *out,
+                     int *codes);
+
 /* The fast path of one configuration: a new (3, 3) ndarray (the 9 outputs at `block`), or NULL
  * with *code = the path code / refusal when the block is not usable, or *code = NOT_TAKEN for
- * input this path does not take; NULL with an exception only when allocation fails. */
+ * input this path does not take; NULL with an exception only when allocation fails.  The row is
+ * computed as a batch of one computes it (run_batch: the SIMD loop's row, the checked entry
+ * point for a row it flags), so that one pose and a batch of one agree to the bit. */
 #define NOT_TAKEN 1000
 static PyObject *fast_jacobian(PyObject *wo, PyObject *to, PyObject *lo, double tol, long block,
                                int *code) {
-    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], j[9], length;
-    const double *src = out + block;
+    double w[7], t[7], out[FLEXJAC_THREED_N_OUT], length;
     *code = NOT_TAKEN;
     if (!one_configuration(wo, to, lo, w, t, &length)) return NULL;
-    if (block == FLEXJAC_THREED_OUT_J) { /* J only: the cheaper entry point */
-        *code = flexjac_threed_jacobian(w, t, length, tol, j);
-        src = j;
-    } else {
-        *code = flexjac_threed_flexion_jacobian(w, t, length, NULL, NULL, tol, out);
-    }
+    if (run_batch(1, w, t, length, NULL, 0, NULL, tol, block + 9, out, code))
+        return PyErr_NoMemory();
     if (*code < 0 || !flexjac_threed_path_valid(*code)) return NULL;
     npy_intp dims[2] = {3, 3};
     PyObject *J = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
-    if (J) memcpy(PyArray_DATA((PyArrayObject *)J), src, 9 * sizeof(double));
+    if (J) memcpy(PyArray_DATA((PyArrayObject *)J), out + block, 9 * sizeof(double));
     return J;
 }
 
@@ -150,6 +156,7 @@ static int block_ok(long block) {
 static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
     if (arg_count(nargs, 5, 5, "jacobian(wrist, tip, length, bending_tol, block)")) return NULL;
+    if (!real_number(args[3])) Py_RETURN_NONE; /* a bool or anything else: the Python checks */
     double tol = PyFloat_AsDouble(args[3]);
     long block = PyLong_AsLong(args[4]);
     if (PyErr_Occurred()) {
@@ -174,10 +181,6 @@ static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t n
  * estimate), Estimate3D's layout (its row fields in the order of `columns`, then path_code,
  * valid), columns: int32 pairs (column of the pipeline row, width 1 or 3), one per row field:
  * flexjac.threed._EST_FIELDS, the table its Python _estimate reads too). */
-static int run_batch(long n, const double *w, const double *t, double length, const double *ph,
-                     long ph_stride, const double *sh, double tol, long width, double *out,
-                     int *codes);
-
 #define EST_ROW_FIELDS 11
 static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol, const double *hint) {
     if (!PyTuple_Check(extra) || PyTuple_GET_SIZE(extra) != 3) return NULL;
@@ -198,10 +201,14 @@ static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol, c
     double w[7], t[7], out[FLEXJAC_THREED_N_OUT], length;
     if (!one_configuration(args[0], args[1], args[2], w, t, &length)) return NULL;
     /* the row as the Python implementation computes it (pipeline(), one row: the SIMD loop,
-     * the checked entry point for a row it flags), so the two agree to the bit */
-    int code;
-    if (run_batch(1, w, t, length, hint, 0, NULL, tol, FLEXJAC_THREED_N_OUT, out, &code))
+     * the checked entry point for a row it flags), so the two agree to the bit: J and the code
+     * from the J run (the plain call's J), the estimate from the full pipeline's run */
+    int code, code_full;
+    double j[9];
+    if (run_batch(1, w, t, length, hint, 0, NULL, tol, 9, j, &code) ||
+        run_batch(1, w, t, length, hint, 0, NULL, tol, FLEXJAC_THREED_N_OUT, out, &code_full))
         return PyErr_NoMemory();
+    (void)code_full; /* the same checks refuse the same input; the info's code is the J run's */
     if (code < 0) return NULL; /* refused: the Python implementation's error names the input */
     /* the rows without a Jacobian (codes 4-11) carry NaN blocks from the generated C */
     npy_intp d3 = 3, d33[2] = {3, 3};
@@ -215,7 +222,7 @@ static PyObject *fast_info(PyObject *const *args, PyObject *extra, double tol, c
     PyObject *iv[3] = {PyLong_FromLong(code), Py_NewRef(flexjac_threed_path_valid(code) ? Py_True : Py_False),
                        layout_make(est_l, ev)};
     PyObject *info = layout_make(info_l, iv);
-    PyObject *J = info ? result_array(2, d33, out + FLEXJAC_THREED_OUT_J) : NULL;
+    PyObject *J = info ? result_array(2, d33, j) : NULL;
     PyObject *pair = J ? PyTuple_Pack(2, J, info) : NULL;
     Py_XDECREF(J);
     Py_XDECREF(info);
@@ -281,16 +288,24 @@ static int public_block_ok(long block) { return block_ok(block); }
 
 /* Rows [0, n) through the SIMD loop in chunks (transposed to structure of arrays and back);
  * rows it flags (and every row when there is no loop, or length / bending_tol are refused) go
- * through the checked scalar entry point, with the port_hint. */
-static int run_batch(long n, const double *w, const double *t, double length, const double *ph,
-                     long ph_stride, const double *sh, double tol, long width, double *out,
-                     int *codes) {
+ * through the checked scalar entry point, with the port_hint.  keep_w, keep_t: NULL, or (n, 7)
+ * buffers that receive a copy of the poses, each chunk's while it is in cache (return_info's
+ * inputs of the estimate made later: one more write of the poses, not another read). */
+static int run_rows(long n, const double *w, const double *t, double length, const double *ph,
+                    long ph_stride, const double *sh, double tol, long width, double *out,
+                    int *codes, double *keep_w, double *keep_t) {
     static const double up[3] = {0.0, 0.0, 1.0};
     int j_only = width <= 9;
     kernel_fn *kernel = j_only ? KERNEL_J : KERNEL_FULL;
     long kw = j_only ? 9 : FLEXJAC_THREED_N_OUT;
     double row[FLEXJAC_THREED_N_OUT];
-    if (!kernel || !(length > 0.0) || !(tol >= 0.0) || !isfinite(length) || !isfinite(tol)) {
+    const int checked_only = !kernel || !(length > 0.0) || !(tol >= 0.0) || !isfinite(length) ||
+                             !isfinite(tol);
+    if (keep_w && n > 0 && (checked_only || n == 1)) { /* the paths below without chunks */
+        memcpy(keep_w, w, (size_t)n * 7 * sizeof(double));
+        memcpy(keep_t, t, (size_t)n * 7 * sizeof(double));
+    }
+    if (checked_only) {
         for (long i = 0; i < n; ++i) {
             codes[i] = flexjac_threed_flexion_jacobian(w + 7 * i, t + 7 * i, length,
                                                        ph ? ph + ph_stride * i : NULL, sh, tol, row);
@@ -321,6 +336,10 @@ static int run_batch(long n, const double *w, const double *t, double length, co
     double *sw = buf, *st = buf + 7 * CHUNK, *so = buf + 14 * CHUNK;
     for (long i0 = 0; i0 < n; i0 += CHUNK) {
         long m = n - i0 < CHUNK ? n - i0 : CHUNK;
+        if (keep_w) {
+            memcpy(keep_w + 7 * i0, w + 7 * i0, (size_t)m * 7 * sizeof(double));
+            memcpy(keep_t + 7 * i0, t + 7 * i0, (size_t)m * 7 * sizeof(double));
+        }
 #ifdef HAVE_AVX2_TRANSPOSE
         if (AVX2_TRANSPOSE) {
             load_pose_avx2(w + 7 * i0, m, sw);
@@ -351,13 +370,20 @@ static int run_batch(long n, const double *w, const double *t, double length, co
     return 0;
 }
 
+/* run_rows without the copies: every single row, and a batch without return_info. */
+static int run_batch(long n, const double *w, const double *t, double length, const double *ph,
+                     long ph_stride, const double *sh, double tol, long width, double *out,
+                     int *codes) {
+    return run_rows(n, w, t, length, ph, ph_stride, sh, tol, width, out, codes, NULL, NULL);
+}
+
 #include "flexjac_threed_workers.h" /* run_workers */
 
 static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
-    if (nargs < 7 || nargs > 9) {
+    if (nargs < 7 || nargs > 10) {
         PyErr_SetString(PyExc_TypeError, "pipeline(wrist, tip, length, port_hint, sign_hint, "
-                                         "bending_tol, width[, workers[, out]])");
+                                         "bending_tol, width[, workers[, out[, keep]]])");
         return NULL;
     }
     if (!is_f64_2d(args[0], 7) || !is_f64_2d(args[1], 7) ||
@@ -393,7 +419,18 @@ static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t n
         return NULL;
     }
     npy_intp dims[2] = {n, width};
-    PyObject *out, *given = nargs == 9 ? args[8] : Py_None;
+    PyObject *out, *given = nargs >= 9 ? args[8] : Py_None, *keep = nargs == 10 ? args[9] : Py_None;
+    double *keep_w = NULL, *keep_t = NULL;
+    if (keep != Py_None) { /* (2, N, 7): the copy of the poses return_info's estimate reads later */
+        PyArrayObject *k = (PyArrayObject *)keep;
+        if (!PyArray_Check(keep) || PyArray_TYPE(k) != NPY_DOUBLE || !PyArray_ISCARRAY(k) ||
+            !PyArray_ISNOTSWAPPED(k) || PyArray_SIZE(k) != 2 * n * 7) {
+            PyErr_SetString(PyExc_TypeError, "pipeline: keep must be a writeable float64 C-contiguous "
+                                             "array of 2 * N * 7 values");
+            return NULL;
+        }
+        keep_w = PyArray_DATA(k), keep_t = keep_w + 7 * n;
+    }
     if (given != Py_None) { /* the caller's buffer: no allocation, no first-touch page faults */
         PyArrayObject *a = (PyArrayObject *)given;
         if (!PyArray_Check(given) || PyArray_TYPE(a) != NPY_DOUBLE || !PyArray_ISCARRAY(a) ||
@@ -417,7 +454,8 @@ static PyObject *py_pipeline(PyObject *self, PyObject *const *args, Py_ssize_t n
     double *o = PyArray_DATA((PyArrayObject *)out);
     int *c = PyArray_DATA((PyArrayObject *)codes), rc;
     FLEXJAC_BEGIN_ROWS(n)
-    rc = run_workers((long)n, w, t, length, ph, ph_stride, sh, tol, width, o, c, workers);
+    rc = run_workers((long)n, w, t, length, ph, ph_stride, sh, tol, width, o, c, workers, keep_w,
+                     keep_t);
     FLEXJAC_END_ROWS
     if (rc) {
         Py_DECREF(out);

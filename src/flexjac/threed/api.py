@@ -113,12 +113,15 @@ def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched:
 
 
 def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width, where, workers=1,
-         out=None):
-    """(rows (N, width), codes, batched); a caller's ``out`` (the 3x3 blocks' shape) is checked
-    and, where the J block starts the layout (width 9), filled by the C directly."""
+         out=None, keep=False):
+    """(rows (N, width), codes, batched, inputs); a caller's ``out`` (the 3x3 blocks' shape) is
+    checked and, where the J block starts the layout (width 9), filled by the C directly.
+    ``inputs`` = (wrist, tip, length, port_hint, sign_hint, bending_tol) as the C read them; with
+    ``keep`` and a batch, wrist and tip are copies the C made of them in the same pass (the
+    caller's arrays may change after the call)."""
     wrist, tip, batched = I.poses(wrist_pose, tip_pose, where)
-    length = V.positive_scalar(length, "length")
-    tol = V.nonnegative_scalar(bending_tol, "bending_tol")
+    length = I.positive_scalar(length, "length")
+    tol = I.nonnegative_scalar(bending_tol, "bending_tol")
     ph = I.hint(port_hint, "port_hint", len(wrist))
     sh = I.sign_hint(sign_hint)
     direct = None
@@ -127,14 +130,23 @@ def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width,
                     {"wrist_pose": wrist_pose, "tip_pose": tip_pose, "port_hint": port_hint,
                      "sign_hint": sign_hint})
         direct = out if width == 9 else None
-    out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width, workers, direct)
+    copies = np.empty((2, len(wrist), 7)) if keep and batched else None
+    out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width, workers, direct, copies)
     out = out.reshape(len(wrist), width)
+    _raise_refused(codes, where, wrist, tip, batched, ph)
+    if copies is not None:
+        wrist, tip = copies
+    return out, codes, batched, (wrist, tip, length, ph, sh, tol)
+
+
+def _raise_refused(codes, where, wrist, tip, batched, ph, first_row=0):
+    """The refusal of the first refused row (codes < 0) as a ValueError; ``codes`` are rows
+    ``first_row``.. of ``wrist`` and ``tip``."""
     if codes.any():  # the common batch is all 0: one pass instead of a comparison and a pass
         refused = codes < 0
         if refused.any():
-            rows = np.flatnonzero(refused)
-            raise _refusal_error(int(codes[rows[0]]), where, wrist, tip, rows, batched, ph)
-    return out, codes, batched
+            rows = np.flatnonzero(refused) + first_row
+            raise _refusal_error(int(codes[rows[0] - first_row]), where, wrist, tip, rows, batched, ph)
 
 
 #: Estimate3D's fields read from a pipeline row: (field, column of the row, width: 1 a scalar, 3
@@ -156,6 +168,50 @@ def _estimate(out: np.ndarray, codes: np.ndarray, batched: bool) -> Estimate3D:
     fields = {name: pick(out[:, k:k + 3].copy() if width == 3 else out[:, k].copy())
               for name, k, width in _EST_FIELDS}
     return Estimate3D(**fields, path_code=pick(codes.astype(int)), valid=pick(codes == 0))
+
+
+#: Rows per pipeline call of a batch's estimate: a multiple of the C's chunk (128 rows), so every
+#: row meets the SIMD loop in the same chunk as in one call over the batch (the same bits), and
+#: few enough that the (rows, 67) pipeline block stays small (9 MB) beside the estimate itself.
+_ESTIMATE_BLOCK = 1 << 14
+
+
+def _estimate_blocks(inputs, workers: int, where: str, codes=None) -> Estimate3D:
+    """A batch's Estimate3D, its fields filled block by block from the full pipeline: never the
+    (N, 67) rows at once.  ``codes``: the path codes of the call the estimate belongs to (its
+    path_code and valid); None: this run's, its refusals raised."""
+    wrist, tip, length, ph, sh, tol = inputs
+    n = len(wrist)
+    fields = {name: np.empty((n, 3) if width == 3 else n) for name, _, width in _EST_FIELDS}
+    run_codes = np.empty(n, np.int32) if codes is None else None
+    step = _ESTIMATE_BLOCK * max(1, workers)
+    for i0 in range(0, n, step):
+        i1 = min(n, i0 + step)
+        h = ph if ph is None or len(ph) == 1 else ph[i0:i1]
+        out, c = _c.pipeline(wrist[i0:i1], tip[i0:i1], length, h, sh, tol, _N_OUT, workers)
+        if run_codes is not None:
+            _raise_refused(c, where, wrist, tip, True, ph, i0)
+            run_codes[i0:i1] = c
+        out = out.reshape(i1 - i0, _N_OUT)
+        for name, k, width in _EST_FIELDS:
+            fields[name][i0:i1] = out[:, k:k + 3] if width == 3 else out[:, k]
+        del out  # freed before the next block's rows are made
+    codes = run_codes if codes is None else codes
+    return Estimate3D(**fields, path_code=codes.astype(int), valid=codes == 0)
+
+
+def _later_estimate(wrist, tip, length, ph, sh, tol, workers, codes) -> Estimate3D:
+    """FlexionInfo3D.estimate of a batch, made when first read (results.FlexionInfo3D)."""
+    return _estimate_blocks((wrist, tip, length, ph, sh, tol), workers, "flexion_jacobian_3d", codes)
+
+
+def _kept(arr, given):
+    """``arr`` (the port_hint as the C read it) kept for a later estimate: a copy where it is the
+    caller's own array (or a view of it), so that changing that array after the call cannot
+    change the estimate; the array itself where the conversion made it."""
+    if arr is None or (arr.flags.owndata and arr is not given):
+        return arr
+    return arr.copy()
 
 
 def _matrices(out, offset, batched):
@@ -203,6 +259,10 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         the shaft).  J does not depend on it; refused (ValueError) along the shaft.
     return_info : bool, default False
         Also return a :class:`FlexionInfo3D`; rows without a Jacobian are NaN and flagged there.
+        J is the plain call's, bit for bit.  For a batch, ``info.estimate`` is made when first
+        read (the full pipeline, about five times the J loop's cost), from copies of the poses
+        taken during the call: the call itself stays within 2x the plain call in time and
+        memory (docs/performance.md).
     bending_tol : float, default BENDING_TOL
         |slope difference| at or below which the shaft counts as straight.
     held : {"port", "tip"}, default "port"
@@ -210,7 +270,10 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     workers : int, default 1
         Threads for a batch (as scipy's ``workers``: -1 every CPU).  The rows are split into
         contiguous ranges, at least 8192 rows each (fewer rows, fewer threads); every row's
-        result is the same whatever the count.  A single configuration ignores it.
+        result is the same whatever the count.  A single configuration ignores it.  One pose
+        and the batch of one give the same bits; a row inside a longer batch meets the SIMD
+        loop in another lane and can differ from them in the last bits (within 1e-13 of the
+        largest entry).
     out : ndarray, shape (3, 3) or (N, 3, 3), optional
         A writeable C-contiguous float64 array to receive J (numpy's ``out``), returned in its
         place; no new array, so a batch repeated into the same buffer skips the allocation and
@@ -243,18 +306,23 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     if offset is None:
         raise ValueError(f"held must be 'port' or 'tip', not {held!r}")
     where = "flexion_jacobian_3d"
-    width = _N_OUT if return_info else offset + 9
-    rows, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
-                                width, where, workers, out)
+    rows, codes, batched, inputs = _run(wrist_pose, tip_pose, length, port_hint, sign_hint,
+                                        bending_tol, offset + 9, where, workers, out,
+                                        keep=return_info)
     J = into(out, _matrices(rows, offset, batched))
     if not return_info:
         _raise_invalid(codes, batched, where)
         return J
-    d = _decide()
-    info = FlexionInfo3D(codes.astype(int) if batched else int(codes[0]),
-                         d.path_valid(codes).astype(bool) if batched else bool(d.path_valid(codes[0])),
-                         _estimate(rows, codes, batched))
-    return J, info
+    # J is the plain call's (the J loop); a batch's estimate, five times the J loop's cost in the
+    # full pipeline, is made when read, from copies of the inputs (docs/performance.md)
+    valid = _decide().path_valid(codes).astype(bool)
+    if not batched:
+        return J, FlexionInfo3D(int(codes[0]), bool(valid[0]),
+                                _estimate(_run(wrist_pose, tip_pose, length, port_hint, sign_hint,
+                                               bending_tol, _N_OUT, where)[0], codes, False))
+    wrist, tip, length, ph, sh, tol = inputs
+    later = (_later_estimate, wrist, tip, length, _kept(ph, port_hint), sh, tol, workers, codes)
+    return J, FlexionInfo3D(codes.astype(int), valid, later)
 
 
 def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
@@ -298,8 +366,8 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
         if W.__class__ is np.ndarray:
             return W
     where = "orientation_jacobian"
-    rows, codes, batched = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
-                                offset + 9, where, workers, out)
+    rows, codes, batched, _ = _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol,
+                                   offset + 9, where, workers, out)
     _raise_invalid(codes, batched, where)
     return into(out, _matrices(rows, offset, batched))
 
@@ -307,7 +375,7 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
 _flexion_jacobian_3d, _orientation_jacobian = flexion_jacobian_3d, orientation_jacobian
 if not TYPE_CHECKING:  # type checkers see the Python functions, with their hints
     flexion_jacobian_3d = c_entry(_c.public, _flexion_jacobian_3d, _J, __name__, extra=(
-        _c.layout(FlexionInfo3D, ("path_code", "valid", "estimate")),
+        _c.layout(FlexionInfo3D, ("path_code", "valid", "make_estimate")),
         _c.layout(Estimate3D, tuple(f for f, _, _ in _EST_FIELDS) + ("path_code", "valid")),
         np.array([(k, width) for _, k, width in _EST_FIELDS], np.intc).tobytes()))
     orientation_jacobian = c_entry(_c.public, _orientation_jacobian, _W, __name__)
@@ -334,6 +402,12 @@ def estimate_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
     ValueError
         As :func:`flexion_jacobian_3d`.
     """
-    out, codes, batched = _run(wrist_pose, tip_pose, length, None, sign_hint, bending_tol, _N_OUT,
-                               "estimate_3d", I.workers(workers))
-    return _estimate(out, codes, batched)
+    workers = I.workers(workers)
+    wrist, tip, batched = I.poses(wrist_pose, tip_pose, "estimate_3d")
+    if not batched:
+        out, codes, _, _ = _run(wrist_pose, tip_pose, length, None, sign_hint, bending_tol, _N_OUT,
+                                "estimate_3d")
+        return _estimate(out, codes, False)
+    inputs = (wrist, tip, I.positive_scalar(length, "length"), None, I.sign_hint(sign_hint),
+              I.nonnegative_scalar(bending_tol, "bending_tol"))
+    return _estimate_blocks(inputs, workers, "estimate_3d")

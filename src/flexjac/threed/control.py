@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike
 from flexjac._runtime import quaternion as Q
 from flexjac._runtime import validate as V
 from flexjac._runtime.errors import FlexionError
+from flexjac.threed import inputs as I
 
 
 def _singular_rel() -> float:
@@ -44,7 +45,9 @@ def _model():
 def _common_rows(named: dict[str, np.ndarray], n: int | None = None) -> int:
     """The common row count N (the largest, unless given); a single row broadcasts to it.  Rows
     that differ otherwise are refused in the planar controller's words (_validate.same_rows)."""
-    n = max(len(a) for a in named.values()) if n is None else n
+    if n is None:  # an empty batch makes the count 0 (a single row broadcasts to none)
+        counts = [len(a) for a in named.values()]
+        n = 0 if 0 in counts else max(counts)
     longest = next(k for k, a in named.items() if len(a) == n)
     for name, arr in named.items():
         if len(arr) not in (1, n):
@@ -104,7 +107,14 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
     n = _common_rows(given)
     wrist, tip, target = (np.broadcast_to(a, (n, a.shape[1])) for a in (wrist, tip, target))
     batched = batched or batched_t or batched_g
-    length = V.positive_scalar(length, "length")
+    length = I.positive_scalar(length, "length")
+    # checked whether or not target_orientation reads them: a wrong argument is wrong either way
+    weights = {"position_weight": I.positive_number(position_weight, "position_weight", "1/m"),
+               "orientation_weight": I.positive_number(orientation_weight, "orientation_weight",
+                                                       "1/rad")}
+    if orientation_reading not in ("exact", "registration"):
+        raise ValueError("orientation_reading must be 'exact' or 'registration', not "
+                         f"{orientation_reading!r}")
     jac, orient = _model()
     # one configuration as (7,) poses: the runtime's single-call path in C, not a batch of one
     w_in, t_in = (wrist[0], tip[0]) if n == 1 else (wrist, tip)
@@ -118,14 +128,11 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
                              "quaternion (norm 1 within 1e-6)")
         _common_rows({**given, "target_orientation": q_d}, n)
         batched = batched or batched_q
-        for name, w in (("position_weight", position_weight),
-                        ("orientation_weight", orientation_weight)):
-            if not (np.isfinite(w) and w > 0):
-                raise ValueError(f"{name}: expected a finite number > 0, got {w!r}")
         W = np.asarray(orient(w_in, t_in, length, reading=orientation_reading)).reshape(n, 3, 3)
         rot_err = Q.to_rotvec(Q.multiply(np.broadcast_to(q_d, (n, 4)), Q.inverse(tip[:, 3:])))
-        A = np.concatenate([position_weight * J, orientation_weight * W], axis=1)
-        rhs = np.concatenate([position_weight * rhs, orientation_weight * rot_err], axis=1)
+        w_p, w_o = weights["position_weight"], weights["orientation_weight"]
+        A = np.concatenate([w_p * J, w_o * W], axis=1)
+        rhs = np.concatenate([w_p * rhs, w_o * rot_err], axis=1)
     # J and W are finite here: both raise FlexionError for every row without a Jacobian
     if robot_jacobian is not None:
         jr = V.as_array(robot_jacobian, "robot_jacobian")

@@ -1,8 +1,10 @@
-"""The 3-D runtime's input checks (flexjac.threed): poses, hints, the thread count and a caller's
-output array, each refused with a ValueError naming the argument (and the row where there is one).
-Finiteness and the quaternions' norms are the generated C's checks (flexjac.threed words them).
-The thread count and the output array are the planar batch's checks too (flexjac._runtime.batch_args,
-their one definition, re-exported here)."""
+"""The 3-D runtime's input checks (flexjac.threed): poses, hints, weights, the thread count and a
+caller's output array, each refused with a ValueError naming the argument (and the row where
+there is one).  Every number goes through the shared gates of flexjac._runtime.validate (V.*),
+so what they refuse (text, booleans, complex values, ...) the 3-D functions refuse too.
+Finiteness of the poses and the quaternions' norms are the generated C's checks (flexjac.threed
+words them).  The thread count and the output array are the planar batch's checks too
+(flexjac._runtime.batch_args, their one definition, re-exported here)."""
 
 from __future__ import annotations
 
@@ -11,7 +13,27 @@ import numpy as np
 from flexjac._runtime import validate as V
 from flexjac._runtime.batch_args import out_array, workers
 
-__all__ = ["hint", "out_array", "poses", "rows", "sign_hint", "workers"]
+__all__ = ["common_rows", "hint", "nonnegative_scalar", "out_array", "poses", "positive_number",
+           "positive_scalar", "rows", "sign_hint", "workers"]
+
+
+def _real(value, name: str):
+    """``value`` itself, unless it is a boolean, a complex number or text given where a real
+    number is meant: refused here as well as in the shared gate, because float() takes
+    numpy's booleans and (with a warning) complex values, and True is an int to Python."""
+    if isinstance(value, (bool, np.bool_, complex, np.complexfloating, str, bytes)):
+        raise ValueError(f"{name}: expected a real number, got {value!r} ({type(value).__name__})")
+    return value
+
+
+def positive_scalar(value, name: str) -> float:
+    """A finite number > 0 (``length``): V.positive_scalar behind the real-number gate."""
+    return V.positive_scalar(_real(value, name), name)
+
+
+def nonnegative_scalar(value, name: str) -> float:
+    """A finite number >= 0 (``bending_tol``): V.nonnegative_scalar behind the real-number gate."""
+    return V.nonnegative_scalar(_real(value, name), name)
 
 
 def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
@@ -25,14 +47,29 @@ def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
     raise ValueError(f"{name}: expected shape ({width},) or (N, {width}), got {arr.shape}")
 
 
+def common_rows(named: dict[str, tuple[np.ndarray, bool]], where: str, *,
+                one_row_batches: bool = False) -> int:
+    """The row count N of arguments given as (rows, batched): every batch has the same N, and a
+    single row (not batched) broadcasts to it; with ``one_row_batches`` a (1, width) batch does
+    too.  N is the batches' count, so a single row with an empty batch is an empty batch
+    (N = 0), as numpy broadcasts (1,) against (0,)."""
+    batches = {name: len(arr) for name, (arr, batched) in named.items()
+               if batched and not (one_row_batches and len(arr) == 1)}
+    if not batches:
+        return 1
+    first, n = next(iter(batches.items()))
+    for name, count in batches.items():
+        if count != n:
+            raise ValueError(f"{where}: {first} has {n} rows but {name} has {count}")
+    return n
+
+
 def poses(wrist_pose, tip_pose, where: str):
     """Both poses as (N, 7) rows (a single pose broadcast to the other's rows) and whether either
     was batched."""
     wrist, bw = rows(wrist_pose, "wrist_pose", 7)
     tip, bt = rows(tip_pose, "tip_pose", 7)
-    if bw and bt and len(wrist) != len(tip):
-        raise ValueError(f"{where}: wrist_pose has {len(wrist)} rows but tip_pose has {len(tip)}")
-    n = max(len(wrist), len(tip))
+    n = common_rows({"wrist_pose": (wrist, bw), "tip_pose": (tip, bt)}, where)
     if len(wrist) != n:
         wrist = np.ascontiguousarray(np.broadcast_to(wrist, (n, 7)))
     if len(tip) != n:
@@ -41,10 +78,12 @@ def poses(wrist_pose, tip_pose, where: str):
 
 
 def hint(value, name: str, n: int, width: int = 3):
-    """A per-row hint (``port_hint``): None, or (1 or N, width) rows."""
+    """A per-row hint (``port_hint``): None, or finite (1 or N, width) rows.  Refused at input
+    when a value is not finite, even where no row would need the hint: a NaN is a mistake
+    whether or not this batch happens to read it."""
     if value is None:
         return None
-    arr, batched = rows(value, name, width)
+    arr, batched = V.rows(value, name, width)
     if batched and len(arr) not in (1, n):
         raise ValueError(f"{name} has {len(arr)} rows but the poses have {n}")
     return arr
@@ -58,3 +97,16 @@ def sign_hint(value):
     if arr.shape != (3,) or not np.isfinite(arr).all():
         raise ValueError(f"sign_hint: expected 3 finite numbers (a world direction), got {arr!r}")
     return np.ascontiguousarray(arr)
+
+
+def positive_number(value, name: str, unit: str) -> float:
+    """A finite number > 0 in ``unit`` (a weight, a scale), through the shared scalar gate
+    (V.nonnegative_scalar: a real number, not text, a bool or a complex value)."""
+    try:
+        x = nonnegative_scalar(value, name)
+    except ValueError:
+        x = None
+    if x is None or not x > 0:
+        raise ValueError(f"{name}: expected a finite real number > 0 ({unit}), got {value!r} "
+                         f"({type(value).__name__})")
+    return x

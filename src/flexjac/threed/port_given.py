@@ -14,6 +14,7 @@ import numpy as np
 from flexjac import _threed as _c
 from flexjac._runtime import validate as V
 from flexjac._runtime.errors import FlexionError
+from flexjac.threed import inputs as I
 from flexjac.threed.results import ForwardResult3D
 
 if TYPE_CHECKING:
@@ -70,11 +71,9 @@ def forward_3d(wrist_position: ArrayLike, port_position: ArrayLike, load_directi
     pw, bw = V.rows(wrist_position, "wrist_position", 3)
     pp, bp = V.rows(port_position, "port_position", 3)
     m, bm = V.rows(load_direction, "load_direction", 3)
-    n = max(len(pw), len(pp), len(m))
-    for arr, name in ((pw, "wrist_position"), (pp, "port_position"), (m, "load_direction")):
-        if len(arr) not in (1, n):
-            raise ValueError(f"{name} has {len(arr)} rows, others {n}")
-    length = V.positive_scalar(length, "length")
+    n = I.common_rows({"wrist_position": (pw, bw), "port_position": (pp, bp),
+                       "load_direction": (m, bm)}, "forward_3d", one_row_batches=True)
+    length = I.positive_scalar(length, "length")
     force = V.per_row(port_force_over_ei, "port_force_over_ei", n)
     roll = V.per_row(wrist_roll, "wrist_roll", n)
     delta = pp - pw
@@ -131,20 +130,27 @@ def lever_jacobian_3d(wrist_position: ArrayLike, port_position: ArrayLike, lengt
     Raises
     ------
     ValueError
-        Malformed input, the port at the wrist.
+        Malformed input, the port at the wrist, or the port so far from the wrist that the
+        lever is not a finite number (d**2 overflows), as the planar lever_jacobian refuses it.
     """
+    where = "lever_jacobian_3d"
     pw, bw = V.rows(wrist_position, "wrist_position", 3)
     pp, bp = V.rows(port_position, "port_position", 3)
-    n = max(len(pw), len(pp))
-    if len(pw) not in (1, n) or len(pp) not in (1, n):
-        raise ValueError(f"wrist_position has {len(pw)} rows but port_position has {len(pp)}")
-    length = V.positive_scalar(length, "length")
-    d = np.linalg.norm(np.broadcast_to(pp, (n, 3)) - pw, axis=1)
+    n = I.common_rows({"wrist_position": (pw, bw), "port_position": (pp, bp)}, where,
+                      one_row_batches=True)
+    length = I.positive_scalar(length, "length")
+    with np.errstate(over="ignore"):  # an overflowing distance is refused below, by name
+        d = np.linalg.norm(np.broadcast_to(pp, (n, 3)) - np.broadcast_to(pw, (n, 3)), axis=1)
     bad = np.flatnonzero(~(d > 1e-12 * length))
     if bad.size:
-        raise ValueError(f"lever_jacobian_3d: row {bad[0]}: port_position coincides with "
+        raise ValueError(f"{where}: row {bad[0]}: port_position coincides with "
                          "wrist_position: no lever")
     out = _evaluate("flexjac_threed_lever_jacobian", [pw, pp, np.array([[length]])], n, 18)
+    bad = np.flatnonzero(~np.isfinite(out).all(axis=1))
+    if bad.size:  # d**2 overflowed: no number to give
+        k = int(bad[0])
+        raise ValueError(f"{where}: row {k}: port_position is too far from wrist_position "
+                         f"(d = {float(d[k]):.3g} m): the lever Jacobian is not finite")
     J, W = out[:, :9].reshape(-1, 3, 3), out[:, 9:].reshape(-1, 3, 3)
     if not (bw or bp):
         J, W = J[0], W[0]

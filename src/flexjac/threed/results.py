@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -74,22 +74,40 @@ class FlexionInfo3D:
     valid : ndarray of bool, shape () or (N,)
         The Jacobian is usable (codes 0-3).
     estimate : Estimate3D
-        The estimate from the poses (kept for invalid rows, for diagnosis).
+        The estimate from the poses (kept for invalid rows, for diagnosis).  For a batch it is
+        computed when first read (from copies of the inputs: changing the caller's arrays after
+        the call does not change it), then kept.
     """
 
     path_code: np.ndarray
     valid: np.ndarray
-    estimate: Estimate3D
+    # the Estimate3D, or (function, *args) that makes it: replaced by the Estimate3D on first
+    # read, which frees the inputs it held (a batch's estimate costs five times its J)
+    make_estimate: object = field(repr=False, compare=False)
+
+    @property
+    def estimate(self) -> Estimate3D:
+        """The estimate from the poses (Estimate3D), made on first read for a batch."""
+        make = self.make_estimate
+        if type(make) is tuple:
+            make = make[0](*make[1:])
+            object.__setattr__(self, "make_estimate", make)  # frozen to the caller, not to itself
+        return make
+
+    def __repr__(self) -> str:
+        return (f"FlexionInfo3D(path_code={self.path_code!r}, valid={self.valid!r}, "
+                f"estimate={self.estimate!r})")
 
     @property
     def reasons(self) -> list[str] | str:
-        """The sentence of each path code."""
+        """The sentence of each path code: looked up per distinct code, not made per row."""
         from flexjac._threed import reason  # the generated C's sentences (flexjac.threed.path_reason)
 
         codes = np.asarray(self.path_code)
         if codes.ndim == 0:
             return reason(int(codes))
-        return [reason(int(c)) for c in codes]
+        text = {int(c): reason(int(c)) for c in np.unique(codes)}
+        return [text[c] for c in codes.tolist()]
 
 
 @dataclass(frozen=True)
