@@ -144,10 +144,10 @@ def test_a_bending_tol_that_is_no_real_number_is_refused(value):
         flexjac.flexion_jacobian_3d(W1, T1, L, bending_tol=value)
 
 
-def test_a_boolean_inside_a_pose_list_is_refused_by_the_c_entry_too():
-    """A pose given as a list with a bool in it (the C entry took True as 1.0) goes to the
-    Python implementation, whose shared gate refuses or converts it exactly as for a batch:
-    the single call and the batch of one agree (both refused, or both the same numbers)."""
+def test_a_boolean_inside_a_pose_list_is_answered_as_its_batch_of_one():
+    """A pose given as a list with a bool in it: the C entry no longer reads True as 1.0 itself
+    but leaves it to the Python implementation, whose shared gate (V.as_array) decides for the
+    single call as for the batch of one: both refused, or both the same numbers."""
     pose = list(T1)
     pose[0] = True
     outcomes = []
