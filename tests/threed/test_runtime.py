@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import flexjac
+from tests.support import reference3d as ref
 
 H = 1e-6
 
@@ -75,7 +76,9 @@ def _fd(wrist, port, load, force, L, held="port", roll=0.0):
 def test_jacobians_match_finite_differences_of_forward_3d(seed):
     """J (F_p/EI and F_t/EI held), W (exact) equal central differences of the forward model,
     world frame, J[i, j] = d tip_i / d wrist_j; W_reg equals W's out-of-plane column (the paper's
-    'only the registration changes' is exact there)."""
+    'only the registration changes' is exact there); W_reg in every direction equals the
+    registration's angular velocity by central differences of the reference model
+    (tests/support/reference3d.py) and differs from W by the shape change the model predicts."""
     wrist, port, load, L, fr = _config(seed)
     f = abs(float(flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L).port_force_over_ei))
     J_fd, W_fd = _fd(wrist, port, load, f, L)
@@ -83,9 +86,16 @@ def test_jacobians_match_finite_differences_of_forward_3d(seed):
     W = flexjac.orientation_jacobian(fr.wrist_pose, fr.tip_pose, L)
     np.testing.assert_allclose(J, J_fd, atol=2e-6)
     np.testing.assert_allclose(W, W_fd, atol=2e-5)
-    b = flexjac.estimate_3d(fr.wrist_pose, fr.tip_pose, L).plane_normal
     W_reg = flexjac.orientation_jacobian(fr.wrist_pose, fr.tip_pose, L, reading="registration")
-    np.testing.assert_allclose(W_reg @ b, W_fd @ b, atol=2e-5)
+    # every column, not only the out-of-plane one (there W_reg = W by construction): the
+    # registration (e, n, b)'s angular velocity by central differences of the independent
+    # reference model (tests/support/reference3d.py), world frame, per unit wrist velocity
+    _, W_ref, Wr_ref = ref.central_differences(wrist, port, L, load=load, port_force_over_ei=f)
+    np.testing.assert_allclose(W_reg, Wr_ref, atol=2e-5)
+    # and the registration reading differs from the exact one by what the model says (the tip
+    # slope's change as a follows eq. 18), a difference that is not small
+    np.testing.assert_allclose(W - W_reg, W_ref - Wr_ref, atol=2e-5)
+    assert np.abs(W - W_reg).max() > 1e-2
     ft = f * fr.port_arc_length / L  # F_t L = F_p a
     J_fd_t, W_fd_t = _fd(wrist, port, load, ft, L, held="tip")
     np.testing.assert_allclose(flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L, held="tip"),
