@@ -13,6 +13,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from scipy.stats import chi2
 
 import flexjac
 from flexjac.dataset import DatasetError, load_dataset
@@ -132,14 +133,25 @@ def _diagnose(path):
 
 def test_diagnose_has_a_wrench_section_only_with_the_columns(sessions):
     """Without fx_w, fy_w, mz_w the report is as before; with them it has the "wrench"
-    section (JSON and printed), and a pinned session's moment is not a contradiction."""
+    section (JSON and printed), and a pinned session's moment is not a contradiction: its mz_w
+    residual is the simulator's moment noise, within chi-square bounds on both sides."""
     bare = _diagnose(sessions["bare"])
     assert "wrench" not in bare.summary and "force/torque" not in bare.table()
     rep = _diagnose(sessions["none"])
     w = rep.summary["wrench"]
     assert "wrist force/torque sensor" in rep.table()
     assert not w["clamp_test"]["contradicts_pinned"]
-    assert w["residual"]["paper"]["rms_over_noise"]["mz_w"] < 1.5
+    # two-sided, against the truth: a pinned session's mz_w is the simulator's moment noise
+    # alone (the true mz_w is 0 N m), so n (RMS / sd_true)^2 over the n held-out rows is
+    # chi^2 with n dof; bounds at 1e-4 on each side (about 0.76 to 1.25 for the ratio)
+    n, res = w["held_out_rows"], w["residual"]["paper"]
+    assert n == len(rep.test)
+    sd_true = SessionConfig(n_samples=1, seed=0).moment_noise_n_m  # the fixture's, by default
+    stat = n * (res["rms"]["mz_w"] / sd_true) ** 2
+    assert chi2.ppf(1e-4, n) < stat < chi2.isf(1e-4, n)
+    # the ratio is the RMS over the noise the section states, per component
+    for k, sd in (("fx_w", "force_n"), ("fy_w", "force_n"), ("mz_w", "moment_n_m")):
+        assert res["rms_over_noise"][k] == pytest.approx(res["rms"][k] / w["noise"][sd], rel=1e-12)
     lo, hi = w["ei"]["interval_95_n_m2"]
     assert lo < 1.15 * 1.05 and hi > 1.15 * 0.95
     json.dumps(w)  # plain numbers: the JSON report writes it as it is
