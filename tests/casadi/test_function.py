@@ -119,11 +119,22 @@ def test_straight_shaft_gives_the_lever_about_port_hint_with_status_1_and_finite
 
 def test_status_is_the_path_code_of_flexion_info():
     """status equals FlexionInfo.path of flexjac.flexion_jacobian(..., return_info=True) on
-    bent, straight, port-outside and noisy configurations, with and without bending_tol."""
+    bent, straight, port-outside and noisy configurations, with and without bending_tol; a
+    gently bent row (slope difference 0.003, between the two tolerances) is the flexion path
+    (0) at the default tolerance and the lever about port_hint (1) at 1e-2, so the second
+    tolerance decides a row (and a function cached without its bending_tol would fail it)."""
     wrist, tip, port, _ = bent(8, seed=3)
-    w = np.r_[wrist, STRAIGHT[0][None], [[-0.25, 0.0, 0.0]], [[-0.1, 0.0, 0.3]]]
-    t = np.r_[tip, STRAIGHT[1][None], [[0.105, 1e-12, 0.0]], [[0.2, 0.0, -0.4]]]
-    hint = np.r_[port, [[0.0, 0.01], [0.0, 0.0], [0.05, 0.0]]]
+    gentle_port = np.array([0.0, 0.0])
+    gentle_wrist = np.array([-0.6 * L, 0.0])
+    gentle = flexjac.forward(gentle_wrist, gentle_port, L, port_force_over_ei=0.2)
+    assert 1e-3 < abs(flexjac.estimate(np.r_[gentle_wrist, gentle.wrist_angle], gentle.tip_pose,
+                                       L).slope_difference) < 1e-2
+    w = np.r_[wrist, STRAIGHT[0][None], [[-0.25, 0.0, 0.0]], [[-0.1, 0.0, 0.3]],
+              [np.r_[gentle_wrist, gentle.wrist_angle]]]
+    t = np.r_[tip, STRAIGHT[1][None], [[0.105, 1e-12, 0.0]], [[0.2, 0.0, -0.4]],
+              [np.asarray(gentle.tip_pose)]]
+    hint = np.r_[port, [[0.0, 0.01], [0.0, 0.0], [0.05, 0.0]], [gentle_port]]
+    statuses = {}
     for tol in (flexjac.BENDING_TOL, 1e-2):
         f = flexjac.casadi_function("flexion_jacobian", bending_tol=tol)
         J, info = flexjac.flexion_jacobian(w, t, L, port_hint=hint, return_info=True, bending_tol=tol)
@@ -131,6 +142,8 @@ def test_status_is_the_path_code_of_flexion_info():
                for a, b, h in zip(w, t, hint)]
         assert got == list(info.path_code)
         assert len(set(got)) >= 2
+        statuses[tol] = got
+    assert statuses[flexjac.BENDING_TOL][-1] == 0 and statuses[1e-2][-1] == 1
     e = flexjac.casadi_function("estimate")
     est = flexjac.estimate(w, t, L)
     assert [int(e(wrist_pose=a, tip_pose=b, length=L)["status"]) for a, b in zip(w, t)] == list(est.path_code)
