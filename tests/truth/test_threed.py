@@ -174,3 +174,26 @@ def test_a_3d_session_writes_a_contract_dataset_with_noise_on_the_poses(tmp_path
     assert 1e-3 < np.median(rot.magnitude()) < 6e-3  # three N(0, 2 mrad) components
     with pytest.raises(SimulationError, match="not simulated in 3-D"):
         simulate_session_3d(SessionConfig(n_samples=5, seed=1, effects={"stream_lag": 0.05}))
+
+
+def test_the_3d_pose_noise_has_the_configured_standard_deviation():
+    """The recorded 3-D poses are the truth plus Gaussian noise of the configured size, on every
+    axis: the rotation R_true^T R_recorded's rotation vector (sensor frame, rad) and the position
+    error (world, m) of the wrist and of the tip sensor, each axis over n rows, give
+    sum(x^2) / sigma^2 inside chi^2(n)'s two-sided 1e-4 bounds (a noise 1.3 x too small or too
+    large, let alone doubled, falls outside)."""
+    from scipy.stats import chi2
+
+    n, sp, sa = 240, 3e-4, 2e-3
+    s = simulate_session_3d(SessionConfig(n_samples=n, seed=5, effects={"none": None},
+                                          position_noise_m=sp, angle_noise_rad=sa, wrench=False))
+    lo, hi = chi2.ppf(1e-4, n), chi2.isf(1e-4, n)
+    assert hi / n < 1.3**2 and lo / n > 1.3**-2  # the bounds can tell 1.3 x the sigma
+    for p, q_true, p_true in (("w", "q_w", "p_w"), ("t", "q_t_sensor", "p_t_sensor")):
+        rec = Rotation.from_quat(np.column_stack([s.recorded[f"q{a}_{p}"] for a in "xyzw"]))
+        true = Rotation.from_quat(np.column_stack([s.truth[f"{q_true}_{a}"] for a in "xyzw"]))
+        rotvec = (true.inv() * rec).as_rotvec()
+        shift = np.column_stack([s.recorded[f"{a}_{p}"] - s.truth[f"{p_true}_{a}"] for a in "xyz"])
+        for errors, sigma in ((rotvec, sa), (shift, sp)):
+            stat = np.sum(errors**2, axis=0) / sigma**2
+            assert np.all((lo < stat) & (stat < hi)), (p, sigma, stat / n)
