@@ -55,7 +55,8 @@ class FusedEstimate:
     deviation (``*_sd``), from the state.  derived_covariance: over the manifest's
     fusion_derived (pinned) or fusion_clamped_derived (port, tip pose, F_p, F_t, the clamp
     moment).  chi2: the weighted residual sum (its expectation
-    is the number of measured axes minus 5).  determined: the subset determines the model;
+    is the number of measured axes minus 5, the wrist force's axial part not counted: it
+    measures only the tip's axial force, so it is profiled out).  determined: the subset determines the model;
     reason: why not ("" where it does), naming the undetermined components.  sensors: the
     sensors used.
     """
