@@ -38,3 +38,36 @@ def test_wrench_residual_rms_is_per_component_by_hand():
     assert out["rms_over_noise"]["fx_w"] == pytest.approx(np.sqrt(12.5) / 0.5, rel=1e-12)
     assert out["rms_over_noise"]["fy_w"] == pytest.approx(np.sqrt(18.0) / 0.5, rel=1e-12)
     assert out["rms_over_noise"]["mz_w"] == pytest.approx(np.sqrt(5e-6) / 1e-3, rel=1e-12)
+
+
+def test_diagnosis_report_fields_against_the_session_and_by_hand(tmp_path):
+    """DiagnosisReport of a session the truth simulator made with no effect hidden:
+    named_effects [] (the truth), final the paper's model (no effects) and fitted.model that
+    same candidate; data the file's columns (load_dataset); train / test the file's split
+    column; fitted.residual recorded minus fitted.prediction (tip x, y, angle, wrist angle:
+    N x 4, by hand); summary's gap.after the RMS of that residual over the test rows (by hand),
+    its length, EI and sample count the sidecar's."""
+    from flexjac.dataset import load_dataset
+    from flexjac.diagnose import diagnose
+    from flexjac_truth.sessions import SessionConfig, simulate_session, write_session
+
+    path = write_session(simulate_session(SessionConfig(n_samples=300, seed=7, effects={"none": None},
+                                                        wrench=False)), tmp_path, "none")[0]
+    rep = diagnose(path, progress=None, plots=False, draws=100, max_effects=1)
+    ds = load_dataset(path)
+    assert rep.named_effects == [] == rep.summary["named_effects"]
+    assert rep.final.effects == () and rep.fitted.model == rep.final
+    for name in ("x_w", "y_w", "theta_w", "x_t", "y_t", "theta_t", "x_p", "y_p", "fx_t", "fy_t"):
+        np.testing.assert_array_equal(getattr(rep.data, name), getattr(ds, name), err_msg=name)
+    np.testing.assert_array_equal(rep.test, np.flatnonzero(ds.split == "test"))
+    np.testing.assert_array_equal(rep.train, np.flatnonzero(ds.split == "train"))
+    recorded = np.c_[ds.x_t, ds.y_t, ds.theta_t, ds.theta_w]
+    wrapped = (recorded - rep.fitted.prediction + np.pi) % (2 * np.pi) - np.pi
+    np.testing.assert_allclose(rep.fitted.residual, wrapped, atol=1e-15)
+    r = rep.fitted.residual[rep.test]
+    after = rep.summary["gap"]["after"]
+    position = np.sqrt(np.mean(r[:, 0] ** 2 + r[:, 1] ** 2))
+    assert after["tip_position_rms_m"] == pytest.approx(position, rel=1e-12)
+    assert after["tip_angle_rms_rad"] == pytest.approx(np.sqrt(np.mean(r[:, 2] ** 2)), rel=1e-12)
+    assert (rep.summary["n_samples"], rep.summary["length_m"], rep.summary["ei_n_m2"]) == \
+        (300, ds.length_m, ds.ei_n_m2)
