@@ -39,9 +39,10 @@ def _session_fields(ds, path, labels, n):
 
 
 def test_planar_dataset_fields_are_the_files_cells(tmp_path):
-    """Dataset: x_w .. fy_t each the column of its name, wrist_wrench (N, 3) the fx_w, fy_w,
-    mz_w columns in that order, and the Session fields (sample, split, t, length_m, ei_n_m2,
-    noise, description, path, n_samples) from the CSV and the sidecar."""
+    """Dataset: x_w, y_w, theta_w, x_t, y_t, theta_t, x_p, y_p, fx_t, fy_t each the column of
+    its name, wrist_wrench (N, 3) the fx_w, fy_w, mz_w columns in that order, and the Session
+    fields (sample, split, t, length_m, ei_n_m2, noise, description, path, n_samples) from the
+    CSV and the sidecar."""
     n = 4
     rng = np.random.default_rng(1)
     table = {c: rng.uniform(-0.1, 0.1, n) + k for k, c in enumerate(REQUIRED_COLUMNS)}

@@ -28,3 +28,27 @@ def test_wrist_angle_and_unknowns_against_the_truth_simulator():
     assert again.converged[ok].all()
     np.testing.assert_allclose(again.tip_pose[ok], sol.tip_pose[ok], atol=1e-12)
     np.testing.assert_allclose(again.unknowns[ok], sol.unknowns[ok], atol=1e-10)
+
+
+def test_model_toml_fields_are_the_files_keys(tmp_path):
+    """ModelToml read from a model.toml written here by hand: name, length_m (m), ei_n_m2
+    (N m^2), source, effects {name: value or None} in the file's order, and user_effects
+    {name: (file, sha256)} as the file's [[user_effects]] tables give them."""
+    import hashlib
+
+    from flexjac.effects.model_file import read_model_toml
+
+    digest = hashlib.sha256(b"x").hexdigest()
+    path = tmp_path / "model.toml"
+    path.write_text(
+        'name = "my_model"\nlength_m = 0.3\nei_n_m2 = 1.25\nsource = "/data/s.csv"\n\n'
+        '[[user_effects]]\nname = "tendon_tip_moment"\nfile = "tendon.py"\n'
+        f'sha256 = "{digest}"\n\n'
+        '[[effects]]\nname = "wrist_clamp"\n\n'
+        '[[effects]]\nname = "distributed_load"\nvalue = -2.5\n\n'
+        '[[effects]]\nname = "tendon_tip_moment"\nvalue = 0.01\n')
+    spec = read_model_toml(path)
+    assert (spec.name, spec.length_m, spec.ei_n_m2, spec.source) == ("my_model", 0.3, 1.25, "/data/s.csv")
+    assert list(spec.effects.items()) == [("wrist_clamp", None), ("distributed_load", -2.5),
+                                          ("tendon_tip_moment", 0.01)]
+    assert spec.user_effects == {"tendon_tip_moment": ("tendon.py", digest)}
