@@ -82,12 +82,12 @@ ORACLES: dict[str, str] = {
     # fusion: noise-free forward data (exact) and a Monte Carlo of the noise (the covariances)
     **_all("FusedEstimate", _FU + "test_fused_estimate_is_exact_on_noise_free_data",
            "jacobian tip_pose port_position port_force_over_ei determined sensors"),
-    **_all("FusedEstimate", _FU + "test_covariance_matches_a_monte_carlo_of_the_noise",
-           "jacobian_covariance port_arc_length"),
+    "FusedEstimate.jacobian_covariance": _FU + "test_covariance_matches_a_monte_carlo_of_the_noise",
     **_all("FusedEstimate", _FU + "test_clamped_fusion_is_exact_on_noise_free_data", "port_force model"),
     "FusedEstimate.reason": _FU + "test_a_subset_that_cannot_determine_the_model_is_flagged",
     **_all("FusedEstimate", _W + "test_fused_state_and_standard_deviations_against_a_monte_carlo",
-           "state covariance port_position_sd tip_pose_sd port_force_sd derived_covariance chi2"),
+           "state covariance port_position_sd tip_pose_sd port_force_sd derived_covariance chi2 "
+           "port_arc_length"),
     # the elastica: the truth simulator, the linear beam at small loads
     **_all("ElasticaPrediction", _EL + "test_large_loads_match_the_truth_simulator",
            "tip_pose port_arc_length"),

@@ -96,6 +96,7 @@ def test_fused_state_and_standard_deviations_against_a_monte_carlo():
     exact = flexjac.fuse(cfg.length, EI, noise=noise, **meas)
     np.testing.assert_allclose(exact.state, [*cfg.wrist_pose[0, :2], chord[0], cfg.port_arc_length[0],
                                              cfg.port_force_over_ei[0]], rtol=1e-9, atol=1e-12)
+    assert exact.port_arc_length == pytest.approx(cfg.port_arc_length[0], abs=1e-12)  # state[3]
     assert exact.chi2 == pytest.approx(0.0, abs=1e-12)
     m = 3000
     rng = np.random.default_rng(8)
