@@ -117,3 +117,31 @@ def test_flexion_info_3d_fields_are_the_path_and_the_estimate():
                                           port_hint=port, return_info=True)
     assert np.all((hint.path_code >= 1) & (hint.path_code <= 3)) and hint.valid.all()
     assert hint.reasons == [flexjac.threed.path_reason(int(k)) for k in hint.path_code]
+
+
+@pytest.mark.parametrize("reading", ["exact", "registration"])
+def test_controller_step_3d_uses_the_orientation_reading_it_is_given(reading):
+    """controller_step_3d with a target orientation is the least-squares solution of
+    [w_p J; w_o W] dp = [w_p (p_d - p_t); w_o rotvec(R_d R_t^T)] (world frame), solved here by
+    numpy's lstsq with W the reference model's angular velocity by central differences
+    (tests/support/reference3d.py: the tip frame's for "exact", the registration's for
+    "registration"); the two readings give steps that differ (the reading is not ignored)."""
+    wrist, port, load, L, c = next(_cases(1, 15))
+    sol = ref.solve(wrist, port, L, load=load, port_force_over_ei=c)
+    w, t = np.r_[wrist, sol["wrist_quaternion"]], np.r_[sol["tip"], sol["tip_quaternion"]]
+    J_fd, W_fd, Wr_fd = ref.central_differences(wrist, port, L, load=load, port_force_over_ei=c)
+    W = W_fd if reading == "exact" else Wr_fd
+    target = sol["tip"] + np.array([2e-3, -1e-3, 1.5e-3])
+    turn = Rotation.from_rotvec([0.02, -0.01, 0.015])
+    q_d = (turn * Rotation.from_quat(sol["tip_quaternion"])).as_quat()
+    wp, wo = 1.0, 1.0  # 1 mrad counts as 1 mm: the orientation rows matter
+    A = np.vstack([wp * J_fd, wo * W])
+    rhs = np.r_[wp * (target - sol["tip"]), wo * turn.as_rotvec()]
+    want = np.linalg.lstsq(A, rhs, rcond=None)[0]
+    got = flexjac.controller_step_3d(w, t, target, L, target_orientation=q_d, orientation_weight=wo,
+                                     orientation_reading=reading)
+    np.testing.assert_allclose(got, want, atol=1e-9)
+    other = flexjac.controller_step_3d(w, t, target, L, target_orientation=q_d, orientation_weight=wo,
+                                       orientation_reading={"exact": "registration",
+                                                            "registration": "exact"}[reading])
+    assert np.abs(got - other).max() > 1e-6  # 1000 x the agreement with lstsq
