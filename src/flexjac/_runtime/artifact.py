@@ -58,7 +58,9 @@ class Artifact:
     def golden(self) -> dict:
         """{function: {"input_arrays": [(P, width) per input], "output_array": (P, n_out),
         "reference", "input_names", "output_names"}}: P points, float64."""
-        return _golden(self.folder / self.manifest["golden"])
+        rel = self.manifest["golden"]
+        # keyed by the file's hash too: an artifact regenerated in place has other vectors
+        return _golden(self.folder / rel, self.manifest["files"].get(rel, ""))
 
 
 def _sha256(path: Path) -> str:
@@ -164,7 +166,7 @@ def load(folder: Path | str) -> Artifact:
 
 
 @functools.lru_cache(maxsize=8)
-def _golden(path: Path) -> dict:
+def _golden(path: Path, digest: str) -> dict:
     raw = json.loads(Path(path).read_text())
     out = {}
     for name, entry in raw.items():

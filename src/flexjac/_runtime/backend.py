@@ -137,8 +137,12 @@ def load_casadi(artifact: _artifact.Artifact, symbol: str, cache: str, source: s
 def _graph_module(artifact: _artifact.Artifact, source: str | None = None):
     import importlib.util
 
-    path = artifact.path(source or artifact.manifest["casadi_source"])
-    key = f"_flexjac_graphs_{abs(hash(str(path)))}"
+    rel = source or artifact.manifest["casadi_source"]
+    path = artifact.path(rel)
+    # the source's manifest hash in the key: an artifact regenerated in place at the same
+    # path has other graphs, and the module first imported from there would be stale
+    digest = artifact.manifest["files"].get(rel, "")
+    key = f"_flexjac_graphs_{abs(hash((str(path), digest)))}"
     module = _GRAPHS.get(key)
     if module is None:
         spec = importlib.util.spec_from_file_location(key, path)
