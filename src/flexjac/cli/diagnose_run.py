@@ -20,9 +20,11 @@ import argparse
 import sys
 from pathlib import Path
 
+from flexjac._runtime.outputs import check_outputs
 from flexjac.cli.conventions import UserError, json_to_stdout, messenger
 from flexjac.diagnose import diagnose
 from flexjac.diagnose.report import jsonable
+from flexjac.diagnose.session import output_paths
 from flexjac.diagnose.user_effects import registered
 
 
@@ -38,9 +40,15 @@ def run(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else Path(f"{data.stem}-diagnosis")
     to_stdout = json_to_stdout(args)
     progress = messenger(args, "diagnose")
-    with registered(getattr(args, "effects", None) or [], progress):  # --effects FILE
+    effects = getattr(args, "effects", None) or []
+    json_path = None if to_stdout else args.json
+    # the effects files are inputs too (diagnose() knows only the dataset's), and the check
+    # comes before the derivation: a --json naming one is refused, not written over it
+    check_outputs(output_paths(out, json_path, not args.no_plots),
+                  [data, data.with_suffix(".json"), *effects], force=args.force)
+    with registered(effects, progress):  # --effects FILE
         rep = diagnose(data, length=args.length, ei=args.ei, out_dir=out,
-                       json_path=None if to_stdout else args.json, max_effects=args.max_effects,
+                       json_path=json_path, max_effects=args.max_effects,
                        alpha=args.alpha, draws=args.draws, seed=args.seed, plots=not args.no_plots,
                        progress=progress, force=args.force)
         table = sys.stderr if to_stdout else sys.stdout
