@@ -38,7 +38,8 @@ def _case_insensitive(folder: Path) -> bool:
 
 
 def spelled(target: Path, how: str, work: Path) -> Path:
-    """Another path naming the file ``target`` (which exists), made in ``work``."""
+    """Another path naming the file ``target`` (which need not exist but for a hard link and
+    another case), made in ``work``."""
     work.mkdir(parents=True, exist_ok=True)
     if how == "dotdot":
         (target.parent / "sub").mkdir(exist_ok=True)
@@ -178,18 +179,25 @@ def test_a_fleet_json_naming_an_input_is_refused(pristine, tmp_path, capsys, how
 
 @pytest.mark.parametrize("how", ["dotdot", "symlink", "folder_symlink"])
 @pytest.mark.parametrize("three_d", [False, True])
-def test_reproduce_json_naming_one_of_its_figures_is_refused(tmp_path, capsys, how, three_d):
+@pytest.mark.parametrize("earlier", [True, False])
+def test_reproduce_json_naming_one_of_its_figures_is_refused(tmp_path, capsys, how, three_d,
+                                                             earlier):
     """reproduce --out DIR --json X --force, X another name of one of the files DIR gets (a
-    figure's CSV): one file written twice; refused before any work."""
+    figure's CSV, from an earlier run or not yet written): one file written twice; refused
+    before any work."""
     out = tmp_path / "out"
     out.mkdir()
     name = "fig7_3d.csv" if three_d else "fig6.csv"
-    (out / name).write_text("an earlier figure\n")
+    if earlier:
+        (out / name).write_text("an earlier figure\n")
     target = spelled(out / name, how, tmp_path / "w")
     argv = ["reproduce", "--out", out, "--json", target, "--force", "--quick", "--quiet"]
     code, _, err = run(argv + (["--3d"] if three_d else []), capsys)
     refused(code, err, "written twice")
-    assert (out / name).read_text() == "an earlier figure\n"
+    if earlier:
+        assert (out / name).read_text() == "an earlier figure\n"
+    else:
+        assert not (out / name).exists()
     assert not (out / "fig7.png").exists() and not (out / "summary.json").exists()
 
 
