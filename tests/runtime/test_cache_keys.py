@@ -8,7 +8,8 @@ graph modules (flexjac._runtime.backend: the graph source's path and hash), the 
 the compiled extensions (flexjac._runtime.build and batch_build: every source, flag and tool
 that makes the binary), the derivation's source key (flexjac._runtime.derivation), and the
 user-effects cache (flexjac.diagnose.user_effects: the effects files' content and the
-derivation's sources).  Each test fails when its input is dropped from the key.
+derivation's sources), and the diagnosis's sensitivity memo (flexjac.diagnose.candidates: the
+model's effects and coordinates; its lag memos: tests/diagnose/test_surrogate.py).  Each test fails when its input is dropped from the key.
 """
 
 from __future__ import annotations
@@ -307,3 +308,40 @@ def test_an_edited_effects_file_is_derived_again_not_served_from_the_cache(deriv
     f3, m3 = UE.prepare([effects])
     assert f3 != f1 and len(runs) == 2 and m3[0]["text"] == "EFFECT = 2\n"
     assert m1[0]["text"] == "EFFECT = 1\n"
+
+
+# --- the diagnosis's sensitivity memo --------------------------------------------------------
+@pytest.fixture(scope="module")
+def rows(tmp_path_factory):
+    from flexjac.cli.command import main
+    from flexjac.dataset import load_dataset
+    from flexjac.diagnose.candidates import Rows
+
+    folder = tmp_path_factory.mktemp("sensitivity-session")
+    assert main(["simulate-dataset", "--effect", "none", "--samples", "40", "--seed", "2",
+                 "--out", str(folder), "--quiet"]) == 0
+    return Rows.from_dataset(load_dataset(folder / "session.csv"))
+
+
+@pytest.mark.parametrize("second", [
+    ("tip_angle_bias", {"tip_angle_bias": 0.004}),       # another coordinate
+    ("distributed_load", {"distributed_load": 0.002}),   # another effect
+    (("tip_angle_bias", "wrist_clamp"), {"tip_angle_bias": 0.001}),  # same coordinates
+    ("tip_angle_bias", {"tip_angle_bias": 0.001}),       # the same model: the kept answer
+])
+def test_the_kept_sensitivities_are_those_of_the_model_asked(rows, second):
+    """Evaluator.sensitivity keeps S and s per model (effects and coordinates): after one model,
+    another one's are what a fresh Evaluator computes for it, bit for bit; the same model asked
+    again is handed the kept arrays."""
+    from flexjac.diagnose.candidates import Candidate, Evaluator
+
+    ev = Evaluator(rows)
+    first = Candidate(("tip_angle_bias",), {"tip_angle_bias": 0.001})
+    kept_first = ev.sensitivity(first)
+    effects = second[0] if isinstance(second[0], tuple) else (second[0],)
+    model = Candidate(effects, second[1])
+    got, fresh = ev.sensitivity(model), Evaluator(rows).sensitivity(model)
+    for g, f in zip(got, fresh):
+        assert (g is None and f is None) or np.array_equal(g, f)
+    if model == first:
+        assert got[0] is kept_first[0]
