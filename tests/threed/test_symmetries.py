@@ -251,7 +251,11 @@ def test_one_roll_of_both_sensors_about_the_shaft_changes_nothing(c, psi):
            1e-9, "J")
     _close(flexjac.orientation_jacobian(w2, t2, L),
            flexjac.orientation_jacobian(c.wrist_pose, c.tip_pose, L), 1e-9, "W")
-    ea, eb = flexjac.estimate_3d(w2, t2, L), flexjac.estimate_3d(c.wrist_pose, c.tip_pose, L)
+    # the plane's normal as the hint: the default (+z, +x along the shaft) can lie in the
+    # bending plane, and the signs of b and F_p/EI are then rounding's
+    h = _hint(c)
+    ea, eb = (flexjac.estimate_3d(w2, t2, L, sign_hint=h),
+              flexjac.estimate_3d(c.wrist_pose, c.tip_pose, L, sign_hint=h))
     for name in ea.__dataclass_fields__:
         _close(getattr(ea, name), getattr(eb, name), 1e-9, name)
 
@@ -270,7 +274,9 @@ def test_a_relative_roll_within_the_twist_gate_changes_only_the_twist(c, psi, wh
     for reading in ("exact", "registration"):
         _close(flexjac.orientation_jacobian(w2, t2, L, reading=reading),
                flexjac.orientation_jacobian(c.wrist_pose, c.tip_pose, L, reading=reading), 1e-9, "W")
-    ea, eb = flexjac.estimate_3d(w2, t2, L), flexjac.estimate_3d(c.wrist_pose, c.tip_pose, L)
+    h = _hint(c)  # as above
+    ea, eb = (flexjac.estimate_3d(w2, t2, L, sign_hint=h),
+              flexjac.estimate_3d(c.wrist_pose, c.tip_pose, L, sign_hint=h))
     for name in ea.__dataclass_fields__:
         if name != "twist":
             _close(getattr(ea, name), getattr(eb, name), 1e-9, name)
