@@ -9,7 +9,8 @@ the compiled extensions (flexjac._runtime.build and batch_build: every source, f
 that makes the binary), the derivation's source key (flexjac._runtime.derivation), and the
 user-effects cache (flexjac.diagnose.user_effects: the effects files' content and the
 derivation's sources), and the diagnosis's sensitivity memo (flexjac.diagnose.candidates: the
-model's effects and coordinates; its lag memos: tests/diagnose/test_surrogate.py).  Each test fails when its input is dropped from the key.
+model's effects and coordinates; its lag memos: tests/diagnose/test_surrogate.py).  Each test
+fails when its input is dropped from the key.
 """
 
 from __future__ import annotations
