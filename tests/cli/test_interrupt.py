@@ -16,6 +16,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 TRIES = 30
 DELAY_S = (0.2, 2.2)
@@ -98,3 +99,74 @@ def test_a_compiled_part_refusing_flexjac_simd_is_one_line(monkeypatch, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "FLEXJAC_SIMD='bogus' is not a valid value" in err[0]
     assert "baseline, avx2, avx512" in err[0]
+
+
+def _interrupted_import(*_args, **_kwargs):
+    """What an import hit by Ctrl-C inside an extension's init raises: an ImportError whose
+    context is the KeyboardInterrupt."""
+    try:
+        raise KeyboardInterrupt
+    except KeyboardInterrupt:
+        raise ImportError("initialization failed") from None
+
+
+def _interrupted_import_chained(*_args, **_kwargs):
+    try:
+        raise KeyboardInterrupt
+    except KeyboardInterrupt as exc:
+        raise ImportError("initialization failed") from exc
+
+
+def test_an_interrupted_import_of_a_compiled_part_is_not_taken_for_a_missing_one(monkeypatch):
+    """Promise: Ctrl-C ends a command with 130. Each fallback for a compiled part that is not
+    there (build it, use another path) must not swallow an interrupt that reached it as an
+    ImportError: the command then ran to its end and exited 0 (seen once in 30 tries of the
+    random-moment test above)."""
+    import importlib
+
+    import pytest
+
+    from flexjac._runtime import backend, batch_build, build
+    from flexjac._runtime import errors as E
+    from flexjac.wrench import api as wrench_api
+
+    assert E.interrupted(ImportError("x")) is False
+    artifact = backend._artifact.load(backend._artifact.shipped(backend._artifact.PAPER))
+    paper = backend.load()  # the compiled paper model, loaded before any import is faked
+    for fake in (_interrupted_import, _interrupted_import_chained):
+        with pytest.raises(ImportError) as info:
+            fake()
+        assert E.interrupted(info.value)
+        monkeypatch.setattr(importlib, "import_module", fake)
+        with pytest.raises(KeyboardInterrupt):
+            backend._prebuilt(artifact)
+        with pytest.raises(KeyboardInterrupt):
+            backend._casadi()
+        monkeypatch.undo()
+    monkeypatch.setattr(importlib, "import_module", _interrupted_import)
+    with pytest.raises(KeyboardInterrupt):
+        batch_build.load(paper)
+    monkeypatch.setattr(importlib.util, "module_from_spec", _interrupted_import)
+    with pytest.raises(KeyboardInterrupt):
+        build.load_extension("_flexjac_never_built", Path("/nonexistent/x.so"), "0" * 64)
+    monkeypatch.undo()
+    import builtins
+
+    real_import = builtins.__import__
+    for failure, expected in ((_interrupted_import, KeyboardInterrupt), (_missing, None)):
+        def fake(name, globals=None, locals=None, fromlist=(), level=0, failure=failure):
+            if fromlist and "_wrench_fast" in fromlist:
+                failure()
+            return real_import(name, globals, locals, fromlist, level)
+
+        monkeypatch.setattr(builtins, "__import__", fake)
+        if expected is None:
+            assert wrench_api._load_fast() is False  # a part really missing: still a fallback
+        else:
+            with pytest.raises(expected):
+                wrench_api._load_fast()
+        monkeypatch.undo()
+
+
+def _missing(*_args, **_kwargs):
+    raise ImportError("No module named 'flexjac._wrench_fast'")

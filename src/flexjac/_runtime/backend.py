@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from flexjac._runtime import artifact as _artifact
-from flexjac._runtime.errors import MissingExtraError, StaleBuildError
+from flexjac._runtime.errors import MissingExtraError, StaleBuildError, reraise_interrupt
 
 log = logging.getLogger("flexjac")
 
@@ -111,7 +111,8 @@ class Backend:
 def _casadi():
     try:
         return importlib.import_module("casadi")
-    except ImportError:
+    except ImportError as exc:
+        reraise_interrupt(exc)
         raise MissingExtraError("this needs CasADi: pip install 'flexjac[casadi]'") from None
 
 
@@ -173,7 +174,8 @@ def _prebuilt(artifact: _artifact.Artifact):
         return None
     try:
         ext = importlib.import_module(module)
-    except ImportError:
+    except ImportError as exc:
+        reraise_interrupt(exc)
         return None
     files = artifact.manifest["files"]
     if (ext.source_hash != files[artifact.manifest["c_source"]]

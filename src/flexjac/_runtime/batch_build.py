@@ -52,7 +52,7 @@ from flexjac._runtime.build import (
     simd_error,
 )
 from flexjac._runtime.constants import BATCH_MIN_ROWS
-from flexjac._runtime.errors import BuildError, FlexionError
+from flexjac._runtime.errors import BuildError, FlexionError, reraise_interrupt
 from flexjac.csrc import extensions as _extensions
 
 log = logging.getLogger("flexjac")
@@ -166,6 +166,7 @@ def load(backend):
     try:
         ext = importlib.import_module("flexjac._batch")
     except ImportError as exc:
+        reraise_interrupt(exc)
         if str(exc).startswith("FLEXJAC_SIMD="):  # the setting is wrong: no build mends it
             raise simd_error(str(exc)) from None
         ext = None

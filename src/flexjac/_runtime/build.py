@@ -36,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from flexjac._runtime.errors import BuildError, StaleBuildError
+from flexjac._runtime.errors import BuildError, StaleBuildError, reraise_interrupt
 from flexjac.csrc import extensions as _extensions
 
 log = logging.getLogger("flexjac")
@@ -326,6 +326,7 @@ def load_extension(module: str, target: Path, source_hash: str):
         ext = importlib.util.module_from_spec(spec)
         loader.exec_module(ext)
     except ImportError as exc:
+        reraise_interrupt(exc)
         if str(exc).startswith("FLEXJAC_SIMD="):  # the setting is wrong, not the file
             raise simd_error(str(exc)) from None
         raise StaleBuildError(f"{target} could not be loaded ({exc}); delete it and flexjac "

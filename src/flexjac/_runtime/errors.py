@@ -25,3 +25,25 @@ class ArtifactError(RuntimeError):
 class MissingExtraError(ImportError):
     """A feature needs an optional dependency: the message says which extra to install."""
 
+
+
+def interrupted(exc: BaseException | None) -> bool:
+    """True if a KeyboardInterrupt is among the causes or contexts of ``exc``.
+
+    A Ctrl-C inside an extension module's initialization reaches the importer as
+    ``ImportError("initialization failed")`` with the KeyboardInterrupt as its context."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
+def reraise_interrupt(exc: BaseException) -> None:
+    """Raise KeyboardInterrupt if ``exc`` (an ImportError about to be handled as "not
+    there") was caused by a Ctrl-C: a fallback taken for it would swallow the interrupt and
+    run the command to its end."""
+    if interrupted(exc):
+        raise KeyboardInterrupt from exc

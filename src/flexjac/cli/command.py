@@ -23,7 +23,13 @@ import os
 import sys
 from typing import NoReturn
 
-from flexjac._runtime.errors import ArtifactError, BuildError, MissingExtraError, StaleBuildError
+from flexjac._runtime.errors import (
+    ArtifactError,
+    BuildError,
+    MissingExtraError,
+    StaleBuildError,
+    interrupted,
+)
 from flexjac.cli.conventions import (
     EXIT_INTERRUPT,
     EXIT_PIPE,
@@ -149,7 +155,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         return EXIT_INTERRUPT
     except ImportError as exc:
-        if _interrupted(exc):  # Ctrl-C inside an extension module's init: "initialization failed"
+        if interrupted(exc):  # Ctrl-C inside an extension module's init: "initialization failed"
             return EXIT_INTERRUPT
         if str(exc).startswith("FLEXJAC_SIMD="):  # a compiled part refused the setting
             from flexjac._runtime.build import simd_error
@@ -157,17 +163,6 @@ def main(argv: list[str] | None = None) -> int:
             print(f"flexjac: error: {simd_error(str(exc))}", file=sys.stderr)
             return EXIT_USAGE
         raise
-
-
-def _interrupted(exc: BaseException) -> bool:
-    """True if a KeyboardInterrupt is among the causes or contexts of ``exc``."""
-    seen = set()
-    while exc is not None and id(exc) not in seen:
-        if isinstance(exc, KeyboardInterrupt):
-            return True
-        seen.add(id(exc))
-        exc = exc.__cause__ or exc.__context__
-    return False
 
 
 def entry() -> NoReturn:

@@ -34,7 +34,7 @@ import numpy as np
 
 from flexjac._runtime import artifact as _artifact
 from flexjac._runtime import validate as V
-from flexjac._runtime.errors import FlexionError
+from flexjac._runtime.errors import FlexionError, reraise_interrupt
 from flexjac._runtime.once import on_first_use
 from flexjac.planar.eq4 import joint_step
 from flexjac.wrench.results import WrenchEstimate, _from_kernel, _one, _rows
@@ -88,7 +88,8 @@ _thin_one = _thin_first
 def _load_fast():
     try:
         from flexjac import _wrench_fast
-    except ImportError:
+    except ImportError as exc:
+        reraise_interrupt(exc)
         return False
     b = backend()
     entry = b.manifest["model_meta"].get("pinned_kernel", {})
