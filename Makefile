@@ -12,7 +12,7 @@ FAST_TESTS := tests/runtime/test_artifact.py tests/planar/test_inversion.py \
               tests/planar/test_jacobian.py tests/planar/test_limits.py \
               tests/planar/test_appendix.py tests/planar/test_rays.py tests/planar/test_control.py
 
-.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation validate clean
+.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation coverage validate clean
 
 install: $(STAMP)
 
@@ -71,6 +71,23 @@ lint: $(STAMP)
 # The project's own mutation check (tools/mutation.py): too slow for CI.
 mutation: $(STAMP)
 	$(PY) tools/mutation.py --json $(OUT)/mutation.json
+
+# Branch coverage of src/flexjac and derive/ over what `make test` runs (docs/testing.md): the
+# derivation's check, then the suite on both cores; coverage's subprocess patch measures the
+# xdist workers and every Python child the tests start, each writing its own data file under
+# build/coverage (COVERAGE_FILE, absolute: children run in other folders), combined at the end.
+# Prints the uncovered branches per module; the html report goes to $(OUT)/coverage.
+COV      := $(VENV)/bin/coverage
+COV_DATA := $(CURDIR)/build/coverage/data
+coverage: $(STAMP)
+	rm -rf build/coverage $(OUT)/coverage && mkdir -p build/coverage
+	COVERAGE_FILE=$(COV_DATA) $(COV) run -m derive --check
+	COVERAGE_FILE=$(COV_DATA) $(COV) run -m pytest -q \
+		$(if $(filter-out 0,$(PYTEST_JOBS)),-n $(PYTEST_JOBS) --dist loadfile)
+	COVERAGE_FILE=$(COV_DATA) $(COV) combine --quiet
+	COVERAGE_FILE=$(COV_DATA) $(COV) report --show-missing --skip-covered
+	COVERAGE_FILE=$(COV_DATA) $(COV) html --quiet -d $(OUT)/coverage
+	@echo "html report: $(OUT)/coverage/index.html"
 
 # The outside check of the 3-D model and truth simulator against PyElastica (docs/validation.md):
 # slow (~15 min on 2 cores), not in the test suite.
