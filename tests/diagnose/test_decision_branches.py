@@ -28,6 +28,7 @@ from scipy import stats
 import flexjac
 from flexjac.diagnose import select as S
 from flexjac.diagnose import session as SE
+from flexjac.diagnose import verdict as V
 from flexjac.diagnose import wrench_check as WC
 from flexjac.diagnose.candidates import Rows
 from flexjac.diagnose.trend import fit_trend
@@ -241,3 +242,30 @@ def test_the_penalty_decides_between_a_parameter_and_none(margin, winner):
     noise = SimpleNamespace(as_dict=lambda: {})
     step, best = SE._decide(scores, null, 5.0, noise, 1)
     assert step["name"] == winner and best["name"] == winner
+
+
+# ------------------------------------------------------------------------- the verdict
+
+
+def _judge(chi2, null, alpha, margin=V.MARGIN):
+    rms = {"tip_position_rms_m": 2e-4, "tip_angle_rms_rad": 1e-3}
+    return V.judge(chi2, np.asarray(null), 10, alpha, rms, rms, {}, False, margin)
+
+
+def test_the_verdict_is_the_bootstrap_p_value_with_its_margin_against_alpha():
+    """p = (1 + #{(1 + m) T_null >= T}) / (1 + draws), hand-counted; "unexplained" exactly
+    when p < alpha (a p equal to alpha is explained); a null draw equal to T counts."""
+    null = np.full(99, 10.0)
+    edge = (1.0 + V.MARGIN) * 10.0
+    at = _judge(edge, null, 0.01)
+    assert at["p_value"] == 1.0 and at["verdict"] == "explained"
+    beyond = _judge(float(np.nextafter(edge, np.inf)), null, 0.01)
+    assert beyond["p_value"] == 0.01 and beyond["verdict"] == "explained"
+    assert _judge(float(np.nextafter(edge, np.inf)), null, float(np.nextafter(0.01, 1)))["verdict"] \
+        == "unexplained"
+    # without the margin, T = 10.5 is beyond every draw; with it, within all of them
+    assert _judge(10.5, null, 0.05, margin=0.0)["verdict"] == "unexplained"
+    assert _judge(10.5, null, 0.05)["p_value"] == 1.0
+    v = _judge(33.0, np.arange(1.0, 21.0), 0.05, margin=0.0)
+    assert v["p_value"] == pytest.approx(1 / 21) and v["null_mean"] == pytest.approx(10.5)
+    assert v["excess_left"] == pytest.approx(33.0 / 10.5 - 1) and v["chi2_per_dof"] == 33.0 / 30
