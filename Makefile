@@ -82,12 +82,14 @@ COV_DATA := $(CURDIR)/build/coverage/data
 coverage: $(STAMP)
 	rm -rf build/coverage $(OUT)/coverage && mkdir -p build/coverage
 	COVERAGE_FILE=$(COV_DATA) $(COV) run -m derive --check
+	# a failing test still gets its report (the figure then says so), and fails the target
 	COVERAGE_FILE=$(COV_DATA) $(COV) run -m pytest -q \
-		$(if $(filter-out 0,$(PYTEST_JOBS)),-n $(PYTEST_JOBS) --dist loadfile)
-	COVERAGE_FILE=$(COV_DATA) $(COV) combine --quiet
-	COVERAGE_FILE=$(COV_DATA) $(COV) report --show-missing --skip-covered
-	COVERAGE_FILE=$(COV_DATA) $(COV) html --quiet -d $(OUT)/coverage
-	@echo "html report: $(OUT)/coverage/index.html"
+		$(if $(filter-out 0,$(PYTEST_JOBS)),-n $(PYTEST_JOBS) --dist loadfile); \
+	status=$$?; \
+	COVERAGE_FILE=$(COV_DATA) $(COV) combine --quiet && \
+	COVERAGE_FILE=$(COV_DATA) $(COV) report --show-missing --skip-covered && \
+	COVERAGE_FILE=$(COV_DATA) $(COV) html --quiet -d $(OUT)/coverage && \
+	echo "html report: $(OUT)/coverage/index.html" && exit $$status
 
 # The outside check of the 3-D model and truth simulator against PyElastica (docs/validation.md):
 # slow (~15 min on 2 cores), not in the test suite.

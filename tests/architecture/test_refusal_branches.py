@@ -1,0 +1,105 @@
+"""Refusals that the coverage report (docs/testing.md) found run by no test.
+
+Each is a user-visible answer: bad input is refused with a ValueError (or the feature's
+error) that names the argument and what is wrong, never a traceback from deep inside nor a
+silent number.  One table: (id, call, error type, text the message must hold).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import flexjac
+from flexjac._runtime.errors import FlexionError
+from flexjac._runtime.outputs import OutputError
+from flexjac.diagnose import fleet
+from flexjac.diagnose.trend import fit_trend
+
+L = 0.355
+WRIST = [0.0, 0.0, -0.0014553832206058038]  # planar.forward: port 0.2 m out, F_p/EI = 0.5
+TIP = [0.3549991, 0.00080083, 0.00629458]
+
+REFUSALS = [
+    ("forward: both loads", lambda: flexjac.forward([0, 0], [0.2, 0], L, port_force_over_ei=0.5,
+                                                    tip_force_over_ei=0.5),
+     ValueError, "exactly one of port_force_over_ei and tip_force_over_ei"),
+    ("forward: neither load", lambda: flexjac.forward([0, 0], [0.2, 0], L),
+     ValueError, "exactly one of port_force_over_ei and tip_force_over_ei"),
+    ("forward: rows that do not broadcast",
+     lambda: flexjac.forward(np.zeros((3, 2)), np.tile([0.2, 0], (2, 1)), L, port_force_over_ei=0.5),
+     ValueError, "port_position has 2 rows, expected 3 or 1"),
+    ("lever_jacobian: port at the wrist", lambda: flexjac.lever_jacobian([0.1, 0.2], [0.1, 0.2], L),
+     ValueError, "port coincides with the wrist at row 0"),
+    ("motion_error: counts that do not broadcast",
+     lambda: flexjac.motion_error(np.tile(np.eye(2), (3, 1, 1)), np.tile(np.eye(2), (2, 1, 1))),
+     ValueError, "j_true has 3 matrices and j_est 2"),
+    ("flexion_jacobian: port_hint rows",
+     lambda: flexjac.flexion_jacobian(np.tile(WRIST, (3, 1)), np.tile(TIP, (3, 1)), L,
+                                      port_hint=np.tile([0.2, 0.0], (2, 1))),
+     ValueError, "port_hint has 2 rows but the poses have 3"),
+    ("controller_step: robot_jacobian shape",
+     lambda: flexjac.controller_step(WRIST, TIP, [0.36, 0.0], L, robot_jacobian=np.eye(3)),
+     ValueError, "robot_jacobian: expected"),
+    ("controller_step: singular robot_jacobian",
+     lambda: flexjac.controller_step(WRIST, TIP, [0.36, 0.0], L, robot_jacobian=np.zeros((2, 2))),
+     FlexionError, "J_i J_r is singular"),
+    ("forward_3d: held", lambda: flexjac.forward_3d([0, 0, 0], [0.2, 0, 0], [0, 1, 0], 0.5, L, held="x"),
+     ValueError, "held must be 'port' or 'tip'"),
+    ("forward_3d: load along the wrist-port line",
+     lambda: flexjac.forward_3d([0, 0, 0], [0.2, 0, 0], [1, 0, 0], 0.5, L),
+     ValueError, "row 0: load_direction is zero or along the wrist-port line"),
+    ("lever_jacobian_3d: port at the wrist",
+     lambda: flexjac.lever_jacobian_3d([0.1, 0, 0], [0.1, 0, 0], L),
+     ValueError, "port_position coincides with wrist_position"),
+    ("fleet: a missing input", lambda: fleet.find_sessions(["/nonexistent/flexjac/session.csv"]),
+     ValueError, "no such file or folder"),
+]
+
+
+@pytest.mark.parametrize("name,call,error,text", REFUSALS, ids=[r[0] for r in REFUSALS])
+def test_refused_with_a_message_naming_what_is_wrong(name, call, error, text):
+    with pytest.raises(error) as err:
+        call()
+    assert text in str(err.value)
+
+
+def test_a_fleet_out_that_is_a_file_is_refused_before_any_work(tmp_path):
+    """--out names a file: refused (OutputError) before any session is read or written."""
+    out = tmp_path / "out"
+    out.write_text("x")
+    with pytest.raises(OutputError, match="--out exists and is not a folder"):
+        fleet.diagnose_fleet([tmp_path / "missing.csv"], out_dir=out, jobs=1, plots=False)
+    assert out.read_text() == "x"
+
+
+def test_a_sessions_index_must_be_a_finite_number_and_an_unreadable_sidecar_is_no_time(tmp_path):
+    """session_index NaN, true or text refuses that session only, naming the sidecar and the
+    key; an integer index is read as a float; a sidecar that is not JSON gives no time here
+    (the loader refuses it later with its own message)."""
+    paths = []
+    for name, side in (("a", '{"session_index": NaN}'), ("b", '{"session_index": true}'),
+                       ("c", '{"session_index": "3"}'), ("d", json.dumps({"session_index": 4})),
+                       ("e", "not json")):
+        p = tmp_path / f"{name}.csv"
+        p.write_text("x\n")
+        p.with_suffix(".json").write_text(side)
+        paths.append(p)
+    times, indices, bad = fleet.read_times(paths)
+    assert sorted(bad) == [0, 1, 2]
+    assert all("key 'session_index' must be a finite number" in bad[i] and f"{'abc'[i]}.json" in bad[i]
+               for i in range(3))
+    assert indices[3] == 4.0 and isinstance(indices[3], float)
+    assert times[4] is None and indices[4] is None and 4 not in bad
+
+
+def test_sessions_exactly_on_a_line_are_a_drift_if_it_slopes():
+    """No scatter left (se = 0): a sloping line is a significant drift (p = 0), a flat one
+    is not (p = 1)."""
+    x = np.arange(5.0)
+    tr = fit_trend(x, 2.0 + 0.5 * x)
+    assert tr.slope == pytest.approx(0.5) and tr.p_value == 0.0 and tr.significant
+    flat = fit_trend(x, np.full(5, 2.0))
+    assert flat.slope == 0.0 and flat.p_value == 1.0 and not flat.significant
