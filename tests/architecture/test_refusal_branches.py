@@ -103,3 +103,58 @@ def test_sessions_exactly_on_a_line_are_a_drift_if_it_slopes():
     assert tr.slope == pytest.approx(0.5) and tr.p_value == 0.0 and tr.significant
     flat = fit_trend(x, np.full(5, 2.0))
     assert flat.slope == 0.0 and flat.p_value == 1.0 and not flat.significant
+
+
+# ------------------------------------------------------------------- a model artifact's manifest
+
+
+@pytest.fixture
+def paper_copy(tmp_path):
+    """A copy of the shipped paper artifact, whose manifest a test may edit."""
+    import shutil
+
+    from flexjac._runtime import artifact
+
+    folder = tmp_path / "paper"
+    shutil.copytree(artifact.shipped("paper"), folder)
+    return folder
+
+
+def _edit(folder, change):
+    path = folder / "manifest.json"
+    manifest = json.loads(path.read_text())
+    change(manifest)
+    path.write_text(json.dumps(manifest))
+
+
+ARTIFACT_REFUSALS = [
+    ("format", lambda m: m.update(format=-1), "manifest format -1, this flexjac reads format"),
+    ("no functions", lambda m: m.pop("functions"), "manifest has no 'functions': regenerate"),
+    ("files not a map", lambda m: m.update(files=[]), "'files' must map paths to sha256"),
+    ("decide not hashed", lambda m: m["files"].pop(m["decide"]), "is not one of the files it hashes"),
+    ("empty file name", lambda m: (m["files"].update({"": "0" * 64}), m.update(decide="")),
+     "must be a file name inside the folder"),
+]
+
+
+@pytest.mark.parametrize("change,text", [r[1:] for r in ARTIFACT_REFUSALS],
+                         ids=[r[0] for r in ARTIFACT_REFUSALS])
+def test_a_broken_manifest_is_refused_naming_the_file(paper_copy, change, text):
+    """A manifest this flexjac cannot trust is refused (ArtifactError naming manifest.json)
+    before any of its files is used; the untouched copy loads."""
+    from flexjac._runtime import artifact
+    from flexjac._runtime.errors import ArtifactError
+
+    assert artifact.load(paper_copy).decide.FLEXION == 0
+    _edit(paper_copy, change)
+    with pytest.raises(ArtifactError) as err:
+        artifact.load(paper_copy)
+    assert text in str(err.value) and "manifest.json" in str(err.value)
+
+
+def test_a_folder_without_a_manifest_is_not_an_artifact(tmp_path):
+    from flexjac._runtime import artifact
+    from flexjac._runtime.errors import ArtifactError
+
+    with pytest.raises(ArtifactError, match="manifest.json not found: not a flexjac model artifact"):
+        artifact.load(tmp_path)
