@@ -139,14 +139,26 @@ def _norm_edge(start: float, inward: float) -> float:
 NORM_LOW = _norm_edge(1.0 - QUATERNION_NORM_TOL, 1.0)
 
 
+def write_3d(qw=1.0, t=None, name="q"):
+    path = _FOLDER["path"] / f"{name}.csv"
+    row = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, qw, 0.35, 0.01, 0.0, 0.0, 0.0, 0.0, 1.0, 0.2, 0.0, 0.0,
+           0.0, 0.0, 0.0]
+    t = [None] * 3 if t is None else t
+    lines = [",".join(repr(float(x)) for x in (*row, *([] if ti is None else [ti]))) for ti in t]
+    head = HEAD3D + ("" if t[0] is None else ",t")
+    path.write_text(head + "\n" + "\n".join(lines) + "\n")
+    path.with_suffix(".json").write_text(json.dumps({"length_m": L, "ei_n_m2": EI}))
+    return path
+
+
 def quaternion_norm(v):
     """The wrist quaternion (0, 0, 0, v): its norm is exactly v (sqrt of a square)."""
-    path = _FOLDER["path"] / "q.csv"
-    row = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, v, 0.35, 0.01, 0.0, 0.0, 0.0, 0.0, 1.0, 0.2, 0.0, 0.0,
-           0.0, 0.0, 0.0]
-    path.write_text(HEAD3D + "\n" + "\n".join([",".join(repr(float(x)) for x in row)] * 3) + "\n")
-    path.with_suffix(".json").write_text(json.dumps({"length_m": L, "ei_n_m2": EI}))
-    return refused(lambda: load_dataset_3d(path), DatasetError, "quaternion has norm")
+    return refused(lambda: load_dataset_3d(write_3d(qw=v)), DatasetError, "quaternion has norm")
+
+
+def time_step_3d(v):
+    """The 3-D reader's stamp after t = 0.1: at least 0.1, as the planar reader's."""
+    return refused(lambda: load_dataset_3d(write_3d(t=[0.1, v, 0.3], name="t3")), DatasetError, "column 't'")
 
 
 def split_fraction(v):
@@ -260,6 +272,7 @@ BOUNDS = [
     ("dataset --ei low", override("ei"), DC.EI_BOUNDS_N_M2[0], ">=", 0.0),
     ("dataset --ei high", override("ei"), DC.EI_BOUNDS_N_M2[1], "<=", 0.0),
     ("dataset time non-decreasing", time_step, 0.1, ">=", 0.0),
+    ("dataset 3-D time non-decreasing", time_step_3d, 0.1, ">=", 0.0),
     ("dataset 3-D quaternion norm low", quaternion_norm, NORM_LOW, ">=", 0.0),
     ("dataset 3-D quaternion norm high", quaternion_norm, 1.0 + QUATERNION_NORM_TOL, "<=", 0.0),
     ("dataset test_fraction low", split_fraction, 0.0, ">=", 0.0),
