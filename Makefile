@@ -76,18 +76,22 @@ mutation: $(STAMP)
 # derivation's check, then the suite on both cores; coverage's subprocess patch measures the
 # xdist workers and every Python child the tests start, each writing its own data file under
 # build/coverage (COVERAGE_FILE, absolute: children run in other folders), combined at the end.
-# Prints the uncovered branches per module; the html report goes to $(OUT)/coverage.
+# Prints the uncovered branches per module; the html report goes to $(OUT)/coverage.  A failing
+# test still gets its report (and fails the target).  Slow: ~4x `make test` on shared cores.
 COV      := $(VENV)/bin/coverage
 COV_DATA := $(CURDIR)/build/coverage/data
 coverage: $(STAMP)
 	rm -rf build/coverage $(OUT)/coverage && mkdir -p build/coverage
 	COVERAGE_FILE=$(COV_DATA) $(COV) run -m derive --check
-	# a failing test still gets its report (the figure then says so), and fails the target
 	COVERAGE_FILE=$(COV_DATA) $(COV) run -m pytest -q \
 		$(if $(filter-out 0,$(PYTEST_JOBS)),-n $(PYTEST_JOBS) --dist loadfile); \
 	status=$$?; \
 	COVERAGE_FILE=$(COV_DATA) $(COV) combine --quiet && \
 	COVERAGE_FILE=$(COV_DATA) $(COV) report --show-missing --skip-covered && \
+	COVERAGE_FILE=$(COV_DATA) $(COV) json --quiet -o build/coverage/coverage.json && \
+	$(PY) -c 'import json; t = json.load(open("build/coverage/coverage.json"))["totals"]; \
+		print("branches covered: %d of %d = %.1f %%" % (t["covered_branches"], t["num_branches"], \
+		t["percent_branches_covered"]))' && \
 	COVERAGE_FILE=$(COV_DATA) $(COV) html --quiet -d $(OUT)/coverage && \
 	echo "html report: $(OUT)/coverage/index.html" && exit $$status
 
