@@ -158,3 +158,71 @@ def test_a_folder_without_a_manifest_is_not_an_artifact(tmp_path):
 
     with pytest.raises(ArtifactError, match="manifest.json not found: not a flexjac model artifact"):
         artifact.load(tmp_path)
+
+
+# ------------------------------------------------------------------------ dataset files
+
+
+def _three_d(tmp_path, body: str, side='{"length_m": 0.355, "ei_n_m2": 1.15}', name="d"):
+    head = ("x_w,y_w,z_w,qx_w,qy_w,qz_w,qw_w,x_t,y_t,z_t,qx_t,qy_t,qz_t,qw_t,x_p,y_p,z_p,"
+            "fx_t,fy_t,fz_t")
+    path = tmp_path / f"{name}.csv"
+    path.write_text(head + "\n" + body)
+    path.with_suffix(".json").write_bytes(side.encode() if isinstance(side, str) else side)
+    return path
+
+
+ROW3D = "0,0,0,0,0,0,1,0.35,0.01,0,0,0,0,1,0.2,0,0,0,0,0\n"
+
+
+def test_dataset_readers_refuse_naming_the_file_the_row_and_the_key(tmp_path):
+    """The 3-D reader: only a header, a row with too few cells, the wrist and tip at one
+    point; the sidecar (both readers): noise not an object, not UTF-8; a symbolic link to a
+    missing file.  Each a DatasetError naming the file and what is wrong."""
+    from flexjac.dataset import DatasetError, load_dataset
+    from flexjac.dataset.threed import load_dataset_3d
+
+    cases = [
+        (_three_d(tmp_path, "", name="a"), "no data rows (only the header, row 1)"),
+        (_three_d(tmp_path, ROW3D + "0,0,0\n", name="b"), "row 3: the row has 3 cells, the header 20"),
+        (_three_d(tmp_path, ROW3D.replace("0.35,0.01,0", "0,0,0"), name="c"), "wrist and tip coincide"),
+        (_three_d(tmp_path, ROW3D, side='{"length_m": 0.355, "ei_n_m2": 1.15, "noise": [1]}', name="e"),
+         "key 'noise' must be an object"),
+        (_three_d(tmp_path, ROW3D, side=b'{"length_m": 0.355, "ei_n_m2": 1.15, "x": "\xff"}', name="f"),
+         "not UTF-8 text"),
+    ]
+    for path, text in cases:
+        with pytest.raises(DatasetError) as err:
+            load_dataset_3d(path)
+        assert text in str(err.value) and path.stem in str(err.value), (text, err.value)
+    link = tmp_path / "gone.csv"
+    link.symlink_to(tmp_path / "nowhere.csv")
+    with pytest.raises(DatasetError, match="a symbolic link to a missing file"):
+        load_dataset(link)
+
+
+# ------------------------------------------------------------ the wrench section's edges
+
+
+def test_too_few_rows_give_no_ei_and_no_valid_row_is_said():
+    """Fewer than 3 usable rows (or no spread in the loads): no EI (NaN), not a number from
+    nothing; a tip section without a valid row prints which flags ruled the rows out."""
+    from flexjac.diagnose import wrench_check as WC
+
+    assert all(np.isnan(WC._slope_inverse(np.array([1.0, 2.0]), np.array([1.0, 2.0]))))
+    assert all(np.isnan(WC._slope_inverse(np.ones(5), np.zeros(5))))
+    ei, lo, hi = WC._slope_inverse(np.array([1.0, 2.0, 3.0]) / 2.0, np.array([1.0, 2.0, 3.0]))
+    assert ei == pytest.approx(2.0) and lo == pytest.approx(2.0) and hi == pytest.approx(2.0)
+    gap = {"tip_position_rms_m": 1e-3, "tip_angle_rms_rad": 2e-3}
+    section = {"noise": {"force_n": 1 / 160, "moment_n_m": 5e-4, "source": "sidecar"},
+               "residual": {k: {"rms_over_noise": {"fx_w": 1.0, "fy_w": 1.0, "mz_w": 1.0}}
+                            for k in ("paper", "final")},
+               "clamp_test": {"chi2_per_row": 1.0, "p_value": 0.5, "verdict": "consistent"},
+               "ei": {"ei_n_m2": None, "note": "not estimated"},
+               "added": {"pose_model": {"paper": gap, "final": gap},
+                         "wrench_nominal_ei": {"tip_position_rms_m": None, "flags": ["outside", "moment"],
+                                               "model": "pinned", "rows_valid": 0, "rows": 4}}}
+    lines = WC.format_lines(section)
+    assert "  EI: not estimated" in lines
+    assert lines[-1] == "  tip from wrist pose + wrench + port (nominal EI): no valid row (outside; moment)"
+    assert WC.format_lines(None) == []
