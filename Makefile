@@ -12,7 +12,7 @@ FAST_TESTS := tests/runtime/test_artifact.py tests/planar/test_inversion.py \
               tests/planar/test_jacobian.py tests/planar/test_limits.py \
               tests/planar/test_appendix.py tests/planar/test_rays.py tests/planar/test_control.py
 
-.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation validate clean
+.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation mutation-sample validate clean
 
 install: $(STAMP)
 
@@ -71,6 +71,13 @@ lint: $(STAMP)
 # The project's own mutation check (tools/mutation.py): too slow for CI.
 mutation: $(STAMP)
 	$(PY) tools/mutation.py --json $(OUT)/mutation.json
+
+# A seeded sample of cosmic-ray's mutants of src/flexjac/, each against its module's tests
+# (tools/mutation_sample/, docs/testing.md): ~30 min on 2 cores, not in CI.
+SEED ?= 28
+SIZE ?= 300
+mutation-sample: $(STAMP)
+	$(PY) tools/mutation_sample/run.py --seed $(SEED) --size $(SIZE) --json $(OUT)/mutation-sample.json
 
 # The outside check of the 3-D model and truth simulator against PyElastica (docs/validation.md):
 # slow (~15 min on 2 cores), not in the test suite.
