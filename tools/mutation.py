@@ -186,7 +186,8 @@ MUTATIONS: tuple[Mutation, ...] = (
       CONTROL, "divergence test drops the initial error"),
     # ---- rays.py
     M("rays-tol-check", "src/flexjac/planar/rays.py",
-      "    if not (np.isfinite(parallel_tol) and parallel_tol >= 0):\n"
+      "    if not (V.is_real_number(parallel_tol) and np.isfinite(float(parallel_tol))\n"
+      "            and float(parallel_tol) >= 0):\n"
       "        raise ValueError(f\"parallel_tol must be a finite angle >= 0 (rad), got {parallel_tol!r}\")\n",
       "", ("tests/planar/test_rays.py",), "the parallel_tol check removed"),
     M("rays-projection", "src/flexjac/planar/rays.py",
