@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import matplotlib.colors as mcolors
+import numpy as np
 import pytest
 
 from flexjac.reproduce import plots, run_reproduction
@@ -101,3 +102,24 @@ def test_closed_loop_legend_entries_differ(figures):
         looks = [(mcolors.to_hex(h.get_color()), h.get_marker(),
                   str(h.get_markerfacecolor())) for h in handles]
         assert len(set(looks)) == len(looks), looks
+
+
+def test_fig6_draws_the_fitted_proportionality_line(reproduction):
+    """Fig. 6 (b): the dotted black line is the fit k r/L of its legend, k the summary's slope
+    through the origin (a mutation sample survivor drew k - r/L)."""
+    figures, data = reproduction
+    fit = data["fig6"].summary["fits"]["motion_error_lever_true_port_ft_fixed"]
+    lines = [ln for ln in figures["fig6"].axes[1].get_lines() if ln.get_linestyle() == ":"]
+    assert len(lines) == 1
+    x, y = lines[0].get_xdata(), lines[0].get_ydata()
+    assert np.allclose(y, fit["slope_through_origin"] * np.asarray(x))
+
+
+def test_fig7_draws_the_liberty_curve_and_band(reproduction):
+    """Fig. 7: the Liberty level (0.0021 L, 0.0026 rad) of the summary is drawn, its random-
+    sampling curve and its convergent band both in the legend."""
+    figures, data = reproduction
+    assert any((lv["position_noise_over_length"], lv["angle_noise_rad"]) == (0.0021, 0.0026)
+               for lv in data["fig7"].summary["levels"])
+    labels = {t.get_text() for leg in legends(figures["fig7"]) for t in leg.get_texts()}
+    assert {"Liberty, random sampling only", "our Liberty band (vertices)"} <= labels

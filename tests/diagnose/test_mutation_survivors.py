@@ -1,0 +1,24 @@
+"""Survivors of `make mutation-sample` in diagnose/, each killed here by a check of what the user
+reads (docs/testing.md, "## Mutation")."""
+
+from __future__ import annotations
+
+from flexjac.diagnose.report import format_table
+
+
+def _report() -> dict:
+    """A one-model report (the paper model alone) with four distinct RMS figures in SI units."""
+    return {"models": [{"tip_position_rms_m": 0.0012, "tip_angle_rms_rad": 0.0034,
+                        "noise_floor": {"tip_position_rms_m": 0.0005, "tip_angle_rms_rad": 0.0007}}],
+            "steps": [], "noise": {"estimated": True, "position_m": 0.0005, "angle_rad": 0.0007},
+            "named_effects": [], "alpha": 0.01, "draws": 100, "wrench": None, "verdict": None}
+
+
+def test_the_gap_shrink_table_prints_each_rms_in_mm_and_mrad():
+    """The table's four RMS columns (held-out tip position and angle, and their noise floors)
+    are the report's metres and radians times 1000, under the headers 'mm' and 'mrad'."""
+    lines = format_table(_report()).splitlines()
+    assert "RMS pos mm" in lines[0] and "floor ang mrad" in lines[0]
+    row = lines[2].split()
+    assert row[:2] == ["0", "(paper"]
+    assert [float(v) for v in row[-4:]] == [1.2, 3.4, 0.5, 0.7]
