@@ -111,3 +111,16 @@ def test_cli_3d_refuses_to_overwrite_its_figures(tmp_path, capsys):
     (out / "fig7_3d.png").write_bytes(b"x")
     assert cli_main(["reproduce", "--3d", "--quick", "--quiet", "--out", str(out)]) != 0
     assert "fig7_3d.png" in capsys.readouterr().err
+
+
+def test_fig9_3d_summary_takes_its_maximum_over_the_stated_depths(quick):
+    """fig9_3d's summary 'max_plane_normal_error_rad_at_r_over_length_0.5_to_0.9' is the
+    largest plane-normal error of its CSV at 0.5 <= r/L <= 0.9, not over other depths (a
+    mutation sample survivor took it over r/L < 0.5)."""
+    out, summary = quick
+    table = np.genfromtxt(out / "fig9_3d.csv", delimiter=",", names=True)
+    x, err = table["r_over_length"], table["plane_normal_error_rad"]
+    inside = (x >= 0.5) & (x <= 0.9)
+    assert inside.any() and (~inside).any()
+    assert summary["fig9_3d"]["max_plane_normal_error_rad_at_r_over_length_0.5_to_0.9"] == \
+        pytest.approx(float(np.nanmax(err[inside])), rel=1e-9)  # the CSV: 10 digits
