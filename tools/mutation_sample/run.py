@@ -25,6 +25,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import tomllib
 from concurrent.futures import ThreadPoolExecutor
@@ -301,6 +302,10 @@ def main(argv: list[str] | None = None) -> int:
         shutil.copytree(ROOT, workdir / f"w{j}", ignore=IGNORE, symlinks=True)
         slots.put(workdir / f"w{j}")
 
+    partial = work / "partial.jsonl"
+    partial.unlink(missing_ok=True)
+    lock = threading.Lock()
+
     def job(m: dict) -> dict:
         scratch = slots.get()
         try:
@@ -308,6 +313,8 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             slots.put(scratch)
         print(f"{r['status']:9} {r['seconds']:6.1f}s {r['id']}", flush=True)
+        with lock, open(partial, "a", encoding="utf-8") as f:  # what an interrupted run leaves
+            f.write(json.dumps(r) + "\n")
         return r
 
     try:
