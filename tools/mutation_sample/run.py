@@ -98,7 +98,7 @@ def build_map(data: Path) -> dict[str, dict[int, list[str]]]:
 
     for old in data.parent.glob(data.name + "*"):
         old.unlink()
-    env = dict(os.environ, PYTHONPATH=str(HERE), FLEXJAC_COVMAP=str(data))
+    env = dict(os.environ, PYTHONPATH=str(HERE), FLEXJAC_COVMAP=str(data.resolve()))
     cmd = [sys.executable, "-m", "pytest", "-q", "-p", "covmap", "-n", "2", "--dist", "loadfile",
            "-p", "no:cacheprovider", *(f"--ignore={f}" for f in sorted(SLOW))]
     subprocess.run(cmd, cwd=ROOT, env=env, check=False)
