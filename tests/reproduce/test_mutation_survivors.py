@@ -15,3 +15,27 @@ def test_a_value_equal_to_the_threshold_is_not_convergent():
     assert convergent_bands(grid, np.array([2.0, 1.0, 2.0])) == []
     bands = convergent_bands(grid, np.array([2.0, np.nextafter(1.0, 0.0), 2.0]))
     assert len(bands) == 1 and bands[0][0] <= 0.5 <= bands[0][1]
+
+
+def test_the_depth_grid_runs_from_lo_to_hi_inclusive_in_steps_of_step():
+    """depth_grid promises r/L from lo to hi inclusive in steps of ``step``: 0.05, 0.06, ...,
+    0.95 by default (91 depths), no extra point squeezed in."""
+    from flexjac.reproduce.run import depth_grid
+
+    grid = depth_grid()
+    assert len(grid) == 91 and grid[0] == 0.05 and grid[-1] == 0.95
+    np.testing.assert_allclose(np.diff(grid), 0.01, rtol=1e-9)
+    assert len(depth_grid(0.1, 0.0, 1.0)) == 11
+
+
+def test_lift_without_a_roll_is_the_planar_plane():
+    """lift's default roll_rad is 0: the lifted configurations bend in the world x-y plane
+    (binormal +z) and equal those lifted with roll_rad=0.0 given explicitly."""
+    from flexjac.reproduce.geometry import configurations_at_depths
+    from flexjac.reproduce.threed.geometry3d import lift
+
+    planar = configurations_at_depths(np.array([0.4, 0.8]))
+    default, explicit = lift(planar), lift(planar, roll_rad=0.0)
+    for name in ("wrist_pose", "tip_pose", "port_position", "plane_normal"):
+        np.testing.assert_array_equal(getattr(default, name), getattr(explicit, name))
+    np.testing.assert_allclose(np.abs(default.plane_normal[:, 2]), 1.0, atol=1e-12)

@@ -1,0 +1,32 @@
+"""Survivors of `make mutation-sample` in cli/ and demo.py, each killed here by a check of the
+stated behaviour (docs/testing.md, "## Mutation")."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+
+def test_hard_exit_flushes_what_was_written_before_it_ends():
+    """hard_exit ends without finalizing the interpreter, but flushes stdout and stderr first:
+    text written to a pipe (block-buffered) just before it still reaches the reader, and the
+    exit code is the one given."""
+    code = ("import sys; from flexjac.cli.command import hard_exit; "
+            "sys.stdout.write('out-text'); sys.stderr.write('err-text'); hard_exit(3)")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}  # a pipe is buffered
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
+                          env=env)
+    assert (proc.returncode, proc.stdout, proc.stderr.endswith("err-text")) == (3, "out-text", True)
+
+
+def test_the_demo_prints_the_flexion_jacobian_under_its_heading():
+    """`make demo`'s bent configuration prints the flexion Jacobian J_i (a 2x2 array) on the lines
+    after its heading."""
+    from flexjac.demo import bent_configuration
+
+    lines: list[str] = []
+    bent_configuration(lines.append)
+    block = next(t for t in lines if t.startswith("  flexion Jacobian J_i"))
+    heading, *rows = block.splitlines()
+    assert heading.endswith("d p_t / d p_w:") and len(rows) == 2 and rows[0].startswith("[[")
