@@ -124,3 +124,15 @@ def test_fig9_3d_summary_takes_its_maximum_over_the_stated_depths(quick):
     assert inside.any() and (~inside).any()
     assert summary["fig9_3d"]["max_plane_normal_error_rad_at_r_over_length_0.5_to_0.9"] == \
         pytest.approx(float(np.nanmax(err[inside])), rel=1e-9)  # the CSV: 10 digits
+
+
+def test_fig9_3d_summary_ratio_range_is_that_of_its_columns(quick):
+    """fig9_3d's 'ratio_3d_to_in_plane_range' is [min, max] of the 3-D worst port error over the
+    in-plane-only one, over the depths where both are finite and the latter positive."""
+    out, summary = quick
+    table = np.genfromtxt(out / "fig9_3d.csv", delimiter=",", names=True)
+    e3, e2 = table["port_position_error_m_3d"], table["port_position_error_m_in_plane"]
+    ok = np.isfinite(e3) & np.isfinite(e2) & (e2 > 0)
+    lo, hi = summary["fig9_3d"]["ratio_3d_to_in_plane_range"]
+    assert lo == pytest.approx(float((e3 / e2)[ok].min()), rel=1e-8)  # the CSV: 10 digits
+    assert hi == pytest.approx(float((e3 / e2)[ok].max()), rel=1e-8)
