@@ -22,3 +22,18 @@ def test_the_gap_shrink_table_prints_each_rms_in_mm_and_mrad():
     row = lines[2].split()
     assert row[:2] == ["0", "(paper"]
     assert [float(v) for v in row[-4:]] == [1.2, 3.4, 0.5, 0.7]
+
+
+def test_the_verdicts_threshold_is_the_nulls_1_minus_alpha_quantile():
+    """judge reports as 'threshold' the (1 - alpha) quantile of the (margin-scaled) bootstrap
+    null: the chi-square above which the verdict is 'unexplained' at that alpha."""
+    import numpy as np
+
+    from flexjac.diagnose.verdict import judge
+
+    rms = {"tip_position_rms_m": 1e-3, "tip_angle_rms_rad": 1e-3}
+    null = np.arange(1.0, 101.0)
+    v = judge(50.0, null, 10, 0.05, rms, rms, {}, False, margin=0.0)
+    assert v["threshold"] == float(np.quantile(null, 0.95)) and v["threshold"] < null.max()
+    scaled = judge(50.0, null, 10, 0.05, rms, rms, {}, False, margin=0.5)
+    assert scaled["threshold"] == float(np.quantile(1.5 * null, 0.95))

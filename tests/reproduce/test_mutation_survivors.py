@@ -39,3 +39,21 @@ def test_lift_without_a_roll_is_the_planar_plane():
     for name in ("wrist_pose", "tip_pose", "port_position", "plane_normal"):
         np.testing.assert_array_equal(getattr(default, name), getattr(explicit, name))
     np.testing.assert_allclose(np.abs(default.plane_normal[:, 2]), 1.0, atol=1e-12)
+
+
+def test_evaluate_noise_is_the_same_whatever_its_chunk_size(monkeypatch):
+    """evaluate_noise works through the N x M noisy rows in chunks of CHUNK_ROWS: every row is
+    evaluated whatever the chunking (a mutation sample survivor stopped after N + M rows)."""
+    from flexjac.reproduce import noise as N
+    from flexjac.reproduce.geometry import configurations_at_depths, true_flexion_jacobian
+
+    config = configurations_at_depths(np.array([0.4, 0.6, 0.8]))
+    jt = true_flexion_jacobian(config)
+    u = np.random.default_rng(3).uniform(-1, 1, (4, 6))
+    hw = N.LIBERTY.half_widths(config.length)
+    whole = N.evaluate_noise(config, jt, hw, u)
+    monkeypatch.setattr(N, "CHUNK_ROWS", 4)
+    chunked = N.evaluate_noise(config, jt, hw, u)
+    assert np.isfinite(whole.motion_error).all()
+    for name in ("motion_error", "port_force_error", "port_position_error", "resolved"):
+        np.testing.assert_array_equal(getattr(chunked, name), getattr(whole, name))
