@@ -57,3 +57,18 @@ def test_evaluate_noise_is_the_same_whatever_its_chunk_size(monkeypatch):
     assert np.isfinite(whole.motion_error).all()
     for name in ("motion_error", "port_force_error", "port_position_error", "resolved"):
         np.testing.assert_array_equal(getattr(chunked, name), getattr(whole, name))
+
+
+def test_fig6_3d_out_of_plane_gains_are_one_minus_length_over_lever_arm():
+    """fig6_3d's out-of-plane gains: 1 - L/a about the true port (a its arc length) and
+    1 - L/d for the lever model (d the wrist-to-port distance), at every depth."""
+    from flexjac.reproduce.threed.geometry3d import configurations_3d
+    from flexjac.reproduce.threed.studies3d import fig6_3d
+
+    grid = np.array([0.5, 0.8])
+    cols = fig6_3d(grid).columns
+    cfg = configurations_3d(grid)
+    d = np.linalg.norm(cfg.port_position - cfg.wrist_pose[:, :3], axis=1)
+    np.testing.assert_allclose(cols["out_of_plane_gain_lever"], 1 - cfg.length / d, rtol=1e-12)
+    np.testing.assert_allclose(cols["out_of_plane_gain_true"], 1 - cfg.length / cfg.port_arc_length,
+                               rtol=1e-12)
