@@ -37,3 +37,19 @@ def test_the_verdicts_threshold_is_the_nulls_1_minus_alpha_quantile():
     assert v["threshold"] == float(np.quantile(null, 0.95)) and v["threshold"] < null.max()
     scaled = judge(50.0, null, 10, 0.05, rms, rms, {}, False, margin=0.5)
     assert scaled["threshold"] == float(np.quantile(1.5 * null, 0.95))
+
+
+def test_a_user_effect_is_forgotten_when_its_block_ends():
+    """user_effects.registered: within the block diagnose knows the file's effect (its unit,
+    bounds, symbol, model-file entry); after it, none of the tables names it, so the next run
+    without --effects sees the catalogue alone."""
+    from pathlib import Path
+
+    from flexjac.diagnose import candidates, report, user_effects
+    from flexjac.effects import model_file
+
+    example = Path(__file__).resolve().parents[2] / "examples" / "effects" / "tendon_tip_moment.py"
+    tables = (candidates.UNITS, candidates.BOUNDS, report.SYMBOLS, model_file.USER_EFFECTS)
+    with user_effects.registered([example]) as names:
+        assert names and all(n in t for n in names for t in tables)
+    assert not any(n in t for n in names for t in tables)
