@@ -72,3 +72,12 @@ def test_fig6_3d_out_of_plane_gains_are_one_minus_length_over_lever_arm():
     np.testing.assert_allclose(cols["out_of_plane_gain_lever"], 1 - cfg.length / d, rtol=1e-12)
     np.testing.assert_allclose(cols["out_of_plane_gain_true"], 1 - cfg.length / cfg.port_arc_length,
                                rtol=1e-12)
+
+
+def test_fig6_pivots_the_shaft_by_the_documented_0_1_rad():
+    """docs/reproduction.md: fig. 6's ray port comes from poses of the shaft pivoting rigidly about
+    the port by +-0.1 rad; the figure's summary records that half-angle and the ray count 5."""
+    from flexjac.reproduce.figures import fig6_rigid_comparison
+
+    summary = fig6_rigid_comparison(np.array([0.3, 0.5, 0.8])).summary
+    assert (summary["pivot_half_angle_rad"], summary["n_rays"]) == (0.1, 5)
