@@ -30,3 +30,12 @@ def test_the_demo_prints_the_flexion_jacobian_under_its_heading():
     block = next(t for t in lines if t.startswith("  flexion Jacobian J_i"))
     heading, *rows = block.splitlines()
     assert heading.endswith("d p_t / d p_w:") and len(rows) == 2 and rows[0].startswith("[[")
+
+
+def test_diagnose_help_states_the_draws_bound_that_diagnose_enforces():
+    """`flexjac diagnose --help` states the largest --draws; the command line keeps its own copy
+    (it does not import diagnose to print help), which must be the bound diagnose enforces."""
+    from flexjac.cli import diagnose as cli_diagnose
+    from flexjac.diagnose import sanity
+
+    assert cli_diagnose.MAX_DRAWS == sanity.MAX_DRAWS
