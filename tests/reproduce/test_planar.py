@@ -251,6 +251,9 @@ def test_run_reproduction_writes_every_figure(tmp_path):
         assert (tmp_path / "out" / f"{n}.png").stat().st_size > 10_000
         assert (tmp_path / "out" / f"{n}.csv").read_text().count("\n") >= 2
     j = json.loads((tmp_path / "s.json").read_text())
+    # quick mode is the coarse grid (r/L 0.05..0.95 in 0.05 steps) with 200 random samples
+    assert (j["parameters"]["r_over_length_grid"], j["parameters"]["random_interior_samples"]) \
+        == ([0.05, 0.95, 19], 200)
     lib = j["liberty"]
     assert (lib["position_noise_over_length"], lib["angle_noise_rad"]) == (0.0021, 0.0026)
     assert lib["worst_case"] == "vertices"
