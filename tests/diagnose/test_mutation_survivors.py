@@ -53,3 +53,18 @@ def test_a_user_effect_is_forgotten_when_its_block_ends():
     with user_effects.registered([example]) as names:
         assert names and all(n in t for n in names for t in tables)
     assert not any(n in t for n in names for t in tables)
+
+
+def test_the_ei_slope_of_no_load_is_not_a_number_not_a_crash():
+    """The wrench check's EI fit (y = x / EI through the origin) on rows that carry no load
+    (every x zero) has no slope: (nan, nan, nan), not a ZeroDivisionError; three loaded rows
+    give the exact EI."""
+    import math
+
+    import numpy as np
+
+    from flexjac.diagnose.wrench_check import _slope_inverse
+
+    assert all(math.isnan(v) for v in _slope_inverse(np.array([1.0, 2.0, 3.0]), np.zeros(3)))
+    ei, lo, hi = _slope_inverse(np.array([0.5, 1.0, 1.5]), np.array([1.0, 2.0, 3.0]))
+    assert ei == 2.0 and lo <= ei <= hi

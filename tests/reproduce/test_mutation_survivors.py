@@ -38,7 +38,7 @@ def test_lift_without_a_roll_is_the_planar_plane():
     default, explicit = lift(planar), lift(planar, roll_rad=0.0)
     for name in ("wrist_pose", "tip_pose", "port_position", "plane_normal"):
         np.testing.assert_array_equal(getattr(default, name), getattr(explicit, name))
-    np.testing.assert_allclose(np.abs(default.plane_normal[:, 2]), 1.0, atol=1e-12)
+    np.testing.assert_allclose(default.plane_normal, np.tile([0.0, 0.0, 1.0], (2, 1)), atol=1e-15)
 
 
 def test_evaluate_noise_is_the_same_whatever_its_chunk_size(monkeypatch):
