@@ -68,3 +68,24 @@ def test_the_ei_slope_of_no_load_is_not_a_number_not_a_crash():
     assert all(math.isnan(v) for v in _slope_inverse(np.array([1.0, 2.0, 3.0]), np.zeros(3)))
     ei, lo, hi = _slope_inverse(np.array([0.5, 1.0, 1.5]), np.array([1.0, 2.0, 3.0]))
     assert ei == 2.0 and lo <= ei <= hi
+
+
+def test_a_port_off_the_wrist_tip_line_is_not_diagnosable():
+    """check_geometry refuses rows whose port lies a median distance off the wrist-tip line
+    larger than PORT_OFF_CHORD_OVER_LENGTH L (the shaft cannot pass through it), naming the
+    distance in m and in L; the same rows with the port on the line pass."""
+    from types import SimpleNamespace
+
+    import numpy as np
+    import pytest
+
+    from flexjac.diagnose.sanity import PORT_OFF_CHORD_OVER_LENGTH, NotDiagnosable, check_geometry
+
+    L, n = 0.3, 5
+    wrist = np.zeros((n, 3))
+    tip = np.tile([0.29, 0.0, 0.0], (n, 1))
+    off = 2 * PORT_OFF_CHORD_OVER_LENGTH * L
+    rows = SimpleNamespace(length=L, wrist=wrist, tip=tip, port=np.tile([0.1, off], (n, 1)))
+    with pytest.raises(NotDiagnosable, match=r"off the wrist-tip line"):
+        check_geometry("s.csv", rows)
+    check_geometry("s.csv", SimpleNamespace(length=L, wrist=wrist, tip=tip, port=np.tile([0.1, 0.0], (n, 1))))
