@@ -89,3 +89,23 @@ def test_a_port_off_the_wrist_tip_line_is_not_diagnosable():
     with pytest.raises(NotDiagnosable, match=r"off the wrist-tip line"):
         check_geometry("s.csv", rows)
     check_geometry("s.csv", SimpleNamespace(length=L, wrist=wrist, tip=tip, port=np.tile([0.1, 0.0], (n, 1))))
+
+
+def test_the_normal_noise_is_read_across_the_shaft_not_along_its_mirror():
+    """residuals.sigmas: the normal component's noise sd is sqrt(n^T P n) with n the unit normal
+    to the wrist-port line (t turned by +90 degrees); with correlated x-y noise it differs
+    from the axial sd, by hand: t = (1, 1)/sqrt 2, P = [[4, 1], [1, 1]] gives 1.5 and 3.5."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from flexjac.diagnose.residuals import sigmas
+
+    rows = SimpleNamespace(wrist=np.array([[0.0, 0.0, 0.0]]), port=np.array([[0.1, 0.1]]))
+    C = np.zeros((1, 3, 3))
+    C[0, :2, :2] = [[4.0, 1.0], [1.0, 1.0]]
+    C[0, 2, 2] = 0.25
+    s = sigmas(rows, C)
+    np.testing.assert_allclose([s["position_normal_m"][0], s["position_axial_m"][0]],
+                               np.sqrt([1.5, 3.5]), rtol=1e-12)
+    assert s["angle_rad"][0] == 0.5 and s["position_abs_m"][0] == np.sqrt(5.0)
