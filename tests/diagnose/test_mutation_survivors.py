@@ -109,3 +109,22 @@ def test_the_normal_noise_is_read_across_the_shaft_not_along_its_mirror():
     np.testing.assert_allclose([s["position_normal_m"][0], s["position_axial_m"][0]],
                                np.sqrt([1.5, 3.5]), rtol=1e-12)
     assert s["angle_rad"][0] == 0.5 and s["position_abs_m"][0] == np.sqrt(5.0)
+
+
+def test_the_ei_interval_is_the_slopes_95_percent_interval_inverted():
+    """_slope_inverse's interval: the slope s = sum(xy)/sum(x^2) has the standard error
+    sqrt(sum of squared residuals / (n - 1) / sum(x^2)); EI's 95 % interval is 1/(s +- 1.96 se).
+    By hand for x = (1, 2, 3), y = (0.6, 0.9, 1.6): s = 7.2/14."""
+    import math
+
+    import numpy as np
+
+    from flexjac.diagnose.wrench_check import _slope_inverse
+
+    x, y = np.array([1.0, 2.0, 3.0]), np.array([0.6, 0.9, 1.6])
+    s = 7.2 / 14
+    rss = (0.6 - s) ** 2 + (0.9 - 2 * s) ** 2 + (1.6 - 3 * s) ** 2
+    se = math.sqrt(rss / 2 / 14)
+    ei, lo, hi = _slope_inverse(y, x)
+    np.testing.assert_allclose([ei, lo, hi], [1 / s, 1 / (s + 1.959963984540054 * se),
+                                              1 / (s - 1.959963984540054 * se)], rtol=1e-12)
