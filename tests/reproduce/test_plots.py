@@ -123,3 +123,11 @@ def test_fig7_draws_the_liberty_curve_and_band(reproduction):
                for lv in data["fig7"].summary["levels"])
     labels = {t.get_text() for leg in legends(figures["fig7"]) for t in leg.get_texts()}
     assert {"Liberty, random sampling only", "our Liberty band (vertices)"} <= labels
+
+
+def test_the_sensing_figure_title_states_the_force_resolution_in_mN(reproduction):
+    """The sensing figure's panel (a) names the F/T sensor's force resolution in mN, the
+    summary's newtons times 1000."""
+    figures, data = reproduction
+    res = data["sensing"].summary["force_sensor"]["force_resolution_n"]
+    assert f"Gamma F/T ({1e3 * res:.2f} mN)" in figures["sensing"].axes[0].get_title()
