@@ -167,7 +167,7 @@ def mutate(mutant: dict) -> tuple[str, str]:
     return original, mutated
 
 
-def run_one(mutant: dict, scratch: Path, timeout: float, covmap: dict) -> dict:
+def run_one(mutant: dict, scratch: Path, timeout: float, covmap: dict, covmap_mtime: float) -> dict:
     """Apply the mutant to `scratch`, run its tests, restore the file: the mutant's record."""
     original, mutated = mutate(mutant)
     target = scratch / "src" / "flexjac" / mutant["file"]
@@ -178,9 +178,11 @@ def run_one(mutant: dict, scratch: Path, timeout: float, covmap: dict) -> dict:
                        for t in lines.get(ln, lines.get(str(ln), []))})
     specific = test_files(scratch, rel)
     if covering:
-        # the tests that run the mutated line, those of the module's own test files first
+        # the tests that run the mutated line, those of the module's own test files first; then
+        # the module's test files changed since the map was made (a new test is not in it yet)
         rank = {f: i for i, f in enumerate(specific)}
         files = sorted(covering, key=lambda t: (rank.get(t.split("::")[0], len(rank)), t))
+        files += [f for f in specific if (scratch / f).stat().st_mtime > covmap_mtime]
         selection = "coverage"
     else:
         # a line run only at import, or only in a child process (the CLI): the module's test files
@@ -280,9 +282,11 @@ def main(argv: list[str] | None = None) -> int:
         args.map = work / "covmap.json"
     if args.map:
         covmap = json.loads(args.map.read_text(encoding="utf-8"))
+        map_mtime = args.map.stat().st_mtime
     else:
         covmap = build_map(work / "covmap.data")
         (work / "covmap.json").write_text(json.dumps(covmap), encoding="utf-8")
+        map_mtime = (work / "covmap.json").stat().st_mtime
     print(f"coverage map: {sum(len(v) for v in covmap.values())} lines, "
           f"{time.monotonic() - start:.0f} s", flush=True)
 
@@ -299,7 +303,7 @@ def main(argv: list[str] | None = None) -> int:
     workdir = Path(tempfile.mkdtemp(prefix="flexjac-mutation-"))
     slots: queue.Queue[Path] = queue.Queue()
     for j in range(args.jobs):
-        shutil.copytree(ROOT, workdir / f"w{j}", ignore=IGNORE, symlinks=True)
+        shutil.copytree(ROOT, workdir / f"w{j}", ignore=IGNORE, symlinks=True)  # keeps mtimes
         slots.put(workdir / f"w{j}")
 
     partial = work / "partial.jsonl"
@@ -309,7 +313,7 @@ def main(argv: list[str] | None = None) -> int:
     def job(m: dict) -> dict:
         scratch = slots.get()
         try:
-            r = run_one(m, scratch, args.timeout, covmap)
+            r = run_one(m, scratch, args.timeout, covmap, map_mtime)
         finally:
             slots.put(scratch)
         print(f"{r['status']:9} {r['seconds']:6.1f}s {r['id']}", flush=True)
