@@ -72,12 +72,16 @@ lint: $(STAMP)
 mutation: $(STAMP)
 	$(PY) tools/mutation.py --json $(OUT)/mutation.json
 
-# A seeded sample of cosmic-ray's mutants of src/flexjac/, each against its module's tests
-# (tools/mutation_sample/, docs/testing.md): ~30 min on 2 cores, not in CI.
+# A seeded sample of cosmic-ray's mutants of src/flexjac/, each against the tests that run its
+# line (tools/mutation_sample/, docs/testing.md): a coverage map of the suite, then the sample;
+# over 40 min on a shared 2-core machine, not in CI.  MAP=out/mutation-sample/covmap.json
+# reuses the map of an earlier run of the same source.
 SEED ?= 28
 SIZE ?= 300
+MAP  ?=
 mutation-sample: $(STAMP)
-	$(PY) tools/mutation_sample/run.py --seed $(SEED) --size $(SIZE) --json $(OUT)/mutation-sample.json
+	$(PY) tools/mutation_sample/run.py --seed $(SEED) --size $(SIZE) $(if $(MAP),--map $(MAP)) \
+	  --json $(OUT)/mutation-sample.json
 
 # The outside check of the 3-D model and truth simulator against PyElastica (docs/validation.md):
 # slow (~15 min on 2 cores), not in the test suite.
