@@ -12,7 +12,7 @@ FAST_TESTS := tests/runtime/test_artifact.py tests/planar/test_inversion.py \
               tests/planar/test_jacobian.py tests/planar/test_limits.py \
               tests/planar/test_appendix.py tests/planar/test_rays.py tests/planar/test_control.py
 
-.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation coverage validate clean
+.PHONY: install regenerate check-generated test test-fast test-wheel test-sanitize bench demo lint mutation mutation-sample coverage validate clean
 
 install: $(STAMP)
 
@@ -94,6 +94,17 @@ coverage: $(STAMP)
 		t["percent_branches_covered"]))' && \
 	COVERAGE_FILE=$(COV_DATA) $(COV) html --quiet -d $(OUT)/coverage && \
 	echo "html report: $(OUT)/coverage/index.html" && exit $$status
+
+# A seeded sample of cosmic-ray's mutants of src/flexjac/, each against the tests that run its
+# line (tools/mutation_sample/, docs/testing.md): a coverage map of the suite, then the sample;
+# over 40 min on a shared 2-core machine, not in CI.  MAP=out/mutation-sample/covmap.json
+# reuses the map of an earlier run of the same source.
+SEED ?= 28
+SIZE ?= 300
+MAP  ?=
+mutation-sample: $(STAMP)
+	$(PY) tools/mutation_sample/run.py --seed $(SEED) --size $(SIZE) $(if $(MAP),--map $(MAP)) \
+	  --json $(OUT)/mutation-sample.json
 
 # The outside check of the 3-D model and truth simulator against PyElastica (docs/validation.md):
 # slow (~15 min on 2 cores), not in the test suite.

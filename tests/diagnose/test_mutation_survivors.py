@@ -1,0 +1,130 @@
+"""Survivors of `make mutation-sample` in diagnose/, each killed here by a check of what the user
+reads (docs/testing.md, "## Mutation")."""
+
+from __future__ import annotations
+
+from flexjac.diagnose.report import format_table
+
+
+def _report() -> dict:
+    """A one-model report (the paper model alone) with four distinct RMS figures in SI units."""
+    return {"models": [{"tip_position_rms_m": 0.0012, "tip_angle_rms_rad": 0.0034,
+                        "noise_floor": {"tip_position_rms_m": 0.0005, "tip_angle_rms_rad": 0.0007}}],
+            "steps": [], "noise": {"estimated": True, "position_m": 0.0005, "angle_rad": 0.0007},
+            "named_effects": [], "alpha": 0.01, "draws": 100, "wrench": None, "verdict": None}
+
+
+def test_the_gap_shrink_table_prints_each_rms_in_mm_and_mrad():
+    """The table's four RMS columns (held-out tip position and angle, and their noise floors)
+    are the report's metres and radians times 1000, under the headers 'mm' and 'mrad'."""
+    lines = format_table(_report()).splitlines()
+    assert "RMS pos mm" in lines[0] and "floor ang mrad" in lines[0]
+    row = lines[2].split()
+    assert row[:2] == ["0", "(paper"]
+    assert [float(v) for v in row[-4:]] == [1.2, 3.4, 0.5, 0.7]
+
+
+def test_the_verdicts_threshold_is_the_nulls_1_minus_alpha_quantile():
+    """judge reports as 'threshold' the (1 - alpha) quantile of the (margin-scaled) bootstrap
+    null: the chi-square above which the verdict is 'unexplained' at that alpha."""
+    import numpy as np
+
+    from flexjac.diagnose.verdict import judge
+
+    rms = {"tip_position_rms_m": 1e-3, "tip_angle_rms_rad": 1e-3}
+    null = np.arange(1.0, 101.0)
+    v = judge(50.0, null, 10, 0.05, rms, rms, {}, False, margin=0.0)
+    assert v["threshold"] == float(np.quantile(null, 0.95)) and v["threshold"] < null.max()
+    scaled = judge(50.0, null, 10, 0.05, rms, rms, {}, False, margin=0.5)
+    assert scaled["threshold"] == float(np.quantile(1.5 * null, 0.95))
+
+
+def test_a_user_effect_is_forgotten_when_its_block_ends():
+    """user_effects.registered: within the block diagnose knows the file's effect (its unit,
+    bounds, symbol, model-file entry); after it, none of the tables names it, so the next run
+    without --effects sees the catalogue alone."""
+    from pathlib import Path
+
+    from flexjac.diagnose import candidates, report, user_effects
+    from flexjac.effects import model_file
+
+    example = Path(__file__).resolve().parents[2] / "examples" / "effects" / "tendon_tip_moment.py"
+    tables = (candidates.UNITS, candidates.BOUNDS, report.SYMBOLS, model_file.USER_EFFECTS)
+    with user_effects.registered([example]) as names:
+        assert names and all(n in t for n in names for t in tables)
+    assert not any(n in t for n in names for t in tables)
+
+
+def test_the_ei_slope_of_no_load_is_not_a_number_not_a_crash():
+    """The wrench check's EI fit (y = x / EI through the origin) on rows that carry no load
+    (every x zero) has no slope: (nan, nan, nan), not a ZeroDivisionError; three loaded rows
+    give the exact EI."""
+    import math
+
+    import numpy as np
+
+    from flexjac.diagnose.wrench_check import _slope_inverse
+
+    assert all(math.isnan(v) for v in _slope_inverse(np.array([1.0, 2.0, 3.0]), np.zeros(3)))
+    ei, lo, hi = _slope_inverse(np.array([0.5, 1.0, 1.5]), np.array([1.0, 2.0, 3.0]))
+    assert ei == 2.0 and lo <= ei <= hi
+
+
+def test_a_port_off_the_wrist_tip_line_is_not_diagnosable():
+    """check_geometry refuses rows whose port lies a median distance off the wrist-tip line
+    larger than PORT_OFF_CHORD_OVER_LENGTH L (the shaft cannot pass through it), naming the
+    distance in m and in L; the same rows with the port on the line pass."""
+    from types import SimpleNamespace
+
+    import numpy as np
+    import pytest
+
+    from flexjac.diagnose.sanity import PORT_OFF_CHORD_OVER_LENGTH, NotDiagnosable, check_geometry
+
+    L, n = 0.3, 5
+    wrist = np.zeros((n, 3))
+    tip = np.tile([0.29, 0.0, 0.0], (n, 1))
+    off = 2 * PORT_OFF_CHORD_OVER_LENGTH * L
+    rows = SimpleNamespace(length=L, wrist=wrist, tip=tip, port=np.tile([0.1, off], (n, 1)))
+    with pytest.raises(NotDiagnosable, match=r"off the wrist-tip line"):
+        check_geometry("s.csv", rows)
+    check_geometry("s.csv", SimpleNamespace(length=L, wrist=wrist, tip=tip, port=np.tile([0.1, 0.0], (n, 1))))
+
+
+def test_the_normal_noise_is_read_across_the_shaft_not_along_its_mirror():
+    """residuals.sigmas: the normal component's noise sd is sqrt(n^T P n) with n the unit normal
+    to the wrist-port line (t turned by +90 degrees); with correlated x-y noise it differs
+    from the axial sd, by hand: t = (1, 1)/sqrt 2, P = [[4, 1], [1, 1]] gives 1.5 and 3.5."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from flexjac.diagnose.residuals import sigmas
+
+    rows = SimpleNamespace(wrist=np.array([[0.0, 0.0, 0.0]]), port=np.array([[0.1, 0.1]]))
+    C = np.zeros((1, 3, 3))
+    C[0, :2, :2] = [[4.0, 1.0], [1.0, 1.0]]
+    C[0, 2, 2] = 0.25
+    s = sigmas(rows, C)
+    np.testing.assert_allclose([s["position_normal_m"][0], s["position_axial_m"][0]],
+                               np.sqrt([1.5, 3.5]), rtol=1e-12)
+    assert s["angle_rad"][0] == 0.5 and s["position_abs_m"][0] == np.sqrt(5.0)
+
+
+def test_the_ei_interval_is_the_slopes_95_percent_interval_inverted():
+    """_slope_inverse's interval: the slope s = sum(xy)/sum(x^2) has the standard error
+    sqrt(sum of squared residuals / (n - 1) / sum(x^2)); EI's 95 % interval is 1/(s +- 1.96 se).
+    By hand for x = (1, 2, 3), y = (0.6, 0.9, 1.6): s = 7.2/14."""
+    import math
+
+    import numpy as np
+
+    from flexjac.diagnose.wrench_check import _slope_inverse
+
+    x, y = np.array([1.0, 2.0, 3.0]), np.array([0.6, 0.9, 1.6])
+    s = 7.2 / 14
+    rss = (0.6 - s) ** 2 + (0.9 - 2 * s) ** 2 + (1.6 - 3 * s) ** 2
+    se = math.sqrt(rss / 2 / 14)
+    ei, lo, hi = _slope_inverse(y, x)
+    np.testing.assert_allclose([ei, lo, hi], [1 / s, 1 / (s + 1.959963984540054 * se),
+                                              1 / (s - 1.959963984540054 * se)], rtol=1e-12)
