@@ -12,28 +12,10 @@ import numpy as np
 
 from flexjac._runtime import validate as V
 from flexjac._runtime.batch_args import out_array, workers
+from flexjac._runtime.validate import nonnegative_scalar, positive_scalar
 
 __all__ = ["common_rows", "hint", "nonnegative_scalar", "out_array", "poses", "positive_number",
            "positive_scalar", "rows", "sign_hint", "workers"]
-
-
-def _real(value, name: str):
-    """``value`` itself, unless it is a boolean, a complex number or text given where a real
-    number is meant: refused here as well as in the shared gate, because float() takes
-    numpy's booleans and (with a warning) complex values, and True is an int to Python."""
-    if isinstance(value, (bool, np.bool_, complex, np.complexfloating, str, bytes)):
-        raise ValueError(f"{name}: expected a real number, got {value!r} ({type(value).__name__})")
-    return value
-
-
-def positive_scalar(value, name: str) -> float:
-    """A finite number > 0 (``length``): V.positive_scalar behind the real-number gate."""
-    return V.positive_scalar(_real(value, name), name)
-
-
-def nonnegative_scalar(value, name: str) -> float:
-    """A finite number >= 0 (``bending_tol``): V.nonnegative_scalar behind the real-number gate."""
-    return V.nonnegative_scalar(_real(value, name), name)
 
 
 def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
