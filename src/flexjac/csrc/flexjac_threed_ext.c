@@ -73,12 +73,9 @@ static kernel_fn *KERNEL_FULL, *KERNEL_J;
 static const char *VARIANT = "none";
 static int AVX2_TRANSPOSE; /* the batch's chunk transposes with AVX2 (set with the variant) */
 
-/* A number of the fast paths: a Python float or int, not a bool (True is an int to Python; the
- * Python implementation refuses a bool where a number is meant, and words it). */
-static int real_number(PyObject *o) { return PyFloat_Check(o) || (PyLong_Check(o) && !PyBool_Check(o)); }
 
 /* An n-vector argument of the fast paths: a float64 (n,) array (C-contiguous, native order) or a
- * list / tuple of n floats or ints (real_number); 1 with v filled, 0 when the fast path does not
+ * list / tuple of n real numbers (is_real_number); 1 with v filled, 0 when the fast path does not
  * take it (no exception set: the Python implementation checks and words it). */
 static int vector_n(PyObject *o, int n, double *v) {
     if (PyArray_Check(o)) {
@@ -92,7 +89,7 @@ static int vector_n(PyObject *o, int n, double *v) {
     if ((PyList_Check(o) || PyTuple_Check(o)) && PySequence_Fast_GET_SIZE(o) == n) {
         PyObject **items = PySequence_Fast_ITEMS(o);
         for (int k = 0; k < n; ++k) {
-            if (!real_number(items[k])) return 0;
+            if (!is_real_number(items[k])) return 0;
             v[k] = PyFloat_AsDouble(items[k]);
             if (v[k] == -1.0 && PyErr_Occurred()) {
                 PyErr_Clear();
@@ -112,7 +109,7 @@ static int pose7(PyObject *o, double v[7]) { return vector_n(o, 7, v); }
  * the Python implementation then checks and words them). */
 static int one_configuration(PyObject *wo, PyObject *to, PyObject *lo, double w[7], double t[7],
                              double *length) {
-    if (!pose7(wo, w) || !pose7(to, t) || !real_number(lo)) return 0;
+    if (!pose7(wo, w) || !pose7(to, t) || !is_real_number(lo)) return 0;
     *length = PyFloat_AsDouble(lo);
     if (*length == -1.0 && PyErr_Occurred()) { /* an int too large for a double */
         PyErr_Clear();
@@ -156,7 +153,7 @@ static int block_ok(long block) {
 static PyObject *py_jacobian(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     (void)self;
     if (arg_count(nargs, 5, 5, "jacobian(wrist, tip, length, bending_tol, block)")) return NULL;
-    if (!real_number(args[3])) Py_RETURN_NONE; /* a bool or anything else: the Python checks */
+    if (!is_real_number(args[3])) Py_RETURN_NONE; /* a bool or anything else: the Python checks */
     double tol = PyFloat_AsDouble(args[3]);
     long block = PyLong_AsLong(args[4]);
     if (PyErr_Occurred()) {
