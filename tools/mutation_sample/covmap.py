@@ -8,10 +8,13 @@ are the node ids of the tests that execute it.  A Python child a test starts (th
 hook reads COVERAGE_PROCESS_CONFIG, which is set per test to this configuration with the test
 as its static context.  The data files go to $FLEXJAC_COVMAP.*; run.py combines them.  Its
 own configuration (config_file=False): the project's [tool.coverage] is `make coverage`'s.
+Each test's duration (setup, call and teardown) goes to $FLEXJAC_COVMAP-durations.<pid>.json:
+run.py orders a mutant's tests fastest first and sets its timeout from them.
 """
 
 from __future__ import annotations
 
+import json
 import os
 
 import coverage
@@ -21,6 +24,7 @@ _COV = coverage.Coverage(data_file=os.environ["FLEXJAC_COVMAP"], data_suffix=Tru
                          source_pkgs=["flexjac"], branch=False)
 _COV.config.parallel = True  # a child's data file gets its own suffix
 _COV.start()
+_DURATIONS: dict[str, float] = {}
 
 
 @pytest.hookimpl(tryfirst=True)
@@ -30,6 +34,14 @@ def pytest_runtest_setup(item: pytest.Item) -> None:
     os.environ["COVERAGE_PROCESS_CONFIG"] = _COV.config.serialize()
 
 
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
+    _DURATIONS[report.nodeid] = _DURATIONS.get(report.nodeid, 0.0) + report.duration
+
+
 def pytest_unconfigure(config: pytest.Config) -> None:
     _COV.stop()
     _COV.save()
+    if _DURATIONS:
+        path = f"{os.environ['FLEXJAC_COVMAP']}-durations.{os.getpid()}.json"
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(_DURATIONS, f)

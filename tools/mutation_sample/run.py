@@ -7,7 +7,7 @@ cosmic-ray (its operators, its session db) makes every mutant; this driver sampl
 runs them, because cosmic-ray's own runner runs one test command for every mutant and the whole
 suite per mutant is minutes.  Each mutant is applied to a scratch copy of the checkout (one per
 job, so the worktree is never mutated) and runs only the test files of testmap.py with `-x`;
-a run past --timeout counts as killed by timeout, apart from the plain kills.  A survivor whose
+a run past its time limit counts as killed by timeout, apart from the plain kills.  A survivor whose
 id is in equivalent.toml, with the reason beside it, counts as equivalent and leaves the score's
 denominator.  See docs/testing.md, "## Mutation".
 """
@@ -43,6 +43,10 @@ RANDOM_OPERATORS = {"core/VariableReplacer", "core/VariableInserter"}
 NO_PROMISE = {"__repr__", "__str__"}
 # Progress and log lines: what they print is for a person watching, not a result.
 PROGRESS = re.compile(r"^\s*(print|log|logger|LOG|_log|progress|_progress)\w*(\.\w+)?\(")
+# Keyword arguments of a figure call that set its look (sizes, line widths, transparency): a
+# literal given to one of them is layout, which no promise covers and no result depends on.
+LAYOUT_KEYWORDS = {"fontsize", "figsize", "dpi", "lw", "linewidth", "ms", "markersize", "zorder",
+                   "capsize", "alpha"}
 IGNORE = shutil.ignore_patterns(".venv", ".git", "out", "build", "mutants", ".ruff_cache", "bench",
                                 ".hypothesis", "*.egg-info")
 
@@ -58,6 +62,16 @@ def _annotation_spans(tree: ast.AST) -> list[tuple[tuple[int, int], tuple[int, i
     return [((n.lineno, n.col_offset), (n.end_lineno, n.end_col_offset)) for n in nodes]
 
 
+def _layout_spans(tree: ast.AST) -> list[tuple[tuple[int, int], tuple[int, int]]]:
+    """(start, end) of every literal given to a LAYOUT_KEYWORDS argument (`fontsize=8`,
+    `figsize=(16, 8.5)`); a name or an expression there (`alpha=alpha`) is not layout."""
+    nodes = [kw.value for node in ast.walk(tree) if isinstance(node, ast.Call) for kw in node.keywords
+             if kw.arg in LAYOUT_KEYWORDS and all(isinstance(n, ast.Constant | ast.Tuple | ast.UnaryOp
+                                                                 | ast.unaryop | ast.expr_context)
+                                                  for n in ast.walk(kw.value))]
+    return [((n.lineno, n.col_offset), (n.end_lineno, n.end_col_offset)) for n in nodes]
+
+
 def candidates(db_path: Path) -> tuple[list[dict], dict[str, int]]:
     """Every cosmic-ray mutant of src/flexjac/ (its `init` into a session db), less the excluded."""
     from cosmic_ray.commands.init import init
@@ -70,8 +84,11 @@ def candidates(db_path: Path) -> tuple[list[dict], dict[str, int]]:
         init(modules, db, {})
         items = [item.mutations[0] for item in db.work_items]
     sources = {p: p.read_text(encoding="utf-8") for p in modules}
-    spans = {p: _annotation_spans(ast.parse(s)) for p, s in sources.items()}
-    excluded = {"random operator": 0, "__repr__/__str__": 0, "annotation": 0, "progress/log line": 0}
+    trees = {p: ast.parse(s) for p, s in sources.items()}
+    spans = {p: _annotation_spans(t) for p, t in trees.items()}
+    layout = {p: _layout_spans(t) for p, t in trees.items()}
+    excluded = {"random operator": 0, "__repr__/__str__": 0, "annotation": 0, "progress/log line": 0,
+                "figure layout literal": 0}
     out = []
     for m in items:
         path = Path(m.module_path).resolve()
@@ -84,6 +101,8 @@ def candidates(db_path: Path) -> tuple[list[dict], dict[str, int]]:
             excluded["annotation"] += 1
         elif PROGRESS.match(line):
             excluded["progress/log line"] += 1
+        elif any(a <= tuple(m.start_pos) and tuple(m.end_pos) <= b for a, b in layout[path]):
+            excluded["figure layout literal"] += 1
         else:
             out.append({"file": str(path.relative_to(SRC)), "operator": m.operator_name,
                         "occurrence": m.occurrence, "line": m.start_pos[0], "end_line": m.end_pos[0]})
@@ -98,11 +117,36 @@ def build_map(data: Path) -> dict[str, dict[int, list[str]]]:
 
     for old in data.parent.glob(data.name + "*"):
         old.unlink()
+    for old in data.parent.glob(data.name + "-durations.*"):
+        old.unlink()
     env = dict(os.environ, PYTHONPATH=str(HERE), FLEXJAC_COVMAP=str(data.resolve()))
     cmd = [sys.executable, "-m", "pytest", "-q", "-p", "covmap", "-n", "2", "--dist", "loadfile",
            "-p", "no:cacheprovider", *(f"--ignore={f}" for f in sorted(SLOW))]
     subprocess.run(cmd, cwd=ROOT, env=env, check=False)
     return combine_map(data)
+
+
+def combine_durations(data: Path) -> dict[str, float]:
+    """{node id: seconds} from the files covmap.py wrote beside the data (`data`-durations.*)."""
+    out: dict[str, float] = {}
+    for path in data.parent.glob(data.name + "-durations.*.json"):
+        out.update(json.loads(path.read_text(encoding="utf-8")))
+    return out
+
+
+# A test the map run did not time (new since the map) is assumed to take this long.
+UNTIMED_S = 5.0
+# What pytest takes to start and collect before the first test, on top of the tests' own time.
+STARTUP_S = 20.0
+
+
+def mutant_timeout(nodes: list[str], durations: dict[str, float], floor: float) -> float:
+    """A mutant's time limit: three times what its tests took unmutated, plus pytest's start.
+
+    A fixed limit would call a survivor whose tests simply take long "killed by timeout"; three
+    times the unmutated time is a mutant that loops or slows the code down, which is a kill."""
+    expected = sum(durations.get(n, UNTIMED_S) for n in nodes)
+    return max(floor, 3.0 * expected + STARTUP_S)
 
 
 def combine_map(data: Path) -> dict[str, dict[int, list[str]]]:
@@ -167,7 +211,8 @@ def mutate(mutant: dict) -> tuple[str, str]:
     return original, mutated
 
 
-def run_one(mutant: dict, scratch: Path, timeout: float, covmap: dict, covmap_mtime: float) -> dict:
+def run_one(mutant: dict, scratch: Path, floor: float, covmap: dict, covmap_mtime: float,
+            durations: dict[str, float]) -> dict:
     """Apply the mutant to `scratch`, run its tests, restore the file: the mutant's record."""
     original, mutated = mutate(mutant)
     target = scratch / "src" / "flexjac" / mutant["file"]
@@ -178,15 +223,18 @@ def run_one(mutant: dict, scratch: Path, timeout: float, covmap: dict, covmap_mt
                        for t in lines.get(ln, lines.get(str(ln), []))})
     specific = test_files(scratch, rel)
     if covering:
-        # the tests that run the mutated line, those of the module's own test files first; then
-        # the module's test files changed since the map was made (a new test is not in it yet)
-        rank = {f: i for i, f in enumerate(specific)}
-        files = sorted(covering, key=lambda t: (rank.get(t.split("::")[0], len(rank)), t))
+        # the tests that run the mutated line, those of the module's own test files first and the
+        # fastest first within each (-x stops at the first kill); then the module's test files
+        # changed since the map was made (a new test is not in it yet)
+        own = set(specific)
+        files = sorted(covering, key=lambda t: (t.split("::")[0] not in own,
+                                                durations.get(t, UNTIMED_S), t))
         files += [f for f in specific if (scratch / f).stat().st_mtime > covmap_mtime]
         selection = "coverage"
     else:
         # a line run only at import, or only in a child process (the CLI): the module's test files
         files, selection = specific, "folder"
+    timeout = mutant_timeout(files, durations, floor) if selection == "coverage" else max(floor, 300.0)
     env = dict(os.environ, PYTHONPATH=str(scratch / "src"), PYTHONDONTWRITEBYTECODE="1")
     # A module that writes the flexjac cache gets a fresh one, so it cannot leave a wrong entry
     # that a later mutant's tests would read; the others share one per job (builds once).
@@ -218,7 +266,7 @@ def run_one(mutant: dict, scratch: Path, timeout: float, covmap: dict, covmap_mt
     status = {None: "timeout", 0: "survived", 1: "killed", 5: "no tests"}.get(rc, "killed")
     return {**mutant, "status": status, "returncode": rc, "seconds": seconds,
             "killed_by": killer.group(1) if killer else (f"pytest exit {rc}" if status == "killed" else None),
-            "selection": selection, "tests": len(files),
+            "selection": selection, "tests": len(files), "timeout": round(timeout),
             "tail": out.strip().splitlines()[-3:] if status != "killed" else []}
 
 
@@ -269,7 +317,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=28)
     ap.add_argument("--size", type=int, default=300)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant")
+    ap.add_argument("--timeout", type=float, default=60.0,
+                    help="least seconds per mutant (else 3x its tests' unmutated time + 20 s)")
     ap.add_argument("--json", type=Path, default=ROOT / "out" / "mutation-sample.json")
     ap.add_argument("--rerun", type=Path, help="an earlier --json: run its survivors again")
     ap.add_argument("--map", type=Path, help="a coverage map written earlier (else one is built)")
@@ -283,9 +332,13 @@ def main(argv: list[str] | None = None) -> int:
     if args.map:
         covmap = json.loads(args.map.read_text(encoding="utf-8"))
         map_mtime = args.map.stat().st_mtime
+        timed = args.map.with_name("durations.json")
+        durations = json.loads(timed.read_text(encoding="utf-8")) if timed.exists() else {}
     else:
         covmap = build_map(work / "covmap.data")
+        durations = combine_durations(work / "covmap.data")
         (work / "covmap.json").write_text(json.dumps(covmap), encoding="utf-8")
+        (work / "durations.json").write_text(json.dumps(durations), encoding="utf-8")
         map_mtime = (work / "covmap.json").stat().st_mtime
     print(f"coverage map: {sum(len(v) for v in covmap.values())} lines, "
           f"{time.monotonic() - start:.0f} s", flush=True)
@@ -313,7 +366,7 @@ def main(argv: list[str] | None = None) -> int:
     def job(m: dict) -> dict:
         scratch = slots.get()
         try:
-            r = run_one(m, scratch, args.timeout, covmap, map_mtime)
+            r = run_one(m, scratch, args.timeout, covmap, map_mtime, durations)
         finally:
             slots.put(scratch)
         print(f"{r['status']:9} {r['seconds']:6.1f}s {r['id']}", flush=True)
