@@ -56,10 +56,12 @@ def test_one_ctrl_c_into_reproduce_exits_130_at_any_moment(tmp_path):
             if any(mark in err for mark in STARTUP):
                 continue
             results.append((delay, proc.returncode, err))
+        # the first unclean end fails the test at once: the other tries could only add more of
+        # the same, and a broken build would otherwise wait out 30 of them
+        bad = [(round(d, 2), rc, err[-600:]) for d, rc, err in results
+               if rc != 130 or "Fatal Python error" in err or "Traceback" in err]
+        assert not bad, f"{len(bad)} of {len(results)} interrupts did not end cleanly: {bad[:3]}"
     assert len(results) >= TRIES, f"only {len(results)} tries reached flexjac's code"
-    bad = [(round(d, 2), rc, err[-600:]) for d, rc, err in results
-           if rc != 130 or "Fatal Python error" in err or "Traceback" in err]
-    assert not bad, f"{len(bad)} of {len(results)} interrupts did not end cleanly: {bad[:3]}"
 
 
 def _failing_info(monkeypatch, exc: BaseException) -> None:
