@@ -128,3 +128,65 @@ def test_the_ei_interval_is_the_slopes_95_percent_interval_inverted():
     ei, lo, hi = _slope_inverse(y, x)
     np.testing.assert_allclose([ei, lo, hi], [1 / s, 1 / (s + 1.959963984540054 * se),
                                               1 / (s - 1.959963984540054 * se)], rtol=1e-12)
+
+
+def test_the_table_notes_only_the_effects_that_replaced_another():
+    """Below the gap-shrink table, a note for each step whose effect replaced an earlier one
+    ('x replaced y (penalized held-out NLL ... nats lower)'); an effect that was simply added
+    gets no note."""
+    base = _report()["models"][0]
+    step = {"tip_position_rms_m": 0.0008, "tip_angle_rms_rad": 0.002, "noise_floor": base["noise_floor"]}
+    report = {**_report(), "models": [
+        base,
+        {**step, "added": "stiffness_scale", "values": {"stiffness_scale": 0.8}, "evidence": 12.0,
+         "threshold": 3.0, "how": "added"},
+        {**step, "added": "wrist_clamp", "values": {"wrist_clamp": None}, "evidence": 4.5,
+         "threshold": None, "how": "replaced port_compliance"}]}
+    text = format_table(report)
+    assert "wrist_clamp replaced port_compliance (penalized held-out NLL 4.5 nats lower)" in text
+    assert "stiffness_scale added" not in text and "stiffness_scale replaced" not in text
+
+
+def test_the_wrench_sections_ratio_is_its_ei_over_the_nominal():
+    """The wrench section's ratio_to_nominal is EI from poses + wrench divided by the
+    sidecar's nominal EI (1.15 N m^2 here): the figure a user compares with 1."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from flexjac.diagnose import wrench_check as WC
+    from flexjac.diagnose.candidates import Rows
+    from flexjac_truth.sessions import SessionConfig, simulate_session
+
+    s = simulate_session(SessionConfig(n_samples=90, seed=6, effects={"none": None}))
+    r, EI = s.recorded, s.config.ei_n_m2
+    rows = Rows(np.c_[r["x_w"], r["y_w"], r["theta_w"]], np.c_[r["x_p"], r["y_p"]],
+                np.c_[r["fx_t"], r["fy_t"]], np.c_[r["x_t"], r["y_t"], r["theta_t"]],
+                s.config.length_m, EI)
+    ds = SimpleNamespace(wrist_wrench=np.c_[r["fx_w"], r["fy_w"], r["mz_w"]],
+                         noise={"force_n": s.config.force_noise_n,
+                                "moment_n_m": s.config.moment_noise_n_m})
+    gap = {"tip_position_rms_m": 1e-3, "tip_angle_rms_rad": 1e-3}
+    summary = {"fitted_values": {}, "named_effects": [], "gap": {"before": gap, "after": gap},
+               "noise": {"position_m": s.config.position_noise_m, "angle_rad": s.config.angle_noise_rad}}
+    sec = WC.wrench_section(ds, rows, np.arange(0, 90, 3), summary)
+    assert EI == 1.15
+    assert sec["ei"]["ratio_to_nominal"] == sec["ei"]["ei_n_m2"] / EI
+    assert abs(sec["ei"]["ratio_to_nominal"] - 1) < 0.1
+
+
+def test_the_fleet_trend_line_is_its_level_at_the_reference_plus_the_slope_times_the_distance():
+    """Trend.line(x) = intercept + slope (x - x_ref): the intercept is the trend's level at
+    x_ref (the points' weighted centre), so a line evaluated there is the intercept and one
+    day later is intercept + slope."""
+    import numpy as np
+
+    from flexjac.diagnose.trend import fit_trend
+
+    x = np.array([3.0, 4.0, 5.0, 6.0, 7.0, 8.0])
+    tr = fit_trend(x, 2.0 + 0.5 * x + np.array([0.01, -0.02, 0.0, 0.02, -0.01, 0.0]))
+    assert tr.x_ref > 1.0  # a reference far from 0 tells (x - x_ref) from x % x_ref
+    got = tr.line(np.array([tr.x_ref, tr.x_ref + 1.0, 10.0]))
+    np.testing.assert_allclose(got, [tr.intercept, tr.intercept + tr.slope,
+                                     tr.intercept + tr.slope * (10.0 - tr.x_ref)], rtol=1e-14)
+    np.testing.assert_allclose(tr.line(np.array([0.0])), 2.0, atol=0.05)

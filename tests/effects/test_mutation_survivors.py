@@ -18,3 +18,13 @@ def test_the_elastica_refuses_a_negative_port_compliance(compliance):
     with pytest.raises(ValueError, match="compliance >= 0"):
         solve(*args, length=0.3, ei=1.0, compliance=compliance)
     assert solve(*args, length=0.3, ei=1.0, compliance=0.0).converged.all()
+
+
+def test_a_port_spring_of_stiffness_k_is_a_compliance_of_one_over_k():
+    """A model's port_compliance effect is a spring stiffness k, N/m; the elastica takes the
+    compliance 1/k, m/N (the port moves by F_p / k), and none without the effect."""
+    from flexjac.effects.elastica import params_of
+
+    assert params_of({"port_compliance": 250.0})["compliance"] == 1.0 / 250.0
+    assert params_of({"port_compliance": 0.5})["compliance"] == 2.0
+    assert params_of({})["compliance"] == 0.0

@@ -81,3 +81,18 @@ def test_fig6_pivots_the_shaft_by_the_documented_0_1_rad():
 
     summary = fig6_rigid_comparison(np.array([0.3, 0.5, 0.8])).summary
     assert (summary["pivot_half_angle_rad"], summary["n_rays"]) == (0.1, 5)
+
+
+def test_the_3d_optimiser_reports_every_fifth_depth_and_the_last():
+    """worst_case's progress: one line per fifth of the depths (every 2nd of 10) and one for
+    the last, so a person watching sees it finish ('depth 10/10'), never a line per depth."""
+    from flexjac.reproduce.noise import LIBERTY
+    from flexjac.reproduce.threed import noise3d as N
+    from flexjac.reproduce.threed.geometry3d import configurations_3d
+
+    config = configurations_3d(np.linspace(0.6, 0.8, 10))
+    said: list[str] = []
+    N.worst_case(config, N.true_jacobian(config), N.half_widths(LIBERTY, 0.355), n_random=4,
+                 n_starts=1, max_iter=1, rng=np.random.default_rng(0), progress=said.append,
+                 label="t")
+    assert said == [f"t: optimiser, depth {i}/10" for i in (1, 3, 5, 7, 9, 10)]
