@@ -39,3 +39,22 @@ def test_diagnose_help_states_the_draws_bound_that_diagnose_enforces():
     from flexjac.diagnose import sanity
 
     assert cli_diagnose.MAX_DRAWS == sanity.MAX_DRAWS
+
+
+def test_the_simulate_table_has_one_row_per_cycle_in_mm(capsys):
+    """`flexjac simulate --steps 3` prints its trajectory: a header, then cycles 0..3 (the start
+    and three steps), each with the true and the measured error in mm, the same numbers as the
+    JSON record's metres (here both from one run: the table and --json - on stderr/stdout)."""
+    import json
+
+    from flexjac.cli.command import main as cli_main
+
+    assert cli_main(["simulate", "--steps", "3", "--noise", "none", "--json", "-"]) == 0
+    captured = capsys.readouterr()
+    record = json.loads(captured.out)
+    rows = [line.split() for line in captured.err.splitlines() if line and not line.startswith("#")]
+    assert rows[0][:3] == ["cycle", "true", "error"]
+    cycles = rows[1:]
+    assert [int(r[0]) for r in cycles] == [0, 1, 2, 3]
+    for k, r in enumerate(cycles):
+        assert abs(float(r[1]) - 1e3 * record["error_m"][k]) < 1e-6

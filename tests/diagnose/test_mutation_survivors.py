@@ -190,3 +190,79 @@ def test_the_fleet_trend_line_is_its_level_at_the_reference_plus_the_slope_times
     np.testing.assert_allclose(got, [tr.intercept, tr.intercept + tr.slope,
                                      tr.intercept + tr.slope * (10.0 - tr.x_ref)], rtol=1e-14)
     np.testing.assert_allclose(tr.line(np.array([0.0])), 2.0, atol=0.05)
+
+
+def test_the_residual_figure_draws_residuals_and_their_noise_band_in_mm_and_mrad(monkeypatch, tmp_path):
+    """diagnose's residual figure: each panel's points are the residual component times 1000
+    (mm, mrad), and its grey ticks are +-1 sigma of the sensor noise in the same unit, so a
+    person reads at a glance which residuals stand out of the noise. Checked against
+    residuals.components and residuals.sigmas on a hand-made covariance (position sd 0.5 mm
+    and 0.7 mm, angle sd 2 mrad)."""
+    import numpy as np
+
+    from flexjac.diagnose import report
+    from flexjac.diagnose.candidates import Rows
+    from flexjac.diagnose.residuals import components, sigmas
+
+    rng = np.random.default_rng(1)
+    n = 12
+    wrist = np.c_[rng.normal(0, 0.01, n), rng.normal(0, 0.01, n), rng.normal(0, 0.05, n)]
+    port = np.c_[np.full(n, 0.2), rng.normal(0, 0.005, n)]
+    tip = np.c_[np.full(n, 0.35), rng.normal(0, 0.01, n), rng.normal(0, 0.05, n)]
+    rows = Rows(wrist, port, rng.normal(0, 0.5, (n, 2)), tip, 0.355, 1.15)
+    residual = rng.normal(0, 1e-3, (n, 4))
+    C = np.zeros((n, 3, 3))
+    C[:, 0, 0], C[:, 1, 1], C[:, 2, 2] = 0.0005**2, 0.0007**2, 0.002**2
+    figures = []
+    monkeypatch.setattr(report, "save_figure", lambda fig, path, **kw: figures.append(fig))
+    report.plot_residuals(rows, residual, np.arange(0, n, 2), tmp_path / "r.png", "t", C)
+    (fig,) = figures
+    parts, sd = components(residual, rows), sigmas(rows, C)
+    panels = np.array(fig.axes).reshape(3, 4)
+    for i, q in enumerate(("position_normal_m", "position_axial_m", "angle_rad")):
+        low, high, train, held = panels[i, 0].collections[:4]
+        np.testing.assert_allclose(high.get_offsets()[:, 1], 1e3 * sd[q], rtol=1e-12)
+        np.testing.assert_allclose(low.get_offsets()[:, 1], -1e3 * sd[q], rtol=1e-12)
+        shown = np.r_[train.get_offsets()[:, 1], held.get_offsets()[:, 1]]
+        expect = np.r_[np.delete(parts[q], np.arange(0, n, 2)), parts[q][::2]]
+        np.testing.assert_allclose(shown, 1e3 * expect, rtol=1e-12)
+
+
+def test_a_prediction_with_the_port_behind_the_wrist_is_not_a_valid_row():
+    """A model's prediction is valid only with the port inside the shaft, 0 < a < L: a clamped
+    wrist pointing away from the port solves eq. (18) with a < 0 (the port behind the wrist),
+    a finite tip pose that no shaft through that port has, and diagnose must not fit it.  The
+    same rows with the wrist turned to face the port (a > 0) are valid."""
+    import numpy as np
+
+    from flexjac.diagnose.candidates import Candidate, Evaluator, Rows
+
+    n = 6
+    port = np.c_[np.full(n, 0.2), np.linspace(-0.004, 0.004, n)]
+    force = np.c_[np.zeros(n), np.linspace(0.2, 0.7, n)]
+    tip = np.c_[np.full(n, 0.35), np.zeros(n), np.zeros(n)]
+    facing = np.c_[np.zeros(n), np.zeros(n), np.linspace(-0.01, 0.01, n)]
+    away = facing + [0.0, 0.0, np.pi]
+    clamped = Candidate(("wrist_clamp",))
+    out_facing = Evaluator(Rows(facing, port, force, tip, 0.355, 1.15))
+    out_away = Evaluator(Rows(away, port, force, tip, 0.355, 1.15))
+    pred, valid = out_facing.predict(clamped)
+    assert valid.all() and np.isfinite(pred).all()
+    _, valid = out_away.predict(clamped)
+    assert not valid.any()
+
+
+def test_the_verdict_sentence_gives_the_excess_over_the_noise_in_mm_and_mrad():
+    """The printed verdict: RMS / floor ratios and the excess (sqrt(rms^2 - floor^2)) in mm and
+    mrad, from judge's own fields: position 1.3 mm over a 1.2 mm floor is an excess of 0.5 mm,
+    angle 2.5 mrad over 2.0 mrad of 1.5 mrad."""
+    import numpy as np
+
+    from flexjac.diagnose.verdict import judge, sentence
+
+    after = {"tip_position_rms_m": 1.3e-3, "tip_angle_rms_rad": 2.5e-3}
+    floor = {"tip_position_rms_m": 1.2e-3, "tip_angle_rms_rad": 2.0e-3}
+    v = judge(500.0, np.arange(1.0, 101.0), 100, 0.01, after, floor, {}, False)
+    text = sentence({**v, "partial": None})
+    assert "position x1.08 (excess 0.5 mm)" in text
+    assert "angle x1.25 (excess 1.5 mrad)" in text
