@@ -58,3 +58,18 @@ def test_the_simulate_table_has_one_row_per_cycle_in_mm(capsys):
     assert [int(r[0]) for r in cycles] == [0, 1, 2, 3]
     for k, r in enumerate(cycles):
         assert abs(float(r[1]) - 1e3 * record["error_m"][k]) < 1e-6
+
+
+def test_simulate_states_the_noise_metric_unless_nothing_uses_it(capsys):
+    """`flexjac simulate` prints the worst-case ||G|| over the noise-box vertices (the paper's
+    convergence test of the flexion controller) whenever there is noise or the controller is
+    the flexion one; a noise-free lever run has nothing to judge and prints no such line."""
+    from flexjac.cli.command import main as cli_main
+
+    def metric_line(*extra):
+        assert cli_main(["simulate", "--steps", "1", *extra]) == 0
+        return "# worst-case ||G||" in capsys.readouterr().out
+
+    assert metric_line("--noise", "none")  # the flexion controller, noise-free
+    assert metric_line("--noise", "worst-vertex", "--controller", "lever")
+    assert not metric_line("--noise", "none", "--controller", "lever")

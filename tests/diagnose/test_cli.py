@@ -196,3 +196,17 @@ def test_shipped_dataset_is_diagnosed_in_under_30_s(tmp_path, capsys):
     assert summary["fitted_values"]["port_compliance"] == pytest.approx(2500.0, rel=0.15)
     assert "port_compliance" in captured.out and (tmp_path / "diagnose" / "report.json").exists()
     assert hashlib.sha256((data / "session.csv").read_bytes()).hexdigest() == before
+
+
+def test_the_tip_sensor_only_floor_is_the_trackers_noise_alone(cli_run):
+    """The report's tip_sensor_only (the gap figure's dotted line): the held-out RMS a perfect
+    model would leave if the tip tracker were the only noise, i.e. the RMS of a 2-D Gaussian
+    position error of sd sigma_p per axis, sqrt(2) sigma_p (checked against 10^5 draws), and
+    sigma_a for the angle, with the sidecar's sigmas."""
+    rep = json.loads(cli_run[2].read_text())
+    sp, sa = rep["noise"]["position_m"], rep["noise"]["angle_rad"]
+    draws = np.random.default_rng(0).normal(0.0, sp, (100_000, 2))
+    assert rep["tip_sensor_only"]["tip_position_rms_m"] == pytest.approx(
+        np.sqrt(np.mean(np.sum(draws**2, axis=1))), rel=0.01)
+    assert rep["tip_sensor_only"]["tip_position_rms_m"] == pytest.approx(np.sqrt(2.0) * sp, rel=1e-12)
+    assert rep["tip_sensor_only"]["tip_angle_rms_rad"] == sa

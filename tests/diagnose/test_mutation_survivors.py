@@ -3,6 +3,8 @@ reads (docs/testing.md, "## Mutation")."""
 
 from __future__ import annotations
 
+import pytest
+
 from flexjac.diagnose.report import format_table
 
 
@@ -266,3 +268,91 @@ def test_the_verdict_sentence_gives_the_excess_over_the_noise_in_mm_and_mrad():
     text = sentence({**v, "partial": None})
     assert "position x1.08 (excess 0.5 mm)" in text
     assert "angle x1.25 (excess 1.5 mrad)" in text
+
+
+def test_the_ei_fit_weights_each_recorded_pose_by_its_own_noise():
+    """The wrench check's EI fit whitens the observables (tip x, y, tip angle, wrist angle) by
+    the sidecar's noise: weights 1/sd_p, 1/sd_p, 1/sd_a, 1/sd_a (a 0.3 mm tracker and a
+    2 mrad encoder here), so position and angle residuals count in units of their noise."""
+    import numpy as np
+
+    from flexjac.diagnose.candidates import Rows
+    from flexjac.diagnose.wrench_check import _pose_response
+
+    n = 4
+    rows = Rows(np.zeros((n, 3)), np.c_[np.full(n, 0.2), np.zeros(n)], np.zeros((n, 2)),
+                np.c_[np.full(n, 0.355), np.zeros(n), np.zeros(n)], 0.355, 1.15)
+    _, g, w = _pose_response(rows, np.linspace(-2, 2, n), 3e-4, 2e-3)
+    np.testing.assert_allclose(w, [1 / 3e-4, 1 / 3e-4, 1 / 2e-3, 1 / 2e-3], rtol=1e-15)
+    assert g.shape == (n, 4) and np.isfinite(g).all()
+
+
+@pytest.mark.parametrize("q", [2.0, -2.0])
+def test_the_clamped_wrench_with_a_distributed_load_is_the_truth_simulators(q):
+    """predicted_wrench for a clamped wrist under a distributed load q (N/m) and a tip force:
+    the cantilever statics EI y(a) = F_t a^2 (3L - a)/6 - F_p a^3/3 + w a^2 (6L^2 - 4La + a^2)/24
+    give the port force and so the wrist force and the clamp moment.  Checked against the truth
+    simulator's wrist reaction (an elastica, flexjac_truth, with sensor noise set to zero):
+    within 3 % of the load's scale, where leaving the load term out misses by far more."""
+    import numpy as np
+
+    from flexjac.diagnose.candidates import Rows
+    from flexjac.diagnose.wrench_check import predicted_wrench
+    from flexjac_truth.config import SessionConfig
+    from flexjac_truth.sessions import simulate_session
+
+    cfg = SessionConfig(n_samples=40, seed=3, effects={"wrist_clamp": None, "distributed_load": q},
+                        position_noise_m=0.0, angle_noise_rad=0.0, force_noise_n=0.0,
+                        moment_noise_n_m=0.0, force_min=0.05, force_max=0.3)
+    s = simulate_session(cfg)
+    r = s.recorded
+    rows = Rows(np.c_[r["x_w"], r["y_w"], r["theta_w"]], np.c_[r["x_p"], r["y_p"]],
+                np.c_[r["fx_t"], r["fy_t"]], np.c_[r["x_t"], r["y_t"], r["theta_t"]],
+                cfg.length_m, s.config.ei_n_m2)
+    truth = np.c_[r["fx_w"], r["fy_w"], r["mz_w"]]
+    got = predicted_wrench(rows, {"wrist_clamp": None, "distributed_load": q})
+    without = predicted_wrench(rows, {"wrist_clamp": None, "distributed_load": 0.0})
+    scale = abs(q) * cfg.length_m  # the load's resultant, N
+    force_err = np.abs(got[:, :2] - truth[:, :2]).max() / scale
+    moment_err = np.abs(got[:, 2] - truth[:, 2]).max() / (scale * cfg.length_m)
+    assert force_err < 0.03 and moment_err < 0.03, (force_err, moment_err)
+    assert np.abs(without[:, :2] - truth[:, :2]).max() / scale > 0.2
+
+
+def test_a_swap_reports_how_much_lower_the_penalized_nll_is(monkeypatch):
+    """swap_pass replaces an earlier effect when another lowers the penalized held-out NLL
+    without raising the tip error; it reports the replacement and its gain, start - best, in
+    nats (the report's 'x replaced y (... nats lower)').  Scores are stubbed: the current
+    (a, b) scores 10.0, (c, b) 7.5 and every other swap 12.0, so the gain is 2.5 nats."""
+    from types import SimpleNamespace
+
+    from flexjac.diagnose import search as S
+
+    def model(effects):
+        return SimpleNamespace(effects=tuple(effects), clamped=True, large=False, coords={})
+
+    current = SimpleNamespace(model=model(("a", "b")), residual=None)
+    scores = {("a", "b"): 10.0, ("c", "b"): 7.5}
+    monkeypatch.setattr(S, "CANDIDATES", ("a", "b", "c", "d"))
+    monkeypatch.setattr(S, "Corrected", lambda ev, cur: ev)
+    monkeypatch.setattr(S, "common_weight", lambda *a, **k: None)
+    monkeypatch.setattr(S, "tip_chi2", lambda *a, **k: 0.0)
+    monkeypatch.setattr(S, "fit_effects", lambda ev, effects, *a: SimpleNamespace(model=model(effects),
+                                                                                   residual=None))
+    monkeypatch.setattr(S, "penalized_nll", lambda ev, fitted, *a: scores.get(fitted.model.effects, 12.0))
+    best, info = S.swap_pass(None, current, None, None, None, lambda _: None, "t")
+    assert best.model.effects == ("c", "b")
+    assert info == {"replaced": "a", "by": "c", "gain_nats": 2.5}
+
+
+def test_the_table_ends_with_the_step_that_named_nothing():
+    """When the search stopped because no candidate passed its threshold, the table's last row
+    is that step: 'none', the best candidate it tried, its evidence and threshold; a search
+    that ended by naming an effect (or hitting the effect limit) has no such row."""
+    stopped = {**_report(), "steps": [{"name": "none", "best_candidate": "tip_angle_bias",
+                                       "evidence": 1.5, "threshold": 6.25}]}
+    last = format_table(stopped).splitlines()[3].split()
+    assert last[:3] == ["1", "none", "(best:"] and last[-2:] == ["1.5", "6.2"]
+    named = {**_report(), "steps": [{"name": "stiffness_scale", "best_candidate": "stiffness_scale",
+                                     "evidence": 30.0, "threshold": 6.25}]}
+    assert "(best:" not in format_table(named)

@@ -96,3 +96,20 @@ def test_the_3d_optimiser_reports_every_fifth_depth_and_the_last():
                  n_starts=1, max_iter=1, rng=np.random.default_rng(0), progress=said.append,
                  label="t")
     assert said == [f"t: optimiser, depth {i}/10" for i in (1, 3, 5, 7, 9, 10)]
+
+
+def test_fig6_3d_out_of_plane_error_is_the_lever_gain_against_the_true_one():
+    """fig6_3d's motion_error_out_of_plane_*: the lever's error for a motion out of the bending
+    plane, |1 - g_true / g_lever| with g = b.J b (b the plane normal): the true gain is
+    1 - L/a, the lever's 1 - L/d (docs/model-3d.md, section 4), for either load held."""
+    from flexjac.reproduce.threed.geometry3d import configurations_3d
+    from flexjac.reproduce.threed.studies3d import fig6_3d
+
+    grid = np.array([0.45, 0.6, 0.8])
+    cols = fig6_3d(grid).columns
+    cfg = configurations_3d(grid)
+    d = np.linalg.norm(cfg.port_position - cfg.wrist_pose[:, :3], axis=1)
+    expect = np.abs(1 - (1 - cfg.length / cfg.port_arc_length) / (1 - cfg.length / d))
+    for tag in ("fp", "ft"):
+        np.testing.assert_allclose(cols[f"motion_error_out_of_plane_{tag}_fixed"], expect, rtol=1e-9)
+    assert (expect > 0).all() and (expect < 0.01).all()  # small, and not the ~1 of g_true / g_lever

@@ -22,3 +22,16 @@ def test_the_wrench_step_refuses_a_target_with_fewer_rows_than_configurations(ro
     step = W.controller_step(cfg.wrist_pose, wrench, cfg.port_position,
                              cfg.tip_pose[:, :2] + [2e-3, -1e-3], cfg.length, EI)
     assert step.shape == (3, 2) and np.isfinite(step).all()
+
+
+@pytest.mark.parametrize("sensor", ["wrist_pose", "tip_pose"])
+def test_one_pose_alone_is_flagged_undetermined_not_a_crash(sensor):
+    """fuse with a single pose tracker cannot determine the shaft (five states, three
+    readings): every row is flagged with its reason and NaN state, never an exception from the
+    start the solve would begin at."""
+    import flexjac
+
+    cfg, _ = _session(np.array([0.4, 0.7]))
+    est = flexjac.fuse(cfg.length, EI, **{sensor: getattr(cfg, sensor)})
+    assert not np.asarray(est.determined).any()
+    assert all(r for r in est.reason) and np.isnan(est.state).all()

@@ -72,6 +72,23 @@ def _layout_spans(tree: ast.AST) -> list[tuple[tuple[int, int], tuple[int, int]]
     return [((n.lineno, n.col_offset), (n.end_lineno, n.end_col_offset)) for n in nodes]
 
 
+def import_time_lines(source: str) -> set[int]:
+    """Lines that run when the module is imported, not when a function is called: module- and
+    class-level statements, and each def's header (its decorators and default values).
+
+    Coverage records such a line under whichever test first imported the module in its process,
+    so the map's tests for it are an accident of test order; a mutant there runs the module's
+    own test files too."""
+    tree = ast.parse(source)
+    body: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.Lambda):
+            stmts = node.body if isinstance(node.body, list) else [node.body]
+            for stmt in stmts:
+                body.update(range(stmt.lineno, (stmt.end_lineno or stmt.lineno) + 1))
+    return set(range(1, len(source.splitlines()) + 1)) - body
+
+
 def candidates(db_path: Path) -> tuple[list[dict], dict[str, int]]:
     """Every cosmic-ray mutant of src/flexjac/ (its `init` into a session db), less the excluded."""
     from cosmic_ray.commands.init import init
@@ -222,6 +239,11 @@ def run_one(mutant: dict, scratch: Path, floor: float, covmap: dict, covmap_mtim
     covering = sorted({t for ln in range(mutant["line"], mutant.get("end_line", mutant["line"]) + 1)
                        for t in lines.get(ln, lines.get(str(ln), []))})
     specific = test_files(scratch, rel)
+    at_import = bool(set(range(mutant["line"], mutant.get("end_line", mutant["line"]) + 1))
+                     & import_time_lines(original))
+    if covering and at_import:
+        # the map's tests for an import-time line are those that happened to import it first
+        covering = sorted(set(covering) | set(specific))
     if covering:
         # the tests that run the mutated line, those of the module's own test files first and the
         # fastest first within each (-x stops at the first kill); then the module's test files
@@ -230,11 +252,13 @@ def run_one(mutant: dict, scratch: Path, floor: float, covmap: dict, covmap_mtim
         files = sorted(covering, key=lambda t: (t.split("::")[0] not in own,
                                                 durations.get(t, UNTIMED_S), t))
         files += [f for f in specific if (scratch / f).stat().st_mtime > covmap_mtime]
-        selection = "coverage"
+        selection = "coverage + module tests" if at_import else "coverage"
     else:
         # a line run only at import, or only in a child process (the CLI): the module's test files
         files, selection = specific, "folder"
     timeout = mutant_timeout(files, durations, floor) if selection == "coverage" else max(floor, 300.0)
+    if at_import and covering:
+        timeout = max(timeout, 300.0)  # whole test files: no per-test times for them
     env = dict(os.environ, PYTHONPATH=str(scratch / "src"), PYTHONDONTWRITEBYTECODE="1")
     # A module that writes the flexjac cache gets a fresh one, so it cannot leave a wrong entry
     # that a later mutant's tests would read; the others share one per job (builds once).
