@@ -45,8 +45,8 @@ NO_PROMISE = {"__repr__", "__str__"}
 PROGRESS = re.compile(r"^\s*(print|log|logger|LOG|_log|progress|_progress)\w*(\.\w+)?\(")
 # Keyword arguments of a figure call that set its look (sizes, line widths, transparency): a
 # literal given to one of them is layout, which no promise covers and no result depends on.
-LAYOUT_KEYWORDS = {"fontsize", "figsize", "dpi", "lw", "linewidth", "ms", "markersize", "zorder",
-                   "capsize", "alpha"}
+LAYOUT_KEYWORDS = {"fontsize", "figsize", "dpi", "lw", "linewidth", "linewidths", "ms", "markersize",
+                   "s", "zorder", "capsize", "alpha"}
 IGNORE = shutil.ignore_patterns(".venv", ".git", "out", "build", "mutants", ".ruff_cache", "bench",
                                 ".hypothesis", "*.egg-info")
 

@@ -18,7 +18,7 @@ from .wrench_check import format_lines as wrench_lines
 SYMBOLS = {"distributed_load": "q", "tip_angle_bias": "beta", "stiffness_scale": "kappa",
            "port_compliance": "k", "tip_sensor_offset": "d", "stream_lag": "tau",
            "wrist_angle_scale": "epsilon"}
-_SCALE = {"position_normal_m": 1e3, "position_axial_m": 1e3, "position_abs_m": 1e3, "angle_rad": 1e3}
+_SCALE = {"position_normal_m": 1e3, "position_axial_m": 1e3, "angle_rad": 1e3}  # m -> mm, rad -> mrad
 
 
 def format_value(name: str, value: float | None) -> str:
