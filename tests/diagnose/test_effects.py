@@ -34,6 +34,13 @@ def check_gap(rep, session, capsys):
         assert after[key] <= 1.3 * floor[key], (key, after[key] / floor[key])
     gap = {k: max(v[key] / floor[key] for key in floor) for k, v in (("before", before), ("after", after))}
     assert gap["before"] > 1.3 > gap["after"]
+    # the gap-shrink table: one model per prefix of the named order, each refitted, from the
+    # paper model (the gap before) to the final one (the gap after)
+    models, named = rep.summary["models"], rep.named_effects
+    assert [m["effects"] for m in models] == [named[:k] for k in range(len(named) + 1)]
+    assert [m["added"] for m in models] == [None, *named]
+    for key in ("tip_position_rms_m", "tip_angle_rms_rad"):
+        assert models[0][key] == before[key] and models[-1][key] == after[key]
     print(rep.table())
     out = capsys.readouterr().out
     for name in rep.named_effects:

@@ -204,7 +204,7 @@ def test_the_residual_figure_draws_residuals_and_their_noise_band_in_mm_and_mrad
 
     from flexjac.diagnose import report
     from flexjac.diagnose.candidates import Rows
-    from flexjac.diagnose.residuals import components, sigmas
+    from flexjac.diagnose.residuals import LABELS, VARIABLES, components, sigmas
 
     rng = np.random.default_rng(1)
     n = 12
@@ -228,6 +228,12 @@ def test_the_residual_figure_draws_residuals_and_their_noise_band_in_mm_and_mrad
         shown = np.r_[train.get_offsets()[:, 1], held.get_offsets()[:, 1]]
         expect = np.r_[np.delete(parts[q], np.arange(0, n, 2)), parts[q][::2]]
         np.testing.assert_allclose(shown, 1e3 * expect, rtol=1e-12)
+    # the session variables label the bottom row only, the components the first column only
+    assert [ax.get_xlabel() for ax in panels[-1]] == [LABELS[v] for v in VARIABLES]
+    assert not any(ax.get_xlabel() for ax in panels[:-1].ravel())
+    shown_q = ("position_normal_m", "position_axial_m", "angle_rad")
+    assert [ax.get_ylabel() for ax in panels[:, 0]] == [f"residual {LABELS[q]}" for q in shown_q]
+    assert not any(ax.get_ylabel() for ax in panels[:, 1:].ravel())
 
 
 def test_a_prediction_with_the_port_behind_the_wrist_is_not_a_valid_row():
