@@ -24,8 +24,10 @@ MODULES = {
     "model_file.py": ["effects"], "demo.py": ["docs", "cli"], "__init__.py": ["architecture", "planar"],
     "__main__.py": ["cli"],
 }
-# Suites that time a build or run every library under a fuzzer: minutes, not a mutant's seconds.
-SLOW = {"tests/runtime/test_fuzz.py", "tests/benchmarks/test_bench.py"}
+# Suites that time a build or run every library under a fuzzer: minutes, not a mutant's seconds;
+# and the interrupt test, whose Ctrl-C lands at random moments: its outcome depends on where the
+# signal falls, so it is no verdict on a mutant (it also cannot run under the coverage map).
+SLOW = {"tests/runtime/test_fuzz.py", "tests/benchmarks/test_bench.py", "tests/cli/test_interrupt.py"}
 
 
 def dotted(rel: Path) -> str:
