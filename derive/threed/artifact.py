@@ -4,7 +4,8 @@ The same layout as the planar artifacts: c/flexjac_threed.{c,h} (CasADi's C of e
 function of derive/threed/functions.py, symbol prefix flexjac_threed_), c/flexjac_threed_decide.h
 and decide.py (derive/threed/decisions.py), c/flexjac_threed_api.{c,h} (derive/threed/c_api.py),
 c/flexjac_threed_batch.{c,h} (the SIMD loop, derive/threed/simd.py), casadi/functions.py
-(rebuilds every function on the installed CasADi) with the serialized cache, golden.json and
+(rebuilds every function on the installed CasADi) and casadi/api.py (the named functions of
+flexjac.casadi_function, derive/threed/casadi_api.py) with the serialized cache, golden.json and
 manifest.json (stamped, hashed, op counts, the path table).
 
 Golden vectors: the pipeline's reference is the SymPy stages evaluated independently of the
@@ -24,7 +25,7 @@ import numpy as np
 
 from .. import exact
 from ..codegen import golden
-from ..codegen.artifact import Artifact, Built
+from ..codegen.artifact import CASADI_API_SOURCE, Artifact, Built
 from ..codegen.spec import STAMP
 from ..planar import forward
 from . import c_api as emit3d
@@ -137,7 +138,8 @@ def facts() -> list[str]:
 
 
 def _before_files(b: Built) -> dict:
-    return {"golden": "golden.json",
+    return {"casadi_api": {"source": CASADI_API_SOURCE, "functions": b.api_entries},
+            "golden": "golden.json",
             "c_api": {"header": emit3d.API_H, "source": emit3d.API_C,
                       "entry": PREFIX + "flexion_jacobian", "n_out": len(functions3d.PIPELINE_OUT),
                       "blocks": functions3d.PIPELINE_BLOCKS, "estimate": functions3d.ESTIMATE_OUT},
@@ -154,9 +156,22 @@ def _after_paths(_: Built) -> dict:
                            "default_bending_tol": decisions3d.DEFAULT_BENDING_TOL}}
 
 
-#: The 3-D model (generated/threed): no derivatives in its C, no named CasADi functions.
+def _named_api(specs, funcs, prefix):
+    from . import casadi_api
+
+    return casadi_api.build(specs, funcs, prefix, STAMP)
+
+
+def _named_api_source(specs, funcs, prefix, stamp, api_funcs) -> str:
+    from . import casadi_api
+
+    return casadi_api.source(specs, funcs, prefix, stamp, api_funcs)
+
+
+#: The 3-D model (generated/threed): no derivatives in its C; the named CasADi functions of
+#: derive/threed/casadi_api.py (casadi/api.py).
 THREED = Artifact(
     name="threed", prefix=PREFIX, specs=functions3d.catalogue, facts=facts, decisions=decisions3d,
     golden=vectors, before_files=_before_files, after_paths=_after_paths, decide_h=DECIDE_H,
     c_api=lambda _: emit3d.files(STAMP), batch=lambda _: simd3d.write(),
-    newton_steps=forward.NEWTON_STEPS)
+    named_api=_named_api, named_api_source=_named_api_source, newton_steps=forward.NEWTON_STEPS)
