@@ -6,8 +6,10 @@
 #
 # Installs libflexjac (static; -DBUILD_SHARED_LIBS=ON for shared), the headers in
 # include/flexjac/ (flexjac_api.h: the status-returning C API; flexjac.hpp: the C++17
-# wrapper; flexjac.h: CasADi's functions; flexjac_decide.h; flexjac_batch.h: the SIMD
-# loop), the CMake package `flexjac` (find_package(flexjac) -> flexjac::flexjac) and
+# wrapper, with the 3-D model's flexjac_threed.hpp; flexjac.h: CasADi's functions;
+# flexjac_decide.h; flexjac_batch.h: the SIMD loop; the flexjac_threed_* headers), the CMake
+# package `flexjac` (find_package(flexjac) -> flexjac::flexjac, and flexjac::eigen where Eigen3
+# is found: the C++ wrapper's Eigen overloads) and
 # pkg-config's flexjac.pc.  add_subdirectory(path/to/flexjac) gives flexjac::flexjac too.
 # Nothing here is generated: the sources are derive/'s output (make regenerate).
 # 3.19: string(JSON), to read the sources from src/flexjac/csrc/extensions.json, the table the
@@ -50,6 +52,14 @@ foreach(_i RANGE ${_last_model})
   endforeach()
 endforeach()
 
+include(cmake/flexjacExtras.cmake)
+# the generated headers' FLEXJAC_VERSION_* are this release's (derive/codegen/version.py)
+foreach(_header IN LISTS FLEXJAC_HEADERS)
+  if(_header MATCHES "_api\\.h$")
+    flexjac_check_header_version("${_header}" "${PROJECT_VERSION}")
+  endif()
+endforeach()
+
 add_library(flexjac ${FLEXJAC_SOURCES})
 add_library(flexjac::flexjac ALIAS flexjac)
 set_target_properties(flexjac PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
@@ -79,7 +89,18 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/flexjacConfigVersio
     COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/flexjacConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/flexjacConfigVersion.cmake
+              cmake/flexjacExtras.cmake
         DESTINATION ${FLEXJAC_CMAKE_DIR})
+# add_subdirectory(flexjac): the same variables and flexjac::eigen as find_package gives
+flexjac_version_variables("${PROJECT_VERSION}")
+flexjac_eigen_target(ON)
+get_directory_property(_flexjac_parent PARENT_DIRECTORY)
+if(_flexjac_parent)
+  foreach(_v FLEXJAC_VERSION FLEXJAC_VERSION_MAJOR FLEXJAC_VERSION_MINOR FLEXJAC_VERSION_PATCH
+          flexjac_EIGEN_FOUND)
+    set(${_v} "${${_v}}" PARENT_SCOPE)
+  endforeach()
+endif()
 
 configure_file(cmake/flexjac.pc.in ${CMAKE_CURRENT_BINARY_DIR}/flexjac.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/flexjac.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

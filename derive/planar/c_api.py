@@ -17,6 +17,7 @@ pipeline's tail for a pinned or a clamped wrist) and planar.hpp.in.
 
 from __future__ import annotations
 
+from ..codegen import version
 from ..codegen.template import render
 from . import decisions
 from .functions import ESTIMATE_OUT
@@ -46,6 +47,7 @@ def _header(stamp: str, prefix: str, stem: str, clamped: bool) -> str:
             " *   locate the port (straight shaft, ...), the lever Jacobian about it (codes 1-3).")
     return render(
         "planar_api.h.in", stamp=stamp, prefix=prefix, stem=stem, guard=f"{prefix.upper()}API_H_INCLUDED",
+        version_defines=version.c_defines(),
         estimate_lines="\n".join(f" *   estimate[{k}] {n} ({EST_UNITS[n]})"
                                   for k, n in enumerate(ESTIMATE_OUT)),
         port_hint_doc=hint,

@@ -11,17 +11,20 @@
 
 The decisions are flexjac_threed_decide.h's (derive/threed/decisions.py); the Python binding
 (src/flexjac/csrc/flexjac_threed_ext.c) calls these functions, so C users and Python run one
-implementation.  The fixed C is derive/codegen/templates/threed_api.{h,c}.in.
+implementation.  The fixed C is derive/codegen/templates/threed_api.{h,c}.in; ``c/flexjac_threed.hpp``
+(derive/codegen/templates/threed.hpp.in) is the header-only C++17 wrapper, flexjac::threed, with
+Eigen overloads where Eigen is included.
 """
 
 from __future__ import annotations
 
+from ..codegen import version
 from ..codegen.template import render
 from . import decisions as D
 from . import simd as simd3d
 from .functions import ESTIMATE_OUT, JACOBIAN_DECISION, PIPELINE_BLOCKS, PIPELINE_OUT
 
-API_H, API_C = "c/flexjac_threed_api.h", "c/flexjac_threed_api.c"
+API_H, API_C, HPP = "c/flexjac_threed_api.h", "c/flexjac_threed_api.c", "c/flexjac_threed.hpp"
 CERTAIN = "flexjac_threed_certain_jacobian"  # the J entry point's first try (static)
 EST_UNITS = {
     "port_arc_length": "m, a: wrist to port along the shaft (eq. 12)",
@@ -58,7 +61,7 @@ def header(stamp: str) -> str:
         estimate_lines="\n".join(f" *   [{k:2d}] {n} ({EST_UNITS[n]})" for k, n in enumerate(ESTIMATE_OUT)),
         path_lines="\n".join(f" *   {p.code:2d} FLEXJAC_THREED_PATH_{p.const}: {p.reason}" for p in D.PATHS),
         refusal_lines="\n".join(f" *  {r.code} FLEXJAC_THREED_ERR_{r.const}: {r.reason}" for r in D.REFUSALS),
-        n_out=len(PIPELINE_OUT), n_estimate=len(ESTIMATE_OUT),
+        n_out=len(PIPELINE_OUT), n_estimate=len(ESTIMATE_OUT), version_defines=version.c_defines(),
         offset_defines="\n".join(f"#define FLEXJAC_THREED_OUT_{n} {k}" for n, k in _offsets()),
         estimate_enum="\n".join(f"    FLEXJAC_THREED_EST_{n.upper()} = {k},"
                                  for k, n in enumerate(ESTIMATE_OUT)))
@@ -76,5 +79,31 @@ def source(stamp: str) -> str:
         n_jacobian_out=9 + len(JACOBIAN_DECISION), **offsets)
 
 
+def _camel(const: str) -> str:
+    return "".join(w.capitalize() for w in const.lower().split("_"))
+
+
+def hpp(stamp: str) -> str:
+    """The C++ wrapper; its Estimate has Estimate3D's fields (derive/threed/casadi_api.FIELDS)."""
+    from .casadi_api import FIELDS
+
+    members, copies = [], []
+    for field, first, width in FIELDS:
+        unit = EST_UNITS[first].split(",")[0]
+        if width == 1:
+            members.append(f"    double {field} = 0.0;  // {unit}")
+            copies.append(f"        r.{field} = e[FLEXJAC_THREED_EST_{first.upper()}];")
+        else:
+            members.append(f"    Vector3 {field}{{}};  // {unit}, world")
+            stem = first[:-2].upper()
+            xyz = ", ".join(f"e[FLEXJAC_THREED_EST_{stem}_{c}]" for c in "XYZ")
+            copies.append(f"        r.{field} = {{{xyz}}};")
+    return render(
+        "threed.hpp.in", stamp=stamp, guard="FLEXJAC_THREED_HPP_INCLUDED",
+        path_enum="\n".join(f"    {_camel(p.const)} = {p.code},  // {p.reason}" for p in D.PATHS),
+        refusal_enum="\n".join(f"    {_camel(r.const)} = {r.code},  // {r.reason}" for r in D.REFUSALS),
+        estimate_members="\n".join(members), estimate_copy="\n".join(copies))
+
+
 def files(stamp: str) -> dict[str, str]:
-    return {API_H: header(stamp), API_C: source(stamp)}
+    return {API_H: header(stamp), API_C: source(stamp), HPP: hpp(stamp)}

@@ -22,6 +22,7 @@ import flexjac
 ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "generated" / "paper"
 C = PAPER / "c"
+THREED_C = ROOT / "generated" / "threed" / "c"
 CONSUMER = ROOT / "tests" / "support" / "c_consumer"
 STRICT_C = ("-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror")
 STRICT_CXX = ("-std=c++17", "-Wall", "-Wextra", "-Werror", "-x", "c++")
@@ -61,9 +62,10 @@ def test_all_generated_c_compiles_warning_free(config, tmp_path):
     flexjac.hpp compiles as C++17 in the same mode."""
     cc, flags = MATRIX[config]
     _need(cc)
-    sources = GENERATED + ([CONSUMER / "consumer.cpp"] if "++" in cc else EXAMPLES)
+    sources = GENERATED + ([CONSUMER / "consumer.cpp", CONSUMER / "consumer3d.cpp"] if "++" in cc
+                           else EXAMPLES)
     for src in sources:
-        _run([cc, *flags, f"-I{C}", f"-I{src.parent}", "-c", src, "-o", tmp_path / "x.o"])
+        _run([cc, *flags, f"-I{C}", f"-I{THREED_C}", f"-I{src.parent}", "-c", src, "-o", tmp_path / "x.o"])
 
 
 def _defines(text: str, prefix: str) -> dict[str, int]:
@@ -260,12 +262,31 @@ def _check3d_against_python(out: str) -> None:
     assert lines[-1].split()[0] == "bad" and int(lines[-1].split()[1]) < 0
 
 
+def check_cpp3d_output(out: str, eigen: bool) -> None:
+    """consumer3d.cpp's lines (flexjac.hpp's flexjac::threed): the 3-D numbers as consumer3d.c
+    prints them (checked by _check3d_against_python), its version line (flexjac.__version__ from
+    the macros and the string), an eigen line where built with Eigen, and its own checks (the
+    fast J path, the batch call, the estimate's fields, the Eigen overloads bit for bit) passed."""
+    lines = out.strip().splitlines()
+    assert lines[-1] == "checks 0 failed", out[-2000:]
+    tail = [x for x in lines if x.split()[0] in ("version", "eigen", "checks")]
+    assert tail[0].split()[1:] == [flexjac.__version__, flexjac.__version__]
+    assert any(x.startswith("eigen ") for x in tail) == eigen
+    _check3d_against_python("\n".join(x for x in lines if x not in tail) + "\n")
+
+
 def _consumer_project(build, *defs, prefix=None):
     _run(["cmake", "-S", CONSUMER, "-B", build, *defs])
     _run(["cmake", "--build", build, "-j", "2"])
     for exe in ("consumer_c", "consumer_cpp"):
         _check_against_python(_run([build / exe], input=_stdin(), env=_env(prefix)).stdout)
     _check3d_against_python(_run([build / "consumer3d_c"], input=_stdin3d(), env=_env(prefix)).stdout)
+    # the 3-D model through flexjac.hpp, built with -Wall -Wextra -pedantic -Werror (and with
+    # Eigen where the package found it: consumer3d_cpp_eigen)
+    check_cpp3d_output(_run([build / "consumer3d_cpp"], input=_stdin3d(), env=_env(prefix)).stdout, False)
+    if (build / "consumer3d_cpp_eigen").exists():
+        check_cpp3d_output(_run([build / "consumer3d_cpp_eigen"], input=_stdin3d(), env=_env(prefix)).stdout,
+                           True)
 
 
 def test_cmake_find_package_consumer(installed, tmp_path):

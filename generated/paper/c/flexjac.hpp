@@ -3,6 +3,8 @@
 // out, the path codes as enum class Path, refusals as enum class Refusal. Same units,
 // pose order and layouts as flexjac_api.h (SI; pose {x, y, theta}; J row-major,
 // J[2*i + j] = d tip_i / d wrist_j; estimate: port_arc_length, port_force_over_ei, port_deflection, port_x, port_y, chord_angle, slope_difference).
+// Where flexjac_threed.hpp is installed beside it (the library: include/flexjac/), this header
+// includes it: the 3-D model as flexjac::threed (std::array, optional Eigen overloads).
 #ifndef FLEXJAC_HPP_INCLUDED
 #define FLEXJAC_HPP_INCLUDED
 
@@ -12,6 +14,11 @@
 #include "flexjac_api.h"
 
 namespace flexjac {
+
+// flexjac's release (FLEXJAC_VERSION_MAJOR, ... of the C headers; pyproject.toml's version).
+inline constexpr int version_major = FLEXJAC_VERSION_MAJOR;
+inline constexpr int version_minor = FLEXJAC_VERSION_MINOR;
+inline constexpr int version_patch = FLEXJAC_VERSION_PATCH;
 
 using Pose = std::array<double, 3>;
 using Point = std::array<double, 2>;
@@ -82,4 +89,10 @@ inline Step controller_step(const Pose &wrist, const Pose &tip, const Point &tar
 }
 
 }  // namespace flexjac
+
+#if defined(__has_include)
+#if __has_include("flexjac_threed.hpp")
+#include "flexjac_threed.hpp"
+#endif
+#endif
 #endif  // FLEXJAC_HPP_INCLUDED

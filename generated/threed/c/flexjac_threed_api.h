@@ -72,6 +72,15 @@
 extern "C" {
 #endif
 
+#ifndef FLEXJAC_VERSION_MAJOR /* flexjac's release (pyproject.toml), in every API header */
+#define FLEXJAC_VERSION_MAJOR 0
+#define FLEXJAC_VERSION_MINOR 1
+#define FLEXJAC_VERSION_PATCH 0
+#define FLEXJAC_VERSION_STRING "0.1.0"
+/* one number for comparisons: 10000 * major + 100 * minor + patch */
+#define FLEXJAC_VERSION (FLEXJAC_VERSION_MAJOR * 10000 + FLEXJAC_VERSION_MINOR * 100 + FLEXJAC_VERSION_PATCH)
+#endif
+
 #define FLEXJAC_THREED_N_OUT 67
 #define FLEXJAC_THREED_N_ESTIMATE 22
 #define FLEXJAC_THREED_OUT_J 0

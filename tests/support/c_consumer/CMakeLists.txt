@@ -15,3 +15,17 @@ add_executable(consumer_cpp consumer.cpp)
 target_link_libraries(consumer_cpp PRIVATE flexjac::flexjac)
 add_executable(consumer3d_c consumer3d.c)
 target_link_libraries(consumer3d_c PRIVATE flexjac::flexjac)
+# the 3-D model through flexjac.hpp, with the strict warning set; with Eigen where the package
+# found it (flexjac::eigen: the Eigen overloads)
+set(FLEXJAC_STRICT_CXX -Wall -Wextra -pedantic -Werror)
+add_executable(consumer3d_cpp consumer3d.cpp)
+target_link_libraries(consumer3d_cpp PRIVATE flexjac::flexjac)
+target_compile_options(consumer3d_cpp PRIVATE ${FLEXJAC_STRICT_CXX})
+if(TARGET flexjac::eigen)
+  add_executable(consumer3d_cpp_eigen consumer3d.cpp)
+  target_link_libraries(consumer3d_cpp_eigen PRIVATE flexjac::eigen)
+  target_compile_options(consumer3d_cpp_eigen PRIVATE ${FLEXJAC_STRICT_CXX})
+endif()
+file(WRITE ${CMAKE_BINARY_DIR}/flexjac_package.txt
+     "version ${FLEXJAC_VERSION} ${FLEXJAC_VERSION_MAJOR} ${FLEXJAC_VERSION_MINOR} ${FLEXJAC_VERSION_PATCH}\n"
+     "eigen ${flexjac_EIGEN_FOUND}\n")
