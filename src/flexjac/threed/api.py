@@ -15,7 +15,7 @@ velocity (world, rad/m) per unit wrist velocity along world axis j.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal, overload
 
 import numpy as np
 
@@ -32,7 +32,7 @@ from flexjac.threed.port_given import forward_3d, lever_jacobian_3d
 from flexjac.threed.results import Estimate3D, FlexionInfo3D, ForwardResult3D
 
 if TYPE_CHECKING:
-    from numpy.typing import ArrayLike
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["Estimate3D", "FlexionInfo3D", "ForwardResult3D", "PATHS", "estimate_3d",
            "flexion_jacobian_3d", "forward_3d", "lever_jacobian_3d", "orientation_jacobian",
@@ -79,7 +79,7 @@ def _decide():
 
 
 #: (code, constant, name, valid, reason): the generated path table (derive/threed/decisions.py).
-PATHS = _decide().PATHS
+PATHS: tuple[tuple[int, str, str, bool, str], ...] = _decide().PATHS
 
 
 def path_reason(code: int) -> str:
@@ -234,11 +234,30 @@ def _raise_invalid(codes, batched, where):
 # --- the public API ----------------------------------------------------------------------------
 # The Python implementations keep the public names (messages, tracebacks); the public objects
 # are their C entries (flexjac._runtime.entry.c_entry, at the end of this section).
+# The overloads tell type checkers what return_info returns (typing only).
+@overload
+def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                        port_hint: ArrayLike | None = ..., sign_hint: ArrayLike | None = ...,
+                        return_info: Literal[False] = ..., bending_tol: float = ..., held: str = ...,
+                        workers: int = ..., out: np.ndarray | None = ...) -> NDArray[np.float64]: ...
+@overload
+def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                        port_hint: ArrayLike | None = ..., sign_hint: ArrayLike | None = ...,
+                        return_info: Literal[True], bending_tol: float = ..., held: str = ...,
+                        workers: int = ...,
+                        out: np.ndarray | None = ...) -> tuple[NDArray[np.float64], FlexionInfo3D]: ...
+@overload
+def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
+                        port_hint: ArrayLike | None = ..., sign_hint: ArrayLike | None = ...,
+                        return_info: bool = ..., bending_tol: float = ..., held: str = ...,
+                        workers: int = ..., out: np.ndarray | None = ...
+                        ) -> NDArray[np.float64] | tuple[NDArray[np.float64], FlexionInfo3D]: ...
 def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                         port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
                         return_info: bool = False, bending_tol: float = BENDING_TOL,
                         held: str = "port", workers: int = 1,
-                        out: np.ndarray | None = None) -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
+                        out: np.ndarray | None = None
+                        ) -> NDArray[np.float64] | tuple[NDArray[np.float64], FlexionInfo3D]:
     """J = d p_tip / d p_wrist (3x3, world frame) from 6-DoF wrist and tip poses, port fixed.
 
     The pipeline of docs/model-3d.md: the bending plane by least squares over the chord and both
@@ -329,7 +348,7 @@ def orientation_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: flo
                          reading: str = "exact", port_hint: ArrayLike | None = None,
                          sign_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
                          held: str = "port", workers: int = 1,
-                         out: np.ndarray | None = None) -> np.ndarray:
+                         out: np.ndarray | None = None) -> NDArray[np.float64]:
     """W: the tip frame's angular velocity per unit wrist velocity (3x3, world), port fixed.
 
     Parameters

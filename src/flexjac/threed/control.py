@@ -18,7 +18,7 @@ last, sensor -> world, sensor +z along the shaft tangent from the wrist to the t
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from flexjac._runtime import quaternion as Q
 from flexjac._runtime import validate as V
@@ -59,7 +59,7 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
                        length: float, *, target_orientation: ArrayLike | None = None,
                        position_weight: float = 1.0, orientation_weight: float = 0.1,
                        orientation_reading: str = "exact",
-                       robot_jacobian: ArrayLike | None = None) -> np.ndarray:
+                       robot_jacobian: ArrayLike | None = None) -> NDArray[np.float64]:
     """Eq. (4) with the 3x3 flexion Jacobian: the joint step from the measured 6-DoF poses.
 
     Parameters

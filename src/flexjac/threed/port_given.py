@@ -7,7 +7,7 @@ through the compiled binding.  Re-exported by :mod:`flexjac.threed`, whose conve
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal, overload
 
 import numpy as np
 
@@ -18,7 +18,7 @@ from flexjac.threed import inputs as I
 from flexjac.threed.results import ForwardResult3D
 
 if TYPE_CHECKING:
-    from numpy.typing import ArrayLike
+    from numpy.typing import ArrayLike, NDArray
 
 
 _FUNCS = {name: k for k, name in enumerate(_c.functions())}
@@ -106,8 +106,19 @@ def forward_3d(wrist_position: ArrayLike, port_position: ArrayLike, load_directi
                            pick(np.asarray(ft)))
 
 
+@overload
 def lever_jacobian_3d(wrist_position: ArrayLike, port_position: ArrayLike, length: float, *,
-                      orientation: bool = False) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+                      orientation: Literal[False] = ...) -> NDArray[np.float64]: ...
+@overload
+def lever_jacobian_3d(wrist_position: ArrayLike, port_position: ArrayLike, length: float, *,
+                      orientation: Literal[True]) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+@overload
+def lever_jacobian_3d(wrist_position: ArrayLike, port_position: ArrayLike, length: float, *,
+                      orientation: bool = ...) -> NDArray[np.float64] | tuple[NDArray[np.float64],
+                                                                               NDArray[np.float64]]: ...
+def lever_jacobian_3d(wrist_position: ArrayLike, port_position: ArrayLike, length: float, *,
+                      orientation: bool = False) -> NDArray[np.float64] | tuple[NDArray[np.float64],
+                                                                                 NDArray[np.float64]]:
     """The 3-D lever about the port (eq. 17 in 3-D): a rigid straight shaft through the port.
 
     Parameters

@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
 
 
 @dataclass(frozen=True, slots=True)  # slots: the C entry's return_info writes them
@@ -47,19 +51,19 @@ class Estimate3D:
         True where the flexion model applies (path_code 0).
     """
 
-    port_arc_length: np.ndarray
-    port_force_over_ei: np.ndarray
-    port_position: np.ndarray
-    plane_normal: np.ndarray
-    chord_direction: np.ndarray
-    in_plane_normal: np.ndarray
-    plane_residual: np.ndarray
-    plane_definition: np.ndarray
-    twist: np.ndarray
-    slope_difference: np.ndarray
-    port_deflection: np.ndarray
-    path_code: np.ndarray
-    valid: np.ndarray
+    port_arc_length: NDArray[np.float64]
+    port_force_over_ei: NDArray[np.float64]
+    port_position: NDArray[np.float64]
+    plane_normal: NDArray[np.float64]
+    chord_direction: NDArray[np.float64]
+    in_plane_normal: NDArray[np.float64]
+    plane_residual: NDArray[np.float64]
+    plane_definition: NDArray[np.float64]
+    twist: NDArray[np.float64]
+    slope_difference: NDArray[np.float64]
+    port_deflection: NDArray[np.float64]
+    path_code: NDArray[np.int_]
+    valid: NDArray[np.bool_]
 
 
 @dataclass(frozen=True, slots=True)  # slots: the C entry's return_info writes them
@@ -79,8 +83,8 @@ class FlexionInfo3D:
         the call does not change it), then kept.
     """
 
-    path_code: np.ndarray
-    valid: np.ndarray
+    path_code: NDArray[np.int_]
+    valid: NDArray[np.bool_]
     # the Estimate3D, or (function, *args) that makes it: replaced by the Estimate3D on first
     # read, which frees the inputs it held (a batch's estimate costs five times its J)
     make_estimate: object = field(repr=False, compare=False)
@@ -127,9 +131,9 @@ class ForwardResult3D:
         F_p/EI and F_t/EI, 1/m^2 (F_t L = F_p a): the held one as given, the other implied.
     """
 
-    wrist_pose: np.ndarray
-    tip_pose: np.ndarray
-    port_arc_length: np.ndarray
-    port_position: np.ndarray
-    port_force_over_ei: np.ndarray
-    tip_force_over_ei: np.ndarray
+    wrist_pose: NDArray[np.float64]
+    tip_pose: NDArray[np.float64]
+    port_arc_length: NDArray[np.float64]
+    port_position: NDArray[np.float64]
+    port_force_over_ei: NDArray[np.float64]
+    tip_force_over_ei: NDArray[np.float64]
