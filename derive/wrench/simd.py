@@ -69,6 +69,11 @@ def _statements():
         st.append((sp.Symbol(f"o_{name}"), named[name]))
     for name, (num, scale) in checks.items():  # compared as |num| <= tol scale (no division)
         st += [(sp.Symbol(f"o_{name}"), num), (sp.Symbol(f"o_{name}_scale"), scale)]
+    return print_program(st)
+
+
+def print_program(st) -> list[str]:
+    """C lines (``const double`` statements) of an ordered program [(Symbol, Expr)], cse'd."""
     exprs = simd._unfuse_sincos([e for _, e in st])
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("w"), order="none")
     # a shared subexpression is printed just before the first statement that needs it

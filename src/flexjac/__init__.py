@@ -40,13 +40,14 @@ if TYPE_CHECKING:  # what type checkers see; at run time each name loads on firs
     from flexjac.planar.rays import RayIntersection, port_from_rays
     from flexjac.planar.results import Estimate, FlexionInfo, ForwardResult
     from flexjac.threed.api import estimate_3d, flexion_jacobian_3d, orientation_jacobian
-    from flexjac.threed.control import controller_step_3d
     from flexjac.threed.port_given import forward_3d, lever_jacobian_3d
     from flexjac.threed.results import Estimate3D, FlexionInfo3D, ForwardResult3D
     from flexjac.wrench.api import estimate_from_wrench
     from flexjac.wrench.fusion import FusedEstimate, SensorNoise, fuse
     from flexjac.wrench.results import WrenchEstimate
     from flexjac.wrench.step import controller_step
+    from flexjac.wrench.step3d import controller_step_3d
+    from flexjac.wrench.threed import WrenchEstimate3D, estimate_from_wrench_3d
 
 #: Where each public name lives.
 _SOURCES = {
@@ -61,10 +62,11 @@ _SOURCES = {
     "flexjac.wrench.step": ("controller_step",),
     "flexjac.wrench.results": ("WrenchEstimate",),
     "flexjac.wrench.fusion": ("FusedEstimate", "SensorNoise", "fuse"),
+    "flexjac.wrench.threed": ("WrenchEstimate3D", "estimate_from_wrench_3d"),
     "flexjac.threed.api": ("flexion_jacobian_3d", "orientation_jacobian", "estimate_3d"),
     "flexjac.threed.port_given": ("forward_3d", "lever_jacobian_3d"),
     "flexjac.threed.results": ("Estimate3D", "FlexionInfo3D", "ForwardResult3D"),
-    "flexjac.threed.control": ("controller_step_3d",),
+    "flexjac.wrench.step3d": ("controller_step_3d",),
 }
 _LAZY = {name: module for module, names in _SOURCES.items() for name in names}
 

@@ -42,6 +42,7 @@ _T = "tests/threed/test_field_oracles_3d.py::"
 _W = "tests/wrench/test_field_oracles.py::"
 _WR = "tests/wrench/test_wrench.py::test_wrench_inversion_recovers_a_loads_and_tip_pose_exactly"
 _FU = "tests/wrench/test_fusion.py::"
+_W3 = "tests/wrench/test_wrench3d.py::"
 _EL = "tests/effects/test_elastica.py::"
 _EF = "tests/effects/test_field_oracles_effects.py::"
 _D = "tests/dataset/test_field_oracles_dataset.py::"
@@ -79,6 +80,12 @@ ORACLES: dict[str, str] = {
            "tip_force tip_force_axial wrist_angle_residual jacobian"),
     **_all("WrenchEstimate", _W + "test_pinned_wrench_estimate_fields_against_the_forward_model",
            "model chord_angle port_deflection tip_force_over_ei clamp_moment valid reason"),
+    # the 3-D wrench: the independent reference model's statics and central differences
+    **_all("WrenchEstimate3D", _W3 + "test_reference_model_recovered_at_any_load",
+           "model port_arc_length port_force_over_ei port_force port_deflection tip_pose tip_force "
+           "tip_force_axial in_plane_normal plane_normal wrist_moment wrist_tangent_residual valid "
+           "reason"),
+    "WrenchEstimate3D.jacobian": _W3 + "test_jacobian_equals_central_differences_of_the_reference",
     # fusion: noise-free forward data (exact) and a Monte Carlo of the noise (the covariances)
     **_all("FusedEstimate", _FU + "test_fused_estimate_is_exact_on_noise_free_data",
            "jacobian tip_pose port_position port_force_over_ei determined sensors"),

@@ -134,6 +134,21 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
         A = np.concatenate([w_p * J, w_o * W], axis=1)
         rhs = np.concatenate([w_p * rhs, w_o * rot_err], axis=1)
     # J and W are finite here: both raise FlexionError for every row without a Jacobian
+    step = joint_step_3d(A, rhs, robot_jacobian, square=target_orientation is None)
+    return step if batched else step[0]
+
+
+def joint_step_3d(A: np.ndarray, rhs: np.ndarray, robot_jacobian: ArrayLike | None,
+                  square: bool = True) -> np.ndarray:
+    """Eq. (4)'s solve: (A J_r)^-1 rhs, or its least-squares solution for stacked rows, (N, k).
+
+    A (N, m, 3): J_i (m = 3) or the weighted stack [w_p J_i; w_o W] (m = 6), finite, world;
+    rhs (N, m); robot_jacobian None (J_r = I), (3, k) or (N, 3, k).  ``square``: A J_r must be
+    square (k = 3, no orientation rows).  The one solve of :func:`controller_step_3d` and of
+    the wrench's (flexjac.wrench.step3d).  Raises ValueError for a malformed robot_jacobian,
+    FlexionError where sigma_min <= STEP_SINGULAR_REL sigma_max.
+    """
+    n = len(A)
     if robot_jacobian is not None:
         jr = V.as_array(robot_jacobian, "robot_jacobian")
         if jr.ndim not in (2, 3) or jr.shape[-2] != 3 or (jr.ndim == 3 and len(jr) != n) \
@@ -141,7 +156,7 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
             raise ValueError(f"robot_jacobian: expected finite values of shape (3, k) or "
                              f"(N, 3, k) with N = {n}, got shape {jr.shape}")
         A = A @ jr
-    if target_orientation is None and A.shape[2] != 3:
+    if square and A.shape[2] != 3:
         raise ValueError(f"robot_jacobian: without orientation rows J_i J_r must be square "
                          f"(k = 3), got k = {A.shape[2]}")
     u, s, vt = np.linalg.svd(A, full_matrices=False)  # one factorisation: the test and the solve
@@ -150,5 +165,4 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
         raise FlexionError(f"configuration {int(np.argmax(singular))}: J_i J_r is singular: "
                            "eq. (4) has no step")
     # eq. (4): A^-1 rhs, or its least-squares solution with orientation rows
-    step = np.einsum("nji,nj->ni", vt, np.einsum("nji,nj->ni", u, rhs) / s)
-    return step if batched else step[0]
+    return np.einsum("nji,nj->ni", vt, np.einsum("nji,nj->ni", u, rhs) / s)

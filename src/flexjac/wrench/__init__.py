@@ -15,8 +15,14 @@ from flexjac.wrench.api import (
 )
 from flexjac.wrench.fusion import FusedEstimate, SensorNoise, fuse
 from flexjac.wrench.results import WrenchEstimate
+from flexjac.wrench.threed import (
+    WrenchEstimate3D,
+    estimate_from_wrench_3d,
+    flexion_jacobian_from_wrench_3d,
+)
 
 __all__ = ["FORCE_SD_N", "MODELS", "MOMENT_SD_N_M", "MOMENT_SIGMAS", "FusedEstimate",
-           "SensorNoise", "WrenchEstimate", "backend", "casadi_function", "controller_step",
-           "estimate_from_wrench", "flexion_jacobian_from_wrench", "fuse", "reasons",
+           "SensorNoise", "WrenchEstimate", "WrenchEstimate3D", "backend", "casadi_function",
+           "controller_step", "estimate_from_wrench", "estimate_from_wrench_3d",
+           "flexion_jacobian_from_wrench", "flexion_jacobian_from_wrench_3d", "fuse", "reasons",
            "wrist_wrench_of"]
