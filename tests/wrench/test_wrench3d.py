@@ -309,3 +309,61 @@ def test_lists_give_the_arrays_numbers():
     b = flexjac.estimate_from_wrench_3d(_W.tolist(), _F.tolist(), list(_P), L, EI)
     np.testing.assert_array_equal(a.tip_pose, b.tip_pose)
     np.testing.assert_array_equal(a.jacobian, b.jacobian)
+
+
+def _model_poses(seed):
+    """A bent shaft of the generated forward model and the pinned wrench its wrist reads."""
+    rng = np.random.default_rng(seed)
+    wrist, port = rng.uniform(-0.05, 0.05, 3), np.array([0.12, 0.05, 0.16])
+    fw = flexjac.forward_3d(wrist, port, rng.normal(size=3), rng.uniform(1, 6), L,
+                            wrist_roll=rng.uniform(-3, 3))
+    e = flexjac.estimate_3d(fw.wrist_pose, fw.tip_pose, L)
+    f = EI * e.port_force_over_ei * (L - e.port_arc_length) / L * e.in_plane_normal
+    return fw, np.r_[f, 0.0, 0.0, 0.0], port
+
+
+def test_controller_step_3d_with_the_wrench_is_the_trackers_step():
+    """Eq. (4) with the wrench as the measurement (flexjac.controller_step_3d(..., wrist_wrench=,
+    port_position=, ei=)): on a shaft the model explains, the tracker's step from the 6-DoF
+    poses, whether p_t is the predicted tip (tip_pose None) or the measured one; with a robot
+    Jacobian too; a batch gives the rows' steps."""
+    steps, tracked = [], []
+    for seed in range(4):
+        fw, wrench, port = _model_poses(seed)
+        target = fw.tip_pose[:3] + [0.001, -0.0005, 0.0007]
+        want = flexjac.controller_step_3d(fw.wrist_pose, fw.tip_pose, target, L)
+        got = flexjac.controller_step_3d(fw.wrist_pose, None, target, L, wrist_wrench=wrench,
+                                         port_position=port, ei=EI)
+        np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-15)
+        measured = flexjac.controller_step_3d(fw.wrist_pose, fw.tip_pose, target, L,
+                                              wrist_wrench=wrench, port_position=port, ei=EI)
+        np.testing.assert_allclose(measured, want, rtol=1e-9, atol=1e-15)
+        jr = np.array([[1.0, 0.2, 0.0], [0.0, 1.0, 0.1], [0.3, 0.0, 1.0]])
+        np.testing.assert_allclose(
+            flexjac.controller_step_3d(fw.wrist_pose, None, target, L, robot_jacobian=jr,
+                                       wrist_wrench=wrench, port_position=port, ei=EI),
+            flexjac.controller_step_3d(fw.wrist_pose, fw.tip_pose, target, L, robot_jacobian=jr),
+            rtol=1e-9, atol=1e-15)
+        steps.append((fw.wrist_pose, wrench, port, target))
+        tracked.append(want)
+    w, f, p, t = (np.array(x) for x in zip(*steps))
+    batch = flexjac.controller_step_3d(w, None, t, L, wrist_wrench=f, port_position=p, ei=EI)
+    np.testing.assert_allclose(batch, np.array(tracked), rtol=1e-9, atol=1e-15)
+
+
+def test_controller_step_3d_with_a_wrench_refuses_what_it_cannot_do():
+    """No ei, a target_orientation (the wrench estimate has no W), no tip pose without a wrench,
+    a flagged wrench: named errors."""
+    fw, wrench, port = _model_poses(1)
+    target = fw.tip_pose[:3]
+    with pytest.raises(ValueError, match="needs ei"):
+        flexjac.controller_step_3d(fw.wrist_pose, None, target, L, wrist_wrench=wrench,
+                                   port_position=port)
+    with pytest.raises(ValueError, match="target_orientation"):
+        flexjac.controller_step_3d(fw.wrist_pose, None, target, L, wrist_wrench=wrench,
+                                   port_position=port, ei=EI, target_orientation=fw.tip_pose[3:])
+    with pytest.raises(ValueError, match="tip_pose is required"):
+        flexjac.controller_step_3d(fw.wrist_pose, None, target, L)
+    with pytest.raises(flexjac.FlexionError, match="moment"):
+        flexjac.controller_step_3d(fw.wrist_pose, None, target, L, wrist_wrench=wrench + [0, 0, 0, 0.1, 0, 0],
+                                   port_position=port, ei=EI)

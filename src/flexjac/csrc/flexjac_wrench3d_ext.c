@@ -178,7 +178,52 @@ static PyObject *py_pinned_batch(PyObject *self, PyObject *const *args, Py_ssize
     return Py_BuildValue("(NN)", view, status);
 }
 
+/* public(): flexjac.estimate_from_wrench_3d as a C callable (flexjac._runtime.entry.c_entry makes
+ * it).  A call (wrist_pose, wrist_wrench, port_position, length, ei) with at most the keywords
+ * frame ("world" or "sensor"), moment_sd and moment_sigmas is pinned_one(layout, no_reason, ...),
+ * whose None hands the call back (the checked path, its errors and reasons).  extra = (the
+ * layout, the empty reason, the default moment_sigmas); the state's tol is the default
+ * moment_sd. */
+#define PUBLIC_STATE_MODULE "flexjac._wrench3d.entry"
+#include "flexjac_public.h" /* py_public */
+
+static const char *const FAST_KEYWORDS[3] = {"moment_sd", "moment_sigmas", "frame"};
+
+static PyObject *public_fast(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                             const entry_state *s) {
+    if (nargs != 5 || !PyTuple_Check(s->extra) || PyTuple_GET_SIZE(s->extra) != 3) return NULL;
+    PyObject *all[10] = {PyTuple_GET_ITEM(s->extra, 0), PyTuple_GET_ITEM(s->extra, 1), args[0],
+                         args[1], args[2], args[3], args[4], NULL, s->tol_obj,
+                         PyTuple_GET_ITEM(s->extra, 2)};
+    PyObject *kw[3] = {all[8], all[9], NULL};
+    if (read_keywords(kwnames, args + 5, FAST_KEYWORDS, 3, kw)) return NULL;
+    PyObject *frame = kw[2];
+    double sensor = 0.0;
+    if (frame) { /* anything but the two names: the Python function's (its ValueError) */
+        if (!PyUnicode_CheckExact(frame)) return NULL;
+        if (key_is(frame, "sensor")) sensor = 1.0;
+        else if (!key_is(frame, "world")) return NULL;
+    }
+    PyObject *flag = PyFloat_FromDouble(sensor);
+    if (!flag) return NULL;
+    all[7] = flag, all[8] = kw[0], all[9] = kw[1];
+    PyObject *est = py_pinned_one(NULL, all, 10);
+    Py_DECREF(flag);
+    if (est == Py_None) {
+        Py_DECREF(est);
+        return NULL;
+    }
+    return est;
+}
+
+static int public_block_ok(long block) {
+    (void)block;
+    return 1;
+}
+
 static PyMethodDef METHODS[] = {
+    FASTCALL("public", py_public, "estimate_from_wrench_3d as a C callable: the common call in C, "
+                                  "the rest the Python implementation's"),
     FASTCALL("pinned_one", py_pinned_one,
              "pinned_one(layout, empty_reason, wrist, wrench, port, length, ei, sensor, moment_sd, "
              "moment_sigmas) -> an instance of the layout's class (WrenchEstimate3D) or None"),

@@ -274,6 +274,27 @@ def estimate_from_wrench_3d(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
     return _from_rows(out, status, sd, sigmas, meta, batched)
 
 
+def _c_entry():
+    """estimate_from_wrench_3d as the C entry of flexjac._wrench3d (flexjac._runtime.entry: the
+    common call without entering the Python function; bench row 15), or the Python function
+    where the binding is not built or is stale (its first call then says why)."""
+    from flexjac._runtime.errors import ArtifactError, MissingExtraError
+
+    try:
+        ext, layout, _ = _kernel()
+    except (ArtifactError, BuildError, StaleBuildError, MissingExtraError):
+        return _estimate_from_wrench_3d
+    from flexjac._runtime.entry import c_entry
+
+    return c_entry(ext.public, _estimate_from_wrench_3d, 0, __name__,
+                   extra=(layout, _NO_REASON, MOMENT_SIGMAS), tol="moment_sd")
+
+
+_estimate_from_wrench_3d = estimate_from_wrench_3d
+if not TYPE_CHECKING:  # type checkers see the Python function, with its hints
+    estimate_from_wrench_3d = _c_entry()
+
+
 def flexion_jacobian_from_wrench_3d(wrist_pose: ArrayLike, wrist_wrench: ArrayLike,
                                     port_position: ArrayLike | None, length: float, ei: float,
                                     **kw) -> np.ndarray:
