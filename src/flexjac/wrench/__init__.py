@@ -14,6 +14,7 @@ from flexjac.wrench.api import (
     wrist_wrench_of,
 )
 from flexjac.wrench.fusion import FusedEstimate, SensorNoise, fuse
+from flexjac.wrench.fusion3d import FusedTip3D, SensorNoise3D, fuse_3d
 from flexjac.wrench.results import WrenchEstimate
 from flexjac.wrench.threed import (
     WrenchEstimate3D,
@@ -22,7 +23,7 @@ from flexjac.wrench.threed import (
 )
 
 __all__ = ["FORCE_SD_N", "MODELS", "MOMENT_SD_N_M", "MOMENT_SIGMAS", "FusedEstimate",
-           "SensorNoise", "WrenchEstimate", "WrenchEstimate3D", "backend", "casadi_function",
-           "controller_step", "estimate_from_wrench", "estimate_from_wrench_3d",
-           "flexion_jacobian_from_wrench", "flexion_jacobian_from_wrench_3d", "fuse", "reasons",
-           "wrist_wrench_of"]
+           "FusedTip3D", "SensorNoise", "SensorNoise3D", "WrenchEstimate", "WrenchEstimate3D",
+           "backend", "casadi_function", "controller_step", "estimate_from_wrench",
+           "estimate_from_wrench_3d", "flexion_jacobian_from_wrench",
+           "flexion_jacobian_from_wrench_3d", "fuse", "fuse_3d", "reasons", "wrist_wrench_of"]
