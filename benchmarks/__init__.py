@@ -61,14 +61,15 @@ class Config:
         "lambdify_single": 5_000, "math_controller_step": 50_000, "flexjac_single_lists": 100_000,
         "flexjac_single_hint_list": 100_000, "flexjac_single_info": 20_000,
         "wrench_single": 50_000, "casadi_wrench_single": 20_000, "wrench_single_evaluate": 50_000,
-        "threed_single": 100_000, "casadi_threed_single": 20_000, "threed_single_info": 50_000})
+        "threed_single": 100_000, "casadi_threed_single": 20_000, "threed_single_info": 50_000,
+        "wrench3d_single": 50_000})
     steps: int = 100_000
     batch_reps: dict = field(default_factory=lambda: {
         "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3,
         "flexjac_batch_sliced": 21, "flexjac_batch_info": 11,
         "wrench_batch": 11, "casadi_wrench_map": 3, "wrench_batch_evaluate": 11,
         "threed_batch": 21, "numpy_threed_batch": 5, "casadi_threed_map": 3,
-        "threed_batch_workers": 21, "threed_batch_out": 21})
+        "threed_batch_workers": 21, "threed_batch_out": 21, "wrench3d_batch": 11})
     #: rows of the wrench batch (benchmarks.wrench)
     n_wrench: int = 100_000
     #: rows of the 3-D batch (benchmarks.threed)
@@ -344,6 +345,11 @@ class Bench:
         from benchmarks import threed as threed_rows
 
         threed_rows.run(self, overhead, say)
+
+        # -- the 3-D wrist wrench inversion (benchmarks.wrench3d) --------------------------
+        from benchmarks import wrench3d as wrench3d_rows
+
+        wrench3d_rows.run(self, overhead, say)
 
         # -- C -----------------------------------------------------------------------------
         rows_c = min(cfg.c_rows, len(work))

@@ -57,9 +57,12 @@ BASELINES = {
 # the 3-D rows' targets and baselines, defined with them (benchmarks.threed)
 from benchmarks.threed import BASELINES as _THREED_BASELINES  # noqa: E402
 from benchmarks.threed import TARGETS as _THREED_TARGETS  # noqa: E402
+from benchmarks.wrench3d import BASELINES as _WRENCH3D_BASELINES  # noqa: E402
+from benchmarks.wrench3d import TARGETS as _WRENCH3D_TARGETS  # noqa: E402
 
-TARGETS += _THREED_TARGETS
+TARGETS += _THREED_TARGETS + _WRENCH3D_TARGETS
 BASELINES.update(_THREED_BASELINES)
+BASELINES.update(_WRENCH3D_BASELINES)
 
 
 def machine() -> dict:
