@@ -148,8 +148,9 @@ def _after_paths(_: Built) -> dict:
     return {"refusals": [{"code": r.code, "const": r.const, "argument": r.argument, "reason": r.reason}
                          for r in decisions3d.REFUSALS],
             "thresholds": {"plane_residual_max": decisions3d.PLANE_RESIDUAL_MAX,
-                           "twist_max": decisions3d.TWIST_MAX,
                            "quaternion_norm_tol": decisions3d.QUATERNION_NORM_TOL,
+                           "quaternion_exact_tol": decisions3d.QUATERNION_EXACT_TOL,
+                           "scalar_first_angle": decisions3d.SCALAR_FIRST_ANGLE,
                            "hint_off_shaft_min": decisions3d.HINT_OFF_SHAFT_MIN,
                            "default_bending_tol": decisions3d.DEFAULT_BENDING_TOL}}
 

@@ -9,7 +9,9 @@ Step 1, the **bend status** of the poses (first failing test wins, non-finite fa
 - 8 TIP_BEHIND: t_w . c <= 0 or t_t . c <= 0 (c the chord direction): a tangent points away
   from the tip, the end slopes of eqs. (13)-(14) are undefined;
 - 9 PLANE_RESIDUAL: lam_1 > :data:`PLANE_RESIDUAL_MAX` (the poses disagree with any one plane);
-- 10 TWIST: |twist| > :data:`TWIST_MAX` (the poses are not of a torsion-free shaft);
+- (10 TWIST is retired: the relative roll of the two sensors about their tangents enters
+  neither J, W nor the estimate, so a gate on it refused only answers that were right; the
+  twist stays an output, ``Estimate3D.twist``, for a caller that wants to see a mounting roll);
 - 1 straight (|slope difference| <= bending_tol), 2 port outside (a not in (0, L)),
   3 J not finite, as the planar pipeline;
 - 0 bent: the flexion model.
@@ -25,8 +27,18 @@ tangents (derive/threed/inversion.py); sensor noise of the dataset contract's or
 least-squares plane is still the compromise the model absorbs: the in-plane slopes move only to
 second order) and flags rows beyond it, where the tangents are no longer one plane's and the
 fitted plane is decided by the disagreement, not by the bending (slopes of the small-deflection
-model are themselves ~0.05-0.3 rad).  TWIST_MAX = 0.05 rad for the same reason: a relative
-roll of the two sensors that large is a mis-registered sensor, not noise.
+model are themselves ~0.05-0.3 rad).
+
+Quaternions (docs/noise.md, "Quaternions as trackers print them").  A pose's quaternion is
+accepted when its norm is within :data:`QUATERNION_NORM_TOL` = 1e-3 of 1 and is then divided by
+its norm before use (outside :data:`QUATERNION_EXACT_TOL` on |q|^2 - 1, where it is used as
+given, so that float64 unit quaternions keep their bits).  Rounding each component to d
+decimals moves the norm by at most sum_i |q_i| 0.5 10^-d <= 10^-d (sum |q_i| <= 2 for a unit
+q): 1e-4 at 4 decimals, the ASCII output of common trackers; float32 moves it by about 1.2e-7.
+1e-3 is ten times the first and still refuses what is no rotation (a scale, a lost sign, a
+column shifted).  A quaternion given scalar first (w, x, y, z) is refused as such by the
+runtime (flexjac.threed.inputs.scalar_first) when, read as (w, x, y, z), a sensor's +z is within
+:data:`SCALAR_FIRST_ANGLE` of the chord in every row, and as given beyond it in most rows.
 """
 
 from __future__ import annotations
@@ -43,10 +55,17 @@ from ..planar import decisions
 DEFAULT_BENDING_TOL = decisions.DEFAULT_BENDING_TOL
 #: Largest accepted plane residual lam_1 (dimensionless: squared sines).
 PLANE_RESIDUAL_MAX = 2.5e-3  # (0.05 rad)^2
-#: Largest accepted |twist| between the wrist and tip sensor frames (rad).
-TWIST_MAX = 0.05
-#: A quaternion whose norm differs from 1 by more than this is refused (dataset contract).
-QUATERNION_NORM_TOL = 1e-6
+#: A quaternion whose norm differs from 1 by more than this is refused; within it, it is
+#: divided by its norm (4-decimal rounding: <= 1e-4, float32: ~1.2e-7).
+QUATERNION_NORM_TOL = 1e-3
+#: | |q|^2 - 1 | below which a quaternion is used as given (float64 unit quaternions: ~1e-15;
+#: J then moves by ~1e-12 relative), above it divided by its norm; also the SIMD loop's test, so
+#: every row that needs the division takes the checked entry point, which does it.
+QUATERNION_EXACT_TOL = 1e-14
+#: Angle (rad) between a sensor's +z and the chord beyond which a tangent is "far"; the runtime
+#: names a scalar-first quaternion where most rows are far as given, every row near reordered.
+#: The model's end slopes are within ~0.35 rad of the chord, noise adds 0.003 rad.
+SCALAR_FIRST_ANGLE = 0.5
 #: A sign hint within this sine of the shaft axis is refused (b's sign would be undefined);
 #: the default hint (+z) falls back to +x there.
 HINT_OFF_SHAFT_MIN = 1e-3
@@ -68,8 +87,8 @@ PATHS = (
          f"the chord and the tangents disagree with one bending plane (plane residual lam_1 > "
          f"{PLANE_RESIDUAL_MAX!r}, ~0.05 rad out of plane): beyond what the model absorbs"),
     Path(10, "TWIST", "invalid", False,
-         f"the tip frame is twisted against the wrist frame by more than {TWIST_MAX!r} rad: the "
-         "torsion-free model cannot explain the poses (mis-registered sensor?)"),
+         "retired, never returned: the relative roll of the sensors (Estimate3D.twist) enters "
+         "neither J, W nor the estimate, so no row is refused for it"),
     Path(11, "HINT_LEVER_NONFINITE", "invalid", False,
          "lever Jacobian about port_hint not finite (port_hint too far from the wrist)"),
 )
@@ -94,10 +113,10 @@ REFUSALS = (
             "wrist and tip closer than 1e-12 of length: the chord is undefined (is length in m?)"),
     Refusal(-6, "WRIST_QUATERNION", "wrist_pose",
             f"the wrist quaternion's norm is not 1 within {QUATERNION_NORM_TOL!r} (columns 3-6: "
-            "qx, qy, qz, qw, scalar last)"),
+            "qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)"),
     Refusal(-7, "TIP_QUATERNION", "tip_pose",
             f"the tip quaternion's norm is not 1 within {QUATERNION_NORM_TOL!r} (columns 3-6: "
-            "qx, qy, qz, qw, scalar last)"),
+            "qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)"),
     Refusal(-8, "HINT_ALONG_SHAFT", "sign_hint",
             f"sign_hint is zero or along the shaft (sine to the shaft axis < {HINT_OFF_SHAFT_MIN!r}): "
             "it cannot choose the sign of the plane normal"),
@@ -115,12 +134,10 @@ fin = lambda x: sp.Eq(is_finite(x), 1)  # noqa: E731
 def bend_status_expr() -> sp.Expr:
     ahead = sp.And(fin(tw_c), fin(tt_c), tw_c > 0, tt_c > 0)
     planar = sp.And(fin(lam1), lam1 <= PLANE_RESIDUAL_MAX)
-    untwisted = sp.And(fin(twist), sp.Abs(twist) <= TWIST_MAX)
     bent = sp.And(fin(sd), sp.Abs(sd) > tol)
     inside = sp.And(fin(a), a > 0, a < L)
     return sp.Piecewise((CODES["TIP_BEHIND"], sp.Not(ahead)),
                         (CODES["PLANE_RESIDUAL"], sp.Not(planar)),
-                        (CODES["TWIST"], sp.Not(untwisted)),
                         (CODES["HINT_STRAIGHT"], sp.Not(bent)),
                         (CODES["HINT_OUTSIDE"], sp.Not(inside)),
                         (CODES["HINT_NONFINITE"], sp.Not(sp.Eq(j_ok, 1))),
@@ -150,7 +167,8 @@ def check() -> list[str]:
     nan = float("nan")
     cases = [((1, 1, 0, 0, 0.1, 0.1, 0.3, 1e-9, 1), 0), ((-0.1, 1, 0, 0, 0.1, 0.1, 0.3, 1e-9, 1), 8),
              ((1, nan, 0, 0, 0.1, 0.1, 0.3, 1e-9, 1), 8), ((1, 1, 0.01, 0, 0.1, 0.1, 0.3, 1e-9, 1), 9),
-             ((1, 1, 0, 0.2, 0.1, 0.1, 0.3, 1e-9, 1), 10), ((1, 1, 0, 0, 0.0, 0.1, 0.3, 1e-9, 1), 1),
+             ((1, 1, 0, 0.2, 0.1, 0.1, 0.3, 1e-9, 1), 0), ((1, 1, 0, 3.0, 0.1, 0.1, 0.3, 1e-9, 1), 0),
+             ((1, 1, 0, nan, 0.1, 0.1, 0.3, 1e-9, 1), 0), ((1, 1, 0, 0, 0.0, 0.1, 0.3, 1e-9, 1), 1),
              ((1, 1, 0, 0, 0.1, 0.4, 0.3, 1e-9, 1), 2), ((1, 1, 0, 0, 0.1, 0.1, 0.3, 1e-9, 0), 3)]
     for args, want in cases:
         if int(f_status(*args)) != want:
@@ -173,8 +191,9 @@ def c_header(stamp: str) -> str:
         path_enum=shared.enum(PATHS, "FLEXJAC_THREED_PATH_"),
         refusal_enum=shared.enum(REFUSALS, "FLEXJAC_THREED_ERR_"),
         n_paths=len(PATHS), no_hint_offset=NO_HINT_OFFSET,
-        plane_residual_max=repr(PLANE_RESIDUAL_MAX), twist_max=repr(TWIST_MAX),
-        quaternion_norm_tol=repr(QUATERNION_NORM_TOL), hint_off_shaft_min=repr(HINT_OFF_SHAFT_MIN),
+        plane_residual_max=repr(PLANE_RESIDUAL_MAX),
+        quaternion_norm_tol=repr(QUATERNION_NORM_TOL), quaternion_exact_tol=repr(QUATERNION_EXACT_TOL),
+        hint_off_shaft_min=repr(HINT_OFF_SHAFT_MIN),
         poses_coincide_rel=repr(POSES_COINCIDE_REL), hint_at_wrist_rel=repr(HINT_AT_WRIST_REL),
         default_bending_tol=repr(DEFAULT_BENDING_TOL),
         bend_status=c.doprint(bend_status_expr()), path_code=c.doprint(path_code_expr()),
@@ -202,8 +221,9 @@ REFUSALS = (  # code, constant, argument, reason
 {consts}
 NO_HINT_OFFSET = {NO_HINT_OFFSET}
 PLANE_RESIDUAL_MAX = {PLANE_RESIDUAL_MAX!r}
-TWIST_MAX = {TWIST_MAX!r}
 QUATERNION_NORM_TOL = {QUATERNION_NORM_TOL!r}
+QUATERNION_EXACT_TOL = {QUATERNION_EXACT_TOL!r}
+SCALAR_FIRST_ANGLE = {SCALAR_FIRST_ANGLE!r}
 HINT_OFF_SHAFT_MIN = {HINT_OFF_SHAFT_MIN!r}
 POSES_COINCIDE_REL = {POSES_COINCIDE_REL!r}
 HINT_AT_WRIST_REL = {HINT_AT_WRIST_REL!r}

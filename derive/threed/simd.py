@@ -65,15 +65,18 @@ def _names(M) -> list[str]:
 def program(j_only: bool = False) -> list[str]:
     """The loop body: C statements from the inputs to the outputs (named as in the stages).
     ``j_only``: the J loop's body, to o_0..o_8 only, with the certified plane of
-    derive/threed/plane_power.py instead of plane3d's eigenvalue route (no twist angle either:
-    its test reads twist_s and twist_c)."""
+    derive/threed/plane_power.py instead of plane3d's eigenvalue route (and no twist: no
+    test reads it, the J loop does not output it)."""
     inv = inversion3d.invert()
     pr = _Printer()
     body = []
-    # the twist as 2 atan(s/c), s and c polynomials (derive/threed/rewrite.py): the test needs s, c
+    # the twist (an output of the full loop only) as 2 atan(s/c), s and c polynomials
+    # (derive/threed/rewrite.py)
     twist_s, twist_c = rewrite3d.twist_half(inversion3d.Q_W, inversion3d.Q_T)
-    body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T) + ["twist_s", "twist_c"],
-                   list(inv.wrist_tangent) + list(inv.tip_tangent) + [twist_s, twist_c], "s1")
+    extra = [] if j_only else [twist_s, twist_c]
+    body += _stage(pr, _names(inversion3d.T_W) + _names(inversion3d.T_T)
+                   + ([] if j_only else ["twist_s", "twist_c"]),
+                   list(inv.wrist_tangent) + list(inv.tip_tangent) + extra, "s1")
     if not j_only:
         body.append("        const double twist_v = 2.0 * atan(twist_s / twist_c);")
     body += [f"        const double {c} = {d};" for c, d in
@@ -203,7 +206,7 @@ def _certain(plane_tests: list[str], slope_difference, arc, finite_beyond_j: lis
     tests = "\n".join(t if t.startswith("/*") else f"& {t}" for t in plane_tests)
     tests = "\n".join(" " * 16 + line for line in tests.split("\n"))
     return render("threed_certain.c.in", j_abs=j_abs, plane_tests=tests, slope_difference=slope_difference,
-                  twist_tan=repr(math.tan(D.TWIST_MAX / 2) * (1 - m)), margin=repr(m), arc=arc,
+                  margin=repr(m), arc=arc,
                   j_limit=repr(J_LIMIT), finite=fin)
 
 

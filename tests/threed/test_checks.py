@@ -74,16 +74,24 @@ def test_a_far_but_finite_lever_is_still_given():
 @pytest.mark.parametrize("batched", [False, True], ids=["one-hint", "per-row"])
 def test_a_non_finite_port_hint_is_refused_at_input(bad, batched):
     """A NaN port_hint on bent shafts (whose rows never read the hint) was accepted until a row
-    needed it; it is refused at input, naming port_hint, the row and the column."""
+    needed it; it is refused at input, naming port_hint, the row and the column.  With
+    return_info a per-row hint's NaN row is that row's refusal (-4), the others answered."""
     hint = np.array([0.0, 0.0, 0.1])
     hint[1] = bad
     if batched:
         hint = np.tile([0.0, 0.0, 0.1], (len(WRIST), 1))
         hint[3, 1] = bad
     where = r"row 3, column 1" if batched else r"row 0, column 1"
-    for call in (lambda: flexjac.flexion_jacobian_3d(WRIST, TIP, L, port_hint=hint),
-                 lambda: flexjac.flexion_jacobian_3d(WRIST, TIP, L, port_hint=hint, return_info=True),
-                 lambda: flexjac.orientation_jacobian(WRIST, TIP, L, port_hint=hint)):
+    calls = [lambda: flexjac.flexion_jacobian_3d(WRIST, TIP, L, port_hint=hint),
+             lambda: flexjac.orientation_jacobian(WRIST, TIP, L, port_hint=hint)]
+    if batched:
+        J, info = flexjac.flexion_jacobian_3d(WRIST, TIP, L, port_hint=hint, return_info=True)
+        assert info.path_code[3] == -4 and np.isnan(J[3]).all()
+        assert (np.delete(info.path_code, 3) >= 0).all()
+    else:
+        calls.append(lambda: flexjac.flexion_jacobian_3d(WRIST, TIP, L, port_hint=hint,
+                                                         return_info=True))
+    for call in calls:
         with pytest.raises(ValueError, match=rf"port_hint: non-finite value .* at {where}"):
             call()
     if not batched:

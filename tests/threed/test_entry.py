@@ -81,7 +81,7 @@ def bad_inputs():
     nan = t.copy()
     nan[5] = np.nan
     rows_bad = TIP[:3].copy()
-    rows_bad[2, 3:] *= 1 + 1e-5
+    rows_bad[2, 3:] *= 1 + 2e-3  # beyond QUATERNION_NORM_TOL
     return [("non-unit quaternion", (off, t, L)), ("NaN", (w, nan, L)), ("inf length", (w, t, np.inf)),
             ("wrong shape", (w[:6], t, L)), ("(7, 1)", (w[:, None], t, L)), ("strings", ("w", t, L)),
             ("list of 7 floats", (list(w), list(t), L)), ("tuple, bad quaternion", (tuple(off), t, L)),
@@ -128,7 +128,8 @@ def test_return_info_from_the_c_entry_is_the_python_functions_bitwise():
     Python function entered; 17 us -> 0.75 us, docs/performance.md) with the Python
     implementation's (J, FlexionInfo3D), field by field and bit for bit (the row through the
     same SIMD loop): 300 bent shafts, a straight one (path 4: NaN J, flagged), a port estimate
-    outside the shaft; a refused one (a bad quaternion) is the Python function's ValueError."""
+    outside the shaft; a refused one (a quaternion beyond the tolerance) is the Python
+    function's answer: its refusal code (-6) and reason, NaN J (no batch fails for one row)."""
     public, impl = flexjac.flexion_jacobian_3d, threed._flexion_jacobian_3d
     far = TIP[0].copy()
     far[:3] = WRIST[0][:3] + 0.9 * (TIP[0][:3] - WRIST[0][:3])  # the chord shorter than bent
@@ -143,8 +144,7 @@ def test_return_info_from_the_c_entry_is_the_python_functions_bitwise():
         if isinstance(want[1], threed.FlexionInfo3D):
             codes.add(want[1].path_code)
             assert got[0].flags.owndata and got[1].reasons == want[1].reasons
-    assert {0, 4} <= codes, codes
-    assert outcome(public, off, TIP[1], L, return_info=True)[0] is ValueError
+    assert {0, 4, -6} <= codes, codes
     assert python_calls(lambda: public(WRIST[0], TIP[0], L, return_info=True)) == ["<lambda>"]
     assert "flexion_jacobian_3d" in python_calls(lambda: public(WRIST[:2], TIP[:2], L, return_info=True))
 

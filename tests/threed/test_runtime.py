@@ -181,25 +181,26 @@ def test_an_exactly_straight_shaft_is_the_lever_single_and_batch():
 
 
 def test_bad_quaternions_are_errors_naming_argument_row_and_columns():
-    """A quaternion whose norm is not 1 within 1e-6, or NaN: ValueError with the argument, the
-    row and the columns (the dataset contract), never a number."""
+    """A quaternion whose norm is not 1 within QUATERNION_NORM_TOL (1e-3), or NaN: ValueError
+    with the argument, the row and the columns, never a number; with return_info a NaN row is
+    that row's refusal (tests/threed/test_tracker_gates.py), not the batch's."""
     _, _, _, L, fr = _config(3)
     wrist = np.tile(fr.wrist_pose, (3, 1))
     tip = np.tile(fr.tip_pose, (3, 1))
     bad = tip.copy()
-    bad[2, 3:] *= 1 + 1e-5
+    bad[2, 3:] *= 1 + 2e-3
     with pytest.raises(ValueError, match=r"tip_pose row 2, columns 3-6 .*norm"):
         flexjac.flexion_jacobian_3d(wrist, bad, L)
     with pytest.raises(ValueError, match=r"wrist_pose columns 3-6"):
         flexjac.flexion_jacobian_3d(fr.wrist_pose * [1, 1, 1, 1.1, 1.1, 1.1, 1.1], fr.tip_pose, L)
     nan = tip.copy()
     nan[1, 5] = np.nan
-    with pytest.raises(ValueError, match=r"tip_pose: non-finite value nan at row 1, column 5"):
-        flexjac.flexion_jacobian_3d(wrist, nan, L, return_info=True)
+    _, info = flexjac.flexion_jacobian_3d(wrist, nan, L, return_info=True)
+    assert list(info.path_code) == [0, -4, 0]
     with pytest.raises(ValueError, match=r"tip_pose: non-finite value nan at row 1, column 5"):
         flexjac.flexion_jacobian_3d(wrist, nan, L)
     ok = tip.copy()
-    ok[0, 3:] *= 1 + 5e-7  # within the contract's 1e-6
+    ok[0, 3:] *= 1 + 5e-4  # within the tolerance: renormalized
     assert np.isfinite(flexjac.flexion_jacobian_3d(wrist, ok, L)).all()
     with pytest.raises(ValueError, match="sign_hint"):
         flexjac.flexion_jacobian_3d(fr.wrist_pose, fr.tip_pose, L,
@@ -208,8 +209,9 @@ def test_bad_quaternions_are_errors_naming_argument_row_and_columns():
 
 def test_inconsistent_poses_are_flagged_rows_with_their_path_codes():
     """Tip behind the wrist (8), port outside (0, L) (5, or the lever with a hint: 2), tangents off
-    the plane (9), twist of either sign (10): flagged rows with NaN J in a batch, the others
-    untouched.  (lam_1 <=
+    the plane (9): flagged rows with NaN J in a batch, the others untouched; a twist of either
+    sign (0.1 rad about the tip tangent) is not flagged (code 10 is retired: J does not depend
+    on it) and gives the untwisted row's J.  (lam_1 <=
     lam_2 ~ bending^2, so only a shaft bent well beyond 0.05 rad can show code 9; a less bent one
     absorbs the disagreement into its plane.)"""
     _, _, _, L, fr = _config(4, force=8.0)
@@ -228,14 +230,15 @@ def test_inconsistent_poses_are_flagged_rows_with_their_path_codes():
     wrist[2, 3:] = _q_of(R_c)
     tip[2, 3:] = _q_of(_rot(b, 0.01) @ R_c)
     J, info = flexjac.flexion_jacobian_3d(wrist, tip, L, return_info=True)
-    assert list(info.path_code) == [0, 8, 5, 9, 10, 10]
-    assert list(info.valid) == [True, False, False, False, False, False]
-    assert np.isfinite(J[0]).all() and np.isnan(J[1:]).all()
+    assert list(info.path_code) == [0, 8, 5, 9, 0, 0]
+    assert list(info.valid) == [True, False, False, False, True, True]
+    assert np.isfinite(J[0]).all() and np.isnan(J[1:4]).all()
+    np.testing.assert_allclose(J[4:], np.broadcast_to(J[0], (2, 3, 3)), rtol=1e-12, atol=1e-12)
     assert "behind" in info.reasons[1] and "outside" in info.reasons[2]
     _, info = flexjac.flexion_jacobian_3d(wrist, tip, L, port_hint=fr.wrist_pose[:3] + 0.1 * chord,
                                           return_info=True)
-    assert list(info.path_code) == [0, 8, 2, 9, 10, 10]
-    with pytest.raises(flexjac.FlexionError, match="configuration 1 .and 4 more.: a tangent points"):
+    assert list(info.path_code) == [0, 8, 2, 9, 0, 0]
+    with pytest.raises(flexjac.FlexionError, match="configuration 1 .and 2 more.: a tangent points"):
         flexjac.flexion_jacobian_3d(wrist, tip, L)
 
 

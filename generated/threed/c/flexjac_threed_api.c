@@ -28,9 +28,24 @@ static int flexjac_threed_refuse(int code, double *out) {
  * bounds (1 -+ tol)^2 (no square
  * root: the check sits in front of every evaluation); NaN fails. */
 static int flexjac_threed_unit(const double *q) {
-    const double lo = 0.9999980000009999, hi = 1.000002000001;
+    const double lo = 0.998001, hi = 1.0020009999999997;
     double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
     return n2 >= lo && n2 <= hi;
+}
+
+/* pose with its quaternion divided by its norm, into unit[7]; as given where |q|^2 is 1 within
+ * FLEXJAC_THREED_QUATERNION_EXACT_TOL (float64 unit quaternions keep their bits, and the SIMD
+ * loop, which takes only those, agrees with this entry point).  A quaternion rounded by a
+ * tracker's output (4 decimals, float32) is accepted by flexjac_threed_unit and made unit here:
+ * the formulas of the pipeline read a rotation only from a unit quaternion. */
+static const double *flexjac_threed_unit_pose(const double *pose, double unit[7]) {
+    double n2 = pose[3] * pose[3] + pose[4] * pose[4] + pose[5] * pose[5] + pose[6] * pose[6], s;
+    int k;
+    if (fabs(n2 - 1.0) < FLEXJAC_THREED_QUATERNION_EXACT_TOL) return pose;
+    s = 1.0 / sqrt(n2);
+    for (k = 0; k < 3; ++k) unit[k] = pose[k];
+    for (k = 3; k < 7; ++k) unit[k] = pose[k] * s;
+    return unit;
 }
 
 /* 0, or the refusal of these inputs (checked in the order of the table). */
@@ -61,11 +76,13 @@ int flexjac_threed_flexion_jacobian(const double wrist[7], const double tip[7], 
     static const double up[3] = {0.0, 0.0, 1.0}, side[3] = {1.0, 0.0, 0.0};
     const casadi_real *arg[4];
     casadi_real *res[1];
-    double lever[18], dx, dy, dz;
+    double lever[18], dx, dy, dz, wrist_unit[7], tip_unit[7];
     int status, code, at_wrist = 0, lever_ok = 0, k;
     if (!out) return FLEXJAC_THREED_ERR_NULL_ARGUMENT;
     code = flexjac_threed_check(wrist, tip, length, port_hint, sign_hint, bending_tol);
     if (code) return flexjac_threed_refuse(code, out);
+    wrist = flexjac_threed_unit_pose(wrist, wrist_unit);
+    tip = flexjac_threed_unit_pose(tip, tip_unit);
     arg[0] = wrist, arg[1] = tip, arg[2] = &length, arg[3] = sign_hint ? sign_hint : up;
     res[0] = out;
     flexjac_threed_pipeline(arg, res, 0, 0, 0);
@@ -133,8 +150,6 @@ static int flexjac_threed_certain_jacobian(const double *wrist, const double *ti
     const double tt_x = 2*(qw_t*qy_t + qx_t*qz_t);
     const double tt_y = 2*(-qw_t*qx_t + qy_t*qz_t);
     const double tt_z = -2*(qx_t*qx_t) - 2*(qy_t*qy_t) + 1;
-    const double twist_s = -qw_t*qz_w + qw_w*qz_t + qx_t*qy_w - qx_w*qy_t;
-    const double twist_c = qw_t*qw_w + qx_t*qx_w + qy_t*qy_w + qz_t*qz_w;
     const double chord_x = (x_t - x_w);
     const double chord_y = (y_t - y_w);
     const double chord_z = (z_t - z_w);
@@ -284,8 +299,10 @@ static int flexjac_threed_certain_jacobian(const double *wrist, const double *ti
     const double o_8 = -(b_z*b_z)*inv_a_L + e_z*s6_7 + j_cn*(n_z*n_z) + 1;
     /* certainly the flexion path: every test passes with a margin, else recheck */
     const double j_abs = fabs(o_0) + fabs(o_1) + fabs(o_2) + fabs(o_3) + fabs(o_4) + fabs(o_5) + fabs(o_6) + fabs(o_7) + fabs(o_8);
-    const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
-        & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
+    /* |q|^2 exactly 1 to rounding; other accepted norms take the checked entry
+     * point, which divides the quaternion by its norm */
+    const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_EXACT_TOL)
+        & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_EXACT_TOL)
         & (chord2 > 1e-12 * L * L)
         /* the sign hint off the shaft: |h x v3| >= |b.h| (b normal to v3) */
         & ((pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) * (pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * (h_x * h_x + h_y * h_y + h_z * h_z))
@@ -296,8 +313,6 @@ static int flexjac_threed_certain_jacobian(const double *wrist, const double *ti
         & (pp_tt_c > 0.0) & (pp_tt_c * pp_tt_c > 1e-18 * pp_c2)
         /* lam_1 = b^T S b below the plane residual's limit, times c2 */
         & (pp_c2_lam1 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09) * pp_c2)
-        /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
-        & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
         /* the estimate's shared denominators far from overflow and the subnormals */
         & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
         & (fabs(est_sd) > bending_tol * (1.0 + 1e-09) + 1e-12)
@@ -323,7 +338,7 @@ int flexjac_threed_jacobian(const double wrist[7], const double tip[7], double l
     static const double up[3] = {0.0, 0.0, 1.0};
     const casadi_real *arg[4];
     casadi_real *res[1];
-    double o[16], full[FLEXJAC_THREED_N_OUT];
+    double o[16], full[FLEXJAC_THREED_N_OUT], wrist_unit[7], tip_unit[7];
     int code, k;
     if (!J) return FLEXJAC_THREED_ERR_NULL_ARGUMENT;
     code = flexjac_threed_check(wrist, tip, length, NULL, NULL, bending_tol);
@@ -331,6 +346,8 @@ int flexjac_threed_jacobian(const double wrist[7], const double tip[7], double l
         flexjac_threed_nan(J, 9);
         return code;
     }
+    wrist = flexjac_threed_unit_pose(wrist, wrist_unit);
+    tip = flexjac_threed_unit_pose(tip, tip_unit);
     /* the common case, 0.77x the time (measured): certainly the flexion path (the J loop's row) */
     if (flexjac_threed_certain_jacobian(wrist, tip, length, bending_tol, J)) return FLEXJAC_THREED_PATH_FLEXION;
     arg[0] = wrist, arg[1] = tip, arg[2] = &length, arg[3] = up;

@@ -4,7 +4,9 @@
  *
  * Units SI, world frame.  Pose: double[7] = {x, y, z, qx, qy, qz, qw}: position (m) and the
  *   unit quaternion, scalar last (scipy as_quat / ROS), rotating the sensor frame into the
- *   world, the sensor's +z along the shaft tangent from the wrist toward the tip.
+ *   world, the sensor's +z along the shaft tangent from the wrist toward the tip.  A quaternion
+ *   whose norm is within FLEXJAC_THREED_QUATERNION_NORM_TOL of 1 (a tracker's 4-decimal or
+ *   float32 output) is divided by its norm; beyond it the pose is refused.
  * out: double[FLEXJAC_THREED_N_OUT] = five row-major 3x3 blocks then the estimate:
  *   J          d p_tip[i] / d p_wrist[j]  (F_p/EI held, port fixed: the paper's reading)
  *   W          tip angular velocity (world, rad/m) per unit wrist velocity along world j (exact)
@@ -50,7 +52,7 @@
  *    7 FLEXJAC_THREED_PATH_HINT_AT_WRIST: port_hint coincides with the wrist: no lever Jacobian
  *    8 FLEXJAC_THREED_PATH_TIP_BEHIND: a tangent points away from the tip (t . chord <= 0): the tip is behind the wrist along the shaft, the end slopes (eqs. 13-14) are undefined
  *    9 FLEXJAC_THREED_PATH_PLANE_RESIDUAL: the chord and the tangents disagree with one bending plane (plane residual lam_1 > 0.0025, ~0.05 rad out of plane): beyond what the model absorbs
- *   10 FLEXJAC_THREED_PATH_TWIST: the tip frame is twisted against the wrist frame by more than 0.05 rad: the torsion-free model cannot explain the poses (mis-registered sensor?)
+ *   10 FLEXJAC_THREED_PATH_TWIST: retired, never returned: the relative roll of the sensors (Estimate3D.twist) enters neither J, W nor the estimate, so no row is refused for it
  *   11 FLEXJAC_THREED_PATH_HINT_LEVER_NONFINITE: lever Jacobian about port_hint not finite (port_hint too far from the wrist)
  * Negative: the input is refused (every output NaN):
  *  -1 FLEXJAC_THREED_ERR_NULL_ARGUMENT: a required pointer argument is NULL
@@ -58,8 +60,8 @@
  *  -3 FLEXJAC_THREED_ERR_BAD_BENDING_TOL: bending_tol must be a finite number >= 0
  *  -4 FLEXJAC_THREED_ERR_NONFINITE_INPUT: an input (pose, port_hint, sign_hint) is Inf or NaN
  *  -5 FLEXJAC_THREED_ERR_POSES_COINCIDE: wrist and tip closer than 1e-12 of length: the chord is undefined (is length in m?)
- *  -6 FLEXJAC_THREED_ERR_WRIST_QUATERNION: the wrist quaternion's norm is not 1 within 1e-06 (columns 3-6: qx, qy, qz, qw, scalar last)
- *  -7 FLEXJAC_THREED_ERR_TIP_QUATERNION: the tip quaternion's norm is not 1 within 1e-06 (columns 3-6: qx, qy, qz, qw, scalar last)
+ *  -6 FLEXJAC_THREED_ERR_WRIST_QUATERNION: the wrist quaternion's norm is not 1 within 0.001 (columns 3-6: qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)
+ *  -7 FLEXJAC_THREED_ERR_TIP_QUATERNION: the tip quaternion's norm is not 1 within 0.001 (columns 3-6: qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)
  *  -8 FLEXJAC_THREED_ERR_HINT_ALONG_SHAFT: sign_hint is zero or along the shaft (sine to the shaft axis < 0.001): it cannot choose the sign of the plane normal
  */
 #ifndef FLEXJAC_THREED_API_H_INCLUDED

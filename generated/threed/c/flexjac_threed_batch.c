@@ -474,16 +474,16 @@ FLEXJAC_THREED_SIMD_LOOP
         {
             /* certainly the flexion path: every test passes with a margin, else recheck */
             const double j_abs = fabs(o_0) + fabs(o_1) + fabs(o_2) + fabs(o_3) + fabs(o_4) + fabs(o_5) + fabs(o_6) + fabs(o_7) + fabs(o_8);
-            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
-                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
+            /* |q|^2 exactly 1 to rounding; other accepted norms take the checked entry
+             * point, which divides the quaternion by its norm */
+            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_EXACT_TOL)
+                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_EXACT_TOL)
                 & (chord2 > 1e-12 * L * L)
                 & (o_66 > 2.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN)
                 & (o_64 > 1e-09) & (o_65 > 1e-09)
                 & (o_59 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09))
                 /* the plane's shared denominators far from overflow and the subnormals */
                 & (fabs(pl_prod) > 1e-150) & (fabs(pl_prod) < 1e150)
-                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
-                & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 /* the estimate's shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
                 & (fabs(o_62) > bending_tol * (1.0 + 1e-09) + 1e-12)
@@ -530,8 +530,6 @@ FLEXJAC_THREED_SIMD_LOOP
         const double tt_x = 2*(qw_t*qy_t + qx_t*qz_t);
         const double tt_y = 2*(-qw_t*qx_t + qy_t*qz_t);
         const double tt_z = -2*(qx_t*qx_t) - 2*(qy_t*qy_t) + 1;
-        const double twist_s = -qw_t*qz_w + qw_w*qz_t + qx_t*qy_w - qx_w*qy_t;
-        const double twist_c = qw_t*qw_w + qx_t*qx_w + qy_t*qy_w + qz_t*qz_w;
         const double chord_x = (x_t - x_w);
         const double chord_y = (y_t - y_w);
         const double chord_z = (z_t - z_w);
@@ -691,8 +689,10 @@ FLEXJAC_THREED_SIMD_LOOP
         {
             /* certainly the flexion path: every test passes with a margin, else recheck */
             const double j_abs = fabs(o_0) + fabs(o_1) + fabs(o_2) + fabs(o_3) + fabs(o_4) + fabs(o_5) + fabs(o_6) + fabs(o_7) + fabs(o_8);
-            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
-                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_NORM_TOL)
+            /* |q|^2 exactly 1 to rounding; other accepted norms take the checked entry
+             * point, which divides the quaternion by its norm */
+            const int ok = (fabs(nw - 1.0) < FLEXJAC_THREED_QUATERNION_EXACT_TOL)
+                & (fabs(nt - 1.0) < FLEXJAC_THREED_QUATERNION_EXACT_TOL)
                 & (chord2 > 1e-12 * L * L)
                 /* the sign hint off the shaft: |h x v3| >= |b.h| (b normal to v3) */
                 & ((pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) * (pp_b0 * h_x + pp_b1 * h_y + pp_b2 * h_z) > 4.0 * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * FLEXJAC_THREED_HINT_OFF_SHAFT_MIN * (h_x * h_x + h_y * h_y + h_z * h_z))
@@ -703,8 +703,6 @@ FLEXJAC_THREED_SIMD_LOOP
                 & (pp_tt_c > 0.0) & (pp_tt_c * pp_tt_c > 1e-18 * pp_c2)
                 /* lam_1 = b^T S b below the plane residual's limit, times c2 */
                 & (pp_c2_lam1 < FLEXJAC_THREED_PLANE_RESIDUAL_MAX * (1.0 - 1e-09) * pp_c2)
-                /* |twist| = |2 atan(s/c)| < T  <=>  |s| < tan(T/2) |c| */
-                & (fabs(twist_s) < 0.025005209610740937 * fabs(twist_c))
                 /* the estimate's shared denominators far from overflow and the subnormals */
                 & (fabs(est_prod) > 1e-150) & (fabs(est_prod) < 1e150)
                 & (fabs(est_sd) > bending_tol * (1.0 + 1e-09) + 1e-12)

@@ -42,8 +42,8 @@ enum flexjac_threed_refusal {
 #define FLEXJAC_THREED_N_PATHS 12
 #define FLEXJAC_THREED_NO_HINT_OFFSET 3
 #define FLEXJAC_THREED_PLANE_RESIDUAL_MAX 0.0025
-#define FLEXJAC_THREED_TWIST_MAX 0.05
-#define FLEXJAC_THREED_QUATERNION_NORM_TOL 1e-06
+#define FLEXJAC_THREED_QUATERNION_NORM_TOL 0.001
+#define FLEXJAC_THREED_QUATERNION_EXACT_TOL 1e-14
 #define FLEXJAC_THREED_HINT_OFF_SHAFT_MIN 0.001
 #define FLEXJAC_THREED_POSES_COINCIDE_REL 1e-12
 #define FLEXJAC_THREED_HINT_AT_WRIST_REL 1e-12
@@ -57,12 +57,13 @@ static inline int flexjac_threed_is_finite(double x) {
 }
 #define flexjac_is_finite flexjac_threed_is_finite
 
-/* Step 1: the bend status (0 bent, 1 straight, 2 outside, 3 J not finite, 8-10 inconsistent). */
+/* Step 1: the bend status (0 bent, 1 straight, 2 outside, 3 J not finite, 8-9 inconsistent;
+ * the twist argument is not tested: 10 is retired). */
 static inline int flexjac_threed_bend_status(double wrist_tangent_along_chord,
         double tip_tangent_along_chord, double plane_residual, double twist,
         double slope_difference, double port_arc_length, double length, double bending_tol,
         int j_ok) {
-    return ((!(((int)(tip_tangent_along_chord > 0)) & ((int)(wrist_tangent_along_chord > 0)) & ((int)(flexjac_is_finite(tip_tangent_along_chord) == 1)) & ((int)(flexjac_is_finite(wrist_tangent_along_chord) == 1)))) ? 8 : ((!(((int)(plane_residual <= 0.0025000000000000001)) & ((int)(flexjac_is_finite(plane_residual) == 1)))) ? 9 : ((!(((int)(fabs(twist) <= 0.050000000000000003)) & ((int)(flexjac_is_finite(twist) == 1)))) ? 10 : ((!(((int)(flexjac_is_finite(slope_difference) == 1)) & ((int)(bending_tol < fabs(slope_difference))))) ? 1 : ((!(((int)(length > port_arc_length)) & ((int)(port_arc_length > 0)) & ((int)(flexjac_is_finite(port_arc_length) == 1)))) ? 2 : ((j_ok != 1) ? 3 : 0))))));
+    return ((!(((int)(tip_tangent_along_chord > 0)) & ((int)(wrist_tangent_along_chord > 0)) & ((int)(flexjac_is_finite(tip_tangent_along_chord) == 1)) & ((int)(flexjac_is_finite(wrist_tangent_along_chord) == 1)))) ? 8 : ((!(((int)(plane_residual <= 0.0025000000000000001)) & ((int)(flexjac_is_finite(plane_residual) == 1)))) ? 9 : ((!(((int)(flexjac_is_finite(slope_difference) == 1)) & ((int)(bending_tol < fabs(slope_difference))))) ? 1 : ((!(((int)(length > port_arc_length)) & ((int)(port_arc_length > 0)) & ((int)(flexjac_is_finite(port_arc_length) == 1)))) ? 2 : ((j_ok != 1) ? 3 : 0)))));
 }
 
 /* Step 2: the path code from the bend status and the caller's port_hint. */
@@ -88,15 +89,15 @@ static inline const char *flexjac_threed_reason(int code) {
     case 7: return "port_hint coincides with the wrist: no lever Jacobian";
     case 8: return "a tangent points away from the tip (t . chord <= 0): the tip is behind the wrist along the shaft, the end slopes (eqs. 13-14) are undefined";
     case 9: return "the chord and the tangents disagree with one bending plane (plane residual lam_1 > 0.0025, ~0.05 rad out of plane): beyond what the model absorbs";
-    case 10: return "the tip frame is twisted against the wrist frame by more than 0.05 rad: the torsion-free model cannot explain the poses (mis-registered sensor?)";
+    case 10: return "retired, never returned: the relative roll of the sensors (Estimate3D.twist) enters neither J, W nor the estimate, so no row is refused for it";
     case 11: return "lever Jacobian about port_hint not finite (port_hint too far from the wrist)";
     case -1: return "a required pointer argument is NULL";
     case -2: return "length must be a finite number > 0 (m)";
     case -3: return "bending_tol must be a finite number >= 0";
     case -4: return "an input (pose, port_hint, sign_hint) is Inf or NaN";
     case -5: return "wrist and tip closer than 1e-12 of length: the chord is undefined (is length in m?)";
-    case -6: return "the wrist quaternion's norm is not 1 within 1e-06 (columns 3-6: qx, qy, qz, qw, scalar last)";
-    case -7: return "the tip quaternion's norm is not 1 within 1e-06 (columns 3-6: qx, qy, qz, qw, scalar last)";
+    case -6: return "the wrist quaternion's norm is not 1 within 0.001 (columns 3-6: qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)";
+    case -7: return "the tip quaternion's norm is not 1 within 0.001 (columns 3-6: qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)";
     case -8: return "sign_hint is zero or along the shaft (sine to the shaft axis < 0.001): it cannot choose the sign of the plane normal";
     default: return "unknown code";
     }

@@ -21,6 +21,7 @@ import numpy as np
 
 from flexjac import _threed as _c
 from flexjac._runtime import artifact as _artifact
+from flexjac._runtime import noise as _noise
 from flexjac._runtime import validate as V
 from flexjac._runtime.batch_args import into
 from flexjac._runtime.constants import BENDING_TOL
@@ -90,39 +91,60 @@ def path_reason(code: int) -> str:
 # --- errors ------------------------------------------------------------------------------------
 def _refusal_error(code: int, where: str, wrist, tip, rows: np.ndarray, batched: bool,
                    port_hint=None) -> ValueError:
-    """A ValueError for a refused configuration, naming the argument, the row and the columns."""
+    """A ValueError for a refused configuration, naming the argument, the first refused row,
+    the columns, and how many rows were refused (``rows``: every refused row)."""
     d = _decide()
+    row = int(rows[0])
+    more = (f" ({rows.size} rows refused; return_info=True answers the others and flags "
+            "these)") if rows.size > 1 else ""
     if code == -4:  # not finite: V.rows words it (argument, row, column)
         for arr, name in ((wrist, "wrist_pose"), (tip, "tip_pose"), (port_hint, "port_hint")):
             if arr is not None:
                 try:
                     V.rows(arr if batched else arr[0], name, arr.shape[1])
                 except ValueError as exc:
-                    return ValueError(f"{where}: {exc}")
+                    return ValueError(f"{where}: {exc}{more}")
     argument = next((r[2] for r in d.REFUSALS if r[0] == code), "")
-    row = int(rows[0])
     at = f" row {row}," if batched else ""
     if argument in ("wrist_pose", "tip_pose") and code != -5:
         q = (wrist if argument == "wrist_pose" else tip)[row, 3:]
         return ValueError(f"{where}: {argument}{at} columns 3-6 (qx, qy, qz, qw): the quaternion's "
                           f"norm {float(np.linalg.norm(q))!r} is not 1 within {d.QUATERNION_NORM_TOL!r} "
-                          "(unit quaternions, scalar last, are the dataset contract)")
+                          "(within it a quaternion is renormalized: 4-decimal and float32 output are "
+                          f"accepted; beyond it the row is no rotation){more}")
     if argument:
-        return ValueError(f"{where}: {argument}{at}: {path_reason(code)}")
-    return ValueError(f"{where}:{at} {path_reason(code)}")
+        return ValueError(f"{where}: {argument}{at}: {path_reason(code)}{more}")
+    return ValueError(f"{where}:{at} {path_reason(code)}{more}")
+
+
+def _scalar_first(wrist, tip, codes, where: str) -> None:
+    """Refuse (ValueError) poses whose quaternions look scalar first: only where some row is
+    not on the flexion path (a scalar-first batch has none there), so the common call pays one
+    test; the rule is I.scalar_first's, its angle the generated SCALAR_FIRST_ANGLE."""
+    if not codes.any():
+        return
+    argument = I.scalar_first(wrist, tip, codes, float(_decide().SCALAR_FIRST_ANGLE))
+    if argument is not None:
+        raise ValueError(
+            f"{where}: {argument} columns 3-6 look scalar first (qw, qx, qy, qz): read as (qx, qy, "
+            f"qz, qw) the sensor's +z is more than {float(_decide().SCALAR_FIRST_ANGLE)!r} rad from "
+            "the chord in most rows, reordered it is within that in every row.  flexjac takes quaternions "
+            "scalar last (scipy as_quat, ROS): reorder the columns, e.g. pose[..., [0, 1, 2, 4, 5, 6, 3]]")
 
 
 def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width, where, workers=1,
-         out=None, keep=False):
+         out=None, keep=False, rows_flagged=False):
     """(rows (N, width), codes, batched, inputs); a caller's ``out`` (the 3x3 blocks' shape) is
     checked and, where the J block starts the layout (width 9), filled by the C directly.
     ``inputs`` = (wrist, tip, length, port_hint, sign_hint, bending_tol) as the C read them; with
     ``keep`` and a batch, wrist and tip are copies the C made of them in the same pass (the
-    caller's arrays may change after the call)."""
+    caller's arrays may change after the call).  ``rows_flagged``: a row the C refuses (codes <
+    0: not finite, a quaternion beyond the tolerance, ...) is that row's code, NaN outputs,
+    not an error (return_info); the call's own arguments are still checked."""
     wrist, tip, batched = I.poses(wrist_pose, tip_pose, where)
     length = I.positive_scalar(length, "length")
     tol = I.nonnegative_scalar(bending_tol, "bending_tol")
-    ph = I.hint(port_hint, "port_hint", len(wrist))
+    ph = I.hint(port_hint, "port_hint", len(wrist), finite=not rows_flagged)
     sh = I.sign_hint(sign_hint)
     direct = None
     if out is not None:
@@ -133,7 +155,17 @@ def _run(wrist_pose, tip_pose, length, port_hint, sign_hint, bending_tol, width,
     copies = np.empty((2, len(wrist), 7)) if keep and batched else None
     out, codes = _c.pipeline(wrist, tip, length, ph, sh, tol, width, workers, direct, copies)
     out = out.reshape(len(wrist), width)
-    _raise_refused(codes, where, wrist, tip, batched, ph)
+    if rows_flagged and ph is not None:
+        # a row's NaN hint is that row's refusal even where the SIMD loop did not read it (the
+        # checked entry point refuses it), as the plain call refuses it for the whole batch
+        bad = ~np.isfinite(ph).all(axis=1)
+        if bad.any():
+            bad = np.broadcast_to(bad, codes.shape)
+            codes[bad] = next(r[0] for r in _decide().REFUSALS if r[1] == "NONFINITE_INPUT")
+            out[bad] = np.nan
+    _scalar_first(wrist, tip, codes, where)
+    if not rows_flagged:
+        _raise_refused(codes, where, wrist, tip, batched, ph)
     if copies is not None:
         wrist, tip = copies
     return out, codes, batched, (wrist, tip, length, ph, sh, tol)
@@ -190,12 +222,14 @@ def _estimate_blocks(inputs, workers: int, where: str, codes=None) -> Estimate3D
         h = ph if ph is None or len(ph) == 1 else ph[i0:i1]
         out, c = _c.pipeline(wrist[i0:i1], tip[i0:i1], length, h, sh, tol, _N_OUT, workers)
         if run_codes is not None:
-            _raise_refused(c, where, wrist, tip, True, ph, i0)
             run_codes[i0:i1] = c
         out = out.reshape(i1 - i0, _N_OUT)
         for name, k, width in _EST_FIELDS:
             fields[name][i0:i1] = out[:, k:k + 3] if width == 3 else out[:, k]
         del out  # freed before the next block's rows are made
+    if run_codes is not None:  # refused after every block: the error counts every refused row
+        _scalar_first(wrist, tip, run_codes, where)
+        _raise_refused(run_codes, where, wrist, tip, True, ph)
     codes = run_codes if codes is None else codes
     return Estimate3D(**fields, path_code=codes.astype(int), valid=codes == 0)
 
@@ -238,7 +272,9 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
                         port_hint: ArrayLike | None = None, sign_hint: ArrayLike | None = None,
                         return_info: bool = False, bending_tol: float = BENDING_TOL,
                         held: str = "port", workers: int = 1,
-                        out: np.ndarray | None = None) -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
+                        out: np.ndarray | None = None,
+                        noise: _noise.TrackerNoise | str | None = None
+                        ) -> np.ndarray | tuple[np.ndarray, FlexionInfo3D]:
     """J = d p_tip / d p_wrist (3x3, world frame) from 6-DoF wrist and tip poses, port fixed.
 
     The pipeline of docs/model-3d.md: the bending plane by least squares over the chord and both
@@ -258,8 +294,10 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         World direction choosing the sign of the plane normal (default +z, +x where +z is along
         the shaft).  J does not depend on it; refused (ValueError) along the shaft.
     return_info : bool, default False
-        Also return a :class:`FlexionInfo3D`; rows without a Jacobian are NaN and flagged there.
-        J is the plain call's, bit for bit.  For a batch, ``info.estimate`` is made when first
+        Also return a :class:`FlexionInfo3D`; rows without a Jacobian are NaN and flagged there,
+        a refused row (not finite, a quaternion beyond the tolerance, ...) too, with its
+        refusal code: no batch fails for one row.  J is the plain call's, bit for bit.
+        For a batch, ``info.estimate`` is made when first
         read (the full pipeline, about five times the J loop's cost), from copies of the poses
         taken during the call: the call itself stays within 2x the plain call in time and
         memory (docs/performance.md).
@@ -279,6 +317,10 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
         place; no new array, so a batch repeated into the same buffer skips the allocation and
         first-touch page faults.  It may not share memory with an input; after an error its
         contents are unspecified.
+    noise : flexjac.TrackerNoise or str, optional
+        The tracker's noise (or a preset's name: "liberty", "aurora"), checked here.  J,
+        the path codes and the info do not depend on it yet: it is the input of the per-call
+        convergence bound and the statistical straight test (docs/noise.md).
 
     Returns
     -------
@@ -292,12 +334,19 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     FlexionError
         A configuration with no Jacobian (path codes 4-11), without return_info.
     ValueError
-        Malformed input: shapes, non-finite numbers, a quaternion whose norm is not 1 within
-        1e-6 (the message names the argument, row and columns), wrist and tip coinciding,
-        length <= 0, bending_tol < 0, a sign_hint along the shaft, a workers that is no thread
-        count, an out of the wrong kind or sharing memory with an input.
+        Malformed input: shapes, length <= 0, bending_tol < 0, a workers that is no thread
+        count, an out of the wrong kind or sharing memory with an input, a noise that is no
+        TrackerNoise or preset name, quaternions that look scalar first (in every row: the
+        message says so).  Without return_info also a row's problem (the message names the
+        argument, the first such row, its columns and the count): non-finite numbers, a
+        quaternion whose norm is not 1 within QUATERNION_NORM_TOL = 1e-3 (within it the
+        quaternion is divided by its norm: 4-decimal and float32 output pass), wrist and tip
+        coinciding, a sign_hint along the shaft; with return_info each is that row's path
+        code (negative: the refusal) and reason, NaN J, the other rows answered.
     """
     workers = I.workers(workers)
+    if noise is not None:
+        _noise.checked(noise)
     if port_hint is None and sign_hint is None and not return_info and held == "port" and out is None:
         J = _FAST(wrist_pose, tip_pose, length, bending_tol, 0)
         if J.__class__ is np.ndarray:
@@ -308,7 +357,7 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     where = "flexion_jacobian_3d"
     rows, codes, batched, inputs = _run(wrist_pose, tip_pose, length, port_hint, sign_hint,
                                         bending_tol, offset + 9, where, workers, out,
-                                        keep=return_info)
+                                        keep=return_info, rows_flagged=return_info)
     J = into(out, _matrices(rows, offset, batched))
     if not return_info:
         _raise_invalid(codes, batched, where)
@@ -317,9 +366,12 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     # full pipeline, is made when read, from copies of the inputs (docs/performance.md)
     valid = _decide().path_valid(codes).astype(bool)
     if not batched:
+        if out is None:  # its own array, as the C entry's answer of the same call
+            J = J.copy()
         return J, FlexionInfo3D(int(codes[0]), bool(valid[0]),
                                 _estimate(_run(wrist_pose, tip_pose, length, port_hint, sign_hint,
-                                               bending_tol, _N_OUT, where)[0], codes, False))
+                                               bending_tol, _N_OUT, where, rows_flagged=True)[0],
+                                          codes, False))
     wrist, tip, length, ph, sh, tol = inputs
     later = (_later_estimate, wrist, tip, length, _kept(ph, port_hint), sh, tol, workers, codes)
     return J, FlexionInfo3D(codes.astype(int), valid, later)

@@ -15,7 +15,7 @@ from flexjac._runtime.batch_args import out_array, workers
 from flexjac._runtime.validate import nonnegative_scalar, positive_scalar
 
 __all__ = ["common_rows", "hint", "nonnegative_scalar", "out_array", "poses", "positive_number",
-           "positive_scalar", "rows", "sign_hint", "workers"]
+           "positive_scalar", "rows", "scalar_first", "sign_hint", "tangents", "workers"]
 
 
 def rows(x, name: str, width: int) -> tuple[np.ndarray, bool]:
@@ -59,13 +59,17 @@ def poses(wrist_pose, tip_pose, where: str):
     return wrist, tip, bw or bt
 
 
-def hint(value, name: str, n: int, width: int = 3):
+def hint(value, name: str, n: int, width: int = 3, finite: bool = True):
     """A per-row hint (``port_hint``): None, or finite (1 or N, width) rows.  Refused at input
     when a value is not finite, even where no row would need the hint: a NaN is a mistake
-    whether or not this batch happens to read it."""
+    whether or not this batch happens to read it.  ``finite=False`` (return_info): a non-finite
+    row of a per-row hint (N, width) is that row's refusal (the C's NONFINITE_INPUT), not the
+    call's; one hint for every row is the call's argument and still refused."""
     if value is None:
         return None
-    arr, batched = V.rows(value, name, width)
+    arr, batched = rows(value, name, width)
+    if finite or not batched or len(arr) != n:
+        arr, batched = V.rows(value, name, width)
     if batched and len(arr) not in (1, n):
         raise ValueError(f"{name} has {len(arr)} rows but the poses have {n}")
     return arr
@@ -92,3 +96,43 @@ def positive_number(value, name: str, unit: str) -> float:
         raise ValueError(f"{name}: expected a finite real number > 0 ({unit}), got {value!r} "
                          f"({type(value).__name__})")
     return x
+
+
+def tangents(q: np.ndarray) -> np.ndarray:
+    """The sensor +z axes, world, (N, 3), of quaternions (N, 4) scalar last (x, y, z, w), each
+    divided by its norm: the third column of the rotation matrix."""
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    x, y, z, w = q.T
+    return np.column_stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+
+
+def scalar_first(wrist: np.ndarray, tip: np.ndarray, codes: np.ndarray, angle: float) -> str | None:
+    """The argument ("wrist_pose", "tip_pose" or "wrist_pose and tip_pose") whose quaternions
+    look scalar first, or None.  A pose looks so when its +z, once the columns are read as
+    (w, x, y, z), is within ``angle`` (rad) of the chord in every row with finite numbers, and
+    as given is beyond ``angle`` in more than half of them and in the first row off the flexion
+    path (``codes`` != 0).  (Not "beyond in every row": a misread rotation's +z points anywhere,
+    within 0.5 rad of the chord in 6 % of rows.)  A batch of correct poses is dismissed by that
+    first row before any other row is looked at."""
+    finite = np.isfinite(wrist).all(axis=1) & np.isfinite(tip).all(axis=1)
+    first = np.flatnonzero((codes != 0) & finite)
+    if first.size == 0:
+        return None
+    cos = np.cos(angle)
+
+    def looks(pose, rows, share):
+        chord = tip[rows, :3] - wrist[rows, :3]
+        norm = np.linalg.norm(chord, axis=1)
+        if not (norm > 0).all() or not (np.linalg.norm(pose[rows, 3:], axis=1) > 0).all():
+            return False
+        chord = chord / norm[:, None]
+        given = (tangents(pose[rows, 3:]) * chord).sum(axis=1)
+        reordered = (tangents(pose[rows][:, [4, 5, 6, 3]]) * chord).sum(axis=1)
+        return bool((given < cos).mean() > share and (reordered > cos).all())
+
+    names = []
+    for pose, name in ((wrist, "wrist_pose"), (tip, "tip_pose")):
+        # the first flagged row alone (a batch of right poses is decided here), then every row
+        if looks(pose, first[:1], 0.5) and looks(pose, np.flatnonzero(finite), 0.5):
+            names.append(name)
+    return " and ".join(names) or None
