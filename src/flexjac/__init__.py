@@ -25,6 +25,7 @@ from flexjac._runtime.errors import (
 )
 
 if TYPE_CHECKING:  # what type checkers see; at run time each name loads on first use
+    from flexjac._runtime.noise import TrackerNoise
     from flexjac.casadi import casadi_function
     from flexjac.effects.model import EffectModel, load_model
     from flexjac.planar.api import (
@@ -65,6 +66,7 @@ _SOURCES = {
     "flexjac.threed.port_given": ("forward_3d", "lever_jacobian_3d"),
     "flexjac.threed.results": ("Estimate3D", "FlexionInfo3D", "ForwardResult3D"),
     "flexjac.threed.control": ("controller_step_3d",),
+    "flexjac._runtime.noise": ("TrackerNoise",),
 }
 _LAZY = {name: module for module, names in _SOURCES.items() for name in names}
 

@@ -101,6 +101,10 @@ ORACLES: dict[str, str] = {
     **_all("Dataset", _D + "test_planar_dataset_fields_are_the_files_cells",
            "sample split length_m ei_n_m2 noise description path t wrist_wrench x_w y_w theta_w "
            "x_t y_t theta_t x_p y_p fx_t fy_t n_samples"),
+    "Dataset.tracker_noise": "tests/planar/test_tracker_noise.py::"
+                             "test_the_sidecar_records_the_noise_and_reads_it_back",
+    "Dataset3D.tracker_noise": "tests/threed/test_tracker_gates.py::"
+                               "test_a_3d_sidecar_declares_the_tracker_noise",
     **_all("Dataset3D", _D + "test_3d_dataset_fields_are_the_files_cells",
            "sample split length_m ei_n_m2 noise description path t wrist_wrench wrist_pose "
            "tip_pose port tip_force n_samples"),

@@ -62,7 +62,7 @@ def test_a_3d_file_loads_into_pose_arrays(tmp_path):
 
 def _bad_norm(i, cells):
     if i == 1:
-        cells["qw_t"] = "0.70711"  # norm 1 + 2.3e-6
+        cells["qw_t"] = "0.7089"  # norm 1 + 1.27e-3: beyond QUATERNION_NORM_TOL (1e-3)
 
 
 def _nan(i, cells):
@@ -72,7 +72,7 @@ def _nan(i, cells):
 
 @pytest.mark.parametrize("edit, columns, message", [
     (_bad_norm, REQUIRED_COLUMNS_3D,
-     r"row 3, columns 'qx_t', 'qy_t', 'qz_t', 'qw_t': the tip quaternion has norm 1.0000022"),
+     r"row 3, columns 'qx_t', 'qy_t', 'qz_t', 'qw_t': the tip quaternion has norm 1.00126"),
     (_nan, REQUIRED_COLUMNS_3D, r"row 4, column 'fz_t': nan is not a finite number"),
     (None, tuple(c for c in REQUIRED_COLUMNS_3D if c != "qy_w"),
      r"row 1 \(header\), column 'qy_w': missing required column"),
@@ -90,12 +90,14 @@ def test_bad_cells_are_refused_naming_file_row_and_column(tmp_path, edit, column
 
 
 def test_a_quaternion_within_the_tolerance_loads_unchanged(tmp_path):
-    """Norm 1 within 1e-6 is accepted and returned as recorded (not renormalised)."""
+    """Norm 1 within QUATERNION_NORM_TOL (1e-3: a tracker's 4-decimal output, float32) is
+    accepted and returned as recorded (not renormalised: the pipeline divides by the norm)."""
     def edit(i, cells):
-        cells["qw_w"] = "0.7071072"  # norm 1 + 3.6e-7
+        cells["qw_w"] = "0.7074"  # norm 1 + 2.1e-4
+        cells["qy_t"] = "0.7071"  # a tracker's 4 decimals
 
     data = load_dataset_3d(_write(tmp_path, edit=edit))
-    assert data.wrist_pose[0, 6] == 0.7071072
+    assert data.wrist_pose[0, 6] == 0.7074 and data.tip_pose[0, 4] == 0.7071
 
 
 def test_planar_loader_and_diagnose_refuse_a_3d_file(tmp_path, capsys):

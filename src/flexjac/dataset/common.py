@@ -17,6 +17,8 @@ from typing import Self
 
 import numpy as np
 
+from flexjac._runtime.noise import PRESETS, TrackerNoise
+
 SPLIT_VALUES = ("train", "test")
 TIME_COLUMN = "t"  # optional, s, non-decreasing
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
@@ -33,7 +35,10 @@ class Session:
     """What every loaded session has, planar or 3-D: ``sample`` (N,) the ids (str), ``split``
     (N,) 'train'/'test' labels or None, the sidecar's ``length_m`` (m), ``ei_n_m2`` (N m^2),
     ``noise`` and ``description``, the ``path`` read, ``t`` (N,) the time column (s,
-    non-decreasing) or None, and the wrist force/torque sensor's ``wrist_wrench`` or None."""
+    non-decreasing) or None, and the wrist force/torque sensor's ``wrist_wrench`` or None.
+    ``tracker_noise``: the sidecar's noise as a flexjac.TrackerNoise (its ``preset`` and its
+    numbers over the preset's; None where it declares no tracker noise), the ``noise=`` the
+    pipelines take, so that a tool and a caller use the same one."""
 
     sample: np.ndarray
     split: np.ndarray | None
@@ -44,6 +49,7 @@ class Session:
     path: Path | None = None
     t: np.ndarray | None = None
     wrist_wrench: np.ndarray | None = None
+    tracker_noise: TrackerNoise | None = None
 
     def __len__(self) -> int:
         return len(self.sample)
@@ -90,7 +96,7 @@ NOISE_MIN = 1e-12  # a noise std below this (but > 0) is 0 for float64 covarianc
 #: The sidecar's noise keys: (unit, the largest std accepted; None: the shaft length).  A std
 #: beyond these is a unit mistake (mm for m, degrees for rad), not a sensor.
 NOISE_KEYS = {"position_m": ("m", None), "angle_rad": ("rad", math.pi),
-              "force_n": ("N", 1e6), "moment_n_m": ("N m", 1e6)}
+              "orientation_rad": ("rad", math.pi), "force_n": ("N", 1e6), "moment_n_m": ("N m", 1e6)}
 
 
 def noise_problem(key: str, value: float, length_m: float) -> str | None:
@@ -152,7 +158,9 @@ def _positive(value, where: str, unit: str, bounds: tuple[float, float] | None =
 
 
 def _read_sidecar(csv_path: Path, length, ei):
-    """(length_m, ei_n_m2, noise, description) from NAME.json and the overrides."""
+    """(length_m, ei_n_m2, noise, description, tracker_noise) from NAME.json and the
+    overrides.  A ``noise.preset`` (flexjac.TrackerNoise's presets) gives ``position_m``,
+    ``angle_rad`` and ``orientation_rad`` where the sidecar does not give its own."""
     json_path = csv_path.with_suffix(".json")
     if length is not None:
         length = _positive(length, f"{csv_path}: --length", "m", LENGTH_BOUNDS_M)
@@ -160,7 +168,7 @@ def _read_sidecar(csv_path: Path, length, ei):
         ei = _positive(ei, f"{csv_path}: --ei", "N m^2", EI_BOUNDS_N_M2)
     if not os.path.lexists(json_path) or os.path.isdir(json_path):
         if length is not None and ei is not None:
-            return length, ei, None, ""
+            return length, ei, None, "", None
         raise DatasetError(f"{json_path}: sidecar not found (it must sit next to {csv_path.name}"
                            "; or give both --length and --ei)")
     check_dataset_file(json_path)
@@ -197,9 +205,33 @@ def _read_sidecar(csv_path: Path, length, ei):
                 if problem is not None:
                     raise DatasetError(f"{where} {problem}, got {noise[key]!r}")
                 parsed[key] = value
+        tracker = _tracker_noise(noise, parsed, json_path)
         noise = parsed
+    else:
+        tracker = None
     description = meta.get("description")
-    return length, ei, noise, "" if description is None else str(description)
+    return length, ei, noise, "" if description is None else str(description), tracker
+
+
+def _tracker_noise(noise: dict, parsed: dict, json_path: Path) -> TrackerNoise | None:
+    """The TrackerNoise of the sidecar's ``noise`` object; ``parsed`` (its numbers) gets the
+    preset's where the sidecar gives none, so the tools that read the numbers (diagnose) see
+    the preset too."""
+    preset = noise.get("preset")
+    if preset is not None:
+        if preset not in PRESETS:
+            raise DatasetError(f"{json_path}: key 'noise.preset' must be one of "
+                               f"{', '.join(sorted(PRESETS))}, got {preset!r}")
+        own = PRESETS[preset].to_sidecar()
+        for key in ("position_m", "angle_rad", "orientation_rad"):
+            parsed.setdefault(key, own[key])
+    given = {k: parsed[k] for k in ("position_m", "angle_rad", "orientation_rad") if k in parsed}
+    try:
+        return TrackerNoise.from_sidecar({**given, **({"preset": preset} if preset else {}),
+                                          **({"covariance": noise["covariance"]}
+                                             if "covariance" in noise else {})})
+    except ValueError as exc:
+        raise DatasetError(f"{json_path}: key 'noise': {exc}") from None
 
 
 # ------------------------------------------------------------------ CSV

@@ -37,6 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._runtime.noise import PRESETS, TrackerNoise
 from flexjac._runtime.outputs import replacing
 from flexjac.dataset.common import (
     _COINCIDE_REL,
@@ -178,7 +179,7 @@ def load_dataset(csv_path: str | Path, *, length: float | None = None,
         (values, sample, split), row_numbers = fast, None
         if sample is None:
             sample = np.arange(len(values["x_w"])).astype(str)
-    length_m, ei_n_m2, noise, description = _read_sidecar(path, length, ei)
+    length_m, ei_n_m2, noise, description, tracker = _read_sidecar(path, length, ei)
     t = values.pop(TIME_COLUMN, None)
     wrench = [values.pop(c) for c in WRENCH_COLUMNS if c in values]
     if 0 < len(wrench) < len(WRENCH_COLUMNS):
@@ -202,7 +203,7 @@ def load_dataset(csv_path: str | Path, *, length: float | None = None,
         values["x_t"], values["y_t"], values["theta_t"])
     return Dataset(**values, sample=sample, split=split, length_m=length_m,
                    ei_n_m2=ei_n_m2, noise=noise, description=description, path=path, t=t,
-                   wrist_wrench=np.column_stack(wrench) if wrench else None)
+                   wrist_wrench=np.column_stack(wrench) if wrench else None, tracker_noise=tracker)
 
 
 def _header(path: Path, text: str) -> list[str]:
@@ -216,7 +217,8 @@ def _header(path: Path, text: str) -> list[str]:
 # ------------------------------------------------------------------ writing
 def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path, *,
                   length_m: float | None = None, ei_n_m2: float | None = None,
-                  noise: Mapping[str, float] | None = None, description: str | None = None,
+                  noise: Mapping[str, float] | TrackerNoise | None = None,
+                  description: str | None = None,
                   split: np.ndarray | None = None, sample: np.ndarray | None = None,
                   overwrite: bool = False) -> tuple[Path, Path]:
     """Write ``NAME.csv`` and its sidecar ``NAME.json`` by the contract.
@@ -224,7 +226,9 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
     ``data`` is a :class:`Dataset` or a mapping with the required columns
     (arrays of shape (N,), SI units); keyword arguments override the
     Dataset's metadata (``length_m`` and ``ei_n_m2`` are required for a
-    mapping).  Only the contract's columns are written (``sample`` first, the time
+    mapping).  ``noise``: the sidecar's numbers, or a flexjac.TrackerNoise (written as its
+    preset's name and numbers; a Dataset's own ``tracker_noise`` is written so too).
+    Only the contract's columns are written (``sample`` first, the time
     ``t`` if the data has it, ``split`` last if given); floats round-trip exactly.  Refuses to
     replace an existing CSV or sidecar unless ``overwrite=True``.  Returns
     (csv_path, json_path).
@@ -235,7 +239,11 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
         columns = data.columns()
         length_m = data.length_m if length_m is None else length_m
         ei_n_m2 = data.ei_n_m2 if ei_n_m2 is None else ei_n_m2
-        noise = data.noise if noise is None else noise
+        if noise is None:
+            noise = data.noise
+            tn = data.tracker_noise
+            if tn is not None and tn.name in PRESETS and PRESETS[tn.name] == tn:
+                noise = {**(noise or {}), "preset": tn.name}  # its numbers are in data.noise
         description = data.description if description is None else description
         split = data.split if split is None else split
         sample = data.sample if sample is None else sample
@@ -283,8 +291,10 @@ def write_dataset(data: Dataset | Mapping[str, np.ndarray], csv_path: str | Path
             row = [sample[i], *(repr(float(arrays[c][i])) for c in written)]
             writer.writerow(row + ([split[i]] if split is not None else []))
     meta: dict = {"length_m": length_m, "ei_n_m2": ei_n_m2}
-    if noise is not None:
-        meta["noise"] = {k: float(v) for k, v in noise.items()}
+    if isinstance(noise, TrackerNoise):  # its preset's name and numbers (TrackerNoise.to_sidecar)
+        meta["noise"] = noise.to_sidecar()
+    elif noise is not None:
+        meta["noise"] = {k: v if k in ("preset", "covariance") else float(v) for k, v in noise.items()}
     meta["description"] = description or ""
     with replacing(json_path, "w", overwrite=overwrite, encoding="utf-8") as handle:
         json.dump(meta, handle, indent=2)

@@ -12,9 +12,10 @@ force/torque sensor's ``fx_w, fy_w, fz_w, mx_w, my_w, mz_w`` (all six or none).
 Errors follow flexjac.dataset's convention (the same :class:`~flexjac.dataset.DatasetError`,
 the file, ``row R`` = the CSV line number, header = row 1, and the column): a missing required
 column, an empty / NaN / inf / non-numeric cell, a quaternion whose norm is not 1 within
-1e-6 (the contract's tolerance), wrist and tip that coincide, time going backwards.  The
-sidecar is read exactly as for planar datasets.  The quaternions are returned as recorded
-(not renormalised, not sign-canonicalised).
+QUATERNION_NORM_TOL (1e-3, the pipeline's: 4-decimal and float32 output pass), wrist and tip
+that coincide, time going backwards.  The sidecar is read exactly as for planar datasets.
+The quaternions are returned as recorded (not renormalised, not sign-canonicalised): the
+pipeline divides each by its norm.
 
 The planar loader (:func:`flexjac.dataset.load_dataset`) refuses a 3-D file with a message
 saying so (:func:`refuse_3d_header`): ``flexjac diagnose`` is planar.
@@ -27,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from flexjac._runtime import artifact as _artifact
 from flexjac.dataset.common import (
     _COINCIDE_REL,
     TIME_COLUMN,
@@ -51,7 +53,9 @@ REQUIRED_COLUMNS_3D = (*POSITION_COLUMNS["wrist"], *QUATERNION_COLUMNS["wrist"],
                        *POSITION_COLUMNS["tip"], *QUATERNION_COLUMNS["tip"],
                        *POSITION_COLUMNS["port"], *FORCE_COLUMNS)
 WRENCH_COLUMNS_3D = ("fx_w", "fy_w", "fz_w", "mx_w", "my_w", "mz_w")
-QUATERNION_NORM_TOL = 1e-6  # the contract: a quaternion whose norm is not 1 within 1e-6 is an error
+#: A quaternion whose norm is not 1 within this is an error: the 3-D pipeline's gate, read from
+#: its generated decisions (derive/threed/decisions.py), so the file and the call agree.
+QUATERNION_NORM_TOL = float(_artifact.load(_artifact.shipped("threed")).decide.QUATERNION_NORM_TOL)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -124,7 +128,7 @@ def load_dataset_3d(csv_path: str | Path, *, length: float | None = None,
                 f"{path}: row {row_numbers[i]}, columns {', '.join(repr(c) for c in cols)}: the "
                 f"{end} quaternion has norm {norm[i]:.9g}, not 1 within {QUATERNION_NORM_TOL:g} "
                 f"({bad.size} such row(s))")
-    length_m, ei_n_m2, noise, description = _read_sidecar(path, length, ei)
+    length_m, ei_n_m2, noise, description, tracker = _read_sidecar(path, length, ei)
 
     def stack(cols):
         return np.column_stack([values[c] for c in cols])
@@ -144,7 +148,8 @@ def load_dataset_3d(csv_path: str | Path, *, length: float | None = None,
     return Dataset3D(wrist_pose=wrist, tip_pose=tip, port=stack(POSITION_COLUMNS["port"]),
                      tip_force=stack(FORCE_COLUMNS), sample=sample, split=split,
                      length_m=length_m, ei_n_m2=ei_n_m2, noise=noise, description=description,
-                     path=path, t=t, wrist_wrench=stack(WRENCH_COLUMNS_3D) if wrench_present else None)
+                     path=path, t=t, wrist_wrench=stack(WRENCH_COLUMNS_3D) if wrench_present else None,
+                     tracker_noise=tracker)
 
 
 __all__ = ["QUATERNION_NORM_TOL", "REQUIRED_COLUMNS_3D", "WRENCH_COLUMNS_3D", "Dataset3D",

@@ -15,6 +15,7 @@ import threading
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Concatenate, ParamSpec, TypeVar
 
+from flexjac._runtime import noise as _noise
 from flexjac._runtime.constants import BATCH_MIN_ROWS, BENDING_TOL, ONE_THREAD
 from flexjac._runtime.errors import ArtifactError, BuildError, MissingExtraError, StaleBuildError
 from flexjac._runtime.once import on_first_use
@@ -35,21 +36,36 @@ _R = TypeVar("_R")
 _ENTRY_LOCK = threading.Lock()
 
 
-@on_first_use
-def paper_model() -> Model:
+def _with_noise(model: Model, noise: _noise.TrackerNoise | str | None = None) -> Model:
+    return model if noise is None else model.with_noise(noise)
+
+
+def paper_model(noise: _noise.TrackerNoise | str | None = None) -> Model:
     """The paper's model (the artifact shipped with the package), loaded on first use.
+
+    Parameters
+    ----------
+    noise : flexjac.TrackerNoise or str, optional
+        The tracker's noise (or a preset's name, "liberty", "aurora"): the model returned
+        carries it as the default ``noise=`` of its calls (:meth:`Model.with_noise`).
 
     Returns
     -------
     Model
-        The same object on every call (thread-safe).
+        Without ``noise`` the same object on every call (thread-safe); with it a copy that
+        shares the loaded backend.
 
     Raises
     ------
     ArtifactError
         The shipped artifact is missing a file or does not match its manifest.
+    ValueError
+        ``noise`` is neither a TrackerNoise, a preset's name nor None.
     """
-    return Model()
+    return Model()  # made once by on_first_use (without options); noise= is _with_noise's
+
+
+paper_model = on_first_use(paper_model, vary=_with_noise)
 
 
 def _on_paper_model(method: Callable[Concatenate[Model, _P], _R]) -> Callable[_P, _R]:
@@ -80,8 +96,11 @@ controller_step = _on_paper_model(Model.controller_step)
 def flexion_jacobian(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: float, *,
                      port_hint: ArrayLike | None = None, return_info: bool = False,
                      bending_tol: float = BENDING_TOL, workers: int = ONE_THREAD,
-                     out: ndarray | None = None) -> ndarray | tuple[ndarray, FlexionInfo]:
+                     out: ndarray | None = None,
+                     noise: _noise.TrackerNoise | str | None = None) -> ndarray | tuple[ndarray, FlexionInfo]:
     model = paper_model()
+    if noise is not None:
+        _noise.checked(noise)
     fast = model._fast
     # workers and out (any but the defaults) are the model's to check and honour
     if fast is not None and out is None and workers is ONE_THREAD:

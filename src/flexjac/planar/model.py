@@ -19,6 +19,7 @@ import numpy as np
 from flexjac._runtime import backend as _backend
 from flexjac._runtime import batch_args as _batch_args
 from flexjac._runtime import batch_build as _batch
+from flexjac._runtime import noise as _noise
 from flexjac._runtime import validate as V
 from flexjac._runtime.batch_build import MIN_ROWS as _BATCH_MIN_ROWS
 from flexjac._runtime.constants import BENDING_TOL  # noqa: E402  (re-exported)
@@ -70,6 +71,8 @@ class Model(PortGivenMethods):
     #: The result type of return_info=True (flexjac.flexion_jacobian builds it from the
     #: binding's info mode without a further call here).
     _info_type = R.FlexionInfo
+    #: The tracker's noise this model's calls use where a call gives none (paper_model(noise=)).
+    noise: _noise.TrackerNoise | None = None
 
     def __init__(self, folder: Path | None = None, *, backend: str | None = None):
         self.backend = _backend.load(folder, prefer=backend)
@@ -79,6 +82,31 @@ class Model(PortGivenMethods):
         self._fast = self.backend.fast_flexion if self._has_paper_pipeline() else None
         self._fast_step = self.backend.fast_controller_step if self._fast is not None else None
         self.name = self.artifact.name
+
+    def with_noise(self, noise: _noise.TrackerNoise | str | None) -> Model:
+        """This model with ``noise`` (a flexjac.TrackerNoise or a preset's name) as the default
+        ``noise=`` of its calls: a shallow copy sharing the loaded backend.
+
+        Parameters
+        ----------
+        noise : TrackerNoise, str or None
+            The tracker's noise (docs/noise.md); None: no declared noise.
+
+        Returns
+        -------
+        Model
+            A new Model; ``self`` is unchanged.
+
+        Raises
+        ------
+        ValueError
+            ``noise`` is neither a TrackerNoise, a preset's name nor None.
+        """
+        import copy
+
+        other = copy.copy(self)
+        other.noise = _noise.checked(noise)
+        return other
 
     def _has_paper_pipeline(self) -> bool:
         """The C binding's pipeline entry points evaluate "flexion_jacobian" as the paper
@@ -105,7 +133,8 @@ class Model(PortGivenMethods):
     # -- the paper's pipeline ------------------------------------------------
     def flexion_jacobian(self, wrist_pose, tip_pose, length, *, port_hint=None,
                          return_info: bool = False, bending_tol: float = BENDING_TOL,
-                         workers: int = _ONE_THREAD, out: np.ndarray | None = None
+                         workers: int = _ONE_THREAD, out: np.ndarray | None = None,
+                         noise: _noise.TrackerNoise | str | None = None
                          ) -> np.ndarray | tuple[np.ndarray, R.FlexionInfo]:
         """J_i = d p_t / d p_w from the measured endpoint poses (the paper's pipeline).
 
@@ -139,6 +168,11 @@ class Model(PortGivenMethods):
             no first-touch page faults when a buffer is reused); every other path computes J
             as without it and copies it in (the same numbers).  It may not share memory with
             an input; after an error its contents are unspecified.
+        noise : flexjac.TrackerNoise or str, optional
+            The tracker's noise (or a preset's name: "liberty", "aurora"; default the model's
+            own, :meth:`with_noise`), checked here.  J, the path codes and the info do not
+            depend on it yet: it is the input of the per-call convergence bound and the
+            statistical straight test (docs/noise.md).
 
         Returns
         -------
@@ -158,6 +192,8 @@ class Model(PortGivenMethods):
             that is not real numbers (text, complex, bool, None).
         """
         # the keywords' checks only when one is given: the common call pays two identity tests
+        if noise is not None:
+            _noise.checked(noise)
         if out is not None or workers is not _ONE_THREAD:
             workers = _batch_args.workers(workers)
             if out is not None:

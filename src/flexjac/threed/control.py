@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from flexjac._runtime import noise as _noise
 from flexjac._runtime import quaternion as Q
 from flexjac._runtime import validate as V
 from flexjac._runtime.errors import FlexionError
@@ -42,6 +43,12 @@ def _model():
     return api.flexion_jacobian_3d, api.orientation_jacobian
 
 
+def _model_decide():
+    from flexjac.threed import api
+
+    return api._decide()
+
+
 def _common_rows(named: dict[str, np.ndarray], n: int | None = None) -> int:
     """The common row count N (the largest, unless given); a single row broadcasts to it.  Rows
     that differ otherwise are refused in the planar controller's words (_validate.same_rows)."""
@@ -59,7 +66,8 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
                        length: float, *, target_orientation: ArrayLike | None = None,
                        position_weight: float = 1.0, orientation_weight: float = 0.1,
                        orientation_reading: str = "exact",
-                       robot_jacobian: ArrayLike | None = None) -> np.ndarray:
+                       robot_jacobian: ArrayLike | None = None,
+                       noise: _noise.TrackerNoise | str | None = None) -> np.ndarray:
     """Eq. (4) with the 3x3 flexion Jacobian: the joint step from the measured 6-DoF poses.
 
     Parameters
@@ -83,6 +91,10 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
     robot_jacobian : array_like, shape (3, k) or (N, 3, k), optional
         J_r = d p_w / d theta (default: the identity, a Cartesian wrist, k = 3).  Without
         orientation rows J_i J_r must be square (k = 3).
+    noise : flexjac.TrackerNoise or str, optional
+        The tracker's noise (or a preset's name: "liberty", "aurora"), checked here.  The
+        result does not depend on it yet: it is the input of the per-call convergence bound
+        and the statistical straight test (docs/noise.md).
 
     Returns
     -------
@@ -98,8 +110,9 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
         Malformed input, named by argument (row and column for the arrays, as in the planar
         :func:`flexjac.controller_step`): input that is not real numbers, shapes, non-finite
         numbers, a non-unit target quaternion, length <= 0, weights <= 0, robot_jacobian of
-        the wrong shape.
+        the wrong shape, a noise that is no TrackerNoise or preset name.
     """
+    _noise.checked(noise)
     wrist, batched = V.rows(wrist_pose, "wrist_pose", 7)
     tip, batched_t = V.rows(tip_pose, "tip_pose", 7)
     target, batched_g = V.rows(target_position, "target_position", 3)
@@ -122,10 +135,14 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, target_positi
     A, rhs = J, target - tip[:, :3]
     if target_orientation is not None:
         q_d, batched_q = V.rows(target_orientation, "target_orientation", 4)
-        bad = np.abs(np.linalg.norm(q_d, axis=1) - 1) > 1e-6
+        # the poses' tolerance (renormalized within it), from the generated decisions
+        tol = float(_model_decide().QUATERNION_NORM_TOL)
+        norm = np.linalg.norm(q_d, axis=1)
+        bad = ~(np.abs(norm - 1) <= tol)
         if bad.any():
             raise ValueError(f"target_orientation: row {int(np.argmax(bad))} is not a unit "
-                             "quaternion (norm 1 within 1e-6)")
+                             f"quaternion (norm 1 within {tol!r})")
+        q_d = q_d / norm[:, None]
         _common_rows({**given, "target_orientation": q_d}, n)
         batched = batched or batched_q
         W = np.asarray(orient(w_in, t_in, length, reading=orientation_reading)).reshape(n, 3, 3)

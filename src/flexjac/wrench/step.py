@@ -11,6 +11,7 @@ from __future__ import annotations
 import threading
 from typing import TYPE_CHECKING
 
+from flexjac._runtime import noise as _noise
 from flexjac._runtime.constants import BENDING_TOL
 from flexjac.planar import api as planar
 
@@ -27,7 +28,8 @@ def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_po
                     length: float, *, robot_jacobian: ArrayLike | None = None,
                     port_hint: ArrayLike | None = None, bending_tol: float = BENDING_TOL,
                     wrist_wrench: ArrayLike | None = None, port_position: ArrayLike | None = None,
-                    ei: float | None = None) -> ndarray:
+                    ei: float | None = None,
+                    noise: _noise.TrackerNoise | str | None = None) -> ndarray:
     """Eq. (4): the joint step (J_i J_r)^-1 (p_desired - p_t).
 
     With ``wrist_wrench`` the measurement is the wrist force/torque sensor instead of the tip
@@ -45,6 +47,10 @@ def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_po
         The calibrated port, m (required with wrist_wrench).
     ei : float, optional
         Nominal EI, N m^2 (required with wrist_wrench).
+    noise : flexjac.TrackerNoise or str, optional
+        The tracker's noise (or a preset's name: "liberty", "aurora"), checked here.  The
+        result does not depend on it yet: it is the input of the per-call convergence bound
+        and the statistical straight test (docs/noise.md).
 
     Returns
     -------
@@ -57,8 +63,10 @@ def controller_step(wrist_pose: ArrayLike, tip_pose: ArrayLike | None, target_po
         J_i cannot be formed (or the wrench estimate is flagged), or J_i J_r is singular.
     ValueError
         Malformed input (shapes, non-finite numbers, input that is not real numbers: text,
-        complex, bool, None; length <= 0); a wrench without port_position or ei.
+        complex, bool, None; length <= 0); a wrench without port_position or ei; a noise
+        that is no TrackerNoise or preset name.
     """
+    _noise.checked(noise)
     if wrist_wrench is not None:
         from flexjac.wrench import api as wrench
 
