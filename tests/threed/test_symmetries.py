@@ -11,8 +11,9 @@
    (a wrist displacement) R dtheta; lengths, forces, eigenvalues, slopes and path codes stay.
 3. The roll the model ignores (section 2: the wrist roll is free, the tip frame is the wrist
    frame transported): turning both sensor frames about their own z axes (the shaft tangent) by
-   one angle changes nothing; turning the tip's alone by psi within the twist gate (|psi| < 0.05
-   rad) changes only the measured twist, by psi; forward_3d's wrist_roll turns both frames so.
+   one angle changes nothing; turning the tip's alone by any psi (a mounting roll: no gate
+   refuses it, docs/noise.md) changes only the measured twist, by psi; forward_3d's wrist_roll
+   turns both frames so.
 4. One input, four spellings: a single pose and the batch of one, a list and its array, float32
    and its float64 upcast give the same bits.
 """
@@ -261,9 +262,10 @@ def test_one_roll_of_both_sensors_about_the_shaft_changes_nothing(c, psi):
 
 
 @SETTINGS
-@given(c=S.configurations_3d(), psi=st.floats(-0.045, 0.045), which=st.sampled_from(["tip", "wrist"]))
-def test_a_relative_roll_within_the_twist_gate_changes_only_the_twist(c, psi, which):
-    """One sensor turned by psi (|psi| < 0.05 rad, the twist gate) about its own z axis: J, W and
+@given(c=S.configurations_3d(), psi=st.floats(-3.0, 3.0), which=st.sampled_from(["tip", "wrist"]))
+def test_a_relative_roll_changes_only_the_twist(c, psi, which):
+    """One sensor turned by psi (up to 3 rad: a mounting roll; the twist gate is retired) about
+    its own z axis: J, W and
     the estimate are unchanged (the model reads only the tangents), the row stays valid, and the
     twist changes by psi (+psi for the tip, -psi for the wrist)."""
     w2 = S.roll_pose(c.wrist_pose, psi) if which == "wrist" else c.wrist_pose

@@ -63,6 +63,7 @@ static inline int flexjac_threed_bend_status(double wrist_tangent_along_chord,
         double tip_tangent_along_chord, double plane_residual, double twist,
         double slope_difference, double port_arc_length, double length, double bending_tol,
         int j_ok) {
+    (void)twist; /* kept in the signature for its callers; the twist gate is retired */
     return ((!(((int)(tip_tangent_along_chord > 0)) & ((int)(wrist_tangent_along_chord > 0)) & ((int)(flexjac_is_finite(tip_tangent_along_chord) == 1)) & ((int)(flexjac_is_finite(wrist_tangent_along_chord) == 1)))) ? 8 : ((!(((int)(plane_residual <= 0.0025000000000000001)) & ((int)(flexjac_is_finite(plane_residual) == 1)))) ? 9 : ((!(((int)(flexjac_is_finite(slope_difference) == 1)) & ((int)(bending_tol < fabs(slope_difference))))) ? 1 : ((!(((int)(length > port_arc_length)) & ((int)(port_arc_length > 0)) & ((int)(flexjac_is_finite(port_arc_length) == 1)))) ? 2 : ((j_ok != 1) ? 3 : 0)))));
 }
 
