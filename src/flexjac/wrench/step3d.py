@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from flexjac._runtime import noise as _noise
 from flexjac._runtime import validate as V
 from flexjac.threed import control
 from flexjac.wrench import threed as wrench3d
@@ -31,7 +32,8 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike | None,
                        robot_jacobian: ArrayLike | None = None,
                        wrist_wrench: ArrayLike | None = None,
                        port_position: ArrayLike | None = None, ei: float | None = None,
-                       wrench_frame: str = "world") -> np.ndarray:
+                       wrench_frame: str = "world",
+                       noise: _noise.TrackerNoise | str | None = None) -> np.ndarray:
     """Eq. (4) with the 3x3 flexion Jacobian: the joint step from the 6-DoF poses or the wrench.
 
     Without ``wrist_wrench``: :func:`flexjac.threed.controller_step_3d` (the measured wrist and
@@ -57,6 +59,9 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike | None,
         Nominal EI, N m^2 (required with wrist_wrench).
     wrench_frame : {"world", "sensor"}, default "world"
         The wrench's frame (:func:`flexjac.estimate_from_wrench_3d`'s ``frame``).
+    noise : flexjac.TrackerNoise, preset name or None
+        The tracker's noise, as in :func:`flexjac.threed.controller_step_3d` (checked; the
+        step does not depend on it yet).
 
     Returns
     -------
@@ -77,8 +82,9 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike | None,
         return control.controller_step_3d(
             wrist_pose, tip_pose, target_position, length, target_orientation=target_orientation,
             position_weight=position_weight, orientation_weight=orientation_weight,
-            orientation_reading=orientation_reading, robot_jacobian=robot_jacobian)
+            orientation_reading=orientation_reading, robot_jacobian=robot_jacobian, noise=noise)
     where = "controller_step_3d"
+    _noise.checked(noise)
     if ei is None:
         raise ValueError(f"{where}: a wrist_wrench needs ei (N m^2): the wrench gives F_p, the "
                          "model F_p/EI")
