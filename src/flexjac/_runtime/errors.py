@@ -47,3 +47,34 @@ def reraise_interrupt(exc: BaseException) -> None:
     run the command to its end."""
     if interrupted(exc):
         raise KeyboardInterrupt from exc
+
+
+def exit_on_swallowed_interrupt(code: int = 130) -> None:
+    """Make a Ctrl-C that the interpreter would swallow end the process with ``code``.
+
+    A KeyboardInterrupt raised inside a callback CPython runs for itself (importlib's module-lock
+    weakref callback during an import, a finalizer) cannot propagate: CPython reports it through
+    ``sys.unraisablehook`` ("Exception ignored in ...", a traceback) and carries on, so a
+    command would run to its end and exit 0 after the user pressed Ctrl-C.  The hook ends the
+    process there instead, its streams flushed; any other unraisable exception keeps the
+    default report.  Installing it twice keeps one hook.
+    """
+    import os
+    import sys
+
+    previous = sys.unraisablehook
+    if getattr(previous, "_flexjac_interrupt_code", None) is not None:
+        return
+
+    def hook(unraisable) -> None:
+        if isinstance(unraisable.exc_type, type) and issubclass(unraisable.exc_type, KeyboardInterrupt):
+            for stream in (sys.stdout, sys.stderr):
+                try:
+                    stream.flush()
+                except (OSError, ValueError, AttributeError):
+                    pass
+            os._exit(code)
+        previous(unraisable)
+
+    hook._flexjac_interrupt_code = code  # type: ignore[attr-defined]
+    sys.unraisablehook = hook

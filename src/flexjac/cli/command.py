@@ -172,9 +172,14 @@ def entry() -> NoReturn:
     finalizing the interpreter: finalization with an interrupted import (a C extension half
     initialized) could abort ("Fatal Python error ... finalizing", exit 134), and CPython
     turns the exit status into death by SIGINT when the interrupt hit code it ran through
-    PyRun_String during an import, even though main() caught it.  In-process callers use
-    main(), which returns 130.
+    PyRun_String during an import, even though main() caught it.  A Ctrl-C that CPython would
+    swallow (one landing in an import's cleanup callback) ends it with 130 too
+    (flexjac._runtime.errors.exit_on_swallowed_interrupt).  In-process callers use main(),
+    which returns 130.
     """
+    from flexjac._runtime.errors import exit_on_swallowed_interrupt
+
+    exit_on_swallowed_interrupt(EXIT_INTERRUPT)
     code = main()
     if code == EXIT_INTERRUPT:
         hard_exit(EXIT_INTERRUPT)
