@@ -25,6 +25,11 @@ solved numerically (unrolled Newton, in the generated code):
   clamped wrist) and predicts the recorded one, (1 + epsilon) times its own
   (:func:`recorded_wrist_angle`: a clamped wrist then predicts the recorded
   value exactly, a pinned one its equilibrium angle scaled).
+- ``wrench_scale`` g: the wrist force/torque sensor reads g times the wrist
+  wrench plus a constant offset (:func:`recorded_wrench`).  No pose depends on
+  it (``WRENCH_ONLY``): it is no parameter of the generated code, and diagnose's
+  wrench section (flexjac.diagnose.wrench_check) fits it against the statics
+  the poses imply (:func:`port_tilt`, :func:`clamped_port_slope`).
 - ``stream_lag`` tau: couples rows (the configuration of a recorded tip pose
   is interpolated in time from its neighbours), so it is no function of one
   row and not generated: ``flexjac.stream_lag`` applies it at run time, for
@@ -50,7 +55,7 @@ from ..proof import require
 
 EFFECTS = ("none", "distributed_load", "wrist_clamp", "tip_angle_bias", "stiffness_scale",
            "port_compliance", "large_deflection", "tip_sensor_offset", "stream_lag",
-           "wrist_angle_scale")
+           "wrist_angle_scale", "wrench_scale")
 #: effect -> (parameter name, unit, neutral value); None: the effect has no parameter
 PARAMETERS = {
     "distributed_load": ("q_n_per_m", "N/m", 0.0),
@@ -60,12 +65,15 @@ PARAMETERS = {
     "tip_sensor_offset": ("d_m", "m", 0.0),
     "stream_lag": ("tau_s", "s", 0.0),
     "wrist_angle_scale": ("epsilon", "-", 0.0),
+    "wrench_scale": ("gain", "-", 1.0),
     "wrist_clamp": None,
     "large_deflection": None,
     "none": None,
 }
 #: Effects evaluated at run time, not in the generated code (see the module docstring).
 RUNTIME = ("large_deflection", "stream_lag")
+#: Effects of the wrist force/torque sensor's reading alone: no pose depends on them.
+WRENCH_ONLY = ("wrench_scale",)
 NEWTON_STEPS = 8
 
 x, a, L = beam.x_m, beam.a, beam.L
@@ -109,6 +117,30 @@ def sensor_pose(y, x, s):
 def recorded_wrist_angle(angle, epsilon):
     """The wrist encoder's reading of the true wrist angle: (1 + epsilon) angle."""
     return (1 + epsilon) * angle
+
+
+def recorded_wrench(wrench, gain, offset):
+    """The F/T sensor's reading of the wrist wrench (fx_w, fy_w, mz_w): gain * wrench + offset."""
+    return gain * wrench + offset
+
+
+def port_tilt(a, c, w, L):
+    """The shaft's tangent at the port turned from the wrist-to-port line, pinned (small
+    deflection): y'(a) - y(a)/a of eq. (1) + the uniform load; a frictionless port pushes
+    normal to the shaft, so its force leans by this angle from the normal of that line."""
+    y = pinned_shape(x, a, c, w, L)
+    return sp.factor(sp.simplify((sp.diff(y, x) - y / x).subs(x, a)))
+
+
+def pinned_area(a, c, w, L):
+    """The integral of the pinned shape over the chord, int_0^L y dx (eq. 1 + the uniform
+    load): the deflection's share of a distributed load's moment about the wrist."""
+    return w * L**5 / 120 - c * a * (L**3 - 2 * L * a**2 + a**3) / 24
+
+
+def clamped_port_slope(a, c, ct, w, L):
+    """The clamped shaft's slope at the port in the frame of theta_w, y'(a)."""
+    return sp.factor(sp.diff(clamped_branches(x, a, c, ct, w, L)[0], x).subs(x, a))
 
 
 def pinned_port_force(a, ct, w, L):
@@ -179,6 +211,37 @@ def check() -> list[str]:
             "clamped: the recorded wrist angle is reproduced")
     facts.append("wrist_angle_scale: a clamped wrist at the true angle theta_w / (1 + eps) "
                  "reads theta_w")
+    # the F/T sensor: at g = 1, o = 0 the reading is the wrench; (reading - o) / g undoes it
+    gg, oo, ww = sp.symbols("g o W", real=True)
+    require(recorded_wrench(ww, 1, 0) == ww, "wrench_scale: g = 1, o = 0 reads the wrench")
+    require(sp.simplify((recorded_wrench(ww, gg, oo) - oo) / gg - ww) == 0,
+            "wrench_scale: (reading - o) / g is the wrench")
+    facts.append("wrench_scale: the reading g W + o is the wrench at g = 1, o = 0, and "
+                 "(reading - o) / g recovers it")
+    # the port force's direction: normal to the shaft at the port, which the wrist-to-port
+    # line's normal misses by y'(a) - y(a)/a (eqs. 1, 2, 10; the uniform load's share added)
+    tilt = port_tilt(aa, c, w, LL)
+    require(sp.simplify(tilt - (c * aa**2 * bb / (3 * LL) + w * aa**2 * (3 * aa - 4 * LL) / 24)) == 0,
+            "pinned: port tilt = c a^2 b / (3 L) + w a^2 (3 a - 4 L) / 24")
+    require(sp.simplify(tilt.subs(w, 0) - (beam.slope(aa, aa, c, LL)
+                                           - beam.port_deflection(aa, c, LL) / aa)) == 0,
+            "pinned: the tilt is eq. (2) at a less eq. (10) over a")
+    facts.append("pinned port tilt from the wrist-to-port line: y'(a) - y(a)/a = "
+                 "c a^2 b/(3 L) + w a^2 (3a - 4L)/24 (eqs. 1, 2, 10 + the uniform load)")
+    left = beam.deflection(x, aa, c, LL).subs(beam.macaulay(x - aa, 3), 0)  # x < a
+    right = left - c / 6 * (x - aa) ** 3
+    area = (sp.integrate(left, (x, 0, aa)) + sp.integrate(right, (x, aa, LL))
+            + sp.integrate(udl_pinned(x, w, LL), (x, 0, LL)))
+    require(sp.simplify(area - pinned_area(aa, c, w, LL)) == 0,
+            "pinned: int_0^L y dx = w L^5/120 - c a (L^3 - 2 L a^2 + a^3)/24")
+    facts.append("pinned shape's area over the chord (a distributed load's lever): "
+                 "w L^5/120 - c a (L^3 - 2La^2 + a^3)/24")
+    slope_c = clamped_port_slope(aa, c, ct, w, LL)
+    require(sp.simplify(slope_c - (-c * aa**2 / 2 + ct * aa * (2 * LL - aa) / 2
+                                   + w * aa * (3 * LL**2 - 3 * LL * aa + aa**2) / 6)) == 0,
+            "clamped: y'(a) = -c a^2/2 + c_t a (2L - a)/2 + w a (3L^2 - 3La + a^2)/6")
+    facts.append("clamped port slope: y'(a) = -c a^2/2 + c_t a (2L - a)/2 + "
+                 "w a (3L^2 - 3La + a^2)/6")
     return facts
 
 

@@ -107,6 +107,8 @@ def load_toml(path: Path, *, trust: bool = False) -> ModelSpec:
                 raise ModelFileError(f"{path}: effects[{i}] {ename} value must lie in [0, L/2)")
             if ename == "wrist_angle_scale" and not -0.5 < value < 0.5:
                 raise ModelFileError(f"{path}: effects[{i}] {ename} value must lie in (-0.5, 0.5)")
+            if ename == "wrench_scale" and not 0 < value < math.inf:
+                raise ModelFileError(f"{path}: effects[{i}] {ename} value must be > 0")
         if ename != "none":
             found[ename] = None if value is None else float(value)
     return ModelSpec(name, float(data["length_m"]), float(data["ei_n_m2"]), found, path,

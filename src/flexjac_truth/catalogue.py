@@ -15,6 +15,7 @@ EFFECTS: dict[str, tuple[str, float] | None] = {
     "tip_sensor_offset": ("d_m", 0.005),
     "stream_lag": ("tau_s", 0.05),
     "wrist_angle_scale": ("epsilon", 0.02),
+    "wrench_scale": ("gain", 1.1),
 }
 # The largest session, 10^6 rows (a 212 MB file): a larger one would be slow to simulate and
 # exceed what `flexjac diagnose` reads (it subsamples) or the loader promises.

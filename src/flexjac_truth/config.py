@@ -58,6 +58,8 @@ def resolve_effects(pairs: list[tuple[str, float | None]]) -> dict[str, float | 
             raise SimulationError(f"--value for {name!r} must be > 0, got {value:g}")
         if name == "tip_sensor_offset" and value < 0:
             raise SimulationError(f"--value for {name!r} must be >= 0 m, got {value:g}")
+        if name == "wrench_scale" and value <= 0:
+            raise SimulationError(f"--value for {name!r} must be > 0 (a gain), got {value:g}")
         if name == "wrist_angle_scale" and not -0.5 < value < 0.5:
             raise SimulationError(f"--value for {name!r} must lie in (-0.5, 0.5), got {value:g}")
         resolved[name] = value
@@ -90,6 +92,9 @@ class SessionConfig:
     wrench: bool = True  # write the wrist F/T sensor's fx_w, fy_w, mz_w
     force_noise_n: float = FORCE_NOISE_N
     moment_noise_n_m: float = MOMENT_NOISE_N_M
+    # the F/T sensor's zero offset (fx_w N, fy_w N, mz_w N m), added to its reading with the
+    # gain of the effect wrench_scale: recorded = gain * true + offset + noise
+    wrench_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     @property
     def smooth_path(self) -> bool:
@@ -152,6 +157,11 @@ class SessionConfig:
              f"the sample period must be > 0 s, got {self.sample_period_s}"),
             ((self.effects.get("tip_sensor_offset") or 0.0) < self.length_m / 2,
              "--value for 'tip_sensor_offset' must be below half the --length"),
+            (self.wrench or ("wrench_scale" not in self.effects and not any(self.wrench_offset)),
+             "effect 'wrench_scale' (or a wrench offset) needs the wrist force/torque sensor: "
+             "drop --no-wrench"),
+            (len(self.wrench_offset) == 3 and all(math.isfinite(v) for v in self.wrench_offset),
+             f"the wrench offset must be 3 finite numbers (N, N, N m), got {self.wrench_offset}"),
         ]
         for ok, message in checks:
             if not ok:

@@ -34,6 +34,9 @@ How each missing effect (names from the dataset contract) is realised:
 - ``wrist_angle_scale`` (epsilon): the wrist encoder reads (1 + epsilon)
   theta_w, theta_w in the branch within pi of the wrist-to-tip chord angle
   (the one the dataset loader puts recorded angles in); written unwrapped.
+- ``wrench_scale`` (gain): the wrist force/torque sensor reads gain times the
+  true wrench, plus ``SessionConfig.wrench_offset`` (N, N, N m; zero unless
+  given); the poses are untouched.
 
 Every session has a time column ``t`` = i dt (dt = ``sample_period_s``).  A
 session with ``stream_lag`` follows a smooth path in time (``smooth``; the
@@ -230,10 +233,13 @@ def simulate_session(config: SessionConfig,
         # with or without the wrench.  The elastica's wrist reaction is the load on the shaft
         # at the wrist point: the robot's force and moment (CCW) on the shaft, the contract's
         # fx_w, fy_w, mz_w (pinned: mz_w = 0 + noise; clamped: the clamp moment).
+        # A miscalibrated sensor (wrench_scale, SessionConfig.wrench_offset) reads gain * true +
+        # offset; the noise is drawn as before, so only the reading's scale changes.
         sf, sm = config.force_noise_n, config.moment_noise_n_m
-        recorded["fx_w"] = wrist_force[:, 0] + rng.normal(0.0, sf, n)
-        recorded["fy_w"] = wrist_force[:, 1] + rng.normal(0.0, sf, n)
-        recorded["mz_w"] = sol["wrist_moment"] + rng.normal(0.0, sm, n)
+        gain, (ox, oy, om) = effects.get("wrench_scale") or 1.0, config.wrench_offset
+        recorded["fx_w"] = gain * wrist_force[:, 0] + ox + rng.normal(0.0, sf, n)
+        recorded["fy_w"] = gain * wrist_force[:, 1] + oy + rng.normal(0.0, sf, n)
+        recorded["mz_w"] = gain * sol["wrist_moment"] + om + rng.normal(0.0, sm, n)
     return Session(config=config, recorded=recorded, split=split, truth=truth,
                    port_calibrated=(float(port[0]), float(port[1])),
                    direction_center_rad=center)
@@ -251,6 +257,8 @@ def write_session(session: Session, out_dir: Path, name: str,
     fields = {
         "stream_lag_s": cfg.effects.get("stream_lag") or 0.0,
         "wrist_angle_scale": cfg.effects.get("wrist_angle_scale") or 0.0,
+        "wrench_gain": cfg.effects.get("wrench_scale") or 1.0,
+        "wrench_offset": list(cfg.wrench_offset),
         "sample_period_s": cfg.sample_period_s,
         "path": "smooth" if cfg.smooth_path else "independent draws",
         "wrist": "clamp" if "wrist_clamp" in cfg.effects else "pin",

@@ -62,7 +62,7 @@ POSE_COLUMNS_3D = ("x_w", "y_w", "z_w", "qx_w", "qy_w", "qz_w", "qw_w",
                    "x_t", "y_t", "z_t", "qx_t", "qy_t", "qz_t", "qw_t",
                    "x_p", "y_p", "z_p", "fx_t", "fy_t", "fz_t")
 WRENCH_COLUMNS_3D = ("fx_w", "fy_w", "fz_w", "mx_w", "my_w", "mz_w")
-NOT_IN_3D = ("stream_lag", "wrist_angle_scale")
+NOT_IN_3D = ("stream_lag", "wrist_angle_scale", "wrench_scale")
 
 
 @dataclass(frozen=True)

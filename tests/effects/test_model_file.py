@@ -16,7 +16,7 @@ import tomllib
 import pytest
 
 from derive.effects.models import load_toml
-from flexjac.diagnose.candidates import CANDIDATES
+from flexjac.diagnose.candidates import CANDIDATES, WRENCH_EFFECTS
 from flexjac.effects.model_file import (
     EFFECT_VALUES,
     ModelFileError,
@@ -63,8 +63,9 @@ def test_existing_model_file_is_not_replaced_without_overwrite(tmp_path):
 
 
 def test_effect_names_are_those_diagnose_names():
-    """The reader knows exactly the effects diagnose may name."""
-    assert tuple(EFFECT_VALUES) == tuple(CANDIDATES)
+    """The reader knows exactly the effects diagnose may name: the search's and the wrench
+    section's."""
+    assert tuple(EFFECT_VALUES) == tuple(CANDIDATES + WRENCH_EFFECTS)
 
 
 @pytest.mark.parametrize("text, match", [

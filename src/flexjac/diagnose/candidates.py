@@ -46,11 +46,14 @@ from flexjac.planar.model import EQ18_TOL
 CANDIDATES = ["distributed_load", "wrist_clamp", "tip_angle_bias", "stiffness_scale",
               "port_compliance", "large_deflection", "tip_sensor_offset", "stream_lag",
               "wrist_angle_scale"]
+#: Effects of the wrist force/torque sensor's reading: no pose depends on them, so the search
+#: never fits them; the wrench section (wrench_check) names them (derive's WRENCH_ONLY).
+WRENCH_EFFECTS = ["wrench_scale"]
 PARAMETRIC = ["distributed_load", "tip_angle_bias", "stiffness_scale", "port_compliance",
               "tip_sensor_offset", "stream_lag", "wrist_angle_scale"]
 UNITS = {"distributed_load": "N/m", "tip_angle_bias": "rad", "stiffness_scale": "-",
          "port_compliance": "N/m", "tip_sensor_offset": "m", "stream_lag": "s",
-         "wrist_angle_scale": "-"}
+         "wrist_angle_scale": "-", "wrench_scale": "-"}
 #: (lower, upper) bound of each fit coordinate: kappa in [e^-3, e^3], 1/k >= 0, d in
 #: [0, L/2), |tau| <= 5 sample intervals, |epsilon| < 0.5 (kept inside the open bounds
 #: of model.toml)

@@ -17,7 +17,7 @@ from .wrench_check import format_lines as wrench_lines
 
 SYMBOLS = {"distributed_load": "q", "tip_angle_bias": "beta", "stiffness_scale": "kappa",
            "port_compliance": "k", "tip_sensor_offset": "d", "stream_lag": "tau",
-           "wrist_angle_scale": "epsilon"}
+           "wrist_angle_scale": "epsilon", "wrench_scale": "g"}
 _SCALE = {"position_normal_m": 1e3, "position_axial_m": 1e3, "position_abs_m": 1e3, "angle_rad": 1e3}
 
 

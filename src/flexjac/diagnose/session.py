@@ -323,6 +323,7 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
     wrench = W.wrench_section(ds, rows, test, summary)  # only with fx_w, fy_w, mz_w
     if wrench is not None:
         summary["wrench"] = wrench
+        W.name_wrench_scale(summary)  # the sensor effect of the wrench's own verdict
     if out_dir is not None:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)

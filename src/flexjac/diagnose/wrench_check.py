@@ -7,10 +7,13 @@ frame; shared/spec/dataset.md).  It changes nothing the search decided; it check
 - **residual**: measured minus predicted wrist wrench of the paper's model and of the final
   one, per component, RMS over the held-out rows against the wrench noise (sidecar
   ``noise.force_n``, ``noise.moment_n_m``, else the defaults of flexjac.wrench).  The
-  prediction is the small-deflection statics of derive/wrench/wrench.py (docs/sensing.md) with the
-  recorded tip force: pinned, F_p = L F_t / a and m_z = 0; with ``distributed_load`` q its
-  share; with ``wrist_clamp`` the clamped beam's F_p from the port's offset from the recorded
-  wrist line, and m_z = a F_p - L F_t (+ the load's moment).
+  prediction (:func:`statics`) is the small-deflection statics with the recorded tip force and
+  the port force normal to the shaft at the port: pinned, the moment balance about the wrist
+  with m_z = 0; with ``distributed_load`` q its share; with ``wrist_clamp`` the clamped beam's
+  F_p from the port's offset from the recorded wrist line, and m_z from the balance.
+- **verdict** (flexjac.diagnose.wrench_verdict): the wrench consistent or inconsistent with
+  that prediction under the noise it carries, and the sensor effect ``wrench_scale`` (gain,
+  offsets) when a gain makes it consistent; a named gain is undone before the EI and the tip.
 - **clamp test**: under a pinned wrist mz_w is noise: chi^2 = sum (mz_w / sd_m)^2 with N
   degrees of freedom; p < CLAMP_P contradicts the pinned wrist (a clamped wrist shows
   directly), and the section says whether the search named ``wrist_clamp``.
@@ -36,6 +39,8 @@ from scipy.stats import chi2
 
 from flexjac.wrench import FORCE_SD_N, MOMENT_SD_N_M
 
+from . import wrench_verdict
+
 #: A p-value of the clamp test below this contradicts the pinned wrist.
 CLAMP_P = 1e-3
 Z95 = 1.959963984540054
@@ -54,34 +59,94 @@ def _frame(rows, angle=None):
     return t, n, np.sum(rel * t, axis=1), np.sum(rel * n, axis=1)
 
 
-def predicted_wrench(rows, values: dict) -> np.ndarray:
-    """The wrist wrench (N, 3) a model predicts from the recorded wrist, port and tip force.
+#: Fixed-point passes of the port force's tilt (its change is O(tilt^2) per pass: 3 leave
+#: < 1e-6 of F_p at F L^2 / EI ~ 0.25)
+TILT_PASSES = 3
 
-    ``values``: the fitted effects {name: contract value or None} (the report's
-    ``fitted_values``; {} for the paper's model).  Small-deflection statics, loads normal to
-    the chord; the port pushes -F_p n at a (eq. 1's sign): force balance
-    f_w - F_p n + f_t + (0, -q L) = 0, moment about the wrist m_z - a F_p + L F_t - q L^2 t_x / 2 = 0.
+
+def _turn(v: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """The vectors v (N, 2) turned CCW by ``angle`` (N,)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.c_[c * v[:, 0] - s * v[:, 1], s * v[:, 0] + c * v[:, 1]]
+
+
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    return u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+
+
+def statics(wrist: np.ndarray, port: np.ndarray, force: np.ndarray, length: float, ei: float,
+            values: dict) -> np.ndarray:
+    """The wrist wrench (N, 3: fx_w, fy_w N, mz_w N m, world frame) a model predicts from the
+    wrist pose (N, 3; theta_w used by a clamped wrist only), the calibrated port (N, 2) and
+    the tip force (N, 2, on the shaft).  ``values``: the named effects {name: value or None}.
+
+    Small-deflection statics with the port force normal to the *shaft at the port*
+    (frictionless): the normal of the wrist-to-port line turned by the shaft's tilt there
+    (pinned: y'(a) - y(a)/a, derive/effects/effects.py port_tilt; clamped: y'(a) in the frame
+    of theta_w, clamped_port_slope), the tip force acting at the model's tip (pinned: L along
+    the chord, which the port sits y(a) off, eq. 10; clamped: (L, y(L)) of the cantilever),
+    the port moved by F_p / k along its normal with ``port_compliance``.  Force balance
+    f_w - F_p n_p + f + (0, -q L) = 0; moment about the wrist
+    m_z - F_p (r_p x n_p) + r_t x f + M_q = 0 (pinned: m_z = 0 gives F_p), M_q the load's
+    moment over the bent shape (derive's pinned_area).
     """
-    L = rows.length
+    L = length
     q = float(values.get("distributed_load") or 0.0)
-    ei = rows.ei * float(values.get("stiffness_scale") or 1.0)
-    clamp = "wrist_clamp" in values
-    t, n, a, v = _frame(rows, rows.wrist[:, 2] if clamp else None)
-    f = rows.force
-    Ft = np.sum(f * n, axis=1)
-    load_moment = -q * L**2 * t[:, 0] / 2  # of (0, -q) per length about the wrist
-    if clamp:
-        # cantilever from the clamp:
-        # EI y(a) = F_t a^2 (3L - a)/6 - F_p a^3/3 + w a^2 (6L^2 - 4La + a^2)/24
+    kei = ei * float(values.get("stiffness_scale") or 1.0)
+    k = values.get("port_compliance")
+    comp = 0.0 if not k else 1.0 / float(k)
+    f = np.asarray(force, float)
+    wp = np.asarray(wrist, float)[:, :2]
+    n_rows = len(f)
+    Fp = np.zeros(n_rows)
+    if "wrist_clamp" in values:
+        theta = np.asarray(wrist, float)[:, 2] / (1.0 + float(values.get("wrist_angle_scale") or 0.0))
+        t = np.c_[np.cos(theta), np.sin(theta)]
+        n = np.c_[-t[:, 1], t[:, 0]]
+        rel = port - wp
+        a, v = np.sum(rel * t, axis=1), np.sum(rel * n, axis=1)
+        Ft = np.sum(f * n, axis=1)
         w = -q * t[:, 0]  # the load's normal component per length
-        Fp = 3.0 / a**3 * (Ft * a**2 * (3 * L - a) / 6 + w * a**2 * (6 * L**2 - 4 * L * a + a**2) / 24
-                           - ei * v)
-        mz = a * Fp - L * Ft - load_moment
+        # cantilever from the clamp, the port where the beam passes (moved by F_p / k):
+        # EI y(a) = F_t a^2 (3L - a)/6 - F_p a^3/3 + w a^2 (6L^2 - 4La + a^2)/24 = EI (v + F_p/k)
+        Fp = ((Ft * a**2 * (3 * L - a) / 6 + w * a**2 * (6 * L**2 - 4 * L * a + a**2) / 24 - kei * v)
+              / (a**3 / 3 + kei * comp))
+        c, ct, wn = Fp / kei, Ft / kei, w / kei
+        slope = -c * a**2 / 2 + ct * a * (2 * L - a) / 2 + wn * a * (3 * L**2 - 3 * L * a + a**2) / 6
+        n_p = _turn(n, np.arctan(slope))
+        y_tip = ct * L**3 / 3 - c * a**2 * (3 * L - a) / 6 + wn * L**4 / 8
+        tip = L * t + y_tip[:, None] * n
+        r_p = rel + (Fp * comp)[:, None] * n_p
+        load_moment = -q * L**2 * t[:, 0] / 2  # of (0, -q) per length about the wrist
+        mz = Fp * _cross(r_p, n_p) - _cross(tip, f) - load_moment
     else:
-        Fp = (L * Ft + load_moment) / a  # pinned: m_z = 0
-        mz = np.zeros(len(a))
-    fw = Fp[:, None] * n - f + np.c_[np.zeros(len(a)), np.full(len(a), q * L)]
+        n_p = None
+        for _ in range(TILT_PASSES + 1):
+            rel = port - wp + (0.0 if n_p is None else (Fp * comp)[:, None] * n_p)
+            a = np.hypot(*rel.T)
+            t = rel / a[:, None]
+            n = np.c_[-t[:, 1], t[:, 0]]
+            b = L - a
+            c = Fp / kei
+            wn = -q * t[:, 0] / kei  # (the chord's normal differs by O(y(a)/a): second order)
+            y_a = -c * a**2 * b**2 / (3 * L) + wn * a * (L**3 - 2 * L * a**2 + a**3) / 24  # eq. (10)
+            tilt = c * a**2 * b / (3 * L) + wn * a**2 * (3 * a - 4 * L) / 24  # port_tilt
+            chord = _turn(t, -np.arctan(y_a / a))
+            n_p = _turn(n, tilt)
+            lever = L * _cross(chord, f)
+            # the load at x u + y(x) n_u along the chord: -q int r_x = -q (u_x L^2/2 - u_y Y)
+            area = wn * L**5 / 120 - c * a * (L**3 - 2 * L * a**2 + a**3) / 24  # pinned_area
+            load_moment = -q * (L**2 * chord[:, 0] / 2 - chord[:, 1] * area)
+            Fp = (lever + load_moment) / _cross(rel, n_p)  # pinned: m_z = 0
+        mz = np.zeros(n_rows)
+    fw = Fp[:, None] * n_p - f + np.c_[np.zeros(n_rows), np.full(n_rows, q * L)]
     return np.c_[fw, mz]
+
+
+def predicted_wrench(rows, values: dict) -> np.ndarray:
+    """The wrist wrench (N, 3) a model predicts from the recorded wrist, port and tip force
+    (:func:`statics`; ``values``: the report's ``fitted_values``, {} for the paper's model)."""
+    return statics(rows.wrist, rows.port, rows.force, rows.length, rows.ei, values)
 
 
 def _noise(ds) -> dict:
@@ -221,31 +286,75 @@ def _tip_gap(rows, wrench, idx, ei, model) -> dict:
             "flags": sorted({str(r) for r in np.atleast_1d(est.reason)[~ok]})}
 
 
+def _verdict(rows, wrench, values, sd, pose, test, alpha) -> dict:
+    """wrench_verdict.judge of the wrench against the model ``values`` (or why not)."""
+    odd = [e for e in values if e not in wrench_verdict.JUDGED]
+    if odd:
+        return wrench_verdict.not_judged(
+            f"not judged: the small-deflection statics do not predict the wrench under {odd[0]}")
+    kei = rows.ei * float(values.get("stiffness_scale") or 1.0)
+    load = float(np.percentile(np.hypot(*np.asarray(rows.force, float).T), 95)) * rows.length**2 / kei
+    if load > wrench_verdict.LOAD_LIMIT:
+        return wrench_verdict.not_judged(
+            f"not judged: tip loads F L^2/EI up to {load:.3g} (95th percentile), beyond the "
+            f"small-deflection statics' {wrench_verdict.LOAD_LIMIT:g}")
+    clamped = "wrist_clamp" in values
+    train = np.setdiff1d(np.arange(len(wrench)), test)
+    pred, C = wrench_verdict.prediction_covariance(
+        lambda w: statics(w, rows.port, rows.force, rows.length, rows.ei, values),
+        np.array(rows.wrist, float), clamped, sd, (pose["position_m"], pose["angle_rad"]))
+    ok = np.all(np.isfinite(pred), axis=1) & np.all(np.isfinite(C), axis=(1, 2))
+    if ok.sum() < len(ok):
+        train, test = np.intersect1d(train, np.flatnonzero(ok)), np.intersect1d(test, np.flatnonzero(ok))
+    if len(train) < 3 or len(test) < 3:
+        return wrench_verdict.not_judged("not judged: fewer than 3 training or held-out rows "
+                                         "with a finite prediction")
+    return {**wrench_verdict.judge(wrench, pred, C, clamped, train, test, alpha),
+            "rows_judged": int(len(test))}
+
+
 def wrench_section(ds, rows, test: np.ndarray, summary: dict) -> dict | None:
     """The report's "wrench" section (module docstring), or None without the columns."""
     wrench = getattr(ds, "wrist_wrench", None)
     if wrench is None:
         return None
-    wrench = np.asarray(wrench, float)
+    raw = np.asarray(wrench, float)
     sd = _noise(ds)
     final = summary["fitted_values"]
     named = summary["named_effects"]
-    clamp = clamp_test(wrench[:, 2], sd["moment_n_m"], named)
+    clamp = clamp_test(raw[:, 2], sd["moment_n_m"], named)
     # the wrench's own verdict on the wrist decides which statics the EI and the tip use
     wrist = ("clamped (named)" if "wrist_clamp" in named else
              "clamped (the clamp test)" if clamp["contradicts_pinned"] else "pinned")
     values = {**final, "wrist_clamp": None} if wrist != "pinned" else final
     pose = summary["noise"]
+    verdict = _verdict(rows, raw, values, sd, pose, test, summary.get("alpha", 0.01))
+    # a named wrench_scale is undone before the wrench estimates EI and the tip
+    wrench = wrench_verdict.correct(raw, verdict)
     ei = {**ei_estimate(rows, wrench, values, (pose["position_m"], pose["angle_rad"])), "wrist": wrist}
+    if verdict["wrench_scale_named"]:
+        before = ei_estimate(rows, raw, values, (pose["position_m"], pose["angle_rad"]))
+        ei["wrench"] = "corrected by the named wrench_scale: (reading - offset) / gain"
+        ei["uncorrected"] = {k: before.get(k) for k in ("ei_n_m2", "interval_95_n_m2",
+                                                         "ratio_to_nominal", "nominal_in_interval")}
     model = "pinned" if wrist == "pinned" else "clamped"
     added = {"pose_model": {"paper": summary["gap"]["before"], "final": summary["gap"]["after"]},
              "wrench_nominal_ei": _tip_gap(rows, wrench, test, rows.ei, model)}
     if ei.get("ei_n_m2") and math.isfinite(ei["ei_n_m2"]) and ei["ei_n_m2"] > 0:
         added["wrench_estimated_ei"] = _tip_gap(rows, wrench, test, ei["ei_n_m2"], model)
     return {"noise": sd, "held_out_rows": int(len(test)),
-            "residual": {"paper": _residual(wrench, predicted_wrench(rows, {}), test, sd),
-                         "final": _residual(wrench, predicted_wrench(rows, final), test, sd)},
-            "clamp_test": clamp, "ei": ei, "added": added}
+            "residual": {"paper": _residual(raw, predicted_wrench(rows, {}), test, sd),
+                         "final": _residual(raw, predicted_wrench(rows, final), test, sd)},
+            "clamp_test": clamp, "verdict": verdict, "ei": ei, "added": added}
+
+
+def name_wrench_scale(summary: dict) -> None:
+    """Add ``wrench_scale`` (value: the gain) to the report's named effects and fitted values
+    when the wrench section named it; the pose search's names and verdict are untouched."""
+    verdict = (summary.get("wrench") or {}).get("verdict") or {}
+    if verdict.get("wrench_scale_named") and "wrench_scale" not in summary["named_effects"]:
+        summary["named_effects"].append("wrench_scale")
+        summary["fitted_values"]["wrench_scale"] = verdict["gain"]["value"]
 
 
 def format_lines(section: dict | None) -> list[str]:
@@ -260,6 +369,9 @@ def format_lines(section: dict | None) -> list[str]:
         lines.append(f"  wrench residual, {tag + ' model':<12} RMS/noise fx_w {r['fx_w']:.3g}, "
                      f"fy_w {r['fy_w']:.3g}, mz_w {r['mz_w']:.3g} (held out)")
     lines.append(f"  clamp test: chi2/N = {ct['chi2_per_row']:.3g}, p = {ct['p_value']:.3g}: {ct['verdict']}")
+    wv = section.get("verdict")
+    if wv:
+        lines.append(f"  wrench verdict: {wv['verdict'].upper()}: {wv['why']}")
     if ei.get("ei_n_m2") is None:
         lines.append(f"  EI: {ei['note']}")
     else:

@@ -44,7 +44,8 @@ from flexjac._runtime.outputs import replacing, write_text
 #: may name (flexjac.diagnose.candidates.CANDIDATES); the bounds are those of diagnose's fit
 #: coordinates (kappa in [e^-3, e^3], beta in [-pi, pi], k > 0 finite: a rigid port is no
 #: port_compliance at all, d in [0, L/2) (checked against length_m too), |epsilon| < 0.5;
-#: tau in s, or in samples for a session without a time column).
+#: tau in s, or in samples for a session without a time column; the F/T sensor's gain g > 0,
+#: which only diagnose's wrench section names: no pose depends on it).
 EFFECT_VALUES: dict[str, tuple[str, str, float, float, bool] | None] = {
     "distributed_load": ("q", "N/m", -math.inf, math.inf, False),
     "wrist_clamp": None,
@@ -55,6 +56,7 @@ EFFECT_VALUES: dict[str, tuple[str, str, float, float, bool] | None] = {
     "tip_sensor_offset": ("d", "m", 0.0, math.inf, True),
     "stream_lag": ("tau", "s", -math.inf, math.inf, False),
     "wrist_angle_scale": ("epsilon", "-", -0.5, 0.5, False),
+    "wrench_scale": ("g", "-", 0.0, math.inf, False),
 }
 TOP_KEYS = ("name", "length_m", "ei_n_m2", "source", "effects", "user_effects")
 #: User effects diagnose is considering (flexjac.diagnose.user_effects registers them while it

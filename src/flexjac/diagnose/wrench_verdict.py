@@ -1,0 +1,166 @@
+"""Does the wrist force/torque sensor agree with the poses?  The wrench section's verdict and
+the sensor effect ``wrench_scale`` (docs/diagnose.md, "Wrist force/torque sensor").
+
+The pose model (the paper's plus the effects the search named) predicts the wrist wrench from
+the recorded wrist pose, the calibrated port and the recorded tip force
+(wrench_check.statics).  The prediction carries the wrist pose's noise: its covariance per
+row is
+
+    C_i = diag(sd_f^2, sd_f^2[, sd_m^2]) + sigma_p^2 J_p J_p^T [+ sigma_a^2 J_a J_a^T]
+
+with J_p, J_a the prediction's derivatives in the recorded wrist position and (clamped wrist
+only) angle, by central differences.  The components judged: fx_w, fy_w with a pinned wrist
+(its mz_w is the clamp test's), all three with a clamped one.
+
+- **consistent / inconsistent**: T = sum_test r_i^T C_i^-1 r_i over the held-out rows,
+  r = measured - predicted, against chi^2 with k n_test degrees of freedom and the relevance
+  margin of the pose verdict (p = P(chi^2 >= T / (1 + m)), m = verdict.MARGIN): inconsistent
+  when p < alpha (the run's alpha).
+- **wrench_scale**: measured = g predicted + o by generalized least squares on the training
+  rows (g one gain for every component, o one offset per component).  The offsets are
+  *determined* when freeing them widens the gain's standard error by less than
+  OFFSET_INFLATION (the predicted wrench varies enough across the session to tell a gain from
+  an offset); otherwise they stay 0 and the section says so.  The held-out T after the fit
+  (T_fit, its p_fit) decides: an inconsistent wrench that the gain (and offsets) make
+  consistent names ``wrench_scale`` with the value g; one that stays inconsistent is a
+  disagreement the gain does not explain (no name).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.stats import chi2
+
+from .verdict import MARGIN
+
+#: Freeing the offsets may widen the gain's standard error by at most this factor for them to
+#: count as determined (beyond it gain and offset trade off: the wrench barely varies).
+OFFSET_INFLATION = 3.0
+#: Finite-difference steps of the prediction's derivatives: position (m), angle (rad).
+STEP_M, STEP_RAD = 1e-6, 1e-6
+#: The effects whose wrench wrench_check.statics predicts (the load, clamp, stiffness and port
+#: enter it; the tip sensor's effects, a lagged tip stream and the encoder's scale leave the
+#: wrench as it is; large_deflection only while the loads stay small, LOAD_LIMIT).  Under any
+#: other (a user effect: its loads are unknown) the section gives no verdict.
+JUDGED = ("distributed_load", "wrist_clamp", "tip_angle_bias", "stiffness_scale",
+          "port_compliance", "large_deflection", "tip_sensor_offset", "stream_lag",
+          "wrist_angle_scale", "wrench_scale")
+#: The largest 95th-percentile tip load F L^2 / (kappa EI) judged: the small-deflection
+#: statics were measured to 0.1 sigma of the default force noise up to 0.25 (tools/measure/
+#: wrench_verdict.py); beyond LOAD_LIMIT the elastica's geometry changes the port force.
+LOAD_LIMIT = 0.5
+
+
+def components(clamped: bool) -> list[int]:
+    """The judged columns of (fx_w, fy_w, mz_w): forces, and the moment with a clamped wrist."""
+    return [0, 1, 2] if clamped else [0, 1]
+
+
+def prediction_covariance(predict, wrist: np.ndarray, clamped: bool, sd: dict,
+                          pose_noise: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """(prediction (N, 3), covariance (N, k, k) of measured - predicted in the judged
+    components).  ``predict(wrist)`` -> (N, 3); ``sd``: {"force_n", "moment_n_m"};
+    ``pose_noise``: (sigma_p m, sigma_a rad) of the recorded poses."""
+    comp = components(clamped)
+    base = predict(wrist)
+    sensor = np.array([sd["force_n"], sd["force_n"], sd["moment_n_m"]])[comp] ** 2
+    C = np.zeros((len(wrist), len(comp), len(comp)))
+    C[:, range(len(comp)), range(len(comp))] = sensor
+    sp, sa = pose_noise
+    for j, (step, sigma) in enumerate(((STEP_M, sp), (STEP_M, sp), (STEP_RAD, sa))):
+        if j == 2 and not clamped:
+            break  # a pinned model does not read theta_w
+        up, down = wrist.copy(), wrist.copy()
+        up[:, j] += step
+        down[:, j] -= step
+        d = ((predict(up) - predict(down)) / (2 * step))[:, comp]
+        C += sigma**2 * d[:, :, None] * d[:, None, :]
+    return base, C
+
+
+def _chi2(r: np.ndarray, C: np.ndarray) -> float:
+    return float(np.sum(r * np.linalg.solve(C, r[..., None])[..., 0]))
+
+
+def _test(T: float, dof: int, alpha: float) -> dict:
+    p = float(chi2.sf(T / (1 + MARGIN), dof))
+    return {"chi2": T, "dof": dof, "chi2_per_dof": T / dof, "p_value": p,
+            "consistent": p >= alpha}
+
+
+def fit_gain(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray,
+             offsets: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Generalized least squares of measured (N, k) = g predicted (N, k) + o (k) with the
+    per-row covariance C (N, k, k): (theta = (g, o_1..o_k) or (g,), its covariance)."""
+    k = measured.shape[1]
+    X = predicted[:, :, None]
+    if offsets:
+        X = np.concatenate([X, np.broadcast_to(np.eye(k), (len(measured), k, k))], axis=2)
+    Ci_X = np.linalg.solve(C, X)
+    A = np.einsum("nkp,nkq->pq", X, Ci_X)
+    rhs = np.einsum("nkp,nk->p", Ci_X, measured)
+    cov = np.linalg.inv(A)
+    return cov @ rhs, cov
+
+
+def judge(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray, clamped: bool,
+          train: np.ndarray, test: np.ndarray, alpha: float) -> dict:
+    """The verdict of the wrench against the pose model (module docstring).  ``measured``,
+    ``predicted``: (N, 3) fx_w, fy_w N, mz_w N m; ``C``: (N, k, k) of the judged components;
+    ``train``, ``test``: row indices."""
+    comp = components(clamped)
+    m, p = measured[:, comp], predicted[:, comp]
+    dof = len(comp) * len(test)
+    plain = _test(_chi2((m - p)[test], C[test]), dof, alpha)
+    g_only, cov_g = fit_gain(m[train], p[train], C[train], offsets=False)
+    theta, cov = fit_gain(m[train], p[train], C[train], offsets=True)
+    inflation = math.sqrt(cov[0, 0] / cov_g[0, 0])
+    determined = inflation <= OFFSET_INFLATION
+    if not determined:
+        theta, cov = np.r_[g_only, np.zeros(len(comp))], np.pad(cov_g, (0, len(comp)))
+    g, o = float(theta[0]), theta[1:]
+    fitted = _test(_chi2((m - g * p - o)[test], C[test]), dof, alpha)
+    se = np.sqrt(np.diag(cov))
+    names = ("fx_w", "fy_w", "mz_w")
+    offset = {names[c]: {"value": float(o[i]), "se": float(se[1 + i]) if determined else None,
+                         "unit": "N m" if c == 2 else "N"} for i, c in enumerate(comp)}
+    named = (not plain["consistent"]) and fitted["consistent"]
+    if plain["consistent"]:
+        verdict, why = "consistent", (
+            f"the wrench agrees with the poses' statics (held-out chi2/dof "
+            f"{plain['chi2_per_dof']:.3g}, p = {plain['p_value']:.3g} >= alpha {alpha:g} with the "
+            f"{MARGIN:.0%} margin)")
+    else:
+        verdict = "inconsistent"
+        why = (f"the wrench disagrees with the poses' statics (held-out chi2/dof "
+               f"{plain['chi2_per_dof']:.3g}, p = {plain['p_value']:.3g} < alpha {alpha:g}); ")
+        why += (f"a sensor gain g = {g:.4g} +- {se[0]:.2g}"
+                + (" with offsets" if determined else "") + f" makes it consistent (chi2/dof "
+                f"{fitted['chi2_per_dof']:.3g}, p = {fitted['p_value']:.3g}): wrench_scale"
+                if named else
+                f"a sensor gain (g = {g:.4g}) does not explain it (chi2/dof after the fit "
+                f"{fitted['chi2_per_dof']:.3g}, p = {fitted['p_value']:.3g}): not wrench_scale")
+    return {"verdict": verdict, "why": why, "components": [names[c] for c in comp],
+            "alpha": alpha, "margin": MARGIN, "plain": plain, "after_gain": fitted,
+            "gain": {"value": g, "se": float(se[0]), "z_from_1": (g - 1) / float(se[0])},
+            "offsets_determined": determined, "offset_se_inflation": inflation,
+            "offset": offset, "wrench_scale_named": named}
+
+
+def not_judged(reason: str) -> dict:
+    """The verdict entry when the statics cannot predict the wrench."""
+    return {"verdict": "not judged", "why": reason, "wrench_scale_named": False}
+
+
+def correct(wrench: np.ndarray, verdict: dict) -> np.ndarray:
+    """The wrench (N, 3) with a named wrench_scale undone: (reading - o) / g (derive's
+    recorded_wrench inverted); unchanged otherwise."""
+    if not verdict.get("wrench_scale_named"):
+        return wrench
+    o = np.zeros(3)
+    for i, name in enumerate(("fx_w", "fy_w", "mz_w")):
+        if name in verdict["offset"]:
+            o[i] = verdict["offset"][name]["value"]
+    return (wrench - o) / verdict["gain"]["value"]
