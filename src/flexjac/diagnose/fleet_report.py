@@ -13,6 +13,7 @@ import numpy as np
 
 from flexjac._runtime.outputs import save_figure, write_text
 
+from . import fleet_findings
 from .candidates import CANDIDATES, UNITS
 from .report import SYMBOLS, _pyplot, format_value, jsonable
 from .report import write_json as _write_json
@@ -68,10 +69,14 @@ def assemble(sessions: list[dict], axis: dict, meta: dict) -> dict:
             unit = "" if t["unit"] in ("", "-") else f" {t['unit']}"
             findings.append(f"{p} drifts across sessions: slope {tr['slope']:.4g}{unit} per "
                             f"{'day' if axis['unit'] == 'days' else 'session step'}, p = {tr['p_value']:.2g}")
+    # sessions unlike the rest: an effect of one session only, a parameter off the others' line
+    rare, odd = fleet_findings.rare_effects(diagnosed), fleet_findings.outliers(trends)
+    findings += fleet_findings.sentences(rare, odd)
     return jsonable({"format": FLEET_FORMAT, **meta, "axis": axis, "counts": counts,
                      "effects": effects,
                      "nothing_named": [s["name"] for s in diagnosed if not s["named_effects"]],
                      "verdicts": dict(verdicts), "trends": trends, "findings": findings,
+                     "rare_effects": rare, "outliers": odd,
                      "sessions": sessions})
 
 
