@@ -61,7 +61,9 @@ def answer(summary: dict) -> dict:
     """What a speed change must leave as it is: the verdict, the names, each step's name and
     not-named candidates, the partial (stand-in) effects."""
     partial = summary["verdict"].get("partial")
+    wrench = (summary.get("wrench") or {}).get("verdict") or {}
     return {"verdict": summary["verdict"]["verdict"], "named": summary["named_effects"],
+            "wrench": wrench.get("verdict"),
             "steps": [[s["name"], [c["name"] for c in s["not_named"]]] for s in summary["steps"]],
             "partial": partial["effects"] if partial else None}
 

@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
         from flexjac.cli.conventions import write_json
 
         write_json(jsonable(rep.summary), "-")
-    return 1 if rep.summary["verdict"]["verdict"] == "unexplained" else 0
+    return 1 if rep.summary["verdict"]["verdict"] in ("unexplained", "heavy_tailed") else 0
 
 
 def run_fleet(args: argparse.Namespace) -> int:

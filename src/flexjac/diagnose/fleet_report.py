@@ -63,6 +63,8 @@ def assemble(sessions: list[dict], axis: dict, meta: dict) -> dict:
     verdicts = Counter(s["verdict"] for s in diagnosed if s.get("verdict"))
     trends = {p: _trend_of(p, diagnosed) for p in _parameters(diagnosed)}
     findings = [f"{s['name']}: verdict unexplained" for s in diagnosed if s.get("verdict") == "unexplained"]
+    findings += [f"{s['name']}: noise heavier-tailed than declared" for s in diagnosed
+                 if s.get("verdict") == "heavy_tailed"]
     for p, t in trends.items():
         if t["trend"] and t["trend"]["significant"]:
             tr = t["trend"]

@@ -77,6 +77,11 @@ def format_table(report: dict) -> str:
         from .verdict import sentence
 
         lines.append(sentence(report["verdict"]))
+        tails = report["verdict"].get("noise_tails")
+        if tails and (tails["n_outliers"] or tails["heavy_tailed"]):
+            from .tails import sentence as tails_sentence
+
+            lines.append(tails_sentence(tails))
     return "\n".join(lines)
 
 

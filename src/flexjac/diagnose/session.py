@@ -40,6 +40,7 @@ import numpy as np
 from flexjac._runtime.outputs import OutputError, check_outputs
 from flexjac.dataset import Dataset, load_dataset
 from flexjac.diagnose import report as R
+from flexjac.diagnose import tails as T
 from flexjac.diagnose import verdict as V
 from flexjac.diagnose import wrench_check as W
 from flexjac.diagnose.candidates import CANDIDATES, Candidate, Evaluator, Rows
@@ -290,6 +291,12 @@ def diagnose(csv_path: str | Path, *, length: float | None = None, ei: float | N
                      f"{V.MAX_LEFT:.0%} left): not named")
             current, origin = paper, {}
             noise = _noise(given, ev, current, train)
+    # the robust likelihood: a few rows far out with the bulk as declared is noise, not physics
+    cov_t = model_tip_covariance(ev, current.model, noise, current.prediction)
+    verdict["noise_tails"] = T.analyse(current.residual[:, :3], cov_t, test, alpha,
+                                       correlations(current.residual, rows, cov_t)["follows"])
+    if verdict["verdict"] == "unexplained" and verdict["noise_tails"]["heavy_tailed"]:
+        verdict["verdict"] = "heavy_tailed"
     progress(V.sentence(verdict))
     path = fit_path(ev, current, noise, train, known) if current.model.effects else [paper]
     named_effects = list(current.model.effects)

@@ -127,6 +127,9 @@ def sentence(v: dict) -> str:
                f"Spearman {f['rho']:+.2f})" if f.get("variable") else "")
     head = ("explained: the fitted model (paper + named effects) leaves what sensor noise explains"
             if v["verdict"] == "explained" else
+            "NOISE HEAVIER-TAILED THAN DECLARED: the fitted model (paper + named effects) leaves "
+            "more than the declared Gaussian noise explains, in a few rows far out, the bulk as "
+            "declared" if v["verdict"] == "heavy_tailed" else
             "UNEXPLAINED: the fitted model (paper + named effects) leaves more than sensor noise "
             "explains")
     return (f"verdict: {head} (held-out chi2 {v['chi2']:.0f} / {v['dof']} dof, x{v['chi2_per_dof']:.2f}; "
