@@ -39,8 +39,8 @@ def register(subparsers) -> None:
         "session was refused, else 1 for a finding (a significant drift of a fitted parameter "
         "across sessions, a session's verdict unexplained).  One session: exit code 1 when the "
         "verdict is 'unexplained' (the named effects, fitted, leave more than sensor noise "
-        "explains) or 'heavy_tailed' (noise heavier-tailed than declared), 0 when 'explained'.  Method: docs/diagnose.md; "
-        "format: docs/dataset-format.md.")
+        "explains) or 'heavy_tailed' (noise heavier-tailed than declared), 0 when "
+        "'explained'.  Method: docs/diagnose.md; format: docs/dataset-format.md.")
     p.add_argument("data", type=Path, nargs="+", metavar="DATA.csv",
                    help="dataset (its sidecar DATA.json beside it); a folder of them or several "
                    "files: many sessions, diagnosed in parallel, and a fleet report (docs/diagnose.md, "
