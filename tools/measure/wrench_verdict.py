@@ -88,7 +88,8 @@ def main() -> None:
             errs, cost, others = [], [], {}
             for seed in range(args.seeds):
                 cfg = _config(case, seed, args.samples)
-                path = write_session(simulate_session(cfg), Path(tmp), f"{case.split()[0]}{seed}")[0]
+                tag = "".join(ch if ch.isalnum() else "_" for ch in case)
+                path = write_session(simulate_session(cfg), Path(tmp), f"{tag}_{seed}")[0]
                 if turn:
                     _turn(path, turn)
                 rep = diagnose(path, progress=None, plots=False)

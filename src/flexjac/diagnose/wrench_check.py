@@ -309,8 +309,14 @@ def _verdict(rows, wrench, values, sd, pose, test, alpha) -> dict:
     if len(train) < 3 or len(test) < 3:
         return wrench_verdict.not_judged("not judged: fewer than 3 training or held-out rows "
                                          "with a finite prediction")
-    return {**wrench_verdict.judge(wrench, pred, C, clamped, train, test, alpha),
-            "rows_judged": int(len(test))}
+    load = "distributed_load" in values
+    out = {**wrench_verdict.judge(wrench, pred, C, clamped, train, test, alpha, load=load),
+           "rows_judged": int(len(test))}
+    if load:  # what the wrench says of the load: fy_w's constant is q L's correction
+        q = float(values["distributed_load"] or 0.0)
+        out["load_from_wrench"] = {"q_n_per_m": q + out["load_fy_n"] / rows.length,
+                                   "fitted_q_n_per_m": q}
+    return out
 
 
 def wrench_section(ds, rows, test: np.ndarray, summary: dict) -> dict | None:

@@ -20,10 +20,13 @@ only) angle, by central differences.  The components judged: fx_w, fy_w with a p
   rows (g one gain for every component, o one offset per component).  The offsets are
   *determined* when freeing them widens the gain's standard error by less than
   OFFSET_INFLATION (the predicted wrench varies enough across the session to tell a gain from
-  an offset); otherwise they stay 0 and the section says so.  The held-out T after the fit
-  (T_fit, its p_fit) decides: an inconsistent wrench that the gain (and offsets) make
-  consistent names ``wrench_scale`` with the value g; one that stays inconsistent is a
-  disagreement the gain does not explain (no name).
+  an offset); otherwise they stay 0 and the section says so.  With a named
+  ``distributed_load`` the constant on fy_w is its q L's correction (the two cannot be told
+  apart), fitted always and never counted as the sensor's.  The held-out T after the fit
+  (T_fit, its p_fit) and the sensor's own evidence decide: an inconsistent wrench that the
+  fit makes consistent, with g against 1 or a sensor offset against 0 beyond the normal
+  quantile 1 - alpha / (2 n_z) (Bonferroni over them), names ``wrench_scale`` with the value
+  g; one that stays inconsistent is a disagreement the gain does not explain (no name).
 """
 
 from __future__ import annotations
@@ -31,7 +34,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.stats import chi2
+from scipy.stats import chi2, norm
 
 from .verdict import MARGIN
 
@@ -90,14 +93,18 @@ def _test(T: float, dof: int, alpha: float) -> dict:
             "consistent": p >= alpha}
 
 
-def fit_gain(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray,
-             offsets: bool) -> tuple[np.ndarray, np.ndarray]:
+def fit_gain(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray, offsets: bool,
+             load: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Generalized least squares of measured (N, k) = g predicted (N, k) + o (k) with the
-    per-row covariance C (N, k, k): (theta = (g, o_1..o_k) or (g,), its covariance)."""
-    k = measured.shape[1]
+    per-row covariance C (N, k, k): (theta = (g, o_1..o_k), or (g,) without ``offsets``, or
+    (g, o_fy) with ``load`` alone: the constant on fy_w a distributed load's q L adds; its
+    covariance)."""
+    n, k = measured.shape
     X = predicted[:, :, None]
     if offsets:
-        X = np.concatenate([X, np.broadcast_to(np.eye(k), (len(measured), k, k))], axis=2)
+        X = np.concatenate([X, np.broadcast_to(np.eye(k), (n, k, k))], axis=2)
+    elif load:
+        X = np.concatenate([X, np.broadcast_to(np.eye(k)[:, 1:2], (n, k, 1))], axis=2)
     Ci_X = np.linalg.solve(C, X)
     A = np.einsum("nkp,nkq->pq", X, Ci_X)
     rhs = np.einsum("nkp,nk->p", Ci_X, measured)
@@ -106,27 +113,38 @@ def fit_gain(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray,
 
 
 def judge(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray, clamped: bool,
-          train: np.ndarray, test: np.ndarray, alpha: float) -> dict:
+          train: np.ndarray, test: np.ndarray, alpha: float, load: bool = False) -> dict:
     """The verdict of the wrench against the pose model (module docstring).  ``measured``,
     ``predicted``: (N, 3) fx_w, fy_w N, mz_w N m; ``C``: (N, k, k) of the judged components;
-    ``train``, ``test``: row indices."""
+    ``train``, ``test``: row indices; ``load``: a distributed load is named, so a constant on
+    fy_w is its q L's correction, not evidence of the sensor (``load_fy_n``)."""
     comp = components(clamped)
     m, p = measured[:, comp], predicted[:, comp]
-    dof = len(comp) * len(test)
+    k = len(comp)
+    dof = k * len(test)
     plain = _test(_chi2((m - p)[test], C[test]), dof, alpha)
-    g_only, cov_g = fit_gain(m[train], p[train], C[train], offsets=False)
+    g_only, cov_g = fit_gain(m[train], p[train], C[train], offsets=False, load=load)
     theta, cov = fit_gain(m[train], p[train], C[train], offsets=True)
     inflation = math.sqrt(cov[0, 0] / cov_g[0, 0])
     determined = inflation <= OFFSET_INFLATION
-    if not determined:
-        theta, cov = np.r_[g_only, np.zeros(len(comp))], np.pad(cov_g, (0, len(comp)))
+    if not determined:  # the gain alone (and the load's constant on fy_w)
+        theta = np.zeros(1 + k)
+        cov = np.zeros((1 + k, 1 + k))
+        keep = [0, 2] if load else [0]
+        theta[keep] = g_only
+        cov[np.ix_(keep, keep)] = cov_g
     g, o = float(theta[0]), theta[1:]
     fitted = _test(_chi2((m - g * p - o)[test], C[test]), dof, alpha)
     se = np.sqrt(np.diag(cov))
     names = ("fx_w", "fy_w", "mz_w")
     offset = {names[c]: {"value": float(o[i]), "se": float(se[1 + i]) if determined else None,
                          "unit": "N m" if c == 2 else "N"} for i, c in enumerate(comp)}
-    named = (not plain["consistent"]) and fitted["consistent"]
+    # the sensor's own evidence: g against 1 and the offsets it owns against 0 (Bonferroni)
+    z = [abs(g - 1) / se[0]] + [abs(o[i]) / se[1 + i] for i in range(k)
+                                if determined and not (load and comp[i] == 1)]
+    z_level = float(norm.isf(alpha / (2 * len(z))))
+    sensor = max(z) > z_level
+    named = (not plain["consistent"]) and fitted["consistent"] and sensor
     if plain["consistent"]:
         verdict, why = "consistent", (
             f"the wrench agrees with the poses' statics (held-out chi2/dof "
@@ -136,17 +154,28 @@ def judge(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray, clamped: b
         verdict = "inconsistent"
         why = (f"the wrench disagrees with the poses' statics (held-out chi2/dof "
                f"{plain['chi2_per_dof']:.3g}, p = {plain['p_value']:.3g} < alpha {alpha:g}); ")
-        why += (f"a sensor gain g = {g:.4g} +- {se[0]:.2g}"
-                + (" with offsets" if determined else "") + f" makes it consistent (chi2/dof "
-                f"{fitted['chi2_per_dof']:.3g}, p = {fitted['p_value']:.3g}): wrench_scale"
-                if named else
-                f"a sensor gain (g = {g:.4g}) does not explain it (chi2/dof after the fit "
-                f"{fitted['chi2_per_dof']:.3g}, p = {fitted['p_value']:.3g}): not wrench_scale")
-    return {"verdict": verdict, "why": why, "components": [names[c] for c in comp],
-            "alpha": alpha, "margin": MARGIN, "plain": plain, "after_gain": fitted,
-            "gain": {"value": g, "se": float(se[0]), "z_from_1": (g - 1) / float(se[0])},
-            "offsets_determined": determined, "offset_se_inflation": inflation,
-            "offset": offset, "wrench_scale_named": named}
+        if named:
+            why += (f"a sensor gain g = {g:.4g} +- {se[0]:.2g}" + (" with offsets" if determined else "")
+                    + f" makes it consistent (chi2/dof {fitted['chi2_per_dof']:.3g}, p = "
+                    f"{fitted['p_value']:.3g}): wrench_scale")
+        elif fitted["consistent"]:
+            why += (f"the fit makes it consistent but the sensor's gain and offsets do not "
+                    f"differ from (1, 0) (largest |z| {max(z):.3g} <= {z_level:.3g}): "
+                    + ("the distributed load's share (fy_w) differs from the poses' fit"
+                       if load else "the disagreement is no sensor effect") + "; not wrench_scale")
+        else:
+            why += (f"a sensor gain (g = {g:.4g}) does not explain it (chi2/dof after the fit "
+                    f"{fitted['chi2_per_dof']:.3g}, p = {fitted['p_value']:.3g}): not wrench_scale")
+    out = {"verdict": verdict, "why": why, "components": [names[c] for c in comp],
+           "alpha": alpha, "margin": MARGIN, "plain": plain, "after_gain": fitted,
+           "gain": {"value": g, "se": float(se[0]), "z_from_1": (g - 1) / float(se[0])},
+           "offsets_determined": determined, "offset_se_inflation": inflation,
+           "offset": offset, "sensor_z": max(z), "sensor_z_level": z_level,
+           "wrench_scale_named": named}
+    if load:  # the fy_w constant belongs to the load, not to the sensor
+        out["load_fy_n"] = float(o[1])
+        out["offset"]["fy_w"]["note"] = "the distributed load's q L correction, not the sensor's"
+    return out
 
 
 def not_judged(reason: str) -> dict:
@@ -161,6 +190,6 @@ def correct(wrench: np.ndarray, verdict: dict) -> np.ndarray:
         return wrench
     o = np.zeros(3)
     for i, name in enumerate(("fx_w", "fy_w", "mz_w")):
-        if name in verdict["offset"]:
+        if name in verdict["offset"] and "note" not in verdict["offset"][name]:
             o[i] = verdict["offset"][name]["value"]
     return (wrench - o) / verdict["gain"]["value"]
