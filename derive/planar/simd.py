@@ -3,7 +3,7 @@
 Build time only, like the rest of ``derive/``.  :func:`write` (called at the
 end of :func:`derive.codegen.artifact.generate`) writes ``generated/c/flexjac_batch.c``
 and ``.h`` and registers them in the manifest under ``"files"`` and
-``"batch"``.  The file holds two loops over ``n`` configurations and a function of one::
+``"batch"``.  The file holds three loops over ``n`` configurations and a function of one::
 
     void flexjac_batch_flexion_jacobian(long n,
         const double *restrict xw, *yw, *thw, *xt, *yt, *tht,   (one array per coordinate)
@@ -13,6 +13,15 @@ and ``.h`` and registers them in the manifest under ``"files"`` and
         double *restrict port_arc_length, ... 7 estimate outputs, as derive.planar.functions.ESTIMATE_OUT);
     int flexjac_batch_flexion_jacobian_one(const double *wrist, const double *tip,
         double length, double bending_tol, double *J);      (returns the status)
+    int flexjac_batch_flexion_jacobian_rows(long n, const double *wrist, long wrist_stride,
+        const double *tip, long tip_stride, double length, double bending_tol,
+        double *J, int *status);                            (the first loop on (n, 3) rows)
+
+The rows loop is the first loop reading pose rows and writing J rows itself: a batch from an
+(N, 3) array needs no copy into one array per coordinate and back, which cost a 10^6-row call
+from Python as much as the loop itself (docs/performance.md).  It also makes the checks of the
+inputs that the others leave to the caller (finite values, wrist and tip apart): on their bits,
+which -ffast-math cannot assume away, and it returns nonzero when one fails.
 
 The one-configuration function is the same program without step 5 below (shared
 divisions lengthen the chain of dependent operations, and one configuration's
@@ -77,6 +86,7 @@ STEM = "flexjac_batch"
 KERNEL = "flexjac_batch_flexion_jacobian"
 INFO_KERNEL = "flexjac_batch_flexion_jacobian_info"
 ONE = "flexjac_batch_flexion_jacobian_one"
+ROWS = "flexjac_batch_flexion_jacobian_rows"
 
 J_OUTPUTS = ("j11", "j12", "j21", "j22")
 EST_OUTPUTS = tuple(functions.ESTIMATE_OUT)
@@ -95,6 +105,10 @@ SD_MARGIN = 1e-12
 A_MARGIN = 1e-12
 #: ... and every |J_ij| < J_LIMIT (larger entries are re-evaluated by the checked path).
 J_LIMIT = 1e8
+#: The rows loop refuses a call whose wrist and tip lie within this times L of each other: the
+#: checked path's POSES_COINCIDE distance with room for the rounding of the squared distance
+#: (so every call the checked path refuses is refused here, and it raises its own error).
+ROWS_COINCIDE_REL = decisions.POSES_COINCIDE_REL * (1.0 + 1e-6)
 
 
 class sin_shifted(sp.Function):  # noqa: N801  (printed as a C call)
@@ -224,6 +238,40 @@ def _loop(name: str, outputs: list[tuple[str, sp.Expr]], guards: dict[str, sp.Ex
     return "\n".join(lines), proto + ";", ops, len(nodes), check
 
 
+def _rows(name: str, outputs: list[tuple[str, sp.Expr]], guards: dict[str, sp.Expr],
+          printer: _Printer, doc: str) -> tuple[str, str, dict, int]:
+    """The loop of :func:`_loop` reading the caller's (n, 3) pose rows and writing J's (n, 2, 2)
+    rows itself, so that a batch from an array of poses needs no copy into one array per
+    coordinate and back (gcc vectorizes the strided loads and stores with permutes).  The inputs'
+    checks the loop cannot make under -ffast-math are made here on their bits: the function
+    returns nonzero when a value is not finite or a wrist and its tip coincide (within
+    ROWS_COINCIDE_REL L), and the call is then the checked path's."""
+    nodes, ops, _ = _program(outputs, guards, share=True)
+    proto = (f"int {name}(long n, const double *restrict wrist, long wrist_stride,\n"
+             "    const double *restrict tip, long tip_stride, double length, double bending_tol,\n"
+             "    double *restrict J, int *restrict status)")
+    src = ("wrist[wrist_stride*i]", "wrist[wrist_stride*i + 1]", "wrist[wrist_stride*i + 2]",
+           "tip[tip_stride*i]", "tip[tip_stride*i + 1]", "tip[tip_stride*i + 2]")
+    names = [s.name for _, s in INPUTS]
+    finite = " & ".join(f"flexjac_is_finite({v})" for v in names)
+    lines = [f"/* {doc} */",
+             "#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)",
+             '#define FLEXJAC_SIMD_LOOP_REFUSED _Pragma("omp simd reduction(|:refused)")',
+             "#else", "#define FLEXJAC_SIMD_LOOP_REFUSED", "#endif",
+             proto + " {", "    const double L = length;",
+             f"    const double coincide = {ROWS_COINCIDE_REL!r}*L, coincide2 = coincide*coincide;",
+             "    int refused = 0;", "FLEXJAC_SIMD_LOOP_REFUSED", "    for (long i = 0; i < n; ++i) {"]
+    lines += [f"        const double {v} = {e};" for v, e in zip(names, src)]
+    lines += ["        const double cx = x_t - x_w, cy = y_t - y_w;",
+              f"        refused |= !({finite}) | (cx*cx + cy*cy <= coincide2);",
+              "        int rg = 1; /* every product of shared denominators in range */"]
+    lines += _print_nodes(nodes, printer)
+    lines += [f"        J[4*i + {k}] = v_{o};" for k, (o, _) in enumerate(outputs)]
+    lines += _status_lines("        ") + ["        status[i] = st;", "    }", "    return refused;",
+                                          "}", ""]
+    return "\n".join(lines), proto + ";", ops, len(nodes)
+
+
 def _one(name: str, outputs: list[tuple[str, sp.Expr]], guards: dict[str, sp.Expr],
          printer: _Printer, doc: str) -> tuple[str, str, dict, int]:
     """The same program for one configuration, without shared divisions (which lengthen the
@@ -261,9 +309,16 @@ def build(identities: bool = True, share: bool = True) -> Kernel:
                                  share)
     k3, p3, ops3, n3 = _one(ONE, list(zip(J_OUTPUTS, J)), guards, printer,
                             "J_i row-major of one configuration (wrist[3], tip[3]); returns the status")
-    return Kernel(c_text="\n".join([k1, k2, k3]), h_text="\n".join([p1, p2, p3]),
-                  operations={KERNEL: ops1, INFO_KERNEL: ops2, ONE: ops3}, identity_error=err,
-                  n_subexpressions={KERNEL: n1, INFO_KERNEL: n2, ONE: n3},
+    k4, p4, ops4, n4 = _rows(ROWS, list(zip(J_OUTPUTS, J)), guards, printer,
+                             "the loop of flexjac_batch_flexion_jacobian on rows: poses "
+                             "wrist[wrist_stride*i + 0..2], tip[tip_stride*i + 0..2], J_i "
+                             "row-major in J[4*i + 0..3], status[i]; returns nonzero (the "
+                             "outputs not to be used) when an input is Inf or NaN or a wrist "
+                             "and its tip coincide")
+    return Kernel(c_text="\n".join([k1, k2, k3, k4]), h_text="\n".join([p1, p2, p3, p4]),
+                  operations={KERNEL: ops1, INFO_KERNEL: ops2, ONE: ops3, ROWS: ops4},
+                  identity_error=err,
+                  n_subexpressions={KERNEL: n1, INFO_KERNEL: n2, ONE: n3, ROWS: n4},
                   program_error=max(c1, c2))
 
 
@@ -292,12 +347,17 @@ def _banner(stamp: str, k: Kernel) -> str:
 
 
 def _typedefs(k: Kernel) -> str:
-    """Function types of the two loops, so that a dispatcher can declare per-CPU variants
-    (the same source compiled with other -m flags and a symbol suffix)."""
+    """Function types of the loops (not of the one-configuration function), so that a
+    dispatcher can declare per-CPU variants (the same source compiled with other -m flags and a
+    symbol suffix)."""
     out = []
-    for proto in k.h_text.split(";")[:2]:
-        name = proto.split("(")[0].split()[-1]
-        out.append(proto.strip().replace(f"void {name}(", f"typedef void {name}_fn(", 1) + ";")
+    for proto in k.h_text.split(";"):
+        proto = proto.strip()
+        if not proto:
+            continue
+        kind, name = proto.split("(")[0].split()
+        if name != ONE:
+            out.append(proto.replace(f"{kind} {name}(", f"typedef {kind} {name}_fn(", 1) + ";")
     return "\n".join(out)
 
 
@@ -327,12 +387,13 @@ def write(out: Path) -> tuple[dict[str, str], dict]:
     files = {f"c/{STEM}.c": c, f"c/{STEM}.h": h}
     entry = {
         "c_source": f"c/{STEM}.c", "c_header": f"c/{STEM}.h",
-        "symbols": [KERNEL, INFO_KERNEL, ONE],
+        "symbols": [KERNEL, INFO_KERNEL, ONE, ROWS],
         "inputs": [p for p, _ in INPUTS] + ["length", "bending_tol"],
         "outputs": list(J_OUTPUTS), "estimate_outputs": list(EST_OUTPUTS),
         "status": {"flexion": FLEXION, "no_port_straight": NO_PORT_STRAIGHT,
                    "no_port_outside": NO_PORT_OUTSIDE, "no_port_nonfinite": NO_PORT_NONFINITE},
-        "margins": {"slope_difference": SD_MARGIN, "port_arc_length": A_MARGIN, "j_limit": J_LIMIT},
+        "margins": {"slope_difference": SD_MARGIN, "port_arc_length": A_MARGIN, "j_limit": J_LIMIT,
+                    "rows_coincide_rel": ROWS_COINCIDE_REL},
         "operations": k.operations, "statements": k.n_subexpressions,
         "division_sharing_max_rel_difference": k.program_error,
         "identities": list(IDENTITIES), "identity_max_rel_difference": k.identity_error,

@@ -209,7 +209,8 @@ def test_loading_the_loop_leaves_denormals_alone(ext):
 
 
 def test_the_loop_vectorizes():
-    """gcc reports both loops vectorized, calling libmvec's vector tan (no scalar fallback)."""
+    """gcc reports each of the three loops vectorized (the two on one array per coordinate and
+    the rows loop the binding runs), calling libmvec's vector tan (no scalar fallback)."""
     model = flexjac.paper_model()
     entry = model.backend.manifest["batch"]
     src = model.backend.folder / entry["c_source"]
@@ -219,8 +220,17 @@ def test_the_loop_vectorizes():
     version = subprocess.run([*cc, "--version"], capture_output=True, text=True).stdout
     if proc.returncode != 0 or "Free Software Foundation" not in version:
         pytest.skip("not gcc, or it cannot build the loop")
-    lines = [ln for ln in proc.stderr.splitlines() if "loop vectorized" in ln]
-    assert len({ln.split(":")[1] for ln in lines}) == 2, proc.stderr
+    # the line on which each generated function starts, and the lines of its vectorized loops
+    text = src.read_text().splitlines()
+    starts = sorted((i + 1, name) for i, ln in enumerate(text) for name in entry["symbols"]
+                    if ln.startswith(("void ", "int ")) and f" {name}(" in ln)
+    assert [name for _, name in starts] == entry["symbols"]
+    loops = {int(ln.split(":")[1]) for ln in proc.stderr.splitlines() if "loop vectorized" in ln}
+    owner = {line: max((start, name) for start, name in starts if start <= line)[1] for line in loops}
+    loops_of = {name: sorted(ln for ln, o in owner.items() if o == name) for name in entry["symbols"]}
+    one = "flexjac_batch_flexion_jacobian_one"
+    assert all(loops_of[name] for name in entry["symbols"] if name != one), (loops_of, proc.stderr)
+    assert not loops_of[one]  # one configuration: straight-line code
 
 
 def test_manifest_registers_the_loop():

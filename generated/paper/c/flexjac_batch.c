@@ -289,3 +289,102 @@ int flexjac_batch_flexion_jacobian_one(const double *FLEXJAC_RESTRICT wrist, con
     const int st = flexjac_path_code(flexjac_bend_status(sd, a, L, j_ok, bending_tol, m_sd, m_a), 0, 0, 0);
     return st;
 }
+
+/* the loop of flexjac_batch_flexion_jacobian on rows: poses wrist[wrist_stride*i + 0..2], tip[tip_stride*i + 0..2], J_i row-major in J[4*i + 0..3], status[i]; returns nonzero (the outputs not to be used) when an input is Inf or NaN or a wrist and its tip coincide */
+#if defined(_OPENMP) || defined(FLEXJAC_OPENMP_SIMD)
+#define FLEXJAC_SIMD_LOOP_REFUSED _Pragma("omp simd reduction(|:refused)")
+#else
+#define FLEXJAC_SIMD_LOOP_REFUSED
+#endif
+int flexjac_batch_flexion_jacobian_rows(long n, const double *FLEXJAC_RESTRICT wrist, long wrist_stride,
+    const double *FLEXJAC_RESTRICT tip, long tip_stride, double length, double bending_tol,
+    double *FLEXJAC_RESTRICT J, int *FLEXJAC_RESTRICT status) {
+    const double L = length;
+    const double coincide = 1.000001e-12*L, coincide2 = coincide*coincide;
+    int refused = 0;
+FLEXJAC_SIMD_LOOP_REFUSED
+    for (long i = 0; i < n; ++i) {
+        const double x_w = wrist[wrist_stride*i];
+        const double y_w = wrist[wrist_stride*i + 1];
+        const double theta_w = wrist[wrist_stride*i + 2];
+        const double x_t = tip[tip_stride*i];
+        const double y_t = tip[tip_stride*i + 1];
+        const double theta_t = tip[tip_stride*i + 2];
+        const double cx = x_t - x_w, cy = y_t - y_w;
+        refused |= !(flexjac_is_finite(x_w) & flexjac_is_finite(y_w) & flexjac_is_finite(theta_w) & flexjac_is_finite(x_t) & flexjac_is_finite(y_t) & flexjac_is_finite(theta_t)) | (cx*cx + cy*cy <= coincide2);
+        int rg = 1; /* every product of shared denominators in range */
+        const double t0 = y_t - y_w;
+        const double t1 = tan(theta_w);
+        const double t2 = x_t - x_w;
+        const double t3 = -y_t + y_w;
+        const double d0 = t0*t1 + t2;
+        const double t5 = tan(theta_t);
+        const double d1 = t0*t5 + t2;
+        const double t7 = t2*t5 + t3;
+        const double d4 = sqrt((t0*t0) + (t2*t2));
+        /* 3 reciprocals, one division (level 0) */
+        const double p0_0 = d0, p0_1 = p0_0*d1, p0_2 = p0_1*d4;
+        rg &= (fabs(p0_0) > 1e-150) & (fabs(p0_0) < 1e+150) & (fabs(p0_1) > 1e-150) & (fabs(p0_1) < 1e+150) & (fabs(p0_2) > 1e-150) & (fabs(p0_2) < 1e+150);
+        double q0 = 1.0/p0_2;
+        const double r4 = q0*p0_1; q0 *= d4;
+        const double r1 = q0*p0_0; q0 *= d1;
+        const double r0 = q0;
+        const double t4 = r0*(t1*t2 + t3);
+        const double t6 = r1;
+        const double t8 = -t4 + t6*t7;
+        const double t9 = t6*t7;
+        const double t10 = 2*t9;
+        const double t11 = t10 + t4;
+        const double r2 = 1.0/t8;
+        const double t12 = (r2*r2)*(t11*t11);
+        const double t13 = r2;
+        const double t14 = L*t11*t13 - L;
+        const double t15 = -t10 + 2*t4;
+        const double d3 = (L*L)*t12 + (1.0/9.0)*t12*(t14*t14)*(t15*t15);
+        /* 2 reciprocals, one division (level 2) */
+        const double p2_0 = d3, p2_1 = p2_0*t14;
+        rg &= (fabs(p2_0) > 1e-150) & (fabs(p2_0) < 1e+150) & (fabs(p2_1) > 1e-150) & (fabs(p2_1) < 1e+150);
+        double q2 = 1.0/p2_1;
+        const double r5 = q2*p2_0; q2 *= t14;
+        const double r3 = q2;
+        const double t16 = r3;
+        const double t17 = r4;
+        const double t18 = t11*t13;
+        const double t19 = L*t18;
+        const double t20 = t17*t19;
+        const double t21 = t14*t15;
+        const double t22 = (1.0/3.0)*t18;
+        const double t23 = t21*t22;
+        const double t24 = t17*t23;
+        const double t25 = t16*(t0*t20 - t2*t24);
+        const double t26 = t0*t24 + t2*t20;
+        const double t27 = -r5*t15*t22*(2*L*t11*t13 - 2*L) - 2.0/3.0*t21/L;
+        const double d6 = t19 - t23*t27;
+        const double r6 = 1.0/d6;
+        const double t28 = r6*(t19*t27 + t23);
+        const double t29 = t16*t26*t28 + t25;
+        const double t30 = L*t17;
+        const double t31 = t0*t30;
+        const double t32 = -t16*t26 + t25*t28;
+        const double t33 = t2*t30;
+        const double v_j11 = -t29*t31 + 1;
+        const double v_j12 = -t31*t32;
+        const double v_j21 = t29*t33;
+        const double v_j22 = t32*t33 + 1;
+        const double g_sd = t8;
+        const double g_a = t19;
+        const double g_s0 = t4;
+        const double g_sL = t9;
+        J[4*i + 0] = v_j11;
+        J[4*i + 1] = v_j12;
+        J[4*i + 2] = v_j21;
+        J[4*i + 3] = v_j22;
+        const double sd = g_sd, a = g_a, s0 = g_s0, sL = g_sL;
+        const double grow = (1.0 + s0*s0 + sL*sL)*(1.0 + fabs(theta_w) + fabs(theta_t));
+        const double m_sd = 1e-12*grow, m_a = 1e-12*(L + fabs(a))*grow;
+        const int j_ok = rg & flexjac_is_finite(v_j11) & (fabs(v_j11) < 100000000.0) & flexjac_is_finite(v_j12) & (fabs(v_j12) < 100000000.0) & flexjac_is_finite(v_j21) & (fabs(v_j21) < 100000000.0) & flexjac_is_finite(v_j22) & (fabs(v_j22) < 100000000.0);
+        const int st = flexjac_path_code(flexjac_bend_status(sd, a, L, j_ok, bending_tol, m_sd, m_a), 0, 0, 0);
+        status[i] = st;
+    }
+    return refused;
+}

@@ -42,11 +42,17 @@ void flexjac_batch_flexion_jacobian_info(long n, const double *FLEXJAC_RESTRICT 
     double length, double bending_tol, double *FLEXJAC_RESTRICT j11, double *FLEXJAC_RESTRICT j12, double *FLEXJAC_RESTRICT j21, double *FLEXJAC_RESTRICT j22, double *FLEXJAC_RESTRICT port_arc_length, double *FLEXJAC_RESTRICT port_force_over_ei, double *FLEXJAC_RESTRICT port_deflection, double *FLEXJAC_RESTRICT port_x, double *FLEXJAC_RESTRICT port_y, double *FLEXJAC_RESTRICT chord_angle, double *FLEXJAC_RESTRICT slope_difference, int *FLEXJAC_RESTRICT status);
 int flexjac_batch_flexion_jacobian_one(const double *FLEXJAC_RESTRICT wrist, const double *FLEXJAC_RESTRICT tip, double length,
     double bending_tol, double *FLEXJAC_RESTRICT J);
+int flexjac_batch_flexion_jacobian_rows(long n, const double *FLEXJAC_RESTRICT wrist, long wrist_stride,
+    const double *FLEXJAC_RESTRICT tip, long tip_stride, double length, double bending_tol,
+    double *FLEXJAC_RESTRICT J, int *FLEXJAC_RESTRICT status);
 
 typedef void flexjac_batch_flexion_jacobian_fn(long n, const double *FLEXJAC_RESTRICT xw, const double *FLEXJAC_RESTRICT yw, const double *FLEXJAC_RESTRICT thw, const double *FLEXJAC_RESTRICT xt, const double *FLEXJAC_RESTRICT yt, const double *FLEXJAC_RESTRICT tht,
     double length, double bending_tol, double *FLEXJAC_RESTRICT j11, double *FLEXJAC_RESTRICT j12, double *FLEXJAC_RESTRICT j21, double *FLEXJAC_RESTRICT j22, int *FLEXJAC_RESTRICT status);
 typedef void flexjac_batch_flexion_jacobian_info_fn(long n, const double *FLEXJAC_RESTRICT xw, const double *FLEXJAC_RESTRICT yw, const double *FLEXJAC_RESTRICT thw, const double *FLEXJAC_RESTRICT xt, const double *FLEXJAC_RESTRICT yt, const double *FLEXJAC_RESTRICT tht,
     double length, double bending_tol, double *FLEXJAC_RESTRICT j11, double *FLEXJAC_RESTRICT j12, double *FLEXJAC_RESTRICT j21, double *FLEXJAC_RESTRICT j22, double *FLEXJAC_RESTRICT port_arc_length, double *FLEXJAC_RESTRICT port_force_over_ei, double *FLEXJAC_RESTRICT port_deflection, double *FLEXJAC_RESTRICT port_x, double *FLEXJAC_RESTRICT port_y, double *FLEXJAC_RESTRICT chord_angle, double *FLEXJAC_RESTRICT slope_difference, int *FLEXJAC_RESTRICT status);
+typedef int flexjac_batch_flexion_jacobian_rows_fn(long n, const double *FLEXJAC_RESTRICT wrist, long wrist_stride,
+    const double *FLEXJAC_RESTRICT tip, long tip_stride, double length, double bending_tol,
+    double *FLEXJAC_RESTRICT J, int *FLEXJAC_RESTRICT status);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -46,9 +46,28 @@
 #define VARIANT_PLAIN
 #include "flexjac_variant.h" /* choose_variant */
 
-/* Set once at module initialization, read-only afterwards. */
-static flexjac_batch_flexion_jacobian_fn *KERNEL_FN;
+/* The rows loop of the same copy (flexjac_batch_flexion_jacobian_rows: the first loop reading
+ * pose rows and writing J rows itself), found by the copy's name. */
+#define ROWS flexjac_batch_flexion_jacobian_rows
+typedef flexjac_batch_flexion_jacobian_rows_fn rows_fn;
+#if defined(FLEXJAC_VARIANTS)
+#define X(v) extern rows_fn VARIANT_SYM(ROWS, v);
+FLEXJAC_VARIANTS
+#undef X
+static rows_fn *rows_of(const char *name) {
+#define X(v) if (!strcmp(name, #v)) return VARIANT_SYM(ROWS, v);
+    FLEXJAC_VARIANTS
+#undef X
+    return NULL;
+}
+#else
+static rows_fn *rows_of(const char *name) { (void)name; return ROWS; }
+#endif
+
+/* Set once at module initialization, read-only afterwards (the copy's first loop, on one array
+ * per coordinate, is for C callers: this binding runs its rows loop instead). */
 static flexjac_batch_flexion_jacobian_info_fn *INFO_FN;
+static rows_fn *ROWS_FN;
 static const char *VARIANT = "native";
 
 
@@ -104,56 +123,7 @@ static int rowlist_push(rowlist *r, npy_intp i) {
     return 0;
 }
 
-/* The (de)interleaving loops run on every row too: built with the package (which compiles
- * this file for the baseline CPU), they get one clone per CPU level, picked at load by the
- * dynamic linker (gcc's target_clones), as the loop itself is (FLEXJAC_VARIANTS). */
-#if defined(FLEXJAC_VARIANTS) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define PER_CPU __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define PER_CPU
-#endif
-
-/* Deinterleave rows [off, off + m) of the (N, 3) poses into the six scratch arrays.
- * Returns nonzero when a value is not finite or wrist and tip (nearly) coincide:
- * those calls are left to the checked scalar path, which raises the canonical error. */
-PER_CPU static int load_chunk(const double *w, Py_ssize_t sw, const double *t, Py_ssize_t st,
-                              Py_ssize_t off, Py_ssize_t m, double thr2, double (*s)[CHUNK]) {
-    uint64_t bad = 0;
-    int near = 0;
-    for (Py_ssize_t k = 0; k < m; ++k) {
-        const double *wk = w + sw * (off + k), *tk = t + st * (off + k);
-        double v[6] = {wk[0], wk[1], wk[2], tk[0], tk[1], tk[2]};
-        for (int c = 0; c < 6; ++c) {
-            uint64_t u;
-            memcpy(&u, &v[c], sizeof u);
-            bad |= (uint64_t)((u & EXP_MASK) == EXP_MASK);
-            s[c][k] = v[c];
-        }
-        const double dx = v[3] - v[0], dy = v[4] - v[1];
-        near |= dx * dx + dy * dy <= thr2;
-    }
-    return bad || near;
-}
-
-/* Interleave the chunk's results into J (m, 2, 2) and, if given, the estimate: all of it
- * (m, 7), or with port_only the port position alone (m, 2), columns 3-4 of the estimate. */
-PER_CPU static void store_chunk(double *jo, double *eo, int port_only, Py_ssize_t m,
-                                double (*s)[CHUNK]) {
-    for (Py_ssize_t k = 0; k < m; ++k) {
-        jo[4 * k] = s[6][k];
-        jo[4 * k + 1] = s[7][k];
-        jo[4 * k + 2] = s[8][k];
-        jo[4 * k + 3] = s[9][k];
-    }
-    if (eo && port_only)
-        for (Py_ssize_t k = 0; k < m; ++k) {
-            eo[2 * k] = s[13][k];
-            eo[2 * k + 1] = s[14][k];
-        }
-    else if (eo)
-        for (Py_ssize_t k = 0; k < m; ++k)
-            for (int c = 0; c < N_EST; ++c) eo[N_EST * k + c] = s[10 + c][k];
-}
+#include "flexjac_batch_chunks.h" /* load_chunk, store_chunk: the (de)interleaving */
 
 /* One contiguous range of a batch's rows, [off, off + n), run by one thread: the whole arrays
  * with their strides (the range indexes them at its own rows only), its own scratch and its own
@@ -173,6 +143,18 @@ typedef struct {
     int refused, nomem; /* a row the loop does not take (the caller runs the checked path) */
 } range_t;
 
+/* Ask for the next chunk's poses and J rows while the loop computes this one: the loop is
+ * arithmetic, the (de)interleaving waits on memory, and without this the two alternate (perf:
+ * the deinterleaving of a 10^6-row batch ran at half the core's stream bandwidth). */
+static void prefetch_chunk(const range_t *r, Py_ssize_t off, Py_ssize_t m) {
+    const char *w = (const char *)(r->w + r->sw * off), *t = (const char *)(r->t + r->st * off);
+    const char *j = (const char *)(r->jd + 4 * off);
+    const Py_ssize_t bw = (Py_ssize_t)sizeof(double) * r->sw * m, bt = (Py_ssize_t)sizeof(double) * r->st * m;
+    for (Py_ssize_t b = 0; b < bw; b += 64) __builtin_prefetch(w + b, 0, 2);
+    for (Py_ssize_t b = 0; b < bt; b += 64) __builtin_prefetch(t + b, 0, 2);
+    for (Py_ssize_t b = 0; b < (Py_ssize_t)sizeof(double) * 4 * m; b += 64) __builtin_prefetch(j + b, 1, 2);
+}
+
 /* Run the range's rows chunk by chunk: deinterleave, the loop, interleave; rows the loop
  * flags get a NaN J and go on the range's list.  Touches only the range's rows. */
 static void run_range(range_t *r) {
@@ -188,19 +170,24 @@ static void run_range(range_t *r) {
     const Py_ssize_t end = r->off + r->n, est_width = r->port_only ? 2 : N_EST;
     for (Py_ssize_t off = r->off; off < end && !r->refused && !r->nomem; off += CHUNK) {
         const Py_ssize_t m = end - off < CHUNK ? end - off : CHUNK;
-        if (load_chunk(r->w, r->sw, r->t, r->st, off, m, r->thr2, s)) {
-            r->refused = 1;
-            break;
-        }
         int *st = r->codes ? r->codes + off : st_local;
-        if (r->est)
+        double *jo = r->jd + 4 * off;
+        if (!r->est) { /* J alone: the rows loop, on the caller's rows, checks included */
+            if (ROWS_FN(m, r->w + r->sw * off, r->sw, r->t + r->st * off, r->st, r->length, r->tol,
+                        jo, st)) {
+                r->refused = 1;
+                break;
+            }
+        } else {
+            if (load_chunk(r->w, r->sw, r->t, r->st, off, m, r->thr2, s)) {
+                r->refused = 1;
+                break;
+            }
+            if (off + m < end) prefetch_chunk(r, off + m, end - off - m < CHUNK ? end - off - m : CHUNK);
             INFO_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], r->length, r->tol, s[6], s[7], s[8],
                     s[9], s[10], s[11], s[12], s[13], s[14], s[15], s[16], st);
-        else
-            KERNEL_FN(m, s[0], s[1], s[2], s[3], s[4], s[5], r->length, r->tol, s[6], s[7], s[8],
-                      s[9], st);
-        double *jo = r->jd + 4 * off;
-        store_chunk(jo, r->est ? r->est + est_width * off : NULL, r->port_only, m, s);
+            store_chunk(jo, r->est + est_width * off, r->port_only, m, s);
+        }
         int any = 0;
         for (Py_ssize_t k = 0; k < m; ++k) any |= st[k];
         if (any) {
@@ -330,7 +317,10 @@ PyMODINIT_FUNC CAT(PyInit_, FLEXJAC_BATCH_MODULE)(void) {
     import_array();
     const variant_t *v = choose_variant();
     if (!v) return NULL;
-    KERNEL_FN = v->a, INFO_FN = v->b, VARIANT = v->name;
+    INFO_FN = v->b, VARIANT = v->name, ROWS_FN = rows_of(v->name);
+    /* the shuffles of the copy that runs (an AVX-512 loop's CPU has AVX2 too) */
+    SHUFFLE_LEVEL = !strcmp(VARIANT, "avx512") || (!strcmp(VARIANT, "native") && cpu_supports("avx512"))
+                        ? 2 : !strcmp(VARIANT, "avx2") || (!strcmp(VARIANT, "native") && cpu_supports("avx2"));
     return module_create(&MODULE, (module_constant[]){
         {"source_hash", FLEXJAC_BATCH_SOURCE_HASH}, {"flags", FLEXJAC_BATCH_FLAGS},
         {"chunk", NULL, CHUNK}, {"variant", VARIANT}, {"n_estimate", NULL, N_EST},
