@@ -44,6 +44,15 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from benchmarks.timing import (  # noqa: F401  (re-exported: the row modules time through these)
+    ROUNDS,
+    interleaved,
+    time_batch,
+    time_calls,
+    time_parallel,
+    timer_overhead,
+)
+
 #: Largest accepted relative error of any method against the reference.
 TOL = 1e-9
 
@@ -73,7 +82,16 @@ class Config:
     n_wrench: int = 100_000
     #: rows of the 3-D batch (benchmarks.threed)
     n_threed: int = 100_000
+    #: rows of the CasADi map rows (7, 11b, 13c take these many of the batch: their cost per
+    #: row does not depend on N, and 10^6 rows of row 7 alone took 10 s)
+    n_casadi_map: int = 100_000
+    #: the rows, clean samples wanted and time budget of the workers rows (5e, 13d)
+    n_workers: int = 1_000_000
+    workers_samples: int = 7
+    workers_budget_s: float = 2.5
     c_rows: int = 100_000
+    #: rows of the C harness's large pass (the SIMD loop beyond the caches)
+    c_big: int = 1_000_000
     c_reps: int = 31
     servo_steps: int = 1_000_000
     seed: int = 2026
@@ -84,81 +102,11 @@ class Config:
     @classmethod
     def tiny(cls) -> Config:
         """A few seconds: every method runs and is checked, timings mean nothing."""
-        return cls(n_batch=2000, n_pool=50, n_check=8, n_threed=500,
+        return cls(n_batch=2000, n_pool=50, n_check=8, n_threed=500, n_casadi_map=300,
+                   n_workers=2 * 8192 + 100, workers_samples=2, workers_budget_s=0.3,
                    calls={k: 200 for k in cls().calls}, steps=500,
-                   batch_reps={k: 2 for k in cls().batch_reps}, c_rows=500, c_reps=2,
+                   batch_reps={k: 2 for k in cls().batch_reps}, c_rows=500, c_big=2000, c_reps=2,
                    servo_steps=2000)
-
-
-def time_calls(fn, args: list[tuple], n: int, warmup: int = 200,
-               keywords: dict | None = None) -> np.ndarray:
-    """Raw ns of n calls fn(*args[i % len(args)], **keywords), each timed alone.
-
-    The timed statement is the literal call a user writes, ``fn(w, t, L, port_hint=h)``
-    (compiled once for the arity and the keyword names): neither a wrapper frame nor a
-    ``*args`` / ``**kwargs`` unpacking is timed with it.
-    """
-    keywords = keywords or {}
-    arity = len(args[0])
-    names = [f"a{j}" for j in range(arity)]
-    call = ", ".join(names + [f"{k}={k}" for k in keywords])
-    src = (f"def loop(fn, args, n, pc, out, {', '.join(['_'] + list(keywords))}):\n"
-           f"    k = len(args)\n"
-           f"    for i in range(n):\n"
-           f"        {', '.join(names)}, = args[i % k]\n"
-           f"        t0 = pc()\n"
-           f"        fn({call})\n"
-           f"        out[i] = pc() - t0\n")
-    scope: dict = {}
-    exec(compile(src, "<benchmarks timed call>", "exec"), scope)
-    loop = scope["loop"]
-    k = len(args)
-    for i in range(min(warmup, n)):
-        fn(*args[i % k], **keywords)
-    out = [0] * n
-    loop(fn, args, n, time.perf_counter_ns, out, None, **keywords)
-    return np.asarray(out, dtype=float)
-
-
-def timer_overhead(n: int = 100_000) -> float:
-    """Median ns of an empty ``t0 = perf_counter_ns(); perf_counter_ns() - t0``."""
-    pc = time.perf_counter_ns
-    out = [0] * n
-    for i in range(n):
-        t0 = pc()
-        out[i] = pc() - t0
-    return float(np.median(out))
-
-
-#: Single-call methods are timed in this many interleaved rounds (a slow spell of a shared
-#: machine then falls on every method alike, and the ratios stay fair).
-ROUNDS = 10
-
-
-def interleaved(timers: dict, rounds: int, reps: dict | None = None) -> dict:
-    """Run each timer ``rounds`` times in turn (or ``reps[name]`` times, spread over the
-    rounds), concatenating the samples: {name: ns array}."""
-    out: dict = {name: [] for name in timers}
-    for r in range(rounds):
-        for name, timer in timers.items():
-            want = reps[name] if reps else rounds
-            if r * want // rounds != (r + 1) * want // rounds:  # this method's turn
-                out[name].append(timer())
-        gc.collect()
-    return {name: np.concatenate(v) if v else np.array([]) for name, v in out.items()}
-
-
-def time_batch(fn, args: tuple, reps: int, warm: bool = True) -> np.ndarray:
-    """Raw ns of reps whole calls fn(*args) (after one untimed call, if warm)."""
-    if warm:
-        fn(*args)
-    pc = time.perf_counter_ns
-    out = []
-    for _ in range(reps):
-        t0 = pc()
-        fn(*args)
-        out.append(pc() - t0)
-    return np.asarray(out, dtype=float)
 
 
 def _kernel_code(ext) -> dict:
@@ -287,13 +235,15 @@ class Bench:
         def scalar_path(w, t, length):
             return model._fast(w, t, length, None, flexjac.BENDING_TOL, None, None)
 
-        cas.prepare_map(len(work))
+        n_map = min(cfg.n_casadi_map, len(work))
+        cas.prepare_map(n_map)
         log = np.ascontiguousarray(np.c_[W, T])  # a tracker log: wrist and tip side by side
         batches = [
             ("flexjac_batch", "5", flexjac.flexion_jacobian,
              "flexjac.flexion_jacobian(W, T, L), W, T (N, 3): the SIMD loop"),
             ("numpy_batch", "6", baselines.numpy_batch, "the paper's formulas, numpy over the batch"),
-            ("casadi_map", "7", cas.map, "Function.map(N) of the CasADi Function, from Python"),
+            ("casadi_map", "7", lambda w, t, length: cas.map(w[:n_map], t[:n_map], length),
+             f"Function.map(n) of the CasADi Function, from Python, over the first n = {n_map} rows"),
             ("flexjac_batch_scalar_path", "5b", scalar_path,
              "flexjac's checked scalar C path looped over the batch (FLEXJAC_BATCH=0)"),
             ("flexjac_batch_sliced", "5c", lambda w, t, length: flexjac.flexion_jacobian(
@@ -302,9 +252,10 @@ class Bench:
             ("flexjac_batch_info", "5d", lambda w, t, length: flexjac.flexion_jacobian(
                 w, t, length, return_info=True)[0], "flexjac.flexion_jacobian(W, T, L, return_info=True)"),
         ]
+        rows_of = {"casadi_map": n_map}
         errs = {}
         for name, _, fn, _ in batches:
-            errs[name] = err_of(fn(W, T, L))
+            errs[name] = err_of(fn(W, T, L), slice(0, rows_of.get(name, len(work))))
             gc.collect()
         reps = {name: cfg.batch_reps[name] for name, *_ in batches}
         rounds = max(reps.values())
@@ -319,7 +270,9 @@ class Bench:
                          "kernel": ext.__name__, "kernel_flags": ext.flags}
             elif name == "flexjac_batch":
                 extra = {"kernel": None, "note": "SIMD loop unavailable: scalar path measured"}
-            self._record(name, label, "per configuration", how, err, samples, len(work), **extra)
+            self._record(name, label, "per configuration", how, err, samples,
+                         rows_of.get(name, len(work)), **extra)
+        self._workers(flexjac.flexion_jacobian, work, say)
 
         # -- controller step from Python ------------------------------------------------------
         say(f"controller steps, eq. (4) (each timed alone, {cfg.steps} steps):")
@@ -348,7 +301,7 @@ class Bench:
         # -- C -----------------------------------------------------------------------------
         rows_c = min(cfg.c_rows, len(work))
         say(f"C harness ({rows_c} rows x {cfg.c_reps} passes, {cfg.steps} steps):")
-        c = cbench.run(model.backend.folder, work, rows_c, cfg.c_reps, cfg.steps)
+        c = cbench.run(model.backend.folder, work, rows_c, cfg.c_reps, cfg.steps, cfg.c_big)
         tm = c["timing"]
         self._record("c_scalar", "8", "per evaluation",
                      f"generated/paper/c/flexjac.c ({tm['flags']['scalar']}) in a C loop over the rows; "
@@ -374,6 +327,22 @@ class Bench:
                      "eq. (4) in C on flexjac_batch_flexion_jacobian_one, each step timed alone, net "
                      "of the timer", max_rel_error(c["step_one"], c_step_ref),
                      **_c_stats(tm["step_one"], cfg.steps))
+        self._record("c_pipeline", "8d", "per evaluation",
+                     f"flexjac_pipeline (generated/paper/c/flexjac_api.c, {tm['flags']['scalar']}), "
+                     "the C API: checks, pipeline, path code; J alone (estimate NULL), in a C loop",
+                     err_of(c["J_pipeline"], slice(0, rows_c)), **_c_stats(tm["pipeline"], cfg.c_reps))
+        self._record("c_pipeline_estimate", "8e", "per evaluation",
+                     "flexjac_pipeline with the estimate (7 values) too",
+                     err_of(c["J_pipeline"], slice(0, rows_c)), **_c_stats(tm["pipeline_est"], cfg.c_reps))
+        self._record("c_rows_loop", "8f", "per evaluation",
+                     "flexjac_batch_flexion_jacobian_rows from C: the SIMD loop on (N, 3) pose rows, J "
+                     "into (N, 2, 2) rows (the loop row 5 runs)", err_of(c["J_rows"], slice(0, rows_c)),
+                     **_c_stats(tm["rows"], cfg.c_reps))
+        self._record("c_batch_loop_big", "8g", "per evaluation",
+                     f"row 8b over {cfg.c_big} rows (the rows tiled): inputs and outputs beyond the "
+                     "caches", err_of(c["J_batch"], slice(0, rows_c)),
+                     **_c_stats(tm["batch_big"], cfg.c_reps))
+        self._floor(manifest_ops=model.backend.manifest.get("batch", {}).get("operations", {}), say=say)
 
         self._servo(model, say)
 
@@ -399,6 +368,48 @@ class Bench:
         results["seconds"] = time.perf_counter() - t_start
         return results
 
+
+    def _floor(self, manifest_ops: dict, say) -> None:
+        """Row 8h: the SIMD loop's floor on this CPU (benchmarks.floor): its operations at the
+        measured vector costs, and the memory stream of a c_big-row batch."""
+        from benchmarks import floor
+
+        ops = manifest_ops.get("flexjac_batch_flexion_jacobian")
+        if not ops:
+            return
+        say("the floor (vector costs of tan, sqrt, div, a flop; the memory stream):")
+        costs = floor.measure(stream_n=self.cfg.c_big, reps=max(3, min(11, self.cfg.c_reps)))
+        f = floor.of_loop(costs, ops)
+        self._record("simd_floor", "8h", "per configuration",
+                     f"the loop's {ops['total']} operations at this CPU's vector costs ({costs['command']}): "
+                     f"tan {costs['tan_ns']:.3f}, sqrt {costs['sqrt_ns']:.3f}, div {costs['div_ns']:.3f}, "
+                     f"a multiply or add {costs['flop_ns']:.4f} ns per element; median = compute floor",
+                     0.0, median_ns=f["compute_ns"], p99_ns=f["compute_ns"], samples=costs["reps"],
+                     costs=costs, **{k: v for k, v in f.items() if k != "operations"})
+        stream = max(f["compute_ns"], f["stream_ns"])
+        self._record("simd_floor_big", "8i", "per configuration",
+                     f"the floor over {self.cfg.c_big} rows: the larger of the compute floor and the "
+                     f"memory stream (6 float64 read, 4 float64 + 1 int32 written per row: "
+                     f"{f['stream_ns']:.2f} ns)", 0.0, median_ns=stream, p99_ns=stream,
+                     samples=costs["reps"])
+
+    def _workers(self, fn, work, say) -> None:
+        """Row 5e: the planar batch of ``n_workers`` rows (the bench's rows tiled) with one worker
+        per CPU the process may use, against one worker, both by wall time (kept only where not
+        pre-empted)."""
+        from benchmarks.workload import max_rel_error
+
+        cfg = self.cfg
+        reps = -(-cfg.n_workers // len(work))
+        W, T = (np.ascontiguousarray(np.tile(a, (reps, 1))[:cfg.n_workers]) for a in (work.wrist, work.tip))
+        k = len(cfg.allowed_cpus or (0,))
+        say(f"workers: {cfg.n_workers} rows, 1 against {k} threads (wall time, pre-empted samples retaken):")
+        want = fn(W[:len(work)], T[:len(work)], work.length)
+        got = fn(W, T, work.length, workers=k)
+        err = max_rel_error(got[:len(work)], want) if len(got) == len(W) else float("inf")
+        workers_row(self, "flexjac_batch_workers", "5e", fn, (W, T, work.length), k, err,
+                    f"flexjac.flexion_jacobian(W, T, L, workers={k}), N = {cfg.n_workers}: one "
+                    "thread per CPU the process may use (the bench's pin widened for the call)")
 
     def _servo(self, model, say) -> None:
         """examples/c/servo_loop.c: each step's time, and its last step against
@@ -432,7 +443,51 @@ class Bench:
 
 
 def _c_stats(t: dict, samples: int) -> dict:
-    return {"median_ns": t["median_ns"], "p99_ns": t["p99_ns"], "samples": samples}
+    out = {"median_ns": t["median_ns"], "p99_ns": t["p99_ns"], "samples": samples}
+    if "wall_median_ns" in t:  # a pass of the harness: its CPU time is the figure
+        out.update(clock="thread CPU time", wall_median_ns=t["wall_median_ns"],
+                   cpu_over_wall={"median": t["cpu_over_wall"]})
+    return out
+
+
+def widened(cfg, fn):
+    """``fn`` called with the calling thread's pin widened to ``cfg.allowed_cpus`` (the CPUs the
+    process could use before the bench pinned it to one; threads inherit it) and restored after:
+    two syscalls, negligible beside a batch."""
+    cpus = set(cfg.allowed_cpus or ())
+    pinned = {cfg.pinned_cpu} if cfg.pinned_cpu is not None else None
+    if not cpus or pinned is None or not hasattr(os, "sched_setaffinity"):
+        return fn
+
+    def call(*args, **kwargs):
+        os.sched_setaffinity(0, cpus)  # 0: this thread
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            os.sched_setaffinity(0, pinned)
+    return call
+
+
+def workers_row(bench, name: str, label: str, fn, args: tuple, k: int, err: float, how: str) -> None:
+    """Record ``fn(*args, workers=k)`` against ``fn(*args, workers=1)`` (benchmarks.timing.
+    time_parallel, both with the pin widened): the k-thread median and the speed-up, the
+    one-thread median over the k-thread median of the clean samples; no speed-up (its target
+    not judged) where fewer than 3 clean samples of each could be had in the budget."""
+    cfg = bench.cfg
+    n = len(args[0])
+    one = widened(cfg, functools.partial(fn, workers=1))
+    many = widened(cfg, functools.partial(fn, workers=k))
+    if not err <= TOL:
+        bench._record(name, label, "per configuration", how, err)
+        return
+    t = time_parallel(one, many, args, k, cfg.workers_samples, cfg.workers_budget_s)
+    samples = t["many"]
+    extra = {"workers": k, "rows": n, "samples_taken": t["taken"], "clean_one": t["clean_one"],
+             "clean_many": t["clean_many"], "one_worker_median_ns": float(np.median(t["one"]) / n),
+             "speedup": float(np.median(t["one"]) / np.median(t["many"])) if t["enough"] else None}
+    if not t["enough"]:
+        how += " (too few samples not pre-empted: the speed-up is not judged)"
+    bench._record(name, label, "per configuration", how, err, samples, n, **extra)
 
 
 def run(cfg: Config | None = None, progress=None) -> dict:

@@ -17,15 +17,16 @@ HARNESS = Path(__file__).resolve().parent / "harness.c"
 SCALAR_FLAGS = ("-O3", "-march=native")
 
 
-def run(generated: Path, work, rows: int, reps: int, steps: int) -> dict:
-    """Timings (see harness.c) and the outputs to check: J_scalar, J_batch (rows, 2, 2), steps."""
+def run(generated: Path, work, rows: int, reps: int, steps: int, big: int | None = None) -> dict:
+    """Timings (see harness.c) and the outputs to check: J_scalar, J_batch, J_one, J_pipeline,
+    J_rows (rows, 2, 2), steps.  ``big``: the rows of the batch_big pass (default ``rows``)."""
     generated = Path(generated)
     cdir = generated / "c"
     cc = find_compiler().split()
     with tempfile.TemporaryDirectory(prefix="flexjac-bench-") as tmp:
         tmp = Path(tmp)
         objs = []
-        for src, flags in ((cdir / "flexjac.c", SCALAR_FLAGS),
+        for src, flags in ((cdir / "flexjac.c", SCALAR_FLAGS), (cdir / "flexjac_api.c", SCALAR_FLAGS),
                            (cdir / "flexjac_batch.c", _batch_build.KERNEL_FLAGS),
                            (HARNESS, SCALAR_FLAGS)):
             obj = tmp / (src.stem + ".o")
@@ -36,7 +37,7 @@ def run(generated: Path, work, rows: int, reps: int, steps: int) -> dict:
         inp = np.ascontiguousarray(np.c_[work.wrist[:rows], work.tip[:rows], work.target[:rows]])
         inp.tofile(tmp / "in.bin")
         proc = subprocess.run([str(exe), str(tmp / "in.bin"), str(tmp / "out.bin"), str(rows),
-                               str(reps), str(steps), repr(work.length)],
+                               str(reps), str(steps), repr(work.length), str(big or rows)],
                               capture_output=True, text=True, timeout=600)
         if proc.returncode != 0:
             raise RuntimeError(f"C harness failed: {proc.stderr[-2000:]}")
@@ -46,11 +47,12 @@ def run(generated: Path, work, rows: int, reps: int, steps: int) -> dict:
     j_batch = out[4 * rows:8 * rows].reshape(rows, 2, 2)
     step = out[8 * rows:8 * rows + 2 * steps].reshape(steps, 2)
     step_one = out[8 * rows + 2 * steps:8 * rows + 4 * steps].reshape(steps, 2)
-    j_one = out[8 * rows + 4 * steps:].reshape(rows, 2, 2)
+    rest = out[8 * rows + 4 * steps:].reshape(3, rows, 2, 2)
+    j_one, j_pipeline, j_rows = rest
     timing["flags"] = {"scalar": " ".join(SCALAR_FLAGS),
                        "batch": " ".join(_batch_build.KERNEL_FLAGS)}
     return {"timing": timing, "J_scalar": j_scalar, "J_batch": j_batch, "step": step,
-            "step_one": step_one, "J_one": j_one}
+            "step_one": step_one, "J_one": j_one, "J_pipeline": j_pipeline, "J_rows": j_rows}
 
 
 def _check(cmd: list[str]) -> None:

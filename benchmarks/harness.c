@@ -1,13 +1,19 @@
 /* The bench's C harness: the generated C called from C, no Python in the loop.
  *
- *   harness INPUT OUTPUT N REPS STEPS LENGTH
+ *   harness INPUT OUTPUT N REPS STEPS LENGTH BIG_N
  *
  * INPUT: N rows of 8 float64 (x_w, y_w, theta_w, x_t, y_t, theta_t, x_desired, y_desired).
  * OUTPUT: float64, N x 4 (J from the scalar generated C), N x 4 (J from the SIMD batch
  * loop), STEPS x 2 (the controller step of eq. 4), STEPS x 2 (the same step on
  * flexjac_batch_flexion_jacobian_one), N x 4 (J from flexjac_batch_flexion_jacobian_one), for the
- * bench to check against the SymPy reference.  Prints one
- * JSON object with the timings (ns) on stdout.
+ * bench to check against the SymPy reference, then N x 4 (J from flexjac_pipeline, the C API)
+ * and N x 4 (J from the rows loop).  Prints one JSON object with the timings (ns) on stdout.
+ *
+ * Every pass is timed twice: by the thread's CPU time (CLOCK_THREAD_CPUTIME_ID), the figure
+ * ("median_ns", "p99_ns": a pass pre-empted by another process is not slower by it), and by the
+ * wall clock ("wall_median_ns"), with the median CPU/wall of the passes ("cpu_over_wall": 1 on a
+ * quiet core).  The one-by-one controller steps are too short for the CPU clock (a system call):
+ * wall clock, net of the timer; a pre-emption moves their p99, not their median.
  *
  * Measured:
  *   scalar       flexjac_flexion_jacobian (generated/c/flexjac.c) over the N rows, REPS times;
@@ -21,6 +27,13 @@
  *                timed one by one (clock_gettime) over STEPS steps: median and p99 of the
  *                latency, net of the timer's own cost (reported as timer_ns).
  *   step_one  the same step on flexjac_batch_flexion_jacobian_one.
+ *   pipeline     flexjac_pipeline (generated/c/flexjac_api.c, the C API: checks, the pipeline,
+ *                the path decision) for J alone (estimate NULL) over the N rows; pipeline_est
+ *                the same with the estimate.
+ *   rows         flexjac_batch_flexion_jacobian_rows: the SIMD loop on the (N, 3) rows
+ *                themselves, J into (N, 2, 2) rows (the loop a batch from Python runs).
+ *   batch_big    the SIMD loop (as batch) over BIG_N rows (the N rows tiled): its inputs and
+ *                outputs beyond the caches, as a 10^6-row batch from Python meets them.
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -30,12 +43,38 @@
 #include <time.h>
 
 #include "flexjac.h"
+#include "flexjac_api.h"
 #include "flexjac_batch.h"
 
 static double now_ns(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return 1e9 * (double)ts.tv_sec + (double)ts.tv_nsec;
+}
+
+static double cpu_ns(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e9 * (double)ts.tv_sec + (double)ts.tv_nsec;
+}
+
+/* The passes of one measurement: CPU and wall ns per row of each. */
+typedef struct {
+    double *cpu, *wall;
+    long n;
+    double c0, w0;
+} passes;
+
+static void pass_start(passes *p) {
+    p->w0 = now_ns();
+    p->c0 = cpu_ns();
+}
+
+static void pass_stop(passes *p, long r, double rows) {
+    const double c = cpu_ns(), w = now_ns();
+    if (r < 0) return; /* a warm-up pass */
+    p->cpu[r] = (c - p->c0) / rows;
+    p->wall[r] = (w - p->w0) / rows;
 }
 
 static int cmp(const void *a, const void *b) {
@@ -49,6 +88,20 @@ static void stats(double *v, long n, double *med, double *p99) {
     *med = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     long k = (long)ceil(0.99 * (double)n) - 1;
     *p99 = v[k < 0 ? 0 : k];
+}
+
+/* {"median_ns": ..., "p99_ns": ..., "wall_median_ns": ..., "cpu_over_wall": ...} of the passes
+ * (sorts their arrays) */
+static void print_passes(const char *name, passes *p, const char *extra) {
+    double *ratio = malloc(sizeof(double) * (size_t)p->n);
+    for (long r = 0; r < p->n; ++r) ratio[r] = p->wall[r] > 0 ? p->cpu[r] / p->wall[r] : 0.0;
+    double med, p99, wmed, wp99, rmed, rp99;
+    stats(p->cpu, p->n, &med, &p99);
+    stats(p->wall, p->n, &wmed, &wp99);
+    stats(ratio, p->n, &rmed, &rp99);
+    printf(" \"%s\": {\"median_ns\": %.4f, \"p99_ns\": %.4f, \"wall_median_ns\": %.4f, "
+           "\"wall_p99_ns\": %.4f, \"cpu_over_wall\": %.4f%s},\n", name, med, p99, wmed, wp99, rmed, extra);
+    free(ratio);
 }
 
 /* the same on flexjac_batch_flexion_jacobian_one (generated/c/flexjac_batch.c) */
@@ -85,11 +138,11 @@ static int controller_step(const double *row, double length, double tol, double 
 }
 
 int main(int argc, char **argv) {
-    if (argc != 7) {
-        fprintf(stderr, "usage: %s INPUT OUTPUT N REPS STEPS LENGTH\n", argv[0]);
+    if (argc != 8) {
+        fprintf(stderr, "usage: %s INPUT OUTPUT N REPS STEPS LENGTH BIG_N\n", argv[0]);
         return 2;
     }
-    const long n = atol(argv[3]), reps = atol(argv[4]), steps = atol(argv[5]);
+    const long n = atol(argv[3]), reps = atol(argv[4]), steps = atol(argv[5]), big = atol(argv[7]);
     const double length = atof(argv[6]), tol = 1e-9;
     double *in = malloc(sizeof(double) * 8 * (size_t)n);
     FILE *f = fopen(argv[1], "rb");
@@ -101,9 +154,10 @@ int main(int argc, char **argv) {
     double *j_scalar = malloc(sizeof(double) * 4 * (size_t)n);
     double *soa[10];
     for (int c = 0; c < 10; ++c) soa[c] = aligned_alloc(64, sizeof(double) * (size_t)(n + 8));
-    int *status = malloc(sizeof(int) * (size_t)n);
+    int *status = malloc(sizeof(int) * (size_t)(n > big ? n : big));
     double *step_out = malloc(sizeof(double) * 2 * (size_t)steps);
     double *samples = malloc(sizeof(double) * (size_t)(reps > steps ? reps : steps));
+    passes p = {malloc(sizeof(double) * (size_t)reps), malloc(sizeof(double) * (size_t)reps), reps, 0, 0};
     for (long i = 0; i < n; ++i)
         for (int c = 0; c < 6; ++c) soa[c][i] = in[8 * i + c];
 
@@ -113,45 +167,90 @@ int main(int argc, char **argv) {
     const double *arg[3];
     arg[2] = &length;
     double sink = 0.0;
+    printf("{\"n\": %ld, \"reps\": %ld, \"steps\": %ld, \"big_n\": %ld,\n", n, reps, steps, big);
     for (long r = -1; r < reps; ++r) { /* r = -1: warm-up */
-        double t0 = now_ns();
+        pass_start(&p);
         for (long i = 0; i < n; ++i) {
             arg[0] = in + 8 * i;
             arg[1] = in + 8 * i + 3;
             flexjac_flexion_jacobian(arg, res, 0, 0, 0);
             memcpy(j_scalar + 4 * i, out, 4 * sizeof(double));
         }
-        double t1 = now_ns();
-        if (r >= 0) samples[r] = (t1 - t0) / (double)n;
+        pass_stop(&p, r, (double)n);
     }
-    double scalar_med, scalar_p99;
-    stats(samples, reps, &scalar_med, &scalar_p99);
+    print_passes("scalar", &p, "");
 
     /* the SIMD batch loop over the same rows */
     for (long r = -1; r < reps; ++r) {
-        double t0 = now_ns();
+        pass_start(&p);
         flexjac_batch_flexion_jacobian(n, soa[0], soa[1], soa[2], soa[3], soa[4], soa[5], length,
                                        tol, soa[6], soa[7], soa[8], soa[9], status);
-        double t1 = now_ns();
-        if (r >= 0) samples[r] = (t1 - t0) / (double)n;
+        pass_stop(&p, r, (double)n);
     }
-    double batch_med, batch_p99;
-    stats(samples, reps, &batch_med, &batch_p99);
     long flagged = 0;
     for (long i = 0; i < n; ++i) flagged += status[i] != 0;
+    char extra[64];
+    snprintf(extra, sizeof extra, ", \"flagged\": %ld", flagged);
+    print_passes("batch", &p, extra);
 
     /* flexjac_batch_flexion_jacobian_one: the rewritten expressions, one configuration per call */
     double *j_one = malloc(sizeof(double) * 4 * (size_t)n);
     for (long r = -1; r < reps; ++r) {
-        double t0 = now_ns();
+        pass_start(&p);
         for (long i = 0; i < n; ++i)
             status[i] = flexjac_batch_flexion_jacobian_one(in + 8 * i, in + 8 * i + 3, length, tol,
                                                            j_one + 4 * i);
-        double t1 = now_ns();
-        if (r >= 0) samples[r] = (t1 - t0) / (double)n;
+        pass_stop(&p, r, (double)n);
     }
-    double one_med, one_p99;
-    stats(samples, reps, &one_med, &one_p99);
+    print_passes("one", &p, "");
+
+    /* flexjac_pipeline, the C API, J alone and with the estimate */
+    double *j_pipe = malloc(sizeof(double) * 4 * (size_t)n), est[7];
+    int pipe_failed = 0;
+    for (long r = -1; r < reps; ++r) {
+        pass_start(&p);
+        for (long i = 0; i < n; ++i)
+            pipe_failed |= flexjac_pipeline(in + 8 * i, in + 8 * i + 3, length, NULL, tol, j_pipe + 4 * i, NULL);
+        pass_stop(&p, r, (double)n);
+    }
+    snprintf(extra, sizeof extra, ", \"failed\": %d", pipe_failed);
+    print_passes("pipeline", &p, extra);
+    for (long r = -1; r < reps; ++r) {
+        pass_start(&p);
+        for (long i = 0; i < n; ++i) {
+            pipe_failed |= flexjac_pipeline(in + 8 * i, in + 8 * i + 3, length, NULL, tol, j_pipe + 4 * i, est);
+            sink += est[0];
+        }
+        pass_stop(&p, r, (double)n);
+    }
+    snprintf(extra, sizeof extra, ", \"failed\": %d", pipe_failed);
+    print_passes("pipeline_est", &p, extra);
+
+    /* the rows loop on (N, 3) rows: the inputs 8 doubles apart in `in` */
+    double *j_rows = malloc(sizeof(double) * 4 * (size_t)n);
+    int refused = 0;
+    for (long r = -1; r < reps; ++r) {
+        pass_start(&p);
+        refused |= flexjac_batch_flexion_jacobian_rows(n, in, 8, in + 3, 8, length, tol, j_rows, status);
+        pass_stop(&p, r, (double)n);
+    }
+    snprintf(extra, sizeof extra, ", \"refused\": %d", refused);
+    print_passes("rows", &p, extra);
+
+    /* the SIMD loop over BIG_N rows, beyond the caches (the outputs touched before) */
+    double *bsoa[10];
+    for (int c = 0; c < 10; ++c) {
+        bsoa[c] = aligned_alloc(64, sizeof(double) * (size_t)(big + 8));
+        for (long i = 0; i < big; ++i) bsoa[c][i] = c < 6 ? soa[c][i % n] : 0.0;
+    }
+    for (long r = -1; r < reps; ++r) {
+        pass_start(&p);
+        flexjac_batch_flexion_jacobian(big, bsoa[0], bsoa[1], bsoa[2], bsoa[3], bsoa[4], bsoa[5],
+                                       length, tol, bsoa[6], bsoa[7], bsoa[8], bsoa[9], status);
+        pass_stop(&p, r, (double)big);
+    }
+    print_passes("batch_big", &p, "");
+    sink += bsoa[6][big / 2];
 
     /* the timer's own cost */
     for (long s = 0; s < steps; ++s) {
@@ -215,17 +314,14 @@ int main(int argc, char **argv) {
     fwrite(step_out, sizeof(double) * 2, (size_t)steps, g);
     fwrite(step_o, sizeof(double) * 2, (size_t)steps, g);
     fwrite(j_one, sizeof(double) * 4, (size_t)n, g);
+    fwrite(j_pipe, sizeof(double) * 4, (size_t)n, g);
+    fwrite(j_rows, sizeof(double) * 4, (size_t)n, g);
     fclose(g);
-    printf("{\"n\": %ld, \"reps\": %ld, \"steps\": %ld,\n"
-           " \"scalar\": {\"median_ns\": %.4f, \"p99_ns\": %.4f},\n"
-           " \"batch\": {\"median_ns\": %.4f, \"p99_ns\": %.4f, \"flagged\": %ld},\n"
-           " \"step\": {\"median_ns\": %.4f, \"p99_ns\": %.4f, \"mean_back_to_back_ns\": %.4f,"
+    printf(" \"step\": {\"median_ns\": %.4f, \"p99_ns\": %.4f, \"mean_back_to_back_ns\": %.4f,"
            " \"failed\": %d},\n"
-           " \"one\": {\"median_ns\": %.4f, \"p99_ns\": %.4f},\n"
            " \"step_one\": {\"median_ns\": %.4f, \"p99_ns\": %.4f, \"failed\": %d},\n"
            " \"timer_ns\": {\"median_ns\": %.4f, \"p99_ns\": %.4f}, \"sink\": %.17g}\n",
-           n, reps, steps, scalar_med, scalar_p99, batch_med, batch_p99, flagged, step_med,
-           step_p99, step_mean, failed, one_med, one_p99, stepo_med, stepo_p99, failed_o, timer_med,
+           step_med, step_p99, step_mean, failed, stepo_med, stepo_p99, failed_o, timer_med,
            timer_p99, sink);
     return 0;
 }

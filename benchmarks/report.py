@@ -10,7 +10,8 @@ import sys
 import numpy as np
 
 #: The bench's targets: (method, quantity, op, bound).  "ratio:X" is X's median over this
-#: method's median, i.e. how many times faster than X.
+#: method's median, i.e. how many times faster than X; "over:X" the inverse, this method's
+#: median over X's (how many times X's time it takes).
 TARGETS = (
     ("flexjac_single", "median_ns", "<=", 1000.0),
     ("flexjac_single", "ratio:casadi_single", ">=", 20.0),
@@ -39,6 +40,14 @@ TARGETS = (
     ("wrench_batch", "ratio:flexjac_batch", ">=", 0.33),
     ("wrench_single", "ratio:casadi_wrench_single", ">=", 20.0),
     ("wrench_batch", "ratio:casadi_wrench_map", ">=", 30.0),
+    # issue 27: the large batch from Python at the C loop's speed, the loop near the machine's
+    # floor, both cores, the scalar C path
+    ("flexjac_batch", "over:c_batch_loop", "<=", 1.3),
+    ("c_batch_loop", "over:simd_floor", "<=", 2.0),
+    ("c_batch_loop_big", "over:simd_floor_big", "<=", 2.0),
+    ("flexjac_batch_workers", "speedup", ">=", 1.8),
+    ("c_scalar", "median_ns", "<=", 50.0),
+    ("c_pipeline", "median_ns", "<=", 50.0),
 )
 
 #: Which baselines each method's ratios are taken against.
@@ -46,8 +55,11 @@ BASELINES = {
     "flexjac_single": ("casadi_single", "math_single", "lambdify_single", "flexjac_single_lists",
                        "flexjac_single_hint_list", "flexjac_single_info"),
     "flexjac_batch": ("numpy_batch", "casadi_map", "flexjac_batch_scalar_path", "c_scalar",
-                      "flexjac_batch_sliced", "flexjac_batch_info"),
-    "c_batch_loop": ("c_scalar",),
+                      "flexjac_batch_sliced", "flexjac_batch_info", "c_batch_loop", "c_rows_loop",
+                      "c_batch_loop_big"),
+    "c_batch_loop": ("c_scalar", "simd_floor"),
+    "c_batch_loop_big": ("simd_floor_big",),
+    "c_pipeline": ("c_scalar",),
     "c_one": ("c_scalar",),
     "controller_step_python": ("math_controller_step",),
     "controller_step_c_one": ("controller_step_c",),
@@ -123,10 +135,22 @@ def versions() -> dict:
 
 
 def summarize(samples_ns, n_work: int = 1) -> dict:
-    """median, p99, min, mean (ns per unit of work) and the number of samples."""
+    """median, p99, min, mean (ns per unit of work) and the number of samples; for
+    :class:`benchmarks.timing.Samples` also the clock of the figure, the wall-clock median,
+    the CPU/wall of the samples (or rounds) and the load average they met."""
     s = np.asarray(samples_ns, dtype=float) / n_work
-    return {"median_ns": float(np.median(s)), "p99_ns": float(np.percentile(s, 99)),
-            "min_ns": float(s.min()), "mean_ns": float(s.mean()), "samples": int(s.size)}
+    out = {"median_ns": float(np.median(s)), "p99_ns": float(np.percentile(s, 99)),
+           "min_ns": float(s.min()), "mean_ns": float(s.mean()), "samples": int(s.size)}
+    wall, cpu, load = (getattr(samples_ns, k, None) for k in ("wall", "cpu", "load"))
+    if wall is not None and len(wall):
+        out["clock"] = samples_ns.clock
+        if len(wall) == len(s):  # one entry per sample (a batch), else one per round
+            out["wall_median_ns"] = float(np.median(wall) / n_work)
+        ratio = cpu / np.maximum(wall, 1.0)
+        out["cpu_over_wall"] = {"median": float(np.median(ratio)), "min": float(ratio.min())}
+        if np.isfinite(load).any():
+            out["load"] = {"min": float(np.nanmin(load)), "max": float(np.nanmax(load))}
+    return out
 
 
 def evaluate(results: dict) -> list[dict]:
@@ -138,11 +162,17 @@ def evaluate(results: dict) -> list[dict]:
             continue
         m["ratios"] = {b: methods[b]["median_ns"] / m["median_ns"] for b in bases
                        if b in methods and "median_ns" in methods[b]}
+    for name, qty, _, _ in TARGETS:  # "over:X" targets: this method's median over X's
+        m, base = methods.get(name), qty.split(":", 1)[1] if qty.startswith("over:") else None
+        if base and m and "median_ns" in m and "median_ns" in methods.get(base, {}):
+            m.setdefault("over", {})[base] = m["median_ns"] / methods[base]["median_ns"]
     checks = []
     for name, qty, op, bound in TARGETS:
         m = methods.get(name, {})
         if qty.startswith("ratio:"):
             value = m.get("ratios", {}).get(qty.split(":", 1)[1])
+        elif qty.startswith("over:"):
+            value = m.get("over", {}).get(qty.split(":", 1)[1])
         else:
             value = m.get(qty)
         ok = None if value is None else (value <= bound if op == "<=" else value >= bound)
@@ -172,19 +202,30 @@ def _fmt_ns(v) -> str:
 
 def table(results: dict) -> str:
     """The markdown table the bench prints (and docs/performance.md quotes)."""
-    rows = ["| # | method | unit | median | p99 | samples | x faster than | correct (max rel. err.) |",
-            "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    rows = ["| # | method | unit | median | p99 | samples | clock | wall median | CPU/wall | load "
+            "| x faster than | correct (max rel. err.) |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for name, m in results["methods"].items():
-        ratios = ", ".join(f"{b}: {r:.1f}x" for b, r in m.get("ratios", {}).items()) or ""
+        ratios = ", ".join(f"{b}: {r:.1f}x" for b, r in m.get("ratios", {}).items())
+        if m.get("workers"):
+            speed = m.get("speedup")
+            ratios = (f"1 worker: {speed:.2f}x" if speed else "1 worker: not judged (pre-empted)") + (
+                f", {ratios}" if ratios else "")
         err = m.get("max_rel_error")
         ok = "-" if err is None else (f"yes ({err:.1e})" if m.get("correct") else f"NO ({err:.1e})")
+        clock = {"thread CPU time": "CPU"}.get(m.get("clock", ""), "wall" if m.get("clock") else "-")
+        cw = m.get("cpu_over_wall", {}).get("median")
+        load = m.get("load", {}).get("max")
         rows.append(f"| {m.get('label', '')} | {name} | {m.get('unit', '')} | "
                     f"{_fmt_ns(m.get('median_ns'))} | {_fmt_ns(m.get('p99_ns'))} | "
-                    f"{m.get('samples', '-')} | {ratios} | {ok} |")
+                    f"{m.get('samples', '-')} | {clock} | {_fmt_ns(m.get('wall_median_ns'))} | "
+                    f"{'-' if cw is None else f'{cw:.2f}'} | {'-' if load is None else f'{load:.1f}'} | "
+                    f"{ratios} | {ok} |")
     rows += ["", "| target | value | pass | margin |", "| --- | --- | --- | --- |"]
     for t in results.get("targets", []):
         v = t["value"]
-        val = "-" if v is None else (f"{v:.1f}x" if t["quantity"].startswith("ratio") else _fmt_ns(v))
+        ratio = t["quantity"].startswith(("ratio", "over")) or t["quantity"] == "speedup"
+        val = "-" if v is None else (f"{v:.2f}x" if ratio else _fmt_ns(v))
         status = {True: "pass", False: "MISS", None: "not measured"}[t["pass"]]
         margin = "-" if t["margin"] is None else f"{t['margin']:.2f}"
         rows.append(f"| {t['method']} {t['quantity']} {t['target']} | {val} | {status} | {margin} |")

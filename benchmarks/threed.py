@@ -9,8 +9,9 @@
      scatter's smallest eigenvector by ``numpy.linalg.eigh``, eqs. 8-14 in the plane, the closed
      form J of docs/model-3d.md section 4);
 13c. ``casadi_threed_map``: ``Function.map(N)`` of the CasADi Function over the rows;
-13d. ``threed_batch_workers``: row 13 with one worker per CPU the process may use (the bench's
-     one-CPU pin widened for the call; beside the target, which row 13 meets or misses alone);
+13d. ``threed_batch_workers``: row 13 over ``n_workers`` rows (these tiled) with one worker per
+     CPU the process may use against one worker, by wall time with pre-empted samples retaken
+     (:func:`benchmarks.workers_row`; the bench's one-CPU pin widened for the call);
 13e. ``threed_batch_out``: row 13 into one preallocated (N, 3, 3) buffer (``out=``);
 14. ``c_threed_scalar``: generated/threed/c's checked entry point ``flexjac_threed_jacobian``
     from a C loop (-O3 -march=native), median over passes.
@@ -43,37 +44,16 @@ TARGETS = (
     # the path information costs at most what it does in the planar case (row 1d: <= 3x) plus
     # its 13 estimate fields: 1 us, a thousandth of a 1 kHz servo period
     ("threed_single_info", "median_ns", "<=", 1000.0),
+    # two cores do twice the work: 1.8x at N = 10^6 (the threads' start and the uneven split
+    # may cost the rest)
+    ("threed_batch_workers", "speedup", ">=", 1.8),
 )
 BASELINES = {
     "threed_single": ("casadi_threed_single", "flexjac_single", "threed_single_info"),
     "threed_batch": ("numpy_threed_batch", "casadi_threed_map", "flexjac_batch", "c_threed_scalar"),
-    "threed_batch_workers": ("threed_batch",),
     "threed_batch_out": ("threed_batch",),
     "c_threed_scalar": ("c_scalar",),
 }
-
-
-def _on_every_cpu(cfg):
-    """Row 13d's call: flexion_jacobian_3d with one worker per CPU of ``cfg.allowed_cpus`` (the
-    process's CPUs before the bench pinned it to one), the calling thread's pin widened to them
-    for the call (threads inherit it) and restored after; two syscalls, negligible beside a batch
-    of ``n_threed`` rows."""
-    import os
-
-    import flexjac
-
-    cpus = set(cfg.allowed_cpus or ())
-    pinned = {cfg.pinned_cpu} if cfg.pinned_cpu is not None else None
-    if not cpus or pinned is None or not hasattr(os, "sched_setaffinity"):
-        return functools.partial(flexjac.flexion_jacobian_3d, workers=max(len(cpus), 1))
-
-    def call(wrist, tip, length):
-        os.sched_setaffinity(0, cpus)  # 0: this thread
-        try:
-            return flexjac.flexion_jacobian_3d(wrist, tip, length, workers=len(cpus))
-        finally:
-            os.sched_setaffinity(0, pinned)
-    return call
 
 
 def configurations(n: int, seed: int = 2026, length: float = 0.355):
@@ -138,9 +118,9 @@ HARNESS = r"""
 #include <stdlib.h>
 #include <time.h>
 #include "flexjac_threed_api.h"
-static double now(void) {
+static double now(clockid_t clock) {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(clock, &t);
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 static int cmp(const void *a, const void *b) {
@@ -153,22 +133,31 @@ int main(int argc, char **argv) {
     int reps = atoi(argv[4]);
     double L = atof(argv[5]);
     double *in = malloc(sizeof(double) * 14 * rows), *out = malloc(sizeof(double) * 9 * rows);
-    double *t = malloc(sizeof(double) * reps);
+    double *t = malloc(sizeof(double) * reps), *w = malloc(sizeof(double) * reps);
     FILE *f = fopen(argv[1], "rb");
     if (!f || fread(in, sizeof(double), 14 * rows, f) != (size_t)(14 * rows)) return 2;
     fclose(f);
-    for (int r = 0; r < reps; ++r) {
-        double t0 = now();
+    for (int r = -1; r < reps; ++r) { /* r = -1: warm-up */
+        double w0 = now(CLOCK_MONOTONIC), t0 = now(CLOCK_THREAD_CPUTIME_ID);
         for (long i = 0; i < rows; ++i)
             flexjac_threed_jacobian(in + 14 * i, in + 14 * i + 7, L, 1e-9, out + 9 * i);
-        t[r] = (now() - t0) / rows * 1e9;
+        double t1 = now(CLOCK_THREAD_CPUTIME_ID), w1 = now(CLOCK_MONOTONIC);
+        if (r < 0) continue;
+        t[r] = (t1 - t0) / rows * 1e9; /* the thread's CPU time: pre-emption does not lengthen it */
+        w[r] = (w1 - w0) / rows * 1e9;
     }
+    double *cw = malloc(sizeof(double) * reps);
+    for (int r = 0; r < reps; ++r) cw[r] = t[r] / w[r];
+    qsort(cw, reps, sizeof(double), cmp);
     qsort(t, reps, sizeof(double), cmp);
+    qsort(w, reps, sizeof(double), cmp);
     f = fopen(argv[2], "wb");
     fwrite(out, sizeof(double), 9 * rows, f);
     fclose(f);
-    printf("{\"median_ns\": %.3f, \"p99_ns\": %.3f, \"min_ns\": %.3f, \"samples\": %d}\n",
-           t[reps / 2], t[reps - 1], t[0], reps);
+    printf("{\"median_ns\": %.3f, \"p99_ns\": %.3f, \"min_ns\": %.3f, \"samples\": %d, "
+           "\"wall_median_ns\": %.3f, \"cpu_over_wall\": {\"median\": %.4f}, "
+           "\"clock\": \"thread CPU time\"}\n", t[reps / 2], t[reps - 1], t[0], reps, w[reps / 2],
+           cw[reps / 2]);
     return 0;
 }
 """
@@ -201,7 +190,7 @@ def c_scalar(wrist, tip, length, reps: int) -> tuple[dict, np.ndarray]:
 def run(bench, overhead: float, say) -> None:
     """Check and time the 3-D rows; records them on ``bench`` (a :class:`benchmarks.Bench`)."""
     import flexjac
-    from benchmarks import ROUNDS, interleaved, time_batch, time_calls
+    from benchmarks import ROUNDS, interleaved, time_batch, time_calls, workers_row
     from benchmarks.workload import max_rel_error
     from flexjac import _threed
 
@@ -266,10 +255,7 @@ def run(bench, overhead: float, say) -> None:
                ("threed_batch_out", "13e", functools.partial(flexjac.flexion_jacobian_3d,
                                                              out=np.empty((n, 3, 3))),
                 "row 13 into a caller's buffer (out=, allocated once): no new array, no first-touch "
-                "page faults"),
-               ("threed_batch_workers", "13d", _on_every_cpu(cfg),
-                f"row 13 with workers={len(cfg.allowed_cpus or (0,))}: one thread per CPU the process "
-                "may use (the bench's one-CPU pin widened for this call only)")]
+                "page faults")]
     say(f"3-D pipeline, batches of {n} (each call timed whole, per configuration):")
     args = (wrist, tip, L)
     errs = {name: err(fn(*args)) for name, _, fn, _ in batches}
@@ -278,6 +264,16 @@ def run(bench, overhead: float, say) -> None:
                          for name, _, fn, _ in batches if errs[name] <= 1e-9}, max(reps.values()), reps)
     for name, label, _, how in batches:
         bench._record(name, label, "per configuration", how, errs[name], timed.get(name), n)
+    # row 13d: the workers, over n_workers rows (these rows tiled)
+    tiles = -(-cfg.n_workers // n)
+    Wk, Tk = (np.ascontiguousarray(np.tile(a, (tiles, 1))[:cfg.n_workers]) for a in (wrist, tip))
+    k = len(cfg.allowed_cpus or (0,))
+    say(f"3-D workers: {cfg.n_workers} rows, 1 against {k} threads (wall time, pre-empted samples "
+        "retaken):")
+    got = flexjac.flexion_jacobian_3d(Wk, Tk, L, workers=k)
+    workers_row(bench, "threed_batch_workers", "13d", flexjac.flexion_jacobian_3d, (Wk, Tk, L), k,
+                err(got[:n]), f"row 13 with workers={k}, N = {cfg.n_workers}: one thread per CPU "
+                "the process may use (the bench's one-CPU pin widened for the call)")
 
     rows_c = min(cfg.c_rows, n)
     say(f"3-D C harness ({rows_c} rows x {cfg.c_reps} passes):")
@@ -285,4 +281,4 @@ def run(bench, overhead: float, say) -> None:
     bench._record("c_threed_scalar", "14", "per evaluation",
                   "generated/threed/c flexjac_threed_jacobian (-O3 -march=native) in a C loop over the "
                   "rows; median/p99 over passes", err(J_c, min(rows_c, len(ref_full))),
-                  **{k: timing[k] for k in ("median_ns", "p99_ns", "min_ns", "samples")})
+                  **timing)

@@ -14,6 +14,10 @@ Rows, in the same run as the others:
 11b. ``casadi_wrench_map``: ``Function.map(N)`` of the CasADi Function over the same rows;
 11c. ``wrench_batch_evaluate``: CasADi's generated C alone over the rows.
 
+11d. ``c_wrench_scalar``: generated/wrench/c's ``flexjac_wrench_pinned_one`` (the same
+     inversion for one row, in the SIMD loop's file) from a C loop over the rows, by the
+     thread's CPU time (the C equivalent of row 10 without Python).
+
 Rows 10 and 11 are compared with rows 1 and 5 (the planar pose pipeline, same run): the
 targets of report.py ask for at most 3x those, and for at most 1 us a call and 60 ns a row.
 
@@ -27,6 +31,10 @@ tip (the inversion is exact on the model).  Compared per row: J_i (4) and the ti
 from __future__ import annotations
 
 import functools
+import json
+import subprocess
+import tempfile
+from pathlib import Path
 
 import numpy as np
 
@@ -139,3 +147,92 @@ def run(bench, work, overhead: float, say) -> None:
                         max(reps.values()), reps)
     for name, label, _, _, how in batches:
         bench._record(name, label, "per configuration", how, errs[name], timed.get(name), n)
+    rows_c = min(cfg.c_rows, n)
+    say(f"wrench C harness ({rows_c} rows x {cfg.c_reps} passes):")
+    timing, out = c_scalar(wrist[:rows_c], force[:rows_c], port[:rows_c], L, EI, cfg.c_reps)
+    failed = timing.pop("failed")
+    bench._record("c_wrench_scalar", "11d", "per evaluation",
+                  "generated/wrench/c flexjac_wrench_pinned_one (the loop's flags) in a C loop over the "
+                  "rows; median/p99 over passes", max_rel_error(out[:, COLUMNS], ref[:rows_c])
+                  if not failed else float("inf"), **timing)
+
+
+HARNESS = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include "flexjac_wrench_batch.h"
+static double now(clockid_t clock) {
+    struct timespec t;
+    clock_gettime(clock, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+static int cmp(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+int main(int argc, char **argv) {
+    if (argc < 7) return 2;
+    long rows = atol(argv[3]);
+    int reps = atoi(argv[4]);
+    double L = atof(argv[5]), ei = atof(argv[6]), limit = 1e300;
+    double *in = malloc(sizeof(double) * 8 * rows), *out = malloc(sizeof(double) * 17 * rows);
+    double *t = malloc(sizeof(double) * reps), *w = malloc(sizeof(double) * reps);
+    int failed = 0;
+    FILE *f = fopen(argv[1], "rb");
+    if (!f || fread(in, sizeof(double), 8 * rows, f) != (size_t)(8 * rows)) return 2;
+    fclose(f);
+    for (int r = -1; r < reps; ++r) {
+        double w0 = now(CLOCK_MONOTONIC), t0 = now(CLOCK_THREAD_CPUTIME_ID);
+        for (long i = 0; i < rows; ++i)
+            failed |= flexjac_wrench_pinned_one(in + 8 * i, in + 8 * i + 3, in + 8 * i + 6, L, ei,
+                                                limit, out + 17 * i);
+        double t1 = now(CLOCK_THREAD_CPUTIME_ID), w1 = now(CLOCK_MONOTONIC);
+        if (r < 0) continue;
+        t[r] = (t1 - t0) / rows * 1e9;
+        w[r] = (w1 - w0) / rows * 1e9;
+    }
+    double *cw = malloc(sizeof(double) * reps);
+    for (int r = 0; r < reps; ++r) cw[r] = t[r] / w[r];
+    qsort(cw, reps, sizeof(double), cmp);
+    qsort(t, reps, sizeof(double), cmp);
+    qsort(w, reps, sizeof(double), cmp);
+    f = fopen(argv[2], "wb");
+    fwrite(out, sizeof(double), 17 * rows, f);
+    fclose(f);
+    printf("{\"median_ns\": %.3f, \"p99_ns\": %.3f, \"min_ns\": %.3f, \"samples\": %d, "
+           "\"wall_median_ns\": %.3f, \"cpu_over_wall\": {\"median\": %.4f}, "
+           "\"clock\": \"thread CPU time\", \"failed\": %d}\n", t[reps / 2], t[reps - 1], t[0],
+           reps, w[reps / 2], cw[reps / 2], failed);
+    return 0;
+}
+"""
+
+
+def c_scalar(wrist, force, port, length: float, ei: float, reps: int) -> tuple[dict, np.ndarray]:
+    """Time flexjac_wrench_pinned_one from C over the rows (built as the wheel builds the loop's
+    file): (timing, out (rows, 17))."""
+    from flexjac._runtime import artifact as _artifact
+    from flexjac._runtime import batch_build as _batch_build
+    from flexjac._runtime.build import find_compiler
+
+    cdir = _artifact.shipped("wrench") / "c"
+    cc = find_compiler().split()
+    rows = len(wrist)
+    with tempfile.TemporaryDirectory(prefix="flexjac-benchwrench-") as tmp:
+        tmp = Path(tmp)
+        (tmp / "h.c").write_text(HARNESS)
+        exe = tmp / "h"
+        for cmd in ([*cc, *_batch_build.KERNEL_FLAGS, f"-I{cdir}", "-c", str(cdir / "flexjac_wrench_batch.c"),
+                     "-o", str(tmp / "k.o")],
+                    [*cc, "-O3", "-march=native", f"-I{cdir}", str(tmp / "h.c"), str(tmp / "k.o"), "-o",
+                     str(exe), *_batch_build.LIBS]):
+            proc = subprocess.run(cmd, capture_output=True, text=True)
+            if proc.returncode:
+                raise RuntimeError(f"wrench C harness did not build: {proc.stderr[-2000:]}")
+        np.ascontiguousarray(np.c_[wrist, force, port]).tofile(tmp / "in.bin")
+        proc = subprocess.run([str(exe), str(tmp / "in.bin"), str(tmp / "out.bin"), str(rows), str(reps),
+                               repr(length), repr(ei)], capture_output=True, text=True, timeout=600)
+        if proc.returncode:
+            raise RuntimeError(f"wrench C harness failed: {proc.stderr[-2000:]}")
+        return json.loads(proc.stdout), np.fromfile(tmp / "out.bin").reshape(rows, 17)

@@ -26,7 +26,8 @@ EXPECTED = {"flexjac_single", "casadi_single", "math_single", "lambdify_single",
             "threed_single", "casadi_threed_single", "threed_single_info", "threed_batch",
             "numpy_threed_batch",
             "casadi_threed_map", "c_threed_scalar", "threed_batch_workers",
-            "threed_batch_out"}
+            "threed_batch_out", "flexjac_batch_workers", "c_pipeline", "c_pipeline_estimate",
+            "c_rows_loop", "c_batch_loop_big", "simd_floor", "simd_floor_big", "c_wrench_scalar"}
 
 
 @pytest.fixture(scope="module")
@@ -55,6 +56,12 @@ def test_tiny_bench_runs_and_every_answer_is_checked(tiny_run):
         if t["quantity"].startswith("ratio:"):  # a ratio is the baseline's median over the method's
             base = t["quantity"].split(":", 1)[1]
             value = res["methods"][base]["median_ns"] / m["median_ns"]
+        elif t["quantity"].startswith("over:"):  # ... and "over" the method's over the baseline's
+            base = t["quantity"].split(":", 1)[1]
+            value = m["median_ns"] / res["methods"][base]["median_ns"]
+        elif t["quantity"] == "speedup" and m["speedup"] is None:  # too few clean samples
+            assert t["pass"] is None and t["value"] is None
+            continue
         else:
             value = m[t["quantity"]]
         assert t["value"] == pytest.approx(value, rel=1e-12), t

@@ -59,7 +59,17 @@ PER_CPU static void store_chunk(const double *so, const int *kc, long m, long wi
         o3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);            \
     } while (0)
 
+/* The next chunk's m rows of poses (they follow this chunk's), asked for while the SIMD loop
+ * computes this one: the transposes wait on memory, the loop on arithmetic, and without this the
+ * two alternate (perf: at 10^6 rows the transposes took longer than the J loop).  A prefetch past
+ * the end of the array is harmless (it never faults). */
+static void prefetch_next(const double *p, long m) {
+    const char *q = (const char *)(p + 7 * m);
+    for (long b = 0; b < 7 * m * (long)sizeof(double); b += 64) __builtin_prefetch(q + b, 0, 2);
+}
+
 __attribute__((target("avx2"))) static void load_pose_avx2(const double *p, long m, double *s) {
+    prefetch_next(p, m);
     long r = 0;
     for (; r + 4 <= m; r += 4) {
         const double *q = p + 7 * r;
