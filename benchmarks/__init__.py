@@ -66,25 +66,25 @@ class Config:
     n_pool: int = 1000
     n_check: int = 64
     calls: dict = field(default_factory=lambda: {
-        "flexjac_single": 100_000, "casadi_single": 20_000, "math_single": 50_000,
+        "flexjac_single": 100_000, "casadi_single": 5_000, "math_single": 50_000,
         "lambdify_single": 5_000, "math_controller_step": 50_000, "flexjac_single_lists": 100_000,
         "flexjac_single_hint_list": 100_000, "flexjac_single_info": 20_000,
-        "wrench_single": 50_000, "casadi_wrench_single": 20_000, "wrench_single_evaluate": 50_000,
-        "threed_single": 100_000, "casadi_threed_single": 20_000, "threed_single_info": 50_000})
+        "wrench_single": 50_000, "casadi_wrench_single": 5_000, "wrench_single_evaluate": 50_000,
+        "threed_single": 100_000, "casadi_threed_single": 5_000, "threed_single_info": 50_000})
     steps: int = 100_000
     batch_reps: dict = field(default_factory=lambda: {
-        "flexjac_batch": 21, "numpy_batch": 5, "casadi_map": 3, "flexjac_batch_scalar_path": 3,
+        "flexjac_batch": 21, "numpy_batch": 3, "casadi_map": 3, "flexjac_batch_scalar_path": 3,
         "flexjac_batch_sliced": 21, "flexjac_batch_info": 11,
         "wrench_batch": 11, "casadi_wrench_map": 3, "wrench_batch_evaluate": 11,
-        "threed_batch": 21, "numpy_threed_batch": 5, "casadi_threed_map": 3,
+        "threed_batch": 21, "numpy_threed_batch": 3, "casadi_threed_map": 3,
         "threed_batch_workers": 21, "threed_batch_out": 21})
     #: rows of the wrench batch (benchmarks.wrench)
     n_wrench: int = 100_000
     #: rows of the 3-D batch (benchmarks.threed)
     n_threed: int = 100_000
     #: rows of the CasADi map rows (7, 11b, 13c take these many of the batch: their cost per
-    #: row does not depend on N, and 10^6 rows of row 7 alone took 10 s)
-    n_casadi_map: int = 100_000
+    #: row does not depend on N, and 10^6 rows of row 7 alone took 10 s of a 55 s bench)
+    n_casadi_map: int = 30_000
     #: the rows, clean samples wanted and time budget of the workers rows (5e, 13d)
     n_workers: int = 1_000_000
     workers_samples: int = 7

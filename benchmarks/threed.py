@@ -241,9 +241,11 @@ def run(bench, overhead: float, say) -> None:
         samples = timed[name] - overhead if name in timed else None
         bench._record(name, label, "per call", how, errs[name], samples)
 
-    cas_map = cas_f.map(n)
+    n_map = min(cfg.n_casadi_map, n)
+    cas_map = cas_f.map(n_map)
 
     def casadi_map(w, t, length):
+        w, t = w[:n_map], t[:n_map]
         out = np.asarray(cas_map(w.T, t.T, length, [0.0, 0.0, 1.0]))
         return np.ascontiguousarray(out[:9].T).reshape(-1, 3, 3)
 
@@ -251,19 +253,22 @@ def run(bench, overhead: float, say) -> None:
                 f"flexjac.flexion_jacobian_3d(W, T, L), (N, 7) arrays, N = {n} (the SIMD loop)"),
                ("numpy_threed_batch", "13b", numpy_batch,
                 "the same 3-D pipeline in vectorized numpy (eigh for the plane)"),
-               ("casadi_threed_map", "13c", casadi_map, "Function.map(N) of the CasADi pipeline_jacobian"),
+               ("casadi_threed_map", "13c", casadi_map,
+                f"Function.map(n) of the CasADi pipeline_jacobian over the first n = {n_map} rows"),
                ("threed_batch_out", "13e", functools.partial(flexjac.flexion_jacobian_3d,
                                                              out=np.empty((n, 3, 3))),
                 "row 13 into a caller's buffer (out=, allocated once): no new array, no first-touch "
                 "page faults")]
     say(f"3-D pipeline, batches of {n} (each call timed whole, per configuration):")
     args = (wrist, tip, L)
-    errs = {name: err(fn(*args)) for name, _, fn, _ in batches}
+    rows_of = {"casadi_threed_map": n_map}
+    errs = {name: err(fn(*args), min(rows_of.get(name, n), len(ref_full))) for name, _, fn, _ in batches}
     reps = {name: cfg.batch_reps[name] for name, *_ in batches}
     timed = interleaved({name: functools.partial(time_batch, fn, args, 1, warm=False)
                          for name, _, fn, _ in batches if errs[name] <= 1e-9}, max(reps.values()), reps)
     for name, label, _, how in batches:
-        bench._record(name, label, "per configuration", how, errs[name], timed.get(name), n)
+        bench._record(name, label, "per configuration", how, errs[name], timed.get(name),
+                      rows_of.get(name, n))
     # row 13d: the workers, over n_workers rows (these rows tiled)
     tiles = -(-cfg.n_workers // n)
     Wk, Tk = (np.ascontiguousarray(np.tile(a, (tiles, 1))[:cfg.n_workers]) for a in (wrist, tip))

@@ -119,9 +119,11 @@ def run(bench, work, overhead: float, say) -> None:
         samples = timed[name] - overhead if name in timed else None
         bench._record(name, label, "per call", how, errs[name], samples)
 
-    cas_map = cas_f.map(n)
+    n_map = min(cfg.n_casadi_map, n)
+    cas_map = cas_f.map(n_map)
 
     def casadi_map(w, f, p, length, ei):
+        w, f, p = w[:n_map], f[:n_map], p[:n_map]
         out = np.asarray(cas_map(w.T, f.T, p.T, length, ei))
         return np.ascontiguousarray(out[COLUMNS].T)
 
@@ -134,19 +136,21 @@ def run(bench, work, overhead: float, say) -> None:
          flexjac.estimate_from_wrench,
          f"flexjac.estimate_from_wrench(W, F, P, L, EI), (N, 3) arrays, N = {n}"),
         ("casadi_wrench_map", "11b", casadi_map, casadi_map,
-         "Function.map(N) of the CasADi pinned_inversion"),
+         f"Function.map(n) of the CasADi pinned_inversion over the first n = {n_map} rows"),
         ("wrench_batch_evaluate", "11c", evaluate_batch, evaluate_batch,
          "the compiled pinned_inversion alone over the rows (Backend.evaluate)"),
     ]
     say(f"wrench inversion, batches of {n} (each call timed whole, per configuration):")
     args = (wrist, force, port, L, EI)
-    errs = {name: max_rel_error(fn(*args), ref) for name, _, fn, _, _ in batches}
+    rows_of = {"casadi_wrench_map": n_map}
+    errs = {name: max_rel_error(fn(*args), ref[:rows_of.get(name, n)]) for name, _, fn, _, _ in batches}
     reps = {name: cfg.batch_reps[name] for name, *_ in batches}
     timed = interleaved({name: functools.partial(time_batch, fn, args, 1, warm=False)
                          for name, _, _, fn, _ in batches if errs[name] <= 1e-9},
                         max(reps.values()), reps)
     for name, label, _, _, how in batches:
-        bench._record(name, label, "per configuration", how, errs[name], timed.get(name), n)
+        bench._record(name, label, "per configuration", how, errs[name], timed.get(name),
+                      rows_of.get(name, n))
     rows_c = min(cfg.c_rows, n)
     say(f"wrench C harness ({rows_c} rows x {cfg.c_reps} passes):")
     timing, out = c_scalar(wrist[:rows_c], force[:rows_c], port[:rows_c], L, EI, cfg.c_reps)
