@@ -40,8 +40,8 @@ TARGETS = (
     ("wrench_batch", "ratio:flexjac_batch", ">=", 0.33),
     ("wrench_single", "ratio:casadi_wrench_single", ">=", 20.0),
     ("wrench_batch", "ratio:casadi_wrench_map", ">=", 30.0),
-    # issue 27: the large batch from Python at the C loop's speed, the loop near the machine's
-    # floor, both cores, the scalar C path
+    # the large batch from Python at the C loop's speed, the loop near the machine's floor,
+    # both cores, the scalar C path (docs/performance.md, "Close to the machine's limit")
     ("flexjac_batch", "over:c_batch_loop", "<=", 1.3),
     ("c_batch_loop", "over:simd_floor", "<=", 2.0),
     ("c_batch_loop_big", "over:simd_floor_big", "<=", 2.0),
