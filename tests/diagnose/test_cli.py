@@ -210,3 +210,18 @@ def test_the_tip_sensor_only_floor_is_the_trackers_noise_alone(cli_run):
         np.sqrt(np.mean(np.sum(draws**2, axis=1))), rel=0.01)
     assert rep["tip_sensor_only"]["tip_position_rms_m"] == pytest.approx(np.sqrt(2.0) * sp, rel=1e-12)
     assert rep["tip_sensor_only"]["tip_angle_rms_rad"] == sa
+
+
+def test_a_noise_floor_beyond_a_tenth_of_the_shaft_is_refused(tmp_path, capsys):
+    """A sidecar whose tracker noise, carried through the paper's model, puts the tip-position
+    floor above FLOOR_OVER_LENGTH L (diagnose/sanity.py) describes no diagnosable session: exit 2,
+    one line naming the floor and the bound, nothing written."""
+    from flexjac.diagnose.sanity import FLOOR_OVER_LENGTH
+
+    csv_path = _write_good(tmp_path, n=40)
+    _edit_sidecar(csv_path, noise={"position_m": 0.05, "angle_rad": 0.002})
+    out = tmp_path / "out"
+    assert main(["diagnose", str(csv_path), "--out", str(out)]) == 2
+    last = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "tip-position floor" in last and f"below {FLOOR_OVER_LENGTH} L" in last, last
+    assert not out.exists()

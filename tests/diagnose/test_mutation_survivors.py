@@ -362,3 +362,52 @@ def test_the_table_ends_with_the_step_that_named_nothing():
     named = {**_report(), "steps": [{"name": "stiffness_scale", "best_candidate": "stiffness_scale",
                                      "evidence": 30.0, "threshold": 6.25}]}
     assert "(best:" not in format_table(named)
+
+
+def test_the_gap_figure_draws_rms_and_floor_in_mm_and_mrad(monkeypatch, tmp_path):
+    """diagnose's gap figure: per model a bar of the held-out RMS and a red tick at its noise
+    floor, both times 1000 (mm, mrad), and a dotted line at the tip sensor alone."""
+    import numpy as np
+
+    from flexjac.diagnose import report
+
+    models = [{"added": None, "tip_position_rms_m": 2e-3, "tip_angle_rms_rad": 4e-3,
+               "noise_floor": {"tip_position_rms_m": 5e-4, "tip_angle_rms_rad": 9e-4}},
+              {"added": "stiffness_scale", "tip_position_rms_m": 6e-4, "tip_angle_rms_rad": 1e-3,
+               "noise_floor": {"tip_position_rms_m": 5.5e-4, "tip_angle_rms_rad": 9.5e-4}}]
+    rep = {"models": models, "tip_sensor_only": {"tip_position_rms_m": 4e-4, "tip_angle_rms_rad": 8e-4}}
+    figures = []
+    monkeypatch.setattr(report, "save_figure", lambda fig, path, **kw: figures.append(fig))
+    report.plot_gap(rep, tmp_path / "gap.png")
+    (fig,) = figures
+    for ax, key in zip(fig.axes[:2], ("tip_position_rms_m", "tip_angle_rms_rad")):
+        heights = [p.get_height() for p in ax.patches]
+        np.testing.assert_allclose(heights, [1e3 * m[key] for m in models], rtol=1e-12)
+        ticks = ax.collections[0].get_offsets()[:, 1]
+        np.testing.assert_allclose(ticks, [1e3 * m["noise_floor"][key] for m in models], rtol=1e-12)
+        dotted = [ln for ln in ax.lines if ln.get_linestyle() == ":"]
+        assert dotted and dotted[0].get_ydata()[0] == 1e3 * rep["tip_sensor_only"][key]
+
+
+def test_the_wrench_ei_over_the_fitted_stiffness_is_ratio_to_fitted():
+    """With stiffness_scale named (kappa), the wrench section compares its EI with the fitted
+    one: ratio_to_fitted = EI_wrench / (kappa EI_nominal), and says whether kappa EI lies in
+    its interval."""
+
+    import numpy as np
+
+    from flexjac.diagnose import wrench_check as WC
+    from flexjac.diagnose.candidates import Rows
+    from flexjac_truth.config import SessionConfig
+    from flexjac_truth.sessions import simulate_session
+
+    s = simulate_session(SessionConfig(n_samples=90, seed=8, effects={"stiffness_scale": 0.8}))
+    r = s.recorded
+    rows = Rows(np.c_[r["x_w"], r["y_w"], r["theta_w"]], np.c_[r["x_p"], r["y_p"]],
+                np.c_[r["fx_t"], r["fy_t"]], np.c_[r["x_t"], r["y_t"], r["theta_t"]],
+                s.config.length_m, s.config.ei_n_m2)
+    wrench = np.c_[r["fx_w"], r["fy_w"], r["mz_w"]]
+    out = WC.ei_estimate(rows, wrench, {"stiffness_scale": 0.8},
+                         (s.config.position_noise_m, s.config.angle_noise_rad))
+    assert out["ratio_to_fitted"] == out["ei_n_m2"] / (0.8 * rows.ei)
+    assert abs(out["ratio_to_fitted"] - 1) < 0.15 and out["fitted_stiffness_scale"] == 0.8

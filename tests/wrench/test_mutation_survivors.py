@@ -35,3 +35,20 @@ def test_one_pose_alone_is_flagged_undetermined_not_a_crash(sensor):
     est = flexjac.fuse(cfg.length, EI, **{sensor: getattr(cfg, sensor)})
     assert not np.asarray(est.determined).any()
     assert all(r for r in est.reason) and np.isnan(est.state).all()
+
+
+@pytest.mark.parametrize("fraction", [0.0, 0.5])
+def test_a_port_within_the_at_wrist_tolerance_is_flagged_and_the_other_rows_answered(fraction):
+    """A port closer to the wrist than the decision table's HINT_AT_WRIST_REL L (generated
+    decide.py, derive/planar/decisions.py) is at the wrist: no shaft bends about it, so that row
+    is flagged with its reason; the batch's other row is answered."""
+    import flexjac
+
+    b = W.backend()
+    at = fraction * b.artifact.decide.HINT_AT_WRIST_REL * 0.355
+    wrist = np.zeros((2, 3))
+    port = np.array([[at, 0.0], [0.2, 0.0]])
+    wrench = np.array([[0.0, 1.0, 0.0], [0.0, 1.0, 0.0]])
+    est = flexjac.estimate_from_wrench(wrist, wrench, port, 0.355, EI)
+    assert est.valid.tolist() == [False, True]
+    assert "not between the wrist and the tip" in str(est.reason[0]) and est.reason[1] == ""

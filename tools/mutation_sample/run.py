@@ -42,11 +42,11 @@ RANDOM_OPERATORS = {"core/VariableReplacer", "core/VariableInserter"}
 # Functions whose text no promise covers.
 NO_PROMISE = {"__repr__", "__str__"}
 # Progress and log lines: what they print is for a person watching, not a result.
-PROGRESS = re.compile(r"^\s*(print|log|logger|LOG|_log|progress|_progress)\w*(\.\w+)?\(")
+PROGRESS = re.compile(r"^\s*(print|log|logger|LOG|_log|progress|_progress|say)\w*(\.\w+)?\(")
 # Keyword arguments of a figure call that set its look (sizes, line widths, transparency): a
 # literal given to one of them is layout, which no promise covers and no result depends on.
 LAYOUT_KEYWORDS = {"fontsize", "figsize", "dpi", "lw", "linewidth", "linewidths", "ms", "markersize",
-                   "s", "zorder", "capsize", "alpha"}
+                   "s", "zorder", "capsize", "alpha", "xlim", "ylim"}
 IGNORE = shutil.ignore_patterns(".venv", ".git", "out", "build", "mutants", ".ruff_cache", "bench",
                                 ".hypothesis", "*.egg-info")
 
@@ -369,8 +369,12 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.rerun:
         earlier = json.loads(args.rerun.read_text(encoding="utf-8"))
+        from testmap import SLOW
+
+        # again: what was not killed, and what only a test that is no verdict (testmap.SLOW) killed
         picked = [{k: m[k] for k in ("file", "operator", "occurrence", "line", "end_line")}
-                  for m in earlier["mutants"] if m["status"] in ("survived", "equivalent", "no tests")]
+                  for m in earlier["mutants"] if m["status"] in ("survived", "equivalent", "no tests")
+                  or (m.get("killed_by") or "").split("::")[0] in SLOW]
         ncand, excluded = earlier["candidates"], earlier["excluded"]
     else:
         cands, excluded = candidates(work / "session.sqlite")
