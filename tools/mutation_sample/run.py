@@ -239,6 +239,12 @@ def run_one(mutant: dict, scratch: Path, floor: float, covmap: dict, covmap_mtim
     covering = sorted({t for ln in range(mutant["line"], mutant.get("end_line", mutant["line"]) + 1)
                        for t in lines.get(ln, lines.get(str(ln), []))})
     specific = test_files(scratch, rel)
+    if covering:
+        # every test of the files that run the line: a module- or session-scoped fixture runs
+        # under the context of the first test that asks for it, so the test that checks what the
+        # fixture computed is in the same file but not always among the line's contexts
+        files_run = {t.split("::")[0] for t in covering}
+        covering = sorted(set(covering) | {t for t in durations if t.split("::")[0] in files_run})
     at_import = bool(set(range(mutant["line"], mutant.get("end_line", mutant["line"]) + 1))
                      & import_time_lines(original))
     if covering and at_import:
