@@ -45,7 +45,7 @@ enum class Path : int {
     HintAtWrist = 7,  // port_hint coincides with the wrist: no lever Jacobian
     TipBehind = 8,  // a tangent points away from the tip (t . chord <= 0): the tip is behind the wrist along the shaft, the end slopes (eqs. 13-14) are undefined
     PlaneResidual = 9,  // the chord and the tangents disagree with one bending plane (plane residual lam_1 > 0.0025, ~0.05 rad out of plane): beyond what the model absorbs
-    Twist = 10,  // the tip frame is twisted against the wrist frame by more than 0.05 rad: the torsion-free model cannot explain the poses (mis-registered sensor?)
+    Twist = 10,  // retired, never returned: the relative roll of the sensors (Estimate3D.twist) enters neither J, W nor the estimate, so no row is refused for it
     HintLeverNonfinite = 11,  // lever Jacobian about port_hint not finite (port_hint too far from the wrist)
 };
 
@@ -55,8 +55,8 @@ enum class Refusal : int {
     BadBendingTol = -3,  // bending_tol must be a finite number >= 0
     NonfiniteInput = -4,  // an input (pose, port_hint, sign_hint) is Inf or NaN
     PosesCoincide = -5,  // wrist and tip closer than 1e-12 of length: the chord is undefined (is length in m?)
-    WristQuaternion = -6,  // the wrist quaternion's norm is not 1 within 1e-06 (columns 3-6: qx, qy, qz, qw, scalar last)
-    TipQuaternion = -7,  // the tip quaternion's norm is not 1 within 1e-06 (columns 3-6: qx, qy, qz, qw, scalar last)
+    WristQuaternion = -6,  // the wrist quaternion's norm is not 1 within 0.001 (columns 3-6: qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)
+    TipQuaternion = -7,  // the tip quaternion's norm is not 1 within 0.001 (columns 3-6: qx, qy, qz, qw, scalar last; within it the quaternion is renormalized)
     HintAlongShaft = -8,  // sign_hint is zero or along the shaft (sine to the shaft axis < 0.001): it cannot choose the sign of the plane normal
 };
 
