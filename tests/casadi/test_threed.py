@@ -224,8 +224,8 @@ def test_every_path_and_refusal_is_the_compiled_one():
     """Straight shafts with a hint (1: every 3x3 output the lever's), without one (4: NaN), a hint
     at the wrist (7), a tip behind the wrist (8), a twisted tip (10), a shaft along +z (the
     default sign hint falls back to +x, as in the C): the status and the numbers are the compiled
-    ones.  Refused input gives the C API's refusal (what Python raises ValueError for), every
-    output NaN: length (-2), a NaN pose number (-4), coinciding poses (-5), a wrist or tip
+    ones.  Refused input gives the C API's refusal (what Python raises ValueError for, and
+    return_info reports as the row's path code), every output NaN: length (-2), a NaN pose number (-4), coinciding poses (-5), a wrist or tip
     quaternion off the unit norm (-6, -7), a sign_hint along the shaft (-8)."""
     codes = {r[1]: r[0] for r in _artifact.load(_artifact.shipped("threed")).decide.REFUSALS}
     straight = (np.r_[-0.25, 0, 0, ALONG_X], np.r_[0.105, 0, 0, ALONG_X])
@@ -262,9 +262,13 @@ def test_every_path_and_refusal_is_the_compiled_one():
         args = {"wrist_pose": wp, "tip_pose": tp, "length": L, **change}
         with pytest.raises(ValueError):
             flexjac.flexion_jacobian_3d(args["wrist_pose"], args["tip_pose"], args["length"],
-                                        sign_hint=args.get("sign_hint"), return_info=True)
+                                        sign_hint=args.get("sign_hint"))
         r = _fj(**args)
         assert int(r["status"]) == codes[const] < 0, const
+        if const != "BAD_LENGTH":  # a row's problem; a bad length is the call's, and raises
+            _, info = flexjac.flexion_jacobian_3d(args["wrist_pose"], args["tip_pose"], args["length"],
+                                                  sign_hint=args.get("sign_hint"), return_info=True)
+            assert int(info.path_code) == int(r["status"]), const
         assert all(np.isnan(num(r[n])).all() for n in (*BLOCKS, *FIELDS)), const
 
 

@@ -253,9 +253,12 @@ def test_simulate_dataset_refuses_a_noise_diagnose_would_refuse(tmp_path, capsys
 def test_the_simulator_mirrors_the_loaders_noise_bounds():
     from flexjac.dataset.common import NOISE_KEYS, NOISE_MIN
 
-    assert sorted(NOISE_KEYS) == NOISE_KEY_NAMES
+    # orientation_rad is the 3-D sidecar's (a rotation-vector sd): the planar simulator writes
+    # every other key, with the loader's bounds
+    assert sorted(NOISE_KEYS) == sorted([*NOISE_KEY_NAMES, "orientation_rad"])
     assert truth_config.NOISE_MIN == NOISE_MIN
-    assert {k: v[1:] for k, v in truth_config.NOISE_TOPS.items()} == NOISE_KEYS
+    assert {k: v[1:] for k, v in truth_config.NOISE_TOPS.items()} == {
+        k: v for k, v in NOISE_KEYS.items() if k != "orientation_rad"}
 
 
 @settings(max_examples=200, deadline=None)

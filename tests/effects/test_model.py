@@ -43,7 +43,7 @@ def regenerate(path: Path) -> None:
 
 def test_effect_shapes_solve_the_beam_equation():
     """Each closed form of derive/effects/effects.py solves EI y'''' = w with its boundary conditions."""
-    assert len(effects.check()) == 5
+    assert len(effects.check()) == 9  # the five shapes and the wrench facts effects.check adds
 
 
 def test_neutral_effects_are_the_paper_model():

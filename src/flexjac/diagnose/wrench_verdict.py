@@ -144,7 +144,11 @@ def judge(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray, clamped: b
                                 if determined and not (load and comp[i] == 1)]
     z_level = float(norm.isf(alpha / (2 * len(z))))
     sensor = max(z) > z_level
-    named = (not plain["consistent"]) and fitted["consistent"] and sensor
+    # with a distributed_load named, the small-deflection statics' error in the load's share is
+    # itself a gain-like misfit of the wrench (seen as a false wrench_scale in a load-only
+    # session): a sensor gain is not told apart from it, so it is reported, not named
+    confounded = bool(load) and (not plain["consistent"]) and fitted["consistent"] and sensor
+    named = (not plain["consistent"]) and fitted["consistent"] and sensor and not confounded
     if plain["consistent"]:
         verdict, why = "consistent", (
             f"the wrench agrees with the poses' statics (held-out chi2/dof "
@@ -158,6 +162,10 @@ def judge(measured: np.ndarray, predicted: np.ndarray, C: np.ndarray, clamped: b
             why += (f"a sensor gain g = {g:.4g} +- {se[0]:.2g}" + (" with offsets" if determined else "")
                     + f" makes it consistent (chi2/dof {fitted['chi2_per_dof']:.3g}, p = "
                     f"{fitted['p_value']:.3g}): wrench_scale")
+        elif confounded:
+            why += (f"a sensor gain g = {g:.4g} +- {se[0]:.2g} makes it consistent, but with "
+                    "distributed_load named the statics cannot tell a sensor gain from the "
+                    "load's share of the wrench: not wrench_scale")
         elif fitted["consistent"]:
             why += (f"the fit makes it consistent but the sensor's gain and offsets do not "
                     f"differ from (1, 0) (largest |z| {max(z):.3g} <= {z_level:.3g}): "

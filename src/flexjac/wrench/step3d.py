@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import NDArray
 
 from flexjac._runtime import noise as _noise
 from flexjac._runtime import validate as V
@@ -33,7 +34,7 @@ def controller_step_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike | None,
                        wrist_wrench: ArrayLike | None = None,
                        port_position: ArrayLike | None = None, ei: float | None = None,
                        wrench_frame: str = "world",
-                       noise: _noise.TrackerNoise | str | None = None) -> np.ndarray:
+                       noise: _noise.TrackerNoise | str | None = None) -> NDArray[np.float64]:
     """Eq. (4) with the 3x3 flexion Jacobian: the joint step from the 6-DoF poses or the wrench.
 
     Without ``wrist_wrench``: :func:`flexjac.threed.controller_step_3d` (the measured wrist and
