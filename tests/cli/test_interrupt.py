@@ -26,9 +26,13 @@ STARTUP = ("init_import_site", "<frozen site>")
 
 
 def _start(out, delay: float) -> tuple[subprocess.Popen, float]:
+    # a command typed at a terminal has SIGINT's default action; a test run started in the
+    # background by a shell (`make test &`, nohup) ignores SIGINT, and an ignored signal is
+    # inherited through exec, so the child would never see the Ctrl-C this test sends
     proc = subprocess.Popen([sys.executable, "-m", "flexjac", "reproduce", "--quick", "--quiet",
                              "--force", "--out", str(out)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     return proc, delay
 
 
