@@ -152,25 +152,13 @@ def test_the_table_notes_only_the_effects_that_replaced_another():
 def test_the_wrench_sections_ratio_is_its_ei_over_the_nominal():
     """The wrench section's ratio_to_nominal is EI from poses + wrench divided by the
     sidecar's nominal EI (1.15 N m^2 here): the figure a user compares with 1."""
-    from types import SimpleNamespace
-
     import numpy as np
 
     from flexjac.diagnose import wrench_check as WC
-    from flexjac.diagnose.candidates import Rows
-    from flexjac_truth.sessions import SessionConfig, simulate_session
+    from tests.diagnose.test_decision_branches import _session
 
-    s = simulate_session(SessionConfig(n_samples=90, seed=6, effects={"none": None}))
-    r, EI = s.recorded, s.config.ei_n_m2
-    rows = Rows(np.c_[r["x_w"], r["y_w"], r["theta_w"]], np.c_[r["x_p"], r["y_p"]],
-                np.c_[r["fx_t"], r["fy_t"]], np.c_[r["x_t"], r["y_t"], r["theta_t"]],
-                s.config.length_m, EI)
-    ds = SimpleNamespace(wrist_wrench=np.c_[r["fx_w"], r["fy_w"], r["mz_w"]],
-                         noise={"force_n": s.config.force_noise_n,
-                                "moment_n_m": s.config.moment_noise_n_m})
-    gap = {"tip_position_rms_m": 1e-3, "tip_angle_rms_rad": 1e-3}
-    summary = {"fitted_values": {}, "named_effects": [], "gap": {"before": gap, "after": gap},
-               "noise": {"position_m": s.config.position_noise_m, "angle_rad": s.config.angle_noise_rad}}
+    ds, rows, summary = _session({"none": None}, seed=6, n=90)
+    EI = rows.ei
     sec = WC.wrench_section(ds, rows, np.arange(0, 90, 3), summary)
     assert EI == 1.15
     assert sec["ei"]["ratio_to_nominal"] == sec["ei"]["ei_n_m2"] / EI

@@ -68,13 +68,21 @@ def exit_on_swallowed_interrupt(code: int = 130) -> None:
 
     def hook(unraisable) -> None:
         if isinstance(unraisable.exc_type, type) and issubclass(unraisable.exc_type, KeyboardInterrupt):
-            for stream in (sys.stdout, sys.stderr):
-                try:
-                    stream.flush()
-                except (OSError, ValueError, AttributeError):
-                    pass
+            flush_streams()
             os._exit(code)
         previous(unraisable)
 
     hook._flexjac_interrupt_code = code  # type: ignore[attr-defined]
     sys.unraisablehook = hook
+
+
+def flush_streams() -> None:
+    """Flush stdout and stderr before an exit that skips the interpreter's finalization; a
+    reader gone away (a closed pipe) or a stream replaced by something else is ignored."""
+    import sys
+
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError, AttributeError):
+            pass

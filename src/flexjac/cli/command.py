@@ -189,11 +189,9 @@ def entry() -> NoReturn:
 def hard_exit(code: int) -> NoReturn:
     """Flush stdout and stderr (a reader gone away is ignored), then end with ``code`` without
     finalizing the interpreter."""
-    for stream in (sys.stdout, sys.stderr):
-        try:
-            stream.flush()
-        except (OSError, ValueError, AttributeError):
-            pass
+    from flexjac._runtime.errors import flush_streams
+
+    flush_streams()
     os._exit(code)
 
 
