@@ -225,8 +225,9 @@ def test_every_path_and_refusal_is_the_compiled_one():
     at the wrist (7), a tip behind the wrist (8), a twisted tip (10), a shaft along +z (the
     default sign hint falls back to +x, as in the C): the status and the numbers are the compiled
     ones.  Refused input gives the C API's refusal (what Python raises ValueError for, and
-    return_info reports as the row's path code), every output NaN: length (-2), a NaN pose number (-4), coinciding poses (-5), a wrist or tip
-    quaternion off the unit norm (-6, -7), a sign_hint along the shaft (-8)."""
+    return_info reports as the row's path code), every output NaN: length (-2), a NaN pose
+    number (-4), coinciding poses (-5), a wrist or tip quaternion off the unit norm (-6, -7),
+    a sign_hint along the shaft (-8)."""
     codes = {r[1]: r[0] for r in _artifact.load(_artifact.shipped("threed")).decide.REFUSALS}
     straight = (np.r_[-0.25, 0, 0, ALONG_X], np.r_[0.105, 0, 0, ALONG_X])
     twisted = config(3)[4]
