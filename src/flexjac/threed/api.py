@@ -121,7 +121,7 @@ def _scalar_first(wrist, tip, codes, where: str) -> None:
     """Refuse (ValueError) poses whose quaternions look scalar first: only where some row is
     not on the flexion path (a scalar-first batch has none there), so the common call pays one
     test; the rule is I.scalar_first's, its angle the generated SCALAR_FIRST_ANGLE."""
-    if not codes.any():
+    if not codes.any() or len(wrist) < 2:  # one row: as the single call (no test of one row's geometry)
         return
     argument = I.scalar_first(wrist, tip, codes, float(_decide().SCALAR_FIRST_ANGLE))
     if argument is not None:
