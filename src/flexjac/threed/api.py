@@ -121,7 +121,7 @@ def _scalar_first(wrist, tip, codes, where: str) -> None:
     """Refuse (ValueError) poses whose quaternions look scalar first: only where some row is
     not on the flexion path (a scalar-first batch has none there), so the common call pays one
     test; the rule is I.scalar_first's, its angle the generated SCALAR_FIRST_ANGLE."""
-    if not codes.any() or len(wrist) < 2:  # one row: as the single call (no test of one row's geometry)
+    if not codes.any():
         return
     argument = I.scalar_first(wrist, tip, codes, float(_decide().SCALAR_FIRST_ANGLE))
     if argument is not None:
@@ -355,15 +355,15 @@ def flexion_jacobian_3d(wrist_pose: ArrayLike, tip_pose: ArrayLike, length: floa
     FlexionError
         A configuration with no Jacobian (path codes 4-11), without return_info.
     ValueError
-        Malformed input: shapes, length <= 0, bending_tol < 0, a workers that is no thread
-        count, an out of the wrong kind or sharing memory with an input, a noise that is no
-        TrackerNoise or preset name, quaternions that look scalar first (in every row: the
-        message says so).  Without return_info also a row's problem (the message names the
-        argument, the first such row, its columns and the count): non-finite numbers, a
-        quaternion whose norm is not 1 within QUATERNION_NORM_TOL = 1e-3 (within it the
-        quaternion is divided by its norm: 4-decimal and float32 output pass), wrist and tip
-        coinciding, a sign_hint along the shaft; with return_info each is that row's path
-        code (negative: the refusal) and reason, NaN J, the other rows answered.
+        Malformed input: shapes, length <= 0, bending_tol < 0, a workers that is no thread count,
+        an out of the wrong kind or sharing memory with an input, a noise that is no TrackerNoise
+        or preset name, quaternions that look scalar first (a batch of two or more, judged by most
+        rows: the message says so).  Without return_info also a row's problem (the message names
+        the argument, the first such row, its columns and the count): non-finite numbers, a
+        quaternion whose norm is not 1 within QUATERNION_NORM_TOL = 1e-3 (within it the quaternion
+        is divided by its norm: 4-decimal and float32 output pass), wrist and tip coinciding, a
+        sign_hint along the shaft; with return_info each is that row's path code (negative: the
+        refusal) and reason, NaN J, the other rows answered.
     """
     workers = I.workers(workers)
     if noise is not None:

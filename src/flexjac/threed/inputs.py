@@ -113,7 +113,10 @@ def scalar_first(wrist: np.ndarray, tip: np.ndarray, codes: np.ndarray, angle: f
     as given is beyond ``angle`` in more than half of them and in the first row off the flexion
     path (``codes`` != 0).  (Not "beyond in every row": a misread rotation's +z points anywhere,
     within 0.5 rad of the chord in 6 % of rows.)  A batch of correct poses is dismissed by that
-    first row before any other row is looked at."""
+    first row before any other row is looked at.  One row (a single pose or a batch of one) is
+    never judged: the rule reads a share of rows, and one row's geometry is no such evidence."""
+    if len(wrist) < 2:
+        return None
     finite = np.isfinite(wrist).all(axis=1) & np.isfinite(tip).all(axis=1)
     first = np.flatnonzero((codes != 0) & finite)
     if first.size == 0:
